@@ -13,11 +13,13 @@
 
 #include "blocks/schematics/fig3_2.hpp"
 #include "blocks/schematics/fig3_6.hpp"
+#include "blocks/schematics/fig4_10.hpp"
 #include "hwsim/vcd.hpp"
 #include "tests/peers/workload.hpp"
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -80,6 +82,16 @@ struct Timer {
 // at `go` (so parallel instances start together) and times its clock loop,
 // the VCD's close (its last flush) included.
 
+/// Where parallel instances wait for each other once built.
+struct StartLine {
+  std::latch& all;
+  bool passed = false;
+  void wait() {
+    passed = true;
+    all.arrive_and_wait();
+  }
+};
+
 struct Traced {
   std::unique_ptr<VcdWriter> vcd;
   std::string path;
@@ -93,13 +105,13 @@ struct Traced {
   }
 };
 
-using Driver = Run (*)(std::uint64_t clocks, const std::string& vcd, std::latch* go);
+using Driver = Run (*)(std::uint64_t clocks, const std::string& vcd, StartLine* go);
 
-Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, std::latch* go) {
+Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* go) {
   auto inst = schematics::instantiate("fig3_2");
   auto& s = static_cast<schematics::Fig3_2&>(*inst.top);
   Traced tr(*inst.sim, vcd_path);
-  if (go) go->arrive_and_wait();
+  if (go) go->wait();
   peers::SplitMix64 rng(peers::seed);
   peers::Hash h;
   Run r;
@@ -143,11 +155,11 @@ Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, std::latch* 
   return r;
 }
 
-Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, std::latch* go) {
+Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* go) {
   auto inst = schematics::instantiate("fig3_6");
   auto& s = static_cast<schematics::Fig3_6&>(*inst.top);
   Traced tr(*inst.sim, vcd_path);
-  if (go) go->arrive_and_wait();
+  if (go) go->wait();
   peers::SplitMix64 rng(peers::seed);
   peers::Hash h;
   Run r;
@@ -179,6 +191,51 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, std::latch* 
   return r;
 }
 
+// The whole Fig. 4.10 subsystem (its default method and model), span after
+// span as the renderer drives it: one light, end normals up to 60° apart, H
+// anywhere, m = 2 … 256. No peer models the subsystem: its rows are hwsim's.
+Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* go) {
+  auto inst = schematics::instantiate("fig4_10");
+  auto& s = static_cast<schematics::Fig4_10&>(*inst.top);
+  Traced tr(*inst.sim, vcd_path);
+  if (go) go->wait();
+  schematics::Rng rng(peers::seed);
+  peers::Hash h;
+  Run r;
+  std::vector<std::uint8_t> px(3 * schematics::Fig4_10::max_m);
+  const auto unit = [&] {
+    for (;;) {
+      const schematics::subsystem::Vec3 v{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.2, 1)};
+      const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (n > 0.3 && n <= 1) return schematics::subsystem::Vec3{v[0] / n, v[1] / n, v[2] / n};
+    }
+  };
+  const Timer t;
+  while (r.clocks < clocks) {
+    schematics::Fig4_10::SpanInput in;
+    in.m = 2 + static_cast<int>(rng.next() % 255);
+    in.na = unit();
+    do in.nb = unit();
+    while (in.na[0] * in.nb[0] + in.na[1] * in.nb[1] + in.na[2] * in.nb[2] < 0.5); // ≤ 60° apart
+    in.la = in.lb = unit();
+    in.v = {0, 0, 1};
+    in.ambient = {0.1, 0.1, 0.1};
+    in.kd = {rng.uniform(0, 0.6), rng.uniform(0, 0.6), rng.uniform(0, 0.6)};
+    in.ks = {rng.uniform(0, 0.3), rng.uniform(0, 0.3), rng.uniform(0, 0.3)};
+    in.n = static_cast<double>(1 + rng.next() % 200);
+    const std::uint64_t k = s.run_span(in);
+    if (!s.read_pixels(px.data())) throw std::runtime_error("fig4_10: a pixel was not written exactly once");
+    for (int i = 0; i < 3 * in.m; ++i) h.mix(px[static_cast<std::size_t>(i)]);
+    h.mix(k);
+    r.clocks += k;
+    r.pixels += static_cast<std::uint64_t>(in.m);
+  }
+  tr.close(r);
+  t.stop(r);
+  r.hash = h.h;
+  return r;
+}
+
 /// A schematic in the bench. To add one: a driver like the two above (and
 /// the stimulus in tests/peers/workload.hpp), a row here, and its peers in
 /// tests/peers/.
@@ -187,13 +244,16 @@ struct Case {
   const char* workload;
   std::uint64_t clocks, quick_clocks; ///< untraced runs; traced ones run a tenth
   Driver hwsim;
+  bool peers = true; ///< false: no peer models it (hwsim's rows only)
 };
 
 const Case cases[] = {
     {"fig3_2", "cos γ along spans of 2–257 pixels back to back (microcoded: m + 2 … m + 5 clocks a span)", 4'000'000,
-     400'000, &hwsim_fig3_2},
-    {"fig3_6", "specular W and R, G, B, one pixel a clock (RG1–RG5 load every clock)", 4'000'000, 400'000,
+     1'000'000, &hwsim_fig3_2},
+    {"fig3_6", "specular W and R, G, B, one pixel a clock (RG1–RG5 load every clock)", 4'000'000, 1'000'000,
      &hwsim_fig3_6},
+    {"fig4_10", "the whole subsystem, span after span (m = 2 … 256, one light; whole spans, so a run may pass N clocks)",
+     400'000, 100'000, &hwsim_fig4_10, false},
 };
 
 // ---- peers --------------------------------------------------------------------
@@ -355,7 +415,7 @@ int cmd_bench(const BenchOptions& o) {
   const unsigned repeats = o.repeats ? o.repeats : o.quick ? 3 : 5;
   const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   if (!o.only.empty() && std::none_of(std::begin(cases), std::end(cases), [&](const Case& c) { return o.only == c.id; }))
-    throw UsageError(fmt::format("--schematic {}: not in the bench (fig3_2, fig3_6)", o.only));
+    throw UsageError(fmt::format("--schematic {}: not in the bench (fig3_2, fig3_6, fig4_10)", o.only));
   // VCDs of traced runs: in --trace-dir, or a private temporary directory.
   std::string trace_dir = o.trace_dir;
   bool own_dir = false;
@@ -367,6 +427,13 @@ int cmd_bench(const BenchOptions& o) {
   } else if (!fs::is_directory(trace_dir)) {
     throw UsageError(fmt::format("--trace-dir {}: not a directory", trace_dir));
   }
+  struct Cleanup {
+    std::string dir;
+    ~Cleanup() {
+      std::error_code ec;
+      if (!dir.empty()) fs::remove_all(dir, ec);
+    }
+  } cleanup{own_dir ? trace_dir : std::string()};
   setenv("SYSC_DISABLE_COPYRIGHT_MESSAGE", "1", 1); // SystemC's banner on stdout
 
   nlohmann::json jrows = nlohmann::json::array();
@@ -398,11 +465,23 @@ int cmd_bench(const BenchOptions& o) {
           // t independent instances, one a thread, the same stimulus each.
           std::latch go(t + 1);
           std::vector<Run> out(t);
+          std::vector<std::string> errors(t);
           std::vector<std::thread> pool;
-          for (unsigned i = 0; i < t; ++i) pool.emplace_back([&, i] { out[i] = c.hwsim(clocks, "", &go); });
+          for (unsigned i = 0; i < t; ++i)
+            pool.emplace_back([&, i] {
+              StartLine line{go};
+              try {
+                out[i] = c.hwsim(clocks, "", &line);
+              } catch (const std::exception& e) {
+                errors[i] = e.what();
+                if (!line.passed) go.count_down(); // or the others wait for it forever
+              }
+            });
           go.arrive_and_wait();
           const auto w0 = std::chrono::steady_clock::now();
           for (auto& th : pool) th.join();
+          for (const auto& e : errors)
+            if (!e.empty()) throw std::runtime_error(e);
           Run x = out[0];
           x.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
           x.cpu_s = 0;
@@ -455,6 +534,7 @@ int cmd_bench(const BenchOptions& o) {
     };
 
     const auto wanted = [&](const char* e) {
+      if (!c.peers && std::string(e) != "hwsim") return false;
       return o.engines.empty() || std::find(o.engines.begin(), o.engines.end(), e) != o.engines.end();
     };
     hwsim_row(1, false, n); // always: the reference
@@ -478,20 +558,23 @@ int cmd_bench(const BenchOptions& o) {
         }
       }
 
-    // The reference: hwsim's hash for each clock count a row ran.
-    std::map<std::uint64_t, std::uint64_t> reference;
+    // The reference: hwsim's run (one thread, untraced) for each clock count
+    // a row asked for. (A driver that runs whole spans may pass the count.)
+    std::map<std::uint64_t, Run> reference;
     for (const Row& r : rows)
-      if (r.engine == "hwsim" && r.threads == 1 && !r.trace && !r.runs.empty()) reference[r.clocks] = r.runs[0].hash;
+      if (r.engine == "hwsim" && r.threads == 1 && !r.trace && !r.runs.empty()) reference[r.clocks] = r.runs[0];
     for (const Row& r : rows)
-      if (!reference.count(r.clocks)) reference[r.clocks] = c.hwsim(r.clocks, "", nullptr).hash;
+      if (!reference.count(r.clocks)) reference[r.clocks] = c.hwsim(r.clocks, "", nullptr);
     for (Row& r : rows) {
       if (!r.error.empty() || r.runs.empty()) {
         r.identical = false;
         continue;
       }
+      const Run& ref = reference[r.clocks];
       bool same = true;
-      for (const Run& x : r.runs) same = same && x.hash == reference[r.clocks] && x.clocks == r.clocks;
+      for (const Run& x : r.runs) same = same && x.hash == ref.hash && x.clocks == ref.clocks;
       r.identical = same;
+      r.clocks = r.runs.front().clocks; // as run
     }
 
     // hwsim's speed in each tracing mode, one thread: the ratios' numerator.
@@ -509,6 +592,7 @@ int cmd_bench(const BenchOptions& o) {
                        {"cpu_s", s.cpu_s}, {"clocks_per_s", s.clocks_per_s}, {"pixels", s.pixels},
                        {"pixels_per_s", s.pixels_per_s}, {"bit_identical", r.identical.value_or(false)},
                        {"repeats", r.runs.size()}};
+      if (!r.runs.empty()) j["hash"] = fmt::format("{:016x}", r.runs.front().hash);
       std::string ratio = "-";
       if (!r.error.empty()) {
         j["error"] = r.error;
@@ -531,7 +615,6 @@ int cmd_bench(const BenchOptions& o) {
                           s.pixels_per_s, ratio, ident);
     }
   }
-  if (own_dir) fs::remove_all(trace_dir);
 
   text += "\nclocks/s: per CPU second of the simulating thread for one thread, per wall-clock second (all threads\n"
           "together) for several. ratio: hwsim's clocks/s (one thread, the same tracing) ÷ the engine's — above 1\n"

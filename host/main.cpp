@@ -126,15 +126,16 @@ int main(int argc, char** argv) {
   bench->add_option("--clocks", bench_o.clocks, "clocks per untraced run (traced runs: a tenth)")->check(CLI::Range(1000, 2000000000));
   bench->add_option("--repeats", bench_o.repeats, "runs per row; the median counts")->check(CLI::Range(1, 99));
   bench->add_option("--threads", bench_o.threads, "hwsim instances in parallel for the multi-threaded rows")->check(CLI::Range(1, 256));
-  bench->add_option("--schematic", bench_o.only, "bench only this schematic (fig3_2, fig3_6)");
+  bench->add_option("--schematic", bench_o.only, "bench only this schematic (fig3_2, fig3_6, fig4_10)");
   bench->add_option("--peers", bench_o.peers, "directory of the built peers (default: the build's tests/peers)");
   bench->add_option("--trace-dir", bench_o.trace_dir, "where traced runs write their VCDs (default: a temporary directory)");
   bench->add_option("--engines", bench_o.engines, "only these engines: hwsim, handwritten, verilator, systemc, icarus")
       ->delimiter(',')
       ->check(CLI::IsMember({"hwsim", "handwritten", "verilator", "systemc", "icarus"}));
   bench->add_flag("--untraced", bench_o.untraced, "skip the rows with every signal traced");
-  bench->footer("Peers are built when their Debian packages are installed: verilator, iverilog, libsystemc-dev\n"
-                "(scripts/setup.sh bench installs them). A peer's speed counts only when its outputs hash equal to hwsim's.\n"
+  bench->footer("The peers are built by the target `peers`, each when its Debian package is installed: verilator,\n"
+                "iverilog, libsystemc-dev (scripts/setup.sh bench does both). A peer's speed counts only when its\n"
+                "outputs hash equal to hwsim's. Results and method: docs/PERFORMANCE.md.\n"
                 "Examples:\n  hwsim bench --quick\n  hwsim bench --json --schematic fig3_6");
 
   RenderCmdOptions render_o;

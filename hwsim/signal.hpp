@@ -38,7 +38,11 @@ public:
   /// Current (committed) bits.
   std::uint64_t read() const { return cur_; }
   /// Current value as a sign-extended raw integer (value = raw · 2^−frac).
-  i128 raw() const { return format_.raw(cur_); }
+  i128 raw() const {
+    // Every block reads its operands through this. cur_ is masked, so an
+    // unsigned word needs nothing and a signed one a shift pair.
+    return signed_ ? (i128)((std::int64_t)(cur_ << sext_) >> sext_) : (i128)cur_;
+  }
   bool bit() const { return cur_ & 1; }
   /// Schedules `bits` as the next value; committed in the update phase.
   void write(std::uint64_t bits) {
@@ -70,11 +74,14 @@ private:
   friend class Simulator;
   friend struct Process;
 
+  // What reads, writes and the update phase touch comes first.
   std::uint64_t cur_;
   std::uint64_t next_;
   std::uint64_t mask_;
   detail::UpdateList* updates_;
   bool queued_ = false;   // already on the update list this delta
+  bool signed_ = false;   // format_.is_signed
+  std::uint8_t sext_ = 0; // 64 − width for a signed word narrower than 64: the sign-extending shift
   bool external_ = false;
   Format format_;
   // Sensitivity, flattened at elaboration into the simulator's arrays.

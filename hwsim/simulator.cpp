@@ -63,7 +63,9 @@ Process& Module::add_process(void (*fn)(void*), void* obj, std::string name, Pro
 
 Signal::Signal(Module& owner, std::string name, Format format, std::uint64_t init)
     : cur_(init & format.mask()), next_(init & format.mask()), mask_(format.mask()),
-      updates_(&owner.sim().updates_), format_(format), owner_(&owner), name_(std::move(name)) {
+      updates_(&owner.sim().updates_), signed_(format.is_signed),
+      sext_(static_cast<std::uint8_t>(format.is_signed && format.width < 64 ? 64 - format.width : 0)),
+      format_(format), owner_(&owner), name_(std::move(name)) {
   format.validate();
   owner.signals_.push_back(this);
   owner.sim().register_signal(*this);
@@ -215,8 +217,10 @@ void Simulator::elaborate() {
 
 void Simulator::schedule(Process& p, std::uint64_t at_ps) {
   events_.push_back(Event{at_ps < now_ ? now_ : at_ps, seq_++, &p});
-  std::push_heap(events_.begin(), events_.end(),
-                 [](const Event& a, const Event& b) { return a.time != b.time ? a.time > b.time : a.seq > b.seq; });
+  // A lone event (the clock's, most of the time) is a heap already.
+  if (events_.size() > 1)
+    std::push_heap(events_.begin(), events_.end(),
+                   [](const Event& a, const Event& b) { return a.time != b.time ? a.time > b.time : a.seq > b.seq; });
 }
 
 void Simulator::settle() {
@@ -226,31 +230,50 @@ void Simulator::settle() {
     std::swap(runnable_, running_);
     const std::size_t n_run = n_runnable_;
     n_runnable_ = 0;
+    Process* const* const running = running_.data();
     for (std::size_t i = 0; i < n_run; ++i) {
-      Process* p = running_[i];
+      Process* p = running[i];
       p->queued = false;
       p->fn(p->obj);
     }
 
     // Update: commit next values; keep the ones that really changed at the
-    // front of the update list for the notify phase.
+    // front of the update list for the notify phase. (The runnable list in
+    // locals: a committed word is a uint64_t, which may alias the count.)
     const std::size_t n_upd = updates_.n;
     updates_.n = 0;
-    std::size_t n_changed = 0;
+    Signal** const items = updates_.items.data();
+    Process** const runnable = runnable_.data();
+    std::size_t n_next = 0, n_changed = 0;
     for (std::size_t i = 0; i < n_upd; ++i) {
-      Signal* s = updates_.items[i];
+      Signal* s = items[i];
       s->queued_ = false;
-      if (s->next_ != s->cur_) {
-        const bool rose = !(s->cur_ & 1) && (s->next_ & 1);
-        s->cur_ = s->next_;
-        // Notify: processes sensitive to the change become runnable in the
-        // next delta; rising-edge processes only on a 0→1 change.
-        for (std::uint32_t k = 0; k < s->n_on_change_; ++k) make_runnable(s->on_change_[k]);
-        if (rose)
-          for (std::uint32_t k = 0; k < s->n_on_rise_; ++k) make_runnable(s->on_rise_[k]);
-        updates_.items[n_changed++] = s;
+      const std::uint64_t next = s->next_, cur = s->cur_;
+      if (next == cur) continue;
+      s->cur_ = next;
+      // Notify: processes sensitive to the change become runnable in the
+      // next delta; rising-edge processes only on a 0→1 change.
+      Process* const* on = s->on_change_;
+      for (std::uint32_t k = 0, n = s->n_on_change_; k < n; ++k) {
+        Process* p = on[k];
+        if (!p->queued) {
+          p->queued = true;
+          runnable[n_next++] = p;
+        }
       }
+      if (!(cur & 1) && (next & 1)) {
+        on = s->on_rise_;
+        for (std::uint32_t k = 0, n = s->n_on_rise_; k < n; ++k) {
+          Process* p = on[k];
+          if (!p->queued) {
+            p->queued = true;
+            runnable[n_next++] = p;
+          }
+        }
+      }
+      items[n_changed++] = s;
     }
+    n_runnable_ = n_next;
     ++deltas;
     ++deltas_;
     if (deltas >= delta_limit_ && (n_runnable_ != 0 || updates_.n != 0)) {
@@ -282,7 +305,7 @@ void Simulator::run_until(std::uint64_t t_ps) {
     now_ = events_.front().time;
     // Every event due now becomes runnable in the first delta of this step.
     while (!events_.empty() && events_.front().time == now_) {
-      std::pop_heap(events_.begin(), events_.end(), later);
+      if (events_.size() > 1) std::pop_heap(events_.begin(), events_.end(), later);
       make_runnable(events_.back().p);
       events_.pop_back();
     }

@@ -1,8 +1,10 @@
 // VCD writer: header by walking the hierarchy, then change-only records
-// through one buffer flushed at a threshold.
+// through one buffer flushed at a threshold. The records are written with
+// table lookups and plain stores — the text is most of the cost of tracing.
 #include "hwsim/vcd.hpp"
 #include "hwsim/module.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fmt/format.h>
@@ -13,7 +15,66 @@ namespace hwsim {
 
 namespace {
 constexpr std::size_t flush_threshold = 1 << 16;
+
+// The eight characters '0'/'1' of each byte value, most significant first.
+struct BitChars {
+  char c[256][8];
+  constexpr BitChars() : c{} {
+    for (int b = 0; b < 256; ++b)
+      for (int i = 0; i < 8; ++i) c[b][i] = (b >> (7 - i)) & 1 ? '1' : '0';
+  }
+};
+constexpr BitChars bit_chars{};
+
+// Writes the low `w` bits of `bits` as '0'/'1', most significant first, and
+// returns the end. It may scribble up to 64 bytes past the end (the buffer
+// has room): every copy is of a fixed size, so none is a call.
+inline char* write_bits(char* out, std::uint64_t bits, int w) {
+  char tmp[128];
+  // Byte k's eight characters at tmp[56 − 8k]: bit 0 ends at tmp[63], bit w−1
+  // starts at tmp[64 − w]. Unrolled: only the bytes the width needs.
+#define HWSIM_VCD_BYTE(k) std::memcpy(tmp + 56 - 8 * (k), bit_chars.c[(bits >> (8 * (k))) & 0xff], 8)
+  switch ((w + 7) >> 3) {
+  case 8: HWSIM_VCD_BYTE(7); [[fallthrough]];
+  case 7: HWSIM_VCD_BYTE(6); [[fallthrough]];
+  case 6: HWSIM_VCD_BYTE(5); [[fallthrough]];
+  case 5: HWSIM_VCD_BYTE(4); [[fallthrough]];
+  case 4: HWSIM_VCD_BYTE(3); [[fallthrough]];
+  case 3: HWSIM_VCD_BYTE(2); [[fallthrough]];
+  case 2: HWSIM_VCD_BYTE(1); [[fallthrough]];
+  default: HWSIM_VCD_BYTE(0);
+  }
+#undef HWSIM_VCD_BYTE
+  std::memcpy(out, tmp + 64 - w, 64);
+  return out + w;
 }
+
+// `#<t>\n` in decimal, two digits at a time.
+inline char* write_time(char* out, std::uint64_t t) {
+  static constexpr char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+                                  "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+                                  "8081828384858687888990919293949596979899";
+  char tmp[48]; // the digits end at tmp + 24; the fixed-size copy below reads on into the slack
+  char* const e = tmp + 24;
+  char* b = e;
+  while (t >= 100) {
+    b -= 2;
+    std::memcpy(b, pairs + 2 * (t % 100), 2);
+    t /= 100;
+  }
+  if (t >= 10) {
+    b -= 2;
+    std::memcpy(b, pairs + 2 * t, 2);
+  } else {
+    *--b = static_cast<char>('0' + t);
+  }
+  *out++ = '#';
+  std::memcpy(out, b, 24); // fixed size: the digits and some of tmp's slack, cut by the length
+  out += e - b;
+  *out++ = '\n';
+  return out;
+}
+} // namespace
 
 bool glob_match_any(const std::vector<std::string>& globs, const std::string& path) {
   if (globs.empty()) return true;
@@ -41,14 +102,26 @@ VcdWriter::VcdWriter(Simulator& sim, std::string path, VcdOptions opt)
     for (auto& s : opt_.globs) g += (g.empty() ? "" : ",") + s;
     throw std::runtime_error(fmt::format("no signal matches '{}'", g));
   }
+  for (const Var& v : vars_) {
+    // Identifiers are base-94 digits: 16 bytes hold one for 94^14 vars.
+    Record r{};
+    const std::string tail = (v.sig->format().width == 1 ? "" : " ") + v.id + "\n";
+    if (tail.size() > sizeof r.tail) throw std::runtime_error("too many VCD vars");
+    std::memcpy(r.tail, tail.data(), tail.size());
+    r.tail_len = static_cast<std::uint8_t>(tail.size());
+    r.width = static_cast<std::uint8_t>(v.sig->format().width);
+    records_.push_back(r);
+    // Bits, tail and the scribble room of write_bits.
+    record_max_ = std::max(record_max_, 1 + 64 + sizeof r.tail + (v.real_id.empty() ? 0 : 40 + v.real_id.size()));
+  }
   tmp_ = path_ + ".tmp";
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (!file_) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
-  buf_.reserve(flush_threshold * 2);
+  grow(flush_threshold + vars_.size() * record_max_ + 64);
   // Deterministic header: no wall-clock date, so golden files stay stable.
-  buf_ += fmt::format("$version {} $end\n$timescale 1ps $end\n", opt_.version);
-  buf_ += body;
-  buf_ += "$enddefinitions $end\n";
+  put(fmt::format("$version {} $end\n$timescale 1ps $end\n", opt_.version));
+  put(body);
+  put("$enddefinitions $end\n");
   if (sim.now() >= opt_.begin_ps && sim.now() <= opt_.end_ps) dump_all(sim.now());
   sim.add_tracer(*this);
 }
@@ -59,6 +132,15 @@ VcdWriter::~VcdWriter() {
     std::fclose(file_);
     std::remove(tmp_.c_str());
   }
+}
+
+void VcdWriter::grow(std::size_t need) {
+  if (need <= cap_) return;
+  const std::size_t cap = std::max(need, cap_ * 2);
+  auto b = std::make_unique<char[]>(cap);
+  if (len_) std::memcpy(b.get(), buf_.get(), len_);
+  buf_ = std::move(b);
+  cap_ = cap;
 }
 
 void VcdWriter::declare(const Module& m, std::string& out) {
@@ -82,25 +164,33 @@ void VcdWriter::declare(const Module& m, std::string& out) {
   out += "$upscope $end\n";
 }
 
-void VcdWriter::emit(const Var& v, std::uint64_t bits) {
-  const Format& f = v.sig->format();
-  if (f.width == 1) {
-    buf_.push_back(bits & 1 ? '1' : '0');
+// `b<bits> <id>` for a vector, `<bit><id>` for a scalar, at `p` (with room:
+// record_max_); returns the end.
+template <class Record> inline char* write_record(char* p, const Record& r, std::uint64_t bits) {
+  if (r.width == 1) {
+    *p++ = bits & 1 ? '1' : '0';
   } else {
-    buf_.push_back('b');
-    for (int i = f.width - 1; i >= 0; --i) buf_.push_back((bits >> i) & 1 ? '1' : '0');
-    buf_.push_back(' ');
+    *p++ = 'b';
+    p = write_bits(p, bits, r.width);
   }
-  buf_ += v.id;
-  buf_.push_back('\n');
-  if (!v.real_id.empty()) {
-    buf_ += fmt::format("r{} {}\n", f.to_double(bits), v.real_id);
-  }
+  std::memcpy(p, r.tail, sizeof r.tail);
+  return p + r.tail_len;
+}
+
+void VcdWriter::emit(std::size_t i, std::uint64_t bits) {
+  len_ = static_cast<std::size_t>(write_record(buf_.get() + len_, records_[i], bits) - buf_.get());
+  if (!vars_[i].real_id.empty()) emit_real(i, bits);
+}
+
+void VcdWriter::emit_real(std::size_t i, std::uint64_t bits) {
+  const Var& v = vars_[i];
+  put(fmt::format("r{} {}\n", v.sig->format().to_double(bits), v.real_id));
 }
 
 void VcdWriter::emit_time(std::uint64_t t) {
   if (any_time_ && t == last_time_) return;
-  buf_ += fmt::format("#{}\n", t);
+  char* p = room(48);
+  len_ = static_cast<std::size_t>(write_time(p, t) - buf_.get());
   last_time_ = t;
   any_time_ = true;
 }
@@ -108,12 +198,13 @@ void VcdWriter::emit_time(std::uint64_t t) {
 void VcdWriter::dump_all(std::uint64_t t) {
   // `#t` before `$dumpvars`: GTKWave's converters drop initial values otherwise.
   emit_time(t);
-  buf_ += "$dumpvars\n";
-  for (Var& v : vars_) {
-    v.old = v.sig->read();
-    emit(v, v.old);
+  put("$dumpvars\n");
+  room(vars_.size() * record_max_);
+  for (std::size_t i = 0; i < vars_.size(); ++i) {
+    vars_[i].old = vars_[i].sig->read();
+    emit(i, vars_[i].old);
   }
-  buf_ += "$end\n";
+  put("$end\n");
   started_ = true;
   flush_if_full();
 }
@@ -133,30 +224,45 @@ void VcdWriter::sample(std::uint64_t t) {
     // The window opened between two steps: the values held since the last
     // step before it are the initial ones; this step's are changes.
     emit_time(opt_.begin_ps);
-    buf_ += "$dumpvars\n";
-    for (const Var& v : vars_) emit(v, v.old);
-    buf_ += "$end\n";
+    put("$dumpvars\n");
+    room(vars_.size() * record_max_);
+    for (std::size_t i = 0; i < vars_.size(); ++i) emit(i, vars_[i].old);
+    put("$end\n");
     started_ = true;
   }
+  // The hot loop keeps the buffer's end and the arrays in locals: every
+  // character stored may alias any member.
+  char* p = room(48 + vars_.size() * record_max_); // the flush below keeps this within the buffer
+  Var* const vars = vars_.data();
+  const Record* const records = records_.data();
   bool stamped = false;
-  for (Var& v : vars_) {
-    const std::uint64_t now = v.sig->read();
-    if (now == v.old) continue;
+  for (std::size_t i = 0, n = vars_.size(); i < n; ++i) {
+    const std::uint64_t now = vars[i].sig->read();
+    if (now == vars[i].old) continue;
     if (!stamped) {
-      emit_time(t);
       stamped = true;
+      if (!any_time_ || t != last_time_) {
+        p = write_time(p, t);
+        last_time_ = t;
+        any_time_ = true;
+      }
     }
-    v.old = now;
-    emit(v, now);
+    vars[i].old = now;
+    p = write_record(p, records[i], now);
+    if (!vars[i].real_id.empty()) {
+      len_ = static_cast<std::size_t>(p - buf_.get());
+      emit_real(i, now);
+      p = buf_.get() + len_;
+    }
   }
+  len_ = static_cast<std::size_t>(p - buf_.get());
   flush_if_full();
 }
 
 void VcdWriter::flush_if_full() {
-  if (buf_.size() < flush_threshold) return;
-  if (std::fwrite(buf_.data(), 1, buf_.size(), file_) != buf_.size())
-    throw std::runtime_error(fmt::format("write to {} failed", tmp_));
-  buf_.clear();
+  if (len_ < flush_threshold) return;
+  if (std::fwrite(buf_.get(), 1, len_, file_) != len_) throw std::runtime_error(fmt::format("write to {} failed", tmp_));
+  len_ = 0;
 }
 
 void VcdWriter::close() {
@@ -164,8 +270,8 @@ void VcdWriter::close() {
   const std::uint64_t t = sim_.now() < opt_.end_ps ? sim_.now() : opt_.end_ps;
   if (started_ && t > last_time_) emit_time(t);
   if (!started_) dump_all(t < opt_.begin_ps ? opt_.begin_ps : t);
-  const bool ok = std::fwrite(buf_.data(), 1, buf_.size(), file_) == buf_.size();
-  buf_.clear();
+  const bool ok = std::fwrite(buf_.get(), 1, len_, file_) == len_;
+  len_ = 0;
   const bool closed_ok = std::fclose(file_) == 0;
   file_ = nullptr;
   closed_ = true;

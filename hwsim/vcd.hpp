@@ -10,7 +10,10 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hwsim {
@@ -59,17 +62,40 @@ public:
 
 private:
   void declare(const Module& m, std::string& out);
-  void emit(const Var& v, std::uint64_t bits);
+  void emit(std::size_t i, std::uint64_t bits);
+  void emit_real(std::size_t i, std::uint64_t bits);
   void emit_time(std::uint64_t t);
   void dump_all(std::uint64_t t);
   void flush_if_full();
+  /// Room for `n` more characters in the buffer (it grows only for the
+  /// header and the first samples, never in steady state).
+  char* room(std::size_t n) {
+    if (len_ + n > cap_) grow(len_ + n);
+    return buf_.get() + len_;
+  }
+  void grow(std::size_t need);
+  void put(std::string_view s) {
+    std::memcpy(room(s.size()), s.data(), s.size());
+    len_ += s.size();
+  }
 
   Simulator& sim_;
   std::string path_, tmp_;
   VcdOptions opt_;
   std::FILE* file_ = nullptr;
-  std::string buf_;
+  // One buffer, written through a pointer, flushed past a threshold.
+  std::unique_ptr<char[]> buf_;
+  std::size_t len_ = 0, cap_ = 0;
+  std::size_t record_max_ = 0; // the longest record a sample can write for one var
   std::vector<Var> vars_;
+  // Per var, what a record needs beside its bits: the text after them
+  // (" <id>\n" or "<id>\n", padded to 16 bytes so it is copied whole).
+  struct Record {
+    char tail[16];
+    std::uint8_t tail_len;
+    std::uint8_t width;
+  };
+  std::vector<Record> records_;
   std::size_t codes_ = 0; // identifier codes handed out, in declaration order
   std::uint64_t last_time_ = 0;
   bool started_ = false;  // initial $dumpvars written

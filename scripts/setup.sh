@@ -3,13 +3,18 @@
 #   scripts/setup.sh run    install what is missing, build (Release), render the default scene
 #   scripts/setup.sh test   install what is missing, build, run the test suite,
 #                           then the suite again under AddressSanitizer + UBSan
+#   scripts/setup.sh bench  install what is missing and the bench's peers (verilator,
+#                           iverilog, libsystemc-dev), build, run `hwsim bench`
+#                           (docs/PERFORMANCE.md); extra arguments go to it (--quick, --json)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-run}
-case "$mode" in run|test) ;; *) echo "usage: scripts/setup.sh run|test" >&2; exit 2 ;; esac
+case "$mode" in run|test|bench) ;; *) echo "usage: scripts/setup.sh run|test|bench [hwsim bench options]" >&2; exit 2 ;; esac
 
 packages="cmake g++ make pkg-config libfmt-dev libcli11-dev libglm-dev libopenimageio-dev doctest-dev
   nlohmann-json3-dev libtomlplusplus-dev libtinyobjloader-dev gtkwave xvfb xauth graphviz"
+# The bench's peers: the same schematics under Verilator, Icarus and SystemC.
+if [ "$mode" = bench ]; then packages="$packages verilator iverilog libsystemc-dev"; fi
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
@@ -25,6 +30,13 @@ fi
 jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
+
+if [ "$mode" = bench ]; then
+  shift
+  cmake --build build -j"$jobs" --target peers
+  ./build/hwsim bench "$@"
+  exit 0
+fi
 
 if [ "$mode" = run ]; then
   # The main job: the default scene through the simulated Fig. 4.10 subsystem

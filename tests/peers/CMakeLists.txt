@@ -49,29 +49,36 @@ else()
   message(STATUS "bench peers: no Icarus Verilog (apt-get install iverilog)")
 endif()
 
-# Verilator: the same Verilog, -O3, one thread; a C++ harness drives it.
-find_package(verilator QUIET HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
-if(verilator_FOUND)
+# Verilator: the same Verilog, -O3, one thread; a C++ harness drives it. Run
+# at build time (verilator --build), never at configure time, so that a
+# Verilog mistake can only break the target `peers`, not the project.
+find_program(VERILATOR_EXECUTABLE verilator)
+if(VERILATOR_EXECUTABLE)
   foreach(id ${PEER_SCHEMATICS})
     foreach(trace off on)
       set(t peer_${id}_verilator)
-      set(args -O3 --x-assign fast --x-initial fast -Wno-fatal)
+      set(extra)
       if(trace STREQUAL on)
         set(t peer_${id}_verilator_trace)
-        list(APPEND args --trace)
+        set(extra --trace --no-trace-params -CFLAGS -DPEER_TRACE=1)
       endif()
-      add_executable(${t} verilator_${id}.cpp)
-      target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR})
-      target_compile_options(${t} PRIVATE ${PEER_CXX_FLAGS} -w)
-      if(trace STREQUAL on)
-        target_compile_definitions(${t} PRIVATE PEER_TRACE=1)
-      endif()
-      verilate(${t} SOURCES ${PEERS_SRC}/primitives.v ${PEERS_SRC}/${id}.v TOP_MODULE ${id} PREFIX V${id}
-               DIRECTORY ${PEERS_OUT}/verilated_${t} VERILATOR_ARGS ${args})
-      list(APPEND PEER_TARGETS ${t})
+      set(mdir ${PEERS_OUT}/verilated_${t})
+      add_custom_command(OUTPUT ${PEERS_OUT}/${t}
+        COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${VERILATOR_EXECUTABLE} --cc --exe --build -j 1 -O3 --x-assign fast --x-initial fast -Wno-fatal
+                --top-module ${id} --prefix V${id} --Mdir ${mdir} ${extra}
+                -CFLAGS -O3 -CFLAGS -I${CMAKE_SOURCE_DIR}
+                -MAKEFLAGS "OPT_FAST=-O3 OPT_SLOW=-O3 OPT_GLOBAL=-O3"
+                ${PEERS_SRC}/primitives.v ${PEERS_SRC}/${id}.v ${PEERS_SRC}/verilator_${id}.cpp
+        COMMAND ${CMAKE_COMMAND} -E copy ${mdir}/V${id} ${PEERS_OUT}/${t}
+        DEPENDS ${PEERS_SRC}/primitives.v ${PEERS_SRC}/${id}.v ${PEERS_SRC}/verilator_${id}.cpp
+                ${PEERS_SRC}/peer_common.hpp ${PEERS_SRC}/workload.hpp
+        COMMENT "Peers: Verilator ${t}"
+        VERBATIM)
+      add_custom_target(${t}_build DEPENDS ${PEERS_OUT}/${t})
+      list(APPEND PEER_TARGETS ${t}_build)
     endforeach()
   endforeach()
-  message(STATUS "bench peers: Verilator ${verilator_VERSION}")
+  message(STATUS "bench peers: Verilator (${VERILATOR_EXECUTABLE})")
 else()
   message(STATUS "bench peers: no Verilator (apt-get install verilator)")
 endif()

@@ -5,6 +5,9 @@
 // command line: +<plusarg>=FILE. The modules are generic in their widths,
 // and mix widths on purpose (a carry-in added to a word, a select compared
 // with small integers), as Verilog defines: Verilator's WIDTH lint is off.
+// The wires inside a block that hwsim has no signal for (a multiplier's full
+// product, a saturating adder's exact sum) are not traced: a traced run then
+// dumps the same nets as hwsim's VCD, the blocks' ports.
 `timescale 1ps/1ps
 /* verilator lint_off WIDTH */
 
@@ -21,6 +24,7 @@ endmodule
 module adder #(parameter W = 8, SAT = 0) (
     input [W-1:0] a, input [W-1:0] b, input sub, input cin,
     output [W-1:0] sum, output sign);
+  /* verilator tracing_off */
   wire [W:0] full = {1'b0, a} + {1'b0, sub ? ~b : b} + {{W{1'b0}}, cin};
   // Saturation: the exact sum of the sign-extended operands, clamped.
   wire signed [W+1:0] ax = {{2{a[W-1]}}, a};
@@ -29,6 +33,7 @@ module adder #(parameter W = 8, SAT = 0) (
   wire signed [W+1:0] hi = (1 <<< (W - 1)) - 1;
   wire signed [W+1:0] lo = -(1 <<< (W - 1));
   wire [W-1:0] sat = ex > hi ? hi[W-1:0] : ex < lo ? lo[W-1:0] : ex[W-1:0];
+  /* verilator tracing_on */
   assign sum = SAT ? sat : full[W-1:0];
   assign sign = sum[W-1];
 endmodule
@@ -78,6 +83,7 @@ endmodule
 module multiplier #(parameter AW = 18, AS = 1, BW = 18, BS = 1, S = 16, RNE = 1, W = 18, OS = 1) (
     input [AW-1:0] a, input [BW-1:0] b, output [W-1:0] p);
   localparam PW = AW + BW + 2;
+  /* verilator tracing_off */
   wire signed [AW:0] ax = {AS ? a[AW-1] : 1'b0, a};
   wire signed [BW:0] bx = {BS ? b[BW-1] : 1'b0, b};
   wire signed [PW-1:0] full = ax * bx;
@@ -88,6 +94,7 @@ module multiplier #(parameter AW = 18, AS = 1, BW = 18, BS = 1, S = 16, RNE = 1,
   wire signed [PW-1:0] q = fl + $signed({{(PW-1){1'b0}}, up});
   wire signed [PW-1:0] hi = OS ? (1 <<< (W - 1)) - 1 : (1 <<< W) - 1;
   wire signed [PW-1:0] lo = OS ? -(1 <<< (W - 1)) : 0;
+  /* verilator tracing_on */
   assign p = q > hi ? hi[W-1:0] : q < lo ? lo[W-1:0] : q[W-1:0];
 endmodule
 
@@ -103,12 +110,14 @@ module sequencer #(parameter AW = 4, NF = 10, SW = 4, TW = 4, NS = 4, PLUSARG = 
   wire [AW-1:0] addr = busy ? upc : {AW{1'b0}};
   wire [WW-1:0] word;
   prom #(.AW(AW), .DW(WW), .PLUSARG(PLUSARG)) crom (.addr(addr), .data(word));
+  /* verilator tracing_off */
   wire active = busy | start;
   assign ctl = active ? word[NF-1:0] : {NF{1'b0}};
   wire [SW-1:0] sel = word[NF +: SW];
   wire [SW-1:0] si = (sel - 2) >> 1;
   wire st = si < NS ? status[si] : 1'b0;
   wire taken = sel == 1 || (sel >= 2 && (sel[0] ? !st : st));
+  /* verilator tracing_on */
   always @(posedge clk)
     if (active) begin
       if (word[WW-1]) begin
