@@ -64,19 +64,42 @@ public:
 private:
   void eval() {
     const Format& fs = sum.format();
-    const std::uint64_t ea = fs.bits_of(a.raw()), eb = fs.bits_of(b.raw());
-    auto r = detail::add_bits(ea, eb, sub.bit(), cin.bit(), fs.width);
-    std::uint64_t s = r.sum;
-    if (ovf_ == Overflow::saturate) {
-      // Exact result from the extended operands, clamped to the range.
-      const i128 exact = a.raw() + (sub.bit() ? -b.raw() - 1 : b.raw()) + (cin.bit() ? 1 : 0);
-      s = requantize(exact, fs.frac, fs, Quant::truncate, Overflow::saturate).bits;
+    std::uint64_t s;
+    bool carry;
+    if (fast_) {
+      // A sum no wider than 62 bits: the extended operands, their sum and the
+      // exact value all fit 64 bits.
+      const bool inv = sub.bit(), c = cin.bit();
+      const std::int64_t ra = a.raw64(), rb = b.raw64();
+      const std::uint64_t ea = static_cast<std::uint64_t>(ra) & mask_;
+      const std::uint64_t eb = (inv ? ~static_cast<std::uint64_t>(rb) : static_cast<std::uint64_t>(rb)) & mask_;
+      const std::uint64_t full = ea + eb + c;
+      s = full & mask_;
+      carry = (full >> fs.width) & 1;
+      if (ovf_ == Overflow::saturate) {
+        std::int64_t exact = ra + (inv ? -rb - 1 : rb) + c;
+        exact = exact < lo_ ? lo_ : (exact > hi_ ? hi_ : exact);
+        s = static_cast<std::uint64_t>(exact) & mask_;
+      }
+    } else {
+      const std::uint64_t ea = fs.bits_of(a.raw()), eb = fs.bits_of(b.raw());
+      auto r = detail::add_bits(ea, eb, sub.bit(), cin.bit(), fs.width);
+      s = r.sum;
+      carry = r.carry;
+      if (ovf_ == Overflow::saturate) {
+        // Exact result from the extended operands, clamped to the range.
+        const i128 exact = a.raw() + (sub.bit() ? -b.raw() - 1 : b.raw()) + (cin.bit() ? 1 : 0);
+        s = requantize(exact, fs.frac, fs, Quant::truncate, Overflow::saturate).bits;
+      }
     }
     sum.write(s);
-    co.write(r.carry);
+    co.write(carry);
     sign.write((s >> (fs.width - 1)) & 1);
   }
   Overflow ovf_;
+  bool fast_ = sum.format().width <= 62;
+  std::uint64_t mask_ = sum.format().mask();
+  std::int64_t lo_ = sum.format().raw_min(), hi_ = static_cast<std::int64_t>(sum.format().raw_max());
 };
 
 } // namespace hwsim::blocks

@@ -22,11 +22,20 @@ public:
 
 private:
   void eval() {
+    if (fast_) {
+      const std::int64_t x = a.raw64(), y = b.raw64();
+      lt.write(x < y);
+      eq.write(x == y);
+      gt.write(x > y);
+      return;
+    }
     const i128 x = a.raw(), y = b.raw();
     lt.write(x < y);
     eq.write(x == y);
     gt.write(x > y);
   }
+  // Words that fit int64: narrower than 64 bits, or signed.
+  bool fast_ = a.expected().width < 64 || a.expected().is_signed;
 };
 
 } // namespace hwsim::blocks

@@ -18,8 +18,9 @@ public:
              Quant quant = Quant::round_half_even, Overflow ovf = Overflow::saturate,
              unsigned latency = 0)
       : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), a(*this, "a", fa),
-        b(*this, "b", fb), p(*this, "p", fp), from_frac_(fa.frac + fb.frac), quant_(quant),
-        ovf_(ovf), stages_(latency, 0) {
+        b(*this, "b", fb), p(*this, "p", fp),
+        // |a·b| < 2^(wa+wb); in 64 bits when that fits, through requantize() otherwise.
+        rq_(fa.frac + fb.frac, fp, quant, ovf, fa.width + fb.width), stages_(latency, 0) {
     if (ovf == Overflow::error) throw std::invalid_argument("a multiplier wraps or saturates");
     if (fa.width + fb.width > 120) throw std::invalid_argument("multiplier operands wider than 120 bits together");
     if (latency == 0)
@@ -36,7 +37,7 @@ public:
 
 private:
   std::uint64_t product() const {
-    return requantize(a.raw() * b.raw(), from_frac_, p.format(), quant_, ovf_).bits;
+    return rq_.fast() ? rq_(a.raw64() * b.raw64()) : rq_.general(a.raw() * b.raw());
   }
   void eval() { p.write(product()); }
   void tick() {
@@ -45,9 +46,7 @@ private:
     stages_[0] = product();
     p.write(stages_.back());
   }
-  int from_frac_;
-  Quant quant_;
-  Overflow ovf_;
+  Requantizer rq_;
   std::vector<std::uint64_t> stages_;
 };
 

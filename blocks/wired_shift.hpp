@@ -13,7 +13,7 @@ public:
   /// y = x · 2^k, in format `out`.
   WiredShift(Module& parent, std::string name, Format in, int k, Format out)
       : Module(parent, std::move(name)), x(*this, "x", in), y(*this, "y", out),
-        from_frac_(in.frac - k) {
+        rq_(in.frac - k, out, Quant::truncate, Overflow::wrap, in.width) {
     process<&WiredShift::eval>(this, "eval").sensitive(x).drives(y);
   }
   /// The lossless form: same bits, binary point moved by k.
@@ -25,9 +25,9 @@ public:
 
 private:
   void eval() {
-    y.write(requantize(x.raw(), from_frac_, y.format(), Quant::truncate, Overflow::wrap).bits);
+    y.write(rq_.fast() ? rq_(x.raw64()) : rq_.general(x.raw()));
   }
-  int from_frac_;
+  Requantizer rq_;
 };
 
 } // namespace hwsim::blocks

@@ -117,6 +117,55 @@ inline Quantised requantize(i128 raw, int from_frac, Format to, Quant q, Overflo
   return out;
 }
 
+/// requantize() for formats fixed when a block is built: the shift, the
+/// rounding bias and the limits worked out once, the arithmetic in 64 bits.
+/// `magnitude_bits` bounds the values the block will pass (|raw| < 2^bits);
+/// where fast() holds, operator() gives requantize()'s bits for every such
+/// value (tests/format_test.cpp checks it exhaustively for small words), and
+/// a block where it does not calls general().
+class Requantizer {
+public:
+  Requantizer() = default;
+  Requantizer(int from_frac, Format to, Quant q, Overflow o, int magnitude_bits)
+      : from_frac_(from_frac), to_(to), q_(q), o_(o) {
+    const int s = from_frac - to.frac;
+    left_ = s < 0 ? -s : 0;
+    right_ = s > 0 ? s : 0;
+    // |v · 2^left| < 2^61 and the bias < 2^61: the sum stays inside int64.
+    fast_ = o != Overflow::error && to.width < 64 && right_ <= 61 && magnitude_bits + left_ <= 61;
+    if (!fast_) return;
+    const std::int64_t half = right_ > 0 ? std::int64_t{1} << (right_ - 1) : 0;
+    bias_ = q == Quant::truncate ? 0 : q == Quant::round_half_up ? half : (half > 0 ? half - 1 : 0);
+    odd_ = q == Quant::round_half_even && right_ > 0 ? 1 : 0;
+    saturate_ = o == Overflow::saturate;
+    lo_ = to.raw_min();
+    hi_ = static_cast<std::int64_t>(to.raw_max());
+    mask_ = to.mask();
+  }
+  bool fast() const { return fast_; }
+  /// The stored bits of `v · 2^−from_frac` in `to` (fast() must hold).
+  std::uint64_t operator()(std::int64_t v) const {
+    const auto x = static_cast<std::int64_t>(static_cast<std::uint64_t>(v) << left_);
+    // Round half to even: add half − 1, plus 1 when the kept part is odd.
+    std::int64_t r = (x + bias_ + ((x >> right_) & odd_)) >> right_;
+    if (saturate_) r = r < lo_ ? lo_ : (r > hi_ ? hi_ : r);
+    return static_cast<std::uint64_t>(r) & mask_;
+  }
+  /// The same for any value, through requantize().
+  std::uint64_t general(i128 v) const { return requantize(v, from_frac_, to_, q_, o_).bits; }
+
+private:
+  int from_frac_ = 0;
+  Format to_{};
+  Quant q_ = Quant::truncate;
+  Overflow o_ = Overflow::wrap;
+  bool fast_ = false;
+  bool saturate_ = false;
+  int left_ = 0, right_ = 0;
+  std::int64_t bias_ = 0, odd_ = 0, lo_ = 0, hi_ = 0;
+  std::uint64_t mask_ = 0;
+};
+
 /// Converts a double into `to`. Non-finite input throws std::invalid_argument;
 /// a value outside the format throws std::out_of_range unless `o` is wrap or
 /// saturate.

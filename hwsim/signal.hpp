@@ -43,6 +43,10 @@ public:
     // unsigned word needs nothing and a signed one a shift pair.
     return signed_ ? (i128)((std::int64_t)(cur_ << sext_) >> sext_) : (i128)cur_;
   }
+  /// The same in 64 bits, for a word narrower than 64 bits or signed.
+  std::int64_t raw64() const {
+    return signed_ ? (std::int64_t)(cur_ << sext_) >> sext_ : (std::int64_t)cur_;
+  }
   bool bit() const { return cur_ & 1; }
   /// Schedules `bits` as the next value; committed in the update phase.
   void write(std::uint64_t bits) {
@@ -112,6 +116,7 @@ public:
 
   std::uint64_t read() const { return sig_->read(); }
   i128 raw() const { return sig_->raw(); }
+  std::int64_t raw64() const { return sig_->raw64(); }
   bool bit() const { return sig_->bit(); }
   bool bound() const { return sig_ != nullptr; }
   const Signal& signal() const { return *sig_; }

@@ -261,7 +261,8 @@ void Simulator::settle() {
           runnable[n_next++] = p;
         }
       }
-      if (!(cur & 1) && (next & 1)) {
+      // (Only clocks have rising-edge readers: test the count first.)
+      if (s->n_on_rise_ != 0 && !(cur & 1) && (next & 1)) {
         on = s->on_rise_;
         for (std::uint32_t k = 0, n = s->n_on_rise_; k < n; ++k) {
           Process* p = on[k];

@@ -29,6 +29,7 @@ using hwsim::i128;
 using hwsim::Overflow;
 using hwsim::Quant;
 using hwsim::Quantised;
+using hwsim::Requantizer;
 
 constexpr Quant kQuants[] = {Quant::truncate, Quant::round_half_up, Quant::round_half_even};
 
@@ -396,6 +397,59 @@ TEST_CASE("requantize matches the model for random raw values up to 2^120, extre
               });
   CHECK(t.cases == (20000LL + 22 * 10 * 6) * 3 * 3);
   CHECK(t.failures == 0);
+}
+
+// The blocks' precomputed requantizer against the same exact model, for the
+// values its magnitude bound admits, wrap and saturate (error is never fast).
+TEST_CASE("Requantizer gives the model's bits for every value within its bound, and says when it "
+          "cannot") {
+  Tally t;
+  auto check = [&](i128 raw, int from_frac, Format to, Quant q, Overflow o, int mag) {
+    const Requantizer rq(from_frac, to, q, o, mag);
+    ++t.cases;
+    const std::uint64_t want = model::requantize(raw, from_frac, to, q, o).bits;
+    const std::uint64_t got = rq.fast() ? rq(static_cast<std::int64_t>(raw)) : rq.general(raw);
+    if (got != want)
+      t.fail("Requantizer(raw " + dec(raw) + ", from_frac " + std::to_string(from_frac) + ", magnitude " +
+             std::to_string(mag) + ") into " + describe(to) + ", " + name(q) + ": " + std::to_string(got) +
+             " != " + std::to_string(want));
+  };
+  // Every raw value of every 1–8 bit source into every 1–6 bit target.
+  for (int sw = 1; sw <= 8; ++sw)
+    for (bool ss : {false, true})
+      for (int sf : {0, 1, 3, 6})
+        for (i128 raw = model::lowest(Format{sw, sf, ss}); raw <= model::highest(Format{sw, sf, ss}); ++raw)
+          for (const Format& to : small_formats(6, {-1, 0, 1, 2, 4}))
+            for (Quant q : kQuants)
+              for (Overflow o : {Overflow::wrap, Overflow::saturate}) check(raw, sf, to, q, o, sw);
+  const long long small = t.cases;
+  CHECK(small == 4LL * 2 * 510 * 60 * 3 * 2);
+  // Wide words at the edges of the bound: |raw| up to 2^mag − 1 for mag up to
+  // 61 (the fast path's limit with no left shift), left shifts up to the limit,
+  // targets up to 63 bits and a 64-bit one (never fast).
+  Random rng{0xfeed'5eed};
+  for (int n = 0; n < 20000; ++n) {
+    const int mag = rng.between(1, 70);
+    i128 raw = (i128)(rng.next() >> 1);
+    raw %= model::pow2(mag < 63 ? mag : 63);
+    if (n % 7 == 0) raw = model::pow2(mag < 63 ? mag : 63) - 1; // the largest magnitude
+    if (rng.next() & 1) raw = -raw;
+    const int widths[] = {1, 8, 31, 32, 33, 53, 62, 63, 64};
+    const Format to{widths[rng.next() % 9], rng.between(-8, 70), (rng.next() & 1) != 0};
+    const int from_frac = to.frac + rng.between(-10, 64);
+    for (Quant q : kQuants)
+      for (Overflow o : {Overflow::wrap, Overflow::saturate}) check(raw, from_frac, to, q, o, mag);
+  }
+  CHECK(t.cases == small + 20000LL * 6);
+  CHECK(t.failures == 0);
+  // Where the path is 64-bit and where it is not.
+  CHECK(Requantizer(30, Format::s(20, 16), Quant::round_half_even, Overflow::saturate, 40).fast());
+  CHECK(Requantizer(0, Format::s(32, 0), Quant::truncate, Overflow::wrap, 61).fast());
+  CHECK_FALSE(Requantizer(0, Format::s(32, 0), Quant::truncate, Overflow::wrap, 62).fast());
+  CHECK_FALSE(Requantizer(0, Format::s(32, 3), Quant::truncate, Overflow::wrap, 59).fast()); // 59 + 3 > 61
+  CHECK_FALSE(Requantizer(70, Format::s(8, 8), Quant::truncate, Overflow::wrap, 20).fast()); // shift 62
+  CHECK_FALSE(Requantizer(0, Format::s(64, 0), Quant::truncate, Overflow::wrap, 20).fast());
+  CHECK_FALSE(Requantizer(0, Format::s(8, 0), Quant::truncate, Overflow::error, 8).fast());
 }
 
 TEST_CASE("from_double matches exact rounding on a fine grid, at every tie and just either side of "
