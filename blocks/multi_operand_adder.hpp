@@ -23,6 +23,9 @@ public:
       p.sensitive(*in_.back());
     }
     p.drives(sum);
+    int log_n = 0;
+    while ((1u << log_n) < operands) ++log_n;
+    fast_ = fsum.width <= 62 && fin.width + log_n <= 62;
   }
 
   In& in(unsigned i) { return *in_.at(i); }
@@ -31,6 +34,14 @@ public:
 
 private:
   void eval() {
+    if (fast_) {
+      // Every operand and partial sum fits 62 bits: |Σ| < n·2^w ≤ 2^62.
+      std::int64_t s = 0;
+      for (auto& i : in_) s += i->raw64();
+      if (ovf_ == Overflow::saturate) s = s < lo_ ? lo_ : (s > hi_ ? hi_ : s);
+      sum.write(static_cast<std::uint64_t>(s) & mask_);
+      return;
+    }
     i128 s = 0;
     for (auto& i : in_) s += i->raw();
     const Format& f = sum.format();
@@ -39,6 +50,9 @@ private:
   }
   std::vector<std::unique_ptr<In>> in_;
   Overflow ovf_;
+  bool fast_ = false;
+  std::uint64_t mask_ = sum.format().mask();
+  std::int64_t lo_ = sum.format().raw_min(), hi_ = static_cast<std::int64_t>(sum.format().raw_max());
 };
 
 } // namespace hwsim::blocks

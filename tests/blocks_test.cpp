@@ -8,6 +8,7 @@
 #include "blocks/counter.hpp"
 #include "blocks/key_block.hpp"
 #include "blocks/multiplexer.hpp"
+#include "blocks/multi_operand_adder.hpp"
 #include "blocks/multiplier.hpp"
 #include "blocks/prom.hpp"
 #include "blocks/register.hpp"
@@ -17,6 +18,8 @@
 #include <doctest/doctest.h>
 
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 using namespace hwsim;
@@ -962,4 +965,190 @@ TEST_CASE("Constant::bits_for rounds half to even and rejects values that do not
   CHECK(Constant::bits_for(Format::s(4, 0), -1.0) == 0xF);
   CHECK_THROWS_AS(Constant::bits_for(Format::u(4, 0), 16.0), std::out_of_range);
   CHECK_THROWS_AS(Constant::bits_for(Format::s(4, 0), -9.0), std::out_of_range);
+}
+
+// ---- Wide words: both arithmetic paths ----------------------------------
+//
+// The blocks compute in 64 bits where their words leave room (sums up to 62
+// bits, products of up to 61 bits together) and in 128 bits beyond. Words at
+// the boundary — 60 to 64 bits — exercise both, against exact 128-bit
+// arithmetic written here.
+
+namespace {
+__extension__ typedef __int128 wide;
+wide wpow2(int k) { return static_cast<wide>(1) << k; }
+// Value of the low w bits of `bits`, signed or unsigned.
+wide wvalue(std::uint64_t bits, int w, bool is_signed) {
+  const wide u = w == 64 ? static_cast<wide>(bits) : static_cast<wide>(bits & ((1ull << w) - 1));
+  return is_signed && u >= wpow2(w - 1) ? u - wpow2(w) : u;
+}
+std::uint64_t wbits(wide v, int w) { return static_cast<std::uint64_t>(v) & (w == 64 ? ~0ull : (1ull << w) - 1); }
+wide wclamp(wide v, const Format& f) {
+  const wide lo = f.is_signed ? -wpow2(f.width - 1) : 0, hi = f.is_signed ? wpow2(f.width - 1) - 1 : wpow2(f.width) - 1;
+  return v < lo ? lo : v > hi ? hi : v;
+}
+wide wfloor_div(wide n, wide d) {
+  wide q = n / d;
+  if (n % d != 0 && n < 0) --q;
+  return q;
+}
+std::uint64_t next_random(std::uint64_t& s) { // SplitMix64
+  std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+// Random bits biased toward the words' extremes (all ones, the sign bit alone, 0).
+std::uint64_t edgy(std::uint64_t& s) {
+  const std::uint64_t r = next_random(s);
+  switch (r % 8) {
+  case 0: return ~0ull;
+  case 1: return 0;
+  case 2: return 1ull << 63 >> (r >> 58);
+  case 3: return (1ull << 63 >> (r >> 58)) - 1;
+  default: return next_random(s);
+  }
+}
+} // namespace
+
+TEST_CASE("adders, comparators and multi-operand adders of 60–64 bits wrap, saturate and order exactly") {
+  std::uint64_t seed = 0xadd5;
+  for (int w : {60, 61, 62, 63, 64})
+    for (bool is_signed : {true, false}) {
+      CAPTURE(w);
+      CAPTURE(is_signed);
+      const Format f{w, 3, is_signed};
+      const Format fin{w - 2, 3, is_signed}; // three operands: w − 2 + 2 bits
+      Simulator sim;
+      struct Top : Module {
+        Input a, b, c;
+        Input cin{*this, "cin", Format::bit()};
+        Input sub{*this, "sub", Format::bit()};
+        Adder wrap, sat;
+        Comparator cmp;
+        MultiOperandAdder mw, ms;
+        Top(Simulator& s, Format f, Format fin)
+            : Module(s, "top"), a(*this, "a", f), b(*this, "b", f), c(*this, "c", fin),
+              wrap(*this, "SmW", f, Overflow::wrap), sat(*this, "SmS", f, Overflow::saturate), cmp(*this, "CMP", f),
+              mw(*this, "MSW", fin, 3, Format{fin.width, fin.frac, fin.is_signed}, Overflow::wrap),
+              ms(*this, "MSS", fin, 3, Format{fin.width, fin.frac, fin.is_signed}, Overflow::saturate) {
+          for (Adder* s : {&wrap, &sat}) {
+            s->a(a);
+            s->b(b);
+            s->cin(cin);
+            s->sub(sub);
+          }
+          cmp.a(a);
+          cmp.b(b);
+          for (MultiOperandAdder* m : {&mw, &ms})
+            for (unsigned i = 0; i < 3; ++i) m->in(i)(c);
+        }
+      } t(sim, f, fin);
+      sim.elaborate();
+      int bad = 0;
+      for (int n = 0; n < 4000; ++n) {
+        const std::uint64_t ab = wbits(edgy(seed), w), bb = wbits(edgy(seed), w), cb = wbits(edgy(seed), w - 2);
+        const int s = n & 1, ci = (n >> 1) & 1;
+        t.a.write(ab);
+        t.b.write(bb);
+        t.c.write(cb);
+        t.sub.write(s);
+        t.cin.write(ci);
+        sim.settle();
+        const wide va = wvalue(ab, w, is_signed), vb = wvalue(bb, w, is_signed), vc = wvalue(cb, w - 2, is_signed);
+        // The adder's carry: of the unsigned w-bit words, b inverted when subtracting.
+        const wide ua = ab, ub = s ? static_cast<wide>(wbits(~bb, w)) : static_cast<wide>(bb);
+        const wide usum = ua + ub + ci;
+        const wide exact = va + (s ? -vb - 1 : vb) + ci;
+        bad += t.wrap.sum.read() != wbits(usum, w);
+        bad += t.wrap.co.read() != static_cast<std::uint64_t>((usum >> w) & 1);
+        bad += t.wrap.sign.read() != ((wbits(usum, w) >> (w - 1)) & 1);
+        bad += t.sat.sum.read() != wbits(wclamp(exact, f), w);
+        bad += t.cmp.lt.read() != (va < vb) || t.cmp.eq.read() != (va == vb) || t.cmp.gt.read() != (va > vb);
+        bad += t.mw.sum.read() != wbits(3 * vc, w - 2);
+        bad += t.ms.sum.read() != wbits(wclamp(3 * vc, fin), w - 2);
+      }
+      CHECK(bad == 0);
+    }
+}
+
+TEST_CASE("multipliers of 58–64 bits together round and saturate the exact product") {
+  std::uint64_t seed = 0x3a1;
+  // (wa, wb): products of 58 … 64 bits, either side of the 64-bit path's 61.
+  for (auto [wa, wb] : {std::pair{29, 29}, {31, 30}, {31, 31}, {32, 31}, {32, 32}})
+    for (bool is_signed : {true, false}) {
+      CAPTURE(wa);
+      CAPTURE(wb);
+      CAPTURE(is_signed);
+      const Format fa{wa, wa - 2, is_signed}, fb{wb, wb - 3, is_signed}, fp{40, 20, is_signed};
+      const int shift = fa.frac + fb.frac - fp.frac;
+      Simulator sim;
+      struct Top : Module {
+        Input a, b;
+        Input clk{*this, "clk", Format::bit()}; // tied: the multipliers are combinational
+        Multiplier trn, rhu, rhe, wrp;
+        Top(Simulator& s, Format fa, Format fb, Format fp)
+            : Module(s, "top"), a(*this, "a", fa), b(*this, "b", fb),
+              trn(*this, "MT", fa, fb, fp, Quant::truncate), rhu(*this, "MU", fa, fb, fp, Quant::round_half_up),
+              rhe(*this, "ME", fa, fb, fp, Quant::round_half_even),
+              wrp(*this, "MW", fa, fb, fp, Quant::round_half_even, Overflow::wrap) {
+          for (Multiplier* m : {&trn, &rhu, &rhe, &wrp}) {
+            m->a(a);
+            m->b(b);
+            m->clk(clk);
+          }
+        }
+      } t(sim, fa, fb, fp);
+      sim.elaborate();
+      int bad = 0;
+      for (int n = 0; n < 4000; ++n) {
+        const std::uint64_t ab = wbits(edgy(seed), wa), bb = wbits(edgy(seed), wb);
+        t.a.write(ab);
+        t.b.write(bb);
+        sim.settle();
+        const wide p = wvalue(ab, wa, is_signed) * wvalue(bb, wb, is_signed), d = wpow2(shift);
+        const wide tr = wfloor_div(p, d), up = wfloor_div(2 * p + d, 2 * d);
+        const wide r2 = 2 * (p - tr * d);
+        const wide ev = r2 > d || (r2 == d && (tr & 1) != 0) ? tr + 1 : tr;
+        bad += t.trn.p.read() != wbits(wclamp(tr, fp), 40);
+        bad += t.rhu.p.read() != wbits(wclamp(up, fp), 40);
+        bad += t.rhe.p.read() != wbits(wclamp(ev, fp), 40);
+        bad += t.wrp.p.read() != wbits(ev, 40);
+      }
+      CHECK(bad == 0);
+    }
+}
+
+TEST_CASE("accumulators of 60–64 bits add, subtract and saturate exactly") {
+  std::uint64_t seed = 0xacc;
+  for (int w : {60, 62, 63, 64})
+    for (bool is_signed : {true, false}) {
+      CAPTURE(w);
+      CAPTURE(is_signed);
+      const Format f{w, 0, is_signed};
+      Simulator sim;
+      AccBench wrapped(sim, f, f, f, Overflow::wrap);
+      Simulator sim2;
+      AccBench saturated(sim2, f, f, f, Overflow::saturate);
+      sim.elaborate();
+      sim2.elaborate();
+      int bad = 0;
+      for (int n = 0; n < 2000; ++n) {
+        const std::uint64_t qb = wbits(edgy(seed), w), db = wbits(edgy(seed), w);
+        const int s = n & 1;
+        const wide vq = wvalue(qb, w, is_signed), vd = wvalue(db, w, is_signed);
+        const wide ud = s ? static_cast<wide>(wbits(~db, w)) : static_cast<wide>(db);
+        const wide usum = static_cast<wide>(qb) + ud + s;
+        for (auto [simp, bench, sat] : {std::tuple{&sim, &wrapped, false}, {&sim2, &saturated, true}}) {
+          drive(*simp, bench->ld, static_cast<long long>(qb));
+          bench->clock(*simp, 0, 1, 0, 0);
+          drive(*simp, bench->d, static_cast<long long>(db));
+          bench->clock(*simp, 0, 0, 1, s);
+          const std::uint64_t want = sat ? wbits(wclamp(s ? vq - vd : vq + vd, f), w) : wbits(usum, w);
+          bad += bench->psm.q.read() != want;
+          bad += bench->psm.co.read() != static_cast<std::uint64_t>((usum >> w) & 1);
+        }
+      }
+      CHECK(bad == 0);
+    }
 }
