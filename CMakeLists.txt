@@ -72,7 +72,15 @@ file(GLOB HWSIM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/
 list(FILTER HWSIM_HOST_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(hwsim_host ${HWSIM_HOST_SOURCES})
 target_link_libraries(hwsim_host PUBLIC hwsim_schematics CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
-  tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader PkgConfig::OIIO Threads::Threads)
+  tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader Threads::Threads ${CMAKE_DL_LIBS})
+# OpenImageIO only in a module loaded on the first image read or write
+# (host/oiio/module.h says why), built beside the hwsim executable.
+add_library(hwsim_oiio MODULE host/oiio/module.cpp)
+target_include_directories(hwsim_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hwsim_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(hwsim_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(hwsim_host PRIVATE HWSIM_MODULE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(hwsim_host hwsim_oiio)
 # Shipped scenes (scenes/*.toml), built into the binary like the microprograms.
 file(GLOB HWSIM_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.toml)
 set(HWSIM_SCENES_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated/scenes.cpp)

@@ -104,6 +104,16 @@ void check_extension(const std::string& path, const char* option, const char* ex
   if (fs::path(path).extension() != ext)
     throw UsageError(fmt::format("{} {}: the file name must end in {}", option, path, ext));
   if (fs::is_directory(path)) throw UsageError(fmt::format("{} {}: is a directory", option, path));
+  // The folder is created at the end; what stands in its place must be one.
+  std::error_code ec;
+  for (fs::path up = fs::absolute(path).parent_path(); !up.empty(); up = up.parent_path()) {
+    if (fs::exists(up, ec)) {
+      if (!fs::is_directory(up, ec))
+        throw UsageError(fmt::format("{} {}: {} is not a folder", option, path, up.string()));
+      break;
+    }
+    if (up == up.parent_path()) break;
+  }
 }
 
 /// A progress bar on standard error, only when it is a terminal, and only
@@ -168,13 +178,6 @@ nlohmann::json channel_json(const render::ChannelMetrics& c) {
           {"mse", c.mse},                     {"rmse", c.rmse},
           {"max_abs", c.max_abs},             {"over_1", c.over_1},
           {"over_4", c.over_4}};
-}
-
-/// CPU time of the whole process (every thread), seconds.
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 std::string seconds(double s) { return s < 10 ? fmt::format("{:.2f} s", s) : fmt::format("{:.1f} s", s); }
@@ -305,7 +308,6 @@ int cmd_render(const RenderCmdOptions& o) {
   {
     Progress progress(frame->pixels_done, hardware ? total : 0);
     const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpu_seconds();
     try {
       tf = render::render_spans(scene, triangles, spans, factory, o.threads, ropt);
     } catch (const std::runtime_error& e) {
@@ -313,7 +315,7 @@ int cmd_render(const RenderCmdOptions& o) {
       throw std::runtime_error(fmt::format("{} ({} method): {}", scene.name, o.method, e.what()));
     }
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    cpu = cpu_seconds() - c0;
+    cpu = tf.cpu_s; // the shading threads' alone
   }
   const render::HardwareStats st = frame->stats;
   const render::Metrics mx = render::compare(rf.image, tf.image, &rf.coverage);
@@ -348,10 +350,21 @@ int cmd_render(const RenderCmdOptions& o) {
   // ---- outputs ----
   for (const std::string* p : std::initializer_list<const std::string*>{&out, &ref, &diff, &report, &o.ref_exr})
     if (!p->empty()) fs::create_directories(fs::absolute(*p).parent_path());
-  if (!out.empty()) render::write_png(tf.image, out);
-  if (!ref.empty()) render::write_png(rf.image, ref);
-  if (!diff.empty()) render::write_png(render::heat_map(rf.image, tf.image, o.diff_levels, &rf.coverage), diff);
-  if (!o.ref_exr.empty()) render::write_exr(rf.linear, o.ref_exr);
+  // A file that cannot be written is the option's fault: exit status 2.
+  const auto written = [](const char* option, const std::string& path, const auto& write) {
+    if (path.empty()) return;
+    try {
+      write();
+    } catch (const std::runtime_error& e) {
+      throw UsageError(fmt::format("{} {}", option, e.what()));
+    }
+  };
+  written("--out", out, [&] { render::write_png(tf.image, out); });
+  written("--ref", ref, [&] { render::write_png(rf.image, ref); });
+  written("--diff", diff, [&] {
+    render::write_png(render::heat_map(rf.image, tf.image, o.diff_levels, &rf.coverage), diff);
+  });
+  written("--ref-exr", o.ref_exr, [&] { render::write_exr(rf.linear, o.ref_exr); });
   if (trace) trace->close();
 
   const double pixels_shaded = static_cast<double>(st.pixels);

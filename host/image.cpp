@@ -1,9 +1,10 @@
-// Image files through OpenImageIO, the difference heat map with its legend,
-// and the image metrics. Definitions of the metrics are in image.hpp.
+// Image files through OpenImageIO (in the module host/oiio/, loaded on first
+// use), the difference heat map with its legend, and the image metrics.
+// Definitions of the metrics are in image.hpp.
 #include "host/image.hpp"
+#include "host/oiio/module.h"
 
-#include <OpenImageIO/imageio.h>
-
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -35,26 +36,57 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path) {
   return tmp;
 }
 
-void write_pixels(const std::filesystem::path& path, int width, int height, OIIO::TypeDesc type,
-                  const void* data) {
+// The image module's functions, loaded once (thread-safe: a function-local
+// static) from beside the executable, or from the build tree it was built in.
+struct ImageModule {
+  decltype(&hwsim_oiio_write) write = nullptr;
+  decltype(&hwsim_oiio_read) read = nullptr;
+  decltype(&hwsim_oiio_free) free = nullptr;
+};
+
+ImageModule load_image_module() {
+  const char* const name = "libhwsim_oiio.so";
+  std::vector<std::filesystem::path> places;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) places.push_back(exe.parent_path() / name);
+#ifdef HWSIM_MODULE_DIR
+  places.push_back(std::filesystem::path(HWSIM_MODULE_DIR) / name);
+#endif
+  std::string tried, why;
+  for (const auto& p : places) {
+    if (void* h = ::dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+      ImageModule m;
+      m.write = reinterpret_cast<decltype(m.write)>(::dlsym(h, "hwsim_oiio_write"));
+      m.read = reinterpret_cast<decltype(m.read)>(::dlsym(h, "hwsim_oiio_read"));
+      m.free = reinterpret_cast<decltype(m.free)>(::dlsym(h, "hwsim_oiio_free"));
+      if (m.write && m.read && m.free) return m;
+      why = p.string() + " lacks the module's functions";
+      continue;
+    }
+    if (const char* e = ::dlerror()) why = e;
+    tried += (tried.empty() ? "" : ", ") + p.string();
+  }
+  throw std::runtime_error("cannot load the image module (tried " + tried + "): " + why);
+}
+
+const ImageModule& image_module() {
+  static const ImageModule m = load_image_module();
+  return m;
+}
+
+void write_pixels(const std::filesystem::path& path, int width, int height, bool is_float, const void* data) {
   if (width < 1 || height < 1) throw std::runtime_error(path.string() + ": empty image");
+  const ImageModule& io = image_module();
   const std::filesystem::path tmp = temporary_beside(path);
   auto fail = [&](const std::string& what) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     return std::runtime_error("writing " + path.string() + ": " + what);
   };
-  auto out = OIIO::ImageOutput::create(path.string());
-  if (!out) throw fail(OIIO::geterror());
-  const OIIO::ImageSpec spec(width, height, 3, type);
-  if (!out->open(tmp.string(), spec)) throw fail(out->geterror());
-  if (!out->write_image(type, data)) {
-    const std::string e = out->geterror();
-    out->close();
-    throw fail(e);
-  }
-  if (!out->close()) throw fail(out->geterror());
-  out.reset();
+  char error[1024] = "";
+  if (io.write(path.c_str(), tmp.c_str(), width, height, is_float ? 1 : 0, data, error, sizeof error) != 0)
+    throw fail(error);
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw fail(ec.message());
@@ -66,24 +98,24 @@ void write_png(const Image& image, const std::filesystem::path& path) {
   if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height)
     throw std::runtime_error("writing " + path.string() + ": pixel count does not match the size");
   static_assert(sizeof(RGB8) == 3, "RGB8 must be packed for OpenImageIO");
-  write_pixels(path, image.width, image.height, OIIO::TypeDesc::UINT8, image.pixels.data());
+  write_pixels(path, image.width, image.height, false, image.pixels.data());
 }
 
 void write_exr(const FloatImage& image, const std::filesystem::path& path) {
   if (image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
     throw std::runtime_error("writing " + path.string() + ": sample count does not match the size");
-  write_pixels(path, image.width, image.height, OIIO::TypeDesc::FLOAT, image.rgb.data());
+  write_pixels(path, image.width, image.height, true, image.rgb.data());
 }
 
 Image read_image(const std::filesystem::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw std::runtime_error("reading " + path.string() + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  const int nch = spec.nchannels;
-  std::vector<std::uint8_t> buf(static_cast<std::size_t>(spec.width) * spec.height * nch);
-  if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT8, buf.data()))
-    throw std::runtime_error("reading " + path.string() + ": " + in->geterror());
-  Image img(spec.width, spec.height);
+  const ImageModule& io = image_module();
+  int w = 0, h = 0, nch = 0;
+  unsigned char* buf = nullptr;
+  char error[1024] = "";
+  if (io.read(path.c_str(), &w, &h, &nch, &buf, error, sizeof error) != 0)
+    throw std::runtime_error("reading " + path.string() + ": " + error);
+  const std::unique_ptr<unsigned char, decltype(io.free)> owned(buf, io.free);
+  Image img(w, h);
   for (std::size_t i = 0; i < img.pixels.size(); ++i) {
     const std::uint8_t* p = &buf[i * nch];
     img.pixels[i] = nch >= 3 ? RGB8{p[0], p[1], p[2]} : RGB8{p[0], p[0], p[0]};

@@ -1,6 +1,7 @@
 // Images of the renderer: RGB8 frames, float frames, coverage masks; PNG and
-// EXR output through OpenImageIO; difference heat maps with a drawn legend;
-// and the image metrics (the thesis's MNSE and the standard ones beside it).
+// EXR output through OpenImageIO (a module loaded on first use); difference
+// heat maps with a drawn legend; and the image metrics (the thesis's MNSE
+// and the standard ones beside it).
 #pragma once
 
 #include <array>

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <ctime>
 #include <thread>
 
 namespace hwsim::render {
@@ -227,7 +228,14 @@ Frame render_spans(const Scene& scene, const std::vector<ScreenTriangle>& triang
   std::exception_ptr error;
   std::mutex error_mutex;
 
+  std::atomic<std::int64_t> cpu_ns{0};
+  const auto thread_cpu_ns = [] {
+    timespec ts{};
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+  };
   const auto worker = [&](SpanShader& shader) {
+    const std::int64_t cpu0 = thread_cpu_ns();
     try {
       SpanContextBuilder builder(scene, options.viewer);
       std::vector<RGB8> rgb(static_cast<std::size_t>(W));
@@ -275,6 +283,7 @@ Frame render_spans(const Scene& scene, const std::vector<ScreenTriangle>& triang
       const std::lock_guard lock(error_mutex);
       if (!error) error = std::current_exception();
     }
+    cpu_ns += thread_cpu_ns() - cpu0;
   };
 
   std::vector<std::thread> pool;
@@ -283,6 +292,7 @@ Frame render_spans(const Scene& scene, const std::vector<ScreenTriangle>& triang
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   f.shaded_pixels = shaded;
+  f.cpu_s = static_cast<double>(cpu_ns.load()) * 1e-9;
   return f;
 }
 

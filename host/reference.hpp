@@ -163,6 +163,7 @@ struct Frame {
   FloatImage linear;         ///< when RenderOptions::linear and the shader supports it
   std::size_t triangles = 0, spans = 0;
   std::size_t shaded_pixels = 0; ///< pixels the shader computed (spans with some visible pixel)
+  double cpu_s = 0;              ///< CPU time of the shading threads, together
 };
 
 /// Shades `spans` (of `triangles`) into a frame of the camera's size: spans

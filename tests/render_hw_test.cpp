@@ -703,6 +703,10 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
       {"no-such-scene --out a.png", "no-such-scene"},
       {"hwtest.toml --width 5000 --out a.png", "5000"},
       {"hwtest.toml --ref-interp cubic --out a.png", "--ref-interp"},
+      // A path through a file, refused before rendering; a folder no file can
+      // be created in (/proc), refused when the image is written.
+      {"hwtest.toml --out hwtest.toml/a.png", "hwtest.toml is not a folder"},
+      {"hwtest.toml --out /proc/hwsim-render-test.png", "--out writing /proc/hwsim-render-test.png"},
   };
   for (const Bad& b : bad) {
     CAPTURE(b.args);
