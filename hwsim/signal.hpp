@@ -73,10 +73,13 @@ public:
   /// host input), which counts as its one driver.
   void set_external() { external_ = true; }
   bool external() const { return external_; }
+  /// Position in the simulator's signal list (registration order).
+  std::uint32_t index() const { return index_; }
 
 private:
   friend class Simulator;
   friend struct Process;
+  static constexpr std::uint8_t kTraced = 1, kDirty = 2;
 
   // What reads, writes and the update phase touch comes first.
   std::uint64_t cur_;
@@ -84,6 +87,7 @@ private:
   std::uint64_t mask_;
   detail::UpdateList* updates_;
   bool queued_ = false;   // already on the update list this delta
+  std::uint8_t trace_ = 0; // kTraced: a tracer watches it; kDirty: on the tracers' change list
   bool signed_ = false;   // format_.is_signed
   std::uint8_t sext_ = 0; // 64 − width for a signed word narrower than 64: the sign-extending shift
   bool external_ = false;

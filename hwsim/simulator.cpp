@@ -116,8 +116,18 @@ Signal* Simulator::find_signal(const std::string& path) const {
 
 void Simulator::add_tracer(Tracer& t) { tracers_.push_back(&t); }
 
+void Simulator::mark_traced(const Signal& s) {
+  Signal& m = const_cast<Signal&>(s);
+  m.trace_ |= Signal::kTraced;
+  if (trace_dirty_.size() < signals_.size()) trace_dirty_.resize(signals_.size(), nullptr);
+}
+
 void Simulator::remove_tracer(Tracer& t) {
   tracers_.erase(std::remove(tracers_.begin(), tracers_.end(), &t), tracers_.end());
+  if (tracers_.empty()) {
+    for (std::size_t k = 0; k < n_dirty_; ++k) trace_dirty_[k]->trace_ &= ~Signal::kDirty;
+    n_dirty_ = 0;
+  }
 }
 
 // ---- elaboration --------------------------------------------------------
@@ -204,6 +214,7 @@ void Simulator::elaborate() {
     sens_storage_.insert(sens_storage_.end(), rise[i].begin(), rise[i].end());
   }
   events_.reserve(64);
+  trace_dirty_.resize(signals_.size(), nullptr);
   elaborated_ = true;
 
   // Initialisation: every combinational and timed process runs once, in
@@ -224,6 +235,12 @@ void Simulator::schedule(Process& p, std::uint64_t at_ps) {
 }
 
 void Simulator::settle() {
+  // With no tracer attached the update phase lists nothing: its own copy.
+  if (tracers_.empty()) settle_deltas<false>();
+  else settle_deltas<true>();
+}
+
+template <bool Tracing> void Simulator::settle_deltas() {
   unsigned deltas = 0;
   while (n_runnable_ != 0 || updates_.n != 0) {
     // Evaluate: run every runnable process; writes only queue next values.
@@ -244,13 +261,20 @@ void Simulator::settle() {
     updates_.n = 0;
     Signal** const items = updates_.items.data();
     Process** const runnable = runnable_.data();
-    std::size_t n_next = 0, n_changed = 0;
+    Signal** const dirty = trace_dirty_.data();
+    std::size_t n_next = 0, n_changed = 0, n_dirty = n_dirty_;
     for (std::size_t i = 0; i < n_upd; ++i) {
       Signal* s = items[i];
       s->queued_ = false;
       const std::uint64_t next = s->next_, cur = s->cur_;
       if (next == cur) continue;
       s->cur_ = next;
+      if constexpr (Tracing) {
+        if (s->trace_ == Signal::kTraced) {
+          s->trace_ = Signal::kTraced | Signal::kDirty;
+          dirty[n_dirty++] = s;
+        }
+      }
       // Notify: processes sensitive to the change become runnable in the
       // next delta; rising-edge processes only on a 0→1 change.
       Process* const* on = s->on_change_;
@@ -275,6 +299,7 @@ void Simulator::settle() {
       items[n_changed++] = s;
     }
     n_runnable_ = n_next;
+    if constexpr (Tracing) n_dirty_ = n_dirty;
     ++deltas;
     ++deltas_;
     if (deltas >= delta_limit_ && (n_runnable_ != 0 || updates_.n != 0)) {
@@ -296,6 +321,8 @@ void Simulator::settle() {
 
 void Simulator::sample_tracers() {
   for (Tracer* t : tracers_) t->sample(now_);
+  for (std::size_t k = 0; k < n_dirty_; ++k) trace_dirty_[k]->trace_ &= ~Signal::kDirty;
+  n_dirty_ = 0;
 }
 
 void Simulator::run_until(std::uint64_t t_ps) {

@@ -11,6 +11,7 @@
 #include <deque>
 #include <stdexcept>
 #include <string>
+#include <span>
 #include <vector>
 
 namespace hwsim {
@@ -71,6 +72,13 @@ public:
 
   void add_tracer(Tracer& t);
   void remove_tracer(Tracer& t);
+  /// Asks for `s`'s changes to be listed for the tracers: while a tracer is
+  /// attached, the update phase lists each marked signal once when it
+  /// commits a change, and the list is emptied after each sample.
+  void mark_traced(const Signal& s);
+  /// The marked signals committed since the tracers were last sampled, each
+  /// once, in commit order (some may have changed back).
+  std::span<Signal* const> traced_changes() const { return {trace_dirty_.data(), n_dirty_}; }
 
   const std::vector<Signal*>& signals() const { return signals_; }
   const std::vector<Module*>& tops() const { return tops_; }
@@ -89,6 +97,8 @@ private:
   void register_top(Module& m) { tops_.push_back(&m); }
   Process& new_process();
   void require_not_elaborated(const char* what) const;
+
+  template <bool Tracing> void settle_deltas();
 
   void make_runnable(Process* p) {
     if (!p->queued) {
@@ -121,6 +131,9 @@ private:
   std::vector<Process*> sens_storage_;
   std::vector<Event> events_; // binary min-heap on (time, seq)
   std::vector<Tracer*> tracers_;
+  // Marked signals changed since the last sample (room for every signal once).
+  std::vector<Signal*> trace_dirty_;
+  std::size_t n_dirty_ = 0;
 };
 
 } // namespace hwsim

@@ -5,8 +5,10 @@
 #include "hwsim/module.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cerrno>
 #include <cstring>
+#include <utility>
 #include <fmt/format.h>
 #include <fnmatch.h>
 #include <stdexcept>
@@ -114,6 +116,13 @@ VcdWriter::VcdWriter(Simulator& sim, std::string path, VcdOptions opt)
     // Bits, tail and the scribble room of write_bits.
     record_max_ = std::max(record_max_, 1 + 64 + sizeof r.tail + (v.real_id.empty() ? 0 : 40 + v.real_id.size()));
   }
+  // The simulator lists the changes of these signals; var_of_ maps them back.
+  var_of_.assign(sim.signals().size(), -1);
+  for (std::size_t i = 0; i < vars_.size(); ++i) {
+    var_of_[vars_[i].sig->index()] = static_cast<std::int32_t>(i);
+    sim.mark_traced(*vars_[i].sig);
+  }
+  changed_.assign((vars_.size() + 63) / 64, 0);
   tmp_ = path_ + ".tmp";
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (!file_) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
@@ -211,9 +220,22 @@ void VcdWriter::dump_all(std::uint64_t t) {
 
 void VcdWriter::sample(std::uint64_t t) {
   if (closed_ || t > opt_.end_ps) return;
+  // Only the vars whose signals committed a change since the last sample can
+  // differ from their old values: those, as bits of a set visited in
+  // declaration order, so the text is the same as comparing every var.
+  std::uint64_t* const changed = changed_.data();
+  const std::size_t words = changed_.size();
+  for (const Signal* s : sim_.traced_changes()) {
+    const std::int32_t v = var_of_[s->index()];
+    if (v >= 0) changed[v >> 6] |= std::uint64_t{1} << (v & 63);
+  }
   if (t < opt_.begin_ps) {
     // Before the window: track the values, so it opens with those at begin_ps.
-    for (Var& v : vars_) v.old = v.sig->read();
+    for (std::size_t k = 0; k < words; ++k)
+      for (std::uint64_t w = std::exchange(changed[k], 0); w != 0; w &= w - 1) {
+        const std::size_t i = k * 64 + static_cast<std::size_t>(std::countr_zero(w));
+        vars_[i].old = vars_[i].sig->read();
+      }
     return;
   }
   if (!started_) {
@@ -236,25 +258,27 @@ void VcdWriter::sample(std::uint64_t t) {
   Var* const vars = vars_.data();
   const Record* const records = records_.data();
   bool stamped = false;
-  for (std::size_t i = 0, n = vars_.size(); i < n; ++i) {
-    const std::uint64_t now = vars[i].sig->read();
-    if (now == vars[i].old) continue;
-    if (!stamped) {
-      stamped = true;
-      if (!any_time_ || t != last_time_) {
-        p = write_time(p, t);
-        last_time_ = t;
-        any_time_ = true;
+  for (std::size_t k = 0; k < words; ++k)
+    for (std::uint64_t w = std::exchange(changed[k], 0); w != 0; w &= w - 1) {
+      const std::size_t i = k * 64 + static_cast<std::size_t>(std::countr_zero(w));
+      const std::uint64_t now = vars[i].sig->read();
+      if (now == vars[i].old) continue;
+      if (!stamped) {
+        stamped = true;
+        if (!any_time_ || t != last_time_) {
+          p = write_time(p, t);
+          last_time_ = t;
+          any_time_ = true;
+        }
+      }
+      vars[i].old = now;
+      p = write_record(p, records[i], now);
+      if (!vars[i].real_id.empty()) {
+        len_ = static_cast<std::size_t>(p - buf_.get());
+        emit_real(i, now);
+        p = buf_.get() + len_;
       }
     }
-    vars[i].old = now;
-    p = write_record(p, records[i], now);
-    if (!vars[i].real_id.empty()) {
-      len_ = static_cast<std::size_t>(p - buf_.get());
-      emit_real(i, now);
-      p = buf_.get() + len_;
-    }
-  }
   len_ = static_cast<std::size_t>(p - buf_.get());
   flush_if_full();
 }

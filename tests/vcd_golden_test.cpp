@@ -2,8 +2,11 @@
 // writer's documented header: a golden file, signal globs, real vars, the
 // time window, and the temporary file an interrupted run must not leave.
 #include "blocks/accumulating_adder.hpp"
+#include "blocks/adder.hpp"
 #include "blocks/constant.hpp"
 #include "blocks/counter.hpp"
+#include "blocks/multiplier.hpp"
+#include "blocks/register.hpp"
 #include "hwsim/clock.hpp"
 #include "hwsim/vcd.hpp"
 
@@ -15,9 +18,14 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 using namespace hwsim;
 using namespace hwsim::blocks;
@@ -379,3 +387,220 @@ TEST_CASE("globs match whole paths with * and ?, and an empty list matches every
   CHECK_FALSE(glob_match_any({"top.C?.q"}, "top.CTX.q"));
   CHECK(glob_match_any({"nope", "top.*"}, "top.clk"));
 }
+
+// ---- records against a comparison of every signal ----------------------
+//
+// The writer visits only the signals the simulator lists as committed since
+// the last sample. A tracer written here compares every signal of the
+// netlist at every sample instead; each writer's records must be exactly
+// its changes: host-driven inputs, glitches that change and change back
+// within one time step, a writer attached between settle() and the sample,
+// one with a glob and a window, one destroyed while another goes on, and
+// one attached after every tracer was gone.
+
+#ifdef HWSIM_HAVE_VCD_READER
+namespace {
+
+struct ScanNet : Module {
+  Signal clk{*this, "clk", Format::bit()};
+  Clock gen{*this, clk};
+  Signal a{*this, "a", Format::s(8, 4)};
+  Signal b{*this, "b", Format::s(8, 4)};
+  Signal en{*this, "en", Format::bit()};
+  Constant zero{*this, "ZERO", Format::bit(), 0};
+  Constant one{*this, "ONE", Format::bit(), 1};
+  Constant ld{*this, "LD", Format::s(12, 4), 0};
+  Adder sm{*this, "Sm", Format::s(8, 4), Format::s(8, 4), Format::s(9, 4)};
+  Multiplier mul{*this, "MUL", Format::s(8, 4), Format::s(8, 4), Format::s(10, 4), Quant::round_half_even,
+                 Overflow::saturate};
+  Register rg{*this, "RG", Format::s(10, 4)};
+  AccumulatingAdder psm{*this, "PSm", Format::s(12, 4), Format::s(9, 4), Format::s(12, 4)};
+  explicit ScanNet(Simulator& s) : Module(s, "top") {
+    a.set_external();
+    b.set_external();
+    en.set_external();
+    sm.a(a), sm.b(b), sm.cin(zero.y), sm.sub(zero.y);
+    mul.a(a), mul.b(b), mul.clk(clk);
+    rg.clk(clk), rg.d(mul.p), rg.en(en), rg.clr(zero.y);
+    psm.clk(clk), psm.d(sm.sum), psm.ld(ld.y), psm.load(zero.y), psm.clr(zero.y), psm.en(one.y), psm.sub(zero.y);
+  }
+};
+
+// (time, path, value as the VCD writes it)
+using Record = std::tuple<std::uint64_t, std::string, std::string>;
+
+std::string vcd_bits(const Signal& s) {
+  const int w = s.format().width;
+  std::string v;
+  for (int i = w - 1; i >= 0; --i) v += (s.read() >> i) & 1 ? '1' : '0';
+  return v;
+}
+
+// Compares every signal matching `globs` with its value at the previous
+// sample, inside [begin, end]; starts from the values when it is made.
+struct FullScan final : Tracer {
+  Simulator& sim;
+  std::vector<std::string> globs;
+  std::uint64_t begin, end;
+  std::vector<std::uint64_t> old;
+  std::vector<Record> records;
+  FullScan(Simulator& s, std::vector<std::string> g = {}, std::uint64_t b = 0, std::uint64_t e = UINT64_MAX)
+      : sim(s), globs(std::move(g)), begin(b), end(e) {
+    for (const Signal* x : sim.signals()) old.push_back(x->read());
+    sim.add_tracer(*this);
+  }
+  ~FullScan() override { sim.remove_tracer(*this); }
+  void sample(std::uint64_t t) override {
+    for (std::size_t i = 0; i < sim.signals().size(); ++i) {
+      const Signal& x = *sim.signals()[i];
+      if (x.read() == old[i]) continue;
+      old[i] = x.read();
+      if (t >= begin && t <= end && glob_match_any(globs, x.path())) records.emplace_back(t, x.path(), vcd_bits(x));
+    }
+  }
+};
+
+// The value changes after $dumpvars … $end, by identifier → path. (Not the
+// strict reader: it wants $dumpvars at #0, and writers attached later or
+// with a window dump theirs at another time.)
+std::vector<Record> records_of(const std::string& text) {
+  std::istringstream in(text);
+  std::map<std::string, std::string> path_of;
+  std::vector<std::string> scope;
+  std::vector<Record> out;
+  std::string line;
+  std::uint64_t t = 0;
+  bool body = false, dumping = false;
+  while (std::getline(in, line)) {
+    std::istringstream w(line);
+    std::string k;
+    w >> k;
+    if (!body) {
+      if (k == "$scope") {
+        std::string kind, name;
+        w >> kind >> name;
+        scope.push_back(name);
+      } else if (k == "$upscope") {
+        scope.pop_back();
+      } else if (k == "$var") {
+        std::string type, width, id, name;
+        w >> type >> width >> id >> name;
+        std::string path;
+        for (const auto& x : scope) path += x + ".";
+        path_of[id] = path + name;
+      } else if (k == "$enddefinitions") {
+        body = true;
+      }
+      continue;
+    }
+    if (k.empty()) continue;
+    if (k == "$dumpvars") dumping = true;
+    else if (k == "$end") dumping = false;
+    else if (k[0] == '#') t = std::stoull(k.substr(1));
+    else if (!dumping && k[0] == 'b') {
+      std::string id;
+      w >> id;
+      out.emplace_back(t, path_of.at(id), k.substr(1));
+    } else if (!dumping) {
+      out.emplace_back(t, path_of.at(k.substr(1)), k.substr(0, 1));
+    }
+  }
+  return out;
+}
+
+std::vector<Record> sorted(std::vector<Record> r) {
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+} // namespace
+
+TEST_CASE("every writer's records are exactly the changes a comparison of every signal finds") {
+  const fs::path dir = out_dir("full_scan");
+  Simulator sim;
+  ScanNet t(sim);
+  sim.elaborate();
+  std::uint64_t seed = 12345;
+  const auto next = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return seed >> 33;
+  };
+  // One host step: new inputs (or the same ones), sometimes a glitch that
+  // goes back before the sample, then one clock.
+  const auto host_step = [&](int k) {
+    const std::uint64_t a = t.a.read(), b = t.b.read();
+    if (k % 4 == 1) { // a glitch: a changes and changes back within this time step
+      t.a.write(a ^ 0x5a);
+      sim.settle();
+      t.a.write(a);
+      sim.settle();
+    } else if (k % 4 != 3) { // new words; every fourth step keeps them
+      t.a.write(next() & 0xff);
+      t.b.write(k % 3 == 0 ? b : next() & 0xff);
+    }
+    t.en.write(next() & 1);
+    sim.settle();
+    sim.sample_tracers();
+    t.gen.step();
+  };
+
+  struct Traced {
+    std::string name;
+    std::unique_ptr<VcdWriter> vcd;
+    std::unique_ptr<FullScan> scan;
+    std::string text;
+    std::vector<Record> want;
+    void finish(const fs::path& dir) {
+      vcd->close();
+      text = slurp(dir / (name + ".vcd"));
+      want = scan->records;
+      vcd.reset();
+      scan.reset();
+    }
+  };
+  const auto traced = [&](const std::string& name, VcdOptions opt = {}) {
+    Traced x{name, std::make_unique<VcdWriter>(sim, (dir / (name + ".vcd")).string(), opt),
+             std::make_unique<FullScan>(sim, opt.globs, opt.begin_ps, opt.end_ps), {}, {}};
+    return x;
+  };
+
+  Traced all = traced("all");
+  for (int k = 0; k < 40; ++k) host_step(k);
+  // Attached between a settle and the sample: that settle's changes are in
+  // its initial values, not in its records.
+  t.a.write(0x11);
+  t.b.write(0x22);
+  sim.settle();
+  Traced mid = traced("mid");
+  sim.sample_tracers();
+  t.gen.step();
+  // A glob and a window that opens and closes between time steps.
+  Traced win = traced("win", VcdOptions{.globs = {"top.PSm.*", "top.a", "top.RG.*"},
+                                        .begin_ps = sim.now() + 12345,
+                                        .end_ps = sim.now() + 20 * 10000 + 777});
+  for (int k = 40; k < 80; ++k) host_step(k);
+  all.finish(dir); // the first writer goes; the others go on
+  for (int k = 80; k < 100; ++k) host_step(k);
+  mid.finish(dir);
+  win.finish(dir);
+  for (int k = 100; k < 110; ++k) host_step(k); // no tracer at all
+  Traced late = traced("late");
+  for (int k = 110; k < 140; ++k) host_step(k);
+  late.finish(dir);
+
+  check_strict(all.text);
+  for (const Traced* x : {&all, &mid, &win, &late}) {
+    CAPTURE(x->name);
+    const std::vector<Record> got = records_of(x->text);
+    CHECK(got.size() > 40); // enough activity to mean something
+    CHECK(sorted(got) == sorted(x->want));
+  }
+  // The first writer saw steps 0–79: `a` takes new words on the 40 with
+  // k mod 4 = 0 or 2, and 0x11 once; the 20 glitches (k mod 4 = 1) change it
+  // and back within their time step, and must leave no record.
+  std::size_t a_changes = 0;
+  for (const Record& r : records_of(all.text)) a_changes += std::get<1>(r) == "top.a";
+  CHECK(a_changes <= 41);
+  CHECK(a_changes >= 35);
+}
+#endif
