@@ -416,6 +416,10 @@ int cmd_bench(const BenchOptions& o) {
   const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   if (!o.only.empty() && std::none_of(std::begin(cases), std::end(cases), [&](const Case& c) { return o.only == c.id; }))
     throw UsageError(fmt::format("--schematic {}: not in the bench (fig3_2, fig3_6, fig4_10)", o.only));
+  // A folder named on the command line must be there (the build's own may
+  // not be: the peers are built on request).
+  if (!o.peers.empty() && !fs::is_directory(o.peers))
+    throw UsageError(fmt::format("--peers {}: not a directory", o.peers));
   // VCDs of traced runs: in --trace-dir, or a private temporary directory.
   std::string trace_dir = o.trace_dir;
   bool own_dir = false;

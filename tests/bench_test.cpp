@@ -120,12 +120,18 @@ TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bi
   }
 }
 
-TEST_CASE("hwsim bench rejects an unknown schematic and a missing trace directory with one line, status 2") {
-  for (const char* args : {"bench --schematic fig9_9 --clocks 1000", "bench --trace-dir /nonexistent/dir --clocks 1000"}) {
-    INFO(args);
-    const Result r = hwsim_cli("errors", args);
+TEST_CASE("hwsim bench rejects an unknown schematic and a missing trace or peers directory with one line, status 2") {
+  struct Bad {
+    const char *args, *says;
+  };
+  for (const Bad b : {Bad{"bench --schematic fig9_9 --clocks 1000", "--schematic fig9_9"},
+                      Bad{"bench --trace-dir /nonexistent/dir --clocks 1000", "--trace-dir /nonexistent/dir"},
+                      Bad{"bench --peers /nonexistent/peers --clocks 1000", "--peers /nonexistent/peers"}}) {
+    INFO(b.args);
+    const Result r = hwsim_cli("errors", b.args);
     CHECK(r.status == 2);
     CHECK(r.out.empty());
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.err.find(b.says) != std::string::npos);
   }
 }
