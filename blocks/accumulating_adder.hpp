@@ -50,17 +50,13 @@ private:
       co.write(0);
     } else if (en.bit()) {
       const bool s = sub.bit();
-      if (fast_) {
+      if (w_.fits) {
         // An accumulator no wider than 62 bits: everything fits 64 bits.
         const std::int64_t rd = d.raw64();
-        const std::uint64_t ed = (s ? ~static_cast<std::uint64_t>(rd) : static_cast<std::uint64_t>(rd)) & mask_;
+        const std::uint64_t ed = (s ? ~static_cast<std::uint64_t>(rd) : static_cast<std::uint64_t>(rd)) & w_.mask;
         const std::uint64_t full = q.read() + ed + s;
-        next = full & mask_;
-        if (ovf_ == Overflow::saturate) {
-          std::int64_t exact = q.raw64() + (s ? -rd : rd);
-          exact = exact < lo_ ? lo_ : (exact > hi_ ? hi_ : exact);
-          next = static_cast<std::uint64_t>(exact) & mask_;
-        }
+        next = full & w_.mask;
+        if (ovf_ == Overflow::saturate) next = w_.saturate(q.raw64() + (s ? -rd : rd));
         co.write((full >> f.width) & 1);
       } else {
         auto r = detail::add_bits(q.read(), f.bits_of(d.raw()), s, s, f.width);
@@ -78,9 +74,7 @@ private:
     sign.write((next >> (f.width - 1)) & 1);
   }
   Overflow ovf_;
-  bool fast_ = q.format().width <= 62;
-  std::uint64_t mask_ = q.format().mask();
-  std::int64_t lo_ = q.format().raw_min(), hi_ = static_cast<std::int64_t>(q.format().raw_max());
+  detail::Word64 w_{q.format()};
 };
 
 } // namespace hwsim::blocks

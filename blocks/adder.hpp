@@ -29,6 +29,18 @@ inline AddResult add_bits(std::uint64_t a, std::uint64_t b, bool invert_b, bool 
   const bool overflow = (~(a ^ b) & (a ^ sum) & sign) != 0;
   return {sum, carry, overflow};
 }
+/// An adder's result word in 64-bit arithmetic: whether it leaves room (no
+/// wider than 62 bits, so extended operands and exact sums fit), its mask and
+/// its range. The fast paths of the adders and accumulators.
+struct Word64 {
+  explicit Word64(const Format& f)
+      : fits(f.width <= 62), mask(f.mask()), lo(f.raw_min()), hi(static_cast<std::int64_t>(f.raw_max())) {}
+  /// The bits of `v` clamped to the range.
+  std::uint64_t saturate(std::int64_t v) const { return static_cast<std::uint64_t>(v < lo ? lo : v > hi ? hi : v) & mask; }
+  bool fits;
+  std::uint64_t mask;
+  std::int64_t lo, hi;
+};
 inline void require_aligned(const Format& in, const Format& out, const char* what) {
   if (in.frac != out.frac || in.width > out.width)
     throw std::invalid_argument(std::string(what) + " must share the sum's binary point and be no wider");
@@ -66,21 +78,17 @@ private:
     const Format& fs = sum.format();
     std::uint64_t s;
     bool carry;
-    if (fast_) {
+    if (w_.fits) {
       // A sum no wider than 62 bits: the extended operands, their sum and the
       // exact value all fit 64 bits.
       const bool inv = sub.bit(), c = cin.bit();
       const std::int64_t ra = a.raw64(), rb = b.raw64();
-      const std::uint64_t ea = static_cast<std::uint64_t>(ra) & mask_;
-      const std::uint64_t eb = (inv ? ~static_cast<std::uint64_t>(rb) : static_cast<std::uint64_t>(rb)) & mask_;
+      const std::uint64_t ea = static_cast<std::uint64_t>(ra) & w_.mask;
+      const std::uint64_t eb = (inv ? ~static_cast<std::uint64_t>(rb) : static_cast<std::uint64_t>(rb)) & w_.mask;
       const std::uint64_t full = ea + eb + c;
-      s = full & mask_;
+      s = full & w_.mask;
       carry = (full >> fs.width) & 1;
-      if (ovf_ == Overflow::saturate) {
-        std::int64_t exact = ra + (inv ? -rb - 1 : rb) + c;
-        exact = exact < lo_ ? lo_ : (exact > hi_ ? hi_ : exact);
-        s = static_cast<std::uint64_t>(exact) & mask_;
-      }
+      if (ovf_ == Overflow::saturate) s = w_.saturate(ra + (inv ? -rb - 1 : rb) + c);
     } else {
       const std::uint64_t ea = fs.bits_of(a.raw()), eb = fs.bits_of(b.raw());
       auto r = detail::add_bits(ea, eb, sub.bit(), cin.bit(), fs.width);
@@ -97,9 +105,7 @@ private:
     sign.write((s >> (fs.width - 1)) & 1);
   }
   Overflow ovf_;
-  bool fast_ = sum.format().width <= 62;
-  std::uint64_t mask_ = sum.format().mask();
-  std::int64_t lo_ = sum.format().raw_min(), hi_ = static_cast<std::int64_t>(sum.format().raw_max());
+  detail::Word64 w_{sum.format()};
 };
 
 } // namespace hwsim::blocks

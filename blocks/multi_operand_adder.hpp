@@ -25,7 +25,7 @@ public:
     p.drives(sum);
     int log_n = 0;
     while ((1u << log_n) < operands) ++log_n;
-    fast_ = fsum.width <= 62 && fin.width + log_n <= 62;
+    fast_ = w_.fits && fin.width + log_n <= 62;
   }
 
   In& in(unsigned i) { return *in_.at(i); }
@@ -38,8 +38,7 @@ private:
       // Every operand and partial sum fits 62 bits: |Σ| < n·2^w ≤ 2^62.
       std::int64_t s = 0;
       for (auto& i : in_) s += i->raw64();
-      if (ovf_ == Overflow::saturate) s = s < lo_ ? lo_ : (s > hi_ ? hi_ : s);
-      sum.write(static_cast<std::uint64_t>(s) & mask_);
+      sum.write(ovf_ == Overflow::saturate ? w_.saturate(s) : static_cast<std::uint64_t>(s) & w_.mask);
       return;
     }
     i128 s = 0;
@@ -50,9 +49,8 @@ private:
   }
   std::vector<std::unique_ptr<In>> in_;
   Overflow ovf_;
-  bool fast_ = false;
-  std::uint64_t mask_ = sum.format().mask();
-  std::int64_t lo_ = sum.format().raw_min(), hi_ = static_cast<std::int64_t>(sum.format().raw_max());
+  detail::Word64 w_{sum.format()};
+  bool fast_ = false; // the sum fits (w_.fits) and so does every partial sum
 };
 
 } // namespace hwsim::blocks
