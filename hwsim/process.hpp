@@ -25,6 +25,10 @@ struct Process {
   std::string name;
   ProcessKind kind = ProcessKind::combinational;
   bool queued = false; // on the runnable list
+  std::uint32_t index = 0; // declaration order in the simulator
+  /// Position in the static order (levelised scheduling), or kNotStatic.
+  std::uint32_t static_pos = kNotStatic;
+  static constexpr std::uint32_t kNotStatic = 0xffffffffu;
 
   /// Sensitivity: declared at construction, resolved at elaboration (ports
   /// are bound by the parent after the child is built).

@@ -25,6 +25,12 @@ struct UpdateList {
   std::size_t n = 0;
   void push(Signal* s) { items[n++] = s; }
 };
+
+/// A statically scheduled reader's pending bit: which word, which bit.
+struct Wake {
+  std::uint64_t* word;
+  std::uint64_t bit;
+};
 } // namespace detail
 
 /// A net holding one fixed-point word. Owned by the module that declares it
@@ -48,11 +54,17 @@ public:
     return signed_ ? (std::int64_t)(cur_ << sext_) >> sext_ : (std::int64_t)cur_;
   }
   bool bit() const { return cur_ & 1; }
-  /// Schedules `bits` as the next value; committed in the update phase.
+  /// Schedules `bits` as the next value; committed in the update phase. (A
+  /// signal whose driver is scheduled statically commits at once: its
+  /// readers all run after its driver.)
   void write(std::uint64_t bits) {
+    bits &= mask_;
+    if (direct_) {
+      if (bits != cur_) commit_now(bits);
+      return;
+    }
     // Two-phase write: queue the signal once per delta, only if it would
     // change (or was already queued with another value this delta).
-    bits &= mask_;
     next_ = bits;
     if (!queued_ && bits != cur_) {
       queued_ = true;
@@ -81,12 +93,24 @@ private:
   friend struct Process;
   static constexpr std::uint8_t kTraced = 1, kDirty = 2;
 
+  // A direct write that changed the word: its statically scheduled readers
+  // become pending; tracing and the other readers go out of line.
+  void commit_now(std::uint64_t bits) {
+    const std::uint64_t old = cur_;
+    cur_ = bits; // (next_ is only read for a queued signal, which this never is)
+    for (const detail::Wake* w = wake_, *end = wake_ + n_wake_; w != end; ++w) *w->word |= w->bit;
+    if (slow_) committed_slow(old);
+  }
+  void committed_slow(std::uint64_t old);
+
   // What reads, writes and the update phase touch comes first.
   std::uint64_t cur_;
   std::uint64_t next_;
   std::uint64_t mask_;
   detail::UpdateList* updates_;
   bool queued_ = false;   // already on the update list this delta
+  bool direct_ = false;   // driven by a statically scheduled process: writes commit at once
+  bool slow_ = false;     // direct, and traced or read by a delta-scheduled process
   std::uint8_t trace_ = 0; // kTraced: a tracer watches it; kDirty: on the tracers' change list
   bool signed_ = false;   // format_.is_signed
   std::uint8_t sext_ = 0; // 64 − width for a signed word narrower than 64: the sign-extending shift
@@ -97,6 +121,9 @@ private:
   std::uint32_t n_on_change_ = 0;
   Process** on_rise_ = nullptr;
   std::uint32_t n_on_rise_ = 0;
+  // Statically scheduled readers: their pending bits in the simulator's set.
+  const detail::Wake* wake_ = nullptr;
+  std::uint32_t n_wake_ = 0;
   std::uint32_t index_ = 0;
   Module* owner_;
   std::string name_;

@@ -3,6 +3,7 @@
 #include "hwsim/module.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <fmt/format.h>
 #include <map>
 #include <stdexcept>
@@ -103,7 +104,9 @@ Process& Simulator::new_process() {
   require_not_elaborated("add a process");
   runnable_.push_back(nullptr);
   running_.push_back(nullptr);
-  return processes_.emplace_back();
+  Process& p = processes_.emplace_back();
+  p.index = static_cast<std::uint32_t>(processes_.size() - 1);
+  return p;
 }
 
 Signal* Simulator::find_signal(const std::string& path) const {
@@ -119,6 +122,7 @@ void Simulator::add_tracer(Tracer& t) { tracers_.push_back(&t); }
 void Simulator::mark_traced(const Signal& s) {
   Signal& m = const_cast<Signal&>(s);
   m.trace_ |= Signal::kTraced;
+  if (m.direct_) m.slow_ = true;
   if (trace_dirty_.size() < signals_.size()) trace_dirty_.resize(signals_.size(), nullptr);
 }
 
@@ -191,19 +195,33 @@ void Simulator::elaborate() {
     throw ElaborationError(msg);
   }
 
-  // Flatten sensitivity into one contiguous array: per signal, its
-  // change-sensitive processes then its rising-edge ones.
+  if (scheduling_ == Scheduling::levelised) levelise();
+
+  // Flatten sensitivity into contiguous arrays: per signal, its
+  // delta-scheduled change readers, then its rising-edge readers; and the
+  // static order's positions of its statically scheduled readers.
   std::vector<std::vector<Process*>> change(signals_.size()), rise(signals_.size());
+  std::vector<std::vector<detail::Wake>> wake(signals_.size());
+  const auto reads = [&](std::uint32_t sig, Process& p) {
+    if (p.static_pos != Process::kNotStatic)
+      wake[sig].push_back({&pending_[p.static_pos >> 6], std::uint64_t{1} << (p.static_pos & 63)});
+    else change[sig].push_back(&p);
+  };
   for (Process& p : processes_) {
-    for (const In* in : p.sens_in) change[in->signal().index_].push_back(&p);
-    for (const Signal* s : p.sens_sig) change[s->index_].push_back(&p);
+    for (const In* in : p.sens_in) reads(in->signal().index_, p);
+    for (const Signal* s : p.sens_sig) reads(s->index_, p);
     for (const In* in : p.rise_in) rise[in->signal().index_].push_back(&p);
     for (const Signal* s : p.rise_sig) rise[s->index_].push_back(&p);
   }
-  std::size_t total = 0;
-  for (std::size_t i = 0; i < signals_.size(); ++i) total += change[i].size() + rise[i].size();
+  std::size_t total = 0, total_wake = 0;
+  for (std::size_t i = 0; i < signals_.size(); ++i) {
+    total += change[i].size() + rise[i].size();
+    total_wake += wake[i].size();
+  }
   sens_storage_.clear();
   sens_storage_.reserve(total);
+  wake_storage_.clear();
+  wake_storage_.reserve(total_wake);
   for (std::size_t i = 0; i < signals_.size(); ++i) {
     Signal* s = signals_[i];
     s->on_change_ = sens_storage_.data() + sens_storage_.size();
@@ -212,16 +230,140 @@ void Simulator::elaborate() {
     s->on_rise_ = sens_storage_.data() + sens_storage_.size();
     s->n_on_rise_ = static_cast<std::uint32_t>(rise[i].size());
     sens_storage_.insert(sens_storage_.end(), rise[i].begin(), rise[i].end());
+    s->wake_ = wake_storage_.data() + wake_storage_.size();
+    s->n_wake_ = static_cast<std::uint32_t>(wake[i].size());
+    wake_storage_.insert(wake_storage_.end(), wake[i].begin(), wake[i].end());
   }
+  // A statically driven signal commits as it is written; what the commit
+  // cannot do inline (wake a delta-scheduled reader, list a change for the
+  // tracers) takes the slow path.
+  for (const Process& p : processes_)
+    if (p.static_pos != Process::kNotStatic)
+      for (Signal* s : p.outputs) {
+        s->direct_ = true;
+        s->slow_ = s->n_on_change_ != 0 || s->n_on_rise_ != 0 || (s->trace_ & Signal::kTraced);
+      }
   events_.reserve(64);
   trace_dirty_.resize(signals_.size(), nullptr);
   elaborated_ = true;
 
   // Initialisation: every combinational and timed process runs once, in
-  // declaration order (deterministic), then the netlist settles.
-  for (Process& p : processes_)
-    if (p.kind != ProcessKind::clocked) make_runnable(&p);
+  // declaration order (deterministic; the static ones in their order), then
+  // the netlist settles.
+  for (Process& p : processes_) {
+    if (p.static_pos != Process::kNotStatic) pending_[p.static_pos >> 6] |= std::uint64_t{1} << (p.static_pos & 63);
+    else if (p.kind != ProcessKind::clocked) make_runnable(&p);
+  }
   settle();
+}
+
+// ---- the static schedule --------------------------------------------------
+
+// Orders the combinational processes (those with no rising-edge input) so
+// that every process comes after the drivers of the signals it is sensitive
+// to. Processes on a loop of such dependencies (a strongly connected
+// component of more than one process, or one reading its own output) cannot
+// be ordered and keep delta cycles; the rest are numbered by level (the
+// longest chain of drivers before them), ties in declaration order.
+void Simulator::levelise() {
+  const std::size_t n = processes_.size();
+  std::vector<Process*> procs;
+  procs.reserve(n);
+  for (Process& p : processes_) procs.push_back(&p);
+  const auto candidate = [](const Process& p) {
+    return p.kind == ProcessKind::combinational && p.rise_in.empty() && p.rise_sig.empty();
+  };
+  std::vector<std::uint32_t> driver(signals_.size(), Process::kNotStatic);
+  for (const Process* p : procs)
+    for (const Signal* s : p->outputs) driver[s->index_] = p->index;
+
+  // Edges driver → reader between candidates.
+  std::vector<std::vector<std::uint32_t>> succ(n);
+  std::vector<char> self_loop(n, 0);
+  for (const Process* p : procs) {
+    if (!candidate(*p)) continue;
+    const auto edge = [&](const Signal& s) {
+      const std::uint32_t d = driver[s.index_];
+      if (d == Process::kNotStatic || !candidate(*procs[d])) return;
+      if (d == p->index) self_loop[d] = 1;
+      else succ[d].push_back(p->index);
+    };
+    for (const In* in : p->sens_in) edge(in->signal());
+    for (const Signal* s : p->sens_sig) edge(*s);
+  }
+
+  // Tarjan's strongly connected components, iteratively; components come
+  // out readers first, so reversed they are in dependency order.
+  constexpr std::uint32_t unvisited = 0xffffffffu;
+  std::vector<std::uint32_t> num(n, unvisited), low(n, 0), comp(n, unvisited);
+  std::vector<char> on_stack(n, 0);
+  std::vector<std::uint32_t> stack;
+  std::vector<std::vector<std::uint32_t>> comps;
+  std::vector<std::pair<std::uint32_t, std::size_t>> frames; // (node, next successor)
+  std::uint32_t counter = 0;
+  for (std::uint32_t root = 0; root < n; ++root) {
+    if (!candidate(*procs[root]) || num[root] != unvisited) continue;
+    frames.push_back({root, 0});
+    num[root] = low[root] = counter++;
+    stack.push_back(root);
+    on_stack[root] = 1;
+    while (!frames.empty()) {
+      auto& [v, next] = frames.back();
+      if (next < succ[v].size()) {
+        const std::uint32_t w = succ[v][next++];
+        if (num[w] == unvisited) {
+          num[w] = low[w] = counter++;
+          stack.push_back(w);
+          on_stack[w] = 1;
+          frames.push_back({w, 0});
+        } else if (on_stack[w]) {
+          low[v] = std::min(low[v], num[w]);
+        }
+        continue;
+      }
+      const std::uint32_t done = v;
+      frames.pop_back();
+      if (!frames.empty()) low[frames.back().first] = std::min(low[frames.back().first], low[done]);
+      if (low[done] == num[done]) {
+        auto& c = comps.emplace_back();
+        std::uint32_t w;
+        do {
+          w = stack.back();
+          stack.pop_back();
+          on_stack[w] = 0;
+          comp[w] = static_cast<std::uint32_t>(comps.size() - 1);
+          c.push_back(w);
+        } while (w != done);
+      }
+    }
+  }
+
+  // Levels over the components in dependency order.
+  std::vector<std::uint32_t> level(comps.size(), 0);
+  for (std::size_t k = comps.size(); k-- > 0;)
+    for (std::uint32_t v : comps[k])
+      for (std::uint32_t w : succ[v])
+        if (comp[w] != k) level[comp[w]] = std::max(level[comp[w]], level[k] + 1);
+
+  std::vector<std::uint32_t> order;
+  for (std::size_t k = 0; k < comps.size(); ++k) {
+    const auto& c = comps[k];
+    if (c.size() == 1 && !self_loop[c[0]]) order.push_back(c[0]);
+    else
+      for (std::uint32_t v : c) stats_.in_loops.push_back(process_label(*procs[v]));
+  }
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return level[comp[a]] != level[comp[b]] ? level[comp[a]] < level[comp[b]] : a < b;
+  });
+  std::sort(stats_.in_loops.begin(), stats_.in_loops.end());
+  static_order_.clear();
+  for (std::uint32_t v : order) {
+    procs[v]->static_pos = static_cast<std::uint32_t>(static_order_.size());
+    static_order_.push_back(procs[v]);
+  }
+  pending_.assign((static_order_.size() + 63) / 64, 0);
+  stats_.static_processes = static_order_.size();
+  stats_.levels = order.empty() ? 0 : level[comp[order.back()]] + 1;
 }
 
 // ---- scheduler ----------------------------------------------------------
@@ -236,87 +378,157 @@ void Simulator::schedule(Process& p, std::uint64_t at_ps) {
 
 void Simulator::settle() {
   // With no tracer attached the update phase lists nothing: its own copy.
-  if (tracers_.empty()) settle_deltas<false>();
-  else settle_deltas<true>();
+  if (!static_order_.empty()) {
+    if (tracers_.empty()) settle_levelised<false>();
+    else settle_levelised<true>();
+  } else {
+    if (tracers_.empty()) settle_deltas<false>();
+    else settle_deltas<true>();
+  }
 }
 
 template <bool Tracing> void Simulator::settle_deltas() {
   unsigned deltas = 0;
   while (n_runnable_ != 0 || updates_.n != 0) {
-    // Evaluate: run every runnable process; writes only queue next values.
-    std::swap(runnable_, running_);
-    const std::size_t n_run = n_runnable_;
-    n_runnable_ = 0;
-    Process* const* const running = running_.data();
-    for (std::size_t i = 0; i < n_run; ++i) {
-      Process* p = running[i];
-      p->queued = false;
-      p->fn(p->obj);
-    }
+    const std::size_t n_changed = delta_step<Tracing>();
+    if (++deltas >= delta_limit_) check_delta_limit(n_changed);
+  }
+}
 
-    // Update: commit next values; keep the ones that really changed at the
-    // front of the update list for the notify phase. (The runnable list in
-    // locals: a committed word is a uint64_t, which may alias the count.)
-    const std::size_t n_upd = updates_.n;
-    updates_.n = 0;
-    Signal** const items = updates_.items.data();
-    Process** const runnable = runnable_.data();
-    Signal** const dirty = trace_dirty_.data();
-    std::size_t n_next = 0, n_changed = 0, n_dirty = n_dirty_;
-    for (std::size_t i = 0; i < n_upd; ++i) {
-      Signal* s = items[i];
-      s->queued_ = false;
-      const std::uint64_t next = s->next_, cur = s->cur_;
-      if (next == cur) continue;
-      s->cur_ = next;
-      if constexpr (Tracing) {
-        if (s->trace_ == Signal::kTraced) {
-          s->trace_ = Signal::kTraced | Signal::kDirty;
-          dirty[n_dirty++] = s;
-        }
+template <bool Tracing> void Simulator::settle_levelised() {
+  // Delta cycles for what is not in the static order (the clock, the
+  // registers, the host's inputs, loops), then one static pass for what
+  // they changed; again while the pass woke delta-scheduled readers.
+  unsigned deltas = 0;
+  for (;;) {
+    while (n_runnable_ != 0 || updates_.n != 0) {
+      const std::size_t n_changed = delta_step<Tracing>();
+      if (++deltas >= delta_limit_) check_delta_limit(n_changed);
+    }
+    if (!static_pass()) return;
+    ++deltas_;
+    ++deltas;
+    if (n_runnable_ == 0 && updates_.n == 0) return;
+    if (deltas >= delta_limit_) check_delta_limit(0);
+  }
+}
+
+template <bool Tracing> std::size_t Simulator::delta_step() {
+  // Evaluate: run every runnable process; writes only queue next values.
+  std::swap(runnable_, running_);
+  const std::size_t n_run = n_runnable_;
+  n_runnable_ = 0;
+  Process* const* const running = running_.data();
+  for (std::size_t i = 0; i < n_run; ++i) {
+    Process* p = running[i];
+    p->queued = false;
+    p->fn(p->obj);
+  }
+
+  // Update: commit next values; keep the ones that really changed at the
+  // front of the update list for the notify phase. (The runnable list in
+  // locals: a committed word is a uint64_t, which may alias the count.)
+  const std::size_t n_upd = updates_.n;
+  updates_.n = 0;
+  Signal** const items = updates_.items.data();
+  Process** const runnable = runnable_.data();
+  Signal** const dirty = trace_dirty_.data();
+  std::size_t n_next = 0, n_changed = 0, n_dirty = n_dirty_;
+  for (std::size_t i = 0; i < n_upd; ++i) {
+    Signal* s = items[i];
+    s->queued_ = false;
+    const std::uint64_t next = s->next_, cur = s->cur_;
+    if (next == cur) continue;
+    s->cur_ = next;
+    if constexpr (Tracing) {
+      if (s->trace_ == Signal::kTraced) {
+        s->trace_ = Signal::kTraced | Signal::kDirty;
+        dirty[n_dirty++] = s;
       }
-      // Notify: processes sensitive to the change become runnable in the
-      // next delta; rising-edge processes only on a 0→1 change.
-      Process* const* on = s->on_change_;
-      for (std::uint32_t k = 0, n = s->n_on_change_; k < n; ++k) {
+    }
+    // Notify: statically scheduled readers become pending for the next
+    // static pass; delta-scheduled ones runnable in the next delta;
+    // rising-edge processes only on a 0→1 change.
+    for (const detail::Wake *w = s->wake_, *end = w + s->n_wake_; w != end; ++w) *w->word |= w->bit;
+    Process* const* on = s->on_change_;
+    for (std::uint32_t k = 0, n = s->n_on_change_; k < n; ++k) {
+      Process* p = on[k];
+      if (!p->queued) {
+        p->queued = true;
+        runnable[n_next++] = p;
+      }
+    }
+    // (Only clocks have rising-edge readers: test the count first.)
+    if (s->n_on_rise_ != 0 && !(cur & 1) && (next & 1)) {
+      on = s->on_rise_;
+      for (std::uint32_t k = 0, n = s->n_on_rise_; k < n; ++k) {
         Process* p = on[k];
         if (!p->queued) {
           p->queued = true;
           runnable[n_next++] = p;
         }
       }
-      // (Only clocks have rising-edge readers: test the count first.)
-      if (s->n_on_rise_ != 0 && !(cur & 1) && (next & 1)) {
-        on = s->on_rise_;
-        for (std::uint32_t k = 0, n = s->n_on_rise_; k < n; ++k) {
-          Process* p = on[k];
-          if (!p->queued) {
-            p->queued = true;
-            runnable[n_next++] = p;
-          }
-        }
-      }
-      items[n_changed++] = s;
     }
-    n_runnable_ = n_next;
-    if constexpr (Tracing) n_dirty_ = n_dirty;
-    ++deltas;
-    ++deltas_;
-    if (deltas >= delta_limit_ && (n_runnable_ != 0 || updates_.n != 0)) {
-      std::vector<std::string> nets;
-      for (std::size_t i = 0; i < n_changed; ++i) nets.push_back(updates_.items[i]->path());
-      std::sort(nets.begin(), nets.end());
-      std::string list;
-      for (auto& n : nets) list += (list.empty() ? "" : ", ") + n;
-      // Drop the pending processes and their flags, or they stay deaf forever.
-      for (std::size_t i = 0; i < n_runnable_; ++i) runnable_[i]->queued = false;
-      n_runnable_ = 0;
-      throw CombinationalLoopError(
-          fmt::format("combinational loop: no settling after {} delta cycles at {} ps; still changing: {}",
-                      delta_limit_, now_, list),
-          std::move(nets));
+    items[n_changed++] = s;
+  }
+  n_runnable_ = n_next;
+  if constexpr (Tracing) n_dirty_ = n_dirty;
+  ++deltas_;
+  return n_changed;
+}
+
+bool Simulator::static_pass() {
+  // Every pending process once, in the static order. A process only marks
+  // processes after it, so the word under the cursor is re-read after each
+  // run and the scan never goes back.
+  std::uint64_t* const bits = pending_.data();
+  Process* const* const order = static_order_.data();
+  const std::size_t nw = pending_.size();
+  bool ran = false;
+  for (std::size_t w = 0; w < nw; ++w) {
+    std::uint64_t word;
+    while ((word = bits[w]) != 0) {
+      bits[w] = word & (word - 1);
+      Process* p = order[(w << 6) | static_cast<std::size_t>(std::countr_zero(word))];
+      p->fn(p->obj);
+      ran = true;
     }
   }
+  return ran;
+}
+
+void Simulator::check_delta_limit(std::size_t n_changed) {
+  if (n_runnable_ == 0 && updates_.n == 0) return;
+  // The nets that changed in the last delta (after a static pass: the ones
+  // it left queued).
+  std::vector<std::string> nets;
+  if (n_changed == 0)
+    for (std::size_t i = 0; i < updates_.n; ++i) nets.push_back(updates_.items[i]->path());
+  for (std::size_t i = 0; i < n_changed; ++i) nets.push_back(updates_.items[i]->path());
+  std::sort(nets.begin(), nets.end());
+  std::string list;
+  for (auto& n : nets) list += (list.empty() ? "" : ", ") + n;
+  // Drop the pending processes and their flags, or they stay deaf forever.
+  for (std::size_t i = 0; i < n_runnable_; ++i) runnable_[i]->queued = false;
+  n_runnable_ = 0;
+  for (std::size_t i = 0; i < updates_.n; ++i) updates_.items[i]->queued_ = false;
+  updates_.n = 0;
+  throw CombinationalLoopError(
+      fmt::format("combinational loop: no settling after {} delta cycles at {} ps; still changing: {}",
+                  delta_limit_, now_, list),
+      std::move(nets));
+}
+
+void Signal::committed_slow(std::uint64_t old) { owner_->sim().committed_slow(*this, old); }
+
+void Simulator::committed_slow(Signal& s, std::uint64_t old) {
+  if (s.trace_ == Signal::kTraced && !tracers_.empty()) {
+    s.trace_ = Signal::kTraced | Signal::kDirty;
+    trace_dirty_[n_dirty_++] = &s;
+  }
+  for (std::uint32_t k = 0; k < s.n_on_change_; ++k) make_runnable(s.on_change_[k]);
+  if (s.n_on_rise_ != 0 && !(old & 1) && (s.cur_ & 1))
+    for (std::uint32_t k = 0; k < s.n_on_rise_; ++k) make_runnable(s.on_rise_[k]);
 }
 
 void Simulator::sample_tracers() {

@@ -41,9 +41,30 @@ public:
   virtual void sample(std::uint64_t time_ps) = 0;
 };
 
+/// How the combinational processes are scheduled within a time step.
+enum class Scheduling : std::uint8_t {
+  /// Every process in delta cycles, as SystemC: a change wakes its readers
+  /// in the next delta; the reference semantics.
+  delta,
+  /// Combinational processes outside loops run once each, in a static order
+  /// found at elaboration (by level: every reader after its drivers), their
+  /// outputs committed as they are written. Registers, timed processes and
+  /// combinational loops keep delta cycles. Settles to the same values as
+  /// `delta` at every time step — the VCDs are the same — with fewer deltas.
+  levelised,
+};
+
+/// What the levelised schedule made of the netlist (zero for `delta`).
+struct ScheduleStats {
+  std::size_t static_processes = 0; ///< combinational processes in the static order
+  std::size_t levels = 0;           ///< longest chain of them, drivers before readers
+  std::vector<std::string> in_loops; ///< combinational processes left to delta cycles
+};
+
 class Simulator {
 public:
-  explicit Simulator(unsigned delta_limit = 1000) : delta_limit_(delta_limit) {}
+  explicit Simulator(unsigned delta_limit = 1000, Scheduling scheduling = Scheduling::levelised)
+      : delta_limit_(delta_limit), scheduling_(scheduling) {}
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
@@ -85,7 +106,11 @@ public:
   /// Full path lookup ("fig3_3.PSm.q"); nullptr if none.
   Signal* find_signal(const std::string& path) const;
 
+  /// Delta cycles so far; under `levelised` a static pass counts as one.
   std::uint64_t delta_count() const { return deltas_; }
+  Scheduling scheduling() const { return scheduling_; }
+  /// The static schedule built at elaboration.
+  const ScheduleStats& schedule_stats() const { return stats_; }
   unsigned delta_limit() const { return delta_limit_; }
 
 private:
@@ -99,6 +124,12 @@ private:
   void require_not_elaborated(const char* what) const;
 
   template <bool Tracing> void settle_deltas();
+  template <bool Tracing> void settle_levelised();
+  template <bool Tracing> std::size_t delta_step();
+  bool static_pass();
+  void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
+  void levelise();
+  void committed_slow(Signal& s, std::uint64_t old);
 
   void make_runnable(Process* p) {
     if (!p->queued) {
@@ -114,6 +145,7 @@ private:
   };
 
   unsigned delta_limit_;
+  Scheduling scheduling_;
   bool elaborated_ = false;
   std::uint64_t now_ = 0;
   std::uint64_t seq_ = 0;
@@ -131,6 +163,12 @@ private:
   std::vector<Process*> sens_storage_;
   std::vector<Event> events_; // binary min-heap on (time, seq)
   std::vector<Tracer*> tracers_;
+  // The static schedule (levelised): processes in order, one pending bit
+  // each, and per signal the positions of its static readers.
+  std::vector<Process*> static_order_;
+  std::vector<std::uint64_t> pending_;
+  std::vector<detail::Wake> wake_storage_;
+  ScheduleStats stats_;
   // Marked signals changed since the last sample (room for every signal once).
   std::vector<Signal*> trace_dirty_;
   std::size_t n_dirty_ = 0;

@@ -47,7 +47,11 @@ Sequencer::Sequencer(Module& parent, std::string name, Program program)
   for (auto& s : program_.status) status_.push_back(std::make_unique<In>(*this, signal_name(s.name), Format::bit()));
 
   crom.addr(addr);
-  auto& d = process<&Sequencer::decode>(this, "decode").sensitive(crom.data).sensitive(busy).sensitive(start).sensitive(upc).drives(addr);
+  // Two processes, as in the hardware: the address mux before the CROM and
+  // the decode after it (one process for both would read its own output
+  // through the CROM, a loop no static schedule could order).
+  process<&Sequencer::address>(this, "address").sensitive(busy).sensitive(upc).drives(addr);
+  auto& d = process<&Sequencer::decode>(this, "decode").sensitive(crom.data).sensitive(busy).sensitive(start);
   for (auto& c : controls_) d.drives(*c);
   process<&Sequencer::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).drives(upc).drives(busy).drives(done);
 }
@@ -64,10 +68,13 @@ In& Sequencer::status(const std::string& name) {
   throw std::out_of_range(fmt::format("{}: no status '{}'", path(), name));
 }
 
-void Sequencer::decode() {
-  // The CROM is addressed by uPC while running and by 0 when starting; an
-  // idle sequencer drives every control low.
+void Sequencer::address() {
+  // The CROM is addressed by uPC while running and by 0 when starting.
   addr.write(busy.bit() ? upc.read() : 0);
+}
+
+void Sequencer::decode() {
+  // An idle sequencer drives every control low.
   const bool active = busy.bit() || start.bit();
   const std::uint64_t word = crom.data.read();
   for (std::size_t i = 0; i < controls_.size(); ++i) {

@@ -32,7 +32,8 @@ public:
   const Program& program() const { return program_; }
 
 private:
-  void decode();
+  void address(); // the CROM's address mux: uPC while running, 0 when starting
+  void decode();  // the CROM word to the control signals
   void tick();
   static std::vector<std::uint64_t> contents(const Program& p);
 

@@ -17,6 +17,7 @@
 #endif
 
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -332,7 +333,7 @@ TEST_CASE("a register's output changes at the rising edge and not before, nor on
 // ---- delta cycles -------------------------------------------------------
 
 TEST_CASE("a chain of three combinational blocks settles within the edge's time step, one delta per stage") {
-  Simulator sim;
+  Simulator sim(1000, Scheduling::delta);
   ChainBench t(sim);
   sim.elaborate();
 
@@ -382,6 +383,241 @@ TEST_CASE("a chain of three combinational blocks settles within the edge's time 
   CHECK(sim.delta_count() - d0 == 4);
   CHECK(raw(t.ws.y) == 40);
   CHECK(raw(t.sm.sum) == 5);
+}
+
+// ---- the levelised schedule ---------------------------------------------
+
+TEST_CASE("levelised, the chain settles in one static pass after the register's delta") {
+  Simulator sim; // levelised is the default
+  ChainBench t(sim);
+  sim.elaborate();
+  REQUIRE(sim.scheduling() == Scheduling::levelised);
+  // Static: the constants ONE, ZERO, C5 and WS (level 0: driven by nothing
+  // combinational), BK (1), Sm (2). RG is clocked, the clock timed.
+  CHECK(sim.schedule_stats().static_processes == 6);
+  CHECK(sim.schedule_stats().levels == 3);
+  CHECK(sim.schedule_stats().in_loops.empty());
+
+  std::uint64_t d0 = sim.delta_count();
+  drive(sim, t.x, 19);
+  CHECK(sim.delta_count() - d0 == 1); // commits x; nothing static reads it
+  CHECK(raw(t.rg.q) == 0);
+
+  // The edge: (1) the clock writes clk; (2) RG ticks; then one pass runs WS,
+  // BK and Sm in that order and counts as one delta: three, not five.
+  d0 = sim.delta_count();
+  t.gen.step();
+  CHECK(sim.delta_count() - d0 == 3);
+  CHECK(raw(t.ws.y) == 19);
+  CHECK(raw(t.bk.y) == 19);
+  CHECK(raw(t.sm.sum) == 19 + 5);
+
+  // The falling edge: the clock's delta; no static reader, so no pass.
+  d0 = sim.delta_count();
+  sim.run_until(10000);
+  CHECK(sim.delta_count() - d0 == 1);
+
+  // Closing the key block: (1) commit open; the pass runs BK, then Sm.
+  d0 = sim.delta_count();
+  drive(sim, t.open, 0);
+  CHECK(sim.delta_count() - d0 == 2);
+  CHECK(raw(t.bk.y) == 0);
+  CHECK(raw(t.sm.sum) == 5);
+
+  // Key closed: BK's output does not change, so Sm is never marked.
+  drive(sim, t.x, 40);
+  t.gen.step();
+  CHECK(raw(t.ws.y) == 40);
+  CHECK(raw(t.bk.y) == 0);
+  CHECK(raw(t.sm.sum) == 5);
+}
+
+namespace {
+
+// y = a XOR b, counting its evaluations.
+class CountingXor final : public Module {
+public:
+  CountingXor(Module& parent, std::string name)
+      : Module(parent, std::move(name)), a(*this, "a", Format::bit()), b(*this, "b", Format::bit()),
+        y(*this, "y", Format::bit()) {
+    process<&CountingXor::eval>(this, "eval").sensitive(a).sensitive(b).drives(y);
+  }
+  In a, b;
+  Signal y;
+  int runs = 0;
+
+private:
+  void eval() {
+    ++runs;
+    y.write(a.bit() != b.bit());
+  }
+};
+
+// x and x delayed through two inverters into one XOR: reconvergent paths of
+// unequal depth, so under delta cycles the XOR sees x change before its
+// copy does and glitches.
+struct DiamondBench : Module {
+  Input x{*this, "x", Format::bit()};
+  Inverter i1{*this, "I1"};
+  Inverter i2{*this, "I2"};
+  CountingXor xr{*this, "X"};
+  explicit DiamondBench(Simulator& s) : Module(s, "top") {
+    i1.in(x);
+    i2.in(i1.y);
+    xr.a(x);
+    xr.b(i2.y);
+  }
+};
+
+// Records every change of the signals it watches: (time, path, bits).
+class ChangeLog final : public Tracer {
+public:
+  ChangeLog(Simulator& sim, std::vector<const Signal*> watch) : sim_(sim), watch_(std::move(watch)) {
+    for (const Signal* s : watch_) last_.push_back(s->read());
+    sim.add_tracer(*this);
+  }
+  ~ChangeLog() override { sim_.remove_tracer(*this); }
+  void sample(std::uint64_t t) override {
+    for (std::size_t i = 0; i < watch_.size(); ++i)
+      if (watch_[i]->read() != last_[i]) {
+        last_[i] = watch_[i]->read();
+        log.push_back(fmt::format("{}:{}={}", t, watch_[i]->path(), last_[i]));
+      }
+  }
+  std::vector<std::string> log;
+
+private:
+  Simulator& sim_;
+  std::vector<const Signal*> watch_;
+  std::vector<std::uint64_t> last_;
+};
+
+} // namespace
+
+TEST_CASE("levelised, reconvergent paths evaluate their meeting point once and it does not glitch") {
+  for (const Scheduling mode : {Scheduling::delta, Scheduling::levelised}) {
+    CAPTURE(static_cast<int>(mode));
+    Simulator sim(1000, mode);
+    DiamondBench t(sim);
+    sim.elaborate();
+    REQUIRE(t.xr.y.read() == 0); // x = 0: I2.y = 0, 0 XOR 0
+    sim.mark_traced(t.xr.y);
+    sim.mark_traced(t.i2.y);
+    ChangeLog log(sim, {&t.xr.y, &t.i2.y});
+    const int r0 = t.xr.runs;
+    const std::uint64_t d0 = sim.delta_count();
+    drive(sim, t.x, 1);
+    std::vector<std::string> listed;
+    for (const Signal* c : sim.traced_changes()) listed.push_back(c->path());
+    CHECK(t.i2.y.read() == 1);
+    CHECK(t.xr.y.read() == 0);
+    if (mode == Scheduling::delta) {
+      // (1) commit x; (2) I1 and X run, X sees x = 1, I2.y = 0 and writes 1;
+      // (3) I2 runs; (4) X runs again, writes 0 — the glitch.
+      CHECK(t.xr.runs - r0 == 2);
+      CHECK(sim.delta_count() - d0 == 4);
+      CHECK(listed == std::vector<std::string>{"top.X.y", "top.I2.y"}); // X.y changed and back
+    } else {
+      // (1) commit x; the pass: I1 (level 0), I2 (1), X (2) once, on settled inputs.
+      CHECK(t.xr.runs - r0 == 1);
+      CHECK(sim.delta_count() - d0 == 2);
+      CHECK(sim.schedule_stats().levels == 3);
+      CHECK(listed == std::vector<std::string>{"top.I2.y"});
+    }
+    // Either way the step's one change is I2.y's.
+    sim.sample_tracers();
+    CHECK(log.log == std::vector<std::string>{"0:top.I2.y=1"});
+  }
+}
+
+namespace {
+
+// An SR latch of two cross-coupled NANDs — a loop, left to delta cycles —
+// between statically scheduled inverters: s and r (active high) in, q out
+// through a third inverter (nq = !q).
+struct LatchBench : Module {
+  Input s{*this, "s", Format::bit(), 1}; // set at the start, so the latch starts settled
+  Input r{*this, "r", Format::bit()};
+  Inverter is{*this, "IS"};
+  Inverter ir{*this, "IR"};
+  Nand g1{*this, "G1"}; // q = !(s_n & q_n)
+  Nand g2{*this, "G2"}; // q_n = !(r_n & q)
+  Inverter iq{*this, "IQ"};
+  explicit LatchBench(Simulator& sim) : Module(sim, "top") {
+    is.in(s);
+    ir.in(r);
+    g1.a(is.y);
+    g1.b(g2.y);
+    g2.a(ir.y);
+    g2.b(g1.y);
+    iq.in(g1.y);
+  }
+};
+
+} // namespace
+
+TEST_CASE("levelised, a loop keeps delta cycles between statically scheduled logic, with the same results") {
+  Simulator ref(1000, Scheduling::delta);
+  Simulator lev;
+  LatchBench a(ref), b(lev);
+  ref.elaborate();
+  lev.elaborate();
+  CHECK(lev.schedule_stats().static_processes == 3);
+  CHECK(lev.schedule_stats().in_loops == std::vector<std::string>{"top.G1 (process eval)", "top.G2 (process eval)"});
+  CHECK(ref.schedule_stats().static_processes == 0);
+
+  // (s, r) → q: set, hold, reset, hold, set.
+  const int steps[][3] = {{1, 0, 1}, {0, 0, 1}, {0, 1, 0}, {0, 0, 0}, {1, 0, 1}, {0, 0, 1}};
+  for (const auto& st : steps) {
+    for (auto [sim, t] : {std::pair{&ref, &a}, std::pair{&lev, &b}}) {
+      t->s.write(static_cast<std::uint64_t>(st[0]));
+      t->r.write(static_cast<std::uint64_t>(st[1]));
+      sim->settle();
+      CHECK(t->g1.y.read() == static_cast<std::uint64_t>(st[2]));
+      CHECK(t->g2.y.read() == static_cast<std::uint64_t>(!st[2]));
+      CHECK(t->iq.y.read() == static_cast<std::uint64_t>(!st[2]));
+    }
+  }
+}
+
+TEST_CASE("levelised, a clock gated by combinational logic still clocks its register") {
+  // clk through a key block (a static process) into RG's clock: a statically
+  // driven signal with a rising-edge reader. RG loads only while en = 1.
+  struct Top : Module {
+    Signal clk{*this, "clk", Format::bit()};
+    Clock gen{*this, clk};
+    Constant one{*this, "ONE", Format::bit(), 1};
+    Constant zero{*this, "ZERO", Format::bit(), 0};
+    Input en{*this, "en", Format::bit()};
+    Input x{*this, "x", Format::u(8, 0)};
+    KeyBlock gate{*this, "GATE", Format::bit()};
+    Register rg{*this, "RG", Format::u(8, 0)};
+    explicit Top(Simulator& s) : Module(s, "top") {
+      gate.d(clk);
+      gate.open(en);
+      rg.clk(gate.y);
+      rg.d(x);
+      rg.en(one.y);
+      rg.clr(zero.y);
+    }
+  };
+  for (const Scheduling mode : {Scheduling::delta, Scheduling::levelised}) {
+    CAPTURE(static_cast<int>(mode));
+    Simulator sim(1000, mode);
+    Top t(sim);
+    sim.elaborate();
+    drive(sim, t.x, 7);
+    t.gen.step(); // gate closed: no edge reaches RG
+    CHECK(t.rg.q.read() == 0);
+    sim.run_until(t.gen.next_rise() - 1); // past the falling edge
+    drive(sim, t.en, 1);
+    t.gen.step();
+    CHECK(t.rg.q.read() == 7);
+    sim.run_until(t.gen.next_rise() - 1);
+    drive(sim, t.x, 9);
+    t.gen.step();
+    CHECK(t.rg.q.read() == 9);
+  }
 }
 
 // ---- elaboration errors -------------------------------------------------
@@ -582,8 +818,8 @@ TEST_CASE("a loop closed at run time throws after the delta limit and can be bro
 
 namespace {
 
-std::string traced_run(const std::filesystem::path& file) {
-  Simulator sim;
+std::string traced_run(const std::filesystem::path& file, Scheduling mode = Scheduling::levelised) {
+  Simulator sim(1000, mode);
   ChainBench t(sim);
   sim.elaborate();
   VcdWriter vcd(sim, file.string());
@@ -607,6 +843,8 @@ TEST_CASE("the same netlist run twice writes byte-identical VCD text") {
   CHECK(first.size() > 500);
   CHECK(first.find("#75000\n") != std::string::npos); // the eighth edge
   CHECK(first == second);
+  // The delta-cycle schedule settles to the same values at every step.
+  CHECK(traced_run(dir / "delta.vcd", Scheduling::delta) == first);
 #ifdef HWSIM_HAVE_VCD_READER
   CHECK_NOTHROW(testing::parse_vcd(first));
 #endif
