@@ -42,9 +42,16 @@ schematics::Values parse_inputs(const std::vector<std::string>& items) {
   return v;
 }
 
+Scheduling scheduling_of(const std::string& name) {
+  if (name == "levelised") return Scheduling::levelised;
+  if (name == "delta") return Scheduling::delta;
+  throw UsageError(fmt::format("--scheduling {}: expected levelised or delta", name));
+}
+
 schematics::Params make_params(const std::vector<std::string>& items, int frac_bits,
-                               const std::string& microcode_path) {
+                               const std::string& microcode_path, const std::string& scheduling) {
   schematics::Params p;
+  p.scheduling = scheduling_of(scheduling);
   for (const auto& item : items) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0) throw UsageError(fmt::format("--param '{}': expected NAME=VALUE", item));

@@ -19,7 +19,9 @@ public:
 schematics::Values parse_inputs(const std::vector<std::string>& items);
 /// Parses `NAME=VALUE` parameters; --frac-bits adds frac_bits.
 schematics::Params make_params(const std::vector<std::string>& items, int frac_bits,
-                               const std::string& microcode_path);
+                               const std::string& microcode_path, const std::string& scheduling = "levelised");
+/// --scheduling's value: "levelised" or "delta" (anything else: UsageError).
+Scheduling scheduling_of(const std::string& name);
 /// Builds the schematic, turning its construction errors into UsageErrors.
 schematics::Instance build(const std::string& id, const schematics::Params& p);
 /// Fills inputs the user left out with the schematic's documented example;

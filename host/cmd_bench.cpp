@@ -105,10 +105,16 @@ struct Traced {
   }
 };
 
-using Driver = Run (*)(std::uint64_t clocks, const std::string& vcd, StartLine* go);
+using Driver = Run (*)(std::uint64_t clocks, const std::string& vcd, StartLine* go, Scheduling scheduling);
 
-Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* go) {
-  auto inst = schematics::instantiate("fig3_2");
+schematics::Params with(Scheduling scheduling) {
+  schematics::Params p;
+  p.scheduling = scheduling;
+  return p;
+}
+
+Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
+  auto inst = schematics::instantiate("fig3_2", with(scheduling));
   auto& s = static_cast<schematics::Fig3_2&>(*inst.top);
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
@@ -155,8 +161,8 @@ Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
   return r;
 }
 
-Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* go) {
-  auto inst = schematics::instantiate("fig3_6");
+Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
+  auto inst = schematics::instantiate("fig3_6", with(scheduling));
   auto& s = static_cast<schematics::Fig3_6&>(*inst.top);
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
@@ -194,8 +200,8 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
 // The whole Fig. 4.10 subsystem (its default method and model), span after
 // span as the renderer drives it: one light, end normals up to 60° apart, H
 // anywhere, m = 2 … 256. No peer models the subsystem: its rows are hwsim's.
-Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* go) {
-  auto inst = schematics::instantiate("fig4_10");
+Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
+  auto inst = schematics::instantiate("fig4_10", with(scheduling));
   auto& s = static_cast<schematics::Fig4_10&>(*inst.top);
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
@@ -342,6 +348,7 @@ std::string first_line(const std::string& s) {
 /// One row of the table: an engine in one configuration, run `repeats` times.
 struct Row {
   std::string engine;
+  std::string scheduling; ///< hwsim's: levelised or delta; empty for the peers
   unsigned threads = 1;
   bool trace = false;
   std::uint64_t clocks = 0;
@@ -456,11 +463,12 @@ int cmd_bench(const BenchOptions& o) {
     const std::string vcd = (fs::path(trace_dir) / (id + ".vcd")).string();
 
     std::vector<Row> rows;
-    const auto hwsim_row = [&](unsigned t, bool trace, std::uint64_t clocks) {
-      Row r{"hwsim", t, trace, clocks, {}, {}, {}, {}};
+    const auto hwsim_row = [&](unsigned t, bool trace, std::uint64_t clocks,
+                               Scheduling sched = Scheduling::levelised) {
+      Row r{"hwsim", sched == Scheduling::delta ? "delta" : "levelised", t, trace, clocks, {}, {}, {}, {}};
       if (t == 1) {
-        r.run = [&c, clocks, trace, vcd] {
-          Run x = c.hwsim(clocks, trace ? vcd : "", nullptr);
+        r.run = [&c, clocks, trace, vcd, sched] {
+          Run x = c.hwsim(clocks, trace ? vcd : "", nullptr, sched);
           if (trace) fs::remove(vcd);
           return x;
         };
@@ -475,7 +483,7 @@ int cmd_bench(const BenchOptions& o) {
             pool.emplace_back([&, i] {
               StartLine line{go};
               try {
-                out[i] = c.hwsim(clocks, "", &line);
+                out[i] = c.hwsim(clocks, "", &line, Scheduling::levelised);
               } catch (const std::exception& e) {
                 errors[i] = e.what();
                 if (!line.passed) go.count_down(); // or the others wait for it forever
@@ -504,7 +512,7 @@ int cmd_bench(const BenchOptions& o) {
         missing.push_back(id + " " + engine + (trace ? " (traced)" : ""));
         return;
       }
-      Row r{engine, 1, trace, clocks, {}, {}, {}, {}};
+      Row r{engine, {}, 1, trace, clocks, {}, {}, {}, {}};
       if (engine == "icarus") {
         r.run = [p, clocks, dir, id] {
           const Spawned s = spawn({"/usr/bin/env", "vvp", "-n", p.string(), fmt::format("+clocks={}", clocks),
@@ -543,6 +551,7 @@ int cmd_bench(const BenchOptions& o) {
     };
     hwsim_row(1, false, n); // always: the reference
     if (threads > 1 && wanted("hwsim")) hwsim_row(threads, false, n);
+    if (wanted("hwsim")) hwsim_row(1, false, n, Scheduling::delta); // the reference schedule
     if (wanted("handwritten")) peer_row("handwritten", "peer_" + id + "_handwritten", false, n);
     if (wanted("verilator")) peer_row("verilator", "peer_" + id + "_verilator", false, n);
     if (wanted("systemc")) peer_row("systemc", "peer_" + id + "_systemc", false, n_systemc);
@@ -566,9 +575,10 @@ int cmd_bench(const BenchOptions& o) {
     // a row asked for. (A driver that runs whole spans may pass the count.)
     std::map<std::uint64_t, Run> reference;
     for (const Row& r : rows)
-      if (r.engine == "hwsim" && r.threads == 1 && !r.trace && !r.runs.empty()) reference[r.clocks] = r.runs[0];
+      if (r.engine == "hwsim" && r.scheduling == "levelised" && r.threads == 1 && !r.trace && !r.runs.empty())
+        reference[r.clocks] = r.runs[0];
     for (const Row& r : rows)
-      if (!reference.count(r.clocks)) reference[r.clocks] = c.hwsim(r.clocks, "", nullptr);
+      if (!reference.count(r.clocks)) reference[r.clocks] = c.hwsim(r.clocks, "", nullptr, Scheduling::levelised);
     for (Row& r : rows) {
       if (!r.error.empty() || r.runs.empty()) {
         r.identical = false;
@@ -584,7 +594,7 @@ int cmd_bench(const BenchOptions& o) {
     // hwsim's speed in each tracing mode, one thread: the ratios' numerator.
     std::map<bool, Summary> base;
     for (const Row& r : rows)
-      if (r.engine == "hwsim" && r.threads == 1) base[r.trace] = summarise(r);
+      if (r.engine == "hwsim" && r.scheduling == "levelised" && r.threads == 1) base[r.trace] = summarise(r);
 
     text += fmt::format("\n{} — {}\n", id, c.workload);
     text += fmt::format("{:<12} {:>7}  {:<5} {:>11} {:>9} {:>9} {:>11} {:>11} {:>9}  {}\n", "engine", "threads", "trace",
@@ -597,10 +607,12 @@ int cmd_bench(const BenchOptions& o) {
                        {"pixels_per_s", s.pixels_per_s}, {"bit_identical", r.identical.value_or(false)},
                        {"repeats", r.runs.size()}};
       if (!r.runs.empty()) j["hash"] = fmt::format("{:016x}", r.runs.front().hash);
+      if (!r.scheduling.empty()) j["scheduling"] = r.scheduling;
+      const bool delta = r.scheduling == "delta";
       std::string ratio = "-";
       if (!r.error.empty()) {
         j["error"] = r.error;
-      } else if (r.engine == "hwsim") {
+      } else if (r.engine == "hwsim" && !delta) {
         if (r.threads > 1 && base[false].clocks_per_s > 0) {
           const double scale = s.clocks_per_s / base[false].clocks_per_s;
           ratio = fmt::format("{:.2f}×", scale);
@@ -614,7 +626,8 @@ int cmd_bench(const BenchOptions& o) {
       if (r.trace) j["vcd_bytes"] = s.vcd_bytes;
       jrows.push_back(j);
       const std::string ident = !r.error.empty() ? "FAILED: " + r.error : r.identical.value_or(false) ? "yes" : "NO";
-      text += fmt::format("{:<12} {:>7}  {:<5} {:>11} {:>9.3f} {:>9.3f} {:>11.3e} {:>11.3e} {:>9}  {}\n", r.engine,
+      text += fmt::format("{:<12} {:>7}  {:<5} {:>11} {:>9.3f} {:>9.3f} {:>11.3e} {:>11.3e} {:>9}  {}\n",
+                          delta ? "hwsim/delta" : r.engine,
                           r.threads, r.trace ? "all" : "off", r.clocks, s.wall_s, s.cpu_s, s.clocks_per_s,
                           s.pixels_per_s, ratio, ident);
     }
@@ -622,7 +635,8 @@ int cmd_bench(const BenchOptions& o) {
 
   text += "\nclocks/s: per CPU second of the simulating thread for one thread, per wall-clock second (all threads\n"
           "together) for several. ratio: hwsim's clocks/s (one thread, the same tracing) ÷ the engine's — above 1\n"
-          "hwsim is faster; for hwsim on several threads, its scaling over one. trace all: every signal into a VCD.\n";
+          "hwsim is faster; for hwsim on several threads, its scaling over one. trace all: every signal into a VCD.\n"
+          "hwsim: the levelised schedule; hwsim/delta: the same netlist with every process in delta cycles.\n";
   if (!missing.empty()) {
     text += "not built (install verilator, iverilog, libsystemc-dev and build the target `peers`):";
     for (const auto& m : missing) text += " " + m + ";";

@@ -173,6 +173,11 @@ int cmd_describe(const std::string& id, bool dot, const std::vector<std::string>
   }
   const auto clocks = clocks_per_result(s);
   out += fmt::format("\nCost\n  {}\n  clocks per result: {}\n", cost_line(cost), clocks);
+  const ScheduleStats& st = inst.sim->schedule_stats();
+  out += fmt::format("\nSchedule (levelised)\n  {} combinational processes in a static order of {} levels, each run at most "
+                     "once a pass;\n  {} in delta cycles (clocked, timed{})\n",
+                     st.static_processes, st.levels, st.delta_processes, st.in_loops.empty() ? "" : ", in loops");
+  for (const auto& p : st.in_loops) out += fmt::format("  in a loop: {}\n", p);
   std::cout << out;
   return 0;
 }

@@ -244,6 +244,7 @@ int cmd_render(const RenderCmdOptions& o) {
   hw.method = o.method;
   hw.brdf = o.brdf;
   hw.params = o.params;
+  hw.scheduling = scheduling_of(o.scheduling);
   hw.point_light_centre = o.point_light == "centre";
   if (hardware) {
     try {

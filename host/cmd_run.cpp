@@ -17,7 +17,7 @@ nlohmann::json number_or_array(const std::vector<double>& v) {
 } // namespace
 
 int cmd_run(const RunOptions& o) {
-  auto inst = build(o.id, make_params(o.params, o.frac_bits, o.microcode));
+  auto inst = build(o.id, make_params(o.params, o.frac_bits, o.microcode, o.scheduling));
   auto& s = *inst.top;
   schematics::Values in = parse_inputs(o.inputs);
   default_inputs(s, in);

@@ -189,7 +189,7 @@ private:
 } // namespace
 
 int cmd_step(const RunOptions& o, std::istream& in, std::ostream& out) {
-  auto inst = build(o.id, make_params(o.params, o.frac_bits, o.microcode));
+  auto inst = build(o.id, make_params(o.params, o.frac_bits, o.microcode, o.scheduling));
   auto& s = *inst.top;
   schematics::Values vals = parse_inputs(o.inputs);
   default_inputs(s, vals);

@@ -86,7 +86,7 @@ SweepPlan plan_sweep(const RunOptions& run) {
 
   // Variants: the schematic's comparison parameter, unless the user fixed it.
   {
-    auto probe = build(run.id, make_params(params, run.frac_bits, run.microcode));
+    auto probe = build(run.id, make_params(params, run.frac_bits, run.microcode, run.scheduling));
     auto [pname, values] = probe.top->sweep_variants();
     bool fixed = pname.empty();
     for (auto& p : params) fixed |= p.rfind(pname + "=", 0) == 0;
@@ -109,7 +109,7 @@ SweepPlan plan_sweep(const RunOptions& run) {
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
                             std::size_t samples, std::uint64_t seed,
                             const std::map<std::string, schematics::Range>& ranges, std::string* csv) {
-    auto inst = build(run.id, make_params(params, run.frac_bits, run.microcode));
+    auto inst = build(run.id, make_params(params, run.frac_bits, run.microcode, run.scheduling));
     auto& s = *inst.top;
     VariantResult r;
     r.variant = name;
@@ -186,7 +186,7 @@ int cmd_sweep(const SweepOptions& o) {
 
   std::vector<schematics::Table> analyses;
   {
-    auto inst = build(o.run.id, make_params(params, o.run.frac_bits, o.run.microcode));
+    auto inst = build(o.run.id, make_params(params, o.run.frac_bits, o.run.microcode, o.run.scheduling));
     analyses = inst.top->sweep_analysis(o.samples);
   }
 

@@ -17,6 +17,7 @@ struct RunOptions {
   std::string microcode;
   VcdRequest vcd;
   bool json = false;
+  std::string scheduling = "levelised"; ///< levelised | delta
 };
 
 struct SweepOptions {
@@ -55,6 +56,7 @@ struct RenderCmdOptions {
   std::string adaptive_rule = "corrected";
   std::string point_light;          ///< "centre": the angular method holds a point light's L, H per span
   int diff_levels = 8;              ///< the heat map's full scale, 8-bit levels
+  std::string scheduling = "levelised"; ///< the simulator's: levelised | delta
   bool json = false;
 };
 int cmd_render(const RenderCmdOptions& o);

@@ -44,6 +44,7 @@ schematics::Params fig4_10_params(const HardwareOptions& o) {
   }
   p.values["method"] = o.method;
   p.values["brdf"] = o.brdf;
+  p.scheduling = o.scheduling;
   return p;
 }
 

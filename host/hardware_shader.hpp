@@ -22,6 +22,7 @@ struct HardwareOptions {
   /// The angular method with a point light: hold L and H constant over each
   /// span at its centre (otherwise such a scene is refused).
   bool point_light_centre = false;
+  Scheduling scheduling = Scheduling::levelised; ///< the simulator's
 };
 
 /// What the hardware did over a frame, summed over every shader (thread).

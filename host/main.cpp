@@ -18,6 +18,10 @@ void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd) {
   c->add_option("--frac-bits", o.frac_bits, "fraction bits of the datapath words")->check(CLI::Range(4, 30));
   c->add_option("--microcode", o.microcode, "run this microprogram file instead of the built-in one")
       ->check(CLI::ExistingFile);
+  c->add_option("--scheduling", o.scheduling,
+                "levelised (default: combinational logic once per step in a static order) or delta (every "
+                "process in delta cycles, the reference); the results are the same")
+      ->check(CLI::IsMember({"levelised", "delta"}));
   if (with_vcd) {
     c->add_option("--vcd", o.vcd.path, "write a value change dump here (and a GTKWave .gtkw beside it)");
     c->add_option("--vcd-signals", o.vcd.globs, "dump only signals matching these globs, e.g. 'fig3_3.PSm.*'")
@@ -156,6 +160,8 @@ int main(int argc, char** argv) {
   render->add_option("--vcd-window", render_o.vcd_window, "X0,Y0,X1,Y1: the pixels to trace (default: at the brightest highlight)");
   render->add_option("--vcd-signals", render_o.vcd_signals, "dump only signals matching these globs")->delimiter(',');
   render->add_flag("--vcd-real", render_o.vcd_reals, "also dump fixed-point words as reals");
+  render->add_option("--scheduling", render_o.scheduling, "the simulator's: levelised (default) or delta")
+      ->check(CLI::IsMember({"levelised", "delta"}));
   render->add_option("--threads", render_o.threads, "hardware instances (bands of scanlines); 0: every core");
   render->add_option("--param", render_o.params, "fig4_10 parameter NAME=VALUE: suspend=off, margin=0.05, bvnt.d=0.005, …");
   render->add_option("--ref-interp", render_o.ref_interp, "the reference's normals: linear (classic Phong) or slerp");

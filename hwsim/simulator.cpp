@@ -363,6 +363,7 @@ void Simulator::levelise() {
   }
   pending_.assign((static_order_.size() + 63) / 64, 0);
   stats_.static_processes = static_order_.size();
+  stats_.delta_processes = n - static_order_.size();
   stats_.levels = order.empty() ? 0 : level[comp[order.back()]] + 1;
 }
 

@@ -58,6 +58,7 @@ enum class Scheduling : std::uint8_t {
 struct ScheduleStats {
   std::size_t static_processes = 0; ///< combinational processes in the static order
   std::size_t levels = 0;           ///< longest chain of them, drivers before readers
+  std::size_t delta_processes = 0;  ///< the rest: clocked, timed, and those in loops
   std::vector<std::string> in_loops; ///< combinational processes left to delta cycles
 };
 

@@ -102,10 +102,21 @@ TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bi
   const Result r = hwsim_cli("json", "bench --json --clocks 3000 --repeats 2 --engines hwsim --threads 2");
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
-  REQUIRE(j.at("rows").size() == 9); // fig3_2, fig3_6, fig4_10: 1 thread, 2 threads, traced
+  // fig3_2, fig3_6, fig4_10: 1 thread, 2 threads, the delta schedule, traced.
+  REQUIRE(j.at("rows").size() == 12);
+  int delta_rows = 0;
   for (const auto& row : j.at("rows")) {
     INFO(row.dump());
     CHECK(row.at("engine") == "hwsim");
+    if (row.at("scheduling") == "delta") {
+      // The same bits under either schedule; its ratio is the levelised one's speed over it.
+      ++delta_rows;
+      CHECK(row.at("threads") == 1);
+      CHECK(row.at("trace") == "off");
+      CHECK(row.at("hwsim_ratio").get<double>() > 0);
+    } else {
+      CHECK(row.at("scheduling") == "levelised");
+    }
     CHECK(row.at("bit_identical") == true);
     CHECK(row.at("repeats") == 2);
     CHECK(row.at("clocks_per_s").get<double>() > 0);
@@ -118,6 +129,7 @@ TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bi
     }
     if (row.at("threads") == 2) CHECK(row.contains("scaling"));
   }
+  CHECK(delta_rows == 3);
 }
 
 TEST_CASE("hwsim bench rejects an unknown schematic and a missing trace or peers directory with one line, status 2") {

@@ -263,6 +263,12 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
     CHECK(contains(r.err, "5"));
     CHECK(contains(r.err, "s2.16")); // the format of x
   }
+  SUBCASE("a --scheduling hwsim does not have") {
+    const Result r = hwsim(dir, "run fig3_3 --scheduling fast" + with_vcd);
+    check_usage_error(r);
+    CHECK(contains(r.err, "--scheduling"));
+    CHECK(contains(r.err, "fast"));
+  }
   SUBCASE("a missing --microcode file") {
     const Result r = hwsim(dir, "run fig3_3 --microcode " + quoted((dir / "no_such.uc").string()) + with_vcd);
     check_usage_error(r);
@@ -378,4 +384,23 @@ TEST_CASE("every subcommand's --help shows an example") {
     const auto l = lines_of(r.out);
     CHECK(std::any_of(l.begin(), l.end(), [](const std::string& s) { return s.rfind("Example", 0) == 0; }));
   }
+}
+
+TEST_CASE("hwsim run --scheduling delta prints the same result and writes the same VCD as the default") {
+  const fs::path dir = out_dir("scheduling");
+  const fs::path a = dir / "levelised.vcd", b = dir / "delta.vcd";
+  const Result lev = hwsim(dir, "run fig3_2 --vcd " + quoted(a.string()));
+  const Result del = hwsim(dir, "run fig3_2 --scheduling delta --vcd " + quoted(b.string()));
+  CAPTURE(lev.err);
+  CAPTURE(del.err);
+  REQUIRE(lev.status == 0);
+  REQUIRE(del.status == 0);
+  // The result lines are the same but for the VCD's name.
+  const auto l = lines_of(lev.out), d = lines_of(del.out);
+  REQUIRE(l.size() == d.size());
+  REQUIRE(l.size() > 3);
+  for (std::size_t i = 0; i + 1 < l.size(); ++i) CHECK(l[i] == d[i]);
+  const std::string va = slurp(a);
+  CHECK(va.size() > 1000);
+  CHECK(va == slurp(b));
 }

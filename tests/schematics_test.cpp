@@ -15,6 +15,8 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <random>
@@ -548,4 +550,51 @@ TEST_CASE("a VCD of a Fig. 3.3 run has the SPEC sequence per clock, and GTKWave 
   CHECK(decimal(at4.at(row_of["fig3_3.PSm.q"])) == std::ldexp(static_cast<double>(C + r2 + r3), -16));
   CHECK(decimal(at4.at(row_of["fig3_3.RG.q"])) == std::ldexp(static_cast<double>(r1), -16));
   CHECK(at4.at(row_of["fig3_3.CT2.q"]) == "0");
+}
+
+// ---- the two schedules ------------------------------------------------------
+
+TEST_CASE("every schematic settles to the same words and writes the same VCD under delta and levelised scheduling") {
+  // The levelised schedule runs each combinational process once a pass in a
+  // static order; the delta schedule is the reference. For an acyclic netlist
+  // of pure processes both reach the same fixed point at every time step, so
+  // the outputs and every sampled value — the VCD text — must be identical.
+  const fs::path dir = out_dir("schedules");
+  for (const auto& e : schematics::catalogue()) {
+    const std::string id = e.info.id;
+    CAPTURE(id);
+    std::string vcd[2];
+    schematics::Values out[2];
+    std::uint64_t clocks[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      schematics::Params p;
+      p.scheduling = k == 0 ? Scheduling::delta : Scheduling::levelised;
+      auto inst = schematics::instantiate(id, p);
+      REQUIRE(inst.sim->scheduling() == p.scheduling);
+      auto& s = *inst.top;
+      schematics::Values in;
+      host::default_inputs(s, in);
+      s.load(in);
+      s.sim().settle();
+      const auto path = dir / (id + (k == 0 ? ".delta.vcd" : ".levelised.vcd"));
+      {
+        host::Trace trace(s, host::VcdRequest{path.string(), {}, {}, false});
+        clocks[k] = s.run(in);
+        s.clock.step();
+        trace.close();
+      }
+      out[k] = s.outputs();
+      std::ifstream f(path, std::ios::binary);
+      vcd[k].assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+      if (k == 1) {
+        // Every combinational process of these netlists is outside loops.
+        CHECK(inst.sim->schedule_stats().in_loops.empty());
+        CHECK(inst.sim->schedule_stats().static_processes > 0);
+      }
+    }
+    CHECK(clocks[0] == clocks[1]);
+    CHECK(out[0] == out[1]);
+    CHECK(vcd[0].size() > 200);
+    CHECK(vcd[0] == vcd[1]);
+  }
 }

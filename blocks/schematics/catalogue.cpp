@@ -83,7 +83,7 @@ Instance instantiate(const std::string& id, const Params& params) {
     throw std::invalid_argument("unknown schematic '" + id + "' (schematics: " + ids + ")");
   }
   Instance inst;
-  inst.sim = std::make_unique<Simulator>();
+  inst.sim = std::make_unique<Simulator>(1000, params.scheduling);
   inst.top = e->make(*inst.sim, params);
   inst.sim->elaborate();
   return inst;

@@ -5,6 +5,7 @@
 
 #include "hwsim/clock.hpp"
 #include "hwsim/module.hpp"
+#include "hwsim/simulator.hpp"
 #include "microcode/sequencer.hpp"
 
 #include <map>
@@ -77,6 +78,7 @@ struct Params {
   std::map<std::string, std::string> values; ///< --param NAME=VALUE
   std::string microcode_text;                ///< empty: the built-in program
   std::string microcode_file;                ///< its name in error messages
+  Scheduling scheduling = Scheduling::levelised; ///< how the simulator schedules it
 };
 
 struct Info {
