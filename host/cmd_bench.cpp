@@ -546,12 +546,12 @@ int cmd_bench(const BenchOptions& o) {
     };
 
     const auto wanted = [&](const char* e) {
-      if (!c.peers && std::string(e) != "hwsim") return false;
+      if (!c.peers && std::string(e) != "hwsim" && std::string(e) != "hwsim-delta") return false;
       return o.engines.empty() || std::find(o.engines.begin(), o.engines.end(), e) != o.engines.end();
     };
     hwsim_row(1, false, n); // always: the reference
     if (threads > 1 && wanted("hwsim")) hwsim_row(threads, false, n);
-    if (wanted("hwsim")) hwsim_row(1, false, n, Scheduling::delta); // the reference schedule
+    if (wanted("hwsim-delta")) hwsim_row(1, false, n, Scheduling::delta); // the reference schedule
     if (wanted("handwritten")) peer_row("handwritten", "peer_" + id + "_handwritten", false, n);
     if (wanted("verilator")) peer_row("verilator", "peer_" + id + "_verilator", false, n);
     if (wanted("systemc")) peer_row("systemc", "peer_" + id + "_systemc", false, n_systemc);

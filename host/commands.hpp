@@ -88,7 +88,7 @@ struct BenchOptions {
   std::string only;              ///< one schematic id; empty: all
   std::string peers;             ///< the peers' build directory; empty: the one built with hwsim
   std::string trace_dir;         ///< where traced runs write their VCDs; empty: a temporary directory
-  std::vector<std::string> engines; ///< hwsim, handwritten, verilator, systemc, icarus; empty: all
+  std::vector<std::string> engines; ///< hwsim, hwsim-delta, handwritten, verilator, systemc, icarus; empty: all
   bool untraced = false;         ///< skip the traced rows
 };
 int cmd_bench(const BenchOptions& o);

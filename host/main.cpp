@@ -133,9 +133,11 @@ int main(int argc, char** argv) {
   bench->add_option("--schematic", bench_o.only, "bench only this schematic (fig3_2, fig3_6, fig4_10)");
   bench->add_option("--peers", bench_o.peers, "directory of the built peers (default: the build's tests/peers)");
   bench->add_option("--trace-dir", bench_o.trace_dir, "where traced runs write their VCDs (default: a temporary directory)");
-  bench->add_option("--engines", bench_o.engines, "only these engines: hwsim, handwritten, verilator, systemc, icarus")
+  bench->add_option("--engines", bench_o.engines,
+                    "only these engines: hwsim, hwsim-delta (hwsim with --scheduling delta), handwritten, verilator, "
+                    "systemc, icarus")
       ->delimiter(',')
-      ->check(CLI::IsMember({"hwsim", "handwritten", "verilator", "systemc", "icarus"}));
+      ->check(CLI::IsMember({"hwsim", "hwsim-delta", "handwritten", "verilator", "systemc", "icarus"}));
   bench->add_flag("--untraced", bench_o.untraced, "skip the rows with every signal traced");
   bench->footer("The peers are built by the target `peers`, each when its Debian package is installed: verilator,\n"
                 "iverilog, libsystemc-dev (scripts/setup.sh bench does both). A peer's speed counts only when its\n"

@@ -16,6 +16,7 @@ class Module;
 class Simulator;
 struct Process;
 class Signal;
+class In;
 
 namespace detail {
 /// The signals written this delta; sized at registration to hold every
@@ -26,10 +27,12 @@ struct UpdateList {
   void push(Signal* s) { items[n++] = s; }
 };
 
-/// A statically scheduled reader's pending bit: which word, which bit.
+/// A statically scheduled reader's pending flags: its own, and its group's
+/// (eight consecutive processes of the static order). Plain byte stores: no
+/// read-modify-write for the next mark or the pass to wait on.
 struct Wake {
-  std::uint64_t* word;
-  std::uint64_t bit;
+  std::uint8_t* mark;
+  std::uint8_t* group;
 };
 } // namespace detail
 
@@ -42,31 +45,31 @@ public:
   Signal& operator=(const Signal&) = delete;
 
   /// Current (committed) bits.
-  std::uint64_t read() const { return cur_; }
+  std::uint64_t read() const { return *cur_; }
   /// Current value as a sign-extended raw integer (value = raw · 2^−frac).
   i128 raw() const {
-    // Every block reads its operands through this. cur_ is masked, so an
-    // unsigned word needs nothing and a signed one a shift pair.
-    return signed_ ? (i128)((std::int64_t)(cur_ << sext_) >> sext_) : (i128)cur_;
+    // The word is masked, so an unsigned word needs nothing and a signed one
+    // a shift pair.
+    return signed_ ? (i128)((std::int64_t)(*cur_ << sext_) >> sext_) : (i128)*cur_;
   }
   /// The same in 64 bits, for a word narrower than 64 bits or signed.
   std::int64_t raw64() const {
-    return signed_ ? (std::int64_t)(cur_ << sext_) >> sext_ : (std::int64_t)cur_;
+    return signed_ ? (std::int64_t)(*cur_ << sext_) >> sext_ : (std::int64_t)*cur_;
   }
-  bool bit() const { return cur_ & 1; }
+  bool bit() const { return *cur_ & 1; }
   /// Schedules `bits` as the next value; committed in the update phase. (A
   /// signal whose driver is scheduled statically commits at once: its
   /// readers all run after its driver.)
   void write(std::uint64_t bits) {
     bits &= mask_;
     if (direct_) {
-      if (bits != cur_) commit_now(bits);
+      if (bits != *cur_) commit_now(bits);
       return;
     }
     // Two-phase write: queue the signal once per delta, only if it would
     // change (or was already queued with another value this delta).
     next_ = bits;
-    if (!queued_ && bits != cur_) {
+    if (!queued_ && bits != *cur_) {
       queued_ = true;
       updates_->push(this);
     }
@@ -79,7 +82,7 @@ public:
   const std::string& name() const { return name_; }
   Module& owner() const { return *owner_; }
   std::string path() const;
-  double to_double() const { return format_.to_double(cur_); }
+  double to_double() const { return format_.to_double(*cur_); }
 
   /// Marks the signal as driven from outside the netlist (a testbench or
   /// host input), which counts as its one driver.
@@ -90,21 +93,25 @@ public:
 
 private:
   friend class Simulator;
+  friend class In;
   friend struct Process;
   static constexpr std::uint8_t kTraced = 1, kDirty = 2;
 
   // A direct write that changed the word: its statically scheduled readers
   // become pending; tracing and the other readers go out of line.
   void commit_now(std::uint64_t bits) {
-    const std::uint64_t old = cur_;
-    cur_ = bits; // (next_ is only read for a queued signal, which this never is)
-    for (const detail::Wake* w = wake_, *end = wake_ + n_wake_; w != end; ++w) *w->word |= w->bit;
+    const std::uint64_t old = *cur_;
+    *cur_ = bits; // (next_ is only read for a queued signal, which this never is)
+    for (const detail::Wake* w = wake_, *end = wake_ + n_wake_; w != end; ++w) *w->mark = *w->group = 1;
     if (slow_) committed_slow(old);
   }
   void committed_slow(std::uint64_t old);
 
-  // What reads, writes and the update phase touch comes first.
-  std::uint64_t cur_;
+  // What reads, writes and the update phase touch comes first. The current
+  // word lives in the simulator's contiguous array of every signal's word
+  // once elaborated (before, in own_), so the readers' inputs point there
+  // and reading touches neither this object nor its module.
+  std::uint64_t* cur_;
   std::uint64_t next_;
   std::uint64_t mask_;
   detail::UpdateList* updates_;
@@ -125,6 +132,7 @@ private:
   const detail::Wake* wake_ = nullptr;
   std::uint32_t n_wake_ = 0;
   std::uint32_t index_ = 0;
+  std::uint64_t own_; // the word before elaboration
   Module* owner_;
   std::string name_;
 };
@@ -142,13 +150,19 @@ public:
   In(const In&) = delete;
   In& operator=(const In&) = delete;
 
-  void bind(const Signal& s) { sig_ = &s; }
+  void bind(const Signal& s) {
+    sig_ = &s;
+    word_ = s.cur_;
+    signed_ = s.signed_;
+    sext_ = s.sext_;
+  }
   In& operator()(const Signal& s) { bind(s); return *this; }
 
-  std::uint64_t read() const { return sig_->read(); }
-  i128 raw() const { return sig_->raw(); }
-  std::int64_t raw64() const { return sig_->raw64(); }
-  bool bit() const { return sig_->bit(); }
+  // Straight from the word, as the bound signal would read it.
+  std::uint64_t read() const { return *word_; }
+  i128 raw() const { return signed_ ? (i128)((std::int64_t)(*word_ << sext_) >> sext_) : (i128)*word_; }
+  std::int64_t raw64() const { return signed_ ? (std::int64_t)(*word_ << sext_) >> sext_ : (std::int64_t)*word_; }
+  bool bit() const { return *word_ & 1; }
   bool bound() const { return sig_ != nullptr; }
   const Signal& signal() const { return *sig_; }
   /// Format of the bound signal (the expected one before binding).
@@ -160,6 +174,10 @@ public:
   Format expected() const { return expect_; }
 
 private:
+  friend class Simulator;
+  const std::uint64_t* word_ = nullptr; // the bound signal's word
+  bool signed_ = false;
+  std::uint8_t sext_ = 0;
   const Signal* sig_ = nullptr;
   Module* owner_;
   std::string name_;

@@ -63,10 +63,10 @@ Process& Module::add_process(void (*fn)(void*), void* obj, std::string name, Pro
 }
 
 Signal::Signal(Module& owner, std::string name, Format format, std::uint64_t init)
-    : cur_(init & format.mask()), next_(init & format.mask()), mask_(format.mask()),
+    : cur_(&own_), next_(init & format.mask()), mask_(format.mask()),
       updates_(&owner.sim().updates_), signed_(format.is_signed),
       sext_(static_cast<std::uint8_t>(format.is_signed && format.width < 64 ? 64 - format.width : 0)),
-      format_(format), owner_(&owner), name_(std::move(name)) {
+      format_(format), own_(init & format.mask()), owner_(&owner), name_(std::move(name)) {
   format.validate();
   owner.signals_.push_back(this);
   owner.sim().register_signal(*this);
@@ -195,6 +195,16 @@ void Simulator::elaborate() {
     throw ElaborationError(msg);
   }
 
+  // Every signal's word into one contiguous array, and every input pointed
+  // at its signal's word there: the words a clock reads share a few lines.
+  words_.assign(signals_.size(), 0);
+  for (std::size_t i = 0; i < signals_.size(); ++i) {
+    words_[i] = *signals_[i]->cur_;
+    signals_[i]->cur_ = &words_[i];
+  }
+  for (Module* m : modules)
+    for (In* in : m->inputs()) in->word_ = in->sig_->cur_;
+
   if (scheduling_ == Scheduling::levelised) levelise();
 
   // Flatten sensitivity into contiguous arrays: per signal, its
@@ -204,7 +214,7 @@ void Simulator::elaborate() {
   std::vector<std::vector<detail::Wake>> wake(signals_.size());
   const auto reads = [&](std::uint32_t sig, Process& p) {
     if (p.static_pos != Process::kNotStatic)
-      wake[sig].push_back({&pending_[p.static_pos >> 6], std::uint64_t{1} << (p.static_pos & 63)});
+      wake[sig].push_back({&pending_[p.static_pos], &pending_group_[p.static_pos >> 3]});
     else change[sig].push_back(&p);
   };
   for (Process& p : processes_) {
@@ -251,7 +261,7 @@ void Simulator::elaborate() {
   // declaration order (deterministic; the static ones in their order), then
   // the netlist settles.
   for (Process& p : processes_) {
-    if (p.static_pos != Process::kNotStatic) pending_[p.static_pos >> 6] |= std::uint64_t{1} << (p.static_pos & 63);
+    if (p.static_pos != Process::kNotStatic) pending_[p.static_pos] = pending_group_[p.static_pos >> 3] = 1;
     else if (p.kind != ProcessKind::clocked) make_runnable(&p);
   }
   settle();
@@ -361,7 +371,8 @@ void Simulator::levelise() {
     procs[v]->static_pos = static_cast<std::uint32_t>(static_order_.size());
     static_order_.push_back(procs[v]);
   }
-  pending_.assign((static_order_.size() + 63) / 64, 0);
+  pending_.assign(static_order_.size(), 0);
+  pending_group_.assign((static_order_.size() + 7) / 8, 0);
   stats_.static_processes = static_order_.size();
   stats_.delta_processes = n - static_order_.size();
   stats_.levels = order.empty() ? 0 : level[comp[order.back()]] + 1;
@@ -438,9 +449,9 @@ template <bool Tracing> std::size_t Simulator::delta_step() {
   for (std::size_t i = 0; i < n_upd; ++i) {
     Signal* s = items[i];
     s->queued_ = false;
-    const std::uint64_t next = s->next_, cur = s->cur_;
+    const std::uint64_t next = s->next_, cur = *s->cur_;
     if (next == cur) continue;
-    s->cur_ = next;
+    *s->cur_ = next;
     if constexpr (Tracing) {
       if (s->trace_ == Signal::kTraced) {
         s->trace_ = Signal::kTraced | Signal::kDirty;
@@ -450,7 +461,7 @@ template <bool Tracing> std::size_t Simulator::delta_step() {
     // Notify: statically scheduled readers become pending for the next
     // static pass; delta-scheduled ones runnable in the next delta;
     // rising-edge processes only on a 0→1 change.
-    for (const detail::Wake *w = s->wake_, *end = w + s->n_wake_; w != end; ++w) *w->word |= w->bit;
+    for (const detail::Wake *w = s->wake_, *end = w + s->n_wake_; w != end; ++w) *w->mark = *w->group = 1;
     Process* const* on = s->on_change_;
     for (std::uint32_t k = 0, n = s->n_on_change_; k < n; ++k) {
       Process* p = on[k];
@@ -479,21 +490,25 @@ template <bool Tracing> std::size_t Simulator::delta_step() {
 }
 
 bool Simulator::static_pass() {
-  // Every pending process once, in the static order. A process only marks
-  // processes after it, so the word under the cursor is re-read after each
-  // run and the scan never goes back.
-  std::uint64_t* const bits = pending_.data();
+  // Every pending process once, in the static order, group by group. A
+  // process only marks processes after it, so a group's flags are read
+  // afresh as the scan reaches them, and a group is done when the scan
+  // leaves it.
+  std::uint8_t* const mark = pending_.data();
+  std::uint8_t* const group = pending_group_.data();
   Process* const* const order = static_order_.data();
-  const std::size_t nw = pending_.size();
+  const std::size_t n = static_order_.size(), ng = pending_group_.size();
   bool ran = false;
-  for (std::size_t w = 0; w < nw; ++w) {
-    std::uint64_t word;
-    while ((word = bits[w]) != 0) {
-      bits[w] = word & (word - 1);
-      Process* p = order[(w << 6) | static_cast<std::size_t>(std::countr_zero(word))];
+  for (std::size_t g = 0; g < ng; ++g) {
+    if (!group[g]) continue;
+    for (std::size_t i = g << 3, end = std::min(i + 8, n); i < end; ++i) {
+      if (!mark[i]) continue;
+      mark[i] = 0;
+      Process* p = order[i];
       p->fn(p->obj);
       ran = true;
     }
+    group[g] = 0;
   }
   return ran;
 }
@@ -528,7 +543,7 @@ void Simulator::committed_slow(Signal& s, std::uint64_t old) {
     trace_dirty_[n_dirty_++] = &s;
   }
   for (std::uint32_t k = 0; k < s.n_on_change_; ++k) make_runnable(s.on_change_[k]);
-  if (s.n_on_rise_ != 0 && !(old & 1) && (s.cur_ & 1))
+  if (s.n_on_rise_ != 0 && !(old & 1) && (*s.cur_ & 1))
     for (std::uint32_t k = 0; k < s.n_on_rise_; ++k) make_runnable(s.on_rise_[k]);
 }
 

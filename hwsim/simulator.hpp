@@ -154,6 +154,7 @@ private:
 
   std::vector<Module*> tops_;
   std::vector<Signal*> signals_;
+  std::vector<std::uint64_t> words_; // every signal's current word, by index (from elaboration)
   std::deque<Process> processes_; // stable addresses
 
   // Hot-path arrays, sized at elaboration; never grown in the cycle loop.
@@ -167,7 +168,8 @@ private:
   // The static schedule (levelised): processes in order, one pending bit
   // each, and per signal the positions of its static readers.
   std::vector<Process*> static_order_;
-  std::vector<std::uint64_t> pending_;
+  std::vector<std::uint8_t> pending_;       // per process of the static order
+  std::vector<std::uint8_t> pending_group_; // per 8 of them: any pending
   std::vector<detail::Wake> wake_storage_;
   ScheduleStats stats_;
   // Marked signals changed since the last sample (room for every signal once).

@@ -99,7 +99,7 @@ TEST_CASE("hwsim computes fig3_6's W and R, G, B as the hand-written loop does, 
 }
 
 TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bits as on one") {
-  const Result r = hwsim_cli("json", "bench --json --clocks 3000 --repeats 2 --engines hwsim --threads 2");
+  const Result r = hwsim_cli("json", "bench --json --clocks 3000 --repeats 2 --engines hwsim,hwsim-delta --threads 2");
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   // fig3_2, fig3_6, fig4_10: 1 thread, 2 threads, the delta schedule, traced.
