@@ -535,16 +535,17 @@ void Simulator::check_delta_limit(std::size_t n_changed) {
       std::move(nets));
 }
 
-void Signal::committed_slow(std::uint64_t old) { owner_->sim().committed_slow(*this, old); }
-
-void Simulator::committed_slow(Signal& s, std::uint64_t old) {
-  if (s.trace_ == Signal::kTraced && !tracers_.empty()) {
-    s.trace_ = Signal::kTraced | Signal::kDirty;
-    trace_dirty_[n_dirty_++] = &s;
+void Signal::committed_slow(std::uint64_t old) {
+  // One call, not two: this is every traced change of a statically driven
+  // signal.
+  Simulator& sim = owner_->sim();
+  if (trace_ == kTraced && !sim.tracers_.empty()) {
+    trace_ = kTraced | kDirty;
+    sim.trace_dirty_[sim.n_dirty_++] = this;
   }
-  for (std::uint32_t k = 0; k < s.n_on_change_; ++k) make_runnable(s.on_change_[k]);
-  if (s.n_on_rise_ != 0 && !(old & 1) && (*s.cur_ & 1))
-    for (std::uint32_t k = 0; k < s.n_on_rise_; ++k) make_runnable(s.on_rise_[k]);
+  for (std::uint32_t k = 0; k < n_on_change_; ++k) sim.make_runnable(on_change_[k]);
+  if (n_on_rise_ != 0 && !(old & 1) && (*cur_ & 1))
+    for (std::uint32_t k = 0; k < n_on_rise_; ++k) sim.make_runnable(on_rise_[k]);
 }
 
 void Simulator::sample_tracers() {

@@ -130,7 +130,6 @@ private:
   bool static_pass();
   void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
   void levelise();
-  void committed_slow(Signal& s, std::uint64_t old);
 
   void make_runnable(Process* p) {
     if (!p->queued) {
