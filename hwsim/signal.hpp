@@ -128,7 +128,7 @@ private:
   std::uint32_t n_on_change_ = 0;
   Process** on_rise_ = nullptr;
   std::uint32_t n_on_rise_ = 0;
-  // Statically scheduled readers: their pending bits in the simulator's set.
+  // Statically scheduled readers: their pending flags in the simulator.
   const detail::Wake* wake_ = nullptr;
   std::uint32_t n_wake_ = 0;
   std::uint32_t index_ = 0;

@@ -390,27 +390,16 @@ void Simulator::schedule(Process& p, std::uint64_t at_ps) {
 
 void Simulator::settle() {
   // With no tracer attached the update phase lists nothing: its own copy.
-  if (!static_order_.empty()) {
-    if (tracers_.empty()) settle_levelised<false>();
-    else settle_levelised<true>();
-  } else {
-    if (tracers_.empty()) settle_deltas<false>();
-    else settle_deltas<true>();
-  }
+  if (tracers_.empty()) settle_deltas<false>();
+  else settle_deltas<true>();
 }
 
 template <bool Tracing> void Simulator::settle_deltas() {
-  unsigned deltas = 0;
-  while (n_runnable_ != 0 || updates_.n != 0) {
-    const std::size_t n_changed = delta_step<Tracing>();
-    if (++deltas >= delta_limit_) check_delta_limit(n_changed);
-  }
-}
-
-template <bool Tracing> void Simulator::settle_levelised() {
   // Delta cycles for what is not in the static order (the clock, the
-  // registers, the host's inputs, loops), then one static pass for what
-  // they changed; again while the pass woke delta-scheduled readers.
+  // registers, the host's inputs, loops — everything under
+  // Scheduling::delta), then one static pass for what they changed; again
+  // while the pass woke delta-scheduled readers. With no static order the
+  // pass finds nothing and this is plain delta cycles.
   unsigned deltas = 0;
   for (;;) {
     while (n_runnable_ != 0 || updates_.n != 0) {

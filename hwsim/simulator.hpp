@@ -125,7 +125,6 @@ private:
   void require_not_elaborated(const char* what) const;
 
   template <bool Tracing> void settle_deltas();
-  template <bool Tracing> void settle_levelised();
   template <bool Tracing> std::size_t delta_step();
   bool static_pass();
   void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
@@ -164,8 +163,8 @@ private:
   std::vector<Process*> sens_storage_;
   std::vector<Event> events_; // binary min-heap on (time, seq)
   std::vector<Tracer*> tracers_;
-  // The static schedule (levelised): processes in order, one pending bit
-  // each, and per signal the positions of its static readers.
+  // The static schedule (levelised): processes in order, their pending
+  // flags, and per signal the flags of its static readers.
   std::vector<Process*> static_order_;
   std::vector<std::uint8_t> pending_;       // per process of the static order
   std::vector<std::uint8_t> pending_group_; // per 8 of them: any pending
