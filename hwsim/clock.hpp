@@ -24,6 +24,7 @@ public:
     if (period_ps < 2) throw std::invalid_argument("clock period must be at least 2 ps");
     if (clk.format().width != 1) throw std::invalid_argument("a clock drives a 1-bit signal");
     self_ = &process<&Clock::toggle>(this, "gen", ProcessKind::timed).drives(clk);
+    self_->clock = this;
   }
 
   Signal& signal() const { return clk_; }
@@ -58,6 +59,8 @@ public:
   }
 
 private:
+  friend class Simulator; // runs an edge inline: advance(), then commits clk itself
+
   void toggle() {
     if (stopped_) return;
     // First activation (initialisation): schedule the first rising edge.
@@ -67,17 +70,20 @@ private:
       sim().schedule(*self_, next_rise_);
       return;
     }
+    const std::uint64_t next = advance();
+    clk_.write(level_ ? 1 : 0);
+    sim().schedule(*self_, next);
+  }
+  // One edge: flips the level and returns when the next edge falls.
+  std::uint64_t advance() {
     if (!level_) {
       level_ = true;
       ++cycles_;
-      clk_.write(1);
       next_rise_ += period_;
-      sim().schedule(*self_, next_rise_ - period_ + period_ / 2);
-    } else {
-      level_ = false;
-      clk_.write(0);
-      sim().schedule(*self_, next_rise_);
+      return next_rise_ - period_ + period_ / 2;
     }
+    level_ = false;
+    return next_rise_;
   }
   Signal& clk_;
   std::uint64_t period_;

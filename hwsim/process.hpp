@@ -11,6 +11,7 @@ namespace hwsim {
 class Module;
 class Signal;
 class In;
+class Clock;
 
 enum class ProcessKind : std::uint8_t {
   combinational, ///< runs when a signal it is sensitive to changes
@@ -29,6 +30,13 @@ struct Process {
   /// Position in the static order (levelised scheduling), or kNotStatic.
   std::uint32_t static_pos = kNotStatic;
   static constexpr std::uint32_t kNotStatic = 0xffffffffu;
+  /// The clock whose edges this (timed) process makes, or nullptr: the
+  /// scheduler runs such an edge inline, without the event and delta for the
+  /// clock itself.
+  Clock* clock = nullptr;
+  /// Set at elaboration: the clock's signal is read only by rising-edge
+  /// processes, each once, so an edge can commit it and run them directly.
+  bool direct_edge = false;
 
   /// Sensitivity: declared at construction, resolved at elaboration (ports
   /// are bound by the parent after the child is built).

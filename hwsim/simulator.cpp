@@ -1,5 +1,6 @@
 // Scheduler, elaboration checks and the hierarchy bookkeeping behind them.
 #include "hwsim/simulator.hpp"
+#include "hwsim/clock.hpp"
 #include "hwsim/module.hpp"
 
 #include <algorithm>
@@ -253,6 +254,17 @@ void Simulator::elaborate() {
         s->direct_ = true;
         s->slow_ = s->n_on_change_ != 0 || s->n_on_rise_ != 0 || (s->trace_ & Signal::kTraced);
       }
+  // A clock's edge can skip its delta when nothing but rising-edge
+  // processes reads the clock, each once (the runnable list would have held
+  // each once, in this order).
+  for (Process& p : processes_) {
+    if (p.clock == nullptr) continue;
+    const Signal& clk = p.clock->signal();
+    bool once = true;
+    for (std::uint32_t i = 0; i < clk.n_on_rise_ && once; ++i)
+      for (std::uint32_t j = 0; j < i && once; ++j) once = clk.on_rise_[i] != clk.on_rise_[j];
+    p.direct_edge = once && clk.n_on_change_ == 0 && clk.n_wake_ == 0 && !clk.direct_;
+  }
   events_.reserve(64);
   trace_dirty_.resize(signals_.size(), nullptr);
   elaborated_ = true;
@@ -390,17 +402,17 @@ void Simulator::schedule(Process& p, std::uint64_t at_ps) {
 
 void Simulator::settle() {
   // With no tracer attached the update phase lists nothing: its own copy.
-  if (tracers_.empty()) settle_deltas<false>();
-  else settle_deltas<true>();
+  if (tracers_.empty()) settle_deltas<false>(0);
+  else settle_deltas<true>(0);
 }
 
-template <bool Tracing> void Simulator::settle_deltas() {
+template <bool Tracing> void Simulator::settle_deltas(unsigned deltas) {
   // Delta cycles for what is not in the static order (the clock, the
   // registers, the host's inputs, loops — everything under
   // Scheduling::delta), then one static pass for what they changed; again
   // while the pass woke delta-scheduled readers. With no static order the
-  // pass finds nothing and this is plain delta cycles.
-  unsigned deltas = 0;
+  // pass finds nothing and this is plain delta cycles. `deltas`: the ones
+  // this time step has had already (a clock edge run inline).
   for (;;) {
     while (n_runnable_ != 0 || updates_.n != 0) {
       const std::size_t n_changed = delta_step<Tracing>();
@@ -543,11 +555,62 @@ void Simulator::sample_tracers() {
   n_dirty_ = 0;
 }
 
+template <bool Tracing> void Simulator::clock_edge(Process& gen) {
+  // The clock's event, run inline: what the generic step would do with the
+  // clock's process as the one runnable process, without the event queue's
+  // round trip and the call. The next edge replaces this one in the queue
+  // (with the sequence number the generic step's schedule would take).
+  Clock& c = *gen.clock;
+  now_ = events_.front().time;
+  const std::uint64_t next = c.advance();
+  events_.front() = Event{next, seq_++, &gen};
+  Signal& clk = c.clk_;
+  const std::uint64_t level = c.level_ ? 1 : 0;
+  if (!gen.direct_edge || delta_limit_ < 3 || (level && updates_.n != 0)) {
+    // The clock's other readers (or the host's writes before a rising
+    // edge) need the generic delta: its write queues after the host's, as
+    // the process's would.
+    clk.write(level);
+    settle_deltas<Tracing>(0);
+  } else {
+    // The clock's delta. Its word commits last, after any of the host's
+    // writes (before a falling edge, which wakes no process); it wakes only
+    // its rising-edge readers, and their delta runs them in the order the
+    // generic one would have listed them.
+    ++direct_edges_;
+    if (updates_.n != 0) delta_step<Tracing>();
+    else ++deltas_;
+    *clk.cur_ = level;
+    if constexpr (Tracing) {
+      if (clk.trace_ == Signal::kTraced) {
+        clk.trace_ = Signal::kTraced | Signal::kDirty;
+        trace_dirty_[n_dirty_++] = &clk;
+      }
+    }
+    if (level) {
+      for (Process *const *p = clk.on_rise_, *const *end = p + clk.n_on_rise_; p != end; ++p) (*p)->fn((*p)->obj);
+      delta_step<Tracing>(); // runs nothing: commits their writes
+      settle_deltas<Tracing>(2);
+    } else {
+      settle_deltas<Tracing>(1);
+    }
+  }
+  if constexpr (Tracing) sample_tracers();
+}
+
 void Simulator::run_until(std::uint64_t t_ps) {
   const auto later = [](const Event& a, const Event& b) {
     return a.time != b.time ? a.time > b.time : a.seq > b.seq;
   };
   while (!events_.empty() && events_.front().time <= t_ps) {
+    // A clock's edge with nothing else due or runnable: inline.
+    Process* const first = events_.front().p;
+    if (first->clock != nullptr && inline_edges_ && !first->clock->stopped_ && events_.size() == 1 &&
+        n_runnable_ == 0) {
+      if (tracers_.empty()) clock_edge<false>(*first);
+      else clock_edge<true>(*first);
+      continue;
+    }
     now_ = events_.front().time;
     // Every event due now becomes runnable in the first delta of this step.
     while (!events_.empty() && events_.front().time == now_) {

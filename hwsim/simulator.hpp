@@ -114,6 +114,20 @@ public:
   const ScheduleStats& schedule_stats() const { return stats_; }
   unsigned delta_limit() const { return delta_limit_; }
 
+  /// Clock edges run inline (the default): a clock's event, when nothing
+  /// else is due or runnable, skips the event queue and the call to the
+  /// clock's process; and when only rising-edge processes read the clock
+  /// (each once) and no host write waits before a rising edge, its word
+  /// commits directly and those processes run at once, with no delta's
+  /// bookkeeping for it. Same values, deltas, order of processes and VCD as
+  /// the generic step; off, every edge takes the generic step (for tests).
+  void set_inline_clock_edges(bool on) {
+    require_not_elaborated("change how clock edges run");
+    inline_edges_ = on;
+  }
+  /// Edges whose clock word committed directly (see set_inline_clock_edges).
+  std::uint64_t direct_edge_count() const { return direct_edges_; }
+
 private:
   friend class Signal;
   friend class In;
@@ -124,7 +138,8 @@ private:
   Process& new_process();
   void require_not_elaborated(const char* what) const;
 
-  template <bool Tracing> void settle_deltas();
+  template <bool Tracing> void settle_deltas(unsigned deltas);
+  template <bool Tracing> void clock_edge(Process& gen);
   template <bool Tracing> std::size_t delta_step();
   bool static_pass();
   void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
@@ -149,6 +164,8 @@ private:
   std::uint64_t now_ = 0;
   std::uint64_t seq_ = 0;
   std::uint64_t deltas_ = 0;
+  std::uint64_t direct_edges_ = 0;
+  bool inline_edges_ = true;
 
   std::vector<Module*> tops_;
   std::vector<Signal*> signals_;

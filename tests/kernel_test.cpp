@@ -850,6 +850,112 @@ TEST_CASE("the same netlist run twice writes byte-identical VCD text") {
 #endif
 }
 
+// ---- inline clock edges -------------------------------------------------
+
+namespace {
+
+// Logs the rising edges its two clocked processes see, in the order they run.
+class RiseOrder final : public Module {
+public:
+  RiseOrder(Module& parent, std::string name) : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()) {
+    process<&RiseOrder::first>(this, "first", ProcessKind::clocked).on_rise(clk);
+    process<&RiseOrder::second>(this, "second", ProcessKind::clocked).on_rise(clk);
+  }
+  In clk;
+  std::vector<std::string> log;
+
+private:
+  void first() { log.push_back(fmt::format("first@{}", sim().now())); }
+  void second() { log.push_back(fmt::format("second@{}", sim().now())); }
+};
+
+struct EdgeRun {
+  std::string vcd;
+  std::uint64_t deltas = 0, direct_edges = 0;
+  std::vector<std::string> order;
+  std::uint64_t rg1 = 0, rg2 = 0;
+};
+
+// SwapBench with every signal traced, twelve clocks; the host writes a
+// before every falling edge, and every fourth clock writes b after the fall,
+// before the rising edge.
+EdgeRun swap_run(const std::filesystem::path& file, Scheduling mode, bool inline_edges) {
+  Simulator sim(1000, mode);
+  sim.set_inline_clock_edges(inline_edges);
+  SwapBench t(sim);
+  RiseOrder order(t, "ORD");
+  order.clk(t.clk);
+  sim.elaborate();
+  VcdWriter vcd(sim, file.string());
+  for (std::uint64_t k = 0; k < 12; ++k) {
+    t.a.write(0x11 * (k + 1));
+    t.sel.write(k % 3 == 2);
+    if (k % 4 == 3) {
+      sim.run_until(t.gen.next_rise() - 1);
+      t.b.write(0x30 + k);
+    }
+    t.gen.step();
+  }
+  vcd.close();
+  return {slurp(file), sim.delta_count(), sim.direct_edge_count(), order.log, t.rg1.q.read(), t.rg2.q.read()};
+}
+
+} // namespace
+
+TEST_CASE("clock edges run inline give the generic step's VCD, deltas and order of processes") {
+  const auto dir = out_dir("inline_edges");
+  for (const Scheduling mode : {Scheduling::delta, Scheduling::levelised}) {
+    CAPTURE(static_cast<int>(mode));
+    const std::string tag = mode == Scheduling::delta ? "delta" : "levelised";
+    const EdgeRun on = swap_run(dir / (tag + "-inline.vcd"), mode, true);
+    const EdgeRun off = swap_run(dir / (tag + "-generic.vcd"), mode, false);
+    CHECK(on.vcd.size() > 500);
+    CHECK(on.vcd == off.vcd);
+    CHECK(on.deltas == off.deltas);
+    CHECK(on.order == off.order);
+    CHECK(on.rg1 == off.rg1);
+    CHECK(on.rg2 == off.rg2);
+    // Twelve rising edges, each logged first then second.
+    REQUIRE(on.order.size() == 24);
+    CHECK(on.order[0] == "first@5000");
+    CHECK(on.order[1] == "second@5000");
+    CHECK(on.order[23] == "second@115000");
+    // Direct edges: the 11 falling edges (a pending write commits in the
+    // clock's delta) and the rising edges with no write waiting: not clock
+    // 0 (a is written first) nor clocks 3, 7, 11 (b written after the
+    // fall): 11 + 8. The generic step commits none directly.
+    CHECK(on.direct_edges == 19);
+    CHECK(off.direct_edges == 0);
+  }
+}
+
+TEST_CASE("a clock read by a combinational process takes the generic step at every edge") {
+  Simulator sim;
+  ClockBench t(sim, 10000, 5000);
+  sim.elaborate();
+  t.gen.step(5);
+  CHECK(sim.direct_edge_count() == 0);
+  // The watcher ran at elaboration (clk = 0), then on every change: five
+  // rises and the four falls between.
+  CHECK(t.log.changes.size() == 1 + 9);
+  CHECK(t.log.rises.size() == 5);
+}
+
+TEST_CASE("a clock read only by rising-edge processes commits every edge directly") {
+  Simulator sim;
+  SwapBench t(sim);
+  sim.elaborate();
+  t.gen.step(5);
+  CHECK(sim.direct_edge_count() == 9); // five rises, four falls
+  CHECK(sim.now() == 45000);
+  CHECK(t.gen.cycles() == 5);
+  CHECK(t.gen.next_rise() == 55000);
+  CHECK(t.clk.read() == 1);
+  sim.run_until(50000);
+  CHECK(t.clk.read() == 0);
+  CHECK(sim.direct_edge_count() == 10);
+}
+
 // ---- the clock ----------------------------------------------------------
 
 TEST_CASE("step(n) runs exactly n rising edges at phase + k·period, falling half a period later") {
