@@ -103,6 +103,7 @@ private:
     const std::uint64_t old = *cur_;
     *cur_ = bits; // (next_ is only read for a queued signal, which this never is)
     for (const detail::Wake* w = wake_, *end = wake_ + n_wake_; w != end; ++w) *w->mark = *w->group = 1;
+    *any_wake_ = 1;
     if (slow_) committed_slow(old);
   }
   void committed_slow(std::uint64_t old);
@@ -131,6 +132,10 @@ private:
   // Statically scheduled readers: their pending flags in the simulator.
   const detail::Wake* wake_ = nullptr;
   std::uint32_t n_wake_ = 0;
+  // The simulator's "some process of the static order is pending" flag (a
+  // scratch byte for a signal with no static reader): set with each change,
+  // a plain store again, so a pass with nothing pending is one test.
+  std::uint8_t* any_wake_ = nullptr;
   std::uint32_t index_ = 0;
   std::uint64_t own_; // the word before elaboration
   Module* owner_;

@@ -67,7 +67,8 @@ Signal::Signal(Module& owner, std::string name, Format format, std::uint64_t ini
     : cur_(&own_), next_(init & format.mask()), mask_(format.mask()),
       updates_(&owner.sim().updates_), signed_(format.is_signed),
       sext_(static_cast<std::uint8_t>(format.is_signed && format.width < 64 ? 64 - format.width : 0)),
-      format_(format), own_(init & format.mask()), owner_(&owner), name_(std::move(name)) {
+      format_(format), any_wake_(&owner.sim().wake_scratch_), own_(init & format.mask()), owner_(&owner),
+      name_(std::move(name)) {
   format.validate();
   owner.signals_.push_back(this);
   owner.sim().register_signal(*this);
@@ -243,6 +244,7 @@ void Simulator::elaborate() {
     sens_storage_.insert(sens_storage_.end(), rise[i].begin(), rise[i].end());
     s->wake_ = wake_storage_.data() + wake_storage_.size();
     s->n_wake_ = static_cast<std::uint32_t>(wake[i].size());
+    s->any_wake_ = wake[i].empty() ? &wake_scratch_ : &pending_any_;
     wake_storage_.insert(wake_storage_.end(), wake[i].begin(), wake[i].end());
   }
   // A statically driven signal commits as it is written; what the commit
@@ -273,7 +275,8 @@ void Simulator::elaborate() {
   // declaration order (deterministic; the static ones in their order), then
   // the netlist settles.
   for (Process& p : processes_) {
-    if (p.static_pos != Process::kNotStatic) pending_[p.static_pos] = pending_group_[p.static_pos >> 3] = 1;
+    if (p.static_pos != Process::kNotStatic)
+      pending_[p.static_pos] = pending_group_[p.static_pos >> 3] = pending_any_ = 1;
     else if (p.kind != ProcessKind::clocked) make_runnable(&p);
   }
   settle();
@@ -384,6 +387,8 @@ void Simulator::levelise() {
     static_order_.push_back(procs[v]);
   }
   pending_.assign(static_order_.size(), 0);
+  static_calls_.clear();
+  for (const Process* p : static_order_) static_calls_.push_back({p->fn, p->obj});
   pending_group_.assign((static_order_.size() + 7) / 8, 0);
   stats_.static_processes = static_order_.size();
   stats_.delta_processes = n - static_order_.size();
@@ -463,6 +468,7 @@ template <bool Tracing> std::size_t Simulator::delta_step() {
     // static pass; delta-scheduled ones runnable in the next delta;
     // rising-edge processes only on a 0→1 change.
     for (const detail::Wake *w = s->wake_, *end = w + s->n_wake_; w != end; ++w) *w->mark = *w->group = 1;
+    *s->any_wake_ = 1;
     Process* const* on = s->on_change_;
     for (std::uint32_t k = 0, n = s->n_on_change_; k < n; ++k) {
       Process* p = on[k];
@@ -493,24 +499,25 @@ template <bool Tracing> std::size_t Simulator::delta_step() {
 bool Simulator::static_pass() {
   // Every pending process once, in the static order, group by group. A
   // process only marks processes after it, so a group's flags are read
-  // afresh as the scan reaches them, and a group is done when the scan
-  // leaves it.
+  // afresh as the scan reaches them, a group is done when the scan leaves
+  // it, and nothing is pending after the pass.
+  if (!pending_any_) return false;
   std::uint8_t* const mark = pending_.data();
   std::uint8_t* const group = pending_group_.data();
-  Process* const* const order = static_order_.data();
-  const std::size_t n = static_order_.size(), ng = pending_group_.size();
+  const StaticCall* const calls = static_calls_.data();
+  const std::size_t n = static_calls_.size(), ng = pending_group_.size();
   bool ran = false;
   for (std::size_t g = 0; g < ng; ++g) {
     if (!group[g]) continue;
     for (std::size_t i = g << 3, end = std::min(i + 8, n); i < end; ++i) {
       if (!mark[i]) continue;
       mark[i] = 0;
-      Process* p = order[i];
-      p->fn(p->obj);
+      calls[i].fn(calls[i].obj);
       ran = true;
     }
     group[g] = 0;
   }
+  pending_any_ = 0;
   return ran;
 }
 

@@ -185,6 +185,13 @@ private:
   std::vector<Process*> static_order_;
   std::vector<std::uint8_t> pending_;       // per process of the static order
   std::vector<std::uint8_t> pending_group_; // per 8 of them: any pending
+  std::uint8_t pending_any_ = 0;            // any of them pending
+  std::uint8_t wake_scratch_ = 0;           // what a change with no static reader sets instead
+  struct StaticCall {
+    void (*fn)(void*);
+    void* obj;
+  };
+  std::vector<StaticCall> static_calls_; // the static order's functions, side by side
   std::vector<detail::Wake> wake_storage_;
   ScheduleStats stats_;
   // Marked signals changed since the last sample (room for every signal once).
