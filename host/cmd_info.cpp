@@ -178,6 +178,12 @@ int cmd_describe(const std::string& id, bool dot, const std::vector<std::string>
                      "once a pass;\n  {} in delta cycles (clocked, timed{})\n",
                      st.static_processes, st.levels, st.delta_processes, st.in_loops.empty() ? "" : ", in loops");
   for (const auto& p : st.in_loops) out += fmt::format("  in a loop: {}\n", p);
+  for (const auto& c : st.clocks)
+    out += !c.direct ? fmt::format("  {}: read by combinational logic too; each edge a delta of its own\n", c.signal)
+           : c.rise_readers == 0
+               ? fmt::format("  {}: read by nothing; each edge commits it directly\n", c.signal)
+               : fmt::format("  {}: read only by {} rising-edge process{}; each edge commits it directly\n", c.signal,
+                             c.rise_readers, c.rise_readers == 1 ? "" : "es");
   std::cout << out;
   return 0;
 }

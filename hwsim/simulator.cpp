@@ -266,6 +266,8 @@ void Simulator::elaborate() {
     for (std::uint32_t i = 0; i < clk.n_on_rise_ && once; ++i)
       for (std::uint32_t j = 0; j < i && once; ++j) once = clk.on_rise_[i] != clk.on_rise_[j];
     p.direct_edge = once && clk.n_on_change_ == 0 && clk.n_wake_ == 0 && !clk.direct_;
+    if (!p.clock->stopped_)
+      stats_.clocks.push_back({clk.path(), clk.n_on_rise_, inline_edges_ && p.direct_edge});
   }
   events_.reserve(64);
   trace_dirty_.resize(signals_.size(), nullptr);

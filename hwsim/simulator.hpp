@@ -60,6 +60,14 @@ struct ScheduleStats {
   std::size_t levels = 0;           ///< longest chain of them, drivers before readers
   std::size_t delta_processes = 0;  ///< the rest: clocked, timed, and those in loops
   std::vector<std::string> in_loops; ///< combinational processes left to delta cycles
+  /// Per running clock (not stopped), how its edges run (see
+  /// Simulator::set_inline_clock_edges).
+  struct ClockEdges {
+    std::string signal;       ///< the clock's signal path
+    std::size_t rise_readers; ///< processes on its rising edge
+    bool direct;              ///< read by nothing else: its word commits directly
+  };
+  std::vector<ClockEdges> clocks;
 };
 
 class Simulator {

@@ -346,6 +346,17 @@ TEST_CASE("a user microprogram changes the behaviour as predicted: no negative b
   }
 }
 
+TEST_CASE("hwsim describe says how the schedule runs the netlist and its clock") {
+  const fs::path dir = out_dir("describe_schedule");
+  const Result r = hwsim(dir, "describe fig3_6");
+  REQUIRE(r.status == 0);
+  // Fig. 3.6 on its rising edge: RG1–RG5 and the sequencer's micro-PC, and
+  // nothing combinational reads its clock.
+  CHECK(r.out.find("\nSchedule (levelised)\n") != std::string::npos);
+  CHECK(r.out.find("  fig3_6.clk: read only by 6 rising-edge processes; each edge commits it directly\n") !=
+        std::string::npos);
+}
+
 TEST_CASE("hwsim describe --dot prints a Graphviz digraph of the netlist with dashed control edges") {
   const fs::path dir = out_dir("dot");
   const Result r = hwsim(dir, "describe fig3_3 --dot");

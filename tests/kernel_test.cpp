@@ -941,6 +941,43 @@ TEST_CASE("a clock read by a combinational process takes the generic step at eve
   CHECK(t.log.rises.size() == 5);
 }
 
+TEST_CASE("the schedule's statistics say how each running clock's edges run") {
+  {
+    Simulator sim;
+    SwapBench t(sim); // RG1 and RG2 on the rising edge, nothing else on clk
+    sim.elaborate();
+    const auto& c = sim.schedule_stats().clocks;
+    REQUIRE(c.size() == 1);
+    CHECK(c[0].signal == "top.clk");
+    CHECK(c[0].rise_readers == 2);
+    CHECK(c[0].direct);
+  }
+  {
+    Simulator sim;
+    ClockBench t(sim, 10000, 5000); // EdgeLog's watcher reads clk's changes
+    sim.elaborate();
+    const auto& c = sim.schedule_stats().clocks;
+    REQUIRE(c.size() == 1);
+    CHECK(c[0].rise_readers == 1);
+    CHECK_FALSE(c[0].direct);
+  }
+  {
+    Simulator sim;
+    sim.set_inline_clock_edges(false);
+    SwapBench t(sim);
+    sim.elaborate();
+    REQUIRE(sim.schedule_stats().clocks.size() == 1);
+    CHECK_FALSE(sim.schedule_stats().clocks[0].direct);
+  }
+  {
+    Simulator sim;
+    SwapBench t(sim);
+    t.gen.stop(); // never runs: no edges to describe
+    sim.elaborate();
+    CHECK(sim.schedule_stats().clocks.empty());
+  }
+}
+
 TEST_CASE("a clock read only by rising-edge processes commits every edge directly") {
   Simulator sim;
   SwapBench t(sim);
