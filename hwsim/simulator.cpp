@@ -549,10 +549,7 @@ void Signal::committed_slow(std::uint64_t old) {
   // One call, not two: this is every traced change of a statically driven
   // signal.
   Simulator& sim = owner_->sim();
-  if (trace_ == kTraced && !sim.tracers_.empty()) {
-    trace_ = kTraced | kDirty;
-    sim.trace_dirty_[sim.n_dirty_++] = this;
-  }
+  if (!sim.tracers_.empty()) sim.list_change(*this);
   for (std::uint32_t k = 0; k < n_on_change_; ++k) sim.make_runnable(on_change_[k]);
   if (n_on_rise_ != 0 && !(old & 1) && (*cur_ & 1))
     for (std::uint32_t k = 0; k < n_on_rise_; ++k) sim.make_runnable(on_rise_[k]);
@@ -578,7 +575,8 @@ template <bool Tracing> void Simulator::clock_edge(Process& gen) {
   if (!gen.direct_edge || delta_limit_ < 3 || (level && updates_.n != 0)) {
     // The clock's other readers (or the host's writes before a rising
     // edge) need the generic delta: its write queues after the host's, as
-    // the process's would.
+    // the process's would. So does a delta limit under 3, which the generic
+    // step checks within the clock's and the registers' deltas.
     clk.write(level);
     settle_deltas<Tracing>(0);
   } else {
@@ -590,12 +588,7 @@ template <bool Tracing> void Simulator::clock_edge(Process& gen) {
     if (updates_.n != 0) delta_step<Tracing>();
     else ++deltas_;
     *clk.cur_ = level;
-    if constexpr (Tracing) {
-      if (clk.trace_ == Signal::kTraced) {
-        clk.trace_ = Signal::kTraced | Signal::kDirty;
-        trace_dirty_[n_dirty_++] = &clk;
-      }
-    }
+    if constexpr (Tracing) list_change(clk);
     if (level) {
       for (Process *const *p = clk.on_rise_, *const *end = p + clk.n_on_rise_; p != end; ++p) (*p)->fn((*p)->obj);
       delta_step<Tracing>(); // runs nothing: commits their writes

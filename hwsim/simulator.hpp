@@ -153,6 +153,15 @@ private:
   void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
   void levelise();
 
+  // Lists a committed change of `s` for the tracers, once per sample, if
+  // they watch it (the update phase does the same with its lists in locals).
+  void list_change(Signal& s) {
+    if (s.trace_ == Signal::kTraced) {
+      s.trace_ = Signal::kTraced | Signal::kDirty;
+      trace_dirty_[n_dirty_++] = &s;
+    }
+  }
+
   void make_runnable(Process* p) {
     if (!p->queued) {
       p->queued = true;
