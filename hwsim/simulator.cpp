@@ -7,6 +7,7 @@
 #include <bit>
 #include <fmt/format.h>
 #include <map>
+#include <queue>
 #include <stdexcept>
 
 namespace hwsim {
@@ -290,8 +291,12 @@ void Simulator::elaborate() {
 // that every process comes after the drivers of the signals it is sensitive
 // to. Processes on a loop of such dependencies (a strongly connected
 // component of more than one process, or one reading its own output) cannot
-// be ordered and keep delta cycles; the rest are numbered by level (the
-// longest chain of drivers before them), ties in declaration order.
+// be ordered and keep delta cycles. The rest run in a topological order that
+// keeps declaration order wherever the dependencies allow (of the processes
+// whose drivers have all been placed, the earliest declared comes next):
+// a block's or a sub-schematic's processes stay side by side, so a change
+// rippling through one marks few groups of the pass. Their level (the
+// longest chain of drivers before them) is what `describe` reports.
 void Simulator::levelise() {
   const std::size_t n = processes_.size();
   std::vector<Process*> procs;
@@ -372,16 +377,32 @@ void Simulator::levelise() {
       for (std::uint32_t w : succ[v])
         if (comp[w] != k) level[comp[w]] = std::max(level[comp[w]], level[k] + 1);
 
-  std::vector<std::uint32_t> order;
+  // The order: Kahn's algorithm over the processes outside loops, the ready
+  // one declared first taken first. (A loop's processes keep delta cycles;
+  // their outputs are not edges here, as a delta-scheduled driver's are not.)
+  std::vector<char> ordered(n, 0);
   for (std::size_t k = 0; k < comps.size(); ++k) {
     const auto& c = comps[k];
-    if (c.size() == 1 && !self_loop[c[0]]) order.push_back(c[0]);
+    if (c.size() == 1 && !self_loop[c[0]]) ordered[c[0]] = 1;
     else
       for (std::uint32_t v : c) stats_.in_loops.push_back(process_label(*procs[v]));
   }
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return level[comp[a]] != level[comp[b]] ? level[comp[a]] < level[comp[b]] : a < b;
-  });
+  std::vector<std::uint32_t> waiting(n, 0); // drivers not yet placed (an edge per signal read)
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (ordered[v])
+      for (std::uint32_t w : succ[v])
+        if (ordered[w]) ++waiting[w];
+  std::priority_queue<std::uint32_t, std::vector<std::uint32_t>, std::greater<>> ready;
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (ordered[v] && waiting[v] == 0) ready.push(v);
+  std::vector<std::uint32_t> order;
+  while (!ready.empty()) {
+    const std::uint32_t v = ready.top();
+    ready.pop();
+    order.push_back(v);
+    for (std::uint32_t w : succ[v])
+      if (ordered[w] && --waiting[w] == 0) ready.push(w);
+  }
   std::sort(stats_.in_loops.begin(), stats_.in_loops.end());
   static_order_.clear();
   for (std::uint32_t v : order) {
@@ -394,7 +415,7 @@ void Simulator::levelise() {
   pending_group_.assign((static_order_.size() + 7) / 8, 0);
   stats_.static_processes = static_order_.size();
   stats_.delta_processes = n - static_order_.size();
-  stats_.levels = order.empty() ? 0 : level[comp[order.back()]] + 1;
+  for (std::uint32_t v : order) stats_.levels = std::max<std::size_t>(stats_.levels, level[comp[v]] + 1);
 }
 
 // ---- scheduler ----------------------------------------------------------

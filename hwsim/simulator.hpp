@@ -47,7 +47,7 @@ enum class Scheduling : std::uint8_t {
   /// in the next delta; the reference semantics.
   delta,
   /// Combinational processes outside loops run once each, in a static order
-  /// found at elaboration (by level: every reader after its drivers), their
+  /// found at elaboration (every reader after its drivers), their
   /// outputs committed as they are written. Registers, timed processes and
   /// combinational loops keep delta cycles. Settles to the same values as
   /// `delta` at every time step — the VCDs are the same — with fewer deltas.

@@ -532,6 +532,66 @@ TEST_CASE("levelised, reconvergent paths evaluate their meeting point once and i
 
 namespace {
 
+// An inverter that logs its name each time it runs.
+class LoggingInverter final : public Module {
+public:
+  LoggingInverter(Module& parent, std::string name, std::vector<std::string>& log)
+      : Module(parent, name), in(*this, "in", Format::bit()), y(*this, "y", Format::bit()), log_(log),
+        label_(std::move(name)) {
+    process<&LoggingInverter::eval>(this, "eval").sensitive(in).drives(y);
+  }
+  In in;
+  Signal y;
+
+private:
+  void eval() {
+    log_.push_back(label_);
+    y.write(!in.bit());
+  }
+  std::vector<std::string>& log_;
+  std::string label_;
+};
+
+// Declared R, A1, A2, B1, B2, D: two chains x → A1 → A2 and x → B1 → B2,
+// and R reading D, declared before it.
+struct ChainsBench : Module {
+  std::vector<std::string> log;
+  Input x{*this, "x", Format::bit()};
+  LoggingInverter r{*this, "R", log}, a1{*this, "A1", log}, a2{*this, "A2", log}, b1{*this, "B1", log},
+      b2{*this, "B2", log}, d{*this, "D", log};
+  explicit ChainsBench(Simulator& s) : Module(s, "top") {
+    r.in(d.y);
+    a1.in(x);
+    a2.in(a1.y);
+    b1.in(x);
+    b2.in(b1.y);
+    d.in(x);
+  }
+};
+
+} // namespace
+
+TEST_CASE("the static order keeps declaration order wherever the dependencies allow") {
+  // Ready at the start: A1, B1, D (the others wait for their driver). The
+  // earliest declared ready process goes next: A1, which readies A2 (declared
+  // before B1), then B1, B2, D, and R once D is placed. By level alone it
+  // would be A1 B1 D (level 0), then R A2 B2 (level 1).
+  const std::vector<std::string> expected{"A1", "A2", "B1", "B2", "D", "R"};
+  Simulator sim;
+  ChainsBench t(sim);
+  sim.elaborate();
+  CHECK(t.log == expected); // initialisation runs the static order once
+  CHECK(sim.schedule_stats().static_processes == 6);
+  CHECK(sim.schedule_stats().levels == 2);
+  t.log.clear();
+  drive(sim, t.x, 1); // every inverter's input changes: one pass runs all six
+  CHECK(t.log == expected);
+  CHECK(t.r.y.read() == 1); // x = 1: D.y = 0, R.y = 1
+  CHECK(t.a2.y.read() == 1); // A1.y = 0, A2.y = 1
+}
+
+namespace {
+
 // An SR latch of two cross-coupled NANDs — a loop, left to delta cycles —
 // between statically scheduled inverters: s and r (active high) in, q out
 // through a third inverter (nq = !q).
