@@ -23,6 +23,7 @@
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 #include <time.h>
 #include <unistd.h>
@@ -231,6 +232,14 @@ int cmd_render(const RenderCmdOptions& o) {
   check_extension(o.ref_exr, "--ref-exr", ".exr");
   check_extension(vcd, "--vcd", ".vcd");
 
+  // A core the render leaves idle loads the image module meanwhile (0.2–0.4
+  // s, otherwise spent before the first image is written); with every core
+  // rendering it would only slow the render down by as much.
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads_used = static_cast<unsigned>(o.threads > 0 ? o.threads : cores);
+  std::optional<render::ImageModulePreload> preload;
+  if (threads_used < cores && !(out.empty() && ref.empty() && diff.empty() && o.ref_exr.empty())) preload.emplace();
+
   Scene scene;
   try {
     scene = render::load_scene(scene_name);
@@ -302,8 +311,6 @@ int cmd_render(const RenderCmdOptions& o) {
                                                                  : render::AdaptiveRule::corrected] {
       return std::make_unique<render::AdaptiveShader>(refo, rule, counts);
     };
-  const unsigned threads_used =
-      static_cast<unsigned>(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
   Frame tf;
   double wall = 0, cpu = 0;
   {

@@ -94,6 +94,17 @@ void write_pixels(const std::filesystem::path& path, int width, int height, bool
 
 } // namespace
 
+ImageModulePreload::ImageModulePreload()
+    : thread_([] {
+        try {
+          (void)image_module();
+        } catch (const std::exception&) {
+          // Reported by the first read or write, which tries again.
+        }
+      }) {}
+
+ImageModulePreload::~ImageModulePreload() { thread_.join(); }
+
 void write_png(const Image& image, const std::filesystem::path& path) {
   if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height)
     throw std::runtime_error("writing " + path.string() + ": pixel count does not match the size");

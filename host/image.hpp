@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace hwsim::render {
@@ -58,6 +59,22 @@ void write_png(const Image& image, const std::filesystem::path& path);
 void write_exr(const FloatImage& image, const std::filesystem::path& path);
 /// Reads any image OpenImageIO can read, as 8-bit RGB (grey is replicated).
 Image read_image(const std::filesystem::path& path);
+
+/// Loads the image module (OpenImageIO and the ~260 libraries it brings,
+/// 0.2–0.4 s) on a thread of its own while the caller goes on, so that the
+/// first image written does not wait for it. The first read or write waits
+/// for the load if it is still running; a load that failed is retried there,
+/// which reports the error. Joined on destruction.
+class ImageModulePreload {
+public:
+  ImageModulePreload();
+  ~ImageModulePreload();
+  ImageModulePreload(const ImageModulePreload&) = delete;
+  ImageModulePreload& operator=(const ImageModulePreload&) = delete;
+
+private:
+  std::thread thread_;
+};
 
 /// |a − b| per pixel, the largest of the three channels, in 8-bit levels, as
 /// colours: 0 → black, rising through purple, red and orange to a pale yellow
