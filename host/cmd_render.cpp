@@ -188,6 +188,19 @@ std::string per_s(double v) {
 
 } // namespace
 
+namespace {
+// An output's folder, made if missing; a folder that cannot be made is the
+// option's fault (exit status 2).
+void make_parent_folder(const char* option, const std::string& path) {
+  if (path.empty()) return;
+  std::error_code ec;
+  const fs::path folder = fs::absolute(path).parent_path();
+  fs::create_directories(folder, ec);
+  if (ec)
+    throw UsageError(fmt::format("{} {}: cannot make the folder {}: {}", option, path, folder.string(), ec.message()));
+}
+} // namespace
+
 int cmd_render(const RenderCmdOptions& o) {
   // ---- options, all checked before anything is computed or written ----
   const bool default_job = o.scene.empty();
@@ -339,7 +352,7 @@ int cmd_render(const RenderCmdOptions& o) {
       if (s.y >= win.y0 && s.y <= win.y1 && s.xr >= win.x0 && s.xl <= win.x1) wspans.push_back(s);
     traced_spans = wspans.size();
     traced = std::make_unique<render::HardwareShader>(hw, nullptr);
-    fs::create_directories(fs::absolute(vcd).parent_path());
+    make_parent_folder("--vcd", vcd);
     VcdRequest req;
     req.path = vcd;
     req.globs = o.vcd_signals;
@@ -356,8 +369,9 @@ int cmd_render(const RenderCmdOptions& o) {
   }
 
   // ---- outputs ----
-  for (const std::string* p : std::initializer_list<const std::string*>{&out, &ref, &diff, &report, &o.ref_exr})
-    if (!p->empty()) fs::create_directories(fs::absolute(*p).parent_path());
+  const std::pair<const char*, const std::string*> outputs[] = {
+      {"--out", &out}, {"--ref", &ref}, {"--diff", &diff}, {"--report", &report}, {"--ref-exr", &o.ref_exr}};
+  for (const auto& [option, p] : outputs) make_parent_folder(option, *p);
   // A file that cannot be written is the option's fault: exit status 2.
   const auto written = [](const char* option, const std::string& path, const auto& write) {
     if (path.empty()) return;

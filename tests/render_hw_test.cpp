@@ -707,6 +707,9 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
       // be created in (/proc), refused when the image is written.
       {"hwtest.toml --out hwtest.toml/a.png", "hwtest.toml is not a folder"},
       {"hwtest.toml --out /proc/hwsim-render-test.png", "--out writing /proc/hwsim-render-test.png"},
+      // A folder that cannot be made (in /proc), refused before any file is written.
+      {"hwtest.toml --out /proc/hwsim-render-test/a.png",
+       "--out /proc/hwsim-render-test/a.png: cannot make the folder /proc/hwsim-render-test"},
   };
   for (const Bad& b : bad) {
     CAPTURE(b.args);
