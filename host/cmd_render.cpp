@@ -443,7 +443,7 @@ int cmd_render(const RenderCmdOptions& o) {
                   {"gtkw", vcd.empty() ? nlohmann::json(nullptr) : nlohmann::json(gtkw_path_for(vcd))}};
   if (!vcd.empty())
     j["vcd_window"] = {{"x0", win.x0}, {"y0", win.y0}, {"x1", win.x1}, {"y1", win.y1}, {"spans", traced_spans}};
-  if (!report.empty()) write_file_atomic(report, j.dump(2) + "\n");
+  written("--report", report, [&] { write_file_atomic(report, j.dump(2) + "\n"); });
 
   if (o.json) {
     std::cout << j.dump(2) << "\n";

@@ -181,8 +181,14 @@ int cmd_sweep(const SweepOptions& o) {
     results.push_back(sweep_variant(o.run, plan.variant_params[vi], plan.variant_names[vi], o.samples, o.seed,
                                     plan.ranges, o.csv.empty() ? nullptr : &csv));
 
-  if (!o.csv.empty())
-    write_file_atomic(o.csv, "variant,sample,output,index,hardware,reference,abs_err\n" + csv);
+  if (!o.csv.empty()) {
+    // A file that cannot be written is the option's fault: exit status 2.
+    try {
+      write_file_atomic(o.csv, "variant,sample,output,index,hardware,reference,abs_err\n" + csv);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(fmt::format("--csv {}: {}", o.csv, e.what()));
+    }
+  }
 
   std::vector<schematics::Table> analyses;
   {

@@ -304,6 +304,16 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
   check_no_vcd(vcd);
 }
 
+TEST_CASE("hwsim sweep --csv into a folder that cannot hold a file: one line, status 2, no file") {
+  const fs::path dir = out_dir("sweep_csv");
+  // /proc/hwsim-cli-test does not exist and cannot be made: the temporary
+  // file beside the CSV cannot be opened.
+  const Result r = hwsim(dir, "sweep fig3_3 --samples 20 --csv /proc/hwsim-cli-test/s.csv");
+  check_usage_error(r);
+  CHECK(contains(r.err, "--csv /proc/hwsim-cli-test/s.csv: "));
+  CHECK_FALSE(fs::exists("/proc/hwsim-cli-test"));
+}
+
 TEST_CASE("a user microprogram changes the behaviour as predicted: no negative branch, or one clock more") {
   const fs::path dir = out_dir("microcode");
   const std::string builtin = builtin_microcode();
