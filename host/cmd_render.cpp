@@ -186,9 +186,6 @@ std::string per_s(double v) {
   return v >= 1e6 ? fmt::format("{:.2f} M", v / 1e6) : v >= 1e3 ? fmt::format("{:.1f} k", v / 1e3) : fmt::format("{:.0f} ", v);
 }
 
-} // namespace
-
-namespace {
 // An output's folder, made if missing; a folder that cannot be made is the
 // option's fault (exit status 2).
 void make_parent_folder(const char* option, const std::string& path) {
