@@ -404,17 +404,15 @@ void Simulator::levelise() {
       if (ordered[w] && --waiting[w] == 0) ready.push(w);
   }
   std::sort(stats_.in_loops.begin(), stats_.in_loops.end());
-  static_order_.clear();
-  for (std::uint32_t v : order) {
-    procs[v]->static_pos = static_cast<std::uint32_t>(static_order_.size());
-    static_order_.push_back(procs[v]);
-  }
-  pending_.assign(static_order_.size(), 0);
   static_calls_.clear();
-  for (const Process* p : static_order_) static_calls_.push_back({p->fn, p->obj});
-  pending_group_.assign((static_order_.size() + 7) / 8, 0);
-  stats_.static_processes = static_order_.size();
-  stats_.delta_processes = n - static_order_.size();
+  for (std::uint32_t v : order) {
+    procs[v]->static_pos = static_cast<std::uint32_t>(static_calls_.size());
+    static_calls_.push_back({procs[v]->fn, procs[v]->obj});
+  }
+  pending_.assign(order.size(), 0);
+  pending_group_.assign((order.size() + 7) / 8, 0);
+  stats_.static_processes = order.size();
+  stats_.delta_processes = n - order.size();
   for (std::uint32_t v : order) stats_.levels = std::max<std::size_t>(stats_.levels, level[comp[v]] + 1);
 }
 

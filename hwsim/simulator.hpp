@@ -197,9 +197,8 @@ private:
   std::vector<Process*> sens_storage_;
   std::vector<Event> events_; // binary min-heap on (time, seq)
   std::vector<Tracer*> tracers_;
-  // The static schedule (levelised): processes in order, their pending
-  // flags, and per signal the flags of its static readers.
-  std::vector<Process*> static_order_;
+  // The static schedule (levelised): the processes' calls in order, their
+  // pending flags, and per signal the flags of its static readers.
   std::vector<std::uint8_t> pending_;       // per process of the static order
   std::vector<std::uint8_t> pending_group_; // per 8 of them: any pending
   std::uint8_t pending_any_ = 0;            // any of them pending
