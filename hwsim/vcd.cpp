@@ -5,6 +5,7 @@
 #include "hwsim/module.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cerrno>
 #include <cstring>
@@ -29,35 +30,40 @@ struct BitChars {
 constexpr BitChars bit_chars{};
 
 // Writes the low `w` bits of `bits` as '0'/'1', most significant first, and
-// returns the end. It may scribble up to 64 bytes past the end (the buffer
-// has room): every copy is of a fixed size, so none is a call.
+// returns the end. It may scribble up to 8 bytes past the end (the buffer
+// has room). Every character goes straight to `out` in 8-byte stores, the
+// most significant byte's first, each next one overwriting the previous
+// one's spill: nothing is stored and loaded back (a load spanning fresh
+// stores stalls the pipeline), and no copy is a call.
 inline char* write_bits(char* out, std::uint64_t bits, int w) {
-  char tmp[128];
-  // Byte k's eight characters at tmp[56 − 8k]: bit 0 ends at tmp[63], bit w−1
-  // starts at tmp[64 − w]. Unrolled: only the bytes the width needs.
-#define HWSIM_VCD_BYTE(k) std::memcpy(tmp + 56 - 8 * (k), bit_chars.c[(bits >> (8 * (k))) & 0xff], 8)
-  switch ((w + 7) >> 3) {
-  case 8: HWSIM_VCD_BYTE(7); [[fallthrough]];
-  case 7: HWSIM_VCD_BYTE(6); [[fallthrough]];
-  case 6: HWSIM_VCD_BYTE(5); [[fallthrough]];
-  case 5: HWSIM_VCD_BYTE(4); [[fallthrough]];
-  case 4: HWSIM_VCD_BYTE(3); [[fallthrough]];
-  case 3: HWSIM_VCD_BYTE(2); [[fallthrough]];
-  case 2: HWSIM_VCD_BYTE(1); [[fallthrough]];
-  default: HWSIM_VCD_BYTE(0);
-  }
-#undef HWSIM_VCD_BYTE
-  std::memcpy(out, tmp + 64 - w, 64);
-  return out + w;
+  const int top = (w - 1) >> 3; // the byte holding bit w−1
+  const int r = w - 8 * top;    // its characters: 1 … 8
+  std::uint64_t c;
+  std::memcpy(&c, bit_chars.c[(bits >> (8 * top)) & 0xff], 8);
+  c >>= 8 * (8 - r); // its last r characters (little-endian: the later ones are the higher bytes)
+  std::memcpy(out, &c, 8);
+  char* p = out + r;
+  for (int k = top - 1; k >= 0; --k, p += 8) std::memcpy(p, bit_chars.c[(bits >> (8 * k)) & 0xff], 8);
+  return p;
 }
 
-// `#<t>\n` in decimal, two digits at a time.
+// `#<t>\n` in decimal, two digits at a time, stored straight to `out` from
+// the last digit back (its length counted first).
 inline char* write_time(char* out, std::uint64_t t) {
   static constexpr char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
                                   "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
                                   "8081828384858687888990919293949596979899";
-  char tmp[48]; // the digits end at tmp + 24; the fixed-size copy below reads on into the slack
-  char* const e = tmp + 24;
+  static constexpr auto pow10 = [] {
+    std::array<std::uint64_t, 20> p{};
+    p[0] = 1;
+    for (std::size_t i = 1; i < p.size(); ++i) p[i] = p[i - 1] * 10;
+    return p;
+  }();
+  // ⌊log10 2^bits⌋ (1233/4096 ≈ log10 2), then one more if t reaches the next power.
+  const int guess = (64 - std::countl_zero(t | 1)) * 1233 >> 12;
+  const int digits = std::max(1, guess + (t >= pow10[static_cast<std::size_t>(guess)] ? 1 : 0));
+  *out = '#';
+  char* const e = out + 1 + digits;
   char* b = e;
   while (t >= 100) {
     b -= 2;
@@ -70,11 +76,8 @@ inline char* write_time(char* out, std::uint64_t t) {
   } else {
     *--b = static_cast<char>('0' + t);
   }
-  *out++ = '#';
-  std::memcpy(out, b, 24); // fixed size: the digits and some of tmp's slack, cut by the length
-  out += e - b;
-  *out++ = '\n';
-  return out;
+  *e = '\n';
+  return e + 1;
 }
 } // namespace
 

@@ -388,6 +388,80 @@ TEST_CASE("globs match whole paths with * and ?, and an empty list matches every
   CHECK(glob_match_any({"nope", "top.*"}, "top.clk"));
 }
 
+namespace {
+// Host-driven words of every width from 1 to 64 bits, named w1 … w64.
+struct AllWidths : Module {
+  std::vector<std::unique_ptr<Signal>> w;
+  explicit AllWidths(Simulator& s) : Module(s, "top") {
+    for (int k = 1; k <= 64; ++k) {
+      w.push_back(std::make_unique<Signal>(*this, "w" + std::to_string(k), Format::u(k, 0)));
+      w.back()->set_external();
+    }
+  }
+};
+} // namespace
+
+TEST_CASE("records of every width from 1 to 64 bits and timestamps of every length are written digit for digit") {
+  // The expected text is spelled here from IEEE 1364 §18.2: `#t` in decimal,
+  // a scalar as `<0|1><id>`, a vector as `b<bits, most significant first>
+  // <id>`, only the words that changed, in declaration order.
+  const fs::path dir = out_dir("all_widths");
+  Simulator sim;
+  AllWidths t(sim);
+  sim.elaborate();
+  VcdWriter vcd(sim, (dir / "w.vcd").string());
+  std::vector<std::uint64_t> old(64, 0);
+  const auto bits = [](std::uint64_t v, int w) {
+    std::string s;
+    for (int i = w - 1; i >= 0; --i) s += (v >> i) & 1 ? '1' : '0';
+    return s;
+  };
+  const auto record = [&](int k, std::uint64_t v) {
+    const int w = k + 1;
+    return w == 1 ? bits(v, 1) + vcd_identifier(k) + "\n" : "b" + bits(v, w) + " " + vcd_identifier(k) + "\n";
+  };
+  std::string want = "#0\n$dumpvars\n";
+  for (int k = 0; k < 64; ++k) want += record(k, 0);
+  want += "$end\n";
+  // Times around every power of ten up to 10^19 (one to twenty digits).
+  std::vector<std::uint64_t> times;
+  for (std::uint64_t p = 10, n = 1; n < 20; ++n, p *= 10) {
+    if (n < 19) times.insert(times.end(), {p - 1, p, p + 1});
+    else times.insert(times.end(), {p / 10 * 9, p - 1, p, p + 1});
+  }
+  std::uint64_t seed = 0x9e3779b97f4a7c15ull;
+  for (std::size_t step = 0; step < times.size(); ++step) {
+    sim.run_until(times[step]);
+    REQUIRE(sim.now() == times[step]);
+    std::string body;
+    for (int k = 0; k < 64; ++k) {
+      const int w = k + 1;
+      const std::uint64_t mask = w == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << w) - 1;
+      seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+      // All ones, the top bit alone, alternating bits, the bottom bit, a
+      // random word; and every seventh step nothing new.
+      const std::uint64_t patterns[] = {~std::uint64_t{0}, std::uint64_t{1} << (w - 1), 0xaaaaaaaaaaaaaaaaull,
+                                        0x5555555555555555ull, 1, seed ^ (seed >> 29), 0};
+      const std::uint64_t v = step % 7 == 6 ? old[static_cast<std::size_t>(k)] : patterns[step % 7] & mask;
+      t.w[static_cast<std::size_t>(k)]->write(v);
+      if (v != old[static_cast<std::size_t>(k)]) body += record(k, v);
+      old[static_cast<std::size_t>(k)] = v;
+    }
+    sim.settle();
+    sim.sample_tracers();
+    if (!body.empty()) want += "#" + std::to_string(times[step]) + "\n" + body;
+  }
+  vcd.close();
+  const std::string text = slurp(dir / "w.vcd");
+  const std::string defs = "$enddefinitions $end\n";
+  const std::size_t at = text.find(defs);
+  REQUIRE(at != std::string::npos);
+  CHECK(text.substr(at + defs.size()) == want);
+  CHECK(text.find("$var wire 64 " + vcd_identifier(63) + " w64 [63:0] $end") != std::string::npos);
+  check_strict(text);
+}
+
+
 // ---- records against a comparison of every signal ----------------------
 //
 // The writer visits only the signals the simulator lists as committed since
