@@ -30,20 +30,34 @@ struct BitChars {
 constexpr BitChars bit_chars{};
 
 // Writes the low `w` bits of `bits` as '0'/'1', most significant first, and
-// returns the end. It may scribble up to 8 bytes past the end (the buffer
-// has room). Every character goes straight to `out` in 8-byte stores, the
-// most significant byte's first, each next one overwriting the previous
-// one's spill: nothing is stored and loaded back (a load spanning fresh
-// stores stalls the pipeline), and no copy is a call.
-inline char* write_bits(char* out, std::uint64_t bits, int w) {
-  const int top = (w - 1) >> 3; // the byte holding bit w−1
-  const int r = w - 8 * top;    // its characters: 1 … 8
+// returns the end; `top` = (w − 1) / 8 is the byte holding bit w − 1 and
+// `shift` = 8·(8 − (w − 8·top)) drops the characters of its bits above w − 1.
+// It may scribble up to 8 bytes past the end (the buffer has room). Every
+// character goes straight to `out` in 8-byte stores, the most significant
+// byte's first, each next one overwriting the previous one's spill: nothing
+// is stored and loaded back (a load spanning fresh stores stalls the
+// pipeline), and no copy is a call.
+inline char* write_bits(char* out, std::uint64_t bits, int top, int shift) {
   std::uint64_t c;
   std::memcpy(&c, bit_chars.c[(bits >> (8 * top)) & 0xff], 8);
-  c >>= 8 * (8 - r); // its last r characters (little-endian: the later ones are the higher bytes)
+  c >>= shift; // little-endian: the later characters are the higher bytes
   std::memcpy(out, &c, 8);
-  char* p = out + r;
-  for (int k = top - 1; k >= 0; --k, p += 8) std::memcpy(p, bit_chars.c[(bits >> (8 * k)) & 0xff], 8);
+  char* p = out + 8 - shift / 8;
+  // The bytes below the top one, unrolled.
+#define HWSIM_VCD_BYTE(k)                                          \
+  std::memcpy(p, bit_chars.c[(bits >> (8 * (k))) & 0xff], 8); \
+  p += 8
+  switch (top) {
+  case 7: HWSIM_VCD_BYTE(6); [[fallthrough]];
+  case 6: HWSIM_VCD_BYTE(5); [[fallthrough]];
+  case 5: HWSIM_VCD_BYTE(4); [[fallthrough]];
+  case 4: HWSIM_VCD_BYTE(3); [[fallthrough]];
+  case 3: HWSIM_VCD_BYTE(2); [[fallthrough]];
+  case 2: HWSIM_VCD_BYTE(1); [[fallthrough]];
+  case 1: HWSIM_VCD_BYTE(0); [[fallthrough]];
+  default: break;
+  }
+#undef HWSIM_VCD_BYTE
   return p;
 }
 
@@ -114,7 +128,10 @@ VcdWriter::VcdWriter(Simulator& sim, std::string path, VcdOptions opt)
     if (tail.size() > sizeof r.tail) throw std::runtime_error("too many VCD vars");
     std::memcpy(r.tail, tail.data(), tail.size());
     r.tail_len = static_cast<std::uint8_t>(tail.size());
-    r.width = static_cast<std::uint8_t>(v.sig->format().width);
+    const int w = v.sig->format().width;
+    r.scalar = w == 1;
+    r.top = static_cast<std::uint8_t>((w - 1) >> 3);
+    r.shift = static_cast<std::uint8_t>(8 * (8 - (w - 8 * r.top)));
     records_.push_back(r);
     // Bits, tail and the scribble room of write_bits.
     record_max_ = std::max(record_max_, 1 + 64 + sizeof r.tail + (v.real_id.empty() ? 0 : 40 + v.real_id.size()));
@@ -179,11 +196,11 @@ void VcdWriter::declare(const Module& m, std::string& out) {
 // `b<bits> <id>` for a vector, `<bit><id>` for a scalar, at `p` (with room:
 // record_max_); returns the end.
 template <class Record> inline char* write_record(char* p, const Record& r, std::uint64_t bits) {
-  if (r.width == 1) {
+  if (r.scalar) {
     *p++ = bits & 1 ? '1' : '0';
   } else {
     *p++ = 'b';
-    p = write_bits(p, bits, r.width);
+    p = write_bits(p, bits, r.top, r.shift);
   }
   std::memcpy(p, r.tail, sizeof r.tail);
   return p + r.tail_len;
@@ -228,9 +245,20 @@ void VcdWriter::sample(std::uint64_t t) {
   // declaration order, so the text is the same as comparing every var.
   std::uint64_t* const changed = changed_.data();
   const std::size_t words = changed_.size();
-  for (const Signal* s : sim_.traced_changes()) {
-    const std::int32_t v = var_of_[s->index()];
-    if (v >= 0) changed[v >> 6] |= std::uint64_t{1} << (v & 63);
+  if (words == 1) {
+    // Up to 64 vars: the set in a register, not read back from memory
+    // after every change.
+    std::uint64_t set = 0;
+    for (const Signal* s : sim_.traced_changes()) {
+      const std::int32_t v = var_of_[s->index()];
+      if (v >= 0) set |= std::uint64_t{1} << v;
+    }
+    changed[0] = set;
+  } else {
+    for (const Signal* s : sim_.traced_changes()) {
+      const std::int32_t v = var_of_[s->index()];
+      if (v >= 0) changed[v >> 6] |= std::uint64_t{1} << (v & 63);
+    }
   }
   if (t < opt_.begin_ps) {
     // Before the window: track the values, so it opens with those at begin_ps.

@@ -93,7 +93,9 @@ private:
   struct Record {
     char tail[16];
     std::uint8_t tail_len;
-    std::uint8_t width;
+    bool scalar;        // width 1: no 'b', no space
+    std::uint8_t top;   // (width − 1) / 8: the byte holding the top bit
+    std::uint8_t shift; // 8·(8 − (width − 8·top)): its characters above the top bit, in bits
   };
   std::vector<Record> records_;
   std::vector<std::int32_t> var_of_;    // by signal index: its var, or −1
