@@ -57,6 +57,8 @@ public:
     return signed_ ? (std::int64_t)(*cur_ << sext_) >> sext_ : (std::int64_t)*cur_;
   }
   bool bit() const { return *cur_ & 1; }
+  /// Where the word lives: fixed from elaboration on (tracers read it there).
+  const std::uint64_t* word() const { return cur_; }
   /// Schedules `bits` as the next value; committed in the update phase. (A
   /// signal whose driver is scheduled statically commits at once: its
   /// readers all run after its driver.)
@@ -95,7 +97,6 @@ private:
   friend class Simulator;
   friend class In;
   friend struct Process;
-  static constexpr std::uint8_t kTraced = 1, kDirty = 2;
 
   // A direct write that changed the word: its statically scheduled readers
   // become pending; tracing and the other readers go out of line.
@@ -116,10 +117,11 @@ private:
   std::uint64_t next_;
   std::uint64_t mask_;
   detail::UpdateList* updates_;
+  std::uint64_t listed_ = ~std::uint64_t{0}; // the tracers' sample it was listed for (Simulator::samples_)
   bool queued_ = false;   // already on the update list this delta
   bool direct_ = false;   // driven by a statically scheduled process: writes commit at once
   bool slow_ = false;     // direct, and traced or read by a delta-scheduled process
-  std::uint8_t trace_ = 0; // kTraced: a tracer watches it; kDirty: on the tracers' change list
+  bool traced_ = false;   // a tracer watches it
   bool signed_ = false;   // format_.is_signed
   std::uint8_t sext_ = 0; // 64 − width for a signed word narrower than 64: the sign-extending shift
   bool external_ = false;

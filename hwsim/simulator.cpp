@@ -124,7 +124,7 @@ void Simulator::add_tracer(Tracer& t) { tracers_.push_back(&t); }
 
 void Simulator::mark_traced(const Signal& s) {
   Signal& m = const_cast<Signal&>(s);
-  m.trace_ |= Signal::kTraced;
+  m.traced_ = true;
   if (m.direct_) m.slow_ = true;
   if (trace_dirty_.size() < signals_.size()) trace_dirty_.resize(signals_.size(), nullptr);
 }
@@ -132,8 +132,8 @@ void Simulator::mark_traced(const Signal& s) {
 void Simulator::remove_tracer(Tracer& t) {
   tracers_.erase(std::remove(tracers_.begin(), tracers_.end(), &t), tracers_.end());
   if (tracers_.empty()) {
-    for (std::size_t k = 0; k < n_dirty_; ++k) trace_dirty_[k]->trace_ &= ~Signal::kDirty;
     n_dirty_ = 0;
+    ++samples_;
   }
 }
 
@@ -255,7 +255,7 @@ void Simulator::elaborate() {
     if (p.static_pos != Process::kNotStatic)
       for (Signal* s : p.outputs) {
         s->direct_ = true;
-        s->slow_ = s->n_on_change_ != 0 || s->n_on_rise_ != 0 || (s->trace_ & Signal::kTraced);
+        s->slow_ = s->n_on_change_ != 0 || s->n_on_rise_ != 0 || s->traced_;
       }
   // A clock's edge can skip its delta when nothing but rising-edge
   // processes reads the clock, each once (the runnable list would have held
@@ -472,6 +472,7 @@ template <bool Tracing> std::size_t Simulator::delta_step() {
   Signal** const items = updates_.items.data();
   Process** const runnable = runnable_.data();
   Signal** const dirty = trace_dirty_.data();
+  const std::uint64_t sample = samples_;
   std::size_t n_next = 0, n_changed = 0, n_dirty = n_dirty_;
   for (std::size_t i = 0; i < n_upd; ++i) {
     Signal* s = items[i];
@@ -480,8 +481,8 @@ template <bool Tracing> std::size_t Simulator::delta_step() {
     if (next == cur) continue;
     *s->cur_ = next;
     if constexpr (Tracing) {
-      if (s->trace_ == Signal::kTraced) {
-        s->trace_ = Signal::kTraced | Signal::kDirty;
+      if (s->traced_ && s->listed_ != sample) {
+        s->listed_ = sample;
         dirty[n_dirty++] = s;
       }
     }
@@ -576,8 +577,10 @@ void Signal::committed_slow(std::uint64_t old) {
 
 void Simulator::sample_tracers() {
   for (Tracer* t : tracers_) t->sample(now_);
-  for (std::size_t k = 0; k < n_dirty_; ++k) trace_dirty_[k]->trace_ &= ~Signal::kDirty;
+  // The next sample's list starts empty: a signal listed for an earlier
+  // sample is listed again (no flags to clear).
   n_dirty_ = 0;
+  ++samples_;
 }
 
 template <bool Tracing> void Simulator::clock_edge(Process& gen) {

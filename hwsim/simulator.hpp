@@ -156,8 +156,8 @@ private:
   // Lists a committed change of `s` for the tracers, once per sample, if
   // they watch it (the update phase does the same with its lists in locals).
   void list_change(Signal& s) {
-    if (s.trace_ == Signal::kTraced) {
-      s.trace_ = Signal::kTraced | Signal::kDirty;
+    if (s.traced_ && s.listed_ != samples_) {
+      s.listed_ = samples_;
       trace_dirty_[n_dirty_++] = &s;
     }
   }
@@ -213,6 +213,7 @@ private:
   // Marked signals changed since the last sample (room for every signal once).
   std::vector<Signal*> trace_dirty_;
   std::size_t n_dirty_ = 0;
+  std::uint64_t samples_ = 0; // samples of the tracers so far: a signal listed for this one has listed_ == samples_
 };
 
 } // namespace hwsim

@@ -132,6 +132,9 @@ VcdWriter::VcdWriter(Simulator& sim, std::string path, VcdOptions opt)
     r.scalar = w == 1;
     r.top = static_cast<std::uint8_t>((w - 1) >> 3);
     r.shift = static_cast<std::uint8_t>(8 * (8 - (w - 8 * r.top)));
+    r.real = !v.real_id.empty();
+    r.word = v.sig->word();
+    r.old = v.sig->read();
     records_.push_back(r);
     // Bits, tail and the scribble room of write_bits.
     record_max_ = std::max(record_max_, 1 + 64 + sizeof r.tail + (v.real_id.empty() ? 0 : 40 + v.real_id.size()));
@@ -176,7 +179,7 @@ void VcdWriter::declare(const Module& m, std::string& out) {
   std::string inner;
   for (const Signal* s : m.signals()) {
     if (!glob_match_any(opt_.globs, s->path())) continue;
-    Var v{s, s->read(), vcd_identifier(codes_++), {}};
+    Var v{s, vcd_identifier(codes_++), {}};
     const int w = s->format().width;
     if (w == 1) inner += fmt::format("$var wire 1 {} {} $end\n", v.id, s->name());
     else inner += fmt::format("$var wire {} {} {} [{}:0] $end\n", w, v.id, s->name(), w - 1);
@@ -208,7 +211,7 @@ template <class Record> inline char* write_record(char* p, const Record& r, std:
 
 void VcdWriter::emit(std::size_t i, std::uint64_t bits) {
   len_ = static_cast<std::size_t>(write_record(buf_.get() + len_, records_[i], bits) - buf_.get());
-  if (!vars_[i].real_id.empty()) emit_real(i, bits);
+  if (records_[i].real) emit_real(i, bits);
 }
 
 void VcdWriter::emit_real(std::size_t i, std::uint64_t bits) {
@@ -230,8 +233,8 @@ void VcdWriter::dump_all(std::uint64_t t) {
   put("$dumpvars\n");
   room(vars_.size() * record_max_);
   for (std::size_t i = 0; i < vars_.size(); ++i) {
-    vars_[i].old = vars_[i].sig->read();
-    emit(i, vars_[i].old);
+    records_[i].old = *records_[i].word;
+    emit(i, records_[i].old);
   }
   put("$end\n");
   started_ = true;
@@ -265,7 +268,7 @@ void VcdWriter::sample(std::uint64_t t) {
     for (std::size_t k = 0; k < words; ++k)
       for (std::uint64_t w = std::exchange(changed[k], 0); w != 0; w &= w - 1) {
         const std::size_t i = k * 64 + static_cast<std::size_t>(std::countr_zero(w));
-        vars_[i].old = vars_[i].sig->read();
+        records_[i].old = *records_[i].word;
       }
     return;
   }
@@ -279,21 +282,21 @@ void VcdWriter::sample(std::uint64_t t) {
     emit_time(opt_.begin_ps);
     put("$dumpvars\n");
     room(vars_.size() * record_max_);
-    for (std::size_t i = 0; i < vars_.size(); ++i) emit(i, vars_[i].old);
+    for (std::size_t i = 0; i < vars_.size(); ++i) emit(i, records_[i].old);
     put("$end\n");
     started_ = true;
   }
   // The hot loop keeps the buffer's end and the arrays in locals: every
   // character stored may alias any member.
   char* p = room(48 + vars_.size() * record_max_); // the flush below keeps this within the buffer
-  Var* const vars = vars_.data();
-  const Record* const records = records_.data();
+  Record* const records = records_.data();
   bool stamped = false;
   for (std::size_t k = 0; k < words; ++k)
     for (std::uint64_t w = std::exchange(changed[k], 0); w != 0; w &= w - 1) {
       const std::size_t i = k * 64 + static_cast<std::size_t>(std::countr_zero(w));
-      const std::uint64_t now = vars[i].sig->read();
-      if (now == vars[i].old) continue;
+      Record& r = records[i];
+      const std::uint64_t now = *r.word;
+      if (now == r.old) continue;
       if (!stamped) {
         stamped = true;
         if (!any_time_ || t != last_time_) {
@@ -302,9 +305,9 @@ void VcdWriter::sample(std::uint64_t t) {
           any_time_ = true;
         }
       }
-      vars[i].old = now;
-      p = write_record(p, records[i], now);
-      if (!vars[i].real_id.empty()) {
+      r.old = now;
+      p = write_record(p, r, now);
+      if (r.real) {
         len_ = static_cast<std::size_t>(p - buf_.get());
         emit_real(i, now);
         p = buf_.get() + len_;

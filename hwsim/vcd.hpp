@@ -53,7 +53,6 @@ public:
 
   struct Var {
     const Signal* sig;
-    std::uint64_t old;
     std::string id;
     std::string real_id; // empty unless dumped as real too
   };
@@ -88,14 +87,18 @@ private:
   std::size_t len_ = 0, cap_ = 0;
   std::size_t record_max_ = 0; // the longest record a sample can write for one var
   std::vector<Var> vars_;
-  // Per var, what a record needs beside its bits: the text after them
-  // (" <id>\n" or "<id>\n", padded to 16 bytes so it is copied whole).
+  // Per var, what the hot loop reads, side by side: the signal's word, the
+  // value last written, and the text after the bits (" <id>\n" or "<id>\n",
+  // padded to 16 bytes so it is copied whole).
   struct Record {
+    const std::uint64_t* word;
+    std::uint64_t old;
     char tail[16];
     std::uint8_t tail_len;
     bool scalar;        // width 1: no 'b', no space
     std::uint8_t top;   // (width − 1) / 8: the byte holding the top bit
     std::uint8_t shift; // 8·(8 − (width − 8·top)): its characters above the top bit, in bits
+    bool real;          // also dumped as a real
   };
   std::vector<Record> records_;
   std::vector<std::int32_t> var_of_;    // by signal index: its var, or −1
