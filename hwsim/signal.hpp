@@ -20,11 +20,17 @@ class In;
 
 namespace detail {
 /// The signals written this delta; sized at registration to hold every
-/// signal once, so pushing never allocates.
+/// signal once, so pushing never allocates. Beside it, the tracers' list of
+/// committed changes (Simulator::traced_changes), so that a direct commit
+/// lists its change inline through the same pointer.
 struct UpdateList {
   std::vector<Signal*> items;
   std::size_t n = 0;
   void push(Signal* s) { items[n++] = s; }
+  std::vector<Signal*> traced; // room for every signal once
+  std::size_t n_traced = 0;
+  std::uint64_t sample = 0; // the tracers' samples so far: a signal listed for this one has listed_ == sample
+  bool tracing = false;     // a tracer is attached
 };
 
 /// A statically scheduled reader's pending flags: its own, and its group's
@@ -105,8 +111,9 @@ private:
     *cur_ = bits; // (next_ is only read for a queued signal, which this never is)
     for (const detail::Wake* w = wake_, *end = wake_ + n_wake_; w != end; ++w) *w->mark = *w->group = 1;
     *any_wake_ = 1;
-    if (slow_) committed_slow(old);
+    if (slow_ != 0) committed_slow(old);
   }
+  static constexpr std::uint8_t kListOnly = 1, kCall = 2; // slow_
   void committed_slow(std::uint64_t old);
 
   // What reads, writes and the update phase touch comes first. The current
@@ -117,10 +124,10 @@ private:
   std::uint64_t next_;
   std::uint64_t mask_;
   detail::UpdateList* updates_;
-  std::uint64_t listed_ = ~std::uint64_t{0}; // the tracers' sample it was listed for (Simulator::samples_)
+  std::uint64_t listed_ = ~std::uint64_t{0}; // the tracers' sample it was listed for (UpdateList::sample)
   bool queued_ = false;   // already on the update list this delta
   bool direct_ = false;   // driven by a statically scheduled process: writes commit at once
-  bool slow_ = false;     // direct, and traced or read by a delta-scheduled process
+  std::uint8_t slow_ = 0; // direct, and kListOnly: traced; kCall: read by a delta-scheduled process
   bool traced_ = false;   // a tracer watches it
   bool signed_ = false;   // format_.is_signed
   std::uint8_t sext_ = 0; // 64 − width for a signed word narrower than 64: the sign-extending shift

@@ -120,20 +120,24 @@ Signal* Simulator::find_signal(const std::string& path) const {
   return nullptr;
 }
 
-void Simulator::add_tracer(Tracer& t) { tracers_.push_back(&t); }
+void Simulator::add_tracer(Tracer& t) {
+  tracers_.push_back(&t);
+  updates_.tracing = true;
+}
 
 void Simulator::mark_traced(const Signal& s) {
   Signal& m = const_cast<Signal&>(s);
   m.traced_ = true;
-  if (m.direct_) m.slow_ = true;
-  if (trace_dirty_.size() < signals_.size()) trace_dirty_.resize(signals_.size(), nullptr);
+  if (m.direct_ && m.slow_ == 0) m.slow_ = Signal::kListOnly;
+  if (updates_.traced.size() < signals_.size()) updates_.traced.resize(signals_.size(), nullptr);
 }
 
 void Simulator::remove_tracer(Tracer& t) {
   tracers_.erase(std::remove(tracers_.begin(), tracers_.end(), &t), tracers_.end());
   if (tracers_.empty()) {
-    n_dirty_ = 0;
-    ++samples_;
+    updates_.tracing = false;
+    updates_.n_traced = 0;
+    ++updates_.sample;
   }
 }
 
@@ -255,7 +259,9 @@ void Simulator::elaborate() {
     if (p.static_pos != Process::kNotStatic)
       for (Signal* s : p.outputs) {
         s->direct_ = true;
-        s->slow_ = s->n_on_change_ != 0 || s->n_on_rise_ != 0 || s->traced_;
+        s->slow_ = s->n_on_change_ != 0 || s->n_on_rise_ != 0 ? Signal::kCall
+                   : s->traced_                             ? Signal::kListOnly
+                                                            : 0;
       }
   // A clock's edge can skip its delta when nothing but rising-edge
   // processes reads the clock, each once (the runnable list would have held
@@ -271,7 +277,7 @@ void Simulator::elaborate() {
       stats_.clocks.push_back({clk.path(), clk.n_on_rise_, inline_edges_ && p.direct_edge});
   }
   events_.reserve(64);
-  trace_dirty_.resize(signals_.size(), nullptr);
+  updates_.traced.resize(signals_.size(), nullptr);
   elaborated_ = true;
 
   // Initialisation: every combinational and timed process runs once, in
@@ -471,9 +477,9 @@ template <bool Tracing> std::size_t Simulator::delta_step() {
   updates_.n = 0;
   Signal** const items = updates_.items.data();
   Process** const runnable = runnable_.data();
-  Signal** const dirty = trace_dirty_.data();
-  const std::uint64_t sample = samples_;
-  std::size_t n_next = 0, n_changed = 0, n_dirty = n_dirty_;
+  Signal** const dirty = updates_.traced.data();
+  const std::uint64_t sample = updates_.sample;
+  std::size_t n_next = 0, n_changed = 0, n_dirty = updates_.n_traced;
   for (std::size_t i = 0; i < n_upd; ++i) {
     Signal* s = items[i];
     s->queued_ = false;
@@ -513,7 +519,7 @@ template <bool Tracing> std::size_t Simulator::delta_step() {
     items[n_changed++] = s;
   }
   n_runnable_ = n_next;
-  if constexpr (Tracing) n_dirty_ = n_dirty;
+  if constexpr (Tracing) updates_.n_traced = n_dirty;
   ++deltas_;
   return n_changed;
 }
@@ -566,8 +572,16 @@ void Simulator::check_delta_limit(std::size_t n_changed) {
 }
 
 void Signal::committed_slow(std::uint64_t old) {
-  // One call, not two: this is every traced change of a statically driven
-  // signal.
+  if (slow_ == kListOnly) {
+    // Traced, read by no delta-scheduled process: no need of the simulator.
+    detail::UpdateList& u = *updates_;
+    if (u.tracing && listed_ != u.sample) {
+      listed_ = u.sample;
+      u.traced[u.n_traced++] = this;
+    }
+    return;
+  }
+  // With delta-scheduled readers (traced or not).
   Simulator& sim = owner_->sim();
   if (!sim.tracers_.empty()) sim.list_change(*this);
   for (std::uint32_t k = 0; k < n_on_change_; ++k) sim.make_runnable(on_change_[k]);
@@ -579,8 +593,8 @@ void Simulator::sample_tracers() {
   for (Tracer* t : tracers_) t->sample(now_);
   // The next sample's list starts empty: a signal listed for an earlier
   // sample is listed again (no flags to clear).
-  n_dirty_ = 0;
-  ++samples_;
+  updates_.n_traced = 0;
+  ++updates_.sample;
 }
 
 template <bool Tracing> void Simulator::clock_edge(Process& gen) {

@@ -108,7 +108,7 @@ public:
   void mark_traced(const Signal& s);
   /// The marked signals committed since the tracers were last sampled, each
   /// once, in commit order (some may have changed back).
-  std::span<Signal* const> traced_changes() const { return {trace_dirty_.data(), n_dirty_}; }
+  std::span<Signal* const> traced_changes() const { return {updates_.traced.data(), updates_.n_traced}; }
 
   const std::vector<Signal*>& signals() const { return signals_; }
   const std::vector<Module*>& tops() const { return tops_; }
@@ -156,9 +156,9 @@ private:
   // Lists a committed change of `s` for the tracers, once per sample, if
   // they watch it (the update phase does the same with its lists in locals).
   void list_change(Signal& s) {
-    if (s.traced_ && s.listed_ != samples_) {
-      s.listed_ = samples_;
-      trace_dirty_[n_dirty_++] = &s;
+    if (s.traced_ && s.listed_ != updates_.sample) {
+      s.listed_ = updates_.sample;
+      updates_.traced[updates_.n_traced++] = &s;
     }
   }
 
@@ -211,9 +211,6 @@ private:
   std::vector<detail::Wake> wake_storage_;
   ScheduleStats stats_;
   // Marked signals changed since the last sample (room for every signal once).
-  std::vector<Signal*> trace_dirty_;
-  std::size_t n_dirty_ = 0;
-  std::uint64_t samples_ = 0; // samples of the tracers so far: a signal listed for this one has listed_ == samples_
 };
 
 } // namespace hwsim
