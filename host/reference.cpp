@@ -216,11 +216,13 @@ Frame render_spans(const Scene& scene, const std::vector<ScreenTriangle>& triang
   const int bands = (H + band_rows - 1) / band_rows;
   int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   n = std::clamp(n, 1, bands);
-  std::vector<std::unique_ptr<SpanShader>> shaders;
-  for (int i = 0; i < n; ++i) {
-    shaders.push_back(factory());
-    if (!shaders.back()) throw std::runtime_error("render: the shader factory returned no shader");
-  }
+  // Each thread builds its own shader. A hardware shader's simulator writes
+  // its small arrays (pending flags, update and runnable lists) on every
+  // clock; built by one thread, two simulators' arrays came from one heap
+  // arena side by side and shared cache lines, which the two cores then
+  // passed back and forth. Built in its thread, each comes from that
+  // thread's arena. (They are destroyed here, after the join, as before.)
+  std::vector<std::unique_ptr<SpanShader>> shaders(static_cast<std::size_t>(n));
 
   std::atomic<int> next_band{0};
   std::atomic<bool> failed{false};
@@ -234,9 +236,12 @@ Frame render_spans(const Scene& scene, const std::vector<ScreenTriangle>& triang
     ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
   };
-  const auto worker = [&](SpanShader& shader) {
+  const auto worker = [&](std::size_t index) {
     const std::int64_t cpu0 = thread_cpu_ns();
     try {
+      shaders[index] = factory();
+      if (!shaders[index]) throw std::runtime_error("render: the shader factory returned no shader");
+      SpanShader& shader = *shaders[index];
       SpanContextBuilder builder(scene, options.viewer);
       std::vector<RGB8> rgb(static_cast<std::size_t>(W));
       std::vector<dvec3> lin(static_cast<std::size_t>(W));
@@ -287,8 +292,8 @@ Frame render_spans(const Scene& scene, const std::vector<ScreenTriangle>& triang
   };
 
   std::vector<std::thread> pool;
-  for (int i = 1; i < n; ++i) pool.emplace_back(worker, std::ref(*shaders[static_cast<std::size_t>(i)]));
-  worker(*shaders[0]);
+  for (int i = 1; i < n; ++i) pool.emplace_back(worker, static_cast<std::size_t>(i));
+  worker(0);
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   f.shaded_pixels = shaded;

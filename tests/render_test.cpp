@@ -12,9 +12,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <numbers>
 #include <random>
 #include <set>
@@ -22,6 +24,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <thread>
 #include <vector>
 
 namespace r = hwsim::render;
@@ -595,6 +598,42 @@ TEST_CASE("rendering on 1, 2 and 3 threads gives bit-identical frames") {
   o.viewer = r::ViewerMode::distant;
   const auto f = r::reference_factory({r::LightingModel::phong, r::NormalInterp::slerp});
   CHECK(r::render_frame(s, f, 1, o).image == r::render_frame(s, f, 2, o).image);
+}
+
+TEST_CASE("each thread builds its own shader, and a shader that cannot be built fails the render") {
+  // Built on the thread that uses it, a shader's allocations (a hardware
+  // shader's simulator arrays) come from that thread's heap, not side by
+  // side with another thread's.
+  r::Scene s = spheres_scene(80, 60);
+  r::RenderOptions o;
+  o.band_rows = 3;
+  std::mutex m;
+  std::set<std::thread::id> built_on;
+  const r::ShaderFactory inner = r::reference_factory();
+  const r::ShaderFactory recording = [&] {
+    {
+      const std::lock_guard lock(m);
+      built_on.insert(std::this_thread::get_id());
+    }
+    return inner();
+  };
+  const r::Frame two = r::render_frame(s, recording, 2, o);
+  CHECK(built_on.size() == 2);
+  CHECK(two.image == r::render_frame(s, inner, 1, o).image);
+  // The second shader cannot be built: the render throws that error once
+  // both threads have stopped.
+  for (const bool null : {true, false}) {
+    std::atomic<int> calls{0};
+    const r::ShaderFactory second_fails = [&]() -> std::unique_ptr<r::SpanShader> {
+      if (calls++ == 0) return inner();
+      if (null) return nullptr;
+      throw std::runtime_error("no room for a second shader");
+    };
+    CHECK_THROWS_WITH_AS(r::render_frame(s, second_fails, 2, o),
+                         null ? "render: the shader factory returned no shader" : "no room for a second shader",
+                         std::runtime_error);
+    CHECK(calls == 2);
+  }
 }
 
 // ----------------------------------------------------------------- image ----
