@@ -21,8 +21,8 @@ class In;
 namespace detail {
 /// The signals written this delta; sized at registration to hold every
 /// signal once, so pushing never allocates. Beside it, the tracers' list of
-/// committed changes (Simulator::traced_changes), so that a direct commit
-/// lists its change inline through the same pointer.
+/// committed changes (Simulator::traced_changes), so that a traced signal
+/// lists its change through the pointer it holds, without the simulator.
 struct UpdateList {
   std::vector<Signal*> items;
   std::size_t n = 0;

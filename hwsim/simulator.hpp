@@ -210,7 +210,6 @@ private:
   std::vector<StaticCall> static_calls_; // the static order's functions, side by side
   std::vector<detail::Wake> wake_storage_;
   ScheduleStats stats_;
-  // Marked signals changed since the last sample (room for every signal once).
 };
 
 } // namespace hwsim
