@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hwsim::host {
@@ -14,6 +15,17 @@ class UsageError : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
 };
+
+/// Runs `f`; a std::runtime_error it throws (a file that cannot be read or
+/// written, say) becomes a UsageError — `prefix`, a space, its message — as
+/// the fault of the option `prefix` names: one line, exit status 2.
+template <class F> void as_usage_error(const std::string& prefix, F&& f) {
+  try {
+    std::forward<F>(f)();
+  } catch (const std::runtime_error& e) {
+    throw UsageError(prefix + " " + e.what());
+  }
+}
 
 /// Parses `NAME=VALUE` pairs (`x=0.3`, `a=0.6,0.8,0`) into values.
 schematics::Values parse_inputs(const std::vector<std::string>& items);

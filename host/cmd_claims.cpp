@@ -100,11 +100,7 @@ int cmd_claims(const ClaimsOptions& co) {
   }
   claims::SpeedResults storage;
   claims::Options options;
-  try {
-    options = claims::make_options(co.bench, co.samples, storage, !co.formulas);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(std::string("--bench ") + e.what());
-  }
+  as_usage_error("--bench", [&] { options = claims::make_options(co.bench, co.samples, storage, !co.formulas); });
   const claims::Evaluation ev = claims::evaluate(options);
   if (co.json) {
     std::cout << claims::claims_json(ev.claims).dump(2) << "\n";

@@ -371,12 +371,7 @@ int cmd_render(const RenderCmdOptions& o) {
   for (const auto& [option, p] : outputs) make_parent_folder(option, *p);
   // A file that cannot be written is the option's fault: exit status 2.
   const auto written = [](const char* option, const std::string& path, const auto& write) {
-    if (path.empty()) return;
-    try {
-      write();
-    } catch (const std::runtime_error& e) {
-      throw UsageError(fmt::format("{} {}", option, e.what()));
-    }
+    if (!path.empty()) as_usage_error(option, write);
   };
   written("--out", out, [&] { render::write_png(tf.image, out); });
   written("--ref", ref, [&] { render::write_png(rf.image, ref); });

@@ -589,12 +589,10 @@ int cmd_report(const ReportOptions& ro) {
   }
   claims::SpeedResults storage;
   claims::Options options;
-  try {
+  as_usage_error("--bench", [&] {
     options = claims::make_options(ro.bench, ro.quick ? std::min(ro.samples, 2001) : ro.samples, storage,
                                    !ro.formulas);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(std::string("--bench ") + e.what());
-  }
+  });
   // The quick look renders C10's triangle from the formulas (the hardware
   // images of the contact sheet stay, at a quarter of the size).
   const claims::MethodRenderer renderer = options.renderer;

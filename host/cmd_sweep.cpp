@@ -182,12 +182,8 @@ int cmd_sweep(const SweepOptions& o) {
                                     plan.ranges, o.csv.empty() ? nullptr : &csv));
 
   if (!o.csv.empty()) {
-    // A file that cannot be written is the option's fault: exit status 2.
-    try {
-      write_file_atomic(o.csv, "variant,sample,output,index,hardware,reference,abs_err\n" + csv);
-    } catch (const std::runtime_error& e) {
-      throw UsageError(fmt::format("--csv {}: {}", o.csv, e.what()));
-    }
+    as_usage_error(fmt::format("--csv {}:", o.csv),
+                   [&] { write_file_atomic(o.csv, "variant,sample,output,index,hardware,reference,abs_err\n" + csv); });
   }
 
   std::vector<schematics::Table> analyses;

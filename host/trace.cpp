@@ -33,11 +33,7 @@ Trace::Trace(schematics::Schematic& s, const VcdRequest& r) : s_(s), path_(r.pat
       throw UsageError(fmt::format("--vcd-window '{}': expected FROM:TO picoseconds, FROM ≤ TO", r.window));
     }
   }
-  try {
-    vcd_ = std::make_unique<VcdWriter>(s.sim(), r.path, opt);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(fmt::format("--vcd {}: {}", r.path, e.what()));
-  }
+  as_usage_error(fmt::format("--vcd {}:", r.path), [&] { vcd_ = std::make_unique<VcdWriter>(s.sim(), r.path, opt); });
 }
 
 void Trace::close() {
