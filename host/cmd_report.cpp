@@ -579,6 +579,13 @@ void prior_art_section(Doc& d, const claims::Evaluation& ev) {
 } // namespace
 
 int cmd_report(const ReportOptions& ro) {
+  claims::SpeedResults storage;
+  claims::Options options;
+  as_usage_error("--bench", [&] {
+    options = claims::make_options(ro.bench, ro.quick ? std::min(ro.samples, 2001) : ro.samples, storage,
+                                   !ro.formulas);
+  });
+  // The folder only once the options are good: a bad --bench leaves none.
   const fs::path dir = ro.out;
   {
     std::error_code ec;
@@ -587,12 +594,6 @@ int cmd_report(const ReportOptions& ro) {
       throw UsageError(fmt::format("--out {}: cannot create the folder ({})", ro.out,
                                    ec ? ec.message() : "a file of that name exists"));
   }
-  claims::SpeedResults storage;
-  claims::Options options;
-  as_usage_error("--bench", [&] {
-    options = claims::make_options(ro.bench, ro.quick ? std::min(ro.samples, 2001) : ro.samples, storage,
-                                   !ro.formulas);
-  });
   // The quick look renders C10's triangle from the formulas (the hardware
   // images of the contact sheet stay, at a quarter of the size).
   const claims::MethodRenderer renderer = options.renderer;

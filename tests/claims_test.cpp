@@ -588,6 +588,18 @@ TEST_CASE("hwsim report writes well-formed HTML and SVG that reference only file
   CHECK(json::parse(slurp(dir / "claims.json"))["claims"].size() == 11);
 }
 
+TEST_CASE("hwsim report with a --bench file that does not exist makes no output folder") {
+  const fs::path dir = out_dir("report_no_bench");
+  const fs::path bench = dir / "nowhere.json";
+  const Result r =
+      run_hwsim(dir, "report --quick --bench '" + bench.string() + "' --out '" + (dir / "rep").string() + "'");
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(r.err.find("--bench " + bench.string()) != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "rep"));
+}
+
 TEST_CASE("hwsim report into a path that cannot be a folder is a usage error") {
   const fs::path dir = out_dir("report_bad");
   { std::ofstream(dir / "file") << "x"; }
