@@ -710,6 +710,8 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
       // A folder that cannot be made (in /proc), refused before any file is written.
       {"hwtest.toml --out /proc/hwsim-render-test/a.png",
        "--out /proc/hwsim-render-test/a.png: cannot make the folder /proc/hwsim-render-test"},
+      // A glob that matches no signal, with the VCD in folders still to be made.
+      {"hwtest.toml --vcd new/deeper/w.vcd --vcd-signals 'nomatch*' --out a.png", "no signal matches 'nomatch*'"},
   };
   for (const Bad& b : bad) {
     CAPTURE(b.args);
@@ -720,6 +722,7 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
     CHECK(res.err.rfind("hwsim: ", 0) == 0);
     CHECK(outputs_in(dir).empty());
   }
+  CHECK_FALSE(fs::exists(dir / "new")); // the VCD's folders were made, then removed with the error
   // A point light with the angular method renders when asked to hold L and H.
   const Result ok = run_hwsim(dir, "render thesis-triangle --method angular --brdf lyon8 --point-light centre "
                                    "--report r.json");
