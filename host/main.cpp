@@ -150,8 +150,8 @@ int main(int argc, char** argv) {
   render->add_option("--method", render_o.method,
                      "normal path: baseline, bisect, quadratic, fwd-diff, angular; software only: gouraud, adaptive");
   render->add_option("--brdf", render_o.brdf, "specular model: phong, blinn (exact cos^n), cq2, cq7, lyon4, lyon8, schlick");
-  render->add_option("--width", render_o.width, "image width (default: the scene's)");
-  render->add_option("--height", render_o.height, "image height (default: the scene's)");
+  render->add_option("--width", render_o.width, "image width (default: the scene's; 12-bit screen addresses)")->check(CLI::Range(1, 4096));
+  render->add_option("--height", render_o.height, "image height (default: the scene's; 12-bit screen addresses)")->check(CLI::Range(1, 4096));
   render->add_option("--out", render_o.out, "the method's image (.png)");
   render->add_option("--ref", render_o.ref, "the float reference's image (.png)");
   render->add_option("--ref-exr", render_o.ref_exr, "the reference's linear intensities (.exr, 32-bit float)");

@@ -701,7 +701,10 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
       {"hwtest.toml --param suspend=maybe --out a.png", "suspend"},
       {"hwtest.toml --param colour=red --out a.png", "no parameter 'colour'"},
       {"no-such-scene --out a.png", "no-such-scene"},
-      {"hwtest.toml --width 5000 --out a.png", "5000"},
+      {"hwtest.toml --width 5000 --out a.png", "--width: Value 5000 not in range 1 to 4096"},
+      // 0 is not "the scene's size" (that is leaving the option out).
+      {"hwtest.toml --width 0 --out a.png", "--width: Value 0 not in range 1 to 4096"},
+      {"hwtest.toml --height -3 --out a.png", "--height: Value -3 not in range 1 to 4096"},
       {"hwtest.toml --ref-interp cubic --out a.png", "--ref-interp"},
       // A path through a file, refused before rendering; a folder no file can
       // be created in (/proc), refused when the image is written.
