@@ -97,15 +97,34 @@ void default_inputs(const schematics::Schematic& s, schematics::Values& in) {
   }
 }
 
+std::vector<std::filesystem::path> make_parent_folder(const std::string& option, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> made;
+  if (path.empty()) return made;
+  std::error_code ec;
+  const fs::path folder = fs::absolute(path).parent_path();
+  for (fs::path p = folder; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) made.push_back(p);
+  fs::create_directories(folder, ec);
+  if (ec)
+    throw UsageError(fmt::format("{} {}: cannot make the folder {}: {}", option, path, folder.string(), ec.message()));
+  return made;
+}
+
+void remove_made(const std::vector<std::filesystem::path>& made) {
+  std::error_code ec;
+  for (const std::filesystem::path& p : made)
+    if (!std::filesystem::remove(p, ec)) return;
+}
+
 void write_file_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp, std::strerror(errno)));
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
     f << text;
     if (!f.flush()) {
       std::remove(tmp.c_str());
-      throw std::runtime_error(fmt::format("write to {} failed", tmp));
+      throw std::runtime_error(fmt::format("write to {} failed", path));
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {

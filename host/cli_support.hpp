@@ -3,6 +3,7 @@
 
 #include "blocks/schematics/schematic.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -50,6 +51,26 @@ struct VcdRequest {
 
 /// Writes `text` to `path` through a temporary file renamed at the end.
 void write_file_atomic(const std::string& path, const std::string& text);
+
+/// An output file's folder, made if missing; a folder that cannot be made is
+/// the fault of the option `option` names (UsageError: exit status 2).
+/// Returns the folders it made, innermost first, for remove_made() if what
+/// was to go in them fails.
+std::vector<std::filesystem::path> make_parent_folder(const std::string& option, const std::string& path);
+/// Removes folders make_parent_folder() made, innermost first, each only if
+/// still empty (a folder that was there before is never among them).
+void remove_made(const std::vector<std::filesystem::path>& made);
+/// Runs `f`, which writes `path`, with the file's folder made first; if `f`
+/// throws, the folders made for it are removed again (each only if empty).
+template <class F> void in_parent_folder(const std::string& option, const std::string& path, F&& f) {
+  const std::vector<std::filesystem::path> made = make_parent_folder(option, path);
+  try {
+    std::forward<F>(f)();
+  } catch (...) {
+    remove_made(made);
+    throw;
+  }
+}
 
 std::string format_value(double v);
 

@@ -187,28 +187,6 @@ std::string per_s(double v) {
   return v >= 1e6 ? fmt::format("{:.2f} M", v / 1e6) : v >= 1e3 ? fmt::format("{:.1f} k", v / 1e3) : fmt::format("{:.0f} ", v);
 }
 
-// An output's folder, made if missing; a folder that cannot be made is the
-// option's fault (exit status 2). Returns the folders it made, innermost
-// first, for remove_made() if what was to go in them fails.
-std::vector<fs::path> make_parent_folder(const char* option, const std::string& path) {
-  std::vector<fs::path> made;
-  if (path.empty()) return made;
-  std::error_code ec;
-  const fs::path folder = fs::absolute(path).parent_path();
-  for (fs::path p = folder; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) made.push_back(p);
-  fs::create_directories(folder, ec);
-  if (ec)
-    throw UsageError(fmt::format("{} {}: cannot make the folder {}: {}", option, path, folder.string(), ec.message()));
-  return made;
-}
-
-// Removes folders make_parent_folder made, innermost first, each only if
-// still empty.
-void remove_made(const std::vector<fs::path>& made) {
-  std::error_code ec;
-  for (const fs::path& p : made)
-    if (!fs::remove(p, ec)) return;
-}
 } // namespace
 
 int cmd_render(const RenderCmdOptions& o) {
@@ -362,17 +340,11 @@ int cmd_render(const RenderCmdOptions& o) {
       if (s.y >= win.y0 && s.y <= win.y1 && s.xr >= win.x0 && s.xl <= win.x1) wspans.push_back(s);
     traced_spans = wspans.size();
     traced = std::make_unique<render::HardwareShader>(hw, nullptr);
-    const std::vector<fs::path> made = make_parent_folder("--vcd", vcd);
     VcdRequest req;
     req.path = vcd;
     req.globs = o.vcd_signals;
     req.reals = o.vcd_reals;
-    try {
-      trace = std::make_unique<Trace>(traced->hardware(), req);
-    } catch (...) {
-      remove_made(made); // a glob that matches nothing leaves no empty folder
-      throw;
-    }
+    trace = std::make_unique<Trace>(traced->hardware(), req); // makes the VCD's folder
     const Frame wf = render::render_spans(
         scene, triangles, wspans, [&] { return std::make_unique<Borrowed>(*traced); }, 1, ropt);
     // The same spans give the same pixels whichever instance shades them.

@@ -55,7 +55,7 @@ public:
         if (trace_) trace_->close();
         VcdRequest r;
         r.path = args[0];
-        trace_ = std::make_unique<Trace>(s_, r);
+        trace_ = std::make_unique<Trace>(s_, r, "vcd");
         out_ << "tracing to " << args[0] << " from clock " << s_.clock.cycles() << "\n";
       } else {
         throw std::invalid_argument(fmt::format("unknown command '{}' (try help)", cmd));

@@ -182,8 +182,10 @@ int cmd_sweep(const SweepOptions& o) {
                                     plan.ranges, o.csv.empty() ? nullptr : &csv));
 
   if (!o.csv.empty()) {
-    as_usage_error(fmt::format("--csv {}:", o.csv),
-                   [&] { write_file_atomic(o.csv, "variant,sample,output,index,hardware,reference,abs_err\n" + csv); });
+    in_parent_folder("--csv", o.csv, [&] {
+      as_usage_error(fmt::format("--csv {}:", o.csv),
+                     [&] { write_file_atomic(o.csv, "variant,sample,output,index,hardware,reference,abs_err\n" + csv); });
+    });
   }
 
   std::vector<schematics::Table> analyses;

@@ -16,7 +16,7 @@ std::string gtkw_path_for(const std::string& vcd_path) {
   return vcd_path.substr(0, dot) + ".gtkw";
 }
 
-Trace::Trace(schematics::Schematic& s, const VcdRequest& r) : s_(s), path_(r.path), reals_(r.reals) {
+Trace::Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& what) : s_(s), path_(r.path), reals_(r.reals) {
   VcdOptions opt;
   opt.globs = r.globs;
   opt.reals = r.reals;
@@ -33,7 +33,11 @@ Trace::Trace(schematics::Schematic& s, const VcdRequest& r) : s_(s), path_(r.pat
       throw UsageError(fmt::format("--vcd-window '{}': expected FROM:TO picoseconds, FROM ≤ TO", r.window));
     }
   }
-  as_usage_error(fmt::format("--vcd {}:", r.path), [&] { vcd_ = std::make_unique<VcdWriter>(s.sim(), r.path, opt); });
+  // The VCD's folder is made if missing, and removed again if the writer
+  // cannot start (a glob that matches nothing leaves no empty folder).
+  in_parent_folder(what, r.path, [&] {
+    as_usage_error(fmt::format("{} {}:", what, r.path), [&] { vcd_ = std::make_unique<VcdWriter>(s.sim(), r.path, opt); });
+  });
 }
 
 void Trace::close() {

@@ -11,8 +11,10 @@ namespace hwsim::host {
 
 class Trace {
 public:
-  /// Starts dumping now; throws UsageError for a bad window or glob.
-  Trace(schematics::Schematic& s, const VcdRequest& r);
+  /// Starts dumping now, the file's folder made if missing; throws
+  /// UsageError for a bad window or glob or a file that cannot be made, its
+  /// message opening with `what` (the option or command that asked).
+  Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& what = "--vcd");
   /// Renames the VCD into place and writes the .gtkw beside it.
   void close();
   const std::string& path() const { return path_; }

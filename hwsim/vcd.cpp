@@ -148,7 +148,7 @@ VcdWriter::VcdWriter(Simulator& sim, std::string path, VcdOptions opt)
   changed_.assign((vars_.size() + 63) / 64, 0);
   tmp_ = path_ + ".tmp";
   file_ = std::fopen(tmp_.c_str(), "wb");
-  if (!file_) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
+  if (!file_) throw std::runtime_error(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
   grow(flush_threshold + vars_.size() * record_max_ + 64);
   // Deterministic header: no wall-clock date, so golden files stay stable.
   put(fmt::format("$version {} $end\n$timescale 1ps $end\n", opt_.version));
@@ -319,7 +319,7 @@ void VcdWriter::sample(std::uint64_t t) {
 
 void VcdWriter::flush_if_full() {
   if (len_ < flush_threshold) return;
-  if (std::fwrite(buf_.get(), 1, len_, file_) != len_) throw std::runtime_error(fmt::format("write to {} failed", tmp_));
+  if (std::fwrite(buf_.get(), 1, len_, file_) != len_) throw std::runtime_error(fmt::format("write to {} failed", path_));
   len_ = 0;
 }
 
@@ -336,7 +336,7 @@ void VcdWriter::close() {
   sim_.remove_tracer(*this);
   if (!ok || !closed_ok) {
     std::remove(tmp_.c_str());
-    throw std::runtime_error(fmt::format("write to {} failed", tmp_));
+    throw std::runtime_error(fmt::format("write to {} failed", path_));
   }
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     std::remove(tmp_.c_str());

@@ -306,12 +306,52 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
 
 TEST_CASE("hwsim sweep --csv into a folder that cannot hold a file: one line, status 2, no file") {
   const fs::path dir = out_dir("sweep_csv");
-  // /proc/hwsim-cli-test does not exist and cannot be made: the temporary
-  // file beside the CSV cannot be opened.
+  // /proc/hwsim-cli-test does not exist and cannot be made (/proc holds no
+  // folders but the kernel's).
   const Result r = hwsim(dir, "sweep fig3_3 --samples 20 --csv /proc/hwsim-cli-test/s.csv");
   check_usage_error(r);
-  CHECK(contains(r.err, "--csv /proc/hwsim-cli-test/s.csv: "));
+  CHECK(contains(r.err, "--csv /proc/hwsim-cli-test/s.csv: cannot make the folder /proc/hwsim-cli-test"));
   CHECK_FALSE(fs::exists("/proc/hwsim-cli-test"));
+  // A file that cannot be created names the file asked for, not its temporary.
+  const Result v = hwsim(dir, "run fig3_3 --vcd /proc/hwsim-cli-test.vcd");
+  check_usage_error(v);
+  CHECK(contains(v.err, "--vcd /proc/hwsim-cli-test.vcd: cannot write /proc/hwsim-cli-test.vcd: "));
+  CHECK_FALSE(contains(v.err, ".tmp"));
+}
+
+TEST_CASE("a VCD or CSV into folders not there yet makes them, and removes them again if it fails") {
+  const fs::path dir = out_dir("folders");
+  const fs::path vcd = dir / "a" / "b" / "x.vcd";
+  Result r = hwsim(dir, "run fig3_3 --in x=0.3 --vcd " + quoted(vcd.string()));
+  CHECK(r.status == 0);
+  CHECK(fs::is_regular_file(vcd));
+  CHECK(fs::is_regular_file(dir / "a" / "b" / "x.gtkw"));
+  const fs::path csv = dir / "c" / "s.csv";
+  r = hwsim(dir, "sweep fig3_3 --samples 20 --csv " + quoted(csv.string()));
+  CHECK(r.status == 0);
+  CHECK(contains(slurp(csv), "variant,sample,output,index,hardware,reference,abs_err\n"));
+  const fs::path sv = dir / "d" / "s.vcd";
+  r = hwsim(dir, "step fig3_3 --in x=0.3", "vcd " + sv.string() + "\nstep\nquit\n");
+  CHECK(r.status == 0);
+  CHECK(contains(r.out, "tracing to " + sv.string()));
+  CHECK(fs::is_regular_file(sv));
+  // A glob that matches nothing: status 2, and the folders it made are gone;
+  // a folder that was there before (a) stays.
+  r = hwsim(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "e" / "f" / "x.vcd").string()) +
+                     " --vcd-signals 'nomatch*'");
+  check_usage_error(r);
+  CHECK(contains(r.err, "no signal matches 'nomatch*'"));
+  CHECK_FALSE(fs::exists(dir / "e"));
+  r = hwsim(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "a" / "g" / "x.vcd").string()) +
+                     " --vcd-signals 'nomatch*'");
+  check_usage_error(r);
+  CHECK_FALSE(fs::exists(dir / "a" / "g"));
+  CHECK(fs::is_directory(dir / "a" / "b"));
+  // In a step session the error names the command, and the session goes on.
+  r = hwsim(dir, "step fig3_3 --in x=0.3", "vcd /proc/hwsim-cli-test.vcd\nstep\nquit\n");
+  CHECK(r.status == 0);
+  CHECK(contains(r.out, "error: vcd /proc/hwsim-cli-test.vcd: cannot write /proc/hwsim-cli-test.vcd: "));
+  CHECK(contains(r.out, "clock 1"));
 }
 
 TEST_CASE("a user microprogram changes the behaviour as predicted: no negative branch, or one clock more") {
