@@ -135,4 +135,34 @@ void write_file_atomic(const std::string& path, const std::string& text) {
 
 std::string format_value(double v) { return fmt::format("{:.9g}", v); }
 
+std::string result_table(const schematics::Schematic& s, const schematics::Values& in) {
+  const auto out = s.outputs();
+  const auto ref = s.reference(in);
+  // A row per element, `name` or `name[i]`; the first column as wide as the
+  // longest (8 at least).
+  struct Row {
+    std::string label;
+    double hw, ref, lsb;
+  };
+  std::vector<Row> rows;
+  std::size_t width = 8;
+  for (const auto& p : s.ports()) {
+    if (p.input) continue;
+    const auto& hv = out.at(p.name);
+    const auto& rv = ref.at(p.name);
+    for (std::size_t i = 0; i < hv.size(); ++i) {
+      rows.push_back({hv.size() == 1 ? p.name : fmt::format("{}[{}]", p.name, i), hv[i], rv[i], p.format.lsb()});
+      width = std::max(width, rows.back().label.size());
+    }
+  }
+  std::string text = fmt::format("{:<{}} {:>14} {:>14} {:>11} {:>11} {:>8}\n", "output", width, "hardware",
+                                 "reference", "abs err", "rel err", "LSBs");
+  for (const Row& r : rows) {
+    const double a = std::fabs(r.hw - r.ref);
+    text += fmt::format("{:<{}} {:>14.9f} {:>14.9f} {:>11.3e} {:>11.3e} {:>8.2f}\n", r.label, width, r.hw, r.ref, a,
+                        r.ref != 0 ? a / std::fabs(r.ref) : 0.0, a / r.lsb);
+  }
+  return text;
+}
+
 } // namespace hwsim::host

@@ -74,4 +74,9 @@ template <class F> void in_parent_folder(const std::string& option, const std::s
 
 std::string format_value(double v);
 
+/// The table `hwsim run` prints: a header, then a row per output element —
+/// the hardware's value, the float reference's for inputs `in`, the absolute
+/// and relative error and the error in units of the output word's last place.
+std::string result_table(const schematics::Schematic& s, const schematics::Values& in);
+
 } // namespace hwsim::host

@@ -45,8 +45,7 @@ int cmd_run(const RunOptions& o) {
   nlohmann::json j_in, j_out, j_ref, j_err;
   for (const auto& [k, v] : in) j_in[k] = number_or_array(v);
   std::string text = fmt::format("{} — {} ({})\nclocks: {}\n", s.info().id, s.info().title, s.info().figure, clocks);
-  text += fmt::format("{:<8} {:>14} {:>14} {:>11} {:>11} {:>8}\n", "output", "hardware", "reference", "abs err",
-                      "rel err", "LSBs");
+  text += result_table(s, in);
   for (const auto& p : s.ports()) {
     if (p.input) continue;
     const auto& hv = out.at(p.name);
@@ -56,9 +55,6 @@ int cmd_run(const RunOptions& o) {
       const double a = std::fabs(hv[i] - rv[i]);
       max_abs = std::max(max_abs, a);
       max_rel = std::max(max_rel, rv[i] != 0 ? a / std::fabs(rv[i]) : (a == 0 ? 0.0 : INFINITY));
-      text += fmt::format("{:<8} {:>14.9f} {:>14.9f} {:>11.3e} {:>11.3e} {:>8.2f}\n",
-                          hv.size() == 1 ? p.name : fmt::format("{}[{}]", p.name, i), hv[i], rv[i], a,
-                          rv[i] != 0 ? a / std::fabs(rv[i]) : 0.0, a / p.format.lsb());
     }
     j_out[p.name] = number_or_array(hv);
     j_ref[p.name] = number_or_array(rv);

@@ -20,7 +20,7 @@ struct Break {
 
 class Session {
 public:
-  Session(schematics::Schematic& s, std::ostream& out) : s_(s), out_(out) {
+  Session(schematics::Schematic& s, schematics::Values in, std::ostream& out) : s_(s), in_(std::move(in)), out_(out) {
     for (const Signal* sig : s.sim().signals())
       if (sig != &s.clk) all_.push_back(sig);
   }
@@ -37,6 +37,8 @@ public:
       if (cmd == "help") help();
       else if (cmd == "step") step(args.empty() ? 1 : count(args[0]));
       else if (cmd == "run") run();
+      else if (cmd == "load") load(args);
+      else if (cmd == "result") result();
       else if (cmd == "print") {
         if (args.empty()) throw std::invalid_argument("print needs a signal name");
         for (auto& a : args) out_ << show(lookup(a)) << "\n";
@@ -167,6 +169,41 @@ private:
     out_ << "no 'done' within 1000000 clocks\n";
   }
 
+  // New inputs (the others keep theirs) and start raised: the next clock
+  // begins the next computation, as a host would start it.
+  void load(const std::vector<std::string>& args) {
+    if (args.empty()) throw std::invalid_argument("load needs NAME=VALUE inputs (a vector as x,y,z)");
+    if (!s_.finished())
+      throw std::invalid_argument(
+          fmt::format("the computation started at clock {} is still running: run it to its end first", started_));
+    schematics::Values next = in_;
+    try {
+      for (auto& [name, v] : parse_inputs(args)) next[name] = v;
+      default_inputs(s_, next); // rejects a name the schematic has no input for
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(e.what());
+    }
+    try {
+      s_.load(next);
+    } catch (const std::exception& e) {
+      // The inputs before a bad value are written (queued) already: the
+      // last inputs, valid, written again take their place.
+      s_.load(in_);
+      throw std::invalid_argument(e.what());
+    }
+    for (const auto& w : s_.domain_warnings(next)) out_ << "warning: " << w << "\n";
+    s_.begin(next);
+    in_ = std::move(next);
+    started_ = s_.clock.cycles();
+    out_ << "inputs loaded, start raised at clock " << started_ << "\n";
+  }
+
+  // The outputs beside the float reference for the inputs loaded.
+  void result() {
+    if (!s_.finished()) out_ << "(still running: the outputs are not the result yet)\n";
+    out_ << result_table(s_, in_);
+  }
+
   void help() {
     out_ << "step [N]            run N clocks (default 1), showing what changed\n"
             "run                 run to the end of the computation\n"
@@ -175,10 +212,14 @@ private:
             "watch SIGNAL        show SIGNAL after every clock (unwatch SIGNAL to stop)\n"
             "break SIGNAL==VALUE stop stepping when SIGNAL equals VALUE (decimal or 0x bits)\n"
             "vcd FILE            dump a VCD from now on (closed at quit)\n"
+            "result              the outputs beside the float reference, as hwsim run prints them\n"
+            "load NAME=VALUE...  new inputs (the others kept) and start raised, once the last run is done\n"
             "help, quit\n";
   }
 
   schematics::Schematic& s_;
+  schematics::Values in_;        // the inputs loaded
+  std::uint64_t started_ = 0;    // the clock they were loaded at
   std::ostream& out_;
   std::vector<const Signal*> all_;
   std::vector<const Signal*> watches_;
@@ -200,7 +241,7 @@ int cmd_step(const RunOptions& o, std::istream& in, std::ostream& out) {
   }
   out << fmt::format("{} — {}; inputs loaded, start raised; clock 0. Type help for commands.\n", s.info().id,
                      s.info().title);
-  Session session(s, out);
+  Session session(s, vals, out);
   for (std::string line; std::getline(in, line);)
     if (!session.command(line)) break;
   session.finish();

@@ -70,8 +70,10 @@ int main(int argc, char** argv) {
   auto* step = app.add_subcommand("step", "step a schematic clock by clock, commands from standard input");
   add_run_options(step, step_o, false);
   step->footer("Commands (one a line): step [N], run, print SIGNAL..., regs, watch SIGNAL, unwatch SIGNAL,\n"
-               "  break SIGNAL==VALUE, vcd FILE, help, quit.\n"
-               "Examples:\n  printf 'step\\nregs\\nrun\\nprint PSm.q\\nquit\\n' | hwsim step fig3_3 --in x=0.3");
+               "  break SIGNAL==VALUE, vcd FILE, result (outputs beside the reference),\n"
+               "  load NAME=VALUE... (new inputs and start, once the last run is done), help, quit.\n"
+               "Examples:\n  printf 'step\\nregs\\nrun\\nprint PSm.q\\nquit\\n' | hwsim step fig3_3 --in x=0.3\n"
+               "  printf 'run\\nload x=-0.7\\nrun\\nresult\\n' | hwsim step fig3_3 --in x=0.3");
 
   SweepOptions sweep_o;
   auto* sweep = app.add_subcommand("sweep", "drive a schematic over its domain and tabulate its error");

@@ -236,6 +236,72 @@ TEST_CASE("an unknown signal in a step session is an error message and the sessi
   CHECK(std::find(err, l.end(), "CT2.q = 1 (0x1)") != l.end());
 }
 
+// The `result` table's row for output `name`: hardware and reference columns.
+std::pair<double, double> result_row(const std::vector<std::string>& lines, std::size_t from, const std::string& name) {
+  for (std::size_t i = from; i < lines.size(); ++i)
+    if (lines[i].rfind(name + " ", 0) == 0) {
+      std::istringstream row(lines[i].substr(name.size()));
+      double hw = NAN, ref = NAN;
+      row >> hw >> ref;
+      return {hw, ref};
+    }
+  FAIL("no row for " << name << " after line " << from);
+  return {NAN, NAN};
+}
+
+std::size_t line_index(const std::vector<std::string>& lines, const std::string& text, std::size_t from = 0) {
+  for (std::size_t i = from; i < lines.size(); ++i)
+    if (lines[i] == text) return i;
+  FAIL("no line '" << text << "' after line " << from);
+  return lines.size();
+}
+
+TEST_CASE("a step session loads new inputs once a computation is done and prints each result beside the reference") {
+  const fs::path dir = out_dir("step_load");
+  const Result r = hwsim(dir, "step fig3_3 --in x=0.3",
+                         "load x=-0.7\nrun\nresult\nload x=-0.7\nstep\nload x=0.1\nrun\nresult\nquit\n");
+  CAPTURE(r.out);
+  REQUIRE(r.status == 0);
+  const auto l = lines_of(r.out);
+  // Refused before the first computation has run (4 clocks: `hwsim list`).
+  const std::size_t refused = line_index(l, "error: the computation started at clock 0 is still running: run it to its end first");
+  const std::size_t done1 = line_index(l, "done after clock 4", refused);
+  const auto [hw1, ref1] = result_row(l, done1, "y");
+  // Printed to 9 decimals: the word of the datapath in integers, acos itself.
+  CHECK(std::fabs(hw1 - fig3_3_model(kRow1, 0.3, true)) <= 5e-10);
+  CHECK(std::fabs(ref1 - std::acos(0.3)) <= 5e-10);
+  // Loaded at clock 4; the next computation runs clocks 5–8, a load in the
+  // middle of it refused; its result is x = −0.7's (row 2, the negative branch).
+  const std::size_t loaded = line_index(l, "inputs loaded, start raised at clock 4", done1);
+  const std::size_t busy = line_index(l, "error: the computation started at clock 4 is still running: run it to its end first", loaded);
+  const std::size_t done2 = line_index(l, "done after clock 8", busy);
+  const auto [hw2, ref2] = result_row(l, done2, "y");
+  CHECK(std::fabs(hw2 - fig3_3_model(kRow2, -0.7, true)) <= 5e-10);
+  CHECK(std::fabs(ref2 - std::acos(-0.7)) <= 5e-10);
+  // The same as a fresh `hwsim run`: nothing of the first computation carried over.
+  CHECK(std::fabs(hw2 - run_json(dir, "--in x=-0.7")["outputs"]["y"].get<double>()) <= 5e-10);
+}
+
+TEST_CASE("a load with a bad value leaves the last inputs in force") {
+  // Fig. 2.4 is combinational: its output follows its inputs once they
+  // settle, so a half-written load would show at the next clock.
+  const fs::path dir = out_dir("step_bad_load");
+  const Result r = hwsim(dir, "step fig2_4",
+                         "load a=1,0,0 b=0.6,0.8,0\nload a=0,1,0 b=0,0,9\nload zz=1\nstep\nresult\nquit\n");
+  CAPTURE(r.out);
+  REQUIRE(r.status == 0);
+  const auto l = lines_of(r.out);
+  line_index(l, "inputs loaded, start raised at clock 0");
+  const std::size_t bad = line_index(l, "error: input b: value 9 does not fit s2.16 (range -2 … 1.9999847412109375)");
+  line_index(l, "error: fig2_4 has no input 'zz' (inputs: a, b)", bad);
+  const std::size_t clock1 = line_index(l, "clock 1", bad);
+  // a·b = 1·0.6 = 0.6, with 0.6 quantised to s2.16 (round(0.6·2^16) = 39322);
+  // the bad load's a = (0, 1, 0) would have given 0.8.
+  const auto [hw, ref] = result_row(l, clock1, "dot");
+  CHECK(std::fabs(hw - 39322.0 / 65536) <= 5e-10);
+  CHECK(std::fabs(ref - 0.6) <= 5e-10);
+}
+
 TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr, and leave no VCD behind") {
   const fs::path dir = out_dir("errors");
   const fs::path vcd = dir / "out.vcd";
