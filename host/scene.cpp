@@ -331,6 +331,11 @@ Mesh Reader::obj_mesh(const toml::table& t) const {
     while (!why.empty() && why.back() == ' ') why.pop_back();
     fail(node, "cannot read OBJ file '" + shown + "': " + why);
   }
+  // tinyobjloader drops a face with an index past the vertices and only warns
+  // (a missing .mtl warns too, and is no matter: materials are ignored).
+  if (const std::string& w = obj.Warning();
+      w.find("out of bounds") != std::string::npos || w.find("invalid vertex index") != std::string::npos)
+    fail(node, "OBJ file '" + shown + "' has an index out of range");
   const tinyobj::attrib_t& at = obj.GetAttrib();
   const std::size_t npos = at.vertices.size() / 3, nnorm = at.normals.size() / 3;
   auto position = [&](int i) { return dvec3(at.vertices[3 * i], at.vertices[3 * i + 1], at.vertices[3 * i + 2]); };

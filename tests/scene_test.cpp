@@ -570,6 +570,32 @@ TEST_CASE("a broken OBJ file is an error on the scene line that names it") {
   }
 }
 
+TEST_CASE("an OBJ face with an index past the vertices is an error, not a face dropped") {
+  // tinyobjloader drops such a face and only warns; a scene that silently
+  // lost faces would render holes. A missing .mtl (materials are ignored)
+  // is no error.
+  const fs::path dir = out_dir("obj_index");
+  const std::string square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\n";
+  const struct {
+    std::string file, faces;
+  } bad[] = {{"quad.obj", "f 1 3 4 5\n"}, {"tri.obj", "f 1 2 9\n"}, {"neg.obj", "f -1 -2 -7\n"}};
+  for (const auto& b : bad) {
+    CAPTURE(b.file);
+    write(dir / b.file, square + b.faces);
+    write(dir / "scene.toml", "[[object]]\nobj = \"" + b.file + "\"\n");
+    try {
+      load_scene((dir / "scene.toml").string());
+      FAIL("no error");
+    } catch (const SceneError& e) {
+      CHECK(e.line == 2);
+      CHECK(e.problem.find("has an index out of range") != std::string::npos);
+    }
+  }
+  write(dir / "mtl.obj", "mtllib none.mtl\nusemtl gold\n" + square);
+  write(dir / "scene.toml", "[[object]]\nobj = \"mtl.obj\"\n");
+  CHECK(load_scene((dir / "scene.toml").string()).objects.at(0).mesh.triangles.size() == 1u);
+}
+
 TEST_CASE("the examples in scenes/FORMAT.md load") {
   std::ifstream doc(fs::path(HWSIM_SOURCE_DIR) / "scenes" / "FORMAT.md");
   REQUIRE(doc);
