@@ -462,8 +462,12 @@ int cmd_render(const RenderCmdOptions& o) {
                    ">1 level {:.2f} %, >4 levels {:.2f} %\n",
                    std::isfinite(m.psnr) ? fmt::format("{:.2f}", m.psnr) : "∞", m.rmse, m.max_abs, 100 * m.over_1,
                    100 * m.over_4);
-  t += fmt::format("  NMSE {:.3e}, the thesis's MNSE {:.3e} ({} zero-denominator terms skipped)\n", m.nmse, m.mnse,
-                   m.mnse_skipped);
+  // Both divide by the reference's deviation: over a uniform reference
+  // (every covered pixel one level, black say) there is none to divide by.
+  const auto ratio = [](double v) { return std::isnan(v) ? std::string("undefined") : fmt::format("{:.3e}", v); };
+  t += fmt::format("  NMSE {}, the thesis's MNSE {} ({} zero-denominator terms skipped){}\n", ratio(m.nmse),
+                   ratio(m.mnse), m.mnse_skipped,
+                   std::isnan(m.nmse) || std::isnan(m.mnse) ? ": the reference has no deviation to divide by" : "");
   std::string outs;
   for (const std::string* p : std::initializer_list<const std::string*>{&out, &ref, &diff, &report, &o.ref_exr, &vcd})
     if (!p->empty()) outs += (outs.empty() ? "" : ", ") + *p;

@@ -732,6 +732,23 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
   CHECK(ok.status == 0);
 }
 
+TEST_CASE("hwsim render says NMSE and MNSE are undefined over a reference with no deviation") {
+  // A flat square under a directional light, seen by a distant viewer: the
+  // same shade at every covered pixel, so the reference equals its mean
+  // everywhere and both ratios divide by zero (0/0: no error either).
+  const fs::path dir = out_dir("uniform");
+  std::ofstream(dir / "flat.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  write_scene(dir, "[camera]\nkind = \"screen\"\nwidth = 32\nheight = 32\n"
+                   "[[light]]\nkind = \"directional\"\ndirection = [0.3, 0.2, 1]\n"
+                   "[[object]]\nobj = \"flat.obj\"\nscale = [24, 24, 1]\ntranslate = [4, 4, 0]\n");
+  const Result res = run_hwsim(dir, "render hwtest.toml --method gouraud --brdf phong --report r.json");
+  CAPTURE(res.err);
+  REQUIRE(res.status == 0);
+  CHECK(res.out.find("NMSE undefined, the thesis's MNSE undefined") != std::string::npos);
+  CHECK(res.out.find("the reference has no deviation to divide by") != std::string::npos);
+  CHECK(res.out.find("nan") == std::string::npos);
+}
+
 TEST_CASE("hwsim render --help explains the command with examples") {
   const fs::path dir = out_dir("help");
   const Result res = run_hwsim(dir, "render --help");
