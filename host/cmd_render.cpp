@@ -458,16 +458,20 @@ int cmd_render(const RenderCmdOptions& o) {
       t += fmt::format("  adaptive ({} rule): {} spans Gouraud, {} Phong\n", o.adaptive_rule,
                        counts->gouraud_spans.load(), counts->phong_spans.load());
   }
-  t += fmt::format("  against the reference (8-bit levels, covered pixels): PSNR {} dB, RMSE {:.3f}, max {}, "
-                   ">1 level {:.2f} %, >4 levels {:.2f} %\n",
-                   std::isfinite(m.psnr) ? fmt::format("{:.2f}", m.psnr) : "∞", m.rmse, m.max_abs, 100 * m.over_1,
-                   100 * m.over_4);
-  // Both divide by the reference's deviation: over a uniform reference
-  // (every covered pixel one level, black say) there is none to divide by.
-  const auto ratio = [](double v) { return std::isnan(v) ? std::string("undefined") : fmt::format("{:.3e}", v); };
-  t += fmt::format("  NMSE {}, the thesis's MNSE {} ({} zero-denominator terms skipped){}\n", ratio(m.nmse),
-                   ratio(m.mnse), m.mnse_skipped,
-                   std::isnan(m.nmse) || std::isnan(m.mnse) ? ": the reference has no deviation to divide by" : "");
+  if (mx.pixels == 0) {
+    t += "  against the reference: no covered pixel to compare (no triangle of the scene in view)\n";
+  } else {
+    t += fmt::format("  against the reference (8-bit levels, covered pixels): PSNR {} dB, RMSE {:.3f}, max {}, "
+                     ">1 level {:.2f} %, >4 levels {:.2f} %\n",
+                     std::isfinite(m.psnr) ? fmt::format("{:.2f}", m.psnr) : "∞", m.rmse, m.max_abs, 100 * m.over_1,
+                     100 * m.over_4);
+    // Both divide by the reference's deviation: over a uniform reference
+    // (every covered pixel one level, black say) there is none to divide by.
+    const auto ratio = [](double v) { return std::isnan(v) ? std::string("undefined") : fmt::format("{:.3e}", v); };
+    t += fmt::format("  NMSE {}, the thesis's MNSE {} ({} zero-denominator terms skipped){}\n", ratio(m.nmse),
+                     ratio(m.mnse), m.mnse_skipped,
+                     std::isnan(m.nmse) || std::isnan(m.mnse) ? ": the reference has no deviation to divide by" : "");
+  }
   std::string outs;
   for (const std::string* p : std::initializer_list<const std::string*>{&out, &ref, &diff, &report, &o.ref_exr, &vcd})
     if (!p->empty()) outs += (outs.empty() ? "" : ", ") + *p;

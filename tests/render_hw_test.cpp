@@ -732,7 +732,7 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
   CHECK(ok.status == 0);
 }
 
-TEST_CASE("hwsim render says NMSE and MNSE are undefined over a reference with no deviation") {
+TEST_CASE("hwsim render says NMSE and MNSE are undefined over a reference with no deviation, and when nothing is covered") {
   // A flat square under a directional light, seen by a distant viewer: the
   // same shade at every covered pixel, so the reference equals its mean
   // everywhere and both ratios divide by zero (0/0: no error either).
@@ -747,6 +747,17 @@ TEST_CASE("hwsim render says NMSE and MNSE are undefined over a reference with n
   CHECK(res.out.find("NMSE undefined, the thesis's MNSE undefined") != std::string::npos);
   CHECK(res.out.find("the reference has no deviation to divide by") != std::string::npos);
   CHECK(res.out.find("nan") == std::string::npos);
+  // The square moved off the screen: nothing to compare, and no ∞ or nan.
+  write_scene(dir, "[camera]\nkind = \"screen\"\nwidth = 32\nheight = 32\n"
+                   "[[light]]\nkind = \"directional\"\ndirection = [0.3, 0.2, 1]\n"
+                   "[[object]]\nobj = \"flat.obj\"\nscale = [24, 24, 1]\ntranslate = [100, 4, 0]\n");
+  const Result off = run_hwsim(dir, "render hwtest.toml --report r.json");
+  CAPTURE(off.err);
+  REQUIRE(off.status == 0);
+  CHECK(off.out.find("covered pixels 0\n") != std::string::npos);
+  CHECK(off.out.find("against the reference: no covered pixel to compare") != std::string::npos);
+  CHECK(off.out.find("nan") == std::string::npos);
+  CHECK(off.out.find("∞") == std::string::npos);
 }
 
 TEST_CASE("hwsim render --help explains the command with examples") {
