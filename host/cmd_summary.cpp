@@ -43,7 +43,7 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
         row.figure = e.info.figure;
         row.variant = plan.variant_names[v].empty() ? "-" : plan.variant_names[v].substr(plan.variant_names[v].find('=') + 1);
         row.output = st.name;
-        row.error = st.vector ? fmt::format("{:.3e} ({:.4f}°, |N| {:.1e})", st.max_abs, st.max_angle_deg, st.max_len_err)
+        row.error = st.direction ? fmt::format("{:.3e} ({:.4f}°, |N| {:.1e})", st.max_abs, st.max_angle_deg, st.max_len_err)
                               : fmt::format("{:.3e}", st.max_abs);
         const double cpo = r.results ? double(r.clocks) / double(r.results) : 0.0;
         row.clocks = fmt::format("{:.2f}", cpo);
@@ -52,7 +52,7 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
                  {"max_abs", st.max_abs}, {"max_rel", st.max_rel}, {"clocks_per_output", cpo},
                  {"multipliers", c.multipliers}, {"adders", c.adders}, {"registers", c.registers},
                  {"register_bits", c.register_bits}, {"prom_bits", c.prom_bits}, {"samples", r.runs}};
-        if (st.vector) {
+        if (st.direction) {
           row.j["max_angle_deg"] = st.max_angle_deg;
           row.j["max_length_err"] = st.max_len_err;
         }

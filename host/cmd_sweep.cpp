@@ -119,6 +119,7 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
         OutputStats st;
         st.name = p.name;
         st.vector = p.shape == schematics::Shape::vector3 || p.shape == schematics::Shape::vector_span;
+        st.direction = st.vector && !p.colour;
         r.outputs.push_back(std::move(st));
       }
     const auto inputs = s.sweep_inputs(samples, seed, ranges);
@@ -153,7 +154,7 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
           if (f[i] != 0) st.max_rel = std::max(st.max_rel, a / std::fabs(f[i]));
           st.max_lsb = std::max(st.max_lsb, a / p.format.lsb());
         }
-        if (st.vector)
+        if (st.direction)
           for (std::size_t i = 0; i + 2 < h.size(); i += 3) {
             const double hn = std::sqrt(h[i] * h[i] + h[i + 1] * h[i + 1] + h[i + 2] * h[i + 2]);
             const double fn = std::sqrt(f[i] * f[i] + f[i + 1] * f[i + 1] + f[i + 2] * f[i + 2]);
@@ -203,7 +204,7 @@ int cmd_sweep(const SweepOptions& o) {
                            {"max_rel", st.max_rel}, {"max_lsb", st.max_lsb}, {"worst_at", st.worst},
                            {"clocks_per_output", r.results ? double(r.clocks) / double(r.results) : 0.0},
                            {"outside_domain", r.outside}};
-        if (st.vector) {
+        if (st.direction) {
           row["max_angle_deg"] = st.max_angle_deg;
           row["max_length_err"] = st.max_len_err;
         }
@@ -223,8 +224,8 @@ int cmd_sweep(const SweepOptions& o) {
       text += fmt::format("{:<16} {:<6} {:>10.3e} {:>10.3e} {:>10.3e} {:>9.1f} {:>9} {:>9} {:>8.2f}  {}\n",
                           r.variant.empty() ? "-" : r.variant, st.name, st.max_abs,
                           st.count ? st.sum_abs / st.count : 0.0, st.max_rel, st.max_lsb,
-                          st.vector ? fmt::format("{:.4f}°", st.max_angle_deg) : "-",
-                          st.vector ? fmt::format("{:.2e}", st.max_len_err) : "-",
+                          st.direction ? fmt::format("{:.4f}°", st.max_angle_deg) : "-",
+                          st.direction ? fmt::format("{:.2e}", st.max_len_err) : "-",
                           r.results ? double(r.clocks) / double(r.results) : 0.0, st.worst);
     if (r.outside) text += fmt::format("  ({} of {} samples outside the documented domain)\n", r.outside, r.runs);
   }

@@ -11,7 +11,8 @@ namespace hwsim::host {
 
 struct OutputStats {
   std::string name;
-  bool vector = false;
+  bool vector = false;    ///< three values a result (x, y, z or R, G, B)
+  bool direction = false; ///< a geometric vector: its angle and length are compared too
   double max_abs = 0, sum_abs = 0, max_rel = 0, max_lsb = 0;
   double max_angle_deg = 0, max_len_err = 0;
   std::size_t count = 0;

@@ -385,6 +385,34 @@ TEST_CASE("hwsim sweep --csv into a folder that cannot hold a file: one line, st
   CHECK_FALSE(contains(v.err, ".tmp"));
 }
 
+TEST_CASE("hwsim sweep compares a normal's angle and length, and a colour's neither") {
+  const fs::path dir = out_dir("sweep_vectors");
+  const auto rows_of = [&](const std::string& id) {
+    const Result r = hwsim(dir, "sweep " + id + " --samples 20 --json");
+    CAPTURE(r.err);
+    REQUIRE(r.status == 0);
+    return nlohmann::json::parse(r.out)["rows"];
+  };
+  // Fig. 2.6's N is a direction: angle and length error; the polynomial's
+  // error shows in the length, so it is not zero.
+  for (const auto& row : rows_of("fig2_6")) {
+    REQUIRE(row.contains("max_angle_deg"));
+    CHECK(row["max_length_err"].get<double>() > 0);
+  }
+  // Fig. 3.6's spec is R, G, B: no angle, no length; W a scalar, neither.
+  std::size_t spec = 0;
+  for (const auto& row : rows_of("fig3_6")) {
+    CAPTURE(row.dump());
+    CHECK_FALSE(row.contains("max_angle_deg"));
+    CHECK_FALSE(row.contains("max_length_err"));
+    spec += row["output"] == "spec";
+  }
+  CHECK(spec == 2); // one per clamp variant
+  const Result text = hwsim(dir, "sweep fig3_6 --samples 20");
+  for (const auto& line : lines_of(text.out))
+    if (line.rfind("clamp=prom       spec", 0) == 0) CHECK_FALSE(contains(line, "°"));
+}
+
 TEST_CASE("a VCD or CSV into folders not there yet makes them, and removes them again if it fails") {
   const fs::path dir = out_dir("folders");
   const fs::path vcd = dir / "a" / "b" / "x.vcd";

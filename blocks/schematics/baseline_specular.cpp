@@ -182,7 +182,7 @@ std::vector<PortSpec> BaselineSpecular::ports() const {
       {"w", false, Shape::span, out.d.format(), "W = max(0, N·H)^n per pixel, pixel i at t = i/(m−1) (OUT)", 0, 0,
        "", {}},
       {"spec", false, Shape::vector_span, outs.x.d.format(), "ks·W for R, G, B per pixel (MUL3–MUL5 → OUTS)", 0, 0,
-       "", {}},
+       "", {}, true},
   };
 }
 

@@ -893,7 +893,7 @@ std::vector<PortSpec> Fig4_10::ports() const {
       {"last", true, Shape::scalar, Format::bit(), "1: the span's last light (the pixels go to FB)", 0, 1, "0 or 1",
        {1}},
       {"rgb", false, Shape::vector_span, Format::u(8, 0),
-       "8-bit R, G, B per pixel, pixel i at t = i/(m − 1) (frame buffer FB; on the last light)", 0, 0, "", {}},
+       "8-bit R, G, B per pixel, pixel i at t = i/(m − 1) (frame buffer FB; on the last light)", 0, 0, "", {}, true},
   };
   return p;
 }

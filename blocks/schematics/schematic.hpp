@@ -59,6 +59,8 @@ struct PortSpec {
   double lo = 0, hi = 0; ///< documented domain of each element (inputs)
   std::string domain;    ///< the domain in words
   std::vector<double> example; ///< inputs: the value `run` uses when none is given
+  /// A vector of R, G, B (not a direction): no angle or length to compare.
+  bool colour = false;
 };
 
 /// A user error in the inputs (a value outside its format, a missing port).

@@ -178,7 +178,7 @@ std::vector<PortSpec> SpecularModel::ports() const {
        {0.9, 0.7, 0.5}},
       {"w", false, Shape::scalar, w_->format(), w_meaning(), 0, 0, "", {}},
       {"spec", false, Shape::vector3, mul3.p.format(), "specular intensity R, G, B = W·RG3…RG5 (MUL3–MUL5)", 0, 0,
-       "", {}},
+       "", {}, true},
   };
 }
 
