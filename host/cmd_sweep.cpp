@@ -217,12 +217,18 @@ int cmd_sweep(const SweepOptions& o) {
     return 0;
   }
   std::string text = fmt::format("{} sweep: {} samples per variant, seed {}\n", o.run.id, o.samples, o.seed);
-  text += fmt::format("{:<16} {:<6} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8}  {}\n", "variant", "output",
+  // The first two columns as wide as their longest entries.
+  std::size_t wv = 16, wo = 6;
+  for (const auto& r : results) {
+    wv = std::max(wv, r.variant.size());
+    for (const auto& st : r.outputs) wo = std::max(wo, st.name.size());
+  }
+  text += fmt::format("{:<{}} {:<{}} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8}  {}\n", "variant", wv, "output", wo,
                       "max abs", "mean abs", "max rel", "max LSB", "max angle", "len err", "clk/out", "worst at");
   for (const auto& r : results) {
     for (const auto& st : r.outputs)
-      text += fmt::format("{:<16} {:<6} {:>10.3e} {:>10.3e} {:>10.3e} {:>9.1f} {:>9} {:>9} {:>8.2f}  {}\n",
-                          r.variant.empty() ? "-" : r.variant, st.name, st.max_abs,
+      text += fmt::format("{:<{}} {:<{}} {:>10.3e} {:>10.3e} {:>10.3e} {:>9.1f} {:>9} {:>9} {:>8.2f}  {}\n",
+                          r.variant.empty() ? "-" : r.variant, wv, st.name, wo, st.max_abs,
                           st.count ? st.sum_abs / st.count : 0.0, st.max_rel, st.max_lsb,
                           st.direction ? fmt::format("{:.4f}°", st.max_angle_deg) : "-",
                           st.direction ? fmt::format("{:.2e}", st.max_len_err) : "-",
