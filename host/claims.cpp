@@ -175,6 +175,7 @@ json speed_measured(const SpeedResults& sp, const std::vector<Ratio>& rs, const 
     if (t.workload == w) ns[t.kernel] = t.ns_per_item;
   j["ns_per_item"] = ns;
   j["source"] = sp.source;
+  if (!sp.file.empty()) j["file"] = sp.file;
   j["compiler"] = sp.compiler;
   j["flags"] = sp.flags;
   return j;

@@ -88,7 +88,8 @@ struct Timing {
 
 struct SpeedResults {
   std::vector<Timing> timings;
-  std::string source;   ///< "built-in timing loop" or the bench file's path
+  std::string source;   ///< how the timings were taken: the built-in timing loop, or Google Benchmark (cpu_bench)
+  std::string file;     ///< the summary file they were read from (its name), if any
   std::string compiler; ///< e.g. "GCC 12.2.0"
   std::string flags;    ///< optimisation flags as built
   /// nullopt if absent.

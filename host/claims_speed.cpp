@@ -10,6 +10,7 @@
 #include <ctime>
 #include <cmath>
 #include <fmt/format.h>
+#include <filesystem>
 #include <fstream>
 #include <glm/glm.hpp>
 #include <numbers>
@@ -229,7 +230,10 @@ SpeedResults read_speed(const std::string& path) {
       !j["timings"].is_array())
     throw std::runtime_error(fmt::format("{}: not a cpu_bench summary (format hwsim-cpu-bench-1)", path));
   SpeedResults r;
-  r.source = path;
+  // How the timings were taken (cpu_bench writes it), and the file they came from.
+  r.source = j.contains("source") && j["source"].is_string() ? j["source"].get<std::string>() : "";
+  if (r.source.empty()) r.source = "an unnamed method";
+  r.file = std::filesystem::path(path).filename().string();
   r.compiler = j.value("compiler", "");
   r.flags = j.value("flags", "");
   for (const auto& t : j["timings"]) {

@@ -113,7 +113,8 @@ int cmd_claims(const ClaimsOptions& co) {
     t += "     measured: " + wrap(c.finding, 96, std::string(15, ' ')) + "\n";
     t += "     how:      " + wrap(c.method, 96, std::string(15, ' ')) + "\n\n";
   }
-  t += fmt::format("CPU timings: {}; {}, {}\n", ev.speed.source, ev.speed.compiler, ev.speed.flags);
+  t += fmt::format("CPU timings: {}{}; {}, {}\n", ev.speed.source, ev.speed.file.empty() ? "" : ", read from " + ev.speed.file,
+                   ev.speed.compiler, ev.speed.flags);
   t += fmt::format("  {:<10} {:<12} {:>12}\n", "workload", "kernel", "ns/result");
   for (const auto& x : ev.speed.timings) t += fmt::format("  {:<10} {:<12} {:>12.3f}\n", x.workload, x.kernel, x.ns_per_item);
   t += "  ratios (baseline ÷ method):";

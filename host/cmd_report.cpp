@@ -445,10 +445,10 @@ void claims_section(Doc& d, const claims::Evaluation& ev) {
 void speed_section(Doc& d, const claims::SpeedResults& sp) {
   d.heading(2, "Speed on a CPU", "speed");
   d.para(fmt::format("The normalisation methods as plain single-precision C++ (host/cpu_kernels.hpp), timed by "
-                     "{}. Compiler: {}; flags: {}. Times are per result (a pixel's normal; a span's centre normal "
+                     "{}{}. Compiler: {}; flags: {}. Times are per result (a pixel's normal; a span's centre normal "
                      "for the centre kernels); ratios are baseline time ÷ method time, so above 1 the method is "
                      "faster. Regenerate with build/bench/cpu_bench --summary FILE, then hwsim report --bench FILE.",
-                     sp.source, sp.compiler, sp.flags));
+                     sp.source, sp.file.empty() ? "" : ", read from " + sp.file, sp.compiler, sp.flags));
   std::vector<std::vector<std::string>> wl;
   for (const auto& w : claims::workload_names()) {
     const auto& s = claims::workload(w);
