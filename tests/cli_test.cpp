@@ -256,13 +256,19 @@ std::size_t line_index(const std::vector<std::string>& lines, const std::string&
   return lines.size();
 }
 
+// A step session's output lines; the session must end with status 0.
+std::vector<std::string> session_lines(const fs::path& dir, const std::string& args, const std::string& input) {
+  const Result r = hwsim(dir, "step " + args, input);
+  CAPTURE(r.out);
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  return lines_of(r.out);
+}
+
 TEST_CASE("a step session loads new inputs once a computation is done and prints each result beside the reference") {
   const fs::path dir = out_dir("step_load");
-  const Result r = hwsim(dir, "step fig3_3 --in x=0.3",
-                         "load x=-0.7\nrun\nresult\nload x=-0.7\nstep\nload x=0.1\nrun\nresult\nquit\n");
-  CAPTURE(r.out);
-  REQUIRE(r.status == 0);
-  const auto l = lines_of(r.out);
+  const auto l = session_lines(dir, "fig3_3 --in x=0.3",
+                               "load x=-0.7\nrun\nresult\nload x=-0.7\nstep\nload x=0.1\nrun\nresult\nquit\n");
   // Refused before the first computation has run (4 clocks: `hwsim list`).
   const std::size_t refused = line_index(l, "error: the computation started at clock 0 is still running: run it to its end first");
   const std::size_t done1 = line_index(l, "done after clock 4", refused);
@@ -286,11 +292,8 @@ TEST_CASE("a load with a bad value leaves the last inputs in force") {
   // Fig. 2.4 is combinational: its output follows its inputs once they
   // settle, so a half-written load would show at the next clock.
   const fs::path dir = out_dir("step_bad_load");
-  const Result r = hwsim(dir, "step fig2_4",
-                         "load a=1,0,0 b=0.6,0.8,0\nload a=0,1,0 b=0,0,9\nload zz=1\nstep\nresult\nquit\n");
-  CAPTURE(r.out);
-  REQUIRE(r.status == 0);
-  const auto l = lines_of(r.out);
+  const auto l =
+      session_lines(dir, "fig2_4", "load a=1,0,0 b=0.6,0.8,0\nload a=0,1,0 b=0,0,9\nload zz=1\nstep\nresult\nquit\n");
   line_index(l, "inputs loaded, start raised at clock 0");
   const std::size_t bad = line_index(l, "error: input b: value 9 does not fit s2.16 (range -2 … 1.9999847412109375)");
   line_index(l, "error: fig2_4 has no input 'zz' (inputs: a, b)", bad);

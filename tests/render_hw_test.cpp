@@ -738,26 +738,26 @@ TEST_CASE("hwsim render says NMSE and MNSE are undefined over a reference with n
   // everywhere and both ratios divide by zero (0/0: no error either).
   const fs::path dir = out_dir("uniform");
   std::ofstream(dir / "flat.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
-  write_scene(dir, "[camera]\nkind = \"screen\"\nwidth = 32\nheight = 32\n"
-                   "[[light]]\nkind = \"directional\"\ndirection = [0.3, 0.2, 1]\n"
-                   "[[object]]\nobj = \"flat.obj\"\nscale = [24, 24, 1]\ntranslate = [4, 4, 0]\n");
-  const Result res = run_hwsim(dir, "render hwtest.toml --method gouraud --brdf phong --report r.json");
-  CAPTURE(res.err);
-  REQUIRE(res.status == 0);
-  CHECK(res.out.find("NMSE undefined, the thesis's MNSE undefined") != std::string::npos);
-  CHECK(res.out.find("the reference has no deviation to divide by") != std::string::npos);
-  CHECK(res.out.find("nan") == std::string::npos);
+  // The square at x = `x`, 24 pixels wide, on a 32×32 screen.
+  const auto render_square_at = [&](int x, const std::string& options) {
+    write_scene(dir, "[camera]\nkind = \"screen\"\nwidth = 32\nheight = 32\n"
+                     "[[light]]\nkind = \"directional\"\ndirection = [0.3, 0.2, 1]\n"
+                     "[[object]]\nobj = \"flat.obj\"\nscale = [24, 24, 1]\ntranslate = [" +
+                         std::to_string(x) + ", 4, 0]\n");
+    const Result res = run_hwsim(dir, "render hwtest.toml --report r.json " + options);
+    CAPTURE(res.err);
+    REQUIRE(res.status == 0);
+    CHECK(res.out.find("nan") == std::string::npos);
+    return res.out;
+  };
+  const std::string flat = render_square_at(4, "--method gouraud --brdf phong");
+  CHECK(flat.find("NMSE undefined, the thesis's MNSE undefined") != std::string::npos);
+  CHECK(flat.find("the reference has no deviation to divide by") != std::string::npos);
   // The square moved off the screen: nothing to compare, and no ∞ or nan.
-  write_scene(dir, "[camera]\nkind = \"screen\"\nwidth = 32\nheight = 32\n"
-                   "[[light]]\nkind = \"directional\"\ndirection = [0.3, 0.2, 1]\n"
-                   "[[object]]\nobj = \"flat.obj\"\nscale = [24, 24, 1]\ntranslate = [100, 4, 0]\n");
-  const Result off = run_hwsim(dir, "render hwtest.toml --report r.json");
-  CAPTURE(off.err);
-  REQUIRE(off.status == 0);
-  CHECK(off.out.find("covered pixels 0\n") != std::string::npos);
-  CHECK(off.out.find("against the reference: no covered pixel to compare") != std::string::npos);
-  CHECK(off.out.find("nan") == std::string::npos);
-  CHECK(off.out.find("∞") == std::string::npos);
+  const std::string off = render_square_at(100, "");
+  CHECK(off.find("covered pixels 0\n") != std::string::npos);
+  CHECK(off.find("against the reference: no covered pixel to compare") != std::string::npos);
+  CHECK(off.find("∞") == std::string::npos);
 }
 
 TEST_CASE("hwsim render --help explains the command with examples") {
