@@ -15,6 +15,9 @@
 #include "host/trace.hpp"
 
 #include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -106,12 +109,29 @@ void check_extension(const std::string& path, const char* option, const char* ex
   if (fs::path(path).extension() != ext)
     throw UsageError(fmt::format("{} {}: the file name must end in {}", option, path, ext));
   if (fs::is_directory(path)) throw UsageError(fmt::format("{} {}: is a directory", option, path));
-  // The folder is created at the end; what stands in its place must be one.
+  // The folder is created at the end; what stands in its place must be one,
+  // and one that takes a new file (or folder): tried now with a probe, so
+  // that an output that cannot be written fails the command before anything
+  // is rendered or written, and no other output is left behind.
   std::error_code ec;
-  for (fs::path up = fs::absolute(path).parent_path(); !up.empty(); up = up.parent_path()) {
+  const fs::path folder = fs::absolute(path).parent_path();
+  for (fs::path up = folder; !up.empty(); up = up.parent_path()) {
     if (fs::exists(up, ec)) {
       if (!fs::is_directory(up, ec))
         throw UsageError(fmt::format("{} {}: {} is not a folder", option, path, up.string()));
+      std::string probe = (up / ".hwsim-probe-XXXXXX").string();
+      if (up == folder) {
+        const int fd = ::mkstemp(probe.data());
+        if (fd < 0)
+          throw UsageError(fmt::format("{} {}: cannot write in {}: {}", option, path, up.string(), std::strerror(errno)));
+        ::close(fd);
+        ::unlink(probe.c_str());
+      } else {
+        if (::mkdtemp(probe.data()) == nullptr)
+          throw UsageError(fmt::format("{} {}: cannot make the folder {}: {}", option, path, folder.string(),
+                                       std::strerror(errno)));
+        ::rmdir(probe.c_str());
+      }
       break;
     }
     if (up == up.parent_path()) break;

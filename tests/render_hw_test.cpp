@@ -706,13 +706,16 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
       {"hwtest.toml --width 0 --out a.png", "--width: Value 0 not in range 1 to 4096"},
       {"hwtest.toml --height -3 --out a.png", "--height: Value -3 not in range 1 to 4096"},
       {"hwtest.toml --ref-interp cubic --out a.png", "--ref-interp"},
-      // A path through a file, refused before rendering; a folder no file can
-      // be created in (/proc), refused when the image is written.
+      // A path through a file; a folder no file can be created in (/proc); a
+      // folder that cannot be made (in /proc): each refused before rendering,
+      // so no other output is written either.
       {"hwtest.toml --out hwtest.toml/a.png", "hwtest.toml is not a folder"},
-      {"hwtest.toml --out /proc/hwsim-render-test.png", "--out writing /proc/hwsim-render-test.png"},
-      // A folder that cannot be made (in /proc), refused before any file is written.
+      {"hwtest.toml --out /proc/hwsim-render-test.png", "--out /proc/hwsim-render-test.png: cannot write in /proc: "},
       {"hwtest.toml --out /proc/hwsim-render-test/a.png",
        "--out /proc/hwsim-render-test/a.png: cannot make the folder /proc/hwsim-render-test"},
+      {"hwtest.toml --out a.png --report new/r.json --ref /proc/hwsim-render-test.png",
+       "--ref /proc/hwsim-render-test.png: cannot write in /proc: "},
+      {"hwtest.toml --out a.png --vcd /proc/hwsim-render-test.vcd", "--vcd /proc/hwsim-render-test.vcd: cannot write in /proc: "},
       // A glob that matches no signal, with the VCD in folders still to be made.
       {"hwtest.toml --vcd new/deeper/w.vcd --vcd-signals 'nomatch*' --out a.png", "no signal matches 'nomatch*'"},
   };
