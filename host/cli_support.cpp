@@ -102,6 +102,7 @@ std::vector<std::filesystem::path> make_parent_folder(const std::string& option,
   std::vector<fs::path> made;
   if (path.empty()) return made;
   std::error_code ec;
+  if (fs::is_directory(path, ec)) throw UsageError(fmt::format("{} {}: is a directory", option, path));
   const fs::path folder = fs::absolute(path).parent_path();
   for (fs::path p = folder; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) made.push_back(p);
   fs::create_directories(folder, ec);

@@ -52,8 +52,9 @@ struct VcdRequest {
 /// Writes `text` to `path` through a temporary file renamed at the end.
 void write_file_atomic(const std::string& path, const std::string& text);
 
-/// An output file's folder, made if missing; a folder that cannot be made is
-/// the fault of the option `option` names (UsageError: exit status 2).
+/// An output file's folder, made if missing; a folder that cannot be made, or
+/// a folder where the file is to go, is the fault of the option `option`
+/// names (UsageError: exit status 2).
 /// Returns the folders it made, innermost first, for remove_made() if what
 /// was to go in them fails.
 std::vector<std::filesystem::path> make_parent_folder(const std::string& option, const std::string& path);

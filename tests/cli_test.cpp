@@ -444,6 +444,14 @@ TEST_CASE("a VCD or CSV into folders not there yet makes them, and removes them 
   check_usage_error(r);
   CHECK_FALSE(fs::exists(dir / "a" / "g"));
   CHECK(fs::is_directory(dir / "a" / "b"));
+  // A folder where the file is to go: refused before anything runs.
+  r = hwsim(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "a").string()));
+  check_usage_error(r);
+  CHECK(contains(r.err, "--vcd " + (dir / "a").string() + ": is a directory"));
+  r = hwsim(dir, "sweep fig3_3 --samples 20 --csv " + quoted((dir / "a").string()));
+  check_usage_error(r);
+  CHECK(contains(r.err, "--csv " + (dir / "a").string() + ": is a directory"));
+  CHECK_FALSE(fs::exists((dir / "a").string() + ".tmp"));
   // In a step session the error names the command, and the session goes on.
   r = hwsim(dir, "step fig3_3 --in x=0.3", "vcd /proc/hwsim-cli-test.vcd\nstep\nquit\n");
   CHECK(r.status == 0);
