@@ -104,7 +104,9 @@ Window highlight_window(const Frame& ref) {
   return w;
 }
 
-void check_extension(const std::string& path, const char* option, const char* ext) {
+// An output given to render: its extension, no folder in its place, and a
+// folder that will take it (see the probe below).
+void check_output_path(const std::string& path, const char* option, const char* ext) {
   if (path.empty()) return;
   if (fs::path(path).extension() != ext)
     throw UsageError(fmt::format("{} {}: the file name must end in {}", option, path, ext));
@@ -246,12 +248,12 @@ int cmd_render(const RenderCmdOptions& o) {
     report = "out/" + stem + ".json";
     if (default_job && hardware) vcd = "waveforms/" + stem + ".vcd";
   }
-  check_extension(out, "--out", ".png");
-  check_extension(ref, "--ref", ".png");
-  check_extension(diff, "--diff", ".png");
-  check_extension(report, "--report", ".json");
-  check_extension(o.ref_exr, "--ref-exr", ".exr");
-  check_extension(vcd, "--vcd", ".vcd");
+  check_output_path(out, "--out", ".png");
+  check_output_path(ref, "--ref", ".png");
+  check_output_path(diff, "--diff", ".png");
+  check_output_path(report, "--report", ".json");
+  check_output_path(o.ref_exr, "--ref-exr", ".exr");
+  check_output_path(vcd, "--vcd", ".vcd");
 
   // A core the render leaves idle loads the image module meanwhile (0.2–0.4
   // s, otherwise spent before the first image is written); with every core
