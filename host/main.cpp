@@ -190,7 +190,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
     if (auto nl = msg.find('\n'); nl != std::string::npos) msg.resize(nl);
-    std::cerr << "hwsim: " << msg << " (see hwsim --help)\n";
+    // Point at the help of the command being parsed, if it got that far.
+    const auto subs = app.get_subcommands();
+    if (subs.empty() && argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      for (const CLI::App* c : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + c->get_name();
+      std::cerr << "hwsim: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      return 2;
+    }
+    const std::string help = subs.empty() ? "hwsim --help" : "hwsim " + subs.back()->get_name() + " --help";
+    std::cerr << "hwsim: " << msg << " (see " << help << ")\n";
     return 2;
   }
 

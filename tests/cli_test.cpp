@@ -313,6 +313,13 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
     const Result r = hwsim(dir, "run fig3_3 --bogus" + with_vcd);
     check_usage_error(r);
     CHECK(contains(r.err, "--bogus"));
+    CHECK(contains(r.err, "(see hwsim run --help)")); // that command's help, not the top's
+  }
+  SUBCASE("a command hwsim does not have") {
+    const Result r = hwsim(dir, "frob fig3_3" + with_vcd);
+    check_usage_error(r);
+    CHECK(contains(r.err, "unknown command 'frob'"));
+    CHECK(contains(r.err, "render")); // lists the ones there are
   }
   SUBCASE("an unknown schematic") {
     const Result r = hwsim(dir, "run nosuch" + with_vcd);
