@@ -296,9 +296,9 @@ int cmd_render(const RenderCmdOptions& o) {
     triangles = render::transform(scene);
     spans = render::walk_triangles(triangles);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(fmt::format("scene '{}': {}", scene.name, e.what()));
+    throw UsageError(fmt::format("{}: {}", scene.file, e.what()));
   } catch (const std::out_of_range& e) {
-    throw UsageError(fmt::format("scene '{}': {}", scene.name, e.what()));
+    throw UsageError(fmt::format("{}: {}", scene.file, e.what()));
   }
   Window win;
   if (!o.vcd_window.empty()) win = parse_window(o.vcd_window, scene.camera.width, scene.camera.height);

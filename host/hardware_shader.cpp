@@ -60,10 +60,10 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
     const Light& l = scene.lights[i];
     if (l.kind == "point" && angular && !o.point_light_centre)
       throw std::invalid_argument(fmt::format(
-          "scene '{}': {} is a point light, and the angular method needs L and H constant over a span "
+          "{}: {} is a point light, and the angular method needs L and H constant over a span "
           "(Figs. 3.1, 3.2, 3.5 assume a directional light); use another method, a directional light, or "
           "--point-light centre to hold L and H at each span's centre",
-          scene.name, light_name(i)));
+          scene.file, light_name(i)));
   }
   int n_max = 255;
   for (const auto& item : o.params)
@@ -74,23 +74,25 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
   for (const Material& m : mats) {
     const long n = std::lround(m.n);
     if (n < 1 || n > n_max)
-      throw std::invalid_argument(fmt::format("material '{}': n = {} does not fit the {}-bit exponent register "
+      throw std::invalid_argument(fmt::format("{}: material '{}': n = {} does not fit the {}-bit exponent register "
                                               "(1–{}; --param n_bits=10 allows up to 1023)",
-                                              m.name, m.n, n_max == 255 ? 8 : n_max == 511 ? 9 : 10, n_max));
+                                              scene.file, m.name, m.n, n_max == 255 ? 8 : n_max == 511 ? 9 : 10, n_max));
     const dvec3 amb = ambient_term(m, scene.ambient_light);
     for (int c = 0; c < 3; ++c)
       if (amb[c] >= 8)
-        throw std::invalid_argument(fmt::format("material '{}': ka·I_a·ambient = {} is beyond BVIK's [0, 8)", m.name,
+        throw std::invalid_argument(fmt::format("{}: material '{}': ka·I_a·ambient = {} is beyond BVIK's [0, 8)",
+                                                scene.file, m.name,
                                                 amb[c]));
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
       const dvec3 kd = m.kd * scene.lights[i].colour * m.diffuse, ks = m.ks * scene.lights[i].colour * m.specular;
       for (int c = 0; c < 3; ++c) {
         if (kd[c] >= 4)
-          throw std::invalid_argument(fmt::format("material '{}' under {}: kd·I_d·diffuse = {} is beyond BVDS's [0, 4)",
-                                                  m.name, light_name(i), kd[c]));
+          throw std::invalid_argument(fmt::format("{}: material '{}' under {}: kd·I_d·diffuse = {} is beyond BVDS's [0, 4)",
+                                                  scene.file, m.name, light_name(i), kd[c]));
         if (ks[c] > 1)
           throw std::invalid_argument(fmt::format(
-              "material '{}' under {}: ks·I_s·specular = {} is beyond the specular block's [0, 1] (RG3–RG5)", m.name,
+              "{}: material '{}' under {}: ks·I_s·specular = {} is beyond the specular block's [0, 1] (RG3–RG5)",
+              scene.file, m.name,
               light_name(i), ks[c]));
       }
     }

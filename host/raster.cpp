@@ -2,6 +2,7 @@
 // renderer (§4.1). The coverage rule is documented in raster.hpp.
 #include "host/raster.hpp"
 
+#include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -48,17 +49,26 @@ Gradient gradient(const WalkVertex& v0, const WalkVertex& v1, const WalkVertex& 
   return {(d1 * e2y - d2 * e1y) * (1.0 / det), (d2 * e1x - d1 * e2x) * (1.0 / det)};
 }
 
-std::string describe_vertex(int triangle, int vertex, double x, double y) {
-  return "triangle " + std::to_string(triangle) + ": vertex " + std::to_string(vertex) + " at screen (" +
-         std::to_string(x) + ", " + std::to_string(y) +
-         ") is outside the thesis's 12-bit screen address range 0…4095";
+/// Which triangle a vertex belongs to, for an error: "triangle 3" of the
+/// list walked, or "object 'ABC', triangle 3" of a scene's mesh.
+struct TrianglePlace {
+  const std::string* object = nullptr; // none: an index into the triangles walked
+  std::size_t triangle = 0;
+};
+
+std::string describe_vertex(const TrianglePlace& at, int vertex, double x, double y) {
+  const std::string tri = at.object != nullptr ? fmt::format("object '{}', triangle {}", *at.object, at.triangle)
+                                               : fmt::format("triangle {}", at.triangle);
+  return fmt::format("{}: vertex {} at screen ({:g}, {:g}) is outside the thesis's 12-bit screen address range "
+                     "0…4095",
+                     tri, vertex, x, y);
 }
 
 /// Rounds a screen coordinate to its pixel address, checking the 12-bit limit.
-int snap(double v, int triangle, int vertex, double x, double y) {
-  if (!std::isfinite(v)) throw std::out_of_range(describe_vertex(triangle, vertex, x, y) + " (not finite)");
+int snap(double v, const TrianglePlace& at, int vertex, double x, double y) {
+  if (!std::isfinite(v)) throw std::out_of_range(describe_vertex(at, vertex, x, y) + " (not finite)");
   const double r = std::floor(v + 0.5);
-  if (r < 0 || r > kMaxScreenAddress) throw std::out_of_range(describe_vertex(triangle, vertex, x, y));
+  if (r < 0 || r > kMaxScreenAddress) throw std::out_of_range(describe_vertex(at, vertex, x, y));
   return static_cast<int>(r);
 }
 
@@ -261,7 +271,9 @@ std::vector<ScreenTriangle> transform(const Scene& scene, const TransformOptions
   for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
     const Object& o = scene.objects[oi];
     const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(o.model)));
-    for (const glm::uvec3& tri : o.mesh.triangles) {
+    for (std::size_t ti = 0; ti < o.mesh.triangles.size(); ++ti) {
+      const glm::uvec3& tri = o.mesh.triangles[ti];
+      const TrianglePlace at{&o.name, ti};
       ScreenTriangle st;
       st.material = o.material;
       st.object = static_cast<int>(oi);
@@ -284,12 +296,11 @@ std::vector<ScreenTriangle> transform(const Scene& scene, const TransformOptions
                      (ndc.z + 1) * 0.5};
         }
       }
-      const int index = static_cast<int>(out.size());
       if (screen) {
         for (int k = 0; k < 3; ++k) {
           st.v[k] = {cv[k].s, cv[k].n, cv[k].w};
-          st.v[k].screen.x = snap(cv[k].s.x, index, k, cv[k].s.x, cv[k].s.y);
-          st.v[k].screen.y = snap(cv[k].s.y, index, k, cv[k].s.x, cv[k].s.y);
+          st.v[k].screen.x = snap(cv[k].s.x, at, k, cv[k].s.x, cv[k].s.y);
+          st.v[k].screen.y = snap(cv[k].s.y, at, k, cv[k].s.x, cv[k].s.y);
         }
         if (twice_area(st) != 0) out.push_back(st);
         continue;
@@ -304,8 +315,8 @@ std::vector<ScreenTriangle> transform(const Scene& scene, const TransformOptions
         const ClipVertex* f[3] = {&poly[0], &poly[k], &poly[k + 1]};
         for (int j = 0; j < 3; ++j) {
           st.v[j] = {f[j]->s, f[j]->n, f[j]->w};
-          st.v[j].screen.x = snap(f[j]->s.x, index, j, f[j]->s.x, f[j]->s.y);
-          st.v[j].screen.y = snap(f[j]->s.y, index, j, f[j]->s.x, f[j]->s.y);
+          st.v[j].screen.x = snap(f[j]->s.x, at, j, f[j]->s.x, f[j]->s.y);
+          st.v[j].screen.y = snap(f[j]->s.y, at, j, f[j]->s.x, f[j]->s.y);
         }
         const std::int64_t a2 = twice_area(st);
         // y down: a counter-clockwise (front) face has negative twice-area.
@@ -319,10 +330,11 @@ std::vector<ScreenTriangle> transform(const Scene& scene, const TransformOptions
 
 void walk_triangle(const ScreenTriangle& triangle, int index, std::vector<Span>& out) {
   std::array<WalkVertex, 3> v;
+  const TrianglePlace at{nullptr, static_cast<std::size_t>(index)};
   for (int k = 0; k < 3; ++k) {
     const ScreenVertex& sv = triangle.v[k];
-    v[k].x = snap(sv.screen.x, index, k, sv.screen.x, sv.screen.y);
-    v[k].y = snap(sv.screen.y, index, k, sv.screen.x, sv.screen.y);
+    v[k].x = snap(sv.screen.x, at, k, sv.screen.x, sv.screen.y);
+    v[k].y = snap(sv.screen.y, at, k, sv.screen.x, sv.screen.y);
     v[k].a = {sv.normal, sv.screen.z, sv.world};
   }
   // Fig. 4.4: sort by y (stable, so ties keep their order).

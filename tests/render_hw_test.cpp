@@ -15,6 +15,7 @@
 #include "support/gtkwave.hpp"
 #include "support/vcd_reader.hpp"
 
+#include <fmt/format.h>
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
@@ -282,13 +283,13 @@ fs::path write_scene(const fs::path& dir, const std::string& text = kScene) {
   return p;
 }
 
-/// Every file under `dir` but the runner's stdout/stderr and the scene.
+/// Every file under `dir` but the runner's stdout/stderr and the scenes.
 std::set<std::string> outputs_in(const fs::path& dir) {
   std::set<std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (!e.is_regular_file()) continue;
     const std::string name = fs::relative(e.path(), dir).string();
-    if (name != "stdout.txt" && name != "stderr.txt" && name != "hwtest.toml") files.insert(name);
+    if (name != "stdout.txt" && name != "stderr.txt" && e.path().extension() != ".toml") files.insert(name);
   }
   return files;
 }
@@ -684,6 +685,17 @@ TEST_CASE("a VCD window traces only the spans touching it, passes the strict rea
 TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no file written") {
   const fs::path dir = out_dir("errors");
   write_scene(dir);
+  // A screen-coordinate triangle with a vertex left of the screen, and a
+  // material whose n the 8-bit exponent register cannot hold: each error
+  // names the file and the object or material.
+  const std::string triangle = "[camera]\nkind = \"screen\"\nwidth = 64\nheight = 32\n"
+                               "[[light]]\ndirection = [0, 0, 1]\n"
+                               "[[material]]\nname = \"m\"\nn = {}\n"
+                               "[[object]]\nname = \"T\"\nmesh = \"triangle\"\nmaterial = \"m\"\n"
+                               "vertices = [[{}, 2, 0], [40, 30, 0], [60, 4, 0]]\n"
+                               "normals = [[0, 0, 1], [0, 0, 1], [0, 0, 1]]\n";
+  std::ofstream(dir / "left.toml") << fmt::format(fmt::runtime(triangle), 20, -3);
+  std::ofstream(dir / "n300.toml") << fmt::format(fmt::runtime(triangle), 300, 5);
   struct Bad {
     std::string args, says;
   };
@@ -706,6 +718,8 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
       {"hwtest.toml --width 0 --out a.png", "--width: Value 0 not in range 1 to 4096"},
       {"hwtest.toml --height -3 --out a.png", "--height: Value -3 not in range 1 to 4096"},
       {"hwtest.toml --ref-interp cubic --out a.png", "--ref-interp"},
+      {"left.toml --out a.png", "left.toml: object 'T', triangle 0: vertex 0 at screen (-3, 2) is outside"},
+      {"n300.toml --out a.png", "n300.toml: material 'm': n = 300 does not fit the 8-bit exponent register"},
       // A path through a file; a folder no file can be created in (/proc); a
       // folder that cannot be made (in /proc): each refused before rendering,
       // so no other output is written either.
