@@ -2,6 +2,7 @@
 // its error against the float reference.
 #include "host/sweep_core.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <iostream>
@@ -18,6 +19,24 @@ std::string describe_inputs(const schematics::Values& in) {
     s += k + "=";
     for (std::size_t i = 0; i < v.size() && i < 3; ++i) s += (i ? "," : "") + fmt::format("{:.4g}", v[i]);
     if (v.size() > 3) s += ",…";
+  }
+  return s;
+}
+
+/// A sample's inputs as CSV cells in the inputs' port order, in full
+/// precision: each cell is what `hwsim run --in NAME=` takes (a vector
+/// quoted, "x,y,z"; an input the sample leaves out empty).
+std::string csv_inputs(const std::vector<schematics::PortSpec>& specs, const schematics::Values& in) {
+  std::string s;
+  for (const auto& p : specs) {
+    if (!p.input) continue;
+    s += ',';
+    const auto it = in.find(p.name);
+    if (it == in.end()) continue;
+    const auto& v = it->second;
+    if (v.size() > 1) s += '"';
+    for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.17g}", i ? "," : "", v[i]);
+    if (v.size() > 1) s += '"';
   }
   return s;
 }
@@ -57,19 +76,24 @@ SweepPlan plan_sweep(const RunOptions& run) {
   auto& ranges = plan.ranges;
   auto& variant_params = plan.variant_params;
   auto& variant_names = plan.variant_names;
-  // Split --param into input ranges (NAME=LO:HI on an input) and schematic
-  // parameters (anything else).
+  // Split --param into input ranges (NAME=LO:HI on an input or on what the
+  // sweep draws, such as a span's angle) and schematic parameters (anything
+  // else). The ranges are checked against the schematic the parameters make.
+  std::map<std::string, std::string> range_items; // name → the --param item
   {
     auto probe = build(run.id, make_params({}, 0, ""));
+    const auto dims = probe.top->sweep_dimensions();
     for (const auto& item : run.params) {
       const auto eq = item.find('=');
       const std::string name = eq == std::string::npos ? item : item.substr(0, eq);
-      bool is_input = false;
-      for (const auto& p : probe.top->ports()) is_input |= p.input && p.name == name;
-      if (!is_input) {
+      bool is_range = false;
+      for (const auto& p : probe.top->ports()) is_range |= p.input && p.name == name;
+      for (const auto& d : dims) is_range |= d.name == name;
+      if (!is_range) {
         params.push_back(item);
         continue;
       }
+      range_items[name] = item;
       const std::string v = item.substr(eq + 1);
       const auto colon = v.find(':');
       try {
@@ -87,6 +111,19 @@ SweepPlan plan_sweep(const RunOptions& run) {
   // Variants: the schematic's comparison parameter, unless the user fixed it.
   {
     auto probe = build(run.id, make_params(params, run.frac_bits, run.microcode, run.scheduling));
+    const auto dims = probe.top->sweep_dimensions();
+    for (const auto& [name, r] : ranges) {
+      const std::string& item = range_items.at(name);
+      const auto d = std::find_if(dims.begin(), dims.end(), [&](const schematics::SweepDimension& x) { return x.name == name; });
+      if (d == dims.end()) {
+        std::string names;
+        for (const auto& x : dims) names += (names.empty() ? "" : ", ") + x.name;
+        throw UsageError(fmt::format("--param {}: {}'s sweep takes no range on {}; it takes one on {}", item,
+                                     run.id, name, names.empty() ? "nothing" : names));
+      }
+      if (d->lo < d->hi && (r.lo < d->lo || r.hi > d->hi))
+        throw UsageError(fmt::format("--param {}: outside {}'s domain {}", item, name, d->domain));
+    }
     auto [pname, values] = probe.top->sweep_variants();
     bool fixed = pname.empty();
     for (auto& p : params) fixed |= p.rfind(pname + "=", 0) == 0;
@@ -122,8 +159,15 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
         st.direction = st.vector && !p.colour;
         r.outputs.push_back(std::move(st));
       }
+    if (csv != nullptr && csv->empty()) {
+      *csv = "variant,sample,output,index,hardware,reference,abs_err";
+      for (const auto& p : specs)
+        if (p.input) *csv += "," + p.name;
+      *csv += '\n';
+    }
     const auto inputs = s.sweep_inputs(samples, seed, ranges);
     for (const auto& in : inputs) {
+      const std::string in_cells = csv != nullptr ? csv_inputs(specs, in) : std::string();
       if (!s.domain_warnings(in).empty()) ++r.outside;
       std::uint64_t clocks;
       try {
@@ -166,8 +210,8 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
           }
         if (csv)
           for (std::size_t i = 0; i < h.size(); ++i)
-            *csv += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.6e}\n", r.variant, r.runs - 1, p.name, i, h[i], f[i],
-                               std::fabs(h[i] - f[i]));
+            *csv += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.6e}{}\n", r.variant, r.runs - 1, p.name, i, h[i],
+                                f[i], std::fabs(h[i] - f[i]), in_cells);
       }
     }
     return r;
@@ -185,7 +229,7 @@ int cmd_sweep(const SweepOptions& o) {
   if (!o.csv.empty()) {
     in_parent_folder("--csv", o.csv, [&] {
       as_usage_error(fmt::format("--csv {}:", o.csv),
-                     [&] { write_file_atomic(o.csv, "variant,sample,output,index,hardware,reference,abs_err\n" + csv); });
+                     [&] { write_file_atomic(o.csv, csv); });
     });
   }
 

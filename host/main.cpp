@@ -81,11 +81,16 @@ int main(int argc, char** argv) {
   sweep->add_option("--samples", sweep_o.samples, "inputs per variant (half a grid, half random)")
       ->check(CLI::Range(1, 100000000));
   sweep->add_option("--seed", sweep_o.seed, "seed of the random inputs");
-  sweep->add_option("--csv", sweep_o.csv, "write every sample's outputs and errors here");
+  sweep->add_option("--csv", sweep_o.csv, "write every sample's outputs, errors and inputs here");
   sweep->add_flag("--json", sweep_o.run.json, "print JSON");
-  sweep->footer("--param NAME=LO:HI on an input narrows its range; any other --param sets the schematic.\n"
+  sweep->footer("--param NAME=LO:HI narrows what the sweep draws, inside its domain: a scalar input, or\n"
+                "where the inputs are set up from a span (fig3_2, fig3_5, the normal paths) the span's\n"
+                "angle phi and length m. Any other --param sets the schematic.\n"
                 "Without a fixed coefficient set, every set is swept side by side.\n"
+                "The CSV has a row per output word, the sample's inputs in its last columns, each as\n"
+                "hwsim run --in NAME=VALUE takes it.\n"
                 "Examples:\n  hwsim sweep fig3_3 --samples 20000\n  hwsim sweep fig3_3 --param x=0.9:0.96 --param coeffs=fitted\n"
+                "  hwsim sweep fig3_2 --param phi=0:0.5 --param m=2:64\n"
                 "  hwsim sweep fig2_4 --frac-bits 10 --csv dot.csv");
 
   ModelsOptions models_o;

@@ -395,6 +395,92 @@ TEST_CASE("hwsim sweep --csv into a folder that cannot hold a file: one line, st
   CHECK_FALSE(contains(v.err, ".tmp"));
 }
 
+namespace {
+/// One CSV line's cells ("a,\"x,y\",b" → a | x,y | b); quotes only around
+/// cells holding commas, as sweep --csv writes them.
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted_cell = false;
+  for (char c : line) {
+    if (c == '"') quoted_cell = !quoted_cell;
+    else if (c == ',' && !quoted_cell) cells.emplace_back();
+    else cells.back() += c;
+  }
+  return cells;
+}
+} // namespace
+
+TEST_CASE("hwsim sweep --csv lists each sample's inputs, and hwsim run on them gives the sample's outputs") {
+  const fs::path dir = out_dir("sweep_csv_inputs");
+  const fs::path csv = dir / "s.csv";
+  Result r = hwsim(dir, "sweep fig3_2 --samples 6 --param m=5:7 --csv " + quoted(csv.string()));
+  REQUIRE(r.status == 0);
+  const auto rows = lines_of(slurp(csv));
+  REQUIRE(rows.size() > 1);
+  const auto head = csv_cells(rows[0]);
+  CHECK(head == std::vector<std::string>{"variant", "sample", "output", "index", "hardware", "reference", "abs_err",
+                                         "dphi", "cos_beta", "psi", "phi", "m"});
+  // Sample 3's rows, its pixels in order; every sample inside the range.
+  std::vector<std::string> in3;
+  std::vector<double> hw3;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const auto c = csv_cells(rows[k]);
+    REQUIRE(c.size() == head.size());
+    const double m = std::stod(c[11]);
+    CHECK(m >= 5);
+    CHECK(m <= 7);
+    if (c[1] != "3") continue;
+    CHECK(std::stoul(c[3]) == hw3.size());
+    hw3.push_back(std::stod(c[4]));
+    in3.assign(c.begin() + 7, c.end());
+  }
+  REQUIRE(!hw3.empty());
+  std::string args = "run fig3_2 --json";
+  for (std::size_t i = 0; i < in3.size(); ++i) args += " --in " + head[7 + i] + "=" + in3[i];
+  r = hwsim(dir, args);
+  REQUIRE(r.status == 0);
+  const auto out = nlohmann::json::parse(r.out)["outputs"]["cos_gamma"].get<std::vector<double>>();
+  CHECK(out == hw3); // 17 digits: the same inputs, the same words
+}
+
+TEST_CASE("hwsim sweep narrows what it draws, and refuses a range it cannot take or outside a domain") {
+  const fs::path dir = out_dir("sweep_ranges");
+  const fs::path csv = dir / "s.csv";
+  // fig3_5 draws the span's angle φ (not an input: cos_step = cos(φ/(m−1))
+  // under cos=exact); every sample's angle must come back inside the range.
+  Result r = hwsim(dir, "sweep fig3_5 --samples 20 --param phi=0.2:0.3 --param cos=exact --csv " + quoted(csv.string()));
+  REQUIRE(r.status == 0);
+  const auto rows = lines_of(slurp(csv));
+  const auto head = csv_cells(rows.at(0));
+  const auto col = [&](const char* name) { return std::find(head.begin(), head.end(), name) - head.begin(); };
+  std::size_t n = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k, ++n) {
+    const auto c = csv_cells(rows[k]);
+    const double phi = std::acos(std::stod(c[col("cos_step")])) * (std::stod(c[col("m")]) - 1);
+    CHECK(phi >= 0.2 - 1e-6);
+    CHECK(phi <= 0.3 + 1e-6);
+  }
+  CHECK(n >= 20);
+  struct Bad {
+    std::string args, says;
+  };
+  for (const Bad& b : std::vector<Bad>{
+           // set up from the span: a range on it cannot be honoured
+           {"fig3_2 --param dphi=0:0.1", "fig3_2's sweep takes no range on dphi; it takes one on phi, m"},
+           {"fig2_6 --param na=0:1", "takes no range on na; it takes one on nothing"},
+           {"fig3_2 --param phi=0:9", "--param phi=0:9: outside phi's domain [0, π]"},
+           {"fig2_7 --param m=2:1000", "outside m's domain 2–256"},
+       }) {
+    CAPTURE(b.args);
+    r = hwsim(dir, "sweep " + b.args + " --samples 4");
+    check_usage_error(r);
+    CHECK(contains(r.err, b.says));
+  }
+  // The domain is the one the schematic's parameters make: n_bits=10 holds n up to 1023.
+  CHECK(hwsim(dir, "sweep fig3_6 --samples 4 --param n=1:300").status == 2);
+  CHECK(hwsim(dir, "sweep fig3_6 --samples 4 --param n=1:300 --param n_bits=10").status == 0);
+}
+
 TEST_CASE("hwsim sweep compares a normal's angle and length, and a colour's neither") {
   const fs::path dir = out_dir("sweep_vectors");
   const auto rows_of = [&](const std::string& id) {
@@ -433,7 +519,7 @@ TEST_CASE("a VCD or CSV into folders not there yet makes them, and removes them 
   const fs::path csv = dir / "c" / "s.csv";
   r = hwsim(dir, "sweep fig3_3 --samples 20 --csv " + quoted(csv.string()));
   CHECK(r.status == 0);
-  CHECK(contains(slurp(csv), "variant,sample,output,index,hardware,reference,abs_err\n"));
+  CHECK(contains(slurp(csv), "variant,sample,output,index,hardware,reference,abs_err,x\n"));
   const fs::path sv = dir / "d" / "s.vcd";
   r = hwsim(dir, "step fig3_3 --in x=0.3", "vcd " + sv.string() + "\nstep\nquit\n");
   CHECK(r.status == 0);

@@ -114,6 +114,7 @@ public:
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override { return {"nr", {"1", "2", "3"}}; }
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
+  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // the end normals are drawn at random
   std::vector<std::string> domain_warnings(const Values& in) const override;
 
   static std::vector<microcode::ControlField> control_fields();

@@ -91,6 +91,7 @@ public:
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
+  std::vector<SweepDimension> sweep_dimensions() const override { return {}; } // random pairs of unit normals
   std::vector<Table> sweep_analysis(std::size_t samples) override;
   std::vector<std::string> domain_warnings(const Values& in) const override;
 

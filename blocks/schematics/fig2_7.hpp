@@ -139,6 +139,7 @@ public:
   }
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
+  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // the end normals are drawn at random
   std::vector<Table> sweep_analysis(std::size_t samples) override;
   std::vector<std::string> domain_warnings(const Values& in) const override;
 

@@ -80,6 +80,7 @@ public:
   std::map<std::string, std::string> parameters() const override;
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
+  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"phi", "m"}); } // dphi, cos_beta, psi set up from the span
   std::vector<Table> sweep_analysis(std::size_t samples) override;
 
   static std::vector<microcode::ControlField> control_fields();

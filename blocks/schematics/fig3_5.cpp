@@ -249,6 +249,14 @@ Values Fig3_5::inputs_for(const std::array<double, 3>& na, const std::array<doub
   return in;
 }
 
+std::vector<SweepDimension> Fig3_5::sweep_dimensions() const {
+  // The span's angle φ (not an input: i0, i1 and cos_step are set up from
+  // it) and m; φ up to 90°, cos_step's domain.
+  auto d = scalar_dimensions({"m"});
+  d.insert(d.begin(), SweepDimension{"phi", 0, pi / 2, "[0, π/2] (the angle between the span's end normals, rad)"});
+  return d;
+}
+
 std::vector<Values> Fig3_5::sweep_inputs(std::size_t samples, std::uint64_t seed,
                                          const std::map<std::string, Range>& ranges) const {
   // End normals at an angle in [0, 90°] (phi's range under cos=thesis), a

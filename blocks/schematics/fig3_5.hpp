@@ -36,6 +36,7 @@ public:
   }
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
+  std::vector<SweepDimension> sweep_dimensions() const override;
   std::vector<Table> sweep_analysis(std::size_t samples) override;
 
   static std::vector<microcode::ControlField> control_fields();

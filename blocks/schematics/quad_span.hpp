@@ -113,6 +113,7 @@ public:
   std::map<std::string, std::string> parameters() const override;
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
+  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // the end normals are drawn at random
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"coeffs", h_sweep_sets()};
   }

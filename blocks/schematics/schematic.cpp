@@ -65,6 +65,22 @@ std::vector<Values> Schematic::sweep_inputs(std::size_t samples, std::uint64_t s
   return out;
 }
 
+std::vector<SweepDimension> Schematic::sweep_dimensions() const {
+  std::vector<SweepDimension> out;
+  for (const PortSpec& p : ports())
+    if (p.input && p.shape == Shape::scalar)
+      out.push_back({p.name, p.lo, p.hi, p.domain.empty() ? fmt::format("[{}, {}]", p.lo, p.hi) : p.domain});
+  return out;
+}
+
+std::vector<SweepDimension> Schematic::scalar_dimensions(std::initializer_list<const char*> names) const {
+  std::vector<SweepDimension> out;
+  for (const SweepDimension& d : Schematic::sweep_dimensions())
+    for (const char* n : names)
+      if (d.name == n) out.push_back(d);
+  return out;
+}
+
 std::vector<std::string> Schematic::domain_warnings(const Values& in) const {
   std::vector<std::string> w;
   for (const PortSpec& p : ports()) {

@@ -8,6 +8,7 @@
 #include "hwsim/simulator.hpp"
 #include "microcode/sequencer.hpp"
 
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -30,6 +31,14 @@ enum class Shape : std::uint8_t {
 /// A sweep's range for one input ("--param x=0:0.5").
 struct Range {
   double lo = 0, hi = 0;
+};
+
+/// What `hwsim sweep --param NAME=LO:HI` may narrow: one quantity a sweep
+/// draws its inputs from, and the range it may take.
+struct SweepDimension {
+  std::string name;
+  double lo = 0, hi = 0;
+  std::string domain; ///< the range in words, for errors
 };
 
 /// A tiny portable generator (SplitMix64) so sweeps give the same points on
@@ -111,6 +120,12 @@ public:
   /// constrained inputs (unit vectors, span angles) override it.
   virtual std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                            const std::map<std::string, Range>& ranges) const;
+  /// The quantities `sweep_inputs` draws and a range may narrow: by default
+  /// every scalar input over its domain. Schematics that derive their inputs
+  /// (a span's set-up from its end normals) name what they draw instead.
+  virtual std::vector<SweepDimension> sweep_dimensions() const;
+  /// The default dimensions of these scalar inputs only (for overrides).
+  std::vector<SweepDimension> scalar_dimensions(std::initializer_list<const char*> names) const;
   /// The parameter a sweep compares side by side by default ("coeffs") and
   /// its values; empty when there is none.
   virtual std::pair<std::string, std::vector<std::string>> sweep_variants() const { return {}; }
