@@ -13,14 +13,18 @@ namespace hwsim::host {
 
 namespace {
 double parse_number(const std::string& s, const std::string& what) {
+  std::size_t used = 0;
+  double v = 0;
   try {
-    std::size_t used = 0;
-    double v = std::stod(s, &used);
-    if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument("");
-    return v;
+    v = std::stod(s, &used);
+  } catch (const std::out_of_range&) {
+    throw UsageError(fmt::format("{}: '{}' is beyond the range of a double", what, s));
   } catch (...) {
     throw UsageError(fmt::format("{}: '{}' is not a number", what, s));
   }
+  if (used != s.size()) throw UsageError(fmt::format("{}: '{}' is not a number", what, s));
+  if (!std::isfinite(v)) throw UsageError(fmt::format("{}: '{}' is not a finite number", what, s));
+  return v;
 }
 } // namespace
 

@@ -339,6 +339,14 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
     CHECK(contains(r.err, "5"));
     CHECK(contains(r.err, "s2.16")); // the format of x
   }
+  SUBCASE("a value that is no finite double") {
+    for (const char* v : {"nan", "inf", "1e400", "0.5x"}) {
+      CAPTURE(v);
+      const Result r = hwsim(dir, std::string("run fig3_3 --in x=") + v + with_vcd);
+      check_usage_error(r);
+      CHECK(contains(r.err, std::string("--in x: '") + v + "' is "));
+    }
+  }
   SUBCASE("a --scheduling hwsim does not have") {
     const Result r = hwsim(dir, "run fig3_3 --scheduling fast" + with_vcd);
     check_usage_error(r);
