@@ -359,10 +359,16 @@ Mesh Reader::obj_mesh(const toml::table& t) const {
       computed[std::size_t(i0)] += w, computed[std::size_t(i1)] += w, computed[std::size_t(i2)] += w;
     }
 
+  // A face of no area covers no pixel (its projection has none either) and is
+  // left out, so a vertex only such faces use needs no normal: a UV sphere's
+  // pole, repeated once per segment, is such a vertex.
   Mesh m;
   std::unordered_map<std::uint64_t, unsigned> index; // (position, normal + 1) → vertex
   for (const auto& shape : obj.GetShapes()) {
     for (std::size_t f = 0; f < shape.mesh.indices.size(); f += 3) {
+      const dvec3 a = position(shape.mesh.indices[f].vertex_index), b = position(shape.mesh.indices[f + 1].vertex_index),
+                  c = position(shape.mesh.indices[f + 2].vertex_index);
+      if (glm::cross(b - a, c - a) == dvec3(0)) continue;
       glm::uvec3 tri;
       for (int k = 0; k < 3; ++k) {
         const tinyobj::index_t ix = shape.mesh.indices[f + std::size_t(k)];
@@ -374,7 +380,7 @@ Mesh Reader::obj_mesh(const toml::table& t) const {
                                          : computed[std::size_t(ix.vertex_index)];
           if (!(glm::length(n) > 1e-30))
             fail(node, "OBJ file '" + shown + "': vertex " + std::to_string(ix.vertex_index + 1) +
-                           (ix.normal_index >= 0 ? " has a zero normal" : " has no normal and only zero-area faces"));
+                           (ix.normal_index >= 0 ? " has a zero normal" : " has no normal, and its faces' normals sum to zero"));
           m.positions.push_back(position(ix.vertex_index));
           m.normals.push_back(glm::normalize(n));
         }
@@ -383,7 +389,7 @@ Mesh Reader::obj_mesh(const toml::table& t) const {
       m.triangles.push_back(tri);
     }
   }
-  if (m.triangles.empty()) fail(node, "OBJ file '" + shown + "' has no faces");
+  if (m.triangles.empty()) fail(node, "OBJ file '" + shown + "' has no faces with an area");
   return m;
 }
 

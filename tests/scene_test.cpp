@@ -5,6 +5,7 @@
 #include "host/meshes.hpp"
 #include "host/scene.hpp"
 
+#include <fmt/format.h>
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -567,6 +568,34 @@ TEST_CASE("a broken OBJ file is an error on the scene line that names it") {
   } catch (const SceneError& e) {
     CHECK(e.line == 3);
     CHECK(e.problem.find("has no faces") != std::string::npos);
+  }
+}
+
+TEST_CASE("OBJ faces of no area are left out, so a repeated pole without a normal loads") {
+  // A cone as a UV sphere's top would be written: the pole repeated once
+  // per segment (vertices 1–4), a ring of four below (5–8), a quad per
+  // segment. Whichever diagonal splits a quad, one half has two corners at
+  // the pole and no area; the other is the segment's face: four in all.
+  const fs::path dir = out_dir("obj_pole");
+  std::string obj;
+  for (int j = 0; j < 4; ++j) obj += "v 0 1 0\n";
+  obj += "v 1 0 0\nv 0 0 -1\nv -1 0 0\nv 0 0 1\n";
+  for (int j = 0; j < 4; ++j)
+    obj += fmt::format("f {} {} {} {}\n", 1 + j, 1 + (j + 1) % 4, 5 + (j + 1) % 4, 5 + j);
+  write(dir / "cone.obj", obj);
+  write(dir / "scene.toml", "[[object]]\nobj = \"cone.obj\"\n");
+  const Mesh m = load_scene((dir / "scene.toml").string()).objects.at(0).mesh;
+  CHECK(m.triangles.size() == 4u);
+  check_unit_normals(m);
+  // Only degenerate faces: nothing to draw.
+  write(dir / "flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  write(dir / "scene.toml", "[[object]]\nobj = \"flat.obj\"\n");
+  try {
+    load_scene((dir / "scene.toml").string());
+    FAIL("no error");
+  } catch (const SceneError& e) {
+    CHECK(e.line == 2);
+    CHECK(e.problem.find("has no faces with an area") != std::string::npos);
   }
 }
 
