@@ -143,8 +143,9 @@ std::string format_value(double v) { return fmt::format("{:.9g}", v); }
 std::string result_table(const schematics::Schematic& s, const schematics::Values& in) {
   const auto out = s.outputs();
   const auto ref = s.reference(in);
-  // A row per element, `name` or `name[i]`; the first column as wide as the
-  // longest (8 at least).
+  // A row per element: `name`, a span's `name[i]` (pixel i), a vector's
+  // `name.x` (`.r` for a colour), a span of vectors' `name[i].x`; the first
+  // column as wide as the longest (8 at least).
   struct Row {
     std::string label;
     double hw, ref, lsb;
@@ -155,8 +156,15 @@ std::string result_table(const schematics::Schematic& s, const schematics::Value
     if (p.input) continue;
     const auto& hv = out.at(p.name);
     const auto& rv = ref.at(p.name);
+    using schematics::Shape;
+    const char* const axes = p.colour ? "rgb" : "xyz";
     for (std::size_t i = 0; i < hv.size(); ++i) {
-      rows.push_back({hv.size() == 1 ? p.name : fmt::format("{}[{}]", p.name, i), hv[i], rv[i], p.format.lsb()});
+      std::string label = p.name;
+      if (p.shape == Shape::span) label += fmt::format("[{}]", i);
+      else if (p.shape == Shape::vector3) label += fmt::format(".{}", axes[i % 3]);
+      else if (p.shape == Shape::vector_span) label += fmt::format("[{}].{}", i / 3, axes[i % 3]);
+      else if (hv.size() > 1) label += fmt::format("[{}]", i);
+      rows.push_back({label, hv[i], rv[i], p.format.lsb()});
       width = std::max(width, rows.back().label.size());
     }
   }
