@@ -181,6 +181,24 @@ TEST_CASE("hwsim run --json prints the schematic, clocks, inputs, outputs, refer
   CHECK(y == fig3_3_model(kRow1, 0.3, true)); // the exact word
 }
 
+TEST_CASE("hwsim run labels a vector's rows by pixel and component") {
+  const fs::path dir = out_dir("run_labels");
+  const auto first_column = [&](const std::string& args) {
+    const Result r = hwsim(dir, args);
+    REQUIRE(r.status == 0);
+    std::vector<std::string> labels;
+    const auto l = lines_of(r.out);
+    for (std::size_t i = 3; i < l.size(); ++i) labels.push_back(l[i].substr(0, l[i].find(' ')));
+    return labels;
+  };
+  CHECK(first_column("run fig2_6") == std::vector<std::string>{"n.x", "n.y", "n.z"});
+  CHECK(first_column("run fig2_7 --in m=2") ==
+        std::vector<std::string>{"n[0].x", "n[0].y", "n[0].z", "n[1].x", "n[1].y", "n[1].z"});
+  CHECK(first_column("run fig3_6") == std::vector<std::string>{"w", "spec.r", "spec.g", "spec.b"});
+  CHECK(first_column("run fig3_2 --in m=2 --in dphi=0.5 --in phi=0.5") ==
+        std::vector<std::string>{"cos_gamma[0]", "cos_gamma[1]"});
+}
+
 TEST_CASE("hwsim step runs clock by clock from standard input and ends on the run's result") {
   const fs::path dir = out_dir("step");
   const Result r = hwsim(dir, "step fig3_3 --in x=0.3", "step\nregs\nrun\nprint PSm.q\nquit\n");
