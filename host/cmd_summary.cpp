@@ -4,6 +4,7 @@
 #include "blocks/schematics/cost.hpp"
 #include "host/sweep_core.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -41,7 +42,8 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
         Row row;
         row.id = e.info.id;
         row.figure = e.info.figure;
-        row.variant = plan.variant_names[v].empty() ? "-" : plan.variant_names[v].substr(plan.variant_names[v].find('=') + 1);
+        // The parameter with its value (newton=1, d=0.02): a bare value says little.
+        row.variant = plan.variant_names[v].empty() ? "-" : plan.variant_names[v];
         row.output = st.name;
         row.error = st.direction ? fmt::format("{:.3e} ({:.4f}°, |N| {:.1e})", st.max_abs, st.max_angle_deg, st.max_len_err)
                               : fmt::format("{:.3e}", st.max_abs);
@@ -79,11 +81,26 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
       out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", r.id, cell(r.figure), cell(r.variant), r.output,
                          cell(r.error), r.clocks, cell(r.cost));
   } else {
-    out += fmt::format("{:<18} {:<9} {:<18} {:<10} {:<38} {:>8}  {}\n", "scheme", "figure", "variant", "output",
-                       "max abs error (angle, length)", "clk/out", "cost");
-    for (auto& r : rows)
-      out += fmt::format("{:<18} {:<9} {:<18} {:<10} {:<38} {:>8}  {}\n", r.id, r.figure, r.variant, r.output,
-                         r.error, r.clocks, r.cost);
+    // Each column as wide as its widest cell (characters, not bytes: "§", "°").
+    const auto chars = [](const std::string& t) {
+      return static_cast<std::size_t>(std::count_if(t.begin(), t.end(), [](char c) { return (c & 0xc0) != 0x80; }));
+    };
+    Row head{"scheme", "figure", "variant", "output", "max abs error (angle, length)", "clk/out", "cost", {}};
+    std::size_t w[6] = {};
+    const auto widen = [&](const Row& r) {
+      const std::string* cells[] = {&r.id, &r.figure, &r.variant, &r.output, &r.error, &r.clocks};
+      for (int k = 0; k < 6; ++k) w[k] = std::max(w[k], chars(*cells[k]));
+    };
+    widen(head);
+    for (const auto& r : rows) widen(r);
+    const auto line = [&](const Row& r) {
+      const std::string* cells[] = {&r.id, &r.figure, &r.variant, &r.output, &r.error};
+      std::string l;
+      for (int k = 0; k < 5; ++k) l += *cells[k] + std::string(w[k] - chars(*cells[k]) + 1, ' ');
+      return l + std::string(w[5] - chars(r.clocks), ' ') + r.clocks + "  " + r.cost + "\n";
+    };
+    out += line(head);
+    for (auto& r : rows) out += line(r);
   }
   out += fmt::format("({} samples per scheme and variant, seed 1, default formats)\n", samples);
   std::cout << out;

@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
   std::size_t sum_samples = 400;
   bool sum_md = false, sum_json = false;
   auto* summary = app.add_subcommand("summary", "every scheme of a chapter side by side: error, clocks, cost");
-  summary->add_option("--chapter", sum_chapter, "2 (normalisation) or 3 (shading); 0 for all")->check(CLI::Range(0, 3));
+  summary->add_option("--chapter", sum_chapter, "2 (normalisation) or 3 (shading); 0 for all")->check(CLI::IsMember({0, 2, 3}));
   summary->add_option("--samples", sum_samples, "sweep inputs per scheme and variant")->check(CLI::Range(1, 1000000));
   summary->add_flag("--markdown", sum_md, "print a Markdown table");
   summary->add_flag("--json", sum_json, "print JSON");

@@ -199,6 +199,31 @@ TEST_CASE("hwsim run labels a vector's rows by pixel and component") {
         std::vector<std::string>{"cos_gamma[0]", "cos_gamma[1]"});
 }
 
+TEST_CASE("hwsim summary names each variant with its parameter, and takes only chapters it has") {
+  const fs::path dir = out_dir("summary");
+  Result r = hwsim(dir, "summary --chapter 2 --samples 20 --json");
+  REQUIRE(r.status == 0);
+  std::vector<std::string> fig2_7;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const auto& row : j["rows"])
+    if (row["id"] == "fig2_7") fig2_7.push_back(row["variant"].get<std::string>());
+  CHECK(fig2_7 == std::vector<std::string>{"d=0.02", "d=0.005", "d=0.001"}); // fig2_7's threshold d
+  // Text: every row's variant starts where the heading's does, "§2.2 (no figure)" included.
+  r = hwsim(dir, "summary --chapter 2 --samples 20");
+  REQUIRE(r.status == 0);
+  const auto l = lines_of(r.out);
+  const auto col = [](const std::string& line, const std::string& cell) {
+    const auto at = line.find(cell);
+    return at == std::string::npos ? at : static_cast<std::size_t>(std::count_if(line.begin(), line.begin() + at, [](char c) { return (c & 0xc0) != 0x80; }));
+  };
+  const std::size_t variant = col(l.at(0), "variant");
+  for (const auto& line : l)
+    if (line.rfind("h ", 0) == 0) CHECK(col(line, "coeffs=") == variant);
+  r = hwsim(dir, "summary --chapter 1");
+  check_usage_error(r);
+  CHECK(contains(r.err, "--chapter"));
+}
+
 TEST_CASE("hwsim step runs clock by clock from standard input and ends on the run's result") {
   const fs::path dir = out_dir("step");
   const Result r = hwsim(dir, "step fig3_3 --in x=0.3", "step\nregs\nrun\nprint PSm.q\nquit\n");
