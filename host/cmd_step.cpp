@@ -4,7 +4,9 @@
 #include "host/commands.hpp"
 #include "host/trace.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
+#include <fnmatch.h>
 #include <iostream>
 #include <sstream>
 
@@ -41,14 +43,18 @@ public:
       else if (cmd == "result") result();
       else if (cmd == "print") {
         if (args.empty()) throw std::invalid_argument("print needs a signal name");
-        for (auto& a : args) out_ << show(lookup(a)) << "\n";
+        for (auto& a : args)
+          for (const Signal* sig : lookup_all(a)) out_ << show(*sig) << "\n";
       } else if (cmd == "regs") {
         for (const Signal* r : s_.registers()) out_ << show(*r) << "\n";
       } else if (cmd == "watch") {
         if (args.empty()) throw std::invalid_argument("watch needs a signal name");
-        for (auto& a : args) watches_.push_back(&lookup(a));
+        for (auto& a : args)
+          for (const Signal* sig : lookup_all(a))
+            if (std::find(watches_.begin(), watches_.end(), sig) == watches_.end()) watches_.push_back(sig);
       } else if (cmd == "unwatch") {
-        for (auto& a : args) std::erase(watches_, &lookup(a));
+        for (auto& a : args)
+          for (const Signal* sig : lookup_all(a)) std::erase(watches_, sig);
       } else if (cmd == "break") {
         if (args.size() != 1) throw std::invalid_argument("expected break SIGNAL==VALUE");
         add_break(args[0]);
@@ -89,6 +95,24 @@ private:
     if (!sig) sig = s_.sim().find_signal(name);
     if (!sig) throw std::invalid_argument(fmt::format("unknown signal '{}' (names as in the VCD, e.g. PSm.q)", name));
     return *sig;
+  }
+
+  // A signal's name, a block's (PSm: each of its signals, SEQ.CROM's too),
+  // or a glob over the names (RG*.q, SEQ.*_en), in declaration order.
+  std::vector<const Signal*> lookup_all(const std::string& name) const {
+    if (const Signal* sig = s_.find_signal(name) ? s_.find_signal(name) : s_.sim().find_signal(name)) return {sig};
+    const bool glob = name.find_first_of("*?[") != std::string::npos;
+    std::vector<const Signal*> out;
+    for (const Signal* sig : s_.sim().signals()) {
+      const std::string r = rel(*sig);
+      if (glob ? fnmatch(name.c_str(), r.c_str(), 0) == 0 : r.rfind(name + ".", 0) == 0) out.push_back(sig);
+    }
+    if (out.empty())
+      throw std::invalid_argument(glob ? fmt::format("no signal matches '{}'", name)
+                                       : fmt::format("unknown signal '{}' (names as in the VCD, e.g. PSm.q; a "
+                                                     "block's name or a glob such as RG* gives several)",
+                                                     name));
+    return out;
   }
 
   std::string rel(const Signal& sig) const { return sig.path().substr(s_.path().size() + 1); }
@@ -207,9 +231,10 @@ private:
   void help() {
     out_ << "step [N]            run N clocks (default 1), showing what changed\n"
             "run                 run to the end of the computation\n"
-            "print SIGNAL...     value in hex and decimal (names as in the VCD: PSm.q, SEQ.uPC)\n"
+            "print SIGNAL...     value in hex and decimal (names as in the VCD: PSm.q, SEQ.uPC;\n"
+            "                    a block's name, PSm, for all of its signals; a glob, RG*.q)\n"
             "regs                every register\n"
-            "watch SIGNAL        show SIGNAL after every clock (unwatch SIGNAL to stop)\n"
+            "watch SIGNAL...     show them after every clock (unwatch SIGNAL... to stop)\n"
             "break SIGNAL==VALUE stop stepping when SIGNAL equals VALUE (decimal or 0x bits)\n"
             "vcd FILE            dump a VCD from now on (closed at quit)\n"
             "result              the outputs beside the float reference, as hwsim run prints them\n"

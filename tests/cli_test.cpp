@@ -265,6 +265,21 @@ TEST_CASE("hwsim step runs clock by clock from standard input and ends on the ru
   CHECK(std::stod(last.substr(8)) == doctest::Approx(y).epsilon(1e-8)); // printed to 9 digits
 }
 
+TEST_CASE("a step session's print and watch take a block's name or a glob") {
+  const fs::path dir = out_dir("step_globs");
+  // Fig. 3.2's labels: RG1, RG2 (registers, output q); PSm the accumulator
+  // (sum q, its sign and carry out co).
+  const Result r = hwsim(dir, "step fig3_2", "print RG*\nprint PSm\nprint RG9*\nwatch RG?.q\nstep\nquit\n");
+  REQUIRE(r.status == 0);
+  const auto l = lines_of(r.out);
+  std::vector<std::string> names;
+  for (std::size_t i = 1; i < l.size() && l[i].rfind("clock", 0) != 0; ++i) names.push_back(l[i].substr(0, l[i].find(" = ")));
+  CHECK(names == std::vector<std::string>{"RG1.q", "RG2.q", "PSm.q", "PSm.sign", "PSm.co",
+                                          "error: no signal matches 'RG9*'"});
+  // Watched after the clock: both registers, as loaded from dphi and cos_beta.
+  CHECK(std::count_if(l.begin(), l.end(), [](const std::string& s) { return s.rfind("  watch RG", 0) == 0; }) == 2);
+}
+
 TEST_CASE("an unknown signal in a step session is an error message and the session goes on") {
   const fs::path dir = out_dir("step_unknown");
   const Result r = hwsim(dir, "step fig3_3 --in x=0.3", "print nosuch\nstep\nprint CT2.q\nquit\n");
