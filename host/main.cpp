@@ -24,7 +24,7 @@ void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd) {
       ->check(CLI::IsMember({"levelised", "delta"}));
   if (with_vcd) {
     c->add_option("--vcd", o.vcd.path, "write a value change dump here (and a GTKWave .gtkw beside it)");
-    c->add_option("--vcd-signals", o.vcd.globs, "dump only signals matching these globs, e.g. 'fig3_3.PSm.*'")
+    c->add_option("--vcd-signals", o.vcd.globs, "dump only signals matching these globs, e.g. 'PSm.*' (a path below the top, or whole)")
         ->delimiter(',');
     c->add_option("--vcd-window", o.vcd.window, "dump only FROM:TO picoseconds");
     c->add_flag("--vcd-real", o.vcd.reals, "also dump fixed-point words as reals (decimals in GTKWave)");
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
   render->add_option("--report", render_o.report, "the report (.json)");
   render->add_option("--vcd", render_o.vcd, "a VCD of the spans touching the window (and its .gtkw)");
   render->add_option("--vcd-window", render_o.vcd_window, "X0,Y0,X1,Y1: the pixels to trace (default: at the brightest highlight)");
-  render->add_option("--vcd-signals", render_o.vcd_signals, "dump only signals matching these globs")->delimiter(',');
+  render->add_option("--vcd-signals", render_o.vcd_signals, "dump only signals matching these globs, e.g. 'BVBRDF.*'")->delimiter(',');
   render->add_flag("--vcd-real", render_o.vcd_reals, "also dump fixed-point words as reals");
   render->add_option("--scheduling", render_o.scheduling, "the simulator's: levelised (default) or delta")
       ->check(CLI::IsMember({"levelised", "delta"}));

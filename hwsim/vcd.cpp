@@ -97,8 +97,10 @@ inline char* write_time(char* out, std::uint64_t t) {
 
 bool glob_match_any(const std::vector<std::string>& globs, const std::string& path) {
   if (globs.empty()) return true;
+  const auto dot = path.find('.');
+  const char* below_top = dot == std::string::npos ? nullptr : path.c_str() + dot + 1;
   for (const auto& g : globs)
-    if (fnmatch(g.c_str(), path.c_str(), 0) == 0) return true;
+    if (fnmatch(g.c_str(), path.c_str(), 0) == 0 || (below_top && fnmatch(g.c_str(), below_top, 0) == 0)) return true;
   return false;
 }
 

@@ -33,7 +33,8 @@ struct VcdOptions {
 };
 
 /// True if `path` matches any of `globs` (`*` any run of characters,
-/// `?` one character); an empty list matches everything.
+/// `?` one character), whole or below its top ("RG*.q" matches
+/// "fig3_2.RG1.q", as "fig3_2.RG*.q" does); an empty list matches everything.
 bool glob_match_any(const std::vector<std::string>& globs, const std::string& path);
 
 class VcdWriter final : public Tracer {

@@ -386,6 +386,11 @@ TEST_CASE("globs match whole paths with * and ?, and an empty list matches every
   CHECK(glob_match_any({"top.C?.q"}, "top.CT.q"));
   CHECK_FALSE(glob_match_any({"top.C?.q"}, "top.CTX.q"));
   CHECK(glob_match_any({"nope", "top.*"}, "top.clk"));
+  // Below the top, as the figure labels its blocks.
+  CHECK(glob_match_any({"CT.*"}, "top.CT.q"));
+  CHECK(glob_match_any({"RG?.q"}, "fig3_2.RG1.q"));
+  CHECK_FALSE(glob_match_any({"q"}, "top.CT.q"));
+  CHECK_FALSE(glob_match_any({"PSm.*"}, "fig3_3.SEQ.PSm_en"));
 }
 
 namespace {
