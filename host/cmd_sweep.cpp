@@ -194,6 +194,7 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
           if (a > st.max_abs) {
             st.max_abs = a;
             st.worst = describe_inputs(in);
+            st.worst_inputs = in;
           }
           if (f[i] != 0) st.max_rel = std::max(st.max_rel, a / std::fabs(f[i]));
           st.max_lsb = std::max(st.max_lsb, a / p.format.lsb());
@@ -248,6 +249,10 @@ int cmd_sweep(const SweepOptions& o) {
                            {"max_rel", st.max_rel}, {"max_lsb", st.max_lsb}, {"worst_at", st.worst},
                            {"clocks_per_output", r.results ? double(r.clocks) / double(r.results) : 0.0},
                            {"outside_domain", r.outside}};
+        // The worst sample's inputs as `hwsim run --in` takes them: a number, or an array.
+        nlohmann::json worst = nlohmann::json::object();
+        for (const auto& [k, v] : st.worst_inputs) worst[k] = v.size() == 1 ? nlohmann::json(v[0]) : nlohmann::json(v);
+        row["worst_inputs"] = worst;
         if (st.direction) {
           row["max_angle_deg"] = st.max_angle_deg;
           row["max_length_err"] = st.max_len_err;

@@ -16,7 +16,8 @@ struct OutputStats {
   double max_abs = 0, sum_abs = 0, max_rel = 0, max_lsb = 0;
   double max_angle_deg = 0, max_len_err = 0;
   std::size_t count = 0;
-  std::string worst; ///< the inputs of the worst absolute error
+  std::string worst;              ///< the inputs of the worst absolute error, 4 digits
+  schematics::Values worst_inputs; ///< the same in full
 };
 
 struct VariantResult {

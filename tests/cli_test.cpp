@@ -509,6 +509,17 @@ TEST_CASE("hwsim sweep --csv lists each sample's inputs, and hwsim run on them g
   CHECK(out == hw3); // 17 digits: the same inputs, the same words
 }
 
+TEST_CASE("hwsim sweep --json gives the worst sample's inputs, and hwsim run on them gives the worst error") {
+  const fs::path dir = out_dir("sweep_worst");
+  Result r = hwsim(dir, "sweep fig3_3 --samples 50 --param coeffs=fitted --json");
+  REQUIRE(r.status == 0);
+  const auto sweep = nlohmann::json::parse(r.out);
+  const auto& row = sweep["rows"].at(0);
+  r = hwsim(dir, "run fig3_3 --param coeffs=fitted --json --in x=" + row["worst_inputs"]["x"].dump());
+  REQUIRE(r.status == 0);
+  CHECK(nlohmann::json::parse(r.out)["error"]["y"]["abs"].get<double>() == row["max_abs"].get<double>());
+}
+
 TEST_CASE("hwsim sweep narrows what it draws, and refuses a range it cannot take or outside a domain") {
   const fs::path dir = out_dir("sweep_ranges");
   const fs::path csv = dir / "s.csv";
