@@ -474,24 +474,40 @@ std::vector<std::string> csv_cells(const std::string& line) {
   }
   return cells;
 }
+
+/// `hwsim sweep ARGS --csv` in `dir`: the heading's cells, and each row's.
+struct SweepCsv {
+  std::vector<std::string> head;
+  std::vector<std::vector<std::string>> rows;
+  std::ptrdiff_t col(const char* name) const { return std::find(head.begin(), head.end(), name) - head.begin(); }
+};
+SweepCsv sweep_csv(const fs::path& dir, const std::string& args) {
+  const fs::path csv = dir / "s.csv";
+  const Result r = hwsim(dir, "sweep " + args + " --csv " + quoted(csv.string()));
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  const auto lines = lines_of(slurp(csv));
+  REQUIRE(lines.size() > 1);
+  SweepCsv t;
+  t.head = csv_cells(lines[0]);
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    t.rows.push_back(csv_cells(lines[k]));
+    REQUIRE(t.rows.back().size() == t.head.size());
+  }
+  return t;
+}
 } // namespace
 
 TEST_CASE("hwsim sweep --csv lists each sample's inputs, and hwsim run on them gives the sample's outputs") {
   const fs::path dir = out_dir("sweep_csv_inputs");
-  const fs::path csv = dir / "s.csv";
-  Result r = hwsim(dir, "sweep fig3_2 --samples 6 --param m=5:7 --csv " + quoted(csv.string()));
-  REQUIRE(r.status == 0);
-  const auto rows = lines_of(slurp(csv));
-  REQUIRE(rows.size() > 1);
-  const auto head = csv_cells(rows[0]);
+  const SweepCsv t = sweep_csv(dir, "fig3_2 --samples 6 --param m=5:7");
+  const auto& head = t.head;
   CHECK(head == std::vector<std::string>{"variant", "sample", "output", "index", "hardware", "reference", "abs_err",
                                          "dphi", "cos_beta", "psi", "phi", "m"});
   // Sample 3's rows, its pixels in order; every sample inside the range.
   std::vector<std::string> in3;
   std::vector<double> hw3;
-  for (std::size_t k = 1; k < rows.size(); ++k) {
-    const auto c = csv_cells(rows[k]);
-    REQUIRE(c.size() == head.size());
+  for (const auto& c : t.rows) {
     const double m = std::stod(c[11]);
     CHECK(m >= 5);
     CHECK(m <= 7);
@@ -503,7 +519,7 @@ TEST_CASE("hwsim sweep --csv lists each sample's inputs, and hwsim run on them g
   REQUIRE(!hw3.empty());
   std::string args = "run fig3_2 --json";
   for (std::size_t i = 0; i < in3.size(); ++i) args += " --in " + head[7 + i] + "=" + in3[i];
-  r = hwsim(dir, args);
+  const Result r = hwsim(dir, args);
   REQUIRE(r.status == 0);
   const auto out = nlohmann::json::parse(r.out)["outputs"]["cos_gamma"].get<std::vector<double>>();
   CHECK(out == hw3); // 17 digits: the same inputs, the same words
@@ -522,22 +538,16 @@ TEST_CASE("hwsim sweep --json gives the worst sample's inputs, and hwsim run on 
 
 TEST_CASE("hwsim sweep narrows what it draws, and refuses a range it cannot take or outside a domain") {
   const fs::path dir = out_dir("sweep_ranges");
-  const fs::path csv = dir / "s.csv";
   // fig3_5 draws the span's angle φ (not an input: cos_step = cos(φ/(m−1))
   // under cos=exact); every sample's angle must come back inside the range.
-  Result r = hwsim(dir, "sweep fig3_5 --samples 20 --param phi=0.2:0.3 --param cos=exact --csv " + quoted(csv.string()));
-  REQUIRE(r.status == 0);
-  const auto rows = lines_of(slurp(csv));
-  const auto head = csv_cells(rows.at(0));
-  const auto col = [&](const char* name) { return std::find(head.begin(), head.end(), name) - head.begin(); };
-  std::size_t n = 0;
-  for (std::size_t k = 1; k < rows.size(); ++k, ++n) {
-    const auto c = csv_cells(rows[k]);
-    const double phi = std::acos(std::stod(c[col("cos_step")])) * (std::stod(c[col("m")]) - 1);
+  const SweepCsv t = sweep_csv(dir, "fig3_5 --samples 20 --param phi=0.2:0.3 --param cos=exact");
+  for (const auto& c : t.rows) {
+    const double phi = std::acos(std::stod(c[t.col("cos_step")])) * (std::stod(c[t.col("m")]) - 1);
     CHECK(phi >= 0.2 - 1e-6);
     CHECK(phi <= 0.3 + 1e-6);
   }
-  CHECK(n >= 20);
+  CHECK(t.rows.size() >= 20);
+  Result r;
   struct Bad {
     std::string args, says;
   };
