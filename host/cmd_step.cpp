@@ -59,10 +59,11 @@ public:
         if (args.size() != 1) throw std::invalid_argument("expected break SIGNAL==VALUE");
         add_break(args[0]);
       } else if (cmd == "vcd") {
-        if (args.size() != 1) throw std::invalid_argument("expected vcd FILE");
+        if (args.empty()) throw std::invalid_argument("expected vcd FILE [GLOB...]");
         if (trace_) trace_->close();
         VcdRequest r;
         r.path = args[0];
+        r.globs.assign(args.begin() + 1, args.end()); // as --vcd-signals: RG*, PSm.*
         trace_ = std::make_unique<Trace>(s_, r, "vcd");
         out_ << "tracing to " << args[0] << " from clock " << s_.clock.cycles() << "\n";
       } else {
@@ -236,7 +237,7 @@ private:
             "regs                every register\n"
             "watch SIGNAL...     show them after every clock (unwatch SIGNAL... to stop)\n"
             "break SIGNAL==VALUE stop stepping when SIGNAL equals VALUE (decimal or 0x bits)\n"
-            "vcd FILE            dump a VCD from now on (closed at quit)\n"
+            "vcd FILE [GLOB...]  dump a VCD from now on (closed at quit); the globs choose signals\n"
             "result              the outputs beside the float reference, as hwsim run prints them\n"
             "load NAME=VALUE...  new inputs (the others kept) and start raised, once the last run is done\n"
             "help, quit\n";

@@ -280,6 +280,26 @@ TEST_CASE("a step session's print and watch take a block's name or a glob") {
   CHECK(std::count_if(l.begin(), l.end(), [](const std::string& s) { return s.rfind("  watch RG", 0) == 0; }) == 2);
 }
 
+TEST_CASE("a step session's vcd takes globs, as --vcd-signals does") {
+  const fs::path dir = out_dir("step_vcd_globs");
+  const fs::path vcd = dir / "s.vcd";
+  const Result r = hwsim(dir, "step fig3_2", "vcd " + vcd.string() + " RG*\nstep 2\nquit\n");
+  REQUIRE(r.status == 0);
+  // The scopes holding a var: RG1 and RG2 alone, one q each.
+  std::vector<std::string> scopes;
+  std::string scope;
+  for (const auto& l : lines_of(slurp(vcd))) {
+    if (l.rfind("$scope module ", 0) == 0) scope = l.substr(14, l.find(' ', 14) - 14);
+    if (l.rfind("$var ", 0) == 0) { // $var wire 29 ! q [28:0] $end
+      std::istringstream words(l);
+      std::string w[5];
+      for (auto& x : w) words >> x;
+      scopes.push_back(scope + "." + w[4]);
+    }
+  }
+  CHECK(scopes == std::vector<std::string>{"RG1.q", "RG2.q"});
+}
+
 TEST_CASE("an unknown signal in a step session is an error message and the session goes on") {
   const fs::path dir = out_dir("step_unknown");
   const Result r = hwsim(dir, "step fig3_3 --in x=0.3", "print nosuch\nstep\nprint CT2.q\nquit\n");
