@@ -134,12 +134,67 @@ void dot_graph(schematics::Schematic& s) {
 
 } // namespace
 
-int cmd_describe(const std::string& id, bool dot, const std::vector<std::string>& params, int frac_bits,
+namespace {
+nlohmann::json format_json(const Format& f) {
+  return {{"text", f.str()}, {"width", f.width}, {"frac", f.frac}, {"signed", f.is_signed}};
+}
+
+/// `describe --json`: what the text says, for a script or a testbench generator.
+nlohmann::json describe_json(schematics::Schematic& s, const ScheduleStats& st) {
+  nlohmann::json j{{"id", s.info().id}, {"figure", s.info().figure}, {"title", s.info().title}};
+  const auto rel = [&](const std::string& path) { return path.substr(s.path().size() + 1); };
+  nlohmann::json ports = nlohmann::json::array();
+  for (const auto& p : s.ports()) {
+    nlohmann::json q{{"name", p.name},     {"direction", p.input ? "in" : "out"}, {"shape", shape_text(p)},
+                     {"format", format_json(p.format)}, {"meaning", p.meaning}};
+    if (p.input) {
+      q["domain"] = p.domain;
+      q["lo"] = p.lo;
+      q["hi"] = p.hi;
+      q["example"] = p.example;
+    }
+    if (p.colour) q["colour"] = true;
+    ports.push_back(q);
+  }
+  j["ports"] = ports;
+  j["parameters"] = s.parameters();
+  const auto cost = schematics::cost_of(s);
+  nlohmann::json parts = nlohmann::json::array();
+  for (const auto& c : cost.parts) parts.push_back({{"instance", rel(c.path)}, {"kind", c.kind}, {"detail", c.detail}, {"bits", c.bits}});
+  j["components"] = parts;
+  j["cost"] = {{"multipliers", cost.multipliers}, {"adders", cost.adders},       {"registers", cost.registers},
+               {"register_bits", cost.register_bits}, {"muxes", cost.muxes},     {"comparators", cost.comparators},
+               {"prom_bits", cost.prom_bits},         {"ram_bits", cost.ram_bits}};
+  j["clocks_per_result"] = clocks_per_result(s);
+  if (auto* seq = s.sequencer()) {
+    const auto& prog = seq->program();
+    nlohmann::json controls = nlohmann::json::array(), status = nlohmann::json::array(), code = nlohmann::json::array();
+    for (const auto& f : prog.fields) controls.push_back({{"name", f.name}, {"width", f.width}, {"meaning", f.meaning}});
+    for (const auto& x : prog.status) status.push_back({{"name", x.name}, {"meaning", x.meaning}});
+    for (std::size_t pc = 0; pc < prog.code.size(); ++pc)
+      code.push_back({{"address", pc}, {"word", prog.encode(pc)}, {"text", prog.code[pc].text}, {"line", prog.code[pc].line}});
+    j["microprogram"] = {{"file", prog.file},         {"word_bits", prog.word_bits()}, {"controls", controls},
+                         {"status", status},          {"code", code}};
+  }
+  nlohmann::json signals = nlohmann::json::array();
+  for (const Signal* sig : s.sim().signals()) signals.push_back({{"name", rel(sig->path())}, {"format", format_json(sig->format())}});
+  j["signals"] = signals; // as the VCD names them below the top
+  j["schedule"] = {{"static_processes", st.static_processes}, {"levels", st.levels},
+                   {"delta_processes", st.delta_processes},   {"in_loops", st.in_loops}};
+  return j;
+}
+} // namespace
+
+int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<std::string>& params, int frac_bits,
                  const std::string& microcode) {
   auto inst = build(id, make_params(params, frac_bits, microcode));
   auto& s = *inst.top;
   if (dot) {
     dot_graph(s);
+    return 0;
+  }
+  if (json) {
+    std::cout << describe_json(s, inst.sim->schedule_stats()).dump(2) << "\n";
     return 0;
   }
   std::string out = fmt::format("{} — {}: {}\n\n", s.info().id, s.info().figure, s.info().title);

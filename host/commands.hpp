@@ -30,7 +30,7 @@ struct SweepOptions {
 int cmd_list(bool json);
 int cmd_sweep(const SweepOptions& o);
 int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json);
-int cmd_describe(const std::string& id, bool dot, const std::vector<std::string>& params, int frac_bits,
+int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<std::string>& params, int frac_bits,
                  const std::string& microcode);
 int cmd_run(const RunOptions& o);
 int cmd_step(const RunOptions& o, std::istream& in, std::ostream& out);

@@ -46,17 +46,18 @@ int main(int argc, char** argv) {
   list->footer("Example:\n  hwsim list");
 
   std::string desc_id;
-  bool dot = false;
+  bool dot = false, desc_json = false;
   std::vector<std::string> desc_params;
   int desc_frac = 0;
   std::string desc_mc;
   auto* describe = app.add_subcommand("describe", "ports, components, microprogram and cost of a schematic");
   describe->add_option("schematic", desc_id, "schematic id")->required();
   describe->add_flag("--dot", dot, "print the netlist as a Graphviz graph");
+  describe->add_flag("--json", desc_json, "print ports, formats, parameters, components, cost, microprogram and signals as JSON");
   describe->add_option("--param", desc_params, "schematic parameter NAME=VALUE");
   describe->add_option("--frac-bits", desc_frac, "fraction bits")->check(CLI::Range(4, 30));
   describe->add_option("--microcode", desc_mc, "microprogram file")->check(CLI::ExistingFile);
-  describe->footer("Examples:\n  hwsim describe fig3_3\n  hwsim describe fig3_3 --dot | dot -Tsvg > fig3_3.svg");
+  describe->footer("Examples:\n  hwsim describe fig3_3\n  hwsim describe fig3_3 --dot | dot -Tsvg > fig3_3.svg\n  hwsim describe fig3_2 --json");
 
   RunOptions run_o;
   auto* run = app.add_subcommand("run", "load inputs, run until done, print outputs beside the float reference");
@@ -211,7 +212,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*list) return cmd_list(list_json);
-    if (*describe) return cmd_describe(desc_id, dot, desc_params, desc_frac, desc_mc);
+    if (*describe) return cmd_describe(desc_id, dot, desc_json, desc_params, desc_frac, desc_mc);
     if (*run) return cmd_run(run_o);
     if (*step) return cmd_step(step_o, std::cin, std::cout);
     if (*sweep) return cmd_sweep(sweep_o);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -710,6 +711,44 @@ TEST_CASE("hwsim describe says how the schedule runs the netlist and its clock")
   CHECK(r.out.find("\nSchedule (levelised)\n") != std::string::npos);
   CHECK(r.out.find("  fig3_6.clk: read only by 6 rising-edge processes; each edge commits it directly\n") !=
         std::string::npos);
+}
+
+TEST_CASE("hwsim describe --json gives the ports' formats and the signals the VCD holds, by the same names") {
+  const fs::path dir = out_dir("describe_json");
+  Result r = hwsim(dir, "describe fig3_3 --json");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["id"] == "fig3_3");
+  // x is s2.16 (Fig. 3.3's argument register), y s9.16.
+  REQUIRE(j["ports"].size() == 2);
+  CHECK(j["ports"][0]["name"] == "x");
+  CHECK(j["ports"][0]["direction"] == "in");
+  CHECK(j["ports"][0]["format"] == nlohmann::json{{"text", "s2.16"}, {"width", 18}, {"frac", 16}, {"signed", true}});
+  CHECK(j["ports"][1]["format"]["text"] == "s9.16");
+  CHECK(j["clocks_per_result"] == 4);
+  CHECK(j["microprogram"]["code"].at(0)["address"] == 0);
+  // Every signal is a VCD var of the same width at the same path below the top, and the other way round.
+  r = hwsim(dir, "run fig3_3 --vcd " + quoted((dir / "f.vcd").string()));
+  REQUIRE(r.status == 0);
+  std::map<std::string, int> vars;
+  std::vector<std::string> scopes;
+  for (const auto& l : lines_of(slurp(dir / "f.vcd"))) {
+    std::istringstream words(l);
+    std::vector<std::string> w;
+    for (std::string x; words >> x;) w.push_back(x);
+    if (w.size() >= 3 && w[0] == "$scope") scopes.push_back(w[2]);
+    if (!w.empty() && w[0] == "$upscope") scopes.pop_back();
+    if (w.size() >= 5 && w[0] == "$var") {
+      std::string path;
+      for (std::size_t k = 1; k < scopes.size(); ++k) path += scopes[k] + ".";
+      vars[path + w[4]] = std::stoi(w[2]);
+    }
+  }
+  std::map<std::string, int> listed;
+  for (const auto& sig : j["signals"]) listed[sig["name"].get<std::string>()] = sig["format"]["width"].get<int>();
+  CHECK(listed.size() == j["signals"].size());
+  CHECK(listed == vars);
+  CHECK(listed.count("PSm.q") == 1);
 }
 
 TEST_CASE("hwsim describe --dot prints a Graphviz digraph of the netlist with dashed control edges") {
