@@ -3,6 +3,7 @@
 #include "blocks/schematics/cost.hpp"
 #include "host/commands.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -209,7 +210,10 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
   }
   const auto cost = schematics::cost_of(s);
   out += "\nComponents\n";
-  for (const auto& c : cost.parts) out += fmt::format("  {:<14} {:<12} {}\n", c.path.substr(s.path().size() + 1), c.kind, c.detail);
+  std::size_t name_width = 14; // the instance column as wide as its longest name
+  for (const auto& c : cost.parts) name_width = std::max(name_width, display_width(c.path) - s.path().size() - 1);
+  for (const auto& c : cost.parts)
+    out += fmt::format("  {:<{}} {:<12} {}\n", c.path.substr(s.path().size() + 1), name_width, c.kind, c.detail);
   if (auto* seq = s.sequencer()) {
     out += "\nMicroprogram\n";
     const auto& prog = seq->program();
