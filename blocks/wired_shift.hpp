@@ -12,7 +12,7 @@ class WiredShift final : public Module {
 public:
   /// y = x · 2^k, in format `out`.
   WiredShift(Module& parent, std::string name, Format in, int k, Format out)
-      : Module(parent, std::move(name)), x(*this, "x", in), y(*this, "y", out),
+      : Module(parent, std::move(name)), x(*this, "x", in), y(*this, "y", out), k_(k),
         rq_(in.frac - k, out, Quant::truncate, Overflow::wrap, in.width) {
     process<&WiredShift::eval>(this, "eval").sensitive(x).drives(y);
   }
@@ -22,11 +22,13 @@ public:
 
   In x;     // word in
   Signal y; // x · 2^k
+  int shift() const { return k_; } ///< k
 
 private:
   void eval() {
     y.write(rq_.fast() ? rq_(x.raw64()) : rq_.general(x.raw()));
   }
+  int k_;
   Requantizer rq_;
 };
 

@@ -1,4 +1,5 @@
 // `hwsim run`: one computation, outputs beside the float reference.
+#include "host/block_check.hpp"
 #include "host/commands.hpp"
 #include "host/trace.hpp"
 
@@ -34,7 +35,10 @@ int cmd_run(const RunOptions& o) {
   // error alone, on one line.
   for (const auto& w : s.domain_warnings(in)) std::cerr << "hwsim: warning: " << w << "\n";
   if (!o.vcd.path.empty()) trace = std::make_unique<Trace>(s, o.vcd);
+  std::unique_ptr<BlockCheck> check;
+  if (o.blocks) check = std::make_unique<BlockCheck>(s);
   clocks = s.run(in);
+  if (check) check->finish();
   if (trace) {
     s.clock.step(); // one more clock so a viewer shows the settled result
     trace->close();
@@ -61,10 +65,18 @@ int cmd_run(const RunOptions& o) {
     j_err[p.name] = {{"abs", max_abs}, {"rel", std::isfinite(max_rel) ? nlohmann::json(max_rel) : nlohmann::json(nullptr)},
                      {"lsb", max_abs / p.format.lsb()}};
   }
+  if (check) text += "\n" + check->table();
   if (trace) text += fmt::format("vcd: {} (GTKWave: gtkwave {})\n", trace->path(), gtkw_path_for(trace->path()));
   if (o.json) {
     nlohmann::json j{{"schematic", s.info().id}, {"clocks", clocks}, {"inputs", j_in}, {"outputs", j_out},
                      {"reference", j_ref}, {"error", j_err}};
+    if (check) {
+      nlohmann::json b = nlohmann::json::array();
+      for (const auto& st : check->stats())
+        b.push_back({{"instance", st.instance}, {"kind", st.kind}, {"formats", st.formats}, {"changes", st.changes},
+                     {"max_err_lsb", st.max_err_lsb}, {"worst_clock", st.worst_clock}, {"overflows", st.overflows}});
+      j["blocks"] = b;
+    }
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << text;

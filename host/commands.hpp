@@ -18,6 +18,7 @@ struct RunOptions {
   VcdRequest vcd;
   bool json = false;
   std::string scheduling = "levelised"; ///< levelised | delta
+  bool blocks = false; ///< run: every arithmetic block against exact arithmetic on its inputs
 };
 
 struct SweepOptions {

@@ -64,7 +64,10 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "load inputs, run until done, print outputs beside the float reference");
   add_run_options(run, run_o, true);
   run->add_flag("--json", run_o.json, "print one JSON object (schema in README)");
+  run->add_flag("--blocks", run_o.blocks,
+                "also check every multiplier, adder and wired shift against exact arithmetic on its input words");
   run->footer("Examples:\n  hwsim run fig3_3 --in x=0.3\n  hwsim run fig3_3 --in x=0.3 --json\n"
+              "  hwsim run fig3_6 --blocks\n"
               "  hwsim run fig3_3 --in x=-0.7 --param coeffs=fitted --vcd waveforms/fig3_3.vcd --vcd-real\n"
               "  hwsim run fig2_4 --in a=0.6,0.8,0 --in b=0,0.6,0.8");
 

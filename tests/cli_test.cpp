@@ -182,6 +182,64 @@ TEST_CASE("hwsim run --json prints the schematic, clocks, inputs, outputs, refer
   CHECK(y == fig3_3_model(kRow1, 0.3, true)); // the exact word
 }
 
+TEST_CASE("hwsim run --blocks compares each block with exact arithmetic on its input words") {
+  const fs::path dir = out_dir("run_blocks");
+  const auto blocks = [&](const std::string& args) {
+    const Result r = hwsim(dir, "run fig2_4 --blocks --json " + args);
+    REQUIRE(r.status == 0);
+    std::map<std::string, nlohmann::json> by_name;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const auto& b : j["blocks"]) by_name[b["instance"].get<std::string>()] = b;
+    return by_name;
+  };
+  // Fig. 2.4: MUL1–MUL3 (s2.16 × s2.16 → s2.16, rounding half to even,
+  // saturating) and Sm, a three-operand adder. An input word is the value
+  // rounded to 16 fraction bits; a product has 32, rounded to 16.
+  const auto word = [](double v) { return static_cast<std::int64_t>(std::nearbyint(v * 65536)); };
+  const auto product_err = [](std::int64_t a, std::int64_t b) { // LSBs of p, p rounded half to even
+    const std::int64_t exact = a * b, q = exact >> 16, rem = exact & 0xffff;
+    const std::int64_t p = rem > 0x8000 || (rem == 0x8000 && (q & 1)) ? q + 1 : q;
+    return std::fabs(static_cast<double>(p * 65536 - exact) / 65536);
+  };
+  auto b = blocks("--in a=0.6,0.8,0 --in b=0,0.6,0.8");
+  CHECK(b["MUL1"]["max_err_lsb"].get<double>() == 0); // 0.6 · 0
+  CHECK(b["MUL2"]["max_err_lsb"].get<double>() == doctest::Approx(product_err(word(0.8), word(0.6))).epsilon(1e-12));
+  CHECK(b["MUL3"]["max_err_lsb"].get<double>() == 0); // 0 · 0.8
+  CHECK(b["Sm"]["max_err_lsb"].get<double>() == 0);   // a sum in range is exact
+  for (const char* m : {"MUL1", "MUL2", "MUL3", "Sm"}) {
+    CAPTURE(m);
+    CHECK(b[m]["changes"] == 1); // combinational: the settled state
+    CHECK(b[m]["overflows"] == 0);
+  }
+  // Out of range: 1.9² saturates each product at the largest word 2^17 − 1,
+  // and their sum saturates again.
+  b = blocks("--in a=1.9,1.9,1.9 --in b=1.9,1.9,1.9");
+  const double w = static_cast<double>(word(1.9)), top = 131071;
+  for (const char* m : {"MUL1", "MUL2", "MUL3"}) {
+    CAPTURE(m);
+    CHECK(b[m]["max_err_lsb"].get<double>() == doctest::Approx(w * w / 65536 - top).epsilon(1e-12));
+    CHECK(b[m]["overflows"] == 1);
+  }
+  CHECK(b["Sm"]["max_err_lsb"].get<double>() == 3 * top - top);
+  CHECK(b["Sm"]["overflows"] == 1);
+  // Fig. 3.2, clocked: MUL rounds to nearest (≤ ½ LSB); AW, the PROM's
+  // address wired from PSm, drops 14 low wires (truncation, < 1 LSB) and the
+  // high ones on purpose (a negative phase's address wraps, not counted).
+  const Result r = hwsim(dir, "run fig3_2 --blocks --json");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  std::size_t seen = 0;
+  for (const auto& blk : j["blocks"]) {
+    CAPTURE(blk.dump());
+    CHECK(blk["overflows"] == 0);
+    if (blk["instance"] == "MUL") CHECK(blk["max_err_lsb"].get<double>() <= 0.5);
+    if (blk["instance"] == "AW") CHECK(blk["max_err_lsb"].get<double>() < 1);
+    seen += blk["instance"] == "MUL" || blk["instance"] == "AW";
+    CHECK(blk["changes"].get<int>() >= 1);
+  }
+  CHECK(seen == 2);
+}
+
 TEST_CASE("hwsim run labels a vector's rows by pixel and component") {
   const fs::path dir = out_dir("run_labels");
   const auto first_column = [&](const std::string& args) {

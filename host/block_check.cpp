@@ -1,0 +1,159 @@
+#include "host/block_check.hpp"
+
+#include "blocks/adder.hpp"
+#include "blocks/multi_operand_adder.hpp"
+#include "blocks/multiplier.hpp"
+#include "blocks/wired_shift.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace hwsim::host {
+
+namespace {
+enum class Kind : std::uint8_t { multiplier, adder, multi_adder, wired_shift };
+
+/// `exact · 2^−exact_frac` against `out` (raw, `out_frac` fraction bits), in
+/// LSBs of the output: exact in 128-bit integers, one rounding at the end.
+double err_lsb(i128 out, int out_frac, i128 exact, int exact_frac) {
+  const int s = exact_frac - out_frac;
+  if (s <= 0) return static_cast<double>(out - exact * (i128{1} << -s));
+  return static_cast<double>(static_cast<long double>(out * (i128{1} << s) - exact) / std::ldexp(1.0L, s));
+}
+} // namespace
+
+struct BlockCheck::Entry {
+  Kind kind;
+  const Module* block;
+  std::vector<const In*> in; // the words it reads, compared with the last change
+  const Signal* out;
+  std::vector<std::uint64_t> last;
+  bool seen = false;
+};
+
+BlockCheck::BlockCheck(schematics::Schematic& s) : s_(s) {
+  const std::string top = s.path() + ".";
+  const auto visit = [&](const auto& self, const Module& m) -> void {
+    BlockStats st;
+    const std::string path = m.path();
+    st.instance = path.size() > top.size() ? path.substr(top.size()) : path;
+    if (const auto* b = dynamic_cast<const blocks::Multiplier*>(&m); b && b->latency() == 0) {
+      entries_.push_back({Kind::multiplier, b, {&b->a, &b->b}, &b->p, {}});
+      st.kind = "multiplier";
+      st.formats = fmt::format("{} × {} → {}", b->a.format().str(), b->b.format().str(), b->p.format().str());
+    } else if (const auto* b = dynamic_cast<const blocks::Adder*>(&m)) {
+      entries_.push_back({Kind::adder, b, {&b->a, &b->b, &b->cin, &b->sub}, &b->sum, {}});
+      st.kind = "adder";
+      st.formats = fmt::format("{} ± {} → {}", b->a.format().str(), b->b.format().str(), b->sum.format().str());
+    } else if (const auto* b = dynamic_cast<const blocks::MultiOperandAdder*>(&m)) {
+      auto* mb = const_cast<blocks::MultiOperandAdder*>(b);
+      std::vector<const In*> in;
+      for (unsigned i = 0; i < b->operands(); ++i) in.push_back(&mb->in(i));
+      entries_.push_back({Kind::multi_adder, b, in, &b->sum, {}});
+      st.kind = "adder";
+      st.formats = fmt::format("{} × {} → {}", b->operands(), in[0]->format().str(), b->sum.format().str());
+    } else if (const auto* b = dynamic_cast<const blocks::WiredShift*>(&m)) {
+      entries_.push_back({Kind::wired_shift, b, {&b->x}, &b->y, {}});
+      st.kind = "wired shift";
+      st.formats = fmt::format("{} · 2^{} → {}", b->x.format().str(), b->shift(), b->y.format().str());
+    }
+    if (!st.kind.empty()) stats_.push_back(std::move(st));
+    for (const Module* c : m.children()) self(self, *c);
+  };
+  visit(visit, s);
+  s_.sim().add_tracer(*this);
+}
+
+void BlockCheck::finish() {
+  // A combinational schematic takes no clock: its settled state is the computation.
+  if (!sampled_) check();
+}
+
+BlockCheck::~BlockCheck() { s_.sim().remove_tracer(*this); }
+
+void BlockCheck::sample(std::uint64_t) {
+  // From the first clock edge on: before it the datapath works on whatever
+  // the registers were reset to, which no computation uses.
+  if (s_.clock.cycles() != 0) check();
+}
+
+void BlockCheck::check() {
+  sampled_ = true;
+  for (std::size_t k = 0; k < entries_.size(); ++k) {
+    Entry& e = entries_[k];
+    bool changed = !e.seen;
+    e.last.resize(e.in.size());
+    for (std::size_t i = 0; i < e.in.size(); ++i) {
+      changed |= e.last[i] != e.in[i]->read();
+      e.last[i] = e.in[i]->read();
+    }
+    if (!changed) continue;
+    e.seen = true;
+    const i128 out = e.out->raw();
+    const int out_frac = e.out->format().frac;
+    double err = 0;
+    switch (e.kind) {
+    case Kind::multiplier:
+      err = err_lsb(out, out_frac, e.in[0]->raw() * e.in[1]->raw(), e.in[0]->format().frac + e.in[1]->format().frac);
+      break;
+    case Kind::adder: {
+      // The hardware's subtraction: b inverted (−b − 1 in the LSBs) plus the carry in.
+      const i128 b = e.in[3]->bit() ? -e.in[1]->raw() - 1 : e.in[1]->raw();
+      err = err_lsb(out, out_frac, e.in[0]->raw() + b + (e.in[2]->bit() ? 1 : 0), out_frac);
+      break;
+    }
+    case Kind::multi_adder: {
+      i128 sum = 0;
+      for (const In* i : e.in) sum += i->raw();
+      err = err_lsb(out, out_frac, sum, out_frac);
+      break;
+    }
+    case Kind::wired_shift: {
+      // Wiring: the high wires it drops are a bit field chosen on purpose
+      // (an address, a bit of n), so the error counts modulo the word; what
+      // is left is the truncation of the low wires it drops.
+      err = err_lsb(out, out_frac, e.in[0]->raw(),
+                    e.in[0]->format().frac - static_cast<const blocks::WiredShift*>(e.block)->shift());
+      const double word = std::ldexp(1.0, e.out->format().width);
+      err = std::fmod(err, word);
+      if (err > word / 2) err -= word;
+      if (err <= -word / 2) err += word;
+      break;
+    }
+    }
+    BlockStats& st = stats_[k];
+    ++st.changes;
+    const double a = std::fabs(err);
+    if (a >= 1) ++st.overflows;
+    if (a > st.max_err_lsb) {
+      st.max_err_lsb = a;
+      st.worst_clock = s_.clock.cycles();
+    }
+  }
+}
+
+std::string BlockCheck::table() const {
+  // Columns by code points: the formats hold "×", "±", "→", "·".
+  const auto columns = [](const std::string& t) {
+    return static_cast<std::size_t>(std::count_if(t.begin(), t.end(), [](char c) { return (c & 0xc0) != 0x80; }));
+  };
+  const auto left = [&](const std::string& t, std::size_t w) { return t + std::string(w - std::min(w, columns(t)), ' '); };
+  std::size_t wi = 8, wk = 4, wf = 7;
+  for (const auto& st : stats_) {
+    wi = std::max(wi, columns(st.instance));
+    wk = std::max(wk, columns(st.kind));
+    wf = std::max(wf, columns(st.formats));
+  }
+  std::string t = "blocks: each output against exact arithmetic on the block's input words, at every change\n";
+  t += left("instance", wi) + "  " + left("kind", wk) + "  " + left("formats", wf) +
+       fmt::format("  {:>7}  {:>13}  {:>8}  {:>9}\n", "changes", "max err (LSB)", "at clock", "overflows");
+  for (const auto& st : stats_)
+    t += left(st.instance, wi) + "  " + left(st.kind, wk) + "  " + left(st.formats, wf) +
+         fmt::format("  {:>7}  {:>13.3f}  {:>8}  {:>9}\n", st.changes, st.max_err_lsb,
+                     st.max_err_lsb > 0 ? std::to_string(st.worst_clock) : "-", st.overflows);
+  if (stats_.empty()) t += "(no multiplier, adder or wired shift outside the registers)\n";
+  return t;
+}
+
+} // namespace hwsim::host

@@ -1,0 +1,56 @@
+// Every arithmetic block of a schematic against exact arithmetic on its own
+// input words (`hwsim run --blocks`): where the datapath rounds, by how much,
+// and where it overflows. A multiplier's product, an adder's sum and a wired
+// shift's word are compared, after each time step from the first clock on, with
+// the exact value of what their inputs hold then; the difference is the
+// block's own rounding (under an LSB) or, at an LSB or more, a wrap or
+// saturation. A wired shift's dropped high wires are a bit field chosen on
+// purpose, so it is compared modulo its word: only its dropped low wires
+// count. Registers, counters, accumulators and PROMs are not checked.
+#pragma once
+
+#include "blocks/schematics/schematic.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hwsim::host {
+
+struct BlockStats {
+  std::string instance; ///< path below the schematic, as the figure labels it
+  std::string kind;     ///< multiplier, adder, wired shift
+  std::string formats;  ///< "s2.16 × s2.16 → s2.16"
+  std::size_t changes = 0;    ///< time steps at which its inputs held new words
+  double max_err_lsb = 0;     ///< max |output − exact| in the output's LSBs
+  std::uint64_t worst_clock = 0; ///< the schematic's clock count when it occurred
+  std::size_t overflows = 0;  ///< changes with |output − exact| ≥ 1 LSB: wrapped or saturated
+};
+
+class BlockCheck final : public Tracer {
+public:
+  /// Finds the schematic's multipliers (combinational), adders, multi-operand
+  /// adders and wired shifts, and attaches to its simulator.
+  explicit BlockCheck(schematics::Schematic& s);
+  ~BlockCheck() override;
+  BlockCheck(const BlockCheck&) = delete;
+  BlockCheck& operator=(const BlockCheck&) = delete;
+
+  void sample(std::uint64_t time_ps) override;
+  /// After the computation: samples the settled state if no time step was
+  /// (a combinational schematic's computation is that state).
+  void finish();
+  const std::vector<BlockStats>& stats() const { return stats_; }
+  /// The table `hwsim run --blocks` prints.
+  std::string table() const;
+
+private:
+  struct Entry;
+  void check();
+  schematics::Schematic& s_;
+  std::vector<Entry> entries_;
+  std::vector<BlockStats> stats_;
+  bool sampled_ = false;
+};
+
+} // namespace hwsim::host
