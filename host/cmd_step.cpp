@@ -1,6 +1,7 @@
 // `hwsim step`: an interactive session on standard input, one command a line,
 // so it works at a terminal and in a pipe. A mistake gets a message and the
 // session goes on.
+#include "host/block_check.hpp"
 #include "host/commands.hpp"
 #include "host/trace.hpp"
 
@@ -22,7 +23,8 @@ struct Break {
 
 class Session {
 public:
-  Session(schematics::Schematic& s, schematics::Values in, std::ostream& out) : s_(s), in_(std::move(in)), out_(out) {
+  Session(schematics::Schematic& s, schematics::Values in, std::ostream& out)
+      : s_(s), in_(std::move(in)), out_(out), check_(s) {
     for (const Signal* sig : s.sim().signals())
       if (sig != &s.clk) all_.push_back(sig);
   }
@@ -41,6 +43,10 @@ public:
       else if (cmd == "run") run();
       else if (cmd == "load") load(args);
       else if (cmd == "result") result();
+      else if (cmd == "blocks") {
+        check_.finish();
+        out_ << check_.table();
+      }
       else if (cmd == "print") {
         if (args.empty()) throw std::invalid_argument("print needs a signal name");
         for (auto& a : args)
@@ -239,6 +245,7 @@ private:
             "break SIGNAL==VALUE stop stepping when SIGNAL equals VALUE (decimal or 0x bits)\n"
             "vcd FILE [GLOB...]  dump a VCD from now on (closed at quit); the globs choose signals\n"
             "result              the outputs beside the float reference, as hwsim run prints them\n"
+            "blocks              each multiplier, adder, wired shift against exact arithmetic so far\n"
             "load NAME=VALUE...  new inputs (the others kept) and start raised, once the last run is done\n"
             "help, quit\n";
   }
@@ -251,6 +258,7 @@ private:
   std::vector<const Signal*> watches_;
   std::vector<Break> breaks_;
   std::unique_ptr<Trace> trace_;
+  BlockCheck check_; // from the first clock on, as run --blocks
 };
 
 } // namespace

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   auto* step = app.add_subcommand("step", "step a schematic clock by clock, commands from standard input");
   add_run_options(step, step_o, false);
   step->footer("Commands (one a line): step [N], run, print SIGNAL..., regs, watch SIGNAL..., unwatch SIGNAL...,\n"
-               "  break SIGNAL==VALUE, vcd FILE [GLOB...], result (outputs beside the reference),\n"
+               "  break SIGNAL==VALUE, vcd FILE [GLOB...], result (outputs beside the reference), blocks (as run --blocks),\n"
                "  load NAME=VALUE... (new inputs and start, once the last run is done), help, quit.\n"
                "  A SIGNAL is named as in the VCD (PSm.q); print and watch also take a block (PSm) or a glob (RG*.q).\n"
                "Examples:\n  printf 'step\\nregs\\nrun\\nprint PSm.q\\nquit\\n' | hwsim step fig3_3 --in x=0.3\n"
