@@ -68,6 +68,8 @@ BlockCheck::BlockCheck(schematics::Schematic& s) : s_(s) {
 void BlockCheck::finish() {
   // A combinational schematic takes no clock: its settled state is the computation.
   if (!sampled_) check();
+  sampled_ = false;
+  ++runs_;
 }
 
 BlockCheck::~BlockCheck() { s_.sim().remove_tracer(*this); }
@@ -129,11 +131,21 @@ void BlockCheck::check() {
     if (a > st.max_err_lsb) {
       st.max_err_lsb = a;
       st.worst_clock = s_.clock.cycles();
+      st.worst_run = runs_;
     }
   }
 }
 
-std::string BlockCheck::table() const {
+nlohmann::json block_json(const std::vector<BlockStats>& stats) {
+  nlohmann::json b = nlohmann::json::array();
+  for (const auto& st : stats)
+    b.push_back({{"instance", st.instance}, {"kind", st.kind}, {"formats", st.formats}, {"changes", st.changes},
+                 {"max_err_lsb", st.max_err_lsb}, {"worst_clock", st.worst_clock}, {"worst_sample", st.worst_run},
+                 {"overflows", st.overflows}});
+  return b;
+}
+
+std::string block_table(const std::vector<BlockStats>& stats_, bool per_sample) {
   // Columns by code points: the formats hold "×", "±", "→", "·".
   const auto columns = [](const std::string& t) {
     return static_cast<std::size_t>(std::count_if(t.begin(), t.end(), [](char c) { return (c & 0xc0) != 0x80; }));
@@ -147,11 +159,13 @@ std::string BlockCheck::table() const {
   }
   std::string t = "blocks: each output against exact arithmetic on the block's input words, at every change\n";
   t += left("instance", wi) + "  " + left("kind", wk) + "  " + left("formats", wf) +
-       fmt::format("  {:>7}  {:>13}  {:>8}  {:>9}\n", "changes", "max err (LSB)", "at clock", "overflows");
+       fmt::format("  {:>7}  {:>13}  {:>9}  {:>9}\n", "changes", "max err (LSB)", per_sample ? "at sample" : "at clock",
+                   "overflows");
   for (const auto& st : stats_)
     t += left(st.instance, wi) + "  " + left(st.kind, wk) + "  " + left(st.formats, wf) +
-         fmt::format("  {:>7}  {:>13.3f}  {:>8}  {:>9}\n", st.changes, st.max_err_lsb,
-                     st.max_err_lsb > 0 ? std::to_string(st.worst_clock) : "-", st.overflows);
+         fmt::format("  {:>7}  {:>13.3f}  {:>9}  {:>9}\n", st.changes, st.max_err_lsb,
+                     st.max_err_lsb > 0 ? std::to_string(per_sample ? st.worst_run : st.worst_clock) : "-",
+                     st.overflows);
   if (stats_.empty()) t += "(no multiplier, adder or wired shift outside the registers)\n";
   return t;
 }

@@ -12,6 +12,7 @@
 #include "blocks/schematics/schematic.hpp"
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,15 @@ struct BlockStats {
   std::size_t changes = 0;    ///< time steps at which its inputs held new words
   double max_err_lsb = 0;     ///< max |output − exact| in the output's LSBs
   std::uint64_t worst_clock = 0; ///< the schematic's clock count when it occurred
+  std::size_t worst_run = 0;     ///< in which computation (finish() calls before it)
   std::size_t overflows = 0;  ///< changes with |output − exact| ≥ 1 LSB: wrapped or saturated
 };
+
+/// The table `hwsim run --blocks` prints, and its JSON.
+/// `per_sample`: the worst case's column is the computation (a sweep's
+/// sample), not the clock.
+std::string block_table(const std::vector<BlockStats>& stats, bool per_sample = false);
+nlohmann::json block_json(const std::vector<BlockStats>& stats);
 
 class BlockCheck final : public Tracer {
 public:
@@ -37,12 +45,12 @@ public:
   BlockCheck& operator=(const BlockCheck&) = delete;
 
   void sample(std::uint64_t time_ps) override;
-  /// After the computation: samples the settled state if no time step was
-  /// (a combinational schematic's computation is that state).
+  /// After each computation: samples the settled state if no clock came
+  /// since the last call (a combinational schematic's computation is that state).
   void finish();
   const std::vector<BlockStats>& stats() const { return stats_; }
   /// The table `hwsim run --blocks` prints.
-  std::string table() const;
+  std::string table() const { return block_table(stats_); }
 
 private:
   struct Entry;
@@ -51,6 +59,7 @@ private:
   std::vector<Entry> entries_;
   std::vector<BlockStats> stats_;
   bool sampled_ = false;
+  std::size_t runs_ = 0; // finish() calls
 };
 
 } // namespace hwsim::host

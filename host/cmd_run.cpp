@@ -70,13 +70,7 @@ int cmd_run(const RunOptions& o) {
   if (o.json) {
     nlohmann::json j{{"schematic", s.info().id}, {"clocks", clocks}, {"inputs", j_in}, {"outputs", j_out},
                      {"reference", j_ref}, {"error", j_err}};
-    if (check) {
-      nlohmann::json b = nlohmann::json::array();
-      for (const auto& st : check->stats())
-        b.push_back({{"instance", st.instance}, {"kind", st.kind}, {"formats", st.formats}, {"changes", st.changes},
-                     {"max_err_lsb", st.max_err_lsb}, {"worst_clock", st.worst_clock}, {"overflows", st.overflows}});
-      j["blocks"] = b;
-    }
+    if (check) j["blocks"] = block_json(check->stats());
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << text;

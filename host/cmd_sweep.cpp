@@ -165,6 +165,8 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
         if (p.input) *csv += "," + p.name;
       *csv += '\n';
     }
+    std::unique_ptr<BlockCheck> check;
+    if (run.blocks) check = std::make_unique<BlockCheck>(s);
     const auto inputs = s.sweep_inputs(samples, seed, ranges);
     for (const auto& in : inputs) {
       const std::string in_cells = csv != nullptr ? csv_inputs(specs, in) : std::string();
@@ -175,6 +177,7 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
       } catch (const schematics::InputError& e) {
         throw UsageError(e.what());
       }
+      if (check) check->finish();
       ++r.runs;
       r.clocks += clocks;
       const auto hw = s.outputs();
@@ -215,6 +218,7 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
                                 f[i], std::fabs(h[i] - f[i]), in_cells);
       }
     }
+    if (check) r.blocks = check->stats();
     return r;
 }
 
@@ -261,8 +265,13 @@ int cmd_sweep(const SweepOptions& o) {
       }
     nlohmann::json an = nlohmann::json::array();
     for (const auto& t : analyses) an.push_back(table_json(t));
-    std::cout << nlohmann::json{{"schematic", o.run.id}, {"seed", o.seed}, {"rows", rows}, {"analyses", an}}.dump(2)
-              << "\n";
+    nlohmann::json j{{"schematic", o.run.id}, {"seed", o.seed}, {"rows", rows}, {"analyses", an}};
+    if (o.run.blocks) {
+      nlohmann::json b = nlohmann::json::array();
+      for (const auto& r : results) b.push_back({{"variant", r.variant}, {"blocks", block_json(r.blocks)}});
+      j["blocks"] = b;
+    }
+    std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::string text = fmt::format("{} sweep: {} samples per variant, seed {}\n", o.run.id, o.samples, o.seed);
@@ -284,6 +293,9 @@ int cmd_sweep(const SweepOptions& o) {
                           r.results ? double(r.clocks) / double(r.results) : 0.0, st.worst);
     if (r.outside) text += fmt::format("  ({} of {} samples outside the documented domain)\n", r.outside, r.runs);
   }
+  if (o.run.blocks)
+    for (const auto& r : results)
+      text += "\n" + (r.variant.empty() ? std::string() : r.variant + " — ") + block_table(r.blocks, true);
   for (const auto& t : analyses) text += table_text(t);
   if (!o.csv.empty()) text += fmt::format("csv: {}\n", o.csv);
   std::cout << text;

@@ -87,6 +87,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--samples", sweep_o.samples, "inputs per variant (half a grid, half random)")
       ->check(CLI::Range(1, 100000000));
   sweep->add_option("--seed", sweep_o.seed, "seed of the random inputs");
+  sweep->add_flag("--blocks", sweep_o.run.blocks,
+                  "also check every multiplier, adder and wired shift against exact arithmetic, over every sample");
   sweep->add_option("--csv", sweep_o.csv, "write every sample's outputs, errors and inputs here");
   sweep->add_flag("--json", sweep_o.run.json, "print JSON");
   sweep->footer("--param NAME=LO:HI narrows what the sweep draws, inside its domain: a scalar input, or\n"

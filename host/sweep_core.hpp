@@ -1,6 +1,7 @@
 // The sweep engine shared by `hwsim sweep` and `hwsim summary`.
 #pragma once
 
+#include "host/block_check.hpp"
 #include "host/commands.hpp"
 
 #include <map>
@@ -25,6 +26,7 @@ struct VariantResult {
   std::vector<OutputStats> outputs;
   std::size_t runs = 0, outside = 0;
   std::uint64_t clocks = 0, results = 0;
+  std::vector<BlockStats> blocks; ///< with RunOptions::blocks: the block check over every sample
 };
 
 /// What a sweep runs: schematic parameters, input ranges, and the variants

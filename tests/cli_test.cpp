@@ -615,6 +615,29 @@ TEST_CASE("hwsim sweep --json gives the worst sample's inputs, and hwsim run on 
   CHECK(nlohmann::json::parse(r.out)["error"]["y"]["abs"].get<double>() == row["max_abs"].get<double>());
 }
 
+TEST_CASE("hwsim sweep --blocks names the sample of each block's worst error, and run --blocks repeats it") {
+  const fs::path dir = out_dir("sweep_blocks");
+  const fs::path csv = dir / "s.csv";
+  Result r = hwsim(dir, "sweep fig3_3 --samples 40 --param coeffs=fitted --blocks --json --csv " + quoted(csv.string()));
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& mul = j["blocks"].at(0)["blocks"].at(0);
+  REQUIRE(mul["instance"] == "MUL");
+  CHECK(mul["max_err_lsb"].get<double>() <= 0.5); // it rounds to nearest
+  CHECK(mul["max_err_lsb"].get<double>() > 0);
+  // The worst sample's x, from the CSV, through run --blocks: the same worst error.
+  std::string x;
+  for (const auto& line : lines_of(slurp(csv))) {
+    const auto c = csv_cells(line);
+    if (c[1] == std::to_string(mul["worst_sample"].get<int>())) x = c.back();
+  }
+  REQUIRE(!x.empty());
+  r = hwsim(dir, "run fig3_3 --param coeffs=fitted --blocks --json --in x=" + x);
+  REQUIRE(r.status == 0);
+  const auto run = nlohmann::json::parse(r.out);
+  CHECK(run["blocks"].at(0)["max_err_lsb"].get<double>() == mul["max_err_lsb"].get<double>());
+}
+
 TEST_CASE("hwsim sweep narrows what it draws, and refuses a range it cannot take or outside a domain") {
   const fs::path dir = out_dir("sweep_ranges");
   // fig3_5 draws the span's angle φ (not an input: cos_step = cos(φ/(m−1))
