@@ -6,7 +6,9 @@
 // block's own rounding (under an LSB) or, at an LSB or more, a wrap or
 // saturation. A wired shift's dropped high wires are a bit field chosen on
 // purpose, so it is compared modulo its word: only its dropped low wires
-// count. Registers, counters, accumulators and PROMs are not checked.
+// count. Registers, counters, accumulators and PROMs are not checked. A
+// block computes at every clock, used or not: an overflow may sit in a word
+// a multiplexer discards (Fig. 2.7's SmS1, s − 1 while s < 1).
 #pragma once
 
 #include "blocks/schematics/schematic.hpp"
