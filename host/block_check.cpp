@@ -15,11 +15,14 @@ namespace {
 enum class Kind : std::uint8_t { multiplier, adder, multi_adder, wired_shift };
 
 /// `exact · 2^−exact_frac` against `out` (raw, `out_frac` fraction bits), in
-/// LSBs of the output: exact in 128-bit integers, one rounding at the end.
+/// LSBs of the output: whole LSBs in 128-bit integers, the fraction below
+/// them rounded once at the end.
 double err_lsb(i128 out, int out_frac, i128 exact, int exact_frac) {
   const int s = exact_frac - out_frac;
   if (s <= 0) return static_cast<double>(out - exact * (i128{1} << -s));
-  return static_cast<double>(static_cast<long double>(out * (i128{1} << s) - exact) / std::ldexp(1.0L, s));
+  const i128 whole = exact >> s;                 // ⌊exact · 2^−s⌋
+  const i128 below = exact - (whole << s);       // 0 ≤ below < 2^s
+  return static_cast<double>(static_cast<long double>(out - whole) - std::ldexp(static_cast<long double>(below), -s));
 }
 } // namespace
 
