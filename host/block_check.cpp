@@ -135,6 +135,7 @@ void BlockCheck::check() {
       st.max_err_lsb = a;
       st.worst_clock = s_.clock.cycles();
       st.worst_run = runs_;
+      st.worst_where = where_;
     }
   }
 }
@@ -144,11 +145,28 @@ nlohmann::json block_json(const std::vector<BlockStats>& stats) {
   for (const auto& st : stats)
     b.push_back({{"instance", st.instance}, {"kind", st.kind}, {"formats", st.formats}, {"changes", st.changes},
                  {"max_err_lsb", st.max_err_lsb}, {"worst_clock", st.worst_clock}, {"worst_sample", st.worst_run},
-                 {"overflows", st.overflows}});
+                 {"worst_at", st.worst_where}, {"overflows", st.overflows}});
   return b;
 }
 
-std::string block_table(const std::vector<BlockStats>& stats_, bool per_sample) {
+void merge_blocks(std::vector<BlockStats>& into, const std::vector<BlockStats>& from) {
+  if (into.empty()) {
+    into = from;
+    return;
+  }
+  for (std::size_t k = 0; k < into.size() && k < from.size(); ++k) {
+    into[k].changes += from[k].changes;
+    into[k].overflows += from[k].overflows;
+    if (from[k].max_err_lsb > into[k].max_err_lsb) {
+      into[k].max_err_lsb = from[k].max_err_lsb;
+      into[k].worst_clock = from[k].worst_clock;
+      into[k].worst_run = from[k].worst_run;
+      into[k].worst_where = from[k].worst_where;
+    }
+  }
+}
+
+std::string block_table(const std::vector<BlockStats>& stats_, BlockWhere where) {
   // Columns by code points: the formats hold "×", "±", "→", "·".
   const auto columns = [](const std::string& t) {
     return static_cast<std::size_t>(std::count_if(t.begin(), t.end(), [](char c) { return (c & 0xc0) != 0x80; }));
@@ -161,14 +179,18 @@ std::string block_table(const std::vector<BlockStats>& stats_, bool per_sample) 
     wf = std::max(wf, columns(st.formats));
   }
   std::string t = "blocks: each output against exact arithmetic on the block's input words, at every change\n";
+  const char* at = where == BlockWhere::clock ? "at clock" : where == BlockWhere::sample ? "at sample" : "worst at";
   t += left("instance", wi) + "  " + left("kind", wk) + "  " + left("formats", wf) +
-       fmt::format("  {:>7}  {:>13}  {:>9}  {:>9}\n", "changes", "max err (LSB)", per_sample ? "at sample" : "at clock",
-                   "overflows");
-  for (const auto& st : stats_)
+       fmt::format("  {:>7}  {:>13}  {:>9}  {}\n", "changes", "max err (LSB)", "overflows", at);
+  for (const auto& st : stats_) {
+    std::string place = "-";
+    if (st.max_err_lsb > 0)
+      place = where == BlockWhere::clock    ? std::to_string(st.worst_clock)
+              : where == BlockWhere::sample ? std::to_string(st.worst_run)
+                                            : st.worst_where;
     t += left(st.instance, wi) + "  " + left(st.kind, wk) + "  " + left(st.formats, wf) +
-         fmt::format("  {:>7}  {:>13.3f}  {:>9}  {:>9}\n", st.changes, st.max_err_lsb,
-                     st.max_err_lsb > 0 ? std::to_string(per_sample ? st.worst_run : st.worst_clock) : "-",
-                     st.overflows);
+         fmt::format("  {:>7}  {:>13.3f}  {:>9}  {}\n", st.changes, st.max_err_lsb, st.overflows, place);
+  }
   if (stats_.empty()) t += "(no multiplier, adder or wired shift outside the registers)\n";
   return t;
 }

@@ -28,14 +28,18 @@ struct BlockStats {
   double max_err_lsb = 0;     ///< max |output − exact| in the output's LSBs
   std::uint64_t worst_clock = 0; ///< the schematic's clock count when it occurred
   std::size_t worst_run = 0;     ///< in which computation (finish() calls before it)
+  std::string worst_where;       ///< the caller's word for where it was (set_where), e.g. a render's span
   std::size_t overflows = 0;  ///< changes with |output − exact| ≥ 1 LSB: wrapped or saturated
 };
 
 /// The table `hwsim run --blocks` prints, and its JSON.
-/// `per_sample`: the worst case's column is the computation (a sweep's
-/// sample), not the clock.
-std::string block_table(const std::vector<BlockStats>& stats, bool per_sample = false);
+/// What the table's last column says of each worst case: the clock (run),
+/// the computation (a sweep's sample), or the caller's place (a render's span).
+enum class BlockWhere { clock, sample, place };
+std::string block_table(const std::vector<BlockStats>& stats, BlockWhere where = BlockWhere::clock);
 nlohmann::json block_json(const std::vector<BlockStats>& stats);
+/// Adds `from` (another instance of the same schematic) into `into`.
+void merge_blocks(std::vector<BlockStats>& into, const std::vector<BlockStats>& from);
 
 class BlockCheck final : public Tracer {
 public:
@@ -50,6 +54,8 @@ public:
   /// After each computation: samples the settled state if no clock came
   /// since the last call (a combinational schematic's computation is that state).
   void finish();
+  /// Where the next computations are, for BlockStats::worst_where.
+  void set_where(std::string where) { where_ = std::move(where); }
   const std::vector<BlockStats>& stats() const { return stats_; }
   /// The table `hwsim run --blocks` prints.
   std::string table() const { return block_table(stats_); }
@@ -62,6 +68,7 @@ private:
   std::vector<BlockStats> stats_;
   bool sampled_ = false;
   std::size_t runs_ = 0; // finish() calls
+  std::string where_;
 };
 
 } // namespace hwsim::host

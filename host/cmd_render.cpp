@@ -229,8 +229,9 @@ int cmd_render(const RenderCmdOptions& o) {
     throw UsageError(fmt::format("--adaptive-rule '{}': corrected or literal", o.adaptive_rule));
   if (!o.point_light.empty() && o.point_light != "centre")
     throw UsageError(fmt::format("--point-light '{}': the only choice is centre", o.point_light));
-  if (!hardware && (!o.vcd.empty() || !o.vcd_window.empty() || !o.params.empty()))
-    throw UsageError(fmt::format("--vcd, --vcd-window and --param are for the hardware methods, not {}", o.method));
+  if (!hardware && (!o.vcd.empty() || !o.vcd_window.empty() || !o.params.empty() || o.blocks))
+    throw UsageError(
+        fmt::format("--vcd, --vcd-window, --param and --blocks are for the hardware methods, not {}", o.method));
   if (!o.vcd_window.empty() && o.vcd.empty() && !default_job)
     throw UsageError("--vcd-window needs --vcd FILE");
   if (o.width < 0 || o.height < 0) throw UsageError("--width and --height are positive");
@@ -278,6 +279,7 @@ int cmd_render(const RenderCmdOptions& o) {
   hw.params = o.params;
   hw.scheduling = scheduling_of(o.scheduling);
   hw.point_light_centre = o.point_light == "centre";
+  hw.blocks = o.blocks;
   if (hardware) {
     try {
       render::check_hardware_scene(scene, hw);
@@ -445,6 +447,7 @@ int cmd_render(const RenderCmdOptions& o) {
                   {"reference_exr", o.ref_exr.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.ref_exr)},
                   {"vcd", vcd.empty() ? nlohmann::json(nullptr) : nlohmann::json(vcd)},
                   {"gtkw", vcd.empty() ? nlohmann::json(nullptr) : nlohmann::json(gtkw_path_for(vcd))}};
+  if (o.blocks) j["blocks"] = block_json(frame->blocks);
   if (!vcd.empty())
     j["vcd_window"] = {{"x0", win.x0}, {"y0", win.y0}, {"x1", win.x1}, {"y1", win.y1}, {"spans", traced_spans}};
   written("--report", report, [&] { write_file_atomic(report, j.dump(2) + "\n"); });
@@ -501,6 +504,7 @@ int cmd_render(const RenderCmdOptions& o) {
     outs += fmt::format(" (window {},{}–{},{}: {} spans; gtkwave {})", win.x0, win.y0, win.x1, win.y1, traced_spans,
                         gtkw_path_for(vcd));
   if (!outs.empty()) t += "  outputs: " + outs + "\n";
+  if (o.blocks) t += "\n" + block_table(frame->blocks, BlockWhere::place);
   std::cout << t;
   return 0;
 }

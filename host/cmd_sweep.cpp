@@ -295,7 +295,7 @@ int cmd_sweep(const SweepOptions& o) {
   }
   if (o.run.blocks)
     for (const auto& r : results)
-      text += "\n" + (r.variant.empty() ? std::string() : r.variant + " — ") + block_table(r.blocks, true);
+      text += "\n" + (r.variant.empty() ? std::string() : r.variant + " — ") + block_table(r.blocks, BlockWhere::sample);
   for (const auto& t : analyses) text += table_text(t);
   if (!o.csv.empty()) text += fmt::format("csv: {}\n", o.csv);
   std::cout << text;

@@ -56,6 +56,7 @@ struct RenderCmdOptions {
   std::string ref_interp = "linear";
   std::string adaptive_rule = "corrected";
   std::string point_light;          ///< "centre": the angular method holds a point light's L, H per span
+  bool blocks = false;              ///< check every arithmetic block of fig4_10 over the frame
   int diff_levels = 8;              ///< the heat map's full scale, 8-bit levels
   std::string scheduling = "levelised"; ///< the simulator's: levelised | delta
   bool json = false;

@@ -106,12 +106,14 @@ HardwareShader::HardwareShader(const HardwareOptions& o, std::shared_ptr<Hardwar
   inst_ = schematics::instantiate("fig4_10", fig4_10_params(o));
   hw_ = dynamic_cast<Fig4_10*>(inst_.top.get());
   if (!hw_) throw std::logic_error("fig4_10 is not the subsystem");
+  if (o.blocks && frame_) check_ = std::make_unique<host::BlockCheck>(*hw_);
 }
 
 HardwareShader::~HardwareShader() {
   if (!frame_) return;
   const std::lock_guard lock(frame_->mutex);
   frame_->stats.add(stats_);
+  if (check_) host::merge_blocks(frame_->blocks, check_->stats());
 }
 
 void HardwareShader::shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) {
@@ -147,6 +149,9 @@ void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int
   stats_.max_n_rounding = std::max(stats_.max_n_rounding, std::fabs(mat.n - static_cast<double>(n)));
   const std::size_t lights = ctx.lights.size();
   const std::size_t runs = std::max<std::size_t>(1, lights);
+  if (check_)
+    check_->set_where(a == b ? fmt::format("row {}, pixel {}", span.y, span.xl + a)
+                             : fmt::format("row {}, pixels {}–{}", span.y, span.xl + a, span.xl + b));
   for (std::size_t k = 0; k < runs; ++k) {
     s.first = k == 0;
     s.last = k + 1 == runs;
@@ -167,6 +172,7 @@ void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int
     }
     try {
       stats_.clocks += hw_->run_span(s);
+      if (check_) check_->finish();
     } catch (const schematics::InputError& e) {
       throw std::runtime_error(fmt::format("span at row {}, pixels {}–{}: {}", span.y, span.xl + a, span.xl + b,
                                            e.what()));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "blocks/schematics/fig4_10.hpp"
+#include "host/block_check.hpp"
 #include "host/reference.hpp"
 
 #include <atomic>
@@ -23,6 +24,7 @@ struct HardwareOptions {
   /// span at its centre (otherwise such a scene is refused).
   bool point_light_centre = false;
   Scheduling scheduling = Scheduling::levelised; ///< the simulator's
+  bool blocks = false; ///< check every arithmetic block against exact arithmetic (host::BlockCheck)
 };
 
 /// What the hardware did over a frame, summed over every shader (thread).
@@ -42,6 +44,7 @@ struct HardwareStats {
 struct HardwareFrame {
   std::mutex mutex;
   HardwareStats stats;
+  std::vector<host::BlockStats> blocks; ///< with HardwareOptions::blocks, merged over the shaders
   std::atomic<std::uint64_t> pixels_done{0};
 };
 
@@ -72,6 +75,7 @@ private:
   std::shared_ptr<HardwareFrame> frame_;
   HardwareStats stats_;
   std::vector<std::uint8_t> px_;
+  std::unique_ptr<host::BlockCheck> check_; // after inst_: detaches from its simulator first
 };
 
 ShaderFactory hardware_factory(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame);

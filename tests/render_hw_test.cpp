@@ -749,6 +749,37 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
   CHECK(ok.status == 0);
 }
 
+TEST_CASE("hwsim render --blocks checks fig4_10's blocks over the frame, the same on one thread as on two") {
+  const fs::path dir = out_dir("blocks");
+  write_scene(dir);
+  const auto blocks = [&](int threads) {
+    const Result res = run_hwsim(dir, fmt::format("render hwtest.toml --blocks --report r.json --threads {}", threads));
+    REQUIRE(res.status == 0);
+    CHECK(res.out.find("blocks: each output against exact arithmetic") != std::string::npos);
+    std::map<std::string, nlohmann::json> by_name;
+    const auto j = nlohmann::json::parse(slurp(dir / "r.json"));
+    for (const auto& b : j["blocks"]) by_name[b["instance"].get<std::string>()] = b;
+    return by_name;
+  };
+  const auto one = blocks(1), two = blocks(2);
+  REQUIRE(one.size() > 40);
+  CHECK(one.size() == two.size());
+  for (const auto& [name, b] : one) {
+    CAPTURE(name);
+    // The same computations, split between two instances: the same worst error.
+    CHECK(b["max_err_lsb"] == two.at(name)["max_err_lsb"]);
+    CHECK(b["changes"].get<int>() > 0);
+    if (name.rfind("BVIK.Q8.", 0) == 0) continue; // the 8-bit pixel, clamped at 255 by design
+    // Every other word holds its values: a multiplier rounds to nearest
+    // (≤ ½ LSB), an adder is exact, a wired shift truncates (< 1 LSB).
+    CHECK(b["overflows"] == 0);
+    if (b["kind"] == "multiplier") CHECK(b["max_err_lsb"].get<double>() <= 0.5);
+    if (b["kind"] == "adder") CHECK(b["max_err_lsb"].get<double>() == 0);
+    if (b["kind"] == "wired shift") CHECK(b["max_err_lsb"].get<double>() < 1);
+    if (b["max_err_lsb"].get<double>() > 0) CHECK(b["worst_at"].get<std::string>().rfind("row ", 0) == 0);
+  }
+}
+
 TEST_CASE("hwsim render says NMSE and MNSE are undefined over a reference with no deviation, and when nothing is covered") {
   // A flat square under a directional light, seen by a distant viewer: the
   // same shade at every covered pixel, so the reference equals its mean
