@@ -1,5 +1,7 @@
 #include "host/block_check.hpp"
 
+#include "host/cli_support.hpp"
+
 #include "blocks/adder.hpp"
 #include "blocks/multi_operand_adder.hpp"
 #include "blocks/multiplier.hpp"
@@ -166,32 +168,28 @@ void merge_blocks(std::vector<BlockStats>& into, const std::vector<BlockStats>& 
   }
 }
 
-std::string block_table(const std::vector<BlockStats>& stats_, BlockWhere where) {
+std::string block_table(const std::vector<BlockStats>& stats, BlockWhere where) {
   // Columns by code points: the formats hold "×", "±", "→", "·".
-  const auto columns = [](const std::string& t) {
-    return static_cast<std::size_t>(std::count_if(t.begin(), t.end(), [](char c) { return (c & 0xc0) != 0x80; }));
-  };
-  const auto left = [&](const std::string& t, std::size_t w) { return t + std::string(w - std::min(w, columns(t)), ' '); };
   std::size_t wi = 8, wk = 4, wf = 7;
-  for (const auto& st : stats_) {
-    wi = std::max(wi, columns(st.instance));
-    wk = std::max(wk, columns(st.kind));
-    wf = std::max(wf, columns(st.formats));
+  for (const auto& st : stats) {
+    wi = std::max(wi, display_width(st.instance));
+    wk = std::max(wk, display_width(st.kind));
+    wf = std::max(wf, display_width(st.formats));
   }
   std::string t = "blocks: each output against exact arithmetic on the block's input words, at every change\n";
   const char* at = where == BlockWhere::clock ? "at clock" : where == BlockWhere::sample ? "at sample" : "worst at";
-  t += left("instance", wi) + "  " + left("kind", wk) + "  " + left("formats", wf) +
+  t += pad_right("instance", wi) + "  " + pad_right("kind", wk) + "  " + pad_right("formats", wf) +
        fmt::format("  {:>7}  {:>13}  {:>9}  {}\n", "changes", "max err (LSB)", "overflows", at);
-  for (const auto& st : stats_) {
+  for (const auto& st : stats) {
     std::string place = "-";
     if (st.max_err_lsb > 0)
       place = where == BlockWhere::clock    ? std::to_string(st.worst_clock)
               : where == BlockWhere::sample ? std::to_string(st.worst_run)
                                             : st.worst_where;
-    t += left(st.instance, wi) + "  " + left(st.kind, wk) + "  " + left(st.formats, wf) +
+    t += pad_right(st.instance, wi) + "  " + pad_right(st.kind, wk) + "  " + pad_right(st.formats, wf) +
          fmt::format("  {:>7}  {:>13.3f}  {:>9}  {}\n", st.changes, st.max_err_lsb, st.overflows, place);
   }
-  if (stats_.empty()) t += "(no multiplier, adder or wired shift outside the registers)\n";
+  if (stats.empty()) t += "(no multiplier, adder or wired shift outside the registers)\n";
   return t;
 }
 

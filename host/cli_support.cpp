@@ -140,6 +140,17 @@ void write_file_atomic(const std::string& path, const std::string& text) {
 
 std::string format_value(double v) { return fmt::format("{:.9g}", v); }
 
+std::size_t display_width(const std::string& s) {
+  std::size_t n = 0;
+  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+  return n;
+}
+
+std::string pad_right(const std::string& s, std::size_t width) {
+  const std::size_t w = display_width(s);
+  return w >= width ? s : s + std::string(width - w, ' ');
+}
+
 std::string result_table(const schematics::Schematic& s, const schematics::Values& in) {
   const auto out = s.outputs();
   const auto ref = s.reference(in);

@@ -75,6 +75,13 @@ template <class F> void in_parent_folder(const std::string& option, const std::s
 
 std::string format_value(double v);
 
+/// Columns a UTF-8 string takes on a terminal: one per code point (the
+/// figure labels and tables hold Greek and Cyrillic letters, "§", "°", "×",
+/// "→", no wide characters).
+std::size_t display_width(const std::string& s);
+/// `s` padded with spaces on the right to `width` columns.
+std::string pad_right(const std::string& s, std::size_t width);
+
 /// The table `hwsim run` prints: a header, then a row per output element —
 /// the hardware's value, the float reference's for inputs `in`, the absolute
 /// and relative error and the error in units of the output word's last place.

@@ -14,23 +14,18 @@ namespace {
 std::string wrap(const std::string& text, std::size_t width, const std::string& indent) {
   std::string out, line;
   std::size_t line_len = 0; // in code points
-  const auto cps = [](const std::string& w) {
-    std::size_t n = 0;
-    for (unsigned char c : w) n += (c & 0xC0) != 0x80;
-    return n;
-  };
   std::size_t start = 0;
   while (start < text.size()) {
     std::size_t end = text.find(' ', start);
     if (end == std::string::npos) end = text.size();
     const std::string word = text.substr(start, end - start);
-    if (line_len > 0 && line_len + 1 + cps(word) > width) {
+    if (line_len > 0 && line_len + 1 + display_width(word) > width) {
       out += line + "\n" + indent;
       line.clear();
       line_len = 0;
     }
     line += (line_len ? " " : "") + word;
-    line_len += (line_len ? 1 : 0) + cps(word);
+    line_len += (line_len ? 1 : 0) + display_width(word);
     start = end + 1;
   }
   return out + line;

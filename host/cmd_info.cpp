@@ -25,14 +25,6 @@ std::string cost_line(const schematics::Cost& c) {
                      c.adders, c.registers, c.register_bits, c.muxes, c.comparators, c.prom_bits);
 }
 
-/// Columns a UTF-8 string takes on a terminal (one per code point: the
-/// figure labels hold Greek and Cyrillic letters, no wide characters).
-std::size_t display_width(const std::string& s) {
-  std::size_t n = 0;
-  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
-  return n;
-}
-
 std::string shape_text(const schematics::PortSpec& p) {
   switch (p.shape) {
   case schematics::Shape::scalar: return "scalar";
@@ -211,7 +203,7 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
   const auto cost = schematics::cost_of(s);
   out += "\nComponents\n";
   std::size_t name_width = 14; // the instance column as wide as its longest name
-  for (const auto& c : cost.parts) name_width = std::max(name_width, display_width(c.path) - s.path().size() - 1);
+  for (const auto& c : cost.parts) name_width = std::max(name_width, display_width(c.path.substr(s.path().size() + 1)));
   for (const auto& c : cost.parts)
     out += fmt::format("  {:<{}} {:<12} {}\n", c.path.substr(s.path().size() + 1), name_width, c.kind, c.detail);
   if (auto* seq = s.sequencer()) {

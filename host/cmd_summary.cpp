@@ -82,22 +82,19 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
                          cell(r.error), r.clocks, cell(r.cost));
   } else {
     // Each column as wide as its widest cell (characters, not bytes: "§", "°").
-    const auto chars = [](const std::string& t) {
-      return static_cast<std::size_t>(std::count_if(t.begin(), t.end(), [](char c) { return (c & 0xc0) != 0x80; }));
-    };
     Row head{"scheme", "figure", "variant", "output", "max abs error (angle, length)", "clk/out", "cost", {}};
     std::size_t w[6] = {};
     const auto widen = [&](const Row& r) {
       const std::string* cells[] = {&r.id, &r.figure, &r.variant, &r.output, &r.error, &r.clocks};
-      for (int k = 0; k < 6; ++k) w[k] = std::max(w[k], chars(*cells[k]));
+      for (int k = 0; k < 6; ++k) w[k] = std::max(w[k], display_width(*cells[k]));
     };
     widen(head);
     for (const auto& r : rows) widen(r);
     const auto line = [&](const Row& r) {
       const std::string* cells[] = {&r.id, &r.figure, &r.variant, &r.output, &r.error};
       std::string l;
-      for (int k = 0; k < 5; ++k) l += *cells[k] + std::string(w[k] - chars(*cells[k]) + 1, ' ');
-      return l + std::string(w[5] - chars(r.clocks), ' ') + r.clocks + "  " + r.cost + "\n";
+      for (int k = 0; k < 5; ++k) l += pad_right(*cells[k], w[k] + 1);
+      return l + std::string(w[5] - display_width(r.clocks), ' ') + r.clocks + "  " + r.cost + "\n";
     };
     out += line(head);
     for (auto& r : rows) out += line(r);
