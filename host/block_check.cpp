@@ -30,10 +30,10 @@ double err_lsb(i128 out, int out_frac, i128 exact, int exact_frac) {
 
 struct BlockCheck::Entry {
   Kind kind;
-  const Module* block;
   std::vector<const In*> in; // the words it reads, compared with the last change
   const Signal* out;
-  std::vector<std::uint64_t> last;
+  int exact_frac;            // fraction bits of the exact value (a product's: both operands')
+  std::vector<std::uint64_t> last = std::vector<std::uint64_t>(in.size());
   bool seen = false;
 };
 
@@ -44,22 +44,22 @@ BlockCheck::BlockCheck(schematics::Schematic& s) : s_(s) {
     const std::string path = m.path();
     st.instance = path.size() > top.size() ? path.substr(top.size()) : path;
     if (const auto* b = dynamic_cast<const blocks::Multiplier*>(&m); b && b->latency() == 0) {
-      entries_.push_back({Kind::multiplier, b, {&b->a, &b->b}, &b->p, {}});
+      entries_.push_back({Kind::multiplier, {&b->a, &b->b}, &b->p, b->a.format().frac + b->b.format().frac});
       st.kind = "multiplier";
       st.formats = fmt::format("{} × {} → {}", b->a.format().str(), b->b.format().str(), b->p.format().str());
     } else if (const auto* b = dynamic_cast<const blocks::Adder*>(&m)) {
-      entries_.push_back({Kind::adder, b, {&b->a, &b->b, &b->cin, &b->sub}, &b->sum, {}});
+      entries_.push_back({Kind::adder, {&b->a, &b->b, &b->cin, &b->sub}, &b->sum, b->sum.format().frac});
       st.kind = "adder";
       st.formats = fmt::format("{} ± {} → {}", b->a.format().str(), b->b.format().str(), b->sum.format().str());
     } else if (const auto* b = dynamic_cast<const blocks::MultiOperandAdder*>(&m)) {
       auto* mb = const_cast<blocks::MultiOperandAdder*>(b);
       std::vector<const In*> in;
       for (unsigned i = 0; i < b->operands(); ++i) in.push_back(&mb->in(i));
-      entries_.push_back({Kind::multi_adder, b, in, &b->sum, {}});
+      entries_.push_back({Kind::multi_adder, in, &b->sum, b->sum.format().frac});
       st.kind = "adder";
       st.formats = fmt::format("{} × {} → {}", b->operands(), in[0]->format().str(), b->sum.format().str());
     } else if (const auto* b = dynamic_cast<const blocks::WiredShift*>(&m)) {
-      entries_.push_back({Kind::wired_shift, b, {&b->x}, &b->y, {}});
+      entries_.push_back({Kind::wired_shift, {&b->x}, &b->y, b->x.format().frac - b->shift()});
       st.kind = "wired shift";
       st.formats = fmt::format("{} · 2^{} → {}", b->x.format().str(), b->shift(), b->y.format().str());
     }
@@ -75,14 +75,19 @@ void BlockCheck::finish() {
   if (!sampled_) check();
   sampled_ = false;
   ++runs_;
+  start_cycles_ = s_.clock.cycles();
+  // The next computation's first words count as a change whatever this one
+  // left: a computation's counts do not depend on the one before.
+  for (Entry& e : entries_) e.seen = false;
 }
 
 BlockCheck::~BlockCheck() { s_.sim().remove_tracer(*this); }
 
 void BlockCheck::sample(std::uint64_t) {
-  // From the first clock edge on: before it the datapath works on whatever
-  // the registers were reset to, which no computation uses.
-  if (s_.clock.cycles() != 0) check();
+  // From the computation's first clock edge on: before it the datapath
+  // works on what the registers hold from reset or the computation before,
+  // which this one does not use.
+  if (s_.clock.cycles() != start_cycles_) check();
 }
 
 void BlockCheck::check() {
@@ -90,44 +95,34 @@ void BlockCheck::check() {
   for (std::size_t k = 0; k < entries_.size(); ++k) {
     Entry& e = entries_[k];
     bool changed = !e.seen;
-    e.last.resize(e.in.size());
     for (std::size_t i = 0; i < e.in.size(); ++i) {
       changed |= e.last[i] != e.in[i]->read();
       e.last[i] = e.in[i]->read();
     }
     if (!changed) continue;
     e.seen = true;
-    const i128 out = e.out->raw();
-    const int out_frac = e.out->format().frac;
-    double err = 0;
+    // The exact value, in units of 2^−exact_frac.
+    i128 exact = 0;
     switch (e.kind) {
-    case Kind::multiplier:
-      err = err_lsb(out, out_frac, e.in[0]->raw() * e.in[1]->raw(), e.in[0]->format().frac + e.in[1]->format().frac);
-      break;
-    case Kind::adder: {
+    case Kind::multiplier: exact = e.in[0]->raw() * e.in[1]->raw(); break;
+    case Kind::adder:
       // The hardware's subtraction: b inverted (−b − 1 in the LSBs) plus the carry in.
-      const i128 b = e.in[3]->bit() ? -e.in[1]->raw() - 1 : e.in[1]->raw();
-      err = err_lsb(out, out_frac, e.in[0]->raw() + b + (e.in[2]->bit() ? 1 : 0), out_frac);
+      exact = e.in[0]->raw() + (e.in[3]->bit() ? -e.in[1]->raw() - 1 : e.in[1]->raw()) + (e.in[2]->bit() ? 1 : 0);
       break;
-    }
-    case Kind::multi_adder: {
-      i128 sum = 0;
-      for (const In* i : e.in) sum += i->raw();
-      err = err_lsb(out, out_frac, sum, out_frac);
+    case Kind::multi_adder:
+      for (const In* i : e.in) exact += i->raw();
       break;
+    case Kind::wired_shift: exact = e.in[0]->raw(); break;
     }
-    case Kind::wired_shift: {
+    double err = err_lsb(e.out->raw(), e.out->format().frac, exact, e.exact_frac);
+    if (e.kind == Kind::wired_shift) {
       // Wiring: the high wires it drops are a bit field chosen on purpose
       // (an address, a bit of n), so the error counts modulo the word; what
       // is left is the truncation of the low wires it drops.
-      err = err_lsb(out, out_frac, e.in[0]->raw(),
-                    e.in[0]->format().frac - static_cast<const blocks::WiredShift*>(e.block)->shift());
       const double word = std::ldexp(1.0, e.out->format().width);
       err = std::fmod(err, word);
       if (err > word / 2) err -= word;
       if (err <= -word / 2) err += word;
-      break;
-    }
     }
     BlockStats& st = stats_[k];
     ++st.changes;
@@ -149,23 +144,6 @@ nlohmann::json block_json(const std::vector<BlockStats>& stats) {
                  {"max_err_lsb", st.max_err_lsb}, {"worst_clock", st.worst_clock}, {"worst_sample", st.worst_run},
                  {"worst_at", st.worst_where}, {"overflows", st.overflows}});
   return b;
-}
-
-void merge_blocks(std::vector<BlockStats>& into, const std::vector<BlockStats>& from) {
-  if (into.empty()) {
-    into = from;
-    return;
-  }
-  for (std::size_t k = 0; k < into.size() && k < from.size(); ++k) {
-    into[k].changes += from[k].changes;
-    into[k].overflows += from[k].overflows;
-    if (from[k].max_err_lsb > into[k].max_err_lsb) {
-      into[k].max_err_lsb = from[k].max_err_lsb;
-      into[k].worst_clock = from[k].worst_clock;
-      into[k].worst_run = from[k].worst_run;
-      into[k].worst_where = from[k].worst_where;
-    }
-  }
 }
 
 std::string block_table(const std::vector<BlockStats>& stats, BlockWhere where) {

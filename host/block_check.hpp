@@ -32,14 +32,12 @@ struct BlockStats {
   std::size_t overflows = 0;  ///< changes with |output − exact| ≥ 1 LSB: wrapped or saturated
 };
 
-/// The table `hwsim run --blocks` prints, and its JSON.
 /// What the table's last column says of each worst case: the clock (run),
 /// the computation (a sweep's sample), or the caller's place (a render's span).
 enum class BlockWhere { clock, sample, place };
+/// The table `hwsim run --blocks` prints, and its JSON.
 std::string block_table(const std::vector<BlockStats>& stats, BlockWhere where = BlockWhere::clock);
 nlohmann::json block_json(const std::vector<BlockStats>& stats);
-/// Adds `from` (another instance of the same schematic) into `into`.
-void merge_blocks(std::vector<BlockStats>& into, const std::vector<BlockStats>& from);
 
 class BlockCheck final : public Tracer {
 public:
@@ -69,6 +67,7 @@ private:
   bool sampled_ = false;
   std::size_t runs_ = 0; // finish() calls
   std::string where_;
+  std::uint64_t start_cycles_ = 0; // the clock count the current computation began at
 };
 
 } // namespace hwsim::host

@@ -260,7 +260,11 @@ int cmd_render(const RenderCmdOptions& o) {
   // s, otherwise spent before the first image is written); with every core
   // rendering it would only slow the render down by as much.
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads_used = static_cast<unsigned>(o.threads > 0 ? o.threads : cores);
+  // --blocks renders on one instance: a block's counts depend on what its
+  // instance computed before (registers a span does not reload), so with
+  // bands taken by whichever thread is free they would change run to run.
+  const int method_threads = o.blocks ? 1 : o.threads;
+  const unsigned threads_used = static_cast<unsigned>(method_threads > 0 ? method_threads : cores);
   std::optional<render::ImageModulePreload> preload;
   if (threads_used < cores && !(out.empty() && ref.empty() && diff.empty() && o.ref_exr.empty())) preload.emplace();
 
@@ -342,7 +346,7 @@ int cmd_render(const RenderCmdOptions& o) {
     Progress progress(frame->pixels_done, hardware ? total : 0);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      tf = render::render_spans(scene, triangles, spans, factory, o.threads, ropt);
+      tf = render::render_spans(scene, triangles, spans, factory, method_threads, ropt);
     } catch (const std::runtime_error& e) {
       progress.stop();
       throw std::runtime_error(fmt::format("{} ({} method): {}", scene.name, o.method, e.what()));

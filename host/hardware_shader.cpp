@@ -113,7 +113,7 @@ HardwareShader::~HardwareShader() {
   if (!frame_) return;
   const std::lock_guard lock(frame_->mutex);
   frame_->stats.add(stats_);
-  if (check_) host::merge_blocks(frame_->blocks, check_->stats());
+  if (check_) frame_->blocks = check_->stats(); // --blocks renders on one shader
 }
 
 void HardwareShader::shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) {

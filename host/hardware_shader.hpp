@@ -44,7 +44,7 @@ struct HardwareStats {
 struct HardwareFrame {
   std::mutex mutex;
   HardwareStats stats;
-  std::vector<host::BlockStats> blocks; ///< with HardwareOptions::blocks, merged over the shaders
+  std::vector<host::BlockStats> blocks; ///< with HardwareOptions::blocks: the (one) shader's block check
   std::atomic<std::uint64_t> pixels_done{0};
 };
 

@@ -186,7 +186,8 @@ int main(int argc, char** argv) {
   render->add_option("--point-light", render_o.point_light, "centre: let the angular method hold a point light's L, H per span");
   render->add_flag("--json", render_o.json, "print the report as JSON");
   render->add_flag("--blocks", render_o.blocks,
-                   "also check fig4_10's every multiplier, adder and wired shift against exact arithmetic over the frame");
+                   "also check fig4_10's every multiplier, adder and wired shift against exact arithmetic over the "
+                   "frame (on one hardware instance, so the counts repeat)");
   render->footer("With no scene: the default scene into out/ (image, reference, diff, report) and a VCD of\n"
                  "the brightest highlight's pixels into waveforms/. With a scene and no output option, the\n"
                  "images and report go to out/NAME*.\n"

@@ -749,7 +749,7 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
   CHECK(ok.status == 0);
 }
 
-TEST_CASE("hwsim render --blocks checks fig4_10's blocks over the frame, the same on one thread as on two") {
+TEST_CASE("hwsim render --blocks checks fig4_10's blocks over the frame on one instance, whatever --threads says") {
   const fs::path dir = out_dir("blocks");
   write_scene(dir);
   const auto blocks = [&](int threads) {
@@ -758,16 +758,15 @@ TEST_CASE("hwsim render --blocks checks fig4_10's blocks over the frame, the sam
     CHECK(res.out.find("blocks: each output against exact arithmetic") != std::string::npos);
     std::map<std::string, nlohmann::json> by_name;
     const auto j = nlohmann::json::parse(slurp(dir / "r.json"));
+    CHECK(j["sim"]["threads"] == 1);
     for (const auto& b : j["blocks"]) by_name[b["instance"].get<std::string>()] = b;
     return by_name;
   };
   const auto one = blocks(1), two = blocks(2);
   REQUIRE(one.size() > 40);
-  CHECK(one.size() == two.size());
+  CHECK(one == two); // every count, error and place repeats
   for (const auto& [name, b] : one) {
     CAPTURE(name);
-    // The same computations, split between two instances: the same worst error.
-    CHECK(b["max_err_lsb"] == two.at(name)["max_err_lsb"]);
     CHECK(b["changes"].get<int>() > 0);
     if (name.rfind("BVIK.Q8.", 0) == 0) continue; // the 8-bit pixel, clamped at 255 by design
     // Every other word holds its values: a multiplier rounds to nearest
