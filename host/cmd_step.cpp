@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <fmt/format.h>
-#include <fnmatch.h>
 #include <iostream>
 #include <sstream>
 
@@ -97,9 +96,14 @@ private:
     }
   }
 
-  const Signal& lookup(const std::string& name) const {
+  // A signal by its name below the schematic (PSm.q) or its full path.
+  const Signal* find(const std::string& name) const {
     const Signal* sig = s_.find_signal(name);
-    if (!sig) sig = s_.sim().find_signal(name);
+    return sig ? sig : s_.sim().find_signal(name);
+  }
+
+  const Signal& lookup(const std::string& name) const {
+    const Signal* sig = find(name);
     if (!sig) throw std::invalid_argument(fmt::format("unknown signal '{}' (names as in the VCD, e.g. PSm.q)", name));
     return *sig;
   }
@@ -107,13 +111,13 @@ private:
   // A signal's name, a block's (PSm: each of its signals, SEQ.CROM's too),
   // or a glob over the names (RG*.q, SEQ.*_en), in declaration order.
   std::vector<const Signal*> lookup_all(const std::string& name) const {
-    if (const Signal* sig = s_.find_signal(name) ? s_.find_signal(name) : s_.sim().find_signal(name)) return {sig};
+    if (const Signal* sig = find(name)) return {sig};
+    // A glob matches as --vcd-signals does; a block's name, what lies below it.
     const bool glob = name.find_first_of("*?[") != std::string::npos;
+    const std::vector<std::string> pattern{glob ? name : name + ".*"};
     std::vector<const Signal*> out;
-    for (const Signal* sig : s_.sim().signals()) {
-      const std::string r = rel(*sig);
-      if (glob ? fnmatch(name.c_str(), r.c_str(), 0) == 0 : r.rfind(name + ".", 0) == 0) out.push_back(sig);
-    }
+    for (const Signal* sig : s_.sim().signals())
+      if (glob_match_any(pattern, sig->path())) out.push_back(sig);
     if (out.empty())
       throw std::invalid_argument(glob ? fmt::format("no signal matches '{}'", name)
                                        : fmt::format("unknown signal '{}' (names as in the VCD, e.g. PSm.q; a "
