@@ -46,6 +46,17 @@ SceneError error_of(const std::string& text) {
   return SceneError("", 0, "");
 }
 
+// The SceneError loading the scene file `path` raises.
+SceneError load_error_of(const fs::path& path) {
+  try {
+    load_scene(path.string());
+  } catch (const SceneError& e) {
+    return e;
+  }
+  FAIL("no SceneError loading " << path.string());
+  return SceneError("", 0, "");
+}
+
 // V − E + F, counting each undirected edge once.
 long euler_characteristic(const Mesh& m) {
   std::set<std::pair<unsigned, unsigned>> edges;
@@ -562,13 +573,9 @@ TEST_CASE("a broken OBJ file is an error on the scene line that names it") {
   const fs::path dir = out_dir("obj_broken");
   write(dir / "empty.obj", "v 0 0 0\nv 1 0 0\n");
   write(dir / "scene.toml", "[[object]]\nname = \"x\"\nobj = \"empty.obj\"\n");
-  try {
-    load_scene((dir / "scene.toml").string());
-    FAIL("no error");
-  } catch (const SceneError& e) {
-    CHECK(e.line == 3);
-    CHECK(e.problem.find("has no faces") != std::string::npos);
-  }
+  const SceneError e = load_error_of(dir / "scene.toml");
+  CHECK(e.line == 3);
+  CHECK(e.problem.find("has no faces") != std::string::npos);
 }
 
 TEST_CASE("OBJ faces of no area are left out, so a repeated pole without a normal loads") {
@@ -590,13 +597,9 @@ TEST_CASE("OBJ faces of no area are left out, so a repeated pole without a norma
   // Only degenerate faces: nothing to draw.
   write(dir / "flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
   write(dir / "scene.toml", "[[object]]\nobj = \"flat.obj\"\n");
-  try {
-    load_scene((dir / "scene.toml").string());
-    FAIL("no error");
-  } catch (const SceneError& e) {
-    CHECK(e.line == 2);
-    CHECK(e.problem.find("has no faces with an area") != std::string::npos);
-  }
+  const SceneError e = load_error_of(dir / "scene.toml");
+  CHECK(e.line == 2);
+  CHECK(e.problem.find("has no faces with an area") != std::string::npos);
 }
 
 TEST_CASE("an OBJ face with an index past the vertices is an error, not a face dropped") {
@@ -612,13 +615,9 @@ TEST_CASE("an OBJ face with an index past the vertices is an error, not a face d
     CAPTURE(b.file);
     write(dir / b.file, square + b.faces);
     write(dir / "scene.toml", "[[object]]\nobj = \"" + b.file + "\"\n");
-    try {
-      load_scene((dir / "scene.toml").string());
-      FAIL("no error");
-    } catch (const SceneError& e) {
-      CHECK(e.line == 2);
-      CHECK(e.problem.find("has an index out of range") != std::string::npos);
-    }
+    const SceneError e = load_error_of(dir / "scene.toml");
+    CHECK(e.line == 2);
+    CHECK(e.problem.find("has an index out of range") != std::string::npos);
   }
   write(dir / "mtl.obj", "mtllib none.mtl\nusemtl gold\n" + square);
   write(dir / "scene.toml", "[[object]]\nobj = \"mtl.obj\"\n");
