@@ -70,9 +70,12 @@ BlockCheck::BlockCheck(schematics::Schematic& s) : s_(s) {
   s_.sim().add_tracer(*this);
 }
 
-void BlockCheck::finish() {
-  // A combinational schematic takes no clock: its settled state is the computation.
+void BlockCheck::settled() {
   if (!sampled_) check();
+}
+
+void BlockCheck::finish() {
+  settled(); // a combinational schematic takes no clock: its settled state is the computation
   sampled_ = false;
   ++runs_;
   start_cycles_ = s_.clock.cycles();

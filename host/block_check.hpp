@@ -49,8 +49,10 @@ public:
   BlockCheck& operator=(const BlockCheck&) = delete;
 
   void sample(std::uint64_t time_ps) override;
-  /// After each computation: samples the settled state if no clock came
-  /// since the last call (a combinational schematic's computation is that state).
+  /// Checks the settled state if no clock came in this computation yet (a
+  /// combinational schematic's computation is that state).
+  void settled();
+  /// Ends a computation (after settled()): the next one's counts start afresh.
   void finish();
   /// Where the next computations are, for BlockStats::worst_where.
   void set_where(std::string where) { where_ = std::move(where); }

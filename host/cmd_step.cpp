@@ -43,7 +43,7 @@ public:
       else if (cmd == "load") load(args);
       else if (cmd == "result") result();
       else if (cmd == "blocks") {
-        check_.finish();
+        if (s_.sequencer() == nullptr) check_.settled(); // its result is the settled state
         out_ << check_.table();
       }
       else if (cmd == "print") {
@@ -227,6 +227,7 @@ private:
       throw std::invalid_argument(e.what());
     }
     for (const auto& w : s_.domain_warnings(next)) out_ << "warning: " << w << "\n";
+    check_.finish(); // the last computation ends; the block check counts the next afresh
     s_.begin(next);
     in_ = std::move(next);
     started_ = s_.clock.cycles();
