@@ -22,7 +22,8 @@ public:
     detail::require_aligned(fl, f, "accumulator load value");
     if (ovf == Overflow::error) throw std::invalid_argument("an accumulator wraps or saturates");
     process<&AccumulatingAdder::tick>(this, "tick", ProcessKind::clocked)
-        .on_rise(clk).drives(q).drives(sign).drives(co);
+        .on_rise(clk).reads(d).reads(ld).reads(load).reads(clr).reads(en).reads(sub).reads(q)
+        .drives(q).drives(sign).drives(co);
   }
   AccumulatingAdder(Module& parent, std::string name, Format f, Overflow ovf = Overflow::wrap)
       : AccumulatingAdder(parent, std::move(name), f, f, f, ovf) {}

@@ -14,7 +14,8 @@ public:
         ld(*this, "ld", Format::u(width, 0)), load(*this, "load", Format::bit()),
         clr(*this, "clr", Format::bit()), en(*this, "en", Format::bit()), up(*this, "up", Format::bit()),
         q(*this, "q", Format::u(width, 0)), tc(*this, "tc", Format::bit(), 1) {
-    process<&Counter::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).drives(q);
+    process<&Counter::tick>(this, "tick", ProcessKind::clocked)
+        .on_rise(clk).reads(ld).reads(load).reads(clr).reads(en).reads(up).reads(q).drives(q);
     process<&Counter::terminal>(this, "terminal").sensitive(q).sensitive(up).drives(tc);
   }
 

@@ -26,7 +26,7 @@ public:
     if (latency == 0)
       process<&Multiplier::eval>(this, "eval").sensitive(a).sensitive(b).drives(p);
     else
-      process<&Multiplier::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).drives(p);
+      process<&Multiplier::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(a).reads(b).drives(p);
   }
 
   In clk;   // clock of the pipeline registers (unused when latency is 0)

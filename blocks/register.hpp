@@ -11,7 +11,7 @@ public:
   Register(Module& parent, std::string name, Format f)
       : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), d(*this, "d", f),
         en(*this, "en", Format::bit()), clr(*this, "clr", Format::bit()), q(*this, "q", f) {
-    process<&Register::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).drives(q);
+    process<&Register::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(d).reads(en).reads(clr).drives(q);
   }
 
   In clk;   // clock

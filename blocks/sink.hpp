@@ -15,7 +15,7 @@ public:
   Sink(Module& parent, std::string name, Format f)
       : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), d(*this, "d", f),
         valid(*this, "valid", Format::bit()) {
-    process<&Sink::tick>(this, "tick", ProcessKind::clocked).on_rise(clk);
+    process<&Sink::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(d).reads(valid);
   }
 
   In clk;   // clock

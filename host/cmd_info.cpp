@@ -174,6 +174,12 @@ nlohmann::json describe_json(schematics::Schematic& s, const ScheduleStats& st) 
   j["signals"] = signals; // as the VCD names them below the top
   j["schedule"] = {{"static_processes", st.static_processes}, {"levels", st.levels},
                    {"delta_processes", st.delta_processes},   {"in_loops", st.in_loops}};
+  nlohmann::json clocks = nlohmann::json::array();
+  for (const auto& c : st.clocks)
+    clocks.push_back({{"signal", rel(c.signal)}, {"rise_readers", c.rise_readers}, {"direct", c.direct},
+                      {"edge_committed", c.edge_committed}, {"two_phase", c.two_phase}});
+  j["schedule"]["clocks"] = clocks;
+  if (!st.edge_commits_off.empty()) j["schedule"]["edge_commits_off"] = st.edge_commits_off;
   return j;
 }
 } // namespace
@@ -235,6 +241,22 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
                ? fmt::format("  {}: read by nothing; each edge commits it directly\n", c.signal)
                : fmt::format("  {}: read only by {} rising-edge process{}; each edge commits it directly\n", c.signal,
                              c.rise_readers, c.rise_readers == 1 ? "" : "es");
+  for (const auto& c : st.clocks) {
+    const std::size_t n = c.edge_committed + c.two_phase;
+    if (n == 0) continue;
+    if (c.two_phase == 0)
+      out += fmt::format("  {}: the {} output{} of its rising-edge processes commit{} as written (no process later in "
+                         "the edge reads them)\n",
+                         c.signal, n, n == 1 ? "" : "s", n == 1 ? "s" : "");
+    else if (c.edge_committed != 0)
+      out += fmt::format("  {}: {} of the {} outputs of its rising-edge processes commit as written; {} stay{} "
+                         "two-phase (read around a cycle of clocked processes)\n",
+                         c.signal, c.edge_committed, n, c.two_phase, c.two_phase == 1 ? "s" : "");
+    else
+      out += fmt::format("  {}: the {} output{} of its rising-edge processes stay{} two-phase{}{}\n", c.signal, n,
+                         n == 1 ? "" : "s", n == 1 ? "s" : "", st.edge_commits_off.empty() ? "" : ": ",
+                         st.edge_commits_off);
+  }
   std::cout << out;
   return 0;
 }

@@ -47,12 +47,23 @@ struct Process {
   Process& on_rise(const Signal& clk) { rise_sig.push_back(&clk); return *this; }
   /// Declares that this process writes `s` (its one driver).
   Process& drives(Signal& s) { outputs.push_back(&s); return *this; }
+  /// Declares a signal a clocked process reads on its edge. A clocked process
+  /// that declares every signal it reads (its own outputs included, each read
+  /// before the process writes it) lets the levelised schedule commit the
+  /// outputs of the edge's processes as they are written, when nothing that
+  /// runs later in the edge reads them (Simulator::set_edge_commits). One that
+  /// declares none keeps every output of its clock's edge two-phase.
+  Process& reads(const In& in) { read_in.push_back(&in); reads_declared = true; return *this; }
+  Process& reads(const Signal& s) { read_sig.push_back(&s); reads_declared = true; return *this; }
 
   std::vector<const In*> sens_in;
   std::vector<const Signal*> sens_sig;
   std::vector<const In*> rise_in;
   std::vector<const Signal*> rise_sig;
   std::vector<Signal*> outputs;
+  std::vector<const In*> read_in;
+  std::vector<const Signal*> read_sig;
+  bool reads_declared = false;
 
   void run() { fn(obj); }
 

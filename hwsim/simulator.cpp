@@ -230,6 +230,8 @@ void Simulator::elaborate() {
     for (const In* in : p.rise_in) rise[in->signal().index_].push_back(&p);
     for (const Signal* s : p.rise_sig) rise[s->index_].push_back(&p);
   }
+  const std::vector<Signal*> at_edge =
+      scheduling_ == Scheduling::levelised && edge_commits_ ? plan_edge_commits(change, rise) : std::vector<Signal*>{};
   std::size_t total = 0, total_wake = 0;
   for (std::size_t i = 0; i < signals_.size(); ++i) {
     total += change[i].size() + rise[i].size();
@@ -263,6 +265,12 @@ void Simulator::elaborate() {
                    : s->traced_                             ? Signal::kListOnly
                                                             : 0;
       }
+  // A clocked output no later process of its edge reads commits as written
+  // too; none of its readers is delta-scheduled.
+  for (Signal* s : at_edge) {
+    s->direct_ = true;
+    s->slow_ = s->traced_ ? Signal::kListOnly : 0;
+  }
   // A clock's edge can skip its delta when nothing but rising-edge
   // processes reads the clock, each once (the runnable list would have held
   // each once, in this order).
@@ -273,8 +281,10 @@ void Simulator::elaborate() {
     for (std::uint32_t i = 0; i < clk.n_on_rise_ && once; ++i)
       for (std::uint32_t j = 0; j < i && once; ++j) once = clk.on_rise_[i] != clk.on_rise_[j];
     p.direct_edge = once && clk.n_on_change_ == 0 && clk.n_wake_ == 0 && !clk.direct_;
-    if (!p.clock->stopped_)
-      stats_.clocks.push_back({clk.path(), clk.n_on_rise_, inline_edges_ && p.direct_edge});
+    if (p.clock->stopped_) continue;
+    auto& c = stats_.clocks.emplace_back(ScheduleStats::ClockEdges{clk.path(), clk.n_on_rise_, inline_edges_ && p.direct_edge});
+    for (std::uint32_t i = 0; i < clk.n_on_rise_; ++i)
+      for (const Signal* s : clk.on_rise_[i]->outputs) ++(s->direct_ ? c.edge_committed : c.two_phase);
   }
   events_.reserve(64);
   updates_.traced.resize(signals_.size(), nullptr);
@@ -420,6 +430,109 @@ void Simulator::levelise() {
   stats_.static_processes = order.size();
   stats_.delta_processes = n - order.size();
   for (std::uint32_t v : order) stats_.levels = std::max<std::size_t>(stats_.levels, level[comp[v]] + 1);
+}
+
+// ---- edge commits ----------------------------------------------------------
+
+// Under two-phase writes the processes of a rising edge all read the values
+// from before it, whatever order they run in. The same holds with an output
+// committed as it is written if every process of the edge that reads it
+// runs before its driver (and its driver reads it, if at all, before
+// writing it), and no delta-scheduled process reads it: those could run in
+// the edge's own delta. Its statically scheduled readers run in the pass
+// after the edge either way. This needs to know what each clocked process
+// reads, so it applies only when every one of them declares it
+// (Process::reads) and all rise on one clock, each once, with no timed
+// process but the clocks'. Returns the outputs that may commit at the
+// edge, and puts the clock's rising-edge readers in an order that allows it:
+// Kahn's algorithm over "reads an output of", the earliest declared ready
+// process first; an output read around a cycle of such reads stays
+// two-phase, and the order is found again without it.
+std::vector<Signal*> Simulator::plan_edge_commits(const std::vector<std::vector<Process*>>& change,
+                                                  std::vector<std::vector<Process*>>& rise) {
+  std::vector<Process*> clocked;
+  std::string why; // the first reason not to
+  const Signal* clk = nullptr;
+  for (Process& p : processes_) {
+    if (p.rise_in.empty() && p.rise_sig.empty()) {
+      if (p.kind == ProcessKind::timed && p.clock == nullptr && why.empty())
+        why = fmt::format("{} is a timed process, whose reads are not declared", process_label(p));
+      continue;
+    }
+    clocked.push_back(&p);
+    if (!why.empty()) continue;
+    if (!p.reads_declared) why = fmt::format("{} does not declare what it reads", process_label(p));
+    else if (p.rise_in.size() + p.rise_sig.size() != 1)
+      why = fmt::format("{} rises on more than one edge", process_label(p));
+    else {
+      const Signal* c = p.rise_in.empty() ? p.rise_sig[0] : &p.rise_in[0]->signal();
+      if (clk != nullptr && c != clk) why = "the clocked processes rise on more than one clock";
+      clk = c;
+    }
+  }
+  if (clocked.empty()) return {};
+  if (!why.empty()) {
+    stats_.edge_commits_off = std::move(why);
+    return {};
+  }
+  // (Each process rises on clk once, so these are exactly `clocked`, in order.)
+  std::vector<Process*>& edge = rise[clk->index_];
+
+  // Candidates: outputs of the edge's processes with no delta-scheduled reader.
+  const std::size_t n = clocked.size();
+  std::vector<std::uint32_t> driver(signals_.size(), Process::kNotStatic); // position in `clocked`
+  std::vector<char> candidate(signals_.size(), 0);
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (const Signal* s : clocked[i]->outputs) {
+      driver[s->index_] = i;
+      candidate[s->index_] = !s->external_ && change[s->index_].empty() && rise[s->index_].empty();
+    }
+  std::vector<std::vector<const Signal*>> reads(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for (const In* in : clocked[i]->read_in) reads[i].push_back(&in->signal());
+    for (const Signal* s : clocked[i]->read_sig) reads[i].push_back(s);
+  }
+  std::vector<std::uint32_t> order;
+  for (;;) {
+    // Edge reader → driver: the reader runs first.
+    std::vector<std::vector<std::uint32_t>> succ(n);
+    std::vector<std::uint32_t> waiting(n, 0);
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (const Signal* s : reads[i]) {
+        const std::uint32_t d = driver[s->index_];
+        if (d == Process::kNotStatic || d == i || !candidate[s->index_]) continue;
+        succ[i].push_back(d);
+        ++waiting[d];
+      }
+    std::priority_queue<std::uint32_t, std::vector<std::uint32_t>, std::greater<>> ready;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (waiting[i] == 0) ready.push(i);
+    order.clear();
+    std::vector<char> placed(n, 0);
+    while (!ready.empty()) {
+      const std::uint32_t v = ready.top();
+      ready.pop();
+      order.push_back(v);
+      placed[v] = 1;
+      for (std::uint32_t w : succ[v])
+        if (--waiting[w] == 0) ready.push(w);
+    }
+    if (order.size() == n) break;
+    // A cycle: what the unplaced processes read of each other stays two-phase.
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (!placed[i])
+        for (const Signal* s : reads[i]) {
+          const std::uint32_t d = driver[s->index_];
+          if (d != Process::kNotStatic && d != i && !placed[d]) candidate[s->index_] = 0;
+        }
+  }
+  // The clock's rising-edge readers are `clocked` in declaration order; now in `order`.
+  for (std::uint32_t i = 0; i < n; ++i) edge[i] = clocked[order[i]];
+  std::vector<Signal*> out;
+  for (Process* p : clocked)
+    for (Signal* s : p->outputs)
+      if (candidate[s->index_]) out.push_back(s);
+  return out;
 }
 
 // ---- scheduler ----------------------------------------------------------

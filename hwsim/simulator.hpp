@@ -66,8 +66,14 @@ struct ScheduleStats {
     std::string signal;       ///< the clock's signal path
     std::size_t rise_readers; ///< processes on its rising edge
     bool direct;              ///< read by nothing else: its word commits directly
+    /// Outputs of its rising-edge processes that commit as they are written
+    /// (see Simulator::set_edge_commits), and those left two-phase.
+    std::size_t edge_committed = 0, two_phase = 0;
   };
   std::vector<ClockEdges> clocks;
+  /// Why no output of a clocked process commits at the edge, if none does
+  /// and some clocked process exists (empty otherwise).
+  std::string edge_commits_off;
 };
 
 class Simulator {
@@ -133,6 +139,20 @@ public:
     require_not_elaborated("change how clock edges run");
     inline_edges_ = on;
   }
+  /// Edge commits (the default, under `levelised`): when every clocked
+  /// process declares what it reads (Process::reads) and all rise on one
+  /// clock, an output of theirs that no delta-scheduled process reads
+  /// commits as it is written on the edge, and the edge's processes run in an
+  /// order that puts every clocked reader of such an output before its
+  /// driver; a cycle of such reads leaves its outputs two-phase. Its static
+  /// readers still run only in the pass after the edge, so the values, the
+  /// deltas and the VCD are the same as with every output two-phase, which
+  /// is what off gives (for tests) and what `delta` always does.
+  void set_edge_commits(bool on) {
+    require_not_elaborated("change how clocked outputs commit");
+    edge_commits_ = on;
+  }
+
   /// Edges whose clock word committed directly (see set_inline_clock_edges).
   std::uint64_t direct_edge_count() const { return direct_edges_; }
 
@@ -152,6 +172,9 @@ private:
   bool static_pass();
   void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
   void levelise();
+  // Which clocked outputs commit at the edge, and the edge's order.
+  std::vector<Signal*> plan_edge_commits(const std::vector<std::vector<Process*>>& change,
+                                         std::vector<std::vector<Process*>>& rise);
 
   // Lists a committed change of `s` for the tracers, once per sample, if
   // they watch it (the update phase does the same with its lists in locals).
@@ -183,6 +206,7 @@ private:
   std::uint64_t deltas_ = 0;
   std::uint64_t direct_edges_ = 0;
   bool inline_edges_ = true;
+  bool edge_commits_ = true;
 
   std::vector<Module*> tops_;
   std::vector<Signal*> signals_;

@@ -53,7 +53,9 @@ Sequencer::Sequencer(Module& parent, std::string name, Program program)
   process<&Sequencer::address>(this, "address").sensitive(busy).sensitive(upc).drives(addr);
   auto& d = process<&Sequencer::decode>(this, "decode").sensitive(crom.data).sensitive(busy).sensitive(start);
   for (auto& c : controls_) d.drives(*c);
-  process<&Sequencer::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).drives(upc).drives(busy).drives(done);
+  auto& t = process<&Sequencer::tick>(this, "tick", ProcessKind::clocked).on_rise(clk);
+  t.reads(busy).reads(start).reads(crom.data).reads(upc).drives(upc).drives(busy).drives(done);
+  for (auto& s : status_) t.reads(*s);
 }
 
 Signal& Sequencer::control(const std::string& name) {

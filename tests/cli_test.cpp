@@ -792,6 +792,15 @@ TEST_CASE("hwsim describe says how the schedule runs the netlist and its clock")
   CHECK(r.out.find("\nSchedule (levelised)\n") != std::string::npos);
   CHECK(r.out.find("  fig3_6.clk: read only by 6 rising-edge processes; each edge commits it directly\n") !=
         std::string::npos);
+  // Their outputs: RG1–RG5's q and the sequencer's uPC, busy and done; no
+  // register reads another's output, so none needs to wait for the update.
+  CHECK(r.out.find("  fig3_6.clk: the 8 outputs of its rising-edge processes commit as written (no process later in "
+                   "the edge reads them)\n") != std::string::npos);
+  const auto j = nlohmann::json::parse(hwsim(dir, "describe fig3_6 --json").out);
+  REQUIRE(j["schedule"]["clocks"].size() == 1);
+  CHECK(j["schedule"]["clocks"][0]["signal"] == "clk");
+  CHECK(j["schedule"]["clocks"][0]["edge_committed"] == 8);
+  CHECK(j["schedule"]["clocks"][0]["two_phase"] == 0);
 }
 
 TEST_CASE("hwsim describe --json gives the ports' formats and the signals the VCD holds, by the same names") {

@@ -302,6 +302,129 @@ TEST_CASE("a register chain moves each word exactly one stage per edge") {
   }
 }
 
+// ---- edge commits --------------------------------------------------------
+
+namespace {
+
+// CT counts up every edge and RG1 holds CT's count of the edge before; CT's
+// parallel-load input reads RG1 (never loaded: load = 0, but declared), so
+// the two read each other's outputs on the edge: a cycle. RG2 holds RG1's
+// word of the edge before, off the cycle.
+struct CycleBench : Module {
+  Signal clk{*this, "clk", Format::bit()};
+  Clock gen{*this, clk};
+  Constant one{*this, "ONE", Format::bit(), 1};
+  Constant zero{*this, "ZERO", Format::bit(), 0};
+  Counter ct{*this, "CT", 8};
+  Register rg1{*this, "RG1", Format::u(8, 0)};
+  Register rg2{*this, "RG2", Format::u(8, 0)};
+  explicit CycleBench(Simulator& s) : Module(s, "top") {
+    ct.clk(clk);
+    ct.ld(rg1.q);
+    ct.load(zero.y);
+    ct.clr(zero.y);
+    ct.en(one.y);
+    ct.up(one.y);
+    for (Register* r : {&rg1, &rg2}) {
+      r->clk(clk);
+      r->en(one.y);
+      r->clr(zero.y);
+    }
+    rg1.d(ct.q);
+    rg2.d(rg1.q);
+  }
+};
+
+// A clocked process that does not say what it reads.
+class Undeclared final : public Module {
+public:
+  Undeclared(Module& parent, std::string name) : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()) {
+    process<&Undeclared::rise>(this, "rise", ProcessKind::clocked).on_rise(clk);
+  }
+  In clk;
+  int rises = 0;
+
+private:
+  void rise() { ++rises; }
+};
+
+} // namespace
+
+TEST_CASE("a register chain commits at the edge, each stage run before the one it reads") {
+  // RG2 reads RG1.q and RG3 reads RG2.q: run in the order RG3, RG2, RG1,
+  // each reads the word from before the edge with every output committed as
+  // written (the chain test above checks the words).
+  Simulator sim;
+  ShiftBench t(sim);
+  sim.elaborate();
+  const auto& c = sim.schedule_stats().clocks;
+  REQUIRE(c.size() == 1);
+  CHECK(c[0].edge_committed == 3);
+  CHECK(c[0].two_phase == 0);
+  CHECK(sim.schedule_stats().edge_commits_off.empty());
+  const unsigned in[] = {11, 22, 33};
+  for (int k = 0; k < 3; ++k) {
+    drive(sim, t.x, in[k]);
+    t.gen.step();
+  }
+  CHECK(t.rg1.q.read() == 33);
+  CHECK(t.rg2.q.read() == 22);
+  CHECK(t.rg3.q.read() == 11);
+}
+
+TEST_CASE("outputs read around a cycle of clocked processes stay two-phase; the rest commit at the edge") {
+  // After k edges: CT = k, RG1 = k − 1, RG2 = k − 2 (from k = 2). The edge
+  // runs CT, RG1, RG2 (declaration order: the cycle gives no order, and RG2's
+  // read of the two-phase RG1.q none); had CT.q committed as written, RG1
+  // would load CT's new count, k.
+  for (const bool edge_commits : {true, false}) {
+    CAPTURE(edge_commits);
+    Simulator sim;
+    sim.set_edge_commits(edge_commits);
+    CycleBench t(sim);
+    sim.elaborate();
+    const auto& c = sim.schedule_stats().clocks;
+    REQUIRE(c.size() == 1);
+    CHECK(c[0].edge_committed == (edge_commits ? 1u : 0u)); // RG2.q
+    CHECK(c[0].two_phase == (edge_commits ? 2u : 3u));      // CT.q and RG1.q
+    for (unsigned k = 1; k <= 5; ++k) {
+      t.gen.step();
+      CHECK(t.ct.q.read() == k);
+      CHECK(t.rg1.q.read() == k - 1);
+      CHECK(t.rg2.q.read() == (k >= 2 ? k - 2 : 0u));
+    }
+  }
+}
+
+TEST_CASE("a clocked process that does not declare its reads keeps its edge two-phase, and describe says why") {
+  struct Top : ShiftBench {
+    Undeclared u{*this, "U"};
+    explicit Top(Simulator& s) : ShiftBench(s) { u.clk(clk); }
+  };
+  Simulator sim;
+  Top t(sim);
+  sim.elaborate();
+  const auto& st = sim.schedule_stats();
+  REQUIRE(st.clocks.size() == 1);
+  CHECK(st.clocks[0].edge_committed == 0);
+  CHECK(st.clocks[0].two_phase == 3);
+  CHECK(st.edge_commits_off == "top.U (process rise) does not declare what it reads");
+  drive(sim, t.x, 5);
+  t.gen.step(2);
+  CHECK(t.rg1.q.read() == 5);
+  CHECK(t.rg3.q.read() == 0);
+  CHECK(t.u.rises == 2);
+}
+
+TEST_CASE("the delta schedule keeps every clocked output two-phase") {
+  Simulator sim(1000, Scheduling::delta);
+  ShiftBench t(sim);
+  sim.elaborate();
+  REQUIRE(sim.schedule_stats().clocks.size() == 1);
+  CHECK(sim.schedule_stats().clocks[0].edge_committed == 0);
+  CHECK(sim.schedule_stats().clocks[0].two_phase == 3);
+}
+
 TEST_CASE("a register's output changes at the rising edge and not before, nor on the falling edge") {
   Simulator sim;
   ShiftBench t(sim);

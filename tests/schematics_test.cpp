@@ -556,7 +556,8 @@ TEST_CASE("a VCD of a Fig. 3.3 run has the SPEC sequence per clock, and GTKWave 
 
 TEST_CASE("every schematic settles to the same words and writes the same VCD under delta and levelised scheduling") {
   // The levelised schedule runs each combinational process once a pass in a
-  // static order; the delta schedule is the reference. For an acyclic netlist
+  // static order and commits clocked outputs at the edge; the delta schedule
+  // is the reference. For an acyclic netlist
   // of pure processes both reach the same fixed point at every time step, so
   // the outputs and every sampled value — the VCD text — must be identical.
   const fs::path dir = out_dir("schedules");
@@ -590,6 +591,11 @@ TEST_CASE("every schematic settles to the same words and writes the same VCD und
         // Every combinational process of these netlists is outside loops.
         CHECK(inst.sim->schedule_stats().in_loops.empty());
         CHECK(inst.sim->schedule_stats().static_processes > 0);
+        // Every clocked block declares its reads and no two read each other,
+        // so every clocked output commits at the edge under levelised (and
+        // two-phase under delta): this comparison covers edge commits too.
+        CHECK(inst.sim->schedule_stats().edge_commits_off.empty());
+        for (const auto& c : inst.sim->schedule_stats().clocks) CHECK(c.two_phase == 0);
       }
     }
     CHECK(clocks[0] == clocks[1]);

@@ -199,7 +199,8 @@ LineBuffer::LineBuffer(Module& parent, std::string name, Format f, int addr_bits
     : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), waddr(*this, "waddr", Format::u(addr_bits, 0)),
       wdata(*this, "wdata", f), we(*this, "we", Format::bit()), raddr(*this, "raddr", Format::u(addr_bits, 0)),
       rdata(*this, "rdata", f), mem_(std::size_t{1} << addr_bits, 0), wseq_(*this, "wseq", Format::bit()) {
-  process<&LineBuffer::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).drives(wseq_);
+  process<&LineBuffer::tick>(this, "tick", ProcessKind::clocked)
+      .on_rise(clk).reads(we).reads(waddr).reads(wdata).reads(wseq_).drives(wseq_);
   process<&LineBuffer::read>(this, "read").sensitive(raddr).sensitive(wseq_).drives(rdata);
 }
 
