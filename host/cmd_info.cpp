@@ -21,8 +21,9 @@ std::uint64_t clocks_per_result(schematics::Schematic& s) {
 }
 
 std::string cost_line(const schematics::Cost& c) {
-  return fmt::format("{} MUL, {} adders, {} registers ({} bits), {} mux, {} cmp, PROM {} bits", c.multipliers,
-                     c.adders, c.registers, c.register_bits, c.muxes, c.comparators, c.prom_bits);
+  return fmt::format("{} MUL, {} adder{}, {} register{} ({} bits), {} mux, {} cmp, PROM {} bits", c.multipliers,
+                     c.adders, c.adders == 1 ? "" : "s", c.registers, c.registers == 1 ? "" : "s", c.register_bits,
+                     c.muxes, c.comparators, c.prom_bits);
 }
 
 std::string shape_text(const schematics::PortSpec& p) {
