@@ -52,7 +52,8 @@ struct Process {
   /// before the process writes it) lets the levelised schedule commit the
   /// outputs of the edge's processes as they are written, when nothing that
   /// runs later in the edge reads them (Simulator::set_edge_commits). One that
-  /// declares none keeps every output of its clock's edge two-phase.
+  /// declares none keeps every output of its clock's edge two-phase. Debug
+  /// builds check the declaration as the process runs (detail::ReadAudit).
   Process& reads(const In& in) { read_in.push_back(&in); reads_declared = true; return *this; }
   Process& reads(const Signal& s) { read_sig.push_back(&s); reads_declared = true; return *this; }
 
@@ -64,6 +65,9 @@ struct Process {
   std::vector<const In*> read_in;
   std::vector<const Signal*> read_sig;
   bool reads_declared = false;
+  /// The declared reads' signal indices, sorted (elaboration; the debug
+  /// build's check of them, detail::ReadAudit).
+  std::vector<std::uint32_t> read_set;
 
   void run() { fn(obj); }
 

@@ -40,6 +40,30 @@ struct Wake {
   std::uint8_t* mark;
   std::uint8_t* group;
 };
+#ifndef NDEBUG
+/// Debug builds check each clocked process against what it declared
+/// (Process::reads): the scheduler names the process it runs, and every read
+/// of a signal and every write while a process that declared its reads runs
+/// is checked — a read it did not declare, or of an output after writing
+/// it, throws std::logic_error naming both.
+struct ReadAudit {
+  const Process* proc = nullptr;     // the process running, if it declared its reads
+  std::vector<const Signal*> written; // what it has written in this run
+};
+inline thread_local ReadAudit read_audit;
+void audit_read(const Signal& s);
+inline void audit_write(const Signal& s) {
+  if (read_audit.proc != nullptr) read_audit.written.push_back(&s);
+}
+#define HWSIM_AUDIT_READ(sig)                                                                                         \
+  do {                                                                                                                \
+    if (::hwsim::detail::read_audit.proc != nullptr) ::hwsim::detail::audit_read(sig);                                \
+  } while (0)
+#define HWSIM_AUDIT_WRITE(sig) ::hwsim::detail::audit_write(sig)
+#else
+#define HWSIM_AUDIT_READ(sig) ((void)0)
+#define HWSIM_AUDIT_WRITE(sig) ((void)0)
+#endif
 } // namespace detail
 
 /// A net holding one fixed-point word. Owned by the module that declares it
@@ -51,24 +75,33 @@ public:
   Signal& operator=(const Signal&) = delete;
 
   /// Current (committed) bits.
-  std::uint64_t read() const { return *cur_; }
+  std::uint64_t read() const {
+    HWSIM_AUDIT_READ(*this);
+    return *cur_;
+  }
   /// Current value as a sign-extended raw integer (value = raw · 2^−frac).
   i128 raw() const {
+    HWSIM_AUDIT_READ(*this);
     // The word is masked, so an unsigned word needs nothing and a signed one
     // a shift pair.
     return signed_ ? (i128)((std::int64_t)(*cur_ << sext_) >> sext_) : (i128)*cur_;
   }
   /// The same in 64 bits, for a word narrower than 64 bits or signed.
   std::int64_t raw64() const {
+    HWSIM_AUDIT_READ(*this);
     return signed_ ? (std::int64_t)(*cur_ << sext_) >> sext_ : (std::int64_t)*cur_;
   }
-  bool bit() const { return *cur_ & 1; }
+  bool bit() const {
+    HWSIM_AUDIT_READ(*this);
+    return *cur_ & 1;
+  }
   /// Where the word lives: fixed from elaboration on (tracers read it there).
   const std::uint64_t* word() const { return cur_; }
   /// Schedules `bits` as the next value; committed in the update phase. (A
   /// signal whose driver is scheduled statically commits at once: its
   /// readers all run after its driver.)
   void write(std::uint64_t bits) {
+    HWSIM_AUDIT_WRITE(*this);
     bits &= mask_;
     if (direct_) {
       if (bits != *cur_) commit_now(bits);
@@ -173,10 +206,22 @@ public:
   In& operator()(const Signal& s) { bind(s); return *this; }
 
   // Straight from the word, as the bound signal would read it.
-  std::uint64_t read() const { return *word_; }
-  i128 raw() const { return signed_ ? (i128)((std::int64_t)(*word_ << sext_) >> sext_) : (i128)*word_; }
-  std::int64_t raw64() const { return signed_ ? (std::int64_t)(*word_ << sext_) >> sext_ : (std::int64_t)*word_; }
-  bool bit() const { return *word_ & 1; }
+  std::uint64_t read() const {
+    HWSIM_AUDIT_READ(*sig_);
+    return *word_;
+  }
+  i128 raw() const {
+    HWSIM_AUDIT_READ(*sig_);
+    return signed_ ? (i128)((std::int64_t)(*word_ << sext_) >> sext_) : (i128)*word_;
+  }
+  std::int64_t raw64() const {
+    HWSIM_AUDIT_READ(*sig_);
+    return signed_ ? (std::int64_t)(*word_ << sext_) >> sext_ : (std::int64_t)*word_;
+  }
+  bool bit() const {
+    HWSIM_AUDIT_READ(*sig_);
+    return *word_ & 1;
+  }
   bool bound() const { return sig_ != nullptr; }
   const Signal& signal() const { return *sig_; }
   /// Format of the bound signal (the expected one before binding).

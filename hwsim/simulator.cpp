@@ -152,7 +152,38 @@ void collect(Module& m, std::vector<Module*>& out) {
 
 std::string process_label(const Process& p) { return fmt::format("{} (process {})", p.owner->path(), p.name); }
 
+#ifndef NDEBUG
+// The process a delta or an edge runs, for the debug build's check of what a
+// clocked process declared it reads (detail::ReadAudit).
+struct AuditScope {
+  explicit AuditScope(const Process& p) {
+    detail::read_audit.proc = p.reads_declared ? &p : nullptr;
+    detail::read_audit.written.clear();
+  }
+  ~AuditScope() { detail::read_audit.proc = nullptr; }
+  AuditScope(const AuditScope&) = delete;
+  AuditScope& operator=(const AuditScope&) = delete;
+};
+#define HWSIM_AUDIT_SCOPE(p) const AuditScope audit_scope_(p)
+#else
+#define HWSIM_AUDIT_SCOPE(p) ((void)0)
+#endif
+
 } // namespace
+
+#ifndef NDEBUG
+void detail::audit_read(const Signal& s) {
+  const Process& p = *read_audit.proc;
+  const auto& w = read_audit.written;
+  if (std::find(w.begin(), w.end(), &s) != w.end())
+    throw std::logic_error(fmt::format("{} reads {} after writing it on the same edge (it declares its reads, "
+                                       "so it must read each before writing it)",
+                                       process_label(p), s.path()));
+  if (!std::binary_search(p.read_set.begin(), p.read_set.end(), s.index()))
+    throw std::logic_error(
+        fmt::format("{} reads {} without declaring it (Process::reads)", process_label(p), s.path()));
+}
+#endif
 
 void Simulator::elaborate() {
   require_not_elaborated("elaborate");
@@ -213,6 +244,12 @@ void Simulator::elaborate() {
     for (In* in : m->inputs()) in->word_ = in->sig_->cur_;
 
   if (scheduling_ == Scheduling::levelised) levelise();
+  for (Process& p : processes_) {
+    p.read_set.clear();
+    for (const In* in : p.read_in) p.read_set.push_back(in->signal().index_);
+    for (const Signal* s : p.read_sig) p.read_set.push_back(s->index_);
+    std::sort(p.read_set.begin(), p.read_set.end());
+  }
 
   // Flatten sensitivity into contiguous arrays: per signal, its
   // delta-scheduled change readers, then its rising-edge readers; and the
@@ -580,6 +617,7 @@ template <bool Tracing> std::size_t Simulator::delta_step() {
   for (std::size_t i = 0; i < n_run; ++i) {
     Process* p = running[i];
     p->queued = false;
+    HWSIM_AUDIT_SCOPE(*p);
     p->fn(p->obj);
   }
 
@@ -739,7 +777,10 @@ template <bool Tracing> void Simulator::clock_edge(Process& gen) {
     *clk.cur_ = level;
     if constexpr (Tracing) list_change(clk);
     if (level) {
-      for (Process *const *p = clk.on_rise_, *const *end = p + clk.n_on_rise_; p != end; ++p) (*p)->fn((*p)->obj);
+      for (Process *const *p = clk.on_rise_, *const *end = p + clk.n_on_rise_; p != end; ++p) {
+        HWSIM_AUDIT_SCOPE(**p);
+        (*p)->fn((*p)->obj);
+      }
       delta_step<Tracing>(); // runs nothing: commits their writes
       settle_deltas<Tracing>(2);
     } else {

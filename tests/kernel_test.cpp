@@ -416,6 +416,65 @@ TEST_CASE("a clocked process that does not declare its reads keeps its edge two-
   CHECK(t.u.rises == 2);
 }
 
+#ifndef NDEBUG
+namespace {
+// A register that reads `d` and `peek` on its edge but declares only `d`;
+// or, with `late`, declares both and reads q after writing it.
+class Sloppy final : public Module {
+public:
+  Sloppy(Module& parent, std::string name, bool late)
+      : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), d(*this, "d", Format::u(8, 0)),
+        peek(*this, "peek", Format::u(8, 0)), q(*this, "q", Format::u(8, 0)), late_(late) {
+    auto& p = process<&Sloppy::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(d).drives(q);
+    if (late) p.reads(peek).reads(q);
+  }
+  In clk, d, peek;
+  Signal q;
+
+private:
+  void tick() {
+    q.write(d.read() + peek.read());
+    if (late_) q.write(q.read() + 1);
+  }
+  bool late_;
+};
+struct SloppyBench : Module {
+  Signal clk{*this, "clk", Format::bit()};
+  Clock gen{*this, clk};
+  Input x{*this, "x", Format::u(8, 0)};
+  Input y{*this, "y", Format::u(8, 0)};
+  Sloppy s;
+  SloppyBench(Simulator& sim, bool late) : Module(sim, "top"), s(*this, "S", late) {
+    s.clk(clk);
+    s.d(x);
+    s.peek(y);
+  }
+};
+} // namespace
+
+TEST_CASE("debug builds: a clocked process reading what it did not declare, or an output after writing it, throws") {
+  for (const Scheduling mode : {Scheduling::delta, Scheduling::levelised}) {
+    CAPTURE(static_cast<int>(mode));
+    {
+      Simulator sim(1000, mode);
+      SloppyBench t(sim, false);
+      sim.elaborate();
+      CHECK_THROWS_WITH_AS(t.gen.step(), "top.S (process tick) reads top.y without declaring it (Process::reads)",
+                           std::logic_error);
+    }
+    {
+      Simulator sim(1000, mode);
+      SloppyBench t(sim, true);
+      sim.elaborate();
+      CHECK_THROWS_WITH_AS(t.gen.step(),
+                           "top.S (process tick) reads top.S.q after writing it on the same edge (it declares its "
+                           "reads, so it must read each before writing it)",
+                           std::logic_error);
+    }
+  }
+}
+#endif
+
 TEST_CASE("the delta schedule keeps every clocked output two-phase") {
   Simulator sim(1000, Scheduling::delta);
   ShiftBench t(sim);
