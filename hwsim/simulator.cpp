@@ -781,7 +781,10 @@ template <bool Tracing> void Simulator::clock_edge(Process& gen) {
         HWSIM_AUDIT_SCOPE(**p);
         (*p)->fn((*p)->obj);
       }
-      delta_step<Tracing>(); // runs nothing: commits their writes
+      // Their delta: commits their two-phase writes (with every output
+      // committed at the edge, none; the delta is counted all the same).
+      if (updates_.n != 0 || n_runnable_ != 0) delta_step<Tracing>();
+      else ++deltas_;
       settle_deltas<Tracing>(2);
     } else {
       settle_deltas<Tracing>(1);
