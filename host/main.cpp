@@ -50,10 +50,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> desc_params;
   int desc_frac = 0;
   std::string desc_mc;
-  auto* describe = app.add_subcommand("describe", "ports, components, microprogram and cost of a schematic");
+  auto* describe = app.add_subcommand("describe", "ports, components, microprogram, cost and schedule of a schematic");
   describe->add_option("schematic", desc_id, "schematic id")->required();
   auto* dot_flag = describe->add_flag("--dot", dot, "print the netlist as a Graphviz graph");
-  describe->add_flag("--json", desc_json, "print ports, formats, parameters, components, cost, microprogram and signals as JSON")
+  describe->add_flag("--json", desc_json, "print ports, formats, parameters, components, cost, microprogram, signals and schedule as JSON")
       ->excludes(dot_flag);
   describe->add_option("--param", desc_params, "schematic parameter NAME=VALUE");
   describe->add_option("--frac-bits", desc_frac, "fraction bits")->check(CLI::Range(4, 30));

@@ -500,7 +500,7 @@ std::vector<Signal*> Simulator::plan_edge_commits(const std::vector<std::vector<
     if (!why.empty()) continue;
     if (!p.reads_declared) why = fmt::format("{} does not declare what it reads", process_label(p));
     else if (p.rise_in.size() + p.rise_sig.size() != 1)
-      why = fmt::format("{} rises on more than one edge", process_label(p));
+      why = fmt::format("{} is clocked by more than one signal", process_label(p));
     else {
       const Signal* c = p.rise_in.empty() ? p.rise_sig[0] : &p.rise_in[0]->signal();
       if (clk != nullptr && c != clk) why = "the clocked processes rise on more than one clock";
