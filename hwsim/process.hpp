@@ -65,8 +65,8 @@ struct Process {
   std::vector<const In*> read_in;
   std::vector<const Signal*> read_sig;
   bool reads_declared = false;
-  /// The declared reads' signal indices, sorted (elaboration; the debug
-  /// build's check of them, detail::ReadAudit).
+  /// The declared reads' signal indices, sorted (elaboration): what edge
+  /// commits plan with, and what the debug build checks (detail::ReadAudit).
   std::vector<std::uint32_t> read_set;
 
   void run() { fn(obj); }

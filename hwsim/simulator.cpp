@@ -524,20 +524,15 @@ std::vector<Signal*> Simulator::plan_edge_commits(const std::vector<std::vector<
       driver[s->index_] = i;
       candidate[s->index_] = !s->external_ && change[s->index_].empty() && rise[s->index_].empty();
     }
-  std::vector<std::vector<const Signal*>> reads(n);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    for (const In* in : clocked[i]->read_in) reads[i].push_back(&in->signal());
-    for (const Signal* s : clocked[i]->read_sig) reads[i].push_back(s);
-  }
   std::vector<std::uint32_t> order;
   for (;;) {
     // Edge reader → driver: the reader runs first.
     std::vector<std::vector<std::uint32_t>> succ(n);
     std::vector<std::uint32_t> waiting(n, 0);
     for (std::uint32_t i = 0; i < n; ++i)
-      for (const Signal* s : reads[i]) {
-        const std::uint32_t d = driver[s->index_];
-        if (d == Process::kNotStatic || d == i || !candidate[s->index_]) continue;
+      for (const std::uint32_t r : clocked[i]->read_set) {
+        const std::uint32_t d = driver[r];
+        if (d == Process::kNotStatic || d == i || !candidate[r]) continue;
         succ[i].push_back(d);
         ++waiting[d];
       }
@@ -558,9 +553,9 @@ std::vector<Signal*> Simulator::plan_edge_commits(const std::vector<std::vector<
     // A cycle: what the unplaced processes read of each other stays two-phase.
     for (std::uint32_t i = 0; i < n; ++i)
       if (!placed[i])
-        for (const Signal* s : reads[i]) {
-          const std::uint32_t d = driver[s->index_];
-          if (d != Process::kNotStatic && d != i && !placed[d]) candidate[s->index_] = 0;
+        for (const std::uint32_t r : clocked[i]->read_set) {
+          const std::uint32_t d = driver[r];
+          if (d != Process::kNotStatic && d != i && !placed[d]) candidate[r] = 0;
         }
   }
   // The clock's rising-edge readers are `clocked` in declaration order; now in `order`.
