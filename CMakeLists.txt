@@ -38,11 +38,16 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_library(hwsim_kernel
   hwsim/format.cpp
   hwsim/simulator.cpp
+  hwsim/emit.cpp
+  hwsim/compiled.cpp
   hwsim/vcd.cpp
   hwsim/gtkw.cpp
 )
 target_include_directories(hwsim_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hwsim_kernel PUBLIC fmt::fmt)
+target_link_libraries(hwsim_kernel PUBLIC fmt::fmt ${CMAKE_DL_LIBS})
+# The compiled schedule builds netlists with the compiler hwsim is built with
+# (HWSIM_CXX overrides it at run time).
+target_compile_definitions(hwsim_kernel PRIVATE HWSIM_DEFAULT_CXX="${CMAKE_CXX_COMPILER}")
 
 add_library(hwsim_blocks INTERFACE)
 target_link_libraries(hwsim_blocks INTERFACE hwsim_kernel)

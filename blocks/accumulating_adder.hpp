@@ -23,7 +23,7 @@ public:
     if (ovf == Overflow::error) throw std::invalid_argument("an accumulator wraps or saturates");
     process<&AccumulatingAdder::tick>(this, "tick", ProcessKind::clocked)
         .on_rise(clk).reads(d).reads(ld).reads(load).reads(clr).reads(en).reads(sub).reads(q)
-        .drives(q).drives(sign).drives(co);
+        .drives(q).drives(sign).drives(co).emits<&AccumulatingAdder::emit_tick>();
   }
   AccumulatingAdder(Module& parent, std::string name, Format f, Overflow ovf = Overflow::wrap)
       : AccumulatingAdder(parent, std::move(name), f, f, f, ovf) {}
@@ -73,6 +73,38 @@ private:
     }
     q.write(next);
     sign.write((next >> (f.width - 1)) & 1);
+  }
+  void emit_tick(Emitter& e) const {
+    const Format& f = q.format();
+    if (!w_.fits) return e.decline("an accumulator wider than 62 bits");
+    const std::string m = Emitter::u64(w_.mask);
+    const std::string next = e.local(), s = e.local(), rd = e.local(), full = e.local();
+    e.line(fmt::format("u64 {};", next));
+    e.line(fmt::format("if ({}) {{", e.bit(clr)));
+    e.line(fmt::format("{} = 0;", next));
+    e.write(co, "0");
+    e.line(fmt::format("}} else if ({}) {{", e.bit(load)));
+    // ld shares q's binary point and is no wider: its raw value in q's bits.
+    e.line(fmt::format("{} = (u64){} & {};", next, e.raw(ld), m));
+    e.write(co, "0");
+    e.line(fmt::format("}} else if ({}) {{", e.bit(en)));
+    e.line(fmt::format("const u64 {} = {};", s, e.bit(sub)));
+    e.line(fmt::format("const i64 {} = {};", rd, e.raw(d)));
+    e.line(fmt::format("const u64 {} = {} + (({} ? ~(u64){} : (u64){}) & {}) + {};", full, e.word(q), s, rd, rd, m, s));
+    if (ovf_ == Overflow::saturate)
+      e.line(fmt::format("{} = {};", next,
+                         Emitter::saturate(fmt::format("{} + ({} ? -{} : {})", e.raw(q), s, rd, rd), w_.lo, w_.hi,
+                                           w_.mask)));
+    else
+      e.line(fmt::format("{} = {} & {};", next, full, m));
+    e.write(co, fmt::format("({} >> {}) & 1", full, f.width));
+    e.line("} else {");
+    e.line(fmt::format("{} = ~0ull;", next)); // no word is all ones above q's width: q and sign unchanged
+    e.line("}");
+    e.line(fmt::format("if ({} != ~0ull) {{", next));
+    e.write(q, next);
+    e.write(sign, fmt::format("({} >> {}) & 1", next, f.width - 1));
+    e.line("}");
   }
   Overflow ovf_;
   detail::Word64 w_{q.format()};

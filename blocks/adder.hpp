@@ -60,7 +60,7 @@ public:
     if (ovf == Overflow::error) throw std::invalid_argument("an adder wraps or saturates");
     process<&Adder::eval>(this, "eval")
         .sensitive(a).sensitive(b).sensitive(cin).sensitive(sub)
-        .drives(sum).drives(co).drives(sign);
+        .drives(sum).drives(co).drives(sign).emits<&Adder::emit_eval>();
   }
   Adder(Module& parent, std::string name, Format f, Overflow ovf = Overflow::wrap)
       : Adder(parent, std::move(name), f, f, f, ovf) {}
@@ -103,6 +103,24 @@ private:
     sum.write(s);
     co.write(carry);
     sign.write((s >> (fs.width - 1)) & 1);
+  }
+  void emit_eval(Emitter& e) const {
+    if (!w_.fits) return e.decline("a sum wider than 62 bits");
+    const int width = sum.format().width;
+    const std::string inv = e.local(), c = e.local(), ra = e.local(), rb = e.local(), full = e.local(), s = e.local();
+    const std::string m = Emitter::u64(w_.mask);
+    e.line(fmt::format("const u64 {} = {}, {} = {};", inv, e.bit(sub), c, e.bit(cin)));
+    e.line(fmt::format("const i64 {} = {}, {} = {};", ra, e.raw(a), rb, e.raw(b)));
+    e.line(fmt::format("const u64 {} = ((u64){} & {}) + (({} ? ~(u64){} : (u64){}) & {}) + {};", full, ra, m, inv, rb,
+                       rb, m, c));
+    e.line(fmt::format("const u64 {} = {};", s,
+                       ovf_ == Overflow::saturate
+                           ? Emitter::saturate(fmt::format("{} + ({} ? -{} - 1 : {}) + (i64){}", ra, inv, rb, rb, c),
+                                               w_.lo, w_.hi, w_.mask)
+                           : fmt::format("{} & {}", full, m)));
+    e.write(sum, s);
+    e.write(co, fmt::format("({} >> {}) & 1", full, width));
+    e.write(sign, fmt::format("({} >> {}) & 1", s, width - 1));
   }
   Overflow ovf_;
   detail::Word64 w_{sum.format()};

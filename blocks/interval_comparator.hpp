@@ -20,7 +20,8 @@ public:
         bounds_(std::move(boundaries)) {
     for (std::size_t i = 1; i < bounds_.size(); ++i)
       if (bounds_[i] <= bounds_[i - 1]) throw std::invalid_argument("interval boundaries must ascend");
-    process<&IntervalComparator::eval>(this, "eval").sensitive(x).drives(code).drives(neg);
+    process<&IntervalComparator::eval>(this, "eval").sensitive(x).drives(code).drives(neg)
+        .emits<&IntervalComparator::emit_eval>();
   }
   static int index_bits(std::size_t boundaries) {
     int w = 1;
@@ -43,6 +44,20 @@ private:
     const int k = code.format().width - 1;
     code.write((std::uint64_t{n} << k) | idx);
     neg.write(n);
+  }
+  void emit_eval(Emitter& e) const {
+    // |x| of a word narrower than 63 bits and every bound in 64 bits.
+    if (x.format().width > 62) return e.decline("a word wider than 62 bits");
+    for (i128 b : bounds_)
+      if (b > ((i128)1 << 62)) return e.decline("a boundary wider than 62 bits");
+    const std::string v = e.local(), mag = e.local();
+    e.line(fmt::format("const i64 {} = {};", v, e.raw(x)));
+    e.line(fmt::format("const i64 {} = {} < 0 ? -{} : {};", mag, v, v, v));
+    std::string idx;
+    for (i128 b : bounds_) idx += fmt::format(" + (u64)({} >= {})", mag, Emitter::i64(static_cast<std::int64_t>(b)));
+    const int k = code.format().width - 1;
+    e.write(code, fmt::format("((u64)({} < 0) << {}) | (0{})", v, k, idx));
+    e.write(neg, fmt::format("{} < 0", v));
   }
   std::vector<i128> bounds_;
 };

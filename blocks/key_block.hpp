@@ -11,7 +11,7 @@ public:
   KeyBlock(Module& parent, std::string name, Format f)
       : Module(parent, std::move(name)), d(*this, "d", f), open(*this, "open", Format::bit()),
         y(*this, "y", f) {
-    process<&KeyBlock::eval>(this, "eval").sensitive(d).sensitive(open).drives(y);
+    process<&KeyBlock::eval>(this, "eval").sensitive(d).sensitive(open).drives(y).emits<&KeyBlock::emit_eval>();
   }
 
   In d;     // word to gate
@@ -20,6 +20,7 @@ public:
 
 private:
   void eval() { y.write(open.bit() ? d.read() : 0); }
+  void emit_eval(Emitter& e) const { e.write(y, fmt::format("{} ? {} : 0", e.bit(open), e.word(d))); }
 };
 
 } // namespace hwsim::blocks

@@ -22,7 +22,7 @@ public:
       in_.push_back(std::make_unique<In>(*this, "in" + std::to_string(i), fin));
       p.sensitive(*in_.back());
     }
-    p.drives(sum);
+    p.drives(sum).emits<&MultiOperandAdder::emit_eval>();
     int log_n = 0;
     while ((1u << log_n) < operands) ++log_n;
     fast_ = w_.fits && fin.width + log_n <= 62;
@@ -46,6 +46,12 @@ private:
     const Format& f = sum.format();
     sum.write(ovf_ == Overflow::saturate ? requantize(s, f.frac, f, Quant::truncate, Overflow::saturate).bits
                                          : f.bits_of(s));
+  }
+  void emit_eval(Emitter& e) const {
+    if (!fast_) return e.decline("a sum wider than 62 bits");
+    std::string s;
+    for (auto& i : in_) s += (s.empty() ? "" : " + ") + e.raw(*i);
+    e.write(sum, ovf_ == Overflow::saturate ? Emitter::saturate(s, w_.lo, w_.hi, w_.mask) : "(u64)(" + s + ")");
   }
   std::vector<std::unique_ptr<In>> in_;
   Overflow ovf_;

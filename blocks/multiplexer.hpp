@@ -20,7 +20,7 @@ public:
       in_.push_back(std::make_unique<In>(*this, "in" + std::to_string(i), f));
       p.sensitive(*in_.back());
     }
-    p.sensitive(sel).drives(y);
+    p.sensitive(sel).drives(y).emits<&Multiplexer::emit_eval>();
   }
 
   /// Channel i's input port.
@@ -40,6 +40,13 @@ private:
   void eval() {
     const std::uint64_t s = sel.read();
     y.write(s < in_.size() ? in_[s]->read() : 0);
+  }
+  void emit_eval(Emitter& e) const {
+    const std::string s = e.local();
+    e.line(fmt::format("const u64 {} = {};", s, e.word(sel)));
+    std::string x;
+    for (std::size_t i = 0; i < in_.size(); ++i) x += fmt::format("{} == {} ? {} : ", s, i, e.word(*in_[i]));
+    e.write(y, x + "0");
   }
   std::vector<std::unique_ptr<In>> in_;
 };

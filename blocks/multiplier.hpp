@@ -24,9 +24,10 @@ public:
     if (ovf == Overflow::error) throw std::invalid_argument("a multiplier wraps or saturates");
     if (fa.width + fb.width > 120) throw std::invalid_argument("multiplier operands wider than 120 bits together");
     if (latency == 0)
-      process<&Multiplier::eval>(this, "eval").sensitive(a).sensitive(b).drives(p);
+      process<&Multiplier::eval>(this, "eval").sensitive(a).sensitive(b).drives(p).emits<&Multiplier::emit_eval>();
     else
-      process<&Multiplier::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(a).reads(b).drives(p);
+      process<&Multiplier::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(a).reads(b).drives(p)
+          .emits<&Multiplier::emit_tick>();
   }
 
   In clk;   // clock of the pipeline registers (unused when latency is 0)
@@ -45,6 +46,22 @@ private:
     for (std::size_t i = stages_.size() - 1; i > 0; --i) stages_[i] = stages_[i - 1];
     stages_[0] = product();
     p.write(stages_.back());
+  }
+  // The product as an expression; empty if it needs more than 64 bits.
+  std::string emit_product(Emitter& e) const {
+    if (!rq_.fast()) {
+      e.decline("a product wider than 64-bit arithmetic");
+      return "0";
+    }
+    return Emitter::requantize(rq_, fmt::format("{} * {}", e.raw(a), e.raw(b)));
+  }
+  void emit_eval(Emitter& e) const { e.write(p, emit_product(e)); }
+  void emit_tick(Emitter& e) const {
+    const std::string st = e.local();
+    e.line(fmt::format("u64* const {} = {};", st, e.pointer(stages_.data(), "u64*")));
+    for (std::size_t i = stages_.size() - 1; i > 0; --i) e.line(fmt::format("{0}[{1}] = {0}[{2}];", st, i, i - 1));
+    e.line(fmt::format("{}[0] = {};", st, emit_product(e)));
+    e.write(p, fmt::format("{}[{}]", st, stages_.size() - 1));
   }
   Requantizer rq_;
   std::vector<std::uint64_t> stages_;

@@ -26,7 +26,7 @@ public:
     if (faddr.width < 63 && words_.size() > (std::size_t{1} << faddr.width))
       throw std::invalid_argument("PROM has more words than its address reaches");
     for (auto& w : words_) w &= fdata.mask();
-    process<&Prom::eval>(this, "eval").sensitive(addr).drives(data);
+    process<&Prom::eval>(this, "eval").sensitive(addr).drives(data).emits<&Prom::emit_eval>();
   }
 
   /// Word i = quantise(f(value of address i)) in `fdata` with `quant`, values
@@ -50,6 +50,13 @@ private:
   void eval() {
     const std::uint64_t a = addr.read();
     data.write(a < words_.size() ? words_[a] : past_end_ == PastEnd::zero ? 0 : words_.back());
+  }
+  void emit_eval(Emitter& e) const {
+    const std::string a = e.local();
+    e.line(fmt::format("const u64 {} = {};", a, e.word(addr)));
+    e.write(data, fmt::format("{} < {} ? {}[{}] : {}", a, Emitter::u64(words_.size()),
+                              e.pointer(words_.data(), "const u64*"), a,
+                              past_end_ == PastEnd::zero ? "0" : Emitter::u64(words_.back())));
   }
   std::vector<std::uint64_t> words_;
   PastEnd past_end_;

@@ -11,7 +11,8 @@ public:
   Register(Module& parent, std::string name, Format f)
       : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), d(*this, "d", f),
         en(*this, "en", Format::bit()), clr(*this, "clr", Format::bit()), q(*this, "q", f) {
-    process<&Register::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(d).reads(en).reads(clr).drives(q);
+    process<&Register::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(d).reads(en).reads(clr).drives(q)
+        .emits<&Register::emit_tick>();
   }
 
   In clk;   // clock
@@ -24,6 +25,13 @@ private:
   void tick() {
     if (clr.bit()) q.write(0);
     else if (en.bit()) q.write(d.read());
+  }
+  void emit_tick(Emitter& e) const {
+    e.line(fmt::format("if ({}) {{", e.bit(clr)));
+    e.write(q, "0");
+    e.line(fmt::format("}} else if ({}) {{", e.bit(en)));
+    e.write(q, e.word(d));
+    e.line("}");
   }
 };
 

@@ -15,7 +15,7 @@ public:
   Sink(Module& parent, std::string name, Format f)
       : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), d(*this, "d", f),
         valid(*this, "valid", Format::bit()) {
-    process<&Sink::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(d).reads(valid);
+    process<&Sink::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(d).reads(valid).emits<&Sink::emit_tick>();
   }
 
   In clk;   // clock
@@ -39,6 +39,9 @@ public:
 private:
   void tick() {
     if (valid.bit()) words_.push_back(d.read());
+  }
+  void emit_tick(Emitter& e) const {
+    e.line(fmt::format("if ({}) {}->push_back({});", e.bit(valid), e.pointer(&words_, "std::vector<u64>*"), e.word(d)));
   }
   std::vector<std::uint64_t> words_;
 };

@@ -14,7 +14,7 @@ public:
   WiredShift(Module& parent, std::string name, Format in, int k, Format out)
       : Module(parent, std::move(name)), x(*this, "x", in), y(*this, "y", out), k_(k),
         rq_(in.frac - k, out, Quant::truncate, Overflow::wrap, in.width) {
-    process<&WiredShift::eval>(this, "eval").sensitive(x).drives(y);
+    process<&WiredShift::eval>(this, "eval").sensitive(x).drives(y).emits<&WiredShift::emit_eval>();
   }
   /// The lossless form: same bits, binary point moved by k.
   WiredShift(Module& parent, std::string name, Format in, int k)
@@ -27,6 +27,10 @@ public:
 private:
   void eval() {
     y.write(rq_.fast() ? rq_(x.raw64()) : rq_.general(x.raw()));
+  }
+  void emit_eval(Emitter& e) const {
+    if (!rq_.fast()) return e.decline("a shift wider than 64-bit arithmetic");
+    e.write(y, Emitter::requantize(rq_, e.raw(x)));
   }
   int k_;
   Requantizer rq_;

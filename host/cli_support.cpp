@@ -49,7 +49,8 @@ schematics::Values parse_inputs(const std::vector<std::string>& items) {
 Scheduling scheduling_of(const std::string& name) {
   if (name == "levelised") return Scheduling::levelised;
   if (name == "delta") return Scheduling::delta;
-  throw UsageError(fmt::format("--scheduling {}: expected levelised or delta", name));
+  if (name == "compiled") return Scheduling::compiled;
+  throw UsageError(fmt::format("--scheduling {}: expected levelised, delta or compiled", name));
 }
 
 schematics::Params make_params(const std::vector<std::string>& items, int frac_bits,

@@ -465,7 +465,8 @@ int cmd_bench(const BenchOptions& o) {
     std::vector<Row> rows;
     const auto hwsim_row = [&](unsigned t, bool trace, std::uint64_t clocks,
                                Scheduling sched = Scheduling::levelised) {
-      Row r{"hwsim", sched == Scheduling::delta ? "delta" : "levelised", t, trace, clocks, {}, {}, {}, {}};
+      Row r{"hwsim", sched == Scheduling::delta ? "delta" : sched == Scheduling::compiled ? "compiled" : "levelised",
+            t, trace, clocks, {}, {}, {}, {}};
       if (t == 1) {
         r.run = [&c, clocks, trace, vcd, sched] {
           Run x = c.hwsim(clocks, trace ? vcd : "", nullptr, sched);
@@ -546,12 +547,13 @@ int cmd_bench(const BenchOptions& o) {
     };
 
     const auto wanted = [&](const char* e) {
-      if (!c.peers && std::string(e) != "hwsim" && std::string(e) != "hwsim-delta") return false;
+      if (!c.peers && std::string(e).rfind("hwsim", 0) != 0) return false;
       return o.engines.empty() || std::find(o.engines.begin(), o.engines.end(), e) != o.engines.end();
     };
     hwsim_row(1, false, n); // always: the reference
     if (threads > 1 && wanted("hwsim")) hwsim_row(threads, false, n);
     if (wanted("hwsim-delta")) hwsim_row(1, false, n, Scheduling::delta); // the reference schedule
+    if (wanted("hwsim-compiled")) hwsim_row(1, false, n, Scheduling::compiled);
     if (wanted("handwritten")) peer_row("handwritten", "peer_" + id + "_handwritten", false, n);
     if (wanted("verilator")) peer_row("verilator", "peer_" + id + "_verilator", false, n);
     if (wanted("systemc")) peer_row("systemc", "peer_" + id + "_systemc", false, n_systemc);
@@ -593,12 +595,15 @@ int cmd_bench(const BenchOptions& o) {
 
     // hwsim's speed in each tracing mode, one thread: the ratios' numerator.
     std::map<bool, Summary> base;
-    for (const Row& r : rows)
+    Summary compiled;
+    for (const Row& r : rows) {
       if (r.engine == "hwsim" && r.scheduling == "levelised" && r.threads == 1) base[r.trace] = summarise(r);
+      if (r.scheduling == "compiled" && r.identical.value_or(false)) compiled = summarise(r);
+    }
 
     text += fmt::format("\n{} — {}\n", id, c.workload);
-    text += fmt::format("{:<12} {:>7}  {:<5} {:>11} {:>9} {:>9} {:>11} {:>11} {:>9}  {}\n", "engine", "threads", "trace",
-                        "clocks", "wall_s", "cpu_s", "clocks/s", "pixels/s", "ratio", "bit-identical");
+    text += fmt::format("{:<14} {:>7}  {:<5} {:>11} {:>9} {:>9} {:>11} {:>11} {:>9} {:>9}  {}\n", "engine", "threads",
+                        "trace", "clocks", "wall_s", "cpu_s", "clocks/s", "pixels/s", "ratio", "compiled", "bit-identical");
     for (const Row& r : rows) {
       const Summary s = summarise(r);
       nlohmann::json j{{"schematic", id}, {"engine", r.engine}, {"threads", r.threads},
@@ -608,8 +613,8 @@ int cmd_bench(const BenchOptions& o) {
                        {"repeats", r.runs.size()}};
       if (!r.runs.empty()) j["hash"] = fmt::format("{:016x}", r.runs.front().hash);
       if (!r.scheduling.empty()) j["scheduling"] = r.scheduling;
-      const bool delta = r.scheduling == "delta";
-      std::string ratio = "-";
+      const bool delta = r.scheduling == "delta", comp = r.scheduling == "compiled";
+      std::string ratio = "-", cratio = "-";
       if (!r.error.empty()) {
         j["error"] = r.error;
       } else if (r.engine == "hwsim" && !delta) {
@@ -618,25 +623,38 @@ int cmd_bench(const BenchOptions& o) {
           ratio = fmt::format("{:.2f}×", scale);
           j["scaling"] = scale;
         }
+        if (comp && base[false].clocks_per_s > 0 && r.identical.value_or(false)) {
+          const double x = s.clocks_per_s / base[false].clocks_per_s;
+          cratio = fmt::format("{:.2f}×", x);
+          j["speedup"] = x; // over the levelised schedule
+        }
       } else if (s.clocks_per_s > 0 && r.identical.value_or(false)) {
         const double x = base[r.trace].clocks_per_s / s.clocks_per_s;
         ratio = fmt::format("{:.2f}", x);
         j["hwsim_ratio"] = x;
+        // The compiled schedule runs untraced clocks only.
+        if (!r.trace && compiled.clocks_per_s > 0) {
+          const double y = compiled.clocks_per_s / s.clocks_per_s;
+          cratio = fmt::format("{:.2f}", y);
+          j["hwsim_compiled_ratio"] = y;
+        }
       }
       if (r.trace) j["vcd_bytes"] = s.vcd_bytes;
       jrows.push_back(j);
       const std::string ident = !r.error.empty() ? "FAILED: " + r.error : r.identical.value_or(false) ? "yes" : "NO";
-      text += fmt::format("{:<12} {:>7}  {:<5} {:>11} {:>9.3f} {:>9.3f} {:>11.3e} {:>11.3e} {:>9}  {}\n",
-                          delta ? "hwsim/delta" : r.engine,
-                          r.threads, r.trace ? "all" : "off", r.clocks, s.wall_s, s.cpu_s, s.clocks_per_s,
-                          s.pixels_per_s, ratio, ident);
+      text += fmt::format("{:<14} {:>7}  {:<5} {:>11} {:>9.3f} {:>9.3f} {:>11.3e} {:>11.3e} {:>9} {:>9}  {}\n",
+                          delta ? "hwsim/delta" : comp ? "hwsim/compiled" : r.engine, r.threads,
+                          r.trace ? "all" : "off", r.clocks, s.wall_s, s.cpu_s, s.clocks_per_s, s.pixels_per_s, ratio,
+                          cratio, ident);
     }
   }
 
   text += "\nclocks/s: per CPU second of the simulating thread for one thread, per wall-clock second (all threads\n"
           "together) for several. ratio: hwsim's clocks/s (one thread, the same tracing) ÷ the engine's — above 1\n"
           "hwsim is faster; for hwsim on several threads, its scaling over one. trace all: every signal into a VCD.\n"
-          "hwsim: the levelised schedule; hwsim/delta: the same netlist with every process in delta cycles.\n";
+          "hwsim: the levelised schedule; hwsim/delta: the same netlist with every process in delta cycles;\n"
+          "hwsim/compiled: the levelised schedule built into C++ by the system's compiler (untraced clocks).\n"
+          "compiled: the same ratio for hwsim/compiled; on its own row, its speed-up over hwsim.\n";
   if (!missing.empty()) {
     text += "not built (install verilator, iverilog, libsystemc-dev and build the target `peers`):";
     for (const auto& m : missing) text += " " + m + ";";

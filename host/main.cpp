@@ -19,9 +19,10 @@ void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd) {
   c->add_option("--microcode", o.microcode, "run this microprogram file instead of the built-in one")
       ->check(CLI::ExistingFile);
   c->add_option("--scheduling", o.scheduling,
-                "levelised (default: combinational logic once per step in a static order) or delta (every "
-                "process in delta cycles, the reference); the results are the same")
-      ->check(CLI::IsMember({"levelised", "delta"}));
+                "levelised (default: combinational logic once per step in a static order), delta (every "
+                "process in delta cycles, the reference) or compiled (the levelised order built into C++ by the "
+                "system's compiler, for untraced clocks); the results are the same")
+      ->check(CLI::IsMember({"levelised", "delta", "compiled"}));
   if (with_vcd) {
     c->add_option("--vcd", o.vcd.path, "write a value change dump here (and a GTKWave .gtkw beside it)");
     c->add_option("--vcd-signals", o.vcd.globs, "dump only signals matching these globs, e.g. 'PSm.*' (a path below the top, or whole)")
@@ -149,10 +150,10 @@ int main(int argc, char** argv) {
   bench->add_option("--peers", bench_o.peers, "directory of the built peers (default: the build's tests/peers)");
   bench->add_option("--trace-dir", bench_o.trace_dir, "where traced runs write their VCDs (default: a temporary directory)");
   bench->add_option("--engines", bench_o.engines,
-                    "only these engines: hwsim, hwsim-delta (hwsim with --scheduling delta), handwritten, verilator, "
-                    "systemc, icarus")
+                    "only these engines: hwsim, hwsim-delta (hwsim with --scheduling delta), hwsim-compiled (with "
+                    "--scheduling compiled), handwritten, verilator, systemc, icarus")
       ->delimiter(',')
-      ->check(CLI::IsMember({"hwsim", "hwsim-delta", "handwritten", "verilator", "systemc", "icarus"}));
+      ->check(CLI::IsMember({"hwsim", "hwsim-delta", "hwsim-compiled", "handwritten", "verilator", "systemc", "icarus"}));
   bench->add_flag("--untraced", bench_o.untraced, "skip the rows with every signal traced");
   bench->footer("The peers are built by the target `peers`, each when its Debian package is installed: verilator,\n"
                 "iverilog, libsystemc-dev (scripts/setup.sh bench does both). A peer's speed counts only when its\n"
@@ -177,8 +178,8 @@ int main(int argc, char** argv) {
   render->add_option("--vcd-window", render_o.vcd_window, "X0,Y0,X1,Y1: the pixels to trace (default: at the brightest highlight)");
   render->add_option("--vcd-signals", render_o.vcd_signals, "dump only signals matching these globs, e.g. 'BVBRDF.*'")->delimiter(',');
   render->add_flag("--vcd-real", render_o.vcd_reals, "also dump fixed-point words as reals");
-  render->add_option("--scheduling", render_o.scheduling, "the simulator's: levelised (default) or delta")
-      ->check(CLI::IsMember({"levelised", "delta"}));
+  render->add_option("--scheduling", render_o.scheduling, "the simulator's: levelised (default), delta or compiled")
+      ->check(CLI::IsMember({"levelised", "delta", "compiled"}));
   render->add_option("--threads", render_o.threads, "hardware instances (bands of scanlines); 0: every core");
   render->add_option("--param", render_o.params, "fig4_10 parameter NAME=VALUE: suspend=off, margin=0.05, bvnt.d=0.005, …");
   render->add_option("--ref-interp", render_o.ref_interp, "the reference's normals: linear (classic Phong) or slerp");

@@ -155,6 +155,7 @@ public:
   std::uint64_t general(i128 v) const { return requantize(v, from_frac_, to_, q_, o_).bits; }
 
 private:
+  friend class Emitter; // writes operator() with these constants (hwsim/emit.hpp)
   int from_frac_ = 0;
   Format to_{};
   Quant q_ = Quant::truncate;

@@ -2,6 +2,7 @@
 // signal's full path (`fig3_3.PSm.q`) and every VCD scope.
 #pragma once
 
+#include "hwsim/emit.hpp"
 #include "hwsim/process.hpp"
 #include "hwsim/signal.hpp"
 

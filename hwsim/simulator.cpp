@@ -1,6 +1,7 @@
 // Scheduler, elaboration checks and the hierarchy bookkeeping behind them.
 #include "hwsim/simulator.hpp"
 #include "hwsim/clock.hpp"
+#include "hwsim/emit.hpp"
 #include "hwsim/module.hpp"
 
 #include <algorithm>
@@ -243,7 +244,7 @@ void Simulator::elaborate() {
   for (Module* m : modules)
     for (In* in : m->inputs()) in->word_ = in->sig_->cur_;
 
-  if (scheduling_ == Scheduling::levelised) levelise();
+  if (levelised()) levelise();
   for (Process& p : processes_) {
     p.read_set.clear();
     for (const In* in : p.read_in) p.read_set.push_back(in->signal().index_);
@@ -268,7 +269,7 @@ void Simulator::elaborate() {
     for (const Signal* s : p.rise_sig) rise[s->index_].push_back(&p);
   }
   const std::vector<Signal*> at_edge =
-      scheduling_ == Scheduling::levelised && edge_commits_ ? plan_edge_commits(change, rise) : std::vector<Signal*>{};
+      levelised() && edge_commits_ ? plan_edge_commits(change, rise) : std::vector<Signal*>{};
   std::size_t total = 0, total_wake = 0;
   for (std::size_t i = 0; i < signals_.size(); ++i) {
     total += change[i].size() + rise[i].size();
@@ -325,6 +326,7 @@ void Simulator::elaborate() {
   }
   events_.reserve(64);
   updates_.traced.resize(signals_.size(), nullptr);
+  if (scheduling_ == Scheduling::compiled) compile_schedule();
   elaborated_ = true;
 
   // Initialisation: every combinational and timed process runs once, in
@@ -567,6 +569,103 @@ std::vector<Signal*> Simulator::plan_edge_commits(const std::vector<std::vector<
   return out;
 }
 
+// ---- the compiled schedule ---------------------------------------------------
+
+// Writes the netlist's processes as C++ in the order the levelised schedule
+// runs them and loads the library the compiler makes of it; or says why not
+// (ScheduleStats::compiled_off). A rising edge runs the clocked processes in
+// their edge order, each output committed as written (so the netlist must
+// commit every one at the edge), then every static process a clocked output
+// reaches; the host's inputs (the signals no process drives) run the static
+// processes they reach. A static process neither reaches has no input that
+// changes after elaboration, as under the levelised schedule, which runs it
+// only then.
+void Simulator::compile_schedule() {
+  const auto off = [&](std::string why) { stats_.compiled_off = std::move(why); };
+  if (!stats_.in_loops.empty()) return off(fmt::format("{} is on a combinational loop", stats_.in_loops.front()));
+  if (!inline_edges_) return off("clock edges do not run inline (set_inline_clock_edges)");
+  if (!edge_commits_) return off("clocked outputs do not commit at the edge (set_edge_commits)");
+  if (!stats_.edge_commits_off.empty()) return off(stats_.edge_commits_off);
+  const Process* gen = nullptr;
+  for (const Process& p : processes_) {
+    if (p.kind != ProcessKind::timed) continue;
+    if (p.clock == nullptr) return off(fmt::format("{} is a timed process", process_label(p)));
+    if (p.clock->stopped_) continue;
+    if (gen != nullptr) return off("more than one clock runs");
+    gen = &p;
+  }
+  if (gen == nullptr) return off("no clock runs");
+  const Signal& clk = gen->clock->signal();
+  if (!gen->direct_edge) return off(fmt::format("{} is read by more than its rising-edge processes", clk.path()));
+  for (const auto& c : stats_.clocks)
+    if (c.two_phase != 0) return off(fmt::format("{} outputs of {}'s edge stay two-phase", c.two_phase, c.signal));
+  std::size_t clocked = 0;
+  for (const Process& p : processes_) {
+    if (p.kind == ProcessKind::timed) continue;
+    if (p.emit == nullptr) return off(fmt::format("{} has no compiled form", process_label(p)));
+    if (p.kind == ProcessKind::clocked) ++clocked;
+  }
+  if (clocked != clk.n_on_rise_) return off(fmt::format("a clocked process does not rise on {}", clk.path()));
+
+  // What the edge and the inputs reach, in the static order.
+  std::vector<Process*> order(static_calls_.size());
+  for (Process& p : processes_)
+    if (p.static_pos != Process::kNotStatic) order[p.static_pos] = &p;
+  std::vector<char> driven(signals_.size(), 0), from_edge(signals_.size(), 0), from_inputs(signals_.size(), 0);
+  for (const Process& p : processes_)
+    for (const Signal* o : p.outputs) {
+      driven[o->index_] = 1;
+      if (p.kind == ProcessKind::clocked) from_edge[o->index_] = 1;
+    }
+  for (std::size_t i = 0; i < signals_.size(); ++i) from_inputs[i] = !driven[i];
+  std::vector<char> edge_runs(order.size(), 0), inputs_run(order.size(), 0);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const Process& p = *order[k];
+    const auto see = [&](const Signal& s) {
+      edge_runs[k] |= from_edge[s.index_];
+      inputs_run[k] |= from_inputs[s.index_];
+    };
+    for (const In* in : p.sens_in) see(in->signal());
+    for (const Signal* s : p.sens_sig) see(*s);
+    for (const Signal* o : p.outputs) {
+      from_edge[o->index_] |= edge_runs[k];
+      from_inputs[o->index_] |= inputs_run[k];
+    }
+  }
+
+  Emitter e;
+  const auto emit = [&](const Process& p) {
+    const std::size_t from = e.code().size();
+    e.begin(process_label(p));
+    p.emit(p.obj, e);
+    e.end();
+    return e.code().substr(from);
+  };
+  std::string rise_code, static_code[2]; // [0] the edge's, [1] the inputs'
+  for (std::uint32_t i = 0; i < clk.n_on_rise_; ++i) rise_code += emit(*clk.on_rise_[i]);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (!edge_runs[k] && !inputs_run[k]) continue;
+    const std::string c = emit(*order[k]);
+    if (edge_runs[k]) static_code[0] += c, ++stats_.compiled_edge;
+    if (inputs_run[k]) static_code[1] += c, ++stats_.compiled_inputs;
+  }
+  if (!e.declined().empty()) return off(e.declined());
+  stats_.compiled_edge += clk.n_on_rise_;
+
+  std::string src = compiled::prelude();
+  src += "\nextern \"C\" void hwsim_edge(u64* __restrict w, void* const* ctx) {\n" + rise_code + static_code[0] + "}\n";
+  src += "\nextern \"C\" void hwsim_inputs(u64* __restrict w, void* const* ctx) {\n" + static_code[1] + "}\n";
+  try {
+    lib_ = compiled::load(src);
+  } catch (const std::runtime_error& x) {
+    throw ElaborationError(x.what());
+  }
+  for (const void* p : e.pointers()) lib_ctx_.push_back(const_cast<void*>(p));
+  stats_.compiled_library = lib_.path;
+  stats_.compiled_built = lib_.built;
+  stats_.compiled_source = std::move(src);
+}
+
 // ---- scheduler ----------------------------------------------------------
 
 void Simulator::schedule(Process& p, std::uint64_t at_ps) {
@@ -767,6 +866,28 @@ template <bool Tracing> void Simulator::clock_edge(Process& gen) {
     // its rising-edge readers, and their delta runs them in the order the
     // generic one would have listed them.
     ++direct_edges_;
+    if constexpr (!Tracing) {
+      if (lib_.edge != nullptr && !pending_any_) {
+        // The compiled schedule: the host's writes commit (before a falling
+        // edge; before a rising one they took the path above), and the
+        // compiled code runs what the edge or they can change.
+        bool changed = false;
+        for (std::size_t i = 0; i < updates_.n; ++i) {
+          Signal* s = updates_.items[i];
+          s->queued_ = false;
+          if (s->next_ != *s->cur_) {
+            *s->cur_ = s->next_;
+            changed = true;
+          }
+        }
+        updates_.n = 0;
+        *clk.cur_ = level;
+        if (level) lib_.edge(words_.data(), lib_ctx_.data());
+        else if (changed) lib_.inputs(words_.data(), lib_ctx_.data());
+        ++deltas_;
+        return;
+      }
+    }
     if (updates_.n != 0) delta_step<Tracing>();
     else ++deltas_;
     *clk.cur_ = level;

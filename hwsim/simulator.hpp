@@ -4,6 +4,7 @@
 // scheduler; modules are handed a Simulator& and register with it.
 #pragma once
 
+#include "hwsim/compiled.hpp"
 #include "hwsim/process.hpp"
 #include "hwsim/signal.hpp"
 
@@ -52,6 +53,22 @@ enum class Scheduling : std::uint8_t {
   /// combinational loops keep delta cycles. Settles to the same values as
   /// `delta` at every time step — the VCDs are the same — with fewer deltas.
   levelised,
+  /// The levelised schedule compiled: at elaboration the simulator writes
+  /// what every process computes (its block's emitter, hwsim/emit.hpp) as
+  /// C++ in the static order — the clocked processes in their edge order,
+  /// then the combinational ones a rising edge can change; and those the
+  /// host's inputs can change — and builds it with the system's C++
+  /// compiler (hwsim/compiled.hpp). A clock edge with no tracer attached then
+  /// runs that code on the signals' words: no process calls, no wake-ups.
+  /// Everything else (tracing, settle(), a host write just before a rising
+  /// edge) takes the levelised schedule's path, on the same words. Needs a
+  /// netlist the levelised schedule leaves nothing to delta cycles in but
+  /// its one clock and the clocked processes, every clocked output committed
+  /// at the edge, and a compiled form for every process; otherwise it is the
+  /// levelised schedule, and ScheduleStats::compiled_off says why. The same
+  /// values at every edge as `levelised`, so the same outputs; a compiled
+  /// edge counts as one delta.
+  compiled,
 };
 
 /// What the levelised schedule made of the netlist (zero for `delta`).
@@ -74,6 +91,14 @@ struct ScheduleStats {
   /// Why no output of a clocked process commits at the edge, if none does
   /// and some clocked process exists (empty otherwise).
   std::string edge_commits_off;
+  /// Under Scheduling::compiled: why the netlist is not compiled (empty if
+  /// it is), and if it is, the processes its rising edge runs (clocked
+  /// ones included), those the host's inputs run, and the library.
+  std::string compiled_off;
+  std::size_t compiled_edge = 0, compiled_inputs = 0;
+  std::string compiled_library;
+  bool compiled_built = false; ///< built by this elaboration (not found in the cache)
+  std::string compiled_source; ///< the C++ it was built from
 };
 
 class Simulator {
@@ -170,6 +195,8 @@ private:
   template <bool Tracing> void clock_edge(Process& gen);
   template <bool Tracing> std::size_t delta_step();
   bool static_pass();
+  void compile_schedule();
+  bool levelised() const { return scheduling_ != Scheduling::delta; }
   void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
   void levelise();
   // Which clocked outputs commit at the edge, and the edge's order.
@@ -233,6 +260,9 @@ private:
   };
   std::vector<StaticCall> static_calls_; // the static order's functions, side by side
   std::vector<detail::Wake> wake_storage_;
+  // The compiled schedule (Scheduling::compiled), if the netlist compiled.
+  compiled::Library lib_;
+  std::vector<void*> lib_ctx_;
   ScheduleStats stats_;
 };
 

@@ -50,10 +50,12 @@ Sequencer::Sequencer(Module& parent, std::string name, Program program)
   // Two processes, as in the hardware: the address mux before the CROM and
   // the decode after it (one process for both would read its own output
   // through the CROM, a loop no static schedule could order).
-  process<&Sequencer::address>(this, "address").sensitive(busy).sensitive(upc).drives(addr);
-  auto& d = process<&Sequencer::decode>(this, "decode").sensitive(crom.data).sensitive(busy).sensitive(start);
+  process<&Sequencer::address>(this, "address").sensitive(busy).sensitive(upc).drives(addr)
+      .emits<&Sequencer::emit_address>();
+  auto& d = process<&Sequencer::decode>(this, "decode").sensitive(crom.data).sensitive(busy).sensitive(start)
+      .emits<&Sequencer::emit_decode>();
   for (auto& c : controls_) d.drives(*c);
-  auto& t = process<&Sequencer::tick>(this, "tick", ProcessKind::clocked).on_rise(clk);
+  auto& t = process<&Sequencer::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).emits<&Sequencer::emit_tick>();
   t.reads(busy).reads(start).reads(crom.data).reads(upc).drives(upc).drives(busy).drives(done);
   for (auto& s : status_) t.reads(*s);
 }
@@ -104,6 +106,46 @@ void Sequencer::tick() {
   upc.write(taken ? (word >> target_shift_) & target_mask_ : here + 1);
   busy.write(1);
   done.write(0);
+}
+
+// The compiled forms, statement by statement as above.
+void Sequencer::emit_address(Emitter& e) const {
+  e.write(addr, fmt::format("{} ? {} : 0", e.bit(busy), e.word(upc)));
+}
+
+void Sequencer::emit_decode(Emitter& e) const {
+  const std::string active = e.local(), word = e.local();
+  e.line(fmt::format("const u64 {} = {} | {};", active, e.bit(busy), e.bit(start)));
+  e.line(fmt::format("const u64 {} = {};", word, e.word(crom.data)));
+  for (std::size_t i = 0; i < controls_.size(); ++i)
+    e.write(*controls_[i], fmt::format("{} ? ({} >> {}) & {} : 0", active, word, shift_[i],
+                                       Emitter::u64(controls_[i]->format().mask())));
+}
+
+void Sequencer::emit_tick(Emitter& e) const {
+  const std::string word = e.local(), sel = e.local(), taken = e.local(), here = e.local();
+  e.line(fmt::format("if ({} | {}) {{", e.bit(busy), e.bit(start)));
+  e.line(fmt::format("const u64 {} = {};", word, e.word(crom.data)));
+  e.line(fmt::format("if (({} >> {}) & 1) {{", word, done_shift_));
+  e.write(busy, "0");
+  e.write(done, "1");
+  e.write(upc, "0");
+  e.line("} else {");
+  e.line(fmt::format("const u64 {} = ({} >> {}) & {};", sel, word, sel_shift_, Emitter::u64(sel_mask_)));
+  e.line(fmt::format("bool {} = {} == 1;", taken, sel));
+  if (!status_.empty()) {
+    // Status input (sel − 2)/2, inverted for an odd select.
+    std::string s;
+    for (std::size_t i = 0; i < status_.size(); ++i)
+      s += fmt::format("({} - 2) / 2 == {} ? {} : ", sel, i, e.bit(*status_[i]));
+    e.line(fmt::format("if ({} >= 2) {{ const u64 st = {}0; {} = ({} & 1) ? !st : st; }}", sel, s, taken, sel));
+  }
+  e.line(fmt::format("const u64 {} = {} ? {} : 0;", here, e.bit(busy), e.word(upc)));
+  e.write(upc, fmt::format("{} ? ({} >> {}) & {} : {} + 1", taken, word, target_shift_, Emitter::u64(target_mask_), here));
+  e.write(busy, "1");
+  e.write(done, "0");
+  e.line("}");
+  e.line("}");
 }
 
 } // namespace hwsim::microcode

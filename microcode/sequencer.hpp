@@ -35,6 +35,9 @@ private:
   void address(); // the CROM's address mux: uPC while running, 0 when starting
   void decode();  // the CROM word to the control signals
   void tick();
+  void emit_address(Emitter& e) const;
+  void emit_decode(Emitter& e) const;
+  void emit_tick(Emitter& e) const;
   static std::vector<std::uint64_t> contents(const Program& p);
 
   Program program_;

@@ -200,8 +200,10 @@ LineBuffer::LineBuffer(Module& parent, std::string name, Format f, int addr_bits
       wdata(*this, "wdata", f), we(*this, "we", Format::bit()), raddr(*this, "raddr", Format::u(addr_bits, 0)),
       rdata(*this, "rdata", f), mem_(std::size_t{1} << addr_bits, 0), wseq_(*this, "wseq", Format::bit()) {
   process<&LineBuffer::tick>(this, "tick", ProcessKind::clocked)
-      .on_rise(clk).reads(we).reads(waddr).reads(wdata).reads(wseq_).drives(wseq_);
-  process<&LineBuffer::read>(this, "read").sensitive(raddr).sensitive(wseq_).drives(rdata);
+      .on_rise(clk).reads(we).reads(waddr).reads(wdata).reads(wseq_).drives(wseq_)
+      .emits<&LineBuffer::emit_tick>();
+  process<&LineBuffer::read>(this, "read").sensitive(raddr).sensitive(wseq_).drives(rdata)
+      .emits<&LineBuffer::emit_read>();
 }
 
 void LineBuffer::tick() {
@@ -211,6 +213,17 @@ void LineBuffer::tick() {
 }
 
 void LineBuffer::read() { rdata.write(mem_[raddr.read()]); }
+
+void LineBuffer::emit_tick(Emitter& e) const {
+  e.line(fmt::format("if ({}) {{", e.bit(we)));
+  e.line(fmt::format("{}[{}] = {};", e.pointer(mem_.data(), "u64*"), e.word(waddr), e.word(wdata)));
+  e.write(wseq_, fmt::format("{} ^ 1", e.word(wseq_)));
+  e.line("}");
+}
+
+void LineBuffer::emit_read(Emitter& e) const {
+  e.write(rdata, fmt::format("{}[{}]", e.pointer(mem_.data(), "const u64*"), e.word(raddr)));
+}
 
 DotProduct::DotProduct(Module& parent, std::string name, const Signal& clk, std::array<const Signal*, 3> a,
                        std::array<const Signal*, 3> b, int frac)

@@ -74,6 +74,8 @@ public:
 private:
   void tick();
   void read();
+  void emit_tick(Emitter& e) const;
+  void emit_read(Emitter& e) const;
   std::vector<std::uint64_t> mem_;
   Signal wseq_; // toggles on every write, so the read port re-reads
 };

@@ -99,6 +99,7 @@ public:
 
 private:
   void eval();
+  void emit_eval(Emitter& e) const;
   int shift_;
   i128 half_;
 };
