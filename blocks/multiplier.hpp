@@ -49,10 +49,8 @@ private:
   }
   // The product as an expression; empty if it needs more than 64 bits.
   std::string emit_product(Emitter& e) const {
-    if (!rq_.fast()) {
-      e.decline("a product wider than 64-bit arithmetic");
-      return "0";
-    }
+    if (!rq_.fast())
+      return e.requantize_wide(rq_, fmt::format("{} * {}", e.raw128(a), e.raw128(b)), a.format().width + b.format().width);
     return Emitter::requantize(rq_, fmt::format("{} * {}", e.raw(a), e.raw(b)));
   }
   void emit_eval(Emitter& e) const { e.write(p, emit_product(e)); }

@@ -29,8 +29,7 @@ private:
     y.write(rq_.fast() ? rq_(x.raw64()) : rq_.general(x.raw()));
   }
   void emit_eval(Emitter& e) const {
-    if (!rq_.fast()) return e.decline("a shift wider than 64-bit arithmetic");
-    e.write(y, Emitter::requantize(rq_, e.raw(x)));
+    e.write(y, rq_.fast() ? Emitter::requantize(rq_, e.raw(x)) : e.requantize_wide(rq_, e.raw128(x), x.format().width));
   }
   int k_;
   Requantizer rq_;

@@ -181,14 +181,27 @@ nlohmann::json describe_json(schematics::Schematic& s, const ScheduleStats& st) 
                       {"edge_committed", c.edge_committed}, {"two_phase", c.two_phase}});
   j["schedule"]["clocks"] = clocks;
   if (!st.edge_commits_off.empty()) j["schedule"]["edge_commits_off"] = st.edge_commits_off;
+  if (s.sim().scheduling() == Scheduling::compiled) {
+    if (st.compiled_off.empty())
+      j["schedule"]["compiled"] = {{"edge_processes", st.compiled_edge}, {"input_processes", st.compiled_inputs},
+                                   {"library", st.compiled_library}, {"built", st.compiled_built}};
+    else
+      j["schedule"]["compiled"] = {{"off", st.compiled_off}};
+  }
   return j;
 }
 } // namespace
 
 int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<std::string>& params, int frac_bits,
-                 const std::string& microcode) {
-  auto inst = build(id, make_params(params, frac_bits, microcode));
+                 const std::string& microcode, bool compiled, bool cpp) {
+  auto inst = build(id, make_params(params, frac_bits, microcode, compiled || cpp ? "compiled" : "levelised"));
   auto& s = *inst.top;
+  if (cpp) {
+    const ScheduleStats& st = inst.sim->schedule_stats();
+    if (!st.compiled_off.empty()) throw UsageError(fmt::format("{}: not compiled: {}", id, st.compiled_off));
+    std::cout << st.compiled_source;
+    return 0;
+  }
   if (dot) {
     dot_graph(s);
     return 0;
@@ -257,6 +270,17 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
       out += fmt::format("  {}: the {} output{} of its rising-edge processes stay{} two-phase{}{}\n", c.signal, n,
                          n == 1 ? "" : "s", n == 1 ? "s" : "", st.edge_commits_off.empty() ? "" : ": ",
                          st.edge_commits_off);
+  }
+  if (inst.sim->scheduling() == Scheduling::compiled) {
+    out += "\nCompiled (--scheduling compiled)\n";
+    if (!st.compiled_off.empty()) {
+      out += fmt::format("  not compiled, levelised instead: {}\n", st.compiled_off);
+    } else {
+      const std::size_t clocked = st.clocks.empty() ? 0 : st.clocks.front().rise_readers;
+      out += fmt::format("  a rising edge runs {} processes ({} clocked, {} combinational); the host's inputs {}\n",
+                         st.compiled_edge, clocked, st.compiled_edge - clocked, st.compiled_inputs);
+      out += fmt::format("  library {} ({})\n", st.compiled_library, st.compiled_built ? "built now" : "from the cache");
+    }
   }
   std::cout << out;
   return 0;

@@ -31,8 +31,10 @@ struct SweepOptions {
 int cmd_list(bool json);
 int cmd_sweep(const SweepOptions& o);
 int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json);
+/// `compiled`: built under the compiled schedule, whose section it adds;
+/// `cpp`: prints only the C++ the compiled schedule built.
 int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<std::string>& params, int frac_bits,
-                 const std::string& microcode);
+                 const std::string& microcode, bool compiled = false, bool cpp = false);
 int cmd_run(const RunOptions& o);
 int cmd_step(const RunOptions& o, std::istream& in, std::ostream& out);
 

@@ -59,7 +59,14 @@ int main(int argc, char** argv) {
   describe->add_option("--param", desc_params, "schematic parameter NAME=VALUE");
   describe->add_option("--frac-bits", desc_frac, "fraction bits")->check(CLI::Range(4, 30));
   describe->add_option("--microcode", desc_mc, "microprogram file")->check(CLI::ExistingFile);
-  describe->footer("Examples:\n  hwsim describe fig3_3\n  hwsim describe fig3_3 --dot | dot -Tsvg > fig3_3.svg\n  hwsim describe fig3_2 --json");
+  bool desc_compiled = false, desc_cpp = false;
+  describe->add_flag("--compiled", desc_compiled,
+                     "build it under --scheduling compiled and say what the compiled schedule runs, or why it is not "
+                     "compiled");
+  describe->add_flag("--cpp", desc_cpp, "print only the C++ the compiled schedule builds of it")
+      ->excludes(dot_flag);
+  describe->footer("Examples:\n  hwsim describe fig3_3\n  hwsim describe fig3_3 --dot | dot -Tsvg > fig3_3.svg\n"
+                   "  hwsim describe fig3_2 --json\n  hwsim describe fig3_6 --compiled\n  hwsim describe fig3_6 --cpp");
 
   RunOptions run_o;
   auto* run = app.add_subcommand("run", "load inputs, run until done, print outputs beside the float reference");
@@ -222,7 +229,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*list) return cmd_list(list_json);
-    if (*describe) return cmd_describe(desc_id, dot, desc_json, desc_params, desc_frac, desc_mc);
+    if (*describe) return cmd_describe(desc_id, dot, desc_json, desc_params, desc_frac, desc_mc, desc_compiled, desc_cpp);
     if (*run) return cmd_run(run_o);
     if (*step) return cmd_step(step_o, std::cin, std::cout);
     if (*sweep) return cmd_sweep(sweep_o);

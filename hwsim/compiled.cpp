@@ -38,6 +38,19 @@ static inline u64 rq(i64 v, int left, int right, i64 bias, i64 odd, int saturate
   if (saturate) r = r < lo ? lo : (r > hi ? hi : r);
   return (u64)r & mask;
 }
+typedef __int128 i128;
+// requantize()'s general path, for values inside 126 bits: widen by `left`
+// or drop `right` bits (q: 0 truncate, 1 half up, 2 half to even), then
+// saturate to [lo, hi] or wrap, and mask.
+static inline u64 rqw(i128 v, int left, int right, int q, int saturate, i128 lo, i128 hi, u64 mask) {
+  if (left) v = v * ((i128)1 << left);
+  if (right) {
+    const i128 f = v >> right, rem = v - f * ((i128)1 << right), half = (i128)1 << (right - 1);
+    v = q == 0 ? f : q == 1 ? (rem >= half ? f + 1 : f) : (rem > half || (rem == half && (f & 1)) ? f + 1 : f);
+  }
+  if (saturate) v = v < lo ? lo : (v > hi ? hi : v);
+  return (u64)v & mask;
+}
 // detail::Word64::saturate.
 static inline u64 sat(i64 v, i64 lo, i64 hi, u64 mask) { return (u64)(v < lo ? lo : v > hi ? hi : v) & mask; }
 )";
@@ -58,7 +71,7 @@ std::string cache_dir() {
 namespace {
 
 const std::vector<std::string>& flags() {
-  static const std::vector<std::string> f{"-std=c++17", "-O2", "-fPIC", "-shared", "-w"};
+  static const std::vector<std::string> f{"-std=c++20", "-O2", "-fPIC", "-shared", "-w"};
   return f;
 }
 

@@ -33,15 +33,46 @@ std::string Emitter::requantize(const Requantizer& r, const std::string& v) {
                      r.saturate_ ? 1 : 0, i64(r.lo_), i64(r.hi_), u64(r.mask_));
 }
 
+std::string Emitter::raw128(const In& in) const {
+  const Format& f = in.signal().format();
+  const std::uint32_t i = in.signal().index();
+  if (!f.is_signed) return fmt::format("(i128)w[{}]", i);
+  return f.width < 64 ? fmt::format("(i128)sx(w[{}], {})", i, 64 - f.width) : fmt::format("(i128)(i64)w[{}]", i);
+}
+
+std::string Emitter::requantize_wide(const Requantizer& r, const std::string& v, int magnitude_bits) {
+  // requantize_general's path for a value that stays inside 126 bits: a
+  // fraction widened by k bits, or s < 126 bits dropped; then wrap or
+  // saturate into a word of at most 64 bits.
+  const int s = r.from_frac_ - r.to_.frac;
+  if (r.o_ == Overflow::error || r.to_.width > 64 || (s < 0 && magnitude_bits - s >= 126) || s >= 126) {
+    decline("a requantisation outside 128-bit arithmetic");
+    return "0";
+  }
+  const auto lit = [](i128 x) {
+    return x < 0 ? fmt::format("((i128){})", i64(static_cast<std::int64_t>(x)))
+                 : fmt::format("((i128){})", u64(static_cast<std::uint64_t>(x)));
+  };
+  const int q = r.q_ == Quant::truncate ? 0 : r.q_ == Quant::round_half_up ? 1 : 2;
+  return fmt::format("rqw({}, {}, {}, {}, {}, {}, {}, {})", v, s < 0 ? -s : 0, s > 0 ? s : 0, q,
+                     r.o_ == Overflow::saturate ? 1 : 0, lit(r.to_.raw_min()), lit(static_cast<i128>(r.to_.raw_max())),
+                     u64(r.to_.mask()));
+}
+
 std::string Emitter::saturate(const std::string& v, std::int64_t lo, std::int64_t hi, std::uint64_t mask) {
   return fmt::format("sat({}, {}, {}, {})", v, i64(lo), i64(hi), u64(mask));
 }
 
 void Emitter::write(const Signal& s, const std::string& expr) {
-  code_ += fmt::format("    w[{}] = ({}) & {};\n", s.index(), expr, u64(s.format().mask()));
+  line(fmt::format("w[{}] = ({}) & {};", s.index(), expr, u64(s.format().mask())));
 }
 
-void Emitter::line(const std::string& code) { code_ += "    " + code + "\n"; }
+void Emitter::line(const std::string& code) {
+  // Indented by the braces the lines so far left open.
+  if (!code.empty() && code.front() == '}' && depth_ > 0) --depth_;
+  code_ += std::string(2 * (depth_ + 2), ' ') + code + "\n";
+  if (!code.empty() && code.back() == '{') ++depth_;
+}
 
 std::string Emitter::pointer(const void* p, const std::string& type) {
   std::size_t k = 0;
@@ -58,6 +89,7 @@ void Emitter::decline(std::string why) {
 
 void Emitter::begin(std::string label) {
   label_ = std::move(label);
+  depth_ = 0;
   code_ += "  { // " + label_ + "\n";
 }
 

@@ -39,9 +39,15 @@ public:
   /// Bit 0 of the word, a `u64` 0 or 1.
   std::string bit(const In& in) const;
   std::string bit(const Signal& s) const;
+  /// The word as a raw integer in 128 bits, an `i128` (for any width).
+  std::string raw128(const In& in) const;
   /// `r(v)` for a requantiser with fast() (an `i64` expression in, a `u64`
   /// word out).
   static std::string requantize(const Requantizer& r, const std::string& v);
+  /// `r.general(v)` (an `i128` expression in, of magnitude under
+  /// 2^magnitude_bits; a `u64` word out), in 128-bit arithmetic; declines
+  /// what requantize() would take out of 128 bits for.
+  std::string requantize_wide(const Requantizer& r, const std::string& v, int magnitude_bits);
   /// An `i64` expression clamped to [lo, hi] and masked, a `u64`.
   static std::string saturate(const std::string& v, std::int64_t lo, std::int64_t hi, std::uint64_t mask);
   static std::string u64(std::uint64_t v);
@@ -73,6 +79,7 @@ private:
   std::string label_;
   std::vector<const void*> pointers_;
   unsigned locals_ = 0;
+  unsigned depth_ = 0; // open braces in this process's lines
 };
 
 } // namespace hwsim

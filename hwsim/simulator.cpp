@@ -655,11 +655,7 @@ void Simulator::compile_schedule() {
   std::string src = compiled::prelude();
   src += "\nextern \"C\" void hwsim_edge(u64* __restrict w, void* const* ctx) {\n" + rise_code + static_code[0] + "}\n";
   src += "\nextern \"C\" void hwsim_inputs(u64* __restrict w, void* const* ctx) {\n" + static_code[1] + "}\n";
-  try {
-    lib_ = compiled::load(src);
-  } catch (const std::runtime_error& x) {
-    throw ElaborationError(x.what());
-  }
+  lib_ = compiled::load(src); // (a compiler that fails is no netlist problem: std::runtime_error)
   for (const void* p : e.pointers()) lib_ctx_.push_back(const_cast<void*>(p));
   stats_.compiled_library = lib_.path;
   stats_.compiled_built = lib_.built;

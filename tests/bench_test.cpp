@@ -58,53 +58,62 @@ std::vector<std::uint64_t> image(const std::vector<std::uint64_t>& words, std::s
 }
 
 // hwsim's row of `hwsim bench --json` for one schematic, one thread, untraced.
-nlohmann::json hwsim_row(const std::string& id, std::uint64_t clocks) {
-  const Result r = hwsim_cli("row_" + id, fmt::format("bench --json --schematic {} --clocks {} --repeats 1 "
-                                                      "--engines hwsim --untraced --threads 1",
-                                                      id, clocks));
+nlohmann::json hwsim_row(const std::string& id, std::uint64_t clocks, const std::string& scheduling = "levelised") {
+  const Result r = hwsim_cli("row_" + id + "_" + scheduling,
+                             fmt::format("bench --json --schematic {} --clocks {} --repeats 1 "
+                                         "--engines {} --untraced --threads 1",
+                                         id, clocks, scheduling == "compiled" ? "hwsim,hwsim-compiled" : "hwsim"));
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   for (const auto& row : j.at("rows"))
-    if (row.at("engine") == "hwsim" && row.at("threads") == 1) return row;
+    if (row.at("engine") == "hwsim" && row.at("threads") == 1 && row.at("scheduling") == scheduling) return row;
   FAIL("no hwsim row");
   return {};
 }
 
 } // namespace
 
-TEST_CASE("hwsim computes fig3_2's frame-buffer writes as the hand-written loop does, over 20 000 clocks") {
+TEST_CASE("hwsim computes fig3_2's frame-buffer writes as the hand-written loop does, over 20 000 clocks, compiled too") {
   // About 150 spans of 2–257 pixels, feet of H before, inside and past the span.
   auto inst = instantiate("fig3_2");
   auto& s = static_cast<Fig3_2&>(*inst.top);
   const auto hw = peers::handwritten_fig3_2(20000, image(s.prom.words(), 1 << 14, true),
                                             image(s.seq.crom.words(), 16, false));
-  const auto row = hwsim_row("fig3_2", 20000);
-  CHECK(row.at("clocks") == 20000);
-  CHECK(row.at("pixels") == hw.pixels);
-  CHECK(row.at("hash") == fmt::format("{:016x}", hw.hash));
-  CHECK(row.at("bit_identical") == true);
+  for (const char* sched : {"levelised", "compiled"}) {
+    CAPTURE(sched);
+    const auto row = hwsim_row("fig3_2", 20000, sched);
+    CHECK(row.at("clocks") == 20000);
+    CHECK(row.at("pixels") == hw.pixels);
+    CHECK(row.at("hash") == fmt::format("{:016x}", hw.hash));
+    CHECK(row.at("bit_identical") == true);
+  }
   // Most clocks write a pixel: m of the m + 2 … m + 5 clocks of a span.
   CHECK(hw.pixels > 18000);
 }
 
-TEST_CASE("hwsim computes fig3_6's W and R, G, B as the hand-written loop does, over 20 000 pixels") {
+TEST_CASE("hwsim computes fig3_6's W and R, G, B as the hand-written loop does, over 20 000 pixels, compiled too") {
   auto inst = instantiate("fig3_6");
   auto& s = static_cast<Fig3_6&>(*inst.top);
   REQUIRE(s.prom != nullptr);
   const auto hw = peers::handwritten_fig3_6(20000, image(s.prom->words(), 256, false),
                                             image(s.seq.crom.words(), 2, false));
-  const auto row = hwsim_row("fig3_6", 20000);
-  CHECK(row.at("pixels") == 20000);
-  CHECK(row.at("hash") == fmt::format("{:016x}", hw.hash));
+  for (const char* sched : {"levelised", "compiled"}) {
+    CAPTURE(sched);
+    const auto row = hwsim_row("fig3_6", 20000, sched);
+    CHECK(row.at("pixels") == 20000);
+    CHECK(row.at("hash") == fmt::format("{:016x}", hw.hash));
+  }
 }
 
 TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bits as on one") {
-  const Result r = hwsim_cli("json", "bench --json --clocks 3000 --repeats 2 --engines hwsim,hwsim-delta --threads 2");
+  const Result r =
+      hwsim_cli("json", "bench --json --clocks 3000 --repeats 2 --engines hwsim,hwsim-delta,hwsim-compiled --threads 2");
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
-  // fig3_2, fig3_6, fig4_10: 1 thread, 2 threads, the delta schedule, traced.
-  REQUIRE(j.at("rows").size() == 12);
-  int delta_rows = 0;
+  // fig3_2, fig3_6, fig4_10: 1 thread, 2 threads, the delta schedule, the
+  // compiled one, traced.
+  REQUIRE(j.at("rows").size() == 15);
+  int delta_rows = 0, compiled_rows = 0;
   for (const auto& row : j.at("rows")) {
     INFO(row.dump());
     CHECK(row.at("engine") == "hwsim");
@@ -114,6 +123,12 @@ TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bi
       CHECK(row.at("threads") == 1);
       CHECK(row.at("trace") == "off");
       CHECK(row.at("hwsim_ratio").get<double>() > 0);
+    } else if (row.at("scheduling") == "compiled") {
+      // Its speed over the levelised schedule's (a ratio, not a bound: timing).
+      ++compiled_rows;
+      CHECK(row.at("threads") == 1);
+      CHECK(row.at("trace") == "off");
+      CHECK(row.at("speedup").get<double>() > 0);
     } else {
       CHECK(row.at("scheduling") == "levelised");
     }
@@ -130,6 +145,7 @@ TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bi
     if (row.at("threads") == 2) CHECK(row.contains("scaling"));
   }
   CHECK(delta_rows == 3);
+  CHECK(compiled_rows == 3);
 }
 
 TEST_CASE("hwsim bench rejects an unknown schematic and a missing trace or peers directory with one line, status 2") {

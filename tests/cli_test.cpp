@@ -803,6 +803,57 @@ TEST_CASE("hwsim describe says how the schedule runs the netlist and its clock")
   CHECK(j["schedule"]["clocks"][0]["two_phase"] == 0);
 }
 
+TEST_CASE("hwsim describe --compiled says what the compiled schedule runs, and --cpp prints its C++") {
+  const fs::path dir = out_dir("describe_compiled");
+  const Result r = hwsim(dir, "describe fig3_6 --compiled");
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  // A rising edge: the 6 clocked processes (RG1–RG5, the sequencer's tick),
+  // then the 14 combinational ones their outputs reach — all 17 of the
+  // static order but the 3 wired constants, which read nothing. The host's
+  // inputs go to RG1–RG5 and to the sequencer's start, which its decode
+  // reads: 1.
+  CHECK(contains(r.out, "\nCompiled (--scheduling compiled)\n  a rising edge runs 20 processes (6 clocked, 14 "
+                        "combinational); the host's inputs 1\n  library "));
+  CHECK(contains(r.out, "  17 combinational processes in a static order"));
+  const auto j = nlohmann::json::parse(hwsim(dir, "describe fig3_6 --compiled --json").out);
+  CHECK(j["schedule"]["compiled"]["edge_processes"] == 20);
+  CHECK(j["schedule"]["compiled"]["input_processes"] == 1);
+  CHECK(fs::exists(j["schedule"]["compiled"]["library"].get<std::string>()));
+  // Found in the cache the first command filled.
+  CHECK(j["schedule"]["compiled"]["built"] == false);
+  const Result cpp = hwsim(dir, "describe fig3_6 --cpp");
+  REQUIRE(cpp.status == 0);
+  CHECK(contains(cpp.out, "extern \"C\" void hwsim_edge(u64* __restrict w, void* const* ctx) {\n  { // fig3_6.RG3 (process tick)"));
+  CHECK(contains(cpp.out, "extern \"C\" void hwsim_inputs("));
+  CHECK(contains(cpp.out, "// fig3_6.MUL5 (process eval)"));
+  // Without --compiled, no such section.
+  CHECK(!contains(hwsim(dir, "describe fig3_6").out, "Compiled"));
+}
+
+TEST_CASE("hwsim run --scheduling compiled prints the default's result; a compiler that cannot run is one line") {
+  const fs::path dir = out_dir("run_compiled");
+  const Result lev = hwsim(dir, "run fig3_2 --in m=40 --in dphi=0.025 --in phi=0.975");
+  const Result com = hwsim(dir, "run fig3_2 --in m=40 --in dphi=0.025 --in phi=0.975 --scheduling compiled");
+  CAPTURE(com.err);
+  REQUIRE(lev.status == 0);
+  REQUIRE(com.status == 0);
+  CHECK(lines_of(lev.out).size() > 3);
+  CHECK(lev.out == com.out);
+  // A fresh cache and a compiler that is not there: exit status 1 (the
+  // machine, not the input), one line naming the compiler.
+  const fs::path cache = dir / "cache";
+  fs::remove_all(cache);
+  setenv("HWSIM_CXX", "/nonexistent/c++", 1);
+  setenv("HWSIM_CACHE_DIR", cache.string().c_str(), 1);
+  const Result bad = hwsim(dir, "run fig3_6 --scheduling compiled");
+  unsetenv("HWSIM_CXX");
+  setenv("HWSIM_CACHE_DIR", (std::string(HWSIM_TEST_OUT) + "/compiled-cache").c_str(), 1);
+  CHECK(bad.status == 1);
+  CHECK(bad.err == "hwsim: error: compiled schedule: the C++ compiler /nonexistent/c++ failed: could not be run\n");
+  CHECK(bad.out.empty());
+}
+
 TEST_CASE("hwsim describe --json gives the ports' formats and the signals the VCD holds, by the same names") {
   const fs::path dir = out_dir("describe_json");
   Result r = hwsim(dir, "describe fig3_3 --json");
