@@ -584,6 +584,7 @@ void Simulator::compile_schedule() {
   const auto off = [&](std::string why) { stats_.compiled_off = std::move(why); };
   if (!stats_.in_loops.empty()) return off(fmt::format("{} is on a combinational loop", stats_.in_loops.front()));
   if (!inline_edges_) return off("clock edges do not run inline (set_inline_clock_edges)");
+  if (delta_limit_ < 3) return off("the delta limit is under 3");
   if (!edge_commits_) return off("clocked outputs do not commit at the edge (set_edge_commits)");
   if (!stats_.edge_commits_off.empty()) return off(stats_.edge_commits_off);
   const Process* gen = nullptr;
@@ -862,28 +863,6 @@ template <bool Tracing> void Simulator::clock_edge(Process& gen) {
     // its rising-edge readers, and their delta runs them in the order the
     // generic one would have listed them.
     ++direct_edges_;
-    if constexpr (!Tracing) {
-      if (lib_.edge != nullptr && !pending_any_) {
-        // The compiled schedule: the host's writes commit (before a falling
-        // edge; before a rising one they took the path above), and the
-        // compiled code runs what the edge or they can change.
-        bool changed = false;
-        for (std::size_t i = 0; i < updates_.n; ++i) {
-          Signal* s = updates_.items[i];
-          s->queued_ = false;
-          if (s->next_ != *s->cur_) {
-            *s->cur_ = s->next_;
-            changed = true;
-          }
-        }
-        updates_.n = 0;
-        *clk.cur_ = level;
-        if (level) lib_.edge(words_.data(), lib_ctx_.data());
-        else if (changed) lib_.inputs(words_.data(), lib_ctx_.data());
-        ++deltas_;
-        return;
-      }
-    }
     if (updates_.n != 0) delta_step<Tracing>();
     else ++deltas_;
     *clk.cur_ = level;
@@ -905,11 +884,47 @@ template <bool Tracing> void Simulator::clock_edge(Process& gen) {
   if constexpr (Tracing) sample_tracers();
 }
 
+bool Simulator::compiled_edge() {
+  // The clock's edge under the compiled schedule, when it is the one event
+  // due, nothing is runnable or pending, no tracer watches, and no host write
+  // waits before a rising edge: the host's writes commit (before a falling
+  // edge), and the compiled code runs what the edge or they can change. The
+  // clock and the event queue advance as in clock_edge().
+  if (events_.size() != 1 || n_runnable_ != 0 || pending_any_ || !tracers_.empty()) return false;
+  Event& ev = events_.front();
+  Process& gen = *ev.p;
+  Clock* const c = gen.clock;
+  if (c == nullptr || c->stopped_ || (!c->level_ && updates_.n != 0)) return false;
+  now_ = ev.time;
+  ev = Event{c->advance(), seq_++, &gen};
+  ++direct_edges_;
+  ++deltas_;
+  if (c->level_) {
+    *c->clk_.cur_ = 1;
+    lib_.edge(words_.data(), lib_ctx_.data());
+    return true;
+  }
+  bool changed = false;
+  for (std::size_t i = 0, n = updates_.n; i < n; ++i) {
+    Signal* s = updates_.items[i];
+    s->queued_ = false;
+    if (s->next_ != *s->cur_) {
+      *s->cur_ = s->next_;
+      changed = true;
+    }
+  }
+  updates_.n = 0;
+  *c->clk_.cur_ = 0;
+  if (changed) lib_.inputs(words_.data(), lib_ctx_.data());
+  return true;
+}
+
 void Simulator::run_until(std::uint64_t t_ps) {
   const auto later = [](const Event& a, const Event& b) {
     return a.time != b.time ? a.time > b.time : a.seq > b.seq;
   };
   while (!events_.empty() && events_.front().time <= t_ps) {
+    if (lib_.edge != nullptr && compiled_edge()) continue;
     // A clock's edge with nothing else due or runnable: inline.
     Process* const first = events_.front().p;
     if (first->clock != nullptr && inline_edges_ && !first->clock->stopped_ && events_.size() == 1 &&

@@ -196,6 +196,7 @@ private:
   template <bool Tracing> std::size_t delta_step();
   bool static_pass();
   void compile_schedule();
+  bool compiled_edge(); // one clock edge under the compiled schedule, if it can take it
   bool levelised() const { return scheduling_ != Scheduling::delta; }
   void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
   void levelise();
