@@ -884,39 +884,51 @@ template <bool Tracing> void Simulator::clock_edge(Process& gen) {
   if constexpr (Tracing) sample_tracers();
 }
 
-bool Simulator::compiled_edge() {
-  // The clock's edge under the compiled schedule, when it is the one event
-  // due, nothing is runnable or pending, no tracer watches, and no host write
-  // waits before a rising edge: the host's writes commit (before a falling
-  // edge), and the compiled code runs what the edge or they can change. The
-  // clock and the event queue advance as in clock_edge().
+bool Simulator::compiled_run(std::uint64_t t_ps) {
+  // The clock's edges up to t_ps under the compiled schedule, while it is the
+  // one event due, nothing is runnable or pending and no tracer watches —
+  // none of which the compiled code changes — and no host write waits before
+  // a rising edge: the host's writes commit (before a falling edge), and the
+  // compiled code runs what the edge or they can change. The clock and the
+  // event queue advance as in clock_edge(). Returns whether it ran an edge.
   if (events_.size() != 1 || n_runnable_ != 0 || pending_any_ || !tracers_.empty()) return false;
   Event& ev = events_.front();
   Process& gen = *ev.p;
   Clock* const c = gen.clock;
-  if (c == nullptr || c->stopped_ || (!c->level_ && updates_.n != 0)) return false;
-  now_ = ev.time;
-  ev = Event{c->advance(), seq_++, &gen};
-  ++direct_edges_;
-  ++deltas_;
-  if (c->level_) {
-    *c->clk_.cur_ = 1;
-    lib_.edge(words_.data(), lib_ctx_.data());
-    return true;
-  }
-  bool changed = false;
-  for (std::size_t i = 0, n = updates_.n; i < n; ++i) {
-    Signal* s = updates_.items[i];
-    s->queued_ = false;
-    if (s->next_ != *s->cur_) {
-      *s->cur_ = s->next_;
-      changed = true;
+  if (c == nullptr || c->stopped_) return false;
+  std::uint64_t* const w = words_.data();
+  void* const* const ctx = lib_ctx_.data();
+  std::uint64_t* const clk = c->clk_.cur_;
+  bool ran = false;
+  while (ev.time <= t_ps) {
+    const bool rising = !c->level_;
+    if (rising && updates_.n != 0) break; // the generic step takes it
+    now_ = ev.time;
+    ev.time = c->advance();
+    ev.seq = seq_++;
+    ++direct_edges_;
+    ++deltas_;
+    ran = true;
+    if (rising) {
+      *clk = 1;
+      lib_.edge(w, ctx);
+      continue;
     }
+    // (Each queued signal once; a write that changed nothing changes nothing.)
+    std::uint64_t changed = 0;
+    Signal* const* const items = updates_.items.data();
+    for (std::size_t i = 0, n = updates_.n; i < n; ++i) {
+      Signal* const s = items[i];
+      s->queued_ = false;
+      const std::uint64_t next = s->next_;
+      changed |= next ^ *s->cur_;
+      *s->cur_ = next;
+    }
+    updates_.n = 0;
+    *clk = 0;
+    if (changed != 0) lib_.inputs(w, ctx);
   }
-  updates_.n = 0;
-  *c->clk_.cur_ = 0;
-  if (changed) lib_.inputs(words_.data(), lib_ctx_.data());
-  return true;
+  return ran;
 }
 
 void Simulator::run_until(std::uint64_t t_ps) {
@@ -924,7 +936,7 @@ void Simulator::run_until(std::uint64_t t_ps) {
     return a.time != b.time ? a.time > b.time : a.seq > b.seq;
   };
   while (!events_.empty() && events_.front().time <= t_ps) {
-    if (lib_.edge != nullptr && compiled_edge()) continue;
+    if (lib_.edge != nullptr && compiled_run(t_ps)) continue;
     // A clock's edge with nothing else due or runnable: inline.
     Process* const first = events_.front().p;
     if (first->clock != nullptr && inline_edges_ && !first->clock->stopped_ && events_.size() == 1 &&

@@ -196,7 +196,7 @@ private:
   template <bool Tracing> std::size_t delta_step();
   bool static_pass();
   void compile_schedule();
-  bool compiled_edge(); // one clock edge under the compiled schedule, if it can take it
+  bool compiled_run(std::uint64_t t_ps); // clock edges under the compiled schedule, as far as it can take them
   bool levelised() const { return scheduling_ != Scheduling::delta; }
   void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
   void levelise();
