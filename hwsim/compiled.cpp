@@ -103,14 +103,14 @@ int run_compiler(const std::string& cxx, const std::string& src, const std::stri
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string first_error(const std::string& log) {
+std::string first_error(const std::string& log, int status) {
   std::ifstream f(log);
   std::string line, first;
   while (std::getline(f, line)) {
     if (first.empty() && !line.empty()) first = line;
     if (line.find("error") != std::string::npos) return line;
   }
-  return first.empty() ? "no message" : first;
+  return first.empty() ? fmt::format("exit status {}, no message", status) : first;
 }
 
 std::mutex& lock() {
@@ -153,7 +153,7 @@ Library load(const std::string& source) {
       if (!f.flush()) throw std::runtime_error(fmt::format("compiled schedule: cannot write {}", src.string()));
     }
     const int rc = run_compiler(cxx, src.string(), tmp.string(), log.string());
-    const std::string err = rc == 0 ? "" : rc < 0 ? "could not be run" : first_error(log.string());
+    const std::string err = rc == 0 ? "" : rc < 0 ? "could not be run" : first_error(log.string(), rc);
     fs::remove(src, ec);
     fs::remove(log, ec);
     if (rc != 0) {
