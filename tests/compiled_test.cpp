@@ -271,6 +271,17 @@ struct NoClock : Module {
 };
 } // namespace
 
+// Why a netlist `Top` is not compiled under `scheduling` ("" if it is, or
+// if nothing was to be compiled).
+template <class Top> std::string reason(Scheduling scheduling = Scheduling::compiled, bool edge_commits = true) {
+  Simulator sim(1000, scheduling);
+  sim.set_edge_commits(edge_commits);
+  Top t(sim);
+  sim.elaborate();
+  if (scheduling != Scheduling::compiled) CHECK(sim.schedule_stats().compiled_library.empty());
+  return sim.schedule_stats().compiled_off;
+}
+
 TEST_CASE("a netlist the compiled schedule cannot take stays levelised and says why") {
   {
     Simulator sim(1000, Scheduling::compiled);
@@ -281,33 +292,12 @@ TEST_CASE("a netlist the compiled schedule cannot take stays levelised and says 
     t.gen.step(3);
     CHECK(t.plain.q.read() == 3); // levelised: it still runs
   }
-  {
-    Simulator sim(1000, Scheduling::compiled);
-    Ring t(sim);
-    sim.elaborate();
-    CHECK(sim.schedule_stats().compiled_off == "top.K1 (process eval) is on a combinational loop");
-  }
-  {
-    Simulator sim(1000, Scheduling::compiled);
-    NoClock t(sim);
-    sim.elaborate();
-    CHECK(sim.schedule_stats().compiled_off == "no clock runs");
-  }
-  {
-    Simulator sim(1000, Scheduling::compiled);
-    sim.set_edge_commits(false);
-    Zoo z(sim);
-    sim.elaborate();
-    CHECK(sim.schedule_stats().compiled_off == "clocked outputs do not commit at the edge (set_edge_commits)");
-  }
-  {
-    // Under the other schedules nothing is compiled and nothing is said.
-    Simulator sim(1000, Scheduling::levelised);
-    Zoo z(sim);
-    sim.elaborate();
-    CHECK(sim.schedule_stats().compiled_off.empty());
-    CHECK(sim.schedule_stats().compiled_library.empty());
-  }
+  CHECK(reason<Ring>() == "top.K1 (process eval) is on a combinational loop");
+  CHECK(reason<NoClock>() == "no clock runs");
+  CHECK(reason<Zoo>(Scheduling::compiled, false) == "clocked outputs do not commit at the edge (set_edge_commits)");
+  // Under the other schedules nothing is compiled and nothing is said.
+  CHECK(reason<Zoo>(Scheduling::levelised).empty());
+  CHECK(reason<Zoo>(Scheduling::delta).empty());
 }
 
 namespace {
