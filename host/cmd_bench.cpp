@@ -559,6 +559,7 @@ int cmd_bench(const BenchOptions& o) {
     if (wanted("systemc")) peer_row("systemc", "peer_" + id + "_systemc", false, n_systemc);
     if (wanted("icarus")) peer_row("icarus", id + "_icarus.vvp", false, n_icarus);
     if (!o.untraced && wanted("hwsim")) hwsim_row(1, true, n_trace);
+    if (!o.untraced && wanted("hwsim-compiled")) hwsim_row(1, true, n_trace, Scheduling::compiled);
     if (!o.untraced && wanted("verilator")) peer_row("verilator", "peer_" + id + "_verilator_trace", true, n_trace);
 
     // Repeats interleaved, so a burst of load on the machine spreads over
@@ -595,10 +596,10 @@ int cmd_bench(const BenchOptions& o) {
 
     // hwsim's speed in each tracing mode, one thread: the ratios' numerator.
     std::map<bool, Summary> base;
-    Summary compiled;
+    std::map<bool, Summary> compiled;
     for (const Row& r : rows) {
       if (r.engine == "hwsim" && r.scheduling == "levelised" && r.threads == 1) base[r.trace] = summarise(r);
-      if (r.scheduling == "compiled" && r.identical.value_or(false)) compiled = summarise(r);
+      if (r.scheduling == "compiled" && r.identical.value_or(false)) compiled[r.trace] = summarise(r);
     }
 
     text += fmt::format("\n{} — {}\n", id, c.workload);
@@ -623,8 +624,8 @@ int cmd_bench(const BenchOptions& o) {
           ratio = fmt::format("{:.2f}×", scale);
           j["scaling"] = scale;
         }
-        if (comp && base[false].clocks_per_s > 0 && r.identical.value_or(false)) {
-          const double x = s.clocks_per_s / base[false].clocks_per_s;
+        if (comp && base[r.trace].clocks_per_s > 0 && r.identical.value_or(false)) {
+          const double x = s.clocks_per_s / base[r.trace].clocks_per_s;
           cratio = fmt::format("{:.2f}×", x);
           j["speedup"] = x; // over the levelised schedule
         }
@@ -632,9 +633,8 @@ int cmd_bench(const BenchOptions& o) {
         const double x = base[r.trace].clocks_per_s / s.clocks_per_s;
         ratio = fmt::format("{:.2f}", x);
         j["hwsim_ratio"] = x;
-        // The compiled schedule runs untraced clocks only.
-        if (!r.trace && compiled.clocks_per_s > 0) {
-          const double y = compiled.clocks_per_s / s.clocks_per_s;
+        if (compiled[r.trace].clocks_per_s > 0) {
+          const double y = compiled[r.trace].clocks_per_s / s.clocks_per_s;
           cratio = fmt::format("{:.2f}", y);
           j["hwsim_compiled_ratio"] = y;
         }
@@ -653,7 +653,7 @@ int cmd_bench(const BenchOptions& o) {
           "together) for several. ratio: hwsim's clocks/s (one thread, the same tracing) ÷ the engine's — above 1\n"
           "hwsim is faster; for hwsim on several threads, its scaling over one. trace all: every signal into a VCD.\n"
           "hwsim: the levelised schedule; hwsim/delta: the same netlist with every process in delta cycles;\n"
-          "hwsim/compiled: the levelised schedule built into C++ by the system's compiler (untraced clocks).\n"
+          "hwsim/compiled: the levelised schedule built into C++ by the system's compiler (--scheduling compiled).\n"
           "compiled: the same ratio for hwsim/compiled; on its own row, its speed-up over hwsim.\n";
   if (!missing.empty()) {
     text += "not built (install verilator, iverilog, libsystemc-dev and build the target `peers`):";

@@ -129,6 +129,7 @@ void Simulator::add_tracer(Tracer& t) {
 void Simulator::mark_traced(const Signal& s) {
   Signal& m = const_cast<Signal&>(s);
   m.traced_ = true;
+  traced_lists_dirty_ = true;
   if (m.direct_ && m.slow_ == 0) m.slow_ = Signal::kListOnly;
   if (updates_.traced.size() < signals_.size()) updates_.traced.resize(signals_.size(), nullptr);
 }
@@ -643,12 +644,18 @@ void Simulator::compile_schedule() {
     return e.code().substr(from);
   };
   std::string rise_code, static_code[2]; // [0] the edge's, [1] the inputs'
-  for (std::uint32_t i = 0; i < clk.n_on_rise_; ++i) rise_code += emit(*clk.on_rise_[i]);
+  edge_writes_.assign(1, const_cast<Signal*>(&clk));
+  input_writes_.clear();
+  for (std::uint32_t i = 0; i < clk.n_on_rise_; ++i) {
+    rise_code += emit(*clk.on_rise_[i]);
+    edge_writes_.insert(edge_writes_.end(), clk.on_rise_[i]->outputs.begin(), clk.on_rise_[i]->outputs.end());
+  }
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (!edge_runs[k] && !inputs_run[k]) continue;
     const std::string c = emit(*order[k]);
-    if (edge_runs[k]) static_code[0] += c, ++stats_.compiled_edge;
-    if (inputs_run[k]) static_code[1] += c, ++stats_.compiled_inputs;
+    const auto& outs = order[k]->outputs;
+    if (edge_runs[k]) static_code[0] += c, ++stats_.compiled_edge, edge_writes_.insert(edge_writes_.end(), outs.begin(), outs.end());
+    if (inputs_run[k]) static_code[1] += c, ++stats_.compiled_inputs, input_writes_.insert(input_writes_.end(), outs.begin(), outs.end());
   }
   if (!e.declined().empty()) return off(e.declined());
   stats_.compiled_edge += clk.n_on_rise_;
@@ -886,12 +893,13 @@ template <bool Tracing> void Simulator::clock_edge(Process& gen) {
 
 bool Simulator::compiled_run(std::uint64_t t_ps) {
   // The clock's edges up to t_ps under the compiled schedule, while it is the
-  // one event due, nothing is runnable or pending and no tracer watches —
-  // none of which the compiled code changes — and no host write waits before
-  // a rising edge: the host's writes commit (before a falling edge), and the
-  // compiled code runs what the edge or they can change. The clock and the
-  // event queue advance as in clock_edge(). Returns whether it ran an edge.
-  if (events_.size() != 1 || n_runnable_ != 0 || pending_any_ || !tracers_.empty()) return false;
+  // one event due and nothing is runnable or pending — none of which the
+  // compiled code changes — and no host write waits before a rising edge:
+  // the host's writes commit (before a falling edge), and the compiled code
+  // runs what the edge or they can change. The clock and the event queue
+  // advance as in clock_edge(), and the tracers sample each edge as there.
+  // Returns whether it ran an edge.
+  if (events_.size() != 1 || n_runnable_ != 0 || pending_any_) return false;
   Event& ev = events_.front();
   Process& gen = *ev.p;
   Clock* const c = gen.clock;
@@ -899,6 +907,25 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
   std::uint64_t* const w = words_.data();
   void* const* const ctx = lib_ctx_.data();
   std::uint64_t* const clk = c->clk_.cur_;
+  const bool tracing = !tracers_.empty();
+  if (tracing && traced_lists_dirty_) {
+    const auto marked = [](const std::vector<Signal*>& from, std::vector<Signal*>& to) {
+      to.clear();
+      for (Signal* s : from)
+        if (s->traced_) to.push_back(s);
+    };
+    marked(edge_writes_, traced_edge_);
+    marked(input_writes_, traced_inputs_);
+    traced_lists_dirty_ = false;
+  }
+  // The compiled code does not say which words it changed: every marked
+  // signal it could change is listed for the tracers, each once (the lists
+  // are disjoint), and they compare.
+  Signal** const listed = updates_.traced.data();
+  const auto list = [&](const std::vector<Signal*>& v) {
+    std::copy(v.begin(), v.end(), listed + updates_.n_traced);
+    updates_.n_traced += v.size();
+  };
   bool ran = false;
   while (ev.time <= t_ps) {
     const bool rising = !c->level_;
@@ -912,12 +939,18 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
     if (rising) {
       *clk = 1;
       lib_.edge(w, ctx);
+      if (tracing) {
+        updates_.n_traced = 0;
+        list(traced_edge_);
+        sample_tracers();
+      }
       continue;
     }
     // (Each queued signal once; a write that changed nothing changes nothing.)
     std::uint64_t changed = 0;
     Signal* const* const items = updates_.items.data();
-    for (std::size_t i = 0, n = updates_.n; i < n; ++i) {
+    const std::size_t n = updates_.n;
+    for (std::size_t i = 0; i < n; ++i) {
       Signal* const s = items[i];
       s->queued_ = false;
       const std::uint64_t next = s->next_;
@@ -927,6 +960,15 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
     updates_.n = 0;
     *clk = 0;
     if (changed != 0) lib_.inputs(w, ctx);
+    if (tracing) {
+      // The clock, the host's marked writes, what they reached.
+      updates_.n_traced = 0;
+      if (c->clk_.traced_) listed[updates_.n_traced++] = &c->clk_;
+      for (std::size_t i = 0; i < n; ++i)
+        if (items[i]->traced_) listed[updates_.n_traced++] = items[i];
+      if (changed != 0) list(traced_inputs_);
+      sample_tracers();
+    }
   }
   return ran;
 }

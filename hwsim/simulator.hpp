@@ -58,16 +58,16 @@ enum class Scheduling : std::uint8_t {
   /// C++ in the static order — the clocked processes in their edge order,
   /// then the combinational ones a rising edge can change; and those the
   /// host's inputs can change — and builds it with the system's C++
-  /// compiler (hwsim/compiled.hpp). A clock edge with no tracer attached then
-  /// runs that code on the signals' words: no process calls, no wake-ups.
-  /// Everything else (tracing, settle(), a host write just before a rising
+  /// compiler (hwsim/compiled.hpp). A clock edge then runs that code on the
+  /// signals' words: no process calls, no wake-ups (with a tracer attached,
+  /// every marked signal listed for it after each edge). Everything else (settle(), a host write just before a rising
   /// edge) takes the levelised schedule's path, on the same words. Needs a
   /// netlist the levelised schedule leaves nothing to delta cycles in but
   /// its one clock and the clocked processes, every clocked output committed
   /// at the edge, and a compiled form for every process; otherwise it is the
   /// levelised schedule, and ScheduleStats::compiled_off says why. The same
-  /// values at every edge as `levelised`, so the same outputs; a compiled
-  /// edge counts as one delta.
+  /// values at every edge as `levelised`, so the same outputs and VCDs; a
+  /// compiled edge counts as one delta.
   compiled,
 };
 
@@ -138,7 +138,9 @@ public:
   /// commits a change, and the list is emptied after each sample.
   void mark_traced(const Signal& s);
   /// The marked signals committed since the tracers were last sampled, each
-  /// once, in commit order (some may have changed back).
+  /// once, in commit order (some may have changed back); after an edge of
+  /// the compiled schedule, which does not know which words it changed,
+  /// every marked signal the edge could change.
   std::span<Signal* const> traced_changes() const { return {updates_.traced.data(), updates_.n_traced}; }
 
   const std::vector<Signal*>& signals() const { return signals_; }
@@ -264,6 +266,13 @@ private:
   // The compiled schedule (Scheduling::compiled), if the netlist compiled.
   compiled::Library lib_;
   std::vector<void*> lib_ctx_;
+  // What a compiled edge can change — a rising edge: the clock and the
+  // outputs of its processes; a falling edge: the clock, the host's writes
+  // and the outputs of the processes those reach — and of those, the ones
+  // marked for the tracers (found again when a signal is marked).
+  std::vector<Signal*> edge_writes_, input_writes_;
+  std::vector<Signal*> traced_edge_, traced_inputs_;
+  bool traced_lists_dirty_ = true;
   ScheduleStats stats_;
 };
 

@@ -111,8 +111,8 @@ TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bi
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   // fig3_2, fig3_6, fig4_10: 1 thread, 2 threads, the delta schedule, the
-  // compiled one, traced.
-  REQUIRE(j.at("rows").size() == 15);
+  // compiled one, traced under the levelised and the compiled schedule.
+  REQUIRE(j.at("rows").size() == 18);
   int delta_rows = 0, compiled_rows = 0;
   for (const auto& row : j.at("rows")) {
     INFO(row.dump());
@@ -127,7 +127,6 @@ TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bi
       // Its speed over the levelised schedule's (a ratio, not a bound: timing).
       ++compiled_rows;
       CHECK(row.at("threads") == 1);
-      CHECK(row.at("trace") == "off");
       CHECK(row.at("speedup").get<double>() > 0);
     } else {
       CHECK(row.at("scheduling") == "levelised");
@@ -145,7 +144,7 @@ TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bi
     if (row.at("threads") == 2) CHECK(row.contains("scaling"));
   }
   CHECK(delta_rows == 3);
-  CHECK(compiled_rows == 3);
+  CHECK(compiled_rows == 6);
 }
 
 TEST_CASE("hwsim bench rejects an unknown schematic and a missing trace or peers directory with one line, status 2") {

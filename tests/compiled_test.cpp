@@ -20,6 +20,8 @@
 #include "blocks/sink.hpp"
 #include "blocks/wired_shift.hpp"
 #include "blocks/schematics/schematic.hpp"
+#include "host/cli_support.hpp"
+#include "host/trace.hpp"
 #include "hwsim/clock.hpp"
 #include "hwsim/vcd.hpp"
 
@@ -202,6 +204,44 @@ TEST_CASE("every catalogue schematic compiles, and gives the levelised words aft
       }
       CHECK(il.top->outputs() == ic.top->outputs());
     }
+  }
+}
+
+TEST_CASE("every catalogue schematic traced under the compiled schedule writes the levelised schedule's VCD") {
+  // Its edges list every traced signal for the VCD writer, which compares
+  // each with its old value: the same text as the levelised schedule's list
+  // of committed changes.
+  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "compiled";
+  fs::create_directories(dir);
+  for (const auto& e : schematics::catalogue()) {
+    const std::string id = e.info.id;
+    CAPTURE(id);
+    std::string vcd[2];
+    std::uint64_t deltas[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      schematics::Params p;
+      p.scheduling = k == 0 ? Scheduling::levelised : Scheduling::compiled;
+      auto inst = schematics::instantiate(id, p);
+      REQUIRE(inst.sim->schedule_stats().compiled_off.empty());
+      auto& s = *inst.top;
+      schematics::Values in;
+      host::default_inputs(s, in);
+      const auto path = dir / (id + (k == 0 ? ".levelised.vcd" : ".compiled.vcd"));
+      {
+        host::Trace trace(s, host::VcdRequest{path.string(), {}, {}, false});
+        const std::uint64_t d0 = inst.sim->delta_count();
+        s.run(in);
+        s.clock.step(3);
+        deltas[k] = inst.sim->delta_count() - d0;
+        trace.close();
+      }
+      std::ifstream f(path, std::ios::binary);
+      vcd[k].assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    }
+    CHECK(vcd[0].size() > 200);
+    CHECK(vcd[0] == vcd[1]);
+    // The compiled run's edges took the compiled path: one delta each.
+    CHECK(deltas[1] < deltas[0]);
   }
 }
 
