@@ -123,6 +123,7 @@ Signal* Simulator::find_signal(const std::string& path) const {
 
 void Simulator::add_tracer(Tracer& t) {
   tracers_.push_back(&t);
+  seen_stale_ = true;
   updates_.tracing = true;
 }
 
@@ -839,6 +840,7 @@ void Signal::committed_slow(std::uint64_t old) {
 }
 
 void Simulator::sample_tracers() {
+  seen_stale_ = true; // (a compiled edge's own sample clears it after)
   for (Tracer* t : tracers_) t->sample(now_);
   // The next sample's list starts empty: a signal listed for an earlier
   // sample is listed again (no flags to clear).
@@ -916,15 +918,37 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
     };
     marked(edge_writes_, traced_edge_);
     marked(input_writes_, traced_inputs_);
+    seen_.resize(signals_.size());
     traced_lists_dirty_ = false;
+    seen_stale_ = true;
   }
-  // The compiled code does not say which words it changed: every marked
-  // signal it could change is listed for the tracers, each once (the lists
-  // are disjoint), and they compare.
+  // The compiled code does not say which words it changed: of the marked
+  // signals it could change, those whose word differs from the one seen at
+  // the last sample are listed for the tracers, each once — all of them
+  // after a sample it did not make, when both lists' words are seen afresh.
   Signal** const listed = updates_.traced.data();
+  std::uint64_t* const seen = seen_.data();
   const auto list = [&](const std::vector<Signal*>& v) {
-    std::copy(v.begin(), v.end(), listed + updates_.n_traced);
-    updates_.n_traced += v.size();
+    std::size_t n = updates_.n_traced;
+    for (Signal* s : v) {
+      const std::uint64_t now = *s->cur_;
+      if (now != seen[s->index_] || seen_stale_) {
+        seen[s->index_] = now;
+        listed[n++] = s;
+      }
+    }
+    updates_.n_traced = n;
+  };
+  const auto refresh = [&] {
+    if (!seen_stale_) return;
+    for (const auto* v : {&traced_edge_, &traced_inputs_})
+      for (Signal* s : *v) seen[s->index_] = *s->cur_;
+    seen_stale_ = false;
+  };
+  const auto sample = [&] {
+    for (Tracer* t : tracers_) t->sample(now_);
+    updates_.n_traced = 0;
+    ++updates_.sample;
   };
   bool ran = false;
   while (ev.time <= t_ps) {
@@ -942,7 +966,8 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
       if (tracing) {
         updates_.n_traced = 0;
         list(traced_edge_);
-        sample_tracers();
+        refresh();
+        sample();
       }
       continue;
     }
@@ -963,11 +988,15 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
     if (tracing) {
       // The clock, the host's marked writes, what they reached.
       updates_.n_traced = 0;
-      if (c->clk_.traced_) listed[updates_.n_traced++] = &c->clk_;
+      if (c->clk_.traced_) {
+        seen[c->clk_.index_] = 0;
+        listed[updates_.n_traced++] = &c->clk_;
+      }
       for (std::size_t i = 0; i < n; ++i)
-        if (items[i]->traced_) listed[updates_.n_traced++] = items[i];
-      if (changed != 0) list(traced_inputs_);
-      sample_tracers();
+        if (items[i]->traced_) listed[updates_.n_traced++] = items[i]; // (the host's: in neither list)
+      if (changed != 0 || seen_stale_) list(traced_inputs_);
+      refresh();
+      sample();
     }
   }
   return ran;

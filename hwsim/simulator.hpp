@@ -273,6 +273,11 @@ private:
   std::vector<Signal*> edge_writes_, input_writes_;
   std::vector<Signal*> traced_edge_, traced_inputs_;
   bool traced_lists_dirty_ = true;
+  // Per signal, its word when a compiled edge last listed it or found it
+  // unchanged; stale after a sample the compiled code did not make (the
+  // tracers may have seen other words since).
+  std::vector<std::uint64_t> seen_;
+  bool seen_stale_ = true;
   ScheduleStats stats_;
 };
 
