@@ -21,7 +21,7 @@ void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd) {
   c->add_option("--scheduling", o.scheduling,
                 "levelised (default: combinational logic once per step in a static order), delta (every "
                 "process in delta cycles, the reference) or compiled (the levelised order built into C++ by the "
-                "system's compiler, for untraced clocks); the results are the same")
+                "system's compiler); the results are the same")
       ->check(CLI::IsMember({"levelised", "delta", "compiled"}));
   if (with_vcd) {
     c->add_option("--vcd", o.vcd.path, "write a value change dump here (and a GTKWave .gtkw beside it)");
