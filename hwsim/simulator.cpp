@@ -945,10 +945,10 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
       for (Signal* s : *v) seen[s->index_] = *s->cur_;
     seen_stale_ = false;
   };
+  // The tracers' sample, which this edge made: the words seen stay fresh.
   const auto sample = [&] {
-    for (Tracer* t : tracers_) t->sample(now_);
-    updates_.n_traced = 0;
-    ++updates_.sample;
+    sample_tracers();
+    seen_stale_ = false;
   };
   bool ran = false;
   while (ev.time <= t_ps) {
