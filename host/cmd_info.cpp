@@ -184,6 +184,7 @@ nlohmann::json describe_json(schematics::Schematic& s, const ScheduleStats& st) 
   if (s.sim().scheduling() == Scheduling::compiled) {
     if (st.compiled_off.empty())
       j["schedule"]["compiled"] = {{"edge_processes", st.compiled_edge}, {"input_processes", st.compiled_inputs},
+                                   {"hosted_inputs", st.compiled_hosted},
                                    {"library", st.compiled_library}, {"built", st.compiled_built}};
     else
       j["schedule"]["compiled"] = {{"off", st.compiled_off}};
@@ -277,8 +278,9 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
       out += fmt::format("  not compiled, levelised instead: {}\n", st.compiled_off);
     } else {
       const std::size_t clocked = st.clocks.empty() ? 0 : st.clocks.front().rise_readers;
-      out += fmt::format("  a rising edge runs {} processes ({} clocked, {} combinational); the host's inputs {}\n",
-                         st.compiled_edge, clocked, st.compiled_edge - clocked, st.compiled_inputs);
+      out += fmt::format("  a rising edge runs {} processes ({} clocked, {} combinational); the host's {} inputs "
+                         "commit together and run {}\n",
+                         st.compiled_edge, clocked, st.compiled_edge - clocked, st.compiled_hosted, st.compiled_inputs);
       out += fmt::format("  library {} ({})\n", st.compiled_library, st.compiled_built ? "built now" : "from the cache");
     }
   }

@@ -169,9 +169,10 @@ Library load(const std::string& source) {
   }
   void* handle = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) throw std::runtime_error(fmt::format("compiled schedule: cannot load {}: {}", so.string(), dlerror()));
-  lib.inputs = reinterpret_cast<Fn>(dlsym(handle, "hwsim_inputs"));
+  lib.inputs = reinterpret_cast<InputsFn>(dlsym(handle, "hwsim_inputs"));
   lib.edge = reinterpret_cast<Fn>(dlsym(handle, "hwsim_edge"));
-  if (lib.inputs == nullptr || lib.edge == nullptr)
+  lib.cycle = reinterpret_cast<InputsFn>(dlsym(handle, "hwsim_cycle"));
+  if (lib.inputs == nullptr || lib.edge == nullptr || lib.cycle == nullptr)
     throw std::runtime_error(fmt::format("compiled schedule: {} is not a compiled netlist", so.string()));
   lib.path = so.string();
   Library cached = lib;

@@ -16,9 +16,18 @@ namespace hwsim::compiled {
 /// The functions of a compiled netlist: the words, and its pointers.
 using Fn = void (*)(std::uint64_t* w, void* const* ctx);
 
+/// After the host's writes: commits the hosted inputs (each from the word
+/// waiting for it, Signal's next_), then, if one changed or `force`, runs the
+/// static processes the inputs reach, in order.
+using InputsFn = void (*)(std::uint64_t* w, void* const* ctx, int force);
+
 struct Library {
-  Fn inputs = nullptr;   ///< after the host's writes: their static readers, in order
+  InputsFn inputs = nullptr; ///< the host's inputs: hwsim_inputs
   Fn edge = nullptr;     ///< a rising edge: the clocked processes, then their static readers
+  /// A falling edge and the rising edge after it: the inputs' function
+  /// (without force) if the host wrote an input (the int, here), then the
+  /// clock's word 1 and the edge's function.
+  InputsFn cycle = nullptr;
   std::string path;      ///< the shared library
   bool built = false;    ///< compiled now (false: found in the cache or loaded already)
 };
@@ -27,7 +36,7 @@ struct Library {
 const char* prelude();
 
 /// Builds (or finds) and loads the library of `source`, a whole translation
-/// unit defining hwsim_edge and hwsim_inputs extern "C". Throws std::runtime_error
+/// unit defining hwsim_edge, hwsim_inputs and hwsim_cycle extern "C". Throws std::runtime_error
 /// naming the compiler and its first error if it cannot.
 Library load(const std::string& source);
 

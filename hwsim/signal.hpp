@@ -107,6 +107,13 @@ public:
       if (bits != *cur_) commit_now(bits);
       return;
     }
+    if (hosted_) {
+      // An input of a compiled netlist: the word waits in next_ for the
+      // next commit, which takes every such input at once.
+      next_ = bits;
+      *hosted_dirty_ = 1;
+      return;
+    }
     // Two-phase write: queue the signal once per delta, only if it would
     // change (or was already queued with another value this delta).
     next_ = bits;
@@ -141,7 +148,7 @@ private:
   // become pending; tracing and the other readers go out of line.
   void commit_now(std::uint64_t bits) {
     const std::uint64_t old = *cur_;
-    *cur_ = bits; // (next_ is only read for a queued signal, which this never is)
+    *cur_ = bits; // (next_ is read only for a queued or hosted signal, never this)
     for (const detail::Wake* w = wake_, *end = wake_ + n_wake_; w != end; ++w) *w->mark = *w->group = 1;
     *any_wake_ = 1;
     if (slow_ != 0) committed_slow(old);
@@ -160,6 +167,7 @@ private:
   std::uint64_t listed_ = ~std::uint64_t{0}; // the tracers' sample it was listed for (UpdateList::sample)
   bool queued_ = false;   // already on the update list this delta
   bool direct_ = false;   // driven by a statically scheduled process: writes commit at once
+  bool hosted_ = false;   // an input of a compiled netlist: next_ holds its next word, never queued
   std::uint8_t slow_ = 0; // direct, and kListOnly: traced; kCall: read by a delta-scheduled process
   bool traced_ = false;   // a tracer watches it
   bool signed_ = false;   // format_.is_signed
@@ -178,6 +186,7 @@ private:
   // scratch byte for a signal with no static reader): set with each change,
   // a plain store again, so a pass with nothing pending is one test.
   std::uint8_t* any_wake_ = nullptr;
+  std::uint8_t* hosted_dirty_ = nullptr; // the simulator's "a hosted input was written" flag
   std::uint32_t index_ = 0;
   std::uint64_t own_; // the word before elaboration
   Module* owner_;

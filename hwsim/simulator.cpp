@@ -661,11 +661,36 @@ void Simulator::compile_schedule() {
   if (!e.declined().empty()) return off(e.declined());
   stats_.compiled_edge += clk.n_on_rise_;
 
+  // The hosted inputs: the undriven signals no delta-scheduled process reads.
+  // The host's writes wait in their next_; hwsim_inputs commits them all.
+  std::string commit;
+  for (Signal* s : signals_)
+    if (!driven[s->index_] && s->n_on_change_ == 0 && s->n_on_rise_ == 0) {
+      hosted_.push_back(s);
+      commit += fmt::format("  nx = *{}; ch |= nx ^ {}; {} = nx; // {}\n", e.pointer(&s->next_, "const u64*"),
+                            e.word(*s), e.word(*s), s->path());
+    }
+
+  // hwsim_cycle: a falling edge and the rising edge after it, in one call.
   std::string src = compiled::prelude();
-  src += "\nextern \"C\" void hwsim_edge(u64* __restrict w, void* const* ctx) {\n" + rise_code + static_code[0] + "}\n";
-  src += "\nextern \"C\" void hwsim_inputs(u64* __restrict w, void* const* ctx) {\n" + static_code[1] + "}\n";
+  src += "\n#define HWSIM_INLINE static inline __attribute__((always_inline))\n";
+  src += "HWSIM_INLINE void edge(u64* __restrict w, void* const* ctx) {\n" + rise_code + static_code[0] + "}\n";
+  src += "\nHWSIM_INLINE void inputs(u64* __restrict w, void* const* ctx, int force) {\n  u64 ch = 0, nx;\n" + commit +
+         "  if (!ch && !force) return;\n" + static_code[1] + "}\n";
+  src += "\nextern \"C\" void hwsim_edge(u64* __restrict w, void* const* ctx) { edge(w, ctx); }\n";
+  src += "extern \"C\" void hwsim_inputs(u64* __restrict w, void* const* ctx, int force) { inputs(w, ctx, force); }\n";
+  src += fmt::format("extern \"C\" void hwsim_cycle(u64* __restrict w, void* const* ctx, int written) {{\n"
+                     "  if (written) inputs(w, ctx, 0);\n"
+                     "  {} = 1; // {}\n  edge(w, ctx);\n}}\n",
+                     e.word(clk), clk.path());
   lib_ = compiled::load(src); // (a compiler that fails is no netlist problem: std::runtime_error)
+  stats_.compiled_hosted = hosted_.size();
   for (const void* p : e.pointers()) lib_ctx_.push_back(const_cast<void*>(p));
+  for (Signal* s : hosted_) {
+    s->hosted_ = true;
+    s->hosted_dirty_ = &hosted_dirty_;
+    if (!s->queued_) s->next_ = *s->cur_; // (a queued write commits from the list)
+  }
   stats_.compiled_library = lib_.path;
   stats_.compiled_built = lib_.built;
   stats_.compiled_source = std::move(src);
@@ -682,6 +707,10 @@ void Simulator::schedule(Process& p, std::uint64_t at_ps) {
 }
 
 void Simulator::settle() {
+  queue_hosted();
+  // What changes now is listed for the next sample, but a compiled edge's
+  // words seen (seen_) no longer say what the tracers will have seen.
+  seen_stale_ = true;
   // With no tracer attached the update phase lists nothing: its own copy.
   if (tracers_.empty()) settle_deltas<false>(0);
   else settle_deltas<true>(0);
@@ -903,14 +932,52 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
   // Returns whether it ran an edge.
   if (events_.size() != 1 || n_runnable_ != 0 || pending_any_) return false;
   Event& ev = events_.front();
-  Process& gen = *ev.p;
-  Clock* const c = gen.clock;
+  Clock* const c = ev.p->clock;
   if (c == nullptr || c->stopped_) return false;
+  if (!tracers_.empty()) return compiled_run_traced(ev, *c, t_ps);
+  // Untraced: the edges, the commits, and the bookkeeping once at the end.
   std::uint64_t* const w = words_.data();
   void* const* const ctx = lib_ctx_.data();
   std::uint64_t* const clk = c->clk_.cur_;
-  const bool tracing = !tracers_.empty();
-  if (tracing && traced_lists_dirty_) {
+  const compiled::Fn edge = lib_.edge;
+  const compiled::InputsFn inputs = lib_.inputs;
+  std::uint64_t edges = 0;
+  while (ev.time <= t_ps) {
+    if (!c->level_) {
+      if (updates_.n != 0 || hosted_dirty_) break; // the generic step takes it
+      now_ = ev.time;
+      ev.time = c->advance();
+      ++edges;
+      *clk = 1;
+      edge(w, ctx);
+      continue;
+    }
+    now_ = ev.time;
+    ev.time = c->advance();
+    ++edges;
+    *clk = 0;
+    const bool queued = updates_.n != 0 && commit_host_writes();
+    if (hosted_dirty_ || queued) {
+      hosted_dirty_ = 0;
+      inputs(w, ctx, queued);
+    }
+  }
+  if (edges == 0) return false;
+  ev.seq = seq_ + edges - 1; // as if each edge had taken the next number
+  seq_ += edges;
+  direct_edges_ += edges;
+  deltas_ += edges;
+  return true;
+}
+
+bool Simulator::compiled_run_traced(Event& ev, Clock& clock, std::uint64_t t_ps) {
+  // compiled_run() with tracers: each edge lists what it may have changed and
+  // samples, as clock_edge<true>() does.
+  Clock* const c = &clock;
+  std::uint64_t* const w = words_.data();
+  void* const* const ctx = lib_ctx_.data();
+  std::uint64_t* const clk = c->clk_.cur_;
+  if (traced_lists_dirty_) {
     const auto marked = [](const std::vector<Signal*>& from, std::vector<Signal*>& to) {
       to.clear();
       for (Signal* s : from)
@@ -926,18 +993,17 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
   // signals it could change, those whose word differs from the one seen at
   // the last sample are listed for the tracers, each once — all of them
   // after a sample it did not make, when both lists' words are seen afresh.
-  Signal** const listed = updates_.traced.data();
+  // Added to what the list holds already (a settle() since the last sample
+  // lists its changes as the update phase does), each signal once a sample.
   std::uint64_t* const seen = seen_.data();
   const auto list = [&](const std::vector<Signal*>& v) {
-    std::size_t n = updates_.n_traced;
     for (Signal* s : v) {
       const std::uint64_t now = *s->cur_;
       if (now != seen[s->index_] || seen_stale_) {
         seen[s->index_] = now;
-        listed[n++] = s;
+        list_change(*s);
       }
     }
-    updates_.n_traced = n;
   };
   const auto refresh = [&] {
     if (!seen_stale_) return;
@@ -953,7 +1019,8 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
   bool ran = false;
   while (ev.time <= t_ps) {
     const bool rising = !c->level_;
-    if (rising && updates_.n != 0) break; // the generic step takes it
+    if (!rising) queue_hosted(); // (listed below with the host's other writes)
+    else if (updates_.n != 0 || hosted_dirty_) break; // the generic step takes it
     now_ = ev.time;
     ev.time = c->advance();
     ev.seq = seq_++;
@@ -963,51 +1030,62 @@ bool Simulator::compiled_run(std::uint64_t t_ps) {
     if (rising) {
       *clk = 1;
       lib_.edge(w, ctx);
-      if (tracing) {
-        updates_.n_traced = 0;
-        list(traced_edge_);
-        refresh();
-        sample();
-      }
-      continue;
+      list(traced_edge_);
+    } else {
+      // The clock, the host's marked writes (in neither list), what they reached.
+      seen[c->clk_.index_] = 0;
+      list_change(c->clk_);
+      Signal* const* const items = updates_.items.data();
+      for (std::size_t i = 0, n = updates_.n; i < n; ++i) list_change(*items[i]);
+      *clk = 0;
+      const bool changed = commit_host_writes();
+      if (changed) lib_.inputs(w, ctx, 1);
+      if (changed || seen_stale_) list(traced_inputs_);
     }
-    // (Each queued signal once; a write that changed nothing changes nothing.)
-    std::uint64_t changed = 0;
-    Signal* const* const items = updates_.items.data();
-    const std::size_t n = updates_.n;
-    for (std::size_t i = 0; i < n; ++i) {
-      Signal* const s = items[i];
-      s->queued_ = false;
-      const std::uint64_t next = s->next_;
-      changed |= next ^ *s->cur_;
-      *s->cur_ = next;
-    }
-    updates_.n = 0;
-    *clk = 0;
-    if (changed != 0) lib_.inputs(w, ctx);
-    if (tracing) {
-      // The clock, the host's marked writes, what they reached.
-      updates_.n_traced = 0;
-      if (c->clk_.traced_) {
-        seen[c->clk_.index_] = 0;
-        listed[updates_.n_traced++] = &c->clk_;
-      }
-      for (std::size_t i = 0; i < n; ++i)
-        if (items[i]->traced_) listed[updates_.n_traced++] = items[i]; // (the host's: in neither list)
-      if (changed != 0 || seen_stale_) list(traced_inputs_);
-      refresh();
-      sample();
-    }
+    refresh();
+    sample();
   }
   return ran;
 }
 
 void Simulator::run_until(std::uint64_t t_ps) {
+  // The compiled schedule's usual step, untraced: whole clock cycles — the
+  // falling edge, which commits the host's writes, and the rising edge —
+  // while the clock is the only event and nothing is runnable, pending or
+  // queued (none of which the compiled code changes). compiled_run() below
+  // takes the rest.
+  if (lib_.cycle != nullptr && tracers_.empty() && events_.size() == 1 && n_runnable_ == 0 && updates_.n == 0 &&
+      !pending_any_) {
+    Event& ev = events_.front();
+    Clock& c = *ev.p->clock; // (a compiled netlist's one timed process is its running clock)
+    std::uint64_t* const w = words_.data();
+    void* const* const ctx = lib_ctx_.data();
+    const compiled::InputsFn cycle = lib_.cycle;
+    while (c.level_ && c.next_rise_ <= t_ps) {
+      c.advance();
+      now_ = c.next_rise_;
+      ev.time = c.advance();
+      ev.seq = seq_ + 1; // each edge its number, as in clock_edge()
+      seq_ += 2;
+      direct_edges_ += 2;
+      deltas_ += 2;
+      const int written = hosted_dirty_;
+      hosted_dirty_ = 0;
+      cycle(w, ctx, written);
+    }
+    if (ev.time > t_ps) {
+      if (t_ps > now_) now_ = t_ps;
+      return;
+    }
+  }
   const auto later = [](const Event& a, const Event& b) {
     return a.time != b.time ? a.time > b.time : a.seq > b.seq;
   };
   while (!events_.empty() && events_.front().time <= t_ps) {
-    if (lib_.edge != nullptr && compiled_run(t_ps)) continue;
+    if (lib_.edge != nullptr) {
+      if (compiled_run(t_ps)) continue;
+      queue_hosted();
+    }
     // A clock's edge with nothing else due or runnable: inline.
     Process* const first = events_.front().p;
     if (first->clock != nullptr && inline_edges_ && !first->clock->stopped_ && events_.size() == 1 &&

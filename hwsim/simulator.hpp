@@ -18,6 +18,7 @@
 namespace hwsim {
 
 class Module;
+class Clock;
 
 /// Netlist errors found at elaboration; one problem per line, each naming paths.
 class ElaborationError : public std::runtime_error {
@@ -93,9 +94,11 @@ struct ScheduleStats {
   std::string edge_commits_off;
   /// Under Scheduling::compiled: why the netlist is not compiled (empty if
   /// it is), and if it is, the processes its rising edge runs (clocked
-  /// ones included), those the host's inputs run, and the library.
+  /// ones included), those the host's inputs run, the inputs (undriven
+  /// signals no delta-scheduled process reads, committed together at a
+  /// falling edge), and the library.
   std::string compiled_off;
-  std::size_t compiled_edge = 0, compiled_inputs = 0;
+  std::size_t compiled_edge = 0, compiled_inputs = 0, compiled_hosted = 0;
   std::string compiled_library;
   bool compiled_built = false; ///< built by this elaboration (not found in the cache)
   std::string compiled_source; ///< the C++ it was built from
@@ -199,6 +202,34 @@ private:
   bool static_pass();
   void compile_schedule();
   bool compiled_run(std::uint64_t t_ps); // clock edges under the compiled schedule, as far as it can take them
+  struct Event;
+  bool compiled_run_traced(Event& ev, Clock& clock, std::uint64_t t_ps);
+  // Before the generic step: the hosted inputs written since the last commit
+  // go on the update list, as two-phase writes would have.
+  void queue_hosted() {
+    if (!hosted_dirty_) return;
+    hosted_dirty_ = 0;
+    for (Signal* const s : hosted_)
+      if (!s->queued_ && s->next_ != *s->cur_) {
+        s->queued_ = true;
+        updates_.push(s);
+      }
+  }
+  // Commits the host's queued writes (each once; one that changed nothing
+  // changes nothing); returns whether any changed a word.
+  bool commit_host_writes() {
+    std::uint64_t changed = 0;
+    Signal* const* const items = updates_.items.data();
+    for (std::size_t i = 0, n = updates_.n; i < n; ++i) {
+      Signal* const s = items[i];
+      s->queued_ = false;
+      const std::uint64_t next = s->next_;
+      changed |= next ^ *s->cur_;
+      *s->cur_ = next;
+    }
+    updates_.n = 0;
+    return changed != 0;
+  }
   bool levelised() const { return scheduling_ != Scheduling::delta; }
   void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
   void levelise();
@@ -272,6 +303,11 @@ private:
   // marked for the tracers (found again when a signal is marked).
   std::vector<Signal*> edge_writes_, input_writes_;
   std::vector<Signal*> traced_edge_, traced_inputs_;
+  // The hosted inputs: undriven signals only static processes read. The
+  // host's writes to them skip the update list; a compiled edge commits them
+  // all, and the generic step queues the written ones first (queue_hosted).
+  std::vector<Signal*> hosted_;
+  std::uint8_t hosted_dirty_ = 0;
   bool traced_lists_dirty_ = true;
   // Per signal, its word when a compiled edge last listed it or found it
   // unchanged; stale after a sample the compiled code did not make (the

@@ -812,20 +812,27 @@ TEST_CASE("hwsim describe --compiled says what the compiled schedule runs, and -
   // then the 14 combinational ones their outputs reach — all 17 of the
   // static order but the 3 wired constants, which read nothing. The host's
   // inputs go to RG1–RG5 and to the sequencer's start, which its decode
-  // reads: 1.
+  // reads: 1. Those inputs are the schematic's six (start, cos γ, n, ks R,
+  // G, B), all committed at once.
   CHECK(contains(r.out, "\nCompiled (--scheduling compiled)\n  a rising edge runs 20 processes (6 clocked, 14 "
-                        "combinational); the host's inputs 1\n  library "));
+                        "combinational); the host's 6 inputs commit together and run 1\n  library "));
   CHECK(contains(r.out, "  17 combinational processes in a static order"));
   const auto j = nlohmann::json::parse(hwsim(dir, "describe fig3_6 --compiled --json").out);
   CHECK(j["schedule"]["compiled"]["edge_processes"] == 20);
   CHECK(j["schedule"]["compiled"]["input_processes"] == 1);
+  CHECK(j["schedule"]["compiled"]["hosted_inputs"] == 6);
   CHECK(fs::exists(j["schedule"]["compiled"]["library"].get<std::string>()));
   // Found in the cache the first command filled.
   CHECK(j["schedule"]["compiled"]["built"] == false);
   const Result cpp = hwsim(dir, "describe fig3_6 --cpp");
   REQUIRE(cpp.status == 0);
-  CHECK(contains(cpp.out, "extern \"C\" void hwsim_edge(u64* __restrict w, void* const* ctx) {\n  { // fig3_6.RG3 (process tick)"));
+  CHECK(contains(cpp.out, "HWSIM_INLINE void edge(u64* __restrict w, void* const* ctx) {\n  { // fig3_6.RG3 (process tick)"));
   CHECK(contains(cpp.out, "extern \"C\" void hwsim_inputs("));
+  CHECK(contains(cpp.out, "extern \"C\" void hwsim_cycle("));
+  // The six inputs (start, cos γ, n, ks R, G, B) commit together, each from
+  // the word its last write left.
+  for (const char* in : {"start", "cos_gamma", "n", "ks_r", "ks_g", "ks_b"})
+    CHECK(contains(cpp.out, std::string("= nx; // fig3_6.") + in + "\n"));
   CHECK(contains(cpp.out, "// fig3_6.MUL5 (process eval)"));
   // Without --compiled, no such section.
   CHECK(!contains(hwsim(dir, "describe fig3_6").out, "Compiled"));

@@ -277,6 +277,79 @@ TEST_CASE("a compiled run traced from the middle on writes the levelised run's V
   CHECK(text[0] == text[1]);
 }
 
+TEST_CASE("the host's writes to a compiled netlist's inputs behave as two-phase writes, whatever comes next") {
+  // A compiled netlist's inputs skip the update list (Signal's hosted path):
+  // a write waits in the signal until a falling edge commits every input at
+  // once, or the generic step queues it. Against the levelised schedule, in
+  // lockstep, over random operations: writes read back as the old word;
+  // written twice, the last counts, and writing the word back undoes the
+  // first; settle(); steps of 1 to 3 clocks; runs that stop between a falling
+  // and a rising edge, so that the next writes wait before a rising edge;
+  // and a tracer attached in the middle, just after writes.
+  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "compiled";
+  fs::create_directories(dir);
+  Simulator lev(1000, Scheduling::levelised), com(1000, Scheduling::compiled);
+  Zoo zl(lev), zc(com);
+  lev.elaborate();
+  com.elaborate();
+  REQUIRE(com.schedule_stats().compiled_off.empty());
+  Zoo* const zoo[2] = {&zl, &zc};
+  Simulator* const sim[2] = {&lev, &com};
+  std::mt19937_64 rng(23), put_rng[2] = {std::mt19937_64(5), std::mt19937_64(5)};
+  std::unique_ptr<VcdWriter> vcd[2];
+  const fs::path vcd_path[2] = {dir / "hosted-levelised.vcd", dir / "hosted-compiled.vcd"};
+  int between = 0, reads = 0;
+  for (int op = 0; op < 3000; ++op) {
+    const unsigned what = rng() % 6, n = 1 + rng() % 3;
+    const std::uint64_t word = rng();
+    for (int k = 0; k < 2; ++k) {
+      Zoo& z = *zoo[k];
+      Simulator& s = *sim[k];
+      switch (what) {
+      case 0: { // every input written: each still reads its old word
+        const std::uint64_t a = z.a.read(), addr = z.addr.read();
+        z.put(put_rng[k]);
+        CHECK(z.a.read() == a);
+        CHECK(z.addr.read() == addr);
+        ++reads;
+        break;
+      }
+      case 1: // written, then its word written back: as if never written
+        z.sel.write(z.sel.read() ^ 1);
+        z.sel.write(z.sel.read());
+        z.wa.write(word);
+        z.wa.write(word >> 3);
+        break;
+      case 2: s.settle(); break;
+      case 3: z.gen.step(n); break;
+      case 4: // to the middle of the clock: after its falling edge
+        if (z.gen.signal().read() == 1) s.run_until(z.gen.next_rise() - z.gen.period() / 4), ++between;
+        break;
+      default: z.gen.step(); break;
+      }
+    }
+    if (op == 1500) // a tracer from here on, writes just made
+      for (int k = 0; k < 2; ++k) {
+        zoo[k]->put(put_rng[k]);
+        vcd[k] = std::make_unique<VcdWriter>(*sim[k], vcd_path[k].string());
+      }
+    INFO("operation ", op, " (", what, ")");
+    REQUIRE_MESSAGE(words(lev) == words(com), first_difference(lev, com));
+  }
+  std::string text[2];
+  for (int k = 0; k < 2; ++k) {
+    vcd[k]->close();
+    std::ifstream f(vcd_path[k], std::ios::binary);
+    text[k].assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }
+  CHECK(text[0].size() > 5000);
+  CHECK(text[0] == text[1]);
+  CHECK(between > 100);
+  CHECK(reads > 100);
+  // The compiled run took its own path for most edges: fewer deltas.
+  CHECK(com.delta_count() < lev.delta_count());
+}
+
 namespace {
 // A clocked process of the test's own, with no compiled form.
 struct Plain : Module {
