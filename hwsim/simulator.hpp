@@ -303,9 +303,10 @@ private:
   // marked for the tracers (found again when a signal is marked).
   std::vector<Signal*> edge_writes_, input_writes_;
   std::vector<Signal*> traced_edge_, traced_inputs_;
-  // The hosted inputs: undriven signals only static processes read. The
-  // host's writes to them skip the update list; a compiled edge commits them
-  // all, and the generic step queues the written ones first (queue_hosted).
+  // The hosted inputs: undriven signals no delta-scheduled process reads
+  // (clocked and static ones may). The host's writes to them skip the update
+  // list; a compiled falling edge commits them all, and the generic step
+  // queues the written ones first (queue_hosted).
   std::vector<Signal*> hosted_;
   std::uint8_t hosted_dirty_ = 0;
   bool traced_lists_dirty_ = true;
