@@ -212,6 +212,15 @@ std::string per_s(double v) {
 } // namespace
 
 int cmd_render(const RenderCmdOptions& o) {
+  // Where the command's time goes, stage by stage (the report's "time").
+  const auto t_start = std::chrono::steady_clock::now();
+  auto t_lap = t_start;
+  std::vector<std::pair<const char*, double>> laps;
+  const auto lap = [&](const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    laps.emplace_back(stage, std::chrono::duration<double>(now - t_lap).count());
+    t_lap = now;
+  };
   // ---- options, all checked before anything is computed or written ----
   const bool default_job = o.scene.empty();
   const std::string scene_name = default_job ? "default" : o.scene;
@@ -256,9 +265,11 @@ int cmd_render(const RenderCmdOptions& o) {
   check_output_path(o.ref_exr, "--ref-exr", ".exr");
   check_output_path(vcd, "--vcd", ".vcd");
 
-  // A core the render leaves idle loads the image module meanwhile (0.2–0.4
-  // s, otherwise spent before the first image is written); with every core
-  // rendering it would only slow the render down by as much.
+  // A core the render leaves idle loads the image module meanwhile
+  // (OpenImageIO and the ~260 libraries Debian's build brings, all bound at
+  // load: 0.2–0.55 s of one core, otherwise spent before the first image is
+  // written). With every core rendering, loading it beside the render's
+  // threads slows them by as much or more (docs/PERFORMANCE.md).
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   // --blocks renders on one instance: a block's counts depend on what its
   // instance computed before (registers a span does not reload), so with
@@ -266,7 +277,8 @@ int cmd_render(const RenderCmdOptions& o) {
   const int method_threads = o.blocks ? 1 : o.threads;
   const unsigned threads_used = static_cast<unsigned>(method_threads > 0 ? method_threads : cores);
   std::optional<render::ImageModulePreload> preload;
-  if (threads_used < cores && !(out.empty() && ref.empty() && diff.empty() && o.ref_exr.empty())) preload.emplace();
+  const bool images = !(out.empty() && ref.empty() && diff.empty() && o.ref_exr.empty());
+  if (threads_used < cores && images) preload.emplace();
 
   Scene scene;
   try {
@@ -319,9 +331,11 @@ int cmd_render(const RenderCmdOptions& o) {
   refo.model = o.brdf == "phong" ? render::LightingModel::phong : render::LightingModel::blinn;
   refo.interp = o.ref_interp == "slerp" ? render::NormalInterp::slerp : render::NormalInterp::linear;
 
+  lap("setup");
   const auto t_ref = std::chrono::steady_clock::now();
   const Frame rf = render::render_spans(scene, triangles, spans, render::reference_factory(refo), o.threads, ropt);
   const double ref_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_ref).count();
+  lap("reference");
 
   // ---- the method ----
   std::uint64_t total = 0;
@@ -354,8 +368,10 @@ int cmd_render(const RenderCmdOptions& o) {
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cpu = tf.cpu_s; // the shading threads' alone
   }
+  lap("method");
   const render::HardwareStats st = frame->stats;
   const render::Metrics mx = render::compare(rf.image, tf.image, &rf.coverage);
+  lap("metrics");
 
   // ---- the traced pass: the spans touching the window, on one instance ----
   std::unique_ptr<render::HardwareShader> traced;
@@ -383,10 +399,19 @@ int cmd_render(const RenderCmdOptions& o) {
           throw std::runtime_error(fmt::format("the traced pass shaded pixel ({}, {}) differently", x, y));
   }
 
+  lap("traced");
+
   // ---- outputs ----
   const std::pair<const char*, const std::string*> outputs[] = {
       {"--out", &out}, {"--ref", &ref}, {"--diff", &diff}, {"--report", &report}, {"--ref-exr", &o.ref_exr}};
   for (const auto& [option, p] : outputs) make_parent_folder(option, *p);
+  if (images) {
+    try {
+      render::ensure_image_module(); // or the first write reports why not
+    } catch (const std::exception&) {
+    }
+  }
+  lap("library");
   // A file that cannot be written is the option's fault: exit status 2.
   const auto written = [](const char* option, const std::string& path, const auto& write) {
     if (!path.empty()) as_usage_error(option, write);
@@ -398,6 +423,7 @@ int cmd_render(const RenderCmdOptions& o) {
   });
   written("--ref-exr", o.ref_exr, [&] { render::write_exr(rf.linear, o.ref_exr); });
   if (trace) trace->close();
+  lap("files");
 
   const double pixels_shaded = static_cast<double>(st.pixels);
   const double clocks_per_pixel = st.pixels ? static_cast<double>(st.clocks) / pixels_shaded : 0;
@@ -452,6 +478,14 @@ int cmd_render(const RenderCmdOptions& o) {
                   {"vcd", vcd.empty() ? nlohmann::json(nullptr) : nlohmann::json(vcd)},
                   {"gtkw", vcd.empty() ? nlohmann::json(nullptr) : nlohmann::json(gtkw_path_for(vcd))}};
   if (o.blocks) j["blocks"] = block_json(frame->blocks);
+  // The stages' wall times (the report itself, written next, not counted).
+  double total_s = 0;
+  j["time"] = nlohmann::json::object();
+  for (const auto& [stage, s] : laps) {
+    j["time"][std::string(stage) + "_s"] = s;
+    total_s += s;
+  }
+  j["time"]["total_s"] = total_s;
   if (!vcd.empty())
     j["vcd_window"] = {{"x0", win.x0}, {"y0", win.y0}, {"x1", win.x1}, {"y1", win.y1}, {"spans", traced_spans}};
   written("--report", report, [&] { write_file_atomic(report, j.dump(2) + "\n"); });
@@ -508,6 +542,16 @@ int cmd_render(const RenderCmdOptions& o) {
     outs += fmt::format(" (window {},{}–{},{}: {} spans; gtkwave {})", win.x0, win.y0, win.x1, win.y1, traced_spans,
                         gtkw_path_for(vcd));
   if (!outs.empty()) t += "  outputs: " + outs + "\n";
+  std::string stages;
+  for (const auto& [stage, s] : laps) {
+    const std::string name = std::string(stage) == "setup"    ? "set-up"
+                             : std::string(stage) == "method" ? (hardware ? "simulation" : "method")
+                             : std::string(stage) == "traced" ? "traced pass"
+                             : std::string(stage) == "library" ? "loading the image library"
+                                                              : stage;
+    stages += fmt::format("{}{} {:.2f}", stages.empty() ? "" : ", ", name, s);
+  }
+  t += fmt::format("  time: {} in all ({} s)\n", seconds(total_s), stages);
   if (o.blocks) t += "\n" + block_table(frame->blocks, BlockWhere::place);
   std::cout << t;
   return 0;

@@ -94,6 +94,8 @@ void write_pixels(const std::filesystem::path& path, int width, int height, bool
 
 } // namespace
 
+void ensure_image_module() { (void)image_module(); }
+
 ImageModulePreload::ImageModulePreload()
     : thread_([] {
         try {

@@ -612,6 +612,20 @@ TEST_CASE("hwsim render writes the images and a report with every documented fie
   CHECK(j["scene"] == "hwtest");
   CHECK(j["width"] == 80);
   CHECK(j["sim"]["threads"] == 2);
+  // The stages' times: each one measured, adding up to the total, the
+  // simulation's own wall time inside its stage.
+  double stages = 0;
+  for (const char* k : {"setup_s", "reference_s", "method_s", "metrics_s", "traced_s", "library_s", "files_s"}) {
+    REQUIRE_MESSAGE(j["time"].contains(k), std::string(k));
+    CHECK(j["time"][k].get<double>() >= 0);
+    stages += j["time"][k].get<double>();
+  }
+  CHECK(j["time"].size() == 8);
+  CHECK(j["time"]["total_s"].get<double>() == doctest::Approx(stages).epsilon(1e-9));
+  CHECK(j["sim"]["wall_s"].get<double>() <= j["time"]["method_s"].get<double>());
+  CHECK(j["reference"]["wall_s"].get<double>() <= j["time"]["reference_s"].get<double>());
+  CHECK(res.out.find(" in all (set-up ") != std::string::npos);
+  CHECK(res.out.find(", simulation ") != std::string::npos);
   CHECK(j["clocks"].get<double>() == doctest::Approx(j["clocks_per_pixel"].get<double>() *
                                                      j["shaded_pixels"].get<double>()));
   // The image on disk is the one the metrics describe.
