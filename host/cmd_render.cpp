@@ -278,7 +278,6 @@ int cmd_render(const RenderCmdOptions& o) {
   const unsigned threads_used = static_cast<unsigned>(method_threads > 0 ? method_threads : cores);
   std::optional<render::ImageModulePreload> preload;
   const bool images = !(out.empty() && ref.empty() && diff.empty() && o.ref_exr.empty());
-  if (threads_used < cores && images) preload.emplace();
 
   Scene scene;
   try {
@@ -306,6 +305,10 @@ int cmd_render(const RenderCmdOptions& o) {
       throw UsageError(e.what());
     }
   }
+  // Only now: under --scheduling compiled the check above loaded the
+  // netlist's library, which would have waited for the dynamic loader's
+  // lock while the image module held it.
+  if (threads_used < cores && images) preload.emplace();
 
   // ---- the software half, once ----
   std::vector<render::ScreenTriangle> triangles;
