@@ -212,14 +212,20 @@ std::string per_s(double v) {
 } // namespace
 
 int cmd_render(const RenderCmdOptions& o) {
-  // Where the command's time goes, stage by stage (the report's "time").
-  const auto t_start = std::chrono::steady_clock::now();
-  auto t_lap = t_start;
-  std::vector<std::pair<const char*, double>> laps;
-  const auto lap = [&](const char* stage) {
+  // Where the command's time goes, stage by stage: the report's "time"
+  // (key_s) and the text's "time:" line (label).
+  struct Lap {
+    const char* key;
+    const char* label;
+    double s;
+  };
+  std::vector<Lap> laps;
+  auto t_lap = std::chrono::steady_clock::now();
+  const auto lap = [&](const char* key, const char* label) {
     const auto now = std::chrono::steady_clock::now();
-    laps.emplace_back(stage, std::chrono::duration<double>(now - t_lap).count());
+    laps.push_back({key, label, std::chrono::duration<double>(now - t_lap).count()});
     t_lap = now;
+    return laps.back().s;
   };
   // ---- options, all checked before anything is computed or written ----
   const bool default_job = o.scene.empty();
@@ -334,11 +340,9 @@ int cmd_render(const RenderCmdOptions& o) {
   refo.model = o.brdf == "phong" ? render::LightingModel::phong : render::LightingModel::blinn;
   refo.interp = o.ref_interp == "slerp" ? render::NormalInterp::slerp : render::NormalInterp::linear;
 
-  lap("setup");
-  const auto t_ref = std::chrono::steady_clock::now();
+  lap("setup", "set-up");
   const Frame rf = render::render_spans(scene, triangles, spans, render::reference_factory(refo), o.threads, ropt);
-  const double ref_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_ref).count();
-  lap("reference");
+  const double ref_s = lap("reference", "reference");
 
   // ---- the method ----
   std::uint64_t total = 0;
@@ -371,10 +375,10 @@ int cmd_render(const RenderCmdOptions& o) {
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cpu = tf.cpu_s; // the shading threads' alone
   }
-  lap("method");
+  lap("method", hardware ? "simulation" : "method");
   const render::HardwareStats st = frame->stats;
   const render::Metrics mx = render::compare(rf.image, tf.image, &rf.coverage);
-  lap("metrics");
+  lap("metrics", "metrics");
 
   // ---- the traced pass: the spans touching the window, on one instance ----
   std::unique_ptr<render::HardwareShader> traced;
@@ -402,7 +406,7 @@ int cmd_render(const RenderCmdOptions& o) {
           throw std::runtime_error(fmt::format("the traced pass shaded pixel ({}, {}) differently", x, y));
   }
 
-  lap("traced");
+  lap("traced", "traced pass");
 
   // ---- outputs ----
   const std::pair<const char*, const std::string*> outputs[] = {
@@ -414,7 +418,7 @@ int cmd_render(const RenderCmdOptions& o) {
     } catch (const std::exception&) {
     }
   }
-  lap("library");
+  lap("library", "loading the image library");
   // A file that cannot be written is the option's fault: exit status 2.
   const auto written = [](const char* option, const std::string& path, const auto& write) {
     if (!path.empty()) as_usage_error(option, write);
@@ -426,7 +430,7 @@ int cmd_render(const RenderCmdOptions& o) {
   });
   written("--ref-exr", o.ref_exr, [&] { render::write_exr(rf.linear, o.ref_exr); });
   if (trace) trace->close();
-  lap("files");
+  lap("files", "files");
 
   const double pixels_shaded = static_cast<double>(st.pixels);
   const double clocks_per_pixel = st.pixels ? static_cast<double>(st.clocks) / pixels_shaded : 0;
@@ -484,9 +488,9 @@ int cmd_render(const RenderCmdOptions& o) {
   // The stages' wall times (the report itself, written next, not counted).
   double total_s = 0;
   j["time"] = nlohmann::json::object();
-  for (const auto& [stage, s] : laps) {
-    j["time"][std::string(stage) + "_s"] = s;
-    total_s += s;
+  for (const Lap& l : laps) {
+    j["time"][std::string(l.key) + "_s"] = l.s;
+    total_s += l.s;
   }
   j["time"]["total_s"] = total_s;
   if (!vcd.empty())
@@ -546,14 +550,7 @@ int cmd_render(const RenderCmdOptions& o) {
                         gtkw_path_for(vcd));
   if (!outs.empty()) t += "  outputs: " + outs + "\n";
   std::string stages;
-  for (const auto& [stage, s] : laps) {
-    const std::string name = std::string(stage) == "setup"    ? "set-up"
-                             : std::string(stage) == "method" ? (hardware ? "simulation" : "method")
-                             : std::string(stage) == "traced" ? "traced pass"
-                             : std::string(stage) == "library" ? "loading the image library"
-                                                              : stage;
-    stages += fmt::format("{}{} {:.2f}", stages.empty() ? "" : ", ", name, s);
-  }
+  for (const Lap& l : laps) stages += fmt::format("{}{} {:.2f}", stages.empty() ? "" : ", ", l.label, l.s);
   t += fmt::format("  time: {} in all ({} s)\n", seconds(total_s), stages);
   if (o.blocks) t += "\n" + block_table(frame->blocks, BlockWhere::place);
   std::cout << t;
