@@ -27,6 +27,9 @@ find_package(doctest REQUIRED)
 find_package(glm REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# PNGs are written through libpng directly: the render's images need only
+# it, not OpenImageIO's ~260 libraries (docs/ARCHITECTURE.md).
+find_package(PNG REQUIRED)
 # Debian's OpenImageIO CMake package names files that are not installed;
 # pkg-config works.
 find_package(PkgConfig REQUIRED)
@@ -77,8 +80,8 @@ file(GLOB HWSIM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/
 list(FILTER HWSIM_HOST_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(hwsim_host ${HWSIM_HOST_SOURCES})
 target_link_libraries(hwsim_host PUBLIC hwsim_schematics CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
-  tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader Threads::Threads ${CMAKE_DL_LIBS})
-# OpenImageIO only in a module loaded on the first image read or write
+  tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+# OpenImageIO only in a module loaded on the first EXR written or image read
 # (host/oiio/module.h says why), built beside the hwsim executable.
 add_library(hwsim_oiio MODULE host/oiio/module.cpp)
 target_include_directories(hwsim_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

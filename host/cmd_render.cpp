@@ -23,6 +23,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <fmt/format.h>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -218,12 +219,13 @@ int cmd_render(const RenderCmdOptions& o) {
     const char* key;
     const char* label;
     double s;
+    bool in_text; ///< shown on the "time:" line (every stage is in the report)
   };
   std::vector<Lap> laps;
   auto t_lap = std::chrono::steady_clock::now();
-  const auto lap = [&](const char* key, const char* label) {
+  const auto lap = [&](const char* key, const char* label, bool in_text = true) {
     const auto now = std::chrono::steady_clock::now();
-    laps.push_back({key, label, std::chrono::duration<double>(now - t_lap).count()});
+    laps.push_back({key, label, std::chrono::duration<double>(now - t_lap).count(), in_text});
     t_lap = now;
     return laps.back().s;
   };
@@ -271,11 +273,12 @@ int cmd_render(const RenderCmdOptions& o) {
   check_output_path(o.ref_exr, "--ref-exr", ".exr");
   check_output_path(vcd, "--vcd", ".vcd");
 
-  // A core the render leaves idle loads the image module meanwhile
-  // (OpenImageIO and the ~260 libraries Debian's build brings, all bound at
-  // load: 0.2–0.55 s of one core, otherwise spent before the first image is
-  // written). With every core rendering, loading it beside the render's
-  // threads slows them by as much or more (docs/PERFORMANCE.md).
+  // PNGs go through libpng; only an EXR (--ref-exr) needs the image module,
+  // OpenImageIO and the ~260 libraries Debian's build brings, all bound at
+  // load: 0.2–0.55 s of one core. A core the render leaves idle loads it
+  // meanwhile; with every core rendering, loading it beside the render's
+  // threads slows them by as much or more (docs/PERFORMANCE.md), so then it
+  // is loaded when the EXR is written.
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   // --blocks renders on one instance: a block's counts depend on what its
   // instance computed before (registers a span does not reload), so with
@@ -283,7 +286,7 @@ int cmd_render(const RenderCmdOptions& o) {
   const int method_threads = o.blocks ? 1 : o.threads;
   const unsigned threads_used = static_cast<unsigned>(method_threads > 0 ? method_threads : cores);
   std::optional<render::ImageModulePreload> preload;
-  const bool images = !(out.empty() && ref.empty() && diff.empty() && o.ref_exr.empty());
+  const bool exr = !o.ref_exr.empty();
 
   Scene scene;
   try {
@@ -314,7 +317,7 @@ int cmd_render(const RenderCmdOptions& o) {
   // Only now: under --scheduling compiled the check above loaded the
   // netlist's library, which would have waited for the dynamic loader's
   // lock while the image module held it.
-  if (threads_used < cores && images) preload.emplace();
+  if (threads_used < cores && exr) preload.emplace();
 
   // ---- the software half, once ----
   std::vector<render::ScreenTriangle> triangles;
@@ -412,24 +415,56 @@ int cmd_render(const RenderCmdOptions& o) {
   const std::pair<const char*, const std::string*> outputs[] = {
       {"--out", &out}, {"--ref", &ref}, {"--diff", &diff}, {"--report", &report}, {"--ref-exr", &o.ref_exr}};
   for (const auto& [option, p] : outputs) make_parent_folder(option, *p);
-  if (images) {
+  if (exr) {
     try {
-      render::ensure_image_module(); // or the first write reports why not
+      render::ensure_image_module(); // or the write reports why not
     } catch (const std::exception&) {
     }
   }
-  lap("library", "loading the image library");
+  lap("library", "loading OpenImageIO", exr);
   // A file that cannot be written is the option's fault: exit status 2.
   const auto written = [](const char* option, const std::string& path, const auto& write) {
     if (!path.empty()) as_usage_error(option, write);
   };
-  written("--out", out, [&] { render::write_png(tf.image, out); });
-  written("--ref", ref, [&] { render::write_png(rf.image, ref); });
-  written("--diff", diff, [&] {
+  // The images are independent of each other and of the VCD: written side
+  // by side on the render's threads (PNG compression is ~25 ms an image;
+  // taken last first, so the EXR's module load starts at once), the VCD
+  // closed meanwhile. The first failure in option order is reported.
+  struct ImageJob {
+    const char* option;
+    const std::string* path;
+    std::function<void()> write;
+    std::exception_ptr error = nullptr;
+  };
+  std::vector<ImageJob> jobs;
+  const auto image_job = [&](const char* option, const std::string& path, std::function<void()> write) {
+    if (!path.empty()) jobs.push_back({option, &path, std::move(write)});
+  };
+  image_job("--out", out, [&] { render::write_png(tf.image, out); });
+  image_job("--ref", ref, [&] { render::write_png(rf.image, ref); });
+  image_job("--diff", diff, [&] {
     render::write_png(render::heat_map(rf.image, tf.image, o.diff_levels, &rf.coverage), diff);
   });
-  written("--ref-exr", o.ref_exr, [&] { render::write_exr(rf.linear, o.ref_exr); });
-  if (trace) trace->close();
+  image_job("--ref-exr", o.ref_exr, [&] { render::write_exr(rf.linear, o.ref_exr); });
+  {
+    std::atomic<std::size_t> taken{0};
+    const auto work = [&] {
+      for (std::size_t k; (k = taken++) < jobs.size();) {
+        ImageJob& job = jobs[jobs.size() - 1 - k];
+        try {
+          written(job.option, *job.path, job.write);
+        } catch (...) {
+          job.error = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::jthread> helpers;
+    for (std::size_t k = 1; k < std::min<std::size_t>(threads_used, jobs.size()); ++k) helpers.emplace_back(work);
+    if (trace) trace->close();
+    work();
+  }
+  for (const ImageJob& job : jobs)
+    if (job.error) std::rethrow_exception(job.error);
   lap("files", "files");
 
   const double pixels_shaded = static_cast<double>(st.pixels);
@@ -550,7 +585,8 @@ int cmd_render(const RenderCmdOptions& o) {
                         gtkw_path_for(vcd));
   if (!outs.empty()) t += "  outputs: " + outs + "\n";
   std::string stages;
-  for (const Lap& l : laps) stages += fmt::format("{}{} {:.2f}", stages.empty() ? "" : ", ", l.label, l.s);
+  for (const Lap& l : laps)
+    if (l.in_text) stages += fmt::format("{}{} {:.2f}", stages.empty() ? "" : ", ", l.label, l.s);
   t += fmt::format("  time: {} in all ({} s)\n", seconds(total_s), stages);
   if (o.blocks) t += "\n" + block_table(frame->blocks, BlockWhere::place);
   std::cout << t;

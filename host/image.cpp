@@ -1,16 +1,20 @@
-// Image files through OpenImageIO (in the module host/oiio/, loaded on first
-// use), the difference heat map with its legend, and the image metrics.
+// Image files: PNGs written through libpng, EXRs written and any image read
+// through OpenImageIO (in the module host/oiio/, loaded on first use); the
+// difference heat map with its legend, and the image metrics.
 // Definitions of the metrics are in image.hpp.
 #include "host/image.hpp"
 #include "host/oiio/module.h"
 
 #include <dlfcn.h>
+#include <png.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -110,8 +114,32 @@ ImageModulePreload::~ImageModulePreload() { thread_.join(); }
 void write_png(const Image& image, const std::filesystem::path& path) {
   if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height)
     throw std::runtime_error("writing " + path.string() + ": pixel count does not match the size");
-  static_assert(sizeof(RGB8) == 3, "RGB8 must be packed for OpenImageIO");
-  write_pixels(path, image.width, image.height, false, image.pixels.data());
+  if (image.width < 1 || image.height < 1) throw std::runtime_error(path.string() + ": empty image");
+  static_assert(sizeof(RGB8) == 3, "RGB8 must be packed: libpng reads the pixels as 3 bytes each");
+  const std::filesystem::path tmp = temporary_beside(path);
+  auto fail = [&](const std::string& what) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    return std::runtime_error("writing " + path.string() + ": " + what);
+  };
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw fail(std::strerror(errno));
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGB; // 8 bits a channel; libpng marks it sRGB
+  const bool ok = png_image_write_to_stdio(&png, f, 0, image.pixels.data(), 0, nullptr) != 0;
+  const std::string why = ok ? std::string() : std::string(png.message);
+  png_image_free(&png);
+  const bool flushed = std::fflush(f) == 0 && !std::ferror(f);
+  const int err = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!ok) throw fail(why);
+  if (!flushed || !closed) throw fail(std::strerror(err ? err : EIO));
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw fail(ec.message());
 }
 
 void write_exr(const FloatImage& image, const std::filesystem::path& path) {

@@ -1,5 +1,6 @@
-// Images of the renderer: RGB8 frames, float frames, coverage masks; PNG and
-// EXR output through OpenImageIO (a module loaded on first use); difference
+// Images of the renderer: RGB8 frames, float frames, coverage masks; PNG
+// output through libpng, EXR output and reading through OpenImageIO (a module
+// loaded on first use); difference
 // heat maps with a drawn legend; and the image metrics (the thesis's MNSE
 // and the standard ones beside it).
 #pragma once
@@ -51,11 +52,13 @@ struct Mask {
   std::size_t count() const;
 };
 
-/// Writes an 8-bit PNG (the format follows the extension; .png expected).
-/// Goes through a temporary file in the same folder renamed at the end, so an
-/// error never leaves a half-written file. Throws std::runtime_error.
+/// Writes an 8-bit RGB PNG (marked sRGB) through libpng, whatever the
+/// extension. Goes through a temporary file in the same folder renamed at the
+/// end, so an error never leaves a half-written file. Throws
+/// std::runtime_error. Does not load the image module.
 void write_png(const Image& image, const std::filesystem::path& path);
-/// Writes a 32-bit float RGB OpenEXR file, the same way.
+/// Writes a 32-bit float RGB OpenEXR file through the image module, the same
+/// way.
 void write_exr(const FloatImage& image, const std::filesystem::path& path);
 /// Reads any image OpenImageIO can read, as 8-bit RGB (grey is replicated).
 Image read_image(const std::filesystem::path& path);

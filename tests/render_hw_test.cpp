@@ -265,9 +265,11 @@ struct Result {
   std::string out, err;
 };
 
-Result run_hwsim(const fs::path& dir, const std::string& args) {
+/// Runs hwsim in `dir`; `env` ("NAME=value …") is set for it alone.
+Result run_hwsim(const fs::path& dir, const std::string& args, const std::string& env = "") {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = "cd " + quoted(dir.string()) + " && " + quoted(HWSIM_BINARY) + " " + args + " >" +
+  const std::string cmd = "cd " + quoted(dir.string()) + " && " + env + (env.empty() ? "" : " ") +
+                          quoted(HWSIM_BINARY) + " " + args + " >" +
                           quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
   const int rc = std::system(cmd.c_str());
   Result res;
@@ -631,6 +633,32 @@ TEST_CASE("hwsim render writes the images and a report with every documented fie
   // The image on disk is the one the metrics describe.
   const r::Image a = r::read_image(dir / "a.png"), b = r::read_image(dir / "b.png");
   CHECK(r::compare(b, a, nullptr).overall.max_abs == j["metrics"]["max_abs"].get<int>());
+}
+
+TEST_CASE("hwsim render writes its PNGs without loading OpenImageIO, which only an EXR loads") {
+  // The dynamic loader's own log (LD_DEBUG=files) names every library the
+  // process maps, the ones dlopen() brings included.
+  const auto libraries_loaded = [](const fs::path& dir, const std::string& args) {
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename().string().starts_with("ld.")) fs::remove(e.path());
+    const Result res = run_hwsim(dir, args, "LD_DEBUG=files LD_DEBUG_OUTPUT=ld");
+    REQUIRE(res.status == 0);
+    std::string log;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename().string().starts_with("ld.")) log += slurp(e.path());
+    REQUIRE(log.find("file=libpng16") != std::string::npos); // the log is there and names libraries
+    return log;
+  };
+  const fs::path dir = out_dir("no_oiio");
+  write_scene(dir);
+  const std::string pngs = "render hwtest.toml --method baseline --out a.png --ref b.png --diff c.png --threads ";
+  for (const char* threads : {"1", "2"}) {
+    CAPTURE(threads);
+    CHECK(libraries_loaded(dir, pngs + threads).find("libOpenImageIO") == std::string::npos);
+    CHECK(r::read_image(dir / "a.png").width == 80); // and the PNGs are complete
+  }
+  CHECK(libraries_loaded(dir, pngs + "2 --ref-exr r.exr").find("file=libOpenImageIO") != std::string::npos);
+  CHECK(fs::exists(dir / "r.exr"));
 }
 
 TEST_CASE("a VCD window traces only the spans touching it, passes the strict reader and opens in GTKWave") {

@@ -16,6 +16,8 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <numbers>
 #include <random>
@@ -702,7 +704,8 @@ TEST_CASE("MNSE skips and counts the pixels whose reference equals the mean") {
   CHECK(r::format_metrics(mm).find("2 covered pixels") != std::string::npos);
 }
 
-TEST_CASE("a PNG written through OpenImageIO reads back identical and leaves no temporary file") {
+TEST_CASE("a PNG written through libpng is 8-bit RGB sRGB, reads back identical through OpenImageIO and leaves "
+          "no temporary file") {
   r::Image img(7, 5);
   for (int y = 0; y < 5; ++y)
     for (int x = 0; x < 7; ++x)
@@ -712,7 +715,21 @@ TEST_CASE("a PNG written through OpenImageIO reads back identical and leaves no 
   const auto path = dir / "roundtrip.png";
   std::filesystem::remove(path);
   r::write_png(img, path);
-  CHECK(r::read_image(path) == img);
+  CHECK(r::read_image(path) == img); // decoded by the other library
+  // The header, byte by byte (PNG specification, 5.2 and 11.2.2): the
+  // signature, then IHDR: length 13, width 7, height 5, bit depth 8, colour
+  // type 2 (truecolour), compression 0, filter 0, no interlace.
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const unsigned char header[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
+                                  0,    0,   0,   7,   0,    0,    0,    5,    8, 2, 0, 0, 0};
+  REQUIRE(bytes.size() > sizeof header);
+  CHECK(bytes.compare(0, sizeof header, reinterpret_cast<const char*>(header), sizeof header) == 0);
+  // An sRGB chunk before the image data says how to display the levels.
+  CHECK(bytes.find("sRGB") < bytes.find("IDAT"));
   for (const auto& e : std::filesystem::directory_iterator(dir))
     CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
   // A folder that does not exist: an error, and nothing written.
