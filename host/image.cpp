@@ -129,8 +129,11 @@ void write_png(const Image& image, const std::filesystem::path& path) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGB; // 8 bits a channel; libpng marks it sRGB
+  errno = 0;
   const bool ok = png_image_write_to_stdio(&png, f, 0, image.pixels.data(), 0, nullptr) != 0;
-  const std::string why = ok ? std::string() : std::string(png.message);
+  // libpng says only "Write Error" when the file system refuses; errno says why.
+  const std::string why = ok ? std::string()
+                             : std::string(png.message) + (errno ? std::string(": ") + std::strerror(errno) : "");
   png_image_free(&png);
   const bool flushed = std::fflush(f) == 0 && !std::ferror(f);
   const int err = errno;

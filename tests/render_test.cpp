@@ -13,8 +13,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -25,9 +30,13 @@
 #include <span>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <thread>
+#include <utility>
 #include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace r = hwsim::render;
 using glm::dvec3;
@@ -742,6 +751,58 @@ TEST_CASE("a PNG written through libpng is 8-bit RGB sRGB, reads back identical 
   const r::Image back = r::read_image(dir / "frame.exr");
   CHECK(back.pixels[0] == r::RGB8{0, 0, 0});
   CHECK(back.pixels[1] == r::RGB8{255, 255, 255});
+}
+
+TEST_CASE("a PNG the file system refuses midway is an error naming why, and leaves no file") {
+  // A child process whose files may not grow past 4 KiB (RLIMIT_FSIZE; the
+  // signal it raises ignored, so the write fails with EFBIG) writes a
+  // 64 × 64 image of noise, which no compression brings under 12 KiB.
+  r::Image noise(64, 64);
+  std::mt19937 rng(7);
+  for (auto& p : noise.pixels)
+    p = {static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng())};
+  const auto dir = out_dir() / "fsize";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto message = dir / "message.txt";
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    int status = 3;
+    std::signal(SIGXFSZ, SIG_IGN);
+    const ::rlimit limit{4096, 4096};
+    if (::setrlimit(RLIMIT_FSIZE, &limit) == 0) {
+      try {
+        r::write_png(noise, dir / "noise.png");
+        status = 1; // written: the limit did not bite
+      } catch (const std::runtime_error& e) {
+        if (std::FILE* f = std::fopen(message.c_str(), "w")) {
+          std::fputs(e.what(), f);
+          std::fclose(f);
+        }
+        status = 0;
+      }
+    }
+    std::_Exit(status);
+  }
+  int status = -1;
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
+  std::string what;
+  {
+    std::ifstream in(message);
+    std::getline(in, what);
+  }
+  CHECK(what.find((dir / "noise.png").string()) != std::string::npos);
+  CHECK(what.find(std::strerror(EFBIG)) != std::string::npos);
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  CHECK(left == std::vector<std::string>{"message.txt"});
+  // Without the limit the same image is written whole.
+  r::write_png(noise, dir / "noise.png");
+  CHECK(std::filesystem::file_size(dir / "noise.png") > 3 * 64 * 64);
+  CHECK(r::read_image(dir / "noise.png") == noise);
 }
 
 TEST_CASE("the heat map paints differences on a ramp and draws a legend with labels") {
