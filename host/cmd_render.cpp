@@ -427,18 +427,16 @@ int cmd_render(const RenderCmdOptions& o) {
     if (!path.empty()) as_usage_error(option, write);
   };
   // The images are independent of each other and of the VCD: written side
-  // by side on the render's threads (PNG compression is ~25 ms an image;
-  // taken last first, so the EXR's module load starts at once), the VCD
-  // closed meanwhile. The first failure in option order is reported.
+  // by side on the render's threads (PNG compression is ~25 ms an image),
+  // the VCD closed meanwhile. The first failure in option order is reported.
   struct ImageJob {
     const char* option;
-    const std::string* path;
     std::function<void()> write;
     std::exception_ptr error = nullptr;
   };
   std::vector<ImageJob> jobs;
   const auto image_job = [&](const char* option, const std::string& path, std::function<void()> write) {
-    if (!path.empty()) jobs.push_back({option, &path, std::move(write)});
+    if (!path.empty()) jobs.push_back({option, std::move(write)});
   };
   image_job("--out", out, [&] { render::write_png(tf.image, out); });
   image_job("--ref", ref, [&] { render::write_png(rf.image, ref); });
@@ -450,9 +448,9 @@ int cmd_render(const RenderCmdOptions& o) {
     std::atomic<std::size_t> taken{0};
     const auto work = [&] {
       for (std::size_t k; (k = taken++) < jobs.size();) {
-        ImageJob& job = jobs[jobs.size() - 1 - k];
+        ImageJob& job = jobs[k];
         try {
-          written(job.option, *job.path, job.write);
+          as_usage_error(job.option, job.write);
         } catch (...) {
           job.error = std::current_exception();
         }

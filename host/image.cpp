@@ -79,18 +79,17 @@ const ImageModule& image_module() {
   return m;
 }
 
-void write_pixels(const std::filesystem::path& path, int width, int height, bool is_float, const void* data) {
-  if (width < 1 || height < 1) throw std::runtime_error(path.string() + ": empty image");
-  const ImageModule& io = image_module();
+/// Runs `write(tmp)` on a temporary file beside `path`, then renames it to
+/// `path`. `write` returns what went wrong, or "" for nothing; on any failure
+/// the temporary is removed and the error names `path`.
+template <class Write> void write_through_temporary(const std::filesystem::path& path, const Write& write) {
   const std::filesystem::path tmp = temporary_beside(path);
   auto fail = [&](const std::string& what) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     return std::runtime_error("writing " + path.string() + ": " + what);
   };
-  char error[1024] = "";
-  if (io.write(path.c_str(), tmp.c_str(), width, height, is_float ? 1 : 0, data, error, sizeof error) != 0)
-    throw fail(error);
+  if (const std::string what = write(tmp); !what.empty()) throw fail(what);
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw fail(ec.message());
@@ -116,39 +115,42 @@ void write_png(const Image& image, const std::filesystem::path& path) {
     throw std::runtime_error("writing " + path.string() + ": pixel count does not match the size");
   if (image.width < 1 || image.height < 1) throw std::runtime_error(path.string() + ": empty image");
   static_assert(sizeof(RGB8) == 3, "RGB8 must be packed: libpng reads the pixels as 3 bytes each");
-  const std::filesystem::path tmp = temporary_beside(path);
-  auto fail = [&](const std::string& what) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    return std::runtime_error("writing " + path.string() + ": " + what);
-  };
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw fail(std::strerror(errno));
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  png.width = static_cast<png_uint_32>(image.width);
-  png.height = static_cast<png_uint_32>(image.height);
-  png.format = PNG_FORMAT_RGB; // 8 bits a channel; libpng marks it sRGB
-  errno = 0;
-  const bool ok = png_image_write_to_stdio(&png, f, 0, image.pixels.data(), 0, nullptr) != 0;
-  // libpng says only "Write Error" when the file system refuses; errno says why.
-  const std::string why = ok ? std::string()
-                             : std::string(png.message) + (errno ? std::string(": ") + std::strerror(errno) : "");
-  png_image_free(&png);
-  const bool flushed = std::fflush(f) == 0 && !std::ferror(f);
-  const int err = errno;
-  const bool closed = std::fclose(f) == 0;
-  if (!ok) throw fail(why);
-  if (!flushed || !closed) throw fail(std::strerror(err ? err : EIO));
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw fail(ec.message());
+  write_through_temporary(path, [&](const std::filesystem::path& tmp) -> std::string {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) return std::strerror(errno);
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    png.width = static_cast<png_uint_32>(image.width);
+    png.height = static_cast<png_uint_32>(image.height);
+    png.format = PNG_FORMAT_RGB; // 8 bits a channel; libpng marks it sRGB
+    errno = 0;
+    const bool ok = png_image_write_to_stdio(&png, f, 0, image.pixels.data(), 0, nullptr) != 0;
+    // libpng says only "Write Error" when the file system refuses; errno says why.
+    const std::string why =
+        ok ? std::string() : std::string(png.message) + (errno ? std::string(": ") + std::strerror(errno) : "");
+    png_image_free(&png);
+    const bool flushed = std::fflush(f) == 0 && !std::ferror(f);
+    const int err = errno;
+    const bool closed = std::fclose(f) == 0;
+    if (!ok) return why;
+    if (!flushed || !closed) return std::strerror(err ? err : EIO);
+    return {};
+  });
 }
 
 void write_exr(const FloatImage& image, const std::filesystem::path& path) {
   if (image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
     throw std::runtime_error("writing " + path.string() + ": sample count does not match the size");
-  write_pixels(path, image.width, image.height, true, image.rgb.data());
+  if (image.width < 1 || image.height < 1) throw std::runtime_error(path.string() + ": empty image");
+  const ImageModule& io = image_module();
+  write_through_temporary(path, [&](const std::filesystem::path& tmp) -> std::string {
+    char error[1024] = "";
+    const int is_float = 1;
+    if (io.write(path.c_str(), tmp.c_str(), image.width, image.height, is_float, image.rgb.data(), error,
+                 sizeof error) != 0)
+      return error[0] ? error : "the image module failed";
+    return {};
+  });
 }
 
 Image read_image(const std::filesystem::path& path) {
