@@ -65,12 +65,12 @@ Image read_image(const std::filesystem::path& path);
 
 /// Loads the image module now unless it is loaded (waiting for a preload
 /// still running). A load that fails throws here and is retried by the next
-/// read or write.
+/// EXR write or read.
 void ensure_image_module();
 
 /// Loads the image module (OpenImageIO and the ~260 libraries it brings,
 /// 0.2–0.55 s) on a thread of its own while the caller goes on, so that the
-/// first image written does not wait for it. The first read or write waits
+/// first EXR written does not wait for it. The first EXR write or read waits
 /// for the load if it is still running; a load that failed is retried there,
 /// which reports the error. Joined on destruction.
 class ImageModulePreload {

@@ -1,7 +1,8 @@
 /* The image module's interface: plain C, so that host/image.cpp can load it
    with dlopen() on first use. OpenImageIO as Debian builds it brings some 260
    shared libraries (OpenCV, FFmpeg, GDAL, GStreamer, …) whose loading costs
-   0.2–0.4 s; linked into hwsim, every command would pay that at start. */
+   0.2–0.55 s; linked into hwsim, every command would pay that at start.
+   It serves EXR output and reading images; PNGs are written through libpng. */
 #ifndef HWSIM_OIIO_MODULE_H
 #define HWSIM_OIIO_MODULE_H
 
