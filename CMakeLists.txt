@@ -36,24 +36,49 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-# Layers, each a target so the build enforces the one-way dependencies:
-# hwsim (kernel) <- blocks (primitives) <- microcode <- schematics <- host.
-add_library(hwsim_kernel
-  hwsim/format.cpp
-  hwsim/simulator.cpp
-  hwsim/emit.cpp
-  hwsim/compiled.cpp
-  hwsim/vcd.cpp
-  hwsim/gtkw.cpp
-)
-target_include_directories(hwsim_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Layers, each a target whose include path holds only its own folders, so a
+# file that includes from a layer above its own does not compile (the test
+# `layers` shows it). Each layer's folders are reached through links in the
+# build tree (include/<layer>/blocks/primitives -> blocks/primitives), so an
+# include names the whole path from the repository's root:
+#   hwsim (kernel) <- blocks/numerics; blocks/primitives <- microcode <-
+#   blocks/figures <- host.
+set(HWSIM_INCLUDE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/include)
+function(hwsim_layer target)
+  foreach(folder ${ARGN})
+    set(link ${HWSIM_INCLUDE_ROOT}/${target}/${folder})
+    get_filename_component(parent ${link} DIRECTORY)
+    file(MAKE_DIRECTORY ${parent})
+    if(NOT EXISTS ${link})
+      file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${link} SYMBOLIC)
+    endif()
+  endforeach()
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${target} INTERFACE ${HWSIM_INCLUDE_ROOT}/${target})
+  else()
+    target_include_directories(${target} PUBLIC ${HWSIM_INCLUDE_ROOT}/${target})
+  endif()
+endfunction()
+
+file(GLOB_RECURSE HWSIM_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hwsim/*.cpp)
+add_library(hwsim_kernel ${HWSIM_KERNEL_SOURCES})
+hwsim_layer(hwsim_kernel hwsim)
 target_link_libraries(hwsim_kernel PUBLIC fmt::fmt ${CMAKE_DL_LIBS})
 # The compiled schedule builds netlists with the compiler hwsim is built with
 # (HWSIM_CXX overrides it at run time).
 target_compile_definitions(hwsim_kernel PRIVATE HWSIM_DEFAULT_CXX="${CMAKE_CXX_COMPILER}")
 
-add_library(hwsim_blocks INTERFACE)
-target_link_libraries(hwsim_blocks INTERFACE hwsim_kernel)
+# The mathematics the figures' constants come from (fits, coefficient sets),
+# in double: no hardware below it.
+file(GLOB HWSIM_NUMERICS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blocks/numerics/*.cpp)
+add_library(hwsim_numerics ${HWSIM_NUMERICS_SOURCES})
+hwsim_layer(hwsim_numerics blocks/numerics)
+target_link_libraries(hwsim_numerics PUBLIC fmt::fmt)
+
+add_library(hwsim_primitives INTERFACE)
+hwsim_layer(hwsim_primitives blocks/primitives)
+target_link_libraries(hwsim_primitives INTERFACE hwsim_kernel)
 
 # Microprograms are text files in microcode/, built into the binary so the
 # tool works from any directory.
@@ -70,21 +95,25 @@ add_library(hwsim_microcode
   microcode/sequencer.cpp
   ${HWSIM_MC_GEN}
 )
-target_link_libraries(hwsim_microcode PUBLIC hwsim_blocks)
+hwsim_layer(hwsim_microcode microcode)
+target_link_libraries(hwsim_microcode PUBLIC hwsim_primitives)
 
-file(GLOB HWSIM_SCHEMATIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blocks/schematics/*.cpp)
-add_library(hwsim_schematics ${HWSIM_SCHEMATIC_SOURCES})
-target_link_libraries(hwsim_schematics PUBLIC hwsim_microcode)
+file(GLOB_RECURSE HWSIM_FIGURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blocks/figures/*.cpp)
+add_library(hwsim_figures ${HWSIM_FIGURE_SOURCES})
+hwsim_layer(hwsim_figures blocks/figures)
+target_link_libraries(hwsim_figures PUBLIC hwsim_microcode hwsim_numerics)
 
-file(GLOB HWSIM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
-list(FILTER HWSIM_HOST_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+file(GLOB_RECURSE HWSIM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
+list(FILTER HWSIM_HOST_SOURCES EXCLUDE REGEX ".*/host/cli/main\\.cpp$")
+list(FILTER HWSIM_HOST_SOURCES EXCLUDE REGEX ".*/host/image/oiio/.*")
 add_library(hwsim_host ${HWSIM_HOST_SOURCES})
-target_link_libraries(hwsim_host PUBLIC hwsim_schematics CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
+hwsim_layer(hwsim_host host)
+target_link_libraries(hwsim_host PUBLIC hwsim_figures CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
   tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 # OpenImageIO only in a module loaded on the first EXR written or image read
-# (host/oiio/module.h says why), built beside the hwsim executable.
-add_library(hwsim_oiio MODULE host/oiio/module.cpp)
-target_include_directories(hwsim_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# (host/image/oiio/module.h says why), built beside the hwsim executable.
+add_library(hwsim_oiio MODULE host/image/oiio/module.cpp)
+target_include_directories(hwsim_oiio PRIVATE ${HWSIM_INCLUDE_ROOT}/hwsim_host)
 target_link_libraries(hwsim_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(hwsim_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(hwsim_host PRIVATE HWSIM_MODULE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
@@ -100,7 +129,7 @@ add_custom_command(
   COMMENT "Embedding scenes")
 target_sources(hwsim_host PRIVATE ${HWSIM_SCENES_GEN})
 
-add_executable(hwsim host/main.cpp)
+add_executable(hwsim host/cli/main.cpp)
 target_link_libraries(hwsim PRIVATE hwsim_host)
 
 # CPU micro-benchmarks of the thesis's speed claims (built if Google Benchmark is installed).
@@ -111,7 +140,7 @@ endif()
 # `hwsim bench`'s peers (Verilator, Icarus, SystemC, hand-written), built
 # only on request (`--target peers`) and only those whose packages exist.
 add_subdirectory(tests/peers EXCLUDE_FROM_ALL)
-set_property(SOURCE host/cmd_bench.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+set_property(SOURCE host/bench/cmd_bench.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   HWSIM_PEERS_DIR="${CMAKE_CURRENT_BINARY_DIR}/tests/peers")
 
 include(CTest)

@@ -1,5 +1,5 @@
 # CPU micro-benchmarks of the speed claims (C3, C4, C6, C7, C11): the kernels
-# of host/cpu_kernels.hpp timed with Google Benchmark. Built only when the
+# of host/report/cpu_kernels.hpp timed with Google Benchmark. Built only when the
 # library is installed (Debian: libbenchmark-dev).
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)

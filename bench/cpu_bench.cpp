@@ -1,13 +1,13 @@
 // Google Benchmark micro-benchmarks of the thesis's software speed claims
-// (SPEC.md §6: C3, C4, C6, C7, C11): every kernel of host/cpu_kernels.hpp on
+// (SPEC.md §6: C3, C4, C6, C7, C11): every kernel of host/report/cpu_kernels.hpp on
 // every workload it applies to, the median of repeated runs, then the
 // ratios side by side and a summary file `hwsim claims --bench` reads.
 //
 //   cpu_bench [--summary FILE] [--repeats N] [Google Benchmark flags]
 //
 // --summary (default cpu_bench.json) is written through a temporary file.
-#include "host/claims.hpp"
-#include "host/cli_support.hpp"
+#include "host/report/claims.hpp"
+#include "host/cli/cli_support.hpp"
 
 #include <benchmark/benchmark.h>
 

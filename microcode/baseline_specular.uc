@@ -1,5 +1,5 @@
 # baseline_specular — the conventional per-pixel specular path
-# (blocks/schematics/baseline_specular.hpp). COSN, the cos^n device, has its
+# (blocks/figures/ch3/baseline_specular.hpp). COSN, the cos^n device, has its
 # own sequencer and takes k = 1 + max(2, bit length of n) clocks a pixel; WG
 # and WO hold GO and OUT.we off while it is busy, so `pix` repeats until COSN
 # is idle and then, in one clock, writes the last pixel's W (RGP still holds

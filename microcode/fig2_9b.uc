@@ -1,7 +1,7 @@
 # Fig. 2.9b — N_t = (G·t + P)·t + Q by Horner on one multiplier (MUL, one
 # pipeline register) and one adder (Sm) per component (SPEC.md §3.3).
 # Two pixels in flight, 2 clocks a pixel; the phases (0–3) of a pair of
-# pixels a = 2p, b = 2p + 1 are those of blocks/schematics/fig2_9b.hpp:
+# pixels a = 2p, b = 2p + 1 are those of blocks/figures/ch2/fig2_9b.hpp:
 #   0  MUL ← G·t_a            Rg ← N_(a−1)        (Mx1 G, Mx2 Q')   t → t_b
 #   1  MUL ← G·t_b            Rg ← G·t_a + P      (Mx1 G, Mx2 P)    t → t_a
 #   2  MUL ← (G·t_a + P)·t_a  Rg ← G·t_b + P      (Mx1 Rg, Mx2 P)   t → t_b

@@ -5,7 +5,7 @@
 // instructions takes k clocks), `done` rises after the `done` instruction.
 #pragma once
 
-#include "blocks/prom.hpp"
+#include "blocks/primitives/prom.hpp"
 #include "microcode/assembler.hpp"
 
 #include <memory>

@@ -3,7 +3,7 @@
 # -DOUT=<generated .cpp> -DFILES=<the .toml files>.
 separate_arguments(FILES)
 list(SORT FILES)
-set(body "// Generated from scenes/*.toml by scenes/embed.cmake. Do not edit.\n#include \"host/scene.hpp\"\nnamespace hwsim::render::detail {\nnamespace {\nconst EmbeddedScene scenes[] = {\n")
+set(body "// Generated from scenes/*.toml by scenes/embed.cmake. Do not edit.\n#include \"host/render/scene.hpp\"\nnamespace hwsim::render::detail {\nnamespace {\nconst EmbeddedScene scenes[] = {\n")
 foreach(f ${FILES})
   get_filename_component(name ${f} NAME_WE)
   file(READ ${f} text)

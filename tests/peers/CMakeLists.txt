@@ -12,7 +12,7 @@ set(PEER_CXX_FLAGS -O3)
 
 # ROM images from hwsim's own schematics, so every engine holds the same words.
 add_executable(peer_gen_roms gen_roms.cpp)
-target_link_libraries(peer_gen_roms PRIVATE hwsim_schematics)
+target_link_libraries(peer_gen_roms PRIVATE hwsim_figures)
 set(PEER_ROMS ${PEERS_OUT}/fig3_2_prom.hex ${PEERS_OUT}/fig3_2_crom.hex ${PEERS_OUT}/fig3_6_prom.hex
     ${PEERS_OUT}/fig3_6_crom.hex)
 add_custom_command(OUTPUT ${PEER_ROMS}
@@ -71,7 +71,7 @@ if(VERILATOR_EXECUTABLE)
                 ${PEERS_SRC}/primitives.v ${PEERS_SRC}/${id}.v ${PEERS_SRC}/verilator_${id}.cpp
         COMMAND ${CMAKE_COMMAND} -E copy ${mdir}/V${id} ${PEERS_OUT}/${t}
         DEPENDS ${PEERS_SRC}/primitives.v ${PEERS_SRC}/${id}.v ${PEERS_SRC}/verilator_${id}.cpp
-                ${PEERS_SRC}/peer_common.hpp ${PEERS_SRC}/workload.hpp
+                ${PEERS_SRC}/peer_common.hpp ${CMAKE_SOURCE_DIR}/host/bench/workload.hpp
         COMMENT "Peers: Verilator ${t}"
         VERBATIM)
       add_custom_target(${t}_build DEPENDS ${PEERS_OUT}/${t})

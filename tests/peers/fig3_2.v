@@ -1,5 +1,5 @@
 // Fig. 3.2 — cos γ = cos β · cos(ψ − tΔφ) along a span, one pixel a clock:
-// the netlist of blocks/schematics/fig3_2.cpp (default parameters: angles
+// the netlist of blocks/figures/ch3/fig3_2.cpp (default parameters: angles
 // s3.26, cos β and cos γ s2.16, a 14-bit PROM address, 18-bit PROM words)
 // with the same instance names. The frame buffer's write port (FBx, FBd) is
 // the outputs fb_*: the testbench stores what is there at each rising edge.

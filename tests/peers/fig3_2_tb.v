@@ -1,5 +1,5 @@
 // Icarus testbench for fig3_2.v: the stimulus and hash of
-// tests/peers/workload.hpp, spelled in Verilog. Run:
+// host/bench/workload.hpp, spelled in Verilog. Run:
 //   vvp fig3_2_icarus.vvp +clocks=N +prom=fig3_2_prom.hex +crom=fig3_2_crom.hex
 // and it prints the line `hwsim bench` parses (without a time: the bench
 // times the process).

@@ -1,6 +1,6 @@
 // Fig. 3.6 — the cosine-quadratic specular distribution
 // W = ((n/2)(cos γ − 1) + 1)², zero where cos γ < 1 − 2/n, and W·ks for R, G,
-// B: the netlist of blocks/schematics/fig3_6.cpp (default parameters:
+// B: the netlist of blocks/figures/ch3/fig3_6.cpp (default parameters:
 // frac_bits 16, n_bits 8, clamp=prom) with the same instance names.
 // RG1–RG5 load on the start clock; the datapath behind them is combinational.
 `timescale 1ps/1ps

@@ -1,5 +1,5 @@
 // Icarus testbench for fig3_6.v: the stimulus and hash of
-// tests/peers/workload.hpp in Verilog. Run:
+// host/bench/workload.hpp in Verilog. Run:
 //   vvp fig3_6_icarus.vvp +clocks=N +prom=fig3_6_prom.hex +crom=fig3_6_crom.hex
 `timescale 1ps/1ps
 module tb;

@@ -7,8 +7,8 @@
 // The peers hard-wire the control-word layout of the two microprograms; if a
 // schematic or microprogram has changed under them, this warns (the bench's
 // hash check then shows which peer no longer matches).
-#include "blocks/schematics/fig3_2.hpp"
-#include "blocks/schematics/fig3_6.hpp"
+#include "blocks/figures/ch3/fig3_2.hpp"
+#include "blocks/figures/ch3/fig3_6.hpp"
 
 #include <cstdio>
 #include <fmt/format.h>

@@ -2,9 +2,9 @@
 // plain integers, their combinational logic as expressions, one iteration a
 // clock — what a programmer who knows this one netlist would write. No
 // kernel, no events, nothing generic: the practical limit a simulator can
-// approach. Written from blocks/schematics/fig3_2.cpp and fig3_6.cpp (default
+// approach. Written from blocks/figures/ch3/fig3_2.cpp and fig3_6.cpp (default
 // parameters) and bit-exact to them: the bench compares the hashes, and
-// tests/bench_test.cpp runs these against hwsim in the test suite.
+// tests/host/bench_test.cpp runs these against hwsim in the test suite.
 #pragma once
 
 #include "tests/peers/peer_common.hpp"

@@ -6,7 +6,7 @@
 // CPU time of the process (what a loaded machine leaves least noisy).
 #pragma once
 
-#include "tests/peers/workload.hpp"
+#include "host/bench/workload.hpp"
 
 #include <chrono>
 #include <cinttypes>

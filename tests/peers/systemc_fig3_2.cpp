@@ -1,5 +1,5 @@
 // Fig. 3.2 in SystemC 2.3: one module per component of
-// blocks/schematics/fig3_2.cpp, wired by sc_signals, clocked by an sc_clock
+// blocks/figures/ch3/fig3_2.cpp, wired by sc_signals, clocked by an sc_clock
 // (10 ns, first rising edge at 5 ns). The testbench is two SC_METHODs: the
 // frame buffer's port samples on the rising edge (the values before it), and
 // on the falling edge the host side counts the clock and loads the next span.

@@ -1,5 +1,5 @@
 // Fig. 3.6 in SystemC 2.3: one module per component of
-// blocks/schematics/fig3_6.cpp (clamp=prom), sc_signals between them, an
+// blocks/figures/ch3/fig3_6.cpp (clamp=prom), sc_signals between them, an
 // sc_clock (10 ns, first rising edge at 5 ns). start is held high; on each
 // falling edge the testbench hashes W and R, G, B and writes the next pixel.
 #include "tests/peers/systemc_primitives.hpp"

@@ -1,5 +1,5 @@
 // Verilator harness for fig3_2.v: the stimulus and hash of
-// tests/peers/workload.hpp, the way a Verilator user drives a model — set
+// host/bench/workload.hpp, the way a Verilator user drives a model — set
 // the inputs, toggle clk, eval(). With PEER_TRACE, every signal of the model
 // goes into a VCD (VerilatedVcdC), dumped after each eval as hwsim samples
 // after each time step.

@@ -1,5 +1,5 @@
 // Verilator harness for fig3_6.v: the stimulus and hash of
-// tests/peers/workload.hpp; with PEER_TRACE every signal into a VCD.
+// host/bench/workload.hpp; with PEER_TRACE every signal into a VCD.
 #include "tests/peers/peer_common.hpp"
 
 #include "Vfig3_6.h"

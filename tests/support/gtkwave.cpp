@@ -1,5 +1,5 @@
 // Headless GTKWave probe; see gtkwave.hpp.
-#include "support/gtkwave.hpp"
+#include "tests/support/gtkwave.hpp"
 
 #include <algorithm>
 #include <atomic>

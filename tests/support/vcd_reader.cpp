@@ -1,5 +1,5 @@
 // Strict IEEE 1364-2001 section 18 VCD reader; see vcd_reader.hpp for the rules.
-#include "support/vcd_reader.hpp"
+#include "tests/support/vcd_reader.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,0 +1,151 @@
+// The conventional hardware the thesis compares against (SPEC.md §3.1, "the
+// traditional way: divide by sqrt(x² + y² + z²)"): the normal interpolated
+// linearly along the span, v = N_a + t(N_b − N_a) with t = i/(m − 1) by
+// forward differences (v += Δv a clock), then normalised per pixel by a
+// reciprocal square root as real hardware computes it — a PROM seed after a
+// leading-zero (even-shift) normalisation of |v|², refined by Newton–Raphson
+// steps y ← y(3 − x y²)/2. One pixel a clock. Microcoded
+// (microcode/baseline_norm.uc).
+//
+// Normaliser is the per-pixel block as a reusable device (baseline_specular
+// uses it too): give it v (any signed format), get n = v/|v| in s2.F.
+//
+// Clocks: m + 2 per span (set-up, one per pixel, done). The per-pixel path
+// is combinational and deep — squares, PROM, two Newton–Raphson steps of
+// three multipliers each, the output multipliers: seven multipliers in
+// series — so real hardware pipelines it (same throughput, a few clocks of
+// latency); the clock counts here are throughput.
+//
+// Accuracy (defaults: seed_bits = 6, nr = 2, F = 16): | |n| − 1 | ≤ 0.8 LSB
+// and the direction within 0.0015° of normalize(N_a + t(N_b − N_a)); one step
+// leaves 3.5·10⁻⁴ (23 LSB), a third adds nothing at 16 bits (the rounding
+// floor 2^−(F+4) is reached). tests/blocks/ch2_norm_test.cpp derives ε per step.
+#pragma once
+
+#include "blocks/primitives/accumulating_adder.hpp"
+#include "blocks/primitives/adder.hpp"
+#include "blocks/primitives/constant.hpp"
+#include "blocks/primitives/counter.hpp"
+#include "blocks/primitives/interval_comparator.hpp"
+#include "blocks/primitives/multi_operand_adder.hpp"
+#include "blocks/primitives/multiplexer.hpp"
+#include "blocks/primitives/multiplier.hpp"
+#include "blocks/primitives/prom.hpp"
+#include "blocks/figures/schematic.hpp"
+#include "blocks/figures/trio.hpp"
+#include "blocks/primitives/sink.hpp"
+#include "blocks/primitives/wired_shift.hpp"
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace hwsim::schematics {
+
+/// One Newton–Raphson step for 1/sqrt(x): y' = y·(3/2 − x y²/2). MUL1 y²,
+/// MUL2 x·y², H the halving by wiring, Sm 3/2 − x y²/2, MUL3 the product.
+/// y and y' in u2.G (y ∈ (1, 2] for x ∈ [1/4, 1)); products round half-even.
+class NewtonStep final : public Module {
+public:
+  NewtonStep(Module& parent, std::string name, const Signal& clk, const Signal& y, const Signal& x, int g);
+  const Signal& y_next() const { return mul3.p; }
+
+  blocks::Constant zero, one;   // tie-offs
+  blocks::Constant c15;         // 3/2
+  blocks::Multiplier mul1;      // MUL1: y²
+  blocks::Multiplier mul2;      // MUL2: x·y²
+  blocks::WiredShift h;         // H: x·y²/2 by wiring
+  blocks::Adder sm;             // Sm: 3/2 − x·y²/2
+  blocks::Multiplier mul3;      // MUL3: y·(3/2 − x·y²/2)
+};
+
+/// n = v/|v| for one vector a clock (combinational). Formats (F = frac, G = F + 4):
+///   x = |v|²        u3.G      SQ.x–z square, Sm sums (saturating: |v|² < 8)
+///   x' = x·4^j      u0.(G+4)  LZ picks the even shift that brings x into
+///                             [1/4, 1) (j = 3…−2 covers x ∈ [2^−8, 8)); the
+///                             4 extra bits keep the right shifts exact
+///   y₀ (PROM)       u2.G      2^k words: cell [i/2^k, (i+1)/2^k) holds the
+///                             constant of least relative error over it,
+///                             2/(√a + √b); relative error ≤ 2^−k at x' = 1/4
+///   y after NR      u2.G      ε → (3/2)ε² per step
+///   y = y'·2^j      u5.(G+2)  MXY: the shift back, by wiring
+///   n = v·y         s2.F      MUL.x–z round half-even, saturate
+class Normaliser final : public Module {
+public:
+  Normaliser(Module& parent, std::string name, const Signal& clk, std::array<const Signal*, 3> v, int frac,
+             int seed_bits, int nr_steps);
+  const Signal& n(std::size_t i) const { return mul[i].p; }
+  int seed_bits() const { return seed_bits_; }
+  int steps() const { return static_cast<int>(nr.size()); }
+  /// PROM word for cell i of 2^k (the seed's value in double).
+  static double seed_value(int k, std::size_t i);
+  /// The shift exponents per LZ code: x' = x·4^j, y = y'·2^j.
+  static constexpr int kShift[6] = {3, 2, 1, 0, -1, -2};
+
+private:
+  int seed_bits_;
+
+public:
+  Trio<blocks::Multiplier> sq;                    // SQ: v_i²
+  blocks::MultiOperandAdder sm;                   // Sm: x = |v|²
+  blocks::IntervalComparator lz;                  // LZ: which even shift (leading-zero count / 2)
+  blocks::WiredShift lzs;                         // LZS: the code without its sign bit
+  std::vector<std::unique_ptr<blocks::WiredShift>> xs; // X0–X5: x·4^j by wiring
+  blocks::Multiplexer mxx;                        // MXX: x'
+  blocks::WiredShift adr;                         // ADR: the top k bits of x'
+  blocks::Prom prom;                              // PROM: y₀
+  std::vector<std::unique_ptr<NewtonStep>> nr;    // NR1…: refinements
+  std::vector<std::unique_ptr<blocks::WiredShift>> ys; // Y0–Y5: y'·2^j by wiring
+  blocks::Multiplexer mxy;                        // MXY: y
+  Trio<blocks::Multiplier> mul;                   // MUL: n = v·y
+};
+
+class BaselineNorm final : public Schematic {
+public:
+  BaselineNorm(Simulator& sim, const Params& p);
+  static const Info& static_info();
+  const Info& info() const override { return static_info(); }
+  std::vector<PortSpec> ports() const override;
+  void load(const Values& in) override;
+  Values outputs() const override;
+  Values reference(const Values& in) const override;
+  microcode::Sequencer* sequencer() override { return &seq; }
+  std::map<std::string, std::string> parameters() const override;
+  std::pair<std::string, std::vector<std::string>> sweep_variants() const override { return {"nr", {"1", "2", "3"}}; }
+  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
+                                   const std::map<std::string, Range>& ranges) const override;
+  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // the end normals are drawn at random
+  std::vector<std::string> domain_warnings(const Values& in) const override;
+
+  static std::vector<microcode::ControlField> control_fields();
+  static std::vector<microcode::StatusInput> status_inputs();
+  static Format unit(int f) { return Format::s(f + 2, f); }
+  /// v and Δv: s3.(F+10), so m − 1 ≤ 255 additions of a rounded Δv stay
+  /// within 255·2^−(F+11) = 0.12 LSB.
+  static Format v_format(int f) { return Format::s(f + 13, f + 10); }
+  static Format t_format(int f) { return Format::u(f + 11, f + 10); }
+
+private:
+  int frac_, seed_bits_, nr_;
+  std::size_t m_ = 2;
+
+public:
+  Signal nax, nay, naz;          // N_a (held by the host)
+  Signal nbx, nby, nbz;          // N_b
+  Signal m;                      // span length
+  blocks::Constant zero, one;    // tie-offs
+  microcode::Sequencer seq;      // SEQ
+  blocks::Constant one9;         // 1, for m − 1
+  blocks::Adder decm;            // DECM: m − 1
+  blocks::Prom prom;             // PROM: Δt = 1/(m − 1)
+  blocks::Counter ct;            // CT: pixels left after this one
+  Trio<blocks::Adder> smd;       // SmD: N_b − N_a
+  Trio<blocks::Multiplier> muld; // MULD: Δv = (N_b − N_a)·Δt
+  Trio<blocks::WiredShift> naw;  // NAW: N_a on v's wider bus
+  Trio<blocks::AccumulatingAdder> va; // VA: v, += Δv a clock
+  Trio<blocks::WiredShift> vt;   // VT: v cut to F + 4 fraction bits for the normaliser
+  Normaliser norm;               // NORM
+  Trio<blocks::Sink> out;        // OUT
+};
+
+} // namespace hwsim::schematics

@@ -1,0 +1,104 @@
+// The cos^n powering device and the `cosn` schematic. Formats: X and P in
+// cos γ's format (s2.F: |X|, |P| ≤ 1, the 1 exact) — with guard_bits = g,
+// s2.(F+g) — every product rounded to nearest even and saturated; n unsigned
+// (u8.0 by default). Two multipliers
+// work in the same clock (MUL1 squares X while MUL2 multiplies P by the old X
+// or by 1), so a pass is one clock; one multiplier would take two. The
+// rounding error: each product adds ≤ ½ LSB, and an error in X^(2^i) reaches
+// the result scaled by at most n/2^i (d(x^m)/dx ≤ m for |x| ≤ 1), so
+// |W − c^n| ≤ ½(n + passes) LSB — the derivation tests/blocks/ch3_specular_test.cpp
+// uses. That is up to ~log2(n) bits lost at F bits (measured: 41 LSB at
+// n = 200, F = 16); guard_bits = 8 (26-bit multipliers) buys them back.
+#include "blocks/figures/ch3/cosn.hpp"
+
+#include "blocks/figures/formats.hpp"
+#include "microcode/assembler.hpp"
+
+#include <bit>
+
+namespace hwsim::schematics {
+
+CosnUnit::CosnUnit(Module& parent, std::string name, Format fc, Format fx, Format fn, microcode::Program prog)
+    : Module(parent, std::move(name)), zero(*this, "ZERO", Format::bit(), 0),
+      k1(*this, "K1", fx, blocks::Constant::bits_for(fx, 1.0)), k3(*this, "K3", fn, 3),
+      mul1(*this, "MUL1", fx, fx, fx, Quant::round_half_even, Overflow::saturate),
+      mul2(*this, "MUL2", fx, fx, fx, Quant::round_half_even, Overflow::saturate),
+      cw(*this, "CW", fc, 0, fx), shn(*this, "SHN", fn, -1, fn), n0(*this, "N0", fn, 0, Format::bit()),
+      msx(*this, "MSX", fx, 2), msn(*this, "MSN", fn, 2), msp(*this, "MSP", fx, 2), msb(*this, "MSB", fx, 2),
+      rgx(*this, "RGX", fx), rgn(*this, "RGN", fn), rgp(*this, "RGP", fx), cmpn(*this, "CMPN", fn),
+      seq(*this, "SEQ", std::move(prog)) {
+  if (fx.frac < fc.frac || fx.int_bits() < fc.int_bits() || !fx.is_signed)
+    throw std::invalid_argument("CosnUnit: the working format must hold every cos γ word exactly");
+  const Signal& ld = seq.control("LD");
+  msx.in(0)(mul1.p); msx.in(1)(cw.y); msx.sel(ld);
+  msn.in(0)(shn.y); msn.sel(ld);
+  msp.in(0)(mul2.p); msp.in(1)(k1.y); msp.sel(ld);
+  rgx.d(msx.y); rgx.en(seq.control("RGX.en")); rgx.clr(zero.y);
+  rgn.d(msn.y); rgn.en(seq.control("RGN.en")); rgn.clr(zero.y);
+  rgp.d(msp.y); rgp.en(seq.control("RGP.en")); rgp.clr(zero.y);
+  shn.x(rgn.q);
+  n0.x(rgn.q);
+  msb.in(0)(k1.y); msb.in(1)(rgx.q); msb.sel(n0.y);
+  mul1.a(rgx.q); mul1.b(rgx.q);
+  mul2.a(rgp.q); mul2.b(msb.y);
+  cmpn.a(rgn.q); cmpn.b(k3.y);
+  seq.status("N_gt3")(cmpn.gt);
+}
+
+void CosnUnit::connect(const Signal& clk, const Signal& start, const Signal& c, const Signal& nn) {
+  cw.x(c);
+  msn.in(1)(nn);
+  for (blocks::Register* r : {&rgx, &rgn, &rgp}) r->clk(clk);
+  mul1.clk(clk);
+  mul2.clk(clk);
+  seq.clk(clk);
+  seq.start(start);
+}
+
+std::vector<microcode::ControlField> CosnUnit::control_fields() {
+  return {
+      {"LD", 1, "MSX, MSN, MSP pass cos γ, n and 1 (load) instead of X², N >> 1 and the product"},
+      {"RGX.en", 1, "load RGX"},
+      {"RGN.en", 1, "load RGN"},
+      {"RGP.en", 1, "load RGP"},
+  };
+}
+
+std::vector<microcode::StatusInput> CosnUnit::status_inputs() {
+  return {{"N_gt3", "RGN > 3 (CMPN.gt): after this pass at least two remain"}};
+}
+
+microcode::Program CosnUnit::program(const std::string& text, const std::string& file) {
+  if (text.empty())
+    return microcode::assemble(microcode::builtin("cosn"), "builtin:microcode/cosn.uc", control_fields(),
+                               status_inputs());
+  return microcode::assemble(text, file, control_fields(), status_inputs());
+}
+
+unsigned CosnUnit::clocks(unsigned n) { return 1 + std::max(2u, static_cast<unsigned>(std::bit_width(n))); }
+
+const Info& Cosn::static_info() {
+  static const Info i{"cosn", "cos^n", "exact cos^n γ by repeated squaring, one pass a clock per bit of n, microcoded"};
+  return i;
+}
+
+Cosn::Cosn(Simulator& sim, const Params& p)
+    : SpecularModel(sim, "cosn", p, formats::unit(frac_param(p) + int_param(p, "guard_bits", 0, 0, 16))),
+      guard_(int_param(p, "guard_bits", 0, 0, 16)),
+      unit(*this, "COSN", cos_gamma.format(), formats::unit(frac_ + guard_), n.format(),
+           CosnUnit::program(p.microcode_text, p.microcode_file)) {
+  check_params(p, {"frac_bits", "n_bits", "reference", "guard_bits"}, "cosn");
+  unit.connect(clk, start, cos_gamma, n);
+  // RG3–RG5 load with the powering unit's operands (LD, the first clock).
+  colour_stage(unit.result(), unit.seq.control("LD"));
+}
+
+std::map<std::string, std::string> Cosn::parameters() const {
+  auto m = SpecularModel::parameters();
+  m["guard_bits"] = std::to_string(guard_);
+  return m;
+}
+
+std::unique_ptr<Schematic> make_cosn(Simulator& sim, const Params& p) { return std::make_unique<Cosn>(sim, p); }
+
+} // namespace hwsim::schematics

@@ -1,0 +1,193 @@
+#include "host/cli/cli_support.hpp"
+
+#include "microcode/assembler.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+namespace hwsim::host {
+
+namespace {
+double parse_number(const std::string& s, const std::string& what) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::out_of_range&) {
+    throw UsageError(fmt::format("{}: '{}' is beyond the range of a double", what, s));
+  } catch (...) {
+    throw UsageError(fmt::format("{}: '{}' is not a number", what, s));
+  }
+  if (used != s.size()) throw UsageError(fmt::format("{}: '{}' is not a number", what, s));
+  if (!std::isfinite(v)) throw UsageError(fmt::format("{}: '{}' is not a finite number", what, s));
+  return v;
+}
+} // namespace
+
+schematics::Values parse_inputs(const std::vector<std::string>& items) {
+  schematics::Values v;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError(fmt::format("--in '{}': expected NAME=VALUE (a vector as x,y,z)", item));
+    const std::string name = item.substr(0, eq);
+    std::vector<double> vals;
+    std::stringstream ss(item.substr(eq + 1));
+    std::string part;
+    while (std::getline(ss, part, ',')) vals.push_back(parse_number(part, "--in " + name));
+    if (vals.empty()) throw UsageError(fmt::format("--in {}: no value", name));
+    if (v.count(name)) throw UsageError(fmt::format("--in {} given twice", name));
+    v[name] = vals;
+  }
+  return v;
+}
+
+Scheduling scheduling_of(const std::string& name) {
+  if (name == "levelised") return Scheduling::levelised;
+  if (name == "delta") return Scheduling::delta;
+  if (name == "compiled") return Scheduling::compiled;
+  throw UsageError(fmt::format("--scheduling {}: expected levelised, delta or compiled", name));
+}
+
+schematics::Params make_params(const std::vector<std::string>& items, int frac_bits,
+                               const std::string& microcode_path, const std::string& scheduling) {
+  schematics::Params p;
+  p.scheduling = scheduling_of(scheduling);
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError(fmt::format("--param '{}': expected NAME=VALUE", item));
+    p.values[item.substr(0, eq)] = item.substr(eq + 1);
+  }
+  if (frac_bits > 0) p.values["frac_bits"] = std::to_string(frac_bits);
+  if (!microcode_path.empty()) {
+    std::ifstream f(microcode_path, std::ios::binary);
+    if (!f) throw UsageError(fmt::format("--microcode {}: {}", microcode_path, std::strerror(errno)));
+    std::stringstream ss;
+    ss << f.rdbuf();
+    p.microcode_text = ss.str();
+    p.microcode_file = microcode_path;
+    if (p.microcode_text.empty()) p.microcode_text = "\n"; // empty file: let the assembler say so
+  }
+  return p;
+}
+
+schematics::Instance build(const std::string& id, const schematics::Params& p) {
+  try {
+    return schematics::instantiate(id, p);
+  } catch (const schematics::InputError& e) {
+    throw UsageError(e.what());
+  } catch (const microcode::AssemblyError& e) {
+    throw UsageError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
+void default_inputs(const schematics::Schematic& s, schematics::Values& in) {
+  for (const auto& p : s.ports())
+    if (p.input && !p.example.empty()) in.try_emplace(p.name, p.example);
+  for (const auto& [name, v] : in) {
+    bool known = false;
+    for (const auto& p : s.ports()) known |= p.input && p.name == name;
+    if (!known) {
+      std::string names;
+      for (const auto& p : s.ports())
+        if (p.input) names += (names.empty() ? "" : ", ") + p.name;
+      throw UsageError(fmt::format("{} has no input '{}' (inputs: {})", s.info().id, name, names));
+    }
+  }
+}
+
+std::vector<std::filesystem::path> make_parent_folder(const std::string& option, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> made;
+  if (path.empty()) return made;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw UsageError(fmt::format("{} {}: is a directory", option, path));
+  const fs::path folder = fs::absolute(path).parent_path();
+  for (fs::path p = folder; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) made.push_back(p);
+  fs::create_directories(folder, ec);
+  if (ec)
+    throw UsageError(fmt::format("{} {}: cannot make the folder {}: {}", option, path, folder.string(), ec.message()));
+  return made;
+}
+
+void remove_made(const std::vector<std::filesystem::path>& made) {
+  std::error_code ec;
+  for (const std::filesystem::path& p : made)
+    if (!std::filesystem::remove(p, ec)) return;
+}
+
+void write_file_atomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
+    f << text;
+    if (!f.flush()) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error(fmt::format("write to {} failed", path));
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(fmt::format("cannot rename {} to {}", tmp, path));
+  }
+}
+
+std::string format_value(double v) { return fmt::format("{:.9g}", v); }
+
+std::size_t display_width(const std::string& s) {
+  std::size_t n = 0;
+  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+  return n;
+}
+
+std::string pad_right(const std::string& s, std::size_t width) {
+  const std::size_t w = display_width(s);
+  return w >= width ? s : s + std::string(width - w, ' ');
+}
+
+std::string result_table(const schematics::Schematic& s, const schematics::Values& in) {
+  const auto out = s.outputs();
+  const auto ref = s.reference(in);
+  // A row per element: `name`, a span's `name[i]` (pixel i), a vector's
+  // `name.x` (`.r` for a colour), a span of vectors' `name[i].x`; the first
+  // column as wide as the longest (8 at least).
+  struct Row {
+    std::string label;
+    double hw, ref, lsb;
+  };
+  std::vector<Row> rows;
+  std::size_t width = 8;
+  for (const auto& p : s.ports()) {
+    if (p.input) continue;
+    const auto& hv = out.at(p.name);
+    const auto& rv = ref.at(p.name);
+    using schematics::Shape;
+    const char* const axes = p.colour ? "rgb" : "xyz";
+    for (std::size_t i = 0; i < hv.size(); ++i) {
+      std::string label = p.name;
+      if (p.shape == Shape::span) label += fmt::format("[{}]", i);
+      else if (p.shape == Shape::vector3) label += fmt::format(".{}", axes[i % 3]);
+      else if (p.shape == Shape::vector_span) label += fmt::format("[{}].{}", i / 3, axes[i % 3]);
+      else if (hv.size() > 1) label += fmt::format("[{}]", i);
+      rows.push_back({label, hv[i], rv[i], p.format.lsb()});
+      width = std::max(width, rows.back().label.size());
+    }
+  }
+  std::string text = fmt::format("{:<{}} {:>14} {:>14} {:>11} {:>11} {:>8}\n", "output", width, "hardware",
+                                 "reference", "abs err", "rel err", "LSBs");
+  for (const Row& r : rows) {
+    const double a = std::fabs(r.hw - r.ref);
+    text += fmt::format("{:<{}} {:>14.9f} {:>14.9f} {:>11.3e} {:>11.3e} {:>8.2f}\n", r.label, width, r.hw, r.ref, a,
+                        r.ref != 0 ? a / std::fabs(r.ref) : 0.0, a / r.lsb);
+  }
+  return text;
+}
+
+} // namespace hwsim::host

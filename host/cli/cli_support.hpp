@@ -1,0 +1,90 @@
+// Shared pieces of the hwsim subcommands: input parsing, errors and exit codes.
+#pragma once
+
+#include "blocks/figures/schematic.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hwsim::host {
+
+/// A usage or input error: one line, exit status 2.
+class UsageError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs `f`; a std::runtime_error it throws (a file that cannot be read or
+/// written, say) becomes a UsageError — `prefix`, a space, its message — as
+/// the fault of the option `prefix` names: one line, exit status 2.
+template <class F> void as_usage_error(const std::string& prefix, F&& f) {
+  try {
+    std::forward<F>(f)();
+  } catch (const std::runtime_error& e) {
+    throw UsageError(prefix + " " + e.what());
+  }
+}
+
+/// Parses `NAME=VALUE` pairs (`x=0.3`, `a=0.6,0.8,0`) into values.
+schematics::Values parse_inputs(const std::vector<std::string>& items);
+/// Parses `NAME=VALUE` parameters; --frac-bits adds frac_bits.
+schematics::Params make_params(const std::vector<std::string>& items, int frac_bits,
+                               const std::string& microcode_path, const std::string& scheduling = "levelised");
+/// --scheduling's value: "levelised" or "delta" (anything else: UsageError).
+Scheduling scheduling_of(const std::string& name);
+/// Builds the schematic, turning its construction errors into UsageErrors.
+schematics::Instance build(const std::string& id, const schematics::Params& p);
+/// Fills inputs the user left out with the schematic's documented example;
+/// rejects names the schematic has no input for.
+void default_inputs(const schematics::Schematic& s, schematics::Values& in);
+
+/// Options shared by every command that writes a VCD.
+struct VcdRequest {
+  std::string path;
+  std::vector<std::string> globs;
+  std::string window; ///< "FROM:TO" in ps, empty for all
+  bool reals = false;
+};
+
+/// Writes `text` to `path` through a temporary file renamed at the end.
+void write_file_atomic(const std::string& path, const std::string& text);
+
+/// An output file's folder, made if missing; a folder that cannot be made, or
+/// a folder where the file is to go, is the fault of the option `option`
+/// names (UsageError: exit status 2).
+/// Returns the folders it made, innermost first, for remove_made() if what
+/// was to go in them fails.
+std::vector<std::filesystem::path> make_parent_folder(const std::string& option, const std::string& path);
+/// Removes folders make_parent_folder() made, innermost first, each only if
+/// still empty (a folder that was there before is never among them).
+void remove_made(const std::vector<std::filesystem::path>& made);
+/// Runs `f`, which writes `path`, with the file's folder made first; if `f`
+/// throws, the folders made for it are removed again (each only if empty).
+template <class F> void in_parent_folder(const std::string& option, const std::string& path, F&& f) {
+  const std::vector<std::filesystem::path> made = make_parent_folder(option, path);
+  try {
+    std::forward<F>(f)();
+  } catch (...) {
+    remove_made(made);
+    throw;
+  }
+}
+
+std::string format_value(double v);
+
+/// Columns a UTF-8 string takes on a terminal: one per code point (the
+/// figure labels and tables hold Greek and Cyrillic letters, "§", "°", "×",
+/// "→", no wide characters).
+std::size_t display_width(const std::string& s);
+/// `s` padded with spaces on the right to `width` columns.
+std::string pad_right(const std::string& s, std::size_t width);
+
+/// The table `hwsim run` prints: a header, then a row per output element —
+/// the hardware's value, the float reference's for inputs `in`, the absolute
+/// and relative error and the error in units of the output word's last place.
+std::string result_table(const schematics::Schematic& s, const schematics::Values& in);
+
+} // namespace hwsim::host

@@ -1,0 +1,81 @@
+// `hwsim run`: one computation, outputs beside the float reference.
+#include "host/cli/block_check.hpp"
+#include "host/cli/commands.hpp"
+#include "host/cli/trace.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+namespace hwsim::host {
+
+namespace {
+nlohmann::json number_or_array(const std::vector<double>& v) {
+  if (v.size() == 1) return v[0];
+  return nlohmann::json(v);
+}
+} // namespace
+
+int cmd_run(const RunOptions& o) {
+  auto inst = build(o.id, make_params(o.params, o.frac_bits, o.microcode, o.scheduling));
+  auto& s = *inst.top;
+  schematics::Values in = parse_inputs(o.inputs);
+  default_inputs(s, in);
+
+  std::unique_ptr<Trace> trace;
+  std::uint64_t clocks = 0;
+  try {
+    s.load(in); // reject bad inputs before any file is opened
+  } catch (const schematics::InputError& e) {
+    throw UsageError(e.what());
+  }
+  s.sim().settle();
+  // Warn only about inputs that fit their format: a rejected one gets its
+  // error alone, on one line.
+  for (const auto& w : s.domain_warnings(in)) std::cerr << "hwsim: warning: " << w << "\n";
+  if (!o.vcd.path.empty()) trace = std::make_unique<Trace>(s, o.vcd);
+  std::unique_ptr<BlockCheck> check;
+  if (o.blocks) check = std::make_unique<BlockCheck>(s);
+  clocks = s.run(in);
+  if (check) check->finish();
+  if (trace) {
+    s.clock.step(); // one more clock so a viewer shows the settled result
+    trace->close();
+  }
+
+  const auto out = s.outputs();
+  const auto ref = s.reference(in);
+  nlohmann::json j_in, j_out, j_ref, j_err;
+  for (const auto& [k, v] : in) j_in[k] = number_or_array(v);
+  std::string text = fmt::format("{} — {} ({})\nclocks: {}\n", s.info().id, s.info().title, s.info().figure, clocks);
+  text += result_table(s, in);
+  for (const auto& p : s.ports()) {
+    if (p.input) continue;
+    const auto& hv = out.at(p.name);
+    const auto& rv = ref.at(p.name);
+    double max_abs = 0, max_rel = 0;
+    for (std::size_t i = 0; i < hv.size(); ++i) {
+      const double a = std::fabs(hv[i] - rv[i]);
+      max_abs = std::max(max_abs, a);
+      max_rel = std::max(max_rel, rv[i] != 0 ? a / std::fabs(rv[i]) : (a == 0 ? 0.0 : INFINITY));
+    }
+    j_out[p.name] = number_or_array(hv);
+    j_ref[p.name] = number_or_array(rv);
+    j_err[p.name] = {{"abs", max_abs}, {"rel", std::isfinite(max_rel) ? nlohmann::json(max_rel) : nlohmann::json(nullptr)},
+                     {"lsb", max_abs / p.format.lsb()}};
+  }
+  if (check) text += "\n" + check->table();
+  if (trace) text += fmt::format("vcd: {} (GTKWave: gtkwave {})\n", trace->path(), gtkw_path_for(trace->path()));
+  if (o.json) {
+    nlohmann::json j{{"schematic", s.info().id}, {"clocks", clocks}, {"inputs", j_in}, {"outputs", j_out},
+                     {"reference", j_ref}, {"error", j_err}};
+    if (check) j["blocks"] = block_json(check->stats());
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << text;
+  }
+  return 0;
+}
+
+} // namespace hwsim::host

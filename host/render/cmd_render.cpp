@@ -1,0 +1,594 @@
+// `hwsim render`: a scene through the simulated shading subsystem (fig4_10)
+// or a software method, beside the float reference; images, a difference
+// heat map, a report, and a VCD of a window of pixels.
+//
+// Stages: scene → transform and edge walk (once, shared) → the reference's
+// frame → the method's frame (the hardware on N threads, one fig4_10 per
+// thread, built once) → metrics over the covered pixels → the traced pass
+// (the spans touching the VCD window, again, on one traced instance) →
+// every output file, each through a temporary file renamed at the end.
+#include "host/cli/commands.hpp"
+#include "host/render/hardware_shader.hpp"
+#include "host/image/image.hpp"
+#include "host/render/reference.hpp"
+#include "host/render/scene.hpp"
+#include "host/cli/trace.hpp"
+
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <filesystem>
+#include <fmt/format.h>
+#include <functional>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
+#include <time.h>
+#include <unistd.h>
+#include <vector>
+
+namespace hwsim::host {
+
+namespace fs = std::filesystem;
+using render::Frame;
+using render::Scene;
+
+namespace {
+
+const std::vector<std::string> kHardware{"baseline", "bisect", "quadratic", "fwd-diff", "angular"};
+const std::vector<std::string> kSoftware{"gouraud", "adaptive"};
+const std::vector<std::string> kBrdfs{"phong", "blinn", "cq2", "cq7", "lyon4", "lyon8", "schlick"};
+
+bool one_of(const std::string& s, const std::vector<std::string>& v) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+std::string list(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+struct Window {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  bool empty() const { return x1 < x0; }
+};
+
+Window parse_window(const std::string& text, int w, int h) {
+  Window win;
+  int* v[] = {&win.x0, &win.y0, &win.x1, &win.y1};
+  std::size_t pos = 0;
+  for (int k = 0; k < 4; ++k) {
+    const auto comma = text.find(',', pos);
+    const std::string part = text.substr(pos, k < 3 ? comma - pos : std::string::npos);
+    if ((k < 3 && comma == std::string::npos) || part.empty())
+      throw UsageError(fmt::format("--vcd-window '{}': expected X0,Y0,X1,Y1 (pixels, inclusive)", text));
+    try {
+      std::size_t used = 0;
+      *v[k] = std::stoi(part, &used);
+      if (used != part.size()) throw std::invalid_argument("");
+    } catch (...) {
+      throw UsageError(fmt::format("--vcd-window '{}': '{}' is not a whole number", text, part));
+    }
+    pos = comma + 1;
+  }
+  if (win.x0 > win.x1 || win.y0 > win.y1 || win.x0 < 0 || win.y0 < 0 || win.x1 >= w || win.y1 >= h)
+    throw UsageError(fmt::format("--vcd-window '{}': need 0 ≤ X0 ≤ X1 < {} and 0 ≤ Y0 ≤ Y1 < {} (the image)", text, w,
+                                 h));
+  if (static_cast<long>(win.x1 - win.x0 + 1) * (win.y1 - win.y0 + 1) > 4096)
+    throw UsageError(fmt::format("--vcd-window '{}': at most 4096 pixels (a frame's VCD would be gigabytes)", text));
+  return win;
+}
+
+/// The brightest covered pixel of the reference (the first in scan order), a
+/// window of 8 × 2 pixels from it: a highlight.
+Window highlight_window(const Frame& ref) {
+  int best = -1, bx = 0, by = 0;
+  for (int y = 0; y < ref.image.height; ++y)
+    for (int x = 0; x < ref.image.width; ++x) {
+      const std::size_t p = static_cast<std::size_t>(y) * ref.image.width + x;
+      if (!ref.coverage.covered[p]) continue;
+      const auto& c = ref.image.pixels[p];
+      const int l = c.r + c.g + c.b;
+      if (l > best) best = l, bx = x, by = y;
+    }
+  Window w;
+  w.x0 = std::max(0, bx - 3);
+  w.x1 = std::min(ref.image.width - 1, w.x0 + 7);
+  w.y0 = by;
+  w.y1 = std::min(ref.image.height - 1, by + 1);
+  return w;
+}
+
+// An output given to render: its extension, no folder in its place, and a
+// folder that will take it (see the probe below).
+void check_output_path(const std::string& path, const char* option, const char* ext) {
+  if (path.empty()) return;
+  if (fs::path(path).extension() != ext)
+    throw UsageError(fmt::format("{} {}: the file name must end in {}", option, path, ext));
+  if (fs::is_directory(path)) throw UsageError(fmt::format("{} {}: is a directory", option, path));
+  // The folder is created at the end; what stands in its place must be one,
+  // and one that takes a new file (or folder): tried now with a probe, so
+  // that an output that cannot be written fails the command before anything
+  // is rendered or written, and no other output is left behind.
+  std::error_code ec;
+  const fs::path folder = fs::absolute(path).parent_path();
+  for (fs::path up = folder; !up.empty(); up = up.parent_path()) {
+    if (fs::exists(up, ec)) {
+      if (!fs::is_directory(up, ec))
+        throw UsageError(fmt::format("{} {}: {} is not a folder", option, path, up.string()));
+      std::string probe = (up / ".hwsim-probe-XXXXXX").string();
+      if (up == folder) {
+        const int fd = ::mkstemp(probe.data());
+        if (fd < 0)
+          throw UsageError(fmt::format("{} {}: cannot write in {}: {}", option, path, up.string(), std::strerror(errno)));
+        ::close(fd);
+        ::unlink(probe.c_str());
+      } else {
+        if (::mkdtemp(probe.data()) == nullptr)
+          throw UsageError(fmt::format("{} {}: cannot make the folder {}: {}", option, path, folder.string(),
+                                       std::strerror(errno)));
+        ::rmdir(probe.c_str());
+      }
+      break;
+    }
+    if (up == up.parent_path()) break;
+  }
+}
+
+/// A progress bar on standard error, only when it is a terminal, and only
+/// once the render has taken a second.
+class Progress {
+public:
+  Progress(const std::atomic<std::uint64_t>& done, std::uint64_t total) : done_(done), total_(total) {
+    if (total_ == 0 || !isatty(STDERR_FILENO)) return;
+    thread_ = std::thread([this] { loop(); });
+  }
+  ~Progress() { stop(); }
+  void stop() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+    if (shown_) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+  }
+
+private:
+  void loop() {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::unique_lock lock(mutex_);
+    while (!cv_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; })) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (s < 1) continue;
+      const double f = std::min(1.0, static_cast<double>(done_.load()) / static_cast<double>(total_));
+      const int bar = static_cast<int>(f * 30);
+      std::cerr << fmt::format("\rrender [{}{}] {:3.0f}% {:.1f} s", std::string(bar, '#'), std::string(30 - bar, '.'),
+                               100 * f, s)
+                << std::flush;
+      shown_ = true;
+    }
+  }
+  const std::atomic<std::uint64_t>& done_;
+  std::uint64_t total_;
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool stop_ = false, shown_ = false;
+};
+
+/// A shader that forwards to one it does not own (the traced instance).
+class Borrowed final : public render::SpanShader {
+public:
+  explicit Borrowed(render::SpanShader& s) : s_(s) {}
+  void shade(const render::Span& span, const render::SpanContext& ctx, std::span<render::RGB8> out) override {
+    s_.shade(span, ctx, out);
+  }
+
+private:
+  render::SpanShader& s_;
+};
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json channel_json(const render::ChannelMetrics& c) {
+  return {{"psnr", finite_or_null(c.psnr)},   {"nmse", finite_or_null(c.nmse)},
+          {"mnse_thesis", finite_or_null(c.mnse)}, {"mnse_zero_denominator", c.mnse_skipped},
+          {"mse", c.mse},                     {"rmse", c.rmse},
+          {"max_abs", c.max_abs},             {"over_1", c.over_1},
+          {"over_4", c.over_4}};
+}
+
+std::string seconds(double s) { return s < 10 ? fmt::format("{:.2f} s", s) : fmt::format("{:.1f} s", s); }
+std::string per_s(double v) {
+  return v >= 1e6 ? fmt::format("{:.2f} M", v / 1e6) : v >= 1e3 ? fmt::format("{:.1f} k", v / 1e3) : fmt::format("{:.0f} ", v);
+}
+
+} // namespace
+
+int cmd_render(const RenderCmdOptions& o) {
+  // Where the command's time goes, stage by stage: the report's "time"
+  // (key_s) and the text's "time:" line (label).
+  struct Lap {
+    const char* key;
+    const char* label;
+    double s;
+    bool in_text; ///< shown on the "time:" line (every stage is in the report)
+  };
+  std::vector<Lap> laps;
+  auto t_lap = std::chrono::steady_clock::now();
+  const auto lap = [&](const char* key, const char* label, bool in_text = true) {
+    const auto now = std::chrono::steady_clock::now();
+    laps.push_back({key, label, std::chrono::duration<double>(now - t_lap).count(), in_text});
+    t_lap = now;
+    return laps.back().s;
+  };
+  // ---- options, all checked before anything is computed or written ----
+  const bool default_job = o.scene.empty();
+  const std::string scene_name = default_job ? "default" : o.scene;
+  const bool hardware = one_of(o.method, kHardware);
+  if (!hardware && !one_of(o.method, kSoftware))
+    throw UsageError(fmt::format("--method '{}': unknown (hardware: {}; software: {})", o.method, list(kHardware),
+                                 list(kSoftware)));
+  if (!one_of(o.brdf, kBrdfs)) throw UsageError(fmt::format("--brdf '{}': unknown (models: {})", o.brdf, list(kBrdfs)));
+  if (!hardware && o.brdf != "phong" && o.brdf != "blinn")
+    throw UsageError(fmt::format("--brdf '{}': the software method {} shades with the exact phong or blinn lobe",
+                                 o.brdf, o.method));
+  if (o.ref_interp != "linear" && o.ref_interp != "slerp")
+    throw UsageError(fmt::format("--ref-interp '{}': linear or slerp", o.ref_interp));
+  if (o.adaptive_rule != "corrected" && o.adaptive_rule != "literal")
+    throw UsageError(fmt::format("--adaptive-rule '{}': corrected or literal", o.adaptive_rule));
+  if (!o.point_light.empty() && o.point_light != "centre")
+    throw UsageError(fmt::format("--point-light '{}': the only choice is centre", o.point_light));
+  if (!hardware && (!o.vcd.empty() || !o.vcd_window.empty() || !o.params.empty() || o.blocks))
+    throw UsageError(
+        fmt::format("--vcd, --vcd-window, --param and --blocks are for the hardware methods, not {}", o.method));
+  if (!o.vcd_window.empty() && o.vcd.empty() && !default_job)
+    throw UsageError("--vcd-window needs --vcd FILE");
+  if (o.width < 0 || o.height < 0) throw UsageError("--width and --height are positive");
+  if (o.threads < 0) throw UsageError("--threads is 0 (every core) or more");
+
+  // Outputs: as given; with none given, the image set into out/ (and, for the
+  // default job, the VCD into waveforms/).
+  std::string out = o.out, ref = o.ref, diff = o.diff, report = o.report, vcd = o.vcd;
+  const bool none = out.empty() && ref.empty() && diff.empty() && report.empty() && o.ref_exr.empty() && vcd.empty();
+  const std::string stem = fs::path(scene_name).stem().string();
+  if (none) {
+    out = "out/" + stem + ".png";
+    ref = "out/" + stem + "-ref.png";
+    diff = "out/" + stem + "-diff.png";
+    report = "out/" + stem + ".json";
+    if (default_job && hardware) vcd = "waveforms/" + stem + ".vcd";
+  }
+  check_output_path(out, "--out", ".png");
+  check_output_path(ref, "--ref", ".png");
+  check_output_path(diff, "--diff", ".png");
+  check_output_path(report, "--report", ".json");
+  check_output_path(o.ref_exr, "--ref-exr", ".exr");
+  check_output_path(vcd, "--vcd", ".vcd");
+
+  // PNGs go through libpng; only an EXR (--ref-exr) needs the image module,
+  // OpenImageIO and the ~260 libraries Debian's build brings, all bound at
+  // load: 0.2–0.55 s of one core. A core the render leaves idle loads it
+  // meanwhile; with every core rendering, loading it beside the render's
+  // threads slows them by as much or more (docs/PERFORMANCE.md), so then it
+  // is loaded when the EXR is written.
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  // --blocks renders on one instance: a block's counts depend on what its
+  // instance computed before (registers a span does not reload), so with
+  // bands taken by whichever thread is free they would change run to run.
+  const int method_threads = o.blocks ? 1 : o.threads;
+  const unsigned threads_used = static_cast<unsigned>(method_threads > 0 ? method_threads : cores);
+  std::optional<render::ImageModulePreload> preload;
+  const bool exr = !o.ref_exr.empty();
+
+  Scene scene;
+  try {
+    scene = render::load_scene(scene_name);
+  } catch (const render::SceneError& e) {
+    throw UsageError(e.what());
+  }
+  if (o.width > 0) scene.camera.width = o.width;
+  if (o.height > 0) scene.camera.height = o.height;
+
+  render::HardwareOptions hw;
+  hw.method = o.method;
+  hw.brdf = o.brdf;
+  hw.params = o.params;
+  hw.scheduling = scheduling_of(o.scheduling);
+  hw.point_light_centre = o.point_light == "centre";
+  hw.blocks = o.blocks;
+  if (hardware) {
+    try {
+      render::check_hardware_scene(scene, hw);
+      (void)schematics::instantiate("fig4_10", render::fig4_10_params(hw)); // every parameter checked
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    } catch (const schematics::InputError& e) {
+      throw UsageError(e.what());
+    }
+  }
+  // Only now: under --scheduling compiled the check above loaded the
+  // netlist's library, which would have waited for the dynamic loader's
+  // lock while the image module held it.
+  if (threads_used < cores && exr) preload.emplace();
+
+  // ---- the software half, once ----
+  std::vector<render::ScreenTriangle> triangles;
+  std::vector<render::Span> spans;
+  try {
+    triangles = render::transform(scene);
+    spans = render::walk_triangles(triangles);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("{}: {}", scene.file, e.what()));
+  } catch (const std::out_of_range& e) {
+    throw UsageError(fmt::format("{}: {}", scene.file, e.what()));
+  }
+  Window win;
+  if (!o.vcd_window.empty()) win = parse_window(o.vcd_window, scene.camera.width, scene.camera.height);
+
+  // The angular schemes assume a distant viewer; every method and the
+  // reference use one (V constant, toward the camera from the scene centre),
+  // so differences come from shading alone.
+  render::RenderOptions ropt;
+  ropt.viewer = render::ViewerMode::distant;
+  ropt.linear = !o.ref_exr.empty();
+  render::ReferenceOptions refo;
+  refo.model = o.brdf == "phong" ? render::LightingModel::phong : render::LightingModel::blinn;
+  refo.interp = o.ref_interp == "slerp" ? render::NormalInterp::slerp : render::NormalInterp::linear;
+
+  lap("setup", "set-up");
+  const Frame rf = render::render_spans(scene, triangles, spans, render::reference_factory(refo), o.threads, ropt);
+  const double ref_s = lap("reference", "reference");
+
+  // ---- the method ----
+  std::uint64_t total = 0;
+  for (const auto& s : spans)
+    if (s.y >= 0 && s.y < scene.camera.height) {
+      const int l = std::max(s.xl, 0), r = std::min(s.xr, scene.camera.width - 1);
+      if (l <= r) total += static_cast<std::uint64_t>(r - l + 1);
+    }
+  auto frame = std::make_shared<render::HardwareFrame>();
+  auto counts = std::make_shared<render::AdaptiveCounts>();
+  render::ShaderFactory factory;
+  if (hardware) factory = render::hardware_factory(hw, frame);
+  else if (o.method == "gouraud") factory = [m = refo.model] { return std::make_unique<render::GouraudShader>(m); };
+  else
+    factory = [refo, counts, rule = o.adaptive_rule == "literal" ? render::AdaptiveRule::literal
+                                                                 : render::AdaptiveRule::corrected] {
+      return std::make_unique<render::AdaptiveShader>(refo, rule, counts);
+    };
+  Frame tf;
+  double wall = 0, cpu = 0;
+  {
+    Progress progress(frame->pixels_done, hardware ? total : 0);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      tf = render::render_spans(scene, triangles, spans, factory, method_threads, ropt);
+    } catch (const std::runtime_error& e) {
+      progress.stop();
+      throw std::runtime_error(fmt::format("{} ({} method): {}", scene.name, o.method, e.what()));
+    }
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu = tf.cpu_s; // the shading threads' alone
+  }
+  lap("method", hardware ? "simulation" : "method");
+  const render::HardwareStats st = frame->stats;
+  const render::Metrics mx = render::compare(rf.image, tf.image, &rf.coverage);
+  lap("metrics", "metrics");
+
+  // ---- the traced pass: the spans touching the window, on one instance ----
+  std::unique_ptr<render::HardwareShader> traced;
+  std::unique_ptr<Trace> trace;
+  std::size_t traced_spans = 0;
+  if (hardware && !vcd.empty()) {
+    if (win.empty()) win = highlight_window(rf);
+    std::vector<render::Span> wspans;
+    for (const auto& s : spans)
+      if (s.y >= win.y0 && s.y <= win.y1 && s.xr >= win.x0 && s.xl <= win.x1) wspans.push_back(s);
+    traced_spans = wspans.size();
+    traced = std::make_unique<render::HardwareShader>(hw, nullptr);
+    VcdRequest req;
+    req.path = vcd;
+    req.globs = o.vcd_signals;
+    req.reals = o.vcd_reals;
+    trace = std::make_unique<Trace>(traced->hardware(), req); // makes the VCD's folder
+    const Frame wf = render::render_spans(
+        scene, triangles, wspans, [&] { return std::make_unique<Borrowed>(*traced); }, 1, ropt);
+    // The same spans give the same pixels whichever instance shades them.
+    for (int y = win.y0; y <= win.y1; ++y)
+      for (int x = win.x0; x <= win.x1; ++x)
+        if (wf.coverage.covered[static_cast<std::size_t>(y) * wf.image.width + x] &&
+            !(wf.image.at(x, y) == tf.image.at(x, y)))
+          throw std::runtime_error(fmt::format("the traced pass shaded pixel ({}, {}) differently", x, y));
+  }
+
+  lap("traced", "traced pass");
+
+  // ---- outputs ----
+  const std::pair<const char*, const std::string*> outputs[] = {
+      {"--out", &out}, {"--ref", &ref}, {"--diff", &diff}, {"--report", &report}, {"--ref-exr", &o.ref_exr}};
+  for (const auto& [option, p] : outputs) make_parent_folder(option, *p);
+  if (exr) {
+    try {
+      render::ensure_image_module(); // or the write reports why not
+    } catch (const std::exception&) {
+    }
+  }
+  lap("library", "loading OpenImageIO", exr);
+  // A file that cannot be written is the option's fault: exit status 2.
+  const auto written = [](const char* option, const std::string& path, const auto& write) {
+    if (!path.empty()) as_usage_error(option, write);
+  };
+  // The images are independent of each other and of the VCD: written side
+  // by side on the render's threads (PNG compression is ~25 ms an image),
+  // the VCD closed meanwhile. The first failure in option order is reported.
+  struct ImageJob {
+    const char* option;
+    std::function<void()> write;
+    std::exception_ptr error = nullptr;
+  };
+  std::vector<ImageJob> jobs;
+  const auto image_job = [&](const char* option, const std::string& path, std::function<void()> write) {
+    if (!path.empty()) jobs.push_back({option, std::move(write)});
+  };
+  image_job("--out", out, [&] { render::write_png(tf.image, out); });
+  image_job("--ref", ref, [&] { render::write_png(rf.image, ref); });
+  image_job("--diff", diff, [&] {
+    render::write_png(render::heat_map(rf.image, tf.image, o.diff_levels, &rf.coverage), diff);
+  });
+  image_job("--ref-exr", o.ref_exr, [&] { render::write_exr(rf.linear, o.ref_exr); });
+  {
+    std::atomic<std::size_t> taken{0};
+    const auto work = [&] {
+      for (std::size_t k; (k = taken++) < jobs.size();) {
+        ImageJob& job = jobs[k];
+        try {
+          as_usage_error(job.option, job.write);
+        } catch (...) {
+          job.error = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::jthread> helpers;
+    for (std::size_t k = 1; k < std::min<std::size_t>(threads_used, jobs.size()); ++k) helpers.emplace_back(work);
+    if (trace) trace->close();
+    work();
+  }
+  for (const ImageJob& job : jobs)
+    if (job.error) std::rethrow_exception(job.error);
+  lap("files", "files");
+
+  const double pixels_shaded = static_cast<double>(st.pixels);
+  const double clocks_per_pixel = st.pixels ? static_cast<double>(st.clocks) / pixels_shaded : 0;
+  nlohmann::json j{
+      {"scene", scene.name},
+      {"scene_file", scene.file},
+      {"method", o.method},
+      {"brdf", o.brdf},
+      {"width", scene.camera.width},
+      {"height", scene.camera.height},
+      {"reference", {{"model", o.brdf == "phong" ? "phong" : "blinn"}, {"interp", o.ref_interp},
+                     {"viewer", "distant"}, {"wall_s", ref_s}}},
+      {"triangles", tf.triangles},
+      {"spans", tf.spans},
+      {"pixels", mx.pixels},
+      {"metrics", channel_json(mx.overall)},
+  };
+  j["metrics"]["channels"] = {{"r", channel_json(mx.channel[0])}, {"g", channel_json(mx.channel[1])},
+                              {"b", channel_json(mx.channel[2])}};
+  if (hardware) {
+    j["clocks"] = st.clocks;
+    j["clocks_per_pixel"] = clocks_per_pixel;
+    j["shaded_pixels"] = st.pixels;
+    j["segments"] = st.segments;
+    j["runs"] = st.runs;
+    j["lights"] = scene.lights.size();
+    j["suspended_specular"] = {{"pixel_runs", st.suspended},
+                               {"fraction", st.pixel_runs ? double(st.suspended) / double(st.pixel_runs) : 0.0}};
+    j["sim"] = {{"wall_s", wall},
+                {"cpu_s", cpu},
+                {"clocks_per_s", wall > 0 ? double(st.clocks) / wall : 0.0},
+                {"clocks_per_cpu_s", cpu > 0 ? double(st.clocks) / cpu : 0.0},
+                {"pixels_per_s", wall > 0 ? pixels_shaded / wall : 0.0},
+                {"threads", std::min<std::uint64_t>(threads_used, (scene.camera.height + 7) / 8)}};
+  } else {
+    j["clocks"] = nullptr;
+    j["clocks_per_pixel"] = nullptr;
+    j["sim"] = {{"wall_s", wall}, {"cpu_s", cpu}, {"clocks_per_s", nullptr}, {"pixels_per_s", nullptr},
+                {"threads", std::min<std::uint64_t>(threads_used, (scene.camera.height + 7) / 8)}};
+    if (o.method == "adaptive") {
+      const double p = double(counts->phong_spans), g = double(counts->gouraud_spans);
+      j["adaptive"] = {{"rule", o.adaptive_rule}, {"phong_spans", counts->phong_spans.load()},
+                       {"gouraud_spans", counts->gouraud_spans.load()},
+                       {"gouraud_fraction", p + g > 0 ? g / (p + g) : 0.0}};
+    }
+  }
+  j["outputs"] = {{"image", out.empty() ? nlohmann::json(nullptr) : nlohmann::json(out)},
+                  {"reference", ref.empty() ? nlohmann::json(nullptr) : nlohmann::json(ref)},
+                  {"diff", diff.empty() ? nlohmann::json(nullptr) : nlohmann::json(diff)},
+                  {"report", report.empty() ? nlohmann::json(nullptr) : nlohmann::json(report)},
+                  {"reference_exr", o.ref_exr.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.ref_exr)},
+                  {"vcd", vcd.empty() ? nlohmann::json(nullptr) : nlohmann::json(vcd)},
+                  {"gtkw", vcd.empty() ? nlohmann::json(nullptr) : nlohmann::json(gtkw_path_for(vcd))}};
+  if (o.blocks) j["blocks"] = block_json(frame->blocks);
+  // The stages' wall times (the report itself, written next, not counted).
+  double total_s = 0;
+  j["time"] = nlohmann::json::object();
+  for (const Lap& l : laps) {
+    j["time"][std::string(l.key) + "_s"] = l.s;
+    total_s += l.s;
+  }
+  j["time"]["total_s"] = total_s;
+  if (!vcd.empty())
+    j["vcd_window"] = {{"x0", win.x0}, {"y0", win.y0}, {"x1", win.x1}, {"y1", win.y1}, {"spans", traced_spans}};
+  written("--report", report, [&] { write_file_atomic(report, j.dump(2) + "\n"); });
+
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  const auto& m = mx.overall;
+  std::string t = fmt::format("hwsim render: {} ({}×{}), method {}, brdf {}\n", scene.name, scene.camera.width,
+                              scene.camera.height, o.method, o.brdf);
+  t += fmt::format("  reference: exact {} per pixel, normals {}, distant viewer ({})\n",
+                   o.brdf == "phong" ? "Phong (R·V)" : "Blinn–Phong (N·H)",
+                   o.ref_interp == "slerp" ? "by slerp" : "interpolated linearly and normalised", seconds(ref_s));
+  t += fmt::format("  triangles {}, spans {}, covered pixels {}\n", tf.triangles, tf.spans, mx.pixels);
+  if (hardware) {
+    t += fmt::format("  hardware: {} runs of fig4_10 ({} lights × {} segments), {} pixels shaded\n", st.runs,
+                     scene.lights.size(), st.segments, st.pixels);
+    t += fmt::format("  clocks {} ({:.2f} a pixel); specular blocks suspended on {} of {} pixel-light runs ({:.1f} %)\n",
+                     st.clocks, clocks_per_pixel, st.suspended, st.pixel_runs,
+                     st.pixel_runs ? 100.0 * double(st.suspended) / double(st.pixel_runs) : 0.0);
+    t += fmt::format("  simulation: {} on {} thread{} ({} of CPU): {}clocks/s, {}pixels/s ({}clocks per CPU second)\n",
+                     seconds(wall), j["sim"]["threads"].get<std::uint64_t>(),
+                     j["sim"]["threads"].get<std::uint64_t>() == 1 ? "" : "s", seconds(cpu),
+                     per_s(wall > 0 ? double(st.clocks) / wall : 0), per_s(wall > 0 ? pixels_shaded / wall : 0),
+                     per_s(cpu > 0 ? double(st.clocks) / cpu : 0));
+    if (st.max_n_rounding > 0)
+      t += fmt::format("  note: a material's n is not whole; the exponent register takes it rounded (by up to {})\n",
+                       st.max_n_rounding);
+  } else {
+    t += fmt::format("  software method: {} ({} of CPU)\n", seconds(wall), seconds(cpu));
+    if (o.method == "adaptive")
+      t += fmt::format("  adaptive ({} rule): {} spans Gouraud, {} Phong\n", o.adaptive_rule,
+                       counts->gouraud_spans.load(), counts->phong_spans.load());
+  }
+  if (mx.pixels == 0) {
+    t += "  against the reference: no covered pixel to compare (no triangle of the scene in view)\n";
+  } else {
+    t += fmt::format("  against the reference (8-bit levels, covered pixels): PSNR {} dB, RMSE {:.3f}, max {}, "
+                     ">1 level {:.2f} %, >4 levels {:.2f} %\n",
+                     std::isfinite(m.psnr) ? fmt::format("{:.2f}", m.psnr) : "∞", m.rmse, m.max_abs, 100 * m.over_1,
+                     100 * m.over_4);
+    // Both divide by the reference's deviation: over a uniform reference
+    // (every covered pixel one level, black say) there is none to divide by.
+    const auto ratio = [](double v) { return std::isnan(v) ? std::string("undefined") : fmt::format("{:.3e}", v); };
+    t += fmt::format("  NMSE {}, the thesis's MNSE {} ({} zero-denominator terms skipped){}\n", ratio(m.nmse),
+                     ratio(m.mnse), m.mnse_skipped,
+                     std::isnan(m.nmse) || std::isnan(m.mnse) ? ": the reference has no deviation to divide by" : "");
+  }
+  std::string outs;
+  for (const std::string* p : std::initializer_list<const std::string*>{&out, &ref, &diff, &report, &o.ref_exr, &vcd})
+    if (!p->empty()) outs += (outs.empty() ? "" : ", ") + *p;
+  if (!vcd.empty())
+    outs += fmt::format(" (window {},{}–{},{}: {} spans; gtkwave {})", win.x0, win.y0, win.x1, win.y1, traced_spans,
+                        gtkw_path_for(vcd));
+  if (!outs.empty()) t += "  outputs: " + outs + "\n";
+  std::string stages;
+  for (const Lap& l : laps)
+    if (l.in_text) stages += fmt::format("{}{} {:.2f}", stages.empty() ? "" : ", ", l.label, l.s);
+  t += fmt::format("  time: {} in all ({} s)\n", seconds(total_s), stages);
+  if (o.blocks) t += "\n" + block_table(frame->blocks, BlockWhere::place);
+  std::cout << t;
+  return 0;
+}
+
+} // namespace hwsim::host

@@ -1,0 +1,272 @@
+// The hardware span shader (fig4_10 per span and light) and the software
+// Gouraud and adaptive shaders.
+#include "host/render/hardware_shader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace hwsim::render {
+
+using schematics::Fig4_10;
+
+namespace {
+
+dvec3 unit(const dvec3& v) {
+  const double l = glm::length(v);
+  return l > 0 ? v / l : dvec3(0);
+}
+
+schematics::subsystem::Vec3 arr(const dvec3& v) { return {v.x, v.y, v.z}; }
+
+std::string light_name(std::size_t i) { return fmt::format("light {}", i + 1); }
+
+} // namespace
+
+void HardwareStats::add(const HardwareStats& o) {
+  clocks += o.clocks;
+  runs += o.runs;
+  segments += o.segments;
+  pixels += o.pixels;
+  pixel_runs += o.pixel_runs;
+  suspended += o.suspended;
+  max_n_rounding = std::max(max_n_rounding, o.max_n_rounding);
+}
+
+schematics::Params fig4_10_params(const HardwareOptions& o) {
+  schematics::Params p;
+  for (const std::string& item : o.params) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument(fmt::format("--param '{}': expected NAME=VALUE", item));
+    p.values[item.substr(0, eq)] = item.substr(eq + 1);
+  }
+  p.values["method"] = o.method;
+  p.values["brdf"] = o.brdf;
+  p.scheduling = o.scheduling;
+  return p;
+}
+
+void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
+  try {
+    (void)Fig4_10::parse_method(o.method);
+    (void)Fig4_10::parse_brdf(o.brdf);
+  } catch (const schematics::InputError& e) {
+    throw std::invalid_argument(e.what());
+  }
+  const bool angular = o.method == "angular";
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& l = scene.lights[i];
+    if (l.kind == "point" && angular && !o.point_light_centre)
+      throw std::invalid_argument(fmt::format(
+          "{}: {} is a point light, and the angular method needs L and H constant over a span "
+          "(Figs. 3.1, 3.2, 3.5 assume a directional light); use another method, a directional light, or "
+          "--point-light centre to hold L and H at each span's centre",
+          scene.file, light_name(i)));
+  }
+  int n_max = 255;
+  for (const auto& item : o.params)
+    if (item == "n_bits=9") n_max = 511;
+    else if (item == "n_bits=10") n_max = 1023;
+  const std::vector<Material> fallback{Material{}};
+  const auto& mats = scene.materials.empty() ? fallback : scene.materials;
+  for (const Material& m : mats) {
+    const long n = std::lround(m.n);
+    if (n < 1 || n > n_max)
+      throw std::invalid_argument(fmt::format("{}: material '{}': n = {} does not fit the {}-bit exponent register "
+                                              "(1–{}; --param n_bits=10 allows up to 1023)",
+                                              scene.file, m.name, m.n, n_max == 255 ? 8 : n_max == 511 ? 9 : 10, n_max));
+    const dvec3 amb = ambient_term(m, scene.ambient_light);
+    for (int c = 0; c < 3; ++c)
+      if (amb[c] >= 8)
+        throw std::invalid_argument(fmt::format("{}: material '{}': ka·I_a·ambient = {} is beyond BVIK's [0, 8)",
+                                                scene.file, m.name,
+                                                amb[c]));
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+      const dvec3 kd = m.kd * scene.lights[i].colour * m.diffuse, ks = m.ks * scene.lights[i].colour * m.specular;
+      for (int c = 0; c < 3; ++c) {
+        if (kd[c] >= 4)
+          throw std::invalid_argument(fmt::format("{}: material '{}' under {}: kd·I_d·diffuse = {} is beyond BVDS's [0, 4)",
+                                                  scene.file, m.name, light_name(i), kd[c]));
+        if (ks[c] > 1)
+          throw std::invalid_argument(fmt::format(
+              "{}: material '{}' under {}: ks·I_s·specular = {} is beyond the specular block's [0, 1] (RG3–RG5)",
+              scene.file, m.name,
+              light_name(i), ks[c]));
+      }
+    }
+  }
+}
+
+// --------------------------------------------------------------- hardware ----
+
+HardwareShader::HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame)
+    : frame_(std::move(frame)), px_(3 * Fig4_10::max_m) {
+  inst_ = schematics::instantiate("fig4_10", fig4_10_params(o));
+  hw_ = dynamic_cast<Fig4_10*>(inst_.top.get());
+  if (!hw_) throw std::logic_error("fig4_10 is not the subsystem");
+  if (o.blocks && frame_) check_ = std::make_unique<host::BlockCheck>(*hw_);
+}
+
+HardwareShader::~HardwareShader() {
+  if (!frame_) return;
+  const std::lock_guard lock(frame_->mutex);
+  frame_->stats.add(stats_);
+  if (check_) frame_->blocks = check_->stats(); // --blocks renders on one shader
+}
+
+void HardwareShader::shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) {
+  const int m = ctx.m;
+  // Spans of more than 256 pixels go in nearly equal segments, none shorter
+  // than 128 pixels; the end normals of a cut are the walked (screen-linear)
+  // values there, as the reference interpolates them.
+  const int count = (m + Fig4_10::max_m - 1) / Fig4_10::max_m;
+  for (int k = 0; k < count; ++k) {
+    const int a = static_cast<int>(static_cast<long>(m) * k / count);
+    const int b = static_cast<int>(static_cast<long>(m) * (k + 1) / count) - 1;
+    shade_segment(span, ctx, a, b, out);
+  }
+  if (frame_) frame_->pixels_done += static_cast<std::uint64_t>(m);
+}
+
+void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int a, int b, std::span<RGB8> out) {
+  const int m = ctx.m;
+  const Material& mat = *ctx.material;
+  const auto at = [&](int i) { return m > 1 ? static_cast<double>(i) / (m - 1) : 0.0; };
+  const double ta = at(a), tb = at(b);
+  const dvec3 na = ctx.n_walked[0] + (ctx.n_walked[1] - ctx.n_walked[0]) * ta;
+  const dvec3 nb = ctx.n_walked[0] + (ctx.n_walked[1] - ctx.n_walked[0]) * tb;
+  const dvec3 wa = span.wl + (span.wr - span.wl) * ta, wb = span.wl + (span.wr - span.wl) * tb;
+  const int pixels = b - a + 1;
+  Fig4_10::SpanInput s;
+  s.m = std::max(2, pixels); // a one-pixel span runs as two equal pixels
+  s.na = arr(na);
+  s.nb = arr(pixels > 1 ? nb : na);
+  s.v = arr(unit(ctx.v[0] + ctx.v[1]));
+  const long n = std::lround(mat.n);
+  s.n = static_cast<double>(n);
+  stats_.max_n_rounding = std::max(stats_.max_n_rounding, std::fabs(mat.n - static_cast<double>(n)));
+  const std::size_t lights = ctx.lights.size();
+  const std::size_t runs = std::max<std::size_t>(1, lights);
+  if (check_)
+    check_->set_where(a == b ? fmt::format("row {}, pixel {}", span.y, span.xl + a)
+                             : fmt::format("row {}, pixels {}–{}", span.y, span.xl + a, span.xl + b));
+  for (std::size_t k = 0; k < runs; ++k) {
+    s.first = k == 0;
+    s.last = k + 1 == runs;
+    s.ambient = arr(k == 0 ? ambient_term(mat, ctx.ambient_light) : dvec3(0));
+    if (lights == 0) {
+      s.la = s.lb = {0, 0, 1};
+      s.kd = s.ks = {0, 0, 0};
+    } else {
+      const LightAtEnds& l = ctx.lights[k];
+      if (l.point) {
+        s.la = arr(l.light->position - wa);
+        s.lb = arr(pixels > 1 ? l.light->position - wb : l.light->position - wa);
+      } else {
+        s.la = s.lb = arr(l.l[0]);
+      }
+      s.kd = arr(mat.kd * l.colour * mat.diffuse);
+      s.ks = arr(mat.ks * l.colour * mat.specular);
+    }
+    try {
+      stats_.clocks += hw_->run_span(s);
+      if (check_) check_->finish();
+    } catch (const schematics::InputError& e) {
+      throw std::runtime_error(fmt::format("span at row {}, pixels {}–{}: {}", span.y, span.xl + a, span.xl + b,
+                                           e.what()));
+    }
+    if (!hw_->highlight()) stats_.suspended += static_cast<std::uint64_t>(pixels);
+  }
+  if (!hw_->read_pixels(px_.data()))
+    throw std::runtime_error(fmt::format("span at row {}, pixels {}–{}: the subsystem did not write every pixel once",
+                                         span.y, span.xl + a, span.xl + b));
+  for (int i = 0; i < pixels; ++i)
+    out[static_cast<std::size_t>(a + i)] = {px_[3 * i], px_[3 * i + 1], px_[3 * i + 2]};
+  stats_.segments += 1;
+  stats_.runs += runs;
+  stats_.pixels += static_cast<std::uint64_t>(pixels);
+  stats_.pixel_runs += runs * static_cast<std::uint64_t>(pixels);
+}
+
+ShaderFactory hardware_factory(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame) {
+  return [o, frame] { return std::make_unique<HardwareShader>(o, frame); };
+}
+
+// ---------------------------------------------------------------- Gouraud ----
+
+namespace {
+
+dvec3 vertex_view(const Viewer& v, const dvec3& p) { return v.distant ? v.direction : unit(v.position - p); }
+dvec3 vertex_light(const LightAtEnds& l, const dvec3& p) {
+  return l.point ? unit(l.light->position - p) : unit(l.light->direction);
+}
+
+} // namespace
+
+void GouraudShader::shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) {
+  const ScreenTriangle& t = *ctx.triangle;
+  const Material& mat = *ctx.material;
+  dvec3 I[3];
+  for (int k = 0; k < 3; ++k) {
+    const dvec3 N = unit(t.v[k].normal), P = t.v[k].world, V = vertex_view(ctx.viewer, P);
+    I[k] = ambient_term(mat, ctx.ambient_light);
+    for (const LightAtEnds& l : ctx.lights) {
+      const LightTerms lt = light_terms(N, vertex_light(l, P), V, mat, l.colour, l.colour, model_);
+      I[k] += lt.diffuse + lt.specular;
+    }
+  }
+  // Barycentric coordinates of the pixel centre in the snapped screen
+  // triangle: screen-linear, as the edge walk's interpolation is.
+  const double x0 = t.v[0].screen.x, y0 = t.v[0].screen.y, x1 = t.v[1].screen.x, y1 = t.v[1].screen.y;
+  const double x2 = t.v[2].screen.x, y2 = t.v[2].screen.y;
+  const double d = (y1 - y2) * (x0 - x2) + (x2 - x1) * (y0 - y2);
+  const double y = span.y;
+  for (int i = 0; i < ctx.m; ++i) {
+    const double x = span.xl + i;
+    const double b0 = ((y1 - y2) * (x - x2) + (x2 - x1) * (y - y2)) / d;
+    const double b1 = ((y2 - y0) * (x - x2) + (x0 - x2) * (y - y2)) / d;
+    const dvec3 c = b0 * I[0] + b1 * I[1] + (1 - b0 - b1) * I[2];
+    out[static_cast<std::size_t>(i)] = {to_8bit(c.r), to_8bit(c.g), to_8bit(c.b)};
+  }
+}
+
+// --------------------------------------------------------------- adaptive ----
+
+bool AdaptiveShader::choose_phong(const ScreenTriangle& t, const SpanContext& ctx, AdaptiveRule rule) {
+  constexpr double opt_m = 0.9, opt_q = 0.004, opt_p = 0.008;
+  dvec3 n[3];
+  for (int k = 0; k < 3; ++k) n[k] = unit(t.v[k].normal);
+  const int pairs[3][2] = {{0, 1}, {1, 2}, {0, 2}};
+  for (const auto& pr : pairs) {
+    const double mij = glm::dot(n[pr[0]], n[pr[1]]);
+    if (rule == AdaptiveRule::literal ? std::fabs(mij) > opt_m : mij < opt_m) return true;
+  }
+  for (const LightAtEnds& l : ctx.lights) {
+    double q[3], p[3];
+    for (int k = 0; k < 3; ++k) {
+      const dvec3 P = t.v[k].world, L = vertex_light(l, P), V = vertex_view(ctx.viewer, P);
+      const dvec3 H = rule == AdaptiveRule::literal ? L + V : unit(L + V);
+      q[k] = glm::dot(n[k], H);
+      p[k] = glm::dot(n[k], L);
+    }
+    for (const auto& pr : pairs)
+      if (std::fabs(q[pr[0]] - q[pr[1]]) > opt_q) return true;
+    for (const auto& pr : pairs)
+      if (std::fabs(p[pr[0]] - p[pr[1]]) > opt_p) return true;
+  }
+  return false;
+}
+
+void AdaptiveShader::shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) {
+  if (choose_phong(*ctx.triangle, ctx, rule_)) {
+    if (counts_) ++counts_->phong_spans;
+    phong_.shade(span, ctx, out);
+  } else {
+    if (counts_) ++counts_->gouraud_spans;
+    gouraud_.shade(span, ctx, out);
+  }
+}
+
+} // namespace hwsim::render

@@ -1,0 +1,123 @@
+// Span shaders of `hwsim render` beside the float reference: the simulated
+// shading subsystem (fig4_10) and the two software-only methods the thesis
+// compares it with, Gouraud and the appendix's adaptive Gouraud/Phong choice.
+#pragma once
+
+#include "blocks/figures/ch4/fig4_10.hpp"
+#include "host/cli/block_check.hpp"
+#include "host/render/reference.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace hwsim::render {
+
+struct HardwareOptions {
+  std::string method = "baseline"; ///< baseline | bisect | quadratic | fwd-diff | angular
+  std::string brdf = "blinn";      ///< phong | blinn | cq2 | cq7 | lyon4 | lyon8 | schlick
+  std::vector<std::string> params; ///< further fig4_10 parameters, NAME=VALUE (suspend=off, bvnt.d=0.005, …)
+  /// The angular method with a point light: hold L and H constant over each
+  /// span at its centre (otherwise such a scene is refused).
+  bool point_light_centre = false;
+  Scheduling scheduling = Scheduling::levelised; ///< the simulator's
+  bool blocks = false; ///< check every arithmetic block against exact arithmetic (host::BlockCheck)
+};
+
+/// What the hardware did over a frame, summed over every shader (thread).
+struct HardwareStats {
+  std::uint64_t clocks = 0;        ///< simulated clocks, all runs
+  std::uint64_t runs = 0;          ///< subsystem runs (segments × lights)
+  std::uint64_t segments = 0;      ///< spans as fed (spans longer than 256 pixels are cut)
+  std::uint64_t pixels = 0;        ///< pixels shaded (of every segment)
+  std::uint64_t pixel_runs = 0;    ///< pixels × lights
+  std::uint64_t suspended = 0;     ///< pixel-light runs whose specular blocks BVNV suspended
+  double max_n_rounding = 0;       ///< largest |n − round(n)| of a material (the exponent register is whole)
+  void add(const HardwareStats& o);
+};
+
+/// Shared by the shaders of one frame: their statistics (merged as each
+/// shader is destroyed) and a progress count any thread may read.
+struct HardwareFrame {
+  std::mutex mutex;
+  HardwareStats stats;
+  std::vector<host::BlockStats> blocks; ///< with HardwareOptions::blocks: the (one) shader's block check
+  std::atomic<std::uint64_t> pixels_done{0};
+};
+
+/// The parameters of fig4_10 for these options, "NAME=VALUE" parsed;
+/// throws std::invalid_argument naming a bad one.
+schematics::Params fig4_10_params(const HardwareOptions& o);
+
+/// Checks that `scene` can be rendered by the hardware with these options;
+/// throws std::invalid_argument with a one-line reason (a point light with
+/// the angular method, a material or light the blocks' words cannot hold).
+void check_hardware_scene(const Scene& scene, const HardwareOptions& o);
+
+/// Drives one fig4_10 instance (built once, reused for every span): cuts the
+/// span into segments of at most 256 pixels, does the per-light set-up, runs
+/// the subsystem once per light (ACC sums them) and reads the 8-bit pixels.
+class HardwareShader final : public SpanShader {
+public:
+  HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame);
+  ~HardwareShader() override;
+  void shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) override;
+  schematics::Fig4_10& hardware() { return *hw_; }
+  const HardwareStats& stats() const { return stats_; }
+
+private:
+  void shade_segment(const Span& span, const SpanContext& ctx, int a, int b, std::span<RGB8> out);
+  schematics::Instance inst_;
+  schematics::Fig4_10* hw_ = nullptr;
+  std::shared_ptr<HardwareFrame> frame_;
+  HardwareStats stats_;
+  std::vector<std::uint8_t> px_;
+  std::unique_ptr<host::BlockCheck> check_; // after inst_: detaches from its simulator first
+};
+
+ShaderFactory hardware_factory(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame);
+
+/// Gouraud: exact lighting at the triangle's vertices, interpolated
+/// screen-linearly (barycentric at each pixel centre), per channel.
+class GouraudShader final : public SpanShader {
+public:
+  explicit GouraudShader(LightingModel model) : model_(model) {}
+  void shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) override;
+
+private:
+  LightingModel model_;
+};
+
+/// The appendix's per-triangle choice (SPEC §5.3): with m_ij = n_i·n_j,
+/// q_i = n_i·H, p_i = n_i·L at the vertices and opt_m = 0.9, opt_q = 0.004,
+/// opt_p = 0.008, Phong (the reference's per-pixel shading) or Gouraud.
+///  literal:   Phong if some |m_ij| > opt_m, else if some |q_i − q_j| > opt_q,
+///             else if some |p_i − p_j| > opt_p; H = L + V unnormalised, as the code
+///  corrected: Phong if some m_ij < opt_m (normals that diverge) or either
+///             difference exceeds its threshold; H normalised
+/// Any light can ask for Phong.
+enum class AdaptiveRule { literal, corrected };
+
+struct AdaptiveCounts {
+  std::atomic<std::uint64_t> phong_spans{0}, gouraud_spans{0};
+};
+
+class AdaptiveShader final : public SpanShader {
+public:
+  AdaptiveShader(ReferenceOptions ref, AdaptiveRule rule, std::shared_ptr<AdaptiveCounts> counts)
+      : phong_(ref), gouraud_(ref.model), rule_(rule), counts_(std::move(counts)) {}
+  void shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) override;
+  /// The rule's choice for a triangle.
+  static bool choose_phong(const ScreenTriangle& t, const SpanContext& ctx, AdaptiveRule rule);
+
+private:
+  ReferenceShader phong_;
+  GouraudShader gouraud_;
+  AdaptiveRule rule_;
+  std::shared_ptr<AdaptiveCounts> counts_;
+};
+
+} // namespace hwsim::render

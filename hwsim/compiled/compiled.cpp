@@ -1,0 +1,184 @@
+#include "hwsim/compiled/compiled.hpp"
+
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <vector>
+
+extern char** environ;
+
+namespace hwsim::compiled {
+
+namespace fs = std::filesystem;
+
+const char* prelude() {
+  return R"(// A netlist compiled by hwsim (Scheduling::compiled): the simulator wrote
+// this from its blocks' emitters; it is built once and kept under its hash.
+#include <cstdint>
+#include <vector>
+typedef std::uint64_t u64;
+typedef std::int64_t i64;
+// A signed word of 64 - s bits, sign-extended (Signal::raw64).
+static inline i64 sx(u64 v, int s) { return (i64)(v << s) >> s; }
+// Requantizer::operator(): round by the bias (half to even through `odd`),
+// shift, saturate to [lo, hi] or wrap, mask.
+static inline u64 rq(i64 v, int left, int right, i64 bias, i64 odd, int saturate, i64 lo, i64 hi, u64 mask) {
+  const i64 x = (i64)((u64)v << left);
+  i64 r = (x + bias + ((x >> right) & odd)) >> right;
+  if (saturate) r = r < lo ? lo : (r > hi ? hi : r);
+  return (u64)r & mask;
+}
+typedef __int128 i128;
+// requantize()'s general path, for values inside 126 bits: widen by `left`
+// or drop `right` bits (q: 0 truncate, 1 half up, 2 half to even), then
+// saturate to [lo, hi] or wrap, and mask.
+static inline u64 rqw(i128 v, int left, int right, int q, int saturate, i128 lo, i128 hi, u64 mask) {
+  if (left) v = v * ((i128)1 << left);
+  if (right) {
+    const i128 f = v >> right, rem = v - f * ((i128)1 << right), half = (i128)1 << (right - 1);
+    v = q == 0 ? f : q == 1 ? (rem >= half ? f + 1 : f) : (rem > half || (rem == half && (f & 1)) ? f + 1 : f);
+  }
+  if (saturate) v = v < lo ? lo : (v > hi ? hi : v);
+  return (u64)v & mask;
+}
+// detail::Word64::saturate.
+static inline u64 sat(i64 v, i64 lo, i64 hi, u64 mask) { return (u64)(v < lo ? lo : v > hi ? hi : v) & mask; }
+)";
+}
+
+std::string compiler() {
+  if (const char* c = std::getenv("HWSIM_CXX"); c != nullptr && *c != '\0') return c;
+  return HWSIM_DEFAULT_CXX;
+}
+
+std::string cache_dir() {
+  if (const char* d = std::getenv("HWSIM_CACHE_DIR"); d != nullptr && *d != '\0') return d;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x != '\0') return (fs::path(x) / "hwsim").string();
+  if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') return (fs::path(h) / ".cache" / "hwsim").string();
+  return (fs::temp_directory_path() / "hwsim").string();
+}
+
+namespace {
+
+const std::vector<std::string>& flags() {
+  static const std::vector<std::string> f{"-std=c++20", "-O2", "-fPIC", "-shared", "-w"};
+  return f;
+}
+
+std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 0xcbf29ce484222325ull) {
+  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
+
+// Runs the compiler on `src` into `out`, its messages into `log`; its exit status.
+int run_compiler(const std::string& cxx, const std::string& src, const std::string& out, const std::string& log) {
+  std::vector<std::string> args{cxx};
+  for (const auto& f : flags()) args.push_back(f);
+  args.insert(args.end(), {"-o", out, src});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, cxx.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string first_error(const std::string& log, int status) {
+  std::ifstream f(log);
+  std::string line, first;
+  while (std::getline(f, line)) {
+    if (first.empty() && !line.empty()) first = line;
+    if (line.find("error") != std::string::npos) return line;
+  }
+  return first.empty() ? fmt::format("exit status {}, no message", status) : first;
+}
+
+std::mutex& lock() {
+  static std::mutex m;
+  return m;
+}
+std::map<std::uint64_t, Library>& loaded() {
+  static std::map<std::uint64_t, Library> m;
+  return m;
+}
+
+} // namespace
+
+Library load(const std::string& source) {
+  const std::string cxx = compiler();
+  std::string key = cxx;
+  for (const auto& f : flags()) key += " " + f;
+  const std::uint64_t h = fnv1a(source, fnv1a(key));
+  std::lock_guard<std::mutex> guard(lock());
+  if (auto it = loaded().find(h); it != loaded().end()) {
+    Library l = it->second;
+    l.built = false;
+    return l;
+  }
+  const fs::path dir = cache_dir();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("compiled schedule: cannot create the cache {}: {}", dir.string(), ec.message()));
+  const std::string stem = fmt::format("netlist-{:016x}", h);
+  const fs::path so = dir / (stem + ".so");
+  Library lib;
+  if (!fs::exists(so)) {
+    // Built under names of this process's own, then renamed: another process
+    // building the same netlist at once finds either nothing or the whole file.
+    const std::string tag = fmt::format("{}.{}", stem, static_cast<long>(getpid()));
+    const fs::path src = dir / (tag + ".cpp"), tmp = dir / (tag + ".so"), log = dir / (tag + ".log");
+    {
+      std::ofstream f(src, std::ios::binary);
+      f << source;
+      if (!f.flush()) throw std::runtime_error(fmt::format("compiled schedule: cannot write {}", src.string()));
+    }
+    const int rc = run_compiler(cxx, src.string(), tmp.string(), log.string());
+    const std::string err = rc == 0 ? "" : rc < 0 ? "could not be run" : first_error(log.string(), rc);
+    fs::remove(src, ec);
+    fs::remove(log, ec);
+    if (rc != 0) {
+      fs::remove(tmp, ec);
+      throw std::runtime_error(fmt::format("compiled schedule: the C++ compiler {} failed: {}", cxx, err));
+    }
+    fs::rename(tmp, so, ec);
+    if (ec) {
+      fs::remove(tmp, ec);
+      throw std::runtime_error(fmt::format("compiled schedule: cannot place {}", so.string()));
+    }
+    lib.built = true;
+  }
+  void* handle = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) throw std::runtime_error(fmt::format("compiled schedule: cannot load {}: {}", so.string(), dlerror()));
+  lib.inputs = reinterpret_cast<InputsFn>(dlsym(handle, "hwsim_inputs"));
+  lib.edge = reinterpret_cast<Fn>(dlsym(handle, "hwsim_edge"));
+  lib.cycle = reinterpret_cast<InputsFn>(dlsym(handle, "hwsim_cycle"));
+  if (lib.inputs == nullptr || lib.edge == nullptr || lib.cycle == nullptr)
+    throw std::runtime_error(fmt::format("compiled schedule: {} is not a compiled netlist", so.string()));
+  lib.path = so.string();
+  Library cached = lib;
+  cached.built = false;
+  loaded().emplace(h, cached);
+  return lib;
+}
+
+} // namespace hwsim::compiled

@@ -1,0 +1,96 @@
+// A process is a plain function pointer plus object pointer, built from a
+// member function at compile time: no std::function, no virtual call.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hwsim {
+
+class Module;
+class Signal;
+class In;
+class Clock;
+class Emitter;
+
+namespace detail {
+template <class M> struct member_class;
+template <class T> struct member_class<void (T::*)(Emitter&) const> {
+  using type = T;
+};
+} // namespace detail
+
+enum class ProcessKind : std::uint8_t {
+  combinational, ///< runs when a signal it is sensitive to changes
+  clocked,       ///< runs on the rising edge of its clock
+  timed,         ///< runs when a timed event it scheduled comes due
+};
+
+struct Process {
+  void (*fn)(void*) = nullptr;
+  void* obj = nullptr;
+  Module* owner = nullptr;
+  std::string name;
+  ProcessKind kind = ProcessKind::combinational;
+  bool queued = false; // on the runnable list
+  std::uint32_t index = 0; // declaration order in the simulator
+  /// Position in the static order (levelised scheduling), or kNotStatic.
+  std::uint32_t static_pos = kNotStatic;
+  static constexpr std::uint32_t kNotStatic = 0xffffffffu;
+  /// The clock whose edges this (timed) process makes, or nullptr: the
+  /// scheduler runs such an edge inline, without the event and delta for the
+  /// clock itself.
+  Clock* clock = nullptr;
+  /// Set at elaboration: the clock's signal is read only by rising-edge
+  /// processes, each once, so an edge can commit it and run them directly.
+  bool direct_edge = false;
+
+  /// Sensitivity: declared at construction, resolved at elaboration (ports
+  /// are bound by the parent after the child is built).
+  Process& sensitive(const In& in) { sens_in.push_back(&in); return *this; }
+  Process& sensitive(const Signal& s) { sens_sig.push_back(&s); return *this; }
+  /// Rising edge of a 1-bit signal (the clock) — for clocked processes.
+  Process& on_rise(const In& clk) { rise_in.push_back(&clk); return *this; }
+  Process& on_rise(const Signal& clk) { rise_sig.push_back(&clk); return *this; }
+  /// Declares that this process writes `s` (its one driver).
+  Process& drives(Signal& s) { outputs.push_back(&s); return *this; }
+  /// Declares a signal a clocked process reads on its edge. A clocked process
+  /// that declares every signal it reads (its own outputs included, each read
+  /// before the process writes it) lets the levelised schedule commit the
+  /// outputs of the edge's processes as they are written, when nothing that
+  /// runs later in the edge reads them (Simulator::set_edge_commits). One that
+  /// declares none keeps every output of its clock's edge two-phase. Debug
+  /// builds check the declaration as the process runs (detail::ReadAudit).
+  Process& reads(const In& in) { read_in.push_back(&in); reads_declared = true; return *this; }
+  Process& reads(const Signal& s) { read_sig.push_back(&s); reads_declared = true; return *this; }
+
+  std::vector<const In*> sens_in;
+  std::vector<const Signal*> sens_sig;
+  std::vector<const In*> rise_in;
+  std::vector<const Signal*> rise_sig;
+  std::vector<Signal*> outputs;
+  std::vector<const In*> read_in;
+  std::vector<const Signal*> read_sig;
+  bool reads_declared = false;
+  /// The declared reads' signal indices, sorted (elaboration): what edge
+  /// commits plan with, and what the debug build checks (detail::ReadAudit).
+  std::vector<std::uint32_t> read_set;
+
+  /// What the process computes as C++ statements, for the compiled schedule
+  /// (hwsim/compiled/emit.hpp); nullptr: it has no compiled form.
+  void (*emit)(const void*, Emitter&) = nullptr;
+  /// Declares `Fn`, a const member function of the process's object taking
+  /// an Emitter&, as its compiled form.
+  template <auto Fn> Process& emits() {
+    emit = &emit_thunk<Fn, typename detail::member_class<decltype(Fn)>::type>;
+    return *this;
+  }
+
+  void run() { fn(obj); }
+
+  template <auto Fn, class T> static void thunk(void* p) { (static_cast<T*>(p)->*Fn)(); }
+  template <auto Fn, class T> static void emit_thunk(const void* p, Emitter& e) { (static_cast<const T*>(p)->*Fn)(e); }
+};
+
+} // namespace hwsim
