@@ -63,7 +63,7 @@ void walk(const Module& m, Cost& c) {
   } else if (auto* x = dynamic_cast<const Prom*>(&m)) {
     c.prom_bits += x->bits();
     add("prom", fmt::format("{} words × {} bits", x->words().size(), x->data.format().width), x->bits());
-  } else if (auto* x = dynamic_cast<const subsystem::LineBuffer*>(&m)) {
+  } else if (auto* x = dynamic_cast<const blocks::LineBuffer*>(&m)) {
     c.ram_bits += x->bits();
     add("ram", fmt::format("{} words × {} bits", x->words(), x->rdata.format().width), x->bits());
   } else if (auto* x = dynamic_cast<const KeyBlock*>(&m)) {

@@ -38,6 +38,7 @@
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/constant.hpp"
 #include "blocks/primitives/counter.hpp"
+#include "blocks/primitives/half_lsb_wire.hpp"
 #include "blocks/primitives/prom.hpp"
 #include "blocks/figures/ch2/fig2_8.hpp"
 #include "blocks/figures/ch2/h_block.hpp"
@@ -86,23 +87,6 @@ struct Formats {
 };
 
 } // namespace quad
-
-/// Q with a 1 wired half an output LSB below its lowest bit. No logic: on
-/// the wider bus Q's bits below 2^−F are zero, so the half is a tie to 1. A
-/// later truncation to F fraction bits (dropped wires) then rounds the sum
-/// to nearest, ties up, without an adder.
-class HalfLsbWire final : public Module {
-public:
-  HalfLsbWire(Module& parent, std::string name, const Signal& q, int round_frac, Format out);
-  In x;     // Q (F fraction bits)
-  Signal y; // Q + 2^−(F+1) on the wider bus
-
-private:
-  void eval();
-  void emit_eval(Emitter& e) const;
-  int shift_;
-  i128 half_;
-};
 
 /// The base of the span schematics: ports, set-up, sinks, references, sweep.
 class QuadraticSpan : public Schematic {
@@ -169,7 +153,7 @@ public:
   blocks::Constant zero, one; // tie-offs
   CentreNormal hn;        // HN: r, h(r), N_c
   GpqBlock gpq;           // GPQ: Fig. 2.8, lanes X, Y, Z
-  HalfLsbWire qx, qy, qz; // QX–QZ: Q + ½ LSB, the rounding constant
+  blocks::HalfLsbWire qx, qy, qz; // QX–QZ: Q + ½ LSB, the rounding constant
   blocks::Prom dt;        // DT: Δt = 1/(m − 1), addressed by m
   blocks::Constant kct;   // the CT offset (a tie)
   blocks::Adder smm;      // SmM: m − offset, CT's load value

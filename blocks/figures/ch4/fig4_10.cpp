@@ -195,36 +195,6 @@ double angle_between(const Vec3& a, const Vec3& b) {
 
 namespace subsystem {
 
-LineBuffer::LineBuffer(Module& parent, std::string name, Format f, int addr_bits)
-    : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), waddr(*this, "waddr", Format::u(addr_bits, 0)),
-      wdata(*this, "wdata", f), we(*this, "we", Format::bit()), raddr(*this, "raddr", Format::u(addr_bits, 0)),
-      rdata(*this, "rdata", f), mem_(std::size_t{1} << addr_bits, 0), wseq_(*this, "wseq", Format::bit()) {
-  process<&LineBuffer::tick>(this, "tick", ProcessKind::clocked)
-      .on_rise(clk).reads(we).reads(waddr).reads(wdata).reads(wseq_).drives(wseq_)
-      .emits<&LineBuffer::emit_tick>();
-  process<&LineBuffer::read>(this, "read").sensitive(raddr).sensitive(wseq_).drives(rdata)
-      .emits<&LineBuffer::emit_read>();
-}
-
-void LineBuffer::tick() {
-  if (!we.bit()) return;
-  mem_[waddr.read()] = wdata.read();
-  wseq_.write(wseq_.read() ^ 1); // the read port looks again
-}
-
-void LineBuffer::read() { rdata.write(mem_[raddr.read()]); }
-
-void LineBuffer::emit_tick(Emitter& e) const {
-  e.line(fmt::format("if ({}) {{", e.bit(we)));
-  e.line(fmt::format("{}[{}] = {};", e.pointer(mem_.data(), "u64*"), e.word(waddr), e.word(wdata)));
-  e.write(wseq_, fmt::format("{} ^ 1", e.word(wseq_)));
-  e.line("}");
-}
-
-void LineBuffer::emit_read(Emitter& e) const {
-  e.write(rdata, fmt::format("{}[{}]", e.pointer(mem_.data(), "const u64*"), e.word(raddr)));
-}
-
 DotProduct::DotProduct(Module& parent, std::string name, const Signal& clk, std::array<const Signal*, 3> a,
                        std::array<const Signal*, 3> b, int frac)
     : Module(parent, std::move(name)),
@@ -587,7 +557,7 @@ void Fig4_10::wire() {
   // CGB (two passes): written in pass 1 — by Fig. 3.2 in its own order, or
   // at CTX by the stream — and read at CTX in pass 2.
   if (two_pass()) {
-    bvcos->cgb = std::make_unique<LineBuffer>(*bvcos, "CGB", unit_f(frac_), 8);
+    bvcos->cgb = std::make_unique<blocks::LineBuffer>(*bvcos, "CGB", unit_f(frac_), 8);
     auto& cgb = *bvcos->cgb;
     cgb.clk(clk); cgb.raddr(ctx.q);
     if (bvcos->f32) {

@@ -32,6 +32,7 @@
 #include "blocks/primitives/constant.hpp"
 #include "blocks/primitives/counter.hpp"
 #include "blocks/primitives/key_block.hpp"
+#include "blocks/primitives/line_buffer.hpp"
 #include "blocks/primitives/multi_operand_adder.hpp"
 #include "blocks/primitives/multiplexer.hpp"
 #include "blocks/primitives/multiplier.hpp"
@@ -55,30 +56,6 @@ namespace hwsim::schematics {
 namespace subsystem {
 
 using Vec3 = std::array<double, 3>;
-
-/// RAM: `words` words of format f, one write port (written on the rising
-/// edge when we) and one asynchronous read port. A read of the address being
-/// written sees the new word in the next delta, as a write-through RAM.
-class LineBuffer final : public Module {
-public:
-  LineBuffer(Module& parent, std::string name, Format f, int addr_bits);
-  In clk;       // clock
-  In waddr;     // write address
-  In wdata;     // word to write
-  In we;        // write on this edge
-  In raddr;     // read address
-  Signal rdata; // word at raddr
-  std::size_t words() const { return mem_.size(); }
-  std::size_t bits() const { return mem_.size() * static_cast<std::size_t>(rdata.format().width); }
-
-private:
-  void tick();
-  void read();
-  void emit_tick(Emitter& e) const;
-  void emit_read(Emitter& e) const;
-  std::vector<std::uint64_t> mem_;
-  Signal wseq_; // toggles on every write, so the read port re-reads
-};
 
 /// Fig. 2.4's dot product as a device: MUL.x–z (rounded half-even to s2.F),
 /// Sm the saturating sum.
@@ -140,7 +117,7 @@ public:
   std::unique_ptr<blocks::Multiplexer> mcd;       // MCD: Fig. 3.2's done, or 1 when it was not started
   std::unique_ptr<blocks::WiredShift> adw;        // ADW: Fig. 3.2's 10-bit pixel address on CGB's 8 wires
   std::unique_ptr<blocks::KeyBlock> gw;           // GW: CGB's write strobe, closed without a highlight
-  std::unique_ptr<subsystem::LineBuffer> cgb;     // CGB: cos γ of every pixel of the span (two passes)
+  std::unique_ptr<blocks::LineBuffer> cgb;     // CGB: cos γ of every pixel of the span (two passes)
   std::unique_ptr<blocks::Constant> cz;           // the 0 word
   std::unique_ptr<blocks::Comparator> cmpc;       // CMPC: cos γ < 0
   std::unique_ptr<blocks::Multiplexer> clc;       // CLC: max(0, cos γ), BVBRDF's input
@@ -193,7 +170,7 @@ public:
   blocks::Multiplexer mfs;         // MFS: the base is the ambient term (first light, pass 1)
   Trio<blocks::Register> rgd1;     // RGD1: the diffuse terms, stage 1 (cleared in pass 2)
   Trio<blocks::Register> rgd2;     // RGD2: the diffuse terms, stage 2
-  Trio<subsystem::LineBuffer> acc; // ACC: the span's R, G, B sums
+  Trio<blocks::LineBuffer> acc; // ACC: the span's R, G, B sums
   Trio<blocks::Multiplexer> mb;    // MB: the base, ACC[x] or the ambient term
   Trio<blocks::MultiOperandAdder> sm; // Sm: base + diffuse + specular, saturating
   blocks::Constant k255;           // 255
