@@ -93,4 +93,7 @@ struct Process {
   template <auto Fn, class T> static void emit_thunk(const void* p, Emitter& e) { (static_cast<const T*>(p)->*Fn)(e); }
 };
 
+/// "fig3_3.PSm (process tick)": how errors and reports name a process.
+std::string process_label(const Process& p);
+
 } // namespace hwsim

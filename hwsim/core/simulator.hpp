@@ -1,12 +1,18 @@
 // The discrete-event kernel: integer-picosecond time, timed events, and delta
 // cycles in three phases (evaluate, update, notify) as SystemC's crunch().
 // The simulator owns time, the nets' registry, the processes and the
-// scheduler; modules are handed a Simulator& and register with it.
+// scheduler; modules are handed a Simulator& and register with it. Its
+// work is in files by role: elaboration (core/elaborate.cpp), the static
+// order (schedule/levelise.cpp), the scheduler's loops
+// (schedule/scheduler.cpp), the compiled schedule (compiled/), tracing
+// (trace/tracing.cpp).
 #pragma once
 
-#include "hwsim/compiled/compiled.hpp"
+#include "hwsim/compiled/state.hpp"
 #include "hwsim/core/process.hpp"
 #include "hwsim/core/signal.hpp"
+#include "hwsim/schedule/schedule.hpp"
+#include "hwsim/schedule/static_pass.hpp"
 
 #include <cstdint>
 #include <deque>
@@ -41,67 +47,6 @@ class Tracer {
 public:
   virtual ~Tracer() = default;
   virtual void sample(std::uint64_t time_ps) = 0;
-};
-
-/// How the combinational processes are scheduled within a time step.
-enum class Scheduling : std::uint8_t {
-  /// Every process in delta cycles, as SystemC: a change wakes its readers
-  /// in the next delta; the reference semantics.
-  delta,
-  /// Combinational processes outside loops run once each, in a static order
-  /// found at elaboration (every reader after its drivers), their
-  /// outputs committed as they are written. Registers, timed processes and
-  /// combinational loops keep delta cycles. Settles to the same values as
-  /// `delta` at every time step — the VCDs are the same — with fewer deltas.
-  levelised,
-  /// The levelised schedule compiled: at elaboration the simulator writes
-  /// what every process computes (its block's emitter, hwsim/compiled/emit.hpp) as
-  /// C++ in the static order — the clocked processes in their edge order,
-  /// then the combinational ones a rising edge can change; and those the
-  /// host's inputs can change — and builds it with the system's C++
-  /// compiler (hwsim/compiled/compiled.hpp). A clock edge then runs that code on the
-  /// signals' words: no process calls, no wake-ups (with a tracer attached,
-  /// every marked signal listed for it after each edge). Everything else (settle(), a host write just before a rising
-  /// edge) takes the levelised schedule's path, on the same words. Needs a
-  /// netlist the levelised schedule leaves nothing to delta cycles in but
-  /// its one clock and the clocked processes, every clocked output committed
-  /// at the edge, and a compiled form for every process; otherwise it is the
-  /// levelised schedule, and ScheduleStats::compiled_off says why. The same
-  /// values at every edge as `levelised`, so the same outputs and VCDs; a
-  /// compiled edge counts as one delta.
-  compiled,
-};
-
-/// What the levelised schedule made of the netlist (zero for `delta`).
-struct ScheduleStats {
-  std::size_t static_processes = 0; ///< combinational processes in the static order
-  std::size_t levels = 0;           ///< longest chain of them, drivers before readers
-  std::size_t delta_processes = 0;  ///< the rest: clocked, timed, and those in loops
-  std::vector<std::string> in_loops; ///< combinational processes left to delta cycles
-  /// Per running clock (not stopped), how its edges run (see
-  /// Simulator::set_inline_clock_edges).
-  struct ClockEdges {
-    std::string signal;       ///< the clock's signal path
-    std::size_t rise_readers; ///< processes on its rising edge
-    bool direct;              ///< read by nothing else: its word commits directly
-    /// Outputs of its rising-edge processes that commit as they are written
-    /// (see Simulator::set_edge_commits), and those left two-phase.
-    std::size_t edge_committed = 0, two_phase = 0;
-  };
-  std::vector<ClockEdges> clocks;
-  /// Why no output of a clocked process commits at the edge, if none does
-  /// and some clocked process exists (empty otherwise).
-  std::string edge_commits_off;
-  /// Under Scheduling::compiled: why the netlist is not compiled (empty if
-  /// it is), and if it is, the processes its rising edge runs (clocked
-  /// ones included), those the host's inputs run, the inputs (undriven
-  /// signals no delta-scheduled process reads, committed together at a
-  /// falling edge), and the library.
-  std::string compiled_off;
-  std::size_t compiled_edge = 0, compiled_inputs = 0, compiled_hosted = 0;
-  std::string compiled_library;
-  bool compiled_built = false; ///< built by this elaboration (not found in the cache)
-  std::string compiled_source; ///< the C++ it was built from
 };
 
 class Simulator {
@@ -191,15 +136,30 @@ private:
   friend class In;
   friend class Module;
 
+  // ---- registry (core/simulator.cpp) ----
   void register_signal(Signal& s);
   void register_top(Module& m) { tops_.push_back(&m); }
   Process& new_process();
   void require_not_elaborated(const char* what) const;
 
+  // ---- elaboration (core/elaborate.cpp) ----
+  void levelise();
+  void flatten_sensitivity(); // per signal, its readers; and what commits at once
+
+  // ---- the scheduler (schedule/scheduler.cpp) ----
   template <bool Tracing> void settle_deltas(unsigned deltas);
   template <bool Tracing> void clock_edge(Process& gen);
   template <bool Tracing> std::size_t delta_step();
-  bool static_pass();
+  void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
+  bool levelised() const { return scheduling_ != Scheduling::delta; }
+  void make_runnable(Process* p) {
+    if (!p->queued) {
+      p->queued = true;
+      runnable_[n_runnable_++] = p;
+    }
+  }
+
+  // ---- the compiled schedule (compiled/schedule.cpp, compiled/runner.cpp) ----
   void compile_schedule();
   bool compiled_run(std::uint64_t t_ps); // clock edges under the compiled schedule, as far as it can take them
   struct Event;
@@ -207,9 +167,9 @@ private:
   // Before the generic step: the hosted inputs written since the last commit
   // go on the update list, as two-phase writes would have.
   void queue_hosted() {
-    if (!hosted_dirty_) return;
-    hosted_dirty_ = 0;
-    for (Signal* const s : hosted_)
+    if (!compiled_.hosted_dirty) return;
+    compiled_.hosted_dirty = 0;
+    for (Signal* const s : compiled_.hosted)
       if (!s->queued_ && s->next_ != *s->cur_) {
         s->queued_ = true;
         updates_.push(s);
@@ -230,13 +190,8 @@ private:
     updates_.n = 0;
     return changed != 0;
   }
-  bool levelised() const { return scheduling_ != Scheduling::delta; }
-  void check_delta_limit(std::size_t n_changed); // at the limit: throws if anything is still pending
-  void levelise();
-  // Which clocked outputs commit at the edge, and the edge's order.
-  std::vector<Signal*> plan_edge_commits(const std::vector<std::vector<Process*>>& change,
-                                         std::vector<std::vector<Process*>>& rise);
 
+  // ---- tracing (trace/tracing.cpp) ----
   // Lists a committed change of `s` for the tracers, once per sample, if
   // they watch it (the update phase does the same with its lists in locals).
   void list_change(Signal& s) {
@@ -246,35 +201,33 @@ private:
     }
   }
 
-  void make_runnable(Process* p) {
-    if (!p->queued) {
-      p->queued = true;
-      runnable_[n_runnable_++] = p;
-    }
-  }
-
   struct Event {
     std::uint64_t time;
     std::uint64_t seq;
     Process* p;
   };
 
+  // Options, fixed before elaboration.
   unsigned delta_limit_;
   Scheduling scheduling_;
   bool elaborated_ = false;
+  bool inline_edges_ = true;
+  bool edge_commits_ = true;
+
+  // Time and its counts.
   std::uint64_t now_ = 0;
   std::uint64_t seq_ = 0;
   std::uint64_t deltas_ = 0;
   std::uint64_t direct_edges_ = 0;
-  bool inline_edges_ = true;
-  bool edge_commits_ = true;
 
+  // The netlist.
   std::vector<Module*> tops_;
   std::vector<Signal*> signals_;
   std::vector<std::uint64_t> words_; // every signal's current word, by index (from elaboration)
   std::deque<Process> processes_; // stable addresses
 
-  // Hot-path arrays, sized at elaboration; never grown in the cycle loop.
+  // The event-driven scheduler's arrays, sized at elaboration; never grown
+  // in the cycle loop.
   detail::UpdateList updates_;
   std::vector<Process*> runnable_;
   std::vector<Process*> running_;
@@ -282,39 +235,9 @@ private:
   std::vector<Process*> sens_storage_;
   std::vector<Event> events_; // binary min-heap on (time, seq)
   std::vector<Tracer*> tracers_;
-  // The static schedule (levelised): the processes' calls in order, their
-  // pending flags, and per signal the flags of its static readers.
-  std::vector<std::uint8_t> pending_;       // per process of the static order
-  std::vector<std::uint8_t> pending_group_; // per 8 of them: any pending
-  std::uint8_t pending_any_ = 0;            // any of them pending
-  std::uint8_t wake_scratch_ = 0;           // what a change with no static reader sets instead
-  struct StaticCall {
-    void (*fn)(void*);
-    void* obj;
-  };
-  std::vector<StaticCall> static_calls_; // the static order's functions, side by side
-  std::vector<detail::Wake> wake_storage_;
-  // The compiled schedule (Scheduling::compiled), if the netlist compiled.
-  compiled::Library lib_;
-  std::vector<void*> lib_ctx_;
-  // What a compiled edge can change — a rising edge: the clock and the
-  // outputs of its processes; a falling edge: the clock, the host's writes
-  // and the outputs of the processes those reach — and of those, the ones
-  // marked for the tracers (found again when a signal is marked).
-  std::vector<Signal*> edge_writes_, input_writes_;
-  std::vector<Signal*> traced_edge_, traced_inputs_;
-  // The hosted inputs: undriven signals no delta-scheduled process reads
-  // (clocked and static ones may). The host's writes to them skip the update
-  // list; a compiled falling edge commits them all, and the generic step
-  // queues the written ones first (queue_hosted).
-  std::vector<Signal*> hosted_;
-  std::uint8_t hosted_dirty_ = 0;
-  bool traced_lists_dirty_ = true;
-  // Per signal, its word when a compiled edge last listed it or found it
-  // unchanged; stale after a sample the compiled code did not make (the
-  // tracers may have seen other words since).
-  std::vector<std::uint64_t> seen_;
-  bool seen_stale_ = true;
+  // The levelised schedule's static order, and the compiled schedule.
+  schedule::StaticPass static_;
+  compiled::State compiled_;
   ScheduleStats stats_;
 };
 

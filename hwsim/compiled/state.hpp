@@ -1,0 +1,39 @@
+// What a simulator keeps of its compiled schedule (Scheduling::compiled):
+// the library, the pointers it reaches, and what its edges can change.
+#pragma once
+
+#include "hwsim/compiled/compiled.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace hwsim {
+class Signal;
+}
+
+namespace hwsim::compiled {
+
+struct State {
+  Library lib;
+  std::vector<void*> ctx;
+  // What a compiled edge can change — a rising edge: the clock and the
+  // outputs of its processes; a falling edge: the clock, the host's writes
+  // and the outputs of the processes those reach — and of those, the ones
+  // marked for the tracers (found again when a signal is marked).
+  std::vector<Signal*> edge_writes, input_writes;
+  std::vector<Signal*> traced_edge, traced_inputs;
+  // The hosted inputs: undriven signals no delta-scheduled process reads
+  // (clocked and static ones may). The host's writes to them skip the update
+  // list; a compiled falling edge commits them all, and the generic step
+  // queues the written ones first (Simulator::queue_hosted).
+  std::vector<Signal*> hosted;
+  std::uint8_t hosted_dirty = 0;
+  bool traced_lists_dirty = true;
+  // Per signal, its word when a compiled edge last listed it or found it
+  // unchanged; stale after a sample the compiled code did not make (the
+  // tracers may have seen other words since).
+  std::vector<std::uint64_t> seen;
+  bool seen_stale = true;
+};
+
+} // namespace hwsim::compiled

@@ -1,0 +1,89 @@
+// The module hierarchy, signals and ports: the parent names the child, and
+// the names make every path.
+#include "hwsim/core/module.hpp"
+#include "hwsim/core/simulator.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace hwsim {
+
+Module::Module(Simulator& sim, std::string name) : sim_(&sim), name_(std::move(name)) {
+  sim.require_not_elaborated("add a module");
+  sim.register_top(*this);
+}
+
+Module::Module(Module& parent, std::string name)
+    : sim_(parent.sim_), parent_(&parent), name_(std::move(name)) {
+  sim_->require_not_elaborated("add a module");
+  parent.children_.push_back(this);
+}
+
+void Module::adopt(Module& child, std::string name) {
+  sim_->require_not_elaborated("adopt a module");
+  if (child.sim_ != sim_ || child.parent_ != nullptr)
+    throw std::invalid_argument(fmt::format("{}: cannot adopt {}: not a top-level module of this simulator", path(),
+                                            child.path()));
+  for (const Module* m = this; m != nullptr; m = m->parent_)
+    if (m == &child) throw std::invalid_argument(fmt::format("{}: cannot adopt its own ancestor", path()));
+  auto& tops = sim_->tops_;
+  tops.erase(std::remove(tops.begin(), tops.end(), &child), tops.end());
+  child.parent_ = this;
+  child.name_ = std::move(name);
+  children_.push_back(&child);
+}
+
+std::string Module::path() const { return parent_ ? parent_->path() + "." + name_ : name_; }
+
+Signal* Module::find_signal(const std::string& rel) const {
+  auto dot = rel.find('.');
+  if (dot == std::string::npos) {
+    for (Signal* s : signals_)
+      if (s->name() == rel) return s;
+    return nullptr;
+  }
+  const std::string head = rel.substr(0, dot);
+  for (Module* c : children_)
+    if (c->name() == head) return c->find_signal(rel.substr(dot + 1));
+  return nullptr;
+}
+
+Process& Module::add_process(void (*fn)(void*), void* obj, std::string name, ProcessKind kind) {
+  Process& p = sim_->new_process();
+  p.fn = fn;
+  p.obj = obj;
+  p.owner = this;
+  p.name = std::move(name);
+  p.kind = kind;
+  return p;
+}
+
+Signal::Signal(Module& owner, std::string name, Format format, std::uint64_t init)
+    : cur_(&own_), next_(init & format.mask()), mask_(format.mask()),
+      updates_(&owner.sim().updates_), signed_(format.is_signed),
+      sext_(static_cast<std::uint8_t>(format.is_signed && format.width < 64 ? 64 - format.width : 0)),
+      format_(format), any_wake_(&owner.sim().static_.scratch), own_(init & format.mask()), owner_(&owner),
+      name_(std::move(name)) {
+  format.validate();
+  owner.signals_.push_back(this);
+  owner.sim().register_signal(*this);
+}
+
+std::string Signal::path() const { return owner_->path() + "." + name_; }
+
+In::In(Module& owner, std::string name, Format expect)
+    : owner_(&owner), name_(std::move(name)), expect_(expect) {
+  owner.inputs_.push_back(this);
+}
+
+In::In(Module& owner, std::string name, AnyFormat)
+    : owner_(&owner), name_(std::move(name)), any_(true) {
+  owner.inputs_.push_back(this);
+}
+
+std::string In::path() const { return owner_->path() + "." + name_; }
+
+std::string process_label(const Process& p) { return fmt::format("{} (process {})", p.owner->path(), p.name); }
+
+} // namespace hwsim
