@@ -41,7 +41,7 @@ std::string Emitter::raw128(const In& in) const {
 }
 
 std::string Emitter::requantize_wide(const Requantizer& r, const std::string& v, int magnitude_bits) {
-  // requantize_general's path for a value that stays inside 126 bits: a
+  // requantize128's path for a value that stays inside 126 bits: a
   // fraction widened by k bits, or s < 126 bits dropped; then wrap or
   // saturate into a word of at most 64 bits.
   const int s = r.from_frac_ - r.to_.frac;

@@ -13,7 +13,7 @@
 // keeps the levelised schedule and says why.
 #pragma once
 
-#include "hwsim/fixed/format.hpp"
+#include "hwsim/fixed/requantize.hpp"
 
 #include <fmt/format.h>
 

@@ -1,9 +1,12 @@
-// Quantisation and overflow arithmetic on 128-bit intermediates. Every rule is
-// exact integer arithmetic; doubles appear only at the host boundary.
+// Formats as text and doubles, and requantisation's error case; the
+// arithmetic is hwsim/fixed/requantize.hpp's. Doubles appear only at the host
+// boundary.
 #include "hwsim/fixed/format.hpp"
+#include "hwsim/fixed/requantize.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
+#include <stdexcept>
 
 namespace hwsim {
 
@@ -52,97 +55,23 @@ Format parse_format(const std::string& text) {
   }
 }
 
-namespace {
-
-// Drops `s` > 0 fraction bits of `raw` with rule `q`.
-i128 drop_bits(i128 raw, int s, Quant q) {
-  if (s >= 126) {
-    // |raw| < 2^120: the quotient is 0 or −1 and no tie is possible.
-    return (q == Quant::truncate && raw < 0) ? -1 : 0;
-  }
-  const i128 floor_q = raw >> s; // arithmetic shift: floor division (C++20)
-  const i128 rem = raw - (floor_q << s);
-  const i128 half = (i128)1 << (s - 1);
-  switch (q) {
-  case Quant::truncate: return floor_q;
-  case Quant::round_half_up: return rem >= half ? floor_q + 1 : floor_q;
-  case Quant::round_half_even:
-    if (rem > half) return floor_q + 1;
-    if (rem == half) return (floor_q & 1) ? floor_q + 1 : floor_q;
-    return floor_q;
-  }
-  return floor_q;
-}
-
-Quantised fit(i128 q, Format to, Overflow o, auto describe) {
-  Quantised r;
-  const i128 lo = to.raw_min(), hi = to.raw_max();
-  if (q < lo || q > hi) {
-    r.overflow = true;
-    switch (o) {
-    case Overflow::wrap: break;
-    case Overflow::saturate: q = q < lo ? lo : hi; break;
-    case Overflow::error:
-      throw std::out_of_range(fmt::format("value {} does not fit {} (range {} … {})", describe(),
-                                          to.str(), to.min_value(), to.max_value()));
-    }
-  }
-  r.bits = to.bits_of(q);
+Quantised requantize(i128 raw, int from_frac, Format to, Quant q, Overflow o) {
+  const Quantised r = requantize128(raw, from_frac, to, q, o);
+  if (r.overflow && o == Overflow::error)
+    throw std::out_of_range(fmt::format("value {} does not fit {} (range {} … {})",
+                                        std::ldexp((double)raw, -from_frac), to.str(), to.min_value(),
+                                        to.max_value()));
   return r;
-}
-
-} // namespace
-
-Quantised detail::requantize_general(i128 raw, int from_frac, Format to, Quant q, Overflow o) {
-  const int s = from_frac - to.frac;
-  i128 v;
-  if (s > 0) {
-    v = drop_bits(raw, s, q);
-  } else if (s < 0) {
-    // Widening the fraction: exact unless the value leaves 126 bits.
-    const int k = -s;
-    const i128 lim = (i128)1 << (126 - (k > 126 ? 126 : k));
-    if (raw != 0 && (k >= 126 || raw >= lim || raw <= -lim)) {
-      // |value| >= 2^126: out of range. Keep its low 64 bits (for wrap) under
-      // an offset of ±2^100 that puts it beyond every format (for saturate).
-      const std::uint64_t low = k >= 64 ? 0 : (std::uint64_t)raw << k;
-      v = (i128)low + (raw > 0 ? (i128)1 << 100 : -((i128)1 << 100));
-    } else {
-      v = raw == 0 ? 0 : raw * ((i128)1 << k); // raw == 0 may come with k >= 128
-    }
-  } else {
-    v = raw;
-  }
-  return fit(v, to, o, [&] {
-    return fmt::format("{}", std::ldexp((double)raw, -from_frac));
-  });
 }
 
 Quantised from_double(double value, Format to, Quant q, Overflow o) {
   if (!std::isfinite(value))
     throw std::invalid_argument(fmt::format("value {} is not a finite number", value));
-  const long double x = std::ldexp((long double)value, to.frac); // exact scaling
-  long double f = std::floor(x);
-  const long double d = x - f; // exact
-  switch (q) {
-  case Quant::truncate: break;
-  case Quant::round_half_up:
-    if (d >= 0.5L) f += 1;
-    break;
-  case Quant::round_half_even:
-    if (d > 0.5L || (d == 0.5L && std::fmod(f, 2.0L) != 0)) f += 1;
-    break;
-  }
-  i128 v;
-  if (f > 0x1p100L || f < -0x1p100L) {
-    // Out of range: keep the low 64 bits (f is an integer, so fmod is exact)
-    // under an offset of ±2^100, as in requantize.
-    const long double low = std::fmod(f, 0x1p64L);
-    v = (i128)low + (f > 0 ? (i128)1 << 100 : -((i128)1 << 100));
-  } else {
-    v = (i128)f;
-  }
-  return fit(v, to, o, [&] { return fmt::format("{}", value); });
+  // value = m · 2^e exactly, m an integer of at most 53 bits: requantise it.
+  int e = 0;
+  const double m = std::frexp(value, &e);
+  const auto raw = static_cast<std::int64_t>(std::ldexp(m, 53));
+  return requantize(raw, 53 - e, to, q, o);
 }
 
 } // namespace hwsim

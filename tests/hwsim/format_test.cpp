@@ -10,6 +10,7 @@
 // uses. The loops under test count their cases and report at most a dozen
 // mismatches each, so a broken rule gives a readable failure, not millions.
 #include "hwsim/fixed/format.hpp"
+#include "hwsim/fixed/requantize.hpp"
 
 #include <doctest/doctest.h>
 
