@@ -61,8 +61,28 @@ function(hwsim_layer target)
   endif()
 endfunction()
 
+# Text files built into the binary (scripts/embed.cmake says how), so the
+# tool needs none of them at run time: a table of {key, text} that
+# NAMESPACE::FUNCTION() returns, keyed by file stem or by path from the root.
+function(hwsim_embed target name)
+  cmake_parse_arguments(E "" "KEY;INCLUDE;TYPE;NAMESPACE;FUNCTION" "FILES" ${ARGN})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${name}.cpp)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${out} -DFILES="${E_FILES}" -DKEY=${E_KEY} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}
+            -DINCLUDE=${E_INCLUDE} -DTYPE=${E_TYPE} -DNAMESPACE=${E_NAMESPACE} -DFUNCTION=${E_FUNCTION}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/embed.cmake
+    DEPENDS ${E_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/embed.cmake
+    COMMENT "Embedding ${name}")
+  target_sources(${target} PRIVATE ${out})
+endfunction()
+
 file(GLOB_RECURSE HWSIM_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hwsim/*.cpp)
 add_library(hwsim_kernel ${HWSIM_KERNEL_SOURCES})
+# The fixed-point headers, which the compiled schedule's C++ includes.
+hwsim_embed(hwsim_kernel fixed_sources KEY path INCLUDE hwsim/core/embedded.hpp TYPE hwsim::EmbeddedFile
+  NAMESPACE hwsim::compiled FUNCTION kernel_sources
+  FILES ${CMAKE_CURRENT_SOURCE_DIR}/hwsim/fixed/format.hpp ${CMAKE_CURRENT_SOURCE_DIR}/hwsim/fixed/requantize.hpp)
 hwsim_layer(hwsim_kernel hwsim)
 target_link_libraries(hwsim_kernel PUBLIC fmt::fmt ${CMAKE_DL_LIBS})
 # The compiled schedule builds netlists with the compiler hwsim is built with
@@ -76,25 +96,27 @@ add_library(hwsim_numerics ${HWSIM_NUMERICS_SOURCES})
 hwsim_layer(hwsim_numerics blocks/numerics)
 target_link_libraries(hwsim_numerics PUBLIC fmt::fmt)
 
-add_library(hwsim_primitives INTERFACE)
+# The primitives are headers; the library holds their ops' text, which the
+# compiled schedule's C++ includes (blocks/primitives/op_sources.hpp).
+file(GLOB HWSIM_OPS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blocks/primitives/ops/*.hpp)
+add_library(hwsim_primitives STATIC)
+hwsim_embed(hwsim_primitives op_sources KEY path INCLUDE hwsim/core/embedded.hpp TYPE hwsim::EmbeddedFile
+  NAMESPACE hwsim::blocks FUNCTION op_sources FILES ${HWSIM_OPS})
 hwsim_layer(hwsim_primitives blocks/primitives)
-target_link_libraries(hwsim_primitives INTERFACE hwsim_kernel)
+target_link_libraries(hwsim_primitives PUBLIC hwsim_kernel)
 
 # Microprograms are text files in microcode/, built into the binary so the
-# tool works from any directory.
+# tool works from any directory; so is the sequencer's op.
 file(GLOB HWSIM_MICROPROGRAMS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/microcode/*.uc)
-set(HWSIM_MC_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated/microprograms.cpp)
-add_custom_command(
-  OUTPUT ${HWSIM_MC_GEN}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${HWSIM_MC_GEN} -DFILES="${HWSIM_MICROPROGRAMS}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/microcode/embed.cmake
-  DEPENDS ${HWSIM_MICROPROGRAMS} ${CMAKE_CURRENT_SOURCE_DIR}/microcode/embed.cmake
-  COMMENT "Embedding microprograms")
+file(GLOB HWSIM_MICROCODE_OPS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/microcode/ops/*.hpp)
 add_library(hwsim_microcode
   microcode/assembler.cpp
   microcode/sequencer.cpp
-  ${HWSIM_MC_GEN}
 )
+hwsim_embed(hwsim_microcode microprograms KEY stem INCLUDE hwsim/core/embedded.hpp TYPE hwsim::EmbeddedFile
+  NAMESPACE hwsim::microcode::detail FUNCTION embedded_programs FILES ${HWSIM_MICROPROGRAMS})
+hwsim_embed(hwsim_microcode microcode_op_sources KEY path INCLUDE hwsim/core/embedded.hpp
+  TYPE hwsim::EmbeddedFile NAMESPACE hwsim::microcode FUNCTION op_sources FILES ${HWSIM_MICROCODE_OPS})
 hwsim_layer(hwsim_microcode microcode)
 target_link_libraries(hwsim_microcode PUBLIC hwsim_primitives)
 
@@ -120,14 +142,8 @@ target_compile_definitions(hwsim_host PRIVATE HWSIM_MODULE_DIR="${CMAKE_CURRENT_
 add_dependencies(hwsim_host hwsim_oiio)
 # Shipped scenes (scenes/*.toml), built into the binary like the microprograms.
 file(GLOB HWSIM_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.toml)
-set(HWSIM_SCENES_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated/scenes.cpp)
-add_custom_command(
-  OUTPUT ${HWSIM_SCENES_GEN}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${HWSIM_SCENES_GEN} -DFILES="${HWSIM_SCENES}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/scenes/embed.cmake
-  DEPENDS ${HWSIM_SCENES} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/embed.cmake
-  COMMENT "Embedding scenes")
-target_sources(hwsim_host PRIVATE ${HWSIM_SCENES_GEN})
+hwsim_embed(hwsim_host scenes KEY stem INCLUDE host/render/scene.hpp TYPE EmbeddedScene
+  NAMESPACE hwsim::render::detail FUNCTION embedded_scenes FILES ${HWSIM_SCENES})
 
 add_executable(hwsim host/cli/main.cpp)
 target_link_libraries(hwsim PRIVATE hwsim_host)

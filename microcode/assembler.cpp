@@ -1,11 +1,14 @@
 // Two-pass assembler: labels first, then every token checked against the
 // schematic's controls and status signals; all mistakes are collected.
 #include "microcode/assembler.hpp"
+#include "hwsim/core/embedded.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <fmt/format.h>
+#include <span>
 #include <sstream>
+#include <stdexcept>
 
 namespace hwsim::microcode {
 
@@ -251,6 +254,22 @@ Program assemble(std::string_view text, std::string file, std::vector<ControlFie
     throw AssemblyError(msg, errors);
   }
   return prog;
+}
+
+namespace detail {
+std::span<const EmbeddedFile> embedded_programs(); // microcode/*.uc, by stem (scripts/embed.cmake)
+} // namespace detail
+
+std::string_view builtin(std::string_view name) {
+  for (const auto& p : detail::embedded_programs())
+    if (name == p.path) return p.text;
+  throw std::out_of_range("no built-in microprogram '" + std::string(name) + "'");
+}
+
+std::vector<std::string> builtin_names() {
+  std::vector<std::string> v;
+  for (const auto& p : detail::embedded_programs()) v.emplace_back(p.path);
+  return v;
 }
 
 } // namespace hwsim::microcode

@@ -7,8 +7,10 @@
 
 #include "blocks/primitives/prom.hpp"
 #include "microcode/assembler.hpp"
+#include "microcode/ops/sequencer.hpp"
 
 #include <memory>
+#include <span>
 #include <stdexcept>
 
 namespace hwsim::microcode {
@@ -32,20 +34,13 @@ public:
   const Program& program() const { return program_; }
 
 private:
-  void address(); // the CROM's address mux: uPC while running, 0 when starting
-  void decode();  // the CROM word to the control signals
-  void tick();
-  void emit_address(Emitter& e) const;
-  void emit_decode(Emitter& e) const;
-  void emit_tick(Emitter& e) const;
   static std::vector<std::uint64_t> contents(const Program& p);
 
   Program program_;
   std::vector<std::unique_ptr<Signal>> controls_;
   std::vector<std::unique_ptr<In>> status_;
-  std::vector<int> shift_;
-  int sel_shift_ = 0, target_shift_ = 0, done_shift_ = 0;
-  std::uint64_t sel_mask_ = 0, target_mask_ = 0;
+  std::vector<std::uint64_t> shift_, mask_; // per control field
+  ops::Sequencer op_{};
 };
 
 } // namespace hwsim::microcode

@@ -4,6 +4,8 @@
 // a coefficient PROM directly. code = neg·2^k + #{boundaries ≤ |x|}.
 #pragma once
 
+#include "blocks/primitives/op_sources.hpp"
+#include "blocks/primitives/ops/interval_comparator.hpp"
 #include "hwsim/core/module.hpp"
 
 #include <stdexcept>
@@ -17,11 +19,11 @@ public:
   IntervalComparator(Module& parent, std::string name, Format f, std::vector<i128> boundaries)
       : Module(parent, std::move(name)), x(*this, "x", f),
         code(*this, "code", Format::u(index_bits(boundaries.size()) + 1, 0)), neg(*this, "neg", Format::bit()),
-        bounds_(std::move(boundaries)) {
+        bounds_(std::move(boundaries)), op_{f, bounds_} {
     for (std::size_t i = 1; i < bounds_.size(); ++i)
       if (bounds_[i] <= bounds_[i - 1]) throw std::invalid_argument("interval boundaries must ascend");
-    process<&IntervalComparator::eval>(this, "eval").sensitive(x).drives(code).drives(neg)
-        .emits<&IntervalComparator::emit_eval>();
+    cell(op_, op_sources());
+    combinational<&ops::IntervalComparator::eval>("eval", {x}, {code, neg});
   }
   static int index_bits(std::size_t boundaries) {
     int w = 1;
@@ -35,31 +37,8 @@ public:
   Signal neg;  // x < 0
 
 private:
-  void eval() {
-    const i128 v = x.raw();
-    const bool n = v < 0;
-    const i128 mag = n ? -v : v;
-    std::uint64_t idx = 0;
-    for (i128 b : bounds_) idx += mag >= b;
-    const int k = code.format().width - 1;
-    code.write((std::uint64_t{n} << k) | idx);
-    neg.write(n);
-  }
-  void emit_eval(Emitter& e) const {
-    // |x| of a word narrower than 63 bits and every bound in 64 bits.
-    if (x.format().width > 62) return e.decline("a word wider than 62 bits");
-    for (i128 b : bounds_)
-      if (b > ((i128)1 << 62)) return e.decline("a boundary wider than 62 bits");
-    const std::string v = e.local(), mag = e.local();
-    e.line(fmt::format("const i64 {} = {};", v, e.raw(x)));
-    e.line(fmt::format("const i64 {} = {} < 0 ? -{} : {};", mag, v, v, v));
-    std::string idx;
-    for (i128 b : bounds_) idx += fmt::format(" + (u64)({} >= {})", mag, Emitter::i64(static_cast<std::int64_t>(b)));
-    const int k = code.format().width - 1;
-    e.write(code, fmt::format("((u64)({} < 0) << {}) | (0{})", v, k, idx));
-    e.write(neg, fmt::format("{} < 0", v));
-  }
   std::vector<i128> bounds_;
+  ops::IntervalComparator op_; // (its bounds are bounds_)
 };
 
 } // namespace hwsim::blocks

@@ -2,6 +2,8 @@
 // (Figs. 2.11, 3.6). Combinational.
 #pragma once
 
+#include "blocks/primitives/op_sources.hpp"
+#include "blocks/primitives/ops/key_block.hpp"
 #include "hwsim/core/module.hpp"
 
 namespace hwsim::blocks {
@@ -10,8 +12,9 @@ class KeyBlock final : public Module {
 public:
   KeyBlock(Module& parent, std::string name, Format f)
       : Module(parent, std::move(name)), d(*this, "d", f), open(*this, "open", Format::bit()),
-        y(*this, "y", f) {
-    process<&KeyBlock::eval>(this, "eval").sensitive(d).sensitive(open).drives(y).emits<&KeyBlock::emit_eval>();
+        y(*this, "y", f), op_{f} {
+    cell(op_, op_sources());
+    combinational<&ops::KeyBlock::eval>("eval", {d, open}, {y});
   }
 
   In d;     // word to gate
@@ -19,8 +22,7 @@ public:
   Signal y; // d or 0
 
 private:
-  void eval() { y.write(open.bit() ? d.read() : 0); }
-  void emit_eval(Emitter& e) const { e.write(y, fmt::format("{} ? {} : 0", e.bit(open), e.word(d))); }
+  ops::KeyBlock op_;
 };
 
 } // namespace hwsim::blocks

@@ -4,6 +4,8 @@
 // delta, as a write-through RAM.
 #pragma once
 
+#include "blocks/primitives/op_sources.hpp"
+#include "blocks/primitives/ops/line_buffer.hpp"
 #include "hwsim/core/module.hpp"
 
 #include <vector>
@@ -15,12 +17,12 @@ public:
   LineBuffer(Module& parent, std::string name, Format f, int addr_bits)
       : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), waddr(*this, "waddr", Format::u(addr_bits, 0)),
         wdata(*this, "wdata", f), we(*this, "we", Format::bit()), raddr(*this, "raddr", Format::u(addr_bits, 0)),
-        rdata(*this, "rdata", f), mem_(std::size_t{1} << addr_bits, 0), wseq_(*this, "wseq", Format::bit()) {
-    process<&LineBuffer::tick>(this, "tick", ProcessKind::clocked)
-        .on_rise(clk).reads(we).reads(waddr).reads(wdata).reads(wseq_).drives(wseq_)
-        .emits<&LineBuffer::emit_tick>();
-    process<&LineBuffer::read>(this, "read").sensitive(raddr).sensitive(wseq_).drives(rdata)
-        .emits<&LineBuffer::emit_read>();
+        rdata(*this, "rdata", f), mem_(std::size_t{1} << addr_bits, 0), wseq_(*this, "wseq", Format::bit()),
+        op_{f, addr_bits} {
+    cell(op_, op_sources()).internal.push_back(&wseq_);
+    const int mem = state("mem", mem_);
+    clocked<&ops::LineBuffer::tick>("tick", clk, {we, waddr, wdata, wseq_}, {wseq_}, mem);
+    combinational<&ops::LineBuffer::read>("read", {raddr, wseq_}, {rdata}, mem);
   }
 
   In clk;       // clock
@@ -33,23 +35,9 @@ public:
   std::size_t bits() const { return mem_.size() * static_cast<std::size_t>(rdata.format().width); }
 
 private:
-  void tick() {
-    if (!we.bit()) return;
-    mem_[waddr.read()] = wdata.read();
-    wseq_.write(wseq_.read() ^ 1); // the read port looks again
-  }
-  void read() { rdata.write(mem_[raddr.read()]); }
-  void emit_tick(Emitter& e) const {
-    e.line(fmt::format("if ({}) {{", e.bit(we)));
-    e.line(fmt::format("{}[{}] = {};", e.pointer(mem_.data(), "u64*"), e.word(waddr), e.word(wdata)));
-    e.write(wseq_, fmt::format("{} ^ 1", e.word(wseq_)));
-    e.line("}");
-  }
-  void emit_read(Emitter& e) const {
-    e.write(rdata, fmt::format("{}[{}]", e.pointer(mem_.data(), "const u64*"), e.word(raddr)));
-  }
   std::vector<std::uint64_t> mem_;
   Signal wseq_; // toggles on every write, so the read port re-reads
+  ops::LineBuffer op_;
 };
 
 } // namespace hwsim::blocks

@@ -2,6 +2,8 @@
 // with no channel outputs zero (defined, not garbage).
 #pragma once
 
+#include "blocks/primitives/op_sources.hpp"
+#include "blocks/primitives/ops/multiplexer.hpp"
 #include "hwsim/core/module.hpp"
 
 #include <memory>
@@ -14,13 +16,14 @@ class Multiplexer final : public Module {
 public:
   Multiplexer(Module& parent, std::string name, Format f, unsigned channels)
       : Module(parent, std::move(name)), sel(*this, "sel", Format::u(select_width(channels), 0)),
-        y(*this, "y", f) {
-    auto& p = process<&Multiplexer::eval>(this, "eval");
+        y(*this, "y", f), op_{f, channels} {
+    std::vector<Wire> words{sel};
     for (unsigned i = 0; i < channels; ++i) {
       in_.push_back(std::make_unique<In>(*this, "in" + std::to_string(i), f));
-      p.sensitive(*in_.back());
+      words.emplace_back(*in_.back());
     }
-    p.sensitive(sel).drives(y).emits<&Multiplexer::emit_eval>();
+    cell(op_, op_sources());
+    combinational<&ops::Multiplexer::eval>("eval", words, {y});
   }
 
   /// Channel i's input port.
@@ -37,18 +40,8 @@ public:
   Signal y; // the selected channel
 
 private:
-  void eval() {
-    const std::uint64_t s = sel.read();
-    y.write(s < in_.size() ? in_[s]->read() : 0);
-  }
-  void emit_eval(Emitter& e) const {
-    const std::string s = e.local();
-    e.line(fmt::format("const u64 {} = {};", s, e.word(sel)));
-    std::string x;
-    for (std::size_t i = 0; i < in_.size(); ++i) x += fmt::format("{} == {} ? {} : ", s, i, e.word(*in_[i]));
-    e.write(y, x + "0");
-  }
   std::vector<std::unique_ptr<In>> in_;
+  ops::Multiplexer op_;
 };
 
 } // namespace hwsim::blocks

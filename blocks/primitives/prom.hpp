@@ -4,6 +4,8 @@
 // address past the last word reads as zero or as the last word (a choice).
 #pragma once
 
+#include "blocks/primitives/op_sources.hpp"
+#include "blocks/primitives/ops/prom.hpp"
 #include "hwsim/core/module.hpp"
 
 #include <functional>
@@ -20,13 +22,14 @@ public:
   Prom(Module& parent, std::string name, Format faddr, Format fdata, std::vector<std::uint64_t> words,
        PastEnd past_end = PastEnd::zero)
       : Module(parent, std::move(name)), addr(*this, "addr", faddr), data(*this, "data", fdata),
-        words_(std::move(words)), past_end_(past_end) {
+        words_(std::move(words)), op_{faddr, fdata, words_, past_end == PastEnd::last_word} {
     if (faddr.is_signed) throw std::invalid_argument("a PROM address is unsigned");
     if (words_.empty()) throw std::invalid_argument("a PROM needs at least one word");
     if (faddr.width < 63 && words_.size() > (std::size_t{1} << faddr.width))
       throw std::invalid_argument("PROM has more words than its address reaches");
     for (auto& w : words_) w &= fdata.mask();
-    process<&Prom::eval>(this, "eval").sensitive(addr).drives(data).emits<&Prom::emit_eval>();
+    cell(op_, op_sources());
+    combinational<&ops::Prom::eval>("eval", {addr}, {data});
   }
 
   /// Word i = quantise(f(value of address i)) in `fdata` with `quant`, values
@@ -47,19 +50,8 @@ public:
   std::size_t bits() const { return words_.size() * data.format().width; }
 
 private:
-  void eval() {
-    const std::uint64_t a = addr.read();
-    data.write(a < words_.size() ? words_[a] : past_end_ == PastEnd::zero ? 0 : words_.back());
-  }
-  void emit_eval(Emitter& e) const {
-    const std::string a = e.local();
-    e.line(fmt::format("const u64 {} = {};", a, e.word(addr)));
-    e.write(data, fmt::format("{} < {} ? {}[{}] : {}", a, Emitter::u64(words_.size()),
-                              e.pointer(words_.data(), "const u64*"), a,
-                              past_end_ == PastEnd::zero ? "0" : Emitter::u64(words_.back())));
-  }
   std::vector<std::uint64_t> words_;
-  PastEnd past_end_;
+  ops::Prom op_; // (its table is words_)
 };
 
 } // namespace hwsim::blocks

@@ -2,6 +2,8 @@
 // synchronous clear; samples d on the rising clock edge.
 #pragma once
 
+#include "blocks/primitives/op_sources.hpp"
+#include "blocks/primitives/ops/register.hpp"
 #include "hwsim/core/module.hpp"
 
 namespace hwsim::blocks {
@@ -10,9 +12,9 @@ class Register final : public Module {
 public:
   Register(Module& parent, std::string name, Format f)
       : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), d(*this, "d", f),
-        en(*this, "en", Format::bit()), clr(*this, "clr", Format::bit()), q(*this, "q", f) {
-    process<&Register::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(d).reads(en).reads(clr).drives(q)
-        .emits<&Register::emit_tick>();
+        en(*this, "en", Format::bit()), clr(*this, "clr", Format::bit()), q(*this, "q", f), op_{f} {
+    cell(op_, op_sources());
+    clocked<&ops::Register::tick>("tick", clk, {d, en, clr, q}, {q});
   }
 
   In clk;   // clock
@@ -22,17 +24,7 @@ public:
   Signal q; // stored word
 
 private:
-  void tick() {
-    if (clr.bit()) q.write(0);
-    else if (en.bit()) q.write(d.read());
-  }
-  void emit_tick(Emitter& e) const {
-    e.line(fmt::format("if ({}) {{", e.bit(clr)));
-    e.write(q, "0");
-    e.line(fmt::format("}} else if ({}) {{", e.bit(en)));
-    e.write(q, e.word(d));
-    e.line("}");
-  }
+  ops::Register op_;
 };
 
 } // namespace hwsim::blocks

@@ -4,6 +4,8 @@
 // them afterwards. Storage is reserved before a run (no allocation per clock).
 #pragma once
 
+#include "blocks/primitives/op_sources.hpp"
+#include "blocks/primitives/ops/sink.hpp"
 #include "hwsim/core/module.hpp"
 
 #include <vector>
@@ -14,8 +16,9 @@ class Sink final : public Module {
 public:
   Sink(Module& parent, std::string name, Format f)
       : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), d(*this, "d", f),
-        valid(*this, "valid", Format::bit()) {
-    process<&Sink::tick>(this, "tick", ProcessKind::clocked).on_rise(clk).reads(d).reads(valid).emits<&Sink::emit_tick>();
+        valid(*this, "valid", Format::bit()), op_{f} {
+    cell(op_, op_sources());
+    clocked<&ops::Sink::tick>("tick", clk, {d, valid}, state("record", words_, true));
   }
 
   In clk;   // clock
@@ -37,13 +40,8 @@ public:
   }
 
 private:
-  void tick() {
-    if (valid.bit()) words_.push_back(d.read());
-  }
-  void emit_tick(Emitter& e) const {
-    e.line(fmt::format("if ({}) {}->push_back({});", e.bit(valid), e.pointer(&words_, "std::vector<u64>*"), e.word(d)));
-  }
   std::vector<std::uint64_t> words_;
+  ops::Sink op_;
 };
 
 } // namespace hwsim::blocks

@@ -4,6 +4,8 @@
 // otherwise the dropped wires truncate toward −∞ and wrap, explicitly.
 #pragma once
 
+#include "blocks/primitives/op_sources.hpp"
+#include "blocks/primitives/ops/wired_shift.hpp"
 #include "hwsim/core/module.hpp"
 
 namespace hwsim::blocks {
@@ -12,9 +14,9 @@ class WiredShift final : public Module {
 public:
   /// y = x · 2^k, in format `out`.
   WiredShift(Module& parent, std::string name, Format in, int k, Format out)
-      : Module(parent, std::move(name)), x(*this, "x", in), y(*this, "y", out), k_(k),
-        rq_(in.frac - k, out, Quant::truncate, Overflow::wrap, in.width) {
-    process<&WiredShift::eval>(this, "eval").sensitive(x).drives(y).emits<&WiredShift::emit_eval>();
+      : Module(parent, std::move(name)), x(*this, "x", in), y(*this, "y", out), op_{in, k, out} {
+    cell(op_, op_sources());
+    combinational<&ops::WiredShift::eval>("eval", {x}, {y});
   }
   /// The lossless form: same bits, binary point moved by k.
   WiredShift(Module& parent, std::string name, Format in, int k)
@@ -22,17 +24,10 @@ public:
 
   In x;     // word in
   Signal y; // x · 2^k
-  int shift() const { return k_; } ///< k
+  int shift() const { return op_.k; } ///< k
 
 private:
-  void eval() {
-    y.write(rq_.fast() ? rq_(x.raw64()) : rq_.general(x.raw()));
-  }
-  void emit_eval(Emitter& e) const {
-    e.write(y, rq_.fast() ? Emitter::requantize(rq_, e.raw(x)) : e.requantize_wide(rq_, e.raw128(x), x.format().width));
-  }
-  int k_;
-  Requantizer rq_;
+  ops::WiredShift op_;
 };
 
 } // namespace hwsim::blocks

@@ -39,7 +39,7 @@ struct EmbeddedScene {
   const char* name; ///< file stem, e.g. "thesis-triangle"
   const char* text; ///< the TOML source
 };
-/// Generated from scenes/*.toml by scenes/embed.cmake.
+/// Generated from scenes/*.toml by scripts/embed.cmake.
 std::span<const EmbeddedScene> embedded_scenes();
 } // namespace detail
 

@@ -8,7 +8,10 @@
 //                    ~/.cache/hwsim, or the temporary directory's hwsim/)
 #pragma once
 
+#include "hwsim/core/embedded.hpp"
+
 #include <cstdint>
+#include <span>
 #include <string>
 
 namespace hwsim::compiled {
@@ -34,6 +37,10 @@ struct Library {
 
 /// The prelude every compiled netlist starts with: its types and helpers.
 const char* prelude();
+
+/// The kernel's headers the compiled C++ includes (hwsim/fixed/), built
+/// into the binary (scripts/embed.cmake), by path.
+std::span<const EmbeddedFile> kernel_sources();
 
 /// Builds (or finds) and loads the library of `source`, a whole translation
 /// unit defining hwsim_edge, hwsim_inputs and hwsim_cycle extern "C". Throws std::runtime_error

@@ -18,7 +18,9 @@
 #include <fmt/format.h>
 
 #include <cstdint>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hwsim {
@@ -26,6 +28,10 @@ namespace hwsim {
 class In;
 class Signal;
 class Requantizer;
+struct Cell;
+struct CellCall;
+struct CellField;
+struct EmbeddedFile;
 
 class Emitter {
 public:
@@ -66,6 +72,14 @@ public:
   /// This process has no compiled form: why, naming what.
   void decline(std::string why);
 
+  // ---- a cell's call -----------------------------------------------------
+  /// A process that is a call of its cell's op (CellCall): the words in,
+  /// the call, the words out — wiring only; the op's header and the cell's
+  /// constants go into the preamble, once each.
+  void call(const CellCall& c);
+  /// The embedded headers and the cells' constants the calls so far need.
+  std::string preamble() const { return headers_ + constants_code_; }
+
   // ---- for the simulator -------------------------------------------------
   void begin(std::string label);
   void end();
@@ -74,7 +88,14 @@ public:
   const std::vector<const void*>& pointers() const { return pointers_; }
 
 private:
+  const std::string& constant(const Cell& c); // the cell's constant's name, written first if new
+  void include(const std::string& path, std::span<const EmbeddedFile> sources);
+  std::string literal(const CellField& f, const std::string& name);
+
   std::string code_;
+  std::string headers_, constants_code_;
+  std::vector<std::string> included_;
+  std::vector<std::pair<const Cell*, std::string>> constants_;
   std::string declined_;
   std::string label_;
   std::vector<const void*> pointers_;

@@ -42,7 +42,7 @@ void Simulator::compile_schedule() {
   std::size_t clocked = 0;
   for (const Process& p : processes_) {
     if (p.kind == ProcessKind::timed) continue;
-    if (p.emit == nullptr) return off(fmt::format("{} has no compiled form", process_label(p)));
+    if (p.emit == nullptr && p.call == nullptr) return off(fmt::format("{} has no compiled form", process_label(p)));
     if (p.kind == ProcessKind::clocked) ++clocked;
   }
   if (clocked != clk.n_on_rise_) return off(fmt::format("a clocked process does not rise on {}", clk.path()));
@@ -77,7 +77,8 @@ void Simulator::compile_schedule() {
   const auto emit = [&](const Process& p) {
     const std::size_t from = e.code().size();
     e.begin(process_label(p));
-    p.emit(p.obj, e);
+    if (p.call != nullptr) e.call(*p.call);
+    else p.emit(p.obj, e);
     e.end();
     return e.code().substr(from);
   };
@@ -109,7 +110,7 @@ void Simulator::compile_schedule() {
     }
 
   // hwsim_cycle: a falling edge and the rising edge after it, in one call.
-  std::string src = compiled::prelude();
+  std::string src = compiled::prelude() + e.preamble();
   src += "\n#define HWSIM_INLINE static inline __attribute__((always_inline))\n";
   src += "HWSIM_INLINE void edge(u64* __restrict w, void* const* ctx) {\n" + rise_code + static_code[0] + "}\n";
   src += "\nHWSIM_INLINE void inputs(u64* __restrict w, void* const* ctx, int force) {\n  u64 ch = 0, nx;\n" + commit +

@@ -79,6 +79,7 @@ void Simulator::elaborate() {
     for (In* in : m->inputs()) in->word_ = in->sig_->cur_;
 
   if (levelised()) levelise();
+  lay_out_calls();
   for (Process& p : processes_) {
     p.read_set.clear();
     for (const In* in : p.read_in) p.read_set.push_back(in->signal().index_);
@@ -195,6 +196,44 @@ void Simulator::levelise() {
   stats_.delta_processes = processes_.size() - o.order.size();
   stats_.levels = o.levels;
   stats_.in_loops = std::move(o.in_loops);
+}
+
+// The cells' calls as the interpreter runs them (detail::call_thunk): one
+// frame each, side by side in one array in the order they run — the static
+// order, then the rest in declaration order — so a pass reads its calls'
+// words one after another.
+void Simulator::lay_out_calls() {
+  std::vector<Process*> order(static_.calls.size());
+  for (Process& p : processes_)
+    if (p.static_pos != Process::kNotStatic) order[p.static_pos] = &p;
+  for (Process& p : processes_)
+    if (p.call != nullptr && p.static_pos == Process::kNotStatic) order.push_back(&p);
+  std::size_t slots = 0, scratch = 0;
+  for (const Process* p : order)
+    if (p->call != nullptr) {
+      slots += detail::slot_words + p->call->in.size() + p->call->out.size();
+      scratch += p->call->in.size() + p->call->out.size();
+    }
+  frames_.assign(slots, nullptr);
+  call_scratch_.assign(scratch, 0);
+  std::size_t at = 0, sc = 0;
+  for (Process* p : order) {
+    const CellCall* c = p->call;
+    if (c == nullptr) continue;
+    void** const f = frames_.data() + at;
+    f[detail::slot_op] = const_cast<void*>(c->cell->op);
+    f[detail::slot_state] = c->state;
+    f[detail::slot_scratch] = call_scratch_.data() + sc;
+    f[detail::slot_counts] = reinterpret_cast<void*>(static_cast<std::uintptr_t>(c->in.size()) |
+                                                     static_cast<std::uintptr_t>(c->out.size()) << 32);
+    void** w = f + detail::slot_words;
+    for (const Wire& in : c->in) *w++ = in.signal().cur_;
+    for (Signal* out : c->out) *w++ = out;
+    at = static_cast<std::size_t>(w - frames_.data());
+    sc += c->in.size() + c->out.size();
+    p->obj = f;
+    if (p->static_pos != Process::kNotStatic) static_.calls[p->static_pos].obj = f;
+  }
 }
 
 } // namespace hwsim

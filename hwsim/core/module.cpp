@@ -59,6 +59,62 @@ Process& Module::add_process(void (*fn)(void*), void* obj, std::string name, Pro
   return p;
 }
 
+Cell& Module::new_cell(const char* kind, const char* header, std::span<const EmbeddedFile> sources, const void* op) {
+  sim_->require_not_elaborated("declare a cell");
+  if (cell_) throw std::logic_error(fmt::format("{}: declares its cell twice", path()));
+  cell_ = std::make_unique<Cell>();
+  cell_->module = this;
+  cell_->kind = kind;
+  cell_->header = header;
+  cell_->sources = sources;
+  cell_->op = op;
+  sim_->cells_.push_back(cell_.get());
+  return *cell_;
+}
+
+int Module::state(const char* name, std::vector<std::uint64_t>& words, bool grows) {
+  if (!cell_) throw std::logic_error(fmt::format("{}: state before its cell", path()));
+  cell_->state.push_back({name, &words, grows});
+  return static_cast<int>(cell_->state.size() - 1);
+}
+
+Process& Module::add_call(void (*thunk)(void*),
+                          void (*invoke)(const void*, void*, const std::uint64_t*, std::uint64_t*),
+                          const char* state_type, std::string fn, const In* clk, std::span<const Wire> in,
+                          std::span<const Drive> out, int state) {
+  if (!cell_) throw std::logic_error(fmt::format("{}: a call before its cell", path()));
+  const bool takes = *state_type != '\0', record = std::string_view(state_type).starts_with("std::vector");
+  if (takes != (state >= 0) ||
+      (state >= 0 && (state >= static_cast<int>(cell_->state.size()) || cell_->state[state].grows != record)))
+    throw std::logic_error(fmt::format("{}: {} takes {} state", path(), fn, takes ? state_type : "no"));
+  auto& c = *cell_->call_storage.emplace_back(std::make_unique<CellCall>());
+  cell_->calls.push_back(&c);
+  c.cell = cell_.get();
+  c.fn = fn;
+  c.in.assign(in.begin(), in.end());
+  for (const Drive& d : out) c.out.push_back(d.signal);
+  c.state_index = state;
+  c.state_type = state_type;
+  c.invoke = invoke;
+  if (state >= 0) {
+    const CellState& st = cell_->state[state];
+    c.state = st.grows ? static_cast<void*>(st.words) : static_cast<void*>(st.words->data());
+  }
+
+  // (Its object is the call's frame, laid out at elaboration.)
+  Process& p = add_process(thunk, nullptr, std::move(fn), clk != nullptr ? ProcessKind::clocked : ProcessKind::combinational);
+  p.call = &c;
+  if (clk != nullptr) {
+    p.on_rise(*clk);
+    for (const Wire& w : c.in) w.port() != nullptr ? p.reads(*w.port()) : p.reads(w.signal());
+    p.reads_declared = true; // (reading nothing is declaring it)
+  } else {
+    for (const Wire& w : c.in) w.port() != nullptr ? p.sensitive(*w.port()) : p.sensitive(w.signal());
+  }
+  for (Signal* s : c.out) p.drives(*s);
+  return p;
+}
+
 Signal::Signal(Module& owner, std::string name, Format format, std::uint64_t init)
     : cur_(&own_), next_(init & format.mask()), mask_(format.mask()),
       updates_(&owner.sim().updates_), signed_(format.is_signed),

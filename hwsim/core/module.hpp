@@ -3,9 +3,14 @@
 #pragma once
 
 #include "hwsim/compiled/emit.hpp"
+#include "hwsim/core/cell.hpp"
 #include "hwsim/core/process.hpp"
 #include "hwsim/core/signal.hpp"
 
+#include <concepts>
+#include <memory>
+#include <span>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -32,6 +37,10 @@ public:
   const std::vector<Signal*>& signals() const { return signals_; }
   const std::vector<In*>& inputs() const { return inputs_; }
 
+  /// The block's netlist cell (its op, constants, ports, state and calls);
+  /// nullptr for a module that declared none (a schematic, the clock).
+  const Cell* cell() const { return cell_.get(); }
+
   /// Finds a descendant signal by relative path ("PSm.q"); nullptr if none.
   Signal* find_signal(const std::string& rel) const;
 
@@ -48,10 +57,71 @@ protected:
     return add_process(&Process::thunk<Fn, T>, obj, std::move(name), kind);
   }
 
+  /// Declares this block the cell of `op`: its kind, its header and its
+  /// constants (Op::kind, Op::header, Op::visit). `op` stays the block's for
+  /// the simulator's life; its header and the project headers it includes
+  /// are among `sources`. Once per block, before its calls.
+  template <class Op> Cell& cell(const Op& op, std::span<const EmbeddedFile> sources) {
+    Cell& c = new_cell(Op::kind, Op::header, sources, &op);
+    op.visit(detail::FieldRecorder{c.fields});
+    return c;
+  }
+  /// Registers `words` as the cell's private state `name`: a fixed array
+  /// (its size never changes after this), or with `grows` a record. Returns
+  /// its number for the calls.
+  int state(const char* name, std::vector<std::uint64_t>& words, bool grows = false);
+
+  /// A combinational process calling `Fn`, a function of the cell's op, on
+  /// the words of `in` (sensitive to each) and writing `out` in order; named
+  /// after the function ("eval"), which takes `state` if it takes any.
+  template <auto Fn, std::size_t NI, std::size_t NO>
+  Process& combinational(std::string fn, const Wire (&in)[NI], const Drive (&out)[NO], int state = -1) {
+    return add_call(&detail::call_thunk<Fn, NI, NO>, &detail::invoke<Fn>, state_type<Fn>(), std::move(fn), nullptr,
+                    in, out, state);
+  }
+  /// The same with no inputs (a constant: it runs once, at elaboration).
+  template <auto Fn, std::size_t NO> Process& combinational(std::string fn, const Drive (&out)[NO]) {
+    return add_call(&detail::call_thunk<Fn, 0, NO>, &detail::invoke<Fn>, state_type<Fn>(), std::move(fn), nullptr,
+                    {}, out, -1);
+  }
+  /// The same with as many words as the block was built with: `in` a
+  /// std::vector<Wire> (a braced list takes the overloads above).
+  template <auto Fn, class Wires>
+    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>>
+  Process& combinational(std::string fn, const Wires& in, const std::vector<Drive>& out, int state = -1) {
+    return add_call(&detail::call_thunk<Fn, detail::run_time_arity, detail::run_time_arity>, &detail::invoke<Fn>,
+                    state_type<Fn>(), std::move(fn), nullptr, in, out, state);
+  }
+  /// A clocked process: on `clk`'s rising edge, `Fn` on the words of `in`
+  /// (its declared reads, Process::reads), writing `out`.
+  template <auto Fn, std::size_t NI, std::size_t NO>
+  Process& clocked(std::string fn, const In& clk, const Wire (&in)[NI], const Drive (&out)[NO], int state = -1) {
+    return add_call(&detail::call_thunk<Fn, NI, NO>, &detail::invoke<Fn>, state_type<Fn>(), std::move(fn), &clk, in,
+                    out, state);
+  }
+  /// The same writing no signal (a sink: only its state).
+  template <auto Fn, std::size_t NI> Process& clocked(std::string fn, const In& clk, const Wire (&in)[NI], int state) {
+    return add_call(&detail::call_thunk<Fn, NI, 0>, &detail::invoke<Fn>, state_type<Fn>(), std::move(fn), &clk, in,
+                    {}, state);
+  }
+  template <auto Fn, class Wires>
+    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>>
+  Process& clocked(std::string fn, const In& clk, const Wires& in, const std::vector<Drive>& out, int state = -1) {
+    return add_call(&detail::call_thunk<Fn, detail::run_time_arity, detail::run_time_arity>, &detail::invoke<Fn>,
+                    state_type<Fn>(), std::move(fn), &clk, in, out, state);
+  }
+
 private:
   friend class Signal;
   friend class In;
   Process& add_process(void (*fn)(void*), void* obj, std::string name, ProcessKind kind);
+  Cell& new_cell(const char* kind, const char* header, std::span<const EmbeddedFile> sources, const void* op);
+  template <auto Fn> static constexpr const char* state_type() {
+    return detail::state_type<typename detail::OpFn<decltype(Fn)>::state>();
+  }
+  Process& add_call(void (*thunk)(void*), void (*invoke)(const void*, void*, const std::uint64_t*, std::uint64_t*),
+                    const char* state_type, std::string fn, const In* clk, std::span<const Wire> in,
+                    std::span<const Drive> out, int state);
 
   Simulator* sim_;
   Module* parent_ = nullptr;
@@ -59,6 +129,7 @@ private:
   std::vector<Module*> children_;
   std::vector<Signal*> signals_;
   std::vector<In*> inputs_;
+  std::unique_ptr<Cell> cell_;
 };
 
 } // namespace hwsim

@@ -13,6 +13,7 @@ class Signal;
 class In;
 class Clock;
 class Emitter;
+struct CellCall;
 
 namespace detail {
 template <class M> struct member_class;
@@ -76,6 +77,11 @@ struct Process {
   /// The declared reads' signal indices, sorted (elaboration): what edge
   /// commits plan with, and what the debug build checks (detail::ReadAudit).
   std::vector<std::uint32_t> read_set;
+
+  /// The call of its cell's op the process is (Module::combinational,
+  /// Module::clocked): what the compiled schedule writes for it; nullptr for
+  /// a process written by hand.
+  const CellCall* call = nullptr;
 
   /// What the process computes as C++ statements, for the compiled schedule
   /// (hwsim/compiled/emit.hpp); nullptr: it has no compiled form.

@@ -100,7 +100,9 @@ public:
   /// Schedules `bits` as the next value; committed in the update phase. (A
   /// signal whose driver is scheduled statically commits at once: its
   /// readers all run after its driver.)
-  void write(std::uint64_t bits) {
+  // (Always inlined: every process's last step, and a call here costs more
+  // than the write; the compiler's own choice varies with the caller.)
+  [[gnu::always_inline]] void write(std::uint64_t bits) {
     HWSIM_AUDIT_WRITE(*this);
     bits &= mask_;
     if (direct_) {
@@ -146,7 +148,7 @@ private:
 
   // A direct write that changed the word: its statically scheduled readers
   // become pending; tracing and the other readers go out of line.
-  void commit_now(std::uint64_t bits) {
+  [[gnu::always_inline]] void commit_now(std::uint64_t bits) {
     const std::uint64_t old = *cur_;
     *cur_ = bits; // (next_ is read only for a queued or hosted signal, never this)
     for (const detail::Wake* w = wake_, *end = wake_ + n_wake_; w != end; ++w) *w->mark = *w->group = 1;

@@ -25,6 +25,7 @@ namespace hwsim {
 
 class Module;
 class Clock;
+struct Cell;
 
 /// Netlist errors found at elaboration; one problem per line, each naming paths.
 class ElaborationError : public std::runtime_error {
@@ -93,6 +94,8 @@ public:
 
   const std::vector<Signal*>& signals() const { return signals_; }
   const std::vector<Module*>& tops() const { return tops_; }
+  /// Every block's cell, in declaration order: what the back ends walk.
+  const std::vector<Cell*>& cells() const { return cells_; }
   /// Full path lookup ("fig3_3.PSm.q"); nullptr if none.
   Signal* find_signal(const std::string& path) const;
 
@@ -144,6 +147,7 @@ private:
 
   // ---- elaboration (core/elaborate.cpp) ----
   void levelise();
+  void lay_out_calls();
   void flatten_sensitivity(); // per signal, its readers; and what commits at once
 
   // ---- the scheduler (schedule/scheduler.cpp) ----
@@ -239,6 +243,11 @@ private:
   schedule::StaticPass static_;
   compiled::State compiled_;
   ScheduleStats stats_;
+  // The cells (owned by their modules), and their calls as the interpreter
+  // runs them (lay_out_calls).
+  std::vector<Cell*> cells_;
+  std::vector<void*> frames_;
+  std::vector<std::uint64_t> call_scratch_;
 };
 
 } // namespace hwsim

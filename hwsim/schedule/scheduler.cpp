@@ -47,6 +47,27 @@ void detail::audit_read(const Signal& s) {
 }
 #endif
 
+bool schedule::StaticPass::run() {
+  if (!any) return false;
+  std::uint8_t* const mark = pending.data();
+  std::uint8_t* const grp = group.data();
+  const Call* const c = calls.data();
+  const std::size_t n = calls.size(), ng = group.size();
+  bool ran = false;
+  for (std::size_t g = 0; g < ng; ++g) {
+    if (!grp[g]) continue;
+    for (std::size_t i = g << 3, end = std::min(i + 8, n); i < end; ++i) {
+      if (!mark[i]) continue;
+      mark[i] = 0;
+      c[i].fn(c[i].obj);
+      ran = true;
+    }
+    grp[g] = 0;
+  }
+  any = 0;
+  return ran;
+}
+
 void Simulator::schedule(Process& p, std::uint64_t at_ps) {
   events_.push_back(Event{at_ps < now_ ? now_ : at_ps, seq_++, &p});
   // A lone event (the clock's, most of the time) is a heap already.

@@ -4,7 +4,6 @@
 
 #include "hwsim/core/signal.hpp"
 
-#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -29,26 +28,7 @@ struct StaticPass {
   /// if none was pending. A process only marks processes after it, so a
   /// group's flags are read afresh as the scan reaches them, a group is done
   /// when the scan leaves it, and nothing is pending after the pass.
-  bool run() {
-    if (!any) return false;
-    std::uint8_t* const mark = pending.data();
-    std::uint8_t* const grp = group.data();
-    const Call* const c = calls.data();
-    const std::size_t n = calls.size(), ng = group.size();
-    bool ran = false;
-    for (std::size_t g = 0; g < ng; ++g) {
-      if (!grp[g]) continue;
-      for (std::size_t i = g << 3, end = std::min(i + 8, n); i < end; ++i) {
-        if (!mark[i]) continue;
-        mark[i] = 0;
-        c[i].fn(c[i].obj);
-        ran = true;
-      }
-      grp[g] = 0;
-    }
-    any = 0;
-    return ran;
-  }
+  bool run(); // (schedule/scheduler.cpp)
 };
 
 } // namespace hwsim::schedule

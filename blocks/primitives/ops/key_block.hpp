@@ -1,0 +1,21 @@
+// BK's words (blocks/primitives/key_block.hpp): d when open, else zero.
+#pragma once
+
+#include "hwsim/fixed/format.hpp"
+
+#include <cstdint>
+
+namespace hwsim::ops {
+
+struct KeyBlock {
+  static constexpr const char* kind = "KeyBlock";
+  static constexpr const char* header = "blocks/primitives/ops/key_block.hpp";
+  Format f; // the word's
+
+  template <class V> constexpr void visit(V&& v) const { v("f", f); }
+
+  /// in: d, open; out: y.
+  constexpr void eval(const std::uint64_t* in, std::uint64_t* out) const { out[0] = in[1] & 1 ? in[0] : 0; }
+};
+
+} // namespace hwsim::ops

@@ -1,0 +1,24 @@
+// RG's words (blocks/primitives/register.hpp): on the edge, 0 when cleared,
+// d when enabled, else what it holds.
+#pragma once
+
+#include "hwsim/fixed/format.hpp"
+
+#include <cstdint>
+
+namespace hwsim::ops {
+
+struct Register {
+  static constexpr const char* kind = "Register";
+  static constexpr const char* header = "blocks/primitives/ops/register.hpp";
+  Format f; // the word's
+
+  template <class V> constexpr void visit(V&& v) const { v("f", f); }
+
+  /// in: d, en, clr, q; out: q.
+  constexpr void tick(const std::uint64_t* in, std::uint64_t* out) const {
+    out[0] = in[2] & 1 ? 0 : in[1] & 1 ? in[0] : in[3];
+  }
+};
+
+} // namespace hwsim::ops
