@@ -22,37 +22,13 @@ namespace hwsim::compiled {
 namespace fs = std::filesystem;
 
 const char* prelude() {
+  // Types only: what the words compute is in the ops' headers that follow.
   return R"(// A netlist compiled by hwsim (Scheduling::compiled): the simulator wrote
-// this from its blocks' emitters; it is built once and kept under its hash.
+// this from its cells' calls; it is built once and kept under its hash.
 #include <cstdint>
 #include <vector>
 typedef std::uint64_t u64;
 typedef std::int64_t i64;
-// A signed word of 64 - s bits, sign-extended (Signal::raw64).
-static inline i64 sx(u64 v, int s) { return (i64)(v << s) >> s; }
-// Requantizer::operator(): round by the bias (half to even through `odd`),
-// shift, saturate to [lo, hi] or wrap, mask.
-static inline u64 rq(i64 v, int left, int right, i64 bias, i64 odd, int saturate, i64 lo, i64 hi, u64 mask) {
-  const i64 x = (i64)((u64)v << left);
-  i64 r = (x + bias + ((x >> right) & odd)) >> right;
-  if (saturate) r = r < lo ? lo : (r > hi ? hi : r);
-  return (u64)r & mask;
-}
-typedef __int128 i128;
-// requantize()'s general path, for values inside 126 bits: widen by `left`
-// or drop `right` bits (q: 0 truncate, 1 half up, 2 half to even), then
-// saturate to [lo, hi] or wrap, and mask.
-static inline u64 rqw(i128 v, int left, int right, int q, int saturate, i128 lo, i128 hi, u64 mask) {
-  if (left) v = v * ((i128)1 << left);
-  if (right) {
-    const i128 f = v >> right, rem = v - f * ((i128)1 << right), half = (i128)1 << (right - 1);
-    v = q == 0 ? f : q == 1 ? (rem >= half ? f + 1 : f) : (rem > half || (rem == half && (f & 1)) ? f + 1 : f);
-  }
-  if (saturate) v = v < lo ? lo : (v > hi ? hi : v);
-  return (u64)v & mask;
-}
-// detail::Word64::saturate.
-static inline u64 sat(i64 v, i64 lo, i64 hi, u64 mask) { return (u64)(v < lo ? lo : v > hi ? hi : v) & mask; }
 )";
 }
 

@@ -35,7 +35,7 @@ struct Library {
   bool built = false;    ///< compiled now (false: found in the cache or loaded already)
 };
 
-/// The prelude every compiled netlist starts with: its types and helpers.
+/// The prelude every compiled netlist starts with: its types.
 const char* prelude();
 
 /// The kernel's headers the compiled C++ includes (hwsim/fixed/), built

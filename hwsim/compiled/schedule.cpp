@@ -42,7 +42,7 @@ void Simulator::compile_schedule() {
   std::size_t clocked = 0;
   for (const Process& p : processes_) {
     if (p.kind == ProcessKind::timed) continue;
-    if (p.emit == nullptr && p.call == nullptr) return off(fmt::format("{} has no compiled form", process_label(p)));
+    if (p.call == nullptr) return off(fmt::format("{} has no compiled form", process_label(p)));
     if (p.kind == ProcessKind::clocked) ++clocked;
   }
   if (clocked != clk.n_on_rise_) return off(fmt::format("a clocked process does not rise on {}", clk.path()));
@@ -77,8 +77,7 @@ void Simulator::compile_schedule() {
   const auto emit = [&](const Process& p) {
     const std::size_t from = e.code().size();
     e.begin(process_label(p));
-    if (p.call != nullptr) e.call(*p.call);
-    else p.emit(p.obj, e);
+    e.call(*p.call);
     e.end();
     return e.code().substr(from);
   };

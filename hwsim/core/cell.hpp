@@ -7,7 +7,7 @@
 // (CellCall). The interpreter runs such a call as a process (the thunk
 // below: read the words, call the op, write the signals); the compiled
 // schedule writes the same call as C++ over the same header's text
-// (hwsim/compiled/writer.hpp); a Verilog writer instantiates one module per
+// (hwsim/compiled/emit.hpp); a Verilog writer instantiates one module per
 // kind with the constants as parameters; a lanes engine calls the op once
 // per lane; snapshots save the registered state (docs/ARCHITECTURE.md).
 #pragma once

@@ -2,7 +2,6 @@
 // signal's full path (`fig3_3.PSm.q`) and every VCD scope.
 #pragma once
 
-#include "hwsim/compiled/emit.hpp"
 #include "hwsim/core/cell.hpp"
 #include "hwsim/core/process.hpp"
 #include "hwsim/core/signal.hpp"

@@ -12,15 +12,7 @@ class Module;
 class Signal;
 class In;
 class Clock;
-class Emitter;
 struct CellCall;
-
-namespace detail {
-template <class M> struct member_class;
-template <class T> struct member_class<void (T::*)(Emitter&) const> {
-  using type = T;
-};
-} // namespace detail
 
 enum class ProcessKind : std::uint8_t {
   combinational, ///< runs when a signal it is sensitive to changes
@@ -80,23 +72,12 @@ struct Process {
 
   /// The call of its cell's op the process is (Module::combinational,
   /// Module::clocked): what the compiled schedule writes for it; nullptr for
-  /// a process written by hand.
+  /// a process written by hand, which has no compiled form.
   const CellCall* call = nullptr;
-
-  /// What the process computes as C++ statements, for the compiled schedule
-  /// (hwsim/compiled/emit.hpp); nullptr: it has no compiled form.
-  void (*emit)(const void*, Emitter&) = nullptr;
-  /// Declares `Fn`, a const member function of the process's object taking
-  /// an Emitter&, as its compiled form.
-  template <auto Fn> Process& emits() {
-    emit = &emit_thunk<Fn, typename detail::member_class<decltype(Fn)>::type>;
-    return *this;
-  }
 
   void run() { fn(obj); }
 
   template <auto Fn, class T> static void thunk(void* p) { (static_cast<T*>(p)->*Fn)(); }
-  template <auto Fn, class T> static void emit_thunk(const void* p, Emitter& e) { (static_cast<const T*>(p)->*Fn)(e); }
 };
 
 /// "fig3_3.PSm (process tick)": how errors and reports name a process.

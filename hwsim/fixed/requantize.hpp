@@ -98,7 +98,6 @@ public:
   constexpr std::uint64_t general(i128 v) const { return requantize128(v, from_frac_, to_, q_, o_).bits; }
 
 private:
-  friend class Emitter; // writes operator() with these constants (hwsim/compiled/emit.hpp)
   int from_frac_ = 0;
   Format to_{};
   Quant q_ = Quant::truncate;

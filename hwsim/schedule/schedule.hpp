@@ -21,7 +21,7 @@ enum class Scheduling : std::uint8_t {
   /// `delta` at every time step — the VCDs are the same — with fewer deltas.
   levelised,
   /// The levelised schedule compiled: at elaboration the simulator writes
-  /// what every process computes (its block's emitter, hwsim/compiled/emit.hpp) as
+  /// every process (a call of its cell's op, hwsim/compiled/emit.hpp) as
   /// C++ in the static order — the clocked processes in their edge order,
   /// then the combinational ones a rising edge can change; and those the
   /// host's inputs can change — and builds it with the system's C++

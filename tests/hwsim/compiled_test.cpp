@@ -1,5 +1,5 @@
-// The compiled schedule (Scheduling::compiled): the netlist written as C++ by
-// its blocks' emitters and built by the system's compiler must reach the
+// The compiled schedule (Scheduling::compiled): the netlist written as C++
+// (its cells' calls of their ops) and built by the system's compiler must reach the
 // levelised schedule's words at every clock — the levelised schedule being
 // the one the rest of the suite checks against exact values and the delta
 // reference. Every comparison here runs two instances in lockstep on the
@@ -63,7 +63,7 @@ std::string first_difference(const Simulator& a, const Simulator& b) {
 }
 
 // Every block with a compiled form, in the formats and modes whose corners
-// the emitters write differently: rounding to even, half up and truncation;
+// take different paths through its op: rounding to even, half up and truncation;
 // saturation and wrap; signed and unsigned; sub and carry-in; a PROM read
 // past its end both ways; a multiplexer's select past its channels; counting
 // both ways through the wrap; an accumulator loading, holding, adding and
