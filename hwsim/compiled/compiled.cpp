@@ -47,7 +47,10 @@ std::string cache_dir() {
 namespace {
 
 const std::vector<std::string>& flags() {
-  static const std::vector<std::string> f{"-std=c++20", "-O2", "-fPIC", "-shared", "-w"};
+  // (-funroll-loops: an op's loops over its constant counts — a
+  // sequencer's fields, a multiplexer's channels — unrolled, so its words
+  // stay in registers.)
+  static const std::vector<std::string> f{"-std=c++20", "-O2", "-funroll-loops", "-fPIC", "-shared", "-w"};
   return f;
 }
 

@@ -45,8 +45,11 @@ void Emitter::call(const CellCall& c) {
   line(c.in.empty() ? "const u64* const i = nullptr;" : fmt::format("const u64 i[{}] = {{{}}};", c.in.size(), in));
   line(c.out.empty() ? "u64* const o = nullptr;" : fmt::format("u64 o[{}];", c.out.size()));
   const std::string state = c.state_index < 0 ? "" : pointer(c.state, c.state_type) + ", ";
-  line(fmt::format("{}.{}({}i, o);", k, c.fn, state));
+  // (An op that held wrote nothing: its outputs keep their words.)
+  const std::string call = fmt::format("{}.{}({}i, o)", k, c.fn, state);
+  line(c.holds ? "if (" + call + ") {" : call + ";");
   for (std::size_t m = 0; m < c.out.size(); ++m) write(*c.out[m], fmt::format("o[{}]", m));
+  if (c.holds) line("}");
 }
 
 const std::string& Emitter::constant(const Cell& c) {

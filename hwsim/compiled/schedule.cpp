@@ -114,7 +114,14 @@ void Simulator::compile_schedule() {
   src += "HWSIM_INLINE void edge(u64* __restrict w, void* const* ctx) {\n" + rise_code + static_code[0] + "}\n";
   src += "\nHWSIM_INLINE void inputs(u64* __restrict w, void* const* ctx, int force) {\n  u64 ch = 0, nx;\n" + commit +
          "  if (!ch && !force) return;\n" + static_code[1] + "}\n";
-  src += "\nextern \"C\" void hwsim_edge(u64* __restrict w, void* const* ctx) { edge(w, ctx); }\n";
+  // Flattened: every op function inlined into the entry points, where its
+  // constants fold, whatever the size of the netlist (without it the
+  // compiler stops inlining in a large one and calls each op through the PLT).
+  src += "\n#define HWSIM_ENTRY extern \"C\" __attribute__((flatten)) void\n";
+  src += "HWSIM_ENTRY hwsim_edge(u64* __restrict w, void* const* ctx);\n";
+  src += "HWSIM_ENTRY hwsim_inputs(u64* __restrict w, void* const* ctx, int force);\n";
+  src += "HWSIM_ENTRY hwsim_cycle(u64* __restrict w, void* const* ctx, int written);\n";
+  src += "extern \"C\" void hwsim_edge(u64* __restrict w, void* const* ctx) { edge(w, ctx); }\n";
   src += "extern \"C\" void hwsim_inputs(u64* __restrict w, void* const* ctx, int force) { inputs(w, ctx, force); }\n";
   src += fmt::format("extern \"C\" void hwsim_cycle(u64* __restrict w, void* const* ctx, int written) {{\n"
                      "  if (written) inputs(w, ctx, 0);\n"

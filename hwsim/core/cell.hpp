@@ -88,9 +88,14 @@ struct CellCall {
   /// How the op takes the state, as C++ ("u64*", "const u64*",
   /// "std::vector<u64>*"; empty: no state).
   const char* state_type = "";
+  /// The function returns whether it wrote `out`: a clocked op that holds
+  /// (a register not enabled) says so, and its outputs keep their words
+  /// unwritten — what its hardware does, and fewer writes.
+  bool holds = false;
   /// The op's function called outside a process, on words the caller
-  /// holds: for a back end that runs the op itself (a lanes engine, a test).
-  void (*invoke)(const void* op, void* state, const std::uint64_t* in, std::uint64_t* out) = nullptr;
+  /// holds: for a back end that runs the op itself (a lanes engine, a test);
+  /// false: it held (`out` not written).
+  bool (*invoke)(const void* op, void* state, const std::uint64_t* in, std::uint64_t* out) = nullptr;
 };
 
 /// A block's cell (Module::cell).
@@ -140,13 +145,15 @@ private:
 
 // An op function's class and the state it takes (void: none).
 template <class F> struct OpFn;
-template <class Op> struct OpFn<void (Op::*)(const std::uint64_t*, std::uint64_t*) const> {
+template <class R, class Op> struct OpFn<R (Op::*)(const std::uint64_t*, std::uint64_t*) const> {
   using op = Op;
   using state = void;
+  static constexpr bool holds = std::is_same_v<R, bool>;
 };
-template <class Op, class S> struct OpFn<void (Op::*)(S*, const std::uint64_t*, std::uint64_t*) const> {
+template <class R, class Op, class S> struct OpFn<R (Op::*)(S*, const std::uint64_t*, std::uint64_t*) const> {
   using op = Op;
   using state = S;
+  static constexpr bool holds = std::is_same_v<R, bool>;
 };
 
 template <class S> constexpr const char* state_type() {
@@ -159,11 +166,18 @@ template <class S> constexpr const char* state_type() {
   }
 }
 
-template <auto Fn> void invoke(const void* op, void* state, const std::uint64_t* in, std::uint64_t* out) {
+// The op's function; false: it held (a function returning bool said so).
+template <auto Fn> bool invoke(const void* op, void* state, const std::uint64_t* in, std::uint64_t* out) {
   using T = OpFn<decltype(Fn)>;
   const auto& o = *static_cast<const typename T::op*>(op);
-  if constexpr (std::is_void_v<typename T::state>) (o.*Fn)(in, out);
-  else (o.*Fn)(static_cast<typename T::state*>(state), in, out);
+  if constexpr (T::holds) {
+    if constexpr (std::is_void_v<typename T::state>) return (o.*Fn)(in, out);
+    else return (o.*Fn)(static_cast<typename T::state*>(state), in, out);
+  } else {
+    if constexpr (std::is_void_v<typename T::state>) (o.*Fn)(in, out);
+    else (o.*Fn)(static_cast<typename T::state*>(state), in, out);
+    return true;
+  }
 }
 
 inline constexpr std::size_t run_time_arity = ~std::size_t{0};
@@ -178,7 +192,9 @@ enum CallSlot : std::size_t { slot_op, slot_state, slot_scratch, slot_counts, sl
 // The interpreter's process for a call: the words in, the op, the signals
 // written in order. With the arity known at compile time the loops unroll
 // and the words stay in registers.
-template <auto Fn, std::size_t NI, std::size_t NO> void call_thunk(void* p) {
+// (Flattened: the op's function inlined whatever its size, so its constants
+// load once and its words stay in registers.)
+template <auto Fn, std::size_t NI, std::size_t NO> [[gnu::flatten]] void call_thunk(void* p) {
   void* const* const f = static_cast<void* const*>(p);
   void* const* const words = f + slot_words;
   if constexpr (NI == run_time_arity) {
@@ -187,12 +203,12 @@ template <auto Fn, std::size_t NI, std::size_t NO> void call_thunk(void* p) {
     std::uint64_t* const in = static_cast<std::uint64_t*>(f[slot_scratch]);
     std::uint64_t* const out = in + n_in;
     for (std::size_t k = 0; k < n_in; ++k) in[k] = *static_cast<const std::uint64_t*>(words[k]);
-    invoke<Fn>(f[slot_op], f[slot_state], in, out);
+    if (!invoke<Fn>(f[slot_op], f[slot_state], in, out)) return;
     for (std::size_t k = 0; k < n_out; ++k) static_cast<Signal*>(words[n_in + k])->write(out[k]);
   } else {
     std::uint64_t in[NI > 0 ? NI : 1], out[NO > 0 ? NO : 1];
     for (std::size_t k = 0; k < NI; ++k) in[k] = *static_cast<const std::uint64_t*>(words[k]);
-    invoke<Fn>(f[slot_op], f[slot_state], in, out);
+    if (!invoke<Fn>(f[slot_op], f[slot_state], in, out)) return;
     for (std::size_t k = 0; k < NO; ++k) static_cast<Signal*>(words[NI + k])->write(out[k]);
   }
 }

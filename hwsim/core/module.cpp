@@ -79,7 +79,7 @@ int Module::state(const char* name, std::vector<std::uint64_t>& words, bool grow
 }
 
 Process& Module::add_call(void (*thunk)(void*),
-                          void (*invoke)(const void*, void*, const std::uint64_t*, std::uint64_t*),
+                          bool (*invoke)(const void*, void*, const std::uint64_t*, std::uint64_t*), bool holds,
                           const char* state_type, std::string fn, const In* clk, std::span<const Wire> in,
                           std::span<const Drive> out, int state) {
   if (!cell_) throw std::logic_error(fmt::format("{}: a call before its cell", path()));
@@ -96,6 +96,7 @@ Process& Module::add_call(void (*thunk)(void*),
   c.state_index = state;
   c.state_type = state_type;
   c.invoke = invoke;
+  c.holds = holds;
   if (state >= 0) {
     const CellState& st = cell_->state[state];
     c.state = st.grows ? static_cast<void*>(st.words) : static_cast<void*>(st.words->data());

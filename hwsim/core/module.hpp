@@ -75,12 +75,12 @@ protected:
   /// after the function ("eval"), which takes `state` if it takes any.
   template <auto Fn, std::size_t NI, std::size_t NO>
   Process& combinational(std::string fn, const Wire (&in)[NI], const Drive (&out)[NO], int state = -1) {
-    return add_call(&detail::call_thunk<Fn, NI, NO>, &detail::invoke<Fn>, state_type<Fn>(), std::move(fn), nullptr,
+    return add_call(&detail::call_thunk<Fn, NI, NO>, &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr,
                     in, out, state);
   }
   /// The same with no inputs (a constant: it runs once, at elaboration).
   template <auto Fn, std::size_t NO> Process& combinational(std::string fn, const Drive (&out)[NO]) {
-    return add_call(&detail::call_thunk<Fn, 0, NO>, &detail::invoke<Fn>, state_type<Fn>(), std::move(fn), nullptr,
+    return add_call(&detail::call_thunk<Fn, 0, NO>, &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr,
                     {}, out, -1);
   }
   /// The same with as many words as the block was built with: `in` a
@@ -89,25 +89,25 @@ protected:
     requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>>
   Process& combinational(std::string fn, const Wires& in, const std::vector<Drive>& out, int state = -1) {
     return add_call(&detail::call_thunk<Fn, detail::run_time_arity, detail::run_time_arity>, &detail::invoke<Fn>,
-                    state_type<Fn>(), std::move(fn), nullptr, in, out, state);
+                    detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr, in, out, state);
   }
   /// A clocked process: on `clk`'s rising edge, `Fn` on the words of `in`
   /// (its declared reads, Process::reads), writing `out`.
   template <auto Fn, std::size_t NI, std::size_t NO>
   Process& clocked(std::string fn, const In& clk, const Wire (&in)[NI], const Drive (&out)[NO], int state = -1) {
-    return add_call(&detail::call_thunk<Fn, NI, NO>, &detail::invoke<Fn>, state_type<Fn>(), std::move(fn), &clk, in,
+    return add_call(&detail::call_thunk<Fn, NI, NO>, &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in,
                     out, state);
   }
   /// The same writing no signal (a sink: only its state).
   template <auto Fn, std::size_t NI> Process& clocked(std::string fn, const In& clk, const Wire (&in)[NI], int state) {
-    return add_call(&detail::call_thunk<Fn, NI, 0>, &detail::invoke<Fn>, state_type<Fn>(), std::move(fn), &clk, in,
+    return add_call(&detail::call_thunk<Fn, NI, 0>, &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in,
                     {}, state);
   }
   template <auto Fn, class Wires>
     requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>>
   Process& clocked(std::string fn, const In& clk, const Wires& in, const std::vector<Drive>& out, int state = -1) {
     return add_call(&detail::call_thunk<Fn, detail::run_time_arity, detail::run_time_arity>, &detail::invoke<Fn>,
-                    state_type<Fn>(), std::move(fn), &clk, in, out, state);
+                    detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in, out, state);
   }
 
 private:
@@ -118,8 +118,8 @@ private:
   template <auto Fn> static constexpr const char* state_type() {
     return detail::state_type<typename detail::OpFn<decltype(Fn)>::state>();
   }
-  Process& add_call(void (*thunk)(void*), void (*invoke)(const void*, void*, const std::uint64_t*, std::uint64_t*),
-                    const char* state_type, std::string fn, const In* clk, std::span<const Wire> in,
+  Process& add_call(void (*thunk)(void*), bool (*invoke)(const void*, void*, const std::uint64_t*, std::uint64_t*),
+                    bool holds, const char* state_type, std::string fn, const In* clk, std::span<const Wire> in,
                     std::span<const Drive> out, int state);
 
   Simulator* sim_;

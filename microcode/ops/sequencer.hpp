@@ -40,26 +40,30 @@ struct Sequencer {
     const bool active = (in[1] | in[2]) & 1;
     for (std::size_t i = 0; i < shift.size(); ++i) out[i] = active ? (in[0] >> shift[i]) & mask[i] : 0;
   }
-  /// in: busy, start, word, upc, done, the status inputs; out: upc, busy, done.
-  constexpr void tick(const std::uint64_t* in, std::uint64_t* out) const {
+  /// in: busy, start, word, upc, done, the status inputs; out: upc, busy,
+  /// done. False: idle, it holds.
+  constexpr bool tick(const std::uint64_t* in, std::uint64_t* out) const {
     const bool busy = in[0] & 1;
     const std::uint64_t word = in[2];
-    out[0] = in[3], out[1] = in[0], out[2] = in[4];
-    if (!busy && !(in[1] & 1)) return;
+    if (!busy && !(in[1] & 1)) return false;
     if ((word >> done_shift) & 1) {
       out[0] = 0, out[1] = 0, out[2] = 1;
-      return;
+      return true;
     }
     const std::uint64_t sel = (word >> sel_shift) & sel_mask;
     bool taken = sel == 1;
     if (sel >= 2) {
       const std::uint64_t k = (sel - 2) / 2;
-      const bool s = k < status && (in[5 + k] & 1);
+      // (A select over the constant count, not an index: compiled, the
+      // words stay in registers.)
+      bool s = false;
+      for (unsigned j = 0; j < status; ++j) s = j == k ? in[5 + j] & 1 : s;
       taken = (sel & 1) ? !s : s;
     }
     const std::uint64_t here = busy ? in[3] : 0;
     out[0] = (taken ? (word >> target_shift) & target_mask : here + 1) & pc_mask;
     out[1] = 1, out[2] = 0;
+    return true;
   }
 };
 

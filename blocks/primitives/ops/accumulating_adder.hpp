@@ -27,8 +27,10 @@ struct AccumulatingAdder {
     v("ovf", ovf);
   }
 
-  /// in: d, ld, load, clr, en, sub, q, co; out: co, q, sign.
-  constexpr void tick(const std::uint64_t* in, std::uint64_t* out) const {
+  /// in: d, ld, load, clr, en, sub, q, co; out: co, q, sign. False: it
+  /// holds.
+  constexpr bool tick(const std::uint64_t* in, std::uint64_t* out) const {
+    if (!((in[3] | in[2] | in[4]) & 1)) return false;
     const std::uint64_t q = in[6];
     std::uint64_t next = q, co = in[7];
     if (in[3] & 1) {
@@ -36,7 +38,7 @@ struct AccumulatingAdder {
     } else if (in[2] & 1) {
       next = f.bits_of(fl.raw(in[1]));
       co = 0;
-    } else if (in[4] & 1) {
+    } else {
       const bool s = in[5] & 1;
       if (fits) {
         const std::int64_t rd = fd.raw64(in[0]);
@@ -58,6 +60,7 @@ struct AccumulatingAdder {
     out[0] = co;
     out[1] = next;
     out[2] = (next >> (f.width - 1)) & 1;
+    return true;
   }
 };
 

@@ -16,10 +16,12 @@ struct Counter {
 
   template <class V> constexpr void visit(V&& v) const { v("width", width); }
 
-  /// in: ld, load, clr, en, up, q; out: q.
-  constexpr void tick(const std::uint64_t* in, std::uint64_t* out) const {
+  /// in: ld, load, clr, en, up, q; out: q. False: it holds.
+  constexpr bool tick(const std::uint64_t* in, std::uint64_t* out) const {
+    if (!((in[2] | in[1] | in[3]) & 1)) return false;
     const std::uint64_t q = in[5];
-    out[0] = in[2] & 1 ? 0 : in[1] & 1 ? in[0] : in[3] & 1 ? (in[4] & 1 ? q + 1 : q - 1) & mask : q;
+    out[0] = in[2] & 1 ? 0 : in[1] & 1 ? in[0] : (in[4] & 1 ? q + 1 : q - 1) & mask;
+    return true;
   }
   /// in: q, up; out: tc (q all ones counting up, zero counting down).
   constexpr void terminal(const std::uint64_t* in, std::uint64_t* out) const {

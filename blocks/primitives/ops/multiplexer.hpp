@@ -21,8 +21,12 @@ struct Multiplexer {
 
   /// in: sel, in0 … in(channels − 1); out: y.
   constexpr void eval(const std::uint64_t* in, std::uint64_t* out) const {
+    // (A select over the constant count, not an index: compiled, the
+    // words stay in registers.)
     const std::uint64_t s = in[0];
-    out[0] = s < channels ? in[1 + s] : 0;
+    std::uint64_t y = 0;
+    for (unsigned c = 0; c < channels; ++c) y = s == c ? in[1 + c] : y;
+    out[0] = y;
   }
 };
 

@@ -15,9 +15,11 @@ struct Register {
 
   template <class V> constexpr void visit(V&& v) const { v("f", f); }
 
-  /// in: d, en, clr, q; out: q.
-  constexpr void tick(const std::uint64_t* in, std::uint64_t* out) const {
-    out[0] = in[2] & 1 ? 0 : in[1] & 1 ? in[0] : in[3];
+  /// in: d, en, clr, q; out: q. False: it holds.
+  constexpr bool tick(const std::uint64_t* in, std::uint64_t* out) const {
+    if (!((in[2] | in[1]) & 1)) return false;
+    out[0] = in[2] & 1 ? 0 : in[0];
+    return true;
   }
 };
 
