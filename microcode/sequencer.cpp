@@ -66,7 +66,7 @@ Sequencer::Sequencer(Module& parent, std::string name, Program program)
   combinational<&ops::Sequencer::decode>("decode", std::vector<Wire>{crom.data, busy, start}, controls);
   std::vector<Wire> tick_in{busy, start, crom.data, upc, done};
   for (auto& s : status_) tick_in.emplace_back(*s);
-  clocked<&ops::Sequencer::tick>("tick", clk, tick_in, {upc, busy, done});
+  clocked<&ops::Sequencer::tick, 5>("tick", clk, tick_in, {upc, busy, done});
 }
 
 Signal& Sequencer::control(const std::string& name) {

@@ -24,7 +24,7 @@ public:
       words.emplace_back(*in_.back());
     }
     cell(op_, op_sources());
-    combinational<&ops::MultiOperandAdder::eval>("eval", words, {sum});
+    combinational<&ops::MultiOperandAdder::eval, 2>("eval", words, {sum});
   }
 
   In& in(unsigned i) { return *in_.at(i); }

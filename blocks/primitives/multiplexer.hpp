@@ -23,7 +23,7 @@ public:
       words.emplace_back(*in_.back());
     }
     cell(op_, op_sources());
-    combinational<&ops::Multiplexer::eval>("eval", words, {y});
+    combinational<&ops::Multiplexer::eval, 2>("eval", words, {y});
   }
 
   /// Channel i's input port.

@@ -6,10 +6,12 @@
 #include "hwsim/core/process.hpp"
 #include "hwsim/core/signal.hpp"
 
+#include <array>
 #include <concepts>
 #include <memory>
 #include <span>
 #include <type_traits>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -85,11 +87,21 @@ protected:
   }
   /// The same with as many words as the block was built with: `in` a
   /// std::vector<Wire> (a braced list takes the overloads above).
-  template <auto Fn, class Wires>
-    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>>
-  Process& combinational(std::string fn, const Wires& in, const std::vector<Drive>& out, int state = -1) {
+  template <auto Fn, class Wires, class Drives>
+    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>> &&
+             std::same_as<std::remove_cvref_t<Drives>, std::vector<Drive>>
+  Process& combinational(std::string fn, const Wires& in, const Drives& out, int state = -1) {
     return add_call(&detail::call_thunk<Fn, detail::run_time_arity, detail::run_time_arity>, &detail::invoke<Fn>,
                     detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr, in, out, state);
+  }
+  /// The same with a fixed number of outputs: the call runs with its arity
+  /// a template argument for Min to Min + 12 words in (Min: the fewest the
+  /// op takes), unrolled as a braced list's.
+  template <auto Fn, std::size_t Min = 0, class Wires, std::size_t NO>
+    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>>
+  Process& combinational(std::string fn, const Wires& in, const Drive (&out)[NO], int state = -1) {
+    return add_call(thunk_for<Fn, Min, NO>(in.size()), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds,
+                    state_type<Fn>(), std::move(fn), nullptr, in, out, state);
   }
   /// A clocked process: on `clk`'s rising edge, `Fn` on the words of `in`
   /// (its declared reads, Process::reads), writing `out`.
@@ -103,14 +115,31 @@ protected:
     return add_call(&detail::call_thunk<Fn, NI, 0>, &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in,
                     {}, state);
   }
-  template <auto Fn, class Wires>
-    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>>
-  Process& clocked(std::string fn, const In& clk, const Wires& in, const std::vector<Drive>& out, int state = -1) {
+  template <auto Fn, class Wires, class Drives>
+    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>> &&
+             std::same_as<std::remove_cvref_t<Drives>, std::vector<Drive>>
+  Process& clocked(std::string fn, const In& clk, const Wires& in, const Drives& out, int state = -1) {
     return add_call(&detail::call_thunk<Fn, detail::run_time_arity, detail::run_time_arity>, &detail::invoke<Fn>,
                     detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in, out, state);
   }
 
+  template <auto Fn, std::size_t Min = 0, class Wires, std::size_t NO>
+    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>>
+  Process& clocked(std::string fn, const In& clk, const Wires& in, const Drive (&out)[NO], int state = -1) {
+    return add_call(thunk_for<Fn, Min, NO>(in.size()), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds,
+                    state_type<Fn>(), std::move(fn), &clk, in, out, state);
+  }
+
 private:
+  template <auto Fn, std::size_t Min, std::size_t NO, std::size_t... K>
+  static constexpr std::array<void (*)(void*), sizeof...(K)> fixed_thunks(std::index_sequence<K...>) {
+    return {&detail::call_thunk<Fn, Min + K, NO>...};
+  }
+  template <auto Fn, std::size_t Min, std::size_t NO> static void (*thunk_for(std::size_t n_in))(void*) {
+    static constexpr auto fixed = fixed_thunks<Fn, Min, NO>(std::make_index_sequence<13>{});
+    return n_in >= Min && n_in - Min < fixed.size() ? fixed[n_in - Min]
+                                                     : &detail::call_thunk<Fn, detail::run_time_arity, detail::run_time_arity>;
+  }
   friend class Signal;
   friend class In;
   Process& add_process(void (*fn)(void*), void* obj, std::string name, ProcessKind kind);
