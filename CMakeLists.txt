@@ -42,7 +42,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # build tree (include/<layer>/blocks/primitives -> blocks/primitives), so an
 # include names the whole path from the repository's root:
 #   hwsim (kernel) <- blocks/numerics; blocks/primitives <- microcode <-
-#   blocks/figures <- host.
+#   blocks/figures (devices) <- blocks/benches <- host.
 set(HWSIM_INCLUDE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/include)
 function(hwsim_layer target)
   foreach(folder ${ARGN})
@@ -103,12 +103,19 @@ add_library(hwsim_figures ${HWSIM_FIGURE_SOURCES})
 hwsim_layer(hwsim_figures blocks/figures)
 target_link_libraries(hwsim_figures PUBLIC hwsim_microcode hwsim_numerics)
 
+# The benches: what a user drives each device with (ports as values, float
+# references, sweeps, parameters, the catalogue), and the span set-up.
+file(GLOB_RECURSE HWSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blocks/benches/*.cpp)
+add_library(hwsim_benches ${HWSIM_BENCH_SOURCES})
+hwsim_layer(hwsim_benches blocks/benches)
+target_link_libraries(hwsim_benches PUBLIC hwsim_figures)
+
 file(GLOB_RECURSE HWSIM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
 list(FILTER HWSIM_HOST_SOURCES EXCLUDE REGEX ".*/host/cli/main\\.cpp$")
 list(FILTER HWSIM_HOST_SOURCES EXCLUDE REGEX ".*/host/image/oiio/.*")
 add_library(hwsim_host ${HWSIM_HOST_SOURCES})
 hwsim_layer(hwsim_host host)
-target_link_libraries(hwsim_host PUBLIC hwsim_figures CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
+target_link_libraries(hwsim_host PUBLIC hwsim_benches CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
   tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 # OpenImageIO only in a module loaded on the first EXR written or image read
 # (host/image/oiio/module.h says why), built beside the hwsim executable.

@@ -19,12 +19,14 @@ doctest_discover_tests(hwsim_tests)
 # headers of its own layer and those below, and not one of a layer above
 # ("No such file"). Each layer's include path is its own folders and those of
 # the layers it links (CMakeLists.txt, hwsim_layer).
-set(HWSIM_LAYER_ROOTS hwsim_kernel hwsim_numerics hwsim_primitives hwsim_microcode hwsim_figures hwsim_host)
+set(HWSIM_LAYER_ROOTS hwsim_kernel hwsim_numerics hwsim_primitives hwsim_microcode hwsim_figures hwsim_benches hwsim_host)
 set(HWSIM_LAYER_INCLUDES_hwsim_kernel hwsim_kernel)
 set(HWSIM_LAYER_INCLUDES_hwsim_numerics hwsim_numerics)
 set(HWSIM_LAYER_INCLUDES_hwsim_primitives hwsim_kernel hwsim_primitives)
 set(HWSIM_LAYER_INCLUDES_hwsim_microcode hwsim_kernel hwsim_primitives hwsim_microcode)
 set(HWSIM_LAYER_INCLUDES_hwsim_figures hwsim_kernel hwsim_numerics hwsim_primitives hwsim_microcode hwsim_figures)
+set(HWSIM_LAYER_INCLUDES_hwsim_benches hwsim_kernel hwsim_numerics hwsim_primitives hwsim_microcode hwsim_figures
+    hwsim_benches)
 function(hwsim_layer_probe layer header expect)
   set(flags)
   foreach(l ${HWSIM_LAYER_INCLUDES_${layer}})
@@ -49,3 +51,6 @@ hwsim_layer_probe(hwsim_microcode microcode/sequencer.hpp includes)
 hwsim_layer_probe(hwsim_microcode blocks/figures/formats.hpp cannot-include)
 hwsim_layer_probe(hwsim_figures blocks/figures/formats.hpp includes)
 hwsim_layer_probe(hwsim_figures host/render/render_types.hpp cannot-include)
+hwsim_layer_probe(hwsim_figures blocks/benches/bench.hpp cannot-include)
+hwsim_layer_probe(hwsim_benches blocks/benches/bench.hpp includes)
+hwsim_layer_probe(hwsim_benches host/render/render_types.hpp cannot-include)

@@ -1,5 +1,4 @@
-// The list of schematics the host knows, in figure order.
-#include "blocks/figures/ch2/fig2_4.hpp"
+// The schematics not yet split into a device and a bench.
 #include "blocks/figures/ch2/fig2_5.hpp"
 #include "blocks/figures/ch2/fig2_6.hpp"
 #include "blocks/figures/ch2/fig2_7.hpp"
@@ -20,7 +19,6 @@
 
 namespace hwsim::schematics {
 
-std::unique_ptr<Schematic> make_fig2_4(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig2_5(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig2_6(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig2_7(Simulator&, const Params&);
@@ -42,9 +40,10 @@ std::unique_ptr<Schematic> make_schlick(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_baseline_specular(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig4_10(Simulator&, const Params&);
 
+namespace legacy {
+
 const std::vector<Entry>& catalogue() {
   static const std::vector<Entry> c{
-      {Fig2_4::static_info(), &make_fig2_4},
       {Fig2_5::static_info(), &make_fig2_5},
       {Fig2_6::static_info(), &make_fig2_6},
       {Fig2_7::static_info(), &make_fig2_7},
@@ -88,5 +87,7 @@ Instance instantiate(const std::string& id, const Params& params) {
   inst.sim->elaborate();
   return inst;
 }
+
+} // namespace legacy
 
 } // namespace hwsim::schematics

@@ -1,3 +1,4 @@
+// The cost walk: one row per primitive instance, by its kind.
 #include "blocks/figures/cost.hpp"
 
 #include "blocks/primitives/accumulating_adder.hpp"
@@ -5,17 +6,17 @@
 #include "blocks/primitives/counter.hpp"
 #include "blocks/primitives/interval_comparator.hpp"
 #include "blocks/primitives/key_block.hpp"
+#include "blocks/primitives/line_buffer.hpp"
 #include "blocks/primitives/multi_operand_adder.hpp"
 #include "blocks/primitives/multiplexer.hpp"
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
-#include "blocks/figures/ch4/fig4_10.hpp"
 #include "microcode/sequencer.hpp"
 
 #include <fmt/format.h>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 namespace {
 
@@ -85,4 +86,4 @@ Cost cost_of(const Module& top) {
   return c;
 }
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

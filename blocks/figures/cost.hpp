@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 struct Component {
   std::string path;   ///< instance path, e.g. "fig3_3.MUL"
@@ -31,4 +31,4 @@ struct Cost {
 
 Cost cost_of(const Module& top);
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

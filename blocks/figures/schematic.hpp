@@ -161,7 +161,10 @@ protected:
   static void check_params(const Params& p, std::initializer_list<const char*> known, const std::string& id);
 };
 
-/// The catalogue.
+/// The schematics not yet split into a device and a bench (the benches'
+/// catalogue, blocks/benches/catalogue.hpp, wraps them), and the figures
+/// that still build them by id.
+namespace legacy {
 struct Entry {
   Info info;
   std::unique_ptr<Schematic> (*make)(Simulator&, const Params&);
@@ -176,5 +179,6 @@ struct Instance {
 };
 /// Builds and elaborates `id`; throws std::invalid_argument for an unknown id.
 Instance instantiate(const std::string& id, const Params& params = {});
+} // namespace legacy
 
 } // namespace hwsim::schematics

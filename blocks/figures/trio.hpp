@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <string>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 template <class Block> class Trio final : public Module {
 public:
@@ -23,4 +23,8 @@ public:
   Block x, y, z;
 };
 
+} // namespace hwsim::figures
+
+namespace hwsim::schematics {
+using figures::Trio; // the schematics not yet split into a device and a bench
 } // namespace hwsim::schematics

@@ -11,6 +11,8 @@
 // <id>_icarus.vvp with <id>_prom.hex / <id>_crom.hex.
 #include "host/cli/commands.hpp"
 
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/legacy.hpp"
 #include "blocks/figures/ch3/fig3_2.hpp"
 #include "blocks/figures/ch3/fig3_6.hpp"
 #include "blocks/figures/ch4/fig4_10.hpp"
@@ -115,7 +117,7 @@ schematics::Params with(Scheduling scheduling) {
 
 Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
   auto inst = schematics::instantiate("fig3_2", with(scheduling));
-  auto& s = static_cast<schematics::Fig3_2&>(*inst.top);
+  auto& s = schematics::legacy_schematic<schematics::Fig3_2>(*inst.top);
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
   peers::SplitMix64 rng(peers::seed);
@@ -163,7 +165,7 @@ Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
 
 Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
   auto inst = schematics::instantiate("fig3_6", with(scheduling));
-  auto& s = static_cast<schematics::Fig3_6&>(*inst.top);
+  auto& s = schematics::legacy_schematic<schematics::Fig3_6>(*inst.top);
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
   peers::SplitMix64 rng(peers::seed);
@@ -202,7 +204,7 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
 // anywhere, m = 2 … 256. No peer models the subsystem: its rows are hwsim's.
 Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
   auto inst = schematics::instantiate("fig4_10", with(scheduling));
-  auto& s = static_cast<schematics::Fig4_10&>(*inst.top);
+  auto& s = schematics::legacy_schematic<schematics::Fig4_10>(*inst.top);
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
   schematics::Rng rng(peers::seed);

@@ -37,7 +37,7 @@ struct BlockCheck::Entry {
   bool seen = false;
 };
 
-BlockCheck::BlockCheck(schematics::Schematic& s) : s_(s) {
+BlockCheck::BlockCheck(schematics::Bench& s) : s_(s) {
   const std::string top = s.path() + ".";
   const auto visit = [&](const auto& self, const Module& m) -> void {
     BlockStats st;
@@ -66,7 +66,7 @@ BlockCheck::BlockCheck(schematics::Schematic& s) : s_(s) {
     if (!st.kind.empty()) stats_.push_back(std::move(st));
     for (const Module* c : m.children()) self(self, *c);
   };
-  visit(visit, s);
+  visit(visit, s.device());
   s_.sim().add_tracer(*this);
 }
 
@@ -78,7 +78,7 @@ void BlockCheck::finish() {
   settled(); // a combinational schematic takes no clock: its settled state is the computation
   sampled_ = false;
   ++runs_;
-  start_cycles_ = s_.clock.cycles();
+  start_cycles_ = s_.clock().cycles();
   // The next computation's first words count as a change whatever this one
   // left: a computation's counts do not depend on the one before.
   for (Entry& e : entries_) e.seen = false;
@@ -90,7 +90,7 @@ void BlockCheck::sample(std::uint64_t) {
   // From the computation's first clock edge on: before it the datapath
   // works on what the registers hold from reset or the computation before,
   // which this one does not use.
-  if (s_.clock.cycles() != start_cycles_) check();
+  if (s_.clock().cycles() != start_cycles_) check();
 }
 
 void BlockCheck::check() {
@@ -133,7 +133,7 @@ void BlockCheck::check() {
     if (a >= 1) ++st.overflows;
     if (a > st.max_err_lsb) {
       st.max_err_lsb = a;
-      st.worst_clock = s_.clock.cycles();
+      st.worst_clock = s_.clock().cycles();
       st.worst_run = runs_;
       st.worst_where = where_;
     }

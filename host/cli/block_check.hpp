@@ -11,7 +11,7 @@
 // a multiplexer discards (Fig. 2.7's SmS1, s − 1 while s < 1).
 #pragma once
 
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -43,7 +43,7 @@ class BlockCheck final : public Tracer {
 public:
   /// Finds the schematic's multipliers (combinational), adders, multi-operand
   /// adders and wired shifts, and attaches to its simulator.
-  explicit BlockCheck(schematics::Schematic& s);
+  explicit BlockCheck(schematics::Bench& s);
   ~BlockCheck() override;
   BlockCheck(const BlockCheck&) = delete;
   BlockCheck& operator=(const BlockCheck&) = delete;
@@ -63,7 +63,7 @@ public:
 private:
   struct Entry;
   void check();
-  schematics::Schematic& s_;
+  schematics::Bench& s_;
   std::vector<Entry> entries_;
   std::vector<BlockStats> stats_;
   bool sampled_ = false;

@@ -87,7 +87,7 @@ schematics::Instance build(const std::string& id, const schematics::Params& p) {
   }
 }
 
-void default_inputs(const schematics::Schematic& s, schematics::Values& in) {
+void default_inputs(const schematics::Bench& s, schematics::Values& in) {
   for (const auto& p : s.ports())
     if (p.input && !p.example.empty()) in.try_emplace(p.name, p.example);
   for (const auto& [name, v] : in) {
@@ -152,7 +152,7 @@ std::string pad_right(const std::string& s, std::size_t width) {
   return w >= width ? s : s + std::string(width - w, ' ');
 }
 
-std::string result_table(const schematics::Schematic& s, const schematics::Values& in) {
+std::string result_table(const schematics::Bench& s, const schematics::Values& in) {
   const auto out = s.outputs();
   const auto ref = s.reference(in);
   // A row per element: `name`, a span's `name[i]` (pixel i), a vector's

@@ -1,7 +1,7 @@
 // Shared pieces of the hwsim subcommands: input parsing, errors and exit codes.
 #pragma once
 
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 
 #include <filesystem>
 #include <stdexcept>
@@ -39,7 +39,7 @@ Scheduling scheduling_of(const std::string& name);
 schematics::Instance build(const std::string& id, const schematics::Params& p);
 /// Fills inputs the user left out with the schematic's documented example;
 /// rejects names the schematic has no input for.
-void default_inputs(const schematics::Schematic& s, schematics::Values& in);
+void default_inputs(const schematics::Bench& s, schematics::Values& in);
 
 /// Options shared by every command that writes a VCD.
 struct VcdRequest {
@@ -85,6 +85,6 @@ std::string pad_right(const std::string& s, std::size_t width);
 /// The table `hwsim run` prints: a header, then a row per output element —
 /// the hardware's value, the float reference's for inputs `in`, the absolute
 /// and relative error and the error in units of the output word's last place.
-std::string result_table(const schematics::Schematic& s, const schematics::Values& in);
+std::string result_table(const schematics::Bench& s, const schematics::Values& in);
 
 } // namespace hwsim::host

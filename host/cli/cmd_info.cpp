@@ -1,6 +1,6 @@
 // `hwsim list` and `hwsim describe`.
 #include "blocks/primitives/constant.hpp"
-#include "blocks/figures/cost.hpp"
+#include "blocks/benches/bench.hpp"
 #include "host/cli/commands.hpp"
 
 #include <algorithm>
@@ -14,7 +14,7 @@ namespace hwsim::host {
 namespace {
 
 /// Clocks one result takes, measured on the schematic's example input.
-std::uint64_t clocks_per_result(schematics::Schematic& s) {
+std::uint64_t clocks_per_result(schematics::Bench& s) {
   schematics::Values in;
   default_inputs(s, in);
   return s.run(in);
@@ -73,21 +73,22 @@ int cmd_list(bool json) {
 
 namespace {
 
-void dot_graph(schematics::Schematic& s) {
+void dot_graph(schematics::Bench& s) {
   // Leaves are the primitives; an edge runs from the block that owns a
   // signal to each block reading it, labelled with the signal's format.
   std::string out = fmt::format("digraph {} {{\n  rankdir=LR;\n  label=\"{} — {}\";\n  labelloc=t;\n"
                                 "  node [shape=box, fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\", fontsize=9];\n",
                                 s.info().id, s.info().figure, s.info().title);
+  const Module& top = s.device();
   auto node_of = [&](const Module& m) { return fmt::format("\"{}\"", m.path()); };
   std::set<std::string> inputs_drawn;
-  std::vector<const Module*> stack{&s};
+  std::vector<const Module*> stack{&top};
   std::vector<const Module*> leaves;
   while (!stack.empty()) {
     const Module* m = stack.back();
     stack.pop_back();
-    if (m != &s && m->children().empty()) leaves.push_back(m);
-    if (m != &s && dynamic_cast<const microcode::Sequencer*>(m)) {
+    if (m != &top && m->children().empty()) leaves.push_back(m);
+    if (m != &top && dynamic_cast<const microcode::Sequencer*>(m)) {
       leaves.push_back(m);
       continue;
     }
@@ -106,14 +107,14 @@ void dot_graph(schematics::Schematic& s) {
       const Module* from = &sig.owner();
       // Constants (ties) clutter the drawing: show them as a label on the port.
       std::string src;
-      if (from == &s) {
+      if (from == &top) {
         src = fmt::format("\"in:{}\"", sig.name());
         if (inputs_drawn.insert(sig.name()).second)
           out += fmt::format("  {} [label=\"{}\", shape=ellipse];\n", src, sig.name());
       } else {
         if (dynamic_cast<const blocks::Constant*>(from) || from == m) continue; // ties and unused feedback
         // A signal owned by a sequencer's child (CROM) is the sequencer's.
-        while (from->parent() && from->parent() != &s && !dynamic_cast<const microcode::Sequencer*>(from)) from = from->parent();
+        while (from->parent() && from->parent() != &top && !dynamic_cast<const microcode::Sequencer*>(from)) from = from->parent();
         src = node_of(*from);
       }
       const bool control = dynamic_cast<const microcode::Sequencer*>(&sig.owner()) != nullptr;
@@ -134,7 +135,7 @@ nlohmann::json format_json(const Format& f) {
 }
 
 /// `describe --json`: what the text says, for a script or a testbench generator.
-nlohmann::json describe_json(schematics::Schematic& s, const ScheduleStats& st) {
+nlohmann::json describe_json(schematics::Bench& s, const ScheduleStats& st) {
   nlohmann::json j{{"id", s.info().id}, {"figure", s.info().figure}, {"title", s.info().title}};
   const auto rel = [&](const std::string& path) { return path.substr(s.path().size() + 1); };
   nlohmann::json ports = nlohmann::json::array();

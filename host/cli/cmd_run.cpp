@@ -40,7 +40,7 @@ int cmd_run(const RunOptions& o) {
   clocks = s.run(in);
   if (check) check->finish();
   if (trace) {
-    s.clock.step(); // one more clock so a viewer shows the settled result
+    s.clock().step(); // one more clock so a viewer shows the settled result
     trace->close();
   }
 

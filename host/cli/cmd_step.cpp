@@ -22,10 +22,10 @@ struct Break {
 
 class Session {
 public:
-  Session(schematics::Schematic& s, schematics::Values in, std::ostream& out)
+  Session(schematics::Bench& s, schematics::Values in, std::ostream& out)
       : s_(s), in_(std::move(in)), out_(out), check_(s) {
     for (const Signal* sig : s.sim().signals())
-      if (sig != &s.clk) all_.push_back(sig);
+      if (sig != &s.clk()) all_.push_back(sig);
   }
 
   // Returns false on quit.
@@ -70,7 +70,7 @@ public:
         r.path = args[0];
         r.globs.assign(args.begin() + 1, args.end()); // as --vcd-signals: RG*, PSm.*
         trace_ = std::make_unique<Trace>(s_, r, "vcd");
-        out_ << "tracing to " << args[0] << " from clock " << s_.clock.cycles() << "\n";
+        out_ << "tracing to " << args[0] << " from clock " << s_.clock().cycles() << "\n";
       } else {
         throw std::invalid_argument(fmt::format("unknown command '{}' (try help)", cmd));
       }
@@ -98,7 +98,7 @@ private:
 
   // A signal by its name below the schematic (PSm.q) or its full path.
   const Signal* find(const std::string& name) const {
-    const Signal* sig = s_.find_signal(name);
+    const Signal* sig = s_.device().find_signal(name);
     return sig ? sig : s_.sim().find_signal(name);
   }
 
@@ -169,7 +169,7 @@ private:
     before.reserve(all_.size());
     for (const Signal* sig : all_) before.push_back(sig->read());
     s_.step_clock();
-    std::string line = fmt::format("clock {}", s_.clock.cycles());
+    std::string line = fmt::format("clock {}", s_.clock().cycles());
     if (auto* seq = s_.sequencer())
       line += fmt::format("  uPC={}{}", seq->upc.read(), seq->done.bit() ? " (done)" : "");
     out_ << line << "\n";
@@ -197,7 +197,7 @@ private:
     for (std::uint64_t i = 0; i < 1000000; ++i) {
       if (one()) return;
       if (s_.finished()) {
-        out_ << "done after clock " << s_.clock.cycles() << "\n";
+        out_ << "done after clock " << s_.clock().cycles() << "\n";
         return;
       }
     }
@@ -230,7 +230,7 @@ private:
     check_.finish(); // the last computation ends; the block check counts the next afresh
     s_.begin(next);
     in_ = std::move(next);
-    started_ = s_.clock.cycles();
+    started_ = s_.clock().cycles();
     out_ << "inputs loaded, start raised at clock " << started_ << "\n";
   }
 
@@ -255,7 +255,7 @@ private:
             "help, quit\n";
   }
 
-  schematics::Schematic& s_;
+  schematics::Bench& s_;
   schematics::Values in_;        // the inputs loaded
   std::uint64_t started_ = 0;    // the clock they were loaded at
   std::ostream& out_;

@@ -1,7 +1,7 @@
 // `hwsim summary`: every scheme of a chapter side by side — measured error
 // at default formats, clocks per output and cost — as text or Markdown (the
 // README's tables are this command's output).
-#include "blocks/figures/cost.hpp"
+#include "blocks/benches/bench.hpp"
 #include "host/cli/sweep_core.hpp"
 
 #include <algorithm>

@@ -16,7 +16,7 @@ std::string gtkw_path_for(const std::string& vcd_path) {
   return vcd_path.substr(0, dot) + ".gtkw";
 }
 
-Trace::Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& what) : s_(s), path_(r.path), reals_(r.reals) {
+Trace::Trace(schematics::Bench& s, const VcdRequest& r, const std::string& what) : s_(s), path_(r.path), reals_(r.reals) {
   VcdOptions opt;
   opt.globs = r.globs;
   opt.reals = r.reals;
@@ -54,7 +54,7 @@ void Trace::close() {
   namespace fs = std::filesystem;
   const std::string gtkw = gtkw_path_for(path_);
   g.save_path = fs::absolute(gtkw).lexically_normal().string();
-  write_file_atomic(gtkw, gtkw_text(s_, fs::absolute(path_).lexically_normal().string(), shown, g));
+  write_file_atomic(gtkw, gtkw_text(s_.device(), fs::absolute(path_).lexically_normal().string(), shown, g));
   vcd_.reset();
 }
 

@@ -1,7 +1,7 @@
 // A VCD of a schematic as the host asks for it, with its GTKWave save file.
 #pragma once
 
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 #include "host/cli/cli_support.hpp"
 #include "hwsim/trace/vcd.hpp"
 
@@ -14,13 +14,13 @@ public:
   /// Starts dumping now, the file's folder made if missing; throws
   /// UsageError for a bad window or glob or a file that cannot be made, its
   /// message opening with `what` (the option or command that asked).
-  Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& what = "--vcd");
+  Trace(schematics::Bench& s, const VcdRequest& r, const std::string& what = "--vcd");
   /// Renames the VCD into place and writes the .gtkw beside it.
   void close();
   const std::string& path() const { return path_; }
 
 private:
-  schematics::Schematic& s_;
+  schematics::Bench& s_;
   std::string path_;
   bool reals_;
   std::unique_ptr<VcdWriter> vcd_;

@@ -104,9 +104,8 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
 HardwareShader::HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame)
     : frame_(std::move(frame)), px_(3 * Fig4_10::max_m) {
   inst_ = schematics::instantiate("fig4_10", fig4_10_params(o));
-  hw_ = dynamic_cast<Fig4_10*>(inst_.top.get());
-  if (!hw_) throw std::logic_error("fig4_10 is not the subsystem");
-  if (o.blocks && frame_) check_ = std::make_unique<host::BlockCheck>(*hw_);
+  hw_ = &schematics::legacy_schematic<Fig4_10>(*inst_.top);
+  if (o.blocks && frame_) check_ = std::make_unique<host::BlockCheck>(*inst_.top);
 }
 
 HardwareShader::~HardwareShader() {

@@ -3,6 +3,8 @@
 // compares it with, Gouraud and the appendix's adaptive Gouraud/Phong choice.
 #pragma once
 
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/legacy.hpp"
 #include "blocks/figures/ch4/fig4_10.hpp"
 #include "host/cli/block_check.hpp"
 #include "host/render/reference.hpp"
@@ -65,7 +67,7 @@ public:
   HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame);
   ~HardwareShader() override;
   void shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) override;
-  schematics::Fig4_10& hardware() { return *hw_; }
+  schematics::Bench& hardware() { return *inst_.top; }
   const HardwareStats& stats() const { return stats_; }
 
 private:

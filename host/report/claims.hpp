@@ -7,7 +7,7 @@
 // `hwsim report` publishes them.
 #pragma once
 
-#include "blocks/figures/cost.hpp"
+#include "blocks/benches/bench.hpp"
 #include "host/report/cpu_kernels.hpp"
 #include "host/image/image.hpp"
 #include "host/render/reference.hpp"

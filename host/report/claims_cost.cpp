@@ -31,6 +31,7 @@
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
+#include "blocks/benches/catalogue.hpp"
 #include "blocks/figures/ch3/fig3_2.hpp"
 #include "blocks/figures/ch3/fig3_5.hpp"
 #include "microcode/sequencer.hpp"
@@ -90,13 +91,13 @@ Vec unit(Vec v) {
 const Vec kNa = unit({0.1, 0.12, 0.7}), kNb = unit({-0.13, 0.03, 0.8}), kH = unit({0.05, 0.1, 1.0});
 constexpr unsigned kN = 50; // the specular exponent the scalar stages run with
 
-bool has_input(const schematics::Schematic& s, const std::string& name) {
+bool has_input(const schematics::Bench& s, const std::string& name) {
   for (const auto& p : s.ports())
     if (p.input && p.name == name) return true;
   return false;
 }
 
-schematics::Values example_inputs(const schematics::Schematic& s) {
+schematics::Values example_inputs(const schematics::Bench& s) {
   schematics::Values in;
   for (const auto& p : s.ports())
     if (p.input && !p.example.empty()) in[p.name] = p.example;
@@ -104,7 +105,7 @@ schematics::Values example_inputs(const schematics::Schematic& s) {
 }
 
 /// Inputs of a span stage for a span of m pixels.
-schematics::Values span_inputs(const std::string& id, const schematics::Schematic& s, int m) {
+schematics::Values span_inputs(const std::string& id, const schematics::Bench& s, int m) {
   if (id == "fig3_2") return schematics::Fig3_2::inputs_for(kNa, kNb, kH, m);
   if (id == "fig3_5") return schematics::Fig3_5::inputs_for(kNa, kNb, kH, m, false);
   schematics::Values in = example_inputs(s);
@@ -123,7 +124,7 @@ void measure_stage(Stage& st, const GateModel& g, const schematics::Params& para
   try {
     auto inst = schematics::instantiate(st.id, params);
     auto& s = *inst.top;
-    st.gates = gate_count(s, g);
+    st.gates = gate_count(s.device(), g);
     if (has_input(s, "m")) {
       // clocks(m) = a + b·m: b clocks a pixel, a + b to the first one.
       const double c9 = static_cast<double>(s.run(span_inputs(st.id, s, 9)));
@@ -151,7 +152,7 @@ void measure_stage(Stage& st, const GateModel& g, const schematics::Params& para
 
 GateCount gate_count(const Module& top, const GateModel& model) {
   GateCount c;
-  c.cost = schematics::cost_of(top);
+  c.cost = figures::cost_of(top);
   walk(top, model, c);
   c.ge = c.ge_multipliers + c.ge_adders + c.ge_registers + c.ge_other + c.ge_prom;
   return c;

@@ -6,6 +6,8 @@
 // formats; bit by bit and clock by clock against integer models written here
 // from the thesis's structure and the documented formats; their clocks per
 // output; and one waveform per microcoded scheme through the strict VCD reader.
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/legacy.hpp"
 #include "blocks/numerics/approx.hpp"
 #include "blocks/figures/ch2/baseline_norm.hpp"
 #include "blocks/figures/ch2/fig2_5.hpp"
@@ -335,7 +337,7 @@ struct Fig25Run {
   Fig2_5& fig;
   explicit Fig25Run(const std::string& coeffs, int frac = 16, const std::string& domain = "thesis")
       : inst(instantiate("fig2_5", params({{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}, {"domain", domain}}))),
-        fig(dynamic_cast<Fig2_5&>(*inst.top)) {}
+        fig(legacy_schematic<Fig2_5>(*inst.top)) {}
 };
 
 } // namespace
@@ -487,7 +489,7 @@ struct Fig26Run {
   Fig2_6& fig;
   explicit Fig26Run(const std::string& coeffs, int frac = 16, const std::string& domain = "thesis")
       : inst(instantiate("fig2_6", params({{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}, {"domain", domain}}))),
-        fig(dynamic_cast<Fig2_6&>(*inst.top)) {}
+        fig(legacy_schematic<Fig2_6>(*inst.top)) {}
   V run(const W3& a, const W3& b, int f) {
     fig.run({{"na", vals(a, f)}, {"nb", vals(b, f)}});
     const auto n = fig.outputs().at("n");
@@ -807,7 +809,7 @@ struct Fig27Run {
                                            {"frac_bits", std::to_string(frac)},
                                            {"d", std::to_string(d)},
                                            {"domain", domain}}))),
-        fig(dynamic_cast<Fig2_7&>(*inst.top)) {}
+        fig(legacy_schematic<Fig2_7>(*inst.top)) {}
   Values in(const W3& a, const W3& b, int m, int f) const {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
@@ -1122,7 +1124,7 @@ struct BaseRun {
   BaselineNorm& fig;
   explicit BaseRun(int nr = 2, int frac = 16)
       : inst(instantiate("baseline_norm", params({{"nr", std::to_string(nr)}, {"frac_bits", std::to_string(frac)}}))),
-        fig(dynamic_cast<BaselineNorm&>(*inst.top)) {}
+        fig(legacy_schematic<BaselineNorm>(*inst.top)) {}
   Values in(const W3& a, const W3& b, int m, int f) const {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
@@ -1318,7 +1320,7 @@ TEST_CASE("h gives h(r) within each set's own error plus (2d + 1) half-LSBs, bit
     CAPTURE(set);
     const int F = 16, X = F + 6;
     auto inst = instantiate("h", params({{"coeffs", set}}));
-    auto& hb = dynamic_cast<HBlock&>(*inst.top);
+    auto& hb = legacy_schematic<HBlock>(*inst.top);
     const auto& a = hb.set().a;
     const int d = static_cast<int>(a.size()) - 1;
     REQUIRE(hb.h.h().format() == Format::s(X + 3, X));
@@ -1351,14 +1353,14 @@ TEST_CASE("h gives h(r) within each set's own error plus (2d + 1) half-LSBs, bit
 namespace {
 
 // Runs `s` on `in` with a VCD as `hwsim run --vcd` does; returns the parsed file.
-testing::VcdFile trace_run(Schematic& s, const Values& in, const fs::path& vcd, std::uint64_t* clocks) {
+testing::VcdFile trace_run(Bench& s, const Values& in, const fs::path& vcd, std::uint64_t* clocks) {
   host::VcdRequest req;
   req.path = vcd.string();
   s.load(in);
   s.sim().settle();
   host::Trace trace(s, req);
   *clocks = s.run(in);
-  s.clock.step();
+  s.clock().step();
   trace.close();
   REQUIRE(fs::exists(host::gtkw_path_for(vcd.string())));
   return testing::read_vcd_file(vcd.string()); // strict: throws on any violation
@@ -1374,7 +1376,7 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
   {
     Fig25Run hw("thesis-2");
     std::uint64_t clocks = 0;
-    const auto f = trace_run(hw.fig, {{"z", {1.5}}}, dir / "fig2_5.vcd", &clocks);
+    const auto f = trace_run(*hw.inst.top, {{"z", {1.5}}}, dir / "fig2_5.vcd", &clocks);
     CHECK(clocks == 1);
     const PolyModel pm(F, hw.fig.poly.piece_list());
     CHECK(testing::value_at(f, "fig2_5.POLY.Rg1.q", 0) == binary(0, F + 6));
@@ -1386,7 +1388,7 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
     Fig26Run hw("thesis-2");
     const W3 a = qv({0.6, 0.8, 0}, F), b = qv({0.48, 0.64, 0.6}, F);
     std::uint64_t clocks = 0;
-    const auto f = trace_run(hw.fig, {{"na", vals(a, F)}, {"nb", vals(b, F)}}, dir / "fig2_6.vcd", &clocks);
+    const auto f = trace_run(*hw.inst.top, {{"na", vals(a, F)}, {"nb", vals(b, F)}}, dir / "fig2_6.vcd", &clocks);
     CHECK(clocks == 1);
     const Bisect m = bisect(a, b, PolyModel(F, hw.fig.norm.poly.piece_list()));
     const char* comp[] = {"x", "y", "z"};
@@ -1401,7 +1403,7 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
     Fig27Run hw;
     const W3 na = qv({0.6, 0.8, 0}, F), nb = qv({0, 0.6, 0.8}, F);
     std::uint64_t clocks = 0;
-    const auto f = trace_run(hw.fig, hw.in(na, nb, 3, F), dir / "fig2_7.vcd", &clocks);
+    const auto f = trace_run(*hw.inst.top, hw.in(na, nb, 3, F), dir / "fig2_7.vcd", &clocks);
     CHECK(clocks == 14);
     const W3 M = bisect(na, nb, PolyModel(F, hw.fig.norm.poly.piece_list())).n;
     const int upc[] = {1, 2, 1, 3, 4, 5, 6, 7, 8, 5, 10, 10, 11, 0};
@@ -1419,7 +1421,7 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
     BaseRun hw;
     const W3 na = qv({0.6, 0.8, 0}, F), nb = qv({0, 0.6, 0.8}, F);
     std::uint64_t clocks = 0;
-    const auto f = trace_run(hw.fig, hw.in(na, nb, 3, F), dir / "baseline_norm.vcd", &clocks);
+    const auto f = trace_run(*hw.inst.top, hw.in(na, nb, 3, F), dir / "baseline_norm.vcd", &clocks);
     CHECK(clocks == 5);
     const int wv = BaselineNorm::v_format(F).width;
     CHECK(testing::value_at(f, "baseline_norm.VA.x.q", edge(1)) == binary(na[0] << 10, wv));

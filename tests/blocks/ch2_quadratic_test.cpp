@@ -4,6 +4,8 @@
 // their formats; per-clock tables of Figs. 2.9b and 2.10 from an integer
 // model written here; forward differences against direct evaluation; and
 // the command line (run --json, step, --vcd through the strict reader).
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/legacy.hpp"
 #include "blocks/numerics/approx.hpp"
 #include "blocks/figures/cost.hpp"
 #include "blocks/figures/ch2/fig2_10.hpp"
@@ -183,7 +185,7 @@ template <class S> struct Hw {
   S& fig;
   /// `coeffs` empty: a schematic without an h polynomial (Fig. 2.8).
   explicit Hw(const std::string& id, const std::string& coeffs = "thesis-3", int frac = 16)
-      : inst(instantiate(id, params(coeffs, frac))), fig(dynamic_cast<S&>(*inst.top)) {}
+      : inst(instantiate(id, params(coeffs, frac))), fig(legacy_schematic<S>(*inst.top)) {}
   static Params params(const std::string& coeffs, int frac) {
     Params p{{{"frac_bits", std::to_string(frac)}}, "", ""};
     if (!coeffs.empty()) p.values["coeffs"] = coeffs;
@@ -466,7 +468,7 @@ TEST_CASE("Fig. 2.8 forms G, P and Q bit for bit from its inputs, with adders an
     }
   }
   // Adders and wires, no multiplier, no register: combinational.
-  const Cost cost = cost_of(fig);
+  const Cost cost = figures::cost_of(fig);
   CHECK(cost.multipliers == 0);
   CHECK(cost.registers == 0);
   CHECK(cost.adders == 15);
@@ -522,7 +524,7 @@ TEST_CASE("h by the thesis's third-order polynomial and by a fitted second-order
     CAPTURE(id);
     for (const auto* set : {&t3, &f2}) {
       Instance inst = instantiate(id, Params{{{"coeffs", set->name}}, "", ""});
-      auto& q = dynamic_cast<QuadraticSpan&>(*inst.top);
+      auto& q = legacy_schematic<QuadraticSpan>(*inst.top);
       CHECK(q.hn.h.degree() == static_cast<int>(set->a.size()) - 1);
       CHECK(q.parameters().at("coeffs") == set->name);
     }
@@ -599,7 +601,7 @@ TEST_CASE("with 10 fraction bits the schemes keep to the same bound at F = 10, a
   for (const std::string id : {"fig2_9a", "fig2_9b", "fig2_10"}) {
     CAPTURE(id);
     Instance inst = instantiate(id, Params{{{"frac_bits", "10"}}, "", ""});
-    auto& q = dynamic_cast<QuadraticSpan&>(*inst.top);
+    auto& q = legacy_schematic<QuadraticSpan>(*inst.top);
     CHECK(q.ports().back().format == Format::s(12, 10));
     const Scheme sc = std::string(id) == "fig2_9a" ? Scheme::direct
                       : std::string(id) == "fig2_9b" ? Scheme::horner
@@ -643,7 +645,7 @@ TEST_CASE("Fig. 2.9b has one multiplier and one adder a component, Fig. 2.10 non
     return std::count_if(c.parts.begin(), c.parts.end(),
                          [&](const Component& p) { return p.path.rfind(prefix, 0) == 0 && p.kind == kind; });
   };
-  const Cost cb = cost_of(b.fig), cf = cost_of(f.fig), ca = cost_of(a.fig);
+  const Cost cb = figures::cost_of(b.fig), cf = figures::cost_of(f.fig), ca = figures::cost_of(a.fig);
   for (const std::string lane : {"X", "Y", "Z"}) {
     CAPTURE(lane);
     const std::string pb = std::string("fig2_9b.") + lane + ".", pf = std::string("fig2_10.") + lane + ".";

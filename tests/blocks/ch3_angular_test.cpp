@@ -4,6 +4,8 @@
 // float references within bounds derived here from the word formats, against
 // integer models of their datapaths and microprograms clock by clock, and
 // through waveforms read back by the strict VCD reader.
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/legacy.hpp"
 #include "blocks/figures/ch3/baseline_specular.hpp"
 #include "blocks/figures/ch3/fig3_2.hpp"
 #include "blocks/figures/ch3/fig3_5.hpp"
@@ -253,7 +255,7 @@ TEST_CASE("Fig. 3.2 gives cos β·cos(ψ − tΔφ) within PROM cell + word + ro
 TEST_CASE("Fig. 3.2 switches from the left to the right part on the sign of PSm after the last pixel with iΔφ ≤ ψ") {
   const F32 f;
   auto inst = build("fig3_2");
-  auto& s = dynamic_cast<Fig3_2&>(*inst.top);
+  auto& s = legacy_schematic<Fig3_2>(*inst.top);
   const int m = 20;
   const double d = 0.05;
   struct Case {
@@ -319,7 +321,7 @@ TEST_CASE("Fig. 3.2 switches from the left to the right part on the sign of PSm 
 TEST_CASE("Fig. 3.2 steps PSm, CT, the uPC and the frame-buffer writes clock by clock as the integer model says") {
   const F32 f;
   auto inst = build("fig3_2");
-  auto& s = dynamic_cast<Fig3_2&>(*inst.top);
+  auto& s = legacy_schematic<Fig3_2>(*inst.top);
   struct Case {
     double dphi, cb, psi;
     int m;
@@ -390,7 +392,7 @@ TEST_CASE("a VCD of a Fig. 3.2 span shows PSm, CT, the uPC and the write strobe 
   const std::string vcd = (dir / "fig3_2.vcd").string();
   const F32 f;
   auto inst = build("fig3_2");
-  auto& s = dynamic_cast<Fig3_2&>(*inst.top);
+  auto& s = legacy_schematic<Fig3_2>(*inst.top);
   const Values in = f32_in(0.1, 0.9, 0.23, 6);
   const F32Words w = f32_words(f, 0.1, 0.9, 0.23);
   const auto table = f32_model(f, w.d, w.cb, w.psi, 6);
@@ -399,7 +401,7 @@ TEST_CASE("a VCD of a Fig. 3.2 span shows PSm, CT, the uPC and the write strobe 
   {
     s.load(in);
     s.sim().settle();
-    host::Trace trace(s, req);
+    host::Trace trace(*inst.top, req);
     CHECK(s.run(in) == table.size());
     s.clock.step();
     trace.close();
@@ -479,7 +481,7 @@ Values f35_exact(double i0, double i1, double c, int m) {
 
 TEST_CASE("Kin ends Fig. 3.5 after exactly m outputs, m + 1 clocks, and nothing is written after it") {
   auto inst = build("fig3_5");
-  auto& s = dynamic_cast<Fig3_5&>(*inst.top);
+  auto& s = legacy_schematic<Fig3_5>(*inst.top);
   for (int m : {2, 3, 5, 64, 1024}) {
     CAPTURE(m);
     const double th = 0.5 / (m - 1);
@@ -504,7 +506,7 @@ TEST_CASE("Kin ends Fig. 3.5 after exactly m outputs, m + 1 clocks, and nothing 
 TEST_CASE("Fig. 3.5 steps RG1, RG3, CT, the uPC and the frame buffer clock by clock as the integer model says") {
   const int F = 16;
   auto inst = build("fig3_5", {{"frac_bits", std::to_string(F)}});
-  auto& s = dynamic_cast<Fig3_5&>(*inst.top);
+  auto& s = legacy_schematic<Fig3_5>(*inst.top);
   for (int m : {2, 3, 7}) {
     CAPTURE(m);
     const double th = 0.9 / (m - 1), i0 = 0.31, i1 = 0.31 * std::cos(th) + 0.7 * std::sin(th);
@@ -658,7 +660,7 @@ TEST_CASE("a VCD of a Fig. 3.5 span shows RG1, RG3, CT and Kin as the integer mo
   const std::string vcd = (dir / "fig3_5.vcd").string();
   const int F = 16, m = 6;
   auto inst = build("fig3_5", {{"frac_bits", std::to_string(F)}});
-  auto& s = dynamic_cast<Fig3_5&>(*inst.top);
+  auto& s = legacy_schematic<Fig3_5>(*inst.top);
   const double th = 0.2, i0 = 0.6, i1 = 0.6 * std::cos(th) + 0.8 * std::sin(th);
   const Values in = f35_exact(i0, i1, std::cos(th), m);
   const auto table = f35_model(F, quantise(i0, F), quantise(i1, F), quantise(std::cos(th), F), m);
@@ -667,7 +669,7 @@ TEST_CASE("a VCD of a Fig. 3.5 span shows RG1, RG3, CT and Kin as the integer mo
   {
     s.load(in);
     s.sim().settle();
-    host::Trace trace(s, req);
+    host::Trace trace(*inst.top, req);
     CHECK(s.run(in) == table.size());
     s.clock.step();
     trace.close();
@@ -796,7 +798,7 @@ TEST_CASE("baseline_specular gives max(0, N(t)·H)^n and ks·W within the derive
 TEST_CASE("baseline_specular's W for each pixel is COSN's powering of the cos γ word BK gave it, in exact bits") {
   const int F = 16;
   auto inst = build("baseline_specular");
-  auto& s = dynamic_cast<BaselineSpecular&>(*inst.top);
+  auto& s = legacy_schematic<BaselineSpecular>(*inst.top);
   std::mt19937_64 g(45);
   for (unsigned n : {3u, 50u, 255u}) {
     const int m = 9;
@@ -865,7 +867,7 @@ TEST_CASE("a VCD of baseline_specular shows a write every k clocks, on the clock
   const fs::path dir = out_dir("baseline_specular_vcd");
   const std::string vcd = (dir / "baseline_specular.vcd").string();
   auto inst = build("baseline_specular");
-  auto& s = dynamic_cast<BaselineSpecular&>(*inst.top);
+  auto& s = legacy_schematic<BaselineSpecular>(*inst.top);
   const int m = 3;
   const unsigned n = 10, k = 5; // bit length 4: 1 + 4 clocks a pixel
   const Values in = spec_in({0.6, 0.8, 0}, {0, 0.6, 0.8}, unit({0.3, 0.9, 0.4}), n, {1, 1, 1}, m);
@@ -874,7 +876,7 @@ TEST_CASE("a VCD of baseline_specular shows a write every k clocks, on the clock
   {
     s.load(in);
     s.sim().settle();
-    host::Trace trace(s, req);
+    host::Trace trace(*inst.top, req);
     CHECK(s.run(in) == m * k + 3);
     s.clock.step();
     trace.close();

@@ -3,6 +3,8 @@
 // within bounds derived from the formats; the clamp boundary to the LSB; the
 // cos^n microprogram clock by clock; the lobe measurements against closed
 // forms; and the issue's `hwsim run fig3_6 … --json` example.
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/legacy.hpp"
 #include "blocks/figures/ch3/cosn.hpp"
 #include "blocks/figures/ch3/fig3_6.hpp"
 #include "blocks/figures/ch3/schlick.hpp"
@@ -94,7 +96,7 @@ Built build(const std::string& id, std::map<std::string, std::string> params = {
   Params p;
   p.values = std::move(params);
   Instance inst = instantiate(id, p);
-  auto& s = dynamic_cast<SpecularModel&>(*inst.top);
+  auto& s = legacy_schematic<SpecularModel>(*inst.top);
   return {std::move(inst), s};
 }
 

@@ -2,8 +2,10 @@
 // from the word formats, per-clock expectation tables for Fig. 3.3 worked out
 // by integer arithmetic, and a Fig. 3.3 waveform read back by the strict VCD
 // reader and by GTKWave.
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/legacy.hpp"
 #include "blocks/numerics/approx.hpp"
-#include "blocks/figures/ch2/fig2_4.hpp"
+#include "blocks/benches/ch2/fig2_4.hpp"
 #include "blocks/figures/ch3/fig3_3.hpp"
 #include "host/cli/trace.hpp"
 #include "tests/support/gtkwave.hpp"
@@ -107,10 +109,10 @@ long long dot_model(const std::array<double, 3>& a, const std::array<double, 3>&
 
 struct Fig24Run {
   Instance inst;
-  Fig2_4& fig;
+  Fig2_4Bench& fig;
   explicit Fig24Run(int frac)
       : inst(instantiate("fig2_4", Params{{{"frac_bits", std::to_string(frac)}}, "", ""})),
-        fig(dynamic_cast<Fig2_4&>(*inst.top)) {}
+        fig(static_cast<Fig2_4Bench&>(*inst.top)) {}
   double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
     fig.run({{"a", {a[0], a[1], a[2]}}, {"b", {b[0], b[1], b[2]}}});
     return fig.outputs().at("dot").at(0);
@@ -133,7 +135,7 @@ std::vector<std::array<double, 3>> unit_vectors(std::size_t n) {
 
 TEST_CASE("Fig. 2.4 gives the dot product within the format's bound at its worst cases, ties rounding to even") {
   Fig24Run hw(16);
-  REQUIRE(hw.fig.ax.format() == Format::s(18, 16));
+  REQUIRE(hw.fig.dev.a[0]->format() == Format::s(18, 16));
   const double s = 1 / std::sqrt(3.0), lsb = std::ldexp(1.0, -16);
   struct Case {
     const char* what;
@@ -159,7 +161,7 @@ TEST_CASE("Fig. 2.4 gives the dot product within the format's bound at its worst
     const double ref = exact_dot(c.a, c.b);
     CHECK(std::fabs(got - ref) <= dot_bound(c.a, c.b, 16));
     // And the exact word the round-half-even datapath must produce.
-    CHECK(raw(hw.fig.sm.sum) == dot_model(c.a, c.b, 16));
+    CHECK(raw(hw.fig.dev.sm->sum) == dot_model(c.a, c.b, 16));
   }
   // Worked by hand: the product ties give 2 + 2 − 4 = 0 LSB (round-half-up would give 2 + 3 − 3 = 2).
   CHECK(hw.dot({0.5, 0.5, 0.5}, {3 * lsb, 5 * lsb, -7 * lsb}) == 0.0);
@@ -175,7 +177,7 @@ TEST_CASE("Fig. 2.4 gives the dot product of 1000 random pairs of unit vectors w
   for (int frac : {16, 10}) {
     CAPTURE(frac);
     Fig24Run hw(frac);
-    REQUIRE(hw.fig.ax.format() == Format::s(frac + 2, frac));
+    REQUIRE(hw.fig.dev.a[0]->format() == Format::s(frac + 2, frac));
     double worst = 0;
     for (std::size_t i = 0; i + 1 < v.size(); i += 2) {
       const double got = hw.dot(v[i], v[i + 1]);
@@ -224,7 +226,7 @@ struct Fig33Run {
   Fig3_3& fig;
   explicit Fig33Run(const std::string& coeffs, int frac = 16)
       : inst(instantiate("fig3_3", Params{{{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}}, "", ""})),
-        fig(dynamic_cast<Fig3_3&>(*inst.top)) {}
+        fig(legacy_schematic<Fig3_3>(*inst.top)) {}
   double acos(double x, std::uint64_t* clocks = nullptr) {
     const auto n = fig.run({{"x", {x}}});
     if (clocks) *clocks = n;
@@ -474,7 +476,7 @@ TEST_CASE("a VCD of a Fig. 3.3 run has the SPEC sequence per clock, and GTKWave 
     // As `hwsim run --vcd` does: load, start tracing, run, one more clock, close.
     fig.load(in);
     fig.sim().settle();
-    host::Trace trace(fig, req);
+    host::Trace trace(*hw.inst.top, req);
     CHECK(fig.run(in) == 4);
     fig.clock.step();
     trace.close();
@@ -581,7 +583,7 @@ TEST_CASE("every schematic settles to the same words and writes the same VCD und
       {
         host::Trace trace(s, host::VcdRequest{path.string(), {}, {}, false});
         clocks[k] = s.run(in);
-        s.clock.step();
+        s.clock().step();
         trace.close();
       }
       out[k] = s.outputs();

@@ -4,6 +4,8 @@
 // normals, the gate-equivalent model against the netlist's own cost
 // listing, the SVG writer's output parsed as XML, and `hwsim report` writing
 // a page whose every reference is a file it wrote.
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/legacy.hpp"
 #include "blocks/figures/cost.hpp"
 #include "blocks/figures/schematic.hpp"
 #include "host/report/claims.hpp"
@@ -514,7 +516,7 @@ TEST_CASE("speed ratios are baseline time over method time, and a summary file r
 TEST_CASE("gate equivalents follow the documented model from the netlist's own cost listing") {
   // fig2_4: three multipliers "a×b → p" and one three-operand adder "3 operands, n-bit".
   auto inst = hwsim::schematics::instantiate("fig2_4");
-  const auto g = hwsim::claims::gate_count(*inst.top);
+  const auto g = hwsim::claims::gate_count(inst.top->device());
   double expected = 0;
   for (const auto& part : g.cost.parts) {
     int a = 0, b = 0, k = 0, n = 0;

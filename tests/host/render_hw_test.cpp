@@ -6,6 +6,8 @@
 // highlight suspension, the software Gouraud and adaptive methods, and
 // `hwsim render` as a user meets it: its report, its VCD window (the strict
 // reader and headless GTKWave) and its errors.
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/legacy.hpp"
 #include "blocks/figures/ch4/fig4_10.hpp"
 #include "host/render/hardware_shader.hpp"
 #include "host/image/image.hpp"
@@ -306,7 +308,7 @@ TEST_CASE("fig4_10 takes m + 4 clocks for a one-pass span, as its and baseline_n
   // fig4_10's clock m + 2; f1 sees it in clock m + 3 and the drain
   // ("EMIT done") is clock m + 4. A one-clock model (cq2) keeps one pass.
   auto inst = s::instantiate("fig4_10", params_of("baseline", "cq2"));
-  auto& hw = dynamic_cast<s::Fig4_10&>(*inst.top);
+  auto& hw = legacy_schematic<s::Fig4_10>(*inst.top);
   for (int m : {2, 3, 16, 255, 256}) {
     s::Fig4_10::SpanInput in;
     in.m = m;
@@ -370,7 +372,7 @@ TEST_CASE("a schematic adopted into another runs on its clock, under its path, a
       Block(hwsim::Module& p, std::string n) : hwsim::Module(p, std::move(n)) {}
     } blk;
   } top(sim);
-  auto child = s::find("fig3_6")->make(sim, {});
+  auto child = s::legacy::find("fig3_6")->make(sim, {});
   REQUIRE(sim.tops().size() == 2);
   top.blk.adopt(*child, "fig3_6");
   CHECK(sim.tops().size() == 1);
@@ -393,7 +395,7 @@ TEST_CASE("BVNV's bound on cos γ is at least every pixel's exact cos γ, for N�
     s::Params p = params_of("baseline", brdf);
     p.values["margin"] = "0";
     auto inst = s::instantiate("fig4_10", p);
-    auto& hw = dynamic_cast<s::Fig4_10&>(*inst.top);
+    auto& hw = legacy_schematic<s::Fig4_10>(*inst.top);
     s::Rng rng(5);
     for (int k = 0; k < 300; ++k) {
       s::Fig4_10::SpanInput in;

@@ -5,6 +5,8 @@
 // reference. Every comparison here runs two instances in lockstep on the
 // same stimulus and compares every signal's word after every clock; and
 // where the compiled schedule does not apply, it must say why.
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/legacy.hpp"
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/comparator.hpp"
@@ -180,15 +182,15 @@ TEST_CASE("every catalogue schematic compiles, and gives the levelised words aft
     const auto inputs = il.top->sweep_inputs(12, 99, {});
     REQUIRE(!inputs.empty());
     for (const auto& in : inputs) {
-      // As Schematic::run, a clock at a time.
+      // As Bench::run, a clock at a time.
       il.top->begin(in);
       ic.top->begin(in);
       if (il.top->sequencer() == nullptr) {
         // Combinational: the inputs settle, then one clock for the registers.
         for (auto* t : {il.top.get(), ic.top.get()}) {
-          t->start.write(0);
+          t->start().write(0);
           t->sim().settle();
-          t->clock.step();
+          t->clock().step();
         }
         REQUIRE_MESSAGE(words(*il.sim) == words(*ic.sim), first_difference(*il.sim, *ic.sim));
       } else {
@@ -231,7 +233,7 @@ TEST_CASE("every catalogue schematic traced under the compiled schedule writes t
         host::Trace trace(s, host::VcdRequest{path.string(), {}, {}, false});
         const std::uint64_t d0 = inst.sim->delta_count();
         s.run(in);
-        s.clock.step(3);
+        s.clock().step(3);
         deltas[k] = inst.sim->delta_count() - d0;
         trace.close();
       }

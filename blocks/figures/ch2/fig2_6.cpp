@@ -1,5 +1,4 @@
-// Fig. 2.6 netlist: the dot-product and bisection devices, and the
-// schematic around the latter.
+// Fig. 2.6 netlist: the bisection device, and the schematic around it.
 #include "blocks/figures/ch2/fig2_6.hpp"
 
 #include "blocks/figures/ch2/norm_common.hpp"
@@ -9,23 +8,6 @@
 #include <numbers>
 
 namespace hwsim::schematics {
-
-// ---- DotProduct ----
-
-DotProduct::DotProduct(Module& parent, std::string name, const Signal& clk, Signals3 a, Signals3 b, Format fprod)
-    : Module(parent, std::move(name)),
-      mul1(*this, "MUL1", a[0]->format(), b[0]->format(), fprod, Quant::round_half_even, Overflow::saturate),
-      mul2(*this, "MUL2", a[1]->format(), b[1]->format(), fprod, Quant::round_half_even, Overflow::saturate),
-      mul3(*this, "MUL3", a[2]->format(), b[2]->format(), fprod, Quant::round_half_even, Overflow::saturate),
-      sm(*this, "Sm", fprod, 3, fprod, Overflow::saturate) {
-  blocks::Multiplier* m[] = {&mul1, &mul2, &mul3};
-  for (unsigned i = 0; i < 3; ++i) {
-    m[i]->clk(clk);
-    m[i]->a(*a[i]);
-    m[i]->b(*b[i]);
-    sm.in(i)(m[i]->p);
-  }
-}
 
 // ---- Bisector ----
 

@@ -5,8 +5,8 @@
 // multiplier block MUL3 scaling it by POLY's y. One clock: Rg1–Rg3 load
 // together; the rest is combinational from them.
 //
-// DotProduct and Bisector are the devices (plain Modules), so Fig. 2.7 reuses
-// the same netlist; Fig2_6 wraps Bisector as a schematic.
+// Bisector is the device (a plain Module), so Fig. 2.7 reuses the same
+// netlist; Fig2_6 wraps it as a schematic.
 //
 // Domain: the thesis's polynomial holds for z ∈ [√2, 2], pairs at most 45°
 // apart. Beyond, the direction of N stays exact (it is N_a + N_b scaled) but
@@ -28,6 +28,7 @@
 #include "blocks/primitives/multi_operand_adder.hpp"
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/register.hpp"
+#include "blocks/figures/ch2/fig2_4.hpp"
 #include "blocks/figures/ch2/fig2_5.hpp"
 #include "blocks/figures/trio.hpp"
 #include "blocks/primitives/wired_shift.hpp"
@@ -37,17 +38,6 @@
 namespace hwsim::schematics {
 
 using Signals3 = std::array<const Signal*, 3>;
-
-/// Fig. 2.4's structure as a device: MUL1–MUL3 form a_i·b_i rounded half-even
-/// to `fprod`, Sm sums them (saturating). Combinational.
-class DotProduct final : public Module {
-public:
-  DotProduct(Module& parent, std::string name, const Signal& clk, Signals3 a, Signals3 b, Format fprod);
-  const Signal& dot() const { return sm.sum; }
-
-  blocks::Multiplier mul1, mul2, mul3; // a_x·b_x, a_y·b_y, a_z·b_z
-  blocks::MultiOperandAdder sm;         // Sm: Σ of the three products
-};
 
 /// The bisection device. Formats (F = frac):
 ///   N_a, N_b, N   s2.F       unit components
@@ -68,7 +58,7 @@ public:
   const Signal& z_in() const { return x2.y; } ///< 2·(a·b) of the inputs, before Rg1
 
   blocks::Constant zero;          // tie-off 0
-  DotProduct dot;                 // DOT: N_a·N_b (Fig. 2.4)
+  figures::Fig2_4 dot;            // DOT: N_a·N_b (Fig. 2.4)
   blocks::WiredShift x2;          // X2: z = 2·dot, by wiring
   InvSqrtPoly poly;               // POLY: Rg1 and 1/sqrt(2 + z) (Fig. 2.5)
   Trio<blocks::Register> rg3;     // Rg3: N_a

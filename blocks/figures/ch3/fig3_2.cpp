@@ -392,7 +392,7 @@ std::vector<Table> Fig3_2::sweep_analysis(std::size_t samples) {
     p.values = {{"frac_bits", std::to_string(frac_)},
                 {"prom_addr_bits", std::to_string(a)},
                 {"prom_data_bits", std::to_string(d)}};
-    auto inst = instantiate("fig3_2", p);
+    auto inst = legacy::instantiate("fig3_2", p);
     auto& s = *inst.top;
     double max_err = 0, sum_err = 0;
     std::size_t count = 0;

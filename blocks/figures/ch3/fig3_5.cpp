@@ -294,7 +294,7 @@ std::vector<Table> Fig3_5::sweep_analysis(std::size_t samples) {
   auto make = [&](int frac, bool thesis) {
     Params p;
     p.values = {{"frac_bits", std::to_string(frac)}, {"cos", thesis ? "thesis" : "exact"}};
-    return instantiate("fig3_5", p);
+    return legacy::instantiate("fig3_5", p);
   };
   // 1. The thesis's cos(φ/(m−1)) ≈ (cos φ − 1)/(m−1)² + 1 is cos's Taylor
   // series with the φ⁴ term divided by (m−1)² instead of (m−1)⁴: it is high
@@ -396,7 +396,7 @@ std::vector<Table> Fig3_5::sweep_analysis(std::size_t samples) {
                           n, frac_);
     t.columns = {"m", "fig3_5 N·H", "bound u·K(m−1)", "fig3_2 cos γ", "fig3_5 clk/px", "fig3_2 clk/px"};
     auto rec = make(frac_, false);
-    auto f32 = instantiate("fig3_2");
+    auto f32 = legacy::instantiate("fig3_2");
     for (int m : {16, 64, 256, 1024}) {
       Rng rng(29 + static_cast<std::uint64_t>(m));
       double e5 = 0, e2 = 0;

@@ -323,7 +323,7 @@ std::vector<Table> SpecularModel::sweep_analysis(std::size_t samples) {
     Params p = params_;
     p.values["frac_bits"] = std::to_string(f);
     p.values.erase("reference");
-    Instance inst = instantiate(id, p);
+    legacy::Instance inst = legacy::instantiate(id, p);
     auto& m = dynamic_cast<SpecularModel&>(*inst.top);
     std::vector<std::string> row{std::to_string(f)};
     double rounding = 0;

@@ -195,19 +195,6 @@ double angle_between(const Vec3& a, const Vec3& b) {
 
 namespace subsystem {
 
-DotProduct::DotProduct(Module& parent, std::string name, const Signal& clk, std::array<const Signal*, 3> a,
-                       std::array<const Signal*, 3> b, int frac)
-    : Module(parent, std::move(name)),
-      mul(*this, "MUL", a[0]->format(), b[0]->format(), unit_f(frac), Quant::round_half_even, Overflow::saturate),
-      sm(*this, "Sm", unit_f(frac), 3, unit_f(frac), Overflow::saturate) {
-  for (unsigned i = 0; i < 3; ++i) {
-    mul[i].a(*a[i]);
-    mul[i].b(*b[i]);
-    mul[i].clk(clk);
-    sm.in(i)(mul[i].p);
-  }
-}
-
 VectorH::VectorH(Module& parent, std::string name, const Signal& clk, std::array<const Signal*, 3> v, int frac)
     : Module(parent, std::move(name)), zero(*this, "ZERO", Format::bit(), 0),
       la(*this, "LA", step_f(frac), Overflow::saturate), lt(*this, "LT", step_f(frac), 0, Format::s(frac + 7, frac + 4)),
@@ -406,7 +393,7 @@ Fig4_10::Fig4_10(Simulator& sim, const Params& p)
   if (!angular()) {
     bvnt = std::make_unique<subsystem::PointNormals>(*this, "BVNT");
     const char* id = method_device(method_);
-    const Entry* e = find(id);
+    const legacy::Entry* e = legacy::find(id);
     if (!e)
       throw InputError(fmt::format("method {} needs schematic {}, which this build does not have", method_name(method_), id));
     bvnt->gen = e->make(sim, child_params(p, "bvnt.", {{"frac_bits", F}}));
@@ -429,7 +416,7 @@ Fig4_10::Fig4_10(Simulator& sim, const Params& p)
   {
     std::map<std::string, std::string> base{{"frac_bits", F}, {"n_bits", std::to_string(nbits_)}};
     if (multi_cycle()) base["guard_bits"] = "8"; // cos^n exact to an LSB (cosn.cpp)
-    auto s = find(brdf_device(brdf_))->make(sim, child_params(p, "bvbrdf.", base));
+    auto s = legacy::find(brdf_device(brdf_))->make(sim, child_params(p, "bvbrdf.", base));
     if (!dynamic_cast<SpecularModel*>(s.get())) throw std::logic_error("fig4_10: the BRDF device is not a specular model");
     bvbrdf->model.reset(static_cast<SpecularModel*>(s.release()));
     adopt_schematic(*bvbrdf, *bvbrdf->model, clk);
@@ -508,8 +495,8 @@ void Fig4_10::wire() {
   // BVDS: the diffuse terms.
   const Signal* ndotl = nullptr;
   if (!angular()) {
-    bvds->dot = std::make_unique<DotProduct>(*bvds, "DOT", clk, nn, l, frac_);
-    ndotl = &bvds->dot->y();
+    bvds->dot = std::make_unique<figures::Fig2_4>(*bvds, "DOT", clk, nn, l, unit_f(frac_), figures::Fig2_4::Labels::vector);
+    ndotl = &bvds->dot->dot();
   } else {
     ndotl = &bvds->f35->fb.d.signal();
   }
@@ -531,16 +518,16 @@ void Fig4_10::wire() {
   // BVcos: cos γ, per pixel of the stream (not Fig. 3.2's).
   const Signal* cosg = nullptr;
   if (!angular() && !phong) {
-    bvcos->dot = std::make_unique<DotProduct>(*bvcos, "DOT", clk, nn, h, frac_);
-    cosg = &bvcos->dot->y();
+    bvcos->dot = std::make_unique<figures::Fig2_4>(*bvcos, "DOT", clk, nn, h, unit_f(frac_), figures::Fig2_4::Labels::vector);
+    cosg = &bvcos->dot->dot();
   } else if (phong) {
     const Signal* ndotv = nullptr;
     const Signal* ldotv = lv.get();
     if (!angular()) {
-      bvcos->dotv = std::make_unique<DotProduct>(*bvcos, "DOTV", clk, nn, v, frac_);
-      bvcos->dotlv = std::make_unique<DotProduct>(*bvcos, "DOTLV", clk, l, v, frac_);
-      ndotv = &bvcos->dotv->y();
-      ldotv = &bvcos->dotlv->y();
+      bvcos->dotv = std::make_unique<figures::Fig2_4>(*bvcos, "DOTV", clk, nn, v, unit_f(frac_), figures::Fig2_4::Labels::vector);
+      bvcos->dotlv = std::make_unique<figures::Fig2_4>(*bvcos, "DOTLV", clk, l, v, unit_f(frac_), figures::Fig2_4::Labels::vector);
+      ndotv = &bvcos->dotv->dot();
+      ldotv = &bvcos->dotlv->dot();
     } else {
       ndotv = &bvcos->f35->fb.d.signal();
       bvcos->f35->seq.start(seq.control("NP.start")); // in step with BVDS's

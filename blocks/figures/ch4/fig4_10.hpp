@@ -40,6 +40,7 @@
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 #include "blocks/figures/ch2/baseline_norm.hpp"
+#include "blocks/figures/ch2/fig2_4.hpp"
 #include "blocks/figures/schematic.hpp"
 #include "blocks/figures/ch3/specular_model.hpp"
 #include "blocks/figures/ch3/fig3_2.hpp"
@@ -56,17 +57,6 @@ namespace hwsim::schematics {
 namespace subsystem {
 
 using Vec3 = std::array<double, 3>;
-
-/// Fig. 2.4's dot product as a device: MUL.x–z (rounded half-even to s2.F),
-/// Sm the saturating sum.
-class DotProduct final : public Module {
-public:
-  DotProduct(Module& parent, std::string name, const Signal& clk, std::array<const Signal*, 3> a,
-             std::array<const Signal*, 3> b, int frac);
-  const Signal& y() const { return sm.sum; }
-  Trio<blocks::Multiplier> mul; // MUL: a_i·b_i
-  blocks::MultiOperandAdder sm; // Sm: Σ
-};
 
 /// The blocks are containers; Fig4_10's constructor wires them together.
 
@@ -106,8 +96,8 @@ public:
 class CosGamma final : public Module {
 public:
   CosGamma(Module& parent, std::string name);
-  std::unique_ptr<DotProduct> dot;                // DOT: N·H (normal path, not Phong)
-  std::unique_ptr<DotProduct> dotv, dotlv;        // DOTV, DOTLV: N·V, L·V (normal path, Phong)
+  std::unique_ptr<figures::Fig2_4> dot;                // DOT: N·H (normal path, not Phong)
+  std::unique_ptr<figures::Fig2_4> dotv, dotlv;        // DOTV, DOTLV: N·V, L·V (normal path, Phong)
   std::unique_ptr<Fig3_2> f32;                    // fig3_2: cos γ (angular, not Phong)
   std::unique_ptr<Fig3_5> f35;                    // fig3_5: N·V by the recurrence (angular, Phong)
   std::unique_ptr<blocks::WiredShift> x2;         // X2: 2·N·L by wiring (Phong)
@@ -127,7 +117,7 @@ public:
 class Diffuse final : public Module {
 public:
   Diffuse(Module& parent, std::string name);
-  std::unique_ptr<DotProduct> dot;          // DOT: N·L (normal path)
+  std::unique_ptr<figures::Fig2_4> dot;          // DOT: N·L (normal path)
   std::unique_ptr<Fig3_5> f35;              // fig3_5: N·L by the recurrence (angular)
   std::unique_ptr<blocks::Constant> z;      // the 0 word
   std::unique_ptr<blocks::Comparator> cmp;  // CMP: N·L < 0

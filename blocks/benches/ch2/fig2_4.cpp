@@ -1,0 +1,63 @@
+// Fig. 2.4's bench.
+#include "blocks/benches/ch2/fig2_4.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace hwsim::schematics {
+
+const Info& Fig2_4Bench::static_info() {
+  static const Info i{"fig2_4", "Fig. 2.4", "dot product of two unit vectors (cos ψ)"};
+  return i;
+}
+
+Fig2_4Bench::Fig2_4Bench(Simulator& sim, const Params& p) : Fig2_4Bench(sim, ParamReader(p, "fig2_4")) {}
+
+Fig2_4Bench::Fig2_4Bench(Simulator& sim, ParamReader r)
+    : frac_(r.whole("frac_bits", 16, 4, 30)), dev(sim, "fig2_4", frac_) {
+  r.finish();
+  attach(dev);
+}
+
+std::vector<PortSpec> Fig2_4Bench::ports() const {
+  const Format f = dev.a[0]->format();
+  return {
+      {"a", true, Shape::vector3, f, "unit vector N_a (x,y,z)", -1, 1, "components in [−1, 1]", {0.6, 0.8, 0.0}},
+      {"b", true, Shape::vector3, f, "unit vector N_b (x,y,z)", -1, 1, "components in [−1, 1]", {0.0, 0.6, 0.8}},
+      {"dot", false, Shape::scalar, dev.dot().format(), "a·b = cos ψ (Sm.sum)", 0, 0, "", {}},
+  };
+}
+
+std::map<std::string, std::string> Fig2_4Bench::parameters() const { return {{"frac_bits", std::to_string(frac_)}}; }
+
+void Fig2_4Bench::load(const Values& in) {
+  const auto& a = get(in, "a", 3);
+  const auto& b = get(in, "b", 3);
+  for (std::size_t i = 0; i < 3; ++i) put(*dev.a[i], "a", a[i]);
+  for (std::size_t i = 0; i < 3; ++i) put(*dev.b[i], "b", b[i]);
+}
+
+Values Fig2_4Bench::outputs() const { return {{"dot", {dev.dot().to_double()}}}; }
+
+Values Fig2_4Bench::reference(const Values& in) const {
+  const auto& a = in.at("a");
+  const auto& b = in.at("b");
+  return {{"dot", {a[0] * b[0] + a[1] * b[1] + a[2] * b[2]}}};
+}
+
+std::vector<std::string> Fig2_4Bench::domain_warnings(const Values& in) const {
+  auto w = Bench::domain_warnings(in);
+  auto a = in.find("a"), b = in.find("b");
+  if (a == in.end() || b == in.end() || a->second.size() != 3 || b->second.size() != 3) return w;
+  // Sm saturates at the ends of s2.F: a sum of products beyond them (only
+  // for vectors longer than 1, whose dot product may reach 3) is clipped.
+  const Format f = dev.dot().format();
+  const double exact = a->second[0] * b->second[0] + a->second[1] * b->second[1] + a->second[2] * b->second[2];
+  if (exact > f.max_value() || exact < f.min_value())
+    w.push_back(fmt::format("a·b = {} is outside Sm's range [{}, {}]: the sum saturates to {} (a and b are not unit "
+                            "vectors)",
+                            exact, f.min_value(), f.max_value(), exact > 0 ? f.max_value() : f.min_value()));
+  return w;
+}
+
+} // namespace hwsim::schematics

@@ -1,0 +1,92 @@
+// The parameter reader (params.hpp).
+#include "blocks/benches/params.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+namespace hwsim::schematics {
+
+ParamReader::ParamReader(const Params& p, std::string id)
+    : values_(p.values), id_(std::move(id)), microcode_text_(p.microcode_text), microcode_file_(p.microcode_file) {}
+
+ParamReader::ParamReader(std::map<std::string, std::string> values, std::string id, std::string prefix)
+    : values_(std::move(values)), id_(std::move(id)), prefix_(std::move(prefix)) {}
+
+const std::string* ParamReader::given(const std::string& name) {
+  if (std::find(known_.begin(), known_.end(), name) == known_.end()) known_.push_back(name);
+  auto it = values_.find(name);
+  return it == values_.end() ? nullptr : &it->second;
+}
+
+int ParamReader::whole(const std::string& name, int dflt, int lo, int hi) {
+  const std::string* v = given(name);
+  if (!v) return dflt;
+  try {
+    std::size_t used = 0;
+    const int x = std::stoi(*v, &used);
+    if (used != v->size() || x < lo || x > hi) throw std::invalid_argument("");
+    return x;
+  } catch (...) {
+    throw InputError(fmt::format("{}{} must be a whole number from {} to {}, not '{}'", prefix_, name, lo, hi, *v));
+  }
+}
+
+double ParamReader::real(const std::string& name, double dflt, double lo, double hi) {
+  const std::string* v = given(name);
+  if (!v) return dflt;
+  try {
+    std::size_t used = 0;
+    const double x = std::stod(*v, &used);
+    if (used != v->size() || !(x >= lo && x <= hi)) throw std::invalid_argument("");
+    return x;
+  } catch (...) {
+    throw InputError(fmt::format("{}{} must be a number from {} to {}, not '{}'", prefix_, name, lo, hi, *v));
+  }
+}
+
+std::string ParamReader::choice(const std::string& name, const std::vector<std::string>& choices) {
+  const std::string* v = given(name);
+  if (!v) return choices.front();
+  for (const auto& c : choices)
+    if (c == *v) return c;
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  throw InputError(fmt::format("{}{} must be one of {}, not '{}'", prefix_, name, list, *v));
+}
+
+std::string ParamReader::text(const std::string& name, const std::string& dflt) {
+  const std::string* v = given(name);
+  return v ? *v : dflt;
+}
+
+ParamReader ParamReader::block(const std::string& prefix, std::map<std::string, std::string> base) {
+  known_.push_back(prefix + "NAME");
+  for (auto it = values_.begin(); it != values_.end();)
+    if (it->first.rfind(prefix, 0) == 0) {
+      base[it->first.substr(prefix.size())] = it->second;
+      it = values_.erase(it);
+    } else {
+      ++it;
+    }
+  return ParamReader(std::move(base), id_, prefix_ + prefix);
+}
+
+microcode::Program ParamReader::program(const std::string& id, std::vector<microcode::ControlField> fields,
+                                        std::vector<microcode::StatusInput> status) {
+  if (microcode_text_.empty())
+    return microcode::assemble(microcode::builtin(id), "builtin:microcode/" + id + ".uc", std::move(fields),
+                               std::move(status));
+  return microcode::assemble(microcode_text_, microcode_file_, std::move(fields), std::move(status));
+}
+
+void ParamReader::finish() const {
+  for (const auto& [k, v] : values_) {
+    if (std::find(known_.begin(), known_.end(), k) != known_.end()) continue;
+    std::string list;
+    for (const auto& n : known_) list += (list.empty() ? "" : ", ") + prefix_ + n;
+    throw InputError(
+        fmt::format("{} has no parameter '{}{}' (parameters: {})", id_, prefix_, k, list.empty() ? "none" : list));
+  }
+}
+
+} // namespace hwsim::schematics

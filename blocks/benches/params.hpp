@@ -1,0 +1,57 @@
+// The one reader of `--param NAME=VALUE`: a bench asks for each parameter
+// by name with its default and its range or choices, and gets a typed value
+// or an InputError in one wording ("NAME must be …, not 'VALUE'"); finish()
+// then rejects a name nobody asked for, listing the ones there are. The
+// microcode override is read here too, so every bench assembles its program
+// the same way.
+#pragma once
+
+#include "blocks/figures/schematic.hpp"
+#include "microcode/assembler.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hwsim::schematics {
+
+class ParamReader {
+public:
+  /// `id` names the bench in messages.
+  ParamReader(const Params& p, std::string id);
+
+  /// A whole number in [lo, hi].
+  int whole(const std::string& name, int dflt, int lo, int hi);
+  /// A real number in [lo, hi].
+  double real(const std::string& name, double dflt, double lo, double hi);
+  /// One of `choices`; the first is the default.
+  std::string choice(const std::string& name, const std::vector<std::string>& choices);
+  /// The raw text, or `dflt` when not given (a bench that parses it itself,
+  /// naming the parameter in its own error).
+  std::string text(const std::string& name, const std::string& dflt);
+
+  /// The parameters "PREFIX.NAME" (fig4_10's bvnt.d=0.005) as the parameters
+  /// of a block of this bench, over `base` (the values the bench fixes);
+  /// they count as read here, and the block's reader checks them.
+  ParamReader block(const std::string& prefix, std::map<std::string, std::string> base);
+
+  /// Assembles the built-in microprogram `id` (microcode/<id>.uc), or the
+  /// user's --microcode for the bench itself (not for its blocks).
+  microcode::Program program(const std::string& id, std::vector<microcode::ControlField> fields,
+                             std::vector<microcode::StatusInput> status = {});
+
+  /// InputError if a parameter was given that nothing read.
+  void finish() const;
+
+private:
+  ParamReader(std::map<std::string, std::string> values, std::string id, std::string prefix);
+  const std::string* given(const std::string& name);
+
+  std::map<std::string, std::string> values_;
+  std::string id_;     // the bench, for messages
+  std::string prefix_; // "bvnt." for a block's reader: how the user wrote the names
+  std::string microcode_text_, microcode_file_;
+  std::vector<std::string> known_;
+};
+
+} // namespace hwsim::schematics

@@ -1,0 +1,30 @@
+// The two places a device is built (device.hpp).
+#include "blocks/figures/device.hpp"
+
+#include <stdexcept>
+
+namespace hwsim::figures {
+
+namespace {
+std::unique_ptr<Signal> pin(Module& m, const char* name) { return std::make_unique<Signal>(m, name, Format::bit()); }
+} // namespace
+
+Device::Device(Simulator& sim, std::string name)
+    : Module(sim, std::move(name)), clk_pin_(pin(*this, "clk")), start_pin_(pin(*this, "start")), clk(*clk_pin_),
+      start_(start_pin_.get()) {
+  start_pin_->set_external();
+}
+
+Device::Device(Module& parent, std::string name, const Signal& clock, const Signal& go, Pins pins)
+    : Module(parent, std::move(name)), clk_pin_(pins == Pins::keep ? pin(*this, "clk") : nullptr),
+      start_pin_(pins == Pins::keep ? pin(*this, "start") : nullptr), clk(clock), start_(&go) {}
+
+Device::Device(Module& parent, std::string name, const Signal& clock)
+    : Module(parent, std::move(name)), clk(clock), start_(nullptr) {}
+
+const Signal& Device::start() const {
+  if (!start_) throw std::logic_error(path() + ": a combinational device has no start");
+  return *start_;
+}
+
+} // namespace hwsim::figures
