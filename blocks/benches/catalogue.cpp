@@ -2,6 +2,10 @@
 #include "blocks/benches/catalogue.hpp"
 
 #include "blocks/benches/ch2/fig2_4.hpp"
+#include "blocks/benches/ch2/fig2_5.hpp"
+#include "blocks/benches/ch2/fig2_6.hpp"
+#include "blocks/benches/ch2/fig2_8.hpp"
+#include "blocks/benches/ch2/h.hpp"
 #include "blocks/benches/legacy.hpp"
 
 namespace hwsim::schematics {
@@ -15,12 +19,8 @@ template <const char* Id> std::unique_ptr<Bench> make_legacy(Simulator& sim, con
 Info info_of(const char* id) { return legacy::find(id)->info; }
 
 #define HWSIM_LEGACY(name) constexpr char name##_id[] = #name;
-HWSIM_LEGACY(fig2_5)
-HWSIM_LEGACY(fig2_6)
 HWSIM_LEGACY(fig2_7)
 HWSIM_LEGACY(baseline_norm)
-HWSIM_LEGACY(h)
-HWSIM_LEGACY(fig2_8)
 HWSIM_LEGACY(fig2_9a)
 HWSIM_LEGACY(fig2_9b)
 HWSIM_LEGACY(fig2_10)
@@ -42,12 +42,12 @@ HWSIM_LEGACY(fig4_10)
 const std::vector<Entry>& catalogue() {
   static const std::vector<Entry> c{
       {Fig2_4Bench::static_info(), &make<Fig2_4Bench>},
-      HWSIM_LEGACY(fig2_5),
-      HWSIM_LEGACY(fig2_6),
+      {Fig2_5Bench::static_info(), &make<Fig2_5Bench>},
+      {Fig2_6Bench::static_info(), &make<Fig2_6Bench>},
       HWSIM_LEGACY(fig2_7),
       HWSIM_LEGACY(baseline_norm),
-      HWSIM_LEGACY(h),
-      HWSIM_LEGACY(fig2_8),
+      {HBench::static_info(), &make<HBench>},
+      {Fig2_8Bench::static_info(), &make<Fig2_8Bench>},
       HWSIM_LEGACY(fig2_9a),
       HWSIM_LEGACY(fig2_9b),
       HWSIM_LEGACY(fig2_10),

@@ -45,8 +45,13 @@ double ParamReader::real(const std::string& name, double dflt, double lo, double
 }
 
 std::string ParamReader::choice(const std::string& name, const std::vector<std::string>& choices) {
+  return choice(name, choices, choices.front());
+}
+
+std::string ParamReader::choice(const std::string& name, const std::vector<std::string>& choices,
+                                const std::string& dflt) {
   const std::string* v = given(name);
-  if (!v) return choices.front();
+  if (!v) return dflt;
   for (const auto& c : choices)
     if (c == *v) return c;
   std::string list;

@@ -26,6 +26,8 @@ public:
   double real(const std::string& name, double dflt, double lo, double hi);
   /// One of `choices`; the first is the default.
   std::string choice(const std::string& name, const std::vector<std::string>& choices);
+  /// One of `choices`, `dflt` when not given.
+  std::string choice(const std::string& name, const std::vector<std::string>& choices, const std::string& dflt);
   /// The raw text, or `dflt` when not given (a bench that parses it itself,
   /// naming the parameter in its own error).
   std::string text(const std::string& name, const std::string& dflt);

@@ -1,13 +1,10 @@
 // The schematics not yet split into a device and a bench.
-#include "blocks/figures/ch2/fig2_5.hpp"
 #include "blocks/figures/ch2/fig2_6.hpp"
 #include "blocks/figures/ch2/fig2_7.hpp"
 #include "blocks/figures/ch2/baseline_norm.hpp"
-#include "blocks/figures/ch2/fig2_8.hpp"
 #include "blocks/figures/ch2/fig2_9a.hpp"
 #include "blocks/figures/ch2/fig2_9b.hpp"
 #include "blocks/figures/ch2/fig2_10.hpp"
-#include "blocks/figures/ch2/h_block.hpp"
 #include "blocks/figures/ch3/fig3_2.hpp"
 #include "blocks/figures/ch3/fig3_3.hpp"
 #include "blocks/figures/ch3/fig3_5.hpp"
@@ -19,12 +16,8 @@
 
 namespace hwsim::schematics {
 
-std::unique_ptr<Schematic> make_fig2_5(Simulator&, const Params&);
-std::unique_ptr<Schematic> make_fig2_6(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig2_7(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_baseline_norm(Simulator&, const Params&);
-std::unique_ptr<Schematic> make_h(Simulator&, const Params&);
-std::unique_ptr<Schematic> make_fig2_8(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig2_9a(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig2_9b(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig2_10(Simulator&, const Params&);
@@ -44,12 +37,8 @@ namespace legacy {
 
 const std::vector<Entry>& catalogue() {
   static const std::vector<Entry> c{
-      {Fig2_5::static_info(), &make_fig2_5},
-      {Fig2_6::static_info(), &make_fig2_6},
       {Fig2_7::static_info(), &make_fig2_7},
       {BaselineNorm::static_info(), &make_baseline_norm},
-      {HBlock::static_info(), &make_h},
-      {Fig2_8::static_info(), &make_fig2_8},
       {Fig2_9a::static_info(), &make_fig2_9a},
       {Fig2_9b::static_info(), &make_fig2_9b},
       {Fig2_10::static_info(), &make_fig2_10},

@@ -1,9 +1,9 @@
-// Default word formats shared by the schematics, and why.
+// Default word formats shared by the devices, and why.
 #pragma once
 
 #include "hwsim/fixed/format.hpp"
 
-namespace hwsim::schematics::formats {
+namespace hwsim::figures::formats {
 
 /// A unit-vector component or a cosine: signed, 2 integer bits (sign and
 /// the 1 of ±1.0, which must be representable), 16 fraction bits — 18 bits,
@@ -13,4 +13,4 @@ inline Format unit(int frac = 16) { return Format::s(2 + frac, frac); }
 /// bits (the arccos table's largest coefficient is 74.5) and the unit's fraction.
 inline Format coeff(int frac = 16) { return Format::s(8 + frac, frac); }
 
-} // namespace hwsim::schematics::formats
+} // namespace hwsim::figures::formats

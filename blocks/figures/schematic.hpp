@@ -15,7 +15,13 @@
 #include <string>
 #include <vector>
 
+namespace hwsim::figures {}
+
 namespace hwsim::schematics {
+
+// The schematics not yet split into a device and a bench use the devices
+// (blocks/figures, namespace figures) as their own.
+using namespace figures;
 
 /// Values at the host boundary: each port a list of doubles (a scalar has
 /// one, a vector three, a span m or 3·m).

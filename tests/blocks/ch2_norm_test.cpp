@@ -10,10 +10,10 @@
 #include "blocks/benches/legacy.hpp"
 #include "blocks/numerics/approx.hpp"
 #include "blocks/figures/ch2/baseline_norm.hpp"
-#include "blocks/figures/ch2/fig2_5.hpp"
-#include "blocks/figures/ch2/fig2_6.hpp"
+#include "blocks/benches/ch2/fig2_5.hpp"
+#include "blocks/benches/ch2/fig2_6.hpp"
 #include "blocks/figures/ch2/fig2_7.hpp"
-#include "blocks/figures/ch2/h_block.hpp"
+#include "blocks/benches/ch2/h.hpp"
 #include "host/cli/sweep_core.hpp"
 #include "host/cli/trace.hpp"
 #include "tests/support/vcd_reader.hpp"
@@ -334,10 +334,10 @@ namespace {
 
 struct Fig25Run {
   Instance inst;
-  Fig2_5& fig;
+  Fig2_5Bench& fig;
   explicit Fig25Run(const std::string& coeffs, int frac = 16, const std::string& domain = "thesis")
       : inst(instantiate("fig2_5", params({{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}, {"domain", domain}}))),
-        fig(legacy_schematic<Fig2_5>(*inst.top)) {}
+        fig(static_cast<Fig2_5Bench&>(*inst.top)) {}
 };
 
 } // namespace
@@ -346,35 +346,35 @@ TEST_CASE("Fig. 2.5 follows its one-clock program: Rg1 takes z on the edge and y
   for (const std::string set : {"thesis-1", "thesis-2", "minimax-abs-2"}) {
     CAPTURE(set);
     Fig25Run hw(set);
-    Fig2_5& fig = hw.fig;
+    Fig2_5Bench& fig = hw.fig;
     const int F = 16;
-    REQUIRE(fig.z.format() == Format::s(F + 6, F + 3));
-    REQUIRE(fig.poly.y().format() == Format::s(F + 6, F + 4));
-    const PolyModel pm(F, fig.poly.piece_list());
+    REQUIRE(fig.dev.z.format() == Format::s(F + 6, F + 3));
+    REQUIRE(fig.dev.poly.y().format() == Format::s(F + 6, F + 4));
+    const PolyModel pm(F, fig.dev.poly.piece_list());
     REQUIRE(pm.pieces.size() == 1);
     // The wired coefficients are the set's values rounded to F+4 bits.
     const auto& a = set_coeffs(set);
-    for (std::size_t j = 0; j < a.size(); ++j) CHECK(raw(fig.poly.coef(static_cast<int>(j))) == q(a[j], F + 4));
+    for (std::size_t j = 0; j < a.size(); ++j) CHECK(raw(fig.dev.poly.coef(static_cast<int>(j))) == q(a[j], F + 4));
     i64 before = 0; // Rg1 keeps the last z between runs (0 after elaboration)
     for (double zv : {1.5, kSqrt2, 2.0, 1.7071, 1.41421356 + 3e-6}) {
       CAPTURE(zv);
       const i64 z = q(zv, F + 3);
       fig.begin({{"z", {zv}}});
       // Clock 0: start raised, nothing loaded yet; the chain shows p of the old z.
-      CHECK(raw(fig.poly.rg1.q) == before);
-      CHECK(fig.seq.upc.read() == 0);
-      CHECK(fig.seq.busy.read() == 0);
-      CHECK(raw(fig.poly.y()) == pm.eval(before));
-      const auto c0 = fig.clock.cycles();
+      CHECK(raw(fig.dev.poly.rg1.q) == before);
+      CHECK(fig.dev.seq.upc.read() == 0);
+      CHECK(fig.dev.seq.busy.read() == 0);
+      CHECK(raw(fig.dev.poly.y()) == pm.eval(before));
+      const auto c0 = fig.clock().cycles();
       fig.step_clock();
-      CHECK(fig.clock.cycles() == c0 + 1);
+      CHECK(fig.clock().cycles() == c0 + 1);
       before = z;
       // Clock 1: Rg1 = ẑ, y = the model's word, done.
-      CHECK(raw(fig.poly.rg1.q) == z);
-      CHECK(raw(fig.poly.y()) == pm.eval(z));
-      if (fig.poly.degree() == 2) CHECK(raw(fig.poly.mul1->p) == rhe(static_cast<i128>(pm.pieces[0][2]) * z, F + 3));
-      CHECK(fig.seq.done.read() == 1);
-      CHECK(fig.seq.busy.read() == 0);
+      CHECK(raw(fig.dev.poly.rg1.q) == z);
+      CHECK(raw(fig.dev.poly.y()) == pm.eval(z));
+      if (fig.dev.poly.degree() == 2) CHECK(raw(fig.dev.poly.mul1->p) == rhe(static_cast<i128>(pm.pieces[0][2]) * z, F + 3));
+      CHECK(fig.dev.seq.done.read() == 1);
+      CHECK(fig.dev.seq.busy.read() == 0);
       CHECK(fig.finished());
     }
     // One clock per result, run after run.
@@ -439,15 +439,15 @@ TEST_CASE("Fig. 2.5 warns outside [√2, 2] and its sweep counts the samples out
   const auto inside = host::sweep_variant(run, {"coeffs=thesis-2"}, "coeffs=thesis-2", 200, 1, {}, nullptr);
   CHECK(inside.outside == 0);
   // And the wide pieces hold on [0, √2): within their own fitted error plus rounding.
-  const PolyModel pm(16, wide.fig.poly.piece_list());
+  const PolyModel pm(16, wide.fig.dev.poly.piece_list());
   REQUIRE(pm.pieces.size() == 4);
   for (double z : {0.0, 0.25, 0.5, 0.75, 1.0, 1.2, 1.414}) {
     CAPTURE(z);
     const double zq = std::ldexp(double(q(z, 19)), -19);
     wide.fig.run({{"z", {zq}}});
-    CHECK(raw(wide.fig.poly.y()) == pm.eval(q(zq, 19)));
+    CHECK(raw(wide.fig.dev.poly.y()) == pm.eval(q(zq, 19)));
     const std::size_t j = pm.piece_of(zq);
-    const auto& pc = wide.fig.poly.piece_list()[j];
+    const auto& pc = wide.fig.dev.poly.piece_list()[j];
     const Err e = dense_error([&](double x) { return poly(pc.a, x); }, inv_sqrt, pc.lo, pc.hi, 20001);
     CHECK(std::fabs(wide.fig.outputs().at("y")[0] - inv_sqrt(zq)) <= e.abs + y_datapath(16, 2));
   }
@@ -486,10 +486,10 @@ namespace {
 
 struct Fig26Run {
   Instance inst;
-  Fig2_6& fig;
+  Fig2_6Bench& fig;
   explicit Fig26Run(const std::string& coeffs, int frac = 16, const std::string& domain = "thesis")
       : inst(instantiate("fig2_6", params({{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}, {"domain", domain}}))),
-        fig(legacy_schematic<Fig2_6>(*inst.top)) {}
+        fig(static_cast<Fig2_6Bench&>(*inst.top)) {}
   V run(const W3& a, const W3& b, int f) {
     fig.run({{"na", vals(a, f)}, {"nb", vals(b, f)}});
     const auto n = fig.outputs().at("n");
@@ -516,8 +516,8 @@ TEST_CASE("Fig. 2.6 loads Rg3, Rg2, Rg1 in its one clock and gives the integer m
   for (const std::string set : {"thesis-2", "thesis-1", "minimax-rel-2"}) {
     CAPTURE(set);
     Fig26Run hw(set);
-    Fig2_6& fig = hw.fig;
-    const PolyModel pm(F, fig.norm.poly.piece_list());
+    Fig2_6Bench& fig = hw.fig;
+    const PolyModel pm(F, fig.dev.norm.poly.piece_list());
     std::vector<std::pair<V, V>> pairs{{{0.6, 0.8, 0}, {0.48, 0.64, 0.6}}, {{1, 0, 0}, {1, 0, 0}}};
     for (double psi : {45.0, 30.0, 7.0, 0.5}) {
       const V a = random_unit(rng);
@@ -529,22 +529,22 @@ TEST_CASE("Fig. 2.6 loads Rg3, Rg2, Rg1 in its one clock and gives the integer m
       const Bisect m = bisect(a, b, pm);
       fig.begin({{"na", vals(a, F)}, {"nb", vals(b, F)}});
       // Clock 0: the registers still hold the last pair; DOT already sees the new one.
-      CHECK(raw(fig.norm.dot.dot()) == m.dot);
-      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.norm.rg3[i].q) == before[i]);
-      const auto c0 = fig.clock.cycles();
+      CHECK(raw(fig.dev.norm.dot.dot()) == m.dot);
+      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.dev.norm.rg3[i].q) == before[i]);
+      const auto c0 = fig.clock().cycles();
       fig.step_clock();
       CHECK(fig.finished());
-      CHECK(fig.clock.cycles() == c0 + 1);
+      CHECK(fig.clock().cycles() == c0 + 1);
       before = a;
       for (std::size_t i = 0; i < 3; ++i) {
-        CHECK(raw(fig.norm.rg3[i].q) == a[i]);
-        CHECK(raw(fig.norm.rg2[i].q) == b[i]);
-        CHECK(raw(fig.norm.sm2[i].sum) == a[i] + b[i]);
-        CHECK(raw(fig.norm.n(i)) == m.n[i]);
+        CHECK(raw(fig.dev.norm.rg3[i].q) == a[i]);
+        CHECK(raw(fig.dev.norm.rg2[i].q) == b[i]);
+        CHECK(raw(fig.dev.norm.sm2[i].sum) == a[i] + b[i]);
+        CHECK(raw(fig.dev.norm.n(i)) == m.n[i]);
       }
-      CHECK(raw(fig.norm.poly.rg1.q) == m.dot); // z = 2·dot by wiring: the same bits
-      CHECK(fig.norm.poly.rg1.q.format().frac == fig.norm.dot.dot().format().frac - 1);
-      CHECK(raw(fig.norm.poly.y()) == m.y);
+      CHECK(raw(fig.dev.norm.poly.rg1.q) == m.dot); // z = 2·dot by wiring: the same bits
+      CHECK(fig.dev.norm.poly.rg1.q.format().frac == fig.dev.norm.dot.dot().format().frac - 1);
+      CHECK(raw(fig.dev.norm.poly.y()) == m.y);
     }
   }
 }
@@ -565,7 +565,7 @@ TEST_CASE("Fig. 2.5 and Fig. 2.6 round exact ties of their products to even") {
   const int F = 16;
   {
     Fig25Run hw("thesis-2");
-    const PolyModel pm(F, hw.fig.poly.piece_list());
+    const PolyModel pm(F, hw.fig.dev.poly.piece_list());
     const auto& c = pm.pieces[0];
     int ties = 0;
     for (i64 z = q(kSqrt2, F + 3) + 1; z <= q(2.0, F + 3) && ties < 20; ++z) {
@@ -575,7 +575,7 @@ TEST_CASE("Fig. 2.5 and Fig. 2.6 round exact ties of their products to even") {
       const double zv = std::ldexp(double(z), -(F + 3));
       CAPTURE(zv);
       hw.fig.run({{"z", {zv}}});
-      CHECK(raw(hw.fig.poly.y()) == pm.eval(z));
+      CHECK(raw(hw.fig.dev.poly.y()) == pm.eval(z));
     }
     CHECK(ties >= 5); // six on the whole grid of [√2, 2]
   }
@@ -583,7 +583,7 @@ TEST_CASE("Fig. 2.5 and Fig. 2.6 round exact ties of their products to even") {
     // N_a = (¼ + δ, ·, 0), N_b = (¼ − δ, ·, 0): S_x = ½ exactly, so S_x·y
     // is a tie whenever y's word ends in 10000 (binary).
     Fig26Run hw("thesis-2");
-    const PolyModel pm(F, hw.fig.norm.poly.piece_list());
+    const PolyModel pm(F, hw.fig.dev.norm.poly.piece_list());
     int ties = 0;
     for (int k = 1; k < 4000 && ties < 10; ++k) {
       const double dx = std::ldexp(double(k), -F - 2);
@@ -595,7 +595,7 @@ TEST_CASE("Fig. 2.5 and Fig. 2.6 round exact ties of their products to even") {
       ++ties;
       CAPTURE(k);
       hw.fig.run({{"na", vals(a, F)}, {"nb", vals(b, F)}});
-      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(hw.fig.norm.n(i)) == m.n[i]);
+      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(hw.fig.dev.norm.n(i)) == m.n[i]);
     }
     CHECK(ties == 10);
   }
@@ -618,7 +618,7 @@ TEST_CASE("Fig. 2.6 keeps N's direction to rounding and its length to the polyno
       CAPTURE(F);
       CAPTURE(set);
       Fig26Run hw(set, F);
-      const PolyModel pm(F, hw.fig.norm.poly.piece_list());
+      const PolyModel pm(F, hw.fig.dev.norm.poly.piece_list());
       const double rho = length_error(pm, kSqrt2 - 1e-3, 2);
       const double lsb = std::ldexp(1.0, -F);
       const double eps_y = y_datapath(F, static_cast<int>(pm.real[0].size()) - 1) +
@@ -671,7 +671,7 @@ TEST_CASE("Fig. 2.6 beyond 45°: run warns; the thesis's polynomial shortens N b
   for (const auto& row : t[0].rows) CHECK(row.back() == (std::stod(row[0]) <= 45 ? "yes" : "no"));
   Fig26Run wide("thesis-2", F, "wide");
   CHECK(wide.fig.domain_warnings(in).empty());
-  const PolyModel pm(F, wide.fig.norm.poly.piece_list());
+  const PolyModel pm(F, wide.fig.dev.norm.poly.piece_list());
   const V nw = wide.run(a, b, F);
   CHECK(std::fabs(len(nw) - 1) <= length_error(pm, 0, 2) + 2 * std::ldexp(1.0, -F));
   CHECK(std::fabs(len(nw) - 1) < 1e-3);
@@ -1320,10 +1320,10 @@ TEST_CASE("h gives h(r) within each set's own error plus (2d + 1) half-LSBs, bit
     CAPTURE(set);
     const int F = 16, X = F + 6;
     auto inst = instantiate("h", params({{"coeffs", set}}));
-    auto& hb = legacy_schematic<HBlock>(*inst.top);
+    auto& hb = static_cast<HBench&>(*inst.top);
     const auto& a = hb.set().a;
     const int d = static_cast<int>(a.size()) - 1;
-    REQUIRE(hb.h.h().format() == Format::s(X + 3, X));
+    REQUIRE(hb.dev.h.h().format() == Format::s(X + 3, X));
     const Err e = dense_error([&](double r) { return poly(a, r); }, [](double r) { return 1 / std::sqrt(2 * (1 + r)); },
                               0, 1);
     std::vector<double> rs{0, 1, std::round(e.at * 65536) / 65536};
@@ -1333,7 +1333,7 @@ TEST_CASE("h gives h(r) within each set's own error plus (2d + 1) half-LSBs, bit
       CHECK(hb.run({{"r", {r}}}) == 0);
       i64 v = q(a[d], X);
       for (int k = d - 1; k >= 0; --k) v = sat(sat(rhe(static_cast<i128>(v) * q(r, F), F), X + 3) + q(a[k], X), X + 3);
-      REQUIRE(raw(hb.h.h()) == v);
+      REQUIRE(raw(hb.dev.h.h()) == v);
       const double got = hb.outputs().at("h")[0];
       REQUIRE(std::fabs(got - 1 / std::sqrt(2 * (1 + r))) <= e.abs + (2 * d + 1) * std::ldexp(1.0, -(X + 1)) + 1e-15);
     }
@@ -1378,7 +1378,7 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
     std::uint64_t clocks = 0;
     const auto f = trace_run(*hw.inst.top, {{"z", {1.5}}}, dir / "fig2_5.vcd", &clocks);
     CHECK(clocks == 1);
-    const PolyModel pm(F, hw.fig.poly.piece_list());
+    const PolyModel pm(F, hw.fig.dev.poly.piece_list());
     CHECK(testing::value_at(f, "fig2_5.POLY.Rg1.q", 0) == binary(0, F + 6));
     CHECK(testing::value_at(f, "fig2_5.POLY.Rg1.q", edge(1)) == binary(q(1.5, F + 3), F + 6));
     CHECK(testing::value_at(f, "fig2_5.POLY.Sm3.sum", edge(1)) == binary(pm.eval(q(1.5, F + 3)), F + 6));
@@ -1390,7 +1390,7 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
     std::uint64_t clocks = 0;
     const auto f = trace_run(*hw.inst.top, {{"na", vals(a, F)}, {"nb", vals(b, F)}}, dir / "fig2_6.vcd", &clocks);
     CHECK(clocks == 1);
-    const Bisect m = bisect(a, b, PolyModel(F, hw.fig.norm.poly.piece_list()));
+    const Bisect m = bisect(a, b, PolyModel(F, hw.fig.dev.norm.poly.piece_list()));
     const char* comp[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
       CHECK(testing::value_at(f, std::string("fig2_6.NORM.Rg3.") + comp[i] + ".q", edge(1)) == binary(a[i], F + 2));

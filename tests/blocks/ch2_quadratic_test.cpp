@@ -9,10 +9,10 @@
 #include "blocks/numerics/approx.hpp"
 #include "blocks/figures/cost.hpp"
 #include "blocks/figures/ch2/fig2_10.hpp"
-#include "blocks/figures/ch2/fig2_8.hpp"
+#include "blocks/benches/ch2/fig2_8.hpp"
 #include "blocks/figures/ch2/fig2_9a.hpp"
 #include "blocks/figures/ch2/fig2_9b.hpp"
-#include "blocks/figures/ch2/h_block.hpp"
+#include "blocks/benches/ch2/h.hpp"
 #include "tests/support/vcd_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <array>
+#include <type_traits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -180,12 +181,18 @@ const std::vector<double>& coefficients(const std::string& set) { return h_coeff
 
 // ---- running schematics ----
 
+// The bench, or the schematic behind it for those not yet split in two.
+template <class S> S& as(Bench& b) {
+  if constexpr (std::is_base_of_v<Bench, S>) return static_cast<S&>(b);
+  else return legacy_schematic<S>(b);
+}
+
 template <class S> struct Hw {
   Instance inst;
   S& fig;
   /// `coeffs` empty: a schematic without an h polynomial (Fig. 2.8).
   explicit Hw(const std::string& id, const std::string& coeffs = "thesis-3", int frac = 16)
-      : inst(instantiate(id, params(coeffs, frac))), fig(legacy_schematic<S>(*inst.top)) {}
+      : inst(instantiate(id, params(coeffs, frac))), fig(as<S>(*inst.top)) {}
   static Params params(const std::string& coeffs, int frac) {
     Params p{{{"frac_bits", std::to_string(frac)}}, "", ""};
     if (!coeffs.empty()) p.values["coeffs"] = coeffs;
@@ -222,7 +229,7 @@ double scheme_rounding(Scheme s, const SetUp& u, int j, unsigned i) {
   case Scheme::direct: return (1 + 0.5 * std::fabs(value(u.g[j], u.X))) * ux;
   case Scheme::horner: return 0.5 * (1 + t) * ux;
   case Scheme::forward:
-    return std::ldexp(1.0, -(u.F + quad::kFdGuardBits + 1)) * (1 + value(u.dt, u.T)) * double(i) * double(i);
+    return std::ldexp(1.0, -(u.F + schematics::quad::kFdGuardBits + 1)) * (1 + value(u.dt, u.T)) * double(i) * double(i);
   }
   return 0;
 }
@@ -372,7 +379,7 @@ struct FdState {
 };
 
 void fd_clock(const SetUp& u, const FdClock& c, FdState& s) {
-  const int Y = u.F + quad::kFdGuardBits;
+  const int Y = u.F + schematics::quad::kFdGuardBits;
   FdState n = s;
   std::array<i128, 3> emitted{};
   for (int j = 0; j < 3; ++j) {
@@ -442,7 +449,7 @@ const Span kExample{{0.8, 0, 0.6}, {0, 0.6, 0.8}, 4};
 // ---------------------------------------------------------------- Fig. 2.8
 
 TEST_CASE("Fig. 2.8 forms G, P and Q bit for bit from its inputs, with adders and wired shifts only") {
-  Hw<Fig2_8> hw("fig2_8", "");
+  Hw<Fig2_8Bench> hw("fig2_8", "");
   auto& fig = hw.fig;
   std::mt19937_64 g(28);
   std::uniform_real_distribution<double> any(-1, 1);
@@ -455,20 +462,20 @@ TEST_CASE("Fig. 2.8 forms G, P and Q bit for bit from its inputs, with adders an
   };
   for (int k = 0; k < 300; ++k)
     cases.push_back({Vec{any(g), any(g), any(g)}, Vec{any(g), any(g), any(g)}, Vec{any(g), any(g), any(g)}});
-  REQUIRE(fig.gpq.x.g().format() == Format::s(21, 16));
+  REQUIRE(fig.dev.gpq.x.g().format() == Format::s(21, 16));
   for (const auto& c : cases) {
     fig.run({{"na", {c[0][0], c[0][1], c[0][2]}}, {"nb", {c[1][0], c[1][1], c[1][2]}},
              {"nc", {c[2][0], c[2][1], c[2][2]}}});
     for (int j = 0; j < 3; ++j) {
       const i128 l = quantise(c[0][j], 16), p = quantise(c[1][j], 16), n = quantise(c[2][j], 16);
       CAPTURE(j);
-      CHECK(ll(raw(fig.gpq.lane(j).g())) == ll(2 * l + 2 * p - 4 * n));
-      CHECK(ll(raw(fig.gpq.lane(j).p())) == ll(4 * n - p - 3 * l));
-      CHECK(ll(raw(fig.gpq.lane(j).q())) == ll(l));
+      CHECK(ll(raw(fig.dev.gpq.lane(j).g())) == ll(2 * l + 2 * p - 4 * n));
+      CHECK(ll(raw(fig.dev.gpq.lane(j).p())) == ll(4 * n - p - 3 * l));
+      CHECK(ll(raw(fig.dev.gpq.lane(j).q())) == ll(l));
     }
   }
   // Adders and wires, no multiplier, no register: combinational.
-  const Cost cost = figures::cost_of(fig);
+  const Cost cost = cost_of(fig);
   CHECK(cost.multipliers == 0);
   CHECK(cost.registers == 0);
   CHECK(cost.adders == 15);
@@ -485,14 +492,14 @@ TEST_CASE("h by the thesis's third-order polynomial and by a fitted second-order
   REQUIRE(f2.a.size() == 3);
   for (const auto* set : {&t3, &f2}) {
     CAPTURE(set->name);
-    Hw<HBlock> hw("h", set->name);
-    REQUIRE(hw.fig.h.degree() == static_cast<int>(set->a.size()) - 1);
+    Hw<HBench> hw("h", set->name);
+    REQUIRE(hw.fig.dev.h.degree() == static_cast<int>(set->a.size()) - 1);
     // |h_hw − h(r)| ≤ |p(r) − h(r)| + δ, r on the s2.16 grid (exact), δ the
     // chain's rounding: d products and d + 1 coefficient words, each ≤ ½·2^−22
     // and multiplied by powers of r ≤ 1: δ ≤ (2d + 1)/2·2^−22. The measured
     // error of the set (100 001 points) stands for max|p − h|; between its
     // points the error moves by less than 10^−9 near its extremes.
-    const int d = hw.fig.h.degree();
+    const int d = hw.fig.dev.h.degree();
     const double delta = (2.0 * d + 1) / 2 * std::ldexp(1.0, -22);
     double worst = 0;
     for (int k = 0; k <= 4096; ++k) {
@@ -507,7 +514,7 @@ TEST_CASE("h by the thesis's third-order polynomial and by a fitted second-order
       i128 v = quantise(set->a[dd], 22);
       for (std::size_t j = dd; j-- > 0;)
         v = sat(sat(product(v, quantise(r, 22), 22), 3, 22) + quantise(set->a[j], 22), 3, 22);
-      CHECK(ll(raw(hw.fig.h.h())) == ll(v));
+      CHECK(ll(raw(hw.fig.dev.h.h())) == ll(v));
     }
     MESSAGE(set->name << ": max |h_hw − h| = " << worst << " (polynomial alone " << set->err.max_abs << ")");
     // The measured error is what the hardware shows: no more than δ below it.
@@ -766,7 +773,7 @@ TEST_CASE("Fig. 2.10 clock by clock: uPC, SU's RG, W (Rg1), N (Rg2) and CT follo
     for (unsigned i = 0; i < m; ++i)
       for (int j = 0; j < 3; ++j) CHECK(n[3 * i + j] == value(st.out[i][j], 16));
     // What SU left: RG = G·Δt², Rg1 = W_0 + (m − 1)·D.
-    const int Y = 16 + quad::kFdGuardBits;
+    const int Y = 16 + schematics::quad::kFdGuardBits;
     for (int j = 0; j < 3; ++j) {
       const i128 gdt = product(u.g[j] * pow2(Y - u.X), u.dt, u.T);
       const i128 w0 = product(gdt + u.p[j] * pow2(Y - u.X), u.dt, u.T);
@@ -799,7 +806,7 @@ TEST_CASE("forward differences equal direct evaluation within the accumulated ro
   for (const Span& s : spans) {
     CAPTURE(s.m);
     const SetUp u = set_up(s, f.fig.set().a);
-    const int Y = u.F + quad::kFdGuardBits, scale = u.X + 2 * u.T;
+    const int Y = u.F + schematics::quad::kFdGuardBits, scale = u.X + 2 * u.T;
     std::vector<std::array<i128, 3>> fd_pre, direct_pre;
     // Fig. 2.10: Rg2 whenever the sinks take a pixel.
     f.fig.begin(values_of(s));

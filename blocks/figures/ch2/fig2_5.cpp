@@ -1,4 +1,4 @@
-// Fig. 2.5 netlist: Rg1 and the Horner chain, and the schematic around it.
+// Fig. 2.5 netlist: Rg1 and the Horner chain, and the figure around it.
 //
 // Formats (F = frac_bits, default 16):
 //   z        s3.(F+3)  as Fig. 2.6 makes it: 2·(N_a·N_b), the dot product's
@@ -19,14 +19,12 @@
 // 0.31 LSB of an F-bit normal (tests/blocks/ch2_norm_test.cpp checks it bit by bit).
 #include "blocks/figures/ch2/fig2_5.hpp"
 
-#include "blocks/figures/ch2/norm_common.hpp"
-
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
 #include <numbers>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 namespace {
 
@@ -122,96 +120,16 @@ const Signal& InvSqrtPoly::coef(int j) const {
   return kc.empty() ? c.at(k)->y : kc.at(k)->data;
 }
 
-// ---- the schematic ----
-
-const Info& Fig2_5::static_info() {
-  static const Info i{"fig2_5", "Fig. 2.5", "1/sqrt(2+z) by a polynomial in Horner form (Rg1, ⊗1, Sm1, ⊗2, Sm3)"};
-  return i;
-}
+// ---- the figure ----
 
 std::vector<microcode::ControlField> Fig2_5::control_fields() { return {{"Rg1.en", 1, "load z into Rg1"}}; }
 
-Fig2_5::Fig2_5(Simulator& sim, const Params& p)
-    : Schematic(sim, "fig2_5"), set_(normc::inv_sqrt_set(p)), frac_(normc::frac_bits(p)),
-      wide_(normc::choice_param(p, "domain", {"thesis", "wide"}) == "wide"),
-      z(*this, "z", Format::s(frac_ + 6, frac_ + 3)),
-      seq(*this, "SEQ", normc::program_of(p, "fig2_5", control_fields(), {})),
-      poly(*this, "POLY", clk, z, seq.control("Rg1.en"), set_.a, wide_, frac_) {
-  check_params(p, {"coeffs", "frac_bits", "domain"}, "fig2_5");
+Fig2_5::Fig2_5(Simulator& sim, std::string name, const Config& c)
+    : Device(sim, std::move(name)), z(*this, "z", Format::s(c.frac + 6, c.frac + 3)), seq(*this, "SEQ", c.program),
+      poly(*this, "POLY", clk, z, seq.control("Rg1.en"), c.coeffs, c.wide, c.frac) {
   z.set_external();
   seq.clk(clk);
-  seq.start(start);
+  seq.start(start());
 }
 
-std::vector<PortSpec> Fig2_5::ports() const {
-  const double lo = wide_ ? 0.0 : std::numbers::sqrt2;
-  return {
-      {"z", true, Shape::scalar, z.format(), "z = 2·(N_a·N_b) = 2 cos ψ of the pair", lo, 2.0,
-       wide_ ? "[0, 2] (pair angles up to 90°)" : "[√2, 2] (pair angles up to 45°)", {1.7}},
-      {"y", false, Shape::scalar, poly.y().format(), "≈ 1/sqrt(2 + z) (POLY.Sm3.sum)", 0, 0, "", {}},
-  };
-}
-
-std::map<std::string, std::string> Fig2_5::parameters() const {
-  return {{"coeffs", set_.name}, {"frac_bits", std::to_string(frac_)}, {"domain", wide_ ? "wide" : "thesis"}};
-}
-
-namespace {
-// The earlier set with the same coefficients as `s` (the printed sets are
-// the Chebyshev and minimax fits rounded to 1e−3), or nullptr.
-const approx::CoeffSet* same_as_earlier(const approx::CoeffSet& s) {
-  for (const auto& e : normc::inv_sqrt_sets()) {
-    if (&e == &s) return nullptr;
-    if (e.a == s.a) return &e;
-  }
-  return nullptr;
-}
-} // namespace
-
-std::pair<std::string, std::vector<std::string>> Fig2_5::sweep_variants() const {
-  // Every distinct set once: a fit that rounds to a printed set is that set.
-  std::vector<std::string> names;
-  for (const auto& s : normc::inv_sqrt_sets())
-    if (!same_as_earlier(s)) names.push_back(s.name);
-  return {"coeffs", names};
-}
-
-void Fig2_5::load(const Values& in) { put(z, "z", get(in, "z", 1)[0]); }
-
-Values Fig2_5::outputs() const { return {{"y", {poly.y().to_double()}}}; }
-
-Values Fig2_5::reference(const Values& in) const { return {{"y", {approx::inv_sqrt_2pz(in.at("z").at(0))}}}; }
-
-std::vector<Table> Fig2_5::sweep_analysis(std::size_t) {
-  // The sets in double beside the thesis's claims (the hardware rows above
-  // add the datapath's rounding to these).
-  Table t;
-  t.title = "1/sqrt(2+z) coefficient sets on [√2, 2], in double (100001 points): claimed and measured";
-  t.columns = {"set", "source", "a0", "a1", "a2", "claimed abs", "max abs", "claimed rel", "max rel"};
-  for (const auto& s : normc::inv_sqrt_sets()) {
-    auto coef = [&](std::size_t j) { return j < s.a.size() ? fmt::format("{:.9g}", s.a[j]) : std::string("-"); };
-    const approx::CoeffSet* same = same_as_earlier(s);
-    t.rows.push_back({s.name, same ? s.source + " (= " + same->name + ")" : s.source, coef(0), coef(1), coef(2),
-                      s.claimed_abs ? fmt::format("{:.1e}", *s.claimed_abs) : "-", fmt::format("{:.3e}", s.err.max_abs),
-                      s.claimed_rel ? fmt::format("{:.3f} %", *s.claimed_rel * 100) : "-",
-                      fmt::format("{:.4f} %", s.err.max_rel * 100)});
-  }
-  std::vector<Table> out{t};
-  if (wide_) {
-    Table w;
-    w.title = "domain=wide: pieces below √2 (fitted here, minimax relative), in double";
-    w.columns = {"z from", "to", "a0", "a1", "a2", "max abs", "max rel"};
-    for (const auto& pc : poly.piece_list()) {
-      const auto e = approx::measure(approx::inv_sqrt_2pz, pc.a, pc.lo, pc.hi);
-      auto coef = [&](std::size_t j) { return j < pc.a.size() ? fmt::format("{:.9g}", pc.a[j]) : std::string("-"); };
-      w.rows.push_back({fmt::format("{:.4f}", pc.lo), fmt::format("{:.4f}", pc.hi), coef(0), coef(1), coef(2),
-                        fmt::format("{:.3e}", e.max_abs), fmt::format("{:.4f} %", e.max_rel * 100)});
-    }
-    out.push_back(w);
-  }
-  return out;
-}
-
-std::unique_ptr<Schematic> make_fig2_5(Simulator& sim, const Params& p) { return std::make_unique<Fig2_5>(sim, p); }
-
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -2,8 +2,9 @@
 // multipliers ⊗1, ⊗2 (MUL1, MUL2) and adders Sm1, Sm3 form
 // (c2·z + c1)·z + c0 in Horner form (SPEC.md §3.1, §3.3). One clock.
 //
-// InvSqrtPoly is the device, a plain Module so that Fig. 2.6 (and through it
-// Fig. 2.7) instantiates the same netlist; Fig2_5 wraps it as a schematic.
+// InvSqrtPoly is the polynomial itself, a plain Module so that Fig. 2.6 (and
+// through it Fig. 2.7) instantiates the same netlist; Fig2_5 is the figure's
+// device around it: the host's z, the one-instruction sequencer, POLY.
 //
 // Domain. The thesis fits the polynomial on z ∈ [√2, 2] — pair angles up to
 // 45° (z = 2 cos ψ), every halving but the first of a span up to 90°. The
@@ -32,12 +33,13 @@
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
 #include "blocks/numerics/approx.hpp"
-#include "blocks/figures/schematic.hpp"
+#include "blocks/figures/device.hpp"
+#include "microcode/sequencer.hpp"
 
 #include <memory>
 #include <vector>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 class InvSqrtPoly final : public Module {
 public:
@@ -84,32 +86,21 @@ public:
   std::unique_ptr<blocks::Adder> sm3;                  // Sm3: … + c0 = y
 };
 
-class Fig2_5 final : public Schematic {
+class Fig2_5 final : public Device {
 public:
-  Fig2_5(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &seq; }
-  std::map<std::string, std::string> parameters() const override;
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
-  std::vector<Table> sweep_analysis(std::size_t samples) override;
-
+  struct Config {
+    std::vector<double> coeffs; ///< the main set a0..ad on [√2, 2]
+    bool wide = false;          ///< the fitted pieces below √2 too (InvSqrtPoly)
+    int frac = 16;              ///< F
+    microcode::Program program; ///< against control_fields()
+  };
   static std::vector<microcode::ControlField> control_fields();
-  const approx::CoeffSet& set() const { return set_; }
 
-private:
-  const approx::CoeffSet& set_;
-  int frac_;
-  bool wide_;
+  Fig2_5(Simulator& sim, std::string name, const Config& c);
 
-public:
   Signal z;                  // the argument (held by the host)
   microcode::Sequencer seq;  // SEQ: one instruction, Rg1.en
-  InvSqrtPoly poly;          // POLY: the device
+  InvSqrtPoly poly;          // POLY: the polynomial
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -5,8 +5,9 @@
 // multiplier block MUL3 scaling it by POLY's y. One clock: Rg1–Rg3 load
 // together; the rest is combinational from them.
 //
-// Bisector is the device (a plain Module), so Fig. 2.7 reuses the same
-// netlist; Fig2_6 wraps it as a schematic.
+// Bisector is the step itself (a plain Module), so Fig. 2.7 reuses the same
+// netlist; Fig2_6 is the figure's device around it: the host's N_a, N_b, the
+// one-instruction sequencer, NORM.
 //
 // Domain: the thesis's polynomial holds for z ∈ [√2, 2], pairs at most 45°
 // apart. Beyond, the direction of N stays exact (it is N_a + N_b scaled) but
@@ -35,9 +36,7 @@
 
 #include <array>
 
-namespace hwsim::schematics {
-
-using Signals3 = std::array<const Signal*, 3>;
+namespace hwsim::figures {
 
 /// The bisection device. Formats (F = frac):
 ///   N_a, N_b, N   s2.F       unit components
@@ -58,7 +57,7 @@ public:
   const Signal& z_in() const { return x2.y; } ///< 2·(a·b) of the inputs, before Rg1
 
   blocks::Constant zero;          // tie-off 0
-  figures::Fig2_4 dot;            // DOT: N_a·N_b (Fig. 2.4)
+  Fig2_4 dot;                     // DOT: N_a·N_b (Fig. 2.4)
   blocks::WiredShift x2;          // X2: z = 2·dot, by wiring
   InvSqrtPoly poly;               // POLY: Rg1 and 1/sqrt(2 + z) (Fig. 2.5)
   Trio<blocks::Register> rg3;     // Rg3: N_a
@@ -67,38 +66,22 @@ public:
   Trio<blocks::Multiplier> mul3;  // MUL3: (N_a + N_b)·y
 };
 
-class Fig2_6 final : public Schematic {
+class Fig2_6 final : public Device {
 public:
-  Fig2_6(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &seq; }
-  std::map<std::string, std::string> parameters() const override;
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
-  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                   const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return {}; } // random pairs of unit normals
-  std::vector<Table> sweep_analysis(std::size_t samples) override;
-  std::vector<std::string> domain_warnings(const Values& in) const override;
-
+  struct Config {
+    std::vector<double> coeffs; ///< 1/sqrt(2 + z): a0..ad (Fig. 2.5)
+    bool wide = false;          ///< POLY's fitted pieces below √2
+    int frac = 16;              ///< F
+    microcode::Program program; ///< against control_fields()
+  };
   static std::vector<microcode::ControlField> control_fields();
-  const approx::CoeffSet& set() const { return set_; }
-  double max_angle() const { return wide_ ? 90.0 : 45.0; }
 
-private:
-  const approx::CoeffSet& set_;
-  int frac_;
-  bool wide_;
+  Fig2_6(Simulator& sim, std::string name, const Config& c);
 
-public:
   Signal nax, nay, naz;     // N_a (held by the host)
   Signal nbx, nby, nbz;     // N_b
   microcode::Sequencer seq; // SEQ: one instruction, NORM.en
-  Bisector norm;            // NORM: the device
+  Bisector norm;            // NORM: the bisection step
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -76,6 +76,7 @@
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
 #include "blocks/figures/ch2/fig2_6.hpp"
+#include "blocks/figures/schematic.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 

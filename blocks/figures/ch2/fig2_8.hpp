@@ -14,14 +14,16 @@
 // is missing.
 #pragma once
 
+#include "blocks/figures/device.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/constant.hpp"
-#include "blocks/figures/schematic.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 
 #include <array>
 
-namespace hwsim::schematics {
+#include <array>
+
+namespace hwsim::figures {
 
 /// One component of Fig. 2.8. Inputs are s2.Y words (their fractions may
 /// differ; wiring puts them on the sums' common binary point X = the largest
@@ -60,25 +62,15 @@ public:
   GpqLane x, y, z;
 };
 
-class Fig2_8 final : public Schematic {
+/// The figure alone: N_l, N_p, N_c held by the host (s2.F), lanes X, Y, Z.
+class Fig2_8 final : public Device {
 public:
-  Fig2_8(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
+  Fig2_8(Simulator& sim, std::string name, int frac);
 
-private:
-  int frac_;
-
-public:
   Signal nax, nay, naz; // N_l
   Signal nbx, nby, nbz; // N_p
   Signal ncx, ncy, ncz; // N_c
   GpqBlock gpq;         // GPQ: lanes X, Y, Z
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

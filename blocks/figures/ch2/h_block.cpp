@@ -1,5 +1,5 @@
 // h(r) netlists: the Horner chain, the centre-normal device, and the
-// schematic `h`.
+// device `h`; and the coefficient sets by name.
 #include "blocks/figures/ch2/h_block.hpp"
 
 #include "blocks/figures/formats.hpp"
@@ -7,45 +7,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace hwsim::schematics {
-
-namespace quad {
-int frac_bits(const Params& p) {
-  auto it = p.values.find("frac_bits");
-  if (it == p.values.end()) return 16;
-  try {
-    std::size_t used = 0;
-    const int f = std::stoi(it->second, &used);
-    if (used != it->second.size() || f < 4 || f > 30) throw std::invalid_argument("");
-    return f;
-  } catch (...) {
-    throw InputError(fmt::format("frac_bits must be a whole number from 4 to 30, not '{}'", it->second));
-  }
-}
-} // namespace quad
-
-const std::vector<approx::CoeffSet>& h_coefficient_sets() {
-  // Remez fits take a few tens of milliseconds: fit once, not per netlist.
-  static const std::vector<approx::CoeffSet> sets = approx::h_sets();
-  return sets;
-}
-
-const approx::CoeffSet& h_coefficient_set(const std::string& name) {
-  for (const auto& s : h_coefficient_sets())
-    if (s.name == name) return s;
-  std::string names;
-  for (const auto& s : h_coefficient_sets()) names += (names.empty() ? "" : ", ") + s.name;
-  throw InputError(fmt::format("coeffs must name an h coefficient set ({}), not '{}'", names, name));
-}
-
-std::vector<std::string> h_sweep_sets() {
-  return {"thesis-3", "minimax-abs-2", "minimax-rel-2", "minimax-abs-3", "minimax-rel-3"};
-}
-
-std::string h_set_param(const Params& p) {
-  auto it = p.values.find("coeffs");
-  return it == p.values.end() ? "thesis-3" : it->second;
-}
+namespace hwsim::figures {
 
 // ---- HPoly ----
 
@@ -126,61 +88,55 @@ CentreNormal::CentreNormal(Module& parent, std::string name, const Signal& clk, 
   }
 }
 
-// ---- the schematic `h` ----
+// ---- the device `h` ----
 
-const Info& HBlock::static_info() {
-  static const Info i{"h", "§2.2 (no figure)",
-                      "h(r) = 1/sqrt(2(1 + r)), the centre-normal scale, by a Horner chain"};
-  return i;
-}
-
-HBlock::HBlock(Simulator& sim, const Params& p)
-    : Schematic(sim, "h"), set_(h_coefficient_set(h_set_param(p))), frac_(quad::frac_bits(p)),
-      r(*this, "r", formats::unit(frac_)),
-      h(*this, "H", clk, r, set_.a, Format::s(3 + frac_ + quad::kGuardBits, frac_ + quad::kGuardBits)) {
-  check_params(p, {"coeffs", "frac_bits"}, "h");
+HBlock::HBlock(Simulator& sim, std::string name, const std::vector<double>& a, int frac)
+    : Device(sim, std::move(name)), r(*this, "r", formats::unit(frac)),
+      h(*this, "H", clk, r, a, Format::s(3 + frac + quad::kGuardBits, frac + quad::kGuardBits)) {
   r.set_external();
 }
 
-std::vector<PortSpec> HBlock::ports() const {
-  return {
-      {"r", true, Shape::scalar, r.format(), "r = N_l·N_p = cos ψ", 0, 1, "[0, 1] (spans up to 90°)", {0.5}},
-      {"h", false, Shape::scalar, h.h().format(),
-       fmt::format("h(r) ≈ 1/sqrt(2(1 + r)) (H.Sm{}.sum)", h.degree()), 0, 0, "", {}},
-  };
-}
+} // namespace hwsim::figures
 
-std::map<std::string, std::string> HBlock::parameters() const {
-  return {{"coeffs", set_.name}, {"frac_bits", std::to_string(frac_)}};
-}
+namespace hwsim::schematics {
 
-std::pair<std::string, std::vector<std::string>> HBlock::sweep_variants() const { return {"coeffs", h_sweep_sets()}; }
 
-void HBlock::load(const Values& in) { put(r, "r", get(in, "r", 1)[0]); }
-
-Values HBlock::outputs() const { return {{"h", {h.h().to_double()}}}; }
-
-// The exact value; NaN at r ≤ −1, where h does not exist (run has warned).
-Values HBlock::reference(const Values& in) const { return {{"h", {approx::h_of_r(in.at("r").at(0))}}}; }
-
-std::vector<Table> HBlock::sweep_analysis(std::size_t) {
-  // The polynomials themselves, in double, against the thesis's claims for
-  // its polynomial of the same degree (C4, C5 of SPEC.md §6). The error
-  // table above adds the hardware's rounding to these.
-  Table t;
-  t.title = "h(r) coefficient sets on [0, 1], in double (100001 points), against the thesis's claims";
-  t.columns = {"set", "source", "coefficients a0..ad", "max abs", "at r", "max rel", "claimed abs", "claimed rel"};
-  for (const auto& s : h_coefficient_sets()) {
-    std::string a;
-    for (double v : s.a) a += (a.empty() ? "" : ", ") + fmt::format("{:.6g}", v);
-    t.rows.push_back({s.name, s.source, a, fmt::format("{:.3e}", s.err.max_abs), fmt::format("{:.4f}", s.err.at_abs),
-                      fmt::format("{:.4f} %", 100 * s.err.max_rel),
-                      s.claimed_abs ? fmt::format("{:.1e}", *s.claimed_abs) : "-",
-                      s.claimed_rel ? fmt::format("{:.3f} %", 100 * *s.claimed_rel) : "-"});
+namespace quad {
+int frac_bits(const Params& p) {
+  auto it = p.values.find("frac_bits");
+  if (it == p.values.end()) return 16;
+  try {
+    std::size_t used = 0;
+    const int f = std::stoi(it->second, &used);
+    if (used != it->second.size() || f < 4 || f > 30) throw std::invalid_argument("");
+    return f;
+  } catch (...) {
+    throw InputError(fmt::format("frac_bits must be a whole number from 4 to 30, not '{}'", it->second));
   }
-  return {t};
+}
+} // namespace quad
+
+const std::vector<approx::CoeffSet>& h_coefficient_sets() {
+  // Remez fits take a few tens of milliseconds: fit once, not per netlist.
+  static const std::vector<approx::CoeffSet> sets = approx::h_sets();
+  return sets;
 }
 
-std::unique_ptr<Schematic> make_h(Simulator& sim, const Params& p) { return std::make_unique<HBlock>(sim, p); }
+const approx::CoeffSet& h_coefficient_set(const std::string& name) {
+  for (const auto& s : h_coefficient_sets())
+    if (s.name == name) return s;
+  std::string names;
+  for (const auto& s : h_coefficient_sets()) names += (names.empty() ? "" : ", ") + s.name;
+  throw InputError(fmt::format("coeffs must name an h coefficient set ({}), not '{}'", names, name));
+}
+
+std::vector<std::string> h_sweep_sets() {
+  return {"thesis-3", "minimax-abs-2", "minimax-rel-2", "minimax-abs-3", "minimax-rel-3"};
+}
+
+std::string h_set_param(const Params& p) {
+  auto it = p.values.find("coeffs");
+  return it == p.values.end() ? "thesis-3" : it->second;
+}
 
 } // namespace hwsim::schematics

@@ -3,7 +3,7 @@
 // in the thesis; built here as a combinational Horner chain (HPoly), a
 // centre-normal device around it (CentreNormal: Fig. 2.4's dot product, the
 // chain, N_c = h·(N_l + N_p)) that the quadratic span schematics share, and
-// the schematic `h` that exposes the chain alone.
+// the device `h` that exposes the chain alone.
 //
 // Why combinational: the thesis's own polynomial sub-block (Fig. 2.5) is a
 // chain of multipliers ⊗1, ⊗2 and adders Sm1, Sm3, one pair per Horner step;
@@ -17,6 +17,7 @@
 #include "blocks/primitives/multi_operand_adder.hpp"
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/numerics/approx.hpp"
+#include "blocks/figures/device.hpp"
 #include "blocks/figures/schematic.hpp"
 
 #include <array>
@@ -24,29 +25,16 @@
 #include <string>
 #include <vector>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 /// The quadratic family's word formats, shared by h, fig2_8 and the span
-/// schematics. F = frac_bits (unit vectors in and out, s2.F); the set-up and
+/// devices. F = frac_bits (unit vectors in and out, s2.F); the set-up and
 /// the per-pixel sums carry kGuardBits more (X = F + 6) so that the rounding
 /// of the dot product, the Horner chain and N_c together stay below 0.15 of
 /// an output LSB (derivation in quad_span.hpp).
 namespace quad {
 inline constexpr int kGuardBits = 6;
-/// frac_bits, a whole number 4–30 (default 16); InputError otherwise.
-int frac_bits(const Params& p);
 } // namespace quad
-
-/// The h coefficient sets (approx::h_sets(), fitted once per process).
-const std::vector<approx::CoeffSet>& h_coefficient_sets();
-/// The set named `name` ("thesis-3", "minimax-abs-2", …); InputError naming
-/// the valid ones if there is none.
-const approx::CoeffSet& h_coefficient_set(const std::string& name);
-/// The sets a sweep compares side by side: the thesis's third-order one and
-/// the fitted second- and third-order minimax ones.
-std::vector<std::string> h_sweep_sets();
-/// The `coeffs` parameter (default "thesis-3").
-std::string h_set_param(const Params& p);
 
 /// Horner chain for a0 + a1·r + … + ad·r^d (d ≥ 1): coefficients are wired
 /// constants C0…Cd; MULk multiplies the running value by r, Smk adds the
@@ -87,30 +75,35 @@ public:
   std::array<std::unique_ptr<blocks::Multiplier>, 3> mulc; // MULX–MULZ: h·S → N_c (s2.X)
 };
 
-/// The schematic `h`: r in, h(r) out, through HPoly with a chosen
-/// coefficient set. Combinational (0 clocks).
-class HBlock final : public Schematic {
+/// The device `h`: r in (a pin), h(r) out, through HPoly with the given
+/// coefficients. Combinational (0 clocks).
+class HBlock final : public Device {
 public:
-  HBlock(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
-  std::vector<Table> sweep_analysis(std::size_t samples) override;
+  /// `a`: the coefficients a0..ad; r in s2.F, h in s3.(F + kGuardBits).
+  HBlock(Simulator& sim, std::string name, const std::vector<double>& a, int frac);
 
-  const approx::CoeffSet& set() const { return set_; }
-
-private:
-  const approx::CoeffSet& set_;
-  int frac_;
-
-public:
   Signal r; // the argument N_l·N_p
   HPoly h;  // H: the Horner chain
 };
+
+} // namespace hwsim::figures
+
+namespace hwsim::schematics {
+
+namespace quad {
+/// frac_bits, a whole number 4–30 (default 16); InputError otherwise.
+int frac_bits(const Params& p);
+} // namespace quad
+
+/// The h coefficient sets (approx::h_sets(), fitted once per process).
+const std::vector<approx::CoeffSet>& h_coefficient_sets();
+/// The set named `name` ("thesis-3", "minimax-abs-2", …); InputError naming
+/// the valid ones if there is none.
+const approx::CoeffSet& h_coefficient_set(const std::string& name);
+/// The sets a sweep compares side by side: the thesis's third-order one and
+/// the fitted second- and third-order minimax ones.
+std::vector<std::string> h_sweep_sets();
+/// The `coeffs` parameter (default "thesis-3").
+std::string h_set_param(const Params& p);
 
 } // namespace hwsim::schematics

@@ -78,7 +78,7 @@ Vec centre_poly(const Vec& nl, const Vec& np, const std::vector<double>& a);
 /// The word formats of a span schematic (see the file comment).
 struct Formats {
   int F, X, T;
-  explicit Formats(int frac) : F(frac), X(frac + kGuardBits), T(frac + 9) {}
+  explicit Formats(int frac) : F(frac), X(frac + figures::quad::kGuardBits), T(frac + 9) {}
   Format unit() const { return Format::s(2 + F, F); }
   Format inner() const { return Format::s(2 + X, X); }
   Format sum() const { return GpqLane::sum_format(X); }

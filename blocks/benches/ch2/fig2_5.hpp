@@ -1,0 +1,41 @@
+// The bench of Fig. 2.5: z in, y ≈ 1/sqrt(2 + z) against the exact value, the
+// coefficient set by name, and the sets' own errors beside the hardware's.
+#pragma once
+
+#include "blocks/benches/bench.hpp"
+#include "blocks/benches/params.hpp"
+#include "blocks/figures/ch2/fig2_5.hpp"
+
+namespace hwsim::schematics {
+
+/// The 1/sqrt(2 + z) set named by parameter `coeffs` (default "thesis-2",
+/// the set the thesis builds Fig. 2.6 with).
+const approx::CoeffSet& inv_sqrt_set(ParamReader& r);
+
+class Fig2_5Bench final : public Bench {
+public:
+  Fig2_5Bench(Simulator& sim, const Params& p);
+  static const Info& static_info();
+  const Info& info() const override { return static_info(); }
+  std::vector<PortSpec> ports() const override;
+  void load(const Values& in) override;
+  Values outputs() const override;
+  Values reference(const Values& in) const override;
+  microcode::Sequencer* sequencer() override { return &dev.seq; }
+  std::map<std::string, std::string> parameters() const override;
+  std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
+  std::vector<Table> sweep_analysis(std::size_t samples) override;
+
+  const approx::CoeffSet& set() const { return set_; }
+
+private:
+  Fig2_5Bench(Simulator& sim, ParamReader r);
+  const approx::CoeffSet& set_;
+  int frac_;
+  bool wide_;
+
+public:
+  figures::Fig2_5 dev;
+};
+
+} // namespace hwsim::schematics

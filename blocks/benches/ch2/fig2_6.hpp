@@ -1,0 +1,43 @@
+// The bench of Fig. 2.6: a pair of unit normals in, their bisector against
+// the exact (N_a + N_b)/|N_a + N_b|, and the error by pair angle past the
+// polynomial's domain.
+#pragma once
+
+#include "blocks/benches/bench.hpp"
+#include "blocks/benches/params.hpp"
+#include "blocks/figures/ch2/fig2_6.hpp"
+
+namespace hwsim::schematics {
+
+class Fig2_6Bench final : public Bench {
+public:
+  Fig2_6Bench(Simulator& sim, const Params& p);
+  static const Info& static_info();
+  const Info& info() const override { return static_info(); }
+  std::vector<PortSpec> ports() const override;
+  void load(const Values& in) override;
+  Values outputs() const override;
+  Values reference(const Values& in) const override;
+  microcode::Sequencer* sequencer() override { return &dev.seq; }
+  std::map<std::string, std::string> parameters() const override;
+  std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
+  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
+                                   const std::map<std::string, Range>& ranges) const override;
+  std::vector<SweepDimension> sweep_dimensions() const override { return {}; } // random pairs of unit normals
+  std::vector<Table> sweep_analysis(std::size_t samples) override;
+  std::vector<std::string> domain_warnings(const Values& in) const override;
+
+  const approx::CoeffSet& set() const { return set_; }
+  double max_angle() const { return wide_ ? 90.0 : 45.0; }
+
+private:
+  Fig2_6Bench(Simulator& sim, ParamReader r);
+  const approx::CoeffSet& set_;
+  int frac_;
+  bool wide_;
+
+public:
+  figures::Fig2_6 dev;
+};
+
+} // namespace hwsim::schematics

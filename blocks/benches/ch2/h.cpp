@@ -1,0 +1,66 @@
+// The bench of h.
+#include "blocks/benches/ch2/h.hpp"
+
+#include <fmt/format.h>
+
+namespace hwsim::schematics {
+
+const approx::CoeffSet& h_set(ParamReader& r) {
+  std::vector<std::string> names;
+  for (const auto& s : h_coefficient_sets()) names.push_back(s.name);
+  return h_coefficient_set(r.choice("coeffs", names, "thesis-3"));
+}
+
+const Info& HBench::static_info() {
+  static const Info i{"h", "§2.2 (no figure)", "h(r) = 1/sqrt(2(1 + r)), the centre-normal scale, by a Horner chain"};
+  return i;
+}
+
+HBench::HBench(Simulator& sim, const Params& p) : HBench(sim, ParamReader(p, "h")) {}
+
+HBench::HBench(Simulator& sim, ParamReader r)
+    : set_(h_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)), dev(sim, "h", set_.a, frac_) {
+  r.finish();
+  attach(dev);
+}
+
+std::vector<PortSpec> HBench::ports() const {
+  return {
+      {"r", true, Shape::scalar, dev.r.format(), "r = N_l·N_p = cos ψ", 0, 1, "[0, 1] (spans up to 90°)", {0.5}},
+      {"h", false, Shape::scalar, dev.h.h().format(),
+       fmt::format("h(r) ≈ 1/sqrt(2(1 + r)) (H.Sm{}.sum)", dev.h.degree()), 0, 0, "", {}},
+  };
+}
+
+std::map<std::string, std::string> HBench::parameters() const {
+  return {{"coeffs", set_.name}, {"frac_bits", std::to_string(frac_)}};
+}
+
+std::pair<std::string, std::vector<std::string>> HBench::sweep_variants() const { return {"coeffs", h_sweep_sets()}; }
+
+void HBench::load(const Values& in) { put(dev.r, "r", get(in, "r", 1)[0]); }
+
+Values HBench::outputs() const { return {{"h", {dev.h.h().to_double()}}}; }
+
+// The exact value; NaN at r ≤ −1, where h does not exist (run has warned).
+Values HBench::reference(const Values& in) const { return {{"h", {approx::h_of_r(in.at("r").at(0))}}}; }
+
+std::vector<Table> HBench::sweep_analysis(std::size_t) {
+  // The polynomials themselves, in double, against the thesis's claims for
+  // its polynomial of the same degree (C4, C5 of SPEC.md §6). The error
+  // table above adds the hardware's rounding to these.
+  Table t;
+  t.title = "h(r) coefficient sets on [0, 1], in double (100001 points), against the thesis's claims";
+  t.columns = {"set", "source", "coefficients a0..ad", "max abs", "at r", "max rel", "claimed abs", "claimed rel"};
+  for (const auto& s : h_coefficient_sets()) {
+    std::string a;
+    for (double v : s.a) a += (a.empty() ? "" : ", ") + fmt::format("{:.6g}", v);
+    t.rows.push_back({s.name, s.source, a, fmt::format("{:.3e}", s.err.max_abs), fmt::format("{:.4f}", s.err.at_abs),
+                      fmt::format("{:.4f} %", 100 * s.err.max_rel),
+                      s.claimed_abs ? fmt::format("{:.1e}", *s.claimed_abs) : "-",
+                      s.claimed_rel ? fmt::format("{:.3f} %", 100 * *s.claimed_rel) : "-"});
+  }
+  return {t};
+}
+
+} // namespace hwsim::schematics

@@ -1,0 +1,38 @@
+// The bench of h: r in, h(r) ≈ 1/sqrt(2(1 + r)) against the exact value, the
+// coefficient set by name, and the sets' own errors beside the thesis's claims.
+#pragma once
+
+#include "blocks/benches/bench.hpp"
+#include "blocks/benches/params.hpp"
+#include "blocks/figures/ch2/h_block.hpp"
+
+namespace hwsim::schematics {
+
+/// The h coefficient set named by parameter `coeffs` (default "thesis-3").
+const approx::CoeffSet& h_set(ParamReader& r);
+
+class HBench final : public Bench {
+public:
+  HBench(Simulator& sim, const Params& p);
+  static const Info& static_info();
+  const Info& info() const override { return static_info(); }
+  std::vector<PortSpec> ports() const override;
+  void load(const Values& in) override;
+  Values outputs() const override;
+  Values reference(const Values& in) const override;
+  std::map<std::string, std::string> parameters() const override;
+  std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
+  std::vector<Table> sweep_analysis(std::size_t samples) override;
+
+  const approx::CoeffSet& set() const { return set_; }
+
+private:
+  HBench(Simulator& sim, ParamReader r);
+  const approx::CoeffSet& set_;
+  int frac_;
+
+public:
+  figures::HBlock dev;
+};
+
+} // namespace hwsim::schematics
