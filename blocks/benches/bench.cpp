@@ -147,9 +147,15 @@ void Bench::step_clock() {
                                  clock_->cycles() - begun_at_));
 }
 
-std::string Bench::program_file() {
-  auto* seq = sequencer();
+std::string Bench::program_file() const {
+  // sequencer() is the host's non-const accessor; reading its program changes nothing.
+  auto* seq = const_cast<Bench*>(this)->sequencer();
   return seq ? seq->program().file : info().id;
+}
+
+void Bench::refuse_overrun() const {
+  if (const std::string what = overrun(); !what.empty())
+    throw InputError(fmt::format("{}: {}: the microprogram writes more results than the span has", program_file(), what));
 }
 
 std::uint64_t Bench::run(const Values& in, std::uint64_t max_clocks) {
@@ -163,9 +169,13 @@ std::uint64_t Bench::run(const Values& in, std::uint64_t max_clocks) {
   }
   std::uint64_t n = 0;
   do {
-    if (n == max_clocks)
-      throw std::runtime_error(
-          fmt::format("{}: no 'done' within {} clocks (microprogram {})", path(), max_clocks, program_file()));
+    if (n == max_clocks) {
+      // A built-in program that does not end is a bug here; the user's is their input.
+      const std::string file = program_file();
+      const std::string what = fmt::format("{}: no 'done' within {} clocks (microprogram {})", path(), max_clocks, file);
+      if (file.rfind("builtin:", 0) == 0) throw std::runtime_error(what);
+      throw InputError(what);
+    }
     clock_->step();
     if (start_->bit()) {
       start_->write(0);

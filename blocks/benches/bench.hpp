@@ -105,6 +105,9 @@ protected:
   /// more results than the span ("NX–NZ hold 17 normals for a span of 16
   /// pixels"): a microprogram that writes too often, not a hardware fault.
   virtual std::string overrun() const { return {}; }
+  /// Throws the InputError of overrun(), if any: outputs() of a span bench
+  /// calls it, so no caller sees more results than the span has.
+  void refuse_overrun() const;
 
   /// Writes port `name`'s value `v` into `s` (rounded to the nearest word);
   /// InputError if it does not fit the signal's format.
@@ -113,7 +116,7 @@ protected:
 
 private:
   [[noreturn]] void throw_overrun(const Values& in, const std::string& what);
-  std::string program_file();
+  std::string program_file() const;
 
   Module* top_ = nullptr;
   Signal* start_ = nullptr;

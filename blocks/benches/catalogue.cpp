@@ -1,10 +1,15 @@
 // The list of benches the host knows, in figure order.
 #include "blocks/benches/catalogue.hpp"
 
+#include "blocks/benches/ch2/baseline_norm.hpp"
+#include "blocks/benches/ch2/fig2_10.hpp"
 #include "blocks/benches/ch2/fig2_4.hpp"
 #include "blocks/benches/ch2/fig2_5.hpp"
 #include "blocks/benches/ch2/fig2_6.hpp"
+#include "blocks/benches/ch2/fig2_7.hpp"
 #include "blocks/benches/ch2/fig2_8.hpp"
+#include "blocks/benches/ch2/fig2_9a.hpp"
+#include "blocks/benches/ch2/fig2_9b.hpp"
 #include "blocks/benches/ch2/h.hpp"
 #include "blocks/benches/legacy.hpp"
 
@@ -19,11 +24,6 @@ template <const char* Id> std::unique_ptr<Bench> make_legacy(Simulator& sim, con
 Info info_of(const char* id) { return legacy::find(id)->info; }
 
 #define HWSIM_LEGACY(name) constexpr char name##_id[] = #name;
-HWSIM_LEGACY(fig2_7)
-HWSIM_LEGACY(baseline_norm)
-HWSIM_LEGACY(fig2_9a)
-HWSIM_LEGACY(fig2_9b)
-HWSIM_LEGACY(fig2_10)
 HWSIM_LEGACY(fig3_2)
 HWSIM_LEGACY(fig3_3)
 HWSIM_LEGACY(fig3_5)
@@ -44,13 +44,13 @@ const std::vector<Entry>& catalogue() {
       {Fig2_4Bench::static_info(), &make<Fig2_4Bench>},
       {Fig2_5Bench::static_info(), &make<Fig2_5Bench>},
       {Fig2_6Bench::static_info(), &make<Fig2_6Bench>},
-      HWSIM_LEGACY(fig2_7),
-      HWSIM_LEGACY(baseline_norm),
+      {Fig2_7Bench::static_info(), &make<Fig2_7Bench>},
+      {BaselineNormBench::static_info(), &make<BaselineNormBench>},
       {HBench::static_info(), &make<HBench>},
       {Fig2_8Bench::static_info(), &make<Fig2_8Bench>},
-      HWSIM_LEGACY(fig2_9a),
-      HWSIM_LEGACY(fig2_9b),
-      HWSIM_LEGACY(fig2_10),
+      {Fig2_9aBench::static_info(), &make<Fig2_9aBench>},
+      {Fig2_9bBench::static_info(), &make<Fig2_9bBench>},
+      {Fig2_10Bench::static_info(), &make<Fig2_10Bench>},
       HWSIM_LEGACY(fig3_2),
       HWSIM_LEGACY(fig3_3),
       HWSIM_LEGACY(fig3_5),

@@ -1,10 +1,4 @@
 // The schematics not yet split into a device and a bench.
-#include "blocks/figures/ch2/fig2_6.hpp"
-#include "blocks/figures/ch2/fig2_7.hpp"
-#include "blocks/figures/ch2/baseline_norm.hpp"
-#include "blocks/figures/ch2/fig2_9a.hpp"
-#include "blocks/figures/ch2/fig2_9b.hpp"
-#include "blocks/figures/ch2/fig2_10.hpp"
 #include "blocks/figures/ch3/fig3_2.hpp"
 #include "blocks/figures/ch3/fig3_3.hpp"
 #include "blocks/figures/ch3/fig3_5.hpp"
@@ -16,11 +10,6 @@
 
 namespace hwsim::schematics {
 
-std::unique_ptr<Schematic> make_fig2_7(Simulator&, const Params&);
-std::unique_ptr<Schematic> make_baseline_norm(Simulator&, const Params&);
-std::unique_ptr<Schematic> make_fig2_9a(Simulator&, const Params&);
-std::unique_ptr<Schematic> make_fig2_9b(Simulator&, const Params&);
-std::unique_ptr<Schematic> make_fig2_10(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig3_2(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig3_3(Simulator&, const Params&);
 std::unique_ptr<Schematic> make_fig3_5(Simulator&, const Params&);
@@ -37,11 +26,6 @@ namespace legacy {
 
 const std::vector<Entry>& catalogue() {
   static const std::vector<Entry> c{
-      {Fig2_7::static_info(), &make_fig2_7},
-      {BaselineNorm::static_info(), &make_baseline_norm},
-      {Fig2_9a::static_info(), &make_fig2_9a},
-      {Fig2_9b::static_info(), &make_fig2_9b},
-      {Fig2_10::static_info(), &make_fig2_10},
       {Fig3_2::static_info(), &make_fig3_2},
       {Fig3_3::static_info(), &make_fig3_3},
       {Fig3_5::static_info(), &make_fig3_5},

@@ -37,7 +37,11 @@ int cmd_run(const RunOptions& o) {
   if (!o.vcd.path.empty()) trace = std::make_unique<Trace>(s, o.vcd);
   std::unique_ptr<BlockCheck> check;
   if (o.blocks) check = std::make_unique<BlockCheck>(s);
-  clocks = s.run(in);
+  try {
+    clocks = s.run(in); // a microprogram that writes past the span is the user's input
+  } catch (const schematics::InputError& e) {
+    throw UsageError(e.what());
+  }
   if (check) check->finish();
   if (trace) {
     s.clock().step(); // one more clock so a viewer shows the settled result

@@ -3,6 +3,7 @@
 // domain).
 #include "blocks/benches/catalogue.hpp"
 #include "blocks/benches/params.hpp"
+#include "microcode/assembler.hpp"
 
 #include <doctest/doctest.h>
 
@@ -80,4 +81,83 @@ TEST_CASE("Fig. 2.4 warns when its sum saturates, as (1,1,1)·(1,1,1) = 3 does, 
   CHECK(s.domain_warnings({{"a", {0.6, 0.8, 0}}, {"b", {0, 0.6, 0.8}}}).empty());
   // Opposite all-ones vectors reach −3, below the smallest word −2.
   CHECK(s.domain_warnings({{"a", {1, 1, 1}}, {"b", {-1, -1, -1}}}).size() == 1);
+}
+
+// ---- microprograms that write past the span (issue: result tables read the
+// reference past its end) ----
+
+namespace {
+
+std::string builtin_text(const char* id) { return std::string(microcode::builtin(id)); }
+
+// `text` with `from` replaced by `to` once (the mutation), checked to apply.
+std::string mutate(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+std::string run_error(const std::string& id, const std::string& program, const std::string& file, Values in = {}) {
+  Params p;
+  p.microcode_text = program;
+  p.microcode_file = file;
+  auto inst = instantiate(id, p);
+  Bench& s = *inst.top;
+  for (const auto& port : s.ports())
+    if (port.input && !in.count(port.name)) in[port.name] = port.example;
+  return message_of([&] { s.run(in); });
+}
+
+} // namespace
+
+TEST_CASE("an extra OUT.valid in Fig. 2.10's set-up is an input error naming the program and the clock of the write") {
+  // The first set-up clock also writes a pixel: with m = 16 the span's last
+  // write (clock m + 3 = 19) is the 17th, one more than the span has.
+  const std::string text = mutate(builtin_text("fig2_10"), "        SU.RG.en ", "        SU.RG.en OUT.valid ");
+  CHECK(run_error("fig2_10", text, "extra.uc") ==
+        "extra.uc: NX–NZ holds 17 normals for a span of 16 pixels (the extra write at clock 19 after start)");
+}
+
+TEST_CASE("Fig. 2.9b without its done falls into the next instruction's write: an input error, not a 17th pixel") {
+  // For even m the program ends `OUT.valid done` after 2m + 3 = 35 clocks;
+  // without done the next line (odd: OUT.valid done) writes once more in clock 36.
+  const std::string text =
+      mutate(builtin_text("fig2_9b"), "        OUT.valid done                                           ; emit N_b",
+             "        OUT.valid                                                ; emit N_b");
+  CHECK(run_error("fig2_9b", text, "nodone.uc") ==
+        "nodone.uc: NX–NZ holds 17 normals for a span of 16 pixels (the extra write at clock 36 after start)");
+}
+
+TEST_CASE("a span's outputs are refused once its microprogram has written past it, as a debugger's result would read them") {
+  Params p;
+  p.microcode_text = mutate(builtin_text("fig2_10"), "        SU.RG.en ", "        SU.RG.en OUT.valid ");
+  p.microcode_file = "extra.uc";
+  auto inst = instantiate("fig2_10", p);
+  Bench& s = *inst.top;
+  Values in;
+  for (const auto& port : s.ports())
+    if (port.input) in[port.name] = port.example;
+  s.begin(in);
+  std::string first;
+  for (int k = 0; k < 40 && !s.finished() && first.empty(); ++k) try {
+      s.step_clock();
+    } catch (const InputError& e) {
+      first = e.what();
+    }
+  CHECK(first == "extra.uc: NX–NZ holds 17 normals for a span of 16 pixels (the extra write at clock 19 after start)");
+  CHECK(message_of([&] { (void)s.outputs(); }).rfind("extra.uc: NX–NZ holds 17 normals", 0) == 0);
+}
+
+TEST_CASE("a user's microprogram that never reaches done is an input error naming its file") {
+  // The baseline's pixel loop without its exit and its writes: it steps v
+  // for ever, and the done after it is never reached.
+  Params p;
+  p.microcode_text = mutate(builtin_text("baseline_norm"), "OUT.valid VA.en CT.en if !CT.tc goto pix", "VA.en goto pix");
+  p.microcode_file = "loop.uc";
+  auto inst = instantiate("baseline_norm", p);
+  Values in;
+  for (const auto& port : inst.top->ports())
+    if (port.input) in[port.name] = port.example;
+  CHECK(message_of([&] { inst.top->run(in, 1000); }) ==
+        "baseline_norm: no 'done' within 1000 clocks (microprogram loop.uc)");
 }

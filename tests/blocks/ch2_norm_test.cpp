@@ -9,10 +9,10 @@
 #include "blocks/benches/catalogue.hpp"
 #include "blocks/benches/legacy.hpp"
 #include "blocks/numerics/approx.hpp"
-#include "blocks/figures/ch2/baseline_norm.hpp"
+#include "blocks/benches/ch2/baseline_norm.hpp"
 #include "blocks/benches/ch2/fig2_5.hpp"
 #include "blocks/benches/ch2/fig2_6.hpp"
-#include "blocks/figures/ch2/fig2_7.hpp"
+#include "blocks/benches/ch2/fig2_7.hpp"
 #include "blocks/benches/ch2/h.hpp"
 #include "host/cli/sweep_core.hpp"
 #include "host/cli/trace.hpp"
@@ -802,27 +802,27 @@ std::uint64_t clocks27(int K, int m) {
 
 struct Fig27Run {
   Instance inst;
-  Fig2_7& fig;
+  Fig2_7Bench& fig;
   explicit Fig27Run(const std::string& coeffs = "thesis-2", double d = 0.02, int frac = 16,
                     const std::string& domain = "wide")
       : inst(instantiate("fig2_7", params({{"coeffs", coeffs},
                                            {"frac_bits", std::to_string(frac)},
                                            {"d", std::to_string(d)},
                                            {"domain", domain}}))),
-        fig(legacy_schematic<Fig2_7>(*inst.top)) {}
+        fig(static_cast<Fig2_7Bench&>(*inst.top)) {}
   Values in(const W3& a, const W3& b, int m, int f) const {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
 };
 
 // Words of the span's pixels as the sinks stored them.
-std::vector<W3> pixels(const Fig2_7& fig) {
+std::vector<W3> pixels(const Fig2_7Bench& fig) {
   std::vector<W3> p;
-  const auto& x = fig.out.x.words();
+  const auto& x = fig.dev.out.x.words();
   for (std::size_t i = 0; i < x.size(); ++i)
-    p.push_back({static_cast<i64>(fig.out.x.d.format().raw(fig.out.x.words()[i])),
-                 static_cast<i64>(fig.out.y.d.format().raw(fig.out.y.words()[i])),
-                 static_cast<i64>(fig.out.z.d.format().raw(fig.out.z.words()[i]))});
+    p.push_back({static_cast<i64>(fig.dev.out.x.d.format().raw(fig.dev.out.x.words()[i])),
+                 static_cast<i64>(fig.dev.out.y.d.format().raw(fig.dev.out.y.words()[i])),
+                 static_cast<i64>(fig.dev.out.z.d.format().raw(fig.dev.out.z.words()[i]))});
   return p;
 }
 
@@ -836,8 +836,8 @@ TEST_CASE("Fig. 2.7 for m = 3 follows microcode/fig2_7.uc clock by clock, with t
   // 6 the Sge1 test, 7 pmid, 8 segend, 9 goto desc, 10 plast, 11 done.
   const int F = 16, T = F + 10, m = 3;
   Fig27Run hw;
-  Fig2_7& fig = hw.fig;
-  const PolyModel pm(F, fig.norm.poly.piece_list());
+  Fig2_7Bench& fig = hw.fig;
+  const PolyModel pm(F, fig.dev.norm.poly.piece_list());
   const W3 na = qv({0.6, 0.8, 0}, F), nb = qv({0, 0.6, 0.8}, F);
   const Span27 sp = model27(na, nb, m, 0.02, pm);
   REQUIRE(sp.K == 1);
@@ -875,26 +875,26 @@ TEST_CASE("Fig. 2.7 for m = 3 follows microcode/fig2_7.uc clock by clock, with t
   for (const Row& r : table) {
     CAPTURE(r.clock);
     if (r.clock > 0) fig.step_clock();
-    CHECK(fig.clock.cycles() == static_cast<std::uint64_t>(r.clock));
-    CHECK(fig.seq.upc.read() == static_cast<std::uint64_t>(r.upc));
-    CHECK(fig.seq.busy.read() == static_cast<std::uint64_t>(r.busy));
-    CHECK(fig.seq.done.read() == static_cast<std::uint64_t>(r.done));
+    CHECK(fig.clock().cycles() == static_cast<std::uint64_t>(r.clock));
+    CHECK(fig.dev.seq.upc.read() == static_cast<std::uint64_t>(r.upc));
+    CHECK(fig.dev.seq.busy.read() == static_cast<std::uint64_t>(r.busy));
+    CHECK(fig.dev.seq.done.read() == static_cast<std::uint64_t>(r.done));
     for (std::size_t i = 0; i < 3; ++i) {
-      CHECK(raw(fig.norm.rg3[i].q) == r.rg3[i]);
-      CHECK(raw(fig.norm.rg2[i].q) == r.rg2[i]);
+      CHECK(raw(fig.dev.norm.rg3[i].q) == r.rg3[i]);
+      CHECK(raw(fig.dev.norm.rg2[i].q) == r.rg2[i]);
     }
-    CHECK(raw(fig.norm.poly.rg1.q) == r.rg1);
-    CHECK(raw(fig.rge.q) == r.rge);
-    CHECK(raw(fig.rgdu.q) == r.rgdu);
-    CHECK(raw(fig.ct.q) == r.ct);
-    CHECK(raw(fig.ctl.q) == r.ctl);
-    CHECK(raw(fig.cts.q) == r.cts);
-    CHECK(raw(fig.rgs.q) == r.rgs);
-    CHECK(fig.out.x.words().size() == r.pixels);
+    CHECK(raw(fig.dev.norm.poly.rg1.q) == r.rg1);
+    CHECK(raw(fig.dev.rge.q) == r.rge);
+    CHECK(raw(fig.dev.rgdu.q) == r.rgdu);
+    CHECK(raw(fig.dev.ct.q) == r.ct);
+    CHECK(raw(fig.dev.ctl.q) == r.ctl);
+    CHECK(raw(fig.dev.cts.q) == r.cts);
+    CHECK(raw(fig.dev.rgs.q) == r.rgs);
+    CHECK(fig.dev.out.x.words().size() == r.pixels);
     if (r.clock == 6) {
       // The stack's top holds N_b with no halvings left.
-      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.stk.top(i)) == nb[i]);
-      CHECK(raw(fig.stk.top_level()) == 0);
+      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.dev.stk.top(i)) == nb[i]);
+      CHECK(raw(fig.dev.stk.top_level()) == 0);
     }
   }
   CHECK(fig.finished());
@@ -936,14 +936,14 @@ TEST_CASE("Fig. 2.7 equals its integer model bit for bit, at the depth the estim
     CAPTURE(c.frac);
     Fig27Run hw(c.coeffs, c.d, c.frac, c.domain);
     const int F = c.frac;
-    const PolyModel pm(F, hw.fig.norm.poly.piece_list());
+    const PolyModel pm(F, hw.fig.dev.norm.poly.piece_list());
     const V av = random_unit(rng);
     const W3 a = qv(av, F), b = qv(at_angle(av, c.psi, rng), F);
     const Span27 sp = model27(a, b, c.m, c.d, pm);
     // The estimate's depth, in double, is the same (no case sits on a threshold).
     CHECK(sp.K == depth_real(2 * dot(dv(a, F), dv(b, F)), c.m, c.d));
     const std::uint64_t clocks = hw.fig.run(hw.in(a, b, c.m, F));
-    CHECK(raw(hw.fig.rgdu.q) == sp.dt << sp.K); // the depth reached: Du = Δt·2^K
+    CHECK(raw(hw.fig.dev.rgdu.q) == sp.dt << sp.K); // the depth reached: Du = Δt·2^K
     CHECK(clocks == clocks27(sp.K, c.m));
     const auto p = pixels(hw.fig);
     REQUIRE(p.size() == static_cast<std::size_t>(c.m));
@@ -983,7 +983,7 @@ TEST_CASE("Fig. 2.7 is within its approximation's error plus the derived roundin
       CAPTURE(coeffs);
       CAPTURE(d);
       Fig27Run hw(coeffs, d);
-      const PolyModel pm(F, hw.fig.norm.poly.piece_list());
+      const PolyModel pm(F, hw.fig.dev.norm.poly.piece_list());
       const double Lp = slope_max(pm, 0, 2), pmax = pm.eval(kSqrt2 - 0.01), Lp2 = slope_max(pm, kSqrt2 - 0.01, 2);
       const double g = 2 * (pmax + 4 * Lp2);
       const double r = 2 * (y_datapath(F, 2) + Lp * z_rounding(F)) + std::sqrt(3.0) / 2 * lsb;
@@ -997,7 +997,7 @@ TEST_CASE("Fig. 2.7 is within its approximation's error plus the derived roundin
         const W3 a = qv(av, F), b = qv(at_angle(av, psi, rng), F);
         const V A = dv(a, F), B = dv(b, F);
         hw.fig.run(hw.in(a, b, m, F));
-        const int K = static_cast<int>(std::lround(std::log2(hw.fig.rgdu.q.to_double() / hw.fig.prom.data.to_double())));
+        const int K = static_cast<int>(std::lround(std::log2(hw.fig.dev.rgdu.q.to_double() / hw.fig.dev.prom.data.to_double())));
         const Real27 model = real27(A, B, m, K, pm);
         double e = 0;
         for (int lvl = 1; lvl <= K; ++lvl) e = lvl == 1 ? r : g * e + r;
@@ -1121,19 +1121,19 @@ NormOut normalise(const W3& v10, int F, int k, int steps) { // v10: v in units o
 
 struct BaseRun {
   Instance inst;
-  BaselineNorm& fig;
+  BaselineNormBench& fig;
   explicit BaseRun(int nr = 2, int frac = 16)
       : inst(instantiate("baseline_norm", params({{"nr", std::to_string(nr)}, {"frac_bits", std::to_string(frac)}}))),
-        fig(legacy_schematic<BaselineNorm>(*inst.top)) {}
+        fig(static_cast<BaselineNormBench&>(*inst.top)) {}
   Values in(const W3& a, const W3& b, int m, int f) const {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
   std::vector<W3> pixels() const {
     std::vector<W3> p;
-    for (std::size_t i = 0; i < fig.out.x.words().size(); ++i)
-      p.push_back({static_cast<i64>(fig.out.x.d.format().raw(fig.out.x.words()[i])),
-                   static_cast<i64>(fig.out.y.d.format().raw(fig.out.y.words()[i])),
-                   static_cast<i64>(fig.out.z.d.format().raw(fig.out.z.words()[i]))});
+    for (std::size_t i = 0; i < fig.dev.out.x.words().size(); ++i)
+      p.push_back({static_cast<i64>(fig.dev.out.x.d.format().raw(fig.dev.out.x.words()[i])),
+                   static_cast<i64>(fig.dev.out.y.d.format().raw(fig.dev.out.y.words()[i])),
+                   static_cast<i64>(fig.dev.out.z.d.format().raw(fig.dev.out.z.words()[i]))});
     return p;
   }
 };
@@ -1217,7 +1217,7 @@ TEST_CASE("baseline_norm for m = 3 follows microcode/baseline_norm.uc clock by c
   // instruction falls through to `done`: m + 2 clocks.
   const int F = 16, m = 3;
   BaseRun hw;
-  BaselineNorm& fig = hw.fig;
+  BaselineNormBench& fig = hw.fig;
   const W3 na = qv({0.6, 0.8, 0}, F), nb = qv({0, 0.6, 0.8}, F);
   const i64 dt = q(1.0 / (m - 1), F + 10);
   W3 dvv, v0;
@@ -1240,12 +1240,12 @@ TEST_CASE("baseline_norm for m = 3 follows microcode/baseline_norm.uc clock by c
   for (const Row& r : table) {
     CAPTURE(r.clock);
     if (r.clock > 0) fig.step_clock();
-    CHECK(fig.seq.upc.read() == static_cast<std::uint64_t>(r.upc));
-    CHECK(fig.seq.busy.read() == static_cast<std::uint64_t>(r.busy));
-    CHECK(fig.seq.done.read() == static_cast<std::uint64_t>(r.done));
-    for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.va[i].q) == r.va[i]);
-    CHECK(raw(fig.ct.q) == r.ct);
-    CHECK(fig.out.x.words().size() == r.pixels);
+    CHECK(fig.dev.seq.upc.read() == static_cast<std::uint64_t>(r.upc));
+    CHECK(fig.dev.seq.busy.read() == static_cast<std::uint64_t>(r.busy));
+    CHECK(fig.dev.seq.done.read() == static_cast<std::uint64_t>(r.done));
+    for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.dev.va[i].q) == r.va[i]);
+    CHECK(raw(fig.dev.ct.q) == r.ct);
+    CHECK(fig.dev.out.x.words().size() == r.pixels);
   }
   const auto p = hw.pixels();
   REQUIRE(p.size() == 3);
@@ -1405,9 +1405,9 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
     std::uint64_t clocks = 0;
     const auto f = trace_run(*hw.inst.top, hw.in(na, nb, 3, F), dir / "fig2_7.vcd", &clocks);
     CHECK(clocks == 14);
-    const W3 M = bisect(na, nb, PolyModel(F, hw.fig.norm.poly.piece_list())).n;
+    const W3 M = bisect(na, nb, PolyModel(F, hw.fig.dev.norm.poly.piece_list())).n;
     const int upc[] = {1, 2, 1, 3, 4, 5, 6, 7, 8, 5, 10, 10, 11, 0};
-    const int wpc = hw.fig.seq.upc.format().width;
+    const int wpc = hw.fig.dev.seq.upc.format().width;
     for (int k = 1; k <= 14; ++k) {
       CAPTURE(k);
       CHECK(testing::value_at(f, "fig2_7.SEQ.uPC", edge(k)) == binary(upc[k - 1], wpc));

@@ -8,10 +8,10 @@
 #include "blocks/benches/legacy.hpp"
 #include "blocks/numerics/approx.hpp"
 #include "blocks/figures/cost.hpp"
-#include "blocks/figures/ch2/fig2_10.hpp"
+#include "blocks/benches/ch2/fig2_10.hpp"
 #include "blocks/benches/ch2/fig2_8.hpp"
-#include "blocks/figures/ch2/fig2_9a.hpp"
-#include "blocks/figures/ch2/fig2_9b.hpp"
+#include "blocks/benches/ch2/fig2_9a.hpp"
+#include "blocks/benches/ch2/fig2_9b.hpp"
 #include "blocks/benches/ch2/h.hpp"
 #include "tests/support/vcd_reader.hpp"
 
@@ -229,7 +229,7 @@ double scheme_rounding(Scheme s, const SetUp& u, int j, unsigned i) {
   case Scheme::direct: return (1 + 0.5 * std::fabs(value(u.g[j], u.X))) * ux;
   case Scheme::horner: return 0.5 * (1 + t) * ux;
   case Scheme::forward:
-    return std::ldexp(1.0, -(u.F + schematics::quad::kFdGuardBits + 1)) * (1 + value(u.dt, u.T)) * double(i) * double(i);
+    return std::ldexp(1.0, -(u.F + figures::quad::kFdGuardBits + 1)) * (1 + value(u.dt, u.T)) * double(i) * double(i);
   }
   return 0;
 }
@@ -379,7 +379,7 @@ struct FdState {
 };
 
 void fd_clock(const SetUp& u, const FdClock& c, FdState& s) {
-  const int Y = u.F + schematics::quad::kFdGuardBits;
+  const int Y = u.F + figures::quad::kFdGuardBits;
   FdState n = s;
   std::array<i128, 3> emitted{};
   for (int j = 0; j < 3; ++j) {
@@ -531,8 +531,8 @@ TEST_CASE("h by the thesis's third-order polynomial and by a fitted second-order
     CAPTURE(id);
     for (const auto* set : {&t3, &f2}) {
       Instance inst = instantiate(id, Params{{{"coeffs", set->name}}, "", ""});
-      auto& q = legacy_schematic<QuadraticSpan>(*inst.top);
-      CHECK(q.hn.h.degree() == static_cast<int>(set->a.size()) - 1);
+      auto& q = static_cast<QuadraticSpanBench&>(*inst.top);
+      CHECK(q.span().hn.h.degree() == static_cast<int>(set->a.size()) - 1);
       CHECK(q.parameters().at("coeffs") == set->name);
     }
   }
@@ -541,20 +541,20 @@ TEST_CASE("h by the thesis's third-order polynomial and by a fitted second-order
 // ---------------------------------------------------------------- set-up
 
 TEST_CASE("the span set-up (HN, GPQ, DT) of the quadratic schemes matches the integer model bit for bit") {
-  Hw<Fig2_9b> b("fig2_9b");
-  Hw<Fig2_10> f("fig2_10", "minimax-abs-2");
+  Hw<Fig2_9bBench> b("fig2_9b");
+  Hw<Fig2_10Bench> f("fig2_10", "minimax-abs-2");
   for (const Span& s : test_spans(16, 40, 7)) {
-    for (QuadraticSpan* q : {static_cast<QuadraticSpan*>(&b.fig), static_cast<QuadraticSpan*>(&f.fig)}) {
+    for (QuadraticSpanBench* q : {static_cast<QuadraticSpanBench*>(&b.fig), static_cast<QuadraticSpanBench*>(&f.fig)}) {
       const SetUp u = set_up(s, q->set().a);
       q->load(values_of(s));
       q->sim().settle();
-      CHECK(ll(raw(q->hn.r())) == ll(u.r));
-      CHECK(ll(raw(q->hn.h.h())) == ll(u.h));
-      CHECK(ll(raw(q->dt.data)) == ll(u.dt));
+      CHECK(ll(raw(q->span().hn.r())) == ll(u.r));
+      CHECK(ll(raw(q->span().hn.h.h())) == ll(u.h));
+      CHECK(ll(raw(q->span().dt.data)) == ll(u.dt));
       for (int j = 0; j < 3; ++j) {
-        CHECK(ll(raw(q->hn.nc(j))) == ll(u.nc[j]));
-        CHECK(ll(raw(q->gpq.lane(j).g())) == ll(u.g[j]));
-        CHECK(ll(raw(q->gpq.lane(j).p())) == ll(u.p[j]));
+        CHECK(ll(raw(q->span().hn.nc(j))) == ll(u.nc[j]));
+        CHECK(ll(raw(q->span().gpq.lane(j).g())) == ll(u.g[j]));
+        CHECK(ll(raw(q->span().gpq.lane(j).p())) == ll(u.p[j]));
       }
     }
   }
@@ -567,9 +567,9 @@ TEST_CASE("Figs. 2.9a, 2.9b and 2.10 stay within the derived bound of the exact 
   const auto spans = test_spans(16, 60, 11);
   for (const std::string set : {"thesis-3", "minimax-abs-2"}) {
     CAPTURE(set);
-    Hw<Fig2_9a> a("fig2_9a", set);
-    Hw<Fig2_9b> b("fig2_9b", set);
-    Hw<Fig2_10> f("fig2_10", set);
+    Hw<Fig2_9aBench> a("fig2_9a", set);
+    Hw<Fig2_9bBench> b("fig2_9b", set);
+    Hw<Fig2_10Bench> f("fig2_10", set);
     RefCheck ra, rb, rf;
     for (const Span& s : spans) {
       const Values in = values_of(s);
@@ -608,7 +608,7 @@ TEST_CASE("with 10 fraction bits the schemes keep to the same bound at F = 10, a
   for (const std::string id : {"fig2_9a", "fig2_9b", "fig2_10"}) {
     CAPTURE(id);
     Instance inst = instantiate(id, Params{{{"frac_bits", "10"}}, "", ""});
-    auto& q = legacy_schematic<QuadraticSpan>(*inst.top);
+    auto& q = static_cast<QuadraticSpanBench&>(*inst.top);
     CHECK(q.ports().back().format == Format::s(12, 10));
     const Scheme sc = std::string(id) == "fig2_9a" ? Scheme::direct
                       : std::string(id) == "fig2_9b" ? Scheme::horner
@@ -627,9 +627,9 @@ TEST_CASE("with 10 fraction bits the schemes keep to the same bound at F = 10, a
 // ---------------------------------------------------------------- clocks and cost
 
 TEST_CASE("clocks per span as designed: m + 1 direct, 2m + 3 or 2m + 4 Horner, m + 3 forward differences") {
-  Hw<Fig2_9a> a("fig2_9a");
-  Hw<Fig2_9b> b("fig2_9b");
-  Hw<Fig2_10> f("fig2_10");
+  Hw<Fig2_9aBench> a("fig2_9a");
+  Hw<Fig2_9bBench> b("fig2_9b");
+  Hw<Fig2_10Bench> f("fig2_10");
   for (unsigned m : {2u, 3u, 4u, 5u, 16u, 17u, 255u, 256u}) {
     CAPTURE(m);
     const Values in = values_of({{0.8, 0, 0.6}, {0, 0.6, 0.8}, m});
@@ -645,14 +645,14 @@ TEST_CASE("clocks per span as designed: m + 1 direct, 2m + 3 or 2m + 4 Horner, m
 }
 
 TEST_CASE("Fig. 2.9b has one multiplier and one adder a component, Fig. 2.10 none in its per-pixel path") {
-  Hw<Fig2_9a> a("fig2_9a");
-  Hw<Fig2_9b> b("fig2_9b");
-  Hw<Fig2_10> f("fig2_10");
+  Hw<Fig2_9aBench> a("fig2_9a");
+  Hw<Fig2_9bBench> b("fig2_9b");
+  Hw<Fig2_10Bench> f("fig2_10");
   auto count = [](const Cost& c, const std::string& prefix, const std::string& kind) {
     return std::count_if(c.parts.begin(), c.parts.end(),
                          [&](const Component& p) { return p.path.rfind(prefix, 0) == 0 && p.kind == kind; });
   };
-  const Cost cb = figures::cost_of(b.fig), cf = figures::cost_of(f.fig), ca = figures::cost_of(a.fig);
+  const Cost cb = cost_of(b.fig), cf = cost_of(f.fig), ca = cost_of(a.fig);
   for (const std::string lane : {"X", "Y", "Z"}) {
     CAPTURE(lane);
     const std::string pb = std::string("fig2_9b.") + lane + ".", pf = std::string("fig2_10.") + lane + ".";
@@ -695,7 +695,7 @@ TEST_CASE("Fig. 2.9b has one multiplier and one adder a component, Fig. 2.10 non
 TEST_CASE("Fig. 2.9b clock by clock: uPC, t, the products, Rg and CT follow the integer model (m = 4 and 5)") {
   for (unsigned m : {4u, 5u}) {
     CAPTURE(m);
-    Hw<Fig2_9b> hw("fig2_9b");
+    Hw<Fig2_9bBench> hw("fig2_9b");
     auto& fig = hw.fig;
     Span s = kExample;
     s.m = m;
@@ -708,17 +708,17 @@ TEST_CASE("Fig. 2.9b clock by clock: uPC, t, the products, Rg and CT follow the 
     do {
       REQUIRE(k < sched.size());
       // The controls of this clock, before its edge, are the schedule's.
-      CHECK(fig.seq.control("OUT.valid").bit() == sched[k].out);
-      CHECK(fig.seq.control("Mx1.sel").bit() == sched[k].mx1);
-      CHECK(fig.seq.control("Mx2.sel").bit() == sched[k].mx2);
+      CHECK(fig.dev.seq.control("OUT.valid").bit() == sched[k].out);
+      CHECK(fig.dev.seq.control("Mx1.sel").bit() == sched[k].mx1);
+      CHECK(fig.dev.seq.control("Mx2.sel").bit() == sched[k].mx2);
       fig.step_clock();
       horner_clock(u, sched[k], st);
       ++k;
       CAPTURE(k);
-      CHECK(fig.seq.upc.read() == sched[k - 1].upc_after);
-      CHECK(ll(raw(fig.tg.t())) == ll(st.t));
-      CHECK(ll(raw(fig.ct.q)) == ll(st.ct));
-      const Fig2_9bLane* lanes[3] = {&fig.x, &fig.y, &fig.z};
+      CHECK(fig.dev.seq.upc.read() == sched[k - 1].upc_after);
+      CHECK(ll(raw(fig.dev.tg.t())) == ll(st.t));
+      CHECK(ll(raw(fig.dev.ct.q)) == ll(st.ct));
+      const Fig2_9bLane* lanes[3] = {&fig.dev.x, &fig.dev.y, &fig.dev.z};
       for (int j = 0; j < 3; ++j) {
         CAPTURE(j);
         CHECK(ll(raw(lanes[j]->mul.p)) == ll(st.mul[j]));
@@ -733,14 +733,14 @@ TEST_CASE("Fig. 2.9b clock by clock: uPC, t, the products, Rg and CT follow the 
       for (int j = 0; j < 3; ++j) CHECK(n[3 * i + j] == value(st.out[i][j], 16));
     // t ends where the last pair's second pixel is: (m − 1)·Δt, or m·Δt
     // (the phantom) for odd m — each step exact, none lost.
-    CHECK(ll(raw(fig.tg.t())) == ll(static_cast<i128>(m % 2 ? m : m - 1) * u.dt));
+    CHECK(ll(raw(fig.dev.tg.t())) == ll(static_cast<i128>(m % 2 ? m : m - 1) * u.dt));
   }
 }
 
 TEST_CASE("Fig. 2.10 clock by clock: uPC, SU's RG, W (Rg1), N (Rg2) and CT follow the integer model (m = 4)") {
   for (unsigned m : {4u, 2u}) {
     CAPTURE(m);
-    Hw<Fig2_10> hw("fig2_10");
+    Hw<Fig2_10Bench> hw("fig2_10");
     auto& fig = hw.fig;
     Span s = kExample;
     s.m = m;
@@ -752,19 +752,19 @@ TEST_CASE("Fig. 2.10 clock by clock: uPC, SU's RG, W (Rg1), N (Rg2) and CT follo
     std::size_t k = 0;
     do {
       REQUIRE(k < sched.size());
-      CHECK(fig.seq.control("SU.BK.open").bit() == sched[k].bk);
-      CHECK(fig.seq.control("OUT.valid").bit() == sched[k].out);
+      CHECK(fig.dev.seq.control("SU.BK.open").bit() == sched[k].bk);
+      CHECK(fig.dev.seq.control("OUT.valid").bit() == sched[k].out);
       fig.step_clock();
       fd_clock(u, sched[k], st);
       ++k;
       CAPTURE(k);
-      CHECK(fig.seq.upc.read() == sched[k - 1].upc_after);
-      CHECK(ll(raw(fig.ct.q)) == ll(st.ct));
+      CHECK(fig.dev.seq.upc.read() == sched[k - 1].upc_after);
+      CHECK(ll(raw(fig.dev.ct.q)) == ll(st.ct));
       for (int j = 0; j < 3; ++j) {
         CAPTURE(j);
-        CHECK(ll(raw(fig.lane(j).su.rg.q)) == ll(st.rg[j]));
-        CHECK(ll(raw(fig.lane(j).rg1.q)) == ll(st.rg1[j]));
-        CHECK(ll(raw(fig.lane(j).rg2.q)) == ll(st.rg2[j]));
+        CHECK(ll(raw(fig.dev.lane(j).su.rg.q)) == ll(st.rg[j]));
+        CHECK(ll(raw(fig.dev.lane(j).rg1.q)) == ll(st.rg1[j]));
+        CHECK(ll(raw(fig.dev.lane(j).rg2.q)) == ll(st.rg2[j]));
       }
     } while (!fig.finished());
     CHECK(k == sched.size());
@@ -773,13 +773,13 @@ TEST_CASE("Fig. 2.10 clock by clock: uPC, SU's RG, W (Rg1), N (Rg2) and CT follo
     for (unsigned i = 0; i < m; ++i)
       for (int j = 0; j < 3; ++j) CHECK(n[3 * i + j] == value(st.out[i][j], 16));
     // What SU left: RG = G·Δt², Rg1 = W_0 + (m − 1)·D.
-    const int Y = 16 + schematics::quad::kFdGuardBits;
+    const int Y = 16 + figures::quad::kFdGuardBits;
     for (int j = 0; j < 3; ++j) {
       const i128 gdt = product(u.g[j] * pow2(Y - u.X), u.dt, u.T);
       const i128 w0 = product(gdt + u.p[j] * pow2(Y - u.X), u.dt, u.T);
       const i128 rg = product(gdt, u.dt, u.T);
-      CHECK(ll(raw(fig.lane(j).su.rg.q)) == ll(rg));
-      CHECK(ll(raw(fig.lane(j).rg1.q)) == ll(w0 + static_cast<i128>(m - 1) * 2 * rg));
+      CHECK(ll(raw(fig.dev.lane(j).su.rg.q)) == ll(rg));
+      CHECK(ll(raw(fig.dev.lane(j).rg1.q)) == ll(w0 + static_cast<i128>(m - 1) * 2 * rg));
     }
   }
 }
@@ -792,8 +792,8 @@ TEST_CASE("forward differences equal direct evaluation within the accumulated ro
   //   Fig. 2.9a Sm3: (1 + ½|G|)·2^−X;  Fig. 2.10 Rg2: 2^−(Y+1)(1 + Δ)i²
   // (fig2_9a.cpp, fig2_10.hpp). After it, each is within ½ LSB + that of the
   // quadratic, so the two words differ by at most one LSB.
-  Hw<Fig2_9a> a("fig2_9a");
-  Hw<Fig2_10> f("fig2_10");
+  Hw<Fig2_9aBench> a("fig2_9a");
+  Hw<Fig2_10Bench> f("fig2_10");
   std::mt19937_64 g(2010);
   std::vector<Span> spans;
   for (unsigned m : {2u, 17u, 100u, 256u, 256u, 256u}) {
@@ -806,20 +806,20 @@ TEST_CASE("forward differences equal direct evaluation within the accumulated ro
   for (const Span& s : spans) {
     CAPTURE(s.m);
     const SetUp u = set_up(s, f.fig.set().a);
-    const int Y = u.F + schematics::quad::kFdGuardBits, scale = u.X + 2 * u.T;
+    const int Y = u.F + figures::quad::kFdGuardBits, scale = u.X + 2 * u.T;
     std::vector<std::array<i128, 3>> fd_pre, direct_pre;
     // Fig. 2.10: Rg2 whenever the sinks take a pixel.
     f.fig.begin(values_of(s));
     do {
-      if (f.fig.seq.control("OUT.valid").bit())
-        fd_pre.push_back({raw(f.fig.x.rg2.q), raw(f.fig.y.rg2.q), raw(f.fig.z.rg2.q)});
+      if (f.fig.dev.seq.control("OUT.valid").bit())
+        fd_pre.push_back({raw(f.fig.dev.x.rg2.q), raw(f.fig.dev.y.rg2.q), raw(f.fig.dev.z.rg2.q)});
       f.fig.step_clock();
     } while (!f.fig.finished());
     // Fig. 2.9a: Sm3 (combinational) whenever the sinks take a pixel.
     a.fig.begin(values_of(s));
     do {
-      if (a.fig.seq.control("OUT.valid").bit())
-        direct_pre.push_back({raw(a.fig.x.sm3.sum), raw(a.fig.y.sm3.sum), raw(a.fig.z.sm3.sum)});
+      if (a.fig.dev.seq.control("OUT.valid").bit())
+        direct_pre.push_back({raw(a.fig.dev.x.sm3.sum), raw(a.fig.dev.y.sm3.sum), raw(a.fig.dev.z.sm3.sum)});
       a.fig.step_clock();
     } while (!a.fig.finished());
     REQUIRE(fd_pre.size() == s.m);

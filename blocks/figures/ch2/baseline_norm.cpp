@@ -1,4 +1,4 @@
-// Baseline netlist: Newton–Raphson step, normaliser, and the span schematic.
+// Baseline netlist: Newton–Raphson step, normaliser, and the span device.
 //
 // Seed and steps (defaults seed_bits = 6, nr = 2). The seed's relative error
 // is at most (√b − √a)/(√b + √a) on its cell, worst at x' = 1/4:
@@ -9,12 +9,10 @@
 // count is a parameter (nr) and `hwsim sweep baseline_norm` compares 1–3.
 #include "blocks/figures/ch2/baseline_norm.hpp"
 
-#include "blocks/figures/ch2/norm_common.hpp"
-
 #include <cmath>
 #include <fmt/format.h>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 // ---- NewtonStep ----
 
@@ -113,13 +111,7 @@ Normaliser::Normaliser(Module& parent, std::string name, const Signal& clk, std:
   }
 }
 
-// ---- the schematic ----
-
-const Info& BaselineNorm::static_info() {
-  static const Info i{"baseline_norm", "baseline",
-                      "conventional: linear interpolation, then 1/sqrt by PROM seed and Newton–Raphson"};
-  return i;
-}
+// ---- the device ----
 
 std::vector<microcode::ControlField> BaselineNorm::control_fields() {
   return {
@@ -133,26 +125,22 @@ std::vector<microcode::ControlField> BaselineNorm::control_fields() {
 
 std::vector<microcode::StatusInput> BaselineNorm::status_inputs() { return {{"CT.tc", "the last pixel (CT = 0)"}}; }
 
-BaselineNorm::BaselineNorm(Simulator& sim, const Params& p)
-    : Schematic(sim, "baseline_norm"), frac_(normc::frac_bits(p)), seed_bits_(normc::int_param(p, "seed_bits", 6, 3, 12)),
-      nr_(normc::int_param(p, "nr", 2, 0, 4)), nax(*this, "nax", unit(frac_)), nay(*this, "nay", unit(frac_)),
-      naz(*this, "naz", unit(frac_)), nbx(*this, "nbx", unit(frac_)), nby(*this, "nby", unit(frac_)),
-      nbz(*this, "nbz", unit(frac_)), m(*this, "m", Format::u(9, 0)), zero(*this, "ZERO", Format::bit(), 0),
-      one(*this, "ONE", Format::bit(), 1),
-      seq(*this, "SEQ", normc::program_of(p, "baseline_norm", control_fields(), status_inputs())),
-      one9(*this, "ONE9", Format::u(9, 0), 1), decm(*this, "DECM", Format::u(9, 0)),
-      prom(*this, "PROM", Format::u(9, 0), t_format(frac_), normc::reciprocal_words(t_format(frac_)),
+template <class Place>
+BaselineNorm::BaselineNorm(Place& place, std::string name, const Signal* clk_in, const Signal* start_in,
+                           const Config& c)
+    : SpanNormals(place, std::move(name), clk_in, start_in, c.frac), zero(*this, "ZERO", Format::bit(), 0),
+      one(*this, "ONE", Format::bit(), 1), seq(*this, "SEQ", c.program), one9(*this, "ONE9", Format::u(9, 0), 1),
+      decm(*this, "DECM", Format::u(9, 0)),
+      prom(*this, "PROM", Format::u(9, 0), t_format(c.frac), reciprocal_words(t_format(c.frac)),
            blocks::PastEnd::last_word),
-      ct(*this, "CT", 9), smd(*this, "SmD", unit(frac_), unit(frac_), Format::s(frac_ + 3, frac_)),
-      muld(*this, "MULD", Format::s(frac_ + 3, frac_), t_format(frac_), v_format(frac_), Quant::round_half_even,
+      ct(*this, "CT", 9), smd(*this, "SmD", unit(c.frac), unit(c.frac), Format::s(c.frac + 3, c.frac)),
+      muld(*this, "MULD", Format::s(c.frac + 3, c.frac), t_format(c.frac), v_format(c.frac), Quant::round_half_even,
            Overflow::saturate),
-      naw(*this, "NAW", unit(frac_), 0, v_format(frac_)), va(*this, "VA", v_format(frac_), Overflow::saturate),
-      vt(*this, "VT", v_format(frac_), 0, Format::s(frac_ + 7, frac_ + 4)),
-      norm(*this, "NORM", clk, {&vt.x.y, &vt.y.y, &vt.z.y}, frac_, seed_bits_, nr_), out(*this, "OUT", unit(frac_)) {
-  check_params(p, {"frac_bits", "seed_bits", "nr"}, "baseline_norm");
-  for (Signal* s : {&nax, &nay, &naz, &nbx, &nby, &nbz, &m}) s->set_external();
+      naw(*this, "NAW", unit(c.frac), 0, v_format(c.frac)), va(*this, "VA", v_format(c.frac), Overflow::saturate),
+      vt(*this, "VT", v_format(c.frac), 0, Format::s(c.frac + 7, c.frac + 4)),
+      norm(*this, "NORM", clk, {&vt.x.y, &vt.y.y, &vt.z.y}, c.frac, c.seed_bits, c.nr), out(*this, "OUT", unit(c.frac)) {
   seq.clk(clk);
-  seq.start(start);
+  seq.start(this->start());
   decm.a(m); decm.b(one9.y); decm.sub(one.y); decm.cin(one.y);
   prom.addr(decm.sum);
   ct.clk(clk); ct.ld(decm.sum); ct.load(seq.control("CT.load")); ct.en(seq.control("CT.en"));
@@ -172,63 +160,7 @@ BaselineNorm::BaselineNorm(Simulator& sim, const Params& p)
   seq.status("CT.tc")(ct.tc);
 }
 
-std::vector<PortSpec> BaselineNorm::ports() const {
-  const Format f = unit(frac_);
-  return {
-      {"na", true, Shape::vector3, f, "left end normal N_a (x,y,z)", -1, 1, "unit vectors at most 90° apart", {0.6, 0.8, 0.0}},
-      {"nb", true, Shape::vector3, f, "right end normal N_b (x,y,z)", -1, 1, "unit vectors at most 90° apart", {0.0, 0.6, 0.8}},
-      {"m", true, Shape::scalar, m.format(), "span length in pixels, both ends included", 2, 256, "2–256", {16}},
-      {"n", false, Shape::vector_span, f, "the m pixel normals, x y z per pixel (OUT)", 0, 0, "", {}},
-  };
-}
+template BaselineNorm::BaselineNorm(Simulator&, std::string, const Signal*, const Signal*, const Config&);
+template BaselineNorm::BaselineNorm(Module&, std::string, const Signal*, const Signal*, const Config&);
 
-std::map<std::string, std::string> BaselineNorm::parameters() const {
-  return {{"frac_bits", std::to_string(frac_)}, {"seed_bits", std::to_string(seed_bits_)}, {"nr", std::to_string(nr_)}};
-}
-
-void BaselineNorm::load(const Values& in) {
-  const auto& a = get(in, "na", 3);
-  const auto& b = get(in, "nb", 3);
-  const int mv = normc::span_length(in);
-  put(nax, "na", a[0]); put(nay, "na", a[1]); put(naz, "na", a[2]);
-  put(nbx, "nb", b[0]); put(nby, "nb", b[1]); put(nbz, "nb", b[2]);
-  put(m, "m", mv);
-  m_ = static_cast<std::size_t>(mv);
-  for (std::size_t i = 0; i < 3; ++i) out[i].clear(m_ + 1);
-}
-
-Values BaselineNorm::outputs() const { return {{"n", normc::interleave(out.x, out.y, out.z, m_)}}; }
-
-Values BaselineNorm::reference(const Values& in) const {
-  // Classic normalised linear interpolation, normalize(N_a + t(N_b − N_a)) at
-  // t = i/(m − 1): what this hardware computes, without its rounding. (Its
-  // distance from the slerp normal is the method's, not the hardware's: at
-  // most 0.6° at 90°; see SPEC §3.1 and fig2_7's reference.)
-  const normc::Vec a = normc::vec_of(in, "na"), b = normc::vec_of(in, "nb");
-  const int mv = normc::span_length(in);
-  std::vector<double> n;
-  for (int i = 0; i < mv; ++i) {
-    const normc::Vec v = normc::normalize(normc::lerp(a, b, mv > 1 ? static_cast<double>(i) / (mv - 1) : 0.0));
-    n.insert(n.end(), v.begin(), v.end());
-  }
-  return {{"n", n}};
-}
-
-std::vector<std::string> BaselineNorm::domain_warnings(const Values& in) const {
-  auto w = Schematic::domain_warnings(in);
-  for (auto& s : normc::unit_warnings(in, {"na", "nb"})) w.push_back(s);
-  for (auto& s : normc::angle_warnings(in, 90, "the sweep's domain; the hardware itself works up to about 170°"))
-    w.push_back(s);
-  return w;
-}
-
-std::vector<Values> BaselineNorm::sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                               const std::map<std::string, Range>& ranges) const {
-  return normc::span_sweep_inputs(samples, seed, ranges, 90);
-}
-
-std::unique_ptr<Schematic> make_baseline_norm(Simulator& sim, const Params& p) {
-  return std::make_unique<BaselineNorm>(sim, p);
-}
-
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

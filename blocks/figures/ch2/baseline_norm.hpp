@@ -31,16 +31,17 @@
 #include "blocks/primitives/multiplexer.hpp"
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/prom.hpp"
-#include "blocks/figures/schematic.hpp"
+#include "blocks/figures/ch2/span_normals.hpp"
 #include "blocks/figures/trio.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
+#include "microcode/sequencer.hpp"
 
 #include <array>
 #include <memory>
 #include <vector>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 /// One Newton–Raphson step for 1/sqrt(x): y' = y·(3/2 − x y²/2). MUL1 y²,
 /// MUL2 x·y², H the halving by wiring, Sm 3/2 − x y²/2, MUL3 the product.
@@ -100,39 +101,38 @@ public:
   Trio<blocks::Multiplier> mul;                   // MUL: n = v·y
 };
 
-class BaselineNorm final : public Schematic {
+class BaselineNorm final : public SpanNormals {
 public:
-  BaselineNorm(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &seq; }
-  std::map<std::string, std::string> parameters() const override;
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override { return {"nr", {"1", "2", "3"}}; }
-  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                   const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // the end normals are drawn at random
-  std::vector<std::string> domain_warnings(const Values& in) const override;
-
+  struct Config {
+    int frac = 16;              ///< F
+    int seed_bits = 6;          ///< the PROM seed's address bits k
+    int nr = 2;                 ///< Newton–Raphson steps
+    microcode::Program program; ///< against control_fields(), status_inputs()
+  };
   static std::vector<microcode::ControlField> control_fields();
   static std::vector<microcode::StatusInput> status_inputs();
-  static Format unit(int f) { return Format::s(f + 2, f); }
+  static Format unit(int f) { return SpanNormals::unit(f); }
   /// v and Δv: s3.(F+10), so m − 1 ≤ 255 additions of a rounded Δv stay
   /// within 255·2^−(F+11) = 0.12 LSB.
   static Format v_format(int f) { return Format::s(f + 13, f + 10); }
   static Format t_format(int f) { return Format::u(f + 11, f + 10); }
 
+  /// Alone, on its own pins.
+  BaselineNorm(Simulator& sim, std::string name, const Config& c) : BaselineNorm(sim, std::move(name), nullptr, nullptr, c) {}
+  /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
+  BaselineNorm(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
+      : BaselineNorm(parent, std::move(name), &clk, &start, c) {}
+
+  const Signal& n(std::size_t i) const override { return norm.n(i); }
+  const Signal& valid() override { return seq.control("OUT.valid"); }
+  const Signal& done() override { return seq.done; }
+  std::array<blocks::Sink*, 3> sinks() override { return {&out.x, &out.y, &out.z}; }
+
 private:
-  int frac_, seed_bits_, nr_;
-  std::size_t m_ = 2;
+  template <class Place>
+  BaselineNorm(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
 
 public:
-  Signal nax, nay, naz;          // N_a (held by the host)
-  Signal nbx, nby, nbz;          // N_b
-  Signal m;                      // span length
   blocks::Constant zero, one;    // tie-offs
   microcode::Sequencer seq;      // SEQ
   blocks::Constant one9;         // 1, for m − 1
@@ -148,4 +148,4 @@ public:
   Trio<blocks::Sink> out;        // OUT
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -46,7 +46,7 @@
 #include "blocks/figures/ch2/fig2_11.hpp"
 #include "blocks/figures/ch2/quad_span.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 namespace quad {
 /// Fraction bits of the forward-difference words beyond F (see fig2_10.hpp).
@@ -70,24 +70,26 @@ public:
 
 class Fig2_10 final : public QuadraticSpan {
 public:
-  Fig2_10(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  microcode::Sequencer* sequencer() override { return &seq; }
   static std::vector<microcode::ControlField> control_fields();
+  static std::vector<microcode::StatusInput> status_inputs() { return common_status(); }
   /// Clocks of a span of m pixels: 3 set-up, then one a pixel.
   static std::uint64_t clocks_for(unsigned m) { return m + 3ull; }
-  /// The bound on |Rg2 − (Q' + P·iΔ + G·(iΔ)²)| at pixel i for the Δt word
-  /// `dt` (the file comment): 2^−(Y+1)(1 + Δt)·i².
-  double accumulated_bound(unsigned i, double dt) const;
   const Fig2_10Lane& lane(int i) const { return i == 0 ? x : i == 1 ? y : z; }
 
-protected:
-  std::vector<Table> scheme_analysis(std::size_t samples) override;
+  /// Alone, on its own pins.
+  Fig2_10(Simulator& sim, std::string name, const Config& c) : Fig2_10(sim, std::move(name), nullptr, nullptr, c) {}
+  /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
+  Fig2_10(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
+      : Fig2_10(parent, std::move(name), &clk, &start, c) {}
+  const Signal& done() override { return seq.done; }
+
+private:
+  template <class Place>
+  Fig2_10(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
 
 public:
   Fig2_10Lane x, y, z;      // X, Y, Z
   microcode::Sequencer seq; // SEQ: uPC + CROM
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -1,9 +1,9 @@
 // Fig. 2.11 netlist: the ring RG → Mx → Sm (+ BK) → MUL (×Δt) → RG and the
 // wired ×2 of RG. The controls Mx.sel, BK.open, RG.en come from the parent's
-// sequencer.
+// device's sequencer.
 #include "blocks/figures/ch2/fig2_11.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 Fig2_11Block::Fig2_11Block(Module& parent, std::string name, const Signal& clk, const Signal& g, const Signal& p,
                            const Signal& dt, Format fd)
@@ -37,4 +37,4 @@ Fig2_11Block::Fig2_11Block(Module& parent, std::string name, const Signal& clk, 
   shl.x(rg.q);
 }
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -1,7 +1,7 @@
 // Fig. 2.11 — the sequential set-up block of the forward-difference
 // generator (SPEC.md §3.3): register RG, adder Sm, multiplier MUL and key
 // block BK form, for one component, W_0 = (G·Δt + P)·Δt and, by a wired left
-// shift, 2G·Δt². Not a schematic of its own: the SU child of each lane of
+// shift, 2G·Δt². Not a device of its own: the SU child of each lane of
 // Fig. 2.10 (blocks/figures/ch2/fig2_10.hpp), run by its microprogram.
 //
 // Reading the figure. The text: G into RG with BK closed (the adder adds
@@ -27,7 +27,7 @@
 #include "blocks/primitives/register.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 class Fig2_11Block final : public Module {
 public:
@@ -50,4 +50,4 @@ public:
   blocks::WiredShift shl;  // SHL: 2·RG, the wired left shift
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -23,14 +23,12 @@
 // ends: ±½ LSB per component on top of the ends' own error.
 #include "blocks/figures/ch2/fig2_7.hpp"
 
-#include "blocks/figures/ch2/norm_common.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 // ---- SegmentStack ----
 
@@ -117,13 +115,7 @@ LinearInterpolator::LinearInterpolator(Module& parent, std::string name, const S
   }
 }
 
-// ---- the schematic ----
-
-const Info& Fig2_7::static_info() {
-  static const Info i{"fig2_7", "Fig. 2.7",
-                      "adaptive normalisation of a span: bisection to error d, then linear interpolation"};
-  return i;
-}
+// ---- the device ----
 
 std::vector<microcode::ControlField> Fig2_7::control_fields() {
   return {
@@ -165,20 +157,17 @@ std::vector<microcode::StatusInput> Fig2_7::status_inputs() {
   };
 }
 
-Fig2_7::Fig2_7(Simulator& sim, const Params& p)
-    : Schematic(sim, "fig2_7"), set_(normc::inv_sqrt_set(p)), frac_(normc::frac_bits(p)),
-      d_(normc::real_param(p, "d", 0.02, 1e-4, 0.5)),
-      wide_(normc::choice_param(p, "domain", {"wide", "thesis"}) == "wide"),
-      nax(*this, "nax", unit(frac_)), nay(*this, "nay", unit(frac_)), naz(*this, "naz", unit(frac_)),
-      nbx(*this, "nbx", unit(frac_)), nby(*this, "nby", unit(frac_)), nbz(*this, "nbz", unit(frac_)),
-      m(*this, "m", Format::u(9, 0)), zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1),
-      seq(*this, "SEQ", normc::program_of(p, "fig2_7", control_fields(), status_inputs())),
-      one9(*this, "ONE9", Format::u(9, 0), 1), decm(*this, "DECM", Format::u(9, 0)),
-      prom(*this, "PROM", Format::u(9, 0), t_format(frac_), normc::reciprocal_words(t_format(frac_)),
+template <class Place>
+Fig2_7::Fig2_7(Place& place, std::string name, const Signal* clk_in, const Signal* start_in, const Config& c)
+    : SpanNormals(place, std::move(name), clk_in, start_in, c.frac), frac_(c.frac),
+      zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1), seq(*this, "SEQ", c.program),
+      one9(*this, "ONE9", Format::u(9, 0), 1),
+      decm(*this, "DECM", Format::u(9, 0)),
+      prom(*this, "PROM", Format::u(9, 0), t_format(frac_), reciprocal_words(t_format(frac_)),
            blocks::PastEnd::last_word),
       ct(*this, "CT", 9), mxa(*this, "MxA", unit(frac_), 3u), mxb(*this, "MxB", unit(frac_), 3u),
       norm(*this, "NORM", clk, seq.control("NORM.en"), {&mxa.x.y, &mxa.y.y, &mxa.z.y}, {&mxb.x.y, &mxb.y.y, &mxb.z.y},
-           set_.a, wide_, frac_),
+           c.coeffs, c.wide, frac_),
       two(*this, "TWO", Format::s(frac_ + 7, frac_ + 3), blocks::Constant::bits_for(Format::s(frac_ + 7, frac_ + 3), 2.0)),
       sme1(*this, "SmE1", Format::s(frac_ + 7, frac_ + 3), norm.z_in().format(), Format::s(frac_ + 7, frac_ + 3)),
       e3(*this, "E3", sme1.sum.format(), -3, e_format(frac_)), e5(*this, "E5", sme1.sum.format(), -5, e_format(frac_)),
@@ -188,7 +177,7 @@ Fig2_7::Fig2_7(Simulator& sim, const Params& p)
       mxdu(*this, "MxDu", du_format(frac_), 2), rgdu(*this, "RgDu", du_format(frac_)),
       duone(*this, "DUONE", du_format(frac_), blocks::Constant::bits_for(du_format(frac_), 1.0)),
       cmpd(*this, "CMPD", du_format(frac_)),
-      ez(*this, "EZ", e_format(frac_), 0), cd(*this, "CD", e_format(frac_), blocks::Constant::bits_for(e_format(frac_), d_)),
+      ez(*this, "EZ", e_format(frac_), 0), cd(*this, "CD", e_format(frac_), blocks::Constant::bits_for(e_format(frac_), c.d)),
       mxc(*this, "MxC", e_format(frac_), 2), cmp(*this, "CMP", e_format(frac_)), ctl(*this, "CTL", 4),
       one4(*this, "ONE4", Format::u(4, 0), 1), zero4(*this, "ZERO4", Format::u(4, 0), 0),
       decl(*this, "DECL", Format::u(4, 0)), cmpl(*this, "CMPL", Format::u(4, 0)),
@@ -203,10 +192,8 @@ Fig2_7::Fig2_7(Simulator& sim, const Params& p)
       li(*this, "LI", clk, {&norm.rg3.x.q, &norm.rg3.y.q, &norm.rg3.z.q}, {&norm.rg2.x.q, &norm.rg2.y.q, &norm.rg2.z.q},
          rgs.q, frac_),
       out(*this, "OUT", unit(frac_)) {
-  check_params(p, {"coeffs", "frac_bits", "d", "domain"}, "fig2_7");
-  for (Signal* s : {&nax, &nay, &naz, &nbx, &nby, &nbz, &m}) s->set_external();
   seq.clk(clk);
-  seq.start(start);
+  seq.start(this->start());
 
   // Δt = 1/(m − 1) and the pixel count.
   decm.a(m); decm.b(one9.y); decm.sub(one.y); decm.cin(one.y);
@@ -277,107 +264,7 @@ Fig2_7::Fig2_7(Simulator& sim, const Params& p)
   seq.status("CT.tc")(ct.tc);
 }
 
-std::vector<PortSpec> Fig2_7::ports() const {
-  const Format f = unit(frac_);
-  const std::string dom = wide_ ? "unit vectors at most 90° apart" : "unit vectors at most 90° apart (45° for the thesis's polynomial)";
-  return {
-      {"na", true, Shape::vector3, f, "left end normal N_a (x,y,z)", -1, 1, dom, {0.6, 0.8, 0.0}},
-      {"nb", true, Shape::vector3, f, "right end normal N_b (x,y,z)", -1, 1, dom, {0.0, 0.6, 0.8}},
-      {"m", true, Shape::scalar, m.format(), "span length in pixels, both ends included", 2, 256, "2–256", {16}},
-      {"n", false, Shape::vector_span, f, "the m pixel normals, x y z per pixel (OUT)", 0, 0, "", {}},
-  };
-}
+template Fig2_7::Fig2_7(Simulator&, std::string, const Signal*, const Signal*, const Config&);
+template Fig2_7::Fig2_7(Module&, std::string, const Signal*, const Signal*, const Config&);
 
-std::map<std::string, std::string> Fig2_7::parameters() const {
-  return {{"coeffs", set_.name},
-          {"frac_bits", std::to_string(frac_)},
-          {"d", fmt::format("{}", d_)},
-          {"domain", wide_ ? "wide" : "thesis"}};
-}
-
-void Fig2_7::load(const Values& in) {
-  const auto& a = get(in, "na", 3);
-  const auto& b = get(in, "nb", 3);
-  const int mv = normc::span_length(in);
-  put(nax, "na", a[0]); put(nay, "na", a[1]); put(naz, "na", a[2]);
-  put(nbx, "nb", b[0]); put(nby, "nb", b[1]); put(nbz, "nb", b[2]);
-  put(m, "m", mv);
-  m_ = static_cast<std::size_t>(mv);
-  for (std::size_t i = 0; i < 3; ++i) out[i].clear(m_ + 1);
-}
-
-Values Fig2_7::outputs() const { return {{"n", normc::interleave(out.x, out.y, out.z, m_)}}; }
-
-Values Fig2_7::reference(const Values& in) const {
-  // The exact spherical (slerp) normal at t = i/(m − 1): what bisection
-  // approximates (every bisection point lies on it exactly).
-  const normc::Vec a = normc::vec_of(in, "na"), b = normc::vec_of(in, "nb");
-  const int mv = normc::span_length(in);
-  std::vector<double> n;
-  for (int i = 0; i < mv; ++i) {
-    const normc::Vec v = normc::slerp(a, b, mv > 1 ? static_cast<double>(i) / (mv - 1) : 0.0);
-    n.insert(n.end(), v.begin(), v.end());
-  }
-  return {{"n", n}};
-}
-
-std::vector<std::string> Fig2_7::domain_warnings(const Values& in) const {
-  auto w = Schematic::domain_warnings(in);
-  for (auto& s : normc::unit_warnings(in, {"na", "nb"})) w.push_back(s);
-  for (auto& s : normc::angle_warnings(in, 90, "the error estimate no longer bounds the error and z₀ < 0 is below "
-                                               "the polynomial's pieces"))
-    w.push_back(s);
-  if (!wide_)
-    for (auto& s : normc::angle_warnings(in, 45, "domain=thesis: the first halving's z₀ < √2 is outside the "
-                                                 "thesis's polynomial (its length error skews every later halving)"))
-      w.push_back(s);
-  return w;
-}
-
-std::vector<Values> Fig2_7::sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                         const std::map<std::string, Range>& ranges) const {
-  return normc::span_sweep_inputs(samples, seed, ranges, 90);
-}
-
-std::vector<Table> Fig2_7::sweep_analysis(std::size_t samples) {
-  // Depth, clocks and error by span angle and length, and what the
-  // appendix's power-of-two extension would cost instead (in double: the
-  // extension with exact slerp between N_a and the extended end).
-  Table t;
-  const std::size_t per = std::clamp<std::size_t>(samples / 200, 3, 20);
-  t.title = fmt::format("d = {}, {}: by span angle and length ({} spans per row)", d_, set_.name, per);
-  t.columns = {"angle", "m", "K", "clocks", "clk/pixel", "max angle err", "max | |N| − 1 |", "appendix ext. angle err"};
-  Rng rng(11);
-  for (double ang : {10.0, 45.0, 90.0})
-    for (int mv : {5, 16, 17, 100, 256}) {
-      double ae = 0, le = 0, xe = 0;
-      std::uint64_t clocks = 0;
-      int depth = 0;
-      for (std::size_t k = 0; k < per; ++k) {
-        const normc::Vec a = normc::random_unit(rng), b = normc::at_angle(a, ang, rng);
-        const Values in{{"na", {a[0], a[1], a[2]}}, {"nb", {b[0], b[1], b[2]}}, {"m", {double(mv)}}};
-        clocks = run(in);
-        // RgDu ends as Δt·2^K (exact shifts).
-        depth = static_cast<int>(std::lround(std::log2(rgdu.q.to_double() / prom.data.to_double())));
-        const auto h = outputs().at("n");
-        const auto r = reference(in).at("n");
-        int M = 1;
-        while (M < mv - 1) M *= 2;
-        const normc::Vec ext = normc::normalize(normc::lerp(a, b, static_cast<double>(M) / (mv - 1)));
-        for (int i = 0; i < mv; ++i) {
-          const normc::Vec hv{h[3 * i], h[3 * i + 1], h[3 * i + 2]}, rv{r[3 * i], r[3 * i + 1], r[3 * i + 2]};
-          ae = std::max(ae, normc::angle_deg(hv, rv));
-          le = std::max(le, std::fabs(normc::norm(hv) - 1));
-          xe = std::max(xe, normc::angle_deg(normc::slerp(a, ext, static_cast<double>(i) / M), rv));
-        }
-      }
-      t.rows.push_back({fmt::format("{:.0f}°", ang), std::to_string(mv), std::to_string(depth), std::to_string(clocks),
-                        fmt::format("{:.2f}", static_cast<double>(clocks) / mv), fmt::format("{:.4f}°", ae),
-                        fmt::format("{:.2e}", le), fmt::format("{:.3f}°", xe)});
-    }
-  return {t};
-}
-
-std::unique_ptr<Schematic> make_fig2_7(Simulator& sim, const Params& p) { return std::make_unique<Fig2_7>(sim, p); }
-
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

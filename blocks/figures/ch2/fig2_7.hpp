@@ -76,14 +76,15 @@
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
 #include "blocks/figures/ch2/fig2_6.hpp"
-#include "blocks/figures/schematic.hpp"
+#include "blocks/figures/ch2/span_normals.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
+#include "microcode/sequencer.hpp"
 
 #include <memory>
 #include <vector>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 /// STK, the "registers" block: a LIFO of `depth` entries {x, y, z, lvl}
 /// built as a shift register (push shifts every entry down one, pop up one,
@@ -124,26 +125,15 @@ public:
   Trio<blocks::Adder> sm;         // Sm: L + s·(R − L)
 };
 
-class Fig2_7 final : public Schematic {
+class Fig2_7 final : public SpanNormals {
 public:
-  Fig2_7(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &seq; }
-  std::map<std::string, std::string> parameters() const override;
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
-    return {"d", {"0.02", "0.005", "0.001"}};
-  }
-  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                   const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // the end normals are drawn at random
-  std::vector<Table> sweep_analysis(std::size_t samples) override;
-  std::vector<std::string> domain_warnings(const Values& in) const override;
-
+  struct Config {
+    std::vector<double> coeffs; ///< 1/sqrt(2 + z): a0..ad (Fig. 2.5)
+    bool wide = true;           ///< POLY's fitted pieces below √2 (the first halving)
+    double d = 0.02;            ///< the threshold of the error estimate (CD's constant)
+    int frac = 16;              ///< F
+    microcode::Program program; ///< against control_fields(), status_inputs()
+  };
   static std::vector<microcode::ControlField> control_fields();
   static std::vector<microcode::StatusInput> status_inputs();
   /// E₀ ≤ 5/8 and d ≥ 10⁻⁴ bound the depth: E₇ = (5/8)/4⁷ < 10⁻⁴, so K ≤ 7
@@ -156,22 +146,25 @@ public:
   static Format du_format(int f) { return Format::u(f + 18, f + 10); }
   static Format s_format(int f) { return Format::u(f + 19, f + 10); }
 
-  const approx::CoeffSet& set() const { return set_; }
-  double threshold() const { return d_; }
-  bool wide() const { return wide_; }
   int frac() const { return frac_; }
 
+  /// Alone, on its own pins.
+  Fig2_7(Simulator& sim, std::string name, const Config& c) : Fig2_7(sim, std::move(name), nullptr, nullptr, c) {}
+  /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
+  Fig2_7(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
+      : Fig2_7(parent, std::move(name), &clk, &start, c) {}
+
+  const Signal& n(std::size_t i) const override { return li.n(i); }
+  const Signal& valid() override { return seq.control("OUT.valid"); }
+  const Signal& done() override { return seq.done; }
+  std::array<blocks::Sink*, 3> sinks() override { return {&out.x, &out.y, &out.z}; }
+
 private:
-  const approx::CoeffSet& set_;
+  template <class Place>
+  Fig2_7(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
   int frac_;
-  double d_;
-  bool wide_;
-  std::size_t m_ = 2;
 
 public:
-  Signal nax, nay, naz;           // N_a (held by the host)
-  Signal nbx, nby, nbz;           // N_b
-  Signal m;                       // span length
   blocks::Constant zero, one;     // tie-offs
   microcode::Sequencer seq;       // SEQ: uPC + CROM
   // Δt and the pixel count
@@ -222,4 +215,4 @@ public:
   Trio<blocks::Sink> out;         // OUT: the pixel normals, one a clock
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -6,7 +6,7 @@
 //   (P·t; G·t²; t²'s rounding through |G| ≤ 2), i.e. ≤ 0.03 LSB of F.
 #include "blocks/figures/ch2/fig2_9a.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 Fig2_9aLane::Fig2_9aLane(Module& parent, std::string name, const Signal& clk, const GpqLane& gpq,
                          const Signal& q_rounded, const Signal& t, const Signal& t2, Format out)
@@ -22,11 +22,6 @@ Fig2_9aLane::Fig2_9aLane(Module& parent, std::string name, const Signal& clk, co
   trn.x(sm3.sum);
 }
 
-const Info& Fig2_9a::static_info() {
-  static const Info i{"fig2_9a", "Fig. 2.9a", "span normals by direct evaluation of G t² + P t + Q, microcoded"};
-  return i;
-}
-
 std::vector<microcode::ControlField> Fig2_9a::control_fields() {
   auto f = common_controls();
   f.push_back({"Rg.clr", 1, "clear Rg: t ← 0"});
@@ -36,21 +31,23 @@ std::vector<microcode::ControlField> Fig2_9a::control_fields() {
 
 // CT is loaded with m − 2 (the thesis's CT ← m − 2): the loop emits m − 1
 // pixels, the last instruction the m-th.
-Fig2_9a::Fig2_9a(Simulator& sim, const Params& p)
-    : QuadraticSpan(sim, "fig2_9a", p, 2, quad::Formats(quad::frac_bits(p)).X, {}),
+template <class Place>
+Fig2_9a::Fig2_9a(Place& place, std::string name, const Signal* clk_in, const Signal* start_in, const Config& c)
+    : QuadraticSpan(place, std::move(name), clk_in, start_in, c, 2, quad::Formats(c.frac).X),
       zt(*this, "ZT", formats().t(), 0), rg(*this, "Rg", formats().t()),
       mul(*this, "MUL", formats().t(), formats().t(), Format::u(1 + formats().X, formats().X), Quant::round_half_even,
           Overflow::saturate),
       x(*this, "X", clk, gpq.x, qx.y, rg.q, mul.p, formats().unit()),
       y(*this, "Y", clk, gpq.y, qy.y, rg.q, mul.p, formats().unit()),
       z(*this, "Z", clk, gpq.z, qz.y, rg.q, mul.p, formats().unit()),
-      seq(*this, "SEQ", program_of(p, "fig2_9a", control_fields())) {
+      seq(*this, "SEQ", c.program) {
   rg.clk(clk); rg.d(dt.data); rg.ld(zt.y); rg.load(zero.y); rg.sub(zero.y);
   rg.clr(seq.control("Rg.clr")); rg.en(seq.control("Rg.en"));
   mul.clk(clk); mul.a(rg.q); mul.b(rg.q);
   wire_common(seq, {&x.trn.y, &y.trn.y, &z.trn.y});
 }
 
-std::unique_ptr<Schematic> make_fig2_9a(Simulator& sim, const Params& p) { return std::make_unique<Fig2_9a>(sim, p); }
+template Fig2_9a::Fig2_9a(Simulator&, std::string, const Signal*, const Signal*, const Config&);
+template Fig2_9a::Fig2_9a(Module&, std::string, const Signal*, const Signal*, const Config&);
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

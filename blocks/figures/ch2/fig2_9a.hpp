@@ -10,7 +10,7 @@
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/figures/ch2/quad_span.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 /// One component's ⊗1, ⊗2, Sm2, Sm3 and the output word's wires.
 class Fig2_9aLane final : public Module {
@@ -28,11 +28,21 @@ public:
 
 class Fig2_9a final : public QuadraticSpan {
 public:
-  Fig2_9a(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  microcode::Sequencer* sequencer() override { return &seq; }
   static std::vector<microcode::ControlField> control_fields();
+  static std::vector<microcode::StatusInput> status_inputs() { return common_status(); }
+
+  /// Alone, on its own pins.
+  Fig2_9a(Simulator& sim, std::string name, const Config& c) : Fig2_9a(sim, std::move(name), nullptr, nullptr, c) {}
+  /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
+  Fig2_9a(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
+      : Fig2_9a(parent, std::move(name), &clk, &start, c) {}
+  const Signal& done() override { return seq.done; }
+
+private:
+  template <class Place>
+  Fig2_9a(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
+
+public:
 
   blocks::Constant zt;          // tie-off 0 (Rg's unused parallel load)
   blocks::AccumulatingAdder rg; // Rg (with its adder Sm1): t ← t + Δt
@@ -41,4 +51,4 @@ public:
   microcode::Sequencer seq;     // SEQ: uPC + CROM
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

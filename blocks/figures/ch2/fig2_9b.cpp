@@ -2,13 +2,13 @@
 // Sm (+ Mx2: P or Q') → Rg, Rg feeding back into Mx1.
 #include "blocks/figures/ch2/fig2_9b.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 TGenerator::TGenerator(Module& parent, std::string name, const Signal& clk, const Signal& dt)
     : Module(parent, std::move(name)), zero(*this, "ZERO", Format::bit(), 0), zt(*this, "ZT", dt.format(), 0),
       rg(*this, "Rg", dt.format()) {
   rg.clk(clk); rg.d(dt); rg.ld(zt.y); rg.load(zero.y);
-  // clr, en and sub come from the sequencer (bound by the schematic).
+  // clr, en and sub come from the sequencer (bound by the device).
 }
 
 Fig2_9bLane::Fig2_9bLane(Module& parent, std::string name, const Signal& clk, const GpqLane& gpq,
@@ -24,13 +24,7 @@ Fig2_9bLane::Fig2_9bLane(Module& parent, std::string name, const Signal& clk, co
   sm.a(mul.p); sm.b(mx2.y);
   rg.clk(clk); rg.d(sm.sum);
   trn.x(rg.q);
-  // Mx1.sel, Mx2.sel, Rg.en, Rg.clr and Sm's carry/sub are bound by the schematic.
-}
-
-const Info& Fig2_9b::static_info() {
-  static const Info i{"fig2_9b", "Fig. 2.9b",
-                      "span normals by Horner (G t + P) t + Q, one MUL and one adder a component, pipelined, microcoded"};
-  return i;
+  // Mx1.sel, Mx2.sel, Rg.en, Rg.clr and Sm's carry/sub are bound by the device.
 }
 
 std::vector<microcode::ControlField> Fig2_9b::control_fields() {
@@ -45,17 +39,20 @@ std::vector<microcode::ControlField> Fig2_9b::control_fields() {
 }
 
 std::vector<microcode::StatusInput> Fig2_9b::status_inputs() {
-  return {{"M0", "the lowest wire of m: an odd span (its last pair has one pixel)"}};
+  auto s = common_status();
+  s.push_back({"M0", "the lowest wire of m: an odd span (its last pair has one pixel)"});
+  return s;
 }
 
 // CT is loaded with ⌊(m − 1)/2⌋: SmM forms m − 1, CTH drops its lowest wire.
-Fig2_9b::Fig2_9b(Simulator& sim, const Params& p)
-    : QuadraticSpan(sim, "fig2_9b", p, 1, quad::Formats(quad::frac_bits(p)).X, {}),
+template <class Place>
+Fig2_9b::Fig2_9b(Place& place, std::string name, const Signal* clk_in, const Signal* start_in, const Config& c)
+    : QuadraticSpan(place, std::move(name), clk_in, start_in, c, 1, quad::Formats(c.frac).X),
       cth(*this, "CTH", quad::Formats::m(), -1, quad::Formats::m()), m0(*this, "M0", quad::Formats::m(), 0, Format::bit()),
       tg(*this, "TG", clk, dt.data), x(*this, "X", clk, gpq.x, qx.y, tg.t(), formats().unit()),
       y(*this, "Y", clk, gpq.y, qy.y, tg.t(), formats().unit()),
       z(*this, "Z", clk, gpq.z, qz.y, tg.t(), formats().unit()),
-      seq(*this, "SEQ", program_of(p, "fig2_9b", control_fields(), status_inputs())) {
+      seq(*this, "SEQ", c.program) {
   cth.x(smm.sum);
   m0.x(m);
   tg.rg.clr(seq.control("TG.Rg.clr"));
@@ -73,6 +70,7 @@ Fig2_9b::Fig2_9b(Simulator& sim, const Params& p)
   wire_common(seq, {&x.trn.y, &y.trn.y, &z.trn.y}, &cth.y);
 }
 
-std::unique_ptr<Schematic> make_fig2_9b(Simulator& sim, const Params& p) { return std::make_unique<Fig2_9b>(sim, p); }
+template Fig2_9b::Fig2_9b(Simulator&, std::string, const Signal*, const Signal*, const Config&);
+template Fig2_9b::Fig2_9b(Module&, std::string, const Signal*, const Signal*, const Config&);
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -54,7 +54,7 @@
 #include "blocks/figures/ch2/quad_span.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 /// The t generator of Fig. 2.9a: Rg with its adder Sm1, t ← t ± Δt.
 class TGenerator final : public Module {
@@ -83,14 +83,24 @@ public:
 
 class Fig2_9b final : public QuadraticSpan {
 public:
-  Fig2_9b(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  microcode::Sequencer* sequencer() override { return &seq; }
   static std::vector<microcode::ControlField> control_fields();
+  /// common_status() and M0.
   static std::vector<microcode::StatusInput> status_inputs();
   /// Clocks of a span of m pixels: 2m + 3 (even m), 2m + 4 (odd m).
   static std::uint64_t clocks_for(unsigned m) { return 2ull * m + (m % 2 ? 4 : 3); }
+
+  /// Alone, on its own pins.
+  Fig2_9b(Simulator& sim, std::string name, const Config& c) : Fig2_9b(sim, std::move(name), nullptr, nullptr, c) {}
+  /// Inside `parent`, on its clock and start.
+  Fig2_9b(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
+      : Fig2_9b(parent, std::move(name), &clk, &start, c) {}
+  const Signal& done() override { return seq.done; }
+
+private:
+  template <class Place>
+  Fig2_9b(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
+
+public:
 
   blocks::WiredShift cth;   // CTH: ⌊(m − 1)/2⌋, CT's load (pairs after the first), a wired right shift of SmM
   blocks::WiredShift m0;    // M0: the lowest wire of m (odd span)
@@ -99,4 +109,4 @@ public:
   microcode::Sequencer seq; // SEQ: uPC + CROM
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -1,22 +1,12 @@
-// What the quadratic-interpolation span schematics (Figs. 2.9a, 2.9b, 2.10)
+// What the quadratic-interpolation span devices (Figs. 2.9a, 2.9b, 2.10)
 // share: the span's set-up — N_c by the h device (CentreNormal), G, P, Q by
-// Fig. 2.8 (GpqBlock), Δt = 1/(m − 1) from a table, the pixel counter — the
-// ports, the result sinks, the float references and the sweep (SPEC.md §3.2,
-// §3.3, §5.6).
+// Fig. 2.8 (GpqBlock), Δt = 1/(m − 1) from a table, the pixel counter — and
+// the result sinks (SPEC.md §3.2, §3.3, §5.6). Their benches share the ports,
+// the float references and the sweep (blocks/benches/ch2/quad_span.hpp).
 //
 // Spans include both ends: pixel i at t = i/(m − 1), so n[0] = N_l and
 // n[m − 1] = N_p. Where the thesis divides by m (Δt = 1/m), we divide by
 // m − 1 (SPEC.md §5.6).
-//
-// Two references, and which is which:
-//  - reference() — the exact quadratic: G, P, Q in double from N_l, the
-//    exact unit centre (N_l + N_p)/|N_l + N_p| and N_p, at t = i/(m − 1).
-//    Against it the error table shows the hardware's error: the h
-//    polynomial's and the rounding.
-//  - sweep_analysis() — that exact quadratic against the unit slerp normal,
-//    the method's own error (it grows to 1.6° at 90°: the 0.1° target is met
-//    only up to about 32°), and the hardware against the scheme in double
-//    (same h polynomial), which isolates the rounding.
 //
 // Formats (F = frac_bits, X = F + 6, T = F + 9):
 //   na, nb, n      s2.F   unit components (sign, the 1 of ±1.0, F fraction)
@@ -35,50 +25,28 @@
 //   m              u9     2–256 (the domain); 257–511 run, with a warning
 #pragma once
 
+#include "blocks/figures/ch2/fig2_8.hpp"
+#include "blocks/figures/ch2/h_block.hpp"
+#include "blocks/figures/ch2/span_normals.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/constant.hpp"
 #include "blocks/primitives/counter.hpp"
 #include "blocks/primitives/half_lsb_wire.hpp"
 #include "blocks/primitives/prom.hpp"
-#include "blocks/figures/ch2/fig2_8.hpp"
-#include "blocks/figures/ch2/h_block.hpp"
-#include "blocks/figures/ch2/norm_common.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "microcode/sequencer.hpp"
 
 #include <array>
+#include <vector>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 namespace quad {
 
-using Vec = std::array<double, 3>;
-
-/// G, P, Q of one span.
-struct Coeffs {
-  Vec g, p, q;
-};
-
-// The vector helpers the normalisation schematics share.
-using normc::angle_deg;
-using normc::at_angle;
-using normc::dot;
-using normc::norm;
-using normc::random_unit;
-using normc::slerp;
-/// G, P, Q from N_l, N_c, N_p (the printed formulas).
-Coeffs coeffs(const Vec& nl, const Vec& np, const Vec& nc);
-/// Q + P t + G t².
-Vec eval(const Coeffs& c, double t);
-/// The exact unit centre (N_l + N_p)/|N_l + N_p|.
-Vec centre_exact(const Vec& nl, const Vec& np);
-/// The scheme's centre h(N_l·N_p)·(N_l + N_p) with the polynomial `a`.
-Vec centre_poly(const Vec& nl, const Vec& np, const std::vector<double>& a);
-
-/// The word formats of a span schematic (see the file comment).
+/// The word formats of a span device (see the file comment).
 struct Formats {
   int F, X, T;
-  explicit Formats(int frac) : F(frac), X(frac + figures::quad::kGuardBits), T(frac + 9) {}
+  explicit Formats(int frac) : F(frac), X(frac + kGuardBits), T(frac + 9) {}
   Format unit() const { return Format::s(2 + F, F); }
   Format inner() const { return Format::s(2 + X, X); }
   Format sum() const { return GpqLane::sum_format(X); }
@@ -88,33 +56,19 @@ struct Formats {
 
 } // namespace quad
 
-/// The base of the span schematics: ports, set-up, sinks, references, sweep.
-class QuadraticSpan : public Schematic {
+/// The base of the span devices: the set-up and the sinks.
+class QuadraticSpan : public SpanNormals {
 public:
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
-  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                   const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // the end normals are drawn at random
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
-    return {"coeffs", h_sweep_sets()};
-  }
-  std::vector<Table> sweep_analysis(std::size_t samples) override;
-  std::vector<std::string> domain_warnings(const Values& in) const override;
+  struct Config {
+    std::vector<double> h;      ///< h(r)'s coefficients a0..ad (the centre normal's scale)
+    int frac = 16;              ///< F
+    microcode::Program program; ///< against the device's control_fields() and status_inputs()
+  };
 
   const quad::Formats& formats() const { return fm_; }
-  const approx::CoeffSet& set() const { return set_; }
-  /// The hardware's G, P, Q (after load and settle): exact values of the
-  /// set-up words, Q = the quantised N_l.
-  quad::Coeffs hardware_coeffs() const;
-  /// The hardware's Δt (DT.data) after load.
-  double delta_t() const { return dt.data.to_double(); }
-  /// The scheme in double: poly-h centre from the given (quantised) ends,
-  /// at t = i/(m − 1).
-  std::vector<double> scheme_double(const Values& in) const;
+  const Signal& n(std::size_t i) const override { return out_[i]->d.signal(); }
+  const Signal& valid() override { return out_[0]->valid.signal(); }
+  std::array<blocks::Sink*, 3> sinks() override { return {&nx, &ny, &nz}; }
 
   /// Controls and status every span program has: CT.load, CT.en, OUT.valid; CT.tc.
   static std::vector<microcode::ControlField> common_controls();
@@ -122,34 +76,21 @@ public:
 
 protected:
   /// `ct_offset`: CT is loaded with m − ct_offset. `q_frac`: the fraction of
-  /// the rounded Q' words QX–QZ. `extra_params`: the derived schematic's own.
-  QuadraticSpan(Simulator& sim, const std::string& id, const Params& p, int ct_offset, int q_frac,
-                std::initializer_list<const char*> extra_params);
-  /// Assembles the built-in program `id` or the user's (Params::microcode_text);
-  /// `extra_status` follows common_status() (the schematic binds them).
-  static microcode::Program program_of(const Params& p, const std::string& id,
-                                       std::vector<microcode::ControlField> fields,
-                                       std::vector<microcode::StatusInput> extra_status = {});
+  /// the rounded Q' words QX–QZ. At the top of a simulator (`place` a
+  /// Simulator), or inside a parent Module on its `clk` and `start`.
+  template <class Place>
+  QuadraticSpan(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c,
+                int ct_offset, int q_frac);
   /// Binds CT and the sinks to `seq`, and the sinks' data to `out` (s2.F words).
   /// CT loads SmM's m − offset, or `ct_load` where given (a scheme that
   /// counts something other than pixels wires it from SmM).
   void wire_common(microcode::Sequencer& seq, std::array<const Signal*, 3> out, const Signal* ct_load = nullptr);
-  /// Scheme-specific analysis tables after the shared ones.
-  virtual std::vector<Table> scheme_analysis(std::size_t samples) {
-    (void)samples;
-    return {};
-  }
 
 private:
   quad::Formats fm_;
-  const approx::CoeffSet& set_;
-  double angle_lo_ = 0, angle_hi_ = 90; // the sweep's span angles, degrees
-  std::map<std::string, std::string> params_;
+  std::array<blocks::Sink*, 3> out_{};
 
 public:
-  Signal nax, nay, naz; // N_l (input register)
-  Signal nbx, nby, nbz; // N_p (input register)
-  Signal m;             // span length (input register)
   blocks::Constant zero, one; // tie-offs
   CentreNormal hn;        // HN: r, h(r), N_c
   GpqBlock gpq;           // GPQ: Fig. 2.8, lanes X, Y, Z
@@ -161,4 +102,4 @@ public:
   blocks::Sink nx, ny, nz; // NX–NZ: the pixel normals, one a clock
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

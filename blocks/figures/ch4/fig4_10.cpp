@@ -69,6 +69,9 @@
 //   the 8-bit pixels                           u8: Q8 = min(255, round(255·I)),
 //                                              ties up (the reference's lround)
 #include "blocks/figures/ch4/fig4_10.hpp"
+#include "blocks/figures/ch2/fig2_10.hpp"
+#include "blocks/figures/ch2/fig2_7.hpp"
+#include "blocks/figures/ch2/fig2_9a.hpp"
 #include "blocks/figures/ch2/norm_common.hpp"
 
 #include "blocks/figures/ch3/cosn.hpp"
@@ -122,11 +125,6 @@ void adopt_schematic(Module& block, Schematic& s, const Signal& clk) {
   rebind(s, s.clk, clk);
 }
 
-void collect_sinks(Module& m, std::vector<blocks::Sink*>& out) {
-  if (auto* s = dynamic_cast<blocks::Sink*>(&m)) out.push_back(s);
-  for (Module* c : m.children()) collect_sinks(*c, out);
-}
-
 Module* child_named(Module& m, const std::string& name) {
   for (Module* c : m.children())
     if (c->name() == name) return c;
@@ -157,6 +155,56 @@ Params child_params(const Params& p, const std::string& prefix, std::map<std::st
   for (const auto& [k, v] : p.values)
     if (k.rfind(prefix, 0) == 0) c.values[k.substr(prefix.size())] = v;
   return c;
+}
+
+/// BVNT's generator for `method`, its configuration read from `cp` (the
+/// bvnt.* parameters over fig4_10's frac_bits) as its own bench reads it.
+std::unique_ptr<figures::SpanNormals> make_generator(Module& bvnt, Fig4_10::Method method, const Signal& clk,
+                                                     const Signal& start, const Params& cp) {
+  const auto known = [&](std::initializer_list<const char*> names, const char* id) {
+    for (const auto& [k, v] : cp.values) {
+      bool ok = false;
+      std::string list;
+      for (const char* n : names) ok |= k == n, list += (list.empty() ? "" : ", ") + std::string(n);
+      if (!ok) throw InputError(fmt::format("{} has no parameter '{}' (parameters: {})", id, k, list));
+    }
+  };
+  const auto program = [&](const char* id, auto fields, auto status) {
+    return microcode::assemble(microcode::builtin(id), std::string("builtin:microcode/") + id + ".uc", fields, status);
+  };
+  switch (method) {
+  case Fig4_10::Method::baseline: {
+    known({"frac_bits", "seed_bits", "nr"}, "baseline_norm");
+    figures::BaselineNorm::Config c{normc::frac_bits(cp), normc::int_param(cp, "seed_bits", 6, 3, 12),
+                                    normc::int_param(cp, "nr", 2, 0, 4),
+                                    program("baseline_norm", figures::BaselineNorm::control_fields(),
+                                            figures::BaselineNorm::status_inputs())};
+    return std::make_unique<figures::BaselineNorm>(bvnt, "baseline_norm", clk, start, c);
+  }
+  case Fig4_10::Method::bisect: {
+    known({"coeffs", "frac_bits", "d", "domain"}, "fig2_7");
+    figures::Fig2_7::Config c{normc::inv_sqrt_set(cp).a, normc::choice_param(cp, "domain", {"wide", "thesis"}) == "wide",
+                              normc::real_param(cp, "d", 0.02, 1e-4, 0.5), normc::frac_bits(cp),
+                              program("fig2_7", figures::Fig2_7::control_fields(), figures::Fig2_7::status_inputs())};
+    return std::make_unique<figures::Fig2_7>(bvnt, "fig2_7", clk, start, c);
+  }
+  case Fig4_10::Method::quadratic: {
+    known({"coeffs", "frac_bits", "angles"}, "fig2_9a");
+    figures::QuadraticSpan::Config c{h_coefficient_set(h_set_param(cp)).a, quad::frac_bits(cp),
+                                     program("fig2_9a", figures::Fig2_9a::control_fields(),
+                                             figures::Fig2_9a::status_inputs())};
+    return std::make_unique<figures::Fig2_9a>(bvnt, "fig2_9a", clk, start, c);
+  }
+  case Fig4_10::Method::fwd_diff: {
+    known({"coeffs", "frac_bits", "angles"}, "fig2_10");
+    figures::QuadraticSpan::Config c{h_coefficient_set(h_set_param(cp)).a, quad::frac_bits(cp),
+                                     program("fig2_10", figures::Fig2_10::control_fields(),
+                                             figures::Fig2_10::status_inputs())};
+    return std::make_unique<figures::Fig2_10>(bvnt, "fig2_10", clk, start, c);
+  }
+  case Fig4_10::Method::angular: break;
+  }
+  throw std::logic_error("fig4_10: the angular method has no BVNT");
 }
 
 microcode::Program program_of(const Params& p) {
@@ -392,12 +440,8 @@ Fig4_10::Fig4_10(Simulator& sim, const Params& p)
   bvnv = std::make_unique<subsystem::HighlightPresence>(*this, "BVNV", frac_);
   if (!angular()) {
     bvnt = std::make_unique<subsystem::PointNormals>(*this, "BVNT");
-    const char* id = method_device(method_);
-    const legacy::Entry* e = legacy::find(id);
-    if (!e)
-      throw InputError(fmt::format("method {} needs schematic {}, which this build does not have", method_name(method_), id));
-    bvnt->gen = e->make(sim, child_params(p, "bvnt.", {{"frac_bits", F}}));
-    adopt_schematic(*bvnt, *bvnt->gen, clk);
+    generator_ = method_device(method_);
+    bvnt->gen = make_generator(*bvnt, method_, clk, seq.control("NP.start"), child_params(p, "bvnt.", {{"frac_bits", F}}));
   }
   bvcos = std::make_unique<subsystem::CosGamma>(*this, "BVcos");
   bvds = std::make_unique<subsystem::Diffuse>(*this, "BVDS");
@@ -425,7 +469,6 @@ Fig4_10::Fig4_10(Simulator& sim, const Params& p)
   bvik = std::make_unique<subsystem::ColourIntensity>(*this, "BVIK", frac_);
   wire();
   const std::vector<double> z(1, 0.0);
-  np_in_ = {{"na", {0, 0, 1}}, {"nb", {0, 0, 1}}, {"m", {2}}};
   brdf_in_ = {{"cos_gamma", {0}}, {"n", {1}}, {"ks", {0, 0, 0}}};
   cos_in_ = {{"dphi", z}, {"cos_beta", z}, {"psi", z}, {"phi", z}, {"m", {2}}};
   ds_in_ = {{"i0", z}, {"i1", z}, {"cos_step", {1}}, {"m", {2}}};
@@ -446,21 +489,9 @@ void Fig4_10::wire() {
   const Signal* np_done = nullptr;
   std::array<const Signal*, 3> nn{};
   if (!angular()) {
-    std::vector<blocks::Sink*> sinks;
-    collect_sinks(*bvnt->gen, sinks);
-    if (sinks.size() != 3 || !(sinks[0]->d.format() == unit_f(frac_)))
-      throw std::logic_error(fmt::format("fig4_10: {} does not stream one s2.F normal a clock into three sinks",
-                                         bvnt->gen->info().id));
-    for (std::size_t i = 0; i < 3; ++i) {
-      nn[i] = &sinks[i]->d.signal();
-      if (&sinks[i]->valid.signal() != &sinks[0]->valid.signal())
-        throw std::logic_error("fig4_10: the normal generator's sinks have different strobes");
-    }
-    vs = &sinks[0]->valid.signal();
-    bvnt->n = nn;
-    bvnt->valid = vs;
-    bvnt->gen->sequencer()->start(seq.control("NP.start"));
-    np_done = &bvnt->gen->sequencer()->done;
+    for (std::size_t i = 0; i < 3; ++i) nn[i] = &bvnt->gen->n(i);
+    vs = &bvnt->gen->valid();
+    np_done = &bvnt->gen->done();
   } else {
     vs = &bvds->f35->fb.valid.signal();
     bvds->f35->seq.start(seq.control("NP.start"));
@@ -744,11 +775,11 @@ void Fig4_10::load_span(const SpanInput& s) {
 
   if (!angular()) {
     // BVNT's generator: the end normals.
-    auto& a = np_in_["na"];
-    auto& b = np_in_["nb"];
-    for (int i = 0; i < 3; ++i) a[i] = na[i], b[i] = nb[i];
-    np_in_["m"][0] = m;
-    bvnt->gen->load(np_in_);
+    auto& g = *bvnt->gen;
+    put(g.nax, "na", na[0]); put(g.nay, "na", na[1]); put(g.naz, "na", na[2]);
+    put(g.nbx, "nb", nb[0]); put(g.nby, "nb", nb[1]); put(g.nbz, "nb", nb[2]);
+    put(g.m, "m", m);
+    for (blocks::Sink* k : g.sinks()) k->clear(static_cast<std::size_t>(m) + 1);
     // BVN: L at the ends on a common scale (the longer one unit), its step.
     const double k = 1 / std::max(len3(s.la), len3(s.lb));
     const Vec3 l0 = mul3(s.la, k), l1 = mul3(s.lb, k);
@@ -812,7 +843,7 @@ std::uint64_t Fig4_10::run_span(const SpanInput& s) {
   do {
     if (n == (1u << 20)) {
       std::string what;
-      for (const auto* in : {&np_in_, &cos_in_, &ds_in_})
+      for (const auto* in : {&cos_in_, &ds_in_})
         for (const auto& [k, v] : *in) what += fmt::format(" {}={}", k, fmt::join(v, ","));
       throw std::runtime_error(fmt::format("{}: no 'done' within {} clocks (set-up:{})", path(), n, what));
     }
@@ -958,7 +989,7 @@ std::map<std::string, std::string> Fig4_10::parameters() const {
   if (bvcos->cgb) cs += ", line buffer CGB";
   if (bvn) p["block BVN"] = "vector H (vektor H): L per pixel (LA, NORML), H = (L + V)/|L + V| (NORMH)";
   p["block BVNV"] = "highlight presence (nayavnist vidblysku): CMP raises HL; without it the specular blocks stay idle";
-  if (bvnt) p["block BVNT"] = "point normals (normali tochok): " + bvnt->gen->info().id;
+  if (bvnt) p["block BVNT"] = "point normals (normali tochok): " + generator_;
   p["block BVcos"] = "cos γ: " + cs;
   p["block BVDS"] = "diffuse component (dyfuzna skladova): " + ds + ", max(0, ·), × kd·I_d";
   p["block BVBRDF"] = "distribution function (BRDF): " + bvbrdf->model->info().id;

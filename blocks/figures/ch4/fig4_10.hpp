@@ -41,6 +41,7 @@
 #include "blocks/primitives/wired_shift.hpp"
 #include "blocks/figures/ch2/baseline_norm.hpp"
 #include "blocks/figures/ch2/fig2_4.hpp"
+#include "blocks/figures/ch2/span_normals.hpp"
 #include "blocks/figures/schematic.hpp"
 #include "blocks/figures/ch3/specular_model.hpp"
 #include "blocks/figures/ch3/fig3_2.hpp"
@@ -81,14 +82,12 @@ public:
   blocks::Comparator cmp; // CMP: cos_max > cos_thr
 };
 
-/// BVNT (normal-path methods): the method's normal generator, a whole
-/// schematic; its frame-buffer port is the pixel stream N, VS.
+/// BVNT (normal-path methods): the method's normal generator, a device of
+/// chapter 2; its pixel stream N, VS.
 class PointNormals final : public Module {
 public:
   PointNormals(Module& parent, std::string name);
-  std::unique_ptr<Schematic> gen;          // the generator (its catalogue id is its instance name)
-  std::array<const Signal*, 3> n{};        // N of the pixel streamed this clock
-  const Signal* valid = nullptr;           // VS: a pixel this clock
+  std::unique_ptr<figures::SpanNormals> gen; // the generator (named by its figure's id)
 };
 
 /// BVcos: cos γ per pixel — straight into BVBRDF's RG1 (one pass), or into
@@ -267,7 +266,8 @@ private:
   bool hl_ = true;
   int m_ = 0;
   // The span's input values, kept so a load allocates nothing.
-  Values np_in_, cos_in_, ds_in_, dv_in_, brdf_in_;
+  Values cos_in_, ds_in_, dv_in_, brdf_in_;
+  std::string generator_; // BVNT's device
   // BVNV's thresholds by (n, largest ks·I_s), reserved so a lookup allocates nothing.
   struct Threshold {
     double n, ks, thr;

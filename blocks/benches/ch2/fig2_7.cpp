@@ -1,0 +1,142 @@
+// Fig. 2.7's bench.
+#include "blocks/benches/ch2/fig2_7.hpp"
+
+#include "blocks/benches/ch2/fig2_5.hpp"
+#include "blocks/benches/ch2/span_io.hpp"
+#include "blocks/figures/ch2/norm_common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace hwsim::schematics {
+
+const Info& Fig2_7Bench::static_info() {
+  static const Info i{"fig2_7", "Fig. 2.7",
+                      "adaptive normalisation of a span: bisection to error d, then linear interpolation"};
+  return i;
+}
+
+figures::Fig2_7::Config Fig2_7Bench::config(ParamReader& r) {
+  figures::Fig2_7::Config c;
+  c.coeffs = inv_sqrt_set(r).a;
+  c.frac = r.whole("frac_bits", 16, 4, 30);
+  c.d = r.real("d", 0.02, 1e-4, 0.5);
+  c.wide = r.choice("domain", {"wide", "thesis"}) == "wide";
+  c.program = r.program("fig2_7", figures::Fig2_7::control_fields(), figures::Fig2_7::status_inputs());
+  return c;
+}
+
+Fig2_7Bench::Fig2_7Bench(Simulator& sim, const Params& p) : Fig2_7Bench(sim, ParamReader(p, "fig2_7")) {}
+
+Fig2_7Bench::Fig2_7Bench(Simulator& sim, ParamReader r)
+    : set_(&inv_sqrt_set(r)), cfg_(config(r)), dev(sim, "fig2_7", cfg_) {
+  r.finish();
+  attach(dev);
+}
+
+std::vector<PortSpec> Fig2_7Bench::ports() const {
+  const Format f = dev.nax.format();
+  const std::string dom = cfg_.wide ? "unit vectors at most 90° apart" : "unit vectors at most 90° apart (45° for the thesis's polynomial)";
+  return {
+      {"na", true, Shape::vector3, f, "left end normal N_a (x,y,z)", -1, 1, dom, {0.6, 0.8, 0.0}},
+      {"nb", true, Shape::vector3, f, "right end normal N_b (x,y,z)", -1, 1, dom, {0.0, 0.6, 0.8}},
+      {"m", true, Shape::scalar, dev.m.format(), "span length in pixels, both ends included", 2, 256, "2–256", {16}},
+      {"n", false, Shape::vector_span, f, "the m pixel normals, x y z per pixel (OUT)", 0, 0, "", {}},
+  };
+}
+
+std::map<std::string, std::string> Fig2_7Bench::parameters() const {
+  return {{"coeffs", set_->name},
+          {"frac_bits", std::to_string(cfg_.frac)},
+          {"d", fmt::format("{}", cfg_.d)},
+          {"domain", cfg_.wide ? "wide" : "thesis"}};
+}
+
+void Fig2_7Bench::load(const Values& in) {
+  const auto& a = get(in, "na", 3);
+  const auto& b = get(in, "nb", 3);
+  const int mv = normc::span_length(in);
+  load_ends(dev, a, b, mv);
+  m_ = static_cast<std::size_t>(mv);
+  for (std::size_t i = 0; i < 3; ++i) dev.out[i].clear(m_ + 1);
+}
+
+Values Fig2_7Bench::outputs() const {
+  refuse_overrun();
+  return {{"n", normc::interleave(dev.out.x, dev.out.y, dev.out.z, m_)}};
+}
+
+std::string Fig2_7Bench::overrun() const { return span_overrun("OUT", dev.out.x, dev.out.y, dev.out.z, m_); }
+
+Values Fig2_7Bench::reference(const Values& in) const {
+  // The exact spherical (slerp) normal at t = i/(m − 1): what bisection
+  // approximates (every bisection point lies on it exactly).
+  const normc::Vec a = normc::vec_of(in, "na"), b = normc::vec_of(in, "nb");
+  const int mv = normc::span_length(in);
+  std::vector<double> n;
+  for (int i = 0; i < mv; ++i) {
+    const normc::Vec v = normc::slerp(a, b, mv > 1 ? static_cast<double>(i) / (mv - 1) : 0.0);
+    n.insert(n.end(), v.begin(), v.end());
+  }
+  return {{"n", n}};
+}
+
+std::vector<std::string> Fig2_7Bench::domain_warnings(const Values& in) const {
+  auto w = Bench::domain_warnings(in);
+  for (auto& s : normc::unit_warnings(in, {"na", "nb"})) w.push_back(s);
+  for (auto& s : normc::angle_warnings(in, 90, "the error estimate no longer bounds the error and z₀ < 0 is below "
+                                               "the polynomial's pieces"))
+    w.push_back(s);
+  if (!cfg_.wide)
+    for (auto& s : normc::angle_warnings(in, 45, "domain=thesis: the first halving's z₀ < √2 is outside the "
+                                                 "thesis's polynomial (its length error skews every later halving)"))
+      w.push_back(s);
+  return w;
+}
+
+std::vector<Values> Fig2_7Bench::sweep_inputs(std::size_t samples, std::uint64_t seed,
+                                         const std::map<std::string, Range>& ranges) const {
+  return normc::span_sweep_inputs(samples, seed, ranges, 90);
+}
+
+std::vector<Table> Fig2_7Bench::sweep_analysis(std::size_t samples) {
+  // Depth, clocks and error by span angle and length, and what the
+  // appendix's power-of-two extension would cost instead (in double: the
+  // extension with exact slerp between N_a and the extended end).
+  Table t;
+  const std::size_t per = std::clamp<std::size_t>(samples / 200, 3, 20);
+  t.title = fmt::format("d = {}, {}: by span angle and length ({} spans per row)", cfg_.d, set_->name, per);
+  t.columns = {"angle", "m", "K", "clocks", "clk/pixel", "max angle err", "max | |N| − 1 |", "appendix ext. angle err"};
+  Rng rng(11);
+  for (double ang : {10.0, 45.0, 90.0})
+    for (int mv : {5, 16, 17, 100, 256}) {
+      double ae = 0, le = 0, xe = 0;
+      std::uint64_t clocks = 0;
+      int depth = 0;
+      for (std::size_t k = 0; k < per; ++k) {
+        const normc::Vec a = normc::random_unit(rng), b = normc::at_angle(a, ang, rng);
+        const Values in{{"na", {a[0], a[1], a[2]}}, {"nb", {b[0], b[1], b[2]}}, {"m", {double(mv)}}};
+        clocks = run(in);
+        // RgDu ends as Δt·2^K (exact shifts).
+        depth = static_cast<int>(std::lround(std::log2(dev.rgdu.q.to_double() / dev.prom.data.to_double())));
+        const auto h = outputs().at("n");
+        const auto r = reference(in).at("n");
+        int M = 1;
+        while (M < mv - 1) M *= 2;
+        const normc::Vec ext = normc::normalize(normc::lerp(a, b, static_cast<double>(M) / (mv - 1)));
+        for (int i = 0; i < mv; ++i) {
+          const normc::Vec hv{h[3 * i], h[3 * i + 1], h[3 * i + 2]}, rv{r[3 * i], r[3 * i + 1], r[3 * i + 2]};
+          ae = std::max(ae, normc::angle_deg(hv, rv));
+          le = std::max(le, std::fabs(normc::norm(hv) - 1));
+          xe = std::max(xe, normc::angle_deg(normc::slerp(a, ext, static_cast<double>(i) / M), rv));
+        }
+      }
+      t.rows.push_back({fmt::format("{:.0f}°", ang), std::to_string(mv), std::to_string(depth), std::to_string(clocks),
+                        fmt::format("{:.2f}", static_cast<double>(clocks) / mv), fmt::format("{:.4f}°", ae),
+                        fmt::format("{:.2e}", le), fmt::format("{:.3f}°", xe)});
+    }
+  return {t};
+}
+
+} // namespace hwsim::schematics

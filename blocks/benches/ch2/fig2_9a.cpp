@@ -1,0 +1,18 @@
+// Fig. 2.9a's bench.
+#include "blocks/benches/ch2/fig2_9a.hpp"
+
+namespace hwsim::schematics {
+
+const Info& Fig2_9aBench::static_info() {
+  static const Info i{"fig2_9a", "Fig. 2.9a", "span normals by direct evaluation of G t² + P t + Q, microcoded"};
+  return i;
+}
+
+Fig2_9aBench::Fig2_9aBench(Simulator& sim, const Params& p) : Fig2_9aBench(sim, ParamReader(p, "fig2_9a")) {}
+
+Fig2_9aBench::Fig2_9aBench(Simulator& sim, ParamReader r) : QuadraticSpanBench(r), dev(sim, "fig2_9a", config(r)) {
+  r.finish();
+  bind(dev, dev.seq);
+}
+
+} // namespace hwsim::schematics

@@ -1,0 +1,19 @@
+// Fig. 2.9b's bench.
+#include "blocks/benches/ch2/fig2_9b.hpp"
+
+namespace hwsim::schematics {
+
+const Info& Fig2_9bBench::static_info() {
+  static const Info i{"fig2_9b", "Fig. 2.9b",
+                      "span normals by Horner (G t + P) t + Q, one MUL and one adder a component, pipelined, microcoded"};
+  return i;
+}
+
+Fig2_9bBench::Fig2_9bBench(Simulator& sim, const Params& p) : Fig2_9bBench(sim, ParamReader(p, "fig2_9b")) {}
+
+Fig2_9bBench::Fig2_9bBench(Simulator& sim, ParamReader r) : QuadraticSpanBench(r), dev(sim, "fig2_9b", config(r)) {
+  r.finish();
+  bind(dev, dev.seq);
+}
+
+} // namespace hwsim::schematics
