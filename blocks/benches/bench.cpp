@@ -15,13 +15,9 @@ Bench::~Bench() = default;
 
 void Bench::attach(figures::Device& top) {
   own_clock_ = std::make_unique<Clock>(top, *top.clk_pin());
-  attach(top, *top.start_pin(), *own_clock_);
-}
-
-void Bench::attach(Module& top, Signal& start, Clock& clock) {
   top_ = &top;
-  start_ = &start;
-  clock_ = &clock;
+  start_ = top.start_pin();
+  clock_ = own_clock_.get();
 }
 
 namespace {
@@ -124,10 +120,7 @@ const std::vector<double>& Bench::get(const Values& in, const std::string& port,
 
 void Bench::begin(const Values& in) {
   load(in);
-  begun_at_ = clock_->cycles();
-  start_->write(1);
-  sim().settle();
-  sim().sample_tracers();
+  raise_start();
 }
 
 bool Bench::finished() {
@@ -136,12 +129,7 @@ bool Bench::finished() {
 }
 
 void Bench::step_clock() {
-  clock_->step();
-  if (start_->bit()) {
-    start_->write(0);
-    sim().settle();
-    sim().sample_tracers();
-  }
+  clock_once();
   if (const std::string what = overrun(); !what.empty())
     throw InputError(fmt::format("{}: {} (the extra write at clock {} after start)", program_file(), what,
                                  clock_->cycles() - begun_at_));
@@ -159,7 +147,12 @@ void Bench::refuse_overrun() const {
 }
 
 std::uint64_t Bench::run(const Values& in, std::uint64_t max_clocks) {
-  begin(in);
+  load(in);
+  return run_loaded(max_clocks, [&] { load(in); });
+}
+
+std::uint64_t Bench::run_loaded(std::uint64_t max_clocks, const std::function<void()>& reload) {
+  raise_start();
   if (sequencer() == nullptr) {
     // Combinational: the result is there once the inputs settle.
     start_->write(0);
@@ -176,33 +169,35 @@ std::uint64_t Bench::run(const Values& in, std::uint64_t max_clocks) {
       if (file.rfind("builtin:", 0) == 0) throw std::runtime_error(what);
       throw InputError(what);
     }
-    clock_->step();
-    if (start_->bit()) {
-      start_->write(0);
-      sim().settle();
-      sim().sample_tracers();
-    }
+    clock_once();
     ++n;
   } while (!finished());
   // Checked once at the end, so the loop costs nothing more; only a run that
   // wrote too much is run again to find the clock of the extra write.
-  if (const std::string what = overrun(); !what.empty()) throw_overrun(in, what);
+  if (const std::string what = overrun(); !what.empty()) {
+    reload();
+    raise_start();
+    for (std::uint64_t k = 0; k < kMaxClocks && overrun().empty(); ++k) clock_once();
+    throw InputError(fmt::format("{}: {} (the extra write at clock {} after start)", program_file(), what,
+                                 clock_->cycles() - begun_at_));
+  }
   return n;
 }
 
-void Bench::throw_overrun(const Values& in, const std::string& what) {
-  begin(in);
-  std::uint64_t k = 0;
-  for (; k < kMaxClocks && overrun().empty(); ++k) {
-    clock_->step();
-    if (start_->bit()) {
-      start_->write(0);
-      sim().settle();
-      sim().sample_tracers();
-    }
+void Bench::raise_start() {
+  begun_at_ = clock_->cycles();
+  start_->write(1);
+  sim().settle();
+  sim().sample_tracers();
+}
+
+void Bench::clock_once() {
+  clock_->step();
+  if (start_->bit()) {
+    start_->write(0);
+    sim().settle();
+    sim().sample_tracers();
   }
-  throw InputError(fmt::format("{}: {} (the extra write at clock {} after start)", program_file(), what,
-                               clock_->cycles() - begun_at_));
 }
 
 } // namespace hwsim::schematics

@@ -6,12 +6,13 @@
 // the one run loop (load, start, clock until done).
 #pragma once
 
+#include "blocks/benches/ports.hpp"
 #include "blocks/figures/cost.hpp"
 #include "blocks/figures/device.hpp"
-#include "blocks/figures/schematic.hpp"
 #include "hwsim/core/clock.hpp"
 #include "microcode/sequencer.hpp"
 
+#include <functional>
 #include <initializer_list>
 #include <map>
 #include <memory>
@@ -97,9 +98,6 @@ protected:
   /// Binds the bench to `top`, the device at the top of the simulator: a
   /// Clock on its clk pin, its start pin the host's.
   void attach(figures::Device& top);
-  /// The same for a device that has its own clock and start (the
-  /// schematics not yet split into a device and a bench).
-  void attach(Module& top, Signal& start, Clock& clock);
 
   /// Empty while the device's outputs fit the span loaded; else what has
   /// more results than the span ("NX–NZ hold 17 normals for a span of 16
@@ -114,8 +112,15 @@ protected:
   static void put(Signal& s, const std::string& port, double v);
   static const std::vector<double>& get(const Values& in, const std::string& port, std::size_t n);
 
+  /// The one run loop: raises start on the inputs already loaded and clocks
+  /// until done (run() after its load; a bench that loads otherwise, as
+  /// Fig. 4.10's spans, after its own). `reload` loads the same inputs again
+  /// (to find the clock of an extra write).
+  std::uint64_t run_loaded(std::uint64_t max_clocks, const std::function<void()>& reload);
+
 private:
-  [[noreturn]] void throw_overrun(const Values& in, const std::string& what);
+  void raise_start();
+  void clock_once();
   std::string program_file() const;
 
   Module* top_ = nullptr;

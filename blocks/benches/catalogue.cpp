@@ -11,32 +11,23 @@
 #include "blocks/benches/ch2/fig2_9a.hpp"
 #include "blocks/benches/ch2/fig2_9b.hpp"
 #include "blocks/benches/ch2/h.hpp"
-#include "blocks/benches/legacy.hpp"
+#include "blocks/benches/ch3/baseline_specular.hpp"
+#include "blocks/benches/ch3/cosn.hpp"
+#include "blocks/benches/ch3/fig3_2.hpp"
+#include "blocks/benches/ch3/fig3_3.hpp"
+#include "blocks/benches/ch3/fig3_5.hpp"
+#include "blocks/benches/ch3/fig3_6.hpp"
+#include "blocks/benches/ch3/schlick.hpp"
+#include "blocks/benches/ch4/fig4_10.hpp"
 
 namespace hwsim::schematics {
 
 namespace {
 template <class B> std::unique_ptr<Bench> make(Simulator& sim, const Params& p) { return std::make_unique<B>(sim, p); }
-
-template <const char* Id> std::unique_ptr<Bench> make_legacy(Simulator& sim, const Params& p) {
-  return std::make_unique<LegacyBench>(legacy::find(Id)->make(sim, p));
+template <Fig3_6Bench::Variant V> std::unique_ptr<Bench> make_variant(Simulator& sim, const Params& p) {
+  return std::make_unique<Fig3_6Bench>(sim, p, V);
 }
-Info info_of(const char* id) { return legacy::find(id)->info; }
-
-#define HWSIM_LEGACY(name) constexpr char name##_id[] = #name;
-HWSIM_LEGACY(fig3_2)
-HWSIM_LEGACY(fig3_3)
-HWSIM_LEGACY(fig3_5)
-HWSIM_LEGACY(fig3_6)
-HWSIM_LEGACY(fig3_7)
-HWSIM_LEGACY(cosn)
-HWSIM_LEGACY(lyon4)
-HWSIM_LEGACY(lyon8)
-HWSIM_LEGACY(schlick)
-HWSIM_LEGACY(baseline_specular)
-HWSIM_LEGACY(fig4_10)
-#undef HWSIM_LEGACY
-#define HWSIM_LEGACY(name) {info_of(name##_id), &make_legacy<name##_id>}
+using V = Fig3_6Bench::Variant;
 } // namespace
 
 const std::vector<Entry>& catalogue() {
@@ -51,17 +42,17 @@ const std::vector<Entry>& catalogue() {
       {Fig2_9aBench::static_info(), &make<Fig2_9aBench>},
       {Fig2_9bBench::static_info(), &make<Fig2_9bBench>},
       {Fig2_10Bench::static_info(), &make<Fig2_10Bench>},
-      HWSIM_LEGACY(fig3_2),
-      HWSIM_LEGACY(fig3_3),
-      HWSIM_LEGACY(fig3_5),
-      HWSIM_LEGACY(fig3_6),
-      HWSIM_LEGACY(fig3_7),
-      HWSIM_LEGACY(cosn),
-      HWSIM_LEGACY(lyon4),
-      HWSIM_LEGACY(lyon8),
-      HWSIM_LEGACY(schlick),
-      HWSIM_LEGACY(baseline_specular),
-      HWSIM_LEGACY(fig4_10),
+      {Fig3_2Bench::static_info(), &make<Fig3_2Bench>},
+      {Fig3_3Bench::static_info(), &make<Fig3_3Bench>},
+      {Fig3_5Bench::static_info(), &make<Fig3_5Bench>},
+      {Fig3_6Bench::static_info(V::fig3_6), &make_variant<V::fig3_6>},
+      {Fig3_6Bench::static_info(V::fig3_7), &make_variant<V::fig3_7>},
+      {CosnBench::static_info(), &make<CosnBench>},
+      {Fig3_6Bench::static_info(V::lyon4), &make_variant<V::lyon4>},
+      {Fig3_6Bench::static_info(V::lyon8), &make_variant<V::lyon8>},
+      {SchlickBench::static_info(), &make<SchlickBench>},
+      {BaselineSpecularBench::static_info(), &make<BaselineSpecularBench>},
+      {Fig4_10Bench::static_info(), &make<Fig4_10Bench>},
   };
   return c;
 }

@@ -6,6 +6,12 @@
 
 namespace hwsim::schematics {
 
+microcode::Program builtin_program(const std::string& id, std::vector<microcode::ControlField> fields,
+                                   std::vector<microcode::StatusInput> status) {
+  return microcode::assemble(microcode::builtin(id), "builtin:microcode/" + id + ".uc", std::move(fields),
+                             std::move(status));
+}
+
 ParamReader::ParamReader(const Params& p, std::string id)
     : values_(p.values), id_(std::move(id)), microcode_text_(p.microcode_text), microcode_file_(p.microcode_file) {}
 
@@ -78,9 +84,7 @@ ParamReader ParamReader::block(const std::string& prefix, std::map<std::string, 
 
 microcode::Program ParamReader::program(const std::string& id, std::vector<microcode::ControlField> fields,
                                         std::vector<microcode::StatusInput> status) {
-  if (microcode_text_.empty())
-    return microcode::assemble(microcode::builtin(id), "builtin:microcode/" + id + ".uc", std::move(fields),
-                               std::move(status));
+  if (microcode_text_.empty()) return builtin_program(id, std::move(fields), std::move(status));
   return microcode::assemble(microcode_text_, microcode_file_, std::move(fields), std::move(status));
 }
 

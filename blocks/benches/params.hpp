@@ -6,7 +6,7 @@
 // the same way.
 #pragma once
 
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/ports.hpp"
 #include "microcode/assembler.hpp"
 
 #include <map>
@@ -14,6 +14,11 @@
 #include <vector>
 
 namespace hwsim::schematics {
+
+/// Assembles the built-in microprogram `id` (microcode/<id>.uc): a block's
+/// own program, which --microcode does not replace.
+microcode::Program builtin_program(const std::string& id, std::vector<microcode::ControlField> fields,
+                                   std::vector<microcode::StatusInput> status = {});
 
 class ParamReader {
 public:

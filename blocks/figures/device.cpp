@@ -15,15 +15,20 @@ Device::Device(Simulator& sim, std::string name)
   start_pin_->set_external();
 }
 
-Device::Device(Module& parent, std::string name, const Signal& clock, const Signal& go, Pins pins)
+Device::Device(Module& parent, std::string name, const Signal& clock, const Signal* go, Pins pins)
     : Module(parent, std::move(name)), clk_pin_(pins == Pins::keep ? pin(*this, "clk") : nullptr),
-      start_pin_(pins == Pins::keep ? pin(*this, "start") : nullptr), clk(clock), start_(&go) {}
+      start_pin_(pins == Pins::keep ? pin(*this, "start") : nullptr), clk(clock), start_(go) {}
 
 Device::Device(Module& parent, std::string name, const Signal& clock)
     : Module(parent, std::move(name)), clk(clock), start_(nullptr) {}
 
+Device::Device(Simulator& sim, std::string name, const Signal*, const Signal*, Pins) : Device(sim, std::move(name)) {}
+
+Device::Device(Module& parent, std::string name, const Signal* clock, const Signal* go, Pins pins)
+    : Device(parent, std::move(name), *clock, go, pins) {}
+
 const Signal& Device::start() const {
-  if (!start_) throw std::logic_error(path() + ": a combinational device has no start");
+  if (!start_) throw std::logic_error(path() + ": no start was given to this device");
   return *start_;
 }
 

@@ -39,7 +39,8 @@ public:
   /// The clock the device runs on: its clk pin at the top, else the parent's.
   const Signal& clk;
   /// Its start: the start pin at the top, else the parent's net (a
-  /// combinational device inside a parent has none, and asking throws).
+  /// combinational device inside a parent has none, nor one whose parent
+  /// binds its sequencer's start later; asking then throws).
   const Signal& start() const;
 
   /// The pins of a device at the top (the bench drives them); nullptr inside
@@ -50,11 +51,17 @@ public:
 protected:
   /// At the top of `sim`: clk and start pins, the device runs on them.
   Device(Simulator& sim, std::string name);
-  /// Inside `parent`, on the parent's `clock` and `go`.
-  Device(Module& parent, std::string name, const Signal& clock, const Signal& go, Pins pins);
+  /// Inside `parent`, on the parent's `clock` and `go` (nullptr: the parent
+  /// binds the start later, through a port of the device).
+  Device(Module& parent, std::string name, const Signal& clock, const Signal* go, Pins pins);
   /// Inside `parent`, combinational: a clock (its multipliers' latency
   /// input) and no start, no pins.
   Device(Module& parent, std::string name, const Signal& clock);
+  /// The first two with one parameter list, for a device's constructor
+  /// template over its place (Simulator or Module): at the top `clock`, `go`
+  /// and `pins` are not used.
+  Device(Simulator& sim, std::string name, const Signal* clock, const Signal* go, Pins pins);
+  Device(Module& parent, std::string name, const Signal* clock, const Signal* go, Pins pins);
 
 private:
   const Signal* start_;

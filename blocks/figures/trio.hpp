@@ -24,7 +24,3 @@ public:
 };
 
 } // namespace hwsim::figures
-
-namespace hwsim::schematics {
-using figures::Trio; // the schematics not yet split into a device and a bench
-} // namespace hwsim::schematics

@@ -12,10 +12,9 @@
 #include "host/cli/commands.hpp"
 
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
-#include "blocks/figures/ch3/fig3_2.hpp"
-#include "blocks/figures/ch3/fig3_6.hpp"
-#include "blocks/figures/ch4/fig4_10.hpp"
+#include "blocks/benches/ch3/fig3_2.hpp"
+#include "blocks/benches/ch3/fig3_6.hpp"
+#include "blocks/benches/ch4/fig4_10.hpp"
 #include "hwsim/trace/vcd.hpp"
 #include "host/bench/workload.hpp"
 
@@ -117,7 +116,8 @@ schematics::Params with(Scheduling scheduling) {
 
 Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
   auto inst = schematics::instantiate("fig3_2", with(scheduling));
-  auto& s = schematics::legacy_schematic<schematics::Fig3_2>(*inst.top);
+  auto& b = static_cast<schematics::Fig3_2Bench&>(*inst.top);
+  auto& s = b.dev;
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
   peers::SplitMix64 rng(peers::seed);
@@ -134,7 +134,7 @@ Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
     s.m1.write(sp.m1);
     s.fbx.clear(sp.m1 + 1);
     s.fbd.clear(sp.m1 + 1);
-    s.start.write(1);
+    b.start().write(1);
     // A later span is written after a rising edge and committed with the
     // falling one; the first must settle before the first edge.
     if (first) inst.sim->settle();
@@ -142,11 +142,11 @@ Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
     std::uint64_t k = 0;
     bool done = false;
     while (r.clocks < clocks) {
-      s.clock.step();
+      b.clock().step();
       ++k;
       ++r.clocks;
-      if (k == 1) s.start.write(0);
-      if ((done = s.finished())) break;
+      if (k == 1) b.start().write(0);
+      if ((done = b.finished())) break;
     }
     const auto& x = s.fbx.words();
     const auto& d = s.fbd.words();
@@ -165,7 +165,8 @@ Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
 
 Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
   auto inst = schematics::instantiate("fig3_6", with(scheduling));
-  auto& s = schematics::legacy_schematic<schematics::Fig3_6>(*inst.top);
+  auto& b = static_cast<schematics::Fig3_6Bench&>(*inst.top);
+  auto& s = b.dev;
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
   peers::SplitMix64 rng(peers::seed);
@@ -179,12 +180,12 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
     s.ks_g.write(p.ks_g);
     s.ks_b.write(p.ks_b);
   };
-  s.start.write(1);
+  b.start().write(1);
   put(peers::next_pixel(rng));
   inst.sim->settle();
   const Signal& w = s.w_word();
   for (; r.clocks < clocks; ++r.clocks) {
-    s.clock.step();
+    b.clock().step();
     h.mix(w.read());
     h.mix(s.mul3.p.read());
     h.mix(s.mul4.p.read());
@@ -204,13 +205,13 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
 // anywhere, m = 2 … 256. No peer models the subsystem: its rows are hwsim's.
 Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
   auto inst = schematics::instantiate("fig4_10", with(scheduling));
-  auto& s = schematics::legacy_schematic<schematics::Fig4_10>(*inst.top);
+  auto& s = static_cast<schematics::Fig4_10Bench&>(*inst.top);
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
   schematics::Rng rng(peers::seed);
   peers::Hash h;
   Run r;
-  std::vector<std::uint8_t> px(3 * schematics::Fig4_10::max_m);
+  std::vector<std::uint8_t> px(3 * schematics::Fig4_10Bench::max_m);
   const auto unit = [&] {
     for (;;) {
       const schematics::subsystem::Vec3 v{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.2, 1)};
@@ -220,7 +221,7 @@ Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* 
   };
   const Timer t;
   while (r.clocks < clocks) {
-    schematics::Fig4_10::SpanInput in;
+    schematics::Fig4_10Bench::SpanInput in;
     in.m = 2 + static_cast<int>(rng.next() % 255);
     in.na = unit();
     do in.nb = unit();

@@ -3,8 +3,7 @@
 // per pixel as run, and the cost counted from the instances (cost_of). The
 // text form is a Markdown table, so it can go into the README as printed.
 #include "blocks/benches/bench.hpp"
-#include "blocks/benches/legacy.hpp"
-#include "blocks/figures/ch3/specular_model.hpp"
+#include "blocks/benches/ch3/specular.hpp"
 #include "host/cli/commands.hpp"
 
 #include <algorithm>
@@ -54,7 +53,7 @@ int cmd_models(const ModelsOptions& o) {
     std::string errs, clocks;
     std::vector<std::uint64_t> clock_list;
     for (unsigned n : table_n) {
-      const auto lobe = schematics::specular::sweep_lobe(schematics::legacy_schematic<schematics::Schematic>(s), n, o.samples);
+      const auto lobe = schematics::specular::sweep_lobe(s, n, o.samples);
       j["peak_err"][std::to_string(n)] = lobe.peak_err;
       j["clocks_per_pixel"][std::to_string(n)] = lobe.max_clocks;
       errs += fmt::format(" {:.3e} |", lobe.peak_err);

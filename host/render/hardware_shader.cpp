@@ -9,7 +9,7 @@
 
 namespace hwsim::render {
 
-using schematics::Fig4_10;
+using schematics::Fig4_10Bench;
 
 namespace {
 
@@ -50,8 +50,8 @@ schematics::Params fig4_10_params(const HardwareOptions& o) {
 
 void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
   try {
-    (void)Fig4_10::parse_method(o.method);
-    (void)Fig4_10::parse_brdf(o.brdf);
+    (void)schematics::parse_method(o.method);
+    (void)schematics::parse_brdf(o.brdf);
   } catch (const schematics::InputError& e) {
     throw std::invalid_argument(e.what());
   }
@@ -102,9 +102,9 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
 // --------------------------------------------------------------- hardware ----
 
 HardwareShader::HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame)
-    : frame_(std::move(frame)), px_(3 * Fig4_10::max_m) {
+    : frame_(std::move(frame)), px_(3 * Fig4_10Bench::max_m) {
   inst_ = schematics::instantiate("fig4_10", fig4_10_params(o));
-  hw_ = &schematics::legacy_schematic<Fig4_10>(*inst_.top);
+  hw_ = &static_cast<Fig4_10Bench&>(*inst_.top);
   if (o.blocks && frame_) check_ = std::make_unique<host::BlockCheck>(*inst_.top);
 }
 
@@ -120,7 +120,7 @@ void HardwareShader::shade(const Span& span, const SpanContext& ctx, std::span<R
   // Spans of more than 256 pixels go in nearly equal segments, none shorter
   // than 128 pixels; the end normals of a cut are the walked (screen-linear)
   // values there, as the reference interpolates them.
-  const int count = (m + Fig4_10::max_m - 1) / Fig4_10::max_m;
+  const int count = (m + Fig4_10Bench::max_m - 1) / Fig4_10Bench::max_m;
   for (int k = 0; k < count; ++k) {
     const int a = static_cast<int>(static_cast<long>(m) * k / count);
     const int b = static_cast<int>(static_cast<long>(m) * (k + 1) / count) - 1;
@@ -138,7 +138,7 @@ void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int
   const dvec3 nb = ctx.n_walked[0] + (ctx.n_walked[1] - ctx.n_walked[0]) * tb;
   const dvec3 wa = span.wl + (span.wr - span.wl) * ta, wb = span.wl + (span.wr - span.wl) * tb;
   const int pixels = b - a + 1;
-  Fig4_10::SpanInput s;
+  Fig4_10Bench::SpanInput s;
   s.m = std::max(2, pixels); // a one-pixel span runs as two equal pixels
   s.na = arr(na);
   s.nb = arr(pixels > 1 ? nb : na);

@@ -4,8 +4,7 @@
 #pragma once
 
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
-#include "blocks/figures/ch4/fig4_10.hpp"
+#include "blocks/benches/ch4/fig4_10.hpp"
 #include "host/cli/block_check.hpp"
 #include "host/render/reference.hpp"
 
@@ -73,7 +72,7 @@ public:
 private:
   void shade_segment(const Span& span, const SpanContext& ctx, int a, int b, std::span<RGB8> out);
   schematics::Instance inst_;
-  schematics::Fig4_10* hw_ = nullptr;
+  schematics::Fig4_10Bench* hw_ = nullptr;
   std::shared_ptr<HardwareFrame> frame_;
   HardwareStats stats_;
   std::vector<std::uint8_t> px_;

@@ -32,8 +32,8 @@
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/figures/ch3/fig3_2.hpp"
-#include "blocks/figures/ch3/fig3_5.hpp"
+#include "blocks/benches/ch3/fig3_2.hpp"
+#include "blocks/benches/ch3/fig3_5.hpp"
 #include "microcode/sequencer.hpp"
 
 #include <cmath>
@@ -106,8 +106,8 @@ schematics::Values example_inputs(const schematics::Bench& s) {
 
 /// Inputs of a span stage for a span of m pixels.
 schematics::Values span_inputs(const std::string& id, const schematics::Bench& s, int m) {
-  if (id == "fig3_2") return schematics::Fig3_2::inputs_for(kNa, kNb, kH, m);
-  if (id == "fig3_5") return schematics::Fig3_5::inputs_for(kNa, kNb, kH, m, false);
+  if (id == "fig3_2") return schematics::Fig3_2Bench::inputs_for(kNa, kNb, kH, m);
+  if (id == "fig3_5") return schematics::Fig3_5Bench::inputs_for(kNa, kNb, kH, m, false);
   schematics::Values in = example_inputs(s);
   in["na"] = {kNa[0], kNa[1], kNa[2]};
   in["nb"] = {kNb[0], kNb[1], kNb[2]};

@@ -110,6 +110,14 @@ std::string run_error(const std::string& id, const std::string& program, const s
 
 } // namespace
 
+TEST_CASE("an extra FB.we on Fig. 3.5's first instruction is an input error naming the program and the clock") {
+  // The load clock writes too: with m = 16 the loop (clocks 2–16) and the
+  // last instruction (clock 17) then make 17 writes, the last the extra one.
+  const std::string text = mutate(builtin_text("fig3_5"), "        MS.sel RG1.en", "        FB.we MS.sel RG1.en");
+  CHECK(run_error("fig3_5", text, "we.uc") ==
+        "we.uc: FB holds 17 intensities for a span of 16 pixels (the extra write at clock 17 after start)");
+}
+
 TEST_CASE("an extra OUT.valid in Fig. 2.10's set-up is an input error naming the program and the clock of the write") {
   // The first set-up clock also writes a pixel: with m = 16 the span's last
   // write (clock m + 3 = 19) is the 17th, one more than the span has.

@@ -7,7 +7,6 @@
 // from the thesis's structure and the documented formats; their clocks per
 // output; and one waveform per microcoded scheme through the strict VCD reader.
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
 #include "blocks/numerics/approx.hpp"
 #include "blocks/benches/ch2/baseline_norm.hpp"
 #include "blocks/benches/ch2/fig2_5.hpp"
@@ -32,6 +31,7 @@
 
 using namespace hwsim;
 using namespace hwsim::schematics;
+using namespace hwsim::figures;
 namespace fs = std::filesystem;
 
 namespace {

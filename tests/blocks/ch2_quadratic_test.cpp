@@ -5,7 +5,6 @@
 // model written here; forward differences against direct evaluation; and
 // the command line (run --json, step, --vcd through the strict reader).
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
 #include "blocks/numerics/approx.hpp"
 #include "blocks/figures/cost.hpp"
 #include "blocks/benches/ch2/fig2_10.hpp"
@@ -33,6 +32,7 @@
 
 using namespace hwsim;
 using namespace hwsim::schematics;
+using namespace hwsim::figures;
 namespace fs = std::filesystem;
 
 namespace {

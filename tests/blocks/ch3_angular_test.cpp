@@ -5,10 +5,9 @@
 // integer models of their datapaths and microprograms clock by clock, and
 // through waveforms read back by the strict VCD reader.
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
-#include "blocks/figures/ch3/baseline_specular.hpp"
-#include "blocks/figures/ch3/fig3_2.hpp"
-#include "blocks/figures/ch3/fig3_5.hpp"
+#include "blocks/benches/ch3/baseline_specular.hpp"
+#include "blocks/benches/ch3/fig3_2.hpp"
+#include "blocks/benches/ch3/fig3_5.hpp"
 #include "host/cli/trace.hpp"
 #include "tests/support/vcd_reader.hpp"
 
@@ -26,6 +25,7 @@
 
 using namespace hwsim;
 using namespace hwsim::schematics;
+using namespace hwsim::figures;
 namespace fs = std::filesystem;
 
 namespace {
@@ -229,7 +229,7 @@ TEST_CASE("Fig. 3.2 gives cos β·cos(ψ − tΔφ) within PROM cell + word + ro
     for (int m : {2, 3, 17, 100, 1024}) {
       for (int k = 0; k < (m == 1024 ? 3 : 12); ++k) {
         const V3 a = random_unit(g), b = at_angle(a, ang(g), g), h = random_unit(g);
-        const Values in = Fig3_2::inputs_for(a, b, h, m);
+        const Values in = Fig3_2Bench::inputs_for(a, b, h, m);
         s.run(in);
         const auto hw = s.outputs().at("cos_gamma");
         REQUIRE(hw.size() == static_cast<std::size_t>(m));
@@ -255,7 +255,7 @@ TEST_CASE("Fig. 3.2 gives cos β·cos(ψ − tΔφ) within PROM cell + word + ro
 TEST_CASE("Fig. 3.2 switches from the left to the right part on the sign of PSm after the last pixel with iΔφ ≤ ψ") {
   const F32 f;
   auto inst = build("fig3_2");
-  auto& s = legacy_schematic<Fig3_2>(*inst.top);
+  auto& s = static_cast<Fig3_2Bench&>(*inst.top);
   const int m = 20;
   const double d = 0.05;
   struct Case {
@@ -288,23 +288,23 @@ TEST_CASE("Fig. 3.2 switches from the left to the right part on the sign of PSm 
     do { // (done is still up from the last span until the first clock)
       s.step_clock();
       ++clocks;
-      const auto upc = s.seq.upc.read(); // the instruction of the clock now under way
-      if (upc == 1 && s.psm.sign.read() == 1 && !seen_end) {
+      const auto upc = s.dev.seq.upc.read(); // the instruction of the clock now under way
+      if (upc == 1 && s.dev.psm.sign.read() == 1 && !seen_end) {
         // The left part's last clock: PSm has gone negative, the write is
         // gated off, and exactly the left pixels are written. The carry out
         // agrees here (the crossing subtraction borrowed, or the load of a
         // negative ψ left it 0) ...
         seen_end = true;
-        CHECK(s.fbx.words().size() == static_cast<std::size_t>(c.k));
-        CHECK(s.psm.co.read() == 0);
+        CHECK(s.dev.fbx.words().size() == static_cast<std::size_t>(c.k));
+        CHECK(s.dev.psm.co.read() == 0);
       }
       if ((upc == 3 || upc == 5) && !seen_right) {
         // ... but not on the right part's first clock: PSm was just loaded
         // with φ − ψ − 1 LSB ≥ 0, the carry is 0 as after any load, and only
         // the sign says "go on".
         seen_right = true;
-        CHECK(s.psm.sign.read() == 0);
-        CHECK(s.psm.co.read() == 0);
+        CHECK(s.dev.psm.sign.read() == 0);
+        CHECK(s.dev.psm.co.read() == 0);
       }
     } while (!s.finished() && clocks < 200);
     CHECK(clocks == c.clocks);
@@ -314,14 +314,14 @@ TEST_CASE("Fig. 3.2 switches from the left to the right part on the sign of PSm 
     std::vector<std::uint64_t> expect;
     for (int i = 0; i < c.k; ++i) expect.push_back(i);
     for (int i = m - 1; i >= c.k; --i) expect.push_back(i);
-    CHECK(s.fbx.words() == expect);
+    CHECK(s.dev.fbx.words() == expect);
   }
 }
 
 TEST_CASE("Fig. 3.2 steps PSm, CT, the uPC and the frame-buffer writes clock by clock as the integer model says") {
   const F32 f;
   auto inst = build("fig3_2");
-  auto& s = legacy_schematic<Fig3_2>(*inst.top);
+  auto& s = static_cast<Fig3_2Bench&>(*inst.top);
   struct Case {
     double dphi, cb, psi;
     int m;
@@ -335,18 +335,18 @@ TEST_CASE("Fig. 3.2 steps PSm, CT, the uPC and the frame-buffer writes clock by 
     for (std::size_t k = 0; k < table.size(); ++k) {
       s.step_clock();
       CAPTURE(k + 1);
-      CHECK(s.seq.upc.read() == table[k].upc);
-      CHECK(raw(s.psm.q) == table[k].psm);
-      CHECK(static_cast<long long>(s.ct.q.read()) == table[k].ct);
+      CHECK(s.dev.seq.upc.read() == table[k].upc);
+      CHECK(raw(s.dev.psm.q) == table[k].psm);
+      CHECK(static_cast<long long>(s.dev.ct.q.read()) == table[k].ct);
       CHECK(s.finished() == table[k].done);
-      REQUIRE(s.fbx.words().size() == table[k].writes.size());
+      REQUIRE(s.dev.fbx.words().size() == table[k].writes.size());
       for (std::size_t j = 0; j < table[k].writes.size(); ++j) {
-        CHECK(static_cast<long long>(s.fbx.words()[j]) == table[k].writes[j].first);
-        CHECK(static_cast<long long>(s.fbd.d.format().raw(s.fbd.words()[j])) == table[k].writes[j].second);
+        CHECK(static_cast<long long>(s.dev.fbx.words()[j]) == table[k].writes[j].first);
+        CHECK(static_cast<long long>(s.dev.fbd.d.format().raw(s.dev.fbd.words()[j])) == table[k].writes[j].second);
       }
     }
     CHECK(s.finished());
-    CHECK(s.fbx.words().size() == static_cast<std::size_t>(c.m));
+    CHECK(s.dev.fbx.words().size() == static_cast<std::size_t>(c.m));
   }
 }
 
@@ -392,7 +392,7 @@ TEST_CASE("a VCD of a Fig. 3.2 span shows PSm, CT, the uPC and the write strobe 
   const std::string vcd = (dir / "fig3_2.vcd").string();
   const F32 f;
   auto inst = build("fig3_2");
-  auto& s = legacy_schematic<Fig3_2>(*inst.top);
+  auto& s = static_cast<Fig3_2Bench&>(*inst.top);
   const Values in = f32_in(0.1, 0.9, 0.23, 6);
   const F32Words w = f32_words(f, 0.1, 0.9, 0.23);
   const auto table = f32_model(f, w.d, w.cb, w.psi, 6);
@@ -403,7 +403,7 @@ TEST_CASE("a VCD of a Fig. 3.2 span shows PSm, CT, the uPC and the write strobe 
     s.sim().settle();
     host::Trace trace(*inst.top, req);
     CHECK(s.run(in) == table.size());
-    s.clock.step();
+    s.clock().step();
     trace.close();
   }
   const testing::VcdFile v = testing::read_vcd_file(vcd); // strict: throws on any violation
@@ -411,7 +411,7 @@ TEST_CASE("a VCD of a Fig. 3.2 span shows PSm, CT, the uPC and the write strobe 
     CAPTURE(p);
     CHECK(testing::find_var(v, p) != nullptr);
   }
-  const int wa = s.psm.q.format().width, wu = s.seq.upc.format().width;
+  const int wa = s.dev.psm.q.format().width, wu = s.dev.seq.upc.format().width;
   for (std::size_t k = 0; k < table.size(); ++k) {
     const int c = static_cast<int>(k) + 1; // after clock c: the state during clock c + 1
     CAPTURE(c);
@@ -481,32 +481,32 @@ Values f35_exact(double i0, double i1, double c, int m) {
 
 TEST_CASE("Kin ends Fig. 3.5 after exactly m outputs, m + 1 clocks, and nothing is written after it") {
   auto inst = build("fig3_5");
-  auto& s = legacy_schematic<Fig3_5>(*inst.top);
+  auto& s = static_cast<Fig3_5Bench&>(*inst.top);
   for (int m : {2, 3, 5, 64, 1024}) {
     CAPTURE(m);
     const double th = 0.5 / (m - 1);
     s.begin(f35_exact(0.6, 0.6 * std::cos(th) + 0.8 * std::sin(th), std::cos(th), m));
     s.step_clock();
-    CHECK(s.ct.q.read() == static_cast<std::uint64_t>(m - 2)); // CT ← m − 2 on the first clock
+    CHECK(s.dev.ct.q.read() == static_cast<std::uint64_t>(m - 2)); // CT ← m − 2 on the first clock
     int clocks = 1, kin_at = 0;
     while (!s.finished() && clocks < m + 10) {
-      if (s.ct.tc.read() == 1 && kin_at == 0) kin_at = clocks + 1; // Kin up during this clock
+      if (s.dev.ct.tc.read() == 1 && kin_at == 0) kin_at = clocks + 1; // Kin up during this clock
       s.step_clock();
       ++clocks;
     }
     CHECK(clocks == m + 1);
     // CT counts m − 2 … 0 over clocks 2 … m: Kin is up in clock m, the loop's last.
     CHECK(kin_at == m);
-    CHECK(s.fb.words().size() == static_cast<std::size_t>(m));
+    CHECK(s.dev.fb.words().size() == static_cast<std::size_t>(m));
     for (int k = 0; k < 3; ++k) s.step_clock();
-    CHECK(s.fb.words().size() == static_cast<std::size_t>(m));
+    CHECK(s.dev.fb.words().size() == static_cast<std::size_t>(m));
   }
 }
 
 TEST_CASE("Fig. 3.5 steps RG1, RG3, CT, the uPC and the frame buffer clock by clock as the integer model says") {
   const int F = 16;
   auto inst = build("fig3_5", {{"frac_bits", std::to_string(F)}});
-  auto& s = legacy_schematic<Fig3_5>(*inst.top);
+  auto& s = static_cast<Fig3_5Bench&>(*inst.top);
   for (int m : {2, 3, 7}) {
     CAPTURE(m);
     const double th = 0.9 / (m - 1), i0 = 0.31, i1 = 0.31 * std::cos(th) + 0.7 * std::sin(th);
@@ -516,14 +516,14 @@ TEST_CASE("Fig. 3.5 steps RG1, RG3, CT, the uPC and the frame buffer clock by cl
     for (std::size_t k = 0; k < table.size(); ++k) {
       s.step_clock();
       CAPTURE(k + 1);
-      CHECK(raw(s.rg1.q) == table[k].rg1);
-      CHECK(raw(s.rg3.q) == table[k].rg3);
-      CHECK(static_cast<long long>(s.ct.q.read()) == table[k].ct);
-      CHECK(s.seq.upc.read() == table[k].upc);
+      CHECK(raw(s.dev.rg1.q) == table[k].rg1);
+      CHECK(raw(s.dev.rg3.q) == table[k].rg3);
+      CHECK(static_cast<long long>(s.dev.ct.q.read()) == table[k].ct);
+      CHECK(s.dev.seq.upc.read() == table[k].upc);
       CHECK(s.finished() == table[k].done);
-      REQUIRE(s.fb.words().size() == table[k].fb.size());
+      REQUIRE(s.dev.fb.words().size() == table[k].fb.size());
       for (std::size_t j = 0; j < table[k].fb.size(); ++j)
-        CHECK(static_cast<long long>(s.fb.d.format().raw(s.fb.words()[j])) == table[k].fb[j]);
+        CHECK(static_cast<long long>(s.dev.fb.d.format().raw(s.dev.fb.words()[j])) == table[k].fb[j]);
     }
   }
 }
@@ -630,8 +630,8 @@ TEST_CASE("Fig. 3.5 serves N·H: the same block, loaded with N_a·H and N(θ)·H
   for (int m : {2, 16, 256, 1024}) {
     for (int k = 0; k < (m == 1024 ? 3 : 8); ++k) {
       const V3 a = random_unit(g), b = at_angle(a, ang(g), g), h = random_unit(g);
-      rec.top->run(Fig3_5::inputs_for(a, b, h, m, false));
-      cosg.top->run(Fig3_2::inputs_for(a, b, h, m));
+      rec.top->run(Fig3_5Bench::inputs_for(a, b, h, m, false));
+      cosg.top->run(Fig3_2Bench::inputs_for(a, b, h, m));
       const auto i = rec.top->outputs().at("i"), cg = cosg.top->outputs().at("cos_gamma");
       for (int t = 0; t < m; ++t) {
         CAPTURE(m);
@@ -660,7 +660,7 @@ TEST_CASE("a VCD of a Fig. 3.5 span shows RG1, RG3, CT and Kin as the integer mo
   const std::string vcd = (dir / "fig3_5.vcd").string();
   const int F = 16, m = 6;
   auto inst = build("fig3_5", {{"frac_bits", std::to_string(F)}});
-  auto& s = legacy_schematic<Fig3_5>(*inst.top);
+  auto& s = static_cast<Fig3_5Bench&>(*inst.top);
   const double th = 0.2, i0 = 0.6, i1 = 0.6 * std::cos(th) + 0.8 * std::sin(th);
   const Values in = f35_exact(i0, i1, std::cos(th), m);
   const auto table = f35_model(F, quantise(i0, F), quantise(i1, F), quantise(std::cos(th), F), m);
@@ -671,11 +671,11 @@ TEST_CASE("a VCD of a Fig. 3.5 span shows RG1, RG3, CT and Kin as the integer mo
     s.sim().settle();
     host::Trace trace(*inst.top, req);
     CHECK(s.run(in) == table.size());
-    s.clock.step();
+    s.clock().step();
     trace.close();
   }
   const testing::VcdFile v = testing::read_vcd_file(vcd);
-  const int w = s.rg1.q.format().width;
+  const int w = s.dev.rg1.q.format().width;
   for (std::size_t k = 0; k < table.size(); ++k) {
     const int c = static_cast<int>(k) + 1;
     CAPTURE(c);
@@ -798,7 +798,7 @@ TEST_CASE("baseline_specular gives max(0, N(t)·H)^n and ks·W within the derive
 TEST_CASE("baseline_specular's W for each pixel is COSN's powering of the cos γ word BK gave it, in exact bits") {
   const int F = 16;
   auto inst = build("baseline_specular");
-  auto& s = legacy_schematic<BaselineSpecular>(*inst.top);
+  auto& s = static_cast<BaselineSpecularBench&>(*inst.top);
   std::mt19937_64 g(45);
   for (unsigned n : {3u, 50u, 255u}) {
     const int m = 9;
@@ -808,21 +808,21 @@ TEST_CASE("baseline_specular's W for each pixel is COSN's powering of the cos γ
     std::vector<long long> c_words; // BK's output on each clock COSN starts
     int clocks = 0;
     do { // (done is still up from the last span until the first clock)
-      if (s.wg.y.read() == 1) c_words.push_back(raw(s.bk.y));
+      if (s.dev.wg.y.read() == 1) c_words.push_back(raw(s.dev.bk.y));
       s.step_clock();
       ++clocks;
     } while (!s.finished() && clocks < 10000);
     REQUIRE(c_words.size() == static_cast<std::size_t>(m));
-    REQUIRE(s.out.words().size() == static_cast<std::size_t>(m));
+    REQUIRE(s.dev.out.words().size() == static_cast<std::size_t>(m));
     for (int i = 0; i < m; ++i) {
       CAPTURE(n);
       CAPTURE(i);
       CHECK(c_words[i] >= 0); // BK: max(0, N·H)
       const long long w = cosn_word(c_words[i], n, F);
-      CHECK(static_cast<long long>(s.out.d.format().raw(s.out.words()[i])) == w);
+      CHECK(static_cast<long long>(s.dev.out.d.format().raw(s.dev.out.words()[i])) == w);
       const double ksv[] = {0.9, 0.55, 0.3};
       for (int j = 0; j < 3; ++j)
-        CHECK(static_cast<long long>(s.outs[j].words()[i]) ==
+        CHECK(static_cast<long long>(s.dev.outs[j].words()[i]) ==
               std::clamp(rhe(static_cast<i128>(w) * quantise(ksv[j], F), i128{1} << F), 0ll, (2ll << F) - 1));
     }
   }
@@ -867,7 +867,7 @@ TEST_CASE("a VCD of baseline_specular shows a write every k clocks, on the clock
   const fs::path dir = out_dir("baseline_specular_vcd");
   const std::string vcd = (dir / "baseline_specular.vcd").string();
   auto inst = build("baseline_specular");
-  auto& s = legacy_schematic<BaselineSpecular>(*inst.top);
+  auto& s = static_cast<BaselineSpecularBench&>(*inst.top);
   const int m = 3;
   const unsigned n = 10, k = 5; // bit length 4: 1 + 4 clocks a pixel
   const Values in = spec_in({0.6, 0.8, 0}, {0, 0.6, 0.8}, unit({0.3, 0.9, 0.4}), n, {1, 1, 1}, m);
@@ -878,7 +878,7 @@ TEST_CASE("a VCD of baseline_specular shows a write every k clocks, on the clock
     s.sim().settle();
     host::Trace trace(*inst.top, req);
     CHECK(s.run(in) == m * k + 3);
-    s.clock.step();
+    s.clock().step();
     trace.close();
   }
   const testing::VcdFile v = testing::read_vcd_file(vcd);

@@ -4,10 +4,9 @@
 // cos^n microprogram clock by clock; the lobe measurements against closed
 // forms; and the issue's `hwsim run fig3_6 … --json` example.
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
-#include "blocks/figures/ch3/cosn.hpp"
-#include "blocks/figures/ch3/fig3_6.hpp"
-#include "blocks/figures/ch3/schlick.hpp"
+#include "blocks/benches/ch3/cosn.hpp"
+#include "blocks/benches/ch3/fig3_6.hpp"
+#include "blocks/benches/ch3/schlick.hpp"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -27,6 +26,7 @@
 
 using namespace hwsim;
 using namespace hwsim::schematics;
+using namespace hwsim::figures;
 namespace fs = std::filesystem;
 
 namespace {
@@ -90,17 +90,17 @@ FamilyWord family_word(const Family& f, long long c_raw, long long n, int frac) 
 
 struct Built {
   Instance inst;
-  SpecularModel& s;
+  SpecularBench& s;
 };
 Built build(const std::string& id, std::map<std::string, std::string> params = {}) {
   Params p;
   p.values = std::move(params);
   Instance inst = instantiate(id, p);
-  auto& s = legacy_schematic<SpecularModel>(*inst.top);
+  auto& s = static_cast<SpecularBench&>(*inst.top);
   return {std::move(inst), s};
 }
 
-double run_w(SpecularModel& s, double c, double n, std::vector<double> ks = {1, 1, 1}) {
+double run_w(SpecularBench& s, double c, double n, std::vector<double> ks = {1, 1, 1}) {
   s.run({{"cos_gamma", {c}}, {"n", {n}}, {"ks", ks}});
   return s.outputs().at("w")[0];
 }
@@ -134,7 +134,7 @@ TEST_CASE("The clamp PROM holds, for every n, the largest cos γ word below 1 �
   const int frac = 16;
   for (const auto& f : {families[0], families[1]}) {
     auto b = build(f.id);
-    auto& fig = dynamic_cast<Fig3_6&>(b.s);
+    auto& fig = dynamic_cast<Fig3_6Bench&>(b.s).dev;
     REQUIRE(fig.prom);
     const auto& words = fig.prom->words();
     REQUIRE(words.size() == 256);
@@ -159,7 +159,7 @@ TEST_CASE("At every n, one LSB below the boundary word W is 0 and at it W = t²:
   for (const auto& f : families) {
     auto prom = build(f.id, {{"clamp", "prom"}});
     auto sign = build(f.id, {{"clamp", "sign"}});
-    auto& fp = dynamic_cast<Fig3_6&>(prom.s);
+    auto& fp = dynamic_cast<Fig3_6Bench&>(prom.s).dev;
     for (long long n = 1; n < 256; ++n) {
       const long long b = first_valid(f, n, frac);
       for (long long c_raw = b - 2; c_raw <= b + 2; ++c_raw) {
@@ -186,7 +186,7 @@ TEST_CASE("Exhaustively at F = 6, the PROM clamp and the sign clamp give the int
   for (const auto& f : {families[0], families[1]}) {
     auto prom = build(f.id, {{"clamp", "prom"}, {"frac_bits", "6"}});
     auto sign = build(f.id, {{"clamp", "sign"}, {"frac_bits", "6"}});
-    auto& fp = dynamic_cast<Fig3_6&>(prom.s);
+    auto& fp = dynamic_cast<Fig3_6Bench&>(prom.s).dev;
     int mismatches = 0;
     for (long long n = 0; n < 256; ++n)
       for (long long c_raw = -(1ll << frac); c_raw <= (1ll << frac); ++c_raw) {
@@ -247,7 +247,7 @@ TEST_CASE("The family's W is its formula at the input word within the derived LS
 
 TEST_CASE("fig3_7's 7n/16 is n/2 − n/16 from two wired shifts and Sm3, exact for every n") {
   auto b = build("fig3_7");
-  auto& fig = dynamic_cast<Fig3_6&>(b.s);
+  auto& fig = dynamic_cast<Fig3_6Bench&>(b.s).dev;
   REQUIRE(fig.sm3);
   REQUIRE(fig.n16);
   for (int n = 0; n < 256; ++n) {
@@ -324,7 +324,8 @@ std::vector<CosnState> cosn_table(long long c_raw, long long n, int frac) {
 TEST_CASE("cosn steps RGX, RGN, RGP and the uPC clock by clock as the integer table says") {
   const int frac = 16;
   auto b = build("cosn");
-  auto& s = dynamic_cast<Cosn&>(b.s);
+  auto& s = b.s;
+  auto& dev = dynamic_cast<CosnBench&>(b.s).dev;
   std::vector<std::pair<double, long long>> cases{{0.9, 10}, {0.99, 200}, {0.5, 1}, {0.7, 0}, {0.999, 255},
                                                   {1.0, 128}, {0.3, 3}, {-0.6, 5}, {0.95, 64}};
   for (auto [c, n] : cases) {
@@ -335,10 +336,10 @@ TEST_CASE("cosn steps RGX, RGN, RGP and the uPC clock by clock as the integer ta
     for (std::size_t k = 0; k < table.size(); ++k) {
       s.step_clock();
       INFO("c=" << c << " n=" << n << " after clock " << k + 1);
-      CHECK(raw(s.unit.rgx.q) == table[k].x);
-      CHECK(raw(s.unit.rgn.q) == table[k].n);
-      CHECK(raw(s.unit.rgp.q) == table[k].p);
-      CHECK(s.unit.seq.upc.read() == table[k].upc);
+      CHECK(raw(dev.unit.rgx.q) == table[k].x);
+      CHECK(raw(dev.unit.rgn.q) == table[k].n);
+      CHECK(raw(dev.unit.rgp.q) == table[k].p);
+      CHECK(dev.unit.seq.upc.read() == table[k].upc);
       CHECK(s.finished() == table[k].done);
     }
   }
@@ -370,7 +371,7 @@ TEST_CASE("cosn's W is c^n at the input word within (n + bit length)/2 LSB") {
 
 TEST_CASE("Schlick's seeds are the reciprocals of the interval midpoints and d = n(1 − c) + c is exact") {
   auto b = build("schlick");
-  auto& s = dynamic_cast<Schlick&>(b.s);
+  auto& s = dynamic_cast<SchlickBench&>(b.s).dev;
   const int k = s.recip_bits();
   CHECK(k == 8);
   const Format sf = s.prom.data.format();
@@ -379,7 +380,7 @@ TEST_CASE("Schlick's seeds are the reciprocals of the interval midpoints and d =
     CHECK(static_cast<long long>(s.prom.words()[j]) == quantise(1 / mid, sf.frac));
   }
   for (auto [c, n] : std::vector<std::pair<double, int>>{{0.5, 10}, {1.0, 255}, {0.0, 255}, {0.25, 1}, {0.9, 200}}) {
-    run_w(s, c, n);
+    run_w(b.s, c, n);
     const long long c_raw = quantise(c, 16);
     CHECK(raw(s.sm2.sum) == n * ((1ll << 16) - c_raw) + c_raw);
     const double d = s.sm2.sum.to_double();

@@ -3,10 +3,9 @@
 // by integer arithmetic, and a Fig. 3.3 waveform read back by the strict VCD
 // reader and by GTKWave.
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
 #include "blocks/numerics/approx.hpp"
 #include "blocks/benches/ch2/fig2_4.hpp"
-#include "blocks/figures/ch3/fig3_3.hpp"
+#include "blocks/benches/ch3/fig3_3.hpp"
 #include "host/cli/trace.hpp"
 #include "tests/support/gtkwave.hpp"
 #include "tests/support/vcd_reader.hpp"
@@ -27,6 +26,7 @@
 
 using namespace hwsim;
 using namespace hwsim::schematics;
+using namespace hwsim::figures;
 namespace fs = std::filesystem;
 
 namespace {
@@ -223,10 +223,10 @@ double max_poly_error(const Fig3_3::Row& r, double lo, double hi, int n = 100001
 
 struct Fig33Run {
   Instance inst;
-  Fig3_3& fig;
+  Fig3_3Bench& fig;
   explicit Fig33Run(const std::string& coeffs, int frac = 16)
       : inst(instantiate("fig3_3", Params{{{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}}, "", ""})),
-        fig(legacy_schematic<Fig3_3>(*inst.top)) {}
+        fig(static_cast<Fig3_3Bench&>(*inst.top)) {}
   double acos(double x, std::uint64_t* clocks = nullptr) {
     const auto n = fig.run({{"x", {x}}});
     if (clocks) *clocks = n;
@@ -258,7 +258,7 @@ Format expected_coeff_format(const std::vector<Fig3_3::Row>& rows, int frac) {
 // and max |p'| are taken over the interval widened by 2u on each side.
 double check_against_acos(Fig33Run& hw, int frac) {
   const double u = std::ldexp(1.0, -(frac + 1));
-  const auto& rows = hw.fig.rows();
+  const auto& rows = hw.fig.dev.rows();
   std::vector<long long> bounds; // Cmp's boundaries as raw words
   for (std::size_t i = 1; i < rows.size(); ++i) bounds.push_back(quantise(rows[i].lo, frac));
   std::vector<double> e(rows.size()), slope(rows.size());
@@ -301,20 +301,20 @@ struct ClockRow {
   long long ct2, ms_y, rg, psm, upc, busy, done;
 };
 
-void check_clocks(Fig3_3& fig, double x, const std::vector<ClockRow>& table) {
-  const int w = fig.psm.q.format().width;
+void check_clocks(Fig3_3Bench& fig, double x, const std::vector<ClockRow>& table) {
+  const int w = fig.dev.psm.q.format().width;
   fig.begin({{"x", {x}}});
   for (const ClockRow& r : table) {
     CAPTURE(r.clock);
     if (r.clock > 0) fig.step_clock();
-    CHECK(fig.clock.cycles() == static_cast<std::uint64_t>(r.clock));
-    CHECK(fig.ct2.q.read() == static_cast<std::uint64_t>(r.ct2));
-    CHECK(fig.ms.y.read() == bits_of(r.ms_y, w));
-    CHECK(fig.rg.q.read() == bits_of(r.rg, w));
-    CHECK(fig.psm.q.read() == bits_of(r.psm, w));
-    CHECK(fig.seq.upc.read() == static_cast<std::uint64_t>(r.upc));
-    CHECK(fig.seq.busy.read() == static_cast<std::uint64_t>(r.busy));
-    CHECK(fig.seq.done.read() == static_cast<std::uint64_t>(r.done));
+    CHECK(fig.clock().cycles() == static_cast<std::uint64_t>(r.clock));
+    CHECK(fig.dev.ct2.q.read() == static_cast<std::uint64_t>(r.ct2));
+    CHECK(fig.dev.ms.y.read() == bits_of(r.ms_y, w));
+    CHECK(fig.dev.rg.q.read() == bits_of(r.rg, w));
+    CHECK(fig.dev.psm.q.read() == bits_of(r.psm, w));
+    CHECK(fig.dev.seq.upc.read() == static_cast<std::uint64_t>(r.upc));
+    CHECK(fig.dev.seq.busy.read() == static_cast<std::uint64_t>(r.busy));
+    CHECK(fig.dev.seq.done.read() == static_cast<std::uint64_t>(r.done));
   }
   CHECK(fig.finished());
 }
@@ -358,9 +358,9 @@ TEST_CASE("the thesis set is Table 3.1 read as C = v1, B = v2, A = v3, the best 
 
 TEST_CASE("Fig. 3.3 for x = 0.3 follows the SPEC sequence clock by clock, in exact bits") {
   Fig33Run hw("thesis");
-  Fig3_3& fig = hw.fig;
-  REQUIRE(fig.psm.q.format() == Format::s(25, 16)); // s9.16: see expected_coeff_format
-  CHECK(fig.psm.q.format() == expected_coeff_format(fig.rows(), 16));
+  Fig3_3Bench& fig = hw.fig;
+  REQUIRE(fig.dev.psm.q.format() == Format::s(25, 16)); // s9.16: see expected_coeff_format
+  CHECK(fig.dev.psm.q.format() == expected_coeff_format(fig.dev.rows(), 16));
   // Row 1 of Table 3.1 (0 ≤ x < 0.5): C = 1.57, B = −0.972, A = −0.144.
   const long long C = quantise(1.57, 16);   // 102891.52 → 102892
   const long long B = quantise(-0.972, 16); // −63700.99 → −63701
@@ -380,13 +380,13 @@ TEST_CASE("Fig. 3.3 for x = 0.3 follows the SPEC sequence clock by clock, in exa
       {4, 0, C, r1, C + r2 + r3, 0, 0, 1},
   };
   check_clocks(fig, 0.3, table);
-  CHECK(fig.cmp.code.read() == 0); // interval 0, positive
+  CHECK(fig.dev.cmp.code.read() == 0); // interval 0, positive
   CHECK(fig.outputs().at("y")[0] == std::ldexp(static_cast<double>(C + r2 + r3), -16));
 }
 
 TEST_CASE("Fig. 3.3 for x = −0.7 loads π − C, subtracts A·x² and adds B·x, clock by clock") {
   Fig33Run hw("thesis");
-  Fig3_3& fig = hw.fig;
+  Fig3_3Bench& fig = hw.fig;
   // |x| = 0.7 is in row 2 (0.5 ≤ |x| < 0.75): C = 1.439, B = −0.447, A = −0.677;
   // arccos x = π − arccos|x| = (π − C) − A x² + B x (microcode/fig3_3.uc, branch `neg`).
   const long long Cn = quantise(std::numbers::pi - 1.439, 16);
@@ -406,8 +406,8 @@ TEST_CASE("Fig. 3.3 for x = −0.7 loads π − C, subtracts A·x² and adds B·
       {4, 0, Cn, r1, Cn - r2 + r3, 0, 0, 1},
   };
   check_clocks(fig, -0.7, table);
-  CHECK(fig.cmp.neg.read() == 1);
-  CHECK(fig.cmp.code.read() == 8 + 1); // sign bit (bit 3 of the 4-bit code) + interval 1
+  CHECK(fig.dev.cmp.neg.read() == 1);
+  CHECK(fig.dev.cmp.code.read() == 8 + 1); // sign bit (bit 3 of the 4-bit code) + interval 1
   const double y = fig.outputs().at("y")[0];
   CHECK(y == std::ldexp(static_cast<double>(Cn - r2 + r3), -16));
   CHECK(std::fabs(y - std::acos(-0.7)) < 0.002);
@@ -427,7 +427,7 @@ TEST_CASE("Fig. 3.3 gives arccos within the polynomial's own error plus the roun
   for (const char* set : {"thesis", "fitted"}) {
     CAPTURE(set);
     Fig33Run hw(set);
-    CHECK(hw.fig.psm.q.format() == expected_coeff_format(hw.fig.rows(), 16));
+    CHECK(hw.fig.dev.psm.q.format() == expected_coeff_format(hw.fig.dev.rows(), 16));
     check_against_acos(hw, 16);
   }
 }
@@ -446,7 +446,7 @@ TEST_CASE("finding: Table 3.1's printed row [0.96, 1] does not fit arccos — 0.
   // A fitted quadratic does better on the same interval, by a wide margin (no
   // polynomial follows arccos's square-root singularity at 1, so it is not small either).
   const auto fitted_rows = Fig3_3::coefficient_rows("fitted");
-  const double printed_err = max_poly_error(thesis.fig.rows()[4], 0.96, 1.0);
+  const double printed_err = max_poly_error(thesis.fig.dev.rows()[4], 0.96, 1.0);
   const double fitted_err = max_poly_error(fitted_rows[4], 0.96, 1.0);
   MESSAGE("max |p − arccos| on [0.96, 1]: printed " << printed_err << " rad, fitted " << fitted_err << " rad");
   CHECK(printed_err > 5 * fitted_err);
@@ -456,8 +456,8 @@ TEST_CASE("Fig. 3.3 with 12 fraction bits stays within the bound rescaled to 2^�
   for (const char* set : {"thesis", "fitted"}) {
     CAPTURE(set);
     Fig33Run hw(set, 12);
-    REQUIRE(hw.fig.x.format() == Format::s(14, 12));
-    CHECK(hw.fig.psm.q.format() == expected_coeff_format(hw.fig.rows(), 12));
+    REQUIRE(hw.fig.dev.x.format() == Format::s(14, 12));
+    CHECK(hw.fig.dev.psm.q.format() == expected_coeff_format(hw.fig.dev.rows(), 12));
     const double worst = check_against_acos(hw, 12);
     // The 16-bit datapath bound, u(3 + 2 + 1) with u = 2^−17, is exceeded: the width took effect.
     CHECK(worst > 6 * std::ldexp(1.0, -17));
@@ -468,7 +468,7 @@ TEST_CASE("a VCD of a Fig. 3.3 run has the SPEC sequence per clock, and GTKWave 
   const fs::path dir = out_dir("fig3_3_vcd");
   const std::string vcd = (dir / "fig3_3.vcd").string();
   Fig33Run hw("thesis");
-  Fig3_3& fig = hw.fig;
+  Fig3_3Bench& fig = hw.fig;
   const Values in{{"x", {0.3}}};
   host::VcdRequest req;
   req.path = vcd;
@@ -478,7 +478,7 @@ TEST_CASE("a VCD of a Fig. 3.3 run has the SPEC sequence per clock, and GTKWave 
     fig.sim().settle();
     host::Trace trace(*hw.inst.top, req);
     CHECK(fig.run(in) == 4);
-    fig.clock.step();
+    fig.clock().step();
     trace.close();
   }
   const std::string gtkw = host::gtkw_path_for(vcd);

@@ -4,9 +4,8 @@
 // and the command itself with hwsim alone (the other peers are built on
 // request), its JSON rows and its errors.
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
-#include "blocks/figures/ch3/fig3_2.hpp"
-#include "blocks/figures/ch3/fig3_6.hpp"
+#include "blocks/benches/ch3/fig3_2.hpp"
+#include "blocks/benches/ch3/fig3_6.hpp"
 #include "tests/peers/handwritten.hpp"
 
 #include <doctest/doctest.h>
@@ -24,6 +23,7 @@
 namespace fs = std::filesystem;
 using namespace hwsim;
 using namespace hwsim::schematics;
+using namespace hwsim::figures;
 
 namespace {
 
@@ -78,7 +78,7 @@ nlohmann::json hwsim_row(const std::string& id, std::uint64_t clocks, const std:
 TEST_CASE("hwsim computes fig3_2's frame-buffer writes as the hand-written loop does, over 20 000 clocks, compiled too") {
   // About 150 spans of 2–257 pixels, feet of H before, inside and past the span.
   auto inst = instantiate("fig3_2");
-  auto& s = legacy_schematic<Fig3_2>(*inst.top);
+  auto& s = static_cast<Fig3_2Bench&>(*inst.top).dev;
   const auto hw = peers::handwritten_fig3_2(20000, image(s.prom.words(), 1 << 14, true),
                                             image(s.seq.crom.words(), 16, false));
   for (const char* sched : {"levelised", "compiled"}) {
@@ -95,7 +95,7 @@ TEST_CASE("hwsim computes fig3_2's frame-buffer writes as the hand-written loop 
 
 TEST_CASE("hwsim computes fig3_6's W and R, G, B as the hand-written loop does, over 20 000 pixels, compiled too") {
   auto inst = instantiate("fig3_6");
-  auto& s = legacy_schematic<Fig3_6>(*inst.top);
+  auto& s = static_cast<Fig3_6Bench&>(*inst.top).dev;
   REQUIRE(s.prom != nullptr);
   const auto hw = peers::handwritten_fig3_6(20000, image(s.prom->words(), 256, false),
                                             image(s.seq.crom.words(), 2, false));

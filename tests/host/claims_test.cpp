@@ -5,9 +5,8 @@
 // listing, the SVG writer's output parsed as XML, and `hwsim report` writing
 // a page whose every reference is a file it wrote.
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
 #include "blocks/figures/cost.hpp"
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 #include "host/report/claims.hpp"
 #include "host/report/cpu_kernels.hpp"
 #include "host/report/plot.hpp"

@@ -7,8 +7,9 @@
 // `hwsim render` as a user meets it: its report, its VCD window (the strict
 // reader and headless GTKWave) and its errors.
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
-#include "blocks/figures/ch4/fig4_10.hpp"
+#include "blocks/benches/ch3/angular_setup.hpp"
+#include "blocks/benches/ch4/fig4_10.hpp"
+#include "hwsim/core/clock.hpp"
 #include "host/render/hardware_shader.hpp"
 #include "host/image/image.hpp"
 #include "host/render/raster.hpp"
@@ -308,9 +309,9 @@ TEST_CASE("fig4_10 takes m + 4 clocks for a one-pass span, as its and baseline_n
   // fig4_10's clock m + 2; f1 sees it in clock m + 3 and the drain
   // ("EMIT done") is clock m + 4. A one-clock model (cq2) keeps one pass.
   auto inst = s::instantiate("fig4_10", params_of("baseline", "cq2"));
-  auto& hw = legacy_schematic<s::Fig4_10>(*inst.top);
+  auto& hw = static_cast<s::Fig4_10Bench&>(*inst.top);
   for (int m : {2, 3, 16, 255, 256}) {
-    s::Fig4_10::SpanInput in;
+    s::Fig4_10Bench::SpanInput in;
     in.m = m;
     in.na = {0.3, 0.2, 0.933};
     in.nb = {-0.25, 0.15, 0.956};
@@ -356,34 +357,33 @@ TEST_CASE("a span of fig4_10 matches its float reference within the derived boun
     }
 }
 
-TEST_CASE("a schematic adopted into another runs on its clock, under its path, and is no longer a top") {
+TEST_CASE("a top module adopted into another runs on its clock, under its path, and is no longer a top") {
+  // Module::adopt, which no figure needs since Fig. 4.10 holds its blocks'
+  // devices as members, on plain modules with a clock each.
   hwsim::Simulator sim;
-  struct Top final : s::Schematic {
-    explicit Top(hwsim::Simulator& sm) : s::Schematic(sm, "top"), blk(*this, "BLK") {}
-    const s::Info& info() const override {
-      static const s::Info i{"top", "-", "test"};
-      return i;
+  struct Clocked final : hwsim::Module {
+    explicit Clocked(hwsim::Simulator& sm, std::string n)
+        : hwsim::Module(sm, std::move(n)), clk(*this, "clk", hwsim::Format::bit()), q(*this, "q", hwsim::Format::bit()),
+          blk(*this, "BLK"), clock(*this, clk) {
+      q.set_external();
     }
-    std::vector<s::PortSpec> ports() const override { return {}; }
-    void load(const s::Values&) override {}
-    s::Values outputs() const override { return {}; }
-    s::Values reference(const s::Values&) const override { return {}; }
+    hwsim::Signal clk, q;
     struct Block final : hwsim::Module {
       Block(hwsim::Module& p, std::string n) : hwsim::Module(p, std::move(n)) {}
     } blk;
-  } top(sim);
-  auto child = s::legacy::find("fig3_6")->make(sim, {});
+    hwsim::Clock clock;
+  } top(sim, "top"), child(sim, "child");
   REQUIRE(sim.tops().size() == 2);
-  top.blk.adopt(*child, "fig3_6");
+  top.blk.adopt(child, "fig3_6");
   CHECK(sim.tops().size() == 1);
-  CHECK(child->path() == "top.BLK.fig3_6");
-  CHECK(sim.find_signal("top.BLK.fig3_6.RG1.q") != nullptr);
-  CHECK_THROWS_AS(top.blk.adopt(*child, "again"), std::invalid_argument);
+  CHECK(child.path() == "top.BLK.fig3_6");
+  CHECK(sim.find_signal("top.BLK.fig3_6.q") != nullptr);
+  CHECK_THROWS_AS(top.blk.adopt(child, "again"), std::invalid_argument);
   CHECK_THROWS_AS(top.blk.adopt(top, "loop"), std::invalid_argument);
-  child->clock.stop();
+  child.clock.stop();
   sim.elaborate();
   top.clock.step(3);
-  CHECK(child->clock.cycles() == 0); // stopped: no edge, no event
+  CHECK(child.clock.cycles() == 0); // stopped: no edge, no event
   CHECK(top.clock.cycles() == 3);
 }
 
@@ -395,10 +395,10 @@ TEST_CASE("BVNV's bound on cos γ is at least every pixel's exact cos γ, for N�
     s::Params p = params_of("baseline", brdf);
     p.values["margin"] = "0";
     auto inst = s::instantiate("fig4_10", p);
-    auto& hw = legacy_schematic<s::Fig4_10>(*inst.top);
+    auto& hw = static_cast<s::Fig4_10Bench&>(*inst.top);
     s::Rng rng(5);
     for (int k = 0; k < 300; ++k) {
-      s::Fig4_10::SpanInput in;
+      s::Fig4_10Bench::SpanInput in;
       const auto [a, b] = s::angular::random_pair(rng, rng.uniform(0, 1.2));
       const auto l = s::angular::random_unit(rng);
       in.na = a;
@@ -407,7 +407,7 @@ TEST_CASE("BVNV's bound on cos γ is at least every pixel's exact cos γ, for N�
       in.v = {0, 0, 1};
       in.m = 32;
       in.ks = {0.5, 0.5, 0.5};
-      const double bound = hw.highlight_test(in).cos_max;
+      const double bound = hw.setup().highlight_test(in).cos_max;
       const glm::dvec3 na(a[0], a[1], a[2]), nb(b[0], b[1], b[2]), L(l[0], l[1], l[2]), V(0, 0, 1);
       if (glm::length(L + V) < 1e-3) continue;
       const glm::dvec3 H = glm::normalize(L + V);

@@ -6,7 +6,6 @@
 // same stimulus and compares every signal's word after every clock; and
 // where the compiled schedule does not apply, it must say why.
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/legacy.hpp"
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/comparator.hpp"
@@ -21,7 +20,7 @@
 #include "blocks/primitives/register.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 #include "host/cli/cli_support.hpp"
 #include "host/cli/trace.hpp"
 #include "hwsim/core/clock.hpp"

@@ -2,7 +2,7 @@
 #include "blocks/benches/ch2/baseline_norm.hpp"
 
 #include "blocks/benches/ch2/span_io.hpp"
-#include "blocks/figures/ch2/norm_common.hpp"
+#include "blocks/benches/ch2/norm_common.hpp"
 
 namespace hwsim::schematics {
 

@@ -1,7 +1,7 @@
 // Fig. 2.5's bench.
 #include "blocks/benches/ch2/fig2_5.hpp"
 
-#include "blocks/figures/ch2/norm_common.hpp"
+#include "blocks/benches/ch2/norm_common.hpp"
 
 #include <fmt/format.h>
 #include <numbers>

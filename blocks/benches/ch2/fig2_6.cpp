@@ -2,7 +2,7 @@
 #include "blocks/benches/ch2/fig2_6.hpp"
 
 #include "blocks/benches/ch2/fig2_5.hpp"
-#include "blocks/figures/ch2/norm_common.hpp"
+#include "blocks/benches/ch2/norm_common.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

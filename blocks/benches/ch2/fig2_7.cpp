@@ -3,7 +3,7 @@
 
 #include "blocks/benches/ch2/fig2_5.hpp"
 #include "blocks/benches/ch2/span_io.hpp"
-#include "blocks/figures/ch2/norm_common.hpp"
+#include "blocks/benches/ch2/norm_common.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,6 +5,24 @@
 
 namespace hwsim::schematics {
 
+const std::vector<approx::CoeffSet>& h_coefficient_sets() {
+  // Remez fits take a few tens of milliseconds: fit once, not per netlist.
+  static const std::vector<approx::CoeffSet> sets = approx::h_sets();
+  return sets;
+}
+
+const approx::CoeffSet& h_coefficient_set(const std::string& name) {
+  for (const auto& s : h_coefficient_sets())
+    if (s.name == name) return s;
+  std::string names;
+  for (const auto& s : h_coefficient_sets()) names += (names.empty() ? "" : ", ") + s.name;
+  throw InputError(fmt::format("coeffs must name an h coefficient set ({}), not '{}'", names, name));
+}
+
+std::vector<std::string> h_sweep_sets() {
+  return {"thesis-3", "minimax-abs-2", "minimax-rel-2", "minimax-abs-3", "minimax-rel-3"};
+}
+
 const approx::CoeffSet& h_set(ParamReader& r) {
   std::vector<std::string> names;
   for (const auto& s : h_coefficient_sets()) names.push_back(s.name);

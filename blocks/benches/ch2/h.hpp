@@ -8,6 +8,15 @@
 
 namespace hwsim::schematics {
 
+/// The h coefficient sets (approx::h_sets(), fitted once per process).
+const std::vector<approx::CoeffSet>& h_coefficient_sets();
+/// The set named `name` ("thesis-3", "minimax-abs-2", …); InputError naming
+/// the valid ones if there is none.
+const approx::CoeffSet& h_coefficient_set(const std::string& name);
+/// The sets a sweep compares side by side: the thesis's third-order one and
+/// the fitted second- and third-order minimax ones.
+std::vector<std::string> h_sweep_sets();
+
 /// The h coefficient set named by parameter `coeffs` (default "thesis-3").
 const approx::CoeffSet& h_set(ParamReader& r);
 

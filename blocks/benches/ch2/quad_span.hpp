@@ -14,8 +14,9 @@
 #pragma once
 
 #include "blocks/benches/bench.hpp"
+#include "blocks/benches/ch2/h.hpp"
 #include "blocks/benches/params.hpp"
-#include "blocks/figures/ch2/norm_common.hpp"
+#include "blocks/benches/ch2/norm_common.hpp"
 #include "blocks/figures/ch2/quad_span.hpp"
 
 #include <array>

@@ -18,7 +18,6 @@
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/numerics/approx.hpp"
 #include "blocks/figures/device.hpp"
-#include "blocks/figures/schematic.hpp"
 
 #include <array>
 #include <memory>
@@ -87,23 +86,3 @@ public:
 };
 
 } // namespace hwsim::figures
-
-namespace hwsim::schematics {
-
-namespace quad {
-/// frac_bits, a whole number 4–30 (default 16); InputError otherwise.
-int frac_bits(const Params& p);
-} // namespace quad
-
-/// The h coefficient sets (approx::h_sets(), fitted once per process).
-const std::vector<approx::CoeffSet>& h_coefficient_sets();
-/// The set named `name` ("thesis-3", "minimax-abs-2", …); InputError naming
-/// the valid ones if there is none.
-const approx::CoeffSet& h_coefficient_set(const std::string& name);
-/// The sets a sweep compares side by side: the thesis's third-order one and
-/// the fitted second- and third-order minimax ones.
-std::vector<std::string> h_sweep_sets();
-/// The `coeffs` parameter (default "thesis-3").
-std::string h_set_param(const Params& p);
-
-} // namespace hwsim::schematics

@@ -10,44 +10,36 @@
 
 #include "blocks/figures/ch2/baseline_norm.hpp"
 #include "blocks/figures/ch3/cosn.hpp"
+#include "blocks/figures/device.hpp"
 
 #include "blocks/primitives/comparator.hpp"
 #include "blocks/primitives/key_block.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
-class BaselineSpecular final : public Schematic {
+class BaselineSpecular final : public Device {
 public:
-  BaselineSpecular(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &seq; }
-  std::map<std::string, std::string> parameters() const override;
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
-    return {"guard_bits", {"0", "8"}};
-  }
-  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                   const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // normals, H, n from a ladder, ks: drawn
-  std::vector<Table> sweep_analysis(std::size_t samples) override;
-  std::vector<std::string> domain_warnings(const Values& in) const override;
-
+  struct Config {
+    int frac = 16;                   ///< F
+    int seed_bits = 6;               ///< the normaliser's PROM seed (BaselineNorm's)
+    int nr = 2;                      ///< its Newton–Raphson steps
+    int guard_bits = 0;              ///< COSN's X and P beyond cos γ's fraction bits
+    microcode::Program program;      ///< the span's, against control_fields(), status_inputs()
+    microcode::Program cosn_program; ///< COSN's own (microcode/cosn.uc)
+  };
   static std::vector<microcode::ControlField> control_fields();
   static std::vector<microcode::StatusInput> status_inputs();
   /// Largest span: the Δt PROM (1/(m − 1)) has 256 words.
   static constexpr int max_m = 256;
   /// Clocks for a span of m pixels at exponent n: m·k + 3, k = CosnUnit::clocks(n).
   static std::uint64_t clocks(int m, unsigned n) { return std::uint64_t(m) * CosnUnit::clocks(n) + 3; }
+
+  BaselineSpecular(Simulator& sim, std::string name, const Config& c);
   int frac_bits() const { return frac_; }
   int guard_bits() const { return guard_; }
 
 private:
-  int frac_, seed_bits_, nr_, guard_;
-  std::size_t m_ = 2;
+  int frac_, guard_;
 
 public:
   Signal nax, nay, naz;            // N_a (held by the host for the span)
@@ -82,4 +74,4 @@ public:
   Trio<blocks::Sink> outs;         // OUTS: R, G, B per pixel
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

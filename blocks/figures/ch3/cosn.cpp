@@ -1,4 +1,4 @@
-// The cos^n powering device and the `cosn` schematic. Formats: X and P in
+// The cos^n powering unit and the `cosn` device. Formats: X and P in
 // cos γ's format (s2.F: |X|, |P| ≤ 1, the 1 exact) — with guard_bits = g,
 // s2.(F+g) — every product rounded to nearest even and saturated; n unsigned
 // (u8.0 by default). Two multipliers
@@ -12,11 +12,10 @@
 #include "blocks/figures/ch3/cosn.hpp"
 
 #include "blocks/figures/formats.hpp"
-#include "microcode/assembler.hpp"
 
 #include <bit>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 CosnUnit::CosnUnit(Module& parent, std::string name, Format fc, Format fx, Format fn, microcode::Program prog)
     : Module(parent, std::move(name)), zero(*this, "ZERO", Format::bit(), 0),
@@ -68,37 +67,18 @@ std::vector<microcode::StatusInput> CosnUnit::status_inputs() {
   return {{"N_gt3", "RGN > 3 (CMPN.gt): after this pass at least two remain"}};
 }
 
-microcode::Program CosnUnit::program(const std::string& text, const std::string& file) {
-  if (text.empty())
-    return microcode::assemble(microcode::builtin("cosn"), "builtin:microcode/cosn.uc", control_fields(),
-                               status_inputs());
-  return microcode::assemble(text, file, control_fields(), status_inputs());
-}
-
 unsigned CosnUnit::clocks(unsigned n) { return 1 + std::max(2u, static_cast<unsigned>(std::bit_width(n))); }
 
-const Info& Cosn::static_info() {
-  static const Info i{"cosn", "cos^n", "exact cos^n γ by repeated squaring, one pass a clock per bit of n, microcoded"};
-  return i;
-}
-
-Cosn::Cosn(Simulator& sim, const Params& p)
-    : SpecularModel(sim, "cosn", p, formats::unit(frac_param(p) + int_param(p, "guard_bits", 0, 0, 16))),
-      guard_(int_param(p, "guard_bits", 0, 0, 16)),
-      unit(*this, "COSN", cos_gamma.format(), formats::unit(frac_ + guard_), n.format(),
-           CosnUnit::program(p.microcode_text, p.microcode_file)) {
-  check_params(p, {"frac_bits", "n_bits", "reference", "guard_bits"}, "cosn");
-  unit.connect(clk, start, cos_gamma, n);
+template <class Place>
+Cosn::Cosn(Place& place, std::string name, const Signal* clk_in, const Config& c)
+    : SpecularModel(place, std::move(name), clk_in, c.frac, c.n_bits, formats::unit(c.frac + c.guard_bits)),
+      unit(*this, "COSN", cos_gamma.format(), formats::unit(c.frac + c.guard_bits), n.format(), c.program) {
+  if (!parent()) unit.connect(clk, start(), cos_gamma, n); // alone; inside a parent, cos_stream()
   // RG3–RG5 load with the powering unit's operands (LD, the first clock).
   colour_stage(unit.result(), unit.seq.control("LD"));
 }
 
-std::map<std::string, std::string> Cosn::parameters() const {
-  auto m = SpecularModel::parameters();
-  m["guard_bits"] = std::to_string(guard_);
-  return m;
-}
+template Cosn::Cosn(Simulator&, std::string, const Signal*, const Config&);
+template Cosn::Cosn(Module&, std::string, const Signal*, const Config&);
 
-std::unique_ptr<Schematic> make_cosn(Simulator& sim, const Params& p) { return std::make_unique<Cosn>(sim, p); }
-
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

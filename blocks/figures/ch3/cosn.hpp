@@ -2,16 +2,17 @@
 // baseline the reduced-degree models of chapter 3 are measured against:
 // every clock one pass P ← P·(N₀ ? X : 1), X ← X², N ← N >> 1, on two
 // multipliers. Microcoded (microcode/cosn.uc); 1 + max(2, bit length of n)
-// clocks. `CosnUnit` is the reusable device (another schematic may embed it);
-// `Cosn` is the `cosn` specular-model schematic around it.
+// clocks. `CosnUnit` is the powering unit (another device may embed it);
+// `Cosn` is the `cosn` specular-model device around it.
 #pragma once
 
 #include "blocks/primitives/comparator.hpp"
 #include "blocks/primitives/multiplexer.hpp"
 #include "blocks/figures/ch3/specular_model.hpp"
 #include "blocks/primitives/wired_shift.hpp"
+#include "microcode/sequencer.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 /// The powering device: RGX (x^(2^i)), RGN (n >> i), RGP (the product so
 /// far), the load multiplexers MSX, MSN, MSP, the bit selector MSB, the
@@ -29,8 +30,6 @@ public:
 
   static std::vector<microcode::ControlField> control_fields();
   static std::vector<microcode::StatusInput> status_inputs();
-  /// microcode/cosn.uc, or `text` (named `file` in messages) if not empty.
-  static microcode::Program program(const std::string& text = {}, const std::string& file = {});
   /// Clocks from start to done for exponent n: 1 + max(2, bit length of n).
   static unsigned clocks(unsigned n);
 
@@ -56,24 +55,29 @@ public:
   microcode::Sequencer seq; // SEQ: uPC + CROM (microcode/cosn.uc)
 };
 
-/// The `cosn` schematic: CosnUnit COSN on the host's cos γ and n, and the
-/// colour stage on its result. Not clamped: cos^n is exact up to rounding.
+/// The `cosn` device: CosnUnit COSN on the pins cos γ and n (alone) or on
+/// the parent's cos γ stream (inside Fig. 4.10's BVBRDF), and the colour
+/// stage on its result. Not clamped: cos^n is exact up to rounding.
 class Cosn final : public SpecularModel {
 public:
-  Cosn(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  double model(double c, double n) const override { return specular::phong(c, n); }
-  microcode::Sequencer* sequencer() override { return &unit.seq; }
-
-  std::map<std::string, std::string> parameters() const override;
+  struct Config {
+    int frac = 16;              ///< F
+    int n_bits = 8;             ///< the exponent's width
+    int guard_bits = 0;         ///< of X and P beyond cos γ's fraction bits
+    microcode::Program program; ///< against CosnUnit::control_fields(), status_inputs()
+  };
+  /// Alone, on its own pins.
+  Cosn(Simulator& sim, std::string name, const Config& c) : Cosn(sim, std::move(name), nullptr, c) {}
+  /// Inside `parent` on its clock, the pins kept; cos_stream() gives COSN its operand and start.
+  Cosn(Module& parent, std::string name, const Signal& clk, const Config& c) : Cosn(parent, std::move(name), &clk, c) {}
+  /// Inside a parent: one powering run of `cos` (and the exponent pin n) on each `go`.
+  void cos_stream(const Signal& cos, const Signal& go) { unit.connect(clk, go, cos, n); }
 
 private:
-  std::string w_meaning() const override { return "W = cos^n γ (COSN.RGP)"; }
-  int guard_; // guard bits of X and P beyond cos γ's fraction bits
+  template <class Place> Cosn(Place& place, std::string name, const Signal* clk, const Config& c);
 
 public:
   CosnUnit unit; // COSN
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -3,11 +3,10 @@
 // a PROM of cosines and multiplier MUL form cos γ; the left part of the span
 // runs from N_a until PSm's sign, the right part from N_b back toward the
 // foot with the same sign stop. Microcoded (microcode/fig3_2.uc).
-//
-// Also here: the host-side set-up from N_a, N_b, H to φ, Δφ, cos β, ψ
-// (SPEC.md §4.2), in double, which the renderer uses as well.
+
 #pragma once
 
+#include "blocks/figures/device.hpp"
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/comparator.hpp"
@@ -19,72 +18,24 @@
 #include "blocks/primitives/register.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
-#include "blocks/figures/schematic.hpp"
+#include "microcode/sequencer.hpp"
 
 #include <array>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
-namespace angular {
-
-using Vec3 = std::array<double, 3>;
-
-/// What the software computes per span for Fig. 3.2 (thesis Fig. 3.1: arccos,
-/// division and the geometry of H stay in software).
-struct SpanSetup {
-  double phi = 0;      ///< angle between N_a and N_b (radians)
-  double dphi = 0;     ///< Δφ = φ/(m−1): the span includes both ends (the thesis's φ/m is half-open)
-  double cos_beta = 0; ///< cos of H's angle to the great circle N_a N_b (negative if the antipodal foot is used)
-  double psi = 0;      ///< arc from N_a to the foot of H on the circle, toward N_b; in [φ − π, π]
-  bool degenerate = false; ///< N_a ∥ N_b: no circle, every pixel is N_a·H (φ = Δφ = ψ = 0)
-};
-
-/// The set-up of SPEC.md §4.2: u = N_a×N_b/|N_a×N_b|, sin β = H·u,
-/// F = H − (H·u)u, cos β = |F|, ψ = atan2(F·(u×N_a), F·N_a). Then
-/// cos γ(t) = cos β · cos(ψ − tΔφ) = N(t)·H for the slerp normal N(t), exactly.
-/// Cases the thesis leaves out:
-///  - the foot outside the span (ψ < 0 or ψ > φ) needs nothing here (Fig. 3.2's
-///    microprogram runs only a right or only a left part);
-///  - ψ < φ − π would make some pixel's arc to the foot pass π (the PROM
-///    holds [0, π]): the antipodal foot is used instead, ψ + π with −cos β,
-///    since cos β·cos x = (−cos β)·cos(x − π);
-///  - N_a ≈ N_b (sin φ < 1e−9): no circle; φ = Δφ = ψ = 0, cos β = N_a·H
-///    (the error of ignoring φ is below 1e−9);
-///  - N_a ≈ −N_b (φ ≈ π): the slerp itself is undefined; throws
-///    std::invalid_argument.
-/// `m` ≥ 2. The vectors need not be exactly unit: they are normalised first.
-SpanSetup span_setup(const Vec3& na, const Vec3& nb, const Vec3& h, int m);
-
-/// The slerp normal at t ∈ [0, 1] (the equal-angle interpolation the scheme models).
-Vec3 slerp(const Vec3& na, const Vec3& nb, double t);
-
-inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-/// A random unit vector, and a random unit pair at angle `angle` (radians):
-/// the sweeps' end normals.
-Vec3 random_unit(Rng& rng);
-std::pair<Vec3, Vec3> random_pair(Rng& rng, double angle);
-
-} // namespace angular
-
-class Fig3_2 final : public Schematic {
+class Fig3_2 final : public Device {
 public:
-  Fig3_2(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &seq; }
-  std::map<std::string, std::string> parameters() const override;
-  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                   const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"phi", "m"}); } // dphi, cos_beta, psi set up from the span
-  std::vector<Table> sweep_analysis(std::size_t samples) override;
-
+  struct Config {
+    int frac = 16;              ///< fraction bits of cos β and cos γ
+    int addr_bits = 14;         ///< PROM address width
+    int data_bits = 18;         ///< PROM data width
+    microcode::Program program; ///< against control_fields(), status_inputs()
+  };
   static std::vector<microcode::ControlField> control_fields();
   static std::vector<microcode::StatusInput> status_inputs();
+  /// The angle words (Δφ, ψ, φ, PSm): s3.(F+10), radians.
+  static Format angle_format(int frac) { return Format::s(frac + 13, frac + 10); }
 
   /// Largest span (CT and the frame-buffer address are 10 bits).
   static constexpr int max_m = 1024;
@@ -94,14 +45,18 @@ public:
   static double prom_value(std::size_t a, int addr_bits);
   /// Words the PROM stores: addresses 0 … ⌊π/s⌋ (angles past π are outside the domain).
   static std::size_t prom_words(int addr_bits);
-  /// Inputs for a span from end normals and H, through angular::span_setup.
-  static Values inputs_for(const angular::Vec3& na, const angular::Vec3& nb, const angular::Vec3& h, int m);
+
+  /// Alone, on its own pins.
+  Fig3_2(Simulator& sim, std::string name, const Config& c) : Fig3_2(sim, std::move(name), nullptr, c) {}
+  /// Inside `parent` (Fig. 4.10's BVcos) on its clock, its pins kept; the
+  /// parent starts it through start_on().
+  Fig3_2(Module& parent, std::string name, const Signal& clk, const Config& c) : Fig3_2(parent, std::move(name), &clk, c) {}
+  /// The start of the program (inside a parent).
+  void start_on(const Signal& go) { seq.start(go); }
 
 private:
-  int frac_;       // fraction bits of cos β and cos γ
-  int addr_bits_;  // PROM address width
-  int data_bits_;  // PROM data width
-  int m_ = 0;      // span length of the last load
+  template <class Place> Fig3_2(Place& place, std::string name, const Signal* clk, const Config& c);
+  int frac_, addr_bits_, data_bits_;
 
 public:
   Signal dphi, cos_beta, psi, phi; // host input buses (angles in radians)
@@ -124,4 +79,4 @@ public:
   microcode::Sequencer seq;        // SEQ: uPC + CROM
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

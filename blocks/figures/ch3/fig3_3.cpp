@@ -5,44 +5,14 @@
 #include "blocks/figures/ch3/fig3_3.hpp"
 
 #include "blocks/figures/formats.hpp"
-#include "microcode/assembler.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <numbers>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 namespace {
-
-int frac_of(const Params& p) {
-  auto it = p.values.find("frac_bits");
-  if (it == p.values.end()) return 16;
-  try {
-    std::size_t used = 0;
-    int f = std::stoi(it->second, &used);
-    if (used != it->second.size() || f < 6 || f > 28) throw std::invalid_argument("");
-    return f;
-  } catch (...) {
-    throw InputError(fmt::format("frac_bits must be a whole number from 6 to 28, not '{}'", it->second));
-  }
-}
-
-std::string set_of(const Params& p) {
-  auto it = p.values.find("coeffs");
-  const std::string s = it == p.values.end() ? "thesis" : it->second;
-  if (s != "thesis" && s != "fitted")
-    throw InputError(fmt::format("coeffs must be 'thesis' or 'fitted', not '{}'", s));
-  return s;
-}
-
-microcode::Program program_of(const Params& p) {
-  if (p.microcode_text.empty())
-    return microcode::assemble(microcode::builtin("fig3_3"), "builtin:microcode/fig3_3.uc",
-                               Fig3_3::control_fields(), Fig3_3::status_inputs());
-  return microcode::assemble(p.microcode_text, p.microcode_file, Fig3_3::control_fields(), Fig3_3::status_inputs());
-}
 
 std::vector<std::uint64_t> table(const std::vector<Fig3_3::Row>& rows, Format f, int which) {
   // Address = neg·8 + interval: words 0–4 for x ≥ 0, 8–12 for x < 0.
@@ -75,11 +45,6 @@ std::vector<i128> boundaries(const std::vector<Fig3_3::Row>& rows, Format f) {
 
 } // namespace
 
-const Info& Fig3_3::static_info() {
-  static const Info i{"fig3_3", "Fig. 3.3", "arccos x by a piecewise quadratic (Table 3.1), microcoded"};
-  return i;
-}
-
 std::vector<microcode::ControlField> Fig3_3::control_fields() {
   return {
       {"CT2.inc", 1, "count CT2 up (steps MS to the next channel)"},
@@ -108,9 +73,9 @@ std::vector<Fig3_3::Row> Fig3_3::coefficient_rows(const std::string& set) {
   return rows;
 }
 
-Fig3_3::Fig3_3(Simulator& sim, const Params& p)
-    : Schematic(sim, "fig3_3"), set_(set_of(p)), rows_(coefficient_rows(set_)), frac_(frac_of(p)),
-      cf_(coeff_format(rows_, frac_)), x(*this, "x", formats::unit(frac_)), zero(*this, "ZERO", Format::bit(), 0),
+Fig3_3::Fig3_3(Simulator& sim, std::string name, const Config& c)
+    : Device(sim, std::move(name)), rows_(c.rows), cf_(coeff_format(rows_, c.frac)), x(*this, "x", formats::unit(c.frac)),
+      zero(*this, "ZERO", Format::bit(), 0),
       one(*this, "ONE", Format::bit(), 1),
       cmp(*this, "Cmp", x.format(), boundaries(rows_, x.format())),
       ka(*this, "KA", cmp.code.format(), cf_, table(rows_, cf_, 0)),
@@ -120,8 +85,7 @@ Fig3_3::Fig3_3(Simulator& sim, const Params& p)
       mul(*this, "MUL", cf_, x.format(), cf_, Quant::round_half_even,
           Overflow::saturate),
       rg(*this, "RG", cf_), psm(*this, "PSm", cf_),
-      seq(*this, "SEQ", program_of(p)) {
-  check_params(p, {"coeffs", "frac_bits"}, "fig3_3");
+      seq(*this, "SEQ", c.program) {
   x.set_external();
   cmp.x(x);
   ka.addr(cmp.code); kb.addr(cmp.code); kc.addr(cmp.code);
@@ -135,26 +99,7 @@ Fig3_3::Fig3_3(Simulator& sim, const Params& p)
   psm.clr(zero.y);
   ct2.clk(clk); ct2.ld(ct2.q); ct2.load(zero.y); ct2.up(one.y);
   ct2.en(seq.control("CT2.inc")); ct2.clr(seq.control("CT2.clr"));
-  seq.clk(clk); seq.start(start); seq.status("Xneg")(cmp.neg);
+  seq.clk(clk); seq.start(start()); seq.status("Xneg")(cmp.neg);
 }
 
-std::vector<PortSpec> Fig3_3::ports() const {
-  return {
-      {"x", true, Shape::scalar, x.format(), "argument", -1, 1, "[−1, 1]", {0.3}},
-      {"y", false, Shape::scalar, psm.q.format(), "arccos x in radians (PSm.q)", 0, 0, "", {}},
-  };
-}
-
-std::map<std::string, std::string> Fig3_3::parameters() const {
-  return {{"coeffs", set_}, {"frac_bits", std::to_string(frac_)}};
-}
-
-void Fig3_3::load(const Values& in) { put(x, "x", get(in, "x", 1)[0]); }
-
-Values Fig3_3::outputs() const { return {{"y", {psm.q.to_double()}}}; }
-
-Values Fig3_3::reference(const Values& in) const { return {{"y", {std::acos(in.at("x")[0])}}}; }
-
-std::unique_ptr<Schematic> make_fig3_3(Simulator& sim, const Params& p) { return std::make_unique<Fig3_3>(sim, p); }
-
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -14,38 +14,32 @@
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
 #include "blocks/numerics/approx.hpp"
-#include "blocks/figures/schematic.hpp"
+#include "blocks/figures/device.hpp"
+#include "microcode/sequencer.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
-class Fig3_3 final : public Schematic {
+class Fig3_3 final : public Device {
 public:
-  Fig3_3(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &seq; }
-  std::map<std::string, std::string> parameters() const override;
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
-    return {"coeffs", {"thesis", "fitted"}};
-  }
-
-  /// The coefficient set in force: per interval {lo, hi, A, B, C}.
+  /// A coefficient set: per interval {lo, hi, A, B, C}.
   struct Row {
     double lo, hi, a, b, c;
   };
+  /// Table 3.1 as printed ("thesis") or the fitted rows ("fitted").
   static std::vector<Row> coefficient_rows(const std::string& set);
+  struct Config {
+    std::vector<Row> rows;      ///< the intervals and their coefficients (the PROMs' words)
+    int frac = 16;              ///< F
+    microcode::Program program; ///< against control_fields(), status_inputs()
+  };
   static std::vector<microcode::ControlField> control_fields();
   static std::vector<microcode::StatusInput> status_inputs();
+
+  Fig3_3(Simulator& sim, std::string name, const Config& c);
   const std::vector<Row>& rows() const { return rows_; }
 
 private:
-  std::string set_;
   std::vector<Row> rows_;
-  int frac_;
   Format cf_; // coefficient / accumulator word
 
 public:
@@ -62,4 +56,4 @@ public:
   microcode::Sequencer seq;       // SEQ: uPC + CROM
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

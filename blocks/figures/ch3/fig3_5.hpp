@@ -14,52 +14,35 @@
 #include "blocks/primitives/register.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
-#include "blocks/figures/schematic.hpp"
+#include "blocks/figures/device.hpp"
+#include "microcode/sequencer.hpp"
 
 #include <array>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
-class Fig3_5 final : public Schematic {
+class Fig3_5 final : public Device {
 public:
-  Fig3_5(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &seq; }
-  std::map<std::string, std::string> parameters() const override;
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
-    return {"cos", {"exact", "thesis"}};
-  }
-  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                   const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override;
-  std::vector<Table> sweep_analysis(std::size_t samples) override;
-
+  struct Config {
+    int frac = 29;              ///< F (see fig3_5.cpp: why 29)
+    microcode::Program program; ///< against control_fields(), status_inputs()
+  };
   static std::vector<microcode::ControlField> control_fields();
   static std::vector<microcode::StatusInput> status_inputs();
-
   static constexpr int max_m = 1024;
-  /// The thesis's cos(φ/m) ≈ (cos φ − 1)/m² + 1, with m − 1 for m (a span
-  /// with both ends has m − 1 steps): the host's set-up for cos=thesis.
-  static double thesis_cos(double phi, int m);
-  /// The exact solution of x(t+1) = 2c·x(t) − x(t−1) through x(0) = i0,
-  /// x(1) = i1 (|c| ≤ 1): i0·cos(tθ) + (i1 − c·i0)·sin(tθ)/sin θ, θ = acos c.
-  static double closed_form(double i0, double i1, double c, int t);
-  /// Inputs for a span of N·V, V a constant unit vector (L or H), from its end
-  /// normals: i0 = N_a·V, i1 = N(1/(m−1))·V on the slerp, and the step's
-  /// cosine (cos=exact) or φ (cos=thesis).
-  static Values inputs_for(const std::array<double, 3>& na, const std::array<double, 3>& nb,
-                           const std::array<double, 3>& v, int m, bool thesis);
-  bool thesis() const { return thesis_; }
+  /// The intensities' word, s3.F, and cos θ's, u1.F.
+  static Format value_format(int f) { return Format::s(f + 3, f); }
+  static Format cos_format(int f) { return Format::u(f + 1, f); }
+
+  /// Alone, on its own pins.
+  Fig3_5(Simulator& sim, std::string name, const Config& c) : Fig3_5(sim, std::move(name), nullptr, nullptr, c) {}
+  /// Inside `parent` (Fig. 4.10's BVDS, BVcos) on its clock and start, its pins kept.
+  Fig3_5(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
+      : Fig3_5(parent, std::move(name), &clk, &start, c) {}
 
 private:
+  template <class Place> Fig3_5(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
   int frac_;
-  bool thesis_;
-  int m_ = 0;
 
 public:
   Signal i0, i1;               // host input buses: I(0), I(1)
@@ -80,4 +63,4 @@ public:
   microcode::Sequencer seq;    // SEQ: uPC + CROM
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

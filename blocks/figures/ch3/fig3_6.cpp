@@ -43,9 +43,8 @@
 #include "blocks/figures/ch3/fig3_6.hpp"
 
 #include <cmath>
-#include <fmt/format.h>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 namespace {
 
@@ -71,8 +70,6 @@ int shift_of(Fig3_6::Variant v) {
   return v == Fig3_6::Variant::lyon4 ? -2 : v == Fig3_6::Variant::lyon8 ? -3 : -1;
 }
 
-bool is_lyon(Fig3_6::Variant v) { return v == Fig3_6::Variant::lyon4 || v == Fig3_6::Variant::lyon8; }
-
 std::vector<std::uint64_t> boundary_words(Fig3_6::Lobe l, int nb, Format fc) {
   std::vector<std::uint64_t> w(std::size_t{1} << nb);
   for (std::size_t n = 0; n < w.size(); ++n) w[n] = fc.bits_of(Fig3_6::boundary_below(l, static_cast<unsigned>(n), fc.frac));
@@ -91,18 +88,8 @@ Fig3_6::Lobe Fig3_6::lobe_of(Variant v) {
   return {2, 1, 2};
 }
 
-const Info& Fig3_6::static_info(Variant v) {
-  static const Info i36{"fig3_6", "Fig. 3.6", "cosine-quadratic specular W = ((n/2)(cos γ − 1) + 1)², clamped; R, G, B"};
-  static const Info i37{"fig3_7", "Fig. 3.7", "specular W = ((7n/16)(cos γ − 1) + 1)², 7n/16 = n/2 − n/16 wired"};
-  static const Info il4{"lyon4", "Lyon k=4", "Lyon's specular W = max(0, 1 − (n/4)(1 − cos γ))⁴"};
-  static const Info il8{"lyon8", "Lyon k=8", "Lyon's specular W = max(0, 1 − (n/8)(1 − cos γ))⁸"};
-  switch (v) {
-  case Variant::fig3_6: return i36;
-  case Variant::fig3_7: return i37;
-  case Variant::lyon4: return il4;
-  case Variant::lyon8: return il8;
-  }
-  return i36;
+std::vector<microcode::ControlField> Fig3_6::load_fields() {
+  return {{"RG.en", 1, "load RG1–RG5 (cos γ, n, ks·I_light for R, G, B)"}};
 }
 
 i128 Fig3_6::boundary_below(Lobe l, unsigned n, int frac) {
@@ -115,27 +102,30 @@ i128 Fig3_6::boundary_below(Lobe l, unsigned n, int frac) {
   return below < fc.raw_min() ? fc.raw_min() : below;
 }
 
-Fig3_6::Fig3_6(Simulator& sim, const Params& p, Variant v)
-    : SpecularModel(sim, static_info(v).id, p, Format::u(1 + frac_param(p), frac_param(p))), variant_(v),
-      lobe_(lobe_of(v)),
-      clamp_(choice_param(p, "clamp", is_lyon(v) ? std::vector<std::string>{"sign", "prom"}
-                                                 : std::vector<std::string>{"prom", "sign"})),
-      rg1(*this, "RG1", cos_gamma.format()), rg2(*this, "RG2", n.format()),
+template <class Place>
+Fig3_6::Fig3_6(Place& place, std::string name, const Signal* clk_in, const Config& c)
+    : SpecularModel(place, std::move(name), clk_in, c.frac, c.n_bits, Format::u(1 + c.frac, c.frac)),
+      variant_(c.variant), lobe_(lobe_of(c.variant)), rg1(*this, "RG1", cos_gamma.format()), rg2(*this, "RG2", n.format()),
       k1(*this, "K1", cos_gamma.format(), blocks::Constant::bits_for(cos_gamma.format(), 1.0)),
       sm1(*this, "Sm1", cos_gamma.format(), Overflow::saturate),
-      nsh(*this, shift_name(v), n.format(), shift_of(v),
-          v == Variant::fig3_7 ? Format{nbits_ + 3, 4, false} : coefficient_format(v, nbits_)),
-      mul1(*this, "MUL1", cos_gamma.format(), coefficient_format(v, nbits_), cos_gamma.format(), Quant::truncate,
-           Overflow::saturate),
+      nsh(*this, shift_name(c.variant), n.format(), shift_of(c.variant),
+          c.variant == Variant::fig3_7 ? Format{n_bits() + 3, 4, false} : coefficient_format(c.variant, n_bits())),
+      mul1(*this, "MUL1", cos_gamma.format(), coefficient_format(c.variant, n_bits()), cos_gamma.format(),
+           Quant::truncate, Overflow::saturate),
       sm2(*this, "Sm2", cos_gamma.format(), Overflow::saturate),
-      mul2(*this, "MUL2", cos_gamma.format(), cos_gamma.format(), Format::u(1 + frac_, frac_), Quant::round_half_even,
+      mul2(*this, "MUL2", cos_gamma.format(), cos_gamma.format(), Format::u(1 + c.frac, c.frac), Quant::round_half_even,
            Overflow::saturate),
-      seq(*this, "SEQ", load_program(p)) {
-  check_params(p, {"frac_bits", "n_bits", "reference", "clamp"}, info().id);
+      seq(*this, "SEQ", c.program) {
+  const Variant v = c.variant;
+  const int nb = n_bits();
   const Format fc = cos_gamma.format(), fw = mul2.p.format();
   const Signal& load = seq.control("RG.en");
-  seq.clk(clk); seq.start(start);
-  rg1.clk(clk); rg1.d(cos_gamma); rg1.en(load); rg1.clr(zero.y);
+  seq.clk(clk);
+  rg1.clk(clk); rg1.clr(zero.y);
+  if (!parent()) { // alone; inside a parent, cos_stream() and start_on()
+    seq.start(start());
+    cos_stream(cos_gamma, load);
+  }
   rg2.clk(clk); rg2.d(n); rg2.en(load); rg2.clr(zero.y);
 
   // Sm1 = RG1 − 1: the hardware's subtraction, inverted addend and carry-in 1.
@@ -149,7 +139,7 @@ Fig3_6::Fig3_6(Simulator& sim, const Params& p, Variant v)
   if (v == Variant::fig3_7) {
     n16 = std::make_unique<blocks::WiredShift>(*this, "N16", n.format(), -4);
     n16->x(rg2.q);
-    sm3 = std::make_unique<blocks::Adder>(*this, "Sm3", nsh.y.format(), n16->y.format(), coefficient_format(v, nbits_));
+    sm3 = std::make_unique<blocks::Adder>(*this, "Sm3", nsh.y.format(), n16->y.format(), coefficient_format(v, nb));
     sm3->a(nsh.y); sm3->b(n16->y); sm3->sub(one.y); sm3->cin(one.y);
     a = &sm3->sum;
   }
@@ -170,8 +160,8 @@ Fig3_6::Fig3_6(Simulator& sim, const Params& p, Variant v)
     w = &mul7->p;
   }
 
-  if (clamp_ == "prom") {
-    prom = std::make_unique<blocks::Prom>(*this, "PROM", n.format(), fc, boundary_words(lobe_, nbits_, fc));
+  if (c.prom_clamp) {
+    prom = std::make_unique<blocks::Prom>(*this, "PROM", n.format(), fc, boundary_words(lobe_, nb, fc));
     prom->addr(rg2.q);
     cmp = std::make_unique<blocks::Comparator>(*this, "CMP", fc);
     cmp->a(rg1.q); cmp->b(prom->data);
@@ -187,38 +177,7 @@ Fig3_6::Fig3_6(Simulator& sim, const Params& p, Variant v)
   colour_stage(*w, load);
 }
 
-double Fig3_6::model(double c, double nv) const {
-  const double t = 1 - nv * lobe_.num / lobe_.den * (1 - c);
-  return t < 0 ? 0.0 : std::pow(t, lobe_.k);
-}
+template Fig3_6::Fig3_6(Simulator&, std::string, const Signal*, const Config&);
+template Fig3_6::Fig3_6(Module&, std::string, const Signal*, const Config&);
 
-double Fig3_6::clamp_cos(double nv) const {
-  if (nv <= 0) return -1;
-  return std::max(-1.0, 1 - static_cast<double>(lobe_.den) / (lobe_.num * nv));
-}
-
-std::map<std::string, std::string> Fig3_6::parameters() const {
-  auto m = SpecularModel::parameters();
-  m["clamp"] = clamp_;
-  return m;
-}
-
-std::string Fig3_6::w_meaning() const {
-  return clamp_ == "prom" ? "W, the distribution function (BK: the last square, or 0 where CMP says cos γ is below the PROM's boundary)"
-                          : "W, the distribution function (BK: the last square, or 0 where Sm2's sign says t < 0)";
-}
-
-std::unique_ptr<Schematic> make_fig3_6(Simulator& sim, const Params& p) {
-  return std::make_unique<Fig3_6>(sim, p, Fig3_6::Variant::fig3_6);
-}
-std::unique_ptr<Schematic> make_fig3_7(Simulator& sim, const Params& p) {
-  return std::make_unique<Fig3_6>(sim, p, Fig3_6::Variant::fig3_7);
-}
-std::unique_ptr<Schematic> make_lyon4(Simulator& sim, const Params& p) {
-  return std::make_unique<Fig3_6>(sim, p, Fig3_6::Variant::lyon4);
-}
-std::unique_ptr<Schematic> make_lyon8(Simulator& sim, const Params& p) {
-  return std::make_unique<Fig3_6>(sim, p, Fig3_6::Variant::lyon8);
-}
-
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

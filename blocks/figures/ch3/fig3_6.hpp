@@ -14,10 +14,11 @@
 #include "blocks/primitives/prom.hpp"
 #include "blocks/figures/ch3/specular_model.hpp"
 #include "blocks/primitives/wired_shift.hpp"
+#include "microcode/sequencer.hpp"
 
 #include <memory>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 class Fig3_6 final : public SpecularModel {
 public:
@@ -33,29 +34,38 @@ public:
   };
   static Lobe lobe_of(Variant v);
 
-  Fig3_6(Simulator& sim, const Params& p, Variant v);
-  static const Info& static_info(Variant v);
-  const Info& info() const override { return static_info(variant_); }
-  double model(double c, double n) const override;
-  /// 1 − 1/a(n): 1 − 2/n (Fig. 3.6), 1 − 16/(7n) (Fig. 3.7), 1 − k/n (Lyon).
-  double clamp_cos(double n) const override;
-  microcode::Sequencer* sequencer() override { return &seq; }
-  std::map<std::string, std::string> parameters() const override;
-  /// The two clamps side by side: their rows come out identical.
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
-    return {"clamp", {"prom", "sign"}};
+  struct Config {
+    Variant variant = Variant::fig3_6;
+    int frac = 16;              ///< F
+    int n_bits = 8;             ///< the exponent's width (the clamp PROM's depth)
+    bool prom_clamp = true;     ///< the figure's PROM + CMP, or Sm2's sign (fig3_6.cpp)
+    microcode::Program program; ///< against load_fields() (microcode/specular_load.uc)
+  };
+  /// The one control of the load program: RG.en.
+  static std::vector<microcode::ControlField> load_fields();
+
+  /// Alone, on its own pins.
+  Fig3_6(Simulator& sim, std::string name, const Config& c) : Fig3_6(sim, std::move(name), nullptr, c) {}
+  /// Inside `parent` on its clock, the pins kept: the parent streams cos γ
+  /// into RG1 (cos_stream) and starts the load of RG2–RG5 (start_on).
+  Fig3_6(Module& parent, std::string name, const Signal& clk, const Config& c) : Fig3_6(parent, std::move(name), &clk, c) {}
+  /// RG1 ← `cos` on `load` (the parent's strobe), one pixel a clock.
+  void cos_stream(const Signal& cos, const Signal& load) {
+    rg1.d(cos);
+    rg1.en(load);
   }
+  /// The start of the load program.
+  void start_on(const Signal& go) { seq.start(go); }
+
   /// The clamp PROM's word for exponent n (raw, in cos γ's format with F
   /// fraction bits): the largest cos γ word strictly below 1 − 1/a(n), so that
   /// CMP's "cos γ > word" is exactly "cos γ ≥ 1 − 1/a(n)".
   static i128 boundary_below(Lobe l, unsigned n, int frac);
-  const std::string& clamp() const { return clamp_; }
 
 private:
-  std::string w_meaning() const override;
+  template <class Place> Fig3_6(Place& place, std::string name, const Signal* clk, const Config& c);
   Variant variant_;
   Lobe lobe_;
-  std::string clamp_;
 
 public:
   blocks::Register rg1;       // RG1: cos γ
@@ -77,4 +87,4 @@ public:
   microcode::Sequencer seq;                       // SEQ: uPC + CROM (microcode/specular_load.uc)
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

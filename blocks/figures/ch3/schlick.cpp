@@ -30,12 +30,11 @@
 // relative times W ≤ 2^−e ≤ ½: in all ≤ 1.5 LSB (tests/blocks/ch3_specular_test.cpp).
 #include "blocks/figures/ch3/schlick.hpp"
 
-#include "blocks/figures/formats.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 namespace {
 
@@ -62,39 +61,38 @@ std::vector<std::uint64_t> seeds(bool newton, int k, int f) {
   return w;
 }
 
-int default_k(bool newton, int f) { return newton ? (f + 1) / 2 : std::min(f + 1, 16); }
-
 } // namespace
 
 double Schlick::seed(unsigned j, int k) { return 2.0 / (2.0 + std::ldexp(2.0 * j + 1, -k)); }
 
-const Info& Schlick::static_info() {
-  static const Info i{"schlick", "Schlick", "Schlick's specular W = c/(n − nc + c): reciprocal PROM + Newton step"};
-  return i;
-}
+int Schlick::default_recip_bits(bool newton, int f) { return newton ? (f + 1) / 2 : std::min(f + 1, 16); }
 
-Schlick::Schlick(Simulator& sim, const Params& p)
-    : SpecularModel(sim, "schlick", p, Format::u(1 + frac_param(p), frac_param(p))),
-      newton_(choice_param(p, "newton", {"1", "0"}) == "1"),
-      k_(int_param(p, "recip_bits", default_k(newton_, frac_), 2, 16)), rg1(*this, "RG1", cos_gamma.format()),
+template <class Place>
+Schlick::Schlick(Place& place, std::string name, const Signal* clk_in, const Config& c)
+    : SpecularModel(place, std::move(name), clk_in, c.frac, c.n_bits, Format::u(1 + c.frac, c.frac)),
+      newton_(c.newton), k_(c.recip_bits), rg1(*this, "RG1", cos_gamma.format()),
       rg2(*this, "RG2", n.format()),
       k1(*this, "K1", cos_gamma.format(), blocks::Constant::bits_for(cos_gamma.format(), 1.0)),
-      sm1(*this, "Sm1", cos_gamma.format(), cos_gamma.format(), Format::u(2 + frac_, frac_), Overflow::saturate),
-      mul1(*this, "MUL1", n.format(), sm1.sum.format(), d_format(nbits_, frac_), Quant::truncate, Overflow::saturate),
-      sm2(*this, "Sm2", mul1.p.format(), cos_gamma.format(), d_format(nbits_, frac_), Overflow::saturate),
-      cmp(*this, "CMP", d_format(nbits_, frac_), powers_of_two(nbits_, frac_)),
+      sm1(*this, "Sm1", cos_gamma.format(), cos_gamma.format(), Format::u(2 + c.frac, c.frac), Overflow::saturate),
+      mul1(*this, "MUL1", n.format(), sm1.sum.format(), d_format(c.n_bits, c.frac), Quant::truncate, Overflow::saturate),
+      sm2(*this, "Sm2", mul1.p.format(), cos_gamma.format(), d_format(c.n_bits, c.frac), Overflow::saturate),
+      cmp(*this, "CMP", d_format(c.n_bits, c.frac), powers_of_two(c.n_bits, c.frac)),
       esel(*this, "E", cmp.code.format(), 0, Format::u(cmp.code.format().width - 1, 0)),
-      msd(*this, "MSD", m_format(frac_), static_cast<unsigned>(nbits_ + 2)),
-      adr(*this, "ADR", m_format(frac_), k_, Format::u(k_, 0)),
-      prom(*this, "PROM", Format::u(k_, 0), seed_format(newton_, k_, frac_), seeds(newton_, k_, frac_)),
-      msr(*this, "MSR", shifted_r_format(newton_, nbits_, frac_), static_cast<unsigned>(nbits_ + 2)),
-      mul2(*this, "MUL2", cos_gamma.format(), shifted_r_format(newton_, nbits_, frac_), Format::u(1 + frac_, frac_),
+      msd(*this, "MSD", m_format(c.frac), static_cast<unsigned>(c.n_bits + 2)),
+      adr(*this, "ADR", m_format(c.frac), k_, Format::u(k_, 0)),
+      prom(*this, "PROM", Format::u(k_, 0), seed_format(newton_, k_, c.frac), seeds(newton_, k_, c.frac)),
+      msr(*this, "MSR", shifted_r_format(newton_, c.n_bits, c.frac), static_cast<unsigned>(c.n_bits + 2)),
+      mul2(*this, "MUL2", cos_gamma.format(), shifted_r_format(newton_, c.n_bits, c.frac), Format::u(1 + c.frac, c.frac),
            Quant::round_half_even, Overflow::saturate),
-      seq(*this, "SEQ", load_program(p)) {
-  check_params(p, {"frac_bits", "n_bits", "reference", "newton", "recip_bits"}, "schlick");
+      seq(*this, "SEQ", c.program) {
+  const int f = c.frac, nb = c.n_bits;
   const Signal& load = seq.control("RG.en");
-  seq.clk(clk); seq.start(start);
-  rg1.clk(clk); rg1.d(cos_gamma); rg1.en(load); rg1.clr(zero.y);
+  seq.clk(clk);
+  rg1.clk(clk); rg1.clr(zero.y);
+  if (!parent()) { // alone; inside a parent, cos_stream() and start_on()
+    seq.start(start());
+    cos_stream(cos_gamma, load);
+  }
   rg2.clk(clk); rg2.d(n); rg2.en(load); rg2.clr(zero.y);
 
   sm1.a(k1.y); sm1.b(rg1.q); sm1.sub(one.y); sm1.cin(one.y); // 1 − c
@@ -105,9 +103,9 @@ Schlick::Schlick(Simulator& sim, const Params& p)
   cmp.x(sm2.sum);
   esel.x(cmp.code);
   msd.sel(esel.y);
-  for (int e = 0; e <= nbits_ + 1; ++e) {
+  for (int e = 0; e <= nb + 1; ++e) {
     shd.push_back(std::make_unique<blocks::WiredShift>(*this, fmt::format("SHD{}", e), sm2.sum.format(), -e,
-                                                       m_format(frac_)));
+                                                       m_format(f)));
     shd.back()->x(sm2.sum);
     msd.in(static_cast<unsigned>(e))(shd.back()->y);
   }
@@ -116,8 +114,8 @@ Schlick::Schlick(Simulator& sim, const Params& p)
 
   const Signal* r = &prom.data;
   if (newton_) {
-    const int g = frac_ + 2;
-    mul6 = std::make_unique<blocks::Multiplier>(*this, "MUL6", m_format(frac_), prom.data.format(), Format::u(1 + g, g),
+    const int g = f + 2;
+    mul6 = std::make_unique<blocks::Multiplier>(*this, "MUL6", m_format(f), prom.data.format(), Format::u(1 + g, g),
                                                 Quant::round_half_even, Overflow::saturate);
     mul6->a(msd.y); mul6->b(prom.data); mul6->clk(clk);
     k2 = std::make_unique<blocks::Constant>(*this, "K2", Format::u(2 + g, g), blocks::Constant::bits_for(Format::u(2 + g, g), 2.0));
@@ -130,7 +128,7 @@ Schlick::Schlick(Simulator& sim, const Params& p)
   }
   // 1/d = r·2^−e, shifted back by wiring into a word wide enough to be exact.
   msr.sel(esel.y);
-  for (int e = 0; e <= nbits_ + 1; ++e) {
+  for (int e = 0; e <= nb + 1; ++e) {
     shr.push_back(std::make_unique<blocks::WiredShift>(*this, fmt::format("SHR{}", e), r->format(), -e,
                                                        msr.y.format()));
     shr.back()->x(*r);
@@ -140,17 +138,7 @@ Schlick::Schlick(Simulator& sim, const Params& p)
   colour_stage(mul2.p, load);
 }
 
-double Schlick::model(double c, double nv) const { return c > 0 ? c / (nv - nv * c + c) : 0.0; }
+template Schlick::Schlick(Simulator&, std::string, const Signal*, const Config&);
+template Schlick::Schlick(Module&, std::string, const Signal*, const Config&);
 
-std::map<std::string, std::string> Schlick::parameters() const {
-  auto m = SpecularModel::parameters();
-  m["newton"] = std::to_string(newton_ ? 1 : 0);
-  m["recip_bits"] = std::to_string(k_);
-  return m;
-}
-
-std::string Schlick::w_meaning() const { return "W = cos γ/(n − n cos γ + cos γ) (MUL2: cos γ · r·2^−e)"; }
-
-std::unique_ptr<Schematic> make_schlick(Simulator& sim, const Params& p) { return std::make_unique<Schlick>(sim, p); }
-
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -11,24 +11,36 @@
 #include "blocks/primitives/prom.hpp"
 #include "blocks/figures/ch3/specular_model.hpp"
 #include "blocks/primitives/wired_shift.hpp"
+#include "microcode/sequencer.hpp"
 
 #include <memory>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 class Schlick final : public SpecularModel {
 public:
-  Schlick(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  /// c / (n − n·c + c) for c > 0, else 0 (the hardware's W saturates at 0).
-  double model(double c, double n) const override;
-  microcode::Sequencer* sequencer() override { return &seq; }
-  std::map<std::string, std::string> parameters() const override;
-  /// With and without the Newton step (at the default PROM size of each).
-  std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
-    return {"newton", {"1", "0"}};
+  struct Config {
+    int frac = 16;              ///< F
+    int n_bits = 8;             ///< the exponent's width
+    bool newton = true;         ///< one Newton step after the PROM seed
+    int recip_bits = 8;         ///< the PROM's address bits k (default_recip_bits)
+    microcode::Program program; ///< against Fig3_6::load_fields() (microcode/specular_load.uc)
+  };
+  /// The PROM size each choice needs: ⌈(F + 1)/2⌉ with the Newton step, else F + 1 (at most 16).
+  static int default_recip_bits(bool newton, int frac);
+
+  /// Alone, on its own pins.
+  Schlick(Simulator& sim, std::string name, const Config& c) : Schlick(sim, std::move(name), nullptr, c) {}
+  /// Inside `parent` on its clock, the pins kept (cos_stream, start_on as Fig3_6's).
+  Schlick(Module& parent, std::string name, const Signal& clk, const Config& c) : Schlick(parent, std::move(name), &clk, c) {}
+  /// RG1 ← `cos` on `load` (the parent's strobe), one pixel a clock.
+  void cos_stream(const Signal& cos, const Signal& load) {
+    rg1.d(cos);
+    rg1.en(load);
   }
+  /// The start of the load program.
+  void start_on(const Signal& go) { seq.start(go); }
+
   /// The reciprocal seed of interval j of m ∈ [1, 2) (2^k intervals): the
   /// reciprocal of its midpoint, which levels |1 − m·r| at both ends.
   static double seed(unsigned j, int k);
@@ -36,7 +48,7 @@ public:
   bool newton() const { return newton_; }
 
 private:
-  std::string w_meaning() const override;
+  template <class Place> Schlick(Place& place, std::string name, const Signal* clk, const Config& c);
   bool newton_;
   int k_; // PROM address bits
 
@@ -63,4 +75,4 @@ public:
   microcode::Sequencer seq;             // SEQ: uPC + CROM (microcode/specular_load.uc)
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

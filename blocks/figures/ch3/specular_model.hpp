@@ -1,118 +1,40 @@
-// What every specular-model schematic of chapter 3 shares (Figs. 3.6, 3.7 and
-// the models beside them: exact cos^n, Lyon's, Schlick's): one port table
-// (cos γ, n, ks·I_light for R, G, B in; W and the R, G, B specular
-// intensities out), the colour stage RG3–RG5 / MUL3–MUL5, the float
-// references, and the lobe measurements `hwsim sweep` and `hwsim models` print.
+// What every specular-model device of chapter 3 shares (Figs. 3.6, 3.7 and
+// the models beside them: exact cos^n, Lyon's, Schlick's): the pins cos γ,
+// n and ks·I_light for R, G, B, and the colour stage RG3–RG5 / MUL3–MUL5
+// that turns the model's W into the R, G, B specular intensities.
 #pragma once
 
+#include "blocks/figures/device.hpp"
 #include "blocks/primitives/constant.hpp"
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/register.hpp"
-#include "blocks/figures/schematic.hpp"
 
-#include <functional>
 #include <string>
-#include <vector>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
-namespace specular {
-
-/// The exponents every lobe analysis reports (the n = 10, 50, 100, 200).
-inline constexpr unsigned analysis_n[] = {10, 50, 100, 200};
-
-/// The exact Phong lobe max(0, c)^n (c^0 = 1).
-double phong(double c, double n);
-/// The exact half-maximum angle: cos^n γ = 1/2, γ = acos(2^(−1/n)).
-double exact_half_max(double n);
-
-/// One run of a specular schematic (any with inputs cos_gamma, n, ks and an
-/// output w): cos γ = c, exponent n, ks = 1, 1, 1.
-struct Point {
-  double gamma = 0;       ///< radians
-  double c_word = 0;      ///< cos γ as the input word holds it
-  double w = 0;           ///< the hardware's W
-  std::uint64_t clocks = 0;
-};
-Point run_at(Schematic& s, unsigned n, double gamma);
-
-/// A dense sweep γ_i = i·(π/2)/(points − 1), i = 0 … points − 1, through the
-/// simulated hardware, and what it shows about the lobe.
-struct Lobe {
-  std::vector<Point> points;
-  double peak_err = 0;       ///< max |W_hw − cos^n γ|
-  double peak_at = 0;        ///< γ of the peak (radians)
-  double support_end = 0;    ///< largest grid γ with W_hw > 0 (radians)
-  double half_max = 0;       ///< γ where W_hw falls through 1/2, linearly interpolated (NaN if never)
-  double energy_ratio = 0;   ///< ∫ W_hw sin γ dγ over [0, π/2] (trapezoid) ÷ 1/(n+1)
-  std::uint64_t max_clocks = 0;
-};
-Lobe sweep_lobe(Schematic& s, unsigned n, std::size_t points);
-
-/// The same quantities of a formula in double on the same grid.
-struct FormulaLobe {
-  double half_max = 0, energy_ratio = 0;
-};
-FormulaLobe formula_lobe(const std::function<double(double)>& w, unsigned n, std::size_t points);
-
-} // namespace specular
-
-class SpecularModel : public Schematic {
+class SpecularModel : public Device {
 public:
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  /// reference=phong (default): w = max(0, cos γ)^n, the exact Phong lobe,
-  /// spec = ks·w. reference=model: the model's own formula in double at the
-  /// input words (cos γ and ks as loaded), so the difference is the
-  /// datapath's own rounding.
-  Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
-  /// Registers by name (RG1, RG2, RG3, …), whatever the construction order.
-  std::vector<const Signal*> registers() const override;
-  /// n whole numbers over its domain (or --param n=LO:HI); half a grid in γ
-  /// (uniform over 0°–90°, finer near cos γ = 1 than a grid in cos γ) on a
-  /// ladder of exponents, half random; ks = 1 on the grid, random otherwise.
-  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                   const std::map<std::string, Range>& ranges) const override;
-  /// The lobe against cos^n γ for n = 10, 50, 100, 200 (peak error and where,
-  /// clamp angle, support, half-maximum angle against the exact one, energy
-  /// ratio, the datapath's own rounding), the signed error at multiples of the
-  /// exact half-maximum angle, and the peak error against the word width.
-  /// Every number comes from runs of the simulated hardware; `model()` in
-  /// double gives the model's columns.
-  std::vector<Table> sweep_analysis(std::size_t samples) override;
-
-  /// The model's formula in double: W for cos γ = c and exponent n.
-  virtual double model(double c, double n) const = 0;
-  /// cos γ below which the model is clamped to zero; −1 if it never is.
-  virtual double clamp_cos(double n) const { (void)n; return -1; }
-
   int frac_bits() const { return frac_; }
   int n_bits() const { return nbits_; }
   unsigned n_max() const { return (1u << nbits_) - 1; }
+  /// The W word the colour stage multiplies.
   const Signal& w_word() const { return *w_; }
+  /// cos γ's word, s2.F; ks·I_light's, u1.F.
+  static Format cos_format(int frac) { return Format::s(2 + frac, frac); }
+  static Format ks_format(int frac) { return Format::u(1 + frac, frac); }
 
 protected:
-  /// `fw` is the format of the W word the colour stage multiplies.
-  SpecularModel(Simulator& sim, const std::string& id, const Params& p, Format fw);
+  /// `fw` is the format of the W word the colour stage multiplies. At the
+  /// top of a simulator, or inside a parent module on its `clk`, keeping
+  /// the pins.
+  template <class Place> SpecularModel(Place& place, std::string name, const Signal* clk, int frac, int n_bits, Format fw);
   /// Wires MUL3–MUL5 to the W word and RG3–RG5 to their load enable.
   void colour_stage(const Signal& w, const Signal& load);
-  /// What `w` is in this scheme (for the port table).
-  virtual std::string w_meaning() const = 0;
-  /// frac_bits (default 16, 6…28): the fraction bits F of every datapath word.
-  static int frac_param(const Params& p) { return int_param(p, "frac_bits", 16, 6, 28); }
-  /// A whole-number parameter in [lo, hi]; InputError otherwise.
-  static int int_param(const Params& p, const std::string& name, int dflt, int lo, int hi);
-  /// One of `choices` (the first is the default); InputError otherwise.
-  static std::string choice_param(const Params& p, const std::string& name, std::vector<std::string> choices);
-  /// The one-clock load program (microcode/specular_load.uc, or --microcode).
-  static microcode::Program load_program(const Params& p);
 
-  Params params_; ///< as given, so the width analysis can rebuild at other widths
+private:
   int frac_;
   int nbits_;
-  std::string ref_;
 
 public:
   Signal cos_gamma;                 // cos γ = N·H, from the cos γ block (Fig. 3.2)
@@ -127,4 +49,4 @@ private:
   const Signal* w_ = nullptr;
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

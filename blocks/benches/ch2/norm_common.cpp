@@ -1,5 +1,5 @@
-// Shared helpers of the normalisation schematics (see norm_common.hpp).
-#include "blocks/figures/ch2/norm_common.hpp"
+// Shared helpers of the normalisation benches (see norm_common.hpp).
+#include "blocks/benches/ch2/norm_common.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -63,65 +63,9 @@ Vec vec_of(const Values& in, const std::string& name) {
   return {it->second[0], it->second[1], it->second[2]};
 }
 
-int int_param(const Params& p, const std::string& name, int dflt, int lo, int hi) {
-  auto it = p.values.find(name);
-  if (it == p.values.end()) return dflt;
-  try {
-    std::size_t used = 0;
-    const int v = std::stoi(it->second, &used);
-    if (used != it->second.size() || v < lo || v > hi) throw std::invalid_argument("");
-    return v;
-  } catch (...) {
-    throw InputError(fmt::format("{} must be a whole number from {} to {}, not '{}'", name, lo, hi, it->second));
-  }
-}
-
-int frac_bits(const Params& p) { return int_param(p, "frac_bits", 16, 4, 30); }
-
-double real_param(const Params& p, const std::string& name, double dflt, double lo, double hi) {
-  auto it = p.values.find(name);
-  if (it == p.values.end()) return dflt;
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(it->second, &used);
-    if (used != it->second.size() || !(v >= lo && v <= hi)) throw std::invalid_argument("");
-    return v;
-  } catch (...) {
-    throw InputError(fmt::format("{} must be a number from {} to {}, not '{}'", name, lo, hi, it->second));
-  }
-}
-
-std::string choice_param(const Params& p, const std::string& name, const std::vector<std::string>& choices) {
-  auto it = p.values.find(name);
-  if (it == p.values.end()) return choices.front();
-  for (const auto& c : choices)
-    if (c == it->second) return c;
-  std::string list;
-  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-  throw InputError(fmt::format("{} must be one of {}, not '{}'", name, list, it->second));
-}
-
 const std::vector<approx::CoeffSet>& inv_sqrt_sets() {
   static const std::vector<approx::CoeffSet> sets = approx::inv_sqrt_sets();
   return sets;
-}
-
-const approx::CoeffSet& inv_sqrt_set(const Params& p) {
-  auto it = p.values.find("coeffs");
-  const std::string name = it == p.values.end() ? "thesis-2" : it->second;
-  for (const auto& s : inv_sqrt_sets())
-    if (s.name == name) return s;
-  std::string list;
-  for (const auto& s : inv_sqrt_sets()) list += (list.empty() ? "" : ", ") + s.name;
-  throw InputError(fmt::format("coeffs must be one of {}, not '{}'", list, name));
-}
-
-microcode::Program program_of(const Params& p, const std::string& id, std::vector<microcode::ControlField> fields,
-                              std::vector<microcode::StatusInput> status) {
-  if (p.microcode_text.empty())
-    return microcode::assemble(microcode::builtin(id), "builtin:microcode/" + id + ".uc", std::move(fields),
-                               std::move(status));
-  return microcode::assemble(p.microcode_text, p.microcode_file, std::move(fields), std::move(status));
 }
 
 std::vector<std::string> unit_warnings(const Values& in, std::initializer_list<const char*> names) {
@@ -194,13 +138,6 @@ int span_length(const Values& in) {
   if (!(m == std::floor(m)) || m < 0 || m > 511)
     throw InputError(fmt::format("input m: the span length is a whole number of pixels 0–511, not {}", m));
   return static_cast<int>(m);
-}
-
-std::vector<std::uint64_t> reciprocal_words(Format f) {
-  std::vector<std::uint64_t> w(256);
-  w[0] = from_double(1.0, f).bits;
-  for (std::size_t k = 1; k < w.size(); ++k) w[k] = from_double(1.0 / static_cast<double>(k), f).bits;
-  return w;
 }
 
 std::vector<double> interleave(const blocks::Sink& x, const blocks::Sink& y, const blocks::Sink& z, std::size_t m) {

@@ -1,0 +1,49 @@
+// The bench of the conventional specular path: a span's end normals, H, n
+// and ks in (or one cos γ, as a flat two-pixel span), W and ks·W per pixel
+// against the method in double.
+#pragma once
+
+#include "blocks/benches/bench.hpp"
+#include "blocks/benches/params.hpp"
+#include "blocks/figures/ch3/baseline_specular.hpp"
+
+namespace hwsim::schematics {
+
+class BaselineSpecularBench final : public Bench {
+public:
+  BaselineSpecularBench(Simulator& sim, const Params& p);
+  static const Info& static_info();
+  /// The device's configuration from frac_bits, seed_bits, nr, guard_bits.
+  static figures::BaselineSpecular::Config config(ParamReader& r);
+  const Info& info() const override { return static_info(); }
+  std::vector<PortSpec> ports() const override;
+  void load(const Values& in) override;
+  Values outputs() const override;
+  Values reference(const Values& in) const override;
+  microcode::Sequencer* sequencer() override { return &dev.seq; }
+  std::map<std::string, std::string> parameters() const override;
+  std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
+    return {"guard_bits", {"0", "8"}};
+  }
+  std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
+                                   const std::map<std::string, Range>& ranges) const override;
+  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // normals, H, n from a ladder, ks: drawn
+  std::vector<Table> sweep_analysis(std::size_t samples) override;
+  std::vector<std::string> domain_warnings(const Values& in) const override;
+
+  int frac_bits() const { return cfg_.frac; }
+  int guard_bits() const { return cfg_.guard_bits; }
+
+protected:
+  std::string overrun() const override;
+
+private:
+  BaselineSpecularBench(Simulator& sim, ParamReader r);
+  figures::BaselineSpecular::Config cfg_;
+  std::size_t m_ = 2;
+
+public:
+  figures::BaselineSpecular dev;
+};
+
+} // namespace hwsim::schematics

@@ -1,0 +1,36 @@
+// The bench of Schlick's model.
+#include "blocks/benches/ch3/schlick.hpp"
+
+namespace hwsim::schematics {
+
+const Info& SchlickBench::static_info() {
+  static const Info i{"schlick", "Schlick", "Schlick's specular W = c/(n − nc + c): reciprocal PROM + Newton step"};
+  return i;
+}
+
+figures::Schlick::Config SchlickBench::config(ParamReader& r) {
+  figures::Schlick::Config c;
+  c.frac = frac_param(r);
+  c.n_bits = n_bits_param(r);
+  c.newton = r.choice("newton", {"1", "0"}) == "1";
+  c.recip_bits = r.whole("recip_bits", figures::Schlick::default_recip_bits(c.newton, c.frac), 2, 16);
+  c.program = load_program(r);
+  return c;
+}
+
+SchlickBench::SchlickBench(Simulator& sim, const Params& p) : SchlickBench(sim, ParamReader(p, "schlick"), p) {}
+
+SchlickBench::SchlickBench(Simulator& sim, ParamReader r, const Params& p)
+    : SpecularBench(r, p), cfg_(config(r)), dev(sim, "schlick", cfg_) {
+  r.finish();
+  bind(dev);
+}
+
+std::map<std::string, std::string> SchlickBench::parameters() const {
+  auto m = SpecularBench::parameters();
+  m["newton"] = std::to_string(cfg_.newton ? 1 : 0);
+  m["recip_bits"] = std::to_string(cfg_.recip_bits);
+  return m;
+}
+
+} // namespace hwsim::schematics
