@@ -14,10 +14,9 @@ namespace hwsim::schematics {
 Bench::~Bench() = default;
 
 void Bench::attach(figures::Device& top) {
-  own_clock_ = std::make_unique<Clock>(top, *top.clk_pin());
   top_ = &top;
   start_ = top.start_pin();
-  clock_ = own_clock_.get();
+  clock_ = top.clock_generator();
 }
 
 namespace {

@@ -1,5 +1,5 @@
-// A bench: what a user drives one device with. It owns the clock on the
-// device's clk pin and the host's side of its pins, and offers the host one
+// A bench: what a user drives one device with. It steps the clock on the
+// device's clk pin, drives the host's side of its pins, and offers the host one
 // interface for every figure: the port table, loading inputs and reading
 // outputs as values, the float reference, the sweep's inputs, dimensions,
 // variants and analyses, the domain warnings, the parameters in force, and
@@ -95,8 +95,8 @@ public:
 
 protected:
   Bench() = default;
-  /// Binds the bench to `top`, the device at the top of the simulator: a
-  /// Clock on its clk pin, its start pin the host's.
+  /// Binds the bench to `top`, the device at the top of the simulator: its
+  /// clock generator the bench's to step, its start pin the host's.
   void attach(figures::Device& top);
 
   /// Empty while the device's outputs fit the span loaded; else what has
@@ -126,7 +126,6 @@ private:
   Module* top_ = nullptr;
   Signal* start_ = nullptr;
   Clock* clock_ = nullptr;
-  std::unique_ptr<Clock> own_clock_;
   std::uint64_t begun_at_ = 0; // the clock count at the last begin()
 };
 

@@ -10,8 +10,8 @@ std::unique_ptr<Signal> pin(Module& m, const char* name) { return std::make_uniq
 } // namespace
 
 Device::Device(Simulator& sim, std::string name)
-    : Module(sim, std::move(name)), clk_pin_(pin(*this, "clk")), start_pin_(pin(*this, "start")), clk(*clk_pin_),
-      start_(start_pin_.get()) {
+    : Module(sim, std::move(name)), clk_pin_(pin(*this, "clk")), start_pin_(pin(*this, "start")),
+      clock_gen_(std::make_unique<Clock>(*this, *clk_pin_)), clk(*clk_pin_), start_(start_pin_.get()) {
   start_pin_->set_external();
 }
 

@@ -1,8 +1,11 @@
 // What every figure's device starts from: a module with a clock and a start.
 // A device is built in one of two places, and its constructor says which:
 //  - at the top of a simulator, as its bench's device: it then owns a clk
-//    pin (the bench's Clock drives it) and a start pin (the bench raises it
-//    for the first clock), and runs on them;
+//    pin, the clock generator on it (CLKGEN, which the bench steps) and a
+//    start pin (the bench raises it for the first clock), and runs on them.
+//    The generator is built right after the pins, so that it is the
+//    netlist's first process as in every top-level figure: the levelised
+//    schedule runs fig3_2 some 25 % slower with it last;
 //  - inside a parent device, which hands it the clock and start it runs on
 //    (its own clock, a control of its sequencer). The parent also says
 //    whether the child keeps its own clk and start pins, unconnected: Fig.
@@ -14,6 +17,7 @@
 // other blocks as Signal references or as port functions the parent calls.
 #pragma once
 
+#include "hwsim/core/clock.hpp"
 #include "hwsim/core/module.hpp"
 
 #include <array>
@@ -34,6 +38,7 @@ enum class Pins : std::uint8_t {
 class Device : public Module {
   // First, so that they exist when the references below bind to them.
   std::unique_ptr<Signal> clk_pin_, start_pin_;
+  std::unique_ptr<Clock> clock_gen_;
 
 public:
   /// The clock the device runs on: its clk pin at the top, else the parent's.
@@ -47,6 +52,8 @@ public:
   /// a parent that keeps none.
   Signal* clk_pin() const { return clk_pin_.get(); }
   Signal* start_pin() const { return start_pin_.get(); }
+  /// The clock generator on the clk pin (at the top only).
+  Clock* clock_generator() const { return clock_gen_.get(); }
 
 protected:
   /// At the top of `sim`: clk and start pins, the device runs on them.
