@@ -1,5 +1,6 @@
 #include "host/cli/cli_support.hpp"
 
+#include "host/cli/reference_error.hpp"
 #include "microcode/assembler.hpp"
 
 #include <cerrno>
@@ -7,6 +8,7 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace hwsim::host {
@@ -141,6 +143,23 @@ void write_file_atomic(const std::string& path, const std::string& text) {
 
 std::string format_value(double v) { return fmt::format("{:.9g}", v); }
 
+nlohmann::json shaped_json(const schematics::PortSpec& port, const std::vector<double>& v) {
+  using schematics::Shape;
+  const auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  const auto triple = [&](std::size_t i) {
+    return nlohmann::json::array({number(v[i]), number(v[i + 1]), number(v[i + 2])});
+  };
+  if (port.shape == Shape::scalar && v.size() == 1) return number(v[0]);
+  if (port.shape == Shape::vector3 && v.size() == 3) return triple(0);
+  nlohmann::json a = nlohmann::json::array();
+  if (port.shape == Shape::vector_span && v.size() % 3 == 0) {
+    for (std::size_t i = 0; i < v.size(); i += 3) a.push_back(triple(i));
+    return a;
+  }
+  for (double x : v) a.push_back(number(x));
+  return a;
+}
+
 std::size_t display_width(const std::string& s) {
   std::size_t n = 0;
   for (unsigned char c : s) n += (c & 0xC0) != 0x80;
@@ -182,11 +201,23 @@ std::string result_table(const schematics::Schematic& s, const schematics::Value
   }
   std::string text = fmt::format("{:<{}} {:>14} {:>14} {:>11} {:>11} {:>8}\n", "output", width, "hardware",
                                  "reference", "abs err", "rel err", "LSBs");
+  std::size_t no_ref = 0, below = 0;
   for (const Row& r : rows) {
-    const double a = std::fabs(r.hw - r.ref);
-    text += fmt::format("{:<{}} {:>14.9f} {:>14.9f} {:>11.3e} {:>11.3e} {:>8.2f}\n", r.label, width, r.hw, r.ref, a,
-                        r.ref != 0 ? a / std::fabs(r.ref) : 0.0, a / r.lsb);
+    ReferenceError e(r.lsb);
+    e.add(r.hw, r.ref);
+    no_ref += e.no_reference();
+    below += e.rel_skipped();
+    const auto cell = [](const std::optional<double>& v, const char* spec) { return text_or_dash(v, spec); };
+    text += fmt::format("{:<{}} {:>14} {:>14} {:>11} {:>11} {:>8}\n", r.label, width, cell(r.hw, "{:.9f}"),
+                        cell(r.ref, "{:.9f}"), cell(e.max_abs(), "{:.3e}"), cell(e.max_rel(), "{:.3e}"),
+                        cell(e.max_lsb(), "{:.2f}"));
   }
+  if (no_ref)
+    text += fmt::format("({} of {} elements have no finite reference: no error; the inputs are outside its domain)\n",
+                        no_ref, rows.size());
+  if (below)
+    text += fmt::format("({} of {} elements have a reference below one output LSB: no relative error)\n", below,
+                        rows.size());
   return text;
 }
 

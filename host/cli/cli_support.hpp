@@ -4,6 +4,7 @@
 #include "blocks/figures/schematic.hpp"
 
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -75,6 +76,12 @@ template <class F> void in_parent_folder(const std::string& option, const std::s
 
 std::string format_value(double v);
 
+/// A port's values as JSON shaped like the data: a scalar a number, a vector
+/// (or colour) `[x, y, z]` (`[r, g, b]`), a span an array of numbers, a span
+/// of vectors an array of `[x, y, z]`. A value that is not a finite number is
+/// null.
+nlohmann::json shaped_json(const schematics::PortSpec& port, const std::vector<double>& v);
+
 /// Columns a UTF-8 string takes on a terminal: one per code point (the
 /// figure labels and tables hold Greek and Cyrillic letters, "§", "°", "×",
 /// "→", no wide characters).
@@ -84,7 +91,9 @@ std::string pad_right(const std::string& s, std::size_t width);
 
 /// The table `hwsim run` prints: a header, then a row per output element —
 /// the hardware's value, the float reference's for inputs `in`, the absolute
-/// and relative error and the error in units of the output word's last place.
+/// and relative error and the error in units of the output word's last place;
+/// "-" where an error cannot be computed (no finite reference) or a relative
+/// error means nothing (|reference| below one LSB), with a line saying so.
 std::string result_table(const schematics::Schematic& s, const schematics::Values& in);
 
 } // namespace hwsim::host

@@ -1,6 +1,7 @@
 // `hwsim run`: one computation, outputs beside the float reference.
 #include "host/cli/block_check.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/reference_error.hpp"
 #include "host/cli/trace.hpp"
 
 #include <cmath>
@@ -9,13 +10,6 @@
 #include <nlohmann/json.hpp>
 
 namespace hwsim::host {
-
-namespace {
-nlohmann::json number_or_array(const std::vector<double>& v) {
-  if (v.size() == 1) return v[0];
-  return nlohmann::json(v);
-}
-} // namespace
 
 int cmd_run(const RunOptions& o) {
   auto inst = build(o.id, make_params(o.params, o.frac_bits, o.microcode, o.scheduling));
@@ -32,8 +26,9 @@ int cmd_run(const RunOptions& o) {
   }
   s.sim().settle();
   // Warn only about inputs that fit their format: a rejected one gets its
-  // error alone, on one line.
-  for (const auto& w : s.domain_warnings(in)) std::cerr << "hwsim: warning: " << w << "\n";
+  // error alone, on one line. The JSON carries them too.
+  const std::vector<std::string> warnings = s.domain_warnings(in);
+  for (const auto& w : warnings) std::cerr << "hwsim: warning: " << w << "\n";
   if (!o.vcd.path.empty()) trace = std::make_unique<Trace>(s, o.vcd);
   std::unique_ptr<BlockCheck> check;
   if (o.blocks) check = std::make_unique<BlockCheck>(s);
@@ -46,30 +41,29 @@ int cmd_run(const RunOptions& o) {
 
   const auto out = s.outputs();
   const auto ref = s.reference(in);
-  nlohmann::json j_in, j_out, j_ref, j_err;
-  for (const auto& [k, v] : in) j_in[k] = number_or_array(v);
+  nlohmann::json j_in = nlohmann::json::object(), j_out, j_ref, j_err;
+  const auto ports = s.ports();
+  for (const auto& [k, v] : in)
+    for (const auto& p : ports)
+      if (p.input && p.name == k) j_in[k] = shaped_json(p, v);
   std::string text = fmt::format("{} — {} ({})\nclocks: {}\n", s.info().id, s.info().title, s.info().figure, clocks);
   text += result_table(s, in);
-  for (const auto& p : s.ports()) {
+  for (const auto& p : ports) {
     if (p.input) continue;
     const auto& hv = out.at(p.name);
     const auto& rv = ref.at(p.name);
-    double max_abs = 0, max_rel = 0;
-    for (std::size_t i = 0; i < hv.size(); ++i) {
-      const double a = std::fabs(hv[i] - rv[i]);
-      max_abs = std::max(max_abs, a);
-      max_rel = std::max(max_rel, rv[i] != 0 ? a / std::fabs(rv[i]) : (a == 0 ? 0.0 : INFINITY));
-    }
-    j_out[p.name] = number_or_array(hv);
-    j_ref[p.name] = number_or_array(rv);
-    j_err[p.name] = {{"abs", max_abs}, {"rel", std::isfinite(max_rel) ? nlohmann::json(max_rel) : nlohmann::json(nullptr)},
-                     {"lsb", max_abs / p.format.lsb()}};
+    ReferenceError e(p.format.lsb());
+    for (std::size_t i = 0; i < hv.size(); ++i) e.add(hv[i], rv[i]);
+    j_out[p.name] = shaped_json(p, hv);
+    j_ref[p.name] = shaped_json(p, rv);
+    j_err[p.name] = e.json();
   }
   if (check) text += "\n" + check->table();
   if (trace) text += fmt::format("vcd: {} (GTKWave: gtkwave {})\n", trace->path(), gtkw_path_for(trace->path()));
   if (o.json) {
     nlohmann::json j{{"schematic", s.info().id}, {"clocks", clocks}, {"inputs", j_in}, {"outputs", j_out},
                      {"reference", j_ref}, {"error", j_err}};
+    if (!warnings.empty()) j["warnings"] = warnings;
     if (check) j["blocks"] = block_json(check->stats());
     std::cout << j.dump(2) << "\n";
   } else {

@@ -45,13 +45,14 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
         // The parameter with its value (newton=1, d=0.02): a bare value says little.
         row.variant = plan.variant_names[v].empty() ? "-" : plan.variant_names[v];
         row.output = st.name;
-        row.error = st.direction ? fmt::format("{:.3e} ({:.4f}°, |N| {:.1e})", st.max_abs, st.max_angle_deg, st.max_len_err)
-                              : fmt::format("{:.3e}", st.max_abs);
+        const std::string abs = text_or_dash(st.err.max_abs(), "{:.3e}");
+        row.error = st.direction ? fmt::format("{} ({:.4f}°, |N| {:.1e})", abs, st.max_angle_deg, st.max_len_err) : abs;
         const double cpo = r.results ? double(r.clocks) / double(r.results) : 0.0;
         row.clocks = fmt::format("{:.2f}", cpo);
         row.cost = cost;
         row.j = {{"id", row.id}, {"figure", row.figure}, {"variant", row.variant}, {"output", st.name},
-                 {"max_abs", st.max_abs}, {"max_rel", st.max_rel}, {"clocks_per_output", cpo},
+                 {"max_abs", json_or_null(st.err.max_abs())}, {"max_rel", json_or_null(st.err.max_rel())},
+                 {"rel_skipped", st.err.rel_skipped()}, {"no_reference", st.err.no_reference()}, {"clocks_per_output", cpo},
                  {"multipliers", c.multipliers}, {"adders", c.adders}, {"registers", c.registers},
                  {"register_bits", c.register_bits}, {"prom_bits", c.prom_bits}, {"samples", r.runs}};
         if (st.direction) {

@@ -155,6 +155,7 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
       if (!p.input) {
         OutputStats st;
         st.name = p.name;
+        st.err = ReferenceError(p.format.lsb());
         st.vector = p.shape == schematics::Shape::vector3 || p.shape == schematics::Shape::vector_span;
         st.direction = st.vector && !p.colour;
         r.outputs.push_back(std::move(st));
@@ -191,19 +192,18 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
         const std::size_t stride = st.vector ? 3 : 1;
         if (oi == 1) r.results += h.size() / stride;
         for (std::size_t i = 0; i < h.size(); ++i) {
-          const double a = std::fabs(h[i] - f[i]);
-          st.sum_abs += a;
-          ++st.count;
-          if (a > st.max_abs) {
-            st.max_abs = a;
+          const double before = st.err.max_abs().value_or(-1);
+          st.err.add(h[i], f[i]);
+          if (st.err.max_abs().value_or(-1) > before) {
             st.worst = describe_inputs(in);
             st.worst_inputs = in;
           }
-          if (f[i] != 0) st.max_rel = std::max(st.max_rel, a / std::fabs(f[i]));
-          st.max_lsb = std::max(st.max_lsb, a / p.format.lsb());
         }
         if (st.direction)
           for (std::size_t i = 0; i + 2 < h.size(); i += 3) {
+            bool finite = true;
+            for (std::size_t k = i; k < i + 3; ++k) finite = finite && std::isfinite(h[k]) && std::isfinite(f[k]);
+            if (!finite) continue;
             const double hn = std::sqrt(h[i] * h[i] + h[i + 1] * h[i + 1] + h[i + 2] * h[i + 2]);
             const double fn = std::sqrt(f[i] * f[i] + f[i + 1] * f[i + 1] + f[i + 2] * f[i + 2]);
             if (hn > 0 && fn > 0) {
@@ -239,23 +239,54 @@ int cmd_sweep(const SweepOptions& o) {
   }
 
   std::vector<schematics::Table> analyses;
+  std::vector<schematics::PortSpec> ports;
   {
     auto inst = build(o.run.id, make_params(params, o.run.frac_bits, o.run.microcode, o.run.scheduling));
     analyses = inst.top->sweep_analysis(o.samples);
+    ports = inst.top->ports();
+  }
+  // What a reader of the table must know about its numbers: samples outside
+  // the domain, elements without a reference or a relative error.
+  std::vector<std::string> warnings;
+  for (const auto& r : results) {
+    const std::string who = r.variant.empty() ? "" : r.variant + ": ";
+    if (r.outside)
+      warnings.push_back(fmt::format("{}{} of {} samples outside the documented domain", who, r.outside, r.runs));
+    for (const auto& st : r.outputs) {
+      if (st.err.no_reference())
+        warnings.push_back(fmt::format("{}{}: {} of {} elements have no finite reference, left out of the errors",
+                                       who, st.name, st.err.no_reference(), st.err.elements()));
+      if (st.err.rel_skipped())
+        warnings.push_back(fmt::format("{}{}: {} of {} elements have a reference below one output LSB ({:g}), left "
+                                       "out of max rel",
+                                       who, st.name, st.err.rel_skipped(), st.err.elements(), st.err.lsb()));
+    }
   }
 
   if (o.run.json) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& r : results)
       for (const auto& st : r.outputs) {
-        nlohmann::json row{{"variant", r.variant}, {"output", st.name}, {"samples", r.runs},
-                           {"max_abs", st.max_abs}, {"mean_abs", st.count ? st.sum_abs / st.count : 0.0},
-                           {"max_rel", st.max_rel}, {"max_lsb", st.max_lsb}, {"worst_at", st.worst},
+        nlohmann::json row{{"variant", r.variant},
+                           {"output", st.name},
+                           {"samples", r.runs},
+                           {"elements", st.err.elements()},
+                           {"max_abs", json_or_null(st.err.max_abs())},
+                           {"mean_abs", json_or_null(st.err.mean_abs())},
+                           {"max_rel", json_or_null(st.err.max_rel())},
+                           {"max_lsb", json_or_null(st.err.max_lsb())},
+                           {"no_reference", st.err.no_reference()},
+                           {"rel_skipped", st.err.rel_skipped()},
+                           {"worst_at", st.worst},
                            {"clocks_per_output", r.results ? double(r.clocks) / double(r.results) : 0.0},
                            {"outside_domain", r.outside}};
-        // The worst sample's inputs as `hwsim run --in` takes them: a number, or an array.
+        if (!st.err.max_abs()) row["max_abs_reason"] = st.err.abs_reason();
+        if (!st.err.max_rel()) row["max_rel_reason"] = st.err.rel_reason();
+        // The worst sample's inputs as `hwsim run --in` takes them, shaped like the data.
         nlohmann::json worst = nlohmann::json::object();
-        for (const auto& [k, v] : st.worst_inputs) worst[k] = v.size() == 1 ? nlohmann::json(v[0]) : nlohmann::json(v);
+        for (const auto& [k, v] : st.worst_inputs)
+          for (const auto& p : ports)
+            if (p.input && p.name == k) worst[k] = shaped_json(p, v);
         row["worst_inputs"] = worst;
         if (st.direction) {
           row["max_angle_deg"] = st.max_angle_deg;
@@ -266,6 +297,7 @@ int cmd_sweep(const SweepOptions& o) {
     nlohmann::json an = nlohmann::json::array();
     for (const auto& t : analyses) an.push_back(table_json(t));
     nlohmann::json j{{"schematic", o.run.id}, {"seed", o.seed}, {"rows", rows}, {"analyses", an}};
+    if (!warnings.empty()) j["warnings"] = warnings;
     if (o.run.blocks) {
       nlohmann::json b = nlohmann::json::array();
       for (const auto& r : results) b.push_back({{"variant", r.variant}, {"blocks", block_json(r.blocks)}});
@@ -283,16 +315,16 @@ int cmd_sweep(const SweepOptions& o) {
   }
   text += fmt::format("{:<{}} {:<{}} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8}  {}\n", "variant", wv, "output", wo,
                       "max abs", "mean abs", "max rel", "max LSB", "max angle", "len err", "clk/out", "worst at");
-  for (const auto& r : results) {
+  for (const auto& r : results)
     for (const auto& st : r.outputs)
-      text += fmt::format("{:<{}} {:<{}} {:>10.3e} {:>10.3e} {:>10.3e} {:>9.1f} {:>9} {:>9} {:>8.2f}  {}\n",
-                          r.variant.empty() ? "-" : r.variant, wv, st.name, wo, st.max_abs,
-                          st.count ? st.sum_abs / st.count : 0.0, st.max_rel, st.max_lsb,
+      text += fmt::format("{:<{}} {:<{}} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8.2f}  {}\n",
+                          r.variant.empty() ? "-" : r.variant, wv, st.name, wo, text_or_dash(st.err.max_abs(), "{:.3e}"),
+                          text_or_dash(st.err.mean_abs(), "{:.3e}"), text_or_dash(st.err.max_rel(), "{:.3e}"),
+                          text_or_dash(st.err.max_lsb(), "{:.1f}"),
                           st.direction ? fmt::format("{:.4f}°", st.max_angle_deg) : "-",
                           st.direction ? fmt::format("{:.2e}", st.max_len_err) : "-",
                           r.results ? double(r.clocks) / double(r.results) : 0.0, st.worst);
-    if (r.outside) text += fmt::format("  ({} of {} samples outside the documented domain)\n", r.outside, r.runs);
-  }
+  for (const auto& w : warnings) text += "  (" + w + ")\n";
   if (o.run.blocks)
     for (const auto& r : results)
       text += "\n" + (r.variant.empty() ? std::string() : r.variant + " — ") + block_table(r.blocks, BlockWhere::sample);

@@ -3,6 +3,7 @@
 
 #include "host/cli/block_check.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/reference_error.hpp"
 
 #include <map>
 #include <string>
@@ -14,9 +15,8 @@ struct OutputStats {
   std::string name;
   bool vector = false;    ///< three values a result (x, y, z or R, G, B)
   bool direction = false; ///< a geometric vector: its angle and length are compared too
-  double max_abs = 0, sum_abs = 0, max_rel = 0, max_lsb = 0;
+  ReferenceError err{1.0}; ///< every element against the reference, in LSBs of the output word
   double max_angle_deg = 0, max_len_err = 0;
-  std::size_t count = 0;
   std::string worst;              ///< the inputs of the worst absolute error, 4 digits
   schematics::Values worst_inputs; ///< the same in full
 };

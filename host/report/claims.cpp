@@ -64,16 +64,12 @@ SetResult measure_set(const approx::CoeffSet& set, const approx::Func& f, const 
 }
 
 json set_json(const SetResult& r, const std::string& schematic) {
-  json j{{"name", r.set.name},
-         {"source", r.set.source},
-         {"coefficients", r.set.a},
-         {"max_abs", num(r.dbl.max_abs)},
-         {"max_rel", num(r.dbl.max_rel)}};
-  if (r.hw)
-    j["schematic"] = {{"id", schematic},
-                      {"params", r.hw_params + " frac_bits=16"},
-                      {"max_abs", num(r.hw->max_abs)},
-                      {"max_rel", num(r.hw->max_rel)}};
+  json j{{"name", r.set.name}, {"source", r.set.source}, {"coefficients", r.set.a}};
+  j.update(error_json(r.dbl));
+  if (r.hw) {
+    j["schematic"] = {{"id", schematic}, {"params", r.hw_params + " frac_bits=16"}};
+    j["schematic"].update(error_json(*r.hw));
+  }
   return j;
 }
 
@@ -278,9 +274,8 @@ Claim c4(const Options& o, const std::vector<Ratio>& rs, const SpeedResults& sp)
   for (const auto& f : fitted) c.measured["fitted"].push_back(set_json(f, "h"));
   c.measured["fitted"].push_back({{"name", "both-bounds-2"},
                                   {"source", "weighted minimax against min(0.002, 0.0036·h)"},
-                                  {"coefficients", both},
-                                  {"max_abs", num(both_err.max_abs)},
-                                  {"max_rel", num(both_err.max_rel)}});
+                                  {"coefficients", both}});
+  c.measured["fitted"].back().update(error_json(both_err));
   const bool err_ok = meets(both_err, 0.002, 0.0036);
   const bool speed_ok = ratio >= kSpeedTolerance * 2.5;
   c.verdict = speed_ok ? (err_ok ? Verdict::conditional : Verdict::fails) : Verdict::fails;
@@ -405,7 +400,8 @@ Claim c8(const Options& o) {
   c.method = fmt::format("each row's printed values as a0 + a1·x + a2·x² in print order (the order that fits; the "
                          "other five are tried too) against std::acos on {} points of its interval; the fig3_3 "
                          "schematic (16 fraction bits, coeffs=thesis and coeffs=fitted) on the same points; "
-                         "minimax fits beside them",
+                         "minimax fits beside them; relative errors where arccos x ≥ 2⁻¹⁶, one LSB of the output "
+                         "word (below it a relative error measures the word: at x = 1 arccos x is 0)",
                          o.samples);
   json iv = json::array(), fit_iv = json::array(), hw_iv = json::array(), hwf_iv = json::array();
   ErrorMax all;
@@ -428,19 +424,27 @@ Claim c8(const Options& o) {
     const ErrorMax fe = poly_error(acos_f, fitted[i].a, r.lo, r.hi, o.samples);
     const ErrorMax hw = schematic_error("fig3_3", {"coeffs=thesis"}, "x", "y", r.lo, r.hi, o.samples);
     const ErrorMax hwf = schematic_error("fig3_3", {"coeffs=fitted"}, "x", "y", r.lo, r.hi, o.samples);
-    iv.push_back({{"lo", r.lo}, {"hi", r.hi}, {"max_abs", num(best.max_abs)}, {"max_rel", num(best.max_rel)}});
-    fit_iv.push_back({{"lo", r.lo}, {"hi", r.hi}, {"max_abs", num(fe.max_abs)}, {"max_rel", num(fe.max_rel)},
-                      {"coefficients", fitted[i].a}, {"source", fitted[i].source}});
-    hw_iv.push_back({{"lo", r.lo}, {"hi", r.hi}, {"max_abs", num(hw.max_abs)}, {"max_rel", num(hw.max_rel)}});
-    hwf_iv.push_back({{"lo", r.lo}, {"hi", r.hi}, {"max_abs", num(hwf.max_abs)}, {"max_rel", num(hwf.max_rel)}});
+    const auto interval = [&](const ErrorMax& e) {
+      json j{{"lo", r.lo}, {"hi", r.hi}};
+      j.update(error_json(e));
+      return j;
+    };
+    iv.push_back(interval(best));
+    fit_iv.push_back(interval(fe));
+    fit_iv.back()["coefficients"] = fitted[i].a;
+    fit_iv.back()["source"] = fitted[i].source;
+    hw_iv.push_back(interval(hw));
+    hwf_iv.push_back(interval(hwf));
     all.max_abs = std::max(all.max_abs, best.max_abs);
-    all.max_rel = std::max(all.max_rel, best.max_rel);
+    if (!(all.max_rel >= best.max_rel)) all.max_rel = best.max_rel;
+    all.rel_skipped += best.rel_skipped;
     if (!(best.max_rel <= 0.002)) ++failing;
     rows_text += fmt::format("{}[{}, {}] {}{}", i ? "; " : "", r.lo, r.hi, pct(best.max_rel),
                              best_p == std::array<int, 3>{0, 1, 2} ? "" : " (not in print order)");
   }
   c.measured = {{"max_abs", num(all.max_abs)},
                 {"max_rel", num(all.max_rel)},
+                {"rel_skipped", all.rel_skipped},
                 {"intervals", iv},
                 {"fitted", {{"intervals", fit_iv}}},
                 {"schematic", {{"id", "fig3_3"}, {"thesis", {{"intervals", hw_iv}}}, {"fitted", {{"intervals", hwf_iv}}}}}};
@@ -641,18 +645,42 @@ const char* verdict_name(Verdict v) {
   return "?";
 }
 
+namespace {
+/// Folds one point into `e`: |d| always, the relative error only where the
+/// reference reaches the floor.
+void tally(ErrorMax& e, double x, double got, double ref, double floor) {
+  if (!std::isfinite(got) || !std::isfinite(ref)) {
+    ++e.no_reference;
+    return;
+  }
+  const double d = std::fabs(got - ref);
+  if (d > e.max_abs) e.max_abs = d, e.at_abs = x;
+  if (std::fabs(ref) < floor) {
+    ++e.rel_skipped;
+    return;
+  }
+  const double r = d / std::fabs(ref);
+  if (std::isnan(e.max_rel) || r > e.max_rel) e.max_rel = r, e.at_rel = x;
+}
+} // namespace
+
+nlohmann::json error_json(const ErrorMax& e) {
+  json j{{"max_abs", num(e.max_abs)}, {"max_rel", num(e.max_rel)}, {"rel_skipped", e.rel_skipped}};
+  if (std::isnan(e.max_rel))
+    j["max_rel_reason"] = fmt::format("the reference is below {:g} at every point", kRelFloor);
+  if (e.no_reference) j["no_reference"] = e.no_reference;
+  return j;
+}
+
 ErrorMax poly_error(const std::function<double(double)>& f, const std::vector<double>& a, double lo, double hi,
-                    int samples) {
+                    int samples, double rel_floor) {
   if (samples < 2) throw std::invalid_argument("poly_error: fewer than 2 samples");
-  ErrorMax e{0, lo, 0, lo};
+  ErrorMax e{0, lo, std::numeric_limits<double>::quiet_NaN(), lo, 0, 0};
   for (int i = 0; i < samples; ++i) {
     const double x = i == samples - 1 ? hi : lo + (hi - lo) * i / (samples - 1);
     double p = 0;
     for (std::size_t k = a.size(); k-- > 0;) p = p * x + a[k];
-    const double fx = f(x), d = std::fabs(p - fx);
-    const double r = fx != 0 ? d / std::fabs(fx) : d == 0 ? 0 : std::numeric_limits<double>::infinity();
-    if (d > e.max_abs) e.max_abs = d, e.at_abs = x;
-    if (r > e.max_rel) e.max_rel = r, e.at_rel = x;
+    tally(e, x, p, f(x), rel_floor);
   }
   return e;
 }
@@ -666,10 +694,14 @@ std::vector<Sample> schematic_samples(const std::string& id, const std::vector<s
   schematics::Values in;
   host::default_inputs(s, in);
   Format fin;
+  double lsb = 0;
   bool found = false;
-  for (const auto& p : s.ports())
+  for (const auto& p : s.ports()) {
     if (p.input && p.name == in_port) fin = p.format, found = true;
+    if (!p.input && p.name == out_port) lsb = p.format.lsb();
+  }
   if (!found) throw std::invalid_argument(id + " has no input " + in_port);
+  if (lsb == 0) throw std::invalid_argument(id + " has no output " + out_port);
   std::vector<Sample> out;
   out.reserve(static_cast<std::size_t>(samples));
   for (int i = 0; i < samples; ++i) {
@@ -677,20 +709,16 @@ std::vector<Sample> schematic_samples(const std::string& id, const std::vector<s
     const double x = fin.to_double(from_double(x0, fin).bits);
     in[in_port] = {x};
     s.run(in);
-    out.push_back({x, s.outputs().at(out_port).at(0), s.reference(in).at(out_port).at(0)});
+    out.push_back({x, s.outputs().at(out_port).at(0), s.reference(in).at(out_port).at(0), lsb});
   }
   return out;
 }
 
 ErrorMax schematic_error(const std::string& id, const std::vector<std::string>& params, const std::string& in_port,
                          const std::string& out_port, double lo, double hi, int samples) {
-  ErrorMax e{0, lo, 0, lo};
-  for (const Sample& p : schematic_samples(id, params, in_port, out_port, lo, hi, samples)) {
-    const double d = std::fabs(p.hw - p.ref);
-    const double r = p.ref != 0 ? d / std::fabs(p.ref) : d == 0 ? 0 : std::numeric_limits<double>::infinity();
-    if (d > e.max_abs) e.max_abs = d, e.at_abs = p.x;
-    if (r > e.max_rel) e.max_rel = r, e.at_rel = p.x;
-  }
+  ErrorMax e{0, lo, std::numeric_limits<double>::quiet_NaN(), lo, 0, 0};
+  for (const Sample& p : schematic_samples(id, params, in_port, out_port, lo, hi, samples))
+    tally(e, p.x, p.hw, p.ref, p.lsb);
   return e;
 }
 

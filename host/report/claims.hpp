@@ -38,21 +38,34 @@ struct Claim {
 
 // ------------------------------------------------------------------ errors ---
 
+/// The relative errors the claims report are taken where the reference is at
+/// least this: one LSB of the schematics' output words at their default 16
+/// fraction bits, as `run` and `sweep` do (below it a relative error measures
+/// the word, not the approximation). The formulas in double use it too, so
+/// the two columns compare.
+constexpr double kRelFloor = 0x1p-16;
+
 /// Largest errors of an approximation over a grid.
 struct ErrorMax {
   double max_abs = 0, at_abs = 0;
-  double max_rel = 0, at_rel = 0; ///< +inf where the reference is 0 and the error is not
+  /// Over the points with |reference| ≥ the floor; NaN if there is none.
+  double max_rel = 0, at_rel = 0;
+  std::size_t rel_skipped = 0;  ///< points with |reference| below the floor
+  std::size_t no_reference = 0; ///< points without a finite reference (left out of both)
 };
+/// {"max_abs", "max_rel", "rel_skipped"} (null for a NaN, with "max_rel_reason").
+nlohmann::json error_json(const ErrorMax& e);
 
 /// |p − f| and |p − f|/|f| of the polynomial a0 + a1·x + … on `samples`
-/// uniformly spaced points of [lo, hi], both ends included.
+/// uniformly spaced points of [lo, hi], both ends included; the relative
+/// error where |f| ≥ `rel_floor`.
 ErrorMax poly_error(const std::function<double(double)>& f, const std::vector<double>& a, double lo, double hi,
-                    int samples);
+                    int samples, double rel_floor = kRelFloor);
 
 /// One point of a schematic sweep: the input as the hardware holds it, the
-/// hardware's output and the float reference.
+/// hardware's output, the float reference and the output word's LSB.
 struct Sample {
-  double x = 0, hw = 0, ref = 0;
+  double x = 0, hw = 0, ref = 0, lsb = 0;
 };
 /// A scalar-in, scalar-out schematic at `samples` uniformly spaced points of
 /// [lo, hi] (ends included), each rounded to the input port's word first.
@@ -62,7 +75,8 @@ std::vector<Sample> schematic_samples(const std::string& id, const std::vector<s
 
 /// A scalar-in, scalar-out schematic driven over [lo, hi] (`samples` points,
 /// each first rounded to the input port's word, so the reference sees the
-/// value the hardware holds) against its own float reference.
+/// value the hardware holds) against its own float reference; the relative
+/// error where the reference is at least one LSB of the output word.
 ErrorMax schematic_error(const std::string& id, const std::vector<std::string>& params, const std::string& in_port,
                          const std::string& out_port, double lo, double hi, int samples);
 

@@ -293,7 +293,7 @@ plot::Plot frac_bits_plot(std::size_t samples, const std::vector<int>& fracs, st
         run.frac_bits = f;
         const auto v = sweep_variant(run, sc.params, sc.id, samples, 1, {}, nullptr);
         s.x.push_back(f);
-        s.y.push_back(v.outputs.front().max_abs);
+        s.y.push_back(v.outputs.front().err.max_abs().value_or(NAN));
       } catch (const std::exception& e) {
         failed += fmt::format("{}F = {} ({})", failed.empty() ? "" : ", ", f, e.what());
       }

@@ -854,8 +854,18 @@ TEST_CASE("hwsim run fig2_10 --json gives the span's five normals, its clocks an
   CHECK(j["schematic"] == "fig2_10");
   CHECK(j["clocks"] == 8);
   CHECK(j["inputs"]["m"].get<double>() == 5);
-  const auto n = j["outputs"]["n"].get<std::vector<double>>();
-  const auto ref = j["reference"]["n"].get<std::vector<double>>();
+  // A span of vectors is an array of [x, y, z].
+  const auto flat = [](const nlohmann::json& a) {
+    std::vector<double> v;
+    for (const auto& e : a) {
+      REQUIRE(e.size() == 3);
+      for (const auto& x : e) v.push_back(x.get<double>());
+    }
+    return v;
+  };
+  REQUIRE(j["outputs"]["n"].size() == 5);
+  const auto n = flat(j["outputs"]["n"]);
+  const auto ref = flat(j["reference"]["n"]);
   REQUIRE(n.size() == 15);
   REQUIRE(ref.size() == 15);
   // The words of the integer model.

@@ -310,7 +310,7 @@ TEST_CASE("hwsim claims --json has eleven rows in the issue's schema") {
   for (const json& iv : claim("C8")["measured"]["intervals"]) {
     std::set<std::string> keys;
     for (const auto& [k, v] : iv.items()) keys.insert(k);
-    CHECK(keys == std::set<std::string>{"lo", "hi", "max_abs", "max_rel"});
+    CHECK(keys == std::set<std::string>{"lo", "hi", "max_abs", "max_rel", "rel_skipped"});
   }
 }
 
@@ -397,7 +397,13 @@ TEST_CASE("C8: Table 3.1 per interval as this test computes it, and the last row
   CHECK(iv[3]["max_rel"].get<double>() > 0.002);
   // At x = 1, arccos = 0 and the row gives −33.838 + 74.547 − 40.535 = 0.174.
   CHECK(iv[4]["max_abs"].get<double>() == doctest::Approx(0.174).epsilon(1e-9));
-  CHECK(iv[4]["max_rel"].is_null()); // unbounded
+  // arccos x < 2⁻¹⁶ (one output LSB) only at x = 1 on this grid: its relative
+  // error is left out and counted; the largest of the rest is at the grid's
+  // last point before 1, where arccos is smallest.
+  CHECK(iv[4]["rel_skipped"] == 1);
+  const double x1 = 1 - 0.04 / (kSamples - 1);
+  const double p1 = -33.838 + 74.547 * x1 - 40.535 * x1 * x1;
+  CHECK(iv[4]["max_rel"].get<double>() == doctest::Approx(std::fabs(p1 - std::acos(x1)) / std::acos(x1)).epsilon(1e-6));
   CHECK(claim("C8")["verdict"] == "fails");
 }
 

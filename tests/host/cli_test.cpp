@@ -247,7 +247,7 @@ TEST_CASE("hwsim run labels a vector's rows by pixel and component") {
     REQUIRE(r.status == 0);
     std::vector<std::string> labels;
     const auto l = lines_of(r.out);
-    for (std::size_t i = 3; i < l.size(); ++i) labels.push_back(l[i].substr(0, l[i].find(' ')));
+    for (std::size_t i = 3; i < l.size() && l[i].rfind('(', 0) != 0; ++i) labels.push_back(l[i].substr(0, l[i].find(' ')));
     return labels;
   };
   CHECK(first_column("run fig2_6") == std::vector<std::string>{"n.x", "n.y", "n.z"});

@@ -1,0 +1,158 @@
+// Numbers a reviewer can trust: an error that cannot be computed is null with
+// a reason, a relative error only where the reference reaches one output LSB,
+// JSON shaped like the data, warnings in the JSON, every sampled column over
+// its whole domain. Expected values come from the formats and the formulas,
+// written out here.
+#include "host/cli/reference_error.hpp"
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+fs::path out_dir(const std::string& test) {
+  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "numbers_test" / test;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+Result run_hwsim(const std::string& test, const std::string& args) {
+  const fs::path dir = out_dir(test);
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string("'") + HWSIM_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
+                          err.string() + "' </dev/null";
+  const int rc = std::system(cmd.c_str());
+  REQUIRE(rc != -1);
+  REQUIRE(WIFEXITED(rc));
+  return {WEXITSTATUS(rc), slurp(out), slurp(err)};
+}
+
+json json_of(const std::string& test, const std::string& args) {
+  const Result r = run_hwsim(test, args);
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  json j;
+  REQUIRE_NOTHROW(j = json::parse(r.out));
+  return j;
+}
+
+constexpr double kLsb16 = 0x1p-16;
+
+} // namespace
+
+// ------------------------------------------------------------ the error rules
+
+TEST_CASE("an element without a finite reference has no error, and says why") {
+  hwsim::host::ReferenceError e(kLsb16);
+  e.add(-13.2, std::numeric_limits<double>::quiet_NaN());
+  CHECK(e.elements() == 1);
+  CHECK(e.no_reference() == 1);
+  CHECK_FALSE(e.max_abs().has_value());
+  CHECK_FALSE(e.max_rel().has_value());
+  CHECK_FALSE(e.max_lsb().has_value());
+  CHECK_FALSE(e.abs_reason().empty());
+  const json j = e.json();
+  CHECK(j["abs"].is_null());
+  CHECK(j["rel"].is_null());
+  CHECK(j["lsb"].is_null());
+  CHECK(j["no_reference"] == 1);
+  CHECK(j.contains("abs_reason"));
+  CHECK(j.contains("rel_reason"));
+}
+
+TEST_CASE("a relative error is taken only where the reference reaches one output LSB") {
+  hwsim::host::ReferenceError e(kLsb16);
+  e.add(0.25, 6.123e-17); // W of Fig. 3.6 at γ = 90°, n = 1: the reference is cos γ
+  CHECK(*e.max_abs() == 0.25 - 6.123e-17);
+  CHECK(*e.max_lsb() == doctest::Approx(0.25 * 65536));
+  CHECK_FALSE(e.max_rel().has_value());
+  CHECK(e.rel_skipped() == 1);
+  e.add(0.5 + kLsb16, 0.5); // one LSB above a reference of 0.5
+  CHECK(*e.max_rel() == doctest::Approx(2 * kLsb16).epsilon(1e-12));
+  e.add(kLsb16, kLsb16); // exactly one LSB: taken, and exact
+  CHECK(e.rel_skipped() == 1);
+  CHECK(e.elements() == 3);
+  CHECK(*e.mean_abs() == doctest::Approx((0.25 + kLsb16) / 3));
+}
+
+TEST_CASE("hwsim run fig3_3 --in x=1.5 --json: no reference, so no error, a reason and the warning") {
+  const json j = json_of("run_nan", "run fig3_3 --in x=1.5 --json");
+  CHECK(j["reference"]["y"].is_null());
+  CHECK(j["outputs"]["y"].is_number());
+  const json& e = j["error"]["y"];
+  CHECK(e["abs"].is_null());
+  CHECK(e["rel"].is_null());
+  CHECK(e["lsb"].is_null());
+  CHECK(e["no_reference"] == 1);
+  CHECK(e["abs_reason"].get<std::string>().find("reference") != std::string::npos);
+  REQUIRE(j["warnings"].is_array());
+  REQUIRE(j["warnings"].size() == 1);
+  CHECK(j["warnings"][0].get<std::string>().find("x = 1.5") != std::string::npos);
+}
+
+TEST_CASE("hwsim run fig3_3 --in x=1.5 prints no number where the error is not defined") {
+  const Result r = run_hwsim("run_nan_text", "run fig3_3 --in x=1.5");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("nan") == std::string::npos);
+  CHECK(r.out.find("no finite reference") != std::string::npos);
+  CHECK(r.err.find("warning: x = 1.5") != std::string::npos);
+}
+
+TEST_CASE("a run inside the domain has no warnings key and a numeric error") {
+  const json j = json_of("run_ok", "run fig3_3 --in x=0.3 --json");
+  CHECK_FALSE(j.contains("warnings"));
+  CHECK(j["error"]["y"]["abs"].is_number());
+  CHECK(j["error"]["y"]["rel"].is_number());
+  CHECK(j["error"]["y"]["rel_skipped"] == 0);
+}
+
+TEST_CASE("hwsim run fig3_6 at γ = 90°, n = 1: W = 0.25 against cos γ ≈ 6e-17, no relative error") {
+  // ((1/2)(c − 1) + 1)² = 0.25 at c = 0 (the cos γ word holds 0), n = 1.
+  const json j = json_of("run_rel", "run fig3_6 --in cos_gamma=6.123233995736766e-17 --in n=1 --in ks=1,1,1 --json");
+  CHECK(j["outputs"]["w"].get<double>() == 0.25);
+  const json& e = j["error"]["w"];
+  CHECK(e["abs"].get<double>() == doctest::Approx(0.25));
+  CHECK(e["rel"].is_null());
+  CHECK(e["rel_skipped"] == 1);
+  CHECK(e.contains("rel_reason"));
+}
+
+TEST_CASE("hwsim sweep fig3_6: the relative error leaves out references below one LSB and counts them") {
+  const json j = json_of("sweep_rel", "sweep fig3_6 --samples 200 --json");
+  bool counted = false;
+  for (const json& row : j["rows"]) {
+    CAPTURE(row.dump());
+    REQUIRE(row["max_rel"].is_number());
+    // W_hw ≤ 1 and every reference taken is ≥ 2⁻¹⁶: the ratio is at most 2¹⁶.
+    CHECK(row["max_rel"].get<double>() <= 65536.0);
+    CHECK(row["rel_skipped"].get<std::size_t>() <= row["elements"].get<std::size_t>());
+    counted |= row["rel_skipped"].get<std::size_t>() > 0;
+  }
+  CHECK(counted); // γ = 90° is on the grid, where cos^n γ is 6e-17
+  REQUIRE(j["warnings"].is_array());
+  CHECK(j["warnings"][0].get<std::string>().find("below one output LSB") != std::string::npos);
+}
