@@ -145,7 +145,7 @@ nlohmann::json describe_json(schematics::Schematic& s, const ScheduleStats& st) 
       q["domain"] = p.domain;
       q["lo"] = p.lo;
       q["hi"] = p.hi;
-      q["example"] = p.example;
+      q["example"] = shaped_json(p, p.example);
     }
     if (p.colour) q["colour"] = true;
     ports.push_back(q);

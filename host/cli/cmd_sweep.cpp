@@ -257,9 +257,9 @@ int cmd_sweep(const SweepOptions& o) {
         warnings.push_back(fmt::format("{}{}: {} of {} elements have no finite reference, left out of the errors",
                                        who, st.name, st.err.no_reference(), st.err.elements()));
       if (st.err.rel_skipped())
-        warnings.push_back(fmt::format("{}{}: {} of {} elements have a reference below one output LSB ({:g}), left "
+        warnings.push_back(fmt::format("{}{}: {} of {} elements have a reference below one output LSB ({}), left "
                                        "out of max rel",
-                                       who, st.name, st.err.rel_skipped(), st.err.elements(), st.err.lsb()));
+                                       who, st.name, st.err.rel_skipped(), st.err.elements(), lsb_text(st.err.lsb())));
     }
   }
 

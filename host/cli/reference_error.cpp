@@ -60,7 +60,7 @@ std::string ReferenceError::abs_reason() const {
 std::string ReferenceError::rel_reason() const {
   if (rel_measured_) return "";
   if (!measured_) return abs_reason();
-  return fmt::format("the reference is below one output LSB ({:g}) at every element", lsb_);
+  return fmt::format("the reference is below one output LSB ({}) at every element", lsb_text(lsb_));
 }
 
 nlohmann::json ReferenceError::json() const {
@@ -72,6 +72,12 @@ nlohmann::json ReferenceError::json() const {
   if (!measured_) j["abs_reason"] = abs_reason();
   if (!rel_measured_) j["rel_reason"] = rel_reason();
   return j;
+}
+
+std::string lsb_text(double lsb) {
+  int e = 0;
+  if (lsb > 0 && std::frexp(lsb, &e) == 0.5) return fmt::format("2^{}", e - 1);
+  return fmt::format("{:g}", lsb);
 }
 
 nlohmann::json json_or_null(const std::optional<double>& v) {

@@ -54,6 +54,8 @@ private:
   double max_abs_ = 0, sum_abs_ = 0, max_rel_ = 0;
 };
 
+/// An LSB as text: "2^-16" for a power of two, else "{:g}".
+std::string lsb_text(double lsb);
 /// A JSON number, or null for nullopt.
 nlohmann::json json_or_null(const std::optional<double>& v);
 /// `v` formatted by `spec` ("{:.3e}"), or "-" for nullopt.

@@ -156,3 +156,68 @@ TEST_CASE("hwsim sweep fig3_6: the relative error leaves out references below on
   REQUIRE(j["warnings"].is_array());
   CHECK(j["warnings"][0].get<std::string>().find("below one output LSB") != std::string::npos);
 }
+
+// ------------------------------------------------------------------ JSON shapes
+
+TEST_CASE("hwsim run --json: a span of vectors is an array of [x, y, z], one per pixel") {
+  const json j = json_of("shape_span_vectors", "run fig2_7 --in m=16 --json");
+  for (const char* part : {"outputs", "reference"}) {
+    CAPTURE(part);
+    const json& n = j[part]["n"];
+    REQUIRE(n.is_array());
+    CHECK(n.size() == 16);
+    for (const json& v : n) {
+      REQUIRE(v.is_array());
+      CHECK(v.size() == 3);
+      for (const json& x : v) CHECK(x.is_number());
+    }
+  }
+  // The inputs: two vectors and a scalar.
+  CHECK(j["inputs"]["na"].size() == 3);
+  CHECK(j["inputs"]["na"][0].is_number());
+  CHECK(j["inputs"]["m"].is_number());
+  CHECK(j["inputs"]["m"].get<double>() == 16);
+}
+
+TEST_CASE("hwsim run --json: a colour is [r, g, b], a span an array of numbers, a scalar a number") {
+  const json c = json_of("shape_colour", "run fig3_6 --in cos_gamma=1 --in n=10 --in ks=0.5,0.25,1 --json");
+  REQUIRE(c["outputs"]["spec"].is_array());
+  REQUIRE(c["outputs"]["spec"].size() == 3);
+  // W = 1 at cos γ = 1, so R, G, B are the ks words.
+  CHECK(c["outputs"]["spec"][0].get<double>() == 0.5);
+  CHECK(c["outputs"]["spec"][1].get<double>() == 0.25);
+  CHECK(c["outputs"]["w"].is_number());
+  CHECK(c["inputs"]["ks"] == json::array({0.5, 0.25, 1.0}));
+  const json s = json_of("shape_span", "run fig3_2 --in m=3 --in dphi=0.25 --in phi=0.5 --json");
+  REQUIRE(s["outputs"]["cos_gamma"].is_array());
+  CHECK(s["outputs"]["cos_gamma"].size() == 3);
+  CHECK(s["outputs"]["cos_gamma"][0].is_number());
+}
+
+TEST_CASE("hwsim sweep --json gives the worst sample's vectors as [x, y, z]") {
+  const json j = json_of("shape_sweep", "sweep fig2_6 --samples 20 --json");
+  for (const json& row : j["rows"]) {
+    const json& w = row["worst_inputs"];
+    REQUIRE(w.contains("na"));
+    CHECK(w["na"].is_array());
+    CHECK(w["na"].size() == 3);
+    CHECK(w["na"][0].is_number());
+  }
+}
+
+TEST_CASE("hwsim describe --json gives a scalar input's example as a number, a vector's as [x, y, z]") {
+  const json j = json_of("shape_describe", "describe fig2_7 --json");
+  bool seen_scalar = false, seen_vector = false;
+  for (const json& p : j["ports"]) {
+    if (p["direction"] != "in") continue;
+    if (p["shape"] == "scalar") {
+      CHECK(p["example"].is_number());
+      seen_scalar = true;
+    } else if (p["shape"] == "vector") {
+      CHECK(p["example"].size() == 3);
+      seen_vector = true;
+    }
+  }
+  CHECK(seen_scalar);
+  CHECK(seen_vector);
+}
