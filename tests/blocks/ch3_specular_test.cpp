@@ -446,10 +446,11 @@ TEST_CASE("hwsim sweep prints the lobe, error-shape and width tables, and hwsim 
   {
     auto b = build("fig3_6");
     const auto tables = b.s.sweep_analysis(200);
-    REQUIRE(tables.size() == 3);
+    REQUIRE(tables.size() == 4);
     CHECK(tables[0].rows.size() == 4); // n = 10, 50, 100, 200
     CHECK(tables[0].rows[0][3] == "36.87°"); // clamp at n = 10: acos(0.8)
-    CHECK(tables[2].rows.size() == 8);        // frac_bits 8 … 24
+    CHECK(tables[1].rows.size() == 2);        // the rounding over every n: even, odd
+    CHECK(tables[3].rows.size() == 8);        // frac_bits 8 … 24
   }
   const auto [rc, out] = hwsim_cli("models --json --samples 100", "models_json");
   REQUIRE(rc == 0);

@@ -8,10 +8,12 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -220,4 +222,93 @@ TEST_CASE("hwsim describe --json gives a scalar input's example as a number, a v
   }
   CHECK(seen_scalar);
   CHECK(seen_vector);
+}
+
+// ------------------------------------------------------- sampling the whole domain
+
+namespace {
+// The cells of `column` in a sweep analysis table whose title contains `title`.
+const json& analysis(const json& sweep, const std::string& title) {
+  for (const json& t : sweep["analyses"])
+    if (t["title"].get<std::string>().find(title) != std::string::npos) return t;
+  FAIL("no analysis titled … " << title);
+  static const json none;
+  return none;
+}
+double lsb_cell(const json& cell) { return std::stod(cell.get<std::string>()); }
+} // namespace
+
+TEST_CASE("hwsim sweep fig3_6: the rounding over every n has odd n above even n's bound, within their own") {
+  // t = (n/2)(c − 1) + 1: MUL1's product is exact for even n (n/2 a whole
+  // number) and rounds by ≤ ½ LSB for odd n; MUL2's square rounds by ≤ ½ LSB
+  // and doubles t's error (|2t| ≤ 2). Even n: ≤ 0.5 LSB; odd n: ≤ 1.5 LSB.
+  const json j = json_of("every_n", "sweep fig3_6 --samples 400 --param clamp=prom --json");
+  const json& t = analysis(j, "over every n = 1…255");
+  REQUIRE(t["rows"].size() == 2);
+  const json& even = t["rows"][0];
+  const json& odd = t["rows"][1];
+  CHECK(even["exponents"] == "even n");
+  CHECK(odd["exponents"] == "odd n");
+  CHECK(lsb_cell(even["rounding"]) <= 0.5);
+  CHECK(lsb_cell(odd["rounding"]) <= 1.5);
+  CHECK(lsb_cell(odd["rounding"]) > 0.5); // odd n were sampled: even n cannot give this
+  CHECK(std::stoi(odd["at n"].get<std::string>()) % 2 == 1);
+  // The word-width table's rounding column is over every n too.
+  const json& widths = analysis(j, "against the fraction bits");
+  for (const json& row : widths["rows"]) CHECK(lsb_cell(row["rounding"]) > 0.5);
+}
+
+namespace {
+// The whole numbers a sweep drew for input `name`, from its CSV.
+std::set<int> drawn(const std::string& test, const std::string& id, const std::string& name, int samples) {
+  const fs::path csv = fs::path(HWSIM_TEST_OUT) / "numbers_test" / (test + ".csv");
+  const Result r = run_hwsim(test, "sweep " + id + " --samples " + std::to_string(samples) + " --csv '" + csv.string() + "'");
+  REQUIRE(r.status == 0);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  // The header's input columns follow the seven fixed ones.
+  std::vector<std::string> head;
+  {
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) head.push_back(cell);
+  }
+  const auto col = std::find(head.begin(), head.end(), name) - head.begin();
+  REQUIRE(col < static_cast<long>(head.size()));
+  std::set<int> out;
+  while (std::getline(in, line)) {
+    // Quoted vectors hold commas: split outside quotes.
+    std::vector<std::string> cells;
+    std::string cell;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) cells.push_back(cell), cell.clear();
+      else cell += c;
+    }
+    cells.push_back(cell);
+    out.insert(static_cast<int>(std::stod(cells.at(static_cast<std::size_t>(col)))));
+  }
+  return out;
+}
+} // namespace
+
+TEST_CASE("hwsim sweep baseline_specular draws exponents beyond its ladder, odd and even") {
+  const std::set<int> ns = drawn("baseline_specular_n", "baseline_specular", "n", 200);
+  const std::set<int> ladder{1, 5, 10, 20, 50, 100, 200, 255};
+  int off_ladder = 0, odd = 0, even = 0;
+  for (int n : ns) {
+    off_ladder += !ladder.count(n);
+    (n % 2 ? odd : even) += 1;
+  }
+  CHECK(off_ladder > 20);
+  CHECK(odd > 10);
+  CHECK(even > 10);
+}
+
+TEST_CASE("hwsim sweep fig4_10 draws exponents over its domain, not n = 50 alone") {
+  const std::set<int> ns = drawn("fig4_10_n", "fig4_10", "n", 60);
+  CHECK(ns.size() > 10);
+  CHECK(std::any_of(ns.begin(), ns.end(), [](int n) { return n % 2 == 1; }));
 }

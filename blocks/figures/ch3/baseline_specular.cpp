@@ -248,7 +248,9 @@ std::vector<Values> BaselineSpecular::sweep_inputs(std::size_t samples, std::uin
                                                    const std::map<std::string, Range>& ranges) const {
   // baseline_norm's spans (corners, a grid over m × angle, random), each with
   // an H near the span half the time (so the highlight is on it), an exponent
-  // from a ladder, and ks = 1 on the first half, random on the rest.
+  // from a ladder on the first half and any whole n of 0–255 on the rest (the
+  // squaring chain's rounding depends on n's bits), and ks = 1 on the first
+  // half, random on the rest.
   auto spans = normc::span_sweep_inputs(samples, seed, ranges, 90);
   Rng rng(seed ^ 0x5bd1e995u);
   static constexpr double ladder[] = {1, 5, 10, 20, 50, 100, 200, 255};
@@ -263,9 +265,13 @@ std::vector<Values> BaselineSpecular::sweep_inputs(std::size_t samples, std::uin
       h = normc::normalize({s[0] + e * r[0], s[1] + e * r[1], s[2] + e * r[2]});
     }
     v["h"] = {h[0], h[1], h[2]};
-    v["n"] = {ladder[k % std::size(ladder)]};
-    if (k < spans.size() / 2) v["ks"] = {1, 1, 1};
-    else v["ks"] = {rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)};
+    if (k < spans.size() / 2) {
+      v["n"] = {ladder[k % std::size(ladder)]};
+      v["ks"] = {1, 1, 1};
+    } else {
+      v["n"] = {std::min(255.0, std::floor(rng.uniform(0, 256)))};
+      v["ks"] = {rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)};
+    }
   }
   return spans;
 }

@@ -263,6 +263,29 @@ std::vector<const Signal*> SpecularModel::registers() const {
   return r;
 }
 
+namespace {
+/// The datapath's own rounding, max |W_hw − model(cos γ word, n)|, over every
+/// exponent n = 1 … n_max — odd and even apart, since the wired n/2 is exact
+/// only for even n (Fig. 3.6: odd n round MUL1's product as well) — at
+/// `points` values of γ each.
+struct Rounding {
+  double lsb[2] = {0, 0}; ///< [even, odd], in LSBs of W
+  unsigned at_n[2] = {0, 0};
+  double at_gamma[2] = {0, 0};
+};
+Rounding every_n_rounding(SpecularModel& m, std::size_t points) {
+  Rounding r;
+  const double lsb = m.w_word().format().lsb();
+  for (unsigned nv = 1; nv <= m.n_max(); ++nv)
+    for (const auto& q : specular::sweep_lobe(m, nv, points).points) {
+      const double e = std::fabs(q.w - m.model(q.c_word, nv)) / lsb;
+      const int odd = nv % 2;
+      if (e > r.lsb[odd]) r.lsb[odd] = e, r.at_n[odd] = nv, r.at_gamma[odd] = q.gamma;
+    }
+  return r;
+}
+} // namespace
+
 std::vector<Table> SpecularModel::sweep_analysis(std::size_t samples) {
   const std::size_t points = std::max<std::size_t>(samples, 200);
   const std::string id = info().id;
@@ -270,7 +293,8 @@ std::vector<Table> SpecularModel::sweep_analysis(std::size_t samples) {
   std::vector<Table> out;
 
   Table lobe{fmt::format("{}: W against cos^n γ over γ = 0°…90° ({} values, through the hardware, ks = 1); "
-                         "energy = ∫W sin γ dγ ÷ 1/(n+1); rounding = max |W_hw − model(cos γ word)|",
+                         "energy = ∫W sin γ dγ ÷ 1/(n+1); rounding = max |W_hw − model(cos γ word)| at that n "
+                         "(every n below)",
                          id, points),
              {"n", "peak |err|", "at γ", "clamp γ", "W>0 to γ", "γ½ exact", "γ½ model", "γ½ hw", "energy model",
               "energy hw", "rounding"},
@@ -289,6 +313,20 @@ std::vector<Table> SpecularModel::sweep_analysis(std::size_t samples) {
                          fmt::format("{:.2f} LSB", rounding / lsb)});
   }
   out.push_back(std::move(lobe));
+
+  // The rounding over the whole domain of n: the rows above are four even
+  // exponents, and odd ones round more.
+  const std::size_t rpoints = std::max<std::size_t>(points / 8, 64);
+  const Rounding every = every_n_rounding(*this, rpoints);
+  Table all_n{fmt::format("{}: the datapath's own rounding max |W_hw − model(cos γ word)| over every n = 1…{} "
+                          "({} values of γ each)",
+                          id, n_max(), rpoints),
+              {"exponents", "rounding", "at n", "at γ"},
+              {}};
+  for (int odd : {0, 1})
+    all_n.rows.push_back({odd ? "odd n" : "even n", fmt::format("{:.2f} LSB", every.lsb[odd]),
+                          std::to_string(every.at_n[odd]), deg(every.at_gamma[odd])});
+  out.push_back(std::move(all_n));
 
   // The error's shape: W_hw − cos^n γ at multiples of the exact half-maximum
   // angle, the same multiples for every n, so lobes of any width compare.
@@ -312,8 +350,9 @@ std::vector<Table> SpecularModel::sweep_analysis(std::size_t samples) {
   // Against the word width: the same schematic rebuilt at each frac_bits.
   const std::size_t wpoints = std::max<std::size_t>(points / 4, 200);
   Table widths{fmt::format("{}: peak |W_hw − cos^n γ| against the fraction bits F of the datapath ({} values of γ); "
-                           "rounding = max |W_hw − model(cos γ word)| in LSBs of that width",
-                           id, wpoints),
+                           "rounding = max |W_hw − model(cos γ word)| in LSBs of that width over every n = 1…{} "
+                           "({} values of γ each)",
+                           id, wpoints, n_max(), std::max<std::size_t>(wpoints / 8, 32)),
                {"frac_bits"},
                {}};
   for (unsigned nv : specular::analysis_n)
@@ -326,14 +365,12 @@ std::vector<Table> SpecularModel::sweep_analysis(std::size_t samples) {
     Instance inst = instantiate(id, p);
     auto& m = dynamic_cast<SpecularModel&>(*inst.top);
     std::vector<std::string> row{std::to_string(f)};
-    double rounding = 0;
     for (unsigned nv : specular::analysis_n) {
       if (nv > n_max()) continue;
-      const auto l = specular::sweep_lobe(m, nv, wpoints);
-      for (const auto& q : l.points) rounding = std::max(rounding, std::fabs(q.w - m.model(q.c_word, nv)));
-      row.push_back(fmt::format("{:.3e}", l.peak_err));
+      row.push_back(fmt::format("{:.3e}", specular::sweep_lobe(m, nv, wpoints).peak_err));
     }
-    row.push_back(fmt::format("{:.2f}", rounding / m.w_word().format().lsb()));
+    const Rounding r = every_n_rounding(m, std::max<std::size_t>(wpoints / 8, 32));
+    row.push_back(fmt::format("{:.2f}", std::max(r.lsb[0], r.lsb[1])));
     widths.rows.push_back(std::move(row));
   }
   out.push_back(std::move(widths));

@@ -983,11 +983,17 @@ std::map<std::string, std::string> Fig4_10::parameters() const {
 std::vector<Values> Fig4_10::sweep_inputs(std::size_t samples, std::uint64_t seed,
                                           const std::map<std::string, Range>& ranges) const {
   // Spans as a frame makes them: end normals up to 20° apart near the viewer,
-  // a directional light from the upper half, m spread geometrically.
-  Range rm{2, 64};
+  // a directional light from the upper half, m spread geometrically over its
+  // domain. The first half has a frame's colours and n = 50; the second half
+  // draws n, the colours and the viewer over their whole domains (a pixel
+  // past 255 clamps in the hardware and the reference alike). Every span is
+  // one light's whole run (first = last = 1): a later light's ACC starts from
+  // the earlier one's pixels, which one span alone does not have.
+  Range rm{2, double(max_m)};
   if (auto it = ranges.find("m"); it != ranges.end()) rm = it->second;
   rm.lo = std::clamp(std::ceil(rm.lo), 2.0, double(max_m));
   rm.hi = std::clamp(std::floor(rm.hi), rm.lo, double(max_m));
+  const double n_hi = double(bvbrdf->model->n_max());
   Rng rng(seed);
   std::vector<Values> out;
   for (std::size_t k = 0; k < samples; ++k) {
@@ -996,18 +1002,20 @@ std::vector<Values> Fig4_10::sweep_inputs(std::size_t samples, std::uint64_t see
     const Vec3 a = unit3(add3(mul3(c, 2), na)), b = unit3(add3(mul3(c, 2), nb));
     const Vec3 l = unit3({rng.uniform(-1, 1), rng.uniform(0, 1), rng.uniform(0.5, 1.5)});
     const int m = static_cast<int>(std::lround(rm.lo * std::pow(rm.hi / rm.lo, rng.uniform(0, 1))));
-    out.push_back({{"na", {a[0], a[1], a[2]}},
-                   {"nb", {b[0], b[1], b[2]}},
-                   {"m", {double(m)}},
-                   {"la", {l[0], l[1], l[2]}},
-                   {"lb", {l[0], l[1], l[2]}},
-                   {"v", {0, 0, 1}},
-                   {"ambient", {0.05, 0.04, 0.03}},
-                   {"kd", {0.6, 0.25, 0.15}},
-                   {"ks", {0.5, 0.5, 0.5}},
-                   {"n", {50}},
-                   {"first", {1}},
-                   {"last", {1}}});
+    Values v{{"na", {a[0], a[1], a[2]}}, {"nb", {b[0], b[1], b[2]}}, {"m", {double(m)}},
+             {"la", {l[0], l[1], l[2]}}, {"lb", {l[0], l[1], l[2]}}, {"v", {0, 0, 1}},
+             {"ambient", {0.05, 0.04, 0.03}}, {"kd", {0.6, 0.25, 0.15}}, {"ks", {0.5, 0.5, 0.5}},
+             {"n", {50}}, {"first", {1}}, {"last", {1}}};
+    if (k >= samples / 2) {
+      const auto colour = [&](double hi) { return std::vector<double>{rng.uniform(0, hi), rng.uniform(0, hi), rng.uniform(0, hi)}; };
+      v["ambient"] = colour(7.99);
+      v["kd"] = colour(3.99);
+      v["ks"] = colour(1);
+      v["n"] = {std::min(n_hi, 1 + std::floor(rng.uniform(0, n_hi)))};
+      const Vec3 view = unit3({rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.05, 1)});
+      v["v"] = {view[0], view[1], view[2]};
+    }
+    out.push_back(std::move(v));
   }
   return out;
 }
