@@ -1,7 +1,9 @@
 // Google Benchmark micro-benchmarks of the thesis's software speed claims
 // (SPEC.md §6: C3, C4, C6, C7, C11): every kernel of host/report/cpu_kernels.hpp on
-// every workload it applies to, the median of repeated runs, then the
-// ratios side by side and a summary file `hwsim claims --bench` reads.
+// every workload it applies to, repeated with the repetitions randomly
+// interleaved, then the ratios with their spread side by side and a summary
+// file `hwsim claims --bench` reads (each repetition's time kept, so the
+// claims judge the same spread).
 //
 //   cpu_bench [--summary FILE] [--repeats N] [Google Benchmark flags]
 //
@@ -32,16 +34,9 @@ public:
         times_[r.run_name.function_name].push_back(r.GetAdjustedCPUTime());
     ConsoleReporter::ReportRuns(runs);
   }
-  /// Median per benchmark name, in the runs' unit (ns).
-  std::map<std::string, double> medians() const {
-    std::map<std::string, double> m;
-    for (auto [name, v] : times_) {
-      std::sort(v.begin(), v.end());
-      const std::size_t n = v.size();
-      m[name] = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
-    return m;
-  }
+  /// Every repetition's time per benchmark name, in the order they ran, in
+  /// the runs' unit (ns).
+  const std::map<std::string, std::vector<double>>& times() const { return times_; }
 
 private:
   std::map<std::string, std::vector<double>> times_;
@@ -51,7 +46,7 @@ private:
 
 int main(int argc, char** argv) {
   std::string summary = "cpu_bench.json";
-  int repeats = 5;
+  int repeats = 21;
   std::vector<char*> args{argv[0]};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--summary") && i + 1 < argc) {
@@ -94,7 +89,7 @@ int main(int argc, char** argv) {
                                    })
           ->Unit(benchmark::kNanosecond)
           ->Repetitions(repeats)
-          ->MinTime(0.05)
+          ->MinTime(0.02)
           ->MeasureProcessCPUTime();
     }
   }
@@ -103,24 +98,35 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
 
   claims::SpeedResults r;
-  r.source = fmt::format("Google Benchmark (CPU time, median of {} randomly interleaved repetitions)", repeats);
+  r.source = fmt::format("Google Benchmark (CPU time; {} repetitions, randomly interleaved)", repeats);
   r.compiler = claims::compiler_id();
 #ifdef HWSIM_BENCH_FLAGS
   r.flags = HWSIM_BENCH_FLAGS;
 #else
   r.flags = claims::build_flags();
 #endif
-  const auto med = collector.medians();
   for (const Item& it : items) {
-    const auto found = med.find(it.workload + "/" + it.kernel);
-    if (found != med.end()) r.timings.push_back({it.workload, it.kernel, found->second / static_cast<double>(it.items), it.items});
+    const auto found = collector.times().find(it.workload + "/" + it.kernel);
+    if (found == collector.times().end() || found->second.empty()) continue;
+    std::vector<double> runs;
+    for (double t : found->second) runs.push_back(t / static_cast<double>(it.items));
+    std::vector<double> sorted = runs;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t n = sorted.size();
+    const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    r.timings.push_back({it.workload, it.kernel, median, it.items, runs});
   }
-  std::printf("\nns per result (median of %d):\n", repeats);
-  for (const auto& t : r.timings) std::printf("  %-9s %-12s %9.3f\n", t.workload.c_str(), t.kernel.c_str(), t.ns_per_item);
-  std::printf("\nratios, baseline ÷ method (compiler %s; flags %s):\n", r.compiler.c_str(), r.flags.c_str());
+  std::printf("\nns per result over %d repetitions:\n  %-9s %-12s %9s %9s %9s\n", repeats, "workload", "kernel",
+              "median", "min", "max");
+  for (const auto& t : r.timings)
+    std::printf("  %-9s %-12s %9.3f %9.3f %9.3f\n", t.workload.c_str(), t.kernel.c_str(), t.ns_per_item,
+                *std::min_element(t.runs.begin(), t.runs.end()), *std::max_element(t.runs.begin(), t.runs.end()));
+  std::printf("\nratios, baseline ÷ method, repetitions paired in order: median, its 95 %% interval, min, max "
+              "(compiler %s; flags %s):\n",
+              r.compiler.c_str(), r.flags.c_str());
   for (const auto& x : claims::speed_ratios(r))
-    std::printf("  %-4s %-9s %11s ÷ %-12s %6.2f×\n", x.claim.c_str(), x.workload.c_str(), x.baseline.c_str(),
-                x.method.c_str(), x.ratio);
+    std::printf("  %-4s %-9s %11s ÷ %-12s %6.2f×  %6.2f–%-6.2f  %6.2f %6.2f\n", x.claim.c_str(), x.workload.c_str(),
+                x.baseline.c_str(), x.method.c_str(), x.ratio, x.lo, x.hi, x.min, x.max);
   try {
     host::write_file_atomic(summary, claims::speed_json(r).dump(2) + "\n");
   } catch (const std::exception& e) {

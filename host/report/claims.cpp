@@ -1,19 +1,18 @@
 // The claims table (SPEC.md §6): each claim measured and judged. Error
 // claims by dense sweeps of the formulas in double and of the schematics at
-// their default formats; the speed claims from CPU timings
-// (claims_speed.cpp); the worked example recomputed; the Fig. 4.9 triangle
-// rendered with each method (claims_images.cpp, or the hardware renderer).
+// their default formats (here); the timed claims from CPU timings
+// (claims_timed.cpp, claims_speed.cpp); the worked example recomputed; the
+// Fig. 4.9 triangle rendered with each method (claims_images.cpp, or the
+// hardware renderer).
 //
 // Verdicts: "holds" when what the thesis prints meets what it claims;
 // "fails" when it does not; "conditional" when it holds only under a stated
 // condition (fitted instead of printed coefficients, one baseline of two,
-// short spans, chosen colours) — the finding says which.
-#include "host/report/claims.hpp"
+// short spans, chosen colours) — the finding says which; "inconclusive" when
+// a timed claim's repeated runs fall on both sides of it.
+#include "host/report/claims_detail.hpp"
 
-#include "blocks/numerics/approx.hpp"
 #include "host/cli/cli_support.hpp"
-#include "host/render/scene.hpp"
-#include "host/cli/sweep_core.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +22,7 @@
 
 namespace hwsim::claims {
 
-namespace {
+namespace detail {
 
 using nlohmann::json;
 
@@ -44,14 +43,6 @@ std::string poly_text(const std::vector<double>& a, const char* var) {
 }
 
 bool meets(const ErrorMax& e, double cabs, double crel) { return e.max_abs <= cabs && e.max_rel <= crel; }
-
-/// A coefficient set measured in double and, where the schematic takes it, in hardware.
-struct SetResult {
-  approx::CoeffSet set;
-  ErrorMax dbl;
-  std::optional<ErrorMax> hw;
-  std::string hw_params;
-};
 
 SetResult measure_set(const approx::CoeffSet& set, const approx::Func& f, const std::string& schematic,
                       const std::string& in, const std::string& out, int samples) {
@@ -149,57 +140,6 @@ std::pair<std::vector<double>, double> both_claims_fit(const approx::Func& f, do
   return {best, best_err};
 }
 
-const Ratio* find_ratio(const std::vector<Ratio>& rs, const std::string& w, const std::string& b, const std::string& m) {
-  for (const Ratio& r : rs)
-    if (r.workload == w && r.baseline == b && r.method == m) return &r;
-  return nullptr;
-}
-
-json speed_measured(const SpeedResults& sp, const std::vector<Ratio>& rs, const std::string& w,
-                    const std::string& method, const std::vector<std::string>& baselines) {
-  json j;
-  const Ratio* main = find_ratio(rs, w, baselines[0], method);
-  j["ratio"] = main ? num(main->ratio) : json(nullptr);
-  j["workload"] = w;
-  j["method_kernel"] = method;
-  json others = json::object();
-  for (const std::string& b : baselines)
-    if (const Ratio* r = find_ratio(rs, w, b, method)) others[b] = r->ratio;
-  j["ratio_vs"] = others;
-  json ns = json::object();
-  for (const Timing& t : sp.timings)
-    if (t.workload == w) ns[t.kernel] = t.ns_per_item;
-  j["ns_per_item"] = ns;
-  j["source"] = sp.source;
-  if (!sp.file.empty()) j["file"] = sp.file;
-  j["compiler"] = sp.compiler;
-  j["flags"] = sp.flags;
-  return j;
-}
-
-std::string spans_text(const std::string& w) {
-  const auto& s = workload(w);
-  double m = 0, ang = 0;
-  for (const auto& x : s) {
-    m += x.m;
-    ang += std::acos(std::clamp(cpu::dot(x.na, x.nb), -1.0f, 1.0f)) * 180 / std::numbers::pi;
-  }
-  return fmt::format("{} spans, mean {:.1f} pixels, mean end-normal angle {:.2f}°", s.size(), m / s.size(),
-                     ang / s.size());
-}
-
-/// Timings on a shared machine scatter by several per cent from run to run,
-/// so a ratio within 10 % of the claim counts as reproducing it. Against
-/// both baselines: holds; against std::sqrt only (the thesis's "traditional
-/// way"): conditional.
-constexpr double kSpeedTolerance = 0.9;
-Verdict speed_verdict(double vs_sqrt, double vs_rsqrt, double claimed) {
-  const double bar = kSpeedTolerance * claimed;
-  if (vs_sqrt >= bar && vs_rsqrt >= bar) return Verdict::holds;
-  if (vs_sqrt >= bar || vs_rsqrt >= bar) return Verdict::conditional;
-  return Verdict::fails;
-}
-
 // --------------------------------------------------------------- the claims
 
 // The fitted sets (Remez fits and lattice searches), made once per process.
@@ -249,46 +189,6 @@ Claim c1_c2(const Options& o, int degree) {
   return c;
 }
 
-Claim c4(const Options& o, const std::vector<Ratio>& rs, const SpeedResults& sp) {
-  const auto& sets = h_sets();
-  std::vector<SetResult> fitted;
-  for (const char* n : {"chebyshev-2", "minimax-abs-2", "minimax-rel-2"})
-    fitted.push_back(measure_set(approx::find_set(sets, n), approx::h_of_r, "h", "r", "h", o.samples));
-  const auto [both, both_w] = both_claims_fit(approx::h_of_r, 0.0, 1.0, 2, 0.002, 0.0036);
-  const ErrorMax both_err = poly_error(approx::h_of_r, both, 0.0, 1.0, o.samples);
-  const Ratio* r = find_ratio(rs, "teapot", "centre_sqrt", "centre_poly");
-  const double ratio = r ? r->ratio : 0;
-  Claim c;
-  c.id = "C4";
-  c.where = "§2.2";
-  c.claimed = "second-order h(r) = 1/sqrt(2(1+r)) on [0, 1]: abs ≤ 0.002, rel ≤ 0.36 %; "
-              "the centre normal computed more than 2.5× faster";
-  c.method = fmt::format("the thesis's coefficients are illegible: fitted quadratics (Chebyshev interpolation, the "
-                         "thesis's method; minimax abs and rel; a weighted minimax against both bounds) against h "
-                         "in double on {} points and through the h schematic (16 fraction bits); speed: the span "
-                         "centre normal h(N_l·N_p)(N_l + N_p) against (N_l + N_p)/|N_l + N_p| on the CPU over {}",
-                         o.samples, spans_text("teapot"));
-  c.measured = speed_measured(sp, rs, "teapot", "centre_poly", {"centre_sqrt"});
-  c.measured["max_abs"] = num(fitted[0].dbl.max_abs);
-  c.measured["max_rel"] = num(fitted[0].dbl.max_rel);
-  for (const auto& f : fitted) c.measured["fitted"].push_back(set_json(f, "h"));
-  c.measured["fitted"].push_back({{"name", "both-bounds-2"},
-                                  {"source", "weighted minimax against min(0.002, 0.0036·h)"},
-                                  {"coefficients", both}});
-  c.measured["fitted"].back().update(error_json(both_err));
-  const bool err_ok = meets(both_err, 0.002, 0.0036);
-  const bool speed_ok = ratio >= kSpeedTolerance * 2.5;
-  c.verdict = speed_ok ? (err_ok ? Verdict::conditional : Verdict::fails) : Verdict::fails;
-  c.finding = fmt::format(
-      "no coefficients printed. Chebyshev interpolant: abs {}, rel {}; minimax abs: abs {}, rel {}; minimax rel: "
-      "abs {}, rel {}. One quadratic meeting both bounds {} (weighted fit: abs {}, rel {}). Centre normal on the "
-      "CPU: {:.2f}× faster (claimed > 2.5×).",
-      sci(fitted[0].dbl.max_abs), pct(fitted[0].dbl.max_rel), sci(fitted[1].dbl.max_abs), pct(fitted[1].dbl.max_rel),
-      sci(fitted[2].dbl.max_abs), pct(fitted[2].dbl.max_rel), err_ok ? "exists" : "does not exist",
-      sci(both_err.max_abs), pct(both_err.max_rel), ratio);
-  return c;
-}
-
 Claim c5(const Options& o) {
   const auto& sets = h_sets();
   const SetResult printed = measure_set(approx::find_set(sets, "thesis-3"), approx::h_of_r, "h", "r", "h", o.samples);
@@ -311,81 +211,6 @@ Claim c5(const Options& o) {
                           sci(printed.dbl.max_abs), pct(printed.dbl.max_rel), hw_text(printed, "h"),
                           sci(fitted[0].dbl.max_abs), pct(fitted[0].dbl.max_rel), sci(fitted[2].dbl.max_abs),
                           pct(fitted[2].dbl.max_rel), hw_text(fitted[2], "h"));
-  return c;
-}
-
-Claim c3(const std::vector<Ratio>& rs, const SpeedResults& sp) {
-  const Ratio* a = find_ratio(rs, "pow2", "lerp_sqrt", "bisect");
-  const Ratio* b = find_ratio(rs, "pow2", "lerp_rsqrt", "bisect");
-  const double ra = a ? a->ratio : 0, rb = b ? b->ratio : 0;
-  const KernelAccuracy acc = kernel_accuracy("bisect", "pow2");
-  Claim c;
-  c.id = "C3";
-  c.where = "§2.1";
-  c.claimed = "bisection with the second-order polynomial computes a vector 2.4× faster than v/|v|";
-  c.method = "CPU, single precision: every pixel normal of a span by binary angle division (one y = thesis-2 "
-             "polynomial per level, (a + b)·y per pixel) against linear interpolation + v/|v| (std::sqrt and a "
-             "division; and a fast reciprocal square root), over " + spans_text("pow2") +
-             " (the teapot's spans with m − 1 moved to a power of two, which pure bisection needs); a ratio within "
-             "10 % of the claim counts as reproducing it (run-to-run scatter)";
-  c.measured = speed_measured(sp, rs, "pow2", "bisect", {"lerp_sqrt", "lerp_rsqrt"});
-  c.measured["max_angle_deg"] = acc.max_angle_slerp_deg;
-  c.measured["max_length_err"] = acc.max_len_err;
-  c.verdict = speed_verdict(ra, rb, 2.4);
-  c.finding = fmt::format("{:.2f}× against std::sqrt, {:.2f}× against the fast rsqrt (claimed 2.4×); the normals "
-                          "are off the great circle by ≤ {:.3g}° and their length by ≤ {:.2g} (the polynomial's "
-                          "error compounds over the levels).",
-                          ra, rb, acc.max_angle_slerp_deg, acc.max_len_err);
-  return c;
-}
-
-Claim c6(const std::vector<Ratio>& rs, const SpeedResults& sp) {
-  const Ratio* a = find_ratio(rs, "triangle", "lerp_sqrt", "quad_fwd");
-  const Ratio* b = find_ratio(rs, "triangle", "lerp_rsqrt", "quad_fwd");
-  const Ratio* d = find_ratio(rs, "triangle", "lerp_sqrt", "quad_direct");
-  const Ratio* t = find_ratio(rs, "teapot", "lerp_sqrt", "quad_fwd");
-  const double ra = a ? a->ratio : 0, rb = b ? b->ratio : 0;
-  const KernelAccuracy acc = kernel_accuracy("quad_fwd", "triangle");
-  Claim c;
-  c.id = "C6";
-  c.where = "§2.2";
-  c.claimed = "forward differences compute the normals of a typical triangle 3.6× faster than the traditional approach";
-  c.method = "CPU, single precision: per span the set-up (h by the thesis's cubic, G, P, Q, W₀, 2GΔt²), then "
-             "N += W, W += 2GΔt² per pixel, against linear interpolation + v/|v|, over the Fig. 4.9 triangle (" +
-             spans_text("triangle") + "); also direct evaluation, and the teapot's spans";
-  c.measured = speed_measured(sp, rs, "triangle", "quad_fwd", {"lerp_sqrt", "lerp_rsqrt"});
-  c.measured["ratio_direct"] = d ? num(d->ratio) : json(nullptr);
-  c.measured["ratio_teapot"] = t ? num(t->ratio) : json(nullptr);
-  c.measured["max_angle_deg"] = acc.max_angle_lerp_deg;
-  c.measured["max_length_err"] = acc.max_len_err;
-  c.verdict = speed_verdict(ra, rb, 3.6);
-  c.finding = fmt::format("{:.2f}× against std::sqrt, {:.2f}× against the fast rsqrt (claimed 3.6×); direct "
-                          "evaluation {:.2f}×; on the teapot's short spans {:.2f}×.",
-                          ra, rb, d ? d->ratio : 0.0, t ? t->ratio : 0.0);
-  return c;
-}
-
-Claim c7(const std::vector<Ratio>& rs, const SpeedResults& sp) {
-  const Ratio* a = find_ratio(rs, "triangle", "lerp_sqrt", "angular");
-  const Ratio* b = find_ratio(rs, "triangle", "lerp_rsqrt", "angular");
-  const Ratio* t = find_ratio(rs, "teapot", "lerp_sqrt", "angular");
-  const double ra = a ? a->ratio : 0, rb = b ? b->ratio : 0;
-  const KernelAccuracy acc = kernel_accuracy("angular", "triangle");
-  Claim c;
-  c.id = "C7";
-  c.where = "§3.3";
-  c.claimed = "spherical-angular interpolation computes normals 1.7× faster for a mid-size triangle";
-  c.method = "CPU, single precision: per span acos, cos and two sines for N(1), then N(t+1) = 2cos θ·N(t) − N(t−1) "
-             "per pixel, against linear interpolation + v/|v|, over the Fig. 4.9 triangle (" +
-             spans_text("triangle") + "); also the teapot's spans";
-  c.measured = speed_measured(sp, rs, "triangle", "angular", {"lerp_sqrt", "lerp_rsqrt"});
-  c.measured["ratio_teapot"] = t ? num(t->ratio) : json(nullptr);
-  c.measured["max_angle_slerp_deg"] = acc.max_angle_slerp_deg;
-  c.verdict = speed_verdict(ra, rb, 1.7);
-  c.finding = fmt::format("{:.2f}× against std::sqrt, {:.2f}× against the fast rsqrt (claimed 1.7×); on the "
-                          "teapot's short spans {:.2f}× (the per-span acos/sin/cos weighs more); drift off the "
-                          "slerp ≤ {:.2g}° in single precision.",
-                          ra, rb, t ? t->ratio : 0.0, acc.max_angle_slerp_deg);
   return c;
 }
 
@@ -481,166 +306,17 @@ Claim c9() {
   return c;
 }
 
-std::vector<ImageResult> triangle_images(const std::string& scene_name, const Options& o) {
-  const render::Scene scene = render::load_scene(scene_name);
-  const render::Frame ref = render_reference(scene, o.threads);
-  std::vector<ImageResult> out;
-  for (const MethodSpec& m : image_methods()) {
-    std::optional<render::Image> img;
-    std::string source = "formulas in double";
-    if (o.renderer) {
-      img = o.renderer(scene, m);
-      if (img) source = "hardware";
-    }
-    if (!img) img = render_formulas(scene, m, o.threads).image;
-    out.push_back({m, source, render::compare(ref.image, *img, &ref.coverage)});
-  }
-  return out;
-}
+} // namespace detail
 
-json images_json(const std::vector<ImageResult>& rs) {
-  json a = json::array();
-  for (const ImageResult& r : rs)
-    a.push_back({{"method", r.method.label()},
-                 {"source", r.source},
-                 {"mnse", num(r.metrics.overall.mnse)},
-                 {"mnse_skipped", r.metrics.overall.mnse_skipped},
-                 {"nmse", num(r.metrics.overall.nmse)},
-                 {"psnr", num(r.metrics.overall.psnr)},
-                 {"max_abs", r.metrics.overall.max_abs}});
-  return a;
-}
-
-Claim c10(const Options& o, std::vector<ImageResult>& keep) {
-  keep = triangle_images("thesis-triangle", o);
-  const auto n50 = triangle_images("thesis-triangle-n50", o);
-  Claim c;
-  c.id = "C10";
-  c.where = "§4.1";
-  c.claimed = "Fig. 4.9 triangle (n = 100): MNSE 0.005535 between the method's image and the reference";
-  const bool hw = std::any_of(keep.begin(), keep.end(), [](const ImageResult& r) { return r.source == "hardware"; });
-  c.method = std::string("scenes thesis-triangle (n = 100) and thesis-triangle-n50 at 400×200: the figure's "
-                         "vertices, normals and light; colours chosen (illegible in the figure): diffuse (0.75, 0.3, "
-                         "0.2), white light and highlight, ka = 0, kd = ks = 1 as the thesis's calcColor; viewer "
-                         "along +z. Reference: exact Blinn–Phong, normals interpolated linearly and normalised. Each "
-                         "method's image ") +
-             (hw ? "from the simulated Fig. 4.10 subsystem (hwsim render's pipeline, distant viewer; the angular "
-                   "method holds L and H at each span's centre, as it must with this point light), its formulas in "
-                   "double where the hardware refuses a scene"
-                 : "from its formulas in double (hwsim claims --formulas; the simulated hardware otherwise)") +
-             "; MNSE as the thesis prints it (terms with I = Ī skipped), over the covered pixels";
-  // The printed formula divides each pixel's error by (I − Ī)², which makes
-  // it large wherever a pixel is near the mean; the usual NMSE is a ratio of
-  // sums. Both are reported, and the method closest to 0.005535 in either.
-  struct Range {
-    double lo = std::numeric_limits<double>::infinity(), hi = 0;
-    void add(double v) {
-      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-  } mnse, nmse;
-  std::string closest, worst;
-  double closest_d = std::numeric_limits<double>::infinity(), worst_v = -1;
-  for (const ImageResult& r : keep) {
-    if (r.method.label() == "baseline+blinn") continue;
-    if (std::isfinite(r.metrics.overall.nmse) && r.metrics.overall.nmse > worst_v) {
-      worst_v = r.metrics.overall.nmse;
-      worst = fmt::format("{} ({}: NMSE {:.3g}, max {} levels)", r.method.label(), r.source, worst_v,
-                          r.metrics.overall.max_abs);
-    }
-    mnse.add(r.metrics.overall.mnse);
-    nmse.add(r.metrics.overall.nmse);
-    for (const auto& [name, v] : {std::pair<const char*, double>{"MNSE", r.metrics.overall.mnse},
-                                  std::pair<const char*, double>{"NMSE", r.metrics.overall.nmse}}) {
-      if (!std::isfinite(v) || v <= 0) continue;
-      const double d = std::fabs(std::log(v / 0.005535));
-      if (d < closest_d) {
-        closest_d = d;
-        closest = fmt::format("{} of {} = {:.4g}", name, r.method.label(), v);
-      }
-    }
-  }
-  c.measured = {{"mnse_min", num(mnse.lo)}, {"mnse_max", num(mnse.hi)}, {"nmse_min", num(nmse.lo)}, {"worst", worst},
-                {"nmse_max", num(nmse.hi)}, {"closest", closest}, {"methods", images_json(keep)},
-                {"n50", images_json(n50)}, {"source", hw ? "hardware where available" : "formulas in double"}};
-  c.verdict = Verdict::conditional;
-  c.finding = fmt::format("the printed MNSE ranges {:.3g} … {:.3g} over the methods, the usual NMSE {:.3g} … {:.3g} "
-                          "(closest to 0.005535: {}). The printed per-pixel formula is dominated by pixels near the "
-                          "mean, so the thesis's small value looks like the ratio-of-sums NMSE; the number depends on "
-                          "the colours and viewer, which the figure does not give, and on the method the panel shows: "
-                          "reproducible in order of magnitude at best. Largest error: {}.",
-                          mnse.lo, mnse.hi, nmse.lo, nmse.hi, closest, worst);
-  return c;
-}
-
-Claim c11(const Options& o, const std::vector<Ratio>& rs, const SpeedResults& sp) {
-  const Ratio* bis = find_ratio(rs, "pow2", "lerp_sqrt", "bisect");
-  const Ratio* bisr = find_ratio(rs, "pow2", "lerp_rsqrt", "bisect");
-  const Ratio* fwd = find_ratio(rs, "teapot", "lerp_sqrt", "quad_fwd");
-  const Ratio* fwdr = find_ratio(rs, "teapot", "lerp_rsqrt", "quad_fwd");
-  const KernelAccuracy ab = kernel_accuracy("bisect", "pow2"), aq = kernel_accuracy("quad_fwd", "teapot");
-  // "Insignificant": under what moves an 8-bit diffuse term by one level,
-  // |ΔN| < 1/255·½ → angle < 0.11° and | |N| − 1 | < 2⁻⁹.
-  constexpr double kAngle = 0.11, kLength = 1.0 / 512;
-  json hw = json::array();
-  std::string hw_text_all;
-  for (const auto& [id, params] : std::vector<std::pair<std::string, std::vector<std::string>>>{
-           {"fig2_7", {}}, {"fig2_9a", {"coeffs=thesis-3"}}, {"baseline_norm", {}}}) {
-    if (!schematics::find(id)) continue;
-    host::RunOptions run;
-    run.id = id;
-    const auto v = host::sweep_variant(run, params, id, o.span_samples, 1, {}, nullptr);
-    const auto& st = v.outputs.front();
-    hw.push_back({{"id", id}, {"samples", v.runs}, {"max_angle_deg", st.max_angle_deg}, {"max_length_err", st.max_len_err},
-                  {"clocks_per_pixel", v.results ? double(v.clocks) / double(v.results) : 0.0}});
-    hw_text_all += fmt::format("{}{} {:.3g}° / {:.2g}", hw_text_all.empty() ? "" : ", ", id, st.max_angle_deg, st.max_len_err);
-  }
-  Claim c;
-  c.id = "C11";
-  c.where = "abstract";
-  c.claimed = "normalisation of interpolated normals 2–2.4× faster \"with insignificant error\"";
-  c.method = "the CPU timings of C3 (bisection) and C6 (forward differences, teapot spans) against v/|v|; error of "
-             "the same kernels against the exact normalised normal in double; \"insignificant\" read as below one "
-             "8-bit level of a diffuse term (angle from the slerp normal < 0.11°, | |N| − 1 | < 2⁻⁹); and the "
-             "schematics' own sweeps (max angle / length error against their references, 16 fraction bits); "
-             "ratios within 10 % of the claim count as reproducing it";
-  c.measured = {{"ratio", bis ? num(bis->ratio) : json(nullptr)},
-                {"ratio_bisect_vs_rsqrt", bisr ? num(bisr->ratio) : json(nullptr)},
-                {"ratio_fwd", fwd ? num(fwd->ratio) : json(nullptr)},
-                {"ratio_fwd_vs_rsqrt", fwdr ? num(fwdr->ratio) : json(nullptr)},
-                {"bisect", {{"max_angle_deg", ab.max_angle_slerp_deg}, {"max_angle_lerp_deg", ab.max_angle_lerp_deg},
-                            {"max_length_err", ab.max_len_err}}},
-                {"quad_fwd", {{"max_angle_deg", aq.max_angle_slerp_deg}, {"max_angle_lerp_deg", aq.max_angle_lerp_deg},
-                              {"max_length_err", aq.max_len_err}}},
-                {"schematics", hw},
-                {"source", sp.source}};
-  const double rb = bis ? bis->ratio : 0, rf = fwd ? fwd->ratio : 0;
-  const double rbr = bisr ? bisr->ratio : 0, rfr = fwdr ? fwdr->ratio : 0;
-  const double bar = kSpeedTolerance * 2;
-  const bool fast = rb >= bar && rf >= bar, fast_all = fast && rbr >= bar && rfr >= bar;
-  // Both methods aim at the equal-angle (slerp) normal; its difference from
-  // the normalised linear one is the interpolation's, not the method's error.
-  const bool small_b = ab.max_angle_slerp_deg < kAngle && ab.max_len_err < kLength;
-  const bool small_q = aq.max_angle_slerp_deg < kAngle && aq.max_len_err < kLength;
-  c.verdict = fast_all && small_b && small_q ? Verdict::holds
-              : fast && (small_b || small_q) ? Verdict::conditional
-                                             : Verdict::fails;
-  c.finding = fmt::format("bisection {:.2f}× ({:.2f}× vs rsqrt), angle {:.2g}°, length error {:.2g}{}; forward "
-                          "differences on the teapot's spans {:.2f}× ({:.2f}× vs rsqrt), angle {:.2g}° ({:.2g}° from "
-                          "the normalised linear normal), length error {:.2g}{}. Schematics (angle / length): {}. "
-                          "The error that matters for a highlight is the length: the specular term scales as |N|^n.",
-                          rb, rbr, ab.max_angle_slerp_deg, ab.max_len_err, small_b ? "" : " (above 2⁻⁹: visible)", rf,
-                          rfr, aq.max_angle_slerp_deg, aq.max_angle_lerp_deg, aq.max_len_err,
-                          small_q ? "" : " (visible)", hw_text_all);
-  return c;
-}
-
-} // namespace
+using nlohmann::json;
+using detail::num;
 
 const char* verdict_name(Verdict v) {
   switch (v) {
   case Verdict::holds: return "holds";
   case Verdict::fails: return "fails";
   case Verdict::conditional: return "conditional";
+  case Verdict::inconclusive: return "inconclusive";
   }
   return "?";
 }
@@ -739,6 +415,7 @@ WorkedExample worked_example(bool exact_l) {
 }
 
 Evaluation evaluate(const Options& o) {
+  using namespace detail;
   Evaluation ev;
   ev.speed = o.speed ? *o.speed : time_builtin(o.timing_seconds);
   const auto rs = speed_ratios(ev.speed);

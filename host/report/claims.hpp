@@ -21,8 +21,12 @@
 
 namespace hwsim::claims {
 
-enum class Verdict { holds, fails, conditional };
-/// "holds", "fails", "conditional" (the JSON spelling).
+/// holds / fails: the measurement settles it; conditional: it holds only
+/// under a stated condition (fitted coefficients, one baseline of two);
+/// inconclusive: a timed claim whose measured spread reaches both sides of
+/// the claimed factor (or lacks a timing), so the numbers do not decide.
+enum class Verdict { holds, fails, conditional, inconclusive };
+/// "holds", "fails", "conditional", "inconclusive" (the JSON spelling).
 const char* verdict_name(Verdict v);
 
 /// One row of the table.
@@ -96,8 +100,12 @@ WorkedExample worked_example(bool exact_l);
 /// normal, or a span's centre normal for the centre kernels).
 struct Timing {
   std::string workload, kernel;
-  double ns_per_item = 0;
-  std::size_t items = 0; ///< results per pass over the workload
+  double ns_per_item = 0; ///< the median of `runs`
+  std::size_t items = 0;  ///< results per pass over the workload
+  /// ns per item of each repeated run, in the order the rounds ran: round k
+  /// of every kernel ran between rounds k − 1 and k + 1 of every other, so
+  /// runs of two kernels pair by index. One value for a summary without runs.
+  std::vector<double> runs;
 };
 
 struct SpeedResults {
@@ -132,9 +140,10 @@ const Kernel& kernel(const std::string& name);
 /// Pixels in a workload (the buffer `Kernel::run` needs).
 std::size_t pixels_of(const std::vector<cpu::SpanIn>& spans);
 
-/// Times every kernel on every workload it applies to: the median of
-/// `repeats` runs, each ≥ `min_seconds` long.
-SpeedResults time_builtin(double min_seconds = 0.01, int repeats = 5);
+/// Times every kernel on every workload it applies to: `repeats` rounds,
+/// each running every kernel once for ≥ `min_seconds` in an order shuffled
+/// anew each round, so a change in the machine's load falls on all alike.
+SpeedResults time_builtin(double min_seconds = 0.005, int repeats = 21);
 /// Reads the summary `bench/cpu_bench` writes (--summary FILE).
 /// Throws std::runtime_error naming the file and the problem.
 SpeedResults read_speed(const std::string& path);
@@ -144,12 +153,41 @@ nlohmann::json speed_json(const SpeedResults& r);
 std::string compiler_id();
 std::string build_flags();
 
-/// One speed ratio: baseline time ÷ method time on a workload.
+/// One speed ratio: baseline time ÷ method time on a workload, over the
+/// repeated runs paired round by round (from the medians alone when the two
+/// timings' runs do not pair).
 struct Ratio {
   std::string claim, workload, baseline, method;
-  double ratio = 0;
+  double ratio = 0;      ///< the median of the paired ratios
+  /// The distribution-free 95 % confidence interval of that median (order
+  /// statistics of the paired ratios; all of them below 6 runs): what the
+  /// verdict is judged on, so one disturbed round cannot decide it.
+  double lo = 0, hi = 0;
+  double min = 0, max = 0; ///< the smallest and largest paired ratio
+  std::size_t runs = 1;    ///< paired runs
 };
 std::vector<Ratio> speed_ratios(const SpeedResults& r);
+/// The 1-based ranks k and n + 1 − k of the order statistics that bound a
+/// median's distribution-free confidence interval of at least `confidence`
+/// for n samples: the largest k with P(Binomial(n, ½) < k) ≤ (1 − confidence)/2,
+/// at least 1 (all of them).
+std::pair<std::size_t, std::size_t> median_interval_ranks(std::size_t n, double confidence = 0.95);
+
+/// A speed claim is reproduced against a baseline when the ratio is at least
+/// this share of the claimed factor: timings on a shared machine scatter by
+/// several per cent. One-sided: the claimed factor is read as "at least this
+/// much faster", so faster still reproduces it.
+constexpr double kSpeedTolerance = 0.9;
+/// Where a ratio's spread lies against kSpeedTolerance × `claimed`.
+enum class Side { above, below, straddles };
+/// above: the ratio's interval (Ratio::lo, hi) lies at or above the bar;
+/// below: it lies under it; straddles otherwise, or when the ratio is missing.
+Side side_of(const Ratio* r, double claimed);
+/// A claim's verdict from `rule`, which maps whether each ratio meets its bar
+/// to a verdict: the rule is tried on every way the straddling ratios could
+/// fall, and gives the verdict only if all agree (else inconclusive).
+Verdict judge_speed(const std::vector<std::pair<const Ratio*, double>>& ratios_and_claims,
+                    const std::function<Verdict(const std::vector<bool>& meets)>& rule);
 
 /// Accuracy of a kernel's normals on a workload, against the exact normal
 /// in double: the normalised linear interpolation (Phong's) and the slerp.

@@ -3,13 +3,16 @@
 // pixels, lights and viewer as the reference, so that an image difference
 // comes from the method alone. The hardware renderer replaces these through
 // Options::renderer once it exists.
-#include "host/report/claims.hpp"
+#include "host/report/claims_detail.hpp"
 
 #include "host/render/hardware_shader.hpp"
 #include "host/render/reference.hpp"
+#include "host/render/scene.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
+#include <limits>
 #include <stdexcept>
 
 namespace hwsim::claims {
@@ -170,5 +173,109 @@ MethodRenderer hardware_renderer(int threads) {
 render::Frame render_reference(const render::Scene& scene, int threads) {
   return render::render_frame(scene, render::reference_factory(), threads, distant());
 }
+
+// ------------------------------------------------------------------- C10
+
+namespace {
+
+using nlohmann::json;
+using detail::num;
+
+std::vector<ImageResult> triangle_images(const std::string& scene_name, const Options& o) {
+  const render::Scene scene = render::load_scene(scene_name);
+  const render::Frame ref = render_reference(scene, o.threads);
+  std::vector<ImageResult> out;
+  for (const MethodSpec& m : image_methods()) {
+    std::optional<render::Image> img;
+    std::string source = "formulas in double";
+    if (o.renderer) {
+      img = o.renderer(scene, m);
+      if (img) source = "hardware";
+    }
+    if (!img) img = render_formulas(scene, m, o.threads).image;
+    out.push_back({m, source, render::compare(ref.image, *img, &ref.coverage)});
+  }
+  return out;
+}
+
+json images_json(const std::vector<ImageResult>& rs) {
+  json a = json::array();
+  for (const ImageResult& r : rs)
+    a.push_back({{"method", r.method.label()},
+                 {"source", r.source},
+                 {"mnse", num(r.metrics.overall.mnse)},
+                 {"mnse_skipped", r.metrics.overall.mnse_skipped},
+                 {"nmse", num(r.metrics.overall.nmse)},
+                 {"psnr", num(r.metrics.overall.psnr)},
+                 {"max_abs", r.metrics.overall.max_abs}});
+  return a;
+}
+
+} // namespace
+
+namespace detail {
+
+Claim c10(const Options& o, std::vector<ImageResult>& keep) {
+  keep = triangle_images("thesis-triangle", o);
+  const auto n50 = triangle_images("thesis-triangle-n50", o);
+  Claim c;
+  c.id = "C10";
+  c.where = "§4.1";
+  c.claimed = "Fig. 4.9 triangle (n = 100): MNSE 0.005535 between the method's image and the reference";
+  const bool hw = std::any_of(keep.begin(), keep.end(), [](const ImageResult& r) { return r.source == "hardware"; });
+  c.method = std::string("scenes thesis-triangle (n = 100) and thesis-triangle-n50 at 400×200: the figure's "
+                         "vertices, normals and light; colours chosen (illegible in the figure): diffuse (0.75, 0.3, "
+                         "0.2), white light and highlight, ka = 0, kd = ks = 1 as the thesis's calcColor; viewer "
+                         "along +z. Reference: exact Blinn–Phong, normals interpolated linearly and normalised. Each "
+                         "method's image ") +
+             (hw ? "from the simulated Fig. 4.10 subsystem (hwsim render's pipeline, distant viewer; the angular "
+                   "method holds L and H at each span's centre, as it must with this point light), its formulas in "
+                   "double where the hardware refuses a scene"
+                 : "from its formulas in double (hwsim claims --formulas; the simulated hardware otherwise)") +
+             "; MNSE as the thesis prints it (terms with I = Ī skipped), over the covered pixels";
+  // The printed formula divides each pixel's error by (I − Ī)², which makes
+  // it large wherever a pixel is near the mean; the usual NMSE is a ratio of
+  // sums. Both are reported, and the method closest to 0.005535 in either.
+  struct Range {
+    double lo = std::numeric_limits<double>::infinity(), hi = 0;
+    void add(double v) {
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+  } mnse, nmse;
+  std::string closest, worst;
+  double closest_d = std::numeric_limits<double>::infinity(), worst_v = -1;
+  for (const ImageResult& r : keep) {
+    if (r.method.label() == "baseline+blinn") continue;
+    if (std::isfinite(r.metrics.overall.nmse) && r.metrics.overall.nmse > worst_v) {
+      worst_v = r.metrics.overall.nmse;
+      worst = fmt::format("{} ({}: NMSE {:.3g}, max {} levels)", r.method.label(), r.source, worst_v,
+                          r.metrics.overall.max_abs);
+    }
+    mnse.add(r.metrics.overall.mnse);
+    nmse.add(r.metrics.overall.nmse);
+    for (const auto& [name, v] : {std::pair<const char*, double>{"MNSE", r.metrics.overall.mnse},
+                                  std::pair<const char*, double>{"NMSE", r.metrics.overall.nmse}}) {
+      if (!std::isfinite(v) || v <= 0) continue;
+      const double d = std::fabs(std::log(v / 0.005535));
+      if (d < closest_d) {
+        closest_d = d;
+        closest = fmt::format("{} of {} = {:.4g}", name, r.method.label(), v);
+      }
+    }
+  }
+  c.measured = {{"mnse_min", num(mnse.lo)}, {"mnse_max", num(mnse.hi)}, {"nmse_min", num(nmse.lo)}, {"worst", worst},
+                {"nmse_max", num(nmse.hi)}, {"closest", closest}, {"methods", images_json(keep)},
+                {"n50", images_json(n50)}, {"source", hw ? "hardware where available" : "formulas in double"}};
+  c.verdict = Verdict::conditional;
+  c.finding = fmt::format("the printed MNSE ranges {:.3g} … {:.3g} over the methods, the usual NMSE {:.3g} … {:.3g} "
+                          "(closest to 0.005535: {}). The printed per-pixel formula is dominated by pixels near the "
+                          "mean, so the thesis's small value looks like the ratio-of-sums NMSE; the number depends on "
+                          "the colours and viewer, which the figure does not give, and on the method the panel shows: "
+                          "reproducible in order of magnitude at best. Largest error: {}.",
+                          mnse.lo, mnse.hi, nmse.lo, nmse.hi, closest, worst);
+  return c;
+}
+
+} // namespace detail
 
 } // namespace hwsim::claims

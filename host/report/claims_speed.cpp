@@ -1,6 +1,7 @@
 // The speed half of the claims: the span workloads, the kernels by name, a
-// short timing loop (median of repeated runs), the summary JSON that
-// bench/cpu_bench writes and `hwsim claims --bench` reads, and the ratios.
+// short timing loop (repeated rounds, each kernel once a round in a shuffled
+// order), the summary JSON that bench/cpu_bench writes and `hwsim claims
+// --bench` reads, the ratios with their spread, and how a spread is judged.
 #include "host/report/claims.hpp"
 
 #include "host/render/raster.hpp"
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <glm/glm.hpp>
 #include <numbers>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -176,9 +178,12 @@ double cpu_seconds() {
 
 SpeedResults time_builtin(double min_seconds, int repeats) {
   SpeedResults r;
-  r.source = "built-in timing loop (CPU time, median of " + std::to_string(repeats) + " interleaved runs)";
+  r.source = fmt::format("built-in timing loop (CPU time; {} rounds, every kernel once a round in a shuffled "
+                         "order, ≥ {:g} ms each)",
+                         repeats, min_seconds * 1e3);
   r.compiler = compiler_id();
   r.flags = build_flags();
+  std::mt19937 shuffle(20250101); // the same orders on every run
   for (const std::string& w : workload_names()) {
     const auto& spans = workload(w);
     std::vector<V3> buf(pixels_of(spans));
@@ -186,11 +191,14 @@ SpeedResults time_builtin(double min_seconds, int repeats) {
     for (const Kernel& k : kernels())
       if (!k.pow2_only || w == "pow2") ks.push_back(&k);
     std::vector<std::vector<double>> runs(ks.size());
-    std::vector<std::size_t> items(ks.size());
+    std::vector<std::size_t> items(ks.size()), order(ks.size());
     for (std::size_t i = 0; i < ks.size(); ++i) items[i] = ks[i]->run(spans, buf.data()); // warm up
-    // Repeats interleaved across kernels, so a change in machine load hits all alike.
-    for (int rep = 0; rep < repeats; ++rep)
-      for (std::size_t i = 0; i < ks.size(); ++i) {
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    // Rounds interleaved across kernels, so a change in machine load hits all
+    // alike; the order shuffled, so no kernel always follows the same one.
+    for (int rep = 0; rep < repeats; ++rep) {
+      std::shuffle(order.begin(), order.end(), shuffle);
+      for (const std::size_t i : order) {
         std::size_t passes = 0;
         const double t0 = cpu_seconds();
         double elapsed = 0;
@@ -202,7 +210,9 @@ SpeedResults time_builtin(double min_seconds, int repeats) {
         } while (elapsed < min_seconds);
         runs[i].push_back(elapsed * 1e9 / (static_cast<double>(passes) * static_cast<double>(items[i])));
       }
-    for (std::size_t i = 0; i < ks.size(); ++i) r.timings.push_back({w, ks[i]->name, median(runs[i]), items[i]});
+    }
+    for (std::size_t i = 0; i < ks.size(); ++i)
+      r.timings.push_back({w, ks[i]->name, median(runs[i]), items[i], runs[i]});
   }
   return r;
 }
@@ -210,7 +220,8 @@ SpeedResults time_builtin(double min_seconds, int repeats) {
 nlohmann::json speed_json(const SpeedResults& r) {
   nlohmann::json t = nlohmann::json::array();
   for (const Timing& x : r.timings)
-    t.push_back({{"workload", x.workload}, {"kernel", x.kernel}, {"ns_per_item", x.ns_per_item}, {"items", x.items}});
+    t.push_back({{"workload", x.workload}, {"kernel", x.kernel}, {"ns_per_item", x.ns_per_item}, {"items", x.items},
+                 {"runs", x.runs}});
   return {{"format", "hwsim-cpu-bench-1"}, {"source", r.source}, {"compiler", r.compiler}, {"flags", r.flags},
           {"timings", t}};
 }
@@ -240,8 +251,19 @@ SpeedResults read_speed(const std::string& path) {
     if (!t.is_object() || !t.contains("workload") || !t.contains("kernel") || !t.contains("ns_per_item") ||
         !t["ns_per_item"].is_number() || !(t["ns_per_item"].get<double>() > 0))
       throw std::runtime_error(fmt::format("{}: a timing lacks workload, kernel or a positive ns_per_item", path));
-    r.timings.push_back({t["workload"].get<std::string>(), t["kernel"].get<std::string>(),
-                         t["ns_per_item"].get<double>(), t.value("items", std::size_t{0})});
+    Timing x{t["workload"].get<std::string>(), t["kernel"].get<std::string>(), t["ns_per_item"].get<double>(),
+             t.value("items", std::size_t{0}), {}};
+    // Each repeated run, if the summary has them (else the median alone).
+    if (t.contains("runs")) {
+      if (!t["runs"].is_array()) throw std::runtime_error(fmt::format("{}: a timing's runs are not an array", path));
+      for (const auto& v : t["runs"]) {
+        if (!v.is_number() || !(v.get<double>() > 0))
+          throw std::runtime_error(fmt::format("{}: a timing's runs hold a value that is not a positive number", path));
+        x.runs.push_back(v.get<double>());
+      }
+    }
+    if (x.runs.empty()) x.runs.push_back(x.ns_per_item);
+    r.timings.push_back(std::move(x));
   }
   return r;
 }
@@ -259,12 +281,76 @@ std::vector<Ratio> speed_ratios(const SpeedResults& r) {
       {"C7", "triangle", "lerp_rsqrt", "angular"},    {"C7", "teapot", "lerp_sqrt", "angular"},
       {"C7", "teapot", "lerp_rsqrt", "angular"},
   };
+  const auto timing = [&](const std::string& wl, const std::string& k) -> const Timing* {
+    for (const Timing& t : r.timings)
+      if (t.workload == wl && t.kernel == k) return &t;
+    return nullptr;
+  };
   std::vector<Ratio> out;
   for (const Want& w : wants) {
-    const auto b = r.ns(w.workload, w.baseline), m = r.ns(w.workload, w.method);
-    if (b && m) out.push_back({w.claim, w.workload, w.baseline, w.method, *b / *m});
+    const Timing *b = timing(w.workload, w.baseline), *m = timing(w.workload, w.method);
+    if (!b || !m) continue;
+    Ratio x{w.claim, w.workload, w.baseline, w.method, b->ns_per_item / m->ns_per_item, 0, 0, 0, 0, 1};
+    if (b->runs.size() == m->runs.size() && !b->runs.empty()) {
+      std::vector<double> paired;
+      for (std::size_t k = 0; k < b->runs.size(); ++k) paired.push_back(b->runs[k] / m->runs[k]);
+      std::sort(paired.begin(), paired.end());
+      const auto [klo, khi] = median_interval_ranks(paired.size());
+      x.ratio = median(paired);
+      x.lo = paired[klo - 1];
+      x.hi = paired[khi - 1];
+      x.min = paired.front();
+      x.max = paired.back();
+      x.runs = paired.size();
+    } else {
+      x.lo = x.hi = x.min = x.max = x.ratio;
+    }
+    out.push_back(x);
   }
   return out;
+}
+
+std::pair<std::size_t, std::size_t> median_interval_ranks(std::size_t n, double confidence) {
+  // Rank k bounds the interval [x(k), x(n + 1 − k)], whose confidence is
+  // 1 − 2·P(B ≤ k − 1) for B ~ Binomial(n, ½): take the largest k whose
+  // tail fits, summing the binomial terms in double.
+  const double tail = (1 - confidence) / 2;
+  std::size_t k = 1;
+  double term = std::ldexp(1.0, -static_cast<int>(n)), cdf = term; // P(B = 0), P(B ≤ 0)
+  for (std::size_t j = 1; j + 1 <= (n + 1) / 2; ++j) {
+    term *= static_cast<double>(n - j + 1) / static_cast<double>(j); // P(B = j)
+    cdf += term;                                                      // P(B ≤ j)
+    if (cdf > tail) break;
+    k = j + 1;
+  }
+  return {k, n + 1 - k};
+}
+
+Side side_of(const Ratio* r, double claimed) {
+  if (!r) return Side::straddles;
+  const double bar = kSpeedTolerance * claimed;
+  if (r->lo >= bar) return Side::above;
+  if (r->hi < bar) return Side::below;
+  return Side::straddles;
+}
+
+Verdict judge_speed(const std::vector<std::pair<const Ratio*, double>>& ratios_and_claims,
+                    const std::function<Verdict(const std::vector<bool>& meets)>& rule) {
+  std::vector<std::size_t> open;
+  std::vector<bool> meets;
+  for (std::size_t i = 0; i < ratios_and_claims.size(); ++i) {
+    const Side s = side_of(ratios_and_claims[i].first, ratios_and_claims[i].second);
+    meets.push_back(s == Side::above);
+    if (s == Side::straddles) open.push_back(i);
+  }
+  std::optional<Verdict> agreed;
+  for (std::size_t mask = 0; mask < (std::size_t{1} << open.size()); ++mask) {
+    for (std::size_t k = 0; k < open.size(); ++k) meets[open[k]] = (mask >> k) & 1;
+    const Verdict v = rule(meets);
+    if (agreed && *agreed != v) return Verdict::inconclusive;
+    agreed = v;
+  }
+  return *agreed;
 }
 
 KernelAccuracy kernel_accuracy(const std::string& name, const std::string& wl) {

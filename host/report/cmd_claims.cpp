@@ -3,6 +3,7 @@
 #include "host/report/claims.hpp"
 #include "host/cli/commands.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <iostream>
 
@@ -103,18 +104,28 @@ int cmd_claims(const ClaimsOptions& co) {
   }
   std::string t = "The thesis's claims (SPEC.md §6), measured\n\n";
   for (const auto& c : ev.claims) {
-    t += fmt::format("{:<4} {:<11} {:<9} {}\n", c.id, claims::verdict_name(c.verdict), c.where,
-                     wrap(c.claimed, 90, std::string(26, ' ')));
+    t += fmt::format("{:<4} {:<12} {:<9} {}\n", c.id, claims::verdict_name(c.verdict), c.where,
+                     wrap(c.claimed, 89, std::string(27, ' ')));
     t += "     measured: " + wrap(c.finding, 96, std::string(15, ' ')) + "\n";
     t += "     how:      " + wrap(c.method, 96, std::string(15, ' ')) + "\n\n";
   }
   t += fmt::format("CPU timings: {}{}; {}, {}\n", ev.speed.source, ev.speed.file.empty() ? "" : ", read from " + ev.speed.file,
                    ev.speed.compiler, ev.speed.flags);
-  t += fmt::format("  {:<10} {:<12} {:>12}\n", "workload", "kernel", "ns/result");
-  for (const auto& x : ev.speed.timings) t += fmt::format("  {:<10} {:<12} {:>12.3f}\n", x.workload, x.kernel, x.ns_per_item);
-  t += "  ratios (baseline ÷ method):";
+  t += fmt::format("  {:<10} {:<12} {:>9} {:>9} {:>9} {:>5}\n", "workload", "kernel", "ns median", "min", "max",
+                   "runs");
+  for (const auto& x : ev.speed.timings)
+    t += fmt::format("  {:<10} {:<12} {:>9.3f} {:>9.3f} {:>9.3f} {:>5}\n", x.workload, x.kernel, x.ns_per_item,
+                     *std::min_element(x.runs.begin(), x.runs.end()), *std::max_element(x.runs.begin(), x.runs.end()),
+                     x.runs.size());
+  t += fmt::format("  ratios (baseline ÷ method), over the runs paired round by round: the median, its 95 % "
+                   "interval (what a verdict is judged on: reproduced where it lies at or above {:.0f} % of the "
+                   "claimed factor), the smallest and largest:",
+                   100 * claims::kSpeedTolerance);
+  t += fmt::format("\n    {:<4} {:<9} {:>11}   {:<12} {:>7} {:>15} {:>7} {:>7} {:>5}", "", "workload", "baseline",
+                   "method", "median", "95 % interval", "min", "max", "runs");
   for (const auto& r : claims::speed_ratios(ev.speed))
-    t += fmt::format("\n    {:<4} {:<9} {:>11} ÷ {:<12} {:>6.2f}×", r.claim, r.workload, r.baseline, r.method, r.ratio);
+    t += fmt::format("\n    {:<4} {:<9} {:>11} ÷ {:<12} {:>6.2f}× {:>6.2f}–{:<6.2f}×  {:>6.2f}× {:>6.2f}× {:>5}", r.claim,
+                     r.workload, r.baseline, r.method, r.ratio, r.lo, r.hi, r.min, r.max, r.runs);
   t += "\n\nHardware cost per method: hwsim claims --hardware\n";
   std::cout << t;
   return 0;

@@ -10,6 +10,7 @@
 #include "host/render/scene.hpp"
 #include "host/cli/sweep_core.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -74,7 +75,7 @@ struct Doc {
       md += "|";
       for (std::size_t i = 0; i < head.size(); ++i) {
         const std::string v = i < r.size() ? r[i] : "";
-        const bool verdict = v == "holds" || v == "fails" || v == "conditional";
+        const bool verdict = v == "holds" || v == "fails" || v == "conditional" || v == "inconclusive";
         html += verdict ? "<td class=\"" + v + "\">" + v + "</td>" : "<td>" + xml_escape(v) + "</td>";
         md += " " + (verdict ? "**" + v + "**" : cell(v)) + " |";
       }
@@ -429,10 +430,12 @@ plot::Plot cost_plot(const SceneImages& si, const std::vector<claims::MethodCost
 
 void claims_section(Doc& d, const claims::Evaluation& ev) {
   d.heading(2, "The claims", "claims");
-  d.para("Each claim of the thesis (SPEC.md §6), what this tool measured and a verdict: holds, fails, or "
-         "conditional (holds only under the condition the row states). Error claims are measured by dense sweeps "
-         "of the formulas in double and, separately, of the simulated schematics at their default formats (16 "
-         "fraction bits). The full numbers are in claims.json (the output of hwsim claims --json).");
+  d.para("Each claim of the thesis (SPEC.md §6), what this tool measured and a verdict: holds, fails, "
+         "conditional (holds only under the condition the row states) or inconclusive (a timed claim whose "
+         "measured interval straddles the claimed factor). Error claims are measured by dense sweeps of the "
+         "formulas in double and, separately, of the simulated schematics at their default formats (16 fraction "
+         "bits); relative errors only where the reference is at least 2⁻¹⁶, one output LSB. The full numbers are "
+         "in claims.json (the output of hwsim claims --json).");
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : ev.claims) rows.push_back({c.id, c.claimed, c.finding, claims::verdict_name(c.verdict)});
   d.table({"", "the thesis claims", "measured", "verdict"}, rows, "claims");
@@ -460,19 +463,34 @@ void speed_section(Doc& d, const claims::SpeedResults& sp) {
          "teapot's spans with m − 1 moved to the nearest power of two (pure bisection needs it).");
   d.table({"workload", "spans", "mean pixels a span"}, wl);
   std::vector<std::vector<std::string>> kt;
+  std::size_t runs = 0;
   for (const auto& k : claims::kernels()) {
     std::vector<std::string> row{k.name, k.what};
     for (const auto& w : claims::workload_names()) {
-      const auto ns = sp.ns(w, k.name);
-      row.push_back(ns ? fmt::format("{:.3f}", *ns) : "—");
+      const claims::Timing* t = nullptr;
+      for (const auto& x : sp.timings)
+        if (x.workload == w && x.kernel == k.name) t = &x;
+      row.push_back(t ? fmt::format("{:.3f} ({:.3f}–{:.3f})", t->ns_per_item,
+                                    *std::min_element(t->runs.begin(), t->runs.end()),
+                                    *std::max_element(t->runs.begin(), t->runs.end()))
+                      : "—");
+      if (t) runs = std::max(runs, t->runs.size());
     }
     kt.push_back(row);
   }
+  d.para(fmt::format("Each time is the median of {} runs, with the fastest and slowest in brackets.", runs));
   d.table({"kernel", "what", "teapot ns", "triangle ns", "pow2 ns"}, kt);
+  d.para(fmt::format("Each ratio is taken run by run (the runs of two kernels pair by the round they ran in): its "
+                     "median, the 95 % confidence interval of the median, and the smallest and largest. A timed "
+                     "claim holds against a baseline only when that interval lies at or above {:.0f} % of the "
+                     "claimed factor, fails only when it lies below, and is inconclusive when it straddles.",
+                     100 * claims::kSpeedTolerance));
   std::vector<std::vector<std::string>> rt;
   for (const auto& r : claims::speed_ratios(sp))
-    rt.push_back({r.claim, r.workload, r.baseline, r.method, fmt::format("{:.2f}×", r.ratio)});
-  d.table({"claim", "workload", "baseline", "method", "ratio"}, rt);
+    rt.push_back({r.claim, r.workload, r.baseline, r.method, fmt::format("{:.2f}×", r.ratio),
+                  fmt::format("{:.2f}–{:.2f}×", r.lo, r.hi), fmt::format("{:.2f}–{:.2f}×", r.min, r.max),
+                  std::to_string(r.runs)});
+  d.table({"claim", "workload", "baseline", "method", "median", "95 % interval", "min–max", "runs"}, rt);
 }
 
 void cost_section(Doc& d, const std::vector<claims::MethodCost>& costs) {
@@ -702,6 +720,7 @@ int cmd_report(const ReportOptions& ro) {
       "th,td{border:1px solid #bbb;padding:4px 6px;vertical-align:top;text-align:left}\n"
       "th{background:#eee}\ntd.holds{background:#d7f0d7;font-weight:bold}\n"
       "td.fails{background:#f6d3d3;font-weight:bold}\ntd.conditional{background:#f7ecc8;font-weight:bold}\n"
+      "td.inconclusive{background:#dde4f0;font-weight:bold}\n"
       "figure{margin:1em 0}\nfigcaption{font-size:90%;color:#444}\nimg{max-width:100%}\n"
       "table.sheet td{border:none}\n"
       "pre{background:#f4f4f4;padding:8px;overflow-x:auto}\n</style>\n</head>\n<body>\n" +

@@ -6,6 +6,22 @@
 // Every kernel fills the m unit normals of one span, pixel i at t = i/(m − 1)
 // (ends included, SPEC.md §5.6), from the span's unit end normals. Header
 // only and inline, so a caller's loop over spans sees the whole kernel.
+//
+// The kernels whose pixels are independent read the span into locals before
+// their loop: `out` is a V3* and the span a const SpanIn&, so otherwise the
+// compiler must assume a store to out[i] may change the span, reloads N_a
+// and m after every pixel and gives up vectorising. That cost fell on some
+// kernels and not others — read through the reference, lerp_rsqrt ran
+// scalar at 43 instructions a pixel (callgrind) and lost to lerp_sqrt; from
+// locals it runs four pixels at a time, 27 instructions a pixel, 1.7× faster
+// on the Fig. 4.9 triangle. (Fields, not a copy of the struct: a struct
+// copied through the stack and read back in other widths stalls store
+// forwarding once a span, 15 % on the teapot's five-pixel spans.) std::sqrt
+// stays scalar whatever the loop: without -fno-math-errno the compiler keeps
+// a call to sqrtf for a negative argument, to set errno, so it cannot use
+// sqrtps. Forward differences cannot be vectorised either: each pixel's
+// normal is the previous one plus W, one float add's latency a pixel, where
+// direct evaluation's pixels are independent and go four at a time.
 #pragma once
 
 #include <bit>
@@ -50,10 +66,12 @@ inline float rsqrt_fast(float x) {
 /// v/|v| with std::sqrt and a division. v is formed from t, not accumulated,
 /// so the compiler can vectorise the loop: the best plain C++ baseline.
 inline void lerp_sqrt(const SpanIn& s, V3* out) {
-  const float dt = 1.0f / static_cast<float>(s.m - 1);
-  const V3 d = s.nb - s.na;
-  for (int i = 0; i < s.m; ++i) {
-    const V3 v = s.na + d * (static_cast<float>(i) * dt);
+  const V3 na = s.na, nb = s.nb;
+  const int m = s.m;
+  const float dt = 1.0f / static_cast<float>(m - 1);
+  const V3 d = nb - na;
+  for (int i = 0; i < m; ++i) {
+    const V3 v = na + d * (static_cast<float>(i) * dt);
     const float len = std::sqrt(dot(v, v));
     out[i] = {v.x / len, v.y / len, v.z / len};
   }
@@ -61,10 +79,12 @@ inline void lerp_sqrt(const SpanIn& s, V3* out) {
 
 /// The same with the fast reciprocal square root.
 inline void lerp_rsqrt(const SpanIn& s, V3* out) {
-  const float dt = 1.0f / static_cast<float>(s.m - 1);
-  const V3 d = s.nb - s.na;
-  for (int i = 0; i < s.m; ++i) {
-    const V3 v = s.na + d * (static_cast<float>(i) * dt);
+  const V3 na = s.na, nb = s.nb;
+  const int m = s.m;
+  const float dt = 1.0f / static_cast<float>(m - 1);
+  const V3 d = nb - na;
+  for (int i = 0; i < m; ++i) {
+    const V3 v = na + d * (static_cast<float>(i) * dt);
     out[i] = v * rsqrt_fast(dot(v, v));
   }
 }
@@ -105,8 +125,9 @@ inline Quadratic quadratic_setup(const SpanIn& s) {
 /// Direct evaluation N = (G t + P) t + Q per pixel (Horner, Fig. 2.9b's form).
 inline void quad_direct(const SpanIn& s, V3* out) {
   const Quadratic c = quadratic_setup(s);
-  const float dt = 1.0f / static_cast<float>(s.m - 1);
-  for (int i = 0; i < s.m; ++i) {
+  const int m = s.m;
+  const float dt = 1.0f / static_cast<float>(m - 1);
+  for (int i = 0; i < m; ++i) {
     const float t = static_cast<float>(i) * dt;
     out[i] = (c.g * t + c.p) * t + c.q;
   }
@@ -116,11 +137,12 @@ inline void quad_direct(const SpanIn& s, V3* out) {
 /// N += W, W += 2GΔt², W_0 = Δt(GΔt + P) — additions only per pixel.
 inline void quad_fwd(const SpanIn& s, V3* out) {
   const Quadratic c = quadratic_setup(s);
-  const float dt = 1.0f / static_cast<float>(s.m - 1);
+  const int m = s.m;
+  const float dt = 1.0f / static_cast<float>(m - 1);
   V3 w = (c.g * dt + c.p) * dt;
   const V3 d = c.g * (2.0f * dt * dt);
   V3 n = c.q;
-  for (int i = 0; i < s.m; ++i) {
+  for (int i = 0; i < m; ++i) {
     out[i] = n;
     n = n + w;
     w = w + d;

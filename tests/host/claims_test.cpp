@@ -293,7 +293,8 @@ TEST_CASE("hwsim claims --json has eleven rows in the issue's schema") {
     std::set<std::string> keys;
     for (const auto& [k, v] : c.items()) keys.insert(k);
     CHECK(keys == std::set<std::string>{"id", "claimed", "measured", "verdict", "method"});
-    CHECK((c["verdict"] == "holds" || c["verdict"] == "fails" || c["verdict"] == "conditional"));
+    CHECK((c["verdict"] == "holds" || c["verdict"] == "fails" || c["verdict"] == "conditional" ||
+           c["verdict"] == "inconclusive"));
     CHECK(c["claimed"].get<std::string>().size() > 20);
     CHECK(c["method"].get<std::string>().size() > 20);
   }

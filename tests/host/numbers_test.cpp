@@ -4,6 +4,7 @@
 // its whole domain. Expected values come from the formats and the formulas,
 // written out here.
 #include "host/cli/reference_error.hpp"
+#include "host/report/claims_detail.hpp"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -311,4 +312,90 @@ TEST_CASE("hwsim sweep fig4_10 draws exponents over its domain, not n = 50 alone
   const std::set<int> ns = drawn("fig4_10_n", "fig4_10", "n", 60);
   CHECK(ns.size() > 10);
   CHECK(std::any_of(ns.begin(), ns.end(), [](int n) { return n % 2 == 1; }));
+}
+
+// ------------------------------------------------------------ timed verdicts
+
+TEST_CASE("the median's 95 % interval is bounded by the order statistics the binomial tail allows") {
+  using hwsim::claims::median_interval_ranks;
+  // P(B ≤ k − 1) ≤ 2.5 % for B ~ Binomial(n, ½): n = 11: P(B ≤ 1) = 12/2048
+  // fits, P(B ≤ 2) = 67/2048 does not → [x(2), x(10)]; n = 21: P(B ≤ 5) =
+  // 0.0133 fits, P(B ≤ 6) = 0.0392 does not → [x(6), x(16)]; n = 5: even
+  // P(B = 0) = 1/32 does not fit → all of them.
+  CHECK(median_interval_ranks(11) == std::pair<std::size_t, std::size_t>{2, 10});
+  CHECK(median_interval_ranks(21) == std::pair<std::size_t, std::size_t>{6, 16});
+  CHECK(median_interval_ranks(5) == std::pair<std::size_t, std::size_t>{1, 5});
+  CHECK(median_interval_ranks(1) == std::pair<std::size_t, std::size_t>{1, 1});
+}
+
+namespace {
+using hwsim::claims::Timing;
+// Eleven paired runs: the baseline's times `base`·f_k against the method's
+// 1 ns, so round k's ratio is base·f_k.
+std::vector<double> scaled(double base, const std::vector<double>& f) {
+  std::vector<double> v;
+  for (double x : f) v.push_back(base * x);
+  return v;
+}
+const std::vector<double> kSpread{0.90, 0.94, 0.96, 0.98, 0.99, 1.00, 1.01, 1.02, 1.04, 1.06, 1.10};
+const std::vector<double> kOnes(11, 1.0);
+
+hwsim::claims::SpeedResults pow2_timings(double sqrt_ratio, double rsqrt_ratio) {
+  hwsim::claims::SpeedResults r;
+  r.timings = {Timing{"pow2", "lerp_sqrt", sqrt_ratio, 10, scaled(sqrt_ratio, kSpread)},
+               Timing{"pow2", "lerp_rsqrt", rsqrt_ratio, 10, scaled(rsqrt_ratio, kSpread)},
+               Timing{"pow2", "bisect", 1.0, 10, kOnes}};
+  return r;
+}
+std::string c3_verdict(double sqrt_ratio, double rsqrt_ratio) {
+  const auto sp = pow2_timings(sqrt_ratio, rsqrt_ratio);
+  return hwsim::claims::verdict_name(hwsim::claims::detail::c3(hwsim::claims::speed_ratios(sp), sp).verdict);
+}
+} // namespace
+
+TEST_CASE("a ratio's spread pairs the runs round by round and its interval is the 2nd and 10th of eleven") {
+  const auto sp = pow2_timings(3.0, 2.0);
+  const auto rs = hwsim::claims::speed_ratios(sp);
+  REQUIRE(rs.size() == 2);
+  CHECK(rs[0].baseline == "lerp_sqrt");
+  CHECK(rs[0].runs == 11);
+  CHECK(rs[0].ratio == doctest::Approx(3.0));
+  CHECK(rs[0].min == doctest::Approx(2.7));
+  CHECK(rs[0].max == doctest::Approx(3.3));
+  CHECK(rs[0].lo == doctest::Approx(3.0 * 0.94));
+  CHECK(rs[0].hi == doctest::Approx(3.0 * 1.06));
+}
+
+TEST_CASE("C3's verdict: holds or fails only when the whole interval is on one side of 0.9 × 2.4") {
+  // The bar is 0.9 × 2.4 = 2.16; the interval is 0.94–1.06 × the median.
+  CHECK(c3_verdict(3.0, 2.6) == "holds");        // 2.44–2.76 against the rsqrt: above
+  CHECK(c3_verdict(3.0, 2.16) == "inconclusive"); // 2.03–2.29: straddles
+  CHECK(c3_verdict(3.0, 2.0) == "conditional");   // 1.88–2.12: below, the sqrt above
+  CHECK(c3_verdict(2.16, 2.0) == "inconclusive"); // sqrt straddles: conditional or fails
+  CHECK(c3_verdict(1.5, 1.4) == "fails");
+  // Just above the bar by its whole interval: 2.16 / 0.94 = 2.298.
+  CHECK(c3_verdict(3.0, 2.30) == "holds");
+  CHECK(c3_verdict(3.0, 2.29) == "inconclusive");
+}
+
+TEST_CASE("a timed claim with a kernel missing from the timings is inconclusive, not failed") {
+  hwsim::claims::SpeedResults sp;
+  sp.timings = {Timing{"pow2", "lerp_sqrt", 3.0, 10, scaled(3.0, kSpread)}, Timing{"pow2", "bisect", 1.0, 10, kOnes}};
+  const auto c = hwsim::claims::detail::c3(hwsim::claims::speed_ratios(sp), sp);
+  // Against std::sqrt it holds; the rsqrt is not timed: holds or conditional.
+  CHECK(c.verdict == hwsim::claims::Verdict::inconclusive);
+  CHECK(c.finding.find("not timed") != std::string::npos);
+}
+
+TEST_CASE("the timed claims state the tolerance the code applies") {
+  const auto sp = pow2_timings(3.0, 2.6);
+  const auto c = hwsim::claims::detail::c3(hwsim::claims::speed_ratios(sp), sp);
+  CHECK(hwsim::claims::kSpeedTolerance == 0.9);
+  CHECK(c.method.find("at or above 90 % of the claimed factor") != std::string::npos);
+  CHECK(c.method.find("within 10 %") == std::string::npos);
+  CHECK(c.measured["bar"].get<double>() == doctest::Approx(2.16));
+  const json& s = c.measured["ratio_spread"];
+  CHECK(s["runs"] == 11);
+  CHECK(s["interval"][0].get<double>() == doctest::Approx(3.0 * 0.94));
+  CHECK(s["min"].get<double>() == doctest::Approx(2.7));
 }
