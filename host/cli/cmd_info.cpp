@@ -2,6 +2,7 @@
 #include "blocks/primitives/constant.hpp"
 #include "blocks/figures/cost.hpp"
 #include "host/cli/commands.hpp"
+#include "host/report/claims.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -159,6 +160,10 @@ nlohmann::json describe_json(schematics::Schematic& s, const ScheduleStats& st) 
   j["cost"] = {{"multipliers", cost.multipliers}, {"adders", cost.adders},       {"registers", cost.registers},
                {"register_bits", cost.register_bits}, {"muxes", cost.muxes},     {"comparators", cost.comparators},
                {"prom_bits", cost.prom_bits},         {"ram_bits", cost.ram_bits}};
+  if (const auto hw = claims::host_work(s.info().id); !hw.what.empty())
+    j["cost"]["host_work"] = {{"what", hw.what}, {"per", "span and light"}, {"multiplications", hw.mul},
+                              {"additions", hw.add}, {"divisions", hw.div}, {"square_roots", hw.sqrt},
+                              {"in_gate_count", false}};
   j["clocks_per_result"] = clocks_per_result(s);
   if (auto* seq = s.sequencer()) {
     const auto& prog = seq->program();
@@ -245,6 +250,9 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
   }
   const auto clocks = clocks_per_result(s);
   out += fmt::format("\nCost\n  {}\n  clocks per result: {}\n", cost_line(cost), clocks);
+  if (const auto hw = claims::host_work(s.info().id); !hw.what.empty())
+    out += fmt::format("  host work per span and light, in software (not in the counts above): {} — {}\n", hw.what,
+                       hw.ops());
   const ScheduleStats& st = inst.sim->schedule_stats();
   out += fmt::format("\nSchedule (levelised)\n  {} combinational processes in a static order of {} levels, each run at most "
                      "once a pass;\n  {} in delta cycles (clocked, timed{})\n",

@@ -286,6 +286,22 @@ struct SubsystemCost {
   std::string note;
 };
 
+/// Work a schematic's software set-up does in double for the hardware, per
+/// span and light (each run), which no gate count includes: what it is and
+/// its operation counts.
+struct HostWork {
+  std::string what; ///< empty: none counted
+  int mul = 0, add = 0, div = 0, sqrt = 0;
+  /// "12 mul, 4 add, 2 div, 2 sqrt".
+  std::string ops() const;
+  /// "12×, 4+, 2÷, 2√" for a narrow table column ("—" for none).
+  std::string short_ops() const;
+};
+/// The host work of schematic `id`'s set-up: for fig4_10 the normalisation
+/// of the span's end normals N_a, N_b in double (Fig4_10::load_span), which
+/// every method needs — the stage schematics take unit end normals too.
+HostWork host_work(const std::string& id);
+
 struct MethodCost {
   std::string name;   ///< "conventional", "bisection (Fig. 2.7)", …
   std::string normals, specular;
@@ -297,6 +313,7 @@ struct MethodCost {
   std::size_t register_bits = 0, prom_bits = 0;
   std::string prom_words; ///< e.g. "512×18 + 64×16"
   double ge = 0;
+  HostWork host; ///< software work per span and light the gate count leaves out
 };
 
 /// The complete methods, each with its stages costed and clocked (the span

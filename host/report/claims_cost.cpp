@@ -149,6 +149,28 @@ void measure_stage(Stage& st, const GateModel& g, const schematics::Params& para
 
 } // namespace
 
+std::string HostWork::ops() const {
+  return fmt::format("{} mul, {} add, {} div, {} sqrt", mul, add, div, sqrt);
+}
+
+std::string HostWork::short_ops() const {
+  return what.empty() ? "—" : fmt::format("{}×, {}+, {}÷, {}√", mul, add, div, sqrt);
+}
+
+HostWork host_work(const std::string& id) {
+  HostWork w;
+  if (id != "fig4_10") return w;
+  // Fig4_10::load_span: unit3(s.na), unit3(s.nb) — each |v|² (3 mul, 2 add),
+  // √, 1/|v| (a division) and v·(1/|v|) (3 mul).
+  w.what = "normalising the span's end normals N_a, N_b in double (fig4_10's set-up): per normal |v|² = v·v, "
+           "√, 1/|v|, v·(1/|v|)";
+  w.mul = 2 * (3 + 3);
+  w.add = 2 * 2;
+  w.div = 2;
+  w.sqrt = 2;
+  return w;
+}
+
 GateCount gate_count(const Module& top, const GateModel& model) {
   GateCount c;
   c.cost = schematics::cost_of(top);
@@ -233,6 +255,10 @@ std::vector<MethodCost> method_costs(const GateModel& model) {
     }
     for (const auto& [k, n] : proms) mc.prom_words += (mc.prom_words.empty() ? "" : " + ") + (n > 1 ? fmt::format("{}·", n) : "") + k;
     if (mc.prom_words.empty()) mc.prom_words = "none";
+    // Every method's spans go through fig4_10's set-up (and the stage
+    // schematics take unit end normals): its software normalisation is part
+    // of the method's cost, outside the gates.
+    mc.host = host_work("fig4_10");
     if (d.subsystem) {
       // The whole Fig. 4.10 subsystem with this method and specular model.
       mc.subsystem.params = d.subsystem;

@@ -35,8 +35,9 @@ std::string wrap(const std::string& text, std::size_t width, const std::string& 
 std::string cost_text(const std::vector<claims::MethodCost>& ms) {
   std::string t = "Hardware cost per complete method (normal path + specular model); clocks measured by running "
                   "each schematic, GE by the model in host/report/claims_cost.cpp\n";
-  t += fmt::format("{:<22} {:>8} {:>8} {:>4} {:>4} {:>11} {:>4} {:>4} {:>9} {:>8} {:>14}  {}\n", "method", "clk/pix",
-                   "latency", "MUL", "Sm", "RG (bits)", "MS", "CMP", "PROM b", "kGE", "fig4_10 kGE", "PROM words × bits");
+  t += fmt::format("{:<22} {:>8} {:>8} {:>4} {:>4} {:>11} {:>4} {:>4} {:>9} {:>8} {:>14}  {:<16}  {}\n", "method",
+                   "clk/pix", "latency", "MUL", "Sm", "RG (bits)", "MS", "CMP", "PROM b", "kGE", "fig4_10 kGE",
+                   "host/span", "PROM words × bits");
   for (const auto& m : ms) {
     if (!m.complete) {
       std::string missing;
@@ -45,17 +46,22 @@ std::string cost_text(const std::vector<claims::MethodCost>& ms) {
       t += fmt::format("{:<22} not available: {}\n", m.name, missing);
       continue;
     }
-    t += fmt::format("{:<22} {:>8.2f} {:>8.1f} {:>4} {:>4} {:>11} {:>4} {:>4} {:>9} {:>8.1f} {:>14}  {}\n", m.name,
-                     m.clocks_per_pixel, m.latency, m.multipliers, m.adders,
+    t += fmt::format("{:<22} {:>8.2f} {:>8.1f} {:>4} {:>4} {:>11} {:>4} {:>4} {:>9} {:>8.1f} {:>14}  {}  {}\n",
+                     m.name, m.clocks_per_pixel, m.latency, m.multipliers, m.adders,
                      fmt::format("{} ({})", m.registers, m.register_bits), m.muxes, m.comparators, m.prom_bits,
                      m.ge / 1000,
                      m.subsystem.available ? fmt::format("{:.1f} ({:.2f} clk)", m.subsystem.gates.ge / 1000,
                                                          m.subsystem.clocks_per_pixel)
                                            : "—",
-                     m.prom_words);
+                     pad_right(m.host.short_ops(), 16), m.prom_words);
   }
   t += "(fig4_10 kGE: the whole Fig. 4.10 subsystem built for the method, with its own H, highlight and colour "
-       "blocks; its clocks a pixel for one light)\n\nStages\n";
+       "blocks; its clocks a pixel for one light)\n";
+  if (!ms.empty() && !ms.front().host.what.empty())
+    t += fmt::format("(host/span: software work in double per span and light that no gate count above includes — "
+                     "{}: {}; done by the host for every method, not by the hardware)\n",
+                     ms.front().host.what, ms.front().host.ops());
+  t += "\nStages\n";
   for (const auto& m : ms)
     for (const auto& s : m.stages)
       t += fmt::format("  {:<22} {:<14} ×{} {:<16} {}\n", m.name, s.id, s.count, s.role,
@@ -78,6 +84,9 @@ nlohmann::json cost_json(const std::vector<claims::MethodCost>& ms) {
                  {"adders", m.adders}, {"registers", m.registers}, {"register_bits", m.register_bits},
                  {"muxes", m.muxes}, {"comparators", m.comparators}, {"prom_bits", m.prom_bits},
                  {"prom_words", m.prom_words}, {"ge", m.ge}, {"stages", st},
+                 {"host_work", {{"what", m.host.what}, {"per", "span and light"}, {"multiplications", m.host.mul},
+                                {"additions", m.host.add}, {"divisions", m.host.div}, {"square_roots", m.host.sqrt},
+                                {"in_gate_count", false}}},
                  {"subsystem", {{"available", m.subsystem.available}, {"params", m.subsystem.params},
                                 {"clocks_per_pixel", m.subsystem.clocks_per_pixel}, {"latency", m.subsystem.latency},
                                 {"ge", m.subsystem.gates.ge}, {"multipliers", m.subsystem.gates.cost.multipliers},

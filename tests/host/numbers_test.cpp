@@ -399,3 +399,49 @@ TEST_CASE("the timed claims state the tolerance the code applies") {
   CHECK(s["interval"][0].get<double>() == doctest::Approx(3.0 * 0.94));
   CHECK(s["min"].get<double>() == doctest::Approx(2.7));
 }
+
+// ------------------------------------------------------------ host work in the costs
+
+TEST_CASE("fig4_10's set-up normalises the end normals in software: a doubled N_a gives the same pixels") {
+  const std::string rest = " --in nb=-0.25,0.15,0.956 --in m=8 --json";
+  const json unit = json_of("host_unit", "run fig4_10 --in na=0.3,0.2,0.933" + rest);
+  const json twice = json_of("host_twice", "run fig4_10 --in na=0.6,0.4,1.866" + rest);
+  CHECK(unit["outputs"]["rgb"] == twice["outputs"]["rgb"]);
+}
+
+TEST_CASE("every cost table counts fig4_10's end-normal normalisation as host work per span") {
+  // Per normal: v·v (3 mul, 2 add), √, 1/|v| (a division), v·(1/|v|) (3 mul); two normals a span.
+  const auto check = [](const json& h) {
+    CHECK(h["multiplications"] == 12);
+    CHECK(h["additions"] == 4);
+    CHECK(h["divisions"] == 2);
+    CHECK(h["square_roots"] == 2);
+    CHECK(h["in_gate_count"] == false);
+    CHECK(h["per"] == "span and light");
+  };
+  const json costs = json_of("host_claims", "claims --hardware --json");
+  REQUIRE(costs["methods"].size() > 0);
+  for (const json& m : costs["methods"]) check(m["host_work"]);
+  check(json_of("host_describe", "describe fig4_10 --json")["cost"]["host_work"]);
+  const Result text = run_hwsim("host_text", "claims --hardware");
+  CHECK(text.out.find("12 mul, 4 add, 2 div, 2 sqrt") != std::string::npos);
+  CHECK_FALSE(json_of("host_none", "describe fig3_6 --json")["cost"].contains("host_work"));
+}
+
+TEST_CASE("normalised linear interpolation is at most 4.07° from the slerp at 90°, as baseline_norm says") {
+  // At 90°: the lerp direction is atan(t/(1 − t)) from N_a, the slerp t·90°;
+  // the difference peaks where 1/((1 − t)² + t²) = π/2.
+  const double pi = 3.14159265358979323846;
+  const double t = (1 - std::sqrt(4 / pi - 1)) / 2;
+  const double peak = (t * pi / 2 - std::atan(t / (1 - t))) * 180 / pi; // the lerp lags the slerp here
+  CHECK(peak == doctest::Approx(4.0746).epsilon(1e-4));
+  double dense = 0;
+  for (int i = 0; i <= 100000; ++i) {
+    const double u = i / 100000.0;
+    dense = std::max(dense, std::fabs(std::atan2(u, 1 - u) - u * pi / 2) * 180 / pi);
+  }
+  CHECK(dense == doctest::Approx(peak).epsilon(1e-6));
+  const std::string src = slurp(fs::path(HWSIM_SOURCE_DIR) / "blocks/figures/ch2/baseline_norm.cpp");
+  CHECK(src.find("at most 4.07°") != std::string::npos);
+  CHECK(src.find("0.6° at 90°") == std::string::npos);
+}
