@@ -141,7 +141,8 @@ endif()
 # only on request (`--target peers`) and only those whose packages exist.
 add_subdirectory(tests/peers EXCLUDE_FROM_ALL)
 set_property(SOURCE host/bench/cmd_bench.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  HWSIM_PEERS_DIR="${CMAKE_CURRENT_BINARY_DIR}/tests/peers")
+  HWSIM_PEERS_DIR="${CMAKE_CURRENT_BINARY_DIR}/tests/peers" HWSIM_PEERS_CONFIGURED="${HWSIM_PEERS_CONFIGURED}"
+  HWSIM_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}" HWSIM_BUILD_ROOT="${CMAKE_CURRENT_BINARY_DIR}")
 
 include(CTest)
 if(BUILD_TESTING)

@@ -15,6 +15,7 @@
 #include "blocks/figures/ch3/fig3_6.hpp"
 #include "blocks/figures/ch4/fig4_10.hpp"
 #include "hwsim/trace/vcd.hpp"
+#include "host/bench/missing_peers.hpp"
 #include "host/bench/workload.hpp"
 
 #include <algorithm>
@@ -655,14 +656,48 @@ int cmd_bench(const BenchOptions& o) {
           "hwsim: the levelised schedule; hwsim/delta: the same netlist with every process in delta cycles;\n"
           "hwsim/compiled: the levelised schedule built into C++ by the system's compiler (--scheduling compiled).\n"
           "compiled: the same ratio for hwsim/compiled; on its own row, its speed-up over hwsim.\n";
+  // Each missing engine once, with the step that makes it.
+  std::vector<std::pair<std::string, std::string>> steps; // engine, step
   if (!missing.empty()) {
-    text += "not built (install verilator, iverilog, libsystemc-dev and build the target `peers`):";
+    PeerSetting ps;
+#ifdef HWSIM_PEERS_CONFIGURED
+    std::stringstream found(HWSIM_PEERS_CONFIGURED);
+    for (std::string e; std::getline(found, e, ',');) ps.configured.push_back(e);
+#endif
+#if defined(HWSIM_SOURCE_ROOT) && defined(HWSIM_BUILD_ROOT)
+    ps.source_dir = HWSIM_SOURCE_ROOT;
+    ps.build_dir = HWSIM_BUILD_ROOT;
+#else
+    ps.source_dir = ".";
+    ps.build_dir = "build";
+#endif
+    ps.own_dir = o.peers.empty();
+    ps.peers_dir = peers;
+    for (const auto& m : missing) {
+      const std::string engine = m.substr(m.find(' ') + 1, m.find(' ', m.find(' ') + 1) - m.find(' ') - 1);
+      if (std::none_of(steps.begin(), steps.end(), [&](const auto& x) { return x.first == engine; }))
+        steps.emplace_back(engine, missing_peer_step(engine, ps, peer_tool_installed(engine)));
+    }
+    text += "not run:";
     for (const auto& m : missing) text += " " + m + ";";
     text.back() = '\n';
+    // Engines that need the same step share its line.
+    std::vector<std::pair<std::string, std::string>> lines; // engines, step
+    for (const auto& [engine, step] : steps) {
+      auto it = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.second == step; });
+      if (it == lines.end()) lines.emplace_back(engine, step);
+      else it->first += ", " + engine;
+    }
+    for (const auto& [engines, step] : lines) text += fmt::format("  {}: {}\n", engines, step);
   }
   if (o.json) {
     nlohmann::json out{{"machine", machine()}, {"repeats", repeats}, {"rows", jrows}};
-    if (!missing.empty()) out["missing"] = missing;
+    if (!missing.empty()) {
+      out["missing"] = missing;
+      nlohmann::json st = nlohmann::json::object();
+      for (const auto& [engine, step] : steps) st[engine] = step;
+      out["missing_steps"] = st;
+    }
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << text;

@@ -3,6 +3,7 @@
 // JSON shaped like the data, warnings in the JSON, every sampled column over
 // its whole domain. Expected values come from the formats and the formulas,
 // written out here.
+#include "host/bench/missing_peers.hpp"
 #include "host/cli/reference_error.hpp"
 #include "host/report/claims_detail.hpp"
 
@@ -444,4 +445,40 @@ TEST_CASE("normalised linear interpolation is at most 4.07° from the slerp at 9
   const std::string src = slurp(fs::path(HWSIM_SOURCE_DIR) / "blocks/figures/ch2/baseline_norm.cpp");
   CHECK(src.find("at most 4.07°") != std::string::npos);
   CHECK(src.find("0.6° at 90°") == std::string::npos);
+}
+
+// ------------------------------------------------------------ bench: what is missing
+
+TEST_CASE("hwsim bench names the missing step for a peer: build, configure again, or install") {
+  using hwsim::host::missing_peer_step;
+  hwsim::host::PeerSetting s;
+  s.configured = {"handwritten", "icarus", "verilator", "systemc"};
+  s.source_dir = "/src";
+  s.build_dir = "/src/build";
+  s.peers_dir = "/src/build/tests/peers";
+  // Installed and configured, the target not built: exactly the build step.
+  const std::string built = missing_peer_step("verilator", s, true);
+  CHECK(built.find("cmake --build /src/build --target peers") != std::string::npos);
+  CHECK(built.find("install") == std::string::npos);
+  // Installed after configuring: configure again, then build.
+  s.configured = {"handwritten"};
+  const std::string again = missing_peer_step("systemc", s, true);
+  CHECK(again.find("cmake -S /src -B /src/build && cmake --build /src/build --target peers") != std::string::npos);
+  // Not installed: the package.
+  const std::string install = missing_peer_step("icarus", s, false);
+  CHECK(install.find("apt-get install iverilog") != std::string::npos);
+  // A --peers folder of the user's: where it looked.
+  s.own_dir = false;
+  s.peers_dir = "/elsewhere";
+  CHECK(missing_peer_step("verilator", s, true).find("--peers /elsewhere") != std::string::npos);
+}
+
+TEST_CASE("hwsim bench --json lists the step for each peer it could not run") {
+  const fs::path empty = fs::path(HWSIM_TEST_OUT) / "numbers_test" / "no_peers";
+  fs::remove_all(empty);
+  fs::create_directories(empty);
+  const json j = json_of("bench_missing", "bench --quick --json --schematic fig3_6 --untraced --clocks 2000 --repeats 1 "
+                                          "--engines hwsim verilator --peers '" + empty.string() + "'");
+  REQUIRE(j.contains("missing_steps"));
+  CHECK(j["missing_steps"]["verilator"].get<std::string>().find(empty.string()) != std::string::npos);
 }

@@ -107,3 +107,18 @@ endif()
 # `cmake --build build --target peers` builds every peer found.
 add_custom_target(peers)
 add_dependencies(peers ${PEER_TARGETS})
+
+# The engines found here, for `hwsim bench` to name what is missing: a build
+# step, a fresh configure, or a package.
+set(found handwritten)
+if(IVERILOG_EXECUTABLE AND VVP_EXECUTABLE)
+  list(APPEND found icarus)
+endif()
+if(VERILATOR_EXECUTABLE)
+  list(APPEND found verilator)
+endif()
+if(SYSTEMC_FOUND)
+  list(APPEND found systemc)
+endif()
+string(REPLACE ";" "," found "${found}")
+set(HWSIM_PEERS_CONFIGURED "${found}" PARENT_SCOPE)
