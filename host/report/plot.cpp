@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -120,36 +121,128 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return t;
 }
 
+namespace {
+
+/// The page: its size, the plot area and the axes mapped onto it.
+struct Layout {
+  double W = 0, H = 0, left = 0, right = 0, top = 0, bottom = 0, legend_w = 0;
+  bool outside = false;
+  Axis ax, ay;
+};
+
+/// The longest legend row in characters; a line drawn as an earlier one
+/// (`drawn_as`, if known) is listed as "= label (the same line)".
+std::size_t legend_chars(const Plot& p, const std::vector<std::size_t>& drawn_as) {
+  std::size_t longest = 0;
+  for (std::size_t k = 0; k < p.series.size(); ++k)
+    longest = std::max(longest, p.series[k].label.size() + (k < drawn_as.size() && drawn_as[k] != k ? 18 : 0));
+  return longest;
+}
+
+Layout layout(const Plot& p, const std::vector<std::size_t>& drawn_as = {}) {
+  Layout l;
+  l.legend_w = 34 + 6.4 * static_cast<double>(legend_chars(p, drawn_as));
+  l.outside = p.legend_outside || p.series.size() > 6;
+  l.W = p.width + (l.outside ? l.legend_w + 12 : 0);
+  l.H = p.height;
+  l.left = 74;
+  l.right = 16 + (l.outside ? l.legend_w + 12 : 0);
+  l.top = p.title.empty() ? 16 : 36;
+  l.bottom = 48;
+  l.ax.log = p.log_x;
+  l.ay.log = p.log_y;
+  l.ax.p0 = l.left;
+  l.ax.p1 = l.W - l.right;
+  l.ay.p0 = l.H - l.bottom;
+  l.ay.p1 = l.top;
+  std::vector<double> xs, ys;
+  for (const Series& s : p.series)
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      if (l.ax.usable(s.x[i]) && l.ay.usable(s.y[i])) {
+        xs.push_back(s.x[i]);
+        ys.push_back(s.y[i]);
+      }
+  fit_axis(l.ax, xs, p.xmin, p.xmax, false);
+  // Point plots: room on the right and at the top for the points' labels.
+  const bool any_points = std::any_of(p.series.begin(), p.series.end(), [](const Series& s) { return s.points; });
+  if (any_points && !p.xmax && !l.ax.log) l.ax.hi += 0.15 * (l.ax.hi - l.ax.lo);
+  fit_axis(l.ay, ys, p.ymin, p.ymax, true);
+  if (any_points && !p.ymax && !l.ay.log) l.ay.hi += 0.1 * (l.ay.hi - l.ay.lo);
+  return l;
+}
+
+/// A line's points on the page (usable ones), kept inside a margin around
+/// the plot area so a far-off value does not carry huge coordinates.
+std::vector<std::array<double, 2>> page_points(const Layout& l, const Series& s) {
+  std::vector<std::array<double, 2>> out;
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    if (l.ax.usable(s.x[i]) && l.ay.usable(s.y[i]))
+      out.push_back({std::clamp(l.ax.px(s.x[i]), -l.W, 2 * l.W), std::clamp(l.ay.px(s.y[i]), -l.H, 2 * l.H)});
+  return out;
+}
+
+std::vector<std::size_t> coinciding_in(const Plot& p, const Layout& l) {
+  std::vector<std::size_t> drawn_as(p.series.size());
+  std::vector<std::vector<std::array<double, 2>>> pts;
+  for (const Series& s : p.series) pts.push_back(page_points(l, s));
+  for (std::size_t k = 0; k < p.series.size(); ++k) {
+    drawn_as[k] = k;
+    const Series& s = p.series[k];
+    if (s.points || pts[k].empty()) continue;
+    for (std::size_t r = 0; r < k; ++r) {
+      const Series& q = p.series[r];
+      if (drawn_as[r] != r || q.points || q.dashed != s.dashed || pts[r].size() != pts[k].size()) continue;
+      bool same = true;
+      for (std::size_t i = 0; i < pts[k].size() && same; ++i)
+        same = std::fabs(pts[k][i][0] - pts[r][i][0]) <= 0.5 && std::fabs(pts[k][i][1] - pts[r][i][1]) <= 1.0;
+      if (same) {
+        drawn_as[k] = r;
+        break;
+      }
+    }
+  }
+  return drawn_as;
+}
+
+/// Marker `shape` (cycling through seven) at (x, y): hollow, in the line's colour.
+std::string marker(std::size_t shape, double x, double y, const std::string& colour) {
+  const double r = 3.5;
+  const std::string style = fmt::format("fill=\"white\" stroke=\"{}\" stroke-width=\"1.3\"", colour);
+  const auto poly = [&](std::initializer_list<std::array<double, 2>> v) {
+    std::string pts;
+    for (const auto& [dx, dy] : v) pts += fmt::format("{}{},{}", pts.empty() ? "" : " ", f2(x + dx), f2(y + dy));
+    return fmt::format("<polygon points=\"{}\" {}/>\n", pts, style);
+  };
+  switch (shape % 7) {
+  case 0: return fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" {}/>\n", f2(x), f2(y), r, style);
+  case 1: return fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" {}/>\n", f2(x - r), f2(y - r), 2 * r, 2 * r, style);
+  case 2: return poly({{0, -r - 1}, {r + 0.5, r}, {-r - 0.5, r}});
+  case 3: return poly({{0, -r - 1}, {r + 1, 0}, {0, r + 1}, {-r - 1, 0}});
+  case 4: return poly({{0, r + 1}, {r + 0.5, -r}, {-r - 0.5, -r}});
+  case 5: return poly({{-r, -r}, {r, -r}, {-r, r}, {r, r}}); // an hourglass
+  default: return poly({{-r - 1, 0}, {0, -r}, {r + 1, 0}, {0, r}, {-r - 1, 0}, {r + 1, 0}}); // a flat diamond
+  }
+}
+
+/// The layout and which lines coincide on it: found on a first layout, then
+/// again on the one whose legend has room for the rows they make.
+std::pair<Layout, std::vector<std::size_t>> settle(const Plot& p) {
+  const std::vector<std::size_t> first = coinciding_in(p, layout(p));
+  Layout l = layout(p, first);
+  return {l, coinciding_in(p, l)};
+}
+
+} // namespace
+
+std::vector<std::size_t> coinciding(const Plot& p) { return settle(p).second; }
+
 std::string to_svg(const Plot& p) {
   for (const Series& s : p.series)
     if (s.x.size() != s.y.size())
       throw std::invalid_argument("plot '" + p.title + "': series '" + s.label + "' has x and y of different lengths");
-  // Many series: the legend goes to the right of the plot, widening the image.
-  std::size_t longest = 0;
-  for (const Series& s : p.series) longest = std::max(longest, s.label.size());
-  const double legend_w = 34 + 6.6 * static_cast<double>(longest);
-  const bool outside = p.legend_outside || p.series.size() > 6;
-  const double W = p.width + (outside ? legend_w + 12 : 0), H = p.height;
-  const double left = 74, right = 16 + (outside ? legend_w + 12 : 0), top = p.title.empty() ? 16 : 36, bottom = 48;
-  Axis ax, ay;
-  ax.log = p.log_x;
-  ay.log = p.log_y;
-  ax.p0 = left;
-  ax.p1 = W - right;
-  ay.p0 = H - bottom;
-  ay.p1 = top;
-  std::vector<double> xs, ys;
-  for (const Series& s : p.series)
-    for (std::size_t i = 0; i < s.x.size(); ++i)
-      if (ax.usable(s.x[i]) && ay.usable(s.y[i])) {
-        xs.push_back(s.x[i]);
-        ys.push_back(s.y[i]);
-      }
-  fit_axis(ax, xs, p.xmin, p.xmax, false);
-  // Point plots: room on the right for the last point's label.
-  const bool any_points = std::any_of(p.series.begin(), p.series.end(), [](const Series& s) { return s.points; });
-  if (any_points && !p.xmax && !ax.log) ax.hi += 0.15 * (ax.hi - ax.lo);
-  fit_axis(ay, ys, p.ymin, p.ymax, true);
+  const auto [l, drawn_as] = settle(p);
+  const double W = l.W, H = l.H, left = l.left, right = l.right, top = l.top, bottom = l.bottom;
+  const Axis &ax = l.ax, &ay = l.ay;
 
   std::string o = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
                               "font-family=\"sans-serif\" font-size=\"12\">\n",
@@ -187,15 +280,22 @@ std::string to_svg(const Plot& p) {
   // Series: lines clipped to the plot area; point labels drawn after, unclipped.
   std::vector<std::string> colours;
   std::size_t next = 0;
-  for (const Series& s : p.series) colours.push_back(s.colour.empty() ? kPalette[next++ % kColours] : s.colour);
-  std::string labels;
-  std::vector<std::array<double, 4>> placed; // x, baseline y, width, height of each point label
+  for (std::size_t k = 0; k < p.series.size(); ++k) {
+    const Series& s = p.series[k];
+    colours.push_back(drawn_as[k] != k ? colours[drawn_as[k]] : s.colour.empty() ? kPalette[next++ % kColours] : s.colour);
+  }
+  // Every point of every points series, for the labels to keep clear of.
+  std::vector<std::array<double, 2>> dots;
+  for (const Series& s : p.series)
+    if (s.points)
+      for (const auto& d : page_points(l, s)) dots.push_back(d);
+  std::string labels, marks;
+  std::vector<std::array<double, 4>> placed; // left x, baseline y, width, height of each point label
   o += "<g clip-path=\"url(#area)\" fill=\"none\" stroke-width=\"1.6\">\n";
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const Series& s = p.series[k];
+    if (drawn_as[k] != k) continue; // drawn as an earlier line
     if (s.points) {
-      // Labels placed greedily in x order: above, below, then further out,
-      // the first spot that overlaps no label already placed.
       std::vector<std::size_t> order;
       for (std::size_t i = 0; i < s.x.size(); ++i)
         if (ax.usable(s.x[i]) && ay.usable(s.y[i])) order.push_back(i);
@@ -205,17 +305,42 @@ std::string to_svg(const Plot& p) {
         o += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"4\" fill=\"{}\" stroke=\"black\" stroke-width=\"0.6\"/>\n",
                          f2(x), f2(y), colours[k]);
         if (i >= s.point_labels.size() || s.point_labels[i].empty()) continue;
+        // The first spot, nearest first, inside the plot area (so clear of
+        // the tick labels outside it) that overlaps no label placed and no
+        // other point; failing that the first inside the area.
         const double w = 5.6 * static_cast<double>(s.point_labels[i].size()), h = 11;
-        double by = y - 7;
-        for (const double dy : {-7.0, 15.0, -20.0, 28.0, -33.0, 41.0}) {
-          by = y + dy;
-          bool clash = false;
+        const auto inside = [&](double bx, double by) {
+          return bx >= left + 2 && bx + w <= W - right - 2 && by - h >= top + 2 && by <= H - bottom - 3;
+        };
+        const auto clear = [&](double bx, double by) {
           for (const auto& b : placed)
-            clash |= x + 6 < b[0] + b[2] && b[0] < x + 6 + w && by - h < b[1] && b[1] - b[3] < by;
-          if (!clash) break;
+            if (bx < b[0] + b[2] && b[0] < bx + w && by - h < b[1] && b[1] - b[3] < by) return false;
+          for (const auto& d : dots)
+            if ((d[0] != x || d[1] != y) && d[0] + 4 > bx && d[0] - 4 < bx + w && d[1] + 4 > by - h && d[1] - 4 < by)
+              return false;
+          return true;
+        };
+        std::vector<std::array<double, 2>> spots;
+        for (const double r : {0.0, 12.0, 24.0, 36.0})
+          for (const auto& [dx, dy] : std::initializer_list<std::array<double, 2>>{
+                   {6, -7 - r}, {6, 15 + r}, {-w / 2, -9 - r}, {-w / 2, 19 + r}, {-6 - w, -7 - r}, {-6 - w, 15 + r}})
+            spots.push_back({x + dx, y + dy});
+        std::size_t pick = spots.size();
+        for (std::size_t j = 0; j < spots.size() && pick == spots.size(); ++j)
+          if (inside(spots[j][0], spots[j][1]) && clear(spots[j][0], spots[j][1])) pick = j;
+        for (std::size_t j = 0; j < spots.size() && pick == spots.size(); ++j)
+          if (inside(spots[j][0], spots[j][1])) pick = j;
+        if (pick == spots.size()) pick = 0;
+        const std::array<double, 2> at = spots[pick];
+        // A label pushed out of the first ring gets a leader to its point.
+        if (pick >= 6) {
+          const double lx = std::clamp(x, at[0], at[0] + w), ly = at[1] < y ? at[1] + 2 : at[1] - h;
+          labels += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#888888\" "
+                                "stroke-width=\"0.7\"/>\n",
+                                f2(x), f2(y), f2(lx), f2(ly));
         }
-        placed.push_back({x + 6, by, w, h});
-        labels += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"10\">{}</text>\n", f2(x + 6), f2(by),
+        placed.push_back({at[0], at[1], w, h});
+        labels += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"10\">{}</text>\n", f2(at[0]), f2(at[1]),
                               xml_escape(s.point_labels[i]));
       }
       continue;
@@ -227,35 +352,50 @@ std::string to_svg(const Plot& p) {
         pen = false;
         continue;
       }
-      // Clamp far-off values so a path never carries huge coordinates.
       const double x = std::clamp(ax.px(s.x[i]), -W, 2 * W), y = std::clamp(ay.px(s.y[i]), -H, 2 * H);
       d += fmt::format("{}{} {} ", pen ? "L" : "M", f2(x), f2(y));
+      if (p.markers) marks += marker(k, x, y, colours[k]);
       pen = true;
     }
     if (!d.empty())
       o += fmt::format("<path d=\"{}\" stroke=\"{}\"{}/>\n", d.substr(0, d.size() - 1), colours[k],
                        s.dashed ? " stroke-dasharray=\"6 4\"" : "");
   }
-  o += "</g>\n";
+  o += marks + "</g>\n";
   if (!labels.empty()) o += "<g>\n" + labels + "</g>\n";
 
-  // Legend: top right inside the plot area, or right of it.
+  // Legend: top right inside the plot area, or right of it. A line drawn as
+  // an earlier one is listed under it: "= label (the same line)".
   if (!p.series.empty()) {
-    const double lw = legend_w, lh = 8 + 16.0 * static_cast<double>(p.series.size());
-    const double lx = outside ? W - lw - 12 : W - right - lw - 6, ly = top + 6;
+    std::vector<std::size_t> rows; // series in legend order
+    for (std::size_t k = 0; k < p.series.size(); ++k) {
+      if (drawn_as[k] != k) continue;
+      rows.push_back(k);
+      for (std::size_t j = k + 1; j < p.series.size(); ++j)
+        if (drawn_as[j] == k) rows.push_back(j);
+    }
+    const double lw = l.legend_w, lh = 8 + 16.0 * static_cast<double>(rows.size());
+    const double lx = l.outside ? W - lw - 12 : W - right - lw - 6, ly = top + 6;
     o += fmt::format("<g><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\" fill-opacity=\"0.88\" "
                      "stroke=\"#999999\"/>\n",
                      f2(lx), f2(ly), f2(lw), f2(lh));
-    for (std::size_t k = 0; k < p.series.size(); ++k) {
-      const double y = ly + 14 + 16.0 * static_cast<double>(k);
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const std::size_t k = rows[r];
+      const double y = ly + 14 + 16.0 * static_cast<double>(r);
       const Series& s = p.series[k];
-      if (s.points)
+      if (drawn_as[k] != k) {
+        o += fmt::format("<text x=\"{}\" y=\"{}\">= {} (the same line)</text>\n", f2(lx + 30), f2(y), xml_escape(s.label));
+        continue;
+      }
+      if (s.points) {
         o += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"4\" fill=\"{}\" stroke=\"black\" stroke-width=\"0.6\"/>\n",
                          f2(lx + 15), f2(y - 4), colours[k]);
-      else
+      } else {
         o += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"2\"{}/>\n",
                          f2(lx + 6), f2(y - 4), f2(lx + 26), f2(y - 4), colours[k],
                          s.dashed ? " stroke-dasharray=\"6 4\"" : "");
+        if (p.markers) o += marker(k, lx + 16, y - 4, colours[k]);
+      }
       o += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", f2(lx + 30), f2(y), xml_escape(s.label));
     }
     o += "</g>\n";

@@ -569,7 +569,23 @@ TEST_CASE("hwsim report writes well-formed HTML and SVG that reference only file
   for (auto it = std::sregex_iterator(md.begin(), md.end(), md_link); it != std::sregex_iterator(); ++it)
     referenced.insert((*it)[1]);
   CHECK(referenced.size() > 20);
+  // In-page links: each names an anchor the page has, in both documents.
+  const std::set<std::string> html_ids = [&] {
+    const auto v = attribute_values(html, "id");
+    return std::set<std::string>(v.begin(), v.end());
+  }();
+  std::size_t anchors = 0;
   for (const std::string& f : referenced) {
+    if (f.empty() || f[0] != '#') continue;
+    CAPTURE(f);
+    ++anchors;
+    CHECK(html_ids.count(f.substr(1)) == 1);
+    CHECK(md.find("<a id=\"" + f.substr(1) + "\"></a>") != std::string::npos);
+  }
+  CHECK(anchors > 20); // the contents list, the claims table and the links back to it
+  CHECK(html.find("<nav><h2 id=\"contents\">Contents</h2>") != std::string::npos);
+  for (const std::string& f : referenced) {
+    if (!f.empty() && f[0] == '#') continue;
     CAPTURE(f);
     CHECK(f.find('/') == std::string::npos); // beside the page: no other folder, no URL
     CHECK(f.find(':') == std::string::npos);
@@ -591,7 +607,10 @@ TEST_CASE("hwsim report writes well-formed HTML and SVG that reference only file
                         "specular_n50.svg", "specular_n100.svg", "frac_bits.svg", "cost_spheres.svg", "cost_teapot.svg"})
     CHECK(referenced.count(f) == 1);
   // Every claim row is in both documents.
-  for (int i = 1; i <= 11; ++i) CHECK(md.find("| C" + std::to_string(i) + " |") != std::string::npos);
+  for (int i = 1; i <= 11; ++i) {
+    const std::string id = "C" + std::to_string(i);
+    CHECK(md.find("| [" + id + "](#claim-" + id + ") |") != std::string::npos);
+  }
   CHECK(json::parse(slurp(dir / "claims.json"))["claims"].size() == 11);
 }
 

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -481,4 +482,69 @@ TEST_CASE("hwsim bench --json lists the step for each peer it could not run") {
                                           "--engines hwsim verilator --peers '" + empty.string() + "'");
   REQUIRE(j.contains("missing_steps"));
   CHECK(j["missing_steps"]["verilator"].get<std::string>().find(empty.string()) != std::string::npos);
+}
+
+// ------------------------------------------------------------------ plots
+
+#include "host/report/plot.hpp"
+
+namespace {
+std::size_t count_of(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+  return n;
+}
+hwsim::plot::Series line(const std::string& label, std::vector<double> y) {
+  hwsim::plot::Series s;
+  s.label = label;
+  for (std::size_t i = 0; i < y.size(); ++i) s.x.push_back(8 + 2.0 * static_cast<double>(i));
+  s.y = std::move(y);
+  return s;
+}
+} // namespace
+
+TEST_CASE("lines that coincide on the page are drawn once and listed together; a line apart is not") {
+  hwsim::plot::Plot p;
+  p.log_y = true;
+  p.markers = true;
+  // b differs from a by 0.01 % (far below a pixel over eight decades), c by a factor of 3.
+  p.series = {line("a", {1e-2, 1e-3, 1e-4}), line("b", {1.0001e-2, 1.0001e-3, 1.0001e-4}),
+              line("c", {3e-2, 3e-3, 3e-4})};
+  const auto drawn_as = hwsim::plot::coinciding(p);
+  CHECK(drawn_as == std::vector<std::size_t>{0, 0, 2});
+  const std::string svg = hwsim::plot::to_svg(p);
+  CHECK(count_of(svg, "<path ") == 2);
+  CHECK(svg.find("= b (the same line)") != std::string::npos);
+  CHECK(svg.find(">c<") != std::string::npos);
+  // A line that meets another at one point only stays a line of its own.
+  p.series = {line("a", {1e-2, 1e-3, 1e-4}), line("d", {1e-2, 5e-3, 1e-4})};
+  CHECK(hwsim::plot::coinciding(p) == std::vector<std::size_t>{0, 1});
+}
+
+TEST_CASE("point labels stay inside the plot area, clear of the tick labels below it") {
+  hwsim::plot::Plot p;
+  p.ymin = 0;
+  hwsim::plot::Series s;
+  s.points = true;
+  for (int i = 0; i < 6; ++i) {
+    s.x.push_back(80 + 5 * i);
+    s.y.push_back(i % 2 ? 5.6 : 0.05); // on the x axis and near the top
+    s.point_labels.push_back("a label of some length " + std::to_string(i));
+  }
+  p.series = {s};
+  const std::string svg = hwsim::plot::to_svg(p);
+  // The plot area's frame: the first <rect … fill="none" stroke="black"/>.
+  const std::regex frame_re("<rect x=\"([0-9.]+)\" y=\"([0-9.]+)\" width=\"([0-9.]+)\" height=\"([0-9.]+)\" fill=\"none\" stroke=\"black\"");
+  std::smatch m;
+  REQUIRE(std::regex_search(svg, m, frame_re));
+  const double top = std::stod(m[2]), bottom = top + std::stod(m[4]);
+  const std::regex label_re("<text x=\"([0-9.]+)\" y=\"([0-9.]+)\" font-size=\"10\">a label");
+  std::size_t labels = 0;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label_re); it != std::sregex_iterator(); ++it) {
+    const double y = std::stod((*it)[2]);
+    CHECK(y <= bottom - 2);     // above the x axis, so clear of its tick labels
+    CHECK(y - 11 >= top);       // and below the frame's top
+    ++labels;
+  }
+  CHECK(labels == 6);
 }
