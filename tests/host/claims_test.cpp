@@ -600,6 +600,13 @@ TEST_CASE("hwsim report writes well-formed HTML and SVG that reference only file
       CAPTURE(name);
       CHECK(xml_problem(slurp(e.path()), false) == "");
       CHECK(referenced.count(name) == 1);
+      // A real SVG renderer draws it (librsvg, which scripts/setup.sh installs).
+      if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
+        const fs::path png = dir.parent_path() / (name + ".png");
+        const std::string cmd = "rsvg-convert -o '" + png.string() + "' '" + e.path().string() + "' 2>/dev/null";
+        CHECK(std::system(cmd.c_str()) == 0);
+        CHECK(slurp(png).substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+      }
     }
   }
   CHECK(svgs == 9);
