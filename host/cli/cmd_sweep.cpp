@@ -151,6 +151,7 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
     VariantResult r;
     r.variant = name;
     const auto specs = s.ports();
+    r.ports = specs;
     for (const auto& p : specs)
       if (!p.input) {
         OutputStats st;
@@ -239,11 +240,9 @@ int cmd_sweep(const SweepOptions& o) {
   }
 
   std::vector<schematics::Table> analyses;
-  std::vector<schematics::PortSpec> ports;
   {
     auto inst = build(o.run.id, make_params(params, o.run.frac_bits, o.run.microcode, o.run.scheduling));
     analyses = inst.top->sweep_analysis(o.samples);
-    ports = inst.top->ports();
   }
   // What a reader of the table must know about its numbers: samples outside
   // the domain, elements without a reference or a relative error.
@@ -285,7 +284,7 @@ int cmd_sweep(const SweepOptions& o) {
         // The worst sample's inputs as `hwsim run --in` takes them, shaped like the data.
         nlohmann::json worst = nlohmann::json::object();
         for (const auto& [k, v] : st.worst_inputs)
-          for (const auto& p : ports)
+          for (const auto& p : r.ports)
             if (p.input && p.name == k) worst[k] = shaped_json(p, v);
         row["worst_inputs"] = worst;
         if (st.direction) {

@@ -27,6 +27,7 @@ struct VariantResult {
   std::size_t runs = 0, outside = 0;
   std::uint64_t clocks = 0, results = 0;
   std::vector<BlockStats> blocks; ///< with RunOptions::blocks: the block check over every sample
+  std::vector<schematics::PortSpec> ports; ///< the variant's ports (a variant may have inputs the others lack)
 };
 
 /// What a sweep runs: schematic parameters, input ranges, and the variants

@@ -548,3 +548,15 @@ TEST_CASE("point labels stay inside the plot area, clear of the tick labels belo
   }
   CHECK(labels == 6);
 }
+
+TEST_CASE("hwsim sweep --json gives each variant's worst inputs by its own ports (fig3_5 cos=thesis has phi)") {
+  const json j = json_of("shape_variant", "sweep fig3_5 --samples 16 --json");
+  bool thesis = false;
+  for (const json& row : j["rows"])
+    if (row["variant"] == "cos=thesis") {
+      thesis = true;
+      CHECK(row["worst_inputs"].contains("phi"));
+      CHECK_FALSE(row["worst_inputs"].contains("cos_step"));
+    }
+  CHECK(thesis);
+}
