@@ -191,7 +191,7 @@ std::vector<std::size_t> coinciding_in(const Plot& p, const Layout& l) {
     if (s.points || pts[k].empty()) continue;
     for (std::size_t r = 0; r < k; ++r) {
       const Series& q = p.series[r];
-      if (drawn_as[r] != r || q.points || q.dashed != s.dashed || pts[r].size() != pts[k].size()) continue;
+      if (drawn_as[r] != r || q.points || pts[r].size() != pts[k].size()) continue;
       bool same = true;
       for (std::size_t i = 0; i < pts[k].size() && same; ++i)
         same = std::fabs(pts[k][i][0] - pts[r][i][0]) <= 0.5 && std::fabs(pts[k][i][1] - pts[r][i][1]) <= 1.0;

@@ -47,6 +47,7 @@ plot::Plot inv_sqrt_plot(int n, int hw_n) {
   p.ylabel = "absolute error";
   p.log_y = true;
   p.ymin = 1e-7;
+  p.legend_outside = true; // inside, it covers the curves at the domain's ends
   const double lo = std::numbers::sqrt2, hi = 2;
   for (const char* name : {"thesis-1", "thesis-2", "minimax-abs-1", "chebyshev-2", "minimax-abs-2"})
     p.series.push_back(poly_abs_series(name, approx::inv_sqrt_2pz, approx::find_set(sets, name).a, lo, hi, n));
@@ -63,6 +64,7 @@ plot::Plot h_plot(int n, int hw_n) {
   p.ylabel = "absolute error";
   p.log_y = true;
   p.ymin = 1e-7;
+  p.legend_outside = true; // inside, it covers the curves at the domain's ends
   for (const char* name : {"thesis-3", "chebyshev-2", "minimax-abs-2", "chebyshev-3", "minimax-rel-3"})
     p.series.push_back(poly_abs_series(name, approx::h_of_r, approx::find_set(sets, name).a, 0, 1, n));
   p.series.push_back(hw_abs_series("h, thesis-3, 16 bits", "h", "coeffs=thesis-3", "r", "h", 0, 1, hw_n));
@@ -78,6 +80,7 @@ plot::Plot arccos_plot(int n, int hw_n) {
   p.ylabel = "absolute error (rad)";
   p.log_y = true;
   p.ymin = 1e-6;
+  p.legend_outside = true; // inside, it covers the last row's error near x = 1
   plot::Series printed, fit;
   printed.label = "Table 3.1 as printed";
   fit.label = "minimax fits (rel; abs on the last row)";
@@ -111,6 +114,7 @@ plot::Plot specular_plot(double n, int points) {
   p.xmax = gmax;
   p.ymin = 0;
   p.ymax = 1;
+  p.legend_outside = true;
   for (const auto& [name, label] : kSpecular) {
     plot::Series s;
     s.label = label;
