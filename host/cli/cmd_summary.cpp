@@ -27,6 +27,7 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
     nlohmann::json j;
   };
   std::vector<Row> rows;
+  std::vector<std::string> warnings; // what a reader of the numbers must know, as sweep gives it
   for (const auto& e : schematics::catalogue()) {
     if (chapter != 0 && chapter_of(e.info.id) != chapter) continue;
     RunOptions run;
@@ -38,6 +39,19 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
                                          c.registers, c.register_bits, c.prom_bits);
     for (std::size_t v = 0; v < plan.variant_params.size(); ++v) {
       const auto r = sweep_variant(run, plan.variant_params[v], plan.variant_names[v], samples, 1, plan.ranges, nullptr);
+      const std::string who = e.info.id + (plan.variant_names[v].empty() ? "" : " " + plan.variant_names[v]) + ": ";
+      if (r.outside)
+        warnings.push_back(fmt::format("{}{} of {} samples outside the documented domain", who, r.outside, r.runs));
+      for (const auto& st : r.outputs) {
+        if (st.err.no_reference())
+          warnings.push_back(fmt::format("{}{}: {} of {} elements have no finite reference, left out of the errors",
+                                         who, st.name, st.err.no_reference(), st.err.elements()));
+        if (st.err.rel_skipped())
+          warnings.push_back(fmt::format("{}{}: {} of {} elements have a reference below one output LSB ({}), left "
+                                         "out of max rel",
+                                         who, st.name, st.err.rel_skipped(), st.err.elements(),
+                                         lsb_text(st.err.lsb())));
+      }
       for (const auto& st : r.outputs) {
         Row row;
         row.id = e.info.id;
@@ -66,7 +80,9 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
   if (json) {
     nlohmann::json a = nlohmann::json::array();
     for (auto& r : rows) a.push_back(r.j);
-    std::cout << nlohmann::json{{"chapter", chapter}, {"samples", samples}, {"rows", a}}.dump(2) << "\n";
+    nlohmann::json j{{"chapter", chapter}, {"samples", samples}, {"rows", a}};
+    if (!warnings.empty()) j["warnings"] = warnings;
+    std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::string out;

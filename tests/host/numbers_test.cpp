@@ -560,3 +560,12 @@ TEST_CASE("hwsim sweep --json gives each variant's worst inputs by its own ports
     }
   CHECK(thesis);
 }
+
+TEST_CASE("hwsim summary --json carries the sweep's warnings: references below one LSB left out of max rel") {
+  const json j = json_of("summary_warnings", "summary --chapter 3 --samples 40 --json");
+  REQUIRE(j["warnings"].is_array());
+  bool fig3_6 = false;
+  for (const json& w : j["warnings"]) fig3_6 |= w.get<std::string>().rfind("fig3_6", 0) == 0;
+  CHECK(fig3_6);
+  for (const json& row : j["rows"]) CHECK(row.contains("rel_skipped"));
+}
