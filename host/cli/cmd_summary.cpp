@@ -39,19 +39,8 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
                                          c.registers, c.register_bits, c.prom_bits);
     for (std::size_t v = 0; v < plan.variant_params.size(); ++v) {
       const auto r = sweep_variant(run, plan.variant_params[v], plan.variant_names[v], samples, 1, plan.ranges, nullptr);
-      const std::string who = e.info.id + (plan.variant_names[v].empty() ? "" : " " + plan.variant_names[v]) + ": ";
-      if (r.outside)
-        warnings.push_back(fmt::format("{}{} of {} samples outside the documented domain", who, r.outside, r.runs));
-      for (const auto& st : r.outputs) {
-        if (st.err.no_reference())
-          warnings.push_back(fmt::format("{}{}: {} of {} elements have no finite reference, left out of the errors",
-                                         who, st.name, st.err.no_reference(), st.err.elements()));
-        if (st.err.rel_skipped())
-          warnings.push_back(fmt::format("{}{}: {} of {} elements have a reference below one output LSB ({}), left "
-                                         "out of max rel",
-                                         who, st.name, st.err.rel_skipped(), st.err.elements(),
-                                         lsb_text(st.err.lsb())));
-      }
+      for (auto& w : sweep_warnings(r, e.info.id + (plan.variant_names[v].empty() ? "" : " " + plan.variant_names[v]) + ": "))
+        warnings.push_back(std::move(w));
       for (const auto& st : r.outputs) {
         Row row;
         row.id = e.info.id;

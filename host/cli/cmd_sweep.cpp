@@ -223,6 +223,21 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
     return r;
 }
 
+std::vector<std::string> sweep_warnings(const VariantResult& r, const std::string& who) {
+  std::vector<std::string> out;
+  if (r.outside) out.push_back(fmt::format("{}{} of {} samples outside the documented domain", who, r.outside, r.runs));
+  for (const auto& st : r.outputs) {
+    if (st.err.no_reference())
+      out.push_back(fmt::format("{}{}: {} of {} elements have no finite reference, left out of the errors", who,
+                                st.name, st.err.no_reference(), st.err.elements()));
+    if (st.err.rel_skipped())
+      out.push_back(fmt::format("{}{}: {} of {} elements have a reference below one output LSB ({}), left out of "
+                                "max rel",
+                                who, st.name, st.err.rel_skipped(), st.err.elements(), lsb_text(st.err.lsb())));
+  }
+  return out;
+}
+
 int cmd_sweep(const SweepOptions& o) {
   const SweepPlan plan = plan_sweep(o.run);
   const auto& params = plan.params;
@@ -247,20 +262,8 @@ int cmd_sweep(const SweepOptions& o) {
   // What a reader of the table must know about its numbers: samples outside
   // the domain, elements without a reference or a relative error.
   std::vector<std::string> warnings;
-  for (const auto& r : results) {
-    const std::string who = r.variant.empty() ? "" : r.variant + ": ";
-    if (r.outside)
-      warnings.push_back(fmt::format("{}{} of {} samples outside the documented domain", who, r.outside, r.runs));
-    for (const auto& st : r.outputs) {
-      if (st.err.no_reference())
-        warnings.push_back(fmt::format("{}{}: {} of {} elements have no finite reference, left out of the errors",
-                                       who, st.name, st.err.no_reference(), st.err.elements()));
-      if (st.err.rel_skipped())
-        warnings.push_back(fmt::format("{}{}: {} of {} elements have a reference below one output LSB ({}), left "
-                                       "out of max rel",
-                                       who, st.name, st.err.rel_skipped(), st.err.elements(), lsb_text(st.err.lsb())));
-    }
-  }
+  for (const auto& r : results)
+    for (auto& w : sweep_warnings(r, r.variant.empty() ? "" : r.variant + ": ")) warnings.push_back(std::move(w));
 
   if (o.run.json) {
     nlohmann::json rows = nlohmann::json::array();

@@ -40,6 +40,10 @@ struct SweepPlan {
 };
 
 SweepPlan plan_sweep(const RunOptions& run);
+/// What a reader of a variant's numbers must know, each prefixed by `who`:
+/// samples outside the domain, elements without a finite reference,
+/// elements left out of the relative error (a reference below one LSB).
+std::vector<std::string> sweep_warnings(const VariantResult& r, const std::string& who);
 /// Runs one variant over `samples` inputs; appends CSV rows when `csv` is given.
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
                             std::size_t samples, std::uint64_t seed,
