@@ -35,6 +35,8 @@ find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Line editing for `hwsim step` at a terminal: libedit (BSD-licensed).
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 # Layers, each a target whose include path holds only its own folders, so a
 # file that includes from a layer above its own does not compile (the test
@@ -110,6 +112,7 @@ add_library(hwsim_host ${HWSIM_HOST_SOURCES})
 hwsim_layer(hwsim_host host)
 target_link_libraries(hwsim_host PUBLIC hwsim_figures CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
   tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(hwsim_host PRIVATE PkgConfig::LIBEDIT)
 # OpenImageIO only in a module loaded on the first EXR written or image read
 # (host/image/oiio/module.h says why), built beside the hwsim executable.
 add_library(hwsim_oiio MODULE host/image/oiio/module.cpp)

@@ -36,7 +36,10 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json);
 int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<std::string>& params, int frac_bits,
                  const std::string& microcode, bool compiled = false, bool cpp = false);
 int cmd_run(const RunOptions& o);
-int cmd_step(const RunOptions& o, std::istream& in, std::ostream& out);
+/// `terminal`: the commands come from a person at a terminal (libedit reads
+/// them, Ctrl-C interrupts a run); otherwise from `in`, a script whose
+/// failed commands and expectations make the exit status 1.
+int cmd_step(const RunOptions& o, std::istream& in, std::ostream& out, std::ostream& err, bool terminal);
 
 struct ModelsOptions {
   bool json = false;

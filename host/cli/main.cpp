@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <iostream>
+#include <unistd.h>
 
 using namespace hwsim::host;
 
@@ -231,7 +232,7 @@ int main(int argc, char** argv) {
     if (*list) return cmd_list(list_json);
     if (*describe) return cmd_describe(desc_id, dot, desc_json, desc_params, desc_frac, desc_mc, desc_compiled, desc_cpp);
     if (*run) return cmd_run(run_o);
-    if (*step) return cmd_step(step_o, std::cin, std::cout);
+    if (*step) return cmd_step(step_o, std::cin, std::cout, std::cerr, isatty(STDIN_FILENO) != 0);
     if (*sweep) return cmd_sweep(sweep_o);
     if (*summary) return cmd_summary(sum_chapter, sum_samples, sum_md, sum_json);
     if (*models) return cmd_models(models_o);

@@ -290,13 +290,14 @@ TEST_CASE("hwsim step runs clock by clock from standard input and ends on the ru
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   const auto l = lines_of(r.out);
-  // clock 1 … clock 4, in order; none after (the program is done).
+  // The step's clock 1, then the run's stop at clock 4 (a run prints no
+  // line per clock: clocks 2 and 3 do not show); none after (it is done).
   std::vector<std::size_t> at;
   for (int k = 1; k <= 5; ++k) {
     const auto it = std::find_if(l.begin(), l.end(), [&](const std::string& s) {
       return s.rfind("clock " + std::to_string(k) + " ", 0) == 0 || s == "clock " + std::to_string(k);
     });
-    if (k <= 4) {
+    if (k == 1 || k == 4) {
       REQUIRE(it != l.end());
       at.push_back(static_cast<std::size_t>(it - l.begin()));
     } else {
@@ -304,6 +305,12 @@ TEST_CASE("hwsim step runs clock by clock from standard input and ends on the ru
     }
   }
   CHECK(std::is_sorted(at.begin(), at.end()));
+  // The stop lines: clock, micro-PC, time (rising edges at 5 ns + 10 ns·k),
+  // the .uc line the next clock executes (line 6: "RG.en CT2.inc"), disassembled
+  // in the field order; done at clock 4.
+  CHECK(l[at[0]] == "clock 1  uPC=1  5 ns  microcode/fig3_3.uc:6  CT2.inc RG.en");
+  CHECK(l[at[1]] == "clock 4  uPC=0 (done)  35 ns");
+  CHECK(l[at[1] - 1] == "done after clock 4");
   // `regs` after clock 1: CT2 = 1, RG = 0, PSm = C = round(1.57·2^16) = 0x191ec, uPC = 1.
   const auto has = [&](const std::string& prefix) {
     return std::any_of(l.begin(), l.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
@@ -328,15 +335,17 @@ TEST_CASE("a step session's print and watch take a block's name or a glob") {
   const fs::path dir = out_dir("step_globs");
   // Fig. 3.2's labels: RG1, RG2 (registers, output q); PSm the accumulator
   // (sum q, its sign and carry out co).
-  const Result r = hwsim(dir, "step fig3_2", "print RG*\nprint PSm\nprint RG9*\nwatch RG?.q\nstep\nquit\n");
-  REQUIRE(r.status == 0);
+  const Result r = hwsim(dir, "step fig3_2", "print RG*\nprint PSm\nprint RG9*\ndisplay RG?.q\nstep\nquit\n");
+  // The bad glob fails the script (status 1), on standard error.
+  REQUIRE(r.status == 1);
+  CHECK(r.err == "<stdin>:3: error: no signal matches 'RG9*'\n");
   const auto l = lines_of(r.out);
   std::vector<std::string> names;
-  for (std::size_t i = 1; i < l.size() && l[i].rfind("clock", 0) != 0; ++i) names.push_back(l[i].substr(0, l[i].find(" = ")));
-  CHECK(names == std::vector<std::string>{"RG1.q", "RG2.q", "PSm.q", "PSm.sign", "PSm.co",
-                                          "error: no signal matches 'RG9*'"});
-  // Watched after the clock: both registers, as loaded from dphi and cos_beta.
-  CHECK(std::count_if(l.begin(), l.end(), [](const std::string& s) { return s.rfind("  watch RG", 0) == 0; }) == 2);
+  for (std::size_t i = 1; i < l.size() && l[i].rfind("1: ", 0) != 0; ++i) names.push_back(l[i].substr(0, l[i].find(" = ")));
+  CHECK(names == std::vector<std::string>{"RG1.q", "RG2.q", "PSm.q", "PSm.sign", "PSm.co"});
+  // Displayed when asked for and after the clock: both registers, as
+  // loaded from dphi and cos_beta.
+  CHECK(std::count_if(l.begin(), l.end(), [](const std::string& s) { return s.rfind("1: RG", 0) == 0; }) == 4);
 }
 
 TEST_CASE("a step session's vcd takes globs, as --vcd-signals does") {
@@ -363,14 +372,14 @@ TEST_CASE("an unknown signal in a step session is an error message and the sessi
   const fs::path dir = out_dir("step_unknown");
   const Result r = hwsim(dir, "step fig3_3 --in x=0.3", "print nosuch\nstep\nprint CT2.q\nquit\n");
   CAPTURE(r.out);
-  CHECK(r.status == 0);
-  const auto l = lines_of(r.out);
-  const auto err =
-      std::find_if(l.begin(), l.end(), [](const std::string& s) { return s.rfind("error: unknown signal", 0) == 0; });
-  REQUIRE(err != l.end());
-  CHECK(contains(*err, "nosuch"));
+  // A script whose command failed ends with status 1, the error on
+  // standard error naming its line.
+  CHECK(r.status == 1);
+  CHECK(r.err.rfind("<stdin>:1: error: unknown signal 'nosuch'", 0) == 0);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   // After the error: a clock and a print still happen.
-  CHECK(std::find(err, l.end(), "CT2.q = 1 (0x1)") != l.end());
+  const auto l = lines_of(r.out);
+  CHECK(std::find(l.begin(), l.end(), "CT2.q = 1 (0x1)") != l.end());
 }
 
 // The `result` table's row for output `name`: hardware and reference columns.
@@ -393,31 +402,35 @@ std::size_t line_index(const std::vector<std::string>& lines, const std::string&
   return lines.size();
 }
 
-// A step session's output lines; the session must end with status 0.
-std::vector<std::string> session_lines(const fs::path& dir, const std::string& args, const std::string& input) {
+// A step session's output lines and its errors; the session must end with
+// status 0 if it has none, 1 if it has.
+std::pair<std::vector<std::string>, std::vector<std::string>> session_lines(const fs::path& dir, const std::string& args,
+                                                                            const std::string& input) {
   const Result r = hwsim(dir, "step " + args, input);
   CAPTURE(r.out);
   CAPTURE(r.err);
-  REQUIRE(r.status == 0);
-  return lines_of(r.out);
+  REQUIRE(r.status == (r.err.empty() ? 0 : 1));
+  return {lines_of(r.out), lines_of(r.err)};
 }
 
 TEST_CASE("a step session loads new inputs once a computation is done and prints each result beside the reference") {
   const fs::path dir = out_dir("step_load");
-  const auto l = session_lines(dir, "fig3_3 --in x=0.3",
-                               "load x=-0.7\nrun\nresult\nload x=-0.7\nstep\nload x=0.1\nrun\nresult\nquit\n");
-  // Refused before the first computation has run (4 clocks: `hwsim list`).
-  const std::size_t refused = line_index(l, "error: the computation started at clock 0 is still running: run it to its end first");
-  const std::size_t done1 = line_index(l, "done after clock 4", refused);
+  const auto [l, err] = session_lines(dir, "fig3_3 --in x=0.3",
+                                      "load x=-0.7\nrun\nresult\nload x=-0.7\nstep\nload x=0.1\nrun\nresult\nquit\n");
+  // Refused before the first computation has run (4 clocks: `hwsim list`),
+  // and in the middle of the second (the script's lines 1 and 6).
+  CHECK(err == std::vector<std::string>{
+                   "<stdin>:1: error: the computation started at clock 0 is still running: run it to its end first",
+                   "<stdin>:6: error: the computation started at clock 4 is still running: run it to its end first"});
+  const std::size_t done1 = line_index(l, "done after clock 4");
   const auto [hw1, ref1] = result_row(l, done1, "y");
   // Printed to 9 decimals: the word of the datapath in integers, acos itself.
   CHECK(std::fabs(hw1 - fig3_3_model(kRow1, 0.3, true)) <= 5e-10);
   CHECK(std::fabs(ref1 - std::acos(0.3)) <= 5e-10);
-  // Loaded at clock 4; the next computation runs clocks 5–8, a load in the
-  // middle of it refused; its result is x = −0.7's (row 2, the negative branch).
+  // Loaded at clock 4; the next computation runs clocks 5–8; its result is
+  // x = −0.7's (row 2, the negative branch).
   const std::size_t loaded = line_index(l, "inputs loaded, start raised at clock 4", done1);
-  const std::size_t busy = line_index(l, "error: the computation started at clock 4 is still running: run it to its end first", loaded);
-  const std::size_t done2 = line_index(l, "done after clock 8", busy);
+  const std::size_t done2 = line_index(l, "done after clock 8", loaded);
   const auto [hw2, ref2] = result_row(l, done2, "y");
   CHECK(std::fabs(hw2 - fig3_3_model(kRow2, -0.7, true)) <= 5e-10);
   CHECK(std::fabs(ref2 - std::acos(-0.7)) <= 5e-10);
@@ -429,12 +442,15 @@ TEST_CASE("a load with a bad value leaves the last inputs in force") {
   // Fig. 2.4 is combinational: its output follows its inputs once they
   // settle, so a half-written load would show at the next clock.
   const fs::path dir = out_dir("step_bad_load");
-  const auto l =
+  const auto [l, err] =
       session_lines(dir, "fig2_4", "load a=1,0,0 b=0.6,0.8,0\nload a=0,1,0 b=0,0,9\nload zz=1\nstep\nresult\nquit\n");
   line_index(l, "inputs loaded, start raised at clock 0");
-  const std::size_t bad = line_index(l, "error: input b: value 9 does not fit s2.16 (range -2 … 1.9999847412109375)");
-  line_index(l, "error: fig2_4 has no input 'zz' (inputs: a, b)", bad);
-  const std::size_t clock1 = line_index(l, "clock 1", bad);
+  CHECK(err == std::vector<std::string>{
+                   "<stdin>:2: error: input b: value 9 does not fit s2.16 (range -2 … 1.9999847412109375)",
+                   "<stdin>:3: error: fig2_4 has no input 'zz' (inputs: a, b)"});
+  // The clock's stop line: a combinational schematic has no micro-PC; the
+  // first rising edge is at 5 ns.
+  const std::size_t clock1 = line_index(l, "clock 1  5 ns");
   // a·b = 1·0.6 = 0.6, with 0.6 quantised to s2.16 (round(0.6·2^16) = 39322);
   // the bad load's a = (0, 1, 0) would have given 0.8.
   const auto [hw, ref] = result_row(l, clock1, "dot");
@@ -734,10 +750,11 @@ TEST_CASE("a VCD or CSV into folders not there yet makes them, and removes them 
   check_usage_error(r);
   CHECK(contains(r.err, "--csv " + (dir / "a").string() + ": is a directory"));
   CHECK_FALSE(fs::exists((dir / "a").string() + ".tmp"));
-  // In a step session the error names the command, and the session goes on.
+  // In a step session the error names the command, and the session goes on
+  // (a script with a failed command ends with status 1).
   r = hwsim(dir, "step fig3_3 --in x=0.3", "vcd /proc/hwsim-cli-test.vcd\nstep\nquit\n");
-  CHECK(r.status == 0);
-  CHECK(contains(r.out, "error: vcd /proc/hwsim-cli-test.vcd: cannot write /proc/hwsim-cli-test.vcd: "));
+  CHECK(r.status == 1);
+  CHECK(contains(r.err, "<stdin>:1: error: vcd /proc/hwsim-cli-test.vcd: cannot write /proc/hwsim-cli-test.vcd: "));
   CHECK(contains(r.out, "clock 1"));
 }
 

@@ -1,0 +1,64 @@
+// Going back in a step session. The simulator is deterministic, so the
+// state at any clock is the schematic built afresh and replayed with what
+// the host did — the inputs it loaded and the clocks it loaded them at — up
+// to that clock. The history is kept past the clock gone back to: stepping
+// on loads the same inputs again at the same clocks, until a new `load`
+// forks it.
+#pragma once
+
+#include "blocks/figures/schematic.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace hwsim::host::step {
+
+/// Inputs the host loaded (start raised with them) and the clock it did so at.
+struct HostLoad {
+  std::uint64_t clock = 0;
+  schematics::Values in;
+};
+
+class TimeMachine {
+public:
+  using Build = std::function<schematics::Instance()>;
+  /// Builds the schematic and loads `first` at clock 0.
+  TimeMachine(Build build, schematics::Values first);
+
+  schematics::Schematic& top() { return *inst_.top; }
+  std::uint64_t clock() const { return inst_.top->clock.cycles(); }
+
+  /// One clock; the loads recorded at the clock it reaches (a history gone
+  /// back over) are made again, and returned.
+  std::vector<const HostLoad*> step();
+  /// Records inputs the session has just loaded; the history after this
+  /// clock is forgotten.
+  void loaded(schematics::Values in);
+  /// The inputs in force now.
+  const HostLoad& inputs() const { return loads_[applied_ - 1]; }
+  const std::vector<HostLoad>& history() const { return loads_; }
+
+  /// To clock `c`, back or forward: the state a fresh session reaches there
+  /// with the same loads (each made at its clock, after that clock's edge).
+  /// `stop`, polled each clock (Ctrl-C), ends the trip early where it is.
+  /// Returns true if top() is a new object: signals must be looked up again.
+  bool go_to(std::uint64_t c, bool (*stop)() = nullptr);
+
+  /// A fresh instance replayed to clock `c`, with `attach` called on it
+  /// once the first inputs are loaded and `on_load` before each later load
+  /// (a block check attached to it counts what a fresh run would).
+  schematics::Instance replay_fresh(std::uint64_t c, const std::function<void(schematics::Schematic&)>& attach,
+                                    const std::function<void()>& on_load) const;
+
+private:
+  // Loads every recorded load due at `s`'s clock from index `next` on.
+  std::size_t apply_due(schematics::Schematic& s, std::size_t next, const std::function<void()>& on_load = {}) const;
+
+  Build build_;
+  schematics::Instance inst_;
+  std::vector<HostLoad> loads_; // by clock; loads_[0] at clock 0
+  std::size_t applied_ = 0;     // loads_[0, applied_) are made at the current clock
+};
+
+} // namespace hwsim::host::step
