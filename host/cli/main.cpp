@@ -83,12 +83,16 @@ int main(int argc, char** argv) {
   RunOptions step_o;
   auto* step = app.add_subcommand("step", "step a schematic clock by clock, commands from standard input");
   add_run_options(step, step_o, false);
-  step->footer("Commands (one a line): step [N], run, print SIGNAL..., regs, watch SIGNAL..., unwatch SIGNAL...,\n"
-               "  break SIGNAL==VALUE, vcd FILE [GLOB...], result (outputs beside the reference), blocks (as run --blocks),\n"
-               "  load NAME=VALUE... (new inputs and start, once the last run is done), help, quit.\n"
-               "  A SIGNAL is named as in the VCD (PSm.q); print and watch also take a block (PSm) or a glob (RG*.q).\n"
-               "Examples:\n  printf 'step\\nregs\\nrun\\nprint PSm.q\\nquit\\n' | hwsim step fig3_3 --in x=0.3\n"
-               "  printf 'run\\nload x=-0.7\\nrun\\nresult\\n' | hwsim step fig3_3 --in x=0.3");
+  step->footer("At a terminal: a prompt with the clock and time, history (arrow keys), tab completion of commands\n"
+               "  and signals; Enter repeats step or next; Ctrl-C interrupts a run. From a pipe or file: one command a\n"
+               "  line, errors on stderr naming the line, exit status 1 if any command or expect failed.\n"
+               "Commands (type help, or help COMMAND): step [N] (s), next [N] (n), run (c), print[/x|b|d|f|all] (p),\n"
+               "  display, break COND (b), watch SIGNAL, info breaks|display|signals|inputs|program (i), delete,\n"
+               "  disable, enable, expect COND, list, back [N], goto CLOCK, restart, load NAME=VALUE..., result,\n"
+               "  blocks, vcd FILE [GLOB...], set quiet on|off, set limit N, help, quit (q).\n"
+               "  COND: SEQ.uPC==loop, PSm.q>1 && CT2.q!=0, PSm.q changed (fires when it becomes true).\n"
+               "Examples:\n  hwsim step fig3_5\n  printf 'step\\nregs\\nrun\\nprint PSm.q\\nquit\\n' | hwsim step fig3_3 --in x=0.3\n"
+               "  printf 'run\\nexpect PSm.q > 1.2\\n' | hwsim step fig3_3 --in x=0.3 && echo held");
 
   SweepOptions sweep_o;
   auto* sweep = app.add_subcommand("sweep", "drive a schematic over its domain and tabulate its error");
