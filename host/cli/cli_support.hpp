@@ -45,8 +45,9 @@ void default_inputs(const schematics::Schematic& s, schematics::Values& in);
 struct VcdRequest {
   std::string path;
   std::vector<std::string> globs;
-  std::string window; ///< "FROM:TO" in ps, empty for all
+  std::string window; ///< "FROM:TO" in ps, ns or us, empty for all
   bool reals = false;
+  std::string window_option = "--vcd-time"; ///< the option that gave the window, for errors
 };
 
 /// Writes `text` to `path` through a temporary file renamed at the end.

@@ -12,7 +12,9 @@ using namespace hwsim::host;
 
 namespace {
 
-void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd) {
+// With `old_window`: `--vcd-window FROM:TO` (picoseconds), the old name of
+// --vcd-time (render's --vcd-window is a window of pixels), still taken.
+void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd, std::string* old_window = nullptr) {
   c->add_option("schematic", o.id, "schematic id (see `hwsim list`)")->required();
   c->add_option("--in", o.inputs, "input NAME=VALUE; a vector as x,y,z (repeatable)");
   c->add_option("--param", o.params, "schematic parameter NAME=VALUE, e.g. coeffs=fitted (repeatable)");
@@ -28,8 +30,10 @@ void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd) {
     c->add_option("--vcd", o.vcd.path, "write a value change dump here (and a GTKWave .gtkw beside it)");
     c->add_option("--vcd-signals", o.vcd.globs, "dump only signals matching these globs, e.g. 'PSm.*' (a path below the top, or whole)")
         ->delimiter(',');
-    c->add_option("--vcd-window", o.vcd.window, "dump only FROM:TO picoseconds");
-    c->add_flag("--vcd-real", o.vcd.reals, "also dump fixed-point words as reals (decimals in GTKWave)");
+    c->add_option("--vcd-time", o.vcd.window, "dump only FROM:TO, each in ps (the default), ns or us: 5ns:25ns");
+    if (old_window) c->add_option("--vcd-window", *old_window, "")->group(""); // hidden
+    c->add_flag("--vcd-real", o.vcd.reals,
+                "also dump fixed-point words as reals; the .gtkw shows the reals in place of the words");
   }
 }
 
@@ -70,8 +74,9 @@ int main(int argc, char** argv) {
                    "  hwsim describe fig3_2 --json\n  hwsim describe fig3_6 --compiled\n  hwsim describe fig3_6 --cpp");
 
   RunOptions run_o;
+  std::string run_vcd_window_old;
   auto* run = app.add_subcommand("run", "load inputs, run until done, print outputs beside the float reference");
-  add_run_options(run, run_o, true);
+  add_run_options(run, run_o, true, &run_vcd_window_old);
   run->add_flag("--json", run_o.json, "print one JSON object (schema in README)");
   run->add_flag("--blocks", run_o.blocks,
                 "also check every multiplier, adder and wired shift against exact arithmetic on its input words");
@@ -189,7 +194,8 @@ int main(int argc, char** argv) {
   render->add_option("--vcd", render_o.vcd, "a VCD of the spans touching the window (and its .gtkw)");
   render->add_option("--vcd-window", render_o.vcd_window, "X0,Y0,X1,Y1: the pixels to trace (default: at the brightest highlight)");
   render->add_option("--vcd-signals", render_o.vcd_signals, "dump only signals matching these globs, e.g. 'BVBRDF.*'")->delimiter(',');
-  render->add_flag("--vcd-real", render_o.vcd_reals, "also dump fixed-point words as reals");
+  render->add_flag("--vcd-real", render_o.vcd_reals,
+                   "also dump fixed-point words as reals; the .gtkw shows the reals in place of the words");
   render->add_option("--scheduling", render_o.scheduling, "the simulator's: levelised (default), delta or compiled")
       ->check(CLI::IsMember({"levelised", "delta", "compiled"}));
   render->add_option("--threads", render_o.threads, "hardware instances (bands of scanlines); 0: every core");
@@ -230,6 +236,16 @@ int main(int argc, char** argv) {
     const std::string help = subs.empty() ? "hwsim --help" : "hwsim " + subs.back()->get_name() + " --help";
     std::cerr << "hwsim: " << msg << " (see " << help << ")\n";
     return 2;
+  }
+
+  if (!run_vcd_window_old.empty()) {
+    if (!run_o.vcd.window.empty()) {
+      std::cerr << "hwsim: --vcd-window is the old name of --vcd-time: give one of them (see hwsim run --help)\n";
+      return 2;
+    }
+    std::cerr << "hwsim: note: run's --vcd-window is now --vcd-time (render's --vcd-window is a window of pixels)\n";
+    run_o.vcd.window = run_vcd_window_old;
+    run_o.vcd.window_option = "--vcd-window";
   }
 
   try {

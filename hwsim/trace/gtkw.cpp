@@ -6,6 +6,7 @@
 #include "hwsim/trace/gtkw.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 namespace hwsim {
@@ -38,10 +39,15 @@ void emit_signal(Ctx& c, const Signal& s) {
     return;
   }
   if (f.frac > 0) {
-    // Decimal with the binary point applied: TR_FPDECSHIFT + shift count.
+    // With reals in the dump, the real alone (GTKWave shows it as the decimal
+    // it is); otherwise the word, as a decimal with its binary point
+    // applied: TR_FPDECSHIFT + shift count.
+    if (c.opt.reals) {
+      c.out += fmt::format("@40024\n{}_real\n", s.path());
+      return;
+    }
     const unsigned long flags = 0x40000000ul | (f.is_signed ? 0x420ul : 0x24ul);
     c.out += fmt::format("@{:x}\n[fpshift_count] {}\n{}\n", flags, f.frac, trace_name(s));
-    if (c.opt.reals) c.out += fmt::format("@40024\n{}_real\n", s.path());
   } else {
     const unsigned flags = f.is_signed ? 0x420u : 0x24u;
     c.out += fmt::format("@{:x}\n{}\n", flags, trace_name(s));
@@ -59,16 +65,35 @@ void emit_module(Ctx& c, const Module& m, bool group) {
 
 } // namespace
 
-std::string gtkw_text(const Module& top, const std::string& vcd_path, const std::vector<const Signal*>& dumped,
-                      const GtkwOptions& opt) {
+double gtkw_zoom(std::uint64_t span, int width) {
+  return -std::log2(static_cast<double>(span + 1) * 200.0 / static_cast<double>(width));
+}
+
+std::string gtkw_text(const std::vector<const Module*>& tops, const std::string& vcd_path,
+                      const std::vector<const Signal*>& dumped, const GtkwOptions& opt) {
   Ctx c{dumped, opt, {}};
   c.out += "[*] GTKWave save file written by hwsim\n";
   c.out += fmt::format("[dumpfile] \"{}\"\n", vcd_path);
   if (!opt.save_path.empty()) c.out += fmt::format("[savefile] \"{}\"\n", opt.save_path);
-  c.out += "[timestart] 0\n[size] 1400 900\n[signals_width] 260\n[sst_expanded] 1\n";
-  c.out += fmt::format("[treeopen] {}.\n", top.name());
-  emit_module(c, top, false);
+  c.out += fmt::format("[timestart] {}\n[size] 1400 900\n", opt.begin);
+  // The zoom, the primary marker, then the 26 named markers A–Z (−1: unset).
+  const std::size_t named = std::min<std::size_t>(opt.markers.size(), 26);
+  c.out += fmt::format("*{:.6f} {}", gtkw_zoom(opt.end > opt.begin ? opt.end - opt.begin : 0),
+                       named ? std::to_string(opt.markers[named - 1].time) : "-1");
+  for (std::size_t i = 0; i < 26; ++i) c.out += i < named ? fmt::format(" {}", opt.markers[i].time) : " -1";
+  c.out += "\n";
+  for (std::size_t i = 0; i < named; ++i)
+    c.out += fmt::format("[markername] {}{}\n", static_cast<char>('A' + i), opt.markers[i].name);
+  c.out += "[signals_width] 260\n[sst_expanded] 1\n";
+  for (const Module* top : tops)
+    if (dumped_below(*top, dumped)) c.out += fmt::format("[treeopen] {}.\n", top->name());
+  for (const Module* top : tops) emit_module(c, *top, tops.size() > 1);
   return c.out;
+}
+
+std::string gtkw_text(const Module& top, const std::string& vcd_path, const std::vector<const Signal*>& dumped,
+                      const GtkwOptions& opt) {
+  return gtkw_text(std::vector<const Module*>{&top}, vcd_path, dumped, opt);
 }
 
 } // namespace hwsim

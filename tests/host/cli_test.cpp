@@ -511,13 +511,15 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
     check_usage_error(r);
     CHECK(contains(r.err, "no_such.uc"));
   }
-  SUBCASE("a malformed --vcd-window") {
-    const Result r = hwsim(dir, "run fig3_3 --vcd-window 100" + with_vcd);
+  SUBCASE("a malformed --vcd-time") {
+    const Result r = hwsim(dir, "run fig3_3 --vcd-time 100" + with_vcd);
     check_usage_error(r);
-    CHECK(contains(r.err, "--vcd-window"));
+    CHECK(contains(r.err, "--vcd-time '100': expected FROM:TO"));
   }
-  SUBCASE("a --vcd-window that ends before it begins") {
-    const Result r = hwsim(dir, "run fig3_3 --vcd-window 9000:100" + with_vcd);
+  SUBCASE("a --vcd-time that ends before it begins, or with a unit it does not know") {
+    Result r = hwsim(dir, "run fig3_3 --vcd-time 9000:100" + with_vcd);
+    check_usage_error(r);
+    r = hwsim(dir, "run fig3_3 --vcd-time 1ms:2ms" + with_vcd);
     check_usage_error(r);
   }
   SUBCASE("a malformed microprogram: one file:line: line per mistake") {
