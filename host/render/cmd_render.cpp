@@ -14,6 +14,7 @@
 #include "host/render/scene.hpp"
 #include "host/cli/trace.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdlib>
@@ -393,10 +394,19 @@ int cmd_render(const RenderCmdOptions& o) {
     for (const auto& s : spans)
       if (s.y >= win.y0 && s.y <= win.y1 && s.xr >= win.x0 && s.xl <= win.x1) wspans.push_back(s);
     traced_spans = wspans.size();
-    traced = std::make_unique<render::HardwareShader>(hw, nullptr);
+    render::HardwareOptions traced_hw = hw;
+    traced_hw.host_scope_width = scene.camera.width; // host.y, host.x, host.pixel: where each clock's pixel is
+    traced = std::make_unique<render::HardwareShader>(traced_hw, nullptr);
     VcdRequest req;
     req.path = vcd;
     req.globs = o.vcd_signals;
+    // The host's scope whatever the globs choose of the subsystem (if they
+    // choose nothing, the error says so).
+    const auto& sigs = traced->hardware().sim().signals();
+    if (!req.globs.empty() && std::any_of(sigs.begin(), sigs.end(), [&](const Signal* sg) {
+          return &sg->owner() != traced->host_scope() && glob_match_any(req.globs, sg->path());
+        }))
+      req.globs.push_back("host.*");
     req.reals = o.vcd_reals;
     trace = std::make_unique<Trace>(traced->hardware(), req); // makes the VCD's folder
     const Frame wf = render::render_spans(

@@ -103,8 +103,20 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
 
 HardwareShader::HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame)
     : frame_(std::move(frame)), px_(3 * Fig4_10::max_m) {
-  inst_ = schematics::instantiate("fig4_10", fig4_10_params(o));
-  hw_ = dynamic_cast<Fig4_10*>(inst_.top.get());
+  if (o.host_scope_width > 0) {
+    // As schematics::instantiate builds it, with the host's scope added
+    // beside the subsystem before the netlist is elaborated.
+    const schematics::Params p = fig4_10_params(o);
+    inst_.sim = std::make_unique<Simulator>(1000, p.scheduling);
+    inst_.top = schematics::find("fig4_10")->make(*inst_.sim, p);
+    hw_ = dynamic_cast<Fig4_10*>(inst_.top.get());
+    if (!hw_) throw std::logic_error("fig4_10 is not the subsystem");
+    host_ = std::make_unique<HostScope>(*inst_.sim, *hw_, o.host_scope_width);
+    inst_.sim->elaborate();
+  } else {
+    inst_ = schematics::instantiate("fig4_10", fig4_10_params(o));
+    hw_ = dynamic_cast<Fig4_10*>(inst_.top.get());
+  }
   if (!hw_) throw std::logic_error("fig4_10 is not the subsystem");
   if (o.blocks && frame_) check_ = std::make_unique<host::BlockCheck>(*hw_);
 }
@@ -152,6 +164,7 @@ void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int
   if (check_)
     check_->set_where(a == b ? fmt::format("row {}, pixel {}", span.y, span.xl + a)
                              : fmt::format("row {}, pixels {}–{}", span.y, span.xl + a, span.xl + b));
+  if (host_) host_->segment(span.y, span.xl + a, a);
   for (std::size_t k = 0; k < runs; ++k) {
     s.first = k == 0;
     s.last = k + 1 == runs;

@@ -5,6 +5,7 @@
 
 #include "blocks/figures/ch4/fig4_10.hpp"
 #include "host/cli/block_check.hpp"
+#include "host/render/host_scope.hpp"
 #include "host/render/reference.hpp"
 
 #include <atomic>
@@ -25,6 +26,9 @@ struct HardwareOptions {
   bool point_light_centre = false;
   Scheduling scheduling = Scheduling::levelised; ///< the simulator's
   bool blocks = false; ///< check every arithmetic block against exact arithmetic (host::BlockCheck)
+  /// The image's width, for a render's VCD: a host scope (HostScope) beside
+  /// the subsystem follows the pixel it shades; 0: none.
+  int host_scope_width = 0;
 };
 
 /// What the hardware did over a frame, summed over every shader (thread).
@@ -66,12 +70,14 @@ public:
   ~HardwareShader() override;
   void shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) override;
   schematics::Fig4_10& hardware() { return *hw_; }
+  const Module* host_scope() const { return host_.get(); }
   const HardwareStats& stats() const { return stats_; }
 
 private:
   void shade_segment(const Span& span, const SpanContext& ctx, int a, int b, std::span<RGB8> out);
   schematics::Instance inst_;
   schematics::Fig4_10* hw_ = nullptr;
+  std::unique_ptr<HostScope> host_; // after inst_: goes before its simulator
   std::shared_ptr<HardwareFrame> frame_;
   HardwareStats stats_;
   std::vector<std::uint8_t> px_;
