@@ -10,6 +10,7 @@
 // peer_<id>_{handwritten,verilator,verilator_trace,systemc} and
 // <id>_icarus.vvp with <id>_prom.hex / <id>_crom.hex.
 #include "host/cli/commands.hpp"
+#include "host/cli/progress.hpp"
 
 #include "blocks/figures/ch3/fig3_2.hpp"
 #include "blocks/figures/ch3/fig3_6.hpp"
@@ -564,8 +565,10 @@ int cmd_bench(const BenchOptions& o) {
 
     // Repeats interleaved, so a burst of load on the machine spreads over
     // every row instead of spoiling one.
+    Progress progress("bench " + id, std::uint64_t{repeats} * rows.size());
     for (unsigned k = 0; k < repeats; ++k)
       for (Row& r : rows) {
+        progress.tick();
         if (!r.error.empty()) continue;
         try {
           r.runs.push_back(r.run());

@@ -145,7 +145,8 @@ SweepPlan plan_sweep(const RunOptions& run) {
 
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
                             std::size_t samples, std::uint64_t seed,
-                            const std::map<std::string, schematics::Range>& ranges, std::string* csv) {
+                            const std::map<std::string, schematics::Range>& ranges, std::string* csv,
+                            Progress* progress) {
     auto inst = build(run.id, make_params(params, run.frac_bits, run.microcode, run.scheduling));
     auto& s = *inst.top;
     VariantResult r;
@@ -178,6 +179,7 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
         throw UsageError(e.what());
       }
       if (check) check->finish();
+      if (progress) progress->tick();
       ++r.runs;
       r.clocks += clocks;
       const auto hw = s.outputs();
@@ -227,9 +229,11 @@ int cmd_sweep(const SweepOptions& o) {
   const auto& params = plan.params;
   std::string csv;
   std::vector<VariantResult> results;
+  Progress progress("sweep", plan.variant_params.size() * o.samples);
   for (std::size_t vi = 0; vi < plan.variant_params.size(); ++vi)
     results.push_back(sweep_variant(o.run, plan.variant_params[vi], plan.variant_names[vi], o.samples, o.seed,
-                                    plan.ranges, o.csv.empty() ? nullptr : &csv));
+                                    plan.ranges, o.csv.empty() ? nullptr : &csv, &progress));
+  progress.stop();
 
   if (!o.csv.empty()) {
     in_parent_folder("--csv", o.csv, [&] {

@@ -3,6 +3,7 @@
 
 #include "host/cli/block_check.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/progress.hpp"
 
 #include <map>
 #include <string>
@@ -39,9 +40,11 @@ struct SweepPlan {
 };
 
 SweepPlan plan_sweep(const RunOptions& run);
-/// Runs one variant over `samples` inputs; appends CSV rows when `csv` is given.
+/// Runs one variant over `samples` inputs; appends CSV rows when `csv` is
+/// given; ticks `progress` once a sample.
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
                             std::size_t samples, std::uint64_t seed,
-                            const std::map<std::string, schematics::Range>& ranges, std::string* csv);
+                            const std::map<std::string, schematics::Range>& ranges, std::string* csv,
+                            Progress* progress = nullptr);
 
 } // namespace hwsim::host

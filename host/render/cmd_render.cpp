@@ -8,6 +8,7 @@
 // (the spans touching the VCD window, again, on one traced instance) →
 // every output file, each through a temporary file renamed at the end.
 #include "host/cli/commands.hpp"
+#include "host/cli/progress.hpp"
 #include "host/render/hardware_shader.hpp"
 #include "host/image/image.hpp"
 #include "host/render/reference.hpp"
@@ -21,12 +22,10 @@
 #include <cstring>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <filesystem>
 #include <fmt/format.h>
 #include <functional>
 #include <iostream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
@@ -141,48 +140,6 @@ void check_output_path(const std::string& path, const char* option, const char* 
     if (up == up.parent_path()) break;
   }
 }
-
-/// A progress bar on standard error, only when it is a terminal, and only
-/// once the render has taken a second.
-class Progress {
-public:
-  Progress(const std::atomic<std::uint64_t>& done, std::uint64_t total) : done_(done), total_(total) {
-    if (total_ == 0 || !isatty(STDERR_FILENO)) return;
-    thread_ = std::thread([this] { loop(); });
-  }
-  ~Progress() { stop(); }
-  void stop() {
-    {
-      const std::lock_guard lock(mutex_);
-      stop_ = true;
-    }
-    cv_.notify_all();
-    if (thread_.joinable()) thread_.join();
-    if (shown_) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
-  }
-
-private:
-  void loop() {
-    const auto t0 = std::chrono::steady_clock::now();
-    std::unique_lock lock(mutex_);
-    while (!cv_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; })) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (s < 1) continue;
-      const double f = std::min(1.0, static_cast<double>(done_.load()) / static_cast<double>(total_));
-      const int bar = static_cast<int>(f * 30);
-      std::cerr << fmt::format("\rrender [{}{}] {:3.0f}% {:.1f} s", std::string(bar, '#'), std::string(30 - bar, '.'),
-                               100 * f, s)
-                << std::flush;
-      shown_ = true;
-    }
-  }
-  const std::atomic<std::uint64_t>& done_;
-  std::uint64_t total_;
-  std::thread thread_;
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  bool stop_ = false, shown_ = false;
-};
 
 /// A shader that forwards to one it does not own (the traced instance).
 class Borrowed final : public render::SpanShader {
@@ -368,7 +325,7 @@ int cmd_render(const RenderCmdOptions& o) {
   Frame tf;
   double wall = 0, cpu = 0;
   {
-    Progress progress(frame->pixels_done, hardware ? total : 0);
+    Progress progress("render", frame->pixels_done, hardware ? total : 0);
     const auto t0 = std::chrono::steady_clock::now();
     try {
       tf = render::render_spans(scene, triangles, spans, factory, method_threads, ropt);

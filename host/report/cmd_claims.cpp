@@ -2,6 +2,7 @@
 // verdict; `--hardware` the cost of each complete method instead.
 #include "host/report/claims.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/progress.hpp"
 
 #include <fmt/format.h>
 #include <iostream>
@@ -96,7 +97,7 @@ int cmd_claims(const ClaimsOptions& co) {
   claims::SpeedResults storage;
   claims::Options options;
   as_usage_error("--bench", [&] { options = claims::make_options(co.bench, co.samples, storage, !co.formulas); });
-  const claims::Evaluation ev = claims::evaluate(options);
+  const claims::Evaluation ev = [&] { Progress progress("claims"); return claims::evaluate(options); }();
   if (co.json) {
     std::cout << claims::claims_json(ev.claims).dump(2) << "\n";
     return 0;

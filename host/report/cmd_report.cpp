@@ -6,6 +6,7 @@
 #include "blocks/numerics/approx.hpp"
 #include "host/report/claims.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/progress.hpp"
 #include "host/report/plot.hpp"
 #include "host/render/scene.hpp"
 #include "host/cli/sweep_core.hpp"
@@ -601,6 +602,7 @@ int cmd_report(const ReportOptions& ro) {
     options.span_samples = 20;
     options.renderer = {};
   }
+  Progress progress("report");
   const claims::Evaluation ev = claims::evaluate(options);
   const auto costs = claims::method_costs();
 
@@ -709,6 +711,7 @@ int cmd_report(const ReportOptions& ro) {
   out.text.emplace_back("index.html", html);
   out.text.emplace_back("report.md", d.md);
 
+  progress.stop();
   // Everything is computed: write (each file through a temporary, renamed).
   for (const auto& [name, img] : out.png) render::write_png(img, dir / name);
   for (const auto& [name, text] : out.text) write_file_atomic((dir / name).string(), text);
