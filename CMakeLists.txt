@@ -132,7 +132,17 @@ add_custom_command(
   COMMENT "Embedding scenes")
 target_sources(hwsim_host PRIVATE ${HWSIM_SCENES_GEN})
 
-add_executable(hwsim host/cli/main.cpp)
+# `hwsim --version`: the commit and compiler, written at every build (only a
+# change of them rebuilds the one file).
+set(HWSIM_VERSION_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(hwsim_version
+  COMMAND ${CMAKE_COMMAND} -DOUT=${HWSIM_VERSION_GEN} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+          -DVERSION=${PROJECT_VERSION} "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/version.cmake
+  BYPRODUCTS ${HWSIM_VERSION_GEN}
+  COMMENT "Version text")
+add_executable(hwsim host/cli/main.cpp ${HWSIM_VERSION_GEN})
+add_dependencies(hwsim hwsim_version)
 target_link_libraries(hwsim PRIVATE hwsim_host)
 
 # CPU micro-benchmarks of the thesis's speed claims (built if Google Benchmark is installed).

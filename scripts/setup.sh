@@ -12,7 +12,7 @@ mode=${1:-run}
 case "$mode" in run|test|bench) ;; *) echo "usage: scripts/setup.sh run|test|bench [hwsim bench options]" >&2; exit 2 ;; esac
 
 packages="cmake g++ make pkg-config libfmt-dev libcli11-dev libglm-dev libopenimageio-dev libpng-dev doctest-dev
-  nlohmann-json3-dev libtomlplusplus-dev libtinyobjloader-dev gtkwave xvfb xauth graphviz"
+  nlohmann-json3-dev libtomlplusplus-dev libtinyobjloader-dev libedit-dev gtkwave xvfb xauth graphviz"
 # The bench's peers: the same schematics under Verilator, Icarus and SystemC.
 if [ "$mode" = bench ]; then packages="$packages verilator iverilog libsystemc-dev"; fi
 missing=""
@@ -29,7 +29,8 @@ fi
 
 jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$jobs"
+# The main job needs the tool alone; the tests and the bench build everything.
+if [ "$mode" = run ]; then cmake --build build -j"$jobs" --target hwsim; else cmake --build build -j"$jobs"; fi
 
 if [ "$mode" = bench ]; then
   shift

@@ -1,9 +1,11 @@
-// `hwsim list` and `hwsim describe`.
+// `hwsim list`, `hwsim scenes` and `hwsim describe`.
 #include "blocks/primitives/constant.hpp"
 #include "blocks/figures/cost.hpp"
 #include "host/cli/commands.hpp"
+#include "host/render/scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <fmt/format.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -68,6 +70,28 @@ int cmd_list(bool json) {
   }
   if (json) std::cout << nlohmann::json{{"schematics", rows}}.dump(2) << "\n";
   else std::cout << text;
+  return 0;
+}
+
+int cmd_scenes(bool json) {
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<std::array<std::string, 4>> table{{"name", "size", "lights", "description"}};
+  for (const std::string& name : render::shipped_scenes()) {
+    const render::Scene s = render::load_scene(name);
+    const std::string size = fmt::format("{}×{}", s.camera.width, s.camera.height);
+    table.push_back({name, size, std::to_string(s.lights.size()), s.description});
+    rows.push_back({{"name", name}, {"width", s.camera.width}, {"height", s.camera.height},
+                    {"lights", s.lights.size()}, {"description", s.description}});
+  }
+  if (json) {
+    std::cout << nlohmann::json{{"scenes", rows}}.dump(2) << "\n";
+    return 0;
+  }
+  std::size_t w[3] = {0, 0, 0};
+  for (const auto& r : table)
+    for (std::size_t c = 0; c < 3; ++c) w[c] = std::max(w[c], display_width(r[c]));
+  for (const auto& r : table)
+    std::cout << pad_right(r[0], w[0] + 2) << pad_right(r[1], w[1] + 2) << pad_right(r[2], w[2] + 2) << r[3] << "\n";
   return 0;
 }
 

@@ -29,6 +29,8 @@ struct SweepOptions {
 };
 
 int cmd_list(bool json);
+/// `hwsim scenes`: the shipped scenes with their descriptions.
+int cmd_scenes(bool json);
 int cmd_sweep(const SweepOptions& o);
 int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json);
 /// `compiled`: built under the compiled schedule, whose section it adds;

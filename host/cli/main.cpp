@@ -1,5 +1,6 @@
 // hwsim: parses the command line and hands each subcommand to host/.
 #include "host/cli/commands.hpp"
+#include "host/cli/version.hpp"
 
 #include "microcode/assembler.hpp"
 
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   CLI::App app{"hwsim — a cycle-accurate simulator of the Phong-shading hardware of Dembitsky (VNTU, 2025)",
                "hwsim"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(version_text()), "print the version, the commit and the compiler");
   app.footer("Exit status: 0 success, 1 run-time failure, 2 usage or input error.\n"
              "Run `hwsim COMMAND --help` for a command's options and examples.");
 
@@ -50,6 +52,12 @@ int main(int argc, char** argv) {
   auto* list = app.add_subcommand("list", "list every schematic: id, figure, title, clocks per result, components");
   list->add_flag("--json", list_json, "print JSON");
   list->footer("Example:\n  hwsim list");
+
+  bool scenes_json = false;
+  auto* scenes = app.add_subcommand("scenes", "list the shipped scenes: name, image size, lights, description");
+  scenes->add_flag("--json", scenes_json, "print JSON");
+  scenes->footer("A shipped scene renders by its name (hwsim render spheres); scenes/FORMAT.md describes the files.\n"
+                 "Example:\n  hwsim scenes");
 
   std::string desc_id;
   bool dot = false, desc_json = false;
@@ -222,6 +230,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
     if (auto nl = msg.find('\n'); nl != std::string::npos) msg.resize(nl);
@@ -250,6 +260,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*list) return cmd_list(list_json);
+    if (*scenes) return cmd_scenes(scenes_json);
     if (*describe) return cmd_describe(desc_id, dot, desc_json, desc_params, desc_frac, desc_mc, desc_compiled, desc_cpp);
     if (*run) return cmd_run(run_o);
     if (*step) return cmd_step(step_o, std::cin, std::cout, std::cerr, isatty(STDIN_FILENO) != 0);
