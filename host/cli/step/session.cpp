@@ -230,38 +230,53 @@ void Session::stopped(const std::vector<const Breakpoint*>& fired) {
 }
 
 // Each clock: its stop line and what changed; the last clock's stop line
-// is shown whatever the limit.
+// is shown whatever the limit. (Ctrl-C's flag is read once a clock: what
+// ends the loop is what the output says.)
 void Session::step(std::uint64_t n) {
   std::vector<const Breakpoint*> fired;
-  for (std::uint64_t k = 0; k < n && fired.empty() && !interrupted(); ++k) {
+  bool cut = false;
+  for (std::uint64_t k = 0; k < n; ++k) {
     fired = clock_once();
-    if (k + 1 == n || !fired.empty() || interrupted()) out_ << stop_line(top()) << "\n";
-    else detail(stop_line(top()));
+    cut = interrupted();
+    if (k + 1 < n && fired.empty() && !cut) {
+      detail(stop_line(top()));
+      changes();
+      continue;
+    }
+    if (cut && terminal_) out_ << "\n"; // after the terminal's ^C
+    left_out();
+    hidden_ = 0;
+    out_ << stop_line(top()) << "\n";
     changes();
+    break;
   }
   left_out();
   report_hits(fired);
   show_displays();
-  if (interrupted()) out_ << "interrupted\n";
+  if (cut) out_ << "interrupted\n";
 }
 
 void Session::next(std::uint64_t n) {
   microcode::Sequencer* seq = top().sequencer();
   std::vector<const Breakpoint*> fired;
-  for (std::uint64_t k = 0; k < n && fired.empty() && !interrupted(); ++k) {
+  bool cut = false;
+  for (std::uint64_t k = 0; k < n && fired.empty() && !cut; ++k) {
     if (seq == nullptr || (!seq->busy.bit() && !top().start.bit())) {
       fired = clock_once(); // combinational, or idle: a clock is an instruction
+      cut = interrupted();
       continue;
     }
     const std::uint64_t pc = seq->addr.read();
     for (std::uint64_t i = 0; i < run_cap; ++i) {
       fired = clock_once();
+      cut = interrupted();
       seq = top().sequencer();
-      if (!fired.empty() || interrupted() || top().finished() || seq->addr.read() > pc) break;
+      if (!fired.empty() || cut || top().finished() || seq->addr.read() > pc) break;
     }
   }
+  if (cut && terminal_) out_ << "\n";
   stopped(fired);
-  if (interrupted()) out_ << "interrupted\n";
+  if (cut) out_ << "interrupted\n";
 }
 
 void Session::run() {
@@ -281,7 +296,8 @@ void Session::run() {
       return stopped({});
     }
     if (interrupted()) {
-      out_ << fmt::format("interrupted after {} clock{}\n", tm_.clock() - from, tm_.clock() - from == 1 ? "" : "s");
+      const std::uint64_t ran = tm_.clock() - from;
+      out_ << fmt::format("{}interrupted after {} clock{}\n", terminal_ ? "\n" : "", ran, ran == 1 ? "" : "s");
       return stopped({});
     }
   }
@@ -298,7 +314,8 @@ void Session::travel(std::uint64_t clock) {
   tm_.go_to(clock, &interrupted);
   bind();
   breaks_.rebase(sigs_);
-  if (interrupted()) out_ << "interrupted\n";
+  const bool cut = interrupted() && tm_.clock() != clock;
+  if (cut) out_ << fmt::format("{}interrupted at clock {}\n", terminal_ ? "\n" : "", tm_.clock());
   stopped({});
 }
 
