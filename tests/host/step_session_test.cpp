@@ -162,6 +162,18 @@ TEST_CASE("print shows a word as a decimal, in hex, in binary, as its raw intege
                        "<stdin>:9: error: step takes no /format\n");
 }
 
+TEST_CASE("display shows signals in their format, or whether a condition holds, at every stop") {
+  // x = −0.2 < 0: clock 1 branches to `neg` (address 4, line 9 of the
+  // program); CT2 counts 0, 1, 2 over clocks 0–2.
+  Script s("fig3_3", {{"x", {-0.2}}});
+  auto l = s.run("display SEQ.uPC==neg\ndisplay/x CT2.q\nset quiet on\nstep\ninfo display\nundisplay 1\nstep\n");
+  CHECK(l == std::vector<std::string>{"1: SEQ.uPC==neg = false", "2: CT2.q = 0x0",
+                                      "clock 1  uPC=4  5 ns  microcode/fig3_3.uc:9  neg: CT2.inc RG.en",
+                                      "1: SEQ.uPC==neg = true", "2: CT2.q = 0x1", "1: SEQ.uPC==neg", "2: /x CT2.q",
+                                      "clock 2  uPC=5  15 ns  microcode/fig3_3.uc:10  CT2.inc PSm.en PSm.sub",
+                                      "2: CT2.q = 0x2"});
+}
+
 TEST_CASE("a long command prints a summary, not a line per clock, and stops where it is told") {
   // Fig. 4.10 changes far more than 100 signals at its first clock.
   Script s("fig4_10");

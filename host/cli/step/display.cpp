@@ -14,6 +14,17 @@ Radix radix_of(const std::string& suffix) {
   throw std::invalid_argument(fmt::format("no format '/{}' (/f decimal, /x hex, /b binary, /d raw integer, /all)", suffix));
 }
 
+std::string radix_name(Radix r) {
+  switch (r) {
+  case Radix::f: return "f";
+  case Radix::x: return "x";
+  case Radix::b: return "b";
+  case Radix::d: return "d";
+  case Radix::all: return "all";
+  }
+  return "f";
+}
+
 namespace {
 
 std::string hex(const Format& f, std::uint64_t bits) { return fmt::format("0x{:0{}x}", bits, (f.width + 3) / 4); }

@@ -16,8 +16,10 @@ namespace hwsim::host::step {
 /// /all (every one of them).
 enum class Radix : std::uint8_t { f, x, b, d, all };
 
-/// "/x" → Radix::x; throws std::invalid_argument for another letter.
+/// "x" (of print/x) → Radix::x; throws std::invalid_argument for another.
 Radix radix_of(const std::string& suffix);
+/// Radix::x → "x".
+std::string radix_name(Radix r);
 
 /// `name = value` in radix `r`: "PSm.q = 1.57000732 (0x00191ec s9.16)",
 /// "CT2.q = 1 (0x1)", "PSm.q = 0x00191ec", …

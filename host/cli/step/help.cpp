@@ -25,7 +25,9 @@ const std::vector<CommandHelp>& command_table() {
        "its signals, a glob (RG*.q) every match. /f: decimal with the binary point and the word\n"
        "in hex; /x: the word in hex; /b: in binary; /d: the raw integer (signed if the format\n"
        "is); /all: every one of them."},
-      {"display", {}, "display[/F] SIGNAL...", "print these at every stop (info display, undisplay N)", ""},
+      {"display", {}, "display[/F] SIGNAL... | CONDITION", "print these (or whether CONDITION holds) at every stop",
+       "display PSm.q CT2.q prints both after every stop; display SEQ.uPC==loop && CT.q<3 prints\n"
+       "true or false. info display lists them, undisplay N removes one."},
       {"undisplay", {}, "undisplay [N...]", "stop displaying N (all, without N)", ""},
       {"regs", {}, "regs", "every register", ""},
       {"break", {"b"}, "break CONDITION", "stop when CONDITION becomes true",

@@ -99,7 +99,7 @@ void Session::dispatch(const std::string& cmd, const std::string& suffix, const 
   } else if (cmd == "print") {
     print(args, radix);
   } else if (cmd == "display") {
-    add_display(args, radix);
+    add_display(args, rest, radix);
   } else if (cmd == "undisplay") {
     if (args.empty()) displays_.clear();
     for (int n : numbers(args))

@@ -9,6 +9,7 @@
 
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -42,6 +43,7 @@ private:
     Radix radix;
     std::string text;
     std::vector<std::size_t> sigs;
+    std::optional<Condition> cond; // a condition shown as true or false, instead of signals
   };
 
   void dispatch(const std::string& cmd, const std::string& suffix, const std::vector<std::string>& args,
@@ -69,7 +71,8 @@ private:
   std::string rel(const Signal& s);
   std::string show_sig(std::size_t i, Radix r = Radix::f);
   void print(const std::vector<std::string>& args, Radix r);
-  void add_display(const std::vector<std::string>& args, Radix r);
+  void add_display(const std::vector<std::string>& args, const std::string& rest, Radix r);
+  void show_display(const Display& d);
   void show_displays();
   void info(const std::vector<std::string>& args);
   std::string listing();

@@ -72,22 +72,40 @@ void Session::print(const std::vector<std::string>& args, Radix r) {
     for (std::size_t i : lookup_all(a)) out_ << show_sig(i, r) << "\n";
 }
 
-void Session::add_display(const std::vector<std::string>& args, Radix r) {
+// Signals (names, blocks, globs), or one condition (what has an operator in
+// it), shown at every stop.
+void Session::add_display(const std::vector<std::string>& args, const std::string& rest, Radix r) {
   if (args.empty()) {
     show_displays();
     return;
   }
-  for (const auto& a : args) {
-    Display d{next_display_, r, a, lookup_all(a)};
+  if (rest.find_first_of("=<>!&|()") != std::string::npos ||
+      (args.size() > 1 && (args[1] == "changed" || args[1] == "changes"))) {
+    Display d{next_display_, r, "", {}, Condition::parse(rest, [this](const std::string& s) { return resolve(s); })};
+    d.text = d.cond->text();
     ++next_display_;
-    displays_.push_back(d);
-    for (std::size_t i : d.sigs) out_ << fmt::format("{}: {}\n", d.number, show_sig(i, d.radix));
+    displays_.push_back(std::move(d));
+    show_display(displays_.back());
+    return;
+  }
+  for (const auto& a : args) {
+    Display d{next_display_, r, a, lookup_all(a), std::nullopt};
+    ++next_display_;
+    displays_.push_back(std::move(d));
+    show_display(displays_.back());
   }
 }
 
+void Session::show_display(const Display& d) {
+  if (d.cond) {
+    out_ << fmt::format("{}: {} = {}\n", d.number, d.text, d.cond->eval(sigs_, before_) ? "true" : "false");
+    return;
+  }
+  for (std::size_t i : d.sigs) out_ << fmt::format("{}: {}\n", d.number, show_sig(i, d.radix));
+}
+
 void Session::show_displays() {
-  for (const Display& d : displays_)
-    for (std::size_t i : d.sigs) out_ << fmt::format("{}: {}\n", d.number, show_sig(i, d.radix));
+  for (const Display& d : displays_) show_display(d);
 }
 
 void Session::watch(const std::vector<std::string>& args) {
@@ -141,7 +159,7 @@ void Session::info(const std::vector<std::string>& args) {
   } else if (what == "display") {
     if (displays_.empty()) out_ << "no displays\n";
     for (const Display& d : displays_)
-      out_ << fmt::format("{}: {}{}\n", d.number, d.radix == Radix::f ? "" : "(formatted) ", d.text);
+      out_ << fmt::format("{}: {}{}\n", d.number, d.radix == Radix::f ? "" : "/" + radix_name(d.radix) + " ", d.text);
   } else if (what == "signals") {
     const std::vector<std::string> glob(args.begin() + 1, args.end());
     for (std::size_t i = 0; i < sigs_.size(); ++i)
