@@ -43,7 +43,7 @@ const std::vector<CommandHelp>& command_table() {
       {"delete", {"d"}, "delete [N...]", "delete breakpoints or watchpoints N (all, without N)", ""},
       {"disable", {}, "disable N...", "keep breakpoints N but do not stop at them", ""},
       {"enable", {}, "enable N...", "stop at breakpoints N again", ""},
-      {"info", {"i"}, "info breaks|display|signals [GLOB]|inputs|program", "what the session holds",
+      {"info", {"i"}, "info WHAT", "what the session holds: breaks, display, signals [GLOB], inputs, program",
        "info breaks: breakpoints and watchpoints, enabled or not, with their hit counts;\n"
        "info display: what every stop shows; info signals: every signal and its format;\n"
        "info inputs: the inputs loaded and when; info program: the microprogram, as list."},
