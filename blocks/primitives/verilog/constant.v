@@ -1,0 +1,10 @@
+// A wired constant (blocks/primitives/constant.hpp): a tie to 0/1, a
+// coefficient fixed by wiring.
+module constant #(
+    parameter W = 8,                   // word width
+    parameter [W-1:0] VALUE = {W{1'b0}} // the word's bits
+) (
+    output [W-1:0] y // the constant word
+);
+  assign y = VALUE;
+endmodule
