@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian machine for hwsim and runs the main job or the tests.
 #   scripts/setup.sh run    install what is missing, build (Release), render the default scene
-#   scripts/setup.sh test   install what is missing, build, run the test suite,
+#   scripts/setup.sh test   install what is missing (and iverilog, verilator, yosys for the
+#                           Verilog library's tests), build, run the test suite,
 #                           then the suite again under AddressSanitizer + UBSan
 #   scripts/setup.sh bench  install what is missing and the bench's peers (verilator,
 #                           iverilog, libsystemc-dev), build, run `hwsim bench`
@@ -15,6 +16,9 @@ packages="cmake g++ make pkg-config libfmt-dev libcli11-dev libglm-dev libopenim
   nlohmann-json3-dev libtomlplusplus-dev libtinyobjloader-dev gtkwave xvfb xauth graphviz"
 # The bench's peers: the same schematics under Verilator, Icarus and SystemC.
 if [ "$mode" = bench ]; then packages="$packages verilator iverilog libsystemc-dev"; fi
+# The tests prove the Verilog library (blocks/primitives/verilog) against the
+# primitives under Icarus, lint it with Verilator and synthesise it with Yosys.
+if [ "$mode" = test ]; then packages="$packages iverilog verilator yosys"; fi
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -341,6 +341,10 @@ TEST_CASE("the Verilog multiplier equals hwsim's: every rounding and overflow mo
       {Format::s(8, 4), Format::s(8, 4), Format::s(8, 4), Quant::round_half_up, Overflow::saturate, 3},
       {Format::s(8, 4), Format::s(8, 4), Format::u(8, 6), Quant::round_half_even, Overflow::saturate, 0},
       {Format::u(8, 0), Format::u(8, 0), Format::u(16, 0), Quant::truncate, Overflow::saturate, 0},
+      {Format::s(8, 3), Format::s(8, 2), Format::s(10, 4), Quant::round_half_even, Overflow::saturate, 0}, // one bit dropped
+      {Format::u(7, 1), Format::s(8, 0), Format::s(9, 0), Quant::round_half_up, Overflow::wrap, 0},
+      {Format::u(4, 0), Format::u(4, 1), Format::u(12, 3), Quant::truncate, Overflow::saturate, 0}, // p wider than the product
+      {Format::s(4, 0), Format::u(4, 0), Format::s(12, 0), Quant::round_half_up, Overflow::saturate, 0},
       {Format::u(10, 10), Format::s(10, 5), Format::s(12, 6), Quant::round_half_up, Overflow::wrap, 1},
       {Format::s(6, 2), Format::s(6, 1), Format::s(16, 8), Quant::round_half_even, Overflow::saturate, 0}, // p's point below: zeros appended
       {Format::s(30, 20), Format::s(30, 20), Format::s(40, 30), Quant::round_half_even, Overflow::saturate, 0}, // 60-bit product: 64-bit path

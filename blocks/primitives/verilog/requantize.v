@@ -16,10 +16,12 @@ module requantize #(
 );
   localparam R = SHIFT > 0 ? SHIFT : 0;  // bits dropped
   localparam L = SHIFT < 0 ? -SHIFT : 0; // zero bits appended
-  // Room for x shifted left, for the bit above the ones dropped, and for the
-  // result's range, with two more for the rounding carry and the sign.
+  // Room for x shifted left, for the bit above the ones dropped (rounding to
+  // even reads it), and for the result's range as a signed word (an unsigned
+  // W-bit maximum needs W + 1 bits). Rounding up cannot carry out: dropping
+  // bits has made the value smaller than x.
   localparam EW0 = IW + L > R + 1 ? IW + L : R + 1;
-  localparam EW = (EW0 > W ? EW0 : W) + 2;
+  localparam EW = (EW0 > W ? EW0 : W) + 1;
   localparam [EW-1:0] ONE = 1;
   localparam signed [EW-1:0] HI = S != 0 ? (ONE << (W - 1)) - ONE : (ONE << W) - ONE;
   localparam signed [EW-1:0] LO = S != 0 ? -(ONE << (W - 1)) : {EW{1'b0}};
