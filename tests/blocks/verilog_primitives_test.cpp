@@ -46,6 +46,8 @@ constexpr std::uint64_t kSeed = 20250601;
 void expect_agreement(LockStep& ls, const std::vector<std::string>& sources, long vectors = kVectors) {
   const LockStepReport r = ls.run(vectors, kSeed, sources);
   REQUIRE_MESSAGE(r.error.empty(), r.error);
+  CHECK_MESSAGE(r.lint_error.empty(), r.lint_error);
+  CHECK_MESSAGE(r.lint.empty(), r.lint); // every parameterisation lints clean
   CHECK(r.cases.size() == ls.size());
   for (auto& [label, c] : r.cases) {
     CAPTURE(label);

@@ -204,6 +204,30 @@ std::string LockStep::testbench(std::size_t k, const Entry& e, long vectors) con
   return t;
 }
 
+// One module instantiating every case, each port a port of its own, so that
+// Verilator's lint sees each parameterisation with every pin connected.
+std::string LockStep::lint_wrapper() const {
+  std::string ports = "input clk", body;
+  for (std::size_t k = 0; k < cases_.size(); ++k) {
+    const LockStepCase& c = *cases_[k].bench;
+    std::string params, conns = c.clocked_ ? ".clk(clk)" : "";
+    for (auto& [n, v] : c.params_) params += fmt::format("{}.{}({})", params.empty() ? "" : ", ", n, v);
+    for (auto& p : c.in_) {
+      ports += fmt::format(",\n    input [{}:0] c{}_{}", p.width - 1, k, p.name);
+      conns += fmt::format("{}.{}(c{}_{})", conns.empty() ? "" : ", ", p.name, k, p.name);
+    }
+    for (auto& p : c.out_) {
+      ports += fmt::format(",\n    output [{}:0] c{}_{}", p.width - 1, k, p.name);
+      conns += fmt::format("{}.{}(c{}_{})", conns.empty() ? "" : ", ", p.name, k, p.name);
+    }
+    body += fmt::format("  {} #({}) C{} ({});\n", c.module_, params, k, conns);
+  }
+  bool any_clock = false;
+  for (auto& e : cases_) any_clock = any_clock || e.bench->clocked_;
+  if (!any_clock) body += "  wire unused_clk = clk; // no case here is clocked\n";
+  return "module lint_top (\n    " + ports + ");\n" + body + "endmodule\n";
+}
+
 LockStepReport LockStep::run(long vectors, std::uint64_t seed, const std::vector<std::string>& sources) {
   LockStepReport report;
   std::string tb;
@@ -278,6 +302,14 @@ LockStepReport LockStep::run(long vectors, std::uint64_t seed, const std::vector
   }
   for (auto& e : cases_)
     if (!report.cases.count(e.bench->label())) report.error += "no verdict for " + e.bench->label() + "\n";
+  if (!have_tool("verilator")) {
+    report.lint_error = "verilator is not installed: install it (apt-get install verilator; scripts/setup.sh test does)";
+    return report;
+  }
+  write_file(dir_ / "lint_top.v", lint_wrapper());
+  std::string lint;
+  const int rc = run_in(dir_, "verilator --lint-only -Wall --top-module lint_top lint_top.v" + files, lint);
+  report.lint = rc != 0 && lint.empty() ? "verilator failed" : lint;
   return report;
 }
 

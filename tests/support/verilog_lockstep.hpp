@@ -4,7 +4,8 @@
 // input, records every output before and after the rising edge, writes the
 // words to files, generates one Icarus testbench per case (the module with
 // the same parameters, the same timing), and runs them all in one vvp; a case
-// passes when every output word agreed at every clock.
+// passes when every output word agreed at every clock. Verilator then lints
+// every case's parameterisation.
 #pragma once
 
 #include "hwsim/core/clock.hpp"
@@ -118,6 +119,10 @@ struct LockStepReport {
   std::string error;
   std::map<std::string, CaseResult> cases;
   std::string log; ///< iverilog's and vvp's output
+  /// Verilator's lint of every case's parameterisation at once (one wrapper
+  /// instantiating them all): empty when clean; lint_error says why it did
+  /// not run (verilator missing).
+  std::string lint, lint_error;
 };
 
 /// A set of cases proved together: one testbench file, one iverilog, one vvp.
@@ -137,6 +142,7 @@ private:
     std::unique_ptr<LockStepCase> bench;
   };
   std::string testbench(std::size_t k, const Entry& e, long vectors) const;
+  std::string lint_wrapper() const;
   std::filesystem::path dir_;
   std::vector<Entry> cases_;
 };
