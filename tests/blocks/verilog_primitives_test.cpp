@@ -337,25 +337,28 @@ std::string add_multiplier(LockStep& ls, const MulSpec& s, const std::string& no
 
 TEST_CASE("the Verilog multiplier equals hwsim's: every rounding and overflow mode, both shift directions, "
           "products to 120 bits, latency 0, 1 and 3") {
+  const Quant trn = Quant::truncate, rhu = Quant::round_half_up, rhe = Quant::round_half_even;
+  const Overflow sat = Overflow::saturate, wrap = Overflow::wrap;
+  using F = Format;
   const MulSpec specs[] = {
-      {Format::s(8, 4), Format::s(8, 4), Format::s(8, 4), Quant::round_half_even, Overflow::saturate, 0},
-      {Format::s(8, 4), Format::s(8, 4), Format::s(8, 4), Quant::truncate, Overflow::wrap, 1},
-      {Format::s(8, 4), Format::s(8, 4), Format::s(8, 4), Quant::round_half_up, Overflow::saturate, 3},
-      {Format::s(8, 4), Format::s(8, 4), Format::u(8, 6), Quant::round_half_even, Overflow::saturate, 0},
-      {Format::u(8, 0), Format::u(8, 0), Format::u(16, 0), Quant::truncate, Overflow::saturate, 0},
-      {Format::s(8, 3), Format::s(8, 2), Format::s(10, 4), Quant::round_half_even, Overflow::saturate, 0}, // one bit dropped
-      {Format::u(7, 1), Format::s(8, 0), Format::s(9, 0), Quant::round_half_up, Overflow::wrap, 0},
-      {Format::u(4, 0), Format::u(4, 1), Format::u(12, 3), Quant::truncate, Overflow::saturate, 0}, // p wider than the product
-      {Format::s(4, 0), Format::u(4, 0), Format::s(12, 0), Quant::round_half_up, Overflow::saturate, 0},
-      {Format::u(10, 10), Format::s(10, 5), Format::s(12, 6), Quant::round_half_up, Overflow::wrap, 1},
-      {Format::s(6, 2), Format::s(6, 1), Format::s(16, 8), Quant::round_half_even, Overflow::saturate, 0}, // p's point below: zeros appended
-      {Format::s(30, 20), Format::s(30, 20), Format::s(40, 30), Quant::round_half_even, Overflow::saturate, 0}, // 60-bit product: 64-bit path
-      {Format::s(31, 20), Format::s(31, 20), Format::s(40, 30), Quant::round_half_even, Overflow::saturate, 0}, // 62 bits: 128-bit path
-      {Format::s(32, 0), Format::s(32, 0), Format::s(63, -2), Quant::round_half_up, Overflow::wrap, 0},  // negative fraction bits
-      {Format::s(40, 40), Format::s(40, 40), Format::s(16, 10), Quant::round_half_even, Overflow::saturate, 0}, // 70 bits dropped
-      {Format::s(60, 50), Format::s(60, 50), Format::s(64, 64), Quant::round_half_even, Overflow::saturate, 3}, // 120-bit product, 64-bit p
-      {Format::u(60, 0), Format::u(60, 60), Format::u(64, 10), Quant::truncate, Overflow::wrap, 0},
-      {Format::s(20, 4), Format::u(40, 0), Format::s(62, 2), Quant::round_half_up, Overflow::saturate, 1},
+      {F::s(8, 4), F::s(8, 4), F::s(8, 4), rhe, sat, 0},
+      {F::s(8, 4), F::s(8, 4), F::s(8, 4), trn, wrap, 1},
+      {F::s(8, 4), F::s(8, 4), F::s(8, 4), rhu, sat, 3},
+      {F::s(8, 4), F::s(8, 4), F::u(8, 6), rhe, sat, 0},     // a signed product into an unsigned p
+      {F::u(8, 0), F::u(8, 0), F::u(16, 0), trn, sat, 0},
+      {F::s(8, 3), F::s(8, 2), F::s(10, 4), rhe, sat, 0},    // one bit dropped
+      {F::u(7, 1), F::s(8, 0), F::s(9, 0), rhu, wrap, 0},
+      {F::u(4, 0), F::u(4, 1), F::u(12, 3), trn, sat, 0},    // p wider than the product
+      {F::s(4, 0), F::u(4, 0), F::s(12, 0), rhu, sat, 0},
+      {F::u(10, 10), F::s(10, 5), F::s(12, 6), rhu, wrap, 1},
+      {F::s(6, 2), F::s(6, 1), F::s(16, 8), rhe, sat, 0},    // p's point lower: zeros appended
+      {F::s(30, 20), F::s(30, 20), F::s(40, 30), rhe, sat, 0}, // a 60-bit product: the 64-bit path
+      {F::s(31, 20), F::s(31, 20), F::s(40, 30), rhe, sat, 0}, // 62 bits: the 128-bit path
+      {F::s(32, 0), F::s(32, 0), F::s(63, -2), rhu, wrap, 0},  // negative fraction bits
+      {F::s(40, 40), F::s(40, 40), F::s(16, 10), rhe, sat, 0}, // 70 bits dropped
+      {F::s(60, 50), F::s(60, 50), F::s(64, 64), rhe, sat, 3}, // a 120-bit product into 64 bits
+      {F::u(60, 0), F::u(60, 60), F::u(64, 10), trn, wrap, 0},
+      {F::s(20, 4), F::u(40, 0), F::s(62, 2), rhu, sat, 1},
   };
   LockStep ls("multiplier");
   for (const MulSpec& s : specs) add_multiplier(ls, s);
@@ -685,7 +688,9 @@ TEST_CASE("every Verilog module lints clean under verilator -Wall at two paramet
       CAPTURE(params);
       std::string out;
       const int rc =
-          run_in(dir, fmt::format("verilator --lint-only -Wall --top-module {}{}{}", s.module, overrides(params, false), sources(s.files)),
+          run_in(dir,
+                 fmt::format("verilator --lint-only -Wall --top-module {}{}{}", s.module, overrides(params, false),
+                             sources(s.files)),
                  out);
       CHECK_MESSAGE(rc == 0, out);
       CHECK_MESSAGE(out.empty(), out);

@@ -92,7 +92,8 @@ LockStepCase::Port& LockStepCase::port(std::vector<Port>& ports, const std::stri
 
 Signal& LockStepCase::input(const std::string& name, Format f, Draw draw) {
   Port& p = port(in_, name);
-  inputs_.push_back(std::make_unique<Signal>(*this, p.parts.empty() ? name : fmt::format("{}_{}", name, p.parts.size()), f));
+  const std::string signal = p.parts.empty() ? name : fmt::format("{}_{}", name, p.parts.size());
+  inputs_.push_back(std::make_unique<Signal>(*this, signal, f));
   Signal& s = *inputs_.back();
   s.set_external();
   p.parts.push_back(&s);
@@ -228,43 +229,50 @@ std::string LockStep::lint_wrapper() const {
   return "module lint_top (\n    " + ports + ");\n" + body + "endmodule\n";
 }
 
+// Runs case k for `vectors` clocks and writes its inputs and outputs as
+// $readmemh images, one line a clock.
+void LockStep::record(std::size_t k, long vectors, std::uint64_t seed) {
+  Entry& e = cases_[k];
+  LockStepCase& c = *e.bench;
+  e.sim->elaborate();
+  Rng rng(seed + k);
+  std::string in_text = "// inputs, port 0 in the low bits:";
+  std::string out_text = "// outputs before the edge, then after, port 0 in the low bits:";
+  for (auto& p : c.in_) in_text += fmt::format(" {}[{}]", p.name, p.width);
+  for (auto& p : c.out_) out_text += fmt::format(" {}[{}]", p.name, p.width);
+  in_text += "\n";
+  out_text += "\n";
+  for (long v = 0; v < vectors; ++v) {
+    Bits in;
+    if (c.in_.empty()) in.push(0, 1);
+    for (auto& s : c.stimuli_) {
+      const Format& f = s.signal->format();
+      const std::uint64_t w = (s.draw.fn ? s.draw.fn(rng, f) : corner_word(rng, f)) & f.mask();
+      s.signal->write(w);
+    }
+    e.sim->settle();
+    for (auto& p : c.in_)
+      for (const Signal* s : p.parts) in.push(s->read(), s->format().width);
+    Bits out;
+    for (auto& p : c.out_)
+      for (const Signal* s : p.parts) out.push(s->read(), s->format().width);
+    c.gen.step();
+    for (auto& p : c.out_)
+      for (const Signal* s : p.parts) out.push(s->read(), s->format().width);
+    in_text += in.hex() + "\n";
+    out_text += out.hex() + "\n";
+  }
+  write_file(dir_ / fmt::format("case{}.in", k), in_text);
+  write_file(dir_ / fmt::format("case{}.out", k), out_text);
+  for (auto& [name, text] : c.files_) write_file(dir_ / name, text);
+}
+
 LockStepReport LockStep::run(long vectors, std::uint64_t seed, const std::vector<std::string>& sources) {
   LockStepReport report;
   std::string tb;
   for (std::size_t k = 0; k < cases_.size(); ++k) {
-    Entry& e = cases_[k];
-    LockStepCase& c = *e.bench;
-    e.sim->elaborate();
-    Rng rng(seed + k);
-    std::string in_text = "// inputs, port 0 in the low bits:", out_text = "// outputs before the edge, then after, port 0 in the low bits:";
-    for (auto& p : c.in_) in_text += fmt::format(" {}[{}]", p.name, p.width);
-    for (auto& p : c.out_) out_text += fmt::format(" {}[{}]", p.name, p.width);
-    in_text += "\n";
-    out_text += "\n";
-    for (long v = 0; v < vectors; ++v) {
-      Bits in;
-      if (c.in_.empty()) in.push(0, 1);
-      for (auto& s : c.stimuli_) {
-        const Format& f = s.signal->format();
-        const std::uint64_t w = (s.draw.fn ? s.draw.fn(rng, f) : corner_word(rng, f)) & f.mask();
-        s.signal->write(w);
-      }
-      e.sim->settle();
-      for (auto& p : c.in_)
-        for (const Signal* s : p.parts) in.push(s->read(), s->format().width);
-      Bits out;
-      for (auto& p : c.out_)
-        for (const Signal* s : p.parts) out.push(s->read(), s->format().width);
-      c.gen.step();
-      for (auto& p : c.out_)
-        for (const Signal* s : p.parts) out.push(s->read(), s->format().width);
-      in_text += in.hex() + "\n";
-      out_text += out.hex() + "\n";
-    }
-    write_file(dir_ / fmt::format("case{}.in", k), in_text);
-    write_file(dir_ / fmt::format("case{}.out", k), out_text);
-    for (auto& [name, text] : c.files_) write_file(dir_ / name, text);
-    tb += testbench(k, e, vectors);
+    record(k, vectors, seed);
+    tb += testbench(k, cases_[k], vectors);
   }
   write_file(dir_ / "tb.v", tb);
   if (!have_tool("iverilog") || !have_tool("vvp")) {
@@ -303,7 +311,8 @@ LockStepReport LockStep::run(long vectors, std::uint64_t seed, const std::vector
   for (auto& e : cases_)
     if (!report.cases.count(e.bench->label())) report.error += "no verdict for " + e.bench->label() + "\n";
   if (!have_tool("verilator")) {
-    report.lint_error = "verilator is not installed: install it (apt-get install verilator; scripts/setup.sh test does)";
+    report.lint_error =
+        "verilator is not installed: install it (apt-get install verilator; scripts/setup.sh test does)";
     return report;
   }
   write_file(dir_ / "lint_top.v", lint_wrapper());

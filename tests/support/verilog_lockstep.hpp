@@ -141,6 +141,7 @@ private:
     std::unique_ptr<Simulator> sim;
     std::unique_ptr<LockStepCase> bench;
   };
+  void record(std::size_t k, long vectors, std::uint64_t seed);
   std::string testbench(std::size_t k, const Entry& e, long vectors) const;
   std::string lint_wrapper() const;
   std::filesystem::path dir_;
