@@ -1,7 +1,7 @@
 // The microprogram sequencer (microcode/sequencer.cpp): the micro-program
 // counter uPC, the control PROM CROM holding the assembled program, and the
-// decode. Control word, LSB first: the fields (FW bits) | select (SB) |
-// target (TB) | done. Select 0: next, 1: always, 2 + 2i: if status i,
+// decode. Control word, LSB first: the fields (FW bits) | select (SB bits) |
+// target (AW bits, uPC's width) | done. Select 0: next, 1: always, 2 + 2i: if status i,
 // 3 + 2i: if not status i. The CROM is addressed by uPC while running and by
 // 0 when starting, so start begins the program in the same clock; an idle
 // sequencer drives every control low; done rises after the done instruction
