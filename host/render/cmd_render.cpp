@@ -8,24 +8,24 @@
 // (the spans touching the VCD window, again, on one traced instance) →
 // every output file, each through a temporary file renamed at the end.
 #include "host/cli/commands.hpp"
+#include "host/cli/progress.hpp"
 #include "host/render/hardware_shader.hpp"
 #include "host/image/image.hpp"
 #include "host/render/reference.hpp"
 #include "host/render/scene.hpp"
 #include "host/cli/trace.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <filesystem>
 #include <fmt/format.h>
 #include <functional>
 #include <iostream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
@@ -140,48 +140,6 @@ void check_output_path(const std::string& path, const char* option, const char* 
     if (up == up.parent_path()) break;
   }
 }
-
-/// A progress bar on standard error, only when it is a terminal, and only
-/// once the render has taken a second.
-class Progress {
-public:
-  Progress(const std::atomic<std::uint64_t>& done, std::uint64_t total) : done_(done), total_(total) {
-    if (total_ == 0 || !isatty(STDERR_FILENO)) return;
-    thread_ = std::thread([this] { loop(); });
-  }
-  ~Progress() { stop(); }
-  void stop() {
-    {
-      const std::lock_guard lock(mutex_);
-      stop_ = true;
-    }
-    cv_.notify_all();
-    if (thread_.joinable()) thread_.join();
-    if (shown_) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
-  }
-
-private:
-  void loop() {
-    const auto t0 = std::chrono::steady_clock::now();
-    std::unique_lock lock(mutex_);
-    while (!cv_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; })) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (s < 1) continue;
-      const double f = std::min(1.0, static_cast<double>(done_.load()) / static_cast<double>(total_));
-      const int bar = static_cast<int>(f * 30);
-      std::cerr << fmt::format("\rrender [{}{}] {:3.0f}% {:.1f} s", std::string(bar, '#'), std::string(30 - bar, '.'),
-                               100 * f, s)
-                << std::flush;
-      shown_ = true;
-    }
-  }
-  const std::atomic<std::uint64_t>& done_;
-  std::uint64_t total_;
-  std::thread thread_;
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  bool stop_ = false, shown_ = false;
-};
 
 /// A shader that forwards to one it does not own (the traced instance).
 class Borrowed final : public render::SpanShader {
@@ -367,7 +325,7 @@ int cmd_render(const RenderCmdOptions& o) {
   Frame tf;
   double wall = 0, cpu = 0;
   {
-    Progress progress(frame->pixels_done, hardware ? total : 0);
+    Progress progress("render", frame->pixels_done, hardware ? total : 0);
     const auto t0 = std::chrono::steady_clock::now();
     try {
       tf = render::render_spans(scene, triangles, spans, factory, method_threads, ropt);
@@ -393,10 +351,19 @@ int cmd_render(const RenderCmdOptions& o) {
     for (const auto& s : spans)
       if (s.y >= win.y0 && s.y <= win.y1 && s.xr >= win.x0 && s.xl <= win.x1) wspans.push_back(s);
     traced_spans = wspans.size();
-    traced = std::make_unique<render::HardwareShader>(hw, nullptr);
+    render::HardwareOptions traced_hw = hw;
+    traced_hw.host_scope_width = scene.camera.width; // host.y, host.x, host.pixel: where each clock's pixel is
+    traced = std::make_unique<render::HardwareShader>(traced_hw, nullptr);
     VcdRequest req;
     req.path = vcd;
     req.globs = o.vcd_signals;
+    // The host's scope whatever the globs choose of the subsystem (if they
+    // choose nothing, the error says so).
+    const auto& sigs = traced->hardware().sim().signals();
+    if (!req.globs.empty() && std::any_of(sigs.begin(), sigs.end(), [&](const Signal* sg) {
+          return &sg->owner() != traced->host_scope() && glob_match_any(req.globs, sg->path());
+        }))
+      req.globs.push_back("host.*");
     req.reals = o.vcd_reals;
     trace = std::make_unique<Trace>(traced->hardware(), req); // makes the VCD's folder
     const Frame wf = render::render_spans(
