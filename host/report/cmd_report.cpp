@@ -4,6 +4,7 @@
 // rendered contact sheet and the prior art. Every file the page references
 // is written beside it; nothing is fetched from elsewhere.
 #include "host/cli/commands.hpp"
+#include "host/cli/progress.hpp"
 #include "host/render/scene.hpp"
 #include "host/report/claims.hpp"
 #include "host/report/report_doc.hpp"
@@ -166,6 +167,7 @@ int cmd_report(const ReportOptions& ro) {
     options.span_samples = 20;
     options.renderer = {};
   }
+  Progress progress("report");
   const claims::Evaluation ev = claims::evaluate(options);
   const auto costs = claims::method_costs();
 
@@ -290,6 +292,7 @@ int cmd_report(const ReportOptions& ro) {
   out.text.emplace_back("index.html", html);
   out.text.emplace_back("report.md", page.second);
 
+  progress.stop();
   // Everything is computed: write (each file through a temporary, renamed).
   for (const auto& [name, img] : out.png) render::write_png(img, dir / name);
   for (const auto& [name, text] : out.text) write_file_atomic((dir / name).string(), text);
