@@ -489,8 +489,8 @@ TEST_CASE("speed ratios are baseline time over method time, and a summary file r
   hwsim::claims::SpeedResults r;
   r.compiler = "test";
   r.flags = "-O2";
-  r.timings = {{"pow2", "lerp_sqrt", 6.0, 10}, {"pow2", "bisect", 2.5, 10}, {"triangle", "lerp_sqrt", 4.0, 10},
-               {"triangle", "angular", 5.0, 10}};
+  r.timings = {{"pow2", "lerp_sqrt", 6.0, 10, {}}, {"pow2", "bisect", 2.5, 10, {}},
+               {"triangle", "lerp_sqrt", 4.0, 10, {}}, {"triangle", "angular", 5.0, 10, {}}};
   const auto rs = hwsim::claims::speed_ratios(r);
   REQUIRE(rs.size() == 2);
   CHECK(rs[0].claim == "C3");
