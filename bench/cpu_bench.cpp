@@ -1,5 +1,5 @@
 // Google Benchmark micro-benchmarks of the thesis's software speed claims
-// (SPEC.md §6: C3, C4, C6, C7, C11): every kernel of host/report/cpu_kernels.hpp on
+// (docs/THESIS.md §6: C3, C4, C6, C7, C11): every kernel of host/report/cpu_kernels.hpp on
 // every workload it applies to, repeated with the repetitions randomly
 // interleaved, then the ratios with their spread side by side and a summary
 // file `hwsim claims --bench` reads (each repetition's time kept, so the

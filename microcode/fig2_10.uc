@@ -1,4 +1,4 @@
-# Fig. 2.10 with its set-up block Fig. 2.11 (SPEC.md §3.3), one program:
+# Fig. 2.10 with its set-up block Fig. 2.11 (docs/THESIS.md §3.3.7), one program:
 # three set-up clocks in SU (BK closed, open, closed), then the generator,
 # one pixel a clock: N ← N + W, W ← W + D. m + 3 clocks a span.
 # The set-up of N_c, G, P, Q (HN, GPQ) is combinational from the held na,

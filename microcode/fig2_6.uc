@@ -1,4 +1,4 @@
-# Fig. 2.6 — one bisection step (SPEC.md §3.1, §3.3), one clock per result:
+# Fig. 2.6 — one bisection step (docs/THESIS.md §3.1, §3.3.2), one clock per result:
 # Rg3 ← N_a, Rg2 ← N_b and Rg1 ← z = 2(N_a·N_b) load together; Sm2, POLY
 # and MUL3 are combinational from them.
         NORM.en done                         ; N = (N_a + N_b)·y(z)

@@ -1,4 +1,4 @@
-# Fig. 2.7 — adaptive normalisation of a span (SPEC.md §3.3).
+# Fig. 2.7 — adaptive normalisation of a span (docs/THESIS.md §3.3.3).
 # Rg3/Rg2 (in NORM) hold the current segment's ends L, R; STK the right ends
 # still to visit with their halvings left; CTL the halvings left for the
 # current segment; RgS the position s of the next pixel in it; CT the pixels

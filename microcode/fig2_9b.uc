@@ -1,5 +1,5 @@
 # Fig. 2.9b — N_t = (G·t + P)·t + Q by Horner on one multiplier (MUL, one
-# pipeline register) and one adder (Sm) per component (SPEC.md §3.3).
+# pipeline register) and one adder (Sm) per component (docs/THESIS.md §3.3.6).
 # Two pixels in flight, 2 clocks a pixel; the phases (0–3) of a pair of
 # pixels a = 2p, b = 2p + 1 are those of blocks/figures/ch2/fig2_9b.hpp:
 #   0  MUL ← G·t_a            Rg ← N_(a−1)        (Mx1 G, Mx2 Q')   t → t_b

@@ -1,4 +1,4 @@
-# Fig. 3.2 — cos γ = cos β · cos(ψ − tΔφ) along a span (SPEC.md §4.2).
+# Fig. 3.2 — cos γ = cos β · cos(ψ − tΔφ) along a span (docs/THESIS.md §4.2.2).
 # One pixel a clock: MUL's output is written to the frame buffer at address
 # CT on every clock with WE, unless PSm is negative (WG gates WE, and with it
 # CT's count, by PSm.sign): the clock on which PSm goes negative writes

@@ -1,4 +1,4 @@
-# Fig. 3.3 — arccos x ≈ A x² + B x + C (SPEC.md §4.2), 4 clocks per result.
+# Fig. 3.3 — arccos x ≈ A x² + B x + C (docs/THESIS.md §4.2.3), 4 clocks per result.
 # CT2 drives MS: 0 → C, 1 → A, 2 → RG, 3 → B. MUL always forms MS · x.
 # For x < 0 the coefficient PROMs give C' = π − C and the sum is
 # C' − A x² + B x = π − arccos(−x).

@@ -1,4 +1,4 @@
-# Fig. 3.5 — I(t+1) = 2I(t)·cos θ − I(t−1) along a span (SPEC.md §4.3).
+# Fig. 3.5 — I(t+1) = 2I(t)·cos θ − I(t−1) along a span (docs/THESIS.md §4.3.2).
 # The frame buffer takes RG1 (the oldest value) one pixel a clock, so I(0)
 # and I(1), computed in software, leave through the same port as the rest.
 # CT ← m − 2: the loop runs while CT counts m − 2 … 0 (m − 1 clocks), and

@@ -1,4 +1,4 @@
-# Fig. 4.10 — the shading subsystem, one span of one light a run (SPEC.md §5.2;
+# Fig. 4.10 — the shading subsystem, one span of one light a run (docs/THESIS.md §5.2;
 # blocks/figures/ch4/fig4_10.hpp).
 # Pass 1: the pass-1 source — BVNT's normal generator, or for the angular
 # method BVDS's recurrence (Fig. 3.5) — streams one pixel a clock with its

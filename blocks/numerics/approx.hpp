@@ -1,7 +1,7 @@
 // Floating-point numerics behind the schematics' wired coefficient sets and
 // their float references: polynomial fitting (Chebyshev interpolation, Remez
 // minimax), error measurement, the thesis's Table 3.1 (piecewise arccos), and
-// the coefficient sets of 1/sqrt(2+z) (SPEC.md §3.1) and h(r) (§3.2).
+// the coefficient sets of 1/sqrt(2+z) (docs/THESIS.md §3.1) and h(r) (§3.2).
 //
 // Set-up code, not a hot path: everything is double (long double inside the
 // solvers) and std::function is used for the fitted function.
@@ -79,7 +79,7 @@ struct ErrorStats {
 ErrorStats measure(const Func& f, const std::vector<double>& poly, double lo, double hi,
                    int samples = 100001);
 
-// --- Table 3.1: piecewise-quadratic arccos (SPEC.md §4.2) -------------------
+// --- Table 3.1: piecewise-quadratic arccos (docs/THESIS.md §4.2.3) -------------------
 
 /// One row of Table 3.1 exactly as printed: interval and three values in print order.
 struct Table31Row {

@@ -97,7 +97,7 @@ private:
   LightingModel model_;
 };
 
-/// The appendix's per-triangle choice (SPEC §5.3): with m_ij = n_i·n_j,
+/// The appendix's per-triangle choice (docs/THESIS.md §5.3): with m_ij = n_i·n_j,
 /// q_i = n_i·H, p_i = n_i·L at the vertices and opt_m = 0.9, opt_q = 0.004,
 /// opt_p = 0.008, Phong (the reference's per-pixel shading) or Gouraud.
 ///  literal:   Phong if some |m_ij| > opt_m, else if some |q_i − q_j| > opt_q,

@@ -74,7 +74,7 @@ int snap(double v, const TrianglePlace& at, int vertex, double x, double y) {
 
 // ------------------------------------------------------------- edge walk ----
 
-/// The body of step_OF, as SPEC §5.1 reads Figs. 4.5–4.6: true when the error
+/// The body of step_OF, as docs/THESIS.md §5.1 reads Figs. 4.5–4.6: true when the error
 /// overflows and the minor axis takes a step.
 bool step_OF(int of1, int delta1, int mp, int& of1_out) {
   if (of1 >= mp) {

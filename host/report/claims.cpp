@@ -1,4 +1,4 @@
-// The claims table (SPEC.md §6): each claim measured and judged. Error
+// The claims table (docs/THESIS.md §6): each claim measured and judged. Error
 // claims by dense sweeps of the formulas in double and of the schematics at
 // their default formats (here); the timed claims from CPU timings
 // (claims_timed.cpp, claims_speed.cpp); the worked example recomputed; the

@@ -1,4 +1,4 @@
-// The thesis's claims C1–C11 (SPEC.md §6), measured: the error claims by
+// The thesis's claims C1–C11 (docs/THESIS.md §6), measured: the error claims by
 // dense sweeps of the formulas in double and, separately, of the schematics
 // at their default formats; the worked example recomputed; the Fig. 4.9
 // triangle's MNSE; the speed claims on the CPU (host/report/cpu_kernels.hpp); and

@@ -128,7 +128,7 @@ private:
 
 } // namespace
 
-// SPEC.md §4.1; Lyon 1993; Schlick 1994.
+// docs/THESIS.md §4.1; Lyon 1993; Schlick 1994.
 double specular_model(const std::string& name, double c, double n) {
   if (name == "blinn") return std::pow(std::max(0.0, c), n);
   const auto lobe = [&](double a, int k) { return std::pow(std::max(0.0, 1 - a * (1 - c)), k); };

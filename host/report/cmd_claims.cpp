@@ -112,7 +112,7 @@ int cmd_claims(const ClaimsOptions& co) {
     std::cout << claims::claims_json(ev.claims).dump(2) << "\n";
     return 0;
   }
-  std::string t = "The thesis's claims (SPEC.md §6), measured\n\n";
+  std::string t = "The thesis's claims (docs/THESIS.md §6), measured\n\n";
   for (const auto& c : ev.claims) {
     t += fmt::format("{:<4} {:<12} {:<9} {}\n", c.id, claims::verdict_name(c.verdict), c.where,
                      wrap(c.claimed, 89, std::string(27, ' ')));

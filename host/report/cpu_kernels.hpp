@@ -4,7 +4,7 @@
 // Benchmark and `hwsim claims` with a short loop of its own, on the same code.
 //
 // Every kernel fills the m unit normals of one span, pixel i at t = i/(m − 1)
-// (ends included, SPEC.md §5.6), from the span's unit end normals. Header
+// (ends included, docs/THESIS.md §5.6), from the span's unit end normals. Header
 // only and inline, so a caller's loop over spans sees the whole kernel.
 //
 // The kernels whose pixels are independent read the span into locals before
@@ -45,7 +45,7 @@ struct SpanIn {
   int m = 2;
 };
 
-/// The thesis's printed polynomials (SPEC.md §3.1, §3.2).
+/// The thesis's printed polynomials (docs/THESIS.md §3.1, §3.2).
 inline float inv_sqrt_2pz_thesis2(float z) { return (0.014f * z - 0.119f) * z + 0.681f; }
 inline float h_thesis3(float r) { return ((-0.059f * r + 0.193f) * r - 0.341f) * r + 0.707f; }
 /// A second-order h(r) (the thesis's is illegible): the minimax-absolute fit

@@ -41,7 +41,7 @@ std::string back_to(const std::vector<std::string>& ids) {
 
 void claims_section(Doc& d, const claims::Evaluation& ev) {
   d.heading(2, "The claims", "claims");
-  d.para("Each claim of the thesis (SPEC.md §6), what this tool measured and a verdict: holds, fails, "
+  d.para("Each claim of the thesis (docs/THESIS.md §6), what this tool measured and a verdict: holds, fails, "
          "conditional (holds only under the condition the row states) or inconclusive (a timed claim whose "
          "measured interval straddles the claimed factor). Error claims are measured by dense sweeps of the "
          "formulas in double and, separately, of the simulated schematics at their default formats (16 fraction "

@@ -1,4 +1,4 @@
-// Chapter 2's quadratic interpolation in hardware (SPEC.md §3.2, §3.3):
+// Chapter 2's quadratic interpolation in hardware (docs/THESIS.md §3.2, §3.3):
 // Fig. 2.8's G, P, Q bit for bit; the h polynomials; Figs. 2.9a, 2.9b and
 // 2.10/2.11 against the exact quadratic within bounds derived here from
 // their formats; per-clock tables of Figs. 2.9b and 2.10 from an integer

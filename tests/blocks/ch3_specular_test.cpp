@@ -2,7 +2,7 @@
 // Schlick's) against integer models worked out here and float references
 // within bounds derived from the formats; the clamp boundary to the LSB; the
 // cos^n microprogram clock by clock; the lobe measurements against closed
-// forms; and the issue's `hwsim run fig3_6 … --json` example.
+// forms; and a `hwsim run fig3_6 … --json` example.
 #include "blocks/figures/ch3/cosn.hpp"
 #include "blocks/figures/ch3/fig3_6.hpp"
 #include "blocks/figures/ch3/schlick.hpp"
@@ -268,7 +268,7 @@ TEST_CASE("Every one-clock model takes one clock, and cosn 1 + max(2, bit length
   }
 }
 
-// The issue's "Done when": `hwsim run fig3_6 --in cos_gamma=0.99 --in n=50
+// A worked check: `hwsim run fig3_6 --in cos_gamma=0.99 --in n=50
 // --in ks=1,1,1 --json` agrees with ((50/2)(0.99 − 1) + 1)² = 0.5625. The
 // bound: 0.99 is not a word: the input word c_q is within ½ LSB of it, and
 // dW/dc = 2·25·t ≤ 50·0.7502 = 37.5, so the formula moves by ≤ 18.75 LSB;

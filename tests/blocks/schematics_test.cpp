@@ -196,7 +196,7 @@ TEST_CASE("Fig. 2.4 gives the dot product of 1000 random pairs of unit vectors w
 
 namespace {
 
-// Table 3.1 as printed (SPEC.md §4.2): interval, then the three values in print order.
+// Table 3.1 as printed (docs/THESIS.md §4.2.3): interval, then the three values in print order.
 struct Printed {
   double lo, hi, v1, v2, v3;
 };
@@ -354,7 +354,7 @@ TEST_CASE("the thesis set is Table 3.1 read as C = v1, B = v2, A = v3, the best 
   }
 }
 
-TEST_CASE("Fig. 3.3 for x = 0.3 follows the SPEC sequence clock by clock, in exact bits") {
+TEST_CASE("Fig. 3.3 for x = 0.3 follows the sequence of docs/THESIS.md §4.2.3 clock by clock, in exact bits") {
   Fig33Run hw("thesis");
   Fig3_3& fig = hw.fig;
   REQUIRE(fig.psm.q.format() == Format::s(25, 16)); // s9.16: see expected_coeff_format
@@ -462,7 +462,7 @@ TEST_CASE("Fig. 3.3 with 12 fraction bits stays within the bound rescaled to 2^�
   }
 }
 
-TEST_CASE("a VCD of a Fig. 3.3 run has the SPEC sequence per clock, and GTKWave shows it with its save file") {
+TEST_CASE("a VCD of a Fig. 3.3 run has the sequence of docs/THESIS.md §4.2.3 per clock, and GTKWave shows it with its save file") {
   const fs::path dir = out_dir("fig3_3_vcd");
   const std::string vcd = (dir / "fig3_3.vcd").string();
   Fig33Run hw("thesis");

@@ -281,7 +281,7 @@ TEST_CASE("nice ticks are round steps of 1, 2, 2.5 or 5 times a power of ten ins
   }
 }
 
-TEST_CASE("hwsim claims --json has eleven rows in the issue's schema") {
+TEST_CASE("hwsim claims --json has eleven rows in the schema claims_json documents") {
   const json& j = claims_output();
   REQUIRE(j.is_object());
   REQUIRE(j.size() == 1);

@@ -446,7 +446,7 @@ TEST_CASE("triangles larger than the viewport are clipped and cover every pixel 
 
 // --------------------------------------------------------------- shading ----
 
-TEST_CASE("the worked example of SPEC §2 gives a specular term of 0.00205, not the thesis's 0.0015") {
+TEST_CASE("the worked example of docs/THESIS.md §2 gives a specular term of 0.00205, not the thesis's 0.0015") {
   r::Material mat;
   mat.ka = 0.1;
   mat.kd = 0.7;

@@ -204,7 +204,7 @@ Values BaselineNorm::reference(const Values& in) const {
   // t = i/(m − 1): what this hardware computes, without its rounding. (Its
   // distance from the slerp normal is the method's, not the hardware's: at
   // 90° it is |atan(t/(1 − t)) − t·90°|, at most 4.07° where 1/((1 − t)² + t²)
-  // = π/2, t = (1 ± √(4/π − 1))/2 ≈ 0.24, 0.76; see SPEC §3.1 and fig2_7's reference.)
+  // = π/2, t = (1 ± √(4/π − 1))/2 ≈ 0.24, 0.76; see docs/THESIS.md §3.1 and fig2_7's reference.)
   const normc::Vec a = normc::vec_of(in, "na"), b = normc::vec_of(in, "nb");
   const int mv = normc::span_length(in);
   std::vector<double> n;

@@ -1,4 +1,4 @@
-// The conventional hardware the thesis compares against (SPEC.md §3.1, "the
+// The conventional hardware the thesis compares against (docs/THESIS.md §3.1, "the
 // traditional way: divide by sqrt(x² + y² + z²)"): the normal interpolated
 // linearly along the span, v = N_a + t(N_b − N_a) with t = i/(m − 1) by
 // forward differences (v += Δv a clock), then normalised per pixel by a

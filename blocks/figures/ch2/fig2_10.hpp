@@ -1,5 +1,5 @@
-// Fig. 2.10 — the pixel normals of a span by forward differences (SPEC.md
-// §3.2, §3.3): two accumulating adders per component, Rg1 (with Sm1) forming
+// Fig. 2.10 — the pixel normals of a span by forward differences (docs/THESIS.md
+// §3.2, §3.3.7): two accumulating adders per component, Rg1 (with Sm1) forming
 // W_t and Rg2 (with Sm2) forming N_t+Δt, fed by the Fig. 2.11 set-up block SU
 // with W_0 = (G·Δt + P)·Δt and D = 2G·Δt². Per pixel only additions:
 //   N_i+1 = N_i + W_i,  W_i+1 = W_i + D.

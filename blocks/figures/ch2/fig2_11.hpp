@@ -1,5 +1,5 @@
 // Fig. 2.11 — the sequential set-up block of the forward-difference
-// generator (SPEC.md §3.3): register RG, adder Sm, multiplier MUL and key
+// generator (docs/THESIS.md §3.3.7): register RG, adder Sm, multiplier MUL and key
 // block BK form, for one component, W_0 = (G·Δt + P)·Δt and, by a wired left
 // shift, 2G·Δt². Not a schematic of its own: the SU child of each lane of
 // Fig. 2.10 (blocks/figures/ch2/fig2_10.hpp), run by its microprogram.

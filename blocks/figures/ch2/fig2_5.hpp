@@ -1,6 +1,6 @@
 // Fig. 2.5 — 1/sqrt(2 + z) by a polynomial: register Rg1 holds z;
 // multipliers ⊗1, ⊗2 (MUL1, MUL2) and adders Sm1, Sm3 form
-// (c2·z + c1)·z + c0 in Horner form (SPEC.md §3.1, §3.3). One clock.
+// (c2·z + c1)·z + c0 in Horner form (docs/THESIS.md §3.1, §3.3.2). One clock.
 //
 // InvSqrtPoly is the device, a plain Module so that Fig. 2.6 (and through it
 // Fig. 2.7) instantiates the same netlist; Fig2_5 wraps it as a schematic.

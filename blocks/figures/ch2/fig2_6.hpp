@@ -1,5 +1,5 @@
 // Fig. 2.6 — one bisection step N = (N_a + N_b)/sqrt(2 + z), z = 2(N_a·N_b)
-// (SPEC.md §3.1, §3.3): the dot product of Fig. 2.4 (DOT), the ×2 by wiring
+// (docs/THESIS.md §3.1, §3.3.2): the dot product of Fig. 2.4 (DOT), the ×2 by wiring
 // (X2), registers Rg3, Rg2 holding N_a, N_b and Rg1 (inside the Fig. 2.5
 // polynomial POLY) holding z, adders Sm2 forming N_a + N_b, and the third
 // multiplier block MUL3 scaling it by POLY's y. One clock: Rg1–Rg3 load

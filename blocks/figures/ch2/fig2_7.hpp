@@ -1,4 +1,4 @@
-// Fig. 2.7 — adaptive normalisation of a span (SPEC.md §3.3): the span is
+// Fig. 2.7 — adaptive normalisation of a span (docs/THESIS.md §3.3.3): the span is
 // halved by the Fig. 2.6 device until the error estimate d(1/2^k) of
 // linearly interpolating a segment is below the threshold d; the linear
 // interpolators then fill each segment from its end normals. Microcoded
@@ -31,7 +31,7 @@
 // every segment of a level spans the same angle ψ/2^k, one estimate serves
 // the whole level and the subdivision depth K is uniform.
 //
-// Pixels. Pixel i sits at t = i/(m − 1) for any m (SPEC §5.6); there is no
+// Pixels. Pixel i sits at t = i/(m − 1) for any m (docs/THESIS.md §5.6); there is no
 // extension to a power of two. In segment units u = t·2^K = i·Δt·2^K, so the
 // pixel loop adds RgDu to RgS each pixel and moves to the next segment when
 // s reaches 1 (s − 1 carries the remainder). The appendix's code instead

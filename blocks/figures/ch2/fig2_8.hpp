@@ -1,4 +1,4 @@
-// Fig. 2.8 — the G, P, Q block of quadratic interpolation (SPEC.md §3.3):
+// Fig. 2.8 — the G, P, Q block of quadratic interpolation (docs/THESIS.md §3.3.4):
 // G = 2N_l + 2N_p − 4N_c, P = 4N_c − N_p − 3N_l, Q = N_l, with adders and
 // wired shifts only. Combinational.
 //

@@ -1,5 +1,5 @@
 // Fig. 2.9a — the pixel normals of a span by direct evaluation of
-// N_t = G t² + P t + Q (SPEC.md §3.3): register Rg, cleared, accumulates Δt
+// N_t = G t² + P t + Q (docs/THESIS.md §3.3.5): register Rg, cleared, accumulates Δt
 // into t; MUL forms t²; per component ⊗1 (MUL1) forms P·t, ⊗2 (MUL2) G·t²,
 // Sm2 and Sm3 sum them with Q. The span's set-up (N_c by the h device, G, P,
 // Q by Fig. 2.8) runs in the first clock, then one pixel a clock: m + 1

@@ -1,6 +1,6 @@
 // Fig. 2.9b — the pixel normals of a span by Horner's form
 // N_t = (G·t + P)·t + Q on one multiplier and one adder per component,
-// pipelined (SPEC.md §3.3): Mx1 → ⊗ → Sm → Rg, with Mx2 choosing the adder's
+// pipelined (docs/THESIS.md §3.3.6): Mx1 → ⊗ → Sm → Rg, with Mx2 choosing the adder's
 // second operand. The t generator is Fig. 2.9a's (TG: its Rg with adder Sm1).
 // Microcoded (microcode/fig2_9b.uc).
 //

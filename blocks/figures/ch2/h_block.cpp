@@ -165,7 +165,7 @@ Values HBlock::reference(const Values& in) const { return {{"h", {approx::h_of_r
 
 std::vector<Table> HBlock::sweep_analysis(std::size_t) {
   // The polynomials themselves, in double, against the thesis's claims for
-  // its polynomial of the same degree (C4, C5 of SPEC.md §6). The error
+  // its polynomial of the same degree (C4, C5 of docs/THESIS.md §6). The error
   // table above adds the hardware's rounding to these.
   Table t;
   t.title = "h(r) coefficient sets on [0, 1], in double (100001 points), against the thesis's claims";

@@ -1,4 +1,4 @@
-// h(r) = 1/sqrt(2(1 + r)), r = N_l·N_p (SPEC.md §3.2): the scale that turns
+// h(r) = 1/sqrt(2(1 + r)), r = N_l·N_p (docs/THESIS.md §3.2): the scale that turns
 // N_l + N_p into the unit centre normal N_c of a span. No figure of its own
 // in the thesis; built here as a combinational Horner chain (HPoly), a
 // centre-normal device around it (CentreNormal: Fig. 2.4's dot product, the

@@ -1,12 +1,12 @@
 // What the quadratic-interpolation span schematics (Figs. 2.9a, 2.9b, 2.10)
 // share: the span's set-up — N_c by the h device (CentreNormal), G, P, Q by
 // Fig. 2.8 (GpqBlock), Δt = 1/(m − 1) from a table, the pixel counter — the
-// ports, the result sinks, the float references and the sweep (SPEC.md §3.2,
+// ports, the result sinks, the float references and the sweep (docs/THESIS.md §3.2,
 // §3.3, §5.6).
 //
 // Spans include both ends: pixel i at t = i/(m − 1), so n[0] = N_l and
 // n[m − 1] = N_p. Where the thesis divides by m (Δt = 1/m), we divide by
-// m − 1 (SPEC.md §5.6).
+// m − 1 (docs/THESIS.md §5.6).
 //
 // Two references, and which is which:
 //  - reference() — the exact quadratic: G, P, Q in double from N_l, the

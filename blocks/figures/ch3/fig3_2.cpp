@@ -28,7 +28,7 @@
 //
 // Where the thesis (§3.2, Fig. 3.2) is unclear or silent, and what is built:
 //  - Its formula (3.23) for cos β and ψ is lost in the OCR; angular::span_setup
-//    is a reconstruction (SPEC.md §4.2), exact for the slerp normal.
+//    is a reconstruction (docs/THESIS.md §4.2.1), exact for the slerp normal.
 //  - It divides by m (a half-open span); here Δφ = φ/(m − 1), both ends included.
 //  - It reads the stop "by the sign of the output carry P" of PSm. For an
 //    accumulator that starts ≥ 0 and subtracts Δφ > 0, the borrow of the

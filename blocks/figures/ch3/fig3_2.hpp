@@ -5,7 +5,7 @@
 // foot with the same sign stop. Microcoded (microcode/fig3_2.uc).
 //
 // Also here: the host-side set-up from N_a, N_b, H to φ, Δφ, cos β, ψ
-// (SPEC.md §4.2), in double, which the renderer uses as well.
+// (docs/THESIS.md §4.2.1), in double, which the renderer uses as well.
 #pragma once
 
 #include "blocks/primitives/accumulating_adder.hpp"
@@ -39,7 +39,7 @@ struct SpanSetup {
   bool degenerate = false; ///< N_a ∥ N_b: no circle, every pixel is N_a·H (φ = Δφ = ψ = 0)
 };
 
-/// The set-up of SPEC.md §4.2: u = N_a×N_b/|N_a×N_b|, sin β = H·u,
+/// The set-up of docs/THESIS.md §4.2.1: u = N_a×N_b/|N_a×N_b|, sin β = H·u,
 /// F = H − (H·u)u, cos β = |F|, ψ = atan2(F·(u×N_a), F·N_a). Then
 /// cos γ(t) = cos β · cos(ψ − tΔφ) = N(t)·H for the slerp normal N(t), exactly.
 /// Cases the thesis leaves out:

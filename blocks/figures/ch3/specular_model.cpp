@@ -2,7 +2,7 @@
 // measurements. Formats (the defaults, F = frac_bits = 16):
 //  - cos γ s2.F: sign, the integer 1 (cos γ = 1 must be exact: W(1) = 1),
 //    F fraction bits — 18 bits, one FPGA multiplier operand;
-//  - n u8.0 (n_bits = 8): exponents 1…255 — enough for the n ≤ 200;
+//  - n u8.0 (n_bits = 8): exponents 1…255 — enough for the analyses' n ≤ 200;
 //    n_bits = 10 allows up to 1023 (the clamp PROM's depth follows);
 //  - ks·I_light u1.F: an intensity in [0, 1], never negative, the 1 exact;
 //  - the R, G, B products u1.F, rounded to nearest even, saturating (a

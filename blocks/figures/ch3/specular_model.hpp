@@ -18,7 +18,7 @@ namespace hwsim::schematics {
 
 namespace specular {
 
-/// The exponents every lobe analysis reports (the n = 10, 50, 100, 200).
+/// The exponents every lobe analysis reports (n = 10, 50, 100, 200).
 inline constexpr unsigned analysis_n[] = {10, 50, 100, 200};
 
 /// The exact Phong lobe max(0, c)^n (c^0 = 1).

@@ -1,4 +1,4 @@
-// Fig. 4.10 — the shading subsystem (SPEC.md §5.2): one span of one light a
+// Fig. 4.10 — the shading subsystem (docs/THESIS.md §5.2): one span of one light a
 // run, the thesis's blocks as instances, each method's device from chapters 2
 // and 3 as a whole schematic adopted into its block (BVNT.fig2_7,
 // BVcos.fig3_2, BVDS.fig3_5, BVBRDF.fig3_6, …), all on the one clock.
@@ -256,7 +256,7 @@ public:
   static const char* method_device(Method m);
   static const char* brdf_device(Brdf b);
 
-  /// The highlight-presence test's two words (SPEC §5.2: "best in
+  /// The highlight-presence test's two words (docs/THESIS.md §5.2: "best in
   /// software"): an upper bound of cos γ over the span plus the margin, and
   /// the cos γ below which this model's W·max(ks) rounds to zero in every
   /// colour product. BVNV compares them.
