@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   for (const auto& t : r.timings)
     std::printf("  %-9s %-12s %9.3f %9.3f %9.3f\n", t.workload.c_str(), t.kernel.c_str(), t.ns_per_item,
                 *std::min_element(t.runs.begin(), t.runs.end()), *std::max_element(t.runs.begin(), t.runs.end()));
-  std::printf("\nratios, baseline ÷ method, repetitions paired in order: median, its 95 %% interval, min, max "
+  std::printf("\nratios, baseline ÷ method: of the fastest repetitions, over each one's fastest eighth, over all "
               "(compiler %s; flags %s):\n",
               r.compiler.c_str(), r.flags.c_str());
   for (const auto& x : claims::speed_ratios(r))

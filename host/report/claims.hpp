@@ -143,7 +143,7 @@ std::size_t pixels_of(const std::vector<cpu::SpanIn>& spans);
 /// Times every kernel on every workload it applies to: `repeats` rounds,
 /// each running every kernel once for ≥ `min_seconds` in an order shuffled
 /// anew each round, so a change in the machine's load falls on all alike.
-SpeedResults time_builtin(double min_seconds = 0.005, int repeats = 21);
+SpeedResults time_builtin(double min_seconds = 0.005, int repeats = 41);
 /// Reads the summary `bench/cpu_bench` writes (--summary FILE).
 /// Throws std::runtime_error naming the file and the problem.
 SpeedResults read_speed(const std::string& path);
@@ -153,25 +153,24 @@ nlohmann::json speed_json(const SpeedResults& r);
 std::string compiler_id();
 std::string build_flags();
 
-/// One speed ratio: baseline time ÷ method time on a workload, over the
-/// repeated runs paired round by round (from the medians alone when the two
-/// timings' runs do not pair).
+/// One speed ratio: baseline time ÷ method time on a workload. On a shared
+/// machine other work only ever adds time — and unevenly: another process's
+/// thread on the same core slows a divider-bound loop less than one that
+/// walks memory, so the ratio of two kernels' typical runs moves with the
+/// machine's load. The least disturbed runs do not: the estimate is the
+/// ratio of each kernel's fastest run, its interval the range of ratios
+/// among each kernel's fastest eighth of runs (from the medians alone when a
+/// summary has no runs).
 struct Ratio {
   std::string claim, workload, baseline, method;
-  double ratio = 0;      ///< the median of the paired ratios
-  /// The distribution-free 95 % confidence interval of that median (order
-  /// statistics of the paired ratios; all of them below 6 runs): what the
-  /// verdict is judged on, so one disturbed round cannot decide it.
-  double lo = 0, hi = 0;
-  double min = 0, max = 0; ///< the smallest and largest paired ratio
-  std::size_t runs = 1;    ///< paired runs
+  double ratio = 0;        ///< the baseline's fastest run ÷ the method's fastest run
+  double lo = 0, hi = 0;   ///< smallest and largest baseline ÷ method over each one's fastest eighth: the verdict's interval
+  double min = 0, max = 0; ///< the same over all runs: the whole spread
+  std::size_t runs = 1;    ///< runs of each kernel
 };
 std::vector<Ratio> speed_ratios(const SpeedResults& r);
-/// The 1-based ranks k and n + 1 − k of the order statistics that bound a
-/// median's distribution-free confidence interval of at least `confidence`
-/// for n samples: the largest k with P(Binomial(n, ½) < k) ≤ (1 − confidence)/2,
-/// at least 1 (all of them).
-std::pair<std::size_t, std::size_t> median_interval_ranks(std::size_t n, double confidence = 0.95);
+/// The fastest eighth of n runs: ⌈n/8⌉ of them, at least 2 (1 of 1).
+std::size_t fastest_share(std::size_t n);
 
 /// A speed claim is reproduced against a baseline when the ratio is at least
 /// this share of the claimed factor: timings on a shared machine scatter by
@@ -326,7 +325,7 @@ struct Options {
   int samples = 20001;           ///< dense grid points per interval (error claims)
   std::size_t span_samples = 150; ///< sweep inputs for the span schematics (C11)
   const SpeedResults* speed = nullptr; ///< null: run the built-in timing loop
-  double timing_seconds = 0.01;  ///< built-in loop: minimum length of one run
+  double timing_seconds = 0.005; ///< built-in loop: minimum length of one run
   MethodRenderer renderer;       ///< C10: hardware images when wired
   int threads = 0;               ///< rendering threads (0: all)
 };

@@ -1,7 +1,8 @@
 // The speed half of the claims: the span workloads, the kernels by name, a
 // short timing loop (repeated rounds, each kernel once a round in a shuffled
 // order), the summary JSON that bench/cpu_bench writes and `hwsim claims
-// --bench` reads, the ratios with their spread, and how a spread is judged.
+// --bench` reads, the ratios from the least disturbed runs with their
+// spread, and how a spread is judged.
 #include "host/report/claims.hpp"
 
 #include "host/render/raster.hpp"
@@ -291,17 +292,17 @@ std::vector<Ratio> speed_ratios(const SpeedResults& r) {
     const Timing *b = timing(w.workload, w.baseline), *m = timing(w.workload, w.method);
     if (!b || !m) continue;
     Ratio x{w.claim, w.workload, w.baseline, w.method, b->ns_per_item / m->ns_per_item, 0, 0, 0, 0, 1};
-    if (b->runs.size() == m->runs.size() && !b->runs.empty()) {
-      std::vector<double> paired;
-      for (std::size_t k = 0; k < b->runs.size(); ++k) paired.push_back(b->runs[k] / m->runs[k]);
-      std::sort(paired.begin(), paired.end());
-      const auto [klo, khi] = median_interval_ranks(paired.size());
-      x.ratio = median(paired);
-      x.lo = paired[klo - 1];
-      x.hi = paired[khi - 1];
-      x.min = paired.front();
-      x.max = paired.back();
-      x.runs = paired.size();
+    if (!b->runs.empty() && !m->runs.empty()) {
+      std::vector<double> bs = b->runs, ms = m->runs;
+      std::sort(bs.begin(), bs.end());
+      std::sort(ms.begin(), ms.end());
+      const std::size_t kb = fastest_share(bs.size()), km = fastest_share(ms.size());
+      x.ratio = bs.front() / ms.front();
+      x.lo = bs.front() / ms[km - 1];
+      x.hi = bs[kb - 1] / ms.front();
+      x.min = bs.front() / ms.back();
+      x.max = bs.back() / ms.front();
+      x.runs = std::min(bs.size(), ms.size());
     } else {
       x.lo = x.hi = x.min = x.max = x.ratio;
     }
@@ -310,21 +311,7 @@ std::vector<Ratio> speed_ratios(const SpeedResults& r) {
   return out;
 }
 
-std::pair<std::size_t, std::size_t> median_interval_ranks(std::size_t n, double confidence) {
-  // Rank k bounds the interval [x(k), x(n + 1 − k)], whose confidence is
-  // 1 − 2·P(B ≤ k − 1) for B ~ Binomial(n, ½): take the largest k whose
-  // tail fits, summing the binomial terms in double.
-  const double tail = (1 - confidence) / 2;
-  std::size_t k = 1;
-  double term = std::ldexp(1.0, -static_cast<int>(n)), cdf = term; // P(B = 0), P(B ≤ 0)
-  for (std::size_t j = 1; j + 1 <= (n + 1) / 2; ++j) {
-    term *= static_cast<double>(n - j + 1) / static_cast<double>(j); // P(B = j)
-    cdf += term;                                                      // P(B ≤ j)
-    if (cdf > tail) break;
-    k = j + 1;
-  }
-  return {k, n + 1 - k};
-}
+std::size_t fastest_share(std::size_t n) { return std::min(n, std::max<std::size_t>(2, (n + 7) / 8)); }
 
 Side side_of(const Ratio* r, double claimed) {
   if (!r) return Side::straddles;

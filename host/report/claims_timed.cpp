@@ -24,15 +24,15 @@ const Ratio* find_ratio(const std::vector<Ratio>& rs, const std::string& w, cons
 }
 
 json spread_json(const Ratio& r) {
-  return {{"median", r.ratio}, {"interval", {r.lo, r.hi}}, {"min", r.min}, {"max", r.max}, {"runs", r.runs}};
+  return {{"fastest", r.ratio}, {"interval", {r.lo, r.hi}}, {"min", r.min}, {"max", r.max}, {"runs", r.runs}};
 }
 
-/// "3.47× (95 % interval 3.43–3.52; runs 3.00–3.84, 21 paired)", or "not timed".
+/// "3.47× (fastest eighth 3.43–3.52; all runs 3.00–3.84, 21 each)", or "not timed".
 std::string ratio_text(const Ratio* r) {
   if (!r) return "not timed";
   if (r->runs < 2) return fmt::format("{:.2f}× (one run)", r->ratio);
-  return fmt::format("{:.2f}× (95 % interval {:.2f}–{:.2f}; runs {:.2f}–{:.2f}, {} paired)", r->ratio, r->lo, r->hi,
-                     r->min, r->max, r->runs);
+  return fmt::format("{:.2f}× (fastest eighth {:.2f}–{:.2f}; all runs {:.2f}–{:.2f}, {} each)", r->ratio, r->lo,
+                     r->hi, r->min, r->max, r->runs);
 }
 
 /// How the spread lies against the bar, in words.
@@ -47,11 +47,13 @@ std::string side_text(const Ratio* r, double claimed) {
 
 /// The rule every timed claim states, from the constant the code uses.
 std::string rule_text() {
-  return fmt::format("each kernel timed in repeated rounds, every kernel once a round in a shuffled order, and each "
-                     "ratio taken round by round; a speed-up counts as reproduced against a baseline when the 95 % "
-                     "confidence interval of the ratio's median (order statistics of the paired runs) lies at or "
-                     "above {:.0f} % of the claimed factor (the claimed factor read as a lower bound), as not "
-                     "reproduced when it lies below, and the verdict is inconclusive when it straddles that bar",
+  return fmt::format("each kernel timed in repeated rounds, every kernel once a round in a shuffled order; since "
+                     "other work on the machine only adds time, and unevenly between kernels, a ratio is taken "
+                     "between the kernels' fastest runs, and its interval spans the ratios among each kernel's "
+                     "fastest eighth of runs; a speed-up counts as reproduced against a baseline when that "
+                     "interval lies at or above {:.0f} % of the claimed factor (the claimed factor read as a lower "
+                     "bound), as not reproduced when it lies below, and the verdict is inconclusive when it "
+                     "straddles that bar",
                      100 * kSpeedTolerance);
 }
 

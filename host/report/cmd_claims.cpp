@@ -127,12 +127,12 @@ int cmd_claims(const ClaimsOptions& co) {
     t += fmt::format("  {:<10} {:<12} {:>9.3f} {:>9.3f} {:>9.3f} {:>5}\n", x.workload, x.kernel, x.ns_per_item,
                      *std::min_element(x.runs.begin(), x.runs.end()), *std::max_element(x.runs.begin(), x.runs.end()),
                      x.runs.size());
-  t += fmt::format("  ratios (baseline ÷ method), over the runs paired round by round: the median, its 95 % "
-                   "interval (what a verdict is judged on: reproduced where it lies at or above {:.0f} % of the "
-                   "claimed factor), the smallest and largest:",
+  t += fmt::format("  ratios (baseline ÷ method): of the fastest runs, over each kernel's fastest eighth (what a "
+                   "verdict is judged on: reproduced where it lies at or above {:.0f} % of the claimed factor), over "
+                   "all runs:",
                    100 * claims::kSpeedTolerance);
   t += fmt::format("\n    {:<4} {:<9} {:>11}   {:<12} {:>7} {:>15} {:>7} {:>7} {:>5}", "", "workload", "baseline",
-                   "method", "median", "95 % interval", "min", "max", "runs");
+                   "method", "fastest", "fastest 1/8", "min", "max", "runs");
   for (const auto& r : claims::speed_ratios(ev.speed))
     t += fmt::format("\n    {:<4} {:<9} {:>11} ÷ {:<12} {:>6.2f}× {:>6.2f}–{:<6.2f}×  {:>6.2f}× {:>6.2f}× {:>5}", r.claim,
                      r.workload, r.baseline, r.method, r.ratio, r.lo, r.hi, r.min, r.max, r.runs);

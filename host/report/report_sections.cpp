@@ -110,17 +110,20 @@ void speed_section(Doc& d, const claims::SpeedResults& sp) {
   }
   d.para(fmt::format("Each time is the median of {} runs, with the fastest and slowest in brackets.", runs));
   d.table({"kernel", "what", "teapot ns", "triangle ns", "pow2 ns"}, kt);
-  d.para(fmt::format("Each ratio is taken run by run (the runs of two kernels pair by the round they ran in): its "
-                     "median, the 95 % confidence interval of the median, and the smallest and largest. A timed "
-                     "claim holds against a baseline only when that interval lies at or above {:.0f} % of the "
-                     "claimed factor, fails only when it lies below, and is inconclusive when it straddles.",
+  d.para(fmt::format("Other work on a shared machine only adds time, and unevenly between kernels (another "
+                     "process's thread on the same core slows a loop that walks memory more than one bound by its "
+                     "divider), so each ratio is taken between the kernels' fastest runs, the least disturbed; its "
+                     "interval spans the ratios among each kernel's fastest eighth of runs, and the whole spread "
+                     "over all runs is beside it. A timed claim holds against a baseline only when that interval "
+                     "lies at or above {:.0f} % of the claimed factor, fails only when it lies below, and is "
+                     "inconclusive when it straddles.",
                      100 * claims::kSpeedTolerance));
   std::vector<std::vector<std::string>> rt;
   for (const auto& r : claims::speed_ratios(sp))
     rt.push_back({r.claim, r.workload, r.baseline, r.method, fmt::format("{:.2f}×", r.ratio),
                   fmt::format("{:.2f}–{:.2f}×", r.lo, r.hi), fmt::format("{:.2f}–{:.2f}×", r.min, r.max),
                   std::to_string(r.runs)});
-  d.table({"claim", "workload", "baseline", "method", "median", "95 % interval", "min–max", "runs"}, rt);
+  d.table({"claim", "workload", "baseline", "method", "fastest", "fastest eighth", "all runs", "runs"}, rt);
 }
 
 void cost_section(Doc& d, const std::vector<claims::MethodCost>& costs) {

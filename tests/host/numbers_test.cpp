@@ -318,16 +318,15 @@ TEST_CASE("hwsim sweep fig4_10 draws exponents over its domain, not n = 50 alone
 
 // ------------------------------------------------------------ timed verdicts
 
-TEST_CASE("the median's 95 % interval is bounded by the order statistics the binomial tail allows") {
-  using hwsim::claims::median_interval_ranks;
-  // P(B ≤ k − 1) ≤ 2.5 % for B ~ Binomial(n, ½): n = 11: P(B ≤ 1) = 12/2048
-  // fits, P(B ≤ 2) = 67/2048 does not → [x(2), x(10)]; n = 21: P(B ≤ 5) =
-  // 0.0133 fits, P(B ≤ 6) = 0.0392 does not → [x(6), x(16)]; n = 5: even
-  // P(B = 0) = 1/32 does not fit → all of them.
-  CHECK(median_interval_ranks(11) == std::pair<std::size_t, std::size_t>{2, 10});
-  CHECK(median_interval_ranks(21) == std::pair<std::size_t, std::size_t>{6, 16});
-  CHECK(median_interval_ranks(5) == std::pair<std::size_t, std::size_t>{1, 5});
-  CHECK(median_interval_ranks(1) == std::pair<std::size_t, std::size_t>{1, 1});
+TEST_CASE("a ratio's interval spans each kernel's fastest eighth of runs, at least two of them") {
+  using hwsim::claims::fastest_share;
+  // ⌈n/8⌉, at least 2 (all of one).
+  CHECK(fastest_share(1) == 1);
+  CHECK(fastest_share(2) == 2);
+  CHECK(fastest_share(11) == 2);
+  CHECK(fastest_share(16) == 2);
+  CHECK(fastest_share(17) == 3);
+  CHECK(fastest_share(41) == 6);
 }
 
 namespace {
@@ -355,29 +354,47 @@ std::string c3_verdict(double sqrt_ratio, double rsqrt_ratio) {
 }
 } // namespace
 
-TEST_CASE("a ratio's spread pairs the runs round by round and its interval is the 2nd and 10th of eleven") {
+TEST_CASE("a ratio is the kernels' fastest runs' and its interval comes from each one's fastest eighth") {
+  // The method at 1 ns every run: the baseline's fastest is 3.0·0.90, its
+  // second fastest (⌈11/8⌉ = 2 runs make the eighth) 3.0·0.94.
   const auto sp = pow2_timings(3.0, 2.0);
   const auto rs = hwsim::claims::speed_ratios(sp);
   REQUIRE(rs.size() == 2);
   CHECK(rs[0].baseline == "lerp_sqrt");
   CHECK(rs[0].runs == 11);
-  CHECK(rs[0].ratio == doctest::Approx(3.0));
+  CHECK(rs[0].ratio == doctest::Approx(2.7));
   CHECK(rs[0].min == doctest::Approx(2.7));
   CHECK(rs[0].max == doctest::Approx(3.3));
-  CHECK(rs[0].lo == doctest::Approx(3.0 * 0.94));
-  CHECK(rs[0].hi == doctest::Approx(3.0 * 1.06));
+  CHECK(rs[0].lo == doctest::Approx(3.0 * 0.90));
+  CHECK(rs[0].hi == doctest::Approx(3.0 * 0.94));
+  // Both kernels spread: fastest ÷ fastest, the interval from fastest ÷ the
+  // method's 2nd to the baseline's 2nd ÷ fastest, the spread from fastest ÷
+  // slowest to slowest ÷ fastest.
+  hwsim::claims::SpeedResults both;
+  both.timings = {Timing{"pow2", "lerp_sqrt", 3.0, 10, scaled(3.0, kSpread)},
+                  Timing{"pow2", "bisect", 1.0, 10, scaled(1.0, kSpread)}};
+  const auto r2 = hwsim::claims::speed_ratios(both);
+  REQUIRE(r2.size() == 1);
+  CHECK(r2[0].ratio == doctest::Approx(3.0));
+  CHECK(r2[0].lo == doctest::Approx(2.7 / 0.94));
+  CHECK(r2[0].hi == doctest::Approx(2.82 / 0.90));
+  CHECK(r2[0].min == doctest::Approx(2.7 / 1.10));
+  CHECK(r2[0].max == doctest::Approx(3.3 / 0.90));
 }
 
 TEST_CASE("C3's verdict: holds or fails only when the whole interval is on one side of 0.9 × 2.4") {
-  // The bar is 0.9 × 2.4 = 2.16; the interval is 0.94–1.06 × the median.
-  CHECK(c3_verdict(3.0, 2.6) == "holds");        // 2.44–2.76 against the rsqrt: above
-  CHECK(c3_verdict(3.0, 2.16) == "inconclusive"); // 2.03–2.29: straddles
-  CHECK(c3_verdict(3.0, 2.0) == "conditional");   // 1.88–2.12: below, the sqrt above
-  CHECK(c3_verdict(2.16, 2.0) == "inconclusive"); // sqrt straddles: conditional or fails
+  // The bar is 0.9 × 2.4 = 2.16; against a method at 1 ns every run the
+  // interval is 0.90–0.94 × the baseline's typical time.
+  CHECK(c3_verdict(3.0, 2.6) == "holds");         // 2.34–2.44 against the rsqrt: above
+  CHECK(c3_verdict(3.0, 2.35) == "inconclusive"); // 2.115–2.209: straddles
+  CHECK(c3_verdict(3.0, 2.0) == "conditional");   // 1.80–1.88: below, the sqrt above
+  CHECK(c3_verdict(2.35, 2.0) == "inconclusive"); // sqrt straddles: conditional or fails
   CHECK(c3_verdict(1.5, 1.4) == "fails");
-  // Just above the bar by its whole interval: 2.16 / 0.94 = 2.298.
-  CHECK(c3_verdict(3.0, 2.30) == "holds");
-  CHECK(c3_verdict(3.0, 2.29) == "inconclusive");
+  // At the bar's edges: 2.16 / 0.90 = 2.4 and 2.16 / 0.94 = 2.298.
+  CHECK(c3_verdict(3.0, 2.41) == "holds");
+  CHECK(c3_verdict(3.0, 2.39) == "inconclusive");
+  CHECK(c3_verdict(3.0, 2.30) == "inconclusive");
+  CHECK(c3_verdict(3.0, 2.29) == "conditional");
 }
 
 TEST_CASE("a timed claim with a kernel missing from the timings is inconclusive, not failed") {
@@ -398,7 +415,7 @@ TEST_CASE("the timed claims state the tolerance the code applies") {
   CHECK(c.measured["bar"].get<double>() == doctest::Approx(2.16));
   const json& s = c.measured["ratio_spread"];
   CHECK(s["runs"] == 11);
-  CHECK(s["interval"][0].get<double>() == doctest::Approx(3.0 * 0.94));
+  CHECK(s["interval"][0].get<double>() == doctest::Approx(3.0 * 0.90));
   CHECK(s["min"].get<double>() == doctest::Approx(2.7));
 }
 
