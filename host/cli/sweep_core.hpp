@@ -4,6 +4,7 @@
 #include "host/cli/block_check.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/progress.hpp"
+#include "host/cli/reference_error.hpp"
 
 #include <map>
 #include <string>
@@ -15,9 +16,8 @@ struct OutputStats {
   std::string name;
   bool vector = false;    ///< three values a result (x, y, z or R, G, B)
   bool direction = false; ///< a geometric vector: its angle and length are compared too
-  double max_abs = 0, sum_abs = 0, max_rel = 0, max_lsb = 0;
+  ReferenceError err{1.0}; ///< every element against the reference, in LSBs of the output word
   double max_angle_deg = 0, max_len_err = 0;
-  std::size_t count = 0;
   std::string worst;              ///< the inputs of the worst absolute error, 4 digits
   schematics::Values worst_inputs; ///< the same in full
 };
@@ -28,6 +28,7 @@ struct VariantResult {
   std::size_t runs = 0, outside = 0;
   std::uint64_t clocks = 0, results = 0;
   std::vector<BlockStats> blocks; ///< with RunOptions::blocks: the block check over every sample
+  std::vector<schematics::PortSpec> ports; ///< the variant's ports (a variant may have inputs the others lack)
 };
 
 /// What a sweep runs: schematic parameters, input ranges, and the variants
@@ -40,6 +41,10 @@ struct SweepPlan {
 };
 
 SweepPlan plan_sweep(const RunOptions& run);
+/// What a reader of a variant's numbers must know, each prefixed by `who`:
+/// samples outside the domain, elements without a finite reference,
+/// elements left out of the relative error (a reference below one LSB).
+std::vector<std::string> sweep_warnings(const VariantResult& r, const std::string& who);
 /// Runs one variant over `samples` inputs; appends CSV rows when `csv` is
 /// given; ticks `progress` once a sample.
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
