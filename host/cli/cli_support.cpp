@@ -1,12 +1,11 @@
 #include "host/cli/cli_support.hpp"
 
+#include "host/io/input.hpp"
+#include "host/io/output.hpp"
 #include "microcode/assembler.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <fmt/format.h>
-#include <fstream>
 #include <sstream>
 
 namespace hwsim::host {
@@ -18,12 +17,12 @@ double parse_number(const std::string& s, const std::string& what) {
   try {
     v = std::stod(s, &used);
   } catch (const std::out_of_range&) {
-    throw UsageError(fmt::format("{}: '{}' is beyond the range of a double", what, s));
+    throw UsageError(fmt::format("{}: '{}' is beyond the range of a double", what, clip(s)));
   } catch (...) {
-    throw UsageError(fmt::format("{}: '{}' is not a number", what, s));
+    throw UsageError(fmt::format("{}: '{}' is not a number", what, clip(s)));
   }
-  if (used != s.size()) throw UsageError(fmt::format("{}: '{}' is not a number", what, s));
-  if (!std::isfinite(v)) throw UsageError(fmt::format("{}: '{}' is not a finite number", what, s));
+  if (used != s.size()) throw UsageError(fmt::format("{}: '{}' is not a number", what, clip(s)));
+  if (!std::isfinite(v)) throw UsageError(fmt::format("{}: '{}' is not a finite number", what, clip(s)));
   return v;
 }
 } // namespace
@@ -33,14 +32,14 @@ schematics::Values parse_inputs(const std::vector<std::string>& items) {
   for (const auto& item : items) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw UsageError(fmt::format("--in '{}': expected NAME=VALUE (a vector as x,y,z)", item));
+      throw UsageError(fmt::format("--in '{}': expected NAME=VALUE (a vector as x,y,z)", clip(item)));
     const std::string name = item.substr(0, eq);
     std::vector<double> vals;
     std::stringstream ss(item.substr(eq + 1));
     std::string part;
-    while (std::getline(ss, part, ',')) vals.push_back(parse_number(part, "--in " + name));
-    if (vals.empty()) throw UsageError(fmt::format("--in {}: no value", name));
-    if (v.count(name)) throw UsageError(fmt::format("--in {} given twice", name));
+    while (std::getline(ss, part, ',')) vals.push_back(parse_number(part, "--in " + clip(name)));
+    if (vals.empty()) throw UsageError(fmt::format("--in {}: no value", clip(name)));
+    if (v.count(name)) throw UsageError(fmt::format("--in {} given twice", clip(name)));
     v[name] = vals;
   }
   return v;
@@ -50,7 +49,7 @@ Scheduling scheduling_of(const std::string& name) {
   if (name == "levelised") return Scheduling::levelised;
   if (name == "delta") return Scheduling::delta;
   if (name == "compiled") return Scheduling::compiled;
-  throw UsageError(fmt::format("--scheduling {}: expected levelised, delta or compiled", name));
+  throw UsageError(fmt::format("--scheduling {}: expected levelised, delta or compiled", clip(name)));
 }
 
 schematics::Params make_params(const std::vector<std::string>& items, int frac_bits,
@@ -59,16 +58,17 @@ schematics::Params make_params(const std::vector<std::string>& items, int frac_b
   p.scheduling = scheduling_of(scheduling);
   for (const auto& item : items) {
     const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError(fmt::format("--param '{}': expected NAME=VALUE", item));
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError(fmt::format("--param '{}': expected NAME=VALUE", clip(item)));
     p.values[item.substr(0, eq)] = item.substr(eq + 1);
   }
   if (frac_bits > 0) p.values["frac_bits"] = std::to_string(frac_bits);
   if (!microcode_path.empty()) {
-    std::ifstream f(microcode_path, std::ios::binary);
-    if (!f) throw UsageError(fmt::format("--microcode {}: {}", microcode_path, std::strerror(errno)));
-    std::stringstream ss;
-    ss << f.rdbuf();
-    p.microcode_text = ss.str();
+    try {
+      p.microcode_text = io::read_input(microcode_path, io::kMicroprogramLimit, "microprogram");
+    } catch (const io::InputFileError& e) {
+      throw UsageError("--microcode " + std::string(e.what()));
+    }
     p.microcode_file = microcode_path;
     if (p.microcode_text.empty()) p.microcode_text = "\n"; // empty file: let the assembler say so
   }
@@ -97,46 +97,18 @@ void default_inputs(const schematics::Schematic& s, schematics::Values& in) {
       std::string names;
       for (const auto& p : s.ports())
         if (p.input) names += (names.empty() ? "" : ", ") + p.name;
-      throw UsageError(fmt::format("{} has no input '{}' (inputs: {})", s.info().id, name, names));
+      throw UsageError(fmt::format("{} has no input '{}' (inputs: {})", s.info().id, clip(name), names));
     }
   }
 }
 
-std::vector<std::filesystem::path> make_parent_folder(const std::string& option, const std::string& path) {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> made;
-  if (path.empty()) return made;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw UsageError(fmt::format("{} {}: is a directory", option, path));
-  const fs::path folder = fs::absolute(path).parent_path();
-  for (fs::path p = folder; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) made.push_back(p);
-  fs::create_directories(folder, ec);
-  if (ec)
-    throw UsageError(fmt::format("{} {}: cannot make the folder {}: {}", option, path, folder.string(), ec.message()));
-  return made;
-}
+void write_file_atomic(const std::string& path, const std::string& text) { io::write_output("", path, text); }
 
-void remove_made(const std::vector<std::filesystem::path>& made) {
-  std::error_code ec;
-  for (const std::filesystem::path& p : made)
-    if (!std::filesystem::remove(p, ec)) return;
-}
-
-void write_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
-    f << text;
-    if (!f.flush()) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(fmt::format("write to {} failed", path));
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(fmt::format("cannot rename {} to {}", tmp, path));
-  }
+std::string clip(std::string_view text, std::size_t max) {
+  std::size_t chars = 0, end = 0;
+  for (; end < text.size(); ++end)
+    if ((static_cast<unsigned char>(text[end]) & 0xC0) != 0x80 && chars++ == max) break;
+  return end == text.size() ? std::string(text) : std::string(text.substr(0, end)) + "…";
 }
 
 std::string format_value(double v) { return fmt::format("{:.9g}", v); }

@@ -3,9 +3,9 @@
 
 #include "blocks/figures/schematic.hpp"
 
-#include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -49,29 +49,15 @@ struct VcdRequest {
   bool reals = false;
 };
 
-/// Writes `text` to `path` through a temporary file renamed at the end.
+/// Writes `text` to `path` through a temporary file renamed at the end
+/// (io::OutputFile: a device written in place, folders made); throws
+/// io::OutputError.
 void write_file_atomic(const std::string& path, const std::string& text);
 
-/// An output file's folder, made if missing; a folder that cannot be made, or
-/// a folder where the file is to go, is the fault of the option `option`
-/// names (UsageError: exit status 2).
-/// Returns the folders it made, innermost first, for remove_made() if what
-/// was to go in them fails.
-std::vector<std::filesystem::path> make_parent_folder(const std::string& option, const std::string& path);
-/// Removes folders make_parent_folder() made, innermost first, each only if
-/// still empty (a folder that was there before is never among them).
-void remove_made(const std::vector<std::filesystem::path>& made);
-/// Runs `f`, which writes `path`, with the file's folder made first; if `f`
-/// throws, the folders made for it are removed again (each only if empty).
-template <class F> void in_parent_folder(const std::string& option, const std::string& path, F&& f) {
-  const std::vector<std::filesystem::path> made = make_parent_folder(option, path);
-  try {
-    std::forward<F>(f)();
-  } catch (...) {
-    remove_made(made);
-    throw;
-  }
-}
+/// What a message quotes of text the user gave: at most `max` characters
+/// (whole UTF-8 sequences), the rest elided as "…", so that a megabyte of
+/// input makes a line of a message, not a megabyte of one.
+std::string clip(std::string_view text, std::size_t max = 64);
 
 std::string format_value(double v);
 

@@ -66,7 +66,9 @@ int cmd_run(const RunOptions& o) {
                      {"lsb", max_abs / p.format.lsb()}};
   }
   if (check) text += "\n" + check->table();
-  if (trace) text += fmt::format("vcd: {} (GTKWave: gtkwave {})\n", trace->path(), gtkw_path_for(trace->path()));
+  if (trace)
+    text += trace->gtkw_path().empty() ? fmt::format("vcd: {}\n", trace->path())
+                                       : fmt::format("vcd: {} (GTKWave: gtkwave {})\n", trace->path(), trace->gtkw_path());
   if (o.json) {
     nlohmann::json j{{"schematic", s.info().id}, {"clocks", clocks}, {"inputs", j_in}, {"outputs", j_out},
                      {"reference", j_ref}, {"error", j_err}};

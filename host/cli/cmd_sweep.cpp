@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <fmt/format.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -145,7 +146,7 @@ SweepPlan plan_sweep(const RunOptions& run) {
 
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
                             std::size_t samples, std::uint64_t seed,
-                            const std::map<std::string, schematics::Range>& ranges, std::string* csv) {
+                            const std::map<std::string, schematics::Range>& ranges, CsvStream* csv) {
     auto inst = build(run.id, make_params(params, run.frac_bits, run.microcode, run.scheduling));
     auto& s = *inst.top;
     VariantResult r;
@@ -159,11 +160,12 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
         st.direction = st.vector && !p.colour;
         r.outputs.push_back(std::move(st));
       }
-    if (csv != nullptr && csv->empty()) {
-      *csv = "variant,sample,output,index,hardware,reference,abs_err";
+    if (csv != nullptr && !csv->header_written) {
+      csv->buffer += "variant,sample,output,index,hardware,reference,abs_err";
       for (const auto& p : specs)
-        if (p.input) *csv += "," + p.name;
-      *csv += '\n';
+        if (p.input) csv->buffer += "," + p.name;
+      csv->buffer += '\n';
+      csv->header_written = true;
     }
     std::unique_ptr<BlockCheck> check;
     if (run.blocks) check = std::make_unique<BlockCheck>(s);
@@ -214,9 +216,10 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
           }
         if (csv)
           for (std::size_t i = 0; i < h.size(); ++i)
-            *csv += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.6e}{}\n", r.variant, r.runs - 1, p.name, i, h[i],
-                                f[i], std::fabs(h[i] - f[i]), in_cells);
+            fmt::format_to(std::back_inserter(csv->buffer), "{},{},{},{},{:.17g},{:.17g},{:.6e}{}\n", r.variant,
+                           r.runs - 1, p.name, i, h[i], f[i], std::fabs(h[i] - f[i]), in_cells);
       }
+      if (csv && csv->buffer.size() >= (std::size_t{1} << 16)) csv->flush();
     }
     if (check) r.blocks = check->stats();
     return r;
@@ -225,17 +228,19 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
 int cmd_sweep(const SweepOptions& o) {
   const SweepPlan plan = plan_sweep(o.run);
   const auto& params = plan.params;
-  std::string csv;
+  // The CSV is opened before the sweep (a file that cannot be written fails
+  // it at once) and committed after it.
+  std::unique_ptr<io::OutputFile> csv_file;
+  if (!o.csv.empty()) csv_file = std::make_unique<io::OutputFile>("--csv", o.csv);
+  CsvStream csv;
+  csv.file = csv_file.get();
   std::vector<VariantResult> results;
   for (std::size_t vi = 0; vi < plan.variant_params.size(); ++vi)
     results.push_back(sweep_variant(o.run, plan.variant_params[vi], plan.variant_names[vi], o.samples, o.seed,
-                                    plan.ranges, o.csv.empty() ? nullptr : &csv));
-
-  if (!o.csv.empty()) {
-    in_parent_folder("--csv", o.csv, [&] {
-      as_usage_error(fmt::format("--csv {}:", o.csv),
-                     [&] { write_file_atomic(o.csv, csv); });
-    });
+                                    plan.ranges, csv_file ? &csv : nullptr));
+  if (csv_file) {
+    csv.flush();
+    io::commit(*csv_file);
   }
 
   std::vector<schematics::Table> analyses;

@@ -1,5 +1,6 @@
 // hwsim: parses the command line and hands each subcommand to host/.
 #include "host/cli/commands.hpp"
+#include "host/io/file_error.hpp"
 
 #include "microcode/assembler.hpp"
 
@@ -173,8 +174,12 @@ int main(int argc, char** argv) {
   render->add_option("--method", render_o.method,
                      "normal path: baseline, bisect, quadratic, fwd-diff, angular; software only: gouraud, adaptive");
   render->add_option("--brdf", render_o.brdf, "specular model: phong, blinn (exact cos^n), cq2, cq7, lyon4, lyon8, schlick");
-  render->add_option("--width", render_o.width, "image width (default: the scene's; 12-bit screen addresses)")->check(CLI::Range(1, 4096));
-  render->add_option("--height", render_o.height, "image height (default: the scene's; 12-bit screen addresses)")->check(CLI::Range(1, 4096));
+  render->add_option("--width", render_o.width,
+                     "image width (default: the scene's): 1…4096 pixels for a screen camera, 1…4095 for a "
+                     "perspective one (12-bit screen addresses)")
+      ->check(CLI::Range(1, 4096));
+  render->add_option("--height", render_o.height, "image height (default: the scene's), the same range")
+      ->check(CLI::Range(1, 4096));
   render->add_option("--out", render_o.out, "the method's image (.png)");
   render->add_option("--ref", render_o.ref, "the float reference's image (.png)");
   render->add_option("--ref-exr", render_o.ref_exr, "the reference's linear intensities (.exr, 32-bit float)");
@@ -243,6 +248,10 @@ int main(int argc, char** argv) {
     std::string msg = e.what();
     // Several problems (an assembler's list): each on its own line.
     std::cerr << "hwsim: " << msg << "\n";
+    return 2;
+  } catch (const hwsim::host::io::FileError& e) {
+    // An input or output file that cannot be read or written: the user's to fix.
+    std::cerr << "hwsim: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "hwsim: error: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 
 #include "host/cli/block_check.hpp"
 #include "host/cli/commands.hpp"
+#include "host/io/output.hpp"
 
 #include <map>
 #include <string>
@@ -38,10 +39,22 @@ struct SweepPlan {
   std::vector<std::string> variant_names;
 };
 
+/// Where `sweep --csv` rows go: to the file as they are made, a buffer at a
+/// time, so a sweep of any length takes the same memory.
+struct CsvStream {
+  io::OutputFile* file = nullptr;
+  bool header_written = false;
+  std::string buffer;
+  void flush() {
+    file->write(buffer);
+    buffer.clear();
+  }
+};
+
 SweepPlan plan_sweep(const RunOptions& run);
-/// Runs one variant over `samples` inputs; appends CSV rows when `csv` is given.
+/// Runs one variant over `samples` inputs; streams CSV rows when `csv` is given.
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
                             std::size_t samples, std::uint64_t seed,
-                            const std::map<std::string, schematics::Range>& ranges, std::string* csv);
+                            const std::map<std::string, schematics::Range>& ranges, CsvStream* csv);
 
 } // namespace hwsim::host

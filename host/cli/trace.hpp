@@ -3,26 +3,46 @@
 
 #include "blocks/figures/schematic.hpp"
 #include "host/cli/cli_support.hpp"
+#include "host/io/output.hpp"
 #include "hwsim/trace/vcd.hpp"
 
 #include <memory>
+#include <vector>
 
 namespace hwsim::host {
 
 class Trace {
 public:
-  /// Starts dumping now, the file's folder made if missing; throws
-  /// UsageError for a bad window or glob or a file that cannot be made, its
+  /// The VCD's file and its save file's (none for a VCD written in place).
+  struct Files {
+    std::unique_ptr<io::OutputFile> vcd, gtkw;
+  };
+  /// Opens them ahead of the trace, for a command that checks every output
+  /// before it starts work.
+  static Files open_files(const std::string& path, const std::string& what);
+  /// Starts dumping now into a temporary (or in place, for a device or a
+  /// FIFO), into `files` if opened ahead; throws UsageError for a bad window
+  /// or glob and io::OutputError for a file that cannot be written, the
   /// message opening with `what` (the option or command that asked).
-  Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& what = "--vcd");
-  /// Renames the VCD into place and writes the .gtkw beside it.
+  Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& what = "--vcd", Files files = {});
+  /// Ends the dump and writes the save file beside it, both still in their
+  /// temporaries: for a command that commits them with its other outputs.
+  /// Throws io::OutputError naming why a write failed.
+  void finish();
+  /// finish(), then both renamed into place (their folders made).
   void close();
+  /// The files to commit after finish().
+  std::vector<io::OutputFile*> outputs();
   const std::string& path() const { return path_; }
+  /// The save file's path; empty when there is none (a VCD written to a
+  /// device or a FIFO has no file for GTKWave to open).
+  const std::string& gtkw_path() const { return gtkw_path_; }
 
 private:
   schematics::Schematic& s_;
-  std::string path_;
+  std::string path_, gtkw_path_;
   bool reals_;
+  Files files_;
   std::unique_ptr<VcdWriter> vcd_;
 };
 

@@ -30,16 +30,6 @@ std::size_t Mask::count() const {
 
 namespace {
 
-/// A name beside `path` that no other writer (thread or process) picks; its
-/// extension is kept so OpenImageIO recognises the format.
-std::filesystem::path temporary_beside(const std::filesystem::path& path) {
-  static std::atomic<unsigned> counter{0};
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  tmp += path.extension();
-  return tmp;
-}
-
 // The image module's functions, loaded once (thread-safe: a function-local
 // static) from beside the executable, or from the build tree it was built in.
 struct ImageModule {
@@ -79,22 +69,6 @@ const ImageModule& image_module() {
   return m;
 }
 
-/// Runs `write(tmp)` on a temporary file beside `path`, then renames it to
-/// `path`. `write` returns what went wrong, or "" for nothing; on any failure
-/// the temporary is removed and the error names `path`.
-template <class Write> void write_through_temporary(const std::filesystem::path& path, const Write& write) {
-  const std::filesystem::path tmp = temporary_beside(path);
-  auto fail = [&](const std::string& what) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    return std::runtime_error("writing " + path.string() + ": " + what);
-  };
-  if (const std::string what = write(tmp); !what.empty()) throw fail(what);
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw fail(ec.message());
-}
-
 } // namespace
 
 void ensure_image_module() { (void)image_module(); }
@@ -110,47 +84,51 @@ ImageModulePreload::ImageModulePreload()
 
 ImageModulePreload::~ImageModulePreload() { thread_.join(); }
 
-void write_png(const Image& image, const std::filesystem::path& path) {
+void write_png(const Image& image, host::io::OutputFile& out) {
   if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height)
-    throw std::runtime_error("writing " + path.string() + ": pixel count does not match the size");
-  if (image.width < 1 || image.height < 1) throw std::runtime_error(path.string() + ": empty image");
+    throw out.error("pixel count does not match the size");
+  if (image.width < 1 || image.height < 1) throw out.error("empty image");
   static_assert(sizeof(RGB8) == 3, "RGB8 must be packed: libpng reads the pixels as 3 bytes each");
-  write_through_temporary(path, [&](const std::filesystem::path& tmp) -> std::string {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return std::strerror(errno);
-    png_image png{};
-    png.version = PNG_IMAGE_VERSION;
-    png.width = static_cast<png_uint_32>(image.width);
-    png.height = static_cast<png_uint_32>(image.height);
-    png.format = PNG_FORMAT_RGB; // 8 bits a channel; libpng marks it sRGB
-    errno = 0;
-    const bool ok = png_image_write_to_stdio(&png, f, 0, image.pixels.data(), 0, nullptr) != 0;
-    // libpng says only "Write Error" when the file system refuses; errno says why.
-    const std::string why =
-        ok ? std::string() : std::string(png.message) + (errno ? std::string(": ") + std::strerror(errno) : "");
-    png_image_free(&png);
-    const bool flushed = std::fflush(f) == 0 && !std::ferror(f);
-    const int err = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (!ok) return why;
-    if (!flushed || !closed) return std::strerror(err ? err : EIO);
-    return {};
-  });
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGB; // 8 bits a channel; libpng marks it sRGB
+  errno = 0;
+  const bool ok = png_image_write_to_stdio(&png, out.stream(), 0, image.pixels.data(), 0, nullptr) != 0;
+  // libpng says only "Write Error" when the file system refuses; errno says why.
+  const int err = errno;
+  const std::string why = std::string(png.message) + (err ? std::string(": ") + std::strerror(err) : "");
+  png_image_free(&png);
+  if (!ok) throw out.error("cannot write " + out.path() + ": " + why);
+  out.finish();
+}
+
+void write_png(const Image& image, const std::filesystem::path& path) {
+  host::io::OutputFile out("", path.string());
+  write_png(image, out);
+  host::io::commit(out);
+}
+
+void write_exr(const FloatImage& image, host::io::OutputFile& out) {
+  if (image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
+    throw out.error("sample count does not match the size");
+  if (image.width < 1 || image.height < 1) throw out.error("empty image");
+  const ImageModule& io = image_module();
+  // The module opens the file itself, by name: the temporary, in the format
+  // the target's extension names.
+  out.release_stream();
+  char error[1024] = "";
+  const int is_float = 1;
+  if (io.write(out.target().c_str(), out.write_path().c_str(), image.width, image.height, is_float, image.rgb.data(),
+               error, sizeof error) != 0)
+    throw out.error("cannot write " + out.path() + ": " + (error[0] ? error : "the image module failed"));
 }
 
 void write_exr(const FloatImage& image, const std::filesystem::path& path) {
-  if (image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
-    throw std::runtime_error("writing " + path.string() + ": sample count does not match the size");
-  if (image.width < 1 || image.height < 1) throw std::runtime_error(path.string() + ": empty image");
-  const ImageModule& io = image_module();
-  write_through_temporary(path, [&](const std::filesystem::path& tmp) -> std::string {
-    char error[1024] = "";
-    const int is_float = 1;
-    if (io.write(path.c_str(), tmp.c_str(), image.width, image.height, is_float, image.rgb.data(), error,
-                 sizeof error) != 0)
-      return error[0] ? error : "the image module failed";
-    return {};
-  });
+  host::io::OutputFile out("", path.string());
+  write_exr(image, out);
+  host::io::commit(out);
 }
 
 Image read_image(const std::filesystem::path& path) {

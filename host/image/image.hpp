@@ -5,6 +5,8 @@
 // and the standard ones beside it).
 #pragma once
 
+#include "host/io/output.hpp"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -53,12 +55,16 @@ struct Mask {
 };
 
 /// Writes an 8-bit RGB PNG (marked sRGB) through libpng, whatever the
-/// extension. Goes through a temporary file in the same folder renamed at the
-/// end, so an error never leaves a half-written file. Throws
-/// std::runtime_error. Does not load the image module.
+/// extension, into `out` and finishes it (not committed: a command commits
+/// its outputs together). Throws io::OutputError naming why. Does not load
+/// the image module.
+void write_png(const Image& image, host::io::OutputFile& out);
+/// The same into `path`, committed at once: through a temporary renamed at
+/// the end (io::OutputFile), so an error never leaves a half-written file.
 void write_png(const Image& image, const std::filesystem::path& path);
 /// Writes a 32-bit float RGB OpenEXR file through the image module, the same
-/// way.
+/// ways.
+void write_exr(const FloatImage& image, host::io::OutputFile& out);
 void write_exr(const FloatImage& image, const std::filesystem::path& path);
 /// Reads any image OpenImageIO can read, as 8-bit RGB (grey is replicated).
 Image read_image(const std::filesystem::path& path);

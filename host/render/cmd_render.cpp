@@ -13,6 +13,8 @@
 #include "host/render/reference.hpp"
 #include "host/render/scene.hpp"
 #include "host/cli/trace.hpp"
+#include "host/io/output.hpp"
+#include "host/render/raster.hpp"
 
 #include <atomic>
 #include <cerrno>
@@ -105,40 +107,14 @@ Window highlight_window(const Frame& ref) {
   return w;
 }
 
-// An output given to render: its extension, no folder in its place, and a
-// folder that will take it (see the probe below).
-void check_output_path(const std::string& path, const char* option, const char* ext) {
-  if (path.empty()) return;
-  if (fs::path(path).extension() != ext)
-    throw UsageError(fmt::format("{} {}: the file name must end in {}", option, path, ext));
-  if (fs::is_directory(path)) throw UsageError(fmt::format("{} {}: is a directory", option, path));
-  // The folder is created at the end; what stands in its place must be one,
-  // and one that takes a new file (or folder): tried now with a probe, so
-  // that an output that cannot be written fails the command before anything
-  // is rendered or written, and no other output is left behind.
-  std::error_code ec;
-  const fs::path folder = fs::absolute(path).parent_path();
-  for (fs::path up = folder; !up.empty(); up = up.parent_path()) {
-    if (fs::exists(up, ec)) {
-      if (!fs::is_directory(up, ec))
-        throw UsageError(fmt::format("{} {}: {} is not a folder", option, path, up.string()));
-      std::string probe = (up / ".hwsim-probe-XXXXXX").string();
-      if (up == folder) {
-        const int fd = ::mkstemp(probe.data());
-        if (fd < 0)
-          throw UsageError(fmt::format("{} {}: cannot write in {}: {}", option, path, up.string(), std::strerror(errno)));
-        ::close(fd);
-        ::unlink(probe.c_str());
-      } else {
-        if (::mkdtemp(probe.data()) == nullptr)
-          throw UsageError(fmt::format("{} {}: cannot make the folder {}: {}", option, path, folder.string(),
-                                       std::strerror(errno)));
-        ::rmdir(probe.c_str());
-      }
-      break;
-    }
-    if (up == up.parent_path()) break;
-  }
+// An output given to render: its extension checked, and opened now (its
+// temporary made, or the device opened), so that one that cannot be written
+// fails the command before anything is rendered.
+std::unique_ptr<io::OutputFile> open_output(const std::string& path, const char* option, const char* ext) {
+  if (path.empty()) return nullptr;
+  if (!path.ends_with("/") && fs::path(path).extension() != ext)
+    throw UsageError(fmt::format("{} {}: the file name must end in {}", option, clip(path), ext));
+  return std::make_unique<io::OutputFile>(option, path);
 }
 
 /// A progress bar on standard error, only when it is a terminal, and only
@@ -254,6 +230,23 @@ int cmd_render(const RenderCmdOptions& o) {
   if (o.width < 0 || o.height < 0) throw UsageError("--width and --height are positive");
   if (o.threads < 0) throw UsageError("--threads is 0 (every core) or more");
 
+  // The scene first: outputs are named after it.
+  Scene scene;
+  try {
+    scene = render::load_scene(scene_name);
+  } catch (const render::SceneError& e) {
+    throw UsageError(e.what());
+  }
+  // A perspective frame's clip edge x = width is itself a screen address.
+  const int max_size = scene.camera.kind == "screen" ? render::kMaxScreenAddress + 1 : render::kMaxScreenAddress;
+  for (const auto& [option, v] : {std::pair{"--width", o.width}, std::pair{"--height", o.height}})
+    if (v > max_size)
+      throw UsageError(fmt::format("{} {}: a {} camera's image is 1…{} pixels (12-bit screen addresses{})", option, v,
+                                   scene.camera.kind, max_size,
+                                   scene.camera.kind == "screen" ? "" : "; its clip edge at x = width is one"));
+  if (o.width > 0) scene.camera.width = o.width;
+  if (o.height > 0) scene.camera.height = o.height;
+
   // Outputs: as given; with none given, the image set into out/ (and, for the
   // default job, the VCD into waveforms/).
   std::string out = o.out, ref = o.ref, diff = o.diff, report = o.report, vcd = o.vcd;
@@ -266,12 +259,23 @@ int cmd_render(const RenderCmdOptions& o) {
     report = "out/" + stem + ".json";
     if (default_job && hardware) vcd = "waveforms/" + stem + ".vcd";
   }
-  check_output_path(out, "--out", ".png");
-  check_output_path(ref, "--ref", ".png");
-  check_output_path(diff, "--diff", ".png");
-  check_output_path(report, "--report", ".json");
-  check_output_path(o.ref_exr, "--ref-exr", ".exr");
-  check_output_path(vcd, "--vcd", ".vcd");
+  // Every output is opened now and committed together at the end: all of
+  // them in place, or (after an error or an interrupt) none.
+  const auto out_file = open_output(out, "--out", ".png");
+  const auto ref_file = open_output(ref, "--ref", ".png");
+  const auto diff_file = open_output(diff, "--diff", ".png");
+  const auto report_file = open_output(report, "--report", ".json");
+  const auto exr_file = open_output(o.ref_exr, "--ref-exr", ".exr");
+  VcdRequest req;
+  req.path = vcd;
+  req.globs = o.vcd_signals;
+  req.reals = o.vcd_reals;
+  Trace::Files vcd_files;
+  if (!vcd.empty()) {
+    if (fs::path(vcd).extension() != ".vcd" && !vcd.ends_with("/"))
+      throw UsageError(fmt::format("--vcd {}: the file name must end in .vcd", clip(vcd)));
+    vcd_files = Trace::open_files(vcd, "--vcd");
+  }
 
   // PNGs go through libpng; only an EXR (--ref-exr) needs the image module,
   // OpenImageIO and the ~260 libraries Debian's build brings, all bound at
@@ -287,15 +291,6 @@ int cmd_render(const RenderCmdOptions& o) {
   const unsigned threads_used = static_cast<unsigned>(method_threads > 0 ? method_threads : cores);
   std::optional<render::ImageModulePreload> preload;
   const bool exr = !o.ref_exr.empty();
-
-  Scene scene;
-  try {
-    scene = render::load_scene(scene_name);
-  } catch (const render::SceneError& e) {
-    throw UsageError(e.what());
-  }
-  if (o.width > 0) scene.camera.width = o.width;
-  if (o.height > 0) scene.camera.height = o.height;
 
   render::HardwareOptions hw;
   hw.method = o.method;
@@ -394,11 +389,7 @@ int cmd_render(const RenderCmdOptions& o) {
       if (s.y >= win.y0 && s.y <= win.y1 && s.xr >= win.x0 && s.xl <= win.x1) wspans.push_back(s);
     traced_spans = wspans.size();
     traced = std::make_unique<render::HardwareShader>(hw, nullptr);
-    VcdRequest req;
-    req.path = vcd;
-    req.globs = o.vcd_signals;
-    req.reals = o.vcd_reals;
-    trace = std::make_unique<Trace>(traced->hardware(), req); // makes the VCD's folder
+    trace = std::make_unique<Trace>(traced->hardware(), req, "--vcd", std::move(vcd_files));
     const Frame wf = render::render_spans(
         scene, triangles, wspans, [&] { return std::make_unique<Borrowed>(*traced); }, 1, ropt);
     // The same spans give the same pixels whichever instance shades them.
@@ -412,9 +403,6 @@ int cmd_render(const RenderCmdOptions& o) {
   lap("traced", "traced pass");
 
   // ---- outputs ----
-  const std::pair<const char*, const std::string*> outputs[] = {
-      {"--out", &out}, {"--ref", &ref}, {"--diff", &diff}, {"--report", &report}, {"--ref-exr", &o.ref_exr}};
-  for (const auto& [option, p] : outputs) make_parent_folder(option, *p);
   if (exr) {
     try {
       render::ensure_image_module(); // or the write reports why not
@@ -422,43 +410,38 @@ int cmd_render(const RenderCmdOptions& o) {
     }
   }
   lap("library", "loading OpenImageIO", exr);
-  // A file that cannot be written is the option's fault: exit status 2.
-  const auto written = [](const char* option, const std::string& path, const auto& write) {
-    if (!path.empty()) as_usage_error(option, write);
-  };
   // The images are independent of each other and of the VCD: written side
   // by side on the render's threads (PNG compression is ~25 ms an image),
-  // the VCD closed meanwhile. The first failure in option order is reported.
+  // the VCD finished meanwhile, each into its temporary. The first failure
+  // in option order is reported.
   struct ImageJob {
-    const char* option;
     std::function<void()> write;
     std::exception_ptr error = nullptr;
   };
   std::vector<ImageJob> jobs;
-  const auto image_job = [&](const char* option, const std::string& path, std::function<void()> write) {
-    if (!path.empty()) jobs.push_back({option, std::move(write)});
+  const auto image_job = [&](const std::unique_ptr<io::OutputFile>& file, std::function<void()> write) {
+    if (file) jobs.push_back({std::move(write)});
   };
-  image_job("--out", out, [&] { render::write_png(tf.image, out); });
-  image_job("--ref", ref, [&] { render::write_png(rf.image, ref); });
-  image_job("--diff", diff, [&] {
-    render::write_png(render::heat_map(rf.image, tf.image, o.diff_levels, &rf.coverage), diff);
+  image_job(out_file, [&] { render::write_png(tf.image, *out_file); });
+  image_job(ref_file, [&] { render::write_png(rf.image, *ref_file); });
+  image_job(diff_file, [&] {
+    render::write_png(render::heat_map(rf.image, tf.image, o.diff_levels, &rf.coverage), *diff_file);
   });
-  image_job("--ref-exr", o.ref_exr, [&] { render::write_exr(rf.linear, o.ref_exr); });
+  image_job(exr_file, [&] { render::write_exr(rf.linear, *exr_file); });
   {
     std::atomic<std::size_t> taken{0};
     const auto work = [&] {
       for (std::size_t k; (k = taken++) < jobs.size();) {
-        ImageJob& job = jobs[k];
         try {
-          as_usage_error(job.option, job.write);
+          jobs[k].write();
         } catch (...) {
-          job.error = std::current_exception();
+          jobs[k].error = std::current_exception();
         }
       }
     };
     std::vector<std::jthread> helpers;
     for (std::size_t k = 1; k < std::min<std::size_t>(threads_used, jobs.size()); ++k) helpers.emplace_back(work);
-    if (trace) trace->close();
+    if (trace) trace->finish();
     work();
   }
   for (const ImageJob& job : jobs)
@@ -516,7 +499,8 @@ int cmd_render(const RenderCmdOptions& o) {
                   {"report", report.empty() ? nlohmann::json(nullptr) : nlohmann::json(report)},
                   {"reference_exr", o.ref_exr.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.ref_exr)},
                   {"vcd", vcd.empty() ? nlohmann::json(nullptr) : nlohmann::json(vcd)},
-                  {"gtkw", vcd.empty() ? nlohmann::json(nullptr) : nlohmann::json(gtkw_path_for(vcd))}};
+                  {"gtkw", !trace || trace->gtkw_path().empty() ? nlohmann::json(nullptr)
+                                                                : nlohmann::json(trace->gtkw_path())}};
   if (o.blocks) j["blocks"] = block_json(frame->blocks);
   // The stages' wall times (the report itself, written next, not counted).
   double total_s = 0;
@@ -528,7 +512,12 @@ int cmd_render(const RenderCmdOptions& o) {
   j["time"]["total_s"] = total_s;
   if (!vcd.empty())
     j["vcd_window"] = {{"x0", win.x0}, {"y0", win.y0}, {"x1", win.x1}, {"y1", win.y1}, {"spans", traced_spans}};
-  written("--report", report, [&] { write_file_atomic(report, j.dump(2) + "\n"); });
+  if (report_file) report_file->write(j.dump(2) + "\n");
+  // All in place together, or none: the old images never beside a new report.
+  std::vector<io::OutputFile*> set{out_file.get(), ref_file.get(), diff_file.get(), report_file.get(), exr_file.get()};
+  if (trace)
+    for (io::OutputFile* f : trace->outputs()) set.push_back(f);
+  io::commit(set);
 
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -578,9 +567,9 @@ int cmd_render(const RenderCmdOptions& o) {
   std::string outs;
   for (const std::string* p : std::initializer_list<const std::string*>{&out, &ref, &diff, &report, &o.ref_exr, &vcd})
     if (!p->empty()) outs += (outs.empty() ? "" : ", ") + *p;
-  if (!vcd.empty())
-    outs += fmt::format(" (window {},{}–{},{}: {} spans; gtkwave {})", win.x0, win.y0, win.x1, win.y1, traced_spans,
-                        gtkw_path_for(vcd));
+  if (trace)
+    outs += fmt::format(" (window {},{}–{},{}: {} spans{})", win.x0, win.y0, win.x1, win.y1, traced_spans,
+                        trace->gtkw_path().empty() ? "" : "; gtkwave " + trace->gtkw_path());
   if (!outs.empty()) t += "  outputs: " + outs + "\n";
   std::string stages;
   for (const Lap& l : laps)

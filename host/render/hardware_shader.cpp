@@ -55,6 +55,11 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
   } catch (const schematics::InputError& e) {
     throw std::invalid_argument(e.what());
   }
+  // A problem names the scene file and the line to change.
+  const auto at = [&](int line, int other = 0) {
+    const int l = line > 0 ? line : other;
+    return l > 0 ? fmt::format("{}:{}", scene.file, l) : scene.file;
+  };
   const bool angular = o.method == "angular";
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
@@ -63,37 +68,58 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
           "{}: {} is a point light, and the angular method needs L and H constant over a span "
           "(Figs. 3.1, 3.2, 3.5 assume a directional light); use another method, a directional light, or "
           "--point-light centre to hold L and H at each span's centre",
-          scene.file, light_name(i)));
+          at(l.line), light_name(i)));
   }
-  int n_max = 255;
-  for (const auto& item : o.params)
-    if (item == "n_bits=9") n_max = 511;
-    else if (item == "n_bits=10") n_max = 1023;
+  // The words the set-up loads, as the subsystem declares them: a value
+  // passes if it rounds (to nearest, ties to even, as the set-up rounds) to
+  // a word of its port's format — not a rounder bound beside it.
+  HardwareOptions formats_of = o;
+  formats_of.scheduling = Scheduling::levelised; // the formats are the same, nothing to compile
+  schematics::Instance inst;
+  try {
+    inst = schematics::instantiate("fig4_10", fig4_10_params(formats_of));
+  } catch (const schematics::InputError& e) {
+    throw std::invalid_argument(e.what());
+  }
+  const auto port = [&](const char* name) {
+    for (const auto& p : inst.top->ports())
+      if (p.name == name) return p;
+    throw std::logic_error(std::string("fig4_10 has no port ") + name);
+  };
+  const schematics::PortSpec amb_p = port("ambient"), kd_p = port("kd"), ks_p = port("ks"), n_p = port("n");
+  const auto fits = [](double x, Format f) {
+    return x >= 0 && !from_double(x, f, Quant::round_half_even, Overflow::saturate).overflow;
+  };
+  const auto beyond = [](const schematics::PortSpec& p) {
+    return fmt::format("the word {} holds at most {}", p.format.str(), p.format.max_value());
+  };
   const std::vector<Material> fallback{Material{}};
   const auto& mats = scene.materials.empty() ? fallback : scene.materials;
   for (const Material& m : mats) {
     const long n = std::lround(m.n);
-    if (n < 1 || n > n_max)
+    if (n < n_p.lo || n > n_p.hi)
       throw std::invalid_argument(fmt::format("{}: material '{}': n = {} does not fit the {}-bit exponent register "
                                               "(1–{}; --param n_bits=10 allows up to 1023)",
-                                              scene.file, m.name, m.n, n_max == 255 ? 8 : n_max == 511 ? 9 : 10, n_max));
+                                              at(m.line), m.name, m.n, n_p.format.width, n_p.hi));
     const dvec3 amb = ambient_term(m, scene.ambient_light);
     for (int c = 0; c < 3; ++c)
-      if (amb[c] >= 8)
-        throw std::invalid_argument(fmt::format("{}: material '{}': ka·I_a·ambient = {} is beyond BVIK's [0, 8)",
-                                                scene.file, m.name,
-                                                amb[c]));
+      if (!fits(amb[c], amb_p.format))
+        throw std::invalid_argument(fmt::format("{}: material '{}': ka·I_a·ambient = {} is beyond BVIK's ambient "
+                                                "word ({})",
+                                                at(m.line, scene.ambient_line), m.name, amb[c], beyond(amb_p)));
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-      const dvec3 kd = m.kd * scene.lights[i].colour * m.diffuse, ks = m.ks * scene.lights[i].colour * m.specular;
+      const Light& l = scene.lights[i];
+      const dvec3 kd = m.kd * l.colour * m.diffuse, ks = m.ks * l.colour * m.specular;
       for (int c = 0; c < 3; ++c) {
-        if (kd[c] >= 4)
-          throw std::invalid_argument(fmt::format("{}: material '{}' under {}: kd·I_d·diffuse = {} is beyond BVDS's [0, 4)",
-                                                  scene.file, m.name, light_name(i), kd[c]));
-        if (ks[c] > 1)
+        if (!fits(kd[c], kd_p.format))
+          throw std::invalid_argument(fmt::format("{}: material '{}' under {}: kd·I_d·diffuse = {} is beyond BVDS's "
+                                                  "kd word ({})",
+                                                  at(m.line, l.line), m.name, light_name(i), kd[c], beyond(kd_p)));
+        // The specular block takes ks·I_s in [0, 1] (its word holds more).
+        if (ks[c] > ks_p.hi || !fits(ks[c], ks_p.format))
           throw std::invalid_argument(fmt::format(
-              "{}: material '{}' under {}: ks·I_s·specular = {} is beyond the specular block's [0, 1] (RG3–RG5)",
-              scene.file, m.name,
-              light_name(i), ks[c]));
+              "{}: material '{}' under {}: ks·I_s·specular = {} is beyond the specular block's [0, {}] (RG3–RG5)",
+              at(m.line, l.line), m.name, light_name(i), ks[c], ks_p.hi));
       }
     }
   }

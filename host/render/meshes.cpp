@@ -1,6 +1,7 @@
 // Tessellation of the analytic built-in meshes; the teapot is in teapot.cpp.
 #include "host/render/meshes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -98,6 +99,28 @@ Mesh make_plane(double size, int subdivisions) {
       m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
     }
   return m;
+}
+
+bool normals_cancel(const dvec3& a, const dvec3& b, const dvec3& c) {
+  constexpr double eps = 1e-6;
+  // The nearest point of each edge, then of the inside if the origin's
+  // projection on the triangle's plane falls within it.
+  const auto segment = [](const dvec3& p, const dvec3& q) {
+    const dvec3 d = q - p;
+    const double dd = glm::dot(d, d);
+    const double t = dd > 0 ? std::clamp(-glm::dot(p, d) / dd, 0.0, 1.0) : 0.0;
+    return glm::length(p + t * d);
+  };
+  double best = std::min({segment(a, b), segment(b, c), segment(c, a)});
+  const dvec3 n = glm::cross(b - a, c - a);
+  const double nn = glm::dot(n, n);
+  if (nn > 0) {
+    const dvec3 q = (glm::dot(n, a) / nn) * n; // the origin projected on the plane
+    if (glm::dot(glm::cross(b - a, q - a), n) >= 0 && glm::dot(glm::cross(c - b, q - b), n) >= 0 &&
+        glm::dot(glm::cross(a - c, q - c), n) >= 0)
+      best = std::min(best, std::fabs(glm::dot(n, a)) / std::sqrt(nn));
+  }
+  return !(best >= eps);
 }
 
 Mesh make_triangle(const std::array<dvec3, 3>& vertices, const std::array<dvec3, 3>& normals) {

@@ -6,6 +6,11 @@
 #include "host/render/render_types.hpp"
 
 #include <array>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
 
 namespace hwsim::render {
 
@@ -36,6 +41,40 @@ Mesh make_teapot(int tessellation = 8);
 
 /// One triangle as given; the normals are normalised (none may be zero).
 Mesh make_triangle(const std::array<dvec3, 3>& vertices, const std::array<dvec3, 3>& normals);
+
+/// The most triangles a scene's meshes may hold together (a 1024 × 1024
+/// sphere has 2,093,056): about 1 GB once transformed.
+inline constexpr std::size_t kMaxTriangles = std::size_t{1} << 22;
+
+/// Whether the origin lies within 1e-6 of the triangle (a, b, c): for the
+/// unit normals at a triangle's corners, whether their interpolation
+/// vanishes (or all but) somewhere inside it.
+bool normals_cancel(const dvec3& a, const dvec3& b, const dvec3& c);
+
+/// A problem in an OBJ file: `line` is its 1-based line (0: the file as a
+/// whole); what() is "line N: problem".
+class ObjError : public std::runtime_error {
+public:
+  ObjError(int line, std::string problem);
+  int line;
+  std::string problem;
+};
+
+/// An OBJ mesh and the line of the face each of its triangles came from.
+struct ObjMesh {
+  Mesh mesh;
+  std::vector<int> lines; ///< one per triangle
+};
+
+/// The mesh of a Wavefront OBJ text: every group and shape merged, each
+/// polygon cut into a fan from its first corner, materials ignored. Normals
+/// (`vn`) are used where given (normalised); a vertex without one gets the
+/// area-weighted sum of its faces' normals, Σ (b − a) × (c − a), normalised.
+/// Faces of no area are left out. Throws ObjError for text tinyobjloader
+/// cannot read, an index out of range, a coordinate or normal that is not a
+/// finite number (`vn -1e400 0 1`), a zero normal, more than
+/// `max_triangles` triangles, or no face with an area.
+ObjMesh read_obj(std::string_view text, std::size_t max_triangles);
 
 namespace detail {
 /// The teapot's control data, 1-based indices as published.

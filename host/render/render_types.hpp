@@ -31,6 +31,7 @@ struct Light {
   dvec3 direction{0, 0, 1};         ///< directional: unit vector TOWARD the light
   dvec3 position{0, 0, 10};         ///< point: position
   dvec3 colour{1, 1, 1};
+  int line = 0; ///< its [[light]] line in the scene file (0: none)
 };
 
 struct Material {
@@ -39,6 +40,7 @@ struct Material {
   dvec3 ambient{1, 1, 1}; ///< colour of the ambient term
   dvec3 diffuse{0.8, 0.2, 0.2};
   dvec3 specular{1, 1, 1};
+  int line = 0; ///< its [[material]] line in the scene file (0: the default material)
 };
 
 /// A triangle mesh with one normal per vertex (smooth shading).
@@ -64,6 +66,7 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<Object> objects;
   dvec3 ambient_light{0.2, 0.2, 0.2}; ///< Ia
+  int ambient_line = 0;               ///< the line of `ambient_light` (0: the default)
   dvec3 background{0, 0, 0};
 };
 

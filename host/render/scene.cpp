@@ -2,19 +2,19 @@
 // so a typo is an error naming its line rather than a default silently used.
 #include "host/render/scene.hpp"
 
+#include "host/io/input.hpp"
 #include "host/render/meshes.hpp"
+#include "host/render/raster.hpp"
+#include "host/render/toml_limits.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
-#include <tiny_obj_loader.h>
 #include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <sstream>
-#include <unordered_map>
 
 namespace hwsim::render {
 
@@ -25,8 +25,14 @@ std::string located(const std::string& file, int line, const std::string& proble
   return file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + problem;
 }
 
-// Screen addresses are 12 bits wide in the thesis's hardware.
-constexpr int max_screen = 4096;
+// What a message quotes of the scene's text: a key or a name of a megabyte
+// would make a message of one.
+std::string clip(std::string_view text, std::size_t max = 64) {
+  std::size_t chars = 0, end = 0;
+  for (; end < text.size(); ++end)
+    if ((static_cast<unsigned char>(text[end]) & 0xC0) != 0x80 && chars++ == max) break;
+  return end == text.size() ? std::string(text) : std::string(text.substr(0, end)) + "…";
+}
 
 // Optimal-string-alignment distance, for "did you mean" hints.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -47,8 +53,11 @@ using Keys = std::vector<std::string_view>;
 std::string hint(std::string_view word, const Keys& candidates) {
   std::string_view best;
   std::size_t best_d = 3; // suggest only within two edits
-  for (auto c : candidates)
+  for (auto c : candidates) {
+    // The distance is at least the difference in length: no table needed.
+    if (word.size() > c.size() + 2 || c.size() > word.size() + 2) continue;
     if (const auto d = edit_distance(word, c); d < best_d) best = c, best_d = d;
+  }
   return best.empty() ? std::string() : " (did you mean '" + std::string(best) + "'?)";
 }
 
@@ -97,7 +106,7 @@ private:
       const int line = int(k.source().begin.line);
       if (std::find(elsewhere.begin(), elsewhere.end(), key) != elsewhere.end())
         fail(line, "key '" + std::string(key) + "' does not apply to " + kind);
-      fail(line, "unknown key '" + std::string(key) + "' " + where + hint(key, allowed));
+      fail(line, "unknown key '" + clip(key) + "' " + where + hint(key, allowed));
     }
   }
 
@@ -171,15 +180,19 @@ private:
     return c;
   }
 
-  int screen_size(const toml::table& t, const std::string& key, int def) const {
+  // Screen addresses are 12 bits wide in the thesis's hardware: a screen
+  // camera's image is up to 4096 pixels a side, a perspective one's up to
+  // 4095 (its clip edge x = width is itself an address).
+  int screen_size(const toml::table& t, const std::string& key, int def, bool perspective) const {
     const toml::node* n = t.get(key);
     if (!n) return def;
     if (!n->is_integer()) fail(*n, "'" + key + "' must be an integer, not " + type_name(*n));
     const int64_t x = n->as_integer()->get();
     if (x < 1) fail(*n, key + " must be at least 1, not " + std::to_string(x));
+    const int max_screen = perspective ? kMaxScreenAddress : kMaxScreenAddress + 1;
     if (x > max_screen)
       fail(*n, key + " " + std::to_string(x) + " exceeds the 12-bit screen address limit (" +
-                   std::to_string(max_screen) + ")");
+                   std::to_string(max_screen) + (perspective ? " for a perspective camera" : "") + ")");
     return int(x);
   }
 
@@ -200,10 +213,14 @@ private:
   Camera camera(const toml::table& t) const;
   Light light(const toml::table& t) const;
   Material material(const toml::table& t) const;
-  Object object(const toml::table& t, const std::vector<Material>& materials, std::size_t index) const;
+  Object object(const toml::table& t, const std::vector<Material>& materials, std::size_t index);
   Mesh builtin_mesh(const toml::table& t, const std::string& kind) const;
   glm::dmat4 transform(const toml::table& t) const;
-  Mesh obj_mesh(const toml::table& t) const;
+  ObjMesh obj_mesh(const toml::table& t, std::string& shown) const;
+  void check_normals(const toml::table& t, const Object& o, const std::string& obj,
+                     const std::vector<int>& obj_lines) const;
+
+  std::size_t triangles_ = 0; // so far, against kMaxTriangles
 };
 
 Camera Reader::camera(const toml::table& t) const {
@@ -225,10 +242,10 @@ Camera Reader::camera(const toml::table& t) const {
                "a screen camera");
     c.view_dir = direction(t, "view_dir", c.view_dir);
   } else {
-    fail(*t.get("kind"), "camera kind must be \"perspective\" or \"screen\", not \"" + c.kind + "\"");
+    fail(*t.get("kind"), "camera kind must be \"perspective\" or \"screen\", not \"" + clip(c.kind) + "\"");
   }
-  c.width = screen_size(t, "width", c.width);
-  c.height = screen_size(t, "height", c.height);
+  c.width = screen_size(t, "width", c.width, c.kind == "perspective");
+  c.height = screen_size(t, "height", c.height, c.kind == "perspective");
   return c;
 }
 
@@ -244,9 +261,10 @@ Light Reader::light(const toml::table& t) const {
     if (!t.get("position")) fail(t, "a point light needs 'position'");
     l.position = *vec3(t, "position");
   } else {
-    fail(*t.get("kind"), "light kind must be \"directional\" or \"point\", not \"" + l.kind + "\"");
+    fail(*t.get("kind"), "light kind must be \"directional\" or \"point\", not \"" + clip(l.kind) + "\"");
   }
   l.colour = colour(t, "colour", l.colour, INFINITY);
+  l.line = int(t.source().begin.line);
   return l;
 }
 
@@ -263,6 +281,7 @@ Material Reader::material(const toml::table& t) const {
   m.ambient = colour(t, "ambient", m.ambient, 1);
   m.diffuse = colour(t, "diffuse", m.diffuse, 1);
   m.specular = colour(t, "specular", m.specular, 1);
+  m.line = int(t.source().begin.line);
   return m;
 }
 
@@ -313,87 +332,56 @@ Mesh Reader::builtin_mesh(const toml::table& t, const std::string& kind) const {
   }
 }
 
-// An OBJ file: all its shapes merged, faces triangulated, its materials
-// ignored. Missing normals are computed per position, area-weighted.
-Mesh Reader::obj_mesh(const toml::table& t) const {
+// An OBJ file, read whole (up to the limit), its mesh by read_obj; a
+// problem on one of its lines names that line of it.
+ObjMesh Reader::obj_mesh(const toml::table& t, std::string& shown) const {
   const toml::node& node = *t.get("obj");
   const std::string name = str(t, "obj", "");
   const std::filesystem::path path = base_ / name; // an absolute name replaces base_
-  const std::string shown = path.lexically_normal().string();
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  config.vertex_color = false;
-  tinyobj::ObjReader obj;
-  if (!std::filesystem::is_regular_file(path)) fail(node, "cannot open OBJ file '" + shown + "'");
-  if (!obj.ParseFromFile(path.string(), config)) {
-    std::string why = obj.Error();
-    std::replace(why.begin(), why.end(), '\n', ' ');
-    while (!why.empty() && why.back() == ' ') why.pop_back();
-    fail(node, "cannot read OBJ file '" + shown + "': " + why);
+  shown = path.lexically_normal().string();
+  std::string text;
+  try {
+    text = host::io::read_input(path.string(), host::io::kObjLimit, "OBJ file");
+  } catch (const host::io::InputFileError& e) {
+    fail(node, "OBJ file '" + clip(shown, 200) + "' " + e.problem);
   }
-  // tinyobjloader drops a face with an index past the vertices and only warns
-  // (a missing .mtl warns too, and is no matter: materials are ignored).
-  if (const std::string& w = obj.Warning();
-      w.find("out of bounds") != std::string::npos || w.find("invalid vertex index") != std::string::npos)
-    fail(node, "OBJ file '" + shown + "' has an index out of range");
-  const tinyobj::attrib_t& at = obj.GetAttrib();
-  const std::size_t npos = at.vertices.size() / 3, nnorm = at.normals.size() / 3;
-  auto position = [&](int i) { return dvec3(at.vertices[3 * i], at.vertices[3 * i + 1], at.vertices[3 * i + 2]); };
-
-  for (const auto& shape : obj.GetShapes()) {
-    if (shape.mesh.indices.size() % 3 != 0) fail(node, "OBJ file '" + shown + "' has a face that is not a triangle");
-    for (const tinyobj::index_t& ix : shape.mesh.indices)
-      if (ix.vertex_index < 0 || std::size_t(ix.vertex_index) >= npos ||
-          (ix.normal_index >= 0 && std::size_t(ix.normal_index) >= nnorm))
-        fail(node, "OBJ file '" + shown + "' has an index out of range");
+  try {
+    return read_obj(text, kMaxTriangles - triangles_);
+  } catch (const ObjError& e) {
+    if (e.line > 0) throw SceneError(shown, e.line, e.problem);
+    fail(node, "OBJ file '" + clip(shown, 200) + "' " + e.problem);
   }
-
-  // Area-weighted normals per position: Σ (b − a) × (c − a) over its faces.
-  std::vector<dvec3> computed(npos, dvec3(0));
-  for (const auto& shape : obj.GetShapes())
-    for (std::size_t f = 0; f < shape.mesh.indices.size(); f += 3) {
-      const int i0 = shape.mesh.indices[f].vertex_index, i1 = shape.mesh.indices[f + 1].vertex_index,
-                i2 = shape.mesh.indices[f + 2].vertex_index;
-      const dvec3 a = position(i0), b = position(i1), c = position(i2);
-      const dvec3 w = glm::cross(b - a, c - a);
-      computed[std::size_t(i0)] += w, computed[std::size_t(i1)] += w, computed[std::size_t(i2)] += w;
-    }
-
-  // A face of no area covers no pixel (its projection has none either) and is
-  // left out, so a vertex only such faces use needs no normal: a UV sphere's
-  // pole, repeated once per segment, is such a vertex.
-  Mesh m;
-  std::unordered_map<std::uint64_t, unsigned> index; // (position, normal + 1) → vertex
-  for (const auto& shape : obj.GetShapes()) {
-    for (std::size_t f = 0; f < shape.mesh.indices.size(); f += 3) {
-      const dvec3 a = position(shape.mesh.indices[f].vertex_index), b = position(shape.mesh.indices[f + 1].vertex_index),
-                  c = position(shape.mesh.indices[f + 2].vertex_index);
-      if (glm::cross(b - a, c - a) == dvec3(0)) continue;
-      glm::uvec3 tri;
-      for (int k = 0; k < 3; ++k) {
-        const tinyobj::index_t ix = shape.mesh.indices[f + std::size_t(k)];
-        const std::uint64_t key = (std::uint64_t(ix.vertex_index) << 32) | std::uint64_t(ix.normal_index + 1);
-        auto [it, fresh] = index.try_emplace(key, unsigned(m.positions.size()));
-        if (fresh) {
-          dvec3 n = ix.normal_index >= 0 ? dvec3(at.normals[3 * ix.normal_index], at.normals[3 * ix.normal_index + 1],
-                                                 at.normals[3 * ix.normal_index + 2])
-                                         : computed[std::size_t(ix.vertex_index)];
-          if (!(glm::length(n) > 1e-30))
-            fail(node, "OBJ file '" + shown + "': vertex " + std::to_string(ix.vertex_index + 1) +
-                           (ix.normal_index >= 0 ? " has a zero normal" : " has no normal, and its faces' normals sum to zero"));
-          m.positions.push_back(position(ix.vertex_index));
-          m.normals.push_back(glm::normalize(n));
-        }
-        tri[k] = it->second;
-      }
-      m.triangles.push_back(tri);
-    }
-  }
-  if (m.triangles.empty()) fail(node, "OBJ file '" + shown + "' has no faces with an area");
-  return m;
 }
 
-Object Reader::object(const toml::table& t, const std::vector<Material>& materials, std::size_t index) const {
+// The normals at a triangle's corners, as the renderer takes them to the
+// world (the inverse transpose of the model matrix, normalised), must leave
+// the origin out of their convex hull: where their interpolation is zero the
+// triangle has no direction to shade with, and the hardware's set-up of a
+// span between opposite normals is undefined.
+void Reader::check_normals(const toml::table& t, const Object& o, const std::string& obj,
+                           const std::vector<int>& obj_lines) const {
+  const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(o.model)));
+  std::vector<dvec3> world(o.mesh.normals.size());
+  const auto at = [&](std::size_t tri) -> SceneError {
+    const std::string problem =
+        "the normals at the triangle's corners cancel inside it (opposite normals): no direction to shade with there";
+    if (!obj_lines.empty()) return SceneError(obj, obj_lines[tri], problem);
+    return SceneError(file_, int((t.get("normals") ? t.get("normals") : &static_cast<const toml::node&>(t))->source().begin.line),
+                      problem);
+  };
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    const dvec3 n = normal_matrix * o.mesh.normals[i];
+    const double m = std::max({std::fabs(n.x), std::fabs(n.y), std::fabs(n.z)});
+    if (!(m > 0) || !std::isfinite(m)) fail(t, "the object's transform takes its normals beyond a double's range");
+    world[i] = glm::normalize(n / m);
+  }
+  for (std::size_t k = 0; k < o.mesh.triangles.size(); ++k) {
+    const glm::uvec3 tri = o.mesh.triangles[k];
+    if (normals_cancel(world[tri[0]], world[tri[1]], world[tri[2]])) throw at(k);
+  }
+}
+
+Object Reader::object(const toml::table& t, const std::vector<Material>& materials, std::size_t index) {
   const bool has_mesh = t.get("mesh"), has_obj = t.get("obj");
   if (has_mesh == has_obj) fail(t, "an object needs exactly one of 'mesh' (a built-in) and 'obj' (a file)");
   const std::string kind = has_mesh ? str(t, "mesh", "") : "obj";
@@ -404,7 +392,7 @@ Object Reader::object(const toml::table& t, const std::vector<Material>& materia
       {"triangle", {"vertices", "normals"}},        {"obj", {}}};
   auto k = std::find_if(kinds.begin(), kinds.end(), [&](const auto& c) { return c.first == kind; });
   if (k == kinds.end() || (has_mesh && kind == "obj"))
-    fail(*t.get("mesh"), "unknown mesh '" + kind + "'" + hint(kind, {"sphere", "torus", "plane", "teapot", "triangle"}) +
+    fail(*t.get("mesh"), "unknown mesh '" + clip(kind) + "'" + hint(kind, {"sphere", "torus", "plane", "teapot", "triangle"}) +
                              ": the built-ins are sphere, torus, plane, teapot and triangle; or use obj = \"file.obj\"");
   Keys allowed = {"name", "mesh", "obj", "material", "translate", "rotate", "scale"};
   allowed.insert(allowed.end(), k->second.begin(), k->second.end());
@@ -418,22 +406,39 @@ Object Reader::object(const toml::table& t, const std::vector<Material>& materia
   if (const toml::node* n = t.get("material")) {
     const std::string name = str(t, "material", "");
     auto it = std::find_if(materials.begin(), materials.end(), [&](const Material& m) { return m.name == name; });
-    if (it == materials.end()) fail(*n, "material '" + name + "' is not defined");
+    if (it == materials.end()) fail(*n, "material '" + clip(name) + "' is not defined");
     o.material = int(it - materials.begin());
   }
   o.model = transform(t);
-  o.mesh = kind == "obj" ? obj_mesh(t) : builtin_mesh(t, kind);
+  std::vector<int> obj_lines;
+  std::string obj;
+  if (kind == "obj") {
+    ObjMesh m = obj_mesh(t, obj);
+    o.mesh = std::move(m.mesh);
+    obj_lines = std::move(m.lines);
+  } else {
+    o.mesh = builtin_mesh(t, kind);
+  }
+  if (o.mesh.triangles.size() > kMaxTriangles - triangles_)
+    fail(t, "the scene's meshes hold more than " + std::to_string(kMaxTriangles) + " triangles, the limit");
+  triangles_ += o.mesh.triangles.size();
+  if (kind == "obj" || kind == "triangle") check_normals(t, o, obj, obj_lines);
   return o;
 }
 
 Scene Reader::read(std::string_view text) {
+  // Bounded before the parser sees the text: its size, and how deep it nests.
+  if (text.size() > host::io::kSceneLimit)
+    fail(0, "the scene is larger than " + host::io::size_text(host::io::kSceneLimit) + ", the limit for a scene file");
+  if (const auto deep = toml_too_deep(text)) fail(deep->line, deep->problem);
   toml::table root;
   try {
     root = toml::parse(text, file_);
   } catch (const toml::parse_error& e) {
     std::string why(e.description());
     std::replace(why.begin(), why.end(), '\n', ' ');
-    fail(int(e.source().begin.line), "syntax error at column " + std::to_string(e.source().begin.column) + ": " + why);
+    fail(int(e.source().begin.line),
+         "syntax error at column " + std::to_string(e.source().begin.column) + ": " + clip(why, 200));
   }
   check_keys(root, "at the top level",
              {"name", "description", "ambient_light", "background", "camera", "light", "material", "object"});
@@ -442,6 +447,7 @@ Scene Reader::read(std::string_view text) {
   s.name = str(root, "name", std::filesystem::path(file_).stem().string());
   s.description = str(root, "description", "");
   s.ambient_light = colour(root, "ambient_light", s.ambient_light, INFINITY);
+  if (const toml::node* n = root.get("ambient_light")) s.ambient_line = int(n->source().begin.line);
   s.background = colour(root, "background", s.background, 1);
   if (const toml::node* n = root.get("camera")) {
     if (!n->is_table()) fail(*n, "'camera' must be a table: write [camera]");
@@ -451,7 +457,7 @@ Scene Reader::read(std::string_view text) {
   for (const toml::table* t : tables(root, "material")) {
     Material m = material(*t);
     for (const Material& other : s.materials)
-      if (other.name == m.name) fail(*t->get("name"), "material '" + m.name + "' is defined twice");
+      if (other.name == m.name) fail(*t->get("name"), "material '" + clip(m.name) + "' is defined twice");
     s.materials.push_back(std::move(m));
   }
   const auto objects = tables(root, "object");
@@ -486,11 +492,13 @@ Scene load_scene(const std::string& name_or_path) {
   const bool is_path = name_or_path.find('/') != std::string::npos ||
                        (name_or_path.size() >= 5 && name_or_path.ends_with(".toml"));
   if (is_path) {
-    std::ifstream in(name_or_path, std::ios::binary);
-    if (!in) throw SceneError(name_or_path, 0, "cannot open the scene file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_scene(text.str(), name_or_path);
+    std::string text;
+    try {
+      text = host::io::read_input(name_or_path, host::io::kSceneLimit, "scene file");
+    } catch (const host::io::InputFileError& e) {
+      throw SceneError(name_or_path, 0, e.problem);
+    }
+    return parse_scene(text, name_or_path);
   }
   for (const auto& e : detail::embedded_scenes())
     if (name_or_path == e.name) {
@@ -501,7 +509,7 @@ Scene load_scene(const std::string& name_or_path) {
     }
   std::string list;
   for (const auto& n : shipped_scenes()) list += (list.empty() ? "" : ", ") + n;
-  throw SceneError("", 0, "unknown scene '" + name_or_path + "'; the shipped scenes are " + list +
+  throw SceneError("", 0, "unknown scene '" + clip(name_or_path) + "'; the shipped scenes are " + list +
                               " (or give the path of a .toml file)");
 }
 

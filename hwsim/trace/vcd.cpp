@@ -115,6 +115,18 @@ std::string vcd_identifier(std::size_t n) {
 
 VcdWriter::VcdWriter(Simulator& sim, std::string path, VcdOptions opt)
     : sim_(sim), path_(std::move(path)), opt_(std::move(opt)) {
+  tmp_ = path_ + ".tmp";
+  owned_ = true;
+  start();
+}
+
+VcdWriter::VcdWriter(Simulator& sim, std::FILE* file, std::string name, VcdOptions opt)
+    : sim_(sim), path_(std::move(name)), opt_(std::move(opt)), file_(file) {
+  start();
+}
+
+void VcdWriter::start() {
+  Simulator& sim = sim_;
   if (!sim.elaborated()) throw std::logic_error("trace after elaboration");
   std::string body;
   for (const Module* top : sim.tops()) declare(*top, body);
@@ -148,9 +160,10 @@ VcdWriter::VcdWriter(Simulator& sim, std::string path, VcdOptions opt)
     sim.mark_traced(*vars_[i].sig);
   }
   changed_.assign((vars_.size() + 63) / 64, 0);
-  tmp_ = path_ + ".tmp";
-  file_ = std::fopen(tmp_.c_str(), "wb");
-  if (!file_) throw std::runtime_error(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
+  if (owned_) {
+    file_ = std::fopen(tmp_.c_str(), "wb");
+    if (!file_) throw std::runtime_error(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
+  }
   grow(flush_threshold + vars_.size() * record_max_ + 64);
   // Deterministic header: no wall-clock date, so golden files stay stable.
   put(fmt::format("$version {} $end\n$timescale 1ps $end\n", opt_.version));
@@ -162,10 +175,16 @@ VcdWriter::VcdWriter(Simulator& sim, std::string path, VcdOptions opt)
 
 VcdWriter::~VcdWriter() {
   sim_.remove_tracer(*this);
-  if (!closed_ && file_) {
+  if (!closed_ && owned_ && file_) {
     std::fclose(file_);
     std::remove(tmp_.c_str());
   }
+}
+
+void VcdWriter::write_out() {
+  if (write_error_ == 0 && len_ != 0 && std::fwrite(buf_.get(), 1, len_, file_) != len_)
+    write_error_ = errno != 0 ? errno : EIO;
+  len_ = 0;
 }
 
 void VcdWriter::grow(std::size_t need) {
@@ -244,7 +263,7 @@ void VcdWriter::dump_all(std::uint64_t t) {
 }
 
 void VcdWriter::sample(std::uint64_t t) {
-  if (closed_ || t > opt_.end_ps) return;
+  if (closed_ || write_error_ != 0 || t > opt_.end_ps) return;
   // Only the vars whose signals committed a change since the last sample can
   // differ from their old values: those, as bits of a set visited in
   // declaration order, so the text is the same as comparing every var.
@@ -320,26 +339,29 @@ void VcdWriter::sample(std::uint64_t t) {
 }
 
 void VcdWriter::flush_if_full() {
-  if (len_ < flush_threshold) return;
-  if (std::fwrite(buf_.get(), 1, len_, file_) != len_) throw std::runtime_error(fmt::format("write to {} failed", path_));
-  len_ = 0;
+  if (len_ >= flush_threshold) write_out();
 }
 
 void VcdWriter::close() {
   if (closed_) return;
   const std::uint64_t t = sim_.now() < opt_.end_ps ? sim_.now() : opt_.end_ps;
-  if (started_ && t > last_time_) emit_time(t);
-  if (!started_) dump_all(t < opt_.begin_ps ? opt_.begin_ps : t);
-  const bool ok = std::fwrite(buf_.get(), 1, len_, file_) == len_;
-  len_ = 0;
-  const bool closed_ok = std::fclose(file_) == 0;
+  if (write_error_ == 0) {
+    if (started_ && t > last_time_) emit_time(t);
+    if (!started_) dump_all(t < opt_.begin_ps ? opt_.begin_ps : t);
+  }
+  write_out();
+  errno = 0;
+  if (write_error_ == 0 && (std::fflush(file_) != 0 || std::ferror(file_))) write_error_ = errno != 0 ? errno : EIO;
+  errno = 0;
+  if (owned_ && std::fclose(file_) != 0 && write_error_ == 0) write_error_ = errno != 0 ? errno : EIO;
   file_ = nullptr;
   closed_ = true;
   sim_.remove_tracer(*this);
-  if (!ok || !closed_ok) {
-    std::remove(tmp_.c_str());
-    throw std::runtime_error(fmt::format("write to {} failed", path_));
+  if (write_error_ != 0) {
+    if (owned_) std::remove(tmp_.c_str());
+    throw std::runtime_error(fmt::format("write to {} failed: {}", path_, std::strerror(write_error_)));
   }
+  if (!owned_) return;
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     std::remove(tmp_.c_str());
     throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp_, path_, std::strerror(errno)));

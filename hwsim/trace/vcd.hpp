@@ -2,8 +2,11 @@
 // models hold no tracing code. After elaboration the writer walks the module
 // tree (one $scope per module), gives each selected net an integer code and
 // an old-value slot, and at each settled time step emits only the changes,
-// through one buffer. It writes to a temporary file renamed on close(), so an
-// interrupted run leaves no broken file under the requested name.
+// through one buffer. Given a path, it writes to a temporary file renamed on
+// close(), so an interrupted run leaves no broken file under the requested
+// name; given an open stream, the caller decides where it goes and when it
+// is committed. A write that fails stops the dump and is reported, with its
+// reason, by close() rather than in the middle of a simulation step.
 #pragma once
 
 #include "hwsim/core/simulator.hpp"
@@ -43,13 +46,17 @@ public:
   /// inside the window, `#t` then `$dumpvars` with every initial value.
   /// Throws std::runtime_error if no signal matches or the file cannot be opened.
   VcdWriter(Simulator& sim, std::string path, VcdOptions opt = {});
-  ~VcdWriter() override; ///< without close(): removes the temporary file
+  /// The same, written to `file`, which the caller owns, opens and closes;
+  /// `name` names it in messages.
+  VcdWriter(Simulator& sim, std::FILE* file, std::string name, VcdOptions opt = {});
+  ~VcdWriter() override; ///< without close(): removes the temporary file (of a path)
   VcdWriter(const VcdWriter&) = delete;
   VcdWriter& operator=(const VcdWriter&) = delete;
 
   void sample(std::uint64_t time_ps) override;
   /// Writes a final timestamp at the current time, flushes and renames the
-  /// temporary file to the requested path.
+  /// temporary file to the requested path (a stream: flushes it). Throws
+  /// std::runtime_error, "write to NAME failed: REASON", if a write failed.
   void close();
 
   struct Var {
@@ -61,6 +68,8 @@ public:
   const std::string& path() const { return path_; }
 
 private:
+  void start();
+  void write_out(); // the buffer to the file; a failure is kept for close()
   void declare(const Module& m, std::string& out);
   void emit(std::size_t i, std::uint64_t bits);
   void emit_real(std::size_t i, std::uint64_t bits);
@@ -83,6 +92,8 @@ private:
   std::string path_, tmp_;
   VcdOptions opt_;
   std::FILE* file_ = nullptr;
+  bool owned_ = false;  // opened (and renamed) by the writer itself
+  int write_error_ = 0; // errno of the first failed write; no more are tried
   // One buffer, written through a pointer, flushed past a threshold.
   std::unique_ptr<char[]> buf_;
   std::size_t len_ = 0, cap_ = 0;

@@ -761,17 +761,19 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
       {"hwtest.toml --height -3 --out a.png", "--height: Value -3 not in range 1 to 4096"},
       {"hwtest.toml --ref-interp cubic --out a.png", "--ref-interp"},
       {"left.toml --out a.png", "left.toml: object 'T', triangle 0: vertex 0 at screen (-3, 2) is outside"},
-      {"n300.toml --out a.png", "n300.toml: material 'm': n = 300 does not fit the 8-bit exponent register"},
+      {"n300.toml --out a.png", "n300.toml:7: material 'm': n = 300 does not fit the 8-bit exponent register"},
       // A path through a file; a folder no file can be created in (/proc); a
       // folder that cannot be made (in /proc): each refused before rendering,
       // so no other output is written either.
       {"hwtest.toml --out hwtest.toml/a.png", "hwtest.toml is not a folder"},
-      {"hwtest.toml --out /proc/hwsim-render-test.png", "--out /proc/hwsim-render-test.png: cannot write in /proc: "},
+      {"hwtest.toml --out /proc/hwsim-render-test.png",
+       "--out /proc/hwsim-render-test.png: cannot write /proc/hwsim-render-test.png: "},
       {"hwtest.toml --out /proc/hwsim-render-test/a.png",
        "--out /proc/hwsim-render-test/a.png: cannot make the folder /proc/hwsim-render-test"},
       {"hwtest.toml --out a.png --report new/r.json --ref /proc/hwsim-render-test.png",
-       "--ref /proc/hwsim-render-test.png: cannot write in /proc: "},
-      {"hwtest.toml --out a.png --vcd /proc/hwsim-render-test.vcd", "--vcd /proc/hwsim-render-test.vcd: cannot write in /proc: "},
+       "--ref /proc/hwsim-render-test.png: cannot write /proc/hwsim-render-test.png: "},
+      {"hwtest.toml --out a.png --vcd /proc/hwsim-render-test.vcd",
+       "--vcd /proc/hwsim-render-test.vcd: cannot write /proc/hwsim-render-test.vcd: "},
       // A glob that matches no signal, with the VCD in folders still to be made.
       {"hwtest.toml --vcd new/deeper/w.vcd --vcd-signals 'nomatch*' --out a.png", "no signal matches 'nomatch*'"},
   };
@@ -784,7 +786,7 @@ TEST_CASE("hwsim render refuses bad input with one line, exit status 2 and no fi
     CHECK(res.err.rfind("hwsim: ", 0) == 0);
     CHECK(outputs_in(dir).empty());
   }
-  CHECK_FALSE(fs::exists(dir / "new")); // the VCD's folders were made, then removed with the error
+  CHECK_FALSE(fs::exists(dir / "new")); // folders are made only when their files are committed
   // A point light with the angular method renders when asked to hold L and H.
   const Result ok = run_hwsim(dir, "render thesis-triangle --method angular --brdf lyon8 --point-light centre "
                                    "--report r.json");

@@ -741,9 +741,12 @@ TEST_CASE("a PNG written through libpng is 8-bit RGB sRGB, reads back identical 
   CHECK(bytes.find("sRGB") < bytes.find("IDAT"));
   for (const auto& e : std::filesystem::directory_iterator(dir))
     CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
-  // A folder that does not exist: an error, and nothing written.
-  CHECK_THROWS_AS(r::write_png(img, dir / "no-such-folder" / "x.png"), std::runtime_error);
-  CHECK(!std::filesystem::exists(dir / "no-such-folder"));
+  // A folder that does not exist is made, once the image is written.
+  r::write_png(img, dir / "new-folder" / "x.png");
+  CHECK(r::read_image(dir / "new-folder" / "x.png") == img);
+  // A folder where the file is to go: an error, and nothing written.
+  CHECK_THROWS_AS(r::write_png(img, dir / "new-folder"), std::runtime_error);
+  CHECK(std::filesystem::is_directory(dir / "new-folder"));
   // EXR of a float frame: 0 and 1 come back as 0 and 255.
   r::FloatImage fi(2, 1);
   fi.rgb = {0, 0, 0, 1, 1, 1};

@@ -479,7 +479,7 @@ TEST_CASE("each reader error names the file and the right line") {
       {"[[object]]\nmesh = \"triangle\"\nvertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n"
        "normals = [[0, 0, 1],\n  [0, 0, 0],\n  [0, 0, 1]]\n",
        5, "a triangle normal must not be zero"},
-      {"[[object]]\nobj = \"nowhere.obj\"\n", 2, "cannot open OBJ file 'nowhere.obj'"},
+      {"[[object]]\nobj = \"nowhere.obj\"\n", 2, "OBJ file 'nowhere.obj' cannot be opened: No such file"},
       {"[[object]]\nobj = \"a.obj\"\nmesh = \"plane\"\n", 1, "exactly one of 'mesh'"},
       {"[[object]]\nobj = \"a.obj\"\nradius = 1\n", 3, "key 'radius' does not apply to an OBJ object"},
   };
@@ -516,7 +516,7 @@ TEST_CASE("errors in a scene file on disk name its path and line") {
     FAIL("no error");
   } catch (const SceneError& e) {
     CHECK(e.file == (dir / "missing.toml").string());
-    CHECK(std::string(e.what()).find("cannot open") != std::string::npos);
+    CHECK(std::string(e.what()).find("cannot be opened: No such file") != std::string::npos);
   }
 }
 
@@ -602,10 +602,10 @@ TEST_CASE("OBJ faces of no area are left out, so a repeated pole without a norma
   CHECK(e.problem.find("has no faces with an area") != std::string::npos);
 }
 
-TEST_CASE("an OBJ face with an index past the vertices is an error, not a face dropped") {
-  // tinyobjloader drops such a face and only warns; a scene that silently
-  // lost faces would render holes. A missing .mtl (materials are ignored)
-  // is no error.
+TEST_CASE("an OBJ face with an index past the vertices is an error on its line, not a face dropped") {
+  // tinyobjloader's triangulation dropped such a face and only warned; a
+  // scene that silently lost faces would render holes. A missing .mtl
+  // (materials are ignored) is no error.
   const fs::path dir = out_dir("obj_index");
   const std::string square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\n";
   const struct {
@@ -616,8 +616,9 @@ TEST_CASE("an OBJ face with an index past the vertices is an error, not a face d
     write(dir / b.file, square + b.faces);
     write(dir / "scene.toml", "[[object]]\nobj = \"" + b.file + "\"\n");
     const SceneError e = load_error_of(dir / "scene.toml");
-    CHECK(e.line == 2);
-    CHECK(e.problem.find("has an index out of range") != std::string::npos);
+    CHECK(e.file == (dir / b.file).string());
+    CHECK(e.line == 6);
+    CHECK(e.problem == "a corner's vertex index is out of range (the file has 4 vertices)");
   }
   write(dir / "mtl.obj", "mtllib none.mtl\nusemtl gold\n" + square);
   write(dir / "scene.toml", "[[object]]\nobj = \"mtl.obj\"\n");
