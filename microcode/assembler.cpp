@@ -37,6 +37,16 @@ bool valid_label(const std::string& l) {
   return !std::isdigit(static_cast<unsigned char>(l[0]));
 }
 
+// A token as a message quotes it: a line of a megabyte makes a line of a
+// message, not a megabyte (host/cli's clip() does the same above this layer).
+std::string clip(std::string_view t) {
+  constexpr std::size_t max = 64;
+  std::size_t chars = 0, end = 0;
+  for (; end < t.size(); ++end)
+    if ((static_cast<unsigned char>(t[end]) & 0xC0) != 0x80 && chars++ == max) break;
+  return end == t.size() ? std::string(t) : std::string(t.substr(0, end)) + "…";
+}
+
 bool parse_number(const std::string& t, std::uint64_t& v) {
   try {
     std::size_t used = 0;
@@ -99,9 +109,24 @@ Program assemble(std::string_view text, std::string file, std::vector<ControlFie
   prog.fields = std::move(fields);
   prog.status = std::move(status);
   std::vector<std::string> errors;
+  std::size_t more = 0; // mistakes past max_messages, counted
   auto error = [&](int line, std::string msg) {
-    errors.push_back(fmt::format("{}:{}: {}", prog.file, line, msg));
+    if (errors.size() == max_messages) ++more;
+    else errors.push_back(fmt::format("{}:{}: {}", prog.file, line, msg));
   };
+  const auto fail = [&] {
+    std::string msg;
+    for (auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
+    if (more > 0) {
+      msg += fmt::format("\n{}: … and {} more", prog.file, more);
+      errors.push_back(fmt::format("{}: … and {} more", prog.file, more));
+    }
+    throw AssemblyError(msg, errors);
+  };
+  if (text.size() > max_text_bytes) {
+    error(1, fmt::format("the microprogram is larger than {} KiB, the limit", max_text_bytes >> 10));
+    fail();
+  }
 
   struct Line {
     int number;
@@ -126,18 +151,22 @@ Program assemble(std::string_view text, std::string file, std::vector<ControlFie
     if (toks[0].back() == ':') {
       l.label = toks[0].substr(0, toks[0].size() - 1);
       toks.erase(toks.begin());
-      if (!valid_label(l.label)) error(number, fmt::format("'{}' is not a valid label", l.label));
+      if (!valid_label(l.label)) error(number, fmt::format("'{}' is not a valid label", clip(l.label)));
       else if (prog.labels.count(l.label))
-        error(number, fmt::format("label '{}' defined twice", l.label));
+        error(number, fmt::format("label '{}' defined twice", clip(l.label)));
       else prog.labels[l.label] = static_cast<int>(lines.size());
       if (toks.empty()) {
-        error(number, fmt::format("label '{}' has no instruction on its line", l.label));
+        error(number, fmt::format("label '{}' has no instruction on its line", clip(l.label)));
         continue;
       }
     }
     for (auto& t : toks) l.text += (l.text.empty() ? "" : " ") + t;
     l.tokens = std::move(toks);
     lines.push_back(std::move(l));
+    if (lines.size() > max_instructions) {
+      error(number, fmt::format("more than {} instructions, the limit of the control PROM", max_instructions));
+      fail();
+    }
   }
   if (lines.empty()) error(number == 0 ? 1 : number, "the microprogram has no instructions");
 
@@ -180,8 +209,9 @@ Program assemble(std::string_view text, std::string file, std::vector<ControlFie
           int idx = -1;
           for (std::size_t k = 0; k < prog.status.size(); ++k)
             if (prog.status[k].name == cond) idx = static_cast<int>(k);
-          if (idx < 0) error(l.number, fmt::format("unknown status '{}' (status signals: {})", cond, status_names));
-          if (t[i + 2] != "goto") error(l.number, fmt::format("expected 'goto' after 'if {}'", t[i + 1]));
+          if (idx < 0)
+            error(l.number, fmt::format("unknown status '{}' (status signals: {})", clip(cond), status_names));
+          if (t[i + 2] != "goto") error(l.number, fmt::format("expected 'goto' after 'if {}'", clip(t[i + 1])));
           mi.branch = negate ? Branch::if_clear : Branch::if_set;
           mi.status = idx;
           target = t[i + 3];
@@ -196,7 +226,7 @@ Program assemble(std::string_view text, std::string file, std::vector<ControlFie
           i += 1;
         }
         auto it = prog.labels.find(target);
-        if (it == prog.labels.end()) error(l.number, fmt::format("unknown label '{}'", target));
+        if (it == prog.labels.end()) error(l.number, fmt::format("unknown label '{}'", clip(target)));
         else mi.target = it->second;
         continue;
       }
@@ -207,14 +237,14 @@ Program assemble(std::string_view text, std::string file, std::vector<ControlFie
       for (std::size_t k = 0; k < prog.fields.size(); ++k)
         if (prog.fields[k].name == name) idx = static_cast<int>(k);
       if (idx < 0) {
-        error(l.number, fmt::format("unknown control '{}' (controls: {})", name, control_names));
+        error(l.number, fmt::format("unknown control '{}' (controls: {})", clip(name), control_names));
         continue;
       }
       const ControlField& f = prog.fields[idx];
       std::uint64_t v = 1;
       if (eq != std::string::npos) {
         if (!parse_number(tok.substr(eq + 1), v)) {
-          error(l.number, fmt::format("'{}' is not a number for control '{}'", tok.substr(eq + 1), name));
+          error(l.number, fmt::format("'{}' is not a number for control '{}'", clip(tok.substr(eq + 1)), name));
           continue;
         }
       } else if (f.width != 1) {
@@ -245,11 +275,7 @@ Program assemble(std::string_view text, std::string file, std::vector<ControlFie
   if (prog.word_bits() > 64 && errors.empty())
     error(1, fmt::format("the control word needs {} bits; at most 64 fit", prog.word_bits()));
 
-  if (!errors.empty()) {
-    std::string msg;
-    for (auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
-    throw AssemblyError(msg, errors);
-  }
+  if (!errors.empty()) fail();
   return prog;
 }
 

@@ -8,6 +8,7 @@
 // (decimal or 0x hex). Controls not named are 0 during that clock.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <stdexcept>
@@ -69,7 +70,15 @@ public:
   std::vector<std::string> messages;
 };
 
-/// Assembles `text`; throws AssemblyError listing every problem.
+/// The most a microprogram may hold: its text, and its instructions (the
+/// control PROM's words). The shipped ones are under 4 KiB and 64 words.
+inline constexpr std::size_t max_text_bytes = std::size_t{1} << 20;
+inline constexpr std::size_t max_instructions = 4096;
+/// The most mistakes an AssemblyError lists (then "… and N more").
+inline constexpr std::size_t max_messages = 20;
+
+/// Assembles `text`; throws AssemblyError listing every problem (up to
+/// max_messages), each quoting at most 64 characters of a token.
 Program assemble(std::string_view text, std::string file, std::vector<ControlField> fields,
                  std::vector<StatusInput> status);
 

@@ -12,6 +12,17 @@ using namespace hwsim::host;
 
 namespace {
 
+// What hwsim says on an error: each line of the message, none longer than a
+// screenful, whatever a lower layer quoted of the input.
+void say(const std::string& prefix, const std::string& msg) {
+  std::size_t begin = 0;
+  do {
+    const std::size_t end = std::min(msg.find('\n', begin), msg.size());
+    std::cerr << (begin == 0 ? prefix : "") << clip(std::string_view(msg).substr(begin, end - begin), 1000) << "\n";
+    begin = end + 1;
+  } while (begin < msg.size());
+}
+
 void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd) {
   c->add_option("schematic", o.id, "schematic id (see `hwsim list`)")->required();
   c->add_option("--in", o.inputs, "input NAME=VALUE; a vector as x,y,z (repeatable)");
@@ -224,11 +235,11 @@ int main(int argc, char** argv) {
     if (subs.empty() && argc > 1 && argv[1][0] != '-') {
       std::string names;
       for (const CLI::App* c : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + c->get_name();
-      std::cerr << "hwsim: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      std::cerr << "hwsim: unknown command '" << clip(argv[1]) << "' (commands: " << names << ")\n";
       return 2;
     }
     const std::string help = subs.empty() ? "hwsim --help" : "hwsim " + subs.back()->get_name() + " --help";
-    std::cerr << "hwsim: " << msg << " (see " << help << ")\n";
+    std::cerr << "hwsim: " << clip(msg, 1000) << " (see " << help << ")\n";
     return 2;
   }
 
@@ -245,16 +256,15 @@ int main(int argc, char** argv) {
     if (*report) return cmd_report(report_o);
     if (*bench) return cmd_bench(bench_o);
   } catch (const UsageError& e) {
-    std::string msg = e.what();
     // Several problems (an assembler's list): each on its own line.
-    std::cerr << "hwsim: " << msg << "\n";
+    say("hwsim: ", e.what());
     return 2;
   } catch (const hwsim::host::io::FileError& e) {
     // An input or output file that cannot be read or written: the user's to fix.
-    std::cerr << "hwsim: " << e.what() << "\n";
+    say("hwsim: ", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "hwsim: error: " << e.what() << "\n";
+    say("hwsim: error: ", e.what());
     return 1;
   }
   return 0;

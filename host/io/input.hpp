@@ -14,7 +14,7 @@ namespace hwsim::host::io {
 
 /// The most each kind of input may hold (README, "Errors and what is left").
 inline constexpr std::size_t kSceneLimit = std::size_t{1} << 20;        ///< a scene file: 1 MiB
-inline constexpr std::size_t kObjLimit = std::size_t{64} << 20;         ///< an OBJ mesh: 64 MiB
+inline constexpr std::size_t kObjLimit = std::size_t{32} << 20;         ///< an OBJ mesh: 32 MiB
 inline constexpr std::size_t kMicroprogramLimit = std::size_t{1} << 20; ///< a microprogram: 1 MiB
 inline constexpr std::size_t kSummaryLimit = std::size_t{16} << 20;     ///< a JSON summary: 16 MiB
 

@@ -6,7 +6,9 @@
 // frame → the method's frame (the hardware on N threads, one fig4_10 per
 // thread, built once) → metrics over the covered pixels → the traced pass
 // (the spans touching the VCD window, again, on one traced instance) →
-// every output file, each through a temporary file renamed at the end.
+// every output file, each into a temporary opened before the render began,
+// all renamed into place together at the end (or none, on an error or an
+// interrupt: host/io/output.hpp).
 #include "host/cli/commands.hpp"
 #include "host/render/hardware_shader.hpp"
 #include "host/image/image.hpp"
@@ -15,31 +17,27 @@
 #include "host/cli/trace.hpp"
 #include "host/io/output.hpp"
 #include "host/render/raster.hpp"
+#include "host/render/render_support.hpp"
 
 #include <atomic>
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <filesystem>
 #include <fmt/format.h>
 #include <functional>
 #include <iostream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
-#include <time.h>
-#include <unistd.h>
 #include <vector>
 
 namespace hwsim::host {
 
 namespace fs = std::filesystem;
 using render::Frame;
+using render::Progress;
 using render::Scene;
+using render::Window;
 
 namespace {
 
@@ -56,57 +54,6 @@ std::string list(const std::vector<std::string>& v) {
   return s;
 }
 
-struct Window {
-  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
-  bool empty() const { return x1 < x0; }
-};
-
-Window parse_window(const std::string& text, int w, int h) {
-  Window win;
-  int* v[] = {&win.x0, &win.y0, &win.x1, &win.y1};
-  std::size_t pos = 0;
-  for (int k = 0; k < 4; ++k) {
-    const auto comma = text.find(',', pos);
-    const std::string part = text.substr(pos, k < 3 ? comma - pos : std::string::npos);
-    if ((k < 3 && comma == std::string::npos) || part.empty())
-      throw UsageError(fmt::format("--vcd-window '{}': expected X0,Y0,X1,Y1 (pixels, inclusive)", text));
-    try {
-      std::size_t used = 0;
-      *v[k] = std::stoi(part, &used);
-      if (used != part.size()) throw std::invalid_argument("");
-    } catch (...) {
-      throw UsageError(fmt::format("--vcd-window '{}': '{}' is not a whole number", text, part));
-    }
-    pos = comma + 1;
-  }
-  if (win.x0 > win.x1 || win.y0 > win.y1 || win.x0 < 0 || win.y0 < 0 || win.x1 >= w || win.y1 >= h)
-    throw UsageError(fmt::format("--vcd-window '{}': need 0 ≤ X0 ≤ X1 < {} and 0 ≤ Y0 ≤ Y1 < {} (the image)", text, w,
-                                 h));
-  if (static_cast<long>(win.x1 - win.x0 + 1) * (win.y1 - win.y0 + 1) > 4096)
-    throw UsageError(fmt::format("--vcd-window '{}': at most 4096 pixels (a frame's VCD would be gigabytes)", text));
-  return win;
-}
-
-/// The brightest covered pixel of the reference (the first in scan order), a
-/// window of 8 × 2 pixels from it: a highlight.
-Window highlight_window(const Frame& ref) {
-  int best = -1, bx = 0, by = 0;
-  for (int y = 0; y < ref.image.height; ++y)
-    for (int x = 0; x < ref.image.width; ++x) {
-      const std::size_t p = static_cast<std::size_t>(y) * ref.image.width + x;
-      if (!ref.coverage.covered[p]) continue;
-      const auto& c = ref.image.pixels[p];
-      const int l = c.r + c.g + c.b;
-      if (l > best) best = l, bx = x, by = y;
-    }
-  Window w;
-  w.x0 = std::max(0, bx - 3);
-  w.x1 = std::min(ref.image.width - 1, w.x0 + 7);
-  w.y0 = by;
-  w.y1 = std::min(ref.image.height - 1, by + 1);
-  return w;
-}
-
 // An output given to render: its extension checked, and opened now (its
 // temporary made, or the device opened), so that one that cannot be written
 // fails the command before anything is rendered.
@@ -116,48 +63,6 @@ std::unique_ptr<io::OutputFile> open_output(const std::string& path, const char*
     throw UsageError(fmt::format("{} {}: the file name must end in {}", option, clip(path), ext));
   return std::make_unique<io::OutputFile>(option, path);
 }
-
-/// A progress bar on standard error, only when it is a terminal, and only
-/// once the render has taken a second.
-class Progress {
-public:
-  Progress(const std::atomic<std::uint64_t>& done, std::uint64_t total) : done_(done), total_(total) {
-    if (total_ == 0 || !isatty(STDERR_FILENO)) return;
-    thread_ = std::thread([this] { loop(); });
-  }
-  ~Progress() { stop(); }
-  void stop() {
-    {
-      const std::lock_guard lock(mutex_);
-      stop_ = true;
-    }
-    cv_.notify_all();
-    if (thread_.joinable()) thread_.join();
-    if (shown_) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
-  }
-
-private:
-  void loop() {
-    const auto t0 = std::chrono::steady_clock::now();
-    std::unique_lock lock(mutex_);
-    while (!cv_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; })) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (s < 1) continue;
-      const double f = std::min(1.0, static_cast<double>(done_.load()) / static_cast<double>(total_));
-      const int bar = static_cast<int>(f * 30);
-      std::cerr << fmt::format("\rrender [{}{}] {:3.0f}% {:.1f} s", std::string(bar, '#'), std::string(30 - bar, '.'),
-                               100 * f, s)
-                << std::flush;
-      shown_ = true;
-    }
-  }
-  const std::atomic<std::uint64_t>& done_;
-  std::uint64_t total_;
-  std::thread thread_;
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  bool stop_ = false, shown_ = false;
-};
 
 /// A shader that forwards to one it does not own (the traced instance).
 class Borrowed final : public render::SpanShader {
@@ -326,7 +231,7 @@ int cmd_render(const RenderCmdOptions& o) {
     throw UsageError(fmt::format("{}: {}", scene.file, e.what()));
   }
   Window win;
-  if (!o.vcd_window.empty()) win = parse_window(o.vcd_window, scene.camera.width, scene.camera.height);
+  if (!o.vcd_window.empty()) win = render::parse_window(o.vcd_window, scene.camera.width, scene.camera.height);
 
   // The angular schemes assume a distant viewer; every method and the
   // reference use one (V constant, toward the camera from the scene centre),
@@ -383,7 +288,7 @@ int cmd_render(const RenderCmdOptions& o) {
   std::unique_ptr<Trace> trace;
   std::size_t traced_spans = 0;
   if (hardware && !vcd.empty()) {
-    if (win.empty()) win = highlight_window(rf);
+    if (win.empty()) win = render::highlight_window(rf);
     std::vector<render::Span> wspans;
     for (const auto& s : spans)
       if (s.y >= win.y0 && s.y <= win.y1 && s.xr >= win.x0 && s.xl <= win.x1) wspans.push_back(s);

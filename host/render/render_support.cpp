@@ -1,0 +1,89 @@
+#include "host/render/render_support.hpp"
+
+#include "host/cli/cli_support.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fmt/format.h>
+#include <iostream>
+#include <unistd.h>
+
+namespace hwsim::render {
+
+using host::UsageError;
+
+Window parse_window(const std::string& text, int w, int h) {
+  Window win;
+  int* v[] = {&win.x0, &win.y0, &win.x1, &win.y1};
+  std::size_t pos = 0;
+  for (int k = 0; k < 4; ++k) {
+    const auto comma = text.find(',', pos);
+    const std::string part = text.substr(pos, k < 3 ? comma - pos : std::string::npos);
+    if ((k < 3 && comma == std::string::npos) || part.empty())
+      throw UsageError(fmt::format("--vcd-window '{}': expected X0,Y0,X1,Y1 (pixels, inclusive)", text));
+    try {
+      std::size_t used = 0;
+      *v[k] = std::stoi(part, &used);
+      if (used != part.size()) throw std::invalid_argument("");
+    } catch (...) {
+      throw UsageError(fmt::format("--vcd-window '{}': '{}' is not a whole number", text, part));
+    }
+    pos = comma + 1;
+  }
+  if (win.x0 > win.x1 || win.y0 > win.y1 || win.x0 < 0 || win.y0 < 0 || win.x1 >= w || win.y1 >= h)
+    throw UsageError(fmt::format("--vcd-window '{}': need 0 ≤ X0 ≤ X1 < {} and 0 ≤ Y0 ≤ Y1 < {} (the image)", text, w,
+                                 h));
+  if (static_cast<long>(win.x1 - win.x0 + 1) * (win.y1 - win.y0 + 1) > 4096)
+    throw UsageError(fmt::format("--vcd-window '{}': at most 4096 pixels (a frame's VCD would be gigabytes)", text));
+  return win;
+}
+
+Window highlight_window(const Frame& ref) {
+  int best = -1, bx = 0, by = 0;
+  for (int y = 0; y < ref.image.height; ++y)
+    for (int x = 0; x < ref.image.width; ++x) {
+      const std::size_t p = static_cast<std::size_t>(y) * ref.image.width + x;
+      if (!ref.coverage.covered[p]) continue;
+      const auto& c = ref.image.pixels[p];
+      const int l = c.r + c.g + c.b;
+      if (l > best) best = l, bx = x, by = y;
+    }
+  Window w;
+  w.x0 = std::max(0, bx - 3);
+  w.x1 = std::min(ref.image.width - 1, w.x0 + 7);
+  w.y0 = by;
+  w.y1 = std::min(ref.image.height - 1, by + 1);
+  return w;
+}
+
+Progress::Progress(const std::atomic<std::uint64_t>& done, std::uint64_t total) : done_(done), total_(total) {
+  if (total_ == 0 || !isatty(STDERR_FILENO)) return;
+  thread_ = std::thread([this] { loop(); });
+}
+
+void Progress::stop() {
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  if (shown_) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+}
+
+void Progress::loop() {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_lock lock(mutex_);
+  while (!cv_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; })) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (s < 1) continue;
+    const double f = std::min(1.0, static_cast<double>(done_.load()) / static_cast<double>(total_));
+    const int bar = static_cast<int>(f * 30);
+    std::cerr << fmt::format("\rrender [{}{}] {:3.0f}% {:.1f} s", std::string(bar, '#'), std::string(30 - bar, '.'),
+                             100 * f, s)
+              << std::flush;
+    shown_ = true;
+  }
+}
+
+} // namespace hwsim::render

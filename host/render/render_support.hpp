@@ -1,0 +1,48 @@
+// Pieces of `hwsim render` beside the command: the traced window of pixels,
+// and the progress bar.
+#pragma once
+
+#include "host/render/reference.hpp"
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace hwsim::render {
+
+/// Pixels x0…x1, y0…y1 inclusive; empty while x1 < x0.
+struct Window {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  bool empty() const { return x1 < x0; }
+};
+
+/// --vcd-window's X0,Y0,X1,Y1 in an image w × h (at most 4096 pixels);
+/// throws host::UsageError.
+Window parse_window(const std::string& text, int w, int h);
+
+/// The brightest covered pixel of the reference (the first in scan order), a
+/// window of 8 × 2 pixels from it: a highlight.
+Window highlight_window(const Frame& ref);
+
+/// A progress bar on standard error, only when it is a terminal, and only
+/// once the render has taken a second.
+class Progress {
+public:
+  Progress(const std::atomic<std::uint64_t>& done, std::uint64_t total);
+  ~Progress() { stop(); }
+  void stop();
+
+private:
+  void loop();
+  const std::atomic<std::uint64_t>& done_;
+  std::uint64_t total_;
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool stop_ = false, shown_ = false;
+};
+
+} // namespace hwsim::render
