@@ -14,6 +14,17 @@ if(HWSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets (tests/fuzz, scripts/fuzz.sh): clang only, the whole
+# project instrumented for coverage and under ASan and UBSan.
+option(HWSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
+if(HWSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HWSIM_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 warns falsely about std::string's memcpy at -O2 (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -146,4 +157,7 @@ set_property(SOURCE host/bench/cmd_bench.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(HWSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -4,6 +4,9 @@ include(doctest)
 file(GLOB_RECURSE HWSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 list(FILTER HWSIM_TEST_SOURCES EXCLUDE REGEX ".*/peers/.*")
+list(FILTER HWSIM_TEST_SOURCES EXCLUDE REGEX ".*/fuzz/fuzz_.*")
+# The fuzz targets' bodies, for the regression inputs the suite replays.
+list(APPEND HWSIM_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/targets.cpp)
 list(REMOVE_DUPLICATES HWSIM_TEST_SOURCES)
 add_executable(hwsim_tests main.cpp ${HWSIM_TEST_SOURCES})
 target_link_libraries(hwsim_tests PRIVATE hwsim_host doctest::doctest)
@@ -11,7 +14,8 @@ target_include_directories(hwsim_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(hwsim_tests PRIVATE
   HWSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HWSIM_BINARY="$<TARGET_FILE:hwsim>"
-  HWSIM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+  HWSIM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
+  HWSIM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 add_dependencies(hwsim_tests hwsim)
 doctest_discover_tests(hwsim_tests)
 
