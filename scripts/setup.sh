@@ -2,7 +2,8 @@
 # Sets up a fresh Debian machine for hwsim and runs the main job or the tests.
 #   scripts/setup.sh run    install what is missing, build (Release), render the default scene
 #   scripts/setup.sh test   install what is missing, build, run the test suite,
-#                           then the suite again under AddressSanitizer + UBSan
+#                           then the suite again under AddressSanitizer + UBSan,
+#                           then a minute of fuzzing per target (scripts/fuzz.sh)
 #   scripts/setup.sh bench  install what is missing and the bench's peers (verilator,
 #                           iverilog, libsystemc-dev), build, run `hwsim bench`
 #                           (docs/PERFORMANCE.md); extra arguments go to it (--quick, --json)
@@ -15,6 +16,8 @@ packages="cmake g++ make pkg-config libfmt-dev libcli11-dev libglm-dev libopenim
   nlohmann-json3-dev libtomlplusplus-dev libtinyobjloader-dev gtkwave xvfb xauth graphviz"
 # The bench's peers: the same schematics under Verilator, Icarus and SystemC.
 if [ "$mode" = bench ]; then packages="$packages verilator iverilog libsystemc-dev"; fi
+# The test command's fuzzing (scripts/fuzz.sh): clang's libFuzzer and sanitizers.
+if [ "$mode" = test ]; then packages="$packages clang libclang-rt-14-dev libfuzzer-14-dev"; fi
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
@@ -52,3 +55,5 @@ fi
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHWSIM_SANITIZE=ON -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" >/dev/null
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
+# A minute of fuzzing per reader of hostile text (a clang build in build-fuzz).
+scripts/fuzz.sh 60

@@ -8,7 +8,6 @@
 #include <climits>
 #include <csignal>
 #include <cstring>
-#include <mutex>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -28,15 +27,12 @@ struct Slot {
 };
 
 Slot g_slots[kSlots];
-// The handlers the process had before ours, by signal number.
-struct sigaction g_previous[NSIG];
 std::atomic<int> g_holds{0};
 std::atomic<int> g_pending{0};
-std::once_flag g_installed;
 
 void die_of(int sig) noexcept {
   remove_registered();
-  struct sigaction dfl{};
+  struct sigaction dfl {};
   dfl.sa_handler = SIG_DFL;
   sigemptyset(&dfl.sa_mask);
   sigaction(sig, &dfl, nullptr);
@@ -49,20 +45,8 @@ void die_of(int sig) noexcept {
   pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
 }
 
-extern "C" void on_signal(int sig, siginfo_t* info, void* context) {
+extern "C" void on_signal(int sig) {
   const int saved = errno;
-  const struct sigaction& prev = g_previous[sig];
-  if (prev.sa_flags & SA_SIGINFO) {
-    if (prev.sa_sigaction) {
-      prev.sa_sigaction(sig, info, context);
-      errno = saved;
-      return;
-    }
-  } else if (prev.sa_handler != SIG_DFL && prev.sa_handler != SIG_IGN && prev.sa_handler != nullptr) {
-    prev.sa_handler(sig); // the program handles this signal itself
-    errno = saved;
-    return;
-  }
   if (g_holds.load() > 0) {
     int none = 0;
     g_pending.compare_exchange_strong(none, sig);
@@ -73,15 +57,19 @@ extern "C" void on_signal(int sig, siginfo_t* info, void* context) {
   errno = saved;
 }
 
+// Takes each signal whose action is still the default (it would end the
+// process and leave the temporaries): one the process ignores stays
+// ignored, and one the program handles itself (a debugger's Ctrl-C, a test
+// runner's) stays its own. Checked at every registration, so a signal set
+// back to its default meanwhile is taken again.
 void install() {
   for (int sig : kSignals) {
-    struct sigaction old{};
+    struct sigaction old {};
     if (sigaction(sig, nullptr, &old) != 0) continue;
-    if (!(old.sa_flags & SA_SIGINFO) && old.sa_handler == SIG_IGN) continue; // ignored stays ignored
-    g_previous[sig] = old;
-    struct sigaction sa{};
-    sa.sa_sigaction = on_signal;
-    sa.sa_flags = SA_SIGINFO | SA_RESTART;
+    if ((old.sa_flags & SA_SIGINFO) || old.sa_handler != SIG_DFL) continue;
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sa.sa_flags = SA_RESTART;
     sigemptyset(&sa.sa_mask);
     for (int other : kSignals) sigaddset(&sa.sa_mask, other); // one handler at a time
     sigaction(sig, &sa, nullptr);
@@ -108,7 +96,7 @@ void remove_registered() noexcept {
 
 Cleanup::Cleanup(const std::string& path, bool folder) {
   if (path.size() >= PATH_MAX) throw std::runtime_error(path + ": the path is too long");
-  std::call_once(g_installed, install);
+  install();
   for (int i = 0; i < kSlots; ++i) {
     int expected = kFree;
     if (!g_slots[i].state.compare_exchange_strong(expected, kWriting)) continue;

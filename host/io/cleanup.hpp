@@ -14,8 +14,8 @@ namespace hwsim::host::io {
 /// registered: a file (unlinked) or a folder (removed if empty, after every
 /// file). The registry is a fixed table written before a slot is armed, so
 /// the handler reads it without locks or allocation. Registering installs
-/// the handlers on first use (a signal the process ignores stays ignored;
-/// a handler the program installed first is called instead of ending it).
+/// the handler for each of those signals whose action is the default (one
+/// the process ignores, or handles itself, is left as it is).
 class Cleanup {
 public:
   Cleanup() = default;

@@ -87,7 +87,7 @@ Exit run_hwsim(const fs::path& dir, const std::vector<std::string>& args, const 
 std::vector<std::string> files_below(const fs::path& dir) {
   std::vector<std::string> v;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (!e.is_directory()) v.push_back(fs::relative(e.path(), dir).string());
+    if (!e.is_directory()) v.push_back(e.path().lexically_relative(dir).string());
   std::sort(v.begin(), v.end());
   return v;
 }

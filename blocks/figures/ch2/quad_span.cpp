@@ -93,7 +93,7 @@ QuadraticSpan::QuadraticSpan(Simulator& sim, const std::string& id, const Params
   std::vector<const char*> known{"coeffs", "frac_bits", "angles"};
   known.insert(known.end(), extra_params.begin(), extra_params.end());
   for (auto& [k, v] : p.values)
-    if (std::find_if(known.begin(), known.end(), [&](const char* n) { return k == n; }) == known.end()) {
+    if (std::find(known.begin(), known.end(), k) == known.end()) { // (no lambda: clang 14 cannot capture a binding)
       std::string list;
       for (const char* n : known) list += (list.empty() ? "" : ", ") + std::string(n);
       throw InputError(fmt::format("{} has no parameter '{}' (parameters: {})", id, k, list));
