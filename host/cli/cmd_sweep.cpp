@@ -115,7 +115,7 @@ SweepPlan plan_sweep(const RunOptions& run) {
     const auto dims = probe.top->sweep_dimensions();
     for (const auto& [name, r] : ranges) {
       const std::string& item = range_items.at(name);
-      const auto d = std::find_if(dims.begin(), dims.end(), [&](const schematics::SweepDimension& x) { return x.name == name; });
+      const auto d = std::find_if(dims.begin(), dims.end(), [&n = name](const schematics::SweepDimension& x) { return x.name == n; });
       if (d == dims.end()) {
         std::string names;
         for (const auto& x : dims) names += (names.empty() ? "" : ", ") + x.name;

@@ -3,6 +3,7 @@
 // bench/cpu_bench writes and `hwsim claims --bench` reads, and the ratios.
 #include "host/report/claims.hpp"
 
+#include "host/io/input.hpp"
 #include "host/render/raster.hpp"
 #include "host/render/scene.hpp"
 
@@ -216,13 +217,10 @@ nlohmann::json speed_json(const SpeedResults& r) {
 }
 
 SpeedResults read_speed(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = host::io::read_input(path, host::io::kSummaryLimit, "bench summary");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(ss.str());
+    j = nlohmann::json::parse(text);
   } catch (const std::exception& e) {
     throw std::runtime_error(fmt::format("{}: not JSON ({})", path, e.what()));
   }

@@ -130,17 +130,29 @@ void values(std::string_view text) {
     else if (l.rfind("param ", 0) == 0) params.push_back(l.substr(6));
     else if (l.rfind("id ", 0) == 0) id = l.substr(3);
   }
-  // A few quick schematics: the values are the target, not the netlists.
+  // A few schematics: the values are the target, not the netlists. Each is
+  // built once with its defaults (fig3_3 fits its coefficients when built:
+  // a second under the fuzzer's instrumentation), again for parameters
+  // only where that is quick (fig2_4, fig3_6).
   if (id != "fig3_3" && id != "fig2_4" && id != "fig3_6" && id != "fig2_6") id = "fig3_3";
+  static std::map<std::string, schematics::Instance> built;
   try {
     schematics::Values in = host::parse_inputs(ins);
     schematics::Params p = host::make_params(params, 0, "");
     p.scheduling = Scheduling::levelised; // never the system's compiler
-    p.values.erase("scheduling");
-    auto inst = host::build(id, p);
-    host::default_inputs(*inst.top, in);
+    schematics::Instance fresh;
+    schematics::Schematic* s = nullptr;
+    if (!params.empty() && (id == "fig2_4" || id == "fig3_6")) {
+      fresh = host::build(id, p);
+      s = fresh.top.get();
+    } else {
+      auto it = built.find(id);
+      if (it == built.end()) it = built.emplace(id, host::build(id, {})).first;
+      s = it->second.top.get();
+    }
+    host::default_inputs(*s, in);
     try {
-      inst.top->load(in);
+      s->load(in);
     } catch (const schematics::InputError& e) {
       one_line(e.what(), 4000);
     }
