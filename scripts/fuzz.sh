@@ -25,10 +25,9 @@ cmake --build "$build" -j"$(nproc)" --target fuzz_targets
 
 seeds=$build/seeds
 rm -rf "$seeds"
-for t in $targets; do mkdir -p "$seeds/$t" "$build/corpus/$t" "$build/artifacts"; done
-copy() { # copy TARGET FILE...: into the target's seeds, if it is fuzzed
+for t in scene obj microprogram values; do mkdir -p "$seeds/$t" "$build/corpus/$t" "$build/artifacts"; done
+copy() { # copy TARGET FILE...: into the target's seeds
   local t=$1; shift
-  [ -d "$seeds/$t" ] || return 0
   for f in "$@"; do [ -f "$f" ] && cp "$f" "$seeds/$t/"; done
   return 0
 }
@@ -36,14 +35,12 @@ copy scene scenes/*.toml tests/fuzz/seeds/scene/* tests/fuzz/regressions/scene/*
 copy obj tests/fuzz/seeds/obj/* tests/fuzz/regressions/obj/*
 copy values tests/fuzz/seeds/values/* tests/fuzz/regressions/values/*
 copy microprogram tests/fuzz/regressions/microprogram/*
-if [ -d "$seeds/microprogram" ]; then
-  # Each shipped microprogram after the name of the schematic it drives.
-  for f in microcode/*.uc; do
-    id=$(basename "$f" .uc)
-    [ "$id" = specular_load ] && id=fig3_6
-    { printf '%s\n' "$id"; cat "$f"; } > "$seeds/microprogram/$(basename "$f")"
-  done
-fi
+# Each shipped microprogram after the name of the schematic it drives.
+for f in microcode/*.uc; do
+  id=$(basename "$f" .uc)
+  [ "$id" = specular_load ] && id=fig3_6
+  { printf '%s\n' "$id"; cat "$f"; } > "$seeds/microprogram/$(basename "$f")"
+done
 
 export HWSIM_FUZZ_SEEDS=$PWD/tests/fuzz/seeds
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1

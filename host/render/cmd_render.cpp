@@ -181,6 +181,18 @@ int cmd_render(const RenderCmdOptions& o) {
       throw UsageError(fmt::format("--vcd {}: the file name must end in .vcd", clip(vcd)));
     vcd_files = Trace::open_files(vcd, "--vcd");
   }
+  {
+    // Two outputs onto one file would leave one of them (which, by chance).
+    const io::OutputFile* files[] = {out_file.get(), ref_file.get(),       diff_file.get(),
+                                     report_file.get(), exr_file.get(), vcd_files.vcd.get(),
+                                     vcd_files.gtkw.get()};
+    for (std::size_t i = 0; i < std::size(files); ++i)
+      for (std::size_t k = 0; k < i; ++k)
+        if (files[i] && files[k] && !files[i]->in_place() &&
+            fs::path(files[i]->target()).lexically_normal() == fs::path(files[k]->target()).lexically_normal())
+          throw UsageError(fmt::format("{} {}: the same file as {} {}", files[i]->option(), clip(files[i]->path()),
+                                       files[k]->option(), clip(files[k]->path())));
+  }
 
   // PNGs go through libpng; only an EXR (--ref-exr) needs the image module,
   // OpenImageIO and the ~260 libraries Debian's build brings, all bound at

@@ -289,6 +289,11 @@ TEST_CASE("a render whose --ref cannot be written keeps none of the outputs it w
   for (const auto& f : files_below(dir)) left += f + " ";
   CHECK(left == "o.png r.png s.toml ");
   CHECK(slurp(dir / "o.png") == "old image");
+  // Two outputs onto one file: refused before the render.
+  const Exit same = run_hwsim(dir, {"render", "s.toml", "--out", "o.png", "--diff", "./o.png"});
+  CHECK(same.status == 2);
+  CHECK(contains(same.err, "hwsim: --diff ./o.png: the same file as --out o.png"));
+  CHECK(slurp(dir / "o.png") == "old image");
 }
 
 TEST_CASE("a failed run leaves no folder it would have made, and an output path is checked before the run") {
