@@ -46,6 +46,8 @@ find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Line editing for `hwsim step` at a terminal: libedit (BSD-licensed).
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 # Layers, each a target whose include path holds only its own folders, so a
 # file that includes from a layer above its own does not compile (the test
@@ -121,6 +123,7 @@ add_library(hwsim_host ${HWSIM_HOST_SOURCES})
 hwsim_layer(hwsim_host host)
 target_link_libraries(hwsim_host PUBLIC hwsim_figures CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
   tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(hwsim_host PRIVATE PkgConfig::LIBEDIT)
 # OpenImageIO only in a module loaded on the first EXR written or image read
 # (host/image/oiio/module.h says why), built beside the hwsim executable.
 add_library(hwsim_oiio MODULE host/image/oiio/module.cpp)
@@ -140,7 +143,17 @@ add_custom_command(
   COMMENT "Embedding scenes")
 target_sources(hwsim_host PRIVATE ${HWSIM_SCENES_GEN})
 
-add_executable(hwsim host/cli/main.cpp)
+# `hwsim --version`: the commit and compiler, written at every build (only a
+# change of them rebuilds the one file).
+set(HWSIM_VERSION_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(hwsim_version
+  COMMAND ${CMAKE_COMMAND} -DOUT=${HWSIM_VERSION_GEN} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+          -DVERSION=${PROJECT_VERSION} "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/version.cmake
+  BYPRODUCTS ${HWSIM_VERSION_GEN}
+  COMMENT "Version text")
+add_executable(hwsim host/cli/main.cpp ${HWSIM_VERSION_GEN})
+add_dependencies(hwsim hwsim_version)
 target_link_libraries(hwsim PRIVATE hwsim_host)
 
 # CPU micro-benchmarks of the thesis's speed claims (built if Google Benchmark is installed).

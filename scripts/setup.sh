@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian machine for hwsim and runs the main job or the tests.
 #   scripts/setup.sh run    install what is missing, build (Release), render the default scene
-#   scripts/setup.sh test   install what is missing, build, run the test suite,
-#                           then the suite again under AddressSanitizer + UBSan,
-#                           then a minute of fuzzing per target (scripts/fuzz.sh)
+#   scripts/setup.sh test   install what is missing (and iverilog, verilator, yosys for the
+#                           Verilog library's tests, clang and libFuzzer for the fuzzing),
+#                           build, run the test suite, then the suite again under
+#                           AddressSanitizer + UBSan, then a minute of fuzzing per target
+#                           (scripts/fuzz.sh)
 #   scripts/setup.sh bench  install what is missing and the bench's peers (verilator,
 #                           iverilog, libsystemc-dev), build, run `hwsim bench`
 #                           (docs/PERFORMANCE.md); extra arguments go to it (--quick, --json)
@@ -13,11 +15,13 @@ mode=${1:-run}
 case "$mode" in run|test|bench) ;; *) echo "usage: scripts/setup.sh run|test|bench [hwsim bench options]" >&2; exit 2 ;; esac
 
 packages="cmake g++ make pkg-config libfmt-dev libcli11-dev libglm-dev libopenimageio-dev libpng-dev doctest-dev
-  nlohmann-json3-dev libtomlplusplus-dev libtinyobjloader-dev gtkwave xvfb xauth graphviz"
+  nlohmann-json3-dev libtomlplusplus-dev libtinyobjloader-dev libedit-dev gtkwave xvfb xauth graphviz"
 # The bench's peers: the same schematics under Verilator, Icarus and SystemC.
 if [ "$mode" = bench ]; then packages="$packages verilator iverilog libsystemc-dev"; fi
-# The test command's fuzzing (scripts/fuzz.sh): clang's libFuzzer and sanitizers.
-if [ "$mode" = test ]; then packages="$packages clang libclang-rt-14-dev libfuzzer-14-dev"; fi
+# The tests prove the Verilog library (blocks/primitives/verilog) against the
+# primitives under Icarus, lint it with Verilator and synthesise it with Yosys;
+# the test command's fuzzing (scripts/fuzz.sh) needs clang's libFuzzer.
+if [ "$mode" = test ]; then packages="$packages iverilog verilator yosys clang libclang-rt-14-dev libfuzzer-14-dev"; fi
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
@@ -32,7 +36,8 @@ fi
 
 jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$jobs"
+# The main job needs the tool alone; the tests and the bench build everything.
+if [ "$mode" = run ]; then cmake --build build -j"$jobs" --target hwsim; else cmake --build build -j"$jobs"; fi
 
 if [ "$mode" = bench ]; then
   shift

@@ -146,7 +146,8 @@ SweepPlan plan_sweep(const RunOptions& run) {
 
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
                             std::size_t samples, std::uint64_t seed,
-                            const std::map<std::string, schematics::Range>& ranges, CsvStream* csv) {
+                            const std::map<std::string, schematics::Range>& ranges, CsvStream* csv,
+                            Progress* progress) {
     auto inst = build(run.id, make_params(params, run.frac_bits, run.microcode, run.scheduling));
     auto& s = *inst.top;
     VariantResult r;
@@ -180,6 +181,7 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
         throw UsageError(e.what());
       }
       if (check) check->finish();
+      if (progress) progress->tick();
       ++r.runs;
       r.clocks += clocks;
       const auto hw = s.outputs();
@@ -235,9 +237,11 @@ int cmd_sweep(const SweepOptions& o) {
   CsvStream csv;
   csv.file = csv_file.get();
   std::vector<VariantResult> results;
+  Progress progress("sweep", plan.variant_params.size() * o.samples);
   for (std::size_t vi = 0; vi < plan.variant_params.size(); ++vi)
     results.push_back(sweep_variant(o.run, plan.variant_params[vi], plan.variant_names[vi], o.samples, o.seed,
-                                    plan.ranges, csv_file ? &csv : nullptr));
+                                    plan.ranges, csv_file ? &csv : nullptr, &progress));
+  progress.stop();
   if (csv_file) {
     csv.flush();
     io::commit(*csv_file);

@@ -3,6 +3,7 @@
 
 #include "host/cli/block_check.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/progress.hpp"
 #include "host/io/output.hpp"
 
 #include <map>
@@ -52,9 +53,11 @@ struct CsvStream {
 };
 
 SweepPlan plan_sweep(const RunOptions& run);
-/// Runs one variant over `samples` inputs; streams CSV rows when `csv` is given.
+/// Runs one variant over `samples` inputs; streams CSV rows when `csv` is
+/// given; ticks `progress` once a sample.
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
                             std::size_t samples, std::uint64_t seed,
-                            const std::map<std::string, schematics::Range>& ranges, CsvStream* csv);
+                            const std::map<std::string, schematics::Range>& ranges, CsvStream* csv,
+                            Progress* progress = nullptr);
 
 } // namespace hwsim::host

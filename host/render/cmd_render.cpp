@@ -10,6 +10,7 @@
 // all renamed into place together at the end (or none, on an error or an
 // interrupt: host/io/output.hpp).
 #include "host/cli/commands.hpp"
+#include "host/cli/progress.hpp"
 #include "host/render/hardware_shader.hpp"
 #include "host/image/image.hpp"
 #include "host/render/reference.hpp"
@@ -19,6 +20,7 @@
 #include "host/render/raster.hpp"
 #include "host/render/render_support.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -35,7 +37,6 @@ namespace hwsim::host {
 
 namespace fs = std::filesystem;
 using render::Frame;
-using render::Progress;
 using render::Scene;
 using render::Window;
 
@@ -279,7 +280,7 @@ int cmd_render(const RenderCmdOptions& o) {
   Frame tf;
   double wall = 0, cpu = 0;
   {
-    Progress progress(frame->pixels_done, hardware ? total : 0);
+    Progress progress("render", frame->pixels_done, hardware ? total : 0);
     const auto t0 = std::chrono::steady_clock::now();
     try {
       tf = render::render_spans(scene, triangles, spans, factory, method_threads, ropt);
@@ -305,7 +306,16 @@ int cmd_render(const RenderCmdOptions& o) {
     for (const auto& s : spans)
       if (s.y >= win.y0 && s.y <= win.y1 && s.xr >= win.x0 && s.xl <= win.x1) wspans.push_back(s);
     traced_spans = wspans.size();
-    traced = std::make_unique<render::HardwareShader>(hw, nullptr);
+    render::HardwareOptions traced_hw = hw;
+    traced_hw.host_scope_width = scene.camera.width; // host.y, host.x, host.pixel: where each clock's pixel is
+    traced = std::make_unique<render::HardwareShader>(traced_hw, nullptr);
+    // The host's scope whatever the globs choose of the subsystem (if they
+    // choose nothing, the error says so).
+    const auto& sigs = traced->hardware().sim().signals();
+    if (!req.globs.empty() && std::any_of(sigs.begin(), sigs.end(), [&](const Signal* sg) {
+          return &sg->owner() != traced->host_scope() && glob_match_any(req.globs, sg->path());
+        }))
+      req.globs.push_back("host.*");
     trace = std::make_unique<Trace>(traced->hardware(), req, "--vcd", std::move(vcd_files));
     const Frame wf = render::render_spans(
         scene, triangles, wspans, [&] { return std::make_unique<Borrowed>(*traced); }, 1, ropt);

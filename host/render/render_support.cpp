@@ -3,10 +3,7 @@
 #include "host/cli/cli_support.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <fmt/format.h>
-#include <iostream>
-#include <unistd.h>
 
 namespace hwsim::render {
 
@@ -54,36 +51,6 @@ Window highlight_window(const Frame& ref) {
   w.y0 = by;
   w.y1 = std::min(ref.image.height - 1, by + 1);
   return w;
-}
-
-Progress::Progress(const std::atomic<std::uint64_t>& done, std::uint64_t total) : done_(done), total_(total) {
-  if (total_ == 0 || !isatty(STDERR_FILENO)) return;
-  thread_ = std::thread([this] { loop(); });
-}
-
-void Progress::stop() {
-  {
-    const std::lock_guard lock(mutex_);
-    stop_ = true;
-  }
-  cv_.notify_all();
-  if (thread_.joinable()) thread_.join();
-  if (shown_) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
-}
-
-void Progress::loop() {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::unique_lock lock(mutex_);
-  while (!cv_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; })) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (s < 1) continue;
-    const double f = std::min(1.0, static_cast<double>(done_.load()) / static_cast<double>(total_));
-    const int bar = static_cast<int>(f * 30);
-    std::cerr << fmt::format("\rrender [{}{}] {:3.0f}% {:.1f} s", std::string(bar, '#'), std::string(30 - bar, '.'),
-                             100 * f, s)
-              << std::flush;
-    shown_ = true;
-  }
 }
 
 } // namespace hwsim::render
