@@ -3,7 +3,7 @@
 # and UndefinedBehaviorSanitizer (tests/fuzz):
 #   scripts/fuzz.sh [SECONDS] [TARGET...]   each target for SECONDS (default 60)
 # Targets: scene (the scene reader), obj (OBJ meshes), microprogram (the
-# assembler), values (--in and --param). Builds them with clang into
+# assembler), values (--in and --param), step (a step session's commands). Builds them with clang into
 # build-fuzz (HWSIM_FUZZ_BUILD to change), seeds each from the shipped files
 # (scenes/, microcode/*.uc, tests/fuzz/seeds) and the kept regressions
 # (tests/fuzz/regressions), keeps what it finds new in build-fuzz/corpus, and
@@ -14,7 +14,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 [ $# -gt 0 ] && shift
-targets=${*:-scene obj microprogram values}
+targets=${*:-scene obj microprogram values step}
 build=${HWSIM_FUZZ_BUILD:-build-fuzz}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -25,7 +25,7 @@ cmake --build "$build" -j"$(nproc)" --target fuzz_targets
 
 seeds=$build/seeds
 rm -rf "$seeds"
-for t in scene obj microprogram values; do mkdir -p "$seeds/$t" "$build/corpus/$t" "$build/artifacts"; done
+for t in scene obj microprogram values step; do mkdir -p "$seeds/$t" "$build/corpus/$t" "$build/artifacts"; done
 copy() { # copy TARGET FILE...: into the target's seeds
   local t=$1; shift
   for f in "$@"; do [ -f "$f" ] && cp "$f" "$seeds/$t/"; done
@@ -34,6 +34,7 @@ copy() { # copy TARGET FILE...: into the target's seeds
 copy scene scenes/*.toml tests/fuzz/seeds/scene/* tests/fuzz/regressions/scene/*
 copy obj tests/fuzz/seeds/obj/* tests/fuzz/regressions/obj/*
 copy values tests/fuzz/seeds/values/* tests/fuzz/regressions/values/*
+copy step tests/fuzz/seeds/step/* tests/fuzz/regressions/step/*
 copy microprogram tests/fuzz/regressions/microprogram/*
 # Each shipped microprogram after the name of the schematic it drives.
 for f in microcode/*.uc; do

@@ -2,7 +2,7 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer, the whole project built
 # with coverage (-fsanitize=fuzzer-no-link, set at the top). scripts/fuzz.sh
 # builds them into build-fuzz and runs each for a given time on its seeds.
-set(HWSIM_FUZZ_TARGETS scene obj microprogram values)
+set(HWSIM_FUZZ_TARGETS scene obj microprogram values step)
 add_library(hwsim_fuzz_bodies STATIC targets.cpp)
 target_link_libraries(hwsim_fuzz_bodies PUBLIC hwsim_host)
 target_include_directories(hwsim_fuzz_bodies PUBLIC ${CMAKE_SOURCE_DIR})

@@ -74,3 +74,7 @@ TEST_CASE("every kept fuzz input of the assembler, and every shipped microprogra
 TEST_CASE("every kept fuzz input of the --in and --param parsers passes its target") {
   CHECK(replay("values", hwsim::fuzz::values) >= 9);
 }
+
+TEST_CASE("every kept fuzz input of the step session passes its target") {
+  CHECK(replay("step", hwsim::fuzz::step_session) >= 6);
+}

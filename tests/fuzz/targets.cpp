@@ -4,6 +4,7 @@
 
 #include "blocks/figures/schematic.hpp"
 #include "host/cli/cli_support.hpp"
+#include "host/cli/step/session.hpp"
 #include "host/render/meshes.hpp"
 #include "host/render/scene.hpp"
 #include "microcode/assembler.hpp"
@@ -163,6 +164,34 @@ void values(std::string_view text) {
       m = end == std::string_view::npos ? std::string_view() : m.substr(end + 1);
     }
   }
+}
+
+void step_session(std::string_view text) {
+  static const schematics::Values first = [] {
+    schematics::Values v;
+    auto probe = host::build("fig3_5", {});
+    host::default_inputs(*probe.top, v);
+    return v;
+  }();
+  std::ostringstream out, err;
+  host::step::Session session([] { return host::build("fig3_5", {}); }, first, out, err, false);
+  std::istringstream in{std::string(text)};
+  int lines = 0;
+  for (std::string line; std::getline(in, line) && lines < 64; ++lines) {
+    std::istringstream words(line);
+    std::string cmd, arg;
+    words >> cmd >> arg;
+    if (cmd == "vcd") continue;
+    const bool clocks = cmd == "step" || cmd == "s" || cmd == "goto" || cmd == "back" || cmd == "next" || cmd == "n";
+    if (clocks && !arg.empty() && arg.find_first_not_of("0123456789") == std::string::npos &&
+        (arg.size() > 4 || std::stoul(arg) > (cmd[0] == 'n' ? 16u : 2000u)))
+      continue;
+    if (!session.command(line)) break;
+  }
+  session.finish();
+  // Its errors: one line each, quoting only so much of the command.
+  std::istringstream said(err.str());
+  for (std::string l; std::getline(said, l);) require(l.size() <= 1200, "an error line of " + std::to_string(l.size()) + " bytes");
 }
 
 } // namespace hwsim::fuzz

@@ -30,6 +30,12 @@ void microprogram(std::string_view text);
 /// parsed as the options are, then loaded into the schematic.
 void values(std::string_view text);
 
+/// A `step` session's commands, a line each, on Fig. 3.5 (microcoded, a
+/// micro-loop, labels). Lines that would write files (`vcd`) or ask for more
+/// than a few thousand clocks are left out: the target is the parser and
+/// the session's state, not a long simulation.
+void step_session(std::string_view text);
+
 /// Where the seeds are (tests/fuzz/seeds): the OBJ files scenes may name.
 void set_seeds_dir(std::string dir);
 

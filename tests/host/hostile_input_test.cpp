@@ -94,6 +94,29 @@ TEST_CASE("a TOML key, table header or array nested 31,000 deep is an error nami
   check_input_error(run_hwsim(dir, {"render", "deep.toml", "--out", "a.png"}), "deep.toml:1: a key nests deeper");
 }
 
+TEST_CASE("a step condition nested a million deep, or a million terms long, is an error, not a crash") {
+  // Found by the step target: the condition parser recursed a level a '('
+  // or '!', eval() a level a node — SIGSEGV.
+  const fs::path dir = out_dir("step_deep");
+  const std::string parens = "break " + std::string(1000000, '(') + "CT.q" + std::string(1000000, ')') + "\n";
+  std::string terms = "break CT.q";
+  for (int i = 0; i < 300000; ++i) terms += " && CT.q";
+  const struct {
+    std::string line, says;
+  } cases[] = {{parens, "<stdin>:1: error: column 66: '!' and parentheses nest deeper than 64 levels, the limit"},
+               {"expect " + std::string(1000000, '!') + "CT.q\n",
+                "<stdin>:1: error: column 66: '!' and parentheses nest deeper than 64 levels, the limit"},
+               {terms + "\nrun\n", "more than 256 comparisons and operators, the limit of a condition"}};
+  for (const auto& c : cases) {
+    const Exit x = run_hwsim(dir, {"step", "fig3_5"}, c.line);
+    CAPTURE(x.err.substr(0, 300));
+    CHECK(x.signal == 0);
+    CHECK(x.status == 1); // a script whose command failed
+    CHECK(contains(x.err, c.says));
+    CHECK(x.err.size() < 1200);
+  }
+}
+
 // ---------------------------------------------------------- 3. a huge face ----
 
 TEST_CASE("an OBJ face of 64,000 corners is cut into a fan of 63,998 triangles from its first corner") {

@@ -2,6 +2,8 @@
 // list), each error naming its column.
 #include "host/cli/step/condition.hpp"
 
+#include "host/cli/cli_support.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -64,7 +66,7 @@ public:
 
   void end() {
     skip();
-    if (i_ != t_.size()) fail(fmt::format("unexpected '{}'", t_.substr(i_)));
+    if (i_ != t_.size()) fail(fmt::format("unexpected '{}'", clip(t_.substr(i_))));
   }
 
 private:
@@ -76,13 +78,21 @@ private:
 
   int unary() {
     skip();
+    // The parser recurses a level a '!' and a parenthesis, eval() a node:
+    // both bounded, so a line of a million '(' is an error, not a stack
+    // overflow.
     if (i_ < t_.size() && t_[i_] == '!' && !(i_ + 1 < t_.size() && t_[i_ + 1] == '=')) {
       ++i_;
-      return node({Op::not_, 0, {}, 0, unary(), -1});
+      if (++depth_ > 64) fail("'!' and parentheses nest deeper than 64 levels, the limit");
+      const int a = unary();
+      --depth_;
+      return node({Op::not_, 0, {}, 0, a, -1});
     }
     if (take("(")) {
+      if (++depth_ > 64) fail("'!' and parentheses nest deeper than 64 levels, the limit");
       const int a = condition();
       if (!take(")")) fail("expected ')'");
+      --depth_;
       return a;
     }
     return comparison();
@@ -159,6 +169,7 @@ private:
   }
 
   int node(const Node& n) {
+    if (c_.nodes_.size() >= 256) fail("more than 256 comparisons and operators, the limit of a condition");
     c_.nodes_.push_back(n);
     return static_cast<int>(c_.nodes_.size() - 1);
   }
@@ -181,6 +192,7 @@ private:
 
   std::string_view t_;
   std::size_t i_ = 0;
+  int depth_ = 0; // '!' and parentheses open
   const Resolve& resolve_;
   Condition& c_;
 };

@@ -70,8 +70,9 @@ bool Session::command(const std::string& raw) {
     dispatch(c->name, suffix, args, rest);
   } catch (const std::exception& e) {
     ++failures_;
-    if (terminal_) err_ << "error: " << e.what() << "\n";
-    else err_ << fmt::format("<stdin>:{}: error: {}\n", line_no_, e.what());
+    // (A message quotes at most a screenful of what the line said.)
+    if (terminal_) err_ << "error: " << clip(e.what(), 1000) << "\n";
+    else err_ << fmt::format("<stdin>:{}: error: {}\n", line_no_, clip(e.what(), 1000));
   }
   out_.flush();
   clear_interrupt();
