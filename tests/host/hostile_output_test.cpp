@@ -15,6 +15,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 #include <string>
@@ -268,6 +269,27 @@ TEST_CASE("an interrupted sweep leaves no CSV and no temporary of it") {
   ::kill(pid, SIGINT);
   const Exit x = hwsim::testing::wait_hwsim(pid, dir);
   CHECK(x.signal == SIGINT);
+  CHECK(files_below(dir).empty());
+}
+
+TEST_CASE("an interrupted step session leaves no VCD and no temporary of it") {
+  // An interrupted step left 300 MB of .vcd.tmp. The session traces, then
+  // waits for its next command (its standard input a FIFO kept open).
+  const fs::path dir = out_dir("step_interrupted");
+  const fs::path fifo = dir / "commands";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const pid_t pid = hwsim::testing::start_hwsim(dir, {"step", "fig3_5"}, fifo);
+  {
+    std::ofstream commands(fifo); // opens once the session opens its end
+    commands << "vcd w.vcd\nstep 5\n" << std::flush;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    for (int k = 0; k < 50 && !has_temporary(dir); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    CHECK(has_temporary(dir)); // tracing, into its temporary
+    ::kill(pid, SIGTERM);
+    const Exit x = hwsim::testing::wait_hwsim(pid, dir);
+    CHECK(x.signal == SIGTERM);
+  }
+  fs::remove(fifo);
   CHECK(files_below(dir).empty());
 }
 

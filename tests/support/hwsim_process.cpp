@@ -57,7 +57,9 @@ pid_t spawn(const fs::path& dir, const std::vector<std::string>& args, const fs:
 
 } // namespace
 
-pid_t start_hwsim(const fs::path& dir, const std::vector<std::string>& args) { return spawn(dir, args, "/dev/null"); }
+pid_t start_hwsim(const fs::path& dir, const std::vector<std::string>& args, const fs::path& input) {
+  return spawn(dir, args, input);
+}
 
 Exit wait_hwsim(pid_t pid, const fs::path& dir) {
   int st = 0;

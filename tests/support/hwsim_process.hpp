@@ -20,8 +20,10 @@ struct Exit {
 Exit run_hwsim(const std::filesystem::path& dir, const std::vector<std::string>& args, const std::string& input = "");
 
 /// Starts `hwsim ARGS...` in `dir`, output to files there (stdout.txt,
-/// stderr.txt), standard input /dev/null; returns its pid.
-pid_t start_hwsim(const std::filesystem::path& dir, const std::vector<std::string>& args);
+/// stderr.txt), standard input from `input` (a FIFO the test writes, say);
+/// returns its pid.
+pid_t start_hwsim(const std::filesystem::path& dir, const std::vector<std::string>& args,
+                  const std::filesystem::path& input = "/dev/null");
 /// Waits for `pid` to end.
 Exit wait_hwsim(pid_t pid, const std::filesystem::path& dir);
 
