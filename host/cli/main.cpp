@@ -1,6 +1,7 @@
 // hwsim: parses the command line and hands each subcommand to host/.
 #include "host/cli/commands.hpp"
 #include "host/cli/version.hpp"
+#include "host/io/file_error.hpp"
 
 #include "microcode/assembler.hpp"
 
@@ -12,6 +13,17 @@
 using namespace hwsim::host;
 
 namespace {
+
+// What hwsim says on an error: each line of the message, none longer than a
+// screenful, whatever a lower layer quoted of the input.
+void say(const std::string& prefix, const std::string& msg) {
+  std::size_t begin = 0;
+  do {
+    const std::size_t end = std::min(msg.find('\n', begin), msg.size());
+    std::cerr << (begin == 0 ? prefix : "") << clip(std::string_view(msg).substr(begin, end - begin), 1000) << "\n";
+    begin = end + 1;
+  } while (begin < msg.size());
+}
 
 // With `old_window`: `--vcd-window FROM:TO` (picoseconds), the old name of
 // --vcd-time (render's --vcd-window is a window of pixels), still taken.
@@ -191,8 +203,12 @@ int main(int argc, char** argv) {
   render->add_option("--method", render_o.method,
                      "normal path: baseline, bisect, quadratic, fwd-diff, angular; software only: gouraud, adaptive");
   render->add_option("--brdf", render_o.brdf, "specular model: phong, blinn (exact cos^n), cq2, cq7, lyon4, lyon8, schlick");
-  render->add_option("--width", render_o.width, "image width (default: the scene's; 12-bit screen addresses)")->check(CLI::Range(1, 4096));
-  render->add_option("--height", render_o.height, "image height (default: the scene's; 12-bit screen addresses)")->check(CLI::Range(1, 4096));
+  render->add_option("--width", render_o.width,
+                     "image width (default: the scene's): 1…4096 pixels for a screen camera, 1…4095 for a "
+                     "perspective one (12-bit screen addresses)")
+      ->check(CLI::Range(1, 4096));
+  render->add_option("--height", render_o.height, "image height (default: the scene's), the same range")
+      ->check(CLI::Range(1, 4096));
   render->add_option("--out", render_o.out, "the method's image (.png)");
   render->add_option("--ref", render_o.ref, "the float reference's image (.png)");
   render->add_option("--ref-exr", render_o.ref_exr, "the reference's linear intensities (.exr, 32-bit float)");
@@ -240,11 +256,11 @@ int main(int argc, char** argv) {
     if (subs.empty() && argc > 1 && argv[1][0] != '-') {
       std::string names;
       for (const CLI::App* c : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + c->get_name();
-      std::cerr << "hwsim: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      std::cerr << "hwsim: unknown command '" << clip(argv[1]) << "' (commands: " << names << ")\n";
       return 2;
     }
     const std::string help = subs.empty() ? "hwsim --help" : "hwsim " + subs.back()->get_name() + " --help";
-    std::cerr << "hwsim: " << msg << " (see " << help << ")\n";
+    std::cerr << "hwsim: " << clip(msg, 1000) << " (see " << help << ")\n";
     return 2;
   }
 
@@ -272,12 +288,15 @@ int main(int argc, char** argv) {
     if (*report) return cmd_report(report_o);
     if (*bench) return cmd_bench(bench_o);
   } catch (const UsageError& e) {
-    std::string msg = e.what();
     // Several problems (an assembler's list): each on its own line.
-    std::cerr << "hwsim: " << msg << "\n";
+    say("hwsim: ", e.what());
+    return 2;
+  } catch (const hwsim::host::io::FileError& e) {
+    // An input or output file that cannot be read or written: the user's to fix.
+    say("hwsim: ", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "hwsim: error: " << e.what() << "\n";
+    say("hwsim: error: ", e.what());
     return 1;
   }
   return 0;

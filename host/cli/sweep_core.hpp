@@ -5,6 +5,7 @@
 #include "host/cli/commands.hpp"
 #include "host/cli/progress.hpp"
 #include "host/cli/reference_error.hpp"
+#include "host/io/output.hpp"
 
 #include <map>
 #include <string>
@@ -40,16 +41,28 @@ struct SweepPlan {
   std::vector<std::string> variant_names;
 };
 
+/// Where `sweep --csv` rows go: to the file as they are made, a buffer at a
+/// time, so a sweep of any length takes the same memory.
+struct CsvStream {
+  io::OutputFile* file = nullptr;
+  bool header_written = false;
+  std::string buffer;
+  void flush() {
+    file->write(buffer);
+    buffer.clear();
+  }
+};
+
 SweepPlan plan_sweep(const RunOptions& run);
 /// What a reader of a variant's numbers must know, each prefixed by `who`:
 /// samples outside the domain, elements without a finite reference,
 /// elements left out of the relative error (a reference below one LSB).
 std::vector<std::string> sweep_warnings(const VariantResult& r, const std::string& who);
-/// Runs one variant over `samples` inputs; appends CSV rows when `csv` is
+/// Runs one variant over `samples` inputs; streams CSV rows when `csv` is
 /// given; ticks `progress` once a sample.
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
                             std::size_t samples, std::uint64_t seed,
-                            const std::map<std::string, schematics::Range>& ranges, std::string* csv,
+                            const std::map<std::string, schematics::Range>& ranges, CsvStream* csv,
                             Progress* progress = nullptr);
 
 } // namespace hwsim::host

@@ -19,7 +19,7 @@ std::string gtkw_path_for(const std::string& vcd_path) {
 std::pair<std::uint64_t, std::uint64_t> parse_time_window(const std::string& text, const std::string& option) {
   const auto bad = [&] {
     return UsageError(fmt::format("{} '{}': expected FROM:TO, each in ps (the default), ns or us, FROM ≤ TO", option,
-                                  text));
+                                  clip(text)));
   };
   const auto time = [&](std::string t) {
     std::uint64_t scale = 1;
@@ -76,7 +76,15 @@ private:
   std::uint64_t start_ = 0, done_ = 0;
 };
 
-Trace::Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& what) : s_(s), path_(r.path), reals_(r.reals) {
+Trace::Files Trace::open_files(const std::string& path, const std::string& what) {
+  Files f;
+  f.vcd = std::make_unique<io::OutputFile>(what, path);
+  if (!f.vcd->in_place()) f.gtkw = std::make_unique<io::OutputFile>(what, gtkw_path_for(path));
+  return f;
+}
+
+Trace::Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& what, Files files)
+    : s_(s), path_(r.path), reals_(r.reals), files_(std::move(files)) {
   VcdOptions opt;
   opt.globs = r.globs;
   opt.reals = r.reals;
@@ -85,43 +93,65 @@ Trace::Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& w
     begin_ps_ = opt.begin_ps;
     end_ps_ = opt.end_ps;
   }
-  // The VCD's folder is made if missing, and removed again if the writer
-  // cannot start (a glob that matches nothing leaves no empty folder).
-  in_parent_folder(what, r.path, [&] {
-    as_usage_error(fmt::format("{} {}:", what, r.path), [&] { vcd_ = std::make_unique<VcdWriter>(s.sim(), r.path, opt); });
-  });
+  // Both files are opened now (if not ahead), so that one that cannot be
+  // written fails the command before it runs; neither is in place before
+  // close() or the command's commit.
+  if (!files_.vcd) files_ = open_files(r.path, what);
+  if (files_.gtkw) gtkw_path_ = files_.gtkw->path();
+  as_usage_error(fmt::format("{} {}:", what, r.path),
+                 [&] { vcd_ = std::make_unique<VcdWriter>(s.sim(), files_.vcd->stream(), r.path, opt); });
   begin_ps_ = std::max(begin_ps_, s.sim().now());
   marks_ = std::make_unique<Marks>(s);
 }
 
 Trace::~Trace() = default;
 
-void Trace::close() {
+void Trace::finish() {
   if (!vcd_) return;
-  vcd_->close();
-  GtkwOptions g;
-  g.reals = reals_;
-  // The whole dump, and the markers inside it.
-  g.begin = begin_ps_;
-  g.end = std::max(begin_ps_, std::min(end_ps_, s_.sim().now()));
-  g.markers = marks_->markers(g.begin, g.end);
+  try {
+    vcd_->close();
+  } catch (const std::runtime_error& e) {
+    marks_.reset();
+    vcd_.reset();
+    throw files_.vcd->error(e.what());
+  }
+  files_.vcd->finish();
+  if (files_.gtkw) {
+    GtkwOptions g;
+    g.reals = reals_;
+    // The whole dump, and the markers inside it.
+    g.begin = begin_ps_;
+    g.end = std::max(begin_ps_, std::min(end_ps_, s_.sim().now()));
+    g.markers = marks_->markers(g.begin, g.end);
+    // The save file shows every dumped signal but the tie-offs (constants).
+    std::vector<const Signal*> shown;
+    for (const auto& v : vcd_->vars())
+      if (!dynamic_cast<const blocks::Constant*>(&v.sig->owner())) shown.push_back(v.sig);
+    // The host's scopes (a render's) above the schematic's.
+    std::vector<const Module*> tops;
+    for (const Module* m : s_.sim().tops())
+      if (m != &s_) tops.push_back(m);
+    tops.push_back(&s_);
+    // Absolute paths, with [savefile]: GTKWave then finds the dump from any
+    // directory, and relocates it if both files move together.
+    namespace fs = std::filesystem;
+    g.save_path = fs::absolute(gtkw_path_).lexically_normal().string();
+    files_.gtkw->write(gtkw_text(tops, fs::absolute(path_).lexically_normal().string(), shown, g));
+    files_.gtkw->finish();
+  }
   marks_.reset();
-  // The save file shows every dumped signal but the tie-offs (constants).
-  std::vector<const Signal*> shown;
-  for (const auto& v : vcd_->vars())
-    if (!dynamic_cast<const blocks::Constant*>(&v.sig->owner())) shown.push_back(v.sig);
-  // The host's scopes (a render's) above the schematic's.
-  std::vector<const Module*> tops;
-  for (const Module* m : s_.sim().tops())
-    if (m != &s_) tops.push_back(m);
-  tops.push_back(&s_);
-  // Absolute paths, with [savefile]: GTKWave then finds the dump from any
-  // directory, and relocates it if both files move together.
-  namespace fs = std::filesystem;
-  const std::string gtkw = gtkw_path_for(path_);
-  g.save_path = fs::absolute(gtkw).lexically_normal().string();
-  write_file_atomic(gtkw, gtkw_text(tops, fs::absolute(path_).lexically_normal().string(), shown, g));
   vcd_.reset();
+}
+
+void Trace::close() {
+  finish();
+  io::commit(outputs());
+}
+
+std::vector<io::OutputFile*> Trace::outputs() {
+  std::vector<io::OutputFile*> v{files_.vcd.get()};
+  if (files_.gtkw) v.push_back(files_.gtkw.get());
+  return v;
 }
 
 } // namespace hwsim::host
