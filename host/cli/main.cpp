@@ -1,5 +1,6 @@
 // hwsim: parses the command line and hands each subcommand to host/.
 #include "host/cli/commands.hpp"
+#include "host/hardware/synth_command.hpp"
 
 #include "microcode/assembler.hpp"
 
@@ -167,6 +168,9 @@ int main(int argc, char** argv) {
                 "outputs hash equal to hwsim's. Results and method: docs/PERFORMANCE.md.\n"
                 "Examples:\n  hwsim bench --quick\n  hwsim bench --json --schematic fig3_6");
 
+  SynthVerilogOptions synth_o;
+  auto* synth_verilog = add_synth_verilog(app, synth_o);
+
   RenderCmdOptions render_o;
   auto* render = app.add_subcommand("render", "render a scene through the simulated shading subsystem (Fig. 4.10)");
   render->add_option("scene", render_o.scene, "a shipped scene (default, spheres, teapot, thesis-triangle, …) or a .toml path");
@@ -239,6 +243,7 @@ int main(int argc, char** argv) {
     if (*claims) return cmd_claims(claims_o);
     if (*report) return cmd_report(report_o);
     if (*bench) return cmd_bench(bench_o);
+    if (*synth_verilog) return cmd_synth_verilog(synth_o);
   } catch (const UsageError& e) {
     std::string msg = e.what();
     // Several problems (an assembler's list): each on its own line.
