@@ -114,8 +114,8 @@ std::string to_text(const SynthReport& r) {
         std::to_string(t.ram_blocks));
     if (r.placed) s += fmt::format("  {:<22}{:>27}{:>9}\n", "logic cells (placed)", r.logic_cells_used, t.logic_cells);
     else s += fmt::format("  {:<22}{:>27}{:>9}\n", "logic cells", "not placed", t.logic_cells);
-    s += fmt::format("  {:<22}{:>27}{:>9}\n", "I/O pins",
-                     r.placed ? fmt::format("{} of {}", r.io_used, r.io_needed) : std::to_string(r.io_needed), t.pins);
+    s += fmt::format("  {:<22}{:>27}{:>9}\n", "I/O pins needed", r.io_needed, t.pins);
+    if (r.placed) s += fmt::format("  {:<22}{:>27}\n", "I/O pins placed", r.io_used);
     s += "\n";
     if (r.fmax_mhz)
       s += fmt::format("  Fmax {:.2f} MHz, register to register (nextpnr's target {:g} MHz, seed {})\n", *r.fmax_mhz,
