@@ -2,23 +2,30 @@
 # Sets up a fresh Debian machine for hwsim and runs the main job or the tests.
 #   scripts/setup.sh run    install what is missing, build (Release), render the default scene
 #   scripts/setup.sh test   install what is missing (and iverilog, verilator, yosys for the
-#                           Verilog library's tests), build, run the test suite,
+#                           Verilog library's tests, nextpnr-ice40 for synthesis's), build,
+#                           run the test suite,
 #                           then the suite again under AddressSanitizer + UBSan
 #   scripts/setup.sh bench  install what is missing and the bench's peers (verilator,
 #                           iverilog, libsystemc-dev), build, run `hwsim bench`
 #                           (docs/PERFORMANCE.md); extra arguments go to it (--quick, --json)
+#   scripts/setup.sh synth  install what is missing and the synthesis tools (yosys,
+#                           nextpnr-ice40), build, run `hwsim synth-verilog` with the extra
+#                           arguments (default: the library's multiplier on the iCE40 HX8K)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-run}
-case "$mode" in run|test|bench) ;; *) echo "usage: scripts/setup.sh run|test|bench [hwsim bench options]" >&2; exit 2 ;; esac
+case "$mode" in run|test|bench|synth) ;; *) echo "usage: scripts/setup.sh run|test|bench|synth [hwsim bench or synth-verilog options]" >&2; exit 2 ;; esac
 
 packages="cmake g++ make pkg-config libfmt-dev libcli11-dev libglm-dev libopenimageio-dev libpng-dev doctest-dev
   nlohmann-json3-dev libtomlplusplus-dev libtinyobjloader-dev gtkwave xvfb xauth graphviz"
 # The bench's peers: the same schematics under Verilator, Icarus and SystemC.
 if [ "$mode" = bench ]; then packages="$packages verilator iverilog libsystemc-dev"; fi
 # The tests prove the Verilog library (blocks/primitives/verilog) against the
-# primitives under Icarus, lint it with Verilator and synthesise it with Yosys.
-if [ "$mode" = test ]; then packages="$packages iverilog verilator yosys"; fi
+# primitives under Icarus, lint it with Verilator and synthesise it with Yosys;
+# synthesis's own tests place and route a small block with nextpnr-ice40.
+if [ "$mode" = test ]; then packages="$packages iverilog verilator yosys nextpnr-ice40"; fi
+# `hwsim synth-verilog` runs Yosys and, for the iCE40 targets, nextpnr-ice40.
+if [ "$mode" = synth ]; then packages="$packages yosys nextpnr-ice40"; fi
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
@@ -39,6 +46,15 @@ if [ "$mode" = bench ]; then
   shift
   cmake --build build -j"$jobs" --target peers
   ./build/hwsim bench "$@"
+  exit 0
+fi
+
+if [ "$mode" = synth ]; then
+  shift
+  if [ $# -eq 0 ]; then
+    set -- blocks/primitives/verilog/*.v --top multiplier --target ice40-hx8k
+  fi
+  ./build/hwsim synth-verilog "$@"
   exit 0
 fi
 

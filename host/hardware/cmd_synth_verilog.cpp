@@ -36,9 +36,10 @@ CLI::App* add_synth_verilog(CLI::App& app, SynthVerilogOptions& o) {
       "report names the resource and gives Yosys's cells, unplaced. The tools run in a directory under\n"
       "$TMPDIR; a tool's failure names its first error line and its log. Method: docs/ARCHITECTURE.md.\n"
       "Examples:\n"
-      "  hwsim synth-verilog blocks/primitives/verilog/*.v mac.v --top mac\n"
-      "  hwsim synth-verilog blocks/primitives/verilog/*.v mac.v --top mac --target ice40-hx8k\n"
-      "  hwsim synth-verilog blocks/primitives/verilog/*.v mac.v --top mac --target ice40-up5k --json");
+      "  hwsim synth-verilog blocks/primitives/verilog/*.v --top multiplier\n"
+      "  hwsim synth-verilog blocks/primitives/verilog/*.v --top multiplier --target ice40-hx8k\n"
+      "  hwsim synth-verilog blocks/primitives/verilog/*.v my_block.v --top my_block --target ice40-up5k --json\n"
+      "  hwsim synth-verilog netlist/*.v --top fig3_6 --readmem-dir netlist --target ice40-hx8k --keep");
   return c;
 }
 

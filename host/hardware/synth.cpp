@@ -120,7 +120,7 @@ public:
     }
     const Wrapper w = make_wrapper(r_.top, ports, rep.clock, rep.pads);
     rep.wrapper_pins = w.pins;
-    write(dir_ / "wrapper.v", w.verilog);
+    write(dir_ / "hwsim_synth_top.v", w.verilog);
 
     synthesise();
     const bool generic = t_.device.empty();
@@ -201,7 +201,7 @@ private:
   }
 
   void synthesise() {
-    const std::string read = fmt::format("read_verilog -defer{} {}\n", files_, quoted(dir_ / "wrapper.v"));
+    const std::string read = fmt::format("read_verilog -defer{} {}\n", files_, quoted(dir_ / "hwsim_synth_top.v"));
     const std::string cells = bare(dir_ / "cells.json");
     if (t_.device.empty()) {
       // The area: every flip-flop legalised to a plain D flip-flop (enables
