@@ -94,7 +94,7 @@ class Driver {
 public:
   Driver(const SynthRequest& r, const Target& t, WorkDir& dir)
       : r_(r), t_(t), dir_(dir.path()), work_(dir),
-        deadline_(Clock::now() + std::chrono::milliseconds(static_cast<long>(r.timeout_s * 1000))) {
+        deadline_(Clock::now() + std::chrono::milliseconds(static_cast<long>(std::min(r.timeout_s, 1e9) * 1000))) {
     std::error_code ec;
     cwd_ = r.readmem_dir.empty() ? fs::current_path() : fs::absolute(r.readmem_dir, ec);
     for (const std::string& f : r.files) files_ += " " + quoted(fs::absolute(f));

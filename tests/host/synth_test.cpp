@@ -6,6 +6,7 @@
 // command's errors. Yosys and nextpnr-ice40 must be installed
 // (scripts/setup.sh test installs them).
 #include "host/hardware/synth.hpp"
+#include "host/hardware/synth_parse.hpp"
 #include "host/hardware/tool_run.hpp"
 
 #include <doctest/doctest.h>
@@ -360,4 +361,25 @@ TEST_CASE("hwsim synth-verilog --json gives the cells as numbers, the fit with i
   CHECK(j["total"]["transistors"].is_number_integer());
   CHECK(j["tools"]["yosys"].is_string());
   CHECK_FALSE(j.contains("work_dir"));
+}
+
+TEST_CASE("nextpnr's utilisation table names each resource used past the device's, and the tools' versions read") {
+  const fs::path dir = out_dir("overuse");
+  spit(dir / "nextpnr.log", "Info: Device utilisation:\n"
+                            "Info: \t         ICESTORM_LC:  6001/ 5280   113%\n"
+                            "Info: \t        ICESTORM_RAM:     0/   30     0%\n"
+                            "Info: \t        ICESTORM_DSP:     9/    8   112%\n"
+                            "Info: \t               SB_IO:     3/   96     3%\n"
+                            "ERROR: Unable to place cell 's_SB_DFF_Q_575_DFFLC', no BELs remaining\n");
+  const std::vector<Misfit> m = detail::read_overuse(dir / "nextpnr.log");
+  REQUIRE(m.size() == 2);
+  CHECK(m[0].resource == "logic cells");
+  CHECK(m[0].needed == 6001);
+  CHECK(m[0].available == 5280);
+  CHECK(m[1].resource == "DSPs");
+  CHECK(m[1].needed == 9);
+  CHECK(first_error_line(dir / "nextpnr.log") ==
+        "ERROR: Unable to place cell 's_SB_DFF_Q_575_DFFLC', no BELs remaining");
+  CHECK(detail::version_of("Yosys 0.23 (git sha1 7ce5011c24b)") == "0.23 (git sha1 7ce5011c24b)");
+  CHECK(detail::version_of("nextpnr-ice40 -- Next Generation Place and Route (Version 0.4-1+b1)") == "0.4-1+b1");
 }
