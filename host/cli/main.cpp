@@ -1,5 +1,6 @@
 // hwsim: parses the command line and hands each subcommand to host/.
 #include "host/cli/commands.hpp"
+#include "host/cli/version.hpp"
 #include "host/hardware/synth_command.hpp"
 
 #include "microcode/assembler.hpp"
@@ -7,12 +8,15 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <iostream>
+#include <unistd.h>
 
 using namespace hwsim::host;
 
 namespace {
 
-void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd) {
+// With `old_window`: `--vcd-window FROM:TO` (picoseconds), the old name of
+// --vcd-time (render's --vcd-window is a window of pixels), still taken.
+void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd, std::string* old_window = nullptr) {
   c->add_option("schematic", o.id, "schematic id (see `hwsim list`)")->required();
   c->add_option("--in", o.inputs, "input NAME=VALUE; a vector as x,y,z (repeatable)");
   c->add_option("--param", o.params, "schematic parameter NAME=VALUE, e.g. coeffs=fitted (repeatable)");
@@ -28,8 +32,10 @@ void add_run_options(CLI::App* c, RunOptions& o, bool with_vcd) {
     c->add_option("--vcd", o.vcd.path, "write a value change dump here (and a GTKWave .gtkw beside it)");
     c->add_option("--vcd-signals", o.vcd.globs, "dump only signals matching these globs, e.g. 'PSm.*' (a path below the top, or whole)")
         ->delimiter(',');
-    c->add_option("--vcd-window", o.vcd.window, "dump only FROM:TO picoseconds");
-    c->add_flag("--vcd-real", o.vcd.reals, "also dump fixed-point words as reals (decimals in GTKWave)");
+    c->add_option("--vcd-time", o.vcd.window, "dump only FROM:TO, each in ps (the default), ns or us: 5ns:25ns");
+    if (old_window) c->add_option("--vcd-window", *old_window, "")->group(""); // hidden
+    c->add_flag("--vcd-real", o.vcd.reals,
+                "also dump fixed-point words as reals; the .gtkw shows the reals in place of the words");
   }
 }
 
@@ -39,6 +45,7 @@ int main(int argc, char** argv) {
   CLI::App app{"hwsim — a cycle-accurate simulator of the Phong-shading hardware of Dembitsky (VNTU, 2025)",
                "hwsim"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(version_text()), "print the version, the commit and the compiler");
   app.footer("Exit status: 0 success, 1 run-time failure, 2 usage or input error.\n"
              "Run `hwsim COMMAND --help` for a command's options and examples.");
 
@@ -46,6 +53,12 @@ int main(int argc, char** argv) {
   auto* list = app.add_subcommand("list", "list every schematic: id, figure, title, clocks per result, components");
   list->add_flag("--json", list_json, "print JSON");
   list->footer("Example:\n  hwsim list");
+
+  bool scenes_json = false;
+  auto* scenes = app.add_subcommand("scenes", "list the shipped scenes: name, image size, lights, description");
+  scenes->add_flag("--json", scenes_json, "print JSON");
+  scenes->footer("A shipped scene renders by its name (hwsim render spheres); scenes/FORMAT.md describes the files.\n"
+                 "Example:\n  hwsim scenes");
 
   std::string desc_id;
   bool dot = false, desc_json = false;
@@ -70,8 +83,9 @@ int main(int argc, char** argv) {
                    "  hwsim describe fig3_2 --json\n  hwsim describe fig3_6 --compiled\n  hwsim describe fig3_6 --cpp");
 
   RunOptions run_o;
+  std::string run_vcd_window_old;
   auto* run = app.add_subcommand("run", "load inputs, run until done, print outputs beside the float reference");
-  add_run_options(run, run_o, true);
+  add_run_options(run, run_o, true, &run_vcd_window_old);
   run->add_flag("--json", run_o.json, "print one JSON object (schema in README)");
   run->add_flag("--blocks", run_o.blocks,
                 "also check every multiplier, adder and wired shift against exact arithmetic on its input words");
@@ -83,12 +97,16 @@ int main(int argc, char** argv) {
   RunOptions step_o;
   auto* step = app.add_subcommand("step", "step a schematic clock by clock, commands from standard input");
   add_run_options(step, step_o, false);
-  step->footer("Commands (one a line): step [N], run, print SIGNAL..., regs, watch SIGNAL..., unwatch SIGNAL...,\n"
-               "  break SIGNAL==VALUE, vcd FILE [GLOB...], result (outputs beside the reference), blocks (as run --blocks),\n"
-               "  load NAME=VALUE... (new inputs and start, once the last run is done), help, quit.\n"
-               "  A SIGNAL is named as in the VCD (PSm.q); print and watch also take a block (PSm) or a glob (RG*.q).\n"
-               "Examples:\n  printf 'step\\nregs\\nrun\\nprint PSm.q\\nquit\\n' | hwsim step fig3_3 --in x=0.3\n"
-               "  printf 'run\\nload x=-0.7\\nrun\\nresult\\n' | hwsim step fig3_3 --in x=0.3");
+  step->footer("At a terminal: a prompt with the clock and time, history (arrow keys), tab completion of commands\n"
+               "  and signals; Enter repeats step or next; Ctrl-C interrupts a run. From a pipe or file: one command a\n"
+               "  line, errors on stderr naming the line, exit status 1 if any command or expect failed.\n"
+               "Commands (type help, or help COMMAND): step [N] (s), next [N] (n), run (c), print[/x|b|d|f|all] (p),\n"
+               "  display, break COND (b), watch SIGNAL, info breaks|display|signals|inputs|program (i), delete,\n"
+               "  disable, enable, expect COND, list, back [N], goto CLOCK, restart, load NAME=VALUE..., result,\n"
+               "  blocks, vcd FILE [GLOB...], set quiet on|off, set limit N, help, quit (q).\n"
+               "  COND: SEQ.uPC==loop, PSm.q>1 && CT2.q!=0, PSm.q changed (fires when it becomes true).\n"
+               "Examples:\n  hwsim step fig3_5\n  printf 'step\\nregs\\nrun\\nprint PSm.q\\nquit\\n' | hwsim step fig3_3 --in x=0.3\n"
+               "  printf 'run\\nexpect PSm.q > 1.2\\n' | hwsim step fig3_3 --in x=0.3 && echo held");
 
   SweepOptions sweep_o;
   auto* sweep = app.add_subcommand("sweep", "drive a schematic over its domain and tabulate its error");
@@ -188,7 +206,8 @@ int main(int argc, char** argv) {
   render->add_option("--vcd", render_o.vcd, "a VCD of the spans touching the window (and its .gtkw)");
   render->add_option("--vcd-window", render_o.vcd_window, "X0,Y0,X1,Y1: the pixels to trace (default: at the brightest highlight)");
   render->add_option("--vcd-signals", render_o.vcd_signals, "dump only signals matching these globs, e.g. 'BVBRDF.*'")->delimiter(',');
-  render->add_flag("--vcd-real", render_o.vcd_reals, "also dump fixed-point words as reals");
+  render->add_flag("--vcd-real", render_o.vcd_reals,
+                   "also dump fixed-point words as reals; the .gtkw shows the reals in place of the words");
   render->add_option("--scheduling", render_o.scheduling, "the simulator's: levelised (default), delta or compiled")
       ->check(CLI::IsMember({"levelised", "delta", "compiled"}));
   render->add_option("--threads", render_o.threads, "hardware instances (bands of scanlines); 0: every core");
@@ -215,6 +234,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
     if (auto nl = msg.find('\n'); nl != std::string::npos) msg.resize(nl);
@@ -231,11 +252,22 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (!run_vcd_window_old.empty()) {
+    if (!run_o.vcd.window.empty()) {
+      std::cerr << "hwsim: --vcd-window is the old name of --vcd-time: give one of them (see hwsim run --help)\n";
+      return 2;
+    }
+    std::cerr << "hwsim: note: run's --vcd-window is now --vcd-time (render's --vcd-window is a window of pixels)\n";
+    run_o.vcd.window = run_vcd_window_old;
+    run_o.vcd.window_option = "--vcd-window";
+  }
+
   try {
     if (*list) return cmd_list(list_json);
+    if (*scenes) return cmd_scenes(scenes_json);
     if (*describe) return cmd_describe(desc_id, dot, desc_json, desc_params, desc_frac, desc_mc, desc_compiled, desc_cpp);
     if (*run) return cmd_run(run_o);
-    if (*step) return cmd_step(step_o, std::cin, std::cout);
+    if (*step) return cmd_step(step_o, std::cin, std::cout, std::cerr, isatty(STDIN_FILENO) != 0);
     if (*sweep) return cmd_sweep(sweep_o);
     if (*summary) return cmd_summary(sum_chapter, sum_samples, sum_md, sum_json);
     if (*models) return cmd_models(models_o);
