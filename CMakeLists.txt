@@ -14,6 +14,17 @@ if(HWSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets (tests/fuzz, scripts/fuzz.sh): clang only, the whole
+# project instrumented for coverage and under ASan and UBSan.
+option(HWSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
+if(HWSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HWSIM_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 warns falsely about std::string's memcpy at -O2 (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -35,6 +46,8 @@ find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Line editing for `hwsim step` at a terminal: libedit (BSD-licensed).
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 # Layers, each a target whose include path holds only its own folders, so a
 # file that includes from a layer above its own does not compile (the test
@@ -117,6 +130,7 @@ add_library(hwsim_host ${HWSIM_HOST_SOURCES})
 hwsim_layer(hwsim_host host)
 target_link_libraries(hwsim_host PUBLIC hwsim_benches CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
   tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(hwsim_host PRIVATE PkgConfig::LIBEDIT)
 # OpenImageIO only in a module loaded on the first EXR written or image read
 # (host/image/oiio/module.h says why), built beside the hwsim executable.
 add_library(hwsim_oiio MODULE host/image/oiio/module.cpp)
@@ -136,7 +150,17 @@ add_custom_command(
   COMMENT "Embedding scenes")
 target_sources(hwsim_host PRIVATE ${HWSIM_SCENES_GEN})
 
-add_executable(hwsim host/cli/main.cpp)
+# `hwsim --version`: the commit and compiler, written at every build (only a
+# change of them rebuilds the one file).
+set(HWSIM_VERSION_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(hwsim_version
+  COMMAND ${CMAKE_COMMAND} -DOUT=${HWSIM_VERSION_GEN} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+          -DVERSION=${PROJECT_VERSION} "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/version.cmake
+  BYPRODUCTS ${HWSIM_VERSION_GEN}
+  COMMENT "Version text")
+add_executable(hwsim host/cli/main.cpp ${HWSIM_VERSION_GEN})
+add_dependencies(hwsim hwsim_version)
 target_link_libraries(hwsim PRIVATE hwsim_host)
 
 # CPU micro-benchmarks of the thesis's speed claims (built if Google Benchmark is installed).
@@ -148,9 +172,13 @@ endif()
 # only on request (`--target peers`) and only those whose packages exist.
 add_subdirectory(tests/peers EXCLUDE_FROM_ALL)
 set_property(SOURCE host/bench/cmd_bench.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  HWSIM_PEERS_DIR="${CMAKE_CURRENT_BINARY_DIR}/tests/peers")
+  HWSIM_PEERS_DIR="${CMAKE_CURRENT_BINARY_DIR}/tests/peers" HWSIM_PEERS_CONFIGURED="${HWSIM_PEERS_CONFIGURED}"
+  HWSIM_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}" HWSIM_BUILD_ROOT="${CMAKE_CURRENT_BINARY_DIR}")
 
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(HWSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,9 +1,12 @@
-// `hwsim list` and `hwsim describe`.
+// `hwsim list`, `hwsim scenes` and `hwsim describe`.
 #include "blocks/primitives/constant.hpp"
 #include "blocks/benches/bench.hpp"
 #include "host/cli/commands.hpp"
+#include "host/render/scene.hpp"
+#include "host/report/claims.hpp"
 
 #include <algorithm>
+#include <array>
 #include <fmt/format.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -68,6 +71,28 @@ int cmd_list(bool json) {
   }
   if (json) std::cout << nlohmann::json{{"schematics", rows}}.dump(2) << "\n";
   else std::cout << text;
+  return 0;
+}
+
+int cmd_scenes(bool json) {
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<std::array<std::string, 4>> table{{"name", "size", "lights", "description"}};
+  for (const std::string& name : render::shipped_scenes()) {
+    const render::Scene s = render::load_scene(name);
+    const std::string size = fmt::format("{}×{}", s.camera.width, s.camera.height);
+    table.push_back({name, size, std::to_string(s.lights.size()), s.description});
+    rows.push_back({{"name", name}, {"width", s.camera.width}, {"height", s.camera.height},
+                    {"lights", s.lights.size()}, {"description", s.description}});
+  }
+  if (json) {
+    std::cout << nlohmann::json{{"scenes", rows}}.dump(2) << "\n";
+    return 0;
+  }
+  std::size_t w[3] = {0, 0, 0};
+  for (const auto& r : table)
+    for (std::size_t c = 0; c < 3; ++c) w[c] = std::max(w[c], display_width(r[c]));
+  for (const auto& r : table)
+    std::cout << pad_right(r[0], w[0] + 2) << pad_right(r[1], w[1] + 2) << pad_right(r[2], w[2] + 2) << r[3] << "\n";
   return 0;
 }
 
@@ -146,7 +171,7 @@ nlohmann::json describe_json(schematics::Bench& s, const ScheduleStats& st) {
       q["domain"] = p.domain;
       q["lo"] = p.lo;
       q["hi"] = p.hi;
-      q["example"] = p.example;
+      q["example"] = shaped_json(p, p.example);
     }
     if (p.colour) q["colour"] = true;
     ports.push_back(q);
@@ -160,6 +185,10 @@ nlohmann::json describe_json(schematics::Bench& s, const ScheduleStats& st) {
   j["cost"] = {{"multipliers", cost.multipliers}, {"adders", cost.adders},       {"registers", cost.registers},
                {"register_bits", cost.register_bits}, {"muxes", cost.muxes},     {"comparators", cost.comparators},
                {"prom_bits", cost.prom_bits},         {"ram_bits", cost.ram_bits}};
+  if (const auto hw = claims::host_work(s.info().id); !hw.what.empty())
+    j["cost"]["host_work"] = {{"what", hw.what}, {"per", "span and light"}, {"multiplications", hw.mul},
+                              {"additions", hw.add}, {"divisions", hw.div}, {"square_roots", hw.sqrt},
+                              {"in_gate_count", false}};
   j["clocks_per_result"] = clocks_per_result(s);
   if (auto* seq = s.sequencer()) {
     const auto& prog = seq->program();
@@ -246,6 +275,9 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
   }
   const auto clocks = clocks_per_result(s);
   out += fmt::format("\nCost\n  {}\n  clocks per result: {}\n", cost_line(cost), clocks);
+  if (const auto hw = claims::host_work(s.info().id); !hw.what.empty())
+    out += fmt::format("  host work per span and light, in software (not in the counts above): {} — {}\n", hw.what,
+                       hw.ops());
   const ScheduleStats& st = inst.sim->schedule_stats();
   out += fmt::format("\nSchedule (levelised)\n  {} combinational processes in a static order of {} levels, each run at most "
                      "once a pass;\n  {} in delta cycles (clocked, timed{})\n",

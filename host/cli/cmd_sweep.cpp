@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <fmt/format.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -114,7 +115,7 @@ SweepPlan plan_sweep(const RunOptions& run) {
     const auto dims = probe.top->sweep_dimensions();
     for (const auto& [name, r] : ranges) {
       const std::string& item = range_items.at(name);
-      const auto d = std::find_if(dims.begin(), dims.end(), [&](const schematics::SweepDimension& x) { return x.name == name; });
+      const auto d = std::find_if(dims.begin(), dims.end(), [&n = name](const schematics::SweepDimension& x) { return x.name == n; });
       if (d == dims.end()) {
         std::string names;
         for (const auto& x : dims) names += (names.empty() ? "" : ", ") + x.name;
@@ -145,25 +146,29 @@ SweepPlan plan_sweep(const RunOptions& run) {
 
 VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string>& params, const std::string& name,
                             std::size_t samples, std::uint64_t seed,
-                            const std::map<std::string, schematics::Range>& ranges, std::string* csv) {
+                            const std::map<std::string, schematics::Range>& ranges, CsvStream* csv,
+                            Progress* progress) {
     auto inst = build(run.id, make_params(params, run.frac_bits, run.microcode, run.scheduling));
     auto& s = *inst.top;
     VariantResult r;
     r.variant = name;
     const auto specs = s.ports();
+    r.ports = specs;
     for (const auto& p : specs)
       if (!p.input) {
         OutputStats st;
         st.name = p.name;
+        st.err = ReferenceError(p.format.lsb());
         st.vector = p.shape == schematics::Shape::vector3 || p.shape == schematics::Shape::vector_span;
         st.direction = st.vector && !p.colour;
         r.outputs.push_back(std::move(st));
       }
-    if (csv != nullptr && csv->empty()) {
-      *csv = "variant,sample,output,index,hardware,reference,abs_err";
+    if (csv != nullptr && !csv->header_written) {
+      csv->buffer += "variant,sample,output,index,hardware,reference,abs_err";
       for (const auto& p : specs)
-        if (p.input) *csv += "," + p.name;
-      *csv += '\n';
+        if (p.input) csv->buffer += "," + p.name;
+      csv->buffer += '\n';
+      csv->header_written = true;
     }
     std::unique_ptr<BlockCheck> check;
     if (run.blocks) check = std::make_unique<BlockCheck>(s);
@@ -178,6 +183,7 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
         throw UsageError(e.what());
       }
       if (check) check->finish();
+      if (progress) progress->tick();
       ++r.runs;
       r.clocks += clocks;
       const auto hw = s.outputs();
@@ -191,19 +197,18 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
         const std::size_t stride = st.vector ? 3 : 1;
         if (oi == 1) r.results += h.size() / stride;
         for (std::size_t i = 0; i < h.size(); ++i) {
-          const double a = std::fabs(h[i] - f[i]);
-          st.sum_abs += a;
-          ++st.count;
-          if (a > st.max_abs) {
-            st.max_abs = a;
+          const double before = st.err.max_abs().value_or(-1);
+          st.err.add(h[i], f[i]);
+          if (st.err.max_abs().value_or(-1) > before) {
             st.worst = describe_inputs(in);
             st.worst_inputs = in;
           }
-          if (f[i] != 0) st.max_rel = std::max(st.max_rel, a / std::fabs(f[i]));
-          st.max_lsb = std::max(st.max_lsb, a / p.format.lsb());
         }
         if (st.direction)
           for (std::size_t i = 0; i + 2 < h.size(); i += 3) {
+            bool finite = true;
+            for (std::size_t k = i; k < i + 3; ++k) finite = finite && std::isfinite(h[k]) && std::isfinite(f[k]);
+            if (!finite) continue;
             const double hn = std::sqrt(h[i] * h[i] + h[i + 1] * h[i + 1] + h[i + 2] * h[i + 2]);
             const double fn = std::sqrt(f[i] * f[i] + f[i + 1] * f[i + 1] + f[i + 2] * f[i + 2]);
             if (hn > 0 && fn > 0) {
@@ -214,28 +219,48 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
           }
         if (csv)
           for (std::size_t i = 0; i < h.size(); ++i)
-            *csv += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.6e}{}\n", r.variant, r.runs - 1, p.name, i, h[i],
-                                f[i], std::fabs(h[i] - f[i]), in_cells);
+            fmt::format_to(std::back_inserter(csv->buffer), "{},{},{},{},{:.17g},{:.17g},{:.6e}{}\n", r.variant,
+                           r.runs - 1, p.name, i, h[i], f[i], std::fabs(h[i] - f[i]), in_cells);
       }
+      if (csv && csv->buffer.size() >= (std::size_t{1} << 16)) csv->flush();
     }
     if (check) r.blocks = check->stats();
     return r;
 }
 
+std::vector<std::string> sweep_warnings(const VariantResult& r, const std::string& who) {
+  std::vector<std::string> out;
+  if (r.outside) out.push_back(fmt::format("{}{} of {} samples outside the documented domain", who, r.outside, r.runs));
+  for (const auto& st : r.outputs) {
+    if (st.err.no_reference())
+      out.push_back(fmt::format("{}{}: {} of {} elements have no finite reference, left out of the errors", who,
+                                st.name, st.err.no_reference(), st.err.elements()));
+    if (st.err.rel_skipped())
+      out.push_back(fmt::format("{}{}: {} of {} elements have a reference below one output LSB ({}), left out of "
+                                "max rel",
+                                who, st.name, st.err.rel_skipped(), st.err.elements(), lsb_text(st.err.lsb())));
+  }
+  return out;
+}
+
 int cmd_sweep(const SweepOptions& o) {
   const SweepPlan plan = plan_sweep(o.run);
   const auto& params = plan.params;
-  std::string csv;
+  // The CSV is opened before the sweep (a file that cannot be written fails
+  // it at once) and committed after it.
+  std::unique_ptr<io::OutputFile> csv_file;
+  if (!o.csv.empty()) csv_file = std::make_unique<io::OutputFile>("--csv", o.csv);
+  CsvStream csv;
+  csv.file = csv_file.get();
   std::vector<VariantResult> results;
+  Progress progress("sweep", plan.variant_params.size() * o.samples);
   for (std::size_t vi = 0; vi < plan.variant_params.size(); ++vi)
     results.push_back(sweep_variant(o.run, plan.variant_params[vi], plan.variant_names[vi], o.samples, o.seed,
-                                    plan.ranges, o.csv.empty() ? nullptr : &csv));
-
-  if (!o.csv.empty()) {
-    in_parent_folder("--csv", o.csv, [&] {
-      as_usage_error(fmt::format("--csv {}:", o.csv),
-                     [&] { write_file_atomic(o.csv, csv); });
-    });
+                                    plan.ranges, csv_file ? &csv : nullptr, &progress));
+  progress.stop();
+  if (csv_file) {
+    csv.flush();
+    io::commit(*csv_file);
   }
 
   std::vector<schematics::Table> analyses;
@@ -243,19 +268,36 @@ int cmd_sweep(const SweepOptions& o) {
     auto inst = build(o.run.id, make_params(params, o.run.frac_bits, o.run.microcode, o.run.scheduling));
     analyses = inst.top->sweep_analysis(o.samples);
   }
+  // What a reader of the table must know about its numbers: samples outside
+  // the domain, elements without a reference or a relative error.
+  std::vector<std::string> warnings;
+  for (const auto& r : results)
+    for (auto& w : sweep_warnings(r, r.variant.empty() ? "" : r.variant + ": ")) warnings.push_back(std::move(w));
 
   if (o.run.json) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& r : results)
       for (const auto& st : r.outputs) {
-        nlohmann::json row{{"variant", r.variant}, {"output", st.name}, {"samples", r.runs},
-                           {"max_abs", st.max_abs}, {"mean_abs", st.count ? st.sum_abs / st.count : 0.0},
-                           {"max_rel", st.max_rel}, {"max_lsb", st.max_lsb}, {"worst_at", st.worst},
+        nlohmann::json row{{"variant", r.variant},
+                           {"output", st.name},
+                           {"samples", r.runs},
+                           {"elements", st.err.elements()},
+                           {"max_abs", json_or_null(st.err.max_abs())},
+                           {"mean_abs", json_or_null(st.err.mean_abs())},
+                           {"max_rel", json_or_null(st.err.max_rel())},
+                           {"max_lsb", json_or_null(st.err.max_lsb())},
+                           {"no_reference", st.err.no_reference()},
+                           {"rel_skipped", st.err.rel_skipped()},
+                           {"worst_at", st.worst},
                            {"clocks_per_output", r.results ? double(r.clocks) / double(r.results) : 0.0},
                            {"outside_domain", r.outside}};
-        // The worst sample's inputs as `hwsim run --in` takes them: a number, or an array.
+        if (!st.err.max_abs()) row["max_abs_reason"] = st.err.abs_reason();
+        if (!st.err.max_rel()) row["max_rel_reason"] = st.err.rel_reason();
+        // The worst sample's inputs as `hwsim run --in` takes them, shaped like the data.
         nlohmann::json worst = nlohmann::json::object();
-        for (const auto& [k, v] : st.worst_inputs) worst[k] = v.size() == 1 ? nlohmann::json(v[0]) : nlohmann::json(v);
+        for (const auto& [k, v] : st.worst_inputs)
+          for (const auto& p : r.ports)
+            if (p.input && p.name == k) worst[k] = shaped_json(p, v);
         row["worst_inputs"] = worst;
         if (st.direction) {
           row["max_angle_deg"] = st.max_angle_deg;
@@ -266,6 +308,7 @@ int cmd_sweep(const SweepOptions& o) {
     nlohmann::json an = nlohmann::json::array();
     for (const auto& t : analyses) an.push_back(table_json(t));
     nlohmann::json j{{"schematic", o.run.id}, {"seed", o.seed}, {"rows", rows}, {"analyses", an}};
+    if (!warnings.empty()) j["warnings"] = warnings;
     if (o.run.blocks) {
       nlohmann::json b = nlohmann::json::array();
       for (const auto& r : results) b.push_back({{"variant", r.variant}, {"blocks", block_json(r.blocks)}});
@@ -283,16 +326,16 @@ int cmd_sweep(const SweepOptions& o) {
   }
   text += fmt::format("{:<{}} {:<{}} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8}  {}\n", "variant", wv, "output", wo,
                       "max abs", "mean abs", "max rel", "max LSB", "max angle", "len err", "clk/out", "worst at");
-  for (const auto& r : results) {
+  for (const auto& r : results)
     for (const auto& st : r.outputs)
-      text += fmt::format("{:<{}} {:<{}} {:>10.3e} {:>10.3e} {:>10.3e} {:>9.1f} {:>9} {:>9} {:>8.2f}  {}\n",
-                          r.variant.empty() ? "-" : r.variant, wv, st.name, wo, st.max_abs,
-                          st.count ? st.sum_abs / st.count : 0.0, st.max_rel, st.max_lsb,
+      text += fmt::format("{:<{}} {:<{}} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8.2f}  {}\n",
+                          r.variant.empty() ? "-" : r.variant, wv, st.name, wo, text_or_dash(st.err.max_abs(), "{:.3e}"),
+                          text_or_dash(st.err.mean_abs(), "{:.3e}"), text_or_dash(st.err.max_rel(), "{:.3e}"),
+                          text_or_dash(st.err.max_lsb(), "{:.1f}"),
                           st.direction ? fmt::format("{:.4f}°", st.max_angle_deg) : "-",
                           st.direction ? fmt::format("{:.2e}", st.max_len_err) : "-",
                           r.results ? double(r.clocks) / double(r.results) : 0.0, st.worst);
-    if (r.outside) text += fmt::format("  ({} of {} samples outside the documented domain)\n", r.outside, r.runs);
-  }
+  for (const auto& w : warnings) text += "  (" + w + ")\n";
   if (o.run.blocks)
     for (const auto& r : results)
       text += "\n" + (r.variant.empty() ? std::string() : r.variant + " — ") + block_table(r.blocks, BlockWhere::sample);

@@ -1,4 +1,4 @@
-// The thesis's claims C1–C11 (SPEC.md §6), measured: the error claims by
+// The thesis's claims C1–C11 (docs/THESIS.md §6), measured: the error claims by
 // dense sweeps of the formulas in double and, separately, of the schematics
 // at their default formats; the worked example recomputed; the Fig. 4.9
 // triangle's MNSE; the speed claims on the CPU (host/report/cpu_kernels.hpp); and
@@ -21,8 +21,12 @@
 
 namespace hwsim::claims {
 
-enum class Verdict { holds, fails, conditional };
-/// "holds", "fails", "conditional" (the JSON spelling).
+/// holds / fails: the measurement settles it; conditional: it holds only
+/// under a stated condition (fitted coefficients, one baseline of two);
+/// inconclusive: a timed claim whose measured spread reaches both sides of
+/// the claimed factor (or lacks a timing), so the numbers do not decide.
+enum class Verdict { holds, fails, conditional, inconclusive };
+/// "holds", "fails", "conditional", "inconclusive" (the JSON spelling).
 const char* verdict_name(Verdict v);
 
 /// One row of the table.
@@ -38,21 +42,34 @@ struct Claim {
 
 // ------------------------------------------------------------------ errors ---
 
+/// The relative errors the claims report are taken where the reference is at
+/// least this: one LSB of the schematics' output words at their default 16
+/// fraction bits, as `run` and `sweep` do (below it a relative error measures
+/// the word, not the approximation). The formulas in double use it too, so
+/// the two columns compare.
+constexpr double kRelFloor = 0x1p-16;
+
 /// Largest errors of an approximation over a grid.
 struct ErrorMax {
   double max_abs = 0, at_abs = 0;
-  double max_rel = 0, at_rel = 0; ///< +inf where the reference is 0 and the error is not
+  /// Over the points with |reference| ≥ the floor; NaN if there is none.
+  double max_rel = 0, at_rel = 0;
+  std::size_t rel_skipped = 0;  ///< points with |reference| below the floor
+  std::size_t no_reference = 0; ///< points without a finite reference (left out of both)
 };
+/// {"max_abs", "max_rel", "rel_skipped"} (null for a NaN, with "max_rel_reason").
+nlohmann::json error_json(const ErrorMax& e);
 
 /// |p − f| and |p − f|/|f| of the polynomial a0 + a1·x + … on `samples`
-/// uniformly spaced points of [lo, hi], both ends included.
+/// uniformly spaced points of [lo, hi], both ends included; the relative
+/// error where |f| ≥ `rel_floor`.
 ErrorMax poly_error(const std::function<double(double)>& f, const std::vector<double>& a, double lo, double hi,
-                    int samples);
+                    int samples, double rel_floor = kRelFloor);
 
 /// One point of a schematic sweep: the input as the hardware holds it, the
-/// hardware's output and the float reference.
+/// hardware's output, the float reference and the output word's LSB.
 struct Sample {
-  double x = 0, hw = 0, ref = 0;
+  double x = 0, hw = 0, ref = 0, lsb = 0;
 };
 /// A scalar-in, scalar-out schematic at `samples` uniformly spaced points of
 /// [lo, hi] (ends included), each rounded to the input port's word first.
@@ -62,7 +79,8 @@ std::vector<Sample> schematic_samples(const std::string& id, const std::vector<s
 
 /// A scalar-in, scalar-out schematic driven over [lo, hi] (`samples` points,
 /// each first rounded to the input port's word, so the reference sees the
-/// value the hardware holds) against its own float reference.
+/// value the hardware holds) against its own float reference; the relative
+/// error where the reference is at least one LSB of the output word.
 ErrorMax schematic_error(const std::string& id, const std::vector<std::string>& params, const std::string& in_port,
                          const std::string& out_port, double lo, double hi, int samples);
 
@@ -82,8 +100,12 @@ WorkedExample worked_example(bool exact_l);
 /// normal, or a span's centre normal for the centre kernels).
 struct Timing {
   std::string workload, kernel;
-  double ns_per_item = 0;
-  std::size_t items = 0; ///< results per pass over the workload
+  double ns_per_item = 0; ///< the median of `runs`
+  std::size_t items = 0;  ///< results per pass over the workload
+  /// ns per item of each repeated run, in the order the rounds ran: round k
+  /// of every kernel ran between rounds k − 1 and k + 1 of every other, so
+  /// runs of two kernels pair by index. One value for a summary without runs.
+  std::vector<double> runs;
 };
 
 struct SpeedResults {
@@ -118,9 +140,10 @@ const Kernel& kernel(const std::string& name);
 /// Pixels in a workload (the buffer `Kernel::run` needs).
 std::size_t pixels_of(const std::vector<cpu::SpanIn>& spans);
 
-/// Times every kernel on every workload it applies to: the median of
-/// `repeats` runs, each ≥ `min_seconds` long.
-SpeedResults time_builtin(double min_seconds = 0.01, int repeats = 5);
+/// Times every kernel on every workload it applies to: `repeats` rounds,
+/// each running every kernel once for ≥ `min_seconds` in an order shuffled
+/// anew each round, so a change in the machine's load falls on all alike.
+SpeedResults time_builtin(double min_seconds = 0.005, int repeats = 41);
 /// Reads the summary `bench/cpu_bench` writes (--summary FILE).
 /// Throws std::runtime_error naming the file and the problem.
 SpeedResults read_speed(const std::string& path);
@@ -130,12 +153,40 @@ nlohmann::json speed_json(const SpeedResults& r);
 std::string compiler_id();
 std::string build_flags();
 
-/// One speed ratio: baseline time ÷ method time on a workload.
+/// One speed ratio: baseline time ÷ method time on a workload. On a shared
+/// machine other work only ever adds time — and unevenly: another process's
+/// thread on the same core slows a divider-bound loop less than one that
+/// walks memory, so the ratio of two kernels' typical runs moves with the
+/// machine's load. The least disturbed runs do not: the estimate is the
+/// ratio of each kernel's fastest run, its interval the range of ratios
+/// among each kernel's fastest eighth of runs (from the medians alone when a
+/// summary has no runs).
 struct Ratio {
   std::string claim, workload, baseline, method;
-  double ratio = 0;
+  double ratio = 0;        ///< the baseline's fastest run ÷ the method's fastest run
+  double lo = 0, hi = 0;   ///< smallest and largest baseline ÷ method over each one's fastest eighth: the verdict's interval
+  double min = 0, max = 0; ///< the same over all runs: the whole spread
+  std::size_t runs = 1;    ///< runs of each kernel
 };
 std::vector<Ratio> speed_ratios(const SpeedResults& r);
+/// The fastest eighth of n runs: ⌈n/8⌉ of them, at least 2 (1 of 1).
+std::size_t fastest_share(std::size_t n);
+
+/// A speed claim is reproduced against a baseline when the ratio is at least
+/// this share of the claimed factor: timings on a shared machine scatter by
+/// several per cent. One-sided: the claimed factor is read as "at least this
+/// much faster", so faster still reproduces it.
+constexpr double kSpeedTolerance = 0.9;
+/// Where a ratio's spread lies against kSpeedTolerance × `claimed`.
+enum class Side { above, below, straddles };
+/// above: the ratio's interval (Ratio::lo, hi) lies at or above the bar;
+/// below: it lies under it; straddles otherwise, or when the ratio is missing.
+Side side_of(const Ratio* r, double claimed);
+/// A claim's verdict from `rule`, which maps whether each ratio meets its bar
+/// to a verdict: the rule is tried on every way the straddling ratios could
+/// fall, and gives the verdict only if all agree (else inconclusive).
+Verdict judge_speed(const std::vector<std::pair<const Ratio*, double>>& ratios_and_claims,
+                    const std::function<Verdict(const std::vector<bool>& meets)>& rule);
 
 /// Accuracy of a kernel's normals on a workload, against the exact normal
 /// in double: the normalised linear interpolation (Phong's) and the slerp.
@@ -234,6 +285,22 @@ struct SubsystemCost {
   std::string note;
 };
 
+/// Work a schematic's software set-up does in double for the hardware, per
+/// span and light (each run), which no gate count includes: what it is and
+/// its operation counts.
+struct HostWork {
+  std::string what; ///< empty: none counted
+  int mul = 0, add = 0, div = 0, sqrt = 0;
+  /// "12 mul, 4 add, 2 div, 2 sqrt".
+  std::string ops() const;
+  /// "12×, 4+, 2÷, 2√" for a narrow table column ("—" for none).
+  std::string short_ops() const;
+};
+/// The host work of schematic `id`'s set-up: for fig4_10 the normalisation
+/// of the span's end normals N_a, N_b in double (Fig4_10::load_span), which
+/// every method needs — the stage schematics take unit end normals too.
+HostWork host_work(const std::string& id);
+
 struct MethodCost {
   std::string name;   ///< "conventional", "bisection (Fig. 2.7)", …
   std::string normals, specular;
@@ -245,6 +312,7 @@ struct MethodCost {
   std::size_t register_bits = 0, prom_bits = 0;
   std::string prom_words; ///< e.g. "512×18 + 64×16"
   double ge = 0;
+  HostWork host; ///< software work per span and light the gate count leaves out
 };
 
 /// The complete methods, each with its stages costed and clocked (the span
@@ -257,7 +325,7 @@ struct Options {
   int samples = 20001;           ///< dense grid points per interval (error claims)
   std::size_t span_samples = 150; ///< sweep inputs for the span schematics (C11)
   const SpeedResults* speed = nullptr; ///< null: run the built-in timing loop
-  double timing_seconds = 0.01;  ///< built-in loop: minimum length of one run
+  double timing_seconds = 0.005; ///< built-in loop: minimum length of one run
   MethodRenderer renderer;       ///< C10: hardware images when wired
   int threads = 0;               ///< rendering threads (0: all)
 };

@@ -1,4 +1,4 @@
-// Chapter 2's quadratic interpolation in hardware (SPEC.md §3.2, §3.3):
+// Chapter 2's quadratic interpolation in hardware (docs/THESIS.md §3.2, §3.3):
 // Fig. 2.8's G, P, Q bit for bit; the h polynomials; Figs. 2.9a, 2.9b and
 // 2.10/2.11 against the exact quadratic within bounds derived here from
 // their formats; per-clock tables of Figs. 2.9b and 2.10 from an integer
@@ -863,8 +863,18 @@ TEST_CASE("hwsim run fig2_10 --json gives the span's five normals, its clocks an
   CHECK(j["schematic"] == "fig2_10");
   CHECK(j["clocks"] == 8);
   CHECK(j["inputs"]["m"].get<double>() == 5);
-  const auto n = j["outputs"]["n"].get<std::vector<double>>();
-  const auto ref = j["reference"]["n"].get<std::vector<double>>();
+  // A span of vectors is an array of [x, y, z].
+  const auto flat = [](const nlohmann::json& a) {
+    std::vector<double> v;
+    for (const auto& e : a) {
+      REQUIRE(e.size() == 3);
+      for (const auto& x : e) v.push_back(x.get<double>());
+    }
+    return v;
+  };
+  REQUIRE(j["outputs"]["n"].size() == 5);
+  const auto n = flat(j["outputs"]["n"]);
+  const auto ref = flat(j["reference"]["n"]);
   REQUIRE(n.size() == 15);
   REQUIRE(ref.size() == 15);
   // The words of the integer model.

@@ -1,6 +1,6 @@
 // What the benches of the quadratic span devices (Figs. 2.9a, 2.9b, 2.10)
 // share: the ports, the two references, the sweep and its analyses, and the
-// span's double model (SPEC.md §3.2, §3.3, §5.6).
+// span's double model (docs/THESIS.md §3.2, §3.3, §5.6).
 //
 // Two references, and which is which:
 //  - reference() — the exact quadratic: G, P, Q in double from N_l, the

@@ -1,6 +1,6 @@
 // The software half of the angular method (thesis Fig. 3.1: arccos,
 // division, the geometry of H stay in software): from a span's end normals
-// and H to Fig. 3.2's φ, Δφ, cos β, ψ (SPEC.md §4.2), in double, and the
+// and H to Fig. 3.2's φ, Δφ, cos β, ψ (docs/THESIS.md §4.2.1), in double, and the
 // sweeps' random unit vectors.
 #pragma once
 
@@ -25,7 +25,7 @@ struct SpanSetup {
   bool degenerate = false; ///< N_a ∥ N_b: no circle, every pixel is N_a·H (φ = Δφ = ψ = 0)
 };
 
-/// The set-up of SPEC.md §4.2: u = N_a×N_b/|N_a×N_b|, sin β = H·u,
+/// The set-up of docs/THESIS.md §4.2.1: u = N_a×N_b/|N_a×N_b|, sin β = H·u,
 /// F = H − (H·u)u, cos β = |F|, ψ = atan2(F·(u×N_a), F·N_a). Then
 /// cos γ(t) = cos β · cos(ψ − tΔφ) = N(t)·H for the slerp normal N(t), exactly.
 /// Cases the thesis leaves out:

@@ -177,9 +177,13 @@ std::vector<Values> BaselineSpecularBench::sweep_inputs(std::size_t samples, std
       h = normc::normalize({s[0] + e * r[0], s[1] + e * r[1], s[2] + e * r[2]});
     }
     v["h"] = {h[0], h[1], h[2]};
-    v["n"] = {ladder[k % std::size(ladder)]};
-    if (k < spans.size() / 2) v["ks"] = {1, 1, 1};
-    else v["ks"] = {rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)};
+    if (k < spans.size() / 2) {
+      v["n"] = {ladder[k % std::size(ladder)]};
+      v["ks"] = {1, 1, 1};
+    } else {
+      v["n"] = {std::min(255.0, std::floor(rng.uniform(0, 256)))};
+      v["ks"] = {rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)};
+    }
   }
   return spans;
 }

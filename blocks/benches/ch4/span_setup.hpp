@@ -33,7 +33,7 @@ struct SpanInput {
   bool last = true;          ///< the last light: write the 8-bit pixels
 };
 
-/// The highlight-presence test's two words (SPEC §5.2: "best in
+/// The highlight-presence test's two words (docs/THESIS.md §5.2: "best in
 /// software"): an upper bound of cos γ over the span plus the margin, and
 /// the cos γ below which this model's W·max(ks) rounds to zero in every
 /// colour product. BVNV compares them.

@@ -1,12 +1,12 @@
 // What the quadratic-interpolation span devices (Figs. 2.9a, 2.9b, 2.10)
 // share: the span's set-up — N_c by the h device (CentreNormal), G, P, Q by
 // Fig. 2.8 (GpqBlock), Δt = 1/(m − 1) from a table, the pixel counter — and
-// the result sinks (SPEC.md §3.2, §3.3, §5.6). Their benches share the ports,
+// the result sinks (docs/THESIS.md §3.2, §3.3, §5.6). Their benches share the ports,
 // the float references and the sweep (blocks/benches/ch2/quad_span.hpp).
 //
 // Spans include both ends: pixel i at t = i/(m − 1), so n[0] = N_l and
 // n[m − 1] = N_p. Where the thesis divides by m (Δt = 1/m), we divide by
-// m − 1 (SPEC.md §5.6).
+// m − 1 (docs/THESIS.md §5.6).
 //
 // Formats (F = frac_bits, X = F + 6, T = F + 9):
 //   na, nb, n      s2.F   unit components (sign, the 1 of ±1.0, F fraction)

@@ -1,4 +1,4 @@
-// Fig. 4.10 — the shading subsystem (SPEC.md §5.2): one span of one light a
+// Fig. 4.10 — the shading subsystem (docs/THESIS.md §5.2): one span of one light a
 // run, its blocks as instances on the one clock, each holding the figure of
 // chapter 2 or 3 its method and specular model call for:
 //
