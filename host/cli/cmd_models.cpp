@@ -2,8 +2,8 @@
 // n = 10, 50, 100 from a dense γ sweep through the simulated hardware, clocks
 // per pixel as run, and the cost counted from the instances (cost_of). The
 // text form is a Markdown table, so it can go into the README as printed.
-#include "blocks/figures/cost.hpp"
-#include "blocks/figures/ch3/specular_model.hpp"
+#include "blocks/benches/bench.hpp"
+#include "blocks/benches/ch3/specular.hpp"
 #include "host/cli/commands.hpp"
 
 #include <algorithm>

@@ -50,13 +50,13 @@ std::pair<std::uint64_t, std::uint64_t> parse_time_window(const std::string& tex
 // time the sequencer's done rose (a combinational schematic has only start).
 class Trace::Marks final : public Tracer {
 public:
-  explicit Marks(schematics::Schematic& s) : s_(s) {
+  explicit Marks(schematics::Bench& s) : s_(s) {
     s_.sim().add_tracer(*this);
     sample(s_.sim().now());
   }
   ~Marks() override { s_.sim().remove_tracer(*this); }
   void sample(std::uint64_t t) override {
-    if (!started_ && s_.start.bit()) started_ = true, start_ = t;
+    if (!started_ && s_.start().bit()) started_ = true, start_ = t;
     if (auto* seq = s_.sequencer()) {
       const bool d = seq->done.bit();
       if (d && !done_before_ && started_) done_ = t, has_done_ = true;
@@ -71,7 +71,7 @@ public:
   }
 
 private:
-  schematics::Schematic& s_;
+  schematics::Bench& s_;
   bool started_ = false, has_done_ = false, done_before_ = true;
   std::uint64_t start_ = 0, done_ = 0;
 };
@@ -83,7 +83,7 @@ Trace::Files Trace::open_files(const std::string& path, const std::string& what)
   return f;
 }
 
-Trace::Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& what, Files files)
+Trace::Trace(schematics::Bench& s, const VcdRequest& r, const std::string& what, Files files)
     : s_(s), path_(r.path), reals_(r.reals), files_(std::move(files)) {
   VcdOptions opt;
   opt.globs = r.globs;
@@ -130,8 +130,8 @@ void Trace::finish() {
     // The host's scopes (a render's) above the schematic's.
     std::vector<const Module*> tops;
     for (const Module* m : s_.sim().tops())
-      if (m != &s_) tops.push_back(m);
-    tops.push_back(&s_);
+      if (m != &s_.device()) tops.push_back(m);
+    tops.push_back(&s_.device());
     // Absolute paths, with [savefile]: GTKWave then finds the dump from any
     // directory, and relocates it if both files move together.
     namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 // the computation was last done.
 #pragma once
 
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 #include "host/cli/cli_support.hpp"
 #include "host/io/output.hpp"
 #include "hwsim/trace/gtkw.hpp"
@@ -29,7 +29,7 @@ public:
   /// FIFO), into `files` if opened ahead; throws UsageError for a bad window
   /// or glob and io::OutputError for a file that cannot be written, the
   /// message opening with `what` (the option or command that asked).
-  Trace(schematics::Schematic& s, const VcdRequest& r, const std::string& what = "--vcd", Files files = {});
+  Trace(schematics::Bench& s, const VcdRequest& r, const std::string& what = "--vcd", Files files = {});
   ~Trace();
   /// Ends the dump and writes the save file beside it, both still in their
   /// temporaries: for a command that commits them with its other outputs.
@@ -46,7 +46,7 @@ public:
 
 private:
   class Marks;
-  schematics::Schematic& s_;
+  schematics::Bench& s_;
   std::string path_, gtkw_path_;
   bool reals_;
   std::uint64_t begin_ps_ = 0, end_ps_ = UINT64_MAX; // the window asked for

@@ -3,7 +3,8 @@
 // compares it with, Gouraud and the appendix's adaptive Gouraud/Phong choice.
 #pragma once
 
-#include "blocks/figures/ch4/fig4_10.hpp"
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/ch4/fig4_10.hpp"
 #include "host/cli/block_check.hpp"
 #include "host/render/host_scope.hpp"
 #include "host/render/reference.hpp"
@@ -69,14 +70,14 @@ public:
   HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame);
   ~HardwareShader() override;
   void shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) override;
-  schematics::Fig4_10& hardware() { return *hw_; }
+  schematics::Bench& hardware() { return *inst_.top; }
   const Module* host_scope() const { return host_.get(); }
   const HardwareStats& stats() const { return stats_; }
 
 private:
   void shade_segment(const Span& span, const SpanContext& ctx, int a, int b, std::span<RGB8> out);
   schematics::Instance inst_;
-  schematics::Fig4_10* hw_ = nullptr;
+  schematics::Fig4_10Bench* hw_ = nullptr;
   std::unique_ptr<HostScope> host_; // after inst_: goes before its simulator
   std::shared_ptr<HardwareFrame> frame_;
   HardwareStats stats_;

@@ -7,14 +7,14 @@
 // buffer takes it (BVIK.FBA's, which is BVSS.ADS.q).
 #pragma once
 
-#include "blocks/figures/ch4/fig4_10.hpp"
+#include "hwsim/core/module.hpp"
 
 namespace hwsim::render {
 
 class HostScope final : public Module {
 public:
   /// In `sim` beside `hw`, before elaboration; `width` is the image's.
-  HostScope(Simulator& sim, schematics::Fig4_10& hw, int width);
+  HostScope(Simulator& sim, const Module& hw, int width);
 
   /// The segment shaded next: row `y`, its first pixel at screen x `x0`,
   /// pixel `i0` of its span.

@@ -1,6 +1,6 @@
 #include "host/report/report_plots.hpp"
 
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 #include "blocks/numerics/approx.hpp"
 #include "host/cli/sweep_core.hpp"
 #include "host/report/claims.hpp"

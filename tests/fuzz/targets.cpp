@@ -2,7 +2,7 @@
 // errors it accepts: exactly those the reader documents.
 #include "tests/fuzz/targets.hpp"
 
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 #include "host/cli/cli_support.hpp"
 #include "host/cli/step/session.hpp"
 #include "host/render/meshes.hpp"
@@ -142,7 +142,7 @@ void values(std::string_view text) {
     schematics::Params p = host::make_params(params, 0, "");
     p.scheduling = Scheduling::levelised; // never the system's compiler
     schematics::Instance fresh;
-    schematics::Schematic* s = nullptr;
+    schematics::Bench* s = nullptr;
     if (!params.empty() && (id == "fig2_4" || id == "fig3_6")) {
       fresh = host::build(id, p);
       s = fresh.top.get();

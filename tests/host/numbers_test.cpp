@@ -460,7 +460,7 @@ TEST_CASE("normalised linear interpolation is at most 4.07° from the slerp at 9
     dense = std::max(dense, std::fabs(std::atan2(u, 1 - u) - u * pi / 2) * 180 / pi);
   }
   CHECK(dense == doctest::Approx(peak).epsilon(1e-6));
-  const std::string src = slurp(fs::path(HWSIM_SOURCE_DIR) / "blocks/figures/ch2/baseline_norm.cpp");
+  const std::string src = slurp(fs::path(HWSIM_SOURCE_DIR) / "blocks/benches/ch2/baseline_norm.cpp");
   CHECK(src.find("at most 4.07°") != std::string::npos);
   CHECK(src.find("0.6° at 90°") == std::string::npos);
 }

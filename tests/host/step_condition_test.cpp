@@ -35,7 +35,7 @@ struct Fig3_3 {
 
   Resolve resolver() {
     return [this](const std::string& name) {
-      const Signal* s = inst.top->find_signal(name);
+      const Signal* s = inst.top->device().find_signal(name);
       if (!s) throw std::invalid_argument("unknown signal '" + name + "'");
       std::size_t i = 0;
       while (sigs[i] != s) ++i;

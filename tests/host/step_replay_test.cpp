@@ -21,8 +21,8 @@ struct State {
   bool operator==(const State&) const = default;
 };
 
-State state_of(schematics::Schematic& s) {
-  State st{s.clock.cycles(), s.sim().now(), {}};
+State state_of(schematics::Bench& s) {
+  State st{s.clock().cycles(), s.sim().now(), {}};
   for (const Signal* sig : s.sim().signals()) st.words.push_back(sig->read());
   return st;
 }
@@ -31,11 +31,11 @@ State state_of(schematics::Schematic& s) {
 // the example loaded at clock 0 and again at clock `reload`, `c` clocks.
 State fresh(const std::string& id, const schematics::Values& in, std::uint64_t reload, std::uint64_t c) {
   auto inst = build(id, {});
-  schematics::Schematic& s = *inst.top;
+  schematics::Bench& s = *inst.top;
   s.begin(in);
-  while (s.clock.cycles() < c) {
+  while (s.clock().cycles() < c) {
     s.step_clock();
-    if (s.clock.cycles() == reload) s.begin(in);
+    if (s.clock().cycles() == reload) s.begin(in);
   }
   return state_of(s);
 }

@@ -106,11 +106,11 @@ std::string source_of(const microcode::Program& p, std::size_t pc) {
   return pc < p.code.size() ? fmt::format("{}:{}", file, p.code[pc].line) : file;
 }
 
-std::string stop_line(schematics::Schematic& s) {
-  const std::string clock = fmt::format("clock {}", s.clock.cycles()), time = time_text(s.sim().now());
+std::string stop_line(schematics::Bench& s) {
+  const std::string clock = fmt::format("clock {}", s.clock().cycles()), time = time_text(s.sim().now());
   microcode::Sequencer* seq = s.sequencer();
   if (seq == nullptr) return clock + "  " + time;
-  if (!seq->busy.bit() && !s.start.bit())
+  if (!seq->busy.bit() && !s.start().bit())
     return fmt::format("{}  uPC={} ({})  {}", clock, seq->upc.read(), seq->done.bit() ? "done" : "idle", time);
   // The instruction the CROM presents: what the next clock executes.
   const std::uint64_t pc = seq->addr.read();

@@ -4,7 +4,7 @@
 // word, with its source file and line).
 #pragma once
 
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 
 #include <cstdint>
 #include <string>
@@ -42,6 +42,6 @@ std::string source_of(const microcode::Program& p, std::size_t pc);
 /// the instruction the next clock executes (or that it is done):
 ///   clock 1  uPC=1  5 ns  microcode/fig3_3.uc:6  CT2.inc RG.en
 ///   clock 4  uPC=0 (done)  35 ns
-std::string stop_line(schematics::Schematic& s);
+std::string stop_line(schematics::Bench& s);
 
 } // namespace hwsim::host::step

@@ -176,7 +176,7 @@ std::string Session::prompt() {
 
 // A computation is under way: started (start raised) and not yet done.
 bool Session::computing() {
-  return top().sequencer() != nullptr && (!top().finished() || top().start.bit());
+  return top().sequencer() != nullptr && (!top().finished() || top().start().bit());
 }
 
 std::vector<const Breakpoint*> Session::clock_once() {
@@ -262,7 +262,7 @@ void Session::next(std::uint64_t n) {
   std::vector<const Breakpoint*> fired;
   bool cut = false;
   for (std::uint64_t k = 0; k < n && fired.empty() && !cut; ++k) {
-    if (seq == nullptr || (!seq->busy.bit() && !top().start.bit())) {
+    if (seq == nullptr || (!seq->busy.bit() && !top().start().bit())) {
       fired = clock_once(); // combinational, or idle: a clock is an instruction
       cut = interrupted();
       continue;
@@ -324,7 +324,7 @@ void Session::travel(std::uint64_t clock) {
 // begins the next computation, as a host would start it.
 void Session::load(const std::vector<std::string>& args) {
   if (args.empty()) throw std::invalid_argument("load needs NAME=VALUE inputs (a vector as x,y,z)");
-  schematics::Schematic& s = top();
+  schematics::Bench& s = top();
   if (computing())
     throw std::invalid_argument(fmt::format("the computation started at clock {} is still running: run it to its end first",
                                             tm_.inputs().clock));
@@ -352,7 +352,7 @@ void Session::blocks() {
   schematics::Instance inst;
   std::unique_ptr<BlockCheck> check; // detaches before `inst` goes
   inst = tm_.replay_fresh(
-      tm_.clock(), [&](schematics::Schematic& s) { check = std::make_unique<BlockCheck>(s); },
+      tm_.clock(), [&](schematics::Bench& s) { check = std::make_unique<BlockCheck>(s); },
       [&] { check->finish(); });
   if (inst.top->sequencer() == nullptr) check->settled(); // its result is the settled state
   out_ << check->table();

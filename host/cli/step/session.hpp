@@ -35,7 +35,7 @@ public:
   std::string prompt();
   /// Commands that failed and expectations that did not hold.
   std::size_t failures() const { return failures_; }
-  schematics::Schematic& top() { return tm_.top(); }
+  schematics::Bench& top() { return tm_.top(); }
 
 private:
   struct Display {

@@ -16,14 +16,14 @@ void Session::bind() {
   sigs_.assign(all.begin(), all.end());
   index_.clear();
   for (std::size_t i = 0; i < sigs_.size(); ++i) index_[sigs_[i]] = i;
-  clk_ = index_of(top().clk);
+  clk_ = index_of(top().clk());
   before_.resize(sigs_.size());
   for (std::size_t i = 0; i < sigs_.size(); ++i) before_[i] = sigs_[i]->read();
 }
 
 // A signal by its name below the schematic (PSm.q) or its full path.
 const Signal* Session::find(const std::string& name) {
-  const Signal* sig = top().find_signal(name);
+  const Signal* sig = top().device().find_signal(name);
   return sig ? sig : top().sim().find_signal(name);
 }
 
@@ -140,7 +140,7 @@ std::string Session::listing() {
   auto* seq = top().sequencer();
   if (seq == nullptr) return "combinational: no microprogram\n";
   const auto& p = seq->program();
-  const bool running = seq->busy.bit() || top().start.bit();
+  const bool running = seq->busy.bit() || top().start().bit();
   std::string out = fmt::format("{} — {} instructions\n", source_of(p, p.code.size()), p.code.size());
   for (std::size_t pc = 0; pc < p.code.size(); ++pc) {
     const auto& mi = p.code[pc];
@@ -223,7 +223,7 @@ std::vector<std::string> Session::complete(const std::string& before, const std:
     return {};
   }
   for (const Signal* s : sigs_) out.push_back(rel(*s));
-  std::vector<const Module*> stack{&top()};
+  std::vector<const Module*> stack{&top().device()};
   while (!stack.empty()) {
     const Module* m = stack.back();
     stack.pop_back();

@@ -8,8 +8,8 @@ TimeMachine::TimeMachine(Build build, schematics::Values first) : build_(std::mo
   applied_ = 1;
 }
 
-std::size_t TimeMachine::apply_due(schematics::Schematic& s, std::size_t next, const std::function<void()>& on_load) const {
-  for (; next < loads_.size() && loads_[next].clock == s.clock.cycles(); ++next) {
+std::size_t TimeMachine::apply_due(schematics::Bench& s, std::size_t next, const std::function<void()>& on_load) const {
+  for (; next < loads_.size() && loads_[next].clock == s.clock().cycles(); ++next) {
     if (on_load) on_load();
     s.begin(loads_[next].in);
   }
@@ -44,14 +44,14 @@ bool TimeMachine::go_to(std::uint64_t c, bool (*stop)()) {
   return fresh;
 }
 
-schematics::Instance TimeMachine::replay_fresh(std::uint64_t c, const std::function<void(schematics::Schematic&)>& attach,
+schematics::Instance TimeMachine::replay_fresh(std::uint64_t c, const std::function<void(schematics::Bench&)>& attach,
                                                const std::function<void()>& on_load) const {
   schematics::Instance inst = build_();
-  schematics::Schematic& s = *inst.top;
+  schematics::Bench& s = *inst.top;
   s.begin(loads_[0].in);
   if (attach) attach(s);
   std::size_t next = apply_due(s, 1, on_load);
-  while (s.clock.cycles() < c) {
+  while (s.clock().cycles() < c) {
     s.step_clock();
     next = apply_due(s, next, on_load);
   }

@@ -6,7 +6,7 @@
 // forks it.
 #pragma once
 
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -26,8 +26,8 @@ public:
   /// Builds the schematic and loads `first` at clock 0.
   TimeMachine(Build build, schematics::Values first);
 
-  schematics::Schematic& top() { return *inst_.top; }
-  std::uint64_t clock() const { return inst_.top->clock.cycles(); }
+  schematics::Bench& top() { return *inst_.top; }
+  std::uint64_t clock() const { return inst_.top->clock().cycles(); }
 
   /// One clock; the loads recorded at the clock it reaches (a history gone
   /// back over) are made again, and returned.
@@ -48,12 +48,12 @@ public:
   /// A fresh instance replayed to clock `c`, with `attach` called on it
   /// once the first inputs are loaded and `on_load` before each later load
   /// (a block check attached to it counts what a fresh run would).
-  schematics::Instance replay_fresh(std::uint64_t c, const std::function<void(schematics::Schematic&)>& attach,
+  schematics::Instance replay_fresh(std::uint64_t c, const std::function<void(schematics::Bench&)>& attach,
                                     const std::function<void()>& on_load) const;
 
 private:
   // Loads every recorded load due at `s`'s clock from index `next` on.
-  std::size_t apply_due(schematics::Schematic& s, std::size_t next, const std::function<void()>& on_load = {}) const;
+  std::size_t apply_due(schematics::Bench& s, std::size_t next, const std::function<void()>& on_load = {}) const;
 
   Build build_;
   schematics::Instance inst_;

@@ -1,5 +1,6 @@
-// The harness shared by every schematic, and the catalogue.
-#include "blocks/figures/schematic.hpp"
+// The harness every bench shares: the default sweep, domain checks, the
+// host's writes and the one run loop.
+#include "blocks/benches/bench.hpp"
 
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/counter.hpp"
@@ -10,10 +11,12 @@
 
 namespace hwsim::schematics {
 
-Schematic::Schematic(Simulator& sim, const std::string& id)
-    : Module(sim, id), clk(*this, "clk", Format::bit()), start(*this, "start", Format::bit()),
-      clock(*this, clk) {
-  start.set_external();
+Bench::~Bench() = default;
+
+void Bench::attach(figures::Device& top) {
+  top_ = &top;
+  start_ = top.start_pin();
+  clock_ = top.clock_generator();
 }
 
 namespace {
@@ -26,14 +29,14 @@ void find_registers(const Module& m, std::vector<const Signal*>& out) {
 }
 } // namespace
 
-std::vector<const Signal*> Schematic::registers() const {
+std::vector<const Signal*> Bench::registers() const {
   std::vector<const Signal*> out;
-  find_registers(*this, out);
+  find_registers(device(), out);
   return out;
 }
 
-std::vector<Values> Schematic::sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                            const std::map<std::string, Range>& ranges) const {
+std::vector<Values> Bench::sweep_inputs(std::size_t samples, std::uint64_t seed,
+                                        const std::map<std::string, Range>& ranges) const {
   Rng rng(seed);
   std::vector<Values> out;
   const auto specs = ports();
@@ -65,7 +68,7 @@ std::vector<Values> Schematic::sweep_inputs(std::size_t samples, std::uint64_t s
   return out;
 }
 
-std::vector<SweepDimension> Schematic::sweep_dimensions() const {
+std::vector<SweepDimension> Bench::sweep_dimensions() const {
   std::vector<SweepDimension> out;
   for (const PortSpec& p : ports())
     if (p.input && p.shape == Shape::scalar)
@@ -73,15 +76,15 @@ std::vector<SweepDimension> Schematic::sweep_dimensions() const {
   return out;
 }
 
-std::vector<SweepDimension> Schematic::scalar_dimensions(std::initializer_list<const char*> names) const {
+std::vector<SweepDimension> Bench::scalar_dimensions(std::initializer_list<const char*> names) const {
   std::vector<SweepDimension> out;
-  for (const SweepDimension& d : Schematic::sweep_dimensions())
+  for (const SweepDimension& d : Bench::sweep_dimensions())
     for (const char* n : names)
       if (d.name == n) out.push_back(d);
   return out;
 }
 
-std::vector<std::string> Schematic::domain_warnings(const Values& in) const {
+std::vector<std::string> Bench::domain_warnings(const Values& in) const {
   std::vector<std::string> w;
   for (const PortSpec& p : ports()) {
     if (!p.input || p.lo == p.hi) continue;
@@ -97,7 +100,7 @@ std::vector<std::string> Schematic::domain_warnings(const Values& in) const {
   return w;
 }
 
-void Schematic::put(Signal& s, const std::string& port, double v) {
+void Bench::put(Signal& s, const std::string& port, double v) {
   try {
     s.write(from_double(v, s.format()).bits);
   } catch (const std::exception& e) {
@@ -105,7 +108,7 @@ void Schematic::put(Signal& s, const std::string& port, double v) {
   }
 }
 
-const std::vector<double>& Schematic::get(const Values& in, const std::string& port, std::size_t n) {
+const std::vector<double>& Bench::get(const Values& in, const std::string& port, std::size_t n) {
   auto it = in.find(port);
   if (it == in.end()) throw InputError(fmt::format("input {} is missing", port));
   if (it->second.size() != n)
@@ -114,56 +117,86 @@ const std::vector<double>& Schematic::get(const Values& in, const std::string& p
   return it->second;
 }
 
-void Schematic::check_params(const Params& p, std::initializer_list<const char*> known, const std::string& id) {
-  for (auto& [k, v] : p.values) {
-    bool ok = false;
-    std::string list;
-    for (const char* n : known) {
-      ok |= k == n;
-      list += (list.empty() ? "" : ", ") + std::string(n);
-    }
-    if (!ok)
-      throw InputError(fmt::format("{} has no parameter '{}' (parameters: {})", id, k, list.empty() ? "none" : list));
-  }
-}
-
-void Schematic::begin(const Values& in) {
+void Bench::begin(const Values& in) {
   load(in);
-  start.write(1);
-  sim().settle();
-  sim().sample_tracers();
+  raise_start();
 }
 
-bool Schematic::finished() {
+bool Bench::finished() {
   auto* seq = sequencer();
   return seq == nullptr || (seq->done.bit() && !seq->busy.bit());
 }
 
-void Schematic::step_clock() {
-  clock.step();
-  if (start.bit()) {
-    start.write(0);
-    sim().settle();
-    sim().sample_tracers();
-  }
+void Bench::step_clock() {
+  clock_once();
+  if (const std::string what = overrun(); !what.empty())
+    throw InputError(fmt::format("{}: {} (the extra write at clock {} after start)", program_file(), what,
+                                 clock_->cycles() - begun_at_));
 }
 
-std::uint64_t Schematic::run(const Values& in, std::uint64_t max_clocks) {
-  begin(in);
+std::string Bench::program_file() const {
+  // sequencer() is the host's non-const accessor; reading its program changes nothing.
+  auto* seq = const_cast<Bench*>(this)->sequencer();
+  return seq ? seq->program().file : info().id;
+}
+
+void Bench::refuse_overrun() const {
+  if (const std::string what = overrun(); !what.empty())
+    throw InputError(fmt::format("{}: {}: the microprogram writes more results than the span has", program_file(), what));
+}
+
+std::uint64_t Bench::run(const Values& in, std::uint64_t max_clocks) {
+  load(in);
+  return run_loaded(max_clocks, [&] { load(in); });
+}
+
+std::uint64_t Bench::run_loaded(std::uint64_t max_clocks, const std::function<void()>& reload) {
+  raise_start();
   if (sequencer() == nullptr) {
     // Combinational: the result is there once the inputs settle.
-    start.write(0);
+    start_->write(0);
     sim().settle();
     sim().sample_tracers();
     return 0;
   }
   std::uint64_t n = 0;
   do {
-    if (n == max_clocks) throw std::runtime_error(fmt::format("{}: no 'done' within {} clocks", path(), max_clocks));
-    step_clock();
+    if (n == max_clocks) {
+      // A built-in program that does not end is a bug here; the user's is their input.
+      const std::string file = program_file();
+      const std::string what = fmt::format("{}: no 'done' within {} clocks (microprogram {})", path(), max_clocks, file);
+      if (file.rfind("builtin:", 0) == 0) throw std::runtime_error(what);
+      throw InputError(what);
+    }
+    clock_once();
     ++n;
   } while (!finished());
+  // Checked once at the end, so the loop costs nothing more; only a run that
+  // wrote too much is run again to find the clock of the extra write.
+  if (const std::string what = overrun(); !what.empty()) {
+    reload();
+    raise_start();
+    for (std::uint64_t k = 0; k < kMaxClocks && overrun().empty(); ++k) clock_once();
+    throw InputError(fmt::format("{}: {} (the extra write at clock {} after start)", program_file(), what,
+                                 clock_->cycles() - begun_at_));
+  }
   return n;
+}
+
+void Bench::raise_start() {
+  begun_at_ = clock_->cycles();
+  start_->write(1);
+  sim().settle();
+  sim().sample_tracers();
+}
+
+void Bench::clock_once() {
+  clock_->step();
+  if (start_->bit()) {
+    start_->write(0);
+    sim().settle();
+    sim().sample_tracers();
+  }
 }
 
 } // namespace hwsim::schematics
