@@ -7,9 +7,16 @@
 // buffer takes it (BVIK.FBA's, which is BVSS.ADS.q).
 #pragma once
 
+#include "host/render/ops/host_scope.hpp"
+#include "hwsim/core/embedded.hpp"
 #include "hwsim/core/module.hpp"
 
+#include <span>
+
 namespace hwsim::render {
+
+/// The host ops' text (CMakeLists.txt embeds it), for the compiled schedule.
+std::span<const EmbeddedFile> host_op_sources();
 
 class HostScope final : public Module {
 public:
@@ -29,9 +36,7 @@ public:
   Signal pixel; // its index in the image, y·width + x
 
 private:
-  void eval();
-  void emit_eval(Emitter& e) const;
-  std::uint64_t width_;
+  ops::HostScope op_;
 };
 
 } // namespace hwsim::render
