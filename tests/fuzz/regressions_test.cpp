@@ -1,5 +1,5 @@
 // The fuzz targets' inputs replayed in the suite: every kept regression
-// (tests/fuzz/regressions: what the fuzzing of issue 27 found, and what the
+// (tests/fuzz/regressions: what fuzzing the readers found, and what the
 // harness has found since), every seed and every shipped scene and
 // microprogram goes through its target as libFuzzer runs it, so a finding
 // that comes back fails here without a fuzzing run.

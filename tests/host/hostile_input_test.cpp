@@ -1,4 +1,4 @@
-// Hostile input (issue 27): what fuzzing found in the readers, each as the
+// Hostile input: what fuzzing found in the readers, each as the
 // input that showed it — deep TOML nesting, a huge OBJ face, normals that
 // overflow or cancel, a kd the scene check passed and the hardware word
 // could not hold, huge keys quoted whole, files that never end — and what

@@ -1,4 +1,4 @@
-// Hostile outputs (issue 27): device nodes and symbolic links an output
+// Hostile outputs: device nodes and symbolic links an output
 // names, interrupts, full disks and failures midway — what hwsim leaves
 // behind: a device stays a device, a link stays a link, and a command that
 // does not finish leaves the old files or (a render) its whole new set,
