@@ -154,7 +154,7 @@ std::string Session::listing() {
 void Session::info(const std::vector<std::string>& args) {
   if (args.empty()) throw std::invalid_argument("info takes breaks, display, signals, inputs or program");
   const std::string& what = args[0];
-  if (what == "breaks" || what == "break" || what == "b" || what == "watch" || what == "watchpoints") {
+  if (what == "breaks" || what == "break" || what == "breakpoints" || what == "b" || what == "watch" || what == "watchpoints") {
     out_ << breaks_.table();
   } else if (what == "display") {
     if (displays_.empty()) out_ << "no displays\n";
