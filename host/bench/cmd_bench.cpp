@@ -689,10 +689,10 @@ int cmd_bench(const BenchOptions& o) {
     text.back() = '\n';
     // Engines that need the same step share its line.
     std::vector<std::pair<std::string, std::string>> lines; // engines, step
-    for (const auto& [engine, step] : steps) {
-      auto it = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.second == step; });
-      if (it == lines.end()) lines.emplace_back(engine, step);
-      else it->first += ", " + engine;
+    for (const auto& es : steps) { // (no structured binding: clang 14 cannot capture one)
+      auto it = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.second == es.second; });
+      if (it == lines.end()) lines.emplace_back(es.first, es.second);
+      else it->first += ", " + es.first;
     }
     for (const auto& [engines, step] : lines) text += fmt::format("  {}: {}\n", engines, step);
   }
