@@ -14,6 +14,17 @@ if(HWSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets (tests/fuzz, scripts/fuzz.sh): clang only, the whole
+# project instrumented for coverage and under ASan and UBSan.
+option(HWSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
+if(HWSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HWSIM_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 warns falsely about std::string's memcpy at -O2 (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -35,6 +46,8 @@ find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Line editing for `hwsim step` at a terminal: libedit (BSD-licensed).
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 # Layers, each a target whose include path holds only its own folders, so a
 # file that includes from a layer above its own does not compile (the test
@@ -42,7 +55,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # build tree (include/<layer>/blocks/primitives -> blocks/primitives), so an
 # include names the whole path from the repository's root:
 #   hwsim (kernel) <- blocks/numerics; blocks/primitives <- microcode <-
-#   blocks/figures <- host.
+#   blocks/figures (devices) <- blocks/benches <- host.
 set(HWSIM_INCLUDE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/include)
 function(hwsim_layer target)
   foreach(folder ${ARGN})
@@ -125,13 +138,21 @@ add_library(hwsim_figures ${HWSIM_FIGURE_SOURCES})
 hwsim_layer(hwsim_figures blocks/figures)
 target_link_libraries(hwsim_figures PUBLIC hwsim_microcode hwsim_numerics)
 
+# The benches: what a user drives each device with (ports as values, float
+# references, sweeps, parameters, the catalogue), and the span set-up.
+file(GLOB_RECURSE HWSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blocks/benches/*.cpp)
+add_library(hwsim_benches ${HWSIM_BENCH_SOURCES})
+hwsim_layer(hwsim_benches blocks/benches)
+target_link_libraries(hwsim_benches PUBLIC hwsim_figures)
+
 file(GLOB_RECURSE HWSIM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
 list(FILTER HWSIM_HOST_SOURCES EXCLUDE REGEX ".*/host/cli/main\\.cpp$")
 list(FILTER HWSIM_HOST_SOURCES EXCLUDE REGEX ".*/host/image/oiio/.*")
 add_library(hwsim_host ${HWSIM_HOST_SOURCES})
 hwsim_layer(hwsim_host host)
-target_link_libraries(hwsim_host PUBLIC hwsim_figures CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
+target_link_libraries(hwsim_host PUBLIC hwsim_benches CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm
   tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(hwsim_host PRIVATE PkgConfig::LIBEDIT)
 # OpenImageIO only in a module loaded on the first EXR written or image read
 # (host/image/oiio/module.h says why), built beside the hwsim executable.
 add_library(hwsim_oiio MODULE host/image/oiio/module.cpp)
@@ -144,8 +165,21 @@ add_dependencies(hwsim_host hwsim_oiio)
 file(GLOB HWSIM_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.toml)
 hwsim_embed(hwsim_host scenes KEY stem INCLUDE host/render/scene.hpp TYPE EmbeddedScene
   NAMESPACE hwsim::render::detail FUNCTION embedded_scenes FILES ${HWSIM_SCENES})
+# The host's own ops (the render's host scope), for the compiled schedule.
+hwsim_embed(hwsim_host host_op_sources KEY path INCLUDE hwsim/core/embedded.hpp TYPE hwsim::EmbeddedFile
+  NAMESPACE hwsim::render FUNCTION host_op_sources FILES ${CMAKE_CURRENT_SOURCE_DIR}/host/render/ops/host_scope.hpp)
 
-add_executable(hwsim host/cli/main.cpp)
+# `hwsim --version`: the commit and compiler, written at every build (only a
+# change of them rebuilds the one file).
+set(HWSIM_VERSION_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(hwsim_version
+  COMMAND ${CMAKE_COMMAND} -DOUT=${HWSIM_VERSION_GEN} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+          -DVERSION=${PROJECT_VERSION} "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/version.cmake
+  BYPRODUCTS ${HWSIM_VERSION_GEN}
+  COMMENT "Version text")
+add_executable(hwsim host/cli/main.cpp ${HWSIM_VERSION_GEN})
+add_dependencies(hwsim hwsim_version)
 target_link_libraries(hwsim PRIVATE hwsim_host)
 
 # CPU micro-benchmarks of the thesis's speed claims (built if Google Benchmark is installed).
@@ -157,9 +191,13 @@ endif()
 # only on request (`--target peers`) and only those whose packages exist.
 add_subdirectory(tests/peers EXCLUDE_FROM_ALL)
 set_property(SOURCE host/bench/cmd_bench.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  HWSIM_PEERS_DIR="${CMAKE_CURRENT_BINARY_DIR}/tests/peers")
+  HWSIM_PEERS_DIR="${CMAKE_CURRENT_BINARY_DIR}/tests/peers" HWSIM_PEERS_CONFIGURED="${HWSIM_PEERS_CONFIGURED}"
+  HWSIM_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}" HWSIM_BUILD_ROOT="${CMAKE_CURRENT_BINARY_DIR}")
 
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(HWSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

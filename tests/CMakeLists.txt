@@ -4,6 +4,9 @@ include(doctest)
 file(GLOB_RECURSE HWSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 list(FILTER HWSIM_TEST_SOURCES EXCLUDE REGEX ".*/peers/.*")
+list(FILTER HWSIM_TEST_SOURCES EXCLUDE REGEX ".*/fuzz/fuzz_.*")
+# The fuzz targets' bodies, for the regression inputs the suite replays.
+list(APPEND HWSIM_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/targets.cpp)
 list(REMOVE_DUPLICATES HWSIM_TEST_SOURCES)
 add_executable(hwsim_tests main.cpp ${HWSIM_TEST_SOURCES})
 target_link_libraries(hwsim_tests PRIVATE hwsim_host doctest::doctest)
@@ -11,7 +14,8 @@ target_include_directories(hwsim_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(hwsim_tests PRIVATE
   HWSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HWSIM_BINARY="$<TARGET_FILE:hwsim>"
-  HWSIM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+  HWSIM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
+  HWSIM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 add_dependencies(hwsim_tests hwsim)
 doctest_discover_tests(hwsim_tests)
 
@@ -19,12 +23,14 @@ doctest_discover_tests(hwsim_tests)
 # headers of its own layer and those below, and not one of a layer above
 # ("No such file"). Each layer's include path is its own folders and those of
 # the layers it links (CMakeLists.txt, hwsim_layer).
-set(HWSIM_LAYER_ROOTS hwsim_kernel hwsim_numerics hwsim_primitives hwsim_microcode hwsim_figures hwsim_host)
+set(HWSIM_LAYER_ROOTS hwsim_kernel hwsim_numerics hwsim_primitives hwsim_microcode hwsim_figures hwsim_benches hwsim_host)
 set(HWSIM_LAYER_INCLUDES_hwsim_kernel hwsim_kernel)
 set(HWSIM_LAYER_INCLUDES_hwsim_numerics hwsim_numerics)
 set(HWSIM_LAYER_INCLUDES_hwsim_primitives hwsim_kernel hwsim_primitives)
 set(HWSIM_LAYER_INCLUDES_hwsim_microcode hwsim_kernel hwsim_primitives hwsim_microcode)
 set(HWSIM_LAYER_INCLUDES_hwsim_figures hwsim_kernel hwsim_numerics hwsim_primitives hwsim_microcode hwsim_figures)
+set(HWSIM_LAYER_INCLUDES_hwsim_benches hwsim_kernel hwsim_numerics hwsim_primitives hwsim_microcode hwsim_figures
+    hwsim_benches)
 function(hwsim_layer_probe layer header expect)
   set(flags)
   foreach(l ${HWSIM_LAYER_INCLUDES_${layer}})
@@ -49,3 +55,6 @@ hwsim_layer_probe(hwsim_microcode microcode/sequencer.hpp includes)
 hwsim_layer_probe(hwsim_microcode blocks/figures/formats.hpp cannot-include)
 hwsim_layer_probe(hwsim_figures blocks/figures/formats.hpp includes)
 hwsim_layer_probe(hwsim_figures host/render/render_types.hpp cannot-include)
+hwsim_layer_probe(hwsim_figures blocks/benches/bench.hpp cannot-include)
+hwsim_layer_probe(hwsim_benches blocks/benches/bench.hpp includes)
+hwsim_layer_probe(hwsim_benches host/render/render_types.hpp cannot-include)

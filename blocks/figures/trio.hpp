@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <string>
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 template <class Block> class Trio final : public Module {
 public:
@@ -23,4 +23,4 @@ public:
   Block x, y, z;
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures

@@ -10,11 +10,14 @@
 // peer_<id>_{handwritten,verilator,verilator_trace,systemc} and
 // <id>_icarus.vvp with <id>_prom.hex / <id>_crom.hex.
 #include "host/cli/commands.hpp"
+#include "host/cli/progress.hpp"
 
-#include "blocks/figures/ch3/fig3_2.hpp"
-#include "blocks/figures/ch3/fig3_6.hpp"
-#include "blocks/figures/ch4/fig4_10.hpp"
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/ch3/fig3_2.hpp"
+#include "blocks/benches/ch3/fig3_6.hpp"
+#include "blocks/benches/ch4/fig4_10.hpp"
 #include "hwsim/trace/vcd.hpp"
+#include "host/bench/missing_peers.hpp"
 #include "host/bench/workload.hpp"
 
 #include <algorithm>
@@ -115,7 +118,8 @@ schematics::Params with(Scheduling scheduling) {
 
 Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
   auto inst = schematics::instantiate("fig3_2", with(scheduling));
-  auto& s = static_cast<schematics::Fig3_2&>(*inst.top);
+  auto& b = static_cast<schematics::Fig3_2Bench&>(*inst.top);
+  auto& s = b.dev;
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
   peers::SplitMix64 rng(peers::seed);
@@ -132,7 +136,7 @@ Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
     s.m1.write(sp.m1);
     s.fbx.clear(sp.m1 + 1);
     s.fbd.clear(sp.m1 + 1);
-    s.start.write(1);
+    b.start().write(1);
     // A later span is written after a rising edge and committed with the
     // falling one; the first must settle before the first edge.
     if (first) inst.sim->settle();
@@ -140,11 +144,11 @@ Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
     std::uint64_t k = 0;
     bool done = false;
     while (r.clocks < clocks) {
-      s.clock.step();
+      b.clock().step();
       ++k;
       ++r.clocks;
-      if (k == 1) s.start.write(0);
-      if ((done = s.finished())) break;
+      if (k == 1) b.start().write(0);
+      if ((done = b.finished())) break;
     }
     const auto& x = s.fbx.words();
     const auto& d = s.fbd.words();
@@ -163,7 +167,8 @@ Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
 
 Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
   auto inst = schematics::instantiate("fig3_6", with(scheduling));
-  auto& s = static_cast<schematics::Fig3_6&>(*inst.top);
+  auto& b = static_cast<schematics::Fig3_6Bench&>(*inst.top);
+  auto& s = b.dev;
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
   peers::SplitMix64 rng(peers::seed);
@@ -177,12 +182,12 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
     s.ks_g.write(p.ks_g);
     s.ks_b.write(p.ks_b);
   };
-  s.start.write(1);
+  b.start().write(1);
   put(peers::next_pixel(rng));
   inst.sim->settle();
   const Signal& w = s.w_word();
   for (; r.clocks < clocks; ++r.clocks) {
-    s.clock.step();
+    b.clock().step();
     h.mix(w.read());
     h.mix(s.mul3.p.read());
     h.mix(s.mul4.p.read());
@@ -202,13 +207,13 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
 // anywhere, m = 2 … 256. No peer models the subsystem: its rows are hwsim's.
 Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
   auto inst = schematics::instantiate("fig4_10", with(scheduling));
-  auto& s = static_cast<schematics::Fig4_10&>(*inst.top);
+  auto& s = static_cast<schematics::Fig4_10Bench&>(*inst.top);
   Traced tr(*inst.sim, vcd_path);
   if (go) go->wait();
   schematics::Rng rng(peers::seed);
   peers::Hash h;
   Run r;
-  std::vector<std::uint8_t> px(3 * schematics::Fig4_10::max_m);
+  std::vector<std::uint8_t> px(3 * schematics::Fig4_10Bench::max_m);
   const auto unit = [&] {
     for (;;) {
       const schematics::subsystem::Vec3 v{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.2, 1)};
@@ -218,7 +223,7 @@ Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* 
   };
   const Timer t;
   while (r.clocks < clocks) {
-    schematics::Fig4_10::SpanInput in;
+    schematics::Fig4_10Bench::SpanInput in;
     in.m = 2 + static_cast<int>(rng.next() % 255);
     in.na = unit();
     do in.nb = unit();
@@ -564,8 +569,10 @@ int cmd_bench(const BenchOptions& o) {
 
     // Repeats interleaved, so a burst of load on the machine spreads over
     // every row instead of spoiling one.
+    Progress progress("bench " + id, std::uint64_t{repeats} * rows.size());
     for (unsigned k = 0; k < repeats; ++k)
       for (Row& r : rows) {
+        progress.tick();
         if (!r.error.empty()) continue;
         try {
           r.runs.push_back(r.run());
@@ -655,14 +662,48 @@ int cmd_bench(const BenchOptions& o) {
           "hwsim: the levelised schedule; hwsim/delta: the same netlist with every process in delta cycles;\n"
           "hwsim/compiled: the levelised schedule built into C++ by the system's compiler (--scheduling compiled).\n"
           "compiled: the same ratio for hwsim/compiled; on its own row, its speed-up over hwsim.\n";
+  // Each missing engine once, with the step that makes it.
+  std::vector<std::pair<std::string, std::string>> steps; // engine, step
   if (!missing.empty()) {
-    text += "not built (install verilator, iverilog, libsystemc-dev and build the target `peers`):";
+    PeerSetting ps;
+#ifdef HWSIM_PEERS_CONFIGURED
+    std::stringstream found(HWSIM_PEERS_CONFIGURED);
+    for (std::string e; std::getline(found, e, ',');) ps.configured.push_back(e);
+#endif
+#if defined(HWSIM_SOURCE_ROOT) && defined(HWSIM_BUILD_ROOT)
+    ps.source_dir = HWSIM_SOURCE_ROOT;
+    ps.build_dir = HWSIM_BUILD_ROOT;
+#else
+    ps.source_dir = ".";
+    ps.build_dir = "build";
+#endif
+    ps.own_dir = o.peers.empty();
+    ps.peers_dir = peers;
+    for (const auto& m : missing) {
+      const std::string engine = m.substr(m.find(' ') + 1, m.find(' ', m.find(' ') + 1) - m.find(' ') - 1);
+      if (std::none_of(steps.begin(), steps.end(), [&](const auto& x) { return x.first == engine; }))
+        steps.emplace_back(engine, missing_peer_step(engine, ps, peer_tool_installed(engine)));
+    }
+    text += "not run:";
     for (const auto& m : missing) text += " " + m + ";";
     text.back() = '\n';
+    // Engines that need the same step share its line.
+    std::vector<std::pair<std::string, std::string>> lines; // engines, step
+    for (const auto& es : steps) { // (no structured binding: clang 14 cannot capture one)
+      auto it = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.second == es.second; });
+      if (it == lines.end()) lines.emplace_back(es.first, es.second);
+      else it->first += ", " + es.first;
+    }
+    for (const auto& [engines, step] : lines) text += fmt::format("  {}: {}\n", engines, step);
   }
   if (o.json) {
     nlohmann::json out{{"machine", machine()}, {"repeats", repeats}, {"rows", jrows}};
-    if (!missing.empty()) out["missing"] = missing;
+    if (!missing.empty()) {
+      out["missing"] = missing;
+      nlohmann::json st = nlohmann::json::object();
+      for (const auto& [engine, step] : steps) st[engine] = step;
+      out["missing_steps"] = st;
+    }
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << text;

@@ -1,9 +1,12 @@
-// `hwsim list` and `hwsim describe`.
+// `hwsim list`, `hwsim scenes` and `hwsim describe`.
 #include "blocks/primitives/constant.hpp"
-#include "blocks/figures/cost.hpp"
+#include "blocks/benches/bench.hpp"
 #include "host/cli/commands.hpp"
+#include "host/render/scene.hpp"
+#include "host/report/claims.hpp"
 
 #include <algorithm>
+#include <array>
 #include <fmt/format.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -14,7 +17,7 @@ namespace hwsim::host {
 namespace {
 
 /// Clocks one result takes, measured on the schematic's example input.
-std::uint64_t clocks_per_result(schematics::Schematic& s) {
+std::uint64_t clocks_per_result(schematics::Bench& s) {
   schematics::Values in;
   default_inputs(s, in);
   return s.run(in);
@@ -71,23 +74,46 @@ int cmd_list(bool json) {
   return 0;
 }
 
+int cmd_scenes(bool json) {
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<std::array<std::string, 4>> table{{"name", "size", "lights", "description"}};
+  for (const std::string& name : render::shipped_scenes()) {
+    const render::Scene s = render::load_scene(name);
+    const std::string size = fmt::format("{}×{}", s.camera.width, s.camera.height);
+    table.push_back({name, size, std::to_string(s.lights.size()), s.description});
+    rows.push_back({{"name", name}, {"width", s.camera.width}, {"height", s.camera.height},
+                    {"lights", s.lights.size()}, {"description", s.description}});
+  }
+  if (json) {
+    std::cout << nlohmann::json{{"scenes", rows}}.dump(2) << "\n";
+    return 0;
+  }
+  std::size_t w[3] = {0, 0, 0};
+  for (const auto& r : table)
+    for (std::size_t c = 0; c < 3; ++c) w[c] = std::max(w[c], display_width(r[c]));
+  for (const auto& r : table)
+    std::cout << pad_right(r[0], w[0] + 2) << pad_right(r[1], w[1] + 2) << pad_right(r[2], w[2] + 2) << r[3] << "\n";
+  return 0;
+}
+
 namespace {
 
-void dot_graph(schematics::Schematic& s) {
+void dot_graph(schematics::Bench& s) {
   // Leaves are the primitives; an edge runs from the block that owns a
   // signal to each block reading it, labelled with the signal's format.
   std::string out = fmt::format("digraph {} {{\n  rankdir=LR;\n  label=\"{} — {}\";\n  labelloc=t;\n"
                                 "  node [shape=box, fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\", fontsize=9];\n",
                                 s.info().id, s.info().figure, s.info().title);
+  const Module& top = s.device();
   auto node_of = [&](const Module& m) { return fmt::format("\"{}\"", m.path()); };
   std::set<std::string> inputs_drawn;
-  std::vector<const Module*> stack{&s};
+  std::vector<const Module*> stack{&top};
   std::vector<const Module*> leaves;
   while (!stack.empty()) {
     const Module* m = stack.back();
     stack.pop_back();
-    if (m != &s && m->children().empty()) leaves.push_back(m);
-    if (m != &s && dynamic_cast<const microcode::Sequencer*>(m)) {
+    if (m != &top && m->children().empty()) leaves.push_back(m);
+    if (m != &top && dynamic_cast<const microcode::Sequencer*>(m)) {
       leaves.push_back(m);
       continue;
     }
@@ -106,14 +132,14 @@ void dot_graph(schematics::Schematic& s) {
       const Module* from = &sig.owner();
       // Constants (ties) clutter the drawing: show them as a label on the port.
       std::string src;
-      if (from == &s) {
+      if (from == &top) {
         src = fmt::format("\"in:{}\"", sig.name());
         if (inputs_drawn.insert(sig.name()).second)
           out += fmt::format("  {} [label=\"{}\", shape=ellipse];\n", src, sig.name());
       } else {
         if (dynamic_cast<const blocks::Constant*>(from) || from == m) continue; // ties and unused feedback
         // A signal owned by a sequencer's child (CROM) is the sequencer's.
-        while (from->parent() && from->parent() != &s && !dynamic_cast<const microcode::Sequencer*>(from)) from = from->parent();
+        while (from->parent() && from->parent() != &top && !dynamic_cast<const microcode::Sequencer*>(from)) from = from->parent();
         src = node_of(*from);
       }
       const bool control = dynamic_cast<const microcode::Sequencer*>(&sig.owner()) != nullptr;
@@ -134,7 +160,7 @@ nlohmann::json format_json(const Format& f) {
 }
 
 /// `describe --json`: what the text says, for a script or a testbench generator.
-nlohmann::json describe_json(schematics::Schematic& s, const ScheduleStats& st) {
+nlohmann::json describe_json(schematics::Bench& s, const ScheduleStats& st) {
   nlohmann::json j{{"id", s.info().id}, {"figure", s.info().figure}, {"title", s.info().title}};
   const auto rel = [&](const std::string& path) { return path.substr(s.path().size() + 1); };
   nlohmann::json ports = nlohmann::json::array();
@@ -145,7 +171,7 @@ nlohmann::json describe_json(schematics::Schematic& s, const ScheduleStats& st) 
       q["domain"] = p.domain;
       q["lo"] = p.lo;
       q["hi"] = p.hi;
-      q["example"] = p.example;
+      q["example"] = shaped_json(p, p.example);
     }
     if (p.colour) q["colour"] = true;
     ports.push_back(q);
@@ -159,6 +185,10 @@ nlohmann::json describe_json(schematics::Schematic& s, const ScheduleStats& st) 
   j["cost"] = {{"multipliers", cost.multipliers}, {"adders", cost.adders},       {"registers", cost.registers},
                {"register_bits", cost.register_bits}, {"muxes", cost.muxes},     {"comparators", cost.comparators},
                {"prom_bits", cost.prom_bits},         {"ram_bits", cost.ram_bits}};
+  if (const auto hw = claims::host_work(s.info().id); !hw.what.empty())
+    j["cost"]["host_work"] = {{"what", hw.what}, {"per", "span and light"}, {"multiplications", hw.mul},
+                              {"additions", hw.add}, {"divisions", hw.div}, {"square_roots", hw.sqrt},
+                              {"in_gate_count", false}};
   j["clocks_per_result"] = clocks_per_result(s);
   if (auto* seq = s.sequencer()) {
     const auto& prog = seq->program();
@@ -245,6 +275,9 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
   }
   const auto clocks = clocks_per_result(s);
   out += fmt::format("\nCost\n  {}\n  clocks per result: {}\n", cost_line(cost), clocks);
+  if (const auto hw = claims::host_work(s.info().id); !hw.what.empty())
+    out += fmt::format("  host work per span and light, in software (not in the counts above): {} — {}\n", hw.what,
+                       hw.ops());
   const ScheduleStats& st = inst.sim->schedule_stats();
   out += fmt::format("\nSchedule (levelised)\n  {} combinational processes in a static order of {} levels, each run at most "
                      "once a pass;\n  {} in delta cycles (clocked, timed{})\n",

@@ -1,7 +1,7 @@
 // `hwsim summary`: every scheme of a chapter side by side — measured error
 // at default formats, clocks per output and cost — as text or Markdown (the
 // README's tables are this command's output).
-#include "blocks/figures/cost.hpp"
+#include "blocks/benches/bench.hpp"
 #include "host/cli/sweep_core.hpp"
 
 #include <algorithm>
@@ -27,6 +27,7 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
     nlohmann::json j;
   };
   std::vector<Row> rows;
+  std::vector<std::string> warnings; // what a reader of the numbers must know, as sweep gives it
   for (const auto& e : schematics::catalogue()) {
     if (chapter != 0 && chapter_of(e.info.id) != chapter) continue;
     RunOptions run;
@@ -38,6 +39,8 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
                                          c.registers, c.register_bits, c.prom_bits);
     for (std::size_t v = 0; v < plan.variant_params.size(); ++v) {
       const auto r = sweep_variant(run, plan.variant_params[v], plan.variant_names[v], samples, 1, plan.ranges, nullptr);
+      for (auto& w : sweep_warnings(r, e.info.id + (plan.variant_names[v].empty() ? "" : " " + plan.variant_names[v]) + ": "))
+        warnings.push_back(std::move(w));
       for (const auto& st : r.outputs) {
         Row row;
         row.id = e.info.id;
@@ -45,13 +48,14 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
         // The parameter with its value (newton=1, d=0.02): a bare value says little.
         row.variant = plan.variant_names[v].empty() ? "-" : plan.variant_names[v];
         row.output = st.name;
-        row.error = st.direction ? fmt::format("{:.3e} ({:.4f}°, |N| {:.1e})", st.max_abs, st.max_angle_deg, st.max_len_err)
-                              : fmt::format("{:.3e}", st.max_abs);
+        const std::string abs = text_or_dash(st.err.max_abs(), "{:.3e}");
+        row.error = st.direction ? fmt::format("{} ({:.4f}°, |N| {:.1e})", abs, st.max_angle_deg, st.max_len_err) : abs;
         const double cpo = r.results ? double(r.clocks) / double(r.results) : 0.0;
         row.clocks = fmt::format("{:.2f}", cpo);
         row.cost = cost;
         row.j = {{"id", row.id}, {"figure", row.figure}, {"variant", row.variant}, {"output", st.name},
-                 {"max_abs", st.max_abs}, {"max_rel", st.max_rel}, {"clocks_per_output", cpo},
+                 {"max_abs", json_or_null(st.err.max_abs())}, {"max_rel", json_or_null(st.err.max_rel())},
+                 {"rel_skipped", st.err.rel_skipped()}, {"no_reference", st.err.no_reference()}, {"clocks_per_output", cpo},
                  {"multipliers", c.multipliers}, {"adders", c.adders}, {"registers", c.registers},
                  {"register_bits", c.register_bits}, {"prom_bits", c.prom_bits}, {"samples", r.runs}};
         if (st.direction) {
@@ -65,7 +69,9 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
   if (json) {
     nlohmann::json a = nlohmann::json::array();
     for (auto& r : rows) a.push_back(r.j);
-    std::cout << nlohmann::json{{"chapter", chapter}, {"samples", samples}, {"rows", a}}.dump(2) << "\n";
+    nlohmann::json j{{"chapter", chapter}, {"samples", samples}, {"rows", a}};
+    if (!warnings.empty()) j["warnings"] = warnings;
+    std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::string out;

@@ -9,7 +9,7 @@
 
 namespace hwsim::render {
 
-using schematics::Fig4_10;
+using schematics::Fig4_10Bench;
 
 namespace {
 
@@ -50,11 +50,16 @@ schematics::Params fig4_10_params(const HardwareOptions& o) {
 
 void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
   try {
-    (void)Fig4_10::parse_method(o.method);
-    (void)Fig4_10::parse_brdf(o.brdf);
+    (void)schematics::parse_method(o.method);
+    (void)schematics::parse_brdf(o.brdf);
   } catch (const schematics::InputError& e) {
     throw std::invalid_argument(e.what());
   }
+  // A problem names the scene file and the line to change.
+  const auto at = [&](int line, int other = 0) {
+    const int l = line > 0 ? line : other;
+    return l > 0 ? fmt::format("{}:{}", scene.file, l) : scene.file;
+  };
   const bool angular = o.method == "angular";
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
@@ -63,37 +68,58 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
           "{}: {} is a point light, and the angular method needs L and H constant over a span "
           "(Figs. 3.1, 3.2, 3.5 assume a directional light); use another method, a directional light, or "
           "--point-light centre to hold L and H at each span's centre",
-          scene.file, light_name(i)));
+          at(l.line), light_name(i)));
   }
-  int n_max = 255;
-  for (const auto& item : o.params)
-    if (item == "n_bits=9") n_max = 511;
-    else if (item == "n_bits=10") n_max = 1023;
+  // The words the set-up loads, as the subsystem declares them: a value
+  // passes if it rounds (to nearest, ties to even, as the set-up rounds) to
+  // a word of its port's format — not a rounder bound beside it.
+  HardwareOptions formats_of = o;
+  formats_of.scheduling = Scheduling::levelised; // the formats are the same, nothing to compile
+  schematics::Instance inst;
+  try {
+    inst = schematics::instantiate("fig4_10", fig4_10_params(formats_of));
+  } catch (const schematics::InputError& e) {
+    throw std::invalid_argument(e.what());
+  }
+  const auto port = [&](const char* name) {
+    for (const auto& p : inst.top->ports())
+      if (p.name == name) return p;
+    throw std::logic_error(std::string("fig4_10 has no port ") + name);
+  };
+  const schematics::PortSpec amb_p = port("ambient"), kd_p = port("kd"), ks_p = port("ks"), n_p = port("n");
+  const auto fits = [](double x, Format f) {
+    return x >= 0 && !from_double(x, f, Quant::round_half_even, Overflow::saturate).overflow;
+  };
+  const auto beyond = [](const schematics::PortSpec& p) {
+    return fmt::format("the word {} holds at most {}", p.format.str(), p.format.max_value());
+  };
   const std::vector<Material> fallback{Material{}};
   const auto& mats = scene.materials.empty() ? fallback : scene.materials;
   for (const Material& m : mats) {
     const long n = std::lround(m.n);
-    if (n < 1 || n > n_max)
+    if (n < n_p.lo || n > n_p.hi)
       throw std::invalid_argument(fmt::format("{}: material '{}': n = {} does not fit the {}-bit exponent register "
                                               "(1–{}; --param n_bits=10 allows up to 1023)",
-                                              scene.file, m.name, m.n, n_max == 255 ? 8 : n_max == 511 ? 9 : 10, n_max));
+                                              at(m.line), m.name, m.n, n_p.format.width, n_p.hi));
     const dvec3 amb = ambient_term(m, scene.ambient_light);
     for (int c = 0; c < 3; ++c)
-      if (amb[c] >= 8)
-        throw std::invalid_argument(fmt::format("{}: material '{}': ka·I_a·ambient = {} is beyond BVIK's [0, 8)",
-                                                scene.file, m.name,
-                                                amb[c]));
+      if (!fits(amb[c], amb_p.format))
+        throw std::invalid_argument(fmt::format("{}: material '{}': ka·I_a·ambient = {} is beyond BVIK's ambient "
+                                                "word ({})",
+                                                at(m.line, scene.ambient_line), m.name, amb[c], beyond(amb_p)));
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-      const dvec3 kd = m.kd * scene.lights[i].colour * m.diffuse, ks = m.ks * scene.lights[i].colour * m.specular;
+      const Light& l = scene.lights[i];
+      const dvec3 kd = m.kd * l.colour * m.diffuse, ks = m.ks * l.colour * m.specular;
       for (int c = 0; c < 3; ++c) {
-        if (kd[c] >= 4)
-          throw std::invalid_argument(fmt::format("{}: material '{}' under {}: kd·I_d·diffuse = {} is beyond BVDS's [0, 4)",
-                                                  scene.file, m.name, light_name(i), kd[c]));
-        if (ks[c] > 1)
+        if (!fits(kd[c], kd_p.format))
+          throw std::invalid_argument(fmt::format("{}: material '{}' under {}: kd·I_d·diffuse = {} is beyond BVDS's "
+                                                  "kd word ({})",
+                                                  at(m.line, l.line), m.name, light_name(i), kd[c], beyond(kd_p)));
+        // The specular block takes ks·I_s in [0, 1] (its word holds more).
+        if (ks[c] > ks_p.hi || !fits(ks[c], ks_p.format))
           throw std::invalid_argument(fmt::format(
-              "{}: material '{}' under {}: ks·I_s·specular = {} is beyond the specular block's [0, 1] (RG3–RG5)",
-              scene.file, m.name,
-              light_name(i), ks[c]));
+              "{}: material '{}' under {}: ks·I_s·specular = {} is beyond the specular block's [0, {}] (RG3–RG5)",
+              at(m.line, l.line), m.name, light_name(i), ks[c], ks_p.hi));
       }
     }
   }
@@ -102,11 +128,21 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
 // --------------------------------------------------------------- hardware ----
 
 HardwareShader::HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame)
-    : frame_(std::move(frame)), px_(3 * Fig4_10::max_m) {
-  inst_ = schematics::instantiate("fig4_10", fig4_10_params(o));
-  hw_ = dynamic_cast<Fig4_10*>(inst_.top.get());
-  if (!hw_) throw std::logic_error("fig4_10 is not the subsystem");
-  if (o.blocks && frame_) check_ = std::make_unique<host::BlockCheck>(*hw_);
+    : frame_(std::move(frame)), px_(3 * Fig4_10Bench::max_m) {
+  if (o.host_scope_width > 0) {
+    // As schematics::instantiate builds it, with the host's scope added
+    // beside the subsystem before the netlist is elaborated.
+    const schematics::Params p = fig4_10_params(o);
+    inst_.sim = std::make_unique<Simulator>(1000, p.scheduling);
+    inst_.top = schematics::find("fig4_10")->make(*inst_.sim, p);
+    hw_ = &static_cast<Fig4_10Bench&>(*inst_.top);
+    host_ = std::make_unique<HostScope>(*inst_.sim, inst_.top->device(), o.host_scope_width);
+    inst_.sim->elaborate();
+  } else {
+    inst_ = schematics::instantiate("fig4_10", fig4_10_params(o));
+    hw_ = &static_cast<Fig4_10Bench&>(*inst_.top);
+  }
+  if (o.blocks && frame_) check_ = std::make_unique<host::BlockCheck>(*inst_.top);
 }
 
 HardwareShader::~HardwareShader() {
@@ -121,7 +157,7 @@ void HardwareShader::shade(const Span& span, const SpanContext& ctx, std::span<R
   // Spans of more than 256 pixels go in nearly equal segments, none shorter
   // than 128 pixels; the end normals of a cut are the walked (screen-linear)
   // values there, as the reference interpolates them.
-  const int count = (m + Fig4_10::max_m - 1) / Fig4_10::max_m;
+  const int count = (m + Fig4_10Bench::max_m - 1) / Fig4_10Bench::max_m;
   for (int k = 0; k < count; ++k) {
     const int a = static_cast<int>(static_cast<long>(m) * k / count);
     const int b = static_cast<int>(static_cast<long>(m) * (k + 1) / count) - 1;
@@ -139,7 +175,7 @@ void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int
   const dvec3 nb = ctx.n_walked[0] + (ctx.n_walked[1] - ctx.n_walked[0]) * tb;
   const dvec3 wa = span.wl + (span.wr - span.wl) * ta, wb = span.wl + (span.wr - span.wl) * tb;
   const int pixels = b - a + 1;
-  Fig4_10::SpanInput s;
+  Fig4_10Bench::SpanInput s;
   s.m = std::max(2, pixels); // a one-pixel span runs as two equal pixels
   s.na = arr(na);
   s.nb = arr(pixels > 1 ? nb : na);
@@ -152,6 +188,7 @@ void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int
   if (check_)
     check_->set_where(a == b ? fmt::format("row {}, pixel {}", span.y, span.xl + a)
                              : fmt::format("row {}, pixels {}–{}", span.y, span.xl + a, span.xl + b));
+  if (host_) host_->segment(span.y, span.xl + a, a);
   for (std::size_t k = 0; k < runs; ++k) {
     s.first = k == 0;
     s.last = k + 1 == runs;

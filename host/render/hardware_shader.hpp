@@ -3,8 +3,10 @@
 // compares it with, Gouraud and the appendix's adaptive Gouraud/Phong choice.
 #pragma once
 
-#include "blocks/figures/ch4/fig4_10.hpp"
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/ch4/fig4_10.hpp"
 #include "host/cli/block_check.hpp"
+#include "host/render/host_scope.hpp"
 #include "host/render/reference.hpp"
 
 #include <atomic>
@@ -25,6 +27,9 @@ struct HardwareOptions {
   bool point_light_centre = false;
   Scheduling scheduling = Scheduling::levelised; ///< the simulator's
   bool blocks = false; ///< check every arithmetic block against exact arithmetic (host::BlockCheck)
+  /// The image's width, for a render's VCD: a host scope (HostScope) beside
+  /// the subsystem follows the pixel it shades; 0: none.
+  int host_scope_width = 0;
 };
 
 /// What the hardware did over a frame, summed over every shader (thread).
@@ -65,13 +70,15 @@ public:
   HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame);
   ~HardwareShader() override;
   void shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) override;
-  schematics::Fig4_10& hardware() { return *hw_; }
+  schematics::Bench& hardware() { return *inst_.top; }
+  const Module* host_scope() const { return host_.get(); }
   const HardwareStats& stats() const { return stats_; }
 
 private:
   void shade_segment(const Span& span, const SpanContext& ctx, int a, int b, std::span<RGB8> out);
   schematics::Instance inst_;
-  schematics::Fig4_10* hw_ = nullptr;
+  schematics::Fig4_10Bench* hw_ = nullptr;
+  std::unique_ptr<HostScope> host_; // after inst_: goes before its simulator
   std::shared_ptr<HardwareFrame> frame_;
   HardwareStats stats_;
   std::vector<std::uint8_t> px_;
@@ -91,7 +98,7 @@ private:
   LightingModel model_;
 };
 
-/// The appendix's per-triangle choice (SPEC §5.3): with m_ij = n_i·n_j,
+/// The appendix's per-triangle choice (docs/THESIS.md §5.3): with m_ij = n_i·n_j,
 /// q_i = n_i·H, p_i = n_i·L at the vertices and opt_m = 0.9, opt_q = 0.004,
 /// opt_p = 0.008, Phong (the reference's per-pixel shading) or Gouraud.
 ///  literal:   Phong if some |m_ij| > opt_m, else if some |q_i − q_j| > opt_q,

@@ -6,12 +6,13 @@
 // formats; bit by bit and clock by clock against integer models written here
 // from the thesis's structure and the documented formats; their clocks per
 // output; and one waveform per microcoded scheme through the strict VCD reader.
+#include "blocks/benches/catalogue.hpp"
 #include "blocks/numerics/approx.hpp"
-#include "blocks/figures/ch2/baseline_norm.hpp"
-#include "blocks/figures/ch2/fig2_5.hpp"
-#include "blocks/figures/ch2/fig2_6.hpp"
-#include "blocks/figures/ch2/fig2_7.hpp"
-#include "blocks/figures/ch2/h_block.hpp"
+#include "blocks/benches/ch2/baseline_norm.hpp"
+#include "blocks/benches/ch2/fig2_5.hpp"
+#include "blocks/benches/ch2/fig2_6.hpp"
+#include "blocks/benches/ch2/fig2_7.hpp"
+#include "blocks/benches/ch2/h.hpp"
 #include "host/cli/sweep_core.hpp"
 #include "host/cli/trace.hpp"
 #include "tests/support/vcd_reader.hpp"
@@ -30,6 +31,7 @@
 
 using namespace hwsim;
 using namespace hwsim::schematics;
+using namespace hwsim::figures;
 namespace fs = std::filesystem;
 
 namespace {
@@ -332,10 +334,10 @@ namespace {
 
 struct Fig25Run {
   Instance inst;
-  Fig2_5& fig;
+  Fig2_5Bench& fig;
   explicit Fig25Run(const std::string& coeffs, int frac = 16, const std::string& domain = "thesis")
       : inst(instantiate("fig2_5", params({{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}, {"domain", domain}}))),
-        fig(dynamic_cast<Fig2_5&>(*inst.top)) {}
+        fig(static_cast<Fig2_5Bench&>(*inst.top)) {}
 };
 
 } // namespace
@@ -344,35 +346,35 @@ TEST_CASE("Fig. 2.5 follows its one-clock program: Rg1 takes z on the edge and y
   for (const std::string set : {"thesis-1", "thesis-2", "minimax-abs-2"}) {
     CAPTURE(set);
     Fig25Run hw(set);
-    Fig2_5& fig = hw.fig;
+    Fig2_5Bench& fig = hw.fig;
     const int F = 16;
-    REQUIRE(fig.z.format() == Format::s(F + 6, F + 3));
-    REQUIRE(fig.poly.y().format() == Format::s(F + 6, F + 4));
-    const PolyModel pm(F, fig.poly.piece_list());
+    REQUIRE(fig.dev.z.format() == Format::s(F + 6, F + 3));
+    REQUIRE(fig.dev.poly.y().format() == Format::s(F + 6, F + 4));
+    const PolyModel pm(F, fig.dev.poly.piece_list());
     REQUIRE(pm.pieces.size() == 1);
     // The wired coefficients are the set's values rounded to F+4 bits.
     const auto& a = set_coeffs(set);
-    for (std::size_t j = 0; j < a.size(); ++j) CHECK(raw(fig.poly.coef(static_cast<int>(j))) == q(a[j], F + 4));
+    for (std::size_t j = 0; j < a.size(); ++j) CHECK(raw(fig.dev.poly.coef(static_cast<int>(j))) == q(a[j], F + 4));
     i64 before = 0; // Rg1 keeps the last z between runs (0 after elaboration)
     for (double zv : {1.5, kSqrt2, 2.0, 1.7071, 1.41421356 + 3e-6}) {
       CAPTURE(zv);
       const i64 z = q(zv, F + 3);
       fig.begin({{"z", {zv}}});
       // Clock 0: start raised, nothing loaded yet; the chain shows p of the old z.
-      CHECK(raw(fig.poly.rg1.q) == before);
-      CHECK(fig.seq.upc.read() == 0);
-      CHECK(fig.seq.busy.read() == 0);
-      CHECK(raw(fig.poly.y()) == pm.eval(before));
-      const auto c0 = fig.clock.cycles();
+      CHECK(raw(fig.dev.poly.rg1.q) == before);
+      CHECK(fig.dev.seq.upc.read() == 0);
+      CHECK(fig.dev.seq.busy.read() == 0);
+      CHECK(raw(fig.dev.poly.y()) == pm.eval(before));
+      const auto c0 = fig.clock().cycles();
       fig.step_clock();
-      CHECK(fig.clock.cycles() == c0 + 1);
+      CHECK(fig.clock().cycles() == c0 + 1);
       before = z;
       // Clock 1: Rg1 = ẑ, y = the model's word, done.
-      CHECK(raw(fig.poly.rg1.q) == z);
-      CHECK(raw(fig.poly.y()) == pm.eval(z));
-      if (fig.poly.degree() == 2) CHECK(raw(fig.poly.mul1->p) == rhe(static_cast<i128>(pm.pieces[0][2]) * z, F + 3));
-      CHECK(fig.seq.done.read() == 1);
-      CHECK(fig.seq.busy.read() == 0);
+      CHECK(raw(fig.dev.poly.rg1.q) == z);
+      CHECK(raw(fig.dev.poly.y()) == pm.eval(z));
+      if (fig.dev.poly.degree() == 2) CHECK(raw(fig.dev.poly.mul1->p) == rhe(static_cast<i128>(pm.pieces[0][2]) * z, F + 3));
+      CHECK(fig.dev.seq.done.read() == 1);
+      CHECK(fig.dev.seq.busy.read() == 0);
       CHECK(fig.finished());
     }
     // One clock per result, run after run.
@@ -437,15 +439,15 @@ TEST_CASE("Fig. 2.5 warns outside [√2, 2] and its sweep counts the samples out
   const auto inside = host::sweep_variant(run, {"coeffs=thesis-2"}, "coeffs=thesis-2", 200, 1, {}, nullptr);
   CHECK(inside.outside == 0);
   // And the wide pieces hold on [0, √2): within their own fitted error plus rounding.
-  const PolyModel pm(16, wide.fig.poly.piece_list());
+  const PolyModel pm(16, wide.fig.dev.poly.piece_list());
   REQUIRE(pm.pieces.size() == 4);
   for (double z : {0.0, 0.25, 0.5, 0.75, 1.0, 1.2, 1.414}) {
     CAPTURE(z);
     const double zq = std::ldexp(double(q(z, 19)), -19);
     wide.fig.run({{"z", {zq}}});
-    CHECK(raw(wide.fig.poly.y()) == pm.eval(q(zq, 19)));
+    CHECK(raw(wide.fig.dev.poly.y()) == pm.eval(q(zq, 19)));
     const std::size_t j = pm.piece_of(zq);
-    const auto& pc = wide.fig.poly.piece_list()[j];
+    const auto& pc = wide.fig.dev.poly.piece_list()[j];
     const Err e = dense_error([&](double x) { return poly(pc.a, x); }, inv_sqrt, pc.lo, pc.hi, 20001);
     CHECK(std::fabs(wide.fig.outputs().at("y")[0] - inv_sqrt(zq)) <= e.abs + y_datapath(16, 2));
   }
@@ -484,10 +486,10 @@ namespace {
 
 struct Fig26Run {
   Instance inst;
-  Fig2_6& fig;
+  Fig2_6Bench& fig;
   explicit Fig26Run(const std::string& coeffs, int frac = 16, const std::string& domain = "thesis")
       : inst(instantiate("fig2_6", params({{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}, {"domain", domain}}))),
-        fig(dynamic_cast<Fig2_6&>(*inst.top)) {}
+        fig(static_cast<Fig2_6Bench&>(*inst.top)) {}
   V run(const W3& a, const W3& b, int f) {
     fig.run({{"na", vals(a, f)}, {"nb", vals(b, f)}});
     const auto n = fig.outputs().at("n");
@@ -514,8 +516,8 @@ TEST_CASE("Fig. 2.6 loads Rg3, Rg2, Rg1 in its one clock and gives the integer m
   for (const std::string set : {"thesis-2", "thesis-1", "minimax-rel-2"}) {
     CAPTURE(set);
     Fig26Run hw(set);
-    Fig2_6& fig = hw.fig;
-    const PolyModel pm(F, fig.norm.poly.piece_list());
+    Fig2_6Bench& fig = hw.fig;
+    const PolyModel pm(F, fig.dev.norm.poly.piece_list());
     std::vector<std::pair<V, V>> pairs{{{0.6, 0.8, 0}, {0.48, 0.64, 0.6}}, {{1, 0, 0}, {1, 0, 0}}};
     for (double psi : {45.0, 30.0, 7.0, 0.5}) {
       const V a = random_unit(rng);
@@ -527,22 +529,22 @@ TEST_CASE("Fig. 2.6 loads Rg3, Rg2, Rg1 in its one clock and gives the integer m
       const Bisect m = bisect(a, b, pm);
       fig.begin({{"na", vals(a, F)}, {"nb", vals(b, F)}});
       // Clock 0: the registers still hold the last pair; DOT already sees the new one.
-      CHECK(raw(fig.norm.dot.dot()) == m.dot);
-      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.norm.rg3[i].q) == before[i]);
-      const auto c0 = fig.clock.cycles();
+      CHECK(raw(fig.dev.norm.dot.dot()) == m.dot);
+      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.dev.norm.rg3[i].q) == before[i]);
+      const auto c0 = fig.clock().cycles();
       fig.step_clock();
       CHECK(fig.finished());
-      CHECK(fig.clock.cycles() == c0 + 1);
+      CHECK(fig.clock().cycles() == c0 + 1);
       before = a;
       for (std::size_t i = 0; i < 3; ++i) {
-        CHECK(raw(fig.norm.rg3[i].q) == a[i]);
-        CHECK(raw(fig.norm.rg2[i].q) == b[i]);
-        CHECK(raw(fig.norm.sm2[i].sum) == a[i] + b[i]);
-        CHECK(raw(fig.norm.n(i)) == m.n[i]);
+        CHECK(raw(fig.dev.norm.rg3[i].q) == a[i]);
+        CHECK(raw(fig.dev.norm.rg2[i].q) == b[i]);
+        CHECK(raw(fig.dev.norm.sm2[i].sum) == a[i] + b[i]);
+        CHECK(raw(fig.dev.norm.n(i)) == m.n[i]);
       }
-      CHECK(raw(fig.norm.poly.rg1.q) == m.dot); // z = 2·dot by wiring: the same bits
-      CHECK(fig.norm.poly.rg1.q.format().frac == fig.norm.dot.dot().format().frac - 1);
-      CHECK(raw(fig.norm.poly.y()) == m.y);
+      CHECK(raw(fig.dev.norm.poly.rg1.q) == m.dot); // z = 2·dot by wiring: the same bits
+      CHECK(fig.dev.norm.poly.rg1.q.format().frac == fig.dev.norm.dot.dot().format().frac - 1);
+      CHECK(raw(fig.dev.norm.poly.y()) == m.y);
     }
   }
 }
@@ -563,7 +565,7 @@ TEST_CASE("Fig. 2.5 and Fig. 2.6 round exact ties of their products to even") {
   const int F = 16;
   {
     Fig25Run hw("thesis-2");
-    const PolyModel pm(F, hw.fig.poly.piece_list());
+    const PolyModel pm(F, hw.fig.dev.poly.piece_list());
     const auto& c = pm.pieces[0];
     int ties = 0;
     for (i64 z = q(kSqrt2, F + 3) + 1; z <= q(2.0, F + 3) && ties < 20; ++z) {
@@ -573,7 +575,7 @@ TEST_CASE("Fig. 2.5 and Fig. 2.6 round exact ties of their products to even") {
       const double zv = std::ldexp(double(z), -(F + 3));
       CAPTURE(zv);
       hw.fig.run({{"z", {zv}}});
-      CHECK(raw(hw.fig.poly.y()) == pm.eval(z));
+      CHECK(raw(hw.fig.dev.poly.y()) == pm.eval(z));
     }
     CHECK(ties >= 5); // six on the whole grid of [√2, 2]
   }
@@ -581,7 +583,7 @@ TEST_CASE("Fig. 2.5 and Fig. 2.6 round exact ties of their products to even") {
     // N_a = (¼ + δ, ·, 0), N_b = (¼ − δ, ·, 0): S_x = ½ exactly, so S_x·y
     // is a tie whenever y's word ends in 10000 (binary).
     Fig26Run hw("thesis-2");
-    const PolyModel pm(F, hw.fig.norm.poly.piece_list());
+    const PolyModel pm(F, hw.fig.dev.norm.poly.piece_list());
     int ties = 0;
     for (int k = 1; k < 4000 && ties < 10; ++k) {
       const double dx = std::ldexp(double(k), -F - 2);
@@ -593,7 +595,7 @@ TEST_CASE("Fig. 2.5 and Fig. 2.6 round exact ties of their products to even") {
       ++ties;
       CAPTURE(k);
       hw.fig.run({{"na", vals(a, F)}, {"nb", vals(b, F)}});
-      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(hw.fig.norm.n(i)) == m.n[i]);
+      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(hw.fig.dev.norm.n(i)) == m.n[i]);
     }
     CHECK(ties == 10);
   }
@@ -616,7 +618,7 @@ TEST_CASE("Fig. 2.6 keeps N's direction to rounding and its length to the polyno
       CAPTURE(F);
       CAPTURE(set);
       Fig26Run hw(set, F);
-      const PolyModel pm(F, hw.fig.norm.poly.piece_list());
+      const PolyModel pm(F, hw.fig.dev.norm.poly.piece_list());
       const double rho = length_error(pm, kSqrt2 - 1e-3, 2);
       const double lsb = std::ldexp(1.0, -F);
       const double eps_y = y_datapath(F, static_cast<int>(pm.real[0].size()) - 1) +
@@ -669,7 +671,7 @@ TEST_CASE("Fig. 2.6 beyond 45°: run warns; the thesis's polynomial shortens N b
   for (const auto& row : t[0].rows) CHECK(row.back() == (std::stod(row[0]) <= 45 ? "yes" : "no"));
   Fig26Run wide("thesis-2", F, "wide");
   CHECK(wide.fig.domain_warnings(in).empty());
-  const PolyModel pm(F, wide.fig.norm.poly.piece_list());
+  const PolyModel pm(F, wide.fig.dev.norm.poly.piece_list());
   const V nw = wide.run(a, b, F);
   CHECK(std::fabs(len(nw) - 1) <= length_error(pm, 0, 2) + 2 * std::ldexp(1.0, -F));
   CHECK(std::fabs(len(nw) - 1) < 1e-3);
@@ -800,27 +802,27 @@ std::uint64_t clocks27(int K, int m) {
 
 struct Fig27Run {
   Instance inst;
-  Fig2_7& fig;
+  Fig2_7Bench& fig;
   explicit Fig27Run(const std::string& coeffs = "thesis-2", double d = 0.02, int frac = 16,
                     const std::string& domain = "wide")
       : inst(instantiate("fig2_7", params({{"coeffs", coeffs},
                                            {"frac_bits", std::to_string(frac)},
                                            {"d", std::to_string(d)},
                                            {"domain", domain}}))),
-        fig(dynamic_cast<Fig2_7&>(*inst.top)) {}
+        fig(static_cast<Fig2_7Bench&>(*inst.top)) {}
   Values in(const W3& a, const W3& b, int m, int f) const {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
 };
 
 // Words of the span's pixels as the sinks stored them.
-std::vector<W3> pixels(const Fig2_7& fig) {
+std::vector<W3> pixels(const Fig2_7Bench& fig) {
   std::vector<W3> p;
-  const auto& x = fig.out.x.words();
+  const auto& x = fig.dev.out.x.words();
   for (std::size_t i = 0; i < x.size(); ++i)
-    p.push_back({static_cast<i64>(fig.out.x.d.format().raw(fig.out.x.words()[i])),
-                 static_cast<i64>(fig.out.y.d.format().raw(fig.out.y.words()[i])),
-                 static_cast<i64>(fig.out.z.d.format().raw(fig.out.z.words()[i]))});
+    p.push_back({static_cast<i64>(fig.dev.out.x.d.format().raw(fig.dev.out.x.words()[i])),
+                 static_cast<i64>(fig.dev.out.y.d.format().raw(fig.dev.out.y.words()[i])),
+                 static_cast<i64>(fig.dev.out.z.d.format().raw(fig.dev.out.z.words()[i]))});
   return p;
 }
 
@@ -834,8 +836,8 @@ TEST_CASE("Fig. 2.7 for m = 3 follows microcode/fig2_7.uc clock by clock, with t
   // 6 the Sge1 test, 7 pmid, 8 segend, 9 goto desc, 10 plast, 11 done.
   const int F = 16, T = F + 10, m = 3;
   Fig27Run hw;
-  Fig2_7& fig = hw.fig;
-  const PolyModel pm(F, fig.norm.poly.piece_list());
+  Fig2_7Bench& fig = hw.fig;
+  const PolyModel pm(F, fig.dev.norm.poly.piece_list());
   const W3 na = qv({0.6, 0.8, 0}, F), nb = qv({0, 0.6, 0.8}, F);
   const Span27 sp = model27(na, nb, m, 0.02, pm);
   REQUIRE(sp.K == 1);
@@ -873,26 +875,26 @@ TEST_CASE("Fig. 2.7 for m = 3 follows microcode/fig2_7.uc clock by clock, with t
   for (const Row& r : table) {
     CAPTURE(r.clock);
     if (r.clock > 0) fig.step_clock();
-    CHECK(fig.clock.cycles() == static_cast<std::uint64_t>(r.clock));
-    CHECK(fig.seq.upc.read() == static_cast<std::uint64_t>(r.upc));
-    CHECK(fig.seq.busy.read() == static_cast<std::uint64_t>(r.busy));
-    CHECK(fig.seq.done.read() == static_cast<std::uint64_t>(r.done));
+    CHECK(fig.clock().cycles() == static_cast<std::uint64_t>(r.clock));
+    CHECK(fig.dev.seq.upc.read() == static_cast<std::uint64_t>(r.upc));
+    CHECK(fig.dev.seq.busy.read() == static_cast<std::uint64_t>(r.busy));
+    CHECK(fig.dev.seq.done.read() == static_cast<std::uint64_t>(r.done));
     for (std::size_t i = 0; i < 3; ++i) {
-      CHECK(raw(fig.norm.rg3[i].q) == r.rg3[i]);
-      CHECK(raw(fig.norm.rg2[i].q) == r.rg2[i]);
+      CHECK(raw(fig.dev.norm.rg3[i].q) == r.rg3[i]);
+      CHECK(raw(fig.dev.norm.rg2[i].q) == r.rg2[i]);
     }
-    CHECK(raw(fig.norm.poly.rg1.q) == r.rg1);
-    CHECK(raw(fig.rge.q) == r.rge);
-    CHECK(raw(fig.rgdu.q) == r.rgdu);
-    CHECK(raw(fig.ct.q) == r.ct);
-    CHECK(raw(fig.ctl.q) == r.ctl);
-    CHECK(raw(fig.cts.q) == r.cts);
-    CHECK(raw(fig.rgs.q) == r.rgs);
-    CHECK(fig.out.x.words().size() == r.pixels);
+    CHECK(raw(fig.dev.norm.poly.rg1.q) == r.rg1);
+    CHECK(raw(fig.dev.rge.q) == r.rge);
+    CHECK(raw(fig.dev.rgdu.q) == r.rgdu);
+    CHECK(raw(fig.dev.ct.q) == r.ct);
+    CHECK(raw(fig.dev.ctl.q) == r.ctl);
+    CHECK(raw(fig.dev.cts.q) == r.cts);
+    CHECK(raw(fig.dev.rgs.q) == r.rgs);
+    CHECK(fig.dev.out.x.words().size() == r.pixels);
     if (r.clock == 6) {
       // The stack's top holds N_b with no halvings left.
-      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.stk.top(i)) == nb[i]);
-      CHECK(raw(fig.stk.top_level()) == 0);
+      for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.dev.stk.top(i)) == nb[i]);
+      CHECK(raw(fig.dev.stk.top_level()) == 0);
     }
   }
   CHECK(fig.finished());
@@ -934,14 +936,14 @@ TEST_CASE("Fig. 2.7 equals its integer model bit for bit, at the depth the estim
     CAPTURE(c.frac);
     Fig27Run hw(c.coeffs, c.d, c.frac, c.domain);
     const int F = c.frac;
-    const PolyModel pm(F, hw.fig.norm.poly.piece_list());
+    const PolyModel pm(F, hw.fig.dev.norm.poly.piece_list());
     const V av = random_unit(rng);
     const W3 a = qv(av, F), b = qv(at_angle(av, c.psi, rng), F);
     const Span27 sp = model27(a, b, c.m, c.d, pm);
     // The estimate's depth, in double, is the same (no case sits on a threshold).
     CHECK(sp.K == depth_real(2 * dot(dv(a, F), dv(b, F)), c.m, c.d));
     const std::uint64_t clocks = hw.fig.run(hw.in(a, b, c.m, F));
-    CHECK(raw(hw.fig.rgdu.q) == sp.dt << sp.K); // the depth reached: Du = Δt·2^K
+    CHECK(raw(hw.fig.dev.rgdu.q) == sp.dt << sp.K); // the depth reached: Du = Δt·2^K
     CHECK(clocks == clocks27(sp.K, c.m));
     const auto p = pixels(hw.fig);
     REQUIRE(p.size() == static_cast<std::size_t>(c.m));
@@ -981,7 +983,7 @@ TEST_CASE("Fig. 2.7 is within its approximation's error plus the derived roundin
       CAPTURE(coeffs);
       CAPTURE(d);
       Fig27Run hw(coeffs, d);
-      const PolyModel pm(F, hw.fig.norm.poly.piece_list());
+      const PolyModel pm(F, hw.fig.dev.norm.poly.piece_list());
       const double Lp = slope_max(pm, 0, 2), pmax = pm.eval(kSqrt2 - 0.01), Lp2 = slope_max(pm, kSqrt2 - 0.01, 2);
       const double g = 2 * (pmax + 4 * Lp2);
       const double r = 2 * (y_datapath(F, 2) + Lp * z_rounding(F)) + std::sqrt(3.0) / 2 * lsb;
@@ -995,7 +997,7 @@ TEST_CASE("Fig. 2.7 is within its approximation's error plus the derived roundin
         const W3 a = qv(av, F), b = qv(at_angle(av, psi, rng), F);
         const V A = dv(a, F), B = dv(b, F);
         hw.fig.run(hw.in(a, b, m, F));
-        const int K = static_cast<int>(std::lround(std::log2(hw.fig.rgdu.q.to_double() / hw.fig.prom.data.to_double())));
+        const int K = static_cast<int>(std::lround(std::log2(hw.fig.dev.rgdu.q.to_double() / hw.fig.dev.prom.data.to_double())));
         const Real27 model = real27(A, B, m, K, pm);
         double e = 0;
         for (int lvl = 1; lvl <= K; ++lvl) e = lvl == 1 ? r : g * e + r;
@@ -1119,19 +1121,19 @@ NormOut normalise(const W3& v10, int F, int k, int steps) { // v10: v in units o
 
 struct BaseRun {
   Instance inst;
-  BaselineNorm& fig;
+  BaselineNormBench& fig;
   explicit BaseRun(int nr = 2, int frac = 16)
       : inst(instantiate("baseline_norm", params({{"nr", std::to_string(nr)}, {"frac_bits", std::to_string(frac)}}))),
-        fig(dynamic_cast<BaselineNorm&>(*inst.top)) {}
+        fig(static_cast<BaselineNormBench&>(*inst.top)) {}
   Values in(const W3& a, const W3& b, int m, int f) const {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
   std::vector<W3> pixels() const {
     std::vector<W3> p;
-    for (std::size_t i = 0; i < fig.out.x.words().size(); ++i)
-      p.push_back({static_cast<i64>(fig.out.x.d.format().raw(fig.out.x.words()[i])),
-                   static_cast<i64>(fig.out.y.d.format().raw(fig.out.y.words()[i])),
-                   static_cast<i64>(fig.out.z.d.format().raw(fig.out.z.words()[i]))});
+    for (std::size_t i = 0; i < fig.dev.out.x.words().size(); ++i)
+      p.push_back({static_cast<i64>(fig.dev.out.x.d.format().raw(fig.dev.out.x.words()[i])),
+                   static_cast<i64>(fig.dev.out.y.d.format().raw(fig.dev.out.y.words()[i])),
+                   static_cast<i64>(fig.dev.out.z.d.format().raw(fig.dev.out.z.words()[i]))});
     return p;
   }
 };
@@ -1215,7 +1217,7 @@ TEST_CASE("baseline_norm for m = 3 follows microcode/baseline_norm.uc clock by c
   // instruction falls through to `done`: m + 2 clocks.
   const int F = 16, m = 3;
   BaseRun hw;
-  BaselineNorm& fig = hw.fig;
+  BaselineNormBench& fig = hw.fig;
   const W3 na = qv({0.6, 0.8, 0}, F), nb = qv({0, 0.6, 0.8}, F);
   const i64 dt = q(1.0 / (m - 1), F + 10);
   W3 dvv, v0;
@@ -1238,12 +1240,12 @@ TEST_CASE("baseline_norm for m = 3 follows microcode/baseline_norm.uc clock by c
   for (const Row& r : table) {
     CAPTURE(r.clock);
     if (r.clock > 0) fig.step_clock();
-    CHECK(fig.seq.upc.read() == static_cast<std::uint64_t>(r.upc));
-    CHECK(fig.seq.busy.read() == static_cast<std::uint64_t>(r.busy));
-    CHECK(fig.seq.done.read() == static_cast<std::uint64_t>(r.done));
-    for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.va[i].q) == r.va[i]);
-    CHECK(raw(fig.ct.q) == r.ct);
-    CHECK(fig.out.x.words().size() == r.pixels);
+    CHECK(fig.dev.seq.upc.read() == static_cast<std::uint64_t>(r.upc));
+    CHECK(fig.dev.seq.busy.read() == static_cast<std::uint64_t>(r.busy));
+    CHECK(fig.dev.seq.done.read() == static_cast<std::uint64_t>(r.done));
+    for (std::size_t i = 0; i < 3; ++i) CHECK(raw(fig.dev.va[i].q) == r.va[i]);
+    CHECK(raw(fig.dev.ct.q) == r.ct);
+    CHECK(fig.dev.out.x.words().size() == r.pixels);
   }
   const auto p = hw.pixels();
   REQUIRE(p.size() == 3);
@@ -1318,10 +1320,10 @@ TEST_CASE("h gives h(r) within each set's own error plus (2d + 1) half-LSBs, bit
     CAPTURE(set);
     const int F = 16, X = F + 6;
     auto inst = instantiate("h", params({{"coeffs", set}}));
-    auto& hb = dynamic_cast<HBlock&>(*inst.top);
+    auto& hb = static_cast<HBench&>(*inst.top);
     const auto& a = hb.set().a;
     const int d = static_cast<int>(a.size()) - 1;
-    REQUIRE(hb.h.h().format() == Format::s(X + 3, X));
+    REQUIRE(hb.dev.h.h().format() == Format::s(X + 3, X));
     const Err e = dense_error([&](double r) { return poly(a, r); }, [](double r) { return 1 / std::sqrt(2 * (1 + r)); },
                               0, 1);
     std::vector<double> rs{0, 1, std::round(e.at * 65536) / 65536};
@@ -1331,7 +1333,7 @@ TEST_CASE("h gives h(r) within each set's own error plus (2d + 1) half-LSBs, bit
       CHECK(hb.run({{"r", {r}}}) == 0);
       i64 v = q(a[d], X);
       for (int k = d - 1; k >= 0; --k) v = sat(sat(rhe(static_cast<i128>(v) * q(r, F), F), X + 3) + q(a[k], X), X + 3);
-      REQUIRE(raw(hb.h.h()) == v);
+      REQUIRE(raw(hb.dev.h.h()) == v);
       const double got = hb.outputs().at("h")[0];
       REQUIRE(std::fabs(got - 1 / std::sqrt(2 * (1 + r))) <= e.abs + (2 * d + 1) * std::ldexp(1.0, -(X + 1)) + 1e-15);
     }
@@ -1351,14 +1353,14 @@ TEST_CASE("h gives h(r) within each set's own error plus (2d + 1) half-LSBs, bit
 namespace {
 
 // Runs `s` on `in` with a VCD as `hwsim run --vcd` does; returns the parsed file.
-testing::VcdFile trace_run(Schematic& s, const Values& in, const fs::path& vcd, std::uint64_t* clocks) {
+testing::VcdFile trace_run(Bench& s, const Values& in, const fs::path& vcd, std::uint64_t* clocks) {
   host::VcdRequest req;
   req.path = vcd.string();
   s.load(in);
   s.sim().settle();
   host::Trace trace(s, req);
   *clocks = s.run(in);
-  s.clock.step();
+  s.clock().step();
   trace.close();
   REQUIRE(fs::exists(host::gtkw_path_for(vcd.string())));
   return testing::read_vcd_file(vcd.string()); // strict: throws on any violation
@@ -1374,9 +1376,9 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
   {
     Fig25Run hw("thesis-2");
     std::uint64_t clocks = 0;
-    const auto f = trace_run(hw.fig, {{"z", {1.5}}}, dir / "fig2_5.vcd", &clocks);
+    const auto f = trace_run(*hw.inst.top, {{"z", {1.5}}}, dir / "fig2_5.vcd", &clocks);
     CHECK(clocks == 1);
-    const PolyModel pm(F, hw.fig.poly.piece_list());
+    const PolyModel pm(F, hw.fig.dev.poly.piece_list());
     CHECK(testing::value_at(f, "fig2_5.POLY.Rg1.q", 0) == binary(0, F + 6));
     CHECK(testing::value_at(f, "fig2_5.POLY.Rg1.q", edge(1)) == binary(q(1.5, F + 3), F + 6));
     CHECK(testing::value_at(f, "fig2_5.POLY.Sm3.sum", edge(1)) == binary(pm.eval(q(1.5, F + 3)), F + 6));
@@ -1386,9 +1388,9 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
     Fig26Run hw("thesis-2");
     const W3 a = qv({0.6, 0.8, 0}, F), b = qv({0.48, 0.64, 0.6}, F);
     std::uint64_t clocks = 0;
-    const auto f = trace_run(hw.fig, {{"na", vals(a, F)}, {"nb", vals(b, F)}}, dir / "fig2_6.vcd", &clocks);
+    const auto f = trace_run(*hw.inst.top, {{"na", vals(a, F)}, {"nb", vals(b, F)}}, dir / "fig2_6.vcd", &clocks);
     CHECK(clocks == 1);
-    const Bisect m = bisect(a, b, PolyModel(F, hw.fig.norm.poly.piece_list()));
+    const Bisect m = bisect(a, b, PolyModel(F, hw.fig.dev.norm.poly.piece_list()));
     const char* comp[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
       CHECK(testing::value_at(f, std::string("fig2_6.NORM.Rg3.") + comp[i] + ".q", edge(1)) == binary(a[i], F + 2));
@@ -1401,11 +1403,11 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
     Fig27Run hw;
     const W3 na = qv({0.6, 0.8, 0}, F), nb = qv({0, 0.6, 0.8}, F);
     std::uint64_t clocks = 0;
-    const auto f = trace_run(hw.fig, hw.in(na, nb, 3, F), dir / "fig2_7.vcd", &clocks);
+    const auto f = trace_run(*hw.inst.top, hw.in(na, nb, 3, F), dir / "fig2_7.vcd", &clocks);
     CHECK(clocks == 14);
-    const W3 M = bisect(na, nb, PolyModel(F, hw.fig.norm.poly.piece_list())).n;
+    const W3 M = bisect(na, nb, PolyModel(F, hw.fig.dev.norm.poly.piece_list())).n;
     const int upc[] = {1, 2, 1, 3, 4, 5, 6, 7, 8, 5, 10, 10, 11, 0};
-    const int wpc = hw.fig.seq.upc.format().width;
+    const int wpc = hw.fig.dev.seq.upc.format().width;
     for (int k = 1; k <= 14; ++k) {
       CAPTURE(k);
       CHECK(testing::value_at(f, "fig2_7.SEQ.uPC", edge(k)) == binary(upc[k - 1], wpc));
@@ -1419,7 +1421,7 @@ TEST_CASE("the VCDs of fig2_5, fig2_6, fig2_7 and baseline_norm pass the strict 
     BaseRun hw;
     const W3 na = qv({0.6, 0.8, 0}, F), nb = qv({0, 0.6, 0.8}, F);
     std::uint64_t clocks = 0;
-    const auto f = trace_run(hw.fig, hw.in(na, nb, 3, F), dir / "baseline_norm.vcd", &clocks);
+    const auto f = trace_run(*hw.inst.top, hw.in(na, nb, 3, F), dir / "baseline_norm.vcd", &clocks);
     CHECK(clocks == 5);
     const int wv = BaselineNorm::v_format(F).width;
     CHECK(testing::value_at(f, "baseline_norm.VA.x.q", edge(1)) == binary(na[0] << 10, wv));

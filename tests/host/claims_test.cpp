@@ -4,8 +4,9 @@
 // normals, the gate-equivalent model against the netlist's own cost
 // listing, the SVG writer's output parsed as XML, and `hwsim report` writing
 // a page whose every reference is a file it wrote.
+#include "blocks/benches/catalogue.hpp"
 #include "blocks/figures/cost.hpp"
-#include "blocks/figures/schematic.hpp"
+#include "blocks/benches/catalogue.hpp"
 #include "host/report/claims.hpp"
 #include "host/report/cpu_kernels.hpp"
 #include "host/report/plot.hpp"
@@ -281,7 +282,7 @@ TEST_CASE("nice ticks are round steps of 1, 2, 2.5 or 5 times a power of ten ins
   }
 }
 
-TEST_CASE("hwsim claims --json has eleven rows in the issue's schema") {
+TEST_CASE("hwsim claims --json has eleven rows in the schema claims_json documents") {
   const json& j = claims_output();
   REQUIRE(j.is_object());
   REQUIRE(j.size() == 1);
@@ -293,7 +294,8 @@ TEST_CASE("hwsim claims --json has eleven rows in the issue's schema") {
     std::set<std::string> keys;
     for (const auto& [k, v] : c.items()) keys.insert(k);
     CHECK(keys == std::set<std::string>{"id", "claimed", "measured", "verdict", "method"});
-    CHECK((c["verdict"] == "holds" || c["verdict"] == "fails" || c["verdict"] == "conditional"));
+    CHECK((c["verdict"] == "holds" || c["verdict"] == "fails" || c["verdict"] == "conditional" ||
+           c["verdict"] == "inconclusive"));
     CHECK(c["claimed"].get<std::string>().size() > 20);
     CHECK(c["method"].get<std::string>().size() > 20);
   }
@@ -310,7 +312,7 @@ TEST_CASE("hwsim claims --json has eleven rows in the issue's schema") {
   for (const json& iv : claim("C8")["measured"]["intervals"]) {
     std::set<std::string> keys;
     for (const auto& [k, v] : iv.items()) keys.insert(k);
-    CHECK(keys == std::set<std::string>{"lo", "hi", "max_abs", "max_rel"});
+    CHECK(keys == std::set<std::string>{"lo", "hi", "max_abs", "max_rel", "rel_skipped"});
   }
 }
 
@@ -397,7 +399,13 @@ TEST_CASE("C8: Table 3.1 per interval as this test computes it, and the last row
   CHECK(iv[3]["max_rel"].get<double>() > 0.002);
   // At x = 1, arccos = 0 and the row gives −33.838 + 74.547 − 40.535 = 0.174.
   CHECK(iv[4]["max_abs"].get<double>() == doctest::Approx(0.174).epsilon(1e-9));
-  CHECK(iv[4]["max_rel"].is_null()); // unbounded
+  // arccos x < 2⁻¹⁶ (one output LSB) only at x = 1 on this grid: its relative
+  // error is left out and counted; the largest of the rest is at the grid's
+  // last point before 1, where arccos is smallest.
+  CHECK(iv[4]["rel_skipped"] == 1);
+  const double x1 = 1 - 0.04 / (kSamples - 1);
+  const double p1 = -33.838 + 74.547 * x1 - 40.535 * x1 * x1;
+  CHECK(iv[4]["max_rel"].get<double>() == doctest::Approx(std::fabs(p1 - std::acos(x1)) / std::acos(x1)).epsilon(1e-6));
   CHECK(claim("C8")["verdict"] == "fails");
 }
 
@@ -482,8 +490,8 @@ TEST_CASE("speed ratios are baseline time over method time, and a summary file r
   hwsim::claims::SpeedResults r;
   r.compiler = "test";
   r.flags = "-O2";
-  r.timings = {{"pow2", "lerp_sqrt", 6.0, 10}, {"pow2", "bisect", 2.5, 10}, {"triangle", "lerp_sqrt", 4.0, 10},
-               {"triangle", "angular", 5.0, 10}};
+  r.timings = {{"pow2", "lerp_sqrt", 6.0, 10, {}}, {"pow2", "bisect", 2.5, 10, {}},
+               {"triangle", "lerp_sqrt", 4.0, 10, {}}, {"triangle", "angular", 5.0, 10, {}}};
   const auto rs = hwsim::claims::speed_ratios(r);
   REQUIRE(rs.size() == 2);
   CHECK(rs[0].claim == "C3");
@@ -514,7 +522,7 @@ TEST_CASE("speed ratios are baseline time over method time, and a summary file r
 TEST_CASE("gate equivalents follow the documented model from the netlist's own cost listing") {
   // fig2_4: three multipliers "a×b → p" and one three-operand adder "3 operands, n-bit".
   auto inst = hwsim::schematics::instantiate("fig2_4");
-  const auto g = hwsim::claims::gate_count(*inst.top);
+  const auto g = hwsim::claims::gate_count(inst.top->device());
   double expected = 0;
   for (const auto& part : g.cost.parts) {
     int a = 0, b = 0, k = 0, n = 0;
@@ -562,7 +570,23 @@ TEST_CASE("hwsim report writes well-formed HTML and SVG that reference only file
   for (auto it = std::sregex_iterator(md.begin(), md.end(), md_link); it != std::sregex_iterator(); ++it)
     referenced.insert((*it)[1]);
   CHECK(referenced.size() > 20);
+  // In-page links: each names an anchor the page has, in both documents.
+  const std::set<std::string> html_ids = [&] {
+    const auto v = attribute_values(html, "id");
+    return std::set<std::string>(v.begin(), v.end());
+  }();
+  std::size_t anchors = 0;
   for (const std::string& f : referenced) {
+    if (f.empty() || f[0] != '#') continue;
+    CAPTURE(f);
+    ++anchors;
+    CHECK(html_ids.count(f.substr(1)) == 1);
+    CHECK(md.find("<a id=\"" + f.substr(1) + "\"></a>") != std::string::npos);
+  }
+  CHECK(anchors > 20); // the contents list, the claims table and the links back to it
+  CHECK(html.find("<nav><h2 id=\"contents\">Contents</h2>") != std::string::npos);
+  for (const std::string& f : referenced) {
+    if (!f.empty() && f[0] == '#') continue;
     CAPTURE(f);
     CHECK(f.find('/') == std::string::npos); // beside the page: no other folder, no URL
     CHECK(f.find(':') == std::string::npos);
@@ -577,6 +601,13 @@ TEST_CASE("hwsim report writes well-formed HTML and SVG that reference only file
       CAPTURE(name);
       CHECK(xml_problem(slurp(e.path()), false) == "");
       CHECK(referenced.count(name) == 1);
+      // A real SVG renderer draws it (librsvg, which scripts/setup.sh installs).
+      if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
+        const fs::path png = dir.parent_path() / (name + ".png");
+        const std::string cmd = "rsvg-convert -o '" + png.string() + "' '" + e.path().string() + "' 2>/dev/null";
+        CHECK(std::system(cmd.c_str()) == 0);
+        CHECK(slurp(png).substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+      }
     }
   }
   CHECK(svgs == 9);
@@ -584,7 +615,10 @@ TEST_CASE("hwsim report writes well-formed HTML and SVG that reference only file
                         "specular_n50.svg", "specular_n100.svg", "frac_bits.svg", "cost_spheres.svg", "cost_teapot.svg"})
     CHECK(referenced.count(f) == 1);
   // Every claim row is in both documents.
-  for (int i = 1; i <= 11; ++i) CHECK(md.find("| C" + std::to_string(i) + " |") != std::string::npos);
+  for (int i = 1; i <= 11; ++i) {
+    const std::string id = "C" + std::to_string(i);
+    CHECK(md.find("| [" + id + "](#claim-" + id + ") |") != std::string::npos);
+  }
   CHECK(json::parse(slurp(dir / "claims.json"))["claims"].size() == 11);
 }
 

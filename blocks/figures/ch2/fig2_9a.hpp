@@ -1,5 +1,5 @@
 // Fig. 2.9a — the pixel normals of a span by direct evaluation of
-// N_t = G t² + P t + Q (SPEC.md §3.3): register Rg, cleared, accumulates Δt
+// N_t = G t² + P t + Q (docs/THESIS.md §3.3.5): register Rg, cleared, accumulates Δt
 // into t; MUL forms t²; per component ⊗1 (MUL1) forms P·t, ⊗2 (MUL2) G·t²,
 // Sm2 and Sm3 sum them with Q. The span's set-up (N_c by the h device, G, P,
 // Q by Fig. 2.8) runs in the first clock, then one pixel a clock: m + 1
@@ -10,7 +10,7 @@
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/figures/ch2/quad_span.hpp"
 
-namespace hwsim::schematics {
+namespace hwsim::figures {
 
 /// One component's ⊗1, ⊗2, Sm2, Sm3 and the output word's wires.
 class Fig2_9aLane final : public Module {
@@ -28,11 +28,21 @@ public:
 
 class Fig2_9a final : public QuadraticSpan {
 public:
-  Fig2_9a(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  const Info& info() const override { return static_info(); }
-  microcode::Sequencer* sequencer() override { return &seq; }
   static std::vector<microcode::ControlField> control_fields();
+  static std::vector<microcode::StatusInput> status_inputs() { return common_status(); }
+
+  /// Alone, on its own pins.
+  Fig2_9a(Simulator& sim, std::string name, const Config& c) : Fig2_9a(sim, std::move(name), nullptr, nullptr, c) {}
+  /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
+  Fig2_9a(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
+      : Fig2_9a(parent, std::move(name), &clk, &start, c) {}
+  const Signal& done() override { return seq.done; }
+
+private:
+  template <class Place>
+  Fig2_9a(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
+
+public:
 
   blocks::Constant zt;          // tie-off 0 (Rg's unused parallel load)
   blocks::AccumulatingAdder rg; // Rg (with its adder Sm1): t ← t + Δt
@@ -41,4 +51,4 @@ public:
   microcode::Sequencer seq;     // SEQ: uPC + CROM
 };
 
-} // namespace hwsim::schematics
+} // namespace hwsim::figures
