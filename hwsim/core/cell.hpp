@@ -7,9 +7,9 @@
 // (CellCall). The interpreter runs such a call as a process (the thunk
 // below: read the words, call the op, write the signals); the compiled
 // schedule writes the same call as C++ over the same header's text
-// (hwsim/compiled/emit.hpp); a Verilog writer instantiates one module per
-// kind with the constants as parameters; a lanes engine calls the op once
-// per lane; snapshots save the registered state (docs/ARCHITECTURE.md).
+// (hwsim/compiled/emit.hpp); a Verilog writer would instantiate one module
+// per kind with the constants as parameters, a lanes engine call the op
+// once per lane, a snapshot save the registered state (docs/ARCHITECTURE.md).
 #pragma once
 
 #include "hwsim/core/embedded.hpp"
@@ -42,9 +42,9 @@ struct CellField {
 };
 
 /// A block's private mutable state — what neither its ports nor its
-/// signals hold (a pipeline, a memory, a sink's record) — registered so the
-/// simulator can save and restore it (Simulator::snapshot) and compiled
-/// code can reach it.
+/// signals hold (a pipeline, a memory, a sink's record) — registered so a
+/// back end can reach it (the compiled code, through a pointer) and the
+/// simulator could save and restore it.
 struct CellState {
   const char* name = "";
   std::vector<std::uint64_t>* words = nullptr;
