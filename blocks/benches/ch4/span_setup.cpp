@@ -55,7 +55,6 @@ Vec3 unit3(const Vec3& a) {
   const double l = len3(a);
   return l > 0 ? mul3(a, 1 / l) : Vec3{0, 0, 0};
 }
-Vec3 lerp3(const Vec3& a, const Vec3& b, double t) { return add3(a, mul3(sub3(b, a), t)); }
 
 /// The extremes of f(x) = cos β·cos x over the arc x ∈ [ψ − φ, ψ] of a span
 /// (its ends, and x = kπ inside it).
