@@ -65,7 +65,10 @@ struct RenderCmdOptions {
   std::string point_light;          ///< "centre": the angular method holds a point light's L, H per span
   bool blocks = false;              ///< check every arithmetic block of fig4_10 over the frame
   int diff_levels = 8;              ///< the heat map's full scale, 8-bit levels
-  std::string scheduling = "levelised"; ///< the simulator's: levelised | delta
+  /// The simulator's: levelised | delta | compiled; empty: compiled in lanes
+  /// where a C++ compiler builds the netlist, else levelised.
+  std::string scheduling;
+  int lanes = 8; ///< under the compiled schedule: instances in lock-step (1: one instance, as before)
   bool json = false;
 };
 int cmd_render(const RenderCmdOptions& o);

@@ -224,8 +224,13 @@ int main(int argc, char** argv) {
   render->add_option("--vcd-signals", render_o.vcd_signals, "dump only signals matching these globs, e.g. 'BVBRDF.*'")->delimiter(',');
   render->add_flag("--vcd-real", render_o.vcd_reals,
                    "also dump fixed-point words as reals; the .gtkw shows the reals in place of the words");
-  render->add_option("--scheduling", render_o.scheduling, "the simulator's: levelised (default), delta or compiled")
+  render->add_option("--scheduling", render_o.scheduling,
+                     "the simulator's: levelised, delta or compiled (default: compiled in lanes where a C++ compiler "
+                     "is present, else levelised); the pixels are the same")
       ->check(CLI::IsMember({"levelised", "delta", "compiled"}));
+  render->add_option("--lanes", render_o.lanes,
+                     "under the compiled schedule, spans simulated side by side in lock-step (1: one instance)")
+      ->check(CLI::Range(1, 64));
   render->add_option("--threads", render_o.threads, "hardware instances (bands of scanlines); 0: every core");
   render->add_option("--param", render_o.params, "fig4_10 parameter NAME=VALUE: suspend=off, margin=0.05, bvnt.d=0.005, …");
   render->add_option("--ref-interp", render_o.ref_interp, "the reference's normals: linear (classic Phong) or slerp");

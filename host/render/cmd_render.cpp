@@ -214,9 +214,16 @@ int cmd_render(const RenderCmdOptions& o) {
   hw.method = o.method;
   hw.brdf = o.brdf;
   hw.params = o.params;
-  hw.scheduling = scheduling_of(o.scheduling);
+  // The schedule: by default the compiled one in lanes (a one-instance part
+  // of the render — the traced pass, --blocks — levelised).
+  const bool auto_schedule = o.scheduling.empty();
+  hw.scheduling = auto_schedule ? (o.lanes > 1 ? Scheduling::levelised : Scheduling::compiled) : scheduling_of(o.scheduling);
+  hw.lanes = (auto_schedule || hw.scheduling == Scheduling::compiled) && !o.blocks ? o.lanes : 0;
   hw.point_light_centre = o.point_light == "centre";
   hw.blocks = o.blocks;
+  std::string schedule_note;
+  double build_s = 0;
+  bool built = false;
   if (hardware) {
     try {
       render::check_hardware_scene(scene, hw);
@@ -226,7 +233,22 @@ int cmd_render(const RenderCmdOptions& o) {
     } catch (const schematics::InputError& e) {
       throw UsageError(e.what());
     }
+    if (hw.lanes > 1) {
+      // The lanes' library, built (or found) once here; every shader finds it loaded.
+      try {
+        const render::HardwareShader probe(hw, nullptr);
+        build_s = probe.lanes()->lanes().build_seconds();
+        built = probe.lanes()->lanes().library().built;
+      } catch (const std::exception& e) {
+        if (!auto_schedule) throw std::runtime_error(e.what());
+        schedule_note = fmt::format("note: no compiled schedule ({}); the levelised schedule ran", e.what());
+        hw.scheduling = Scheduling::levelised;
+        hw.lanes = 0;
+      }
+    }
   }
+  const std::string schedule =
+      hw.lanes > 1 ? "compiled" : hw.scheduling == Scheduling::compiled ? "compiled" : hw.scheduling == Scheduling::delta ? "delta" : "levelised";
   // Only now: under --scheduling compiled the check above loaded the
   // netlist's library, which would have waited for the dynamic loader's
   // lock while the image module held it.
@@ -307,6 +329,7 @@ int cmd_render(const RenderCmdOptions& o) {
       if (s.y >= win.y0 && s.y <= win.y1 && s.xr >= win.x0 && s.xl <= win.x1) wspans.push_back(s);
     traced_spans = wspans.size();
     render::HardwareOptions traced_hw = hw;
+    traced_hw.lanes = 0; // one instance, under the schedule one instance takes
     traced_hw.host_scope_width = scene.camera.width; // host.y, host.x, host.pixel: where each clock's pixel is
     traced = std::make_unique<render::HardwareShader>(traced_hw, nullptr);
     // The host's scope whatever the globs choose of the subsystem (if they
@@ -407,7 +430,10 @@ int cmd_render(const RenderCmdOptions& o) {
                 {"clocks_per_s", wall > 0 ? double(st.clocks) / wall : 0.0},
                 {"clocks_per_cpu_s", cpu > 0 ? double(st.clocks) / cpu : 0.0},
                 {"pixels_per_s", wall > 0 ? pixels_shaded / wall : 0.0},
-                {"threads", std::min<std::uint64_t>(threads_used, (scene.camera.height + 7) / 8)}};
+                {"threads", std::min<std::uint64_t>(threads_used, (scene.camera.height + 7) / 8)},
+                {"schedule", schedule},
+                {"lanes", hw.lanes > 1 ? hw.lanes : 1},
+                {"build_s", build_s}};
   } else {
     j["clocks"] = nullptr;
     j["clocks_per_pixel"] = nullptr;
@@ -468,6 +494,12 @@ int cmd_render(const RenderCmdOptions& o) {
                      j["sim"]["threads"].get<std::uint64_t>() == 1 ? "" : "s", seconds(cpu),
                      per_s(wall > 0 ? double(st.clocks) / wall : 0), per_s(wall > 0 ? pixels_shaded / wall : 0),
                      per_s(cpu > 0 ? double(st.clocks) / cpu : 0));
+    if (hw.lanes > 1)
+      t += fmt::format("  schedule: compiled, {} spans at a time in lock-step lanes (its library {} {}, once a netlist)\n",
+                       hw.lanes, built ? "built in" : "found built:", seconds(build_s));
+    else
+      t += fmt::format("  schedule: {}, one instance a thread\n", schedule);
+    if (!schedule_note.empty()) t += "  " + schedule_note + "\n";
     if (st.max_n_rounding > 0)
       t += fmt::format("  note: a material's n is not whole; the exponent register takes it rounded (by up to {})\n",
                        st.max_n_rounding);

@@ -129,6 +129,7 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
 
 HardwareShader::HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame)
     : frame_(std::move(frame)), px_(3 * Fig4_10Bench::max_m) {
+  const bool lanes = o.lanes > 1 && o.host_scope_width == 0 && !o.blocks;
   if (o.host_scope_width > 0) {
     // As schematics::instantiate builds it, with the host's scope added
     // beside the subsystem before the netlist is elaborated.
@@ -139,10 +140,15 @@ HardwareShader::HardwareShader(const HardwareOptions& o, std::shared_ptr<Hardwar
     host_ = std::make_unique<HostScope>(*inst_.sim, inst_.top->device(), o.host_scope_width);
     inst_.sim->elaborate();
   } else {
-    inst_ = schematics::instantiate("fig4_10", fig4_10_params(o));
+    // The lanes' template only loads, settles and is read: the levelised
+    // schedule, nothing compiled for one instance.
+    HardwareOptions one = o;
+    if (lanes) one.scheduling = Scheduling::levelised;
+    inst_ = schematics::instantiate("fig4_10", fig4_10_params(one));
     hw_ = &static_cast<Fig4_10Bench&>(*inst_.top);
   }
   if (o.blocks && frame_) check_ = std::make_unique<host::BlockCheck>(*inst_.top);
+  if (lanes) lanes_ = std::make_unique<schematics::BenchLanes>(*inst_.top, o.lanes);
 }
 
 HardwareShader::~HardwareShader() {
@@ -153,6 +159,7 @@ HardwareShader::~HardwareShader() {
 }
 
 void HardwareShader::shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) {
+  if (queue(span, ctx, out)) return flush();
   const int m = ctx.m;
   // Spans of more than 256 pixels go in nearly equal segments, none shorter
   // than 128 pixels; the end normals of a cut are the walked (screen-linear)
@@ -161,12 +168,65 @@ void HardwareShader::shade(const Span& span, const SpanContext& ctx, std::span<R
   for (int k = 0; k < count; ++k) {
     const int a = static_cast<int>(static_cast<long>(m) * k / count);
     const int b = static_cast<int>(static_cast<long>(m) * (k + 1) / count) - 1;
-    shade_segment(span, ctx, a, b, out);
+    shade_segment(segment(span, ctx, a, b, out));
   }
   if (frame_) frame_->pixels_done += static_cast<std::uint64_t>(m);
 }
 
-void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int a, int b, std::span<RGB8> out) {
+bool HardwareShader::queue(const Span& span, const SpanContext& ctx, std::span<RGB8> out) {
+  if (!lanes_) return false;
+  const int m = ctx.m;
+  const int count = (m + Fig4_10Bench::max_m - 1) / Fig4_10Bench::max_m; // (as shade() cuts it)
+  for (int k = 0; k < count; ++k) {
+    const int a = static_cast<int>(static_cast<long>(m) * k / count);
+    const int b = static_cast<int>(static_cast<long>(m) * (k + 1) / count) - 1;
+    queued_.push_back(segment(span, ctx, a, b, out));
+  }
+  return true;
+}
+
+void HardwareShader::flush() {
+  if (queued_.empty()) return;
+  std::size_t at = 0; // the segment a failure belongs to
+  try {
+    lanes_->run(
+        queued_.size(),
+        [&](std::size_t j, int step, schematics::Bench&, bool again) {
+          Segment& s = queued_[j];
+          // (read_pixels takes the span's length: nothing to load again)
+          if (again || static_cast<std::size_t>(step) == s.runs.size()) return false;
+          at = j;
+          hw_->load_span(s.runs[static_cast<std::size_t>(step)]);
+          s.highlight.push_back(hw_->highlight() ? 1 : 0);
+          return true;
+        },
+        [&](std::size_t j, int step, schematics::Bench&, std::uint64_t clocks) {
+          at = j;
+          const Segment& s = queued_[j];
+          stats_.clocks += clocks;
+          if (!s.highlight[static_cast<std::size_t>(step)]) stats_.suspended += static_cast<std::uint64_t>(s.pixels);
+          if (static_cast<std::size_t>(step) + 1 < s.runs.size()) return;
+          if (!hw_->read_pixels(px_.data(), s.runs.back().m)) throw std::runtime_error("");
+          for (int i = 0; i < s.pixels; ++i) s.out[i] = {px_[3 * i], px_[3 * i + 1], px_[3 * i + 2]};
+          stats_.segments += 1;
+          stats_.runs += s.runs.size();
+          stats_.pixels += static_cast<std::uint64_t>(s.pixels);
+          stats_.pixel_runs += s.runs.size() * static_cast<std::uint64_t>(s.pixels);
+          if (frame_) frame_->pixels_done += static_cast<std::uint64_t>(s.pixels);
+        });
+  } catch (const std::exception&) {
+    // The segment that failed, again on the one instance: its message is
+    // the one a render on one instance gives.
+    const Segment s = queued_[at];
+    queued_.clear();
+    shade_segment(s);
+    throw;
+  }
+  queued_.clear();
+}
+
+HardwareShader::Segment HardwareShader::segment(const Span& span, const SpanContext& ctx, int a, int b,
+                                                std::span<RGB8> out) {
   const int m = ctx.m;
   const Material& mat = *ctx.material;
   const auto at = [&](int i) { return m > 1 ? static_cast<double>(i) / (m - 1) : 0.0; };
@@ -174,8 +234,15 @@ void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int
   const dvec3 na = ctx.n_walked[0] + (ctx.n_walked[1] - ctx.n_walked[0]) * ta;
   const dvec3 nb = ctx.n_walked[0] + (ctx.n_walked[1] - ctx.n_walked[0]) * tb;
   const dvec3 wa = span.wl + (span.wr - span.wl) * ta, wb = span.wl + (span.wr - span.wl) * tb;
-  const int pixels = b - a + 1;
-  Fig4_10Bench::SpanInput s;
+  Segment seg;
+  seg.y = span.y;
+  seg.x0 = span.xl + a;
+  seg.x1 = span.xl + b;
+  seg.a = a;
+  seg.pixels = b - a + 1;
+  seg.out = out.data() + a;
+  const int pixels = seg.pixels;
+  SpanInput s;
   s.m = std::max(2, pixels); // a one-pixel span runs as two equal pixels
   s.na = arr(na);
   s.nb = arr(pixels > 1 ? nb : na);
@@ -185,10 +252,6 @@ void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int
   stats_.max_n_rounding = std::max(stats_.max_n_rounding, std::fabs(mat.n - static_cast<double>(n)));
   const std::size_t lights = ctx.lights.size();
   const std::size_t runs = std::max<std::size_t>(1, lights);
-  if (check_)
-    check_->set_where(a == b ? fmt::format("row {}, pixel {}", span.y, span.xl + a)
-                             : fmt::format("row {}, pixels {}–{}", span.y, span.xl + a, span.xl + b));
-  if (host_) host_->segment(span.y, span.xl + a, a);
   for (std::size_t k = 0; k < runs; ++k) {
     s.first = k == 0;
     s.last = k + 1 == runs;
@@ -207,24 +270,34 @@ void HardwareShader::shade_segment(const Span& span, const SpanContext& ctx, int
       s.kd = arr(mat.kd * l.colour * mat.diffuse);
       s.ks = arr(mat.ks * l.colour * mat.specular);
     }
+    seg.runs.push_back(s);
+  }
+  return seg;
+}
+
+void HardwareShader::shade_segment(const Segment& seg) {
+  const int pixels = seg.pixels;
+  if (check_)
+    check_->set_where(seg.x0 == seg.x1 ? fmt::format("row {}, pixel {}", seg.y, seg.x0)
+                                       : fmt::format("row {}, pixels {}–{}", seg.y, seg.x0, seg.x1));
+  if (host_) host_->segment(seg.y, seg.x0, seg.a);
+  for (const SpanInput& s : seg.runs) {
     try {
       stats_.clocks += hw_->run_span(s);
       if (check_) check_->finish();
     } catch (const schematics::InputError& e) {
-      throw std::runtime_error(fmt::format("span at row {}, pixels {}–{}: {}", span.y, span.xl + a, span.xl + b,
-                                           e.what()));
+      throw std::runtime_error(fmt::format("span at row {}, pixels {}–{}: {}", seg.y, seg.x0, seg.x1, e.what()));
     }
     if (!hw_->highlight()) stats_.suspended += static_cast<std::uint64_t>(pixels);
   }
   if (!hw_->read_pixels(px_.data()))
     throw std::runtime_error(fmt::format("span at row {}, pixels {}–{}: the subsystem did not write every pixel once",
-                                         span.y, span.xl + a, span.xl + b));
-  for (int i = 0; i < pixels; ++i)
-    out[static_cast<std::size_t>(a + i)] = {px_[3 * i], px_[3 * i + 1], px_[3 * i + 2]};
+                                         seg.y, seg.x0, seg.x1));
+  for (int i = 0; i < pixels; ++i) seg.out[i] = {px_[3 * i], px_[3 * i + 1], px_[3 * i + 2]};
   stats_.segments += 1;
-  stats_.runs += runs;
+  stats_.runs += seg.runs.size();
   stats_.pixels += static_cast<std::uint64_t>(pixels);
-  stats_.pixel_runs += runs * static_cast<std::uint64_t>(pixels);
+  stats_.pixel_runs += seg.runs.size() * static_cast<std::uint64_t>(pixels);
 }
 
 ShaderFactory hardware_factory(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame) {

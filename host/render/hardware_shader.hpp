@@ -3,6 +3,7 @@
 // compares it with, Gouraud and the appendix's adaptive Gouraud/Phong choice.
 #pragma once
 
+#include "blocks/benches/bench_lanes.hpp"
 #include "blocks/benches/catalogue.hpp"
 #include "blocks/benches/ch4/fig4_10.hpp"
 #include "host/cli/block_check.hpp"
@@ -30,6 +31,11 @@ struct HardwareOptions {
   /// The image's width, for a render's VCD: a host scope (HostScope) beside
   /// the subsystem follows the pixel it shades; 0: none.
   int host_scope_width = 0;
+  /// More than 1: the subsystem's netlist in this many lock-step lanes of
+  /// the compiled schedule (compiled::Lanes), a band's segments fed to
+  /// them as they free (not with a host scope or `blocks`). 0 or 1: one
+  /// instance under `scheduling`.
+  int lanes = 0;
 };
 
 /// What the hardware did over a frame, summed over every shader (thread).
@@ -70,12 +76,28 @@ public:
   HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame);
   ~HardwareShader() override;
   void shade(const Span& span, const SpanContext& ctx, std::span<RGB8> out) override;
+  /// With lanes: the span's segments wait for flush(), which runs them all.
+  bool queue(const Span& span, const SpanContext& ctx, std::span<RGB8> out) override;
+  void flush() override;
   schematics::Bench& hardware() { return *inst_.top; }
+  /// The lanes, or nullptr (one instance).
+  const schematics::BenchLanes* lanes() const { return lanes_.get(); }
   const Module* host_scope() const { return host_.get(); }
   const HardwareStats& stats() const { return stats_; }
 
 private:
-  void shade_segment(const Span& span, const SpanContext& ctx, int a, int b, std::span<RGB8> out);
+  using SpanInput = schematics::Fig4_10Bench::SpanInput;
+  // A segment's runs (one per light) and where its pixels go.
+  struct Segment {
+    int y = 0, x0 = 0, x1 = 0; // its row and pixels, for messages
+    int a = 0;                 // its first pixel's index in the span
+    int pixels = 0;
+    RGB8* out = nullptr;
+    std::vector<SpanInput> runs;
+    std::vector<char> highlight; // per run, as its load found it
+  };
+  Segment segment(const Span& span, const SpanContext& ctx, int a, int b, std::span<RGB8> out);
+  void shade_segment(const Segment& s);
   schematics::Instance inst_;
   schematics::Fig4_10Bench* hw_ = nullptr;
   std::unique_ptr<HostScope> host_; // after inst_: goes before its simulator
@@ -83,6 +105,8 @@ private:
   HardwareStats stats_;
   std::vector<std::uint8_t> px_;
   std::unique_ptr<host::BlockCheck> check_; // after inst_: detaches from its simulator first
+  std::unique_ptr<schematics::BenchLanes> lanes_;
+  std::vector<Segment> queued_;
 };
 
 ShaderFactory hardware_factory(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame);

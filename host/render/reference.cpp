@@ -247,8 +247,30 @@ Frame render_spans(const Scene& scene, const std::vector<ScreenTriangle>& triang
       std::vector<dvec3> lin(static_cast<std::size_t>(W));
       std::vector<char> visible(static_cast<std::size_t>(W));
       std::size_t count = 0;
+      // Spans a batched shader queues: each one's colours and visible
+      // pixels, written into the frame in order once the band is flushed.
+      struct Queued {
+        std::size_t row, offset;
+        int xl, m;
+      };
+      std::vector<Queued> queued;
+      std::vector<RGB8> band_rgb;
+      std::vector<char> band_visible;
       for (int band; !failed && (band = next_band++) < bands;) {
         const int y_end = std::min(H, (band + 1) * band_rows);
+        if (!options.linear) {
+          // The band's pixels, at most: the queue's storage does not move while it fills.
+          std::size_t most = 0;
+          for (int y = band * band_rows; y < y_end; ++y)
+            for (std::size_t k = row_start[y]; k < row_start[y + 1]; ++k) {
+              const Span& whole = spans[order[k]];
+              const int cl = std::max(whole.xl, 0), cr = std::min(whole.xr, W - 1);
+              if (cl <= cr) most += static_cast<std::size_t>(cr - cl + 1);
+            }
+          if (band_rgb.size() < most) band_rgb.resize(most), band_visible.resize(most);
+        }
+        queued.clear();
+        std::size_t used = 0;
         for (int y = band * band_rows; y < y_end; ++y) {
           for (std::size_t k = row_start[y]; k < row_start[y + 1]; ++k) {
             const Span& whole = spans[order[k]];
@@ -267,6 +289,16 @@ Frame render_spans(const Scene& scene, const std::vector<ScreenTriangle>& triang
             }
             if (!any) continue;
             const SpanContext& ctx = builder.build(s, triangles[static_cast<std::size_t>(s.triangle)]);
+            if (!options.linear) {
+              const std::span<RGB8> slot(band_rgb.data() + used, static_cast<std::size_t>(m));
+              if (shader.queue(s, ctx, slot)) {
+                std::copy(visible.begin(), visible.begin() + m, band_visible.begin() + static_cast<std::ptrdiff_t>(used));
+                queued.push_back({row, used, s.xl, m});
+                used += static_cast<std::size_t>(m);
+                count += static_cast<std::size_t>(m);
+                continue;
+              }
+            }
             const std::span<RGB8> out(rgb.data(), static_cast<std::size_t>(m));
             shader.shade(s, ctx, out);
             const bool lin_ok = options.linear && shader.shade_linear(s, ctx, std::span(lin.data(), out.size()));
@@ -281,6 +313,15 @@ Frame render_spans(const Scene& scene, const std::vector<ScreenTriangle>& triang
             }
           }
         }
+        if (queued.empty()) continue;
+        shader.flush();
+        for (const Queued& q : queued)
+          for (int i = 0; i < q.m; ++i) {
+            if (!band_visible[q.offset + static_cast<std::size_t>(i)]) continue;
+            const std::size_t p = q.row + static_cast<std::size_t>(q.xl + i);
+            f.image.pixels[p] = band_rgb[q.offset + static_cast<std::size_t>(i)];
+            f.coverage.covered[p] = 1;
+          }
       }
       shaded += count;
     } catch (...) {

@@ -74,6 +74,13 @@ public:
   /// Optionally the unclamped linear intensities, for EXR output; returns
   /// false when the shader has none (the default).
   virtual bool shade_linear(const Span&, const SpanContext&, std::span<dvec3>) { return false; }
+  /// A shader that shades many spans at once (the hardware in lanes) takes
+  /// them here and returns true: the colours of every span queued are in its
+  /// `out` after flush(), which the frame calls once a band's spans are in
+  /// (and `out` stays valid until then). By default none is queued (false):
+  /// the frame calls shade().
+  virtual bool queue(const Span&, const SpanContext&, std::span<RGB8>) { return false; }
+  virtual void flush() {}
 };
 
 /// Makes one shader; called once per rendering thread, on the calling thread.

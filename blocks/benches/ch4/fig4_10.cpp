@@ -139,12 +139,12 @@ std::string Fig4_10Bench::overrun() const {
   return fmt::format("FB holds {} pixels for a span of {}", k, m_);
 }
 
-bool Fig4_10Bench::read_pixels(std::uint8_t* out) const {
+bool Fig4_10Bench::read_pixels(std::uint8_t* out, int m) const {
   const auto& a = dev.bvik->fba.words();
-  if (a.size() != static_cast<std::size_t>(m_)) return false;
-  std::vector<char> seen(static_cast<std::size_t>(m_), 0); // m ≤ 256: small, and only on this path
+  if (a.size() != static_cast<std::size_t>(m)) return false;
+  std::vector<char> seen(static_cast<std::size_t>(m), 0); // m ≤ 256: small, and only on this path
   for (std::size_t k = 0; k < a.size(); ++k) {
-    if (a[k] >= static_cast<std::uint64_t>(m_) || seen[a[k]]) return false;
+    if (a[k] >= static_cast<std::uint64_t>(m) || seen[a[k]]) return false;
     seen[a[k]] = 1;
     for (std::size_t c = 0; c < 3; ++c) out[3 * a[k] + c] = static_cast<std::uint8_t>(dev.bvik->fb[c].words()[k]);
   }

@@ -46,7 +46,10 @@ public:
   std::uint64_t run_span(const SpanInput& s);
   /// After a last-light run: pixel i's R, G, B (0–255) into out[3i…3i+2];
   /// false if some pixel was not written exactly once.
-  bool read_pixels(std::uint8_t* out) const;
+  bool read_pixels(std::uint8_t* out) const { return read_pixels(out, m_); }
+  /// The same for a span of `m` pixels loaded earlier (spans run in lanes:
+  /// the bench has loaded others since).
+  bool read_pixels(std::uint8_t* out, int m) const;
   /// Whether the last load found a highlight (BVNV's output).
   bool highlight() const { return hl_; }
   const subsystem::SpanSetup& setup() const { return setup_; }

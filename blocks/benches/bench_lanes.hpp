@@ -1,0 +1,54 @@
+// A bench's computations run many at a time: the device's netlist in L
+// lock-step lanes (hwsim/compiled/lanes.hpp), each lane running the bench's
+// loop — load, start, clock until done — on a job of its own, and a lane
+// that finishes taking the next job at once. The bench itself loads every
+// run's inputs and reads its outputs, on its own simulator (the lanes'
+// template), as it does for one instance; so every lane's results are a
+// single instance's, bit for bit.
+#pragma once
+
+#include "blocks/benches/bench.hpp"
+#include "hwsim/compiled/lanes.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+
+namespace hwsim::schematics {
+
+class BenchLanes {
+public:
+  /// Lanes of `bench`'s device (its simulator elaborated, levelised or
+  /// compiled). Throws what compiled::Lanes throws.
+  BenchLanes(Bench& bench, int lanes);
+
+  /// Loads run `step` of job `job` into the bench (as Bench::load or a
+  /// bench's own load does); false when the job has no such run. Called
+  /// again (`again`) when the run has finished, before `done`: a bench whose
+  /// outputs depend on what its load noted beside the netlist (a span's
+  /// length) loads the run once more (true: the lane's state then goes back
+  /// into the bench, whatever the load cleared); false: nothing to redo.
+  using Load = std::function<bool(std::size_t job, int step, Bench& bench, bool again)>;
+  /// Run `step` of `job` has finished: the bench holds its state (read its
+  /// outputs); `clocks` as Bench::run returns them.
+  using Done = std::function<void(std::size_t job, int step, Bench& bench, std::uint64_t clocks)>;
+
+  /// Runs jobs 0 … jobs − 1, each on one lane, its runs one after another
+  /// there (a later run starts from the state the earlier left, as on one
+  /// instance); `done` is called in the order runs finish. A device with
+  /// no sequencer runs each on the bench itself. Throws std::runtime_error
+  /// if a run has no `done` within `max_clocks`.
+  void run(std::size_t jobs, const Load& load, const Done& done, std::uint64_t max_clocks = Bench::kMaxClocks);
+
+  int size() const { return lanes_.size(); }
+  const compiled::Lanes& lanes() const { return lanes_; }
+  /// Clock cycles the lanes ran (each cycle runs every lane).
+  std::uint64_t cycles() const { return cycles_; }
+
+private:
+  Bench& bench_;
+  compiled::Lanes lanes_;
+  std::uint64_t cycles_ = 0;
+};
+
+} // namespace hwsim::schematics

@@ -1,0 +1,85 @@
+// Lanes: L instances of one netlist simulated in lock-step by the compiled
+// schedule (issue: many spans at once). The same walk over the netlist's
+// cells as the single-instance compiled schedule (hwsim/compiled/emit.hpp),
+// with every signal an array of L words — signal i of lane l at
+// w[i·L + l], so the words one call reads in every lane lie side by side —
+// and every call a loop over the lanes the compiler can vectorise. A cell's
+// state (a pipeline, a memory, a sink's record) has one copy per lane.
+//
+// The host drives a lane through the simulator it was built from (its
+// template): put() gives lane l the template's state — its words and its
+// cells' state, after the host's loads have settled there — and get() gives
+// the template lane l's, so a bench loads inputs and reads outputs as it
+// does for one instance. Between the two, the lanes run clock cycles
+// together; a lane's host writes (start lowered after the first clock) run
+// the static processes the inputs reach in that lane only, as a single
+// instance runs them only when its own inputs change.
+#pragma once
+
+#include "hwsim/compiled/compiled.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hwsim {
+class Signal;
+class Simulator;
+} // namespace hwsim
+
+namespace hwsim::compiled {
+
+class Lanes {
+public:
+  /// The lanes of `sim`'s netlist (elaborated; levelised or compiled). Every
+  /// lane starts in the state the simulator holds now. Throws
+  /// std::invalid_argument saying why the netlist has no compiled form (the
+  /// reason ScheduleStats::compiled_off gives), and std::runtime_error if the
+  /// compiler fails.
+  Lanes(Simulator& sim, int lanes);
+  Lanes(const Lanes&) = delete;
+  Lanes& operator=(const Lanes&) = delete;
+
+  int size() const { return n_; }
+  /// Lane `l` takes the template's state (its words, its cells' state).
+  void put(int l);
+  /// The template takes lane `l`'s state; its clock keeps its own.
+  void get(int l);
+  std::uint64_t word(const Signal& s, int l) const;
+  /// A host write to lane `l`'s word of an input (masked to its format): its
+  /// readers in that lane run at the next settle() or cycle().
+  void write(const Signal& s, int l, std::uint64_t v);
+  /// The static processes the written lanes' inputs reach, in those lanes.
+  void settle();
+  /// One clock cycle in every lane: the written lanes' inputs settle, then
+  /// the rising edge (the clocked processes and their static readers).
+  void cycle();
+
+  /// The library: its path and whether this run compiled it.
+  const Library& library() const { return lib_; }
+  /// Seconds spent building (or finding and loading) the library.
+  double build_seconds() const { return build_s_; }
+  const std::string& source() const { return source_; }
+
+private:
+  struct Store {
+    std::vector<std::uint64_t>* of = nullptr; // the template's
+    bool grows = false;
+    std::size_t n = 0;                              // a fixed array's words
+    std::vector<std::uint64_t> words;               // n per lane, lane after lane
+    std::vector<std::vector<std::uint64_t>> record; // one per lane
+  };
+  Simulator& sim_;
+  int n_;
+  std::uint32_t clk_ = 0;
+  std::vector<std::uint64_t> w_;
+  std::vector<unsigned char> dirty_;
+  bool any_dirty_ = false;
+  std::vector<Store> stores_;
+  std::vector<void*> ctx_;
+  Library lib_;
+  std::string source_;
+  double build_s_ = 0;
+};
+
+} // namespace hwsim::compiled
