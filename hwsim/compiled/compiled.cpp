@@ -57,9 +57,11 @@ std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 0xcbf29ce484222325ul
 }
 
 // Runs the compiler on `src` into `out`, its messages into `log`; its exit status.
-int run_compiler(const std::string& cxx, const std::string& src, const std::string& out, const std::string& log) {
+int run_compiler(const std::string& cxx, const std::vector<std::string>& more, const std::string& src,
+                 const std::string& out, const std::string& log) {
   std::vector<std::string> args{cxx};
   for (const auto& f : flags()) args.push_back(f);
+  for (const auto& f : more) args.push_back(f);
   args.insert(args.end(), {"-o", out, src});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -100,10 +102,11 @@ std::map<std::uint64_t, Library>& loaded() {
 
 } // namespace
 
-Library load(const std::string& source) {
+Library load(const std::string& source, const std::vector<std::string>& more) {
   const std::string cxx = compiler();
   std::string key = cxx;
   for (const auto& f : flags()) key += " " + f;
+  for (const auto& f : more) key += " " + f;
   const std::uint64_t h = fnv1a(source, fnv1a(key));
   std::lock_guard<std::mutex> guard(lock());
   if (auto it = loaded().find(h); it != loaded().end()) {
@@ -128,7 +131,7 @@ Library load(const std::string& source) {
       f << source;
       if (!f.flush()) throw std::runtime_error(fmt::format("compiled schedule: cannot write {}", src.string()));
     }
-    const int rc = run_compiler(cxx, src.string(), tmp.string(), log.string());
+    const int rc = run_compiler(cxx, more, src.string(), tmp.string(), log.string());
     const std::string err = rc == 0 ? "" : rc < 0 ? "could not be run" : first_error(log.string(), rc);
     fs::remove(src, ec);
     fs::remove(log, ec);

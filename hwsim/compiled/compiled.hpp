@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace hwsim::compiled {
 
@@ -45,7 +46,8 @@ std::span<const EmbeddedFile> kernel_sources();
 /// Builds (or finds) and loads the library of `source`, a whole translation
 /// unit defining hwsim_edge, hwsim_inputs and hwsim_cycle extern "C". Throws std::runtime_error
 /// naming the compiler and its first error if it cannot.
-Library load(const std::string& source);
+/// `flags`: the compiler's further flags (after the schedule's own).
+Library load(const std::string& source, const std::vector<std::string>& flags = {});
 
 /// The compiler and cache directory load() uses.
 std::string compiler();

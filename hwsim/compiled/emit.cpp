@@ -19,10 +19,13 @@ std::string i64(std::int64_t v) {
 }
 } // namespace
 
-std::string Emitter::word(const Signal& s) const { return fmt::format("w[{}]", s.index()); }
+std::string Emitter::word(const Signal& s) const {
+  if (lanes_ > 0) return fmt::format("w[{} + l]", static_cast<std::size_t>(s.index()) * static_cast<std::size_t>(lanes_));
+  return fmt::format("w[{}]", s.index());
+}
 
 void Emitter::write(const Signal& s, const std::string& expr) {
-  line(fmt::format("w[{}] = ({}) & {};", s.index(), expr, u64(s.format().mask())));
+  line(fmt::format("{} = ({}) & {};", word(s), expr, u64(s.format().mask())));
 }
 
 void Emitter::line(const std::string& code) { code_ += "    " + code + "\n"; }
@@ -40,13 +43,27 @@ void Emitter::decline(std::string why) {
 
 void Emitter::call(const CellCall& c) {
   const std::string& k = constant(*c.cell);
+  if (lanes_ > 0) {
+    // One loop over the lanes, the same call in each (no lane reads
+    // another's words: the iterations are independent).
+    line("#pragma GCC ivdep");
+    line(fmt::format("for (int l = 0; l < {}; ++l) {{", lanes_));
+    if (!guard_.empty()) line("  " + guard_);
+  }
   std::string in;
   for (const Wire& w : c.in) in += (in.empty() ? "" : ", ") + word(w.signal());
   line(c.in.empty() ? "const u64* const i = nullptr;" : fmt::format("const u64 i[{}] = {{{}}};", c.in.size(), in));
   line(c.out.empty() ? "u64* const o = nullptr;" : fmt::format("u64 o[{}];", c.out.size()));
-  const std::string state = c.state_index < 0 ? "" : pointer(c.state, c.state_type) + ", ";
+  std::string state = c.state_index < 0 ? "" : pointer(c.state, c.state_type);
+  if (!state.empty() && lanes_ > 0) {
+    // Lane l's copy: the l-th record, or the words after l arrays' of them.
+    const CellState& cs = c.cell->state[static_cast<std::size_t>(c.state_index)];
+    state = fmt::format("({} + l * {})", state, cs.grows ? std::size_t{1} : cs.words->size());
+  }
+  if (!state.empty()) state += ", ";
   line(fmt::format("{}.{}({}i, o);", k, c.fn, state));
   for (std::size_t m = 0; m < c.out.size(); ++m) write(*c.out[m], fmt::format("o[{}]", m));
+  if (lanes_ > 0) line("}");
 }
 
 const std::string& Emitter::constant(const Cell& c) {

@@ -33,6 +33,12 @@ public:
   std::string pointer(const void* p, const std::string& type);
   /// This process has no compiled form: why, naming what.
   void decline(std::string why);
+  /// Lanes (hwsim/compiled/lanes.hpp): each signal `lanes` words, lane l's
+  /// at w[index·lanes + l]; each call a loop over the lanes (its variable
+  /// `l`), each cell state a copy per lane after another.
+  void set_lanes(int lanes) { lanes_ = lanes; }
+  /// A statement each lane's loop starts with (the lanes to skip), or none.
+  void set_guard(std::string guard) { guard_ = std::move(guard); }
 
   /// A process that is a call of its cell's op (CellCall): the words in,
   /// the call, the words out; the op's header and the cell's constant go
@@ -62,6 +68,8 @@ private:
   std::string declined_;
   std::string label_;
   std::vector<const void*> pointers_;
+  int lanes_ = 0;
+  std::string guard_;
 };
 
 } // namespace hwsim

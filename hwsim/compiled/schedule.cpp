@@ -19,8 +19,12 @@ namespace hwsim {
 // processes they reach. A static process neither reaches has no input that
 // changes after elaboration, as under the levelised schedule, which runs it
 // only then.
-void Simulator::compile_schedule() {
-  const auto off = [&](std::string why) { stats_.compiled_off = std::move(why); };
+compiled::Plan Simulator::compiled_plan() const {
+  compiled::Plan plan;
+  const auto off = [&](std::string why) {
+    plan.off = std::move(why);
+    return plan;
+  };
   if (!stats_.in_loops.empty()) return off(fmt::format("{} is on a combinational loop", stats_.in_loops.front()));
   if (!inline_edges_) return off("clock edges do not run inline (set_inline_clock_edges)");
   if (delta_limit_ < 3) return off("the delta limit is under 3");
@@ -49,8 +53,8 @@ void Simulator::compile_schedule() {
 
   // What the edge and the inputs reach, in the static order.
   std::vector<Process*> order(static_.calls.size());
-  for (Process& p : processes_)
-    if (p.static_pos != Process::kNotStatic) order[p.static_pos] = &p;
+  for (const Process& p : processes_)
+    if (p.static_pos != Process::kNotStatic) order[p.static_pos] = const_cast<Process*>(&p);
   std::vector<char> driven(signals_.size(), 0), from_edge(signals_.size(), 0), from_inputs(signals_.size(), 0);
   for (const Process& p : processes_)
     for (const Signal* o : p.outputs) {
@@ -58,21 +62,37 @@ void Simulator::compile_schedule() {
       if (p.kind == ProcessKind::clocked) from_edge[o->index_] = 1;
     }
   for (std::size_t i = 0; i < signals_.size(); ++i) from_inputs[i] = !driven[i];
-  std::vector<char> edge_runs(order.size(), 0), inputs_run(order.size(), 0);
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const Process& p = *order[k];
+  plan.clk = &clk;
+  for (std::uint32_t i = 0; i < clk.n_on_rise_; ++i) plan.rise.push_back(clk.on_rise_[i]);
+  for (Process* const q : order) {
+    compiled::Plan::Static st{q, false, false};
     const auto see = [&](const Signal& s) {
-      edge_runs[k] |= from_edge[s.index_];
-      inputs_run[k] |= from_inputs[s.index_];
+      st.edge |= from_edge[s.index_] != 0;
+      st.inputs |= from_inputs[s.index_] != 0;
     };
-    for (const In* in : p.sens_in) see(in->signal());
-    for (const Signal* s : p.sens_sig) see(*s);
-    for (const Signal* o : p.outputs) {
-      from_edge[o->index_] |= edge_runs[k];
-      from_inputs[o->index_] |= inputs_run[k];
+    for (const In* in : q->sens_in) see(in->signal());
+    for (const Signal* s : q->sens_sig) see(*s);
+    for (const Signal* o : q->outputs) {
+      from_edge[o->index_] |= st.edge;
+      from_inputs[o->index_] |= st.inputs;
     }
+    if (st.edge || st.inputs) plan.statics.push_back(st);
   }
+  for (Signal* s : signals_)
+    if (!driven[s->index_] && s->n_on_change_ == 0 && s->n_on_rise_ == 0) plan.hosted.push_back(s);
+  return plan;
+}
 
+// Writes the netlist's processes as C++ in the order the levelised schedule
+// runs them (compiled_plan) and loads the library the compiler makes of it;
+// or says why not (ScheduleStats::compiled_off).
+void Simulator::compile_schedule() {
+  const compiled::Plan plan = compiled_plan();
+  if (!plan.off.empty()) {
+    stats_.compiled_off = plan.off;
+    return;
+  }
+  const Signal& clk = *plan.clk;
   Emitter e;
   const auto emit = [&](const Process& p) {
     const std::size_t from = e.code().size();
@@ -84,29 +104,30 @@ void Simulator::compile_schedule() {
   std::string rise_code, static_code[2]; // [0] the edge's, [1] the inputs'
   compiled_.edge_writes.assign(1, const_cast<Signal*>(&clk));
   compiled_.input_writes.clear();
-  for (std::uint32_t i = 0; i < clk.n_on_rise_; ++i) {
-    rise_code += emit(*clk.on_rise_[i]);
-    compiled_.edge_writes.insert(compiled_.edge_writes.end(), clk.on_rise_[i]->outputs.begin(), clk.on_rise_[i]->outputs.end());
+  for (const Process* p : plan.rise) {
+    rise_code += emit(*p);
+    compiled_.edge_writes.insert(compiled_.edge_writes.end(), p->outputs.begin(), p->outputs.end());
   }
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    if (!edge_runs[k] && !inputs_run[k]) continue;
-    const std::string c = emit(*order[k]);
-    const auto& outs = order[k]->outputs;
-    if (edge_runs[k]) static_code[0] += c, ++stats_.compiled_edge, compiled_.edge_writes.insert(compiled_.edge_writes.end(), outs.begin(), outs.end());
-    if (inputs_run[k]) static_code[1] += c, ++stats_.compiled_inputs, compiled_.input_writes.insert(compiled_.input_writes.end(), outs.begin(), outs.end());
+  for (const compiled::Plan::Static& st : plan.statics) {
+    const std::string c = emit(*st.p);
+    const auto& outs = st.p->outputs;
+    if (st.edge) static_code[0] += c, ++stats_.compiled_edge, compiled_.edge_writes.insert(compiled_.edge_writes.end(), outs.begin(), outs.end());
+    if (st.inputs) static_code[1] += c, ++stats_.compiled_inputs, compiled_.input_writes.insert(compiled_.input_writes.end(), outs.begin(), outs.end());
   }
-  if (!e.declined().empty()) return off(e.declined());
+  if (!e.declined().empty()) {
+    stats_.compiled_off = e.declined();
+    return;
+  }
   stats_.compiled_edge += clk.n_on_rise_;
 
   // The hosted inputs: the undriven signals no delta-scheduled process reads.
   // The host's writes wait in their next_; hwsim_inputs commits them all.
   std::string commit;
-  for (Signal* s : signals_)
-    if (!driven[s->index_] && s->n_on_change_ == 0 && s->n_on_rise_ == 0) {
-      compiled_.hosted.push_back(s);
-      commit += fmt::format("  nx = *{}; ch |= nx ^ {}; {} = nx; // {}\n", e.pointer(&s->next_, "const u64*"),
-                            e.word(*s), e.word(*s), s->path());
-    }
+  for (Signal* s : plan.hosted) {
+    compiled_.hosted.push_back(s);
+    commit += fmt::format("  nx = *{}; ch |= nx ^ {}; {} = nx; // {}\n", e.pointer(&s->next_, "const u64*"),
+                          e.word(*s), e.word(*s), s->path());
+  }
 
   // hwsim_cycle: a falling edge and the rising edge after it, in one call.
   std::string src = compiled::prelude() + e.preamble();

@@ -5,13 +5,36 @@
 #include "hwsim/compiled/compiled.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace hwsim {
 class Signal;
+struct Process;
 }
 
 namespace hwsim::compiled {
+
+class Lanes;
+
+/// What the compiled schedule runs (Simulator::compiled_plan): on a rising
+/// edge the clocked processes in their edge order, then every static process
+/// a clocked output reaches; after the host's writes the static processes
+/// the hosted inputs reach — each list in the static order. Or why the
+/// netlist cannot take it (`off`).
+struct Plan {
+  std::string off;
+  const Signal* clk = nullptr;
+  std::vector<Process*> rise;
+  /// The static processes the edge or the inputs reach (or both).
+  struct Static {
+    Process* p;
+    bool edge, inputs;
+  };
+  std::vector<Static> statics;
+  /// The hosted inputs: the undriven signals no delta-scheduled process reads.
+  std::vector<Signal*> hosted;
+};
 
 struct State {
   Library lib;

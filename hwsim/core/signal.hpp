@@ -17,6 +17,9 @@ class Simulator;
 struct Process;
 class Signal;
 class In;
+namespace compiled {
+class Lanes;
+}
 
 namespace detail {
 /// The signals written this delta; sized at registration to hold every
@@ -145,6 +148,7 @@ private:
   friend class Simulator;
   friend class In;
   friend struct Process;
+  friend class compiled::Lanes;
 
   // A direct write that changed the word: its statically scheduled readers
   // become pending; tracing and the other readers go out of line.

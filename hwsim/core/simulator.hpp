@@ -138,6 +138,7 @@ private:
   friend class Signal;
   friend class In;
   friend class Module;
+  friend class compiled::Lanes; // the template's words and state (compiled/lanes.cpp)
 
   // ---- registry (core/simulator.cpp) ----
   void register_signal(Signal& s);
@@ -164,6 +165,7 @@ private:
   }
 
   // ---- the compiled schedule (compiled/schedule.cpp, compiled/runner.cpp) ----
+  compiled::Plan compiled_plan() const;
   void compile_schedule();
   bool compiled_run(std::uint64_t t_ps); // clock edges under the compiled schedule, as far as it can take them
   struct Event;
