@@ -40,7 +40,19 @@ public:
   /// if a run has no `done` within `max_clocks`.
   void run(std::size_t jobs, const Load& load, const Done& done, std::uint64_t max_clocks = Bench::kMaxClocks);
 
+  /// The loop run() is made of, for a caller that feeds each lane a stream
+  /// of its own: `take(l)` loads lane l's next run into the bench (false:
+  /// the lane has none; it idles); `finished(l, clocks)` follows a run of
+  /// lane l, the bench holding its state — false stops every lane there.
+  /// Stops too when no lane has a run, or after `max_cycles` cycles (the
+  /// lanes then hold their runs' state as it stands). Needs a sequencer.
+  using Take = std::function<bool(int lane)>;
+  using Finished = std::function<bool(int lane, std::uint64_t clocks)>;
+  void drive(const Take& take, const Finished& finished, std::uint64_t max_cycles = ~std::uint64_t{0},
+             std::uint64_t max_clocks = Bench::kMaxClocks);
+
   int size() const { return lanes_.size(); }
+  compiled::Lanes& lanes() { return lanes_; }
   const compiled::Lanes& lanes() const { return lanes_; }
   /// Clock cycles the lanes ran (each cycle runs every lane).
   std::uint64_t cycles() const { return cycles_; }

@@ -17,6 +17,7 @@
 #include "blocks/benches/ch3/fig3_6.hpp"
 #include "blocks/benches/ch4/fig4_10.hpp"
 #include "hwsim/trace/vcd.hpp"
+#include "host/bench/lane_drivers.hpp"
 #include "host/bench/missing_peers.hpp"
 #include "host/bench/workload.hpp"
 
@@ -62,6 +63,7 @@ struct Run {
   double wall_s = 0;
   double cpu_s = 0;         ///< CPU time of the simulating thread(s)
   std::uint64_t vcd_bytes = 0;
+  std::uint64_t all_clocks = 0; ///< lanes: every lane's clocks together (0: clocks)
 };
 
 double thread_cpu_now() {
@@ -256,15 +258,16 @@ struct Case {
   std::uint64_t clocks, quick_clocks; ///< untraced runs; traced ones run a tenth
   Driver hwsim;
   bool peers = true; ///< false: no peer models it (hwsim's rows only)
+  LaneRun (*lanes)(std::uint64_t clocks, int lanes) = nullptr;
 };
 
 const Case cases[] = {
     {"fig3_2", "cos γ along spans of 2–257 pixels back to back (microcoded: m + 2 … m + 5 clocks a span)", 4'000'000,
-     1'000'000, &hwsim_fig3_2},
+     1'000'000, &hwsim_fig3_2, true, &lanes_fig3_2},
     {"fig3_6", "specular W and R, G, B, one pixel a clock (RG1–RG5 load every clock)", 4'000'000, 1'000'000,
-     &hwsim_fig3_6},
+     &hwsim_fig3_6, true, &lanes_fig3_6},
     {"fig4_10", "the whole subsystem, span after span (m = 2 … 256, one light; whole spans, so a run may pass N clocks)",
-     400'000, 100'000, &hwsim_fig4_10, false},
+     400'000, 100'000, &hwsim_fig4_10, false, &lanes_fig4_10},
 };
 
 // ---- peers --------------------------------------------------------------------
@@ -361,6 +364,7 @@ struct Row {
   std::vector<Run> runs;
   std::string error;        ///< the peer failed; its speed does not count
   std::optional<bool> identical;
+  int lanes = 1; ///< instances in lock-step (scheduling "lanes")
 };
 
 double median(std::vector<double> v) {
@@ -389,9 +393,10 @@ Summary summarise(const Row& r) {
   // One thread: per CPU second (what the other tenants of a shared machine
   // disturb least). Several: throughput, per wall-clock second.
   const double t = r.threads > 1 || s.cpu_s <= 0 ? s.wall_s : s.cpu_s;
-  const double total = static_cast<double>(r.clocks) * r.threads;
+  const std::uint64_t all = r.runs.front().all_clocks;
+  const double total = all != 0 ? static_cast<double>(all) : static_cast<double>(r.clocks) * r.threads;
   s.clocks_per_s = t > 0 ? total / t : 0;
-  s.pixels_per_s = t > 0 ? static_cast<double>(s.pixels) * r.threads / t : 0;
+  s.pixels_per_s = t > 0 ? static_cast<double>(s.pixels) * (all != 0 ? 1 : r.threads) / t : 0;
   return s;
 }
 
@@ -512,6 +517,23 @@ int cmd_bench(const BenchOptions& o) {
       }
       rows.push_back(std::move(r));
     };
+    // L instances in lock-step lanes on one thread (lane 0 the stimulus above).
+    const auto lanes_row = [&](std::uint64_t clocks) {
+      Row r{"hwsim", "lanes", 1, false, clocks, {}, {}, {}, {}};
+      r.lanes = o.lanes;
+      r.run = [&c, clocks, L = o.lanes] {
+        const LaneRun x = c.lanes(clocks, L);
+        Run y;
+        y.clocks = x.clocks;
+        y.pixels = x.pixels;
+        y.hash = x.hash;
+        y.wall_s = x.wall_s;
+        y.cpu_s = x.cpu_s;
+        y.all_clocks = x.all_clocks;
+        return y;
+      };
+      rows.push_back(std::move(r));
+    };
     const auto peer_row = [&](const std::string& engine, const std::string& exe, bool trace, std::uint64_t clocks) {
       const fs::path p = dir / exe;
       if (!fs::exists(p)) {
@@ -559,6 +581,7 @@ int cmd_bench(const BenchOptions& o) {
     if (threads > 1 && wanted("hwsim")) hwsim_row(threads, false, n);
     if (wanted("hwsim-delta")) hwsim_row(1, false, n, Scheduling::delta); // the reference schedule
     if (wanted("hwsim-compiled")) hwsim_row(1, false, n, Scheduling::compiled);
+    if (wanted("hwsim-lanes") && c.lanes != nullptr) lanes_row(n);
     if (wanted("handwritten")) peer_row("handwritten", "peer_" + id + "_handwritten", false, n);
     if (wanted("verilator")) peer_row("verilator", "peer_" + id + "_verilator", false, n);
     if (wanted("systemc")) peer_row("systemc", "peer_" + id + "_systemc", false, n_systemc);
@@ -604,14 +627,17 @@ int cmd_bench(const BenchOptions& o) {
     // hwsim's speed in each tracing mode, one thread: the ratios' numerator.
     std::map<bool, Summary> base;
     std::map<bool, Summary> compiled;
+    Summary laned;
     for (const Row& r : rows) {
       if (r.engine == "hwsim" && r.scheduling == "levelised" && r.threads == 1) base[r.trace] = summarise(r);
       if (r.scheduling == "compiled" && r.identical.value_or(false)) compiled[r.trace] = summarise(r);
+      if (r.scheduling == "lanes" && r.identical.value_or(false)) laned = summarise(r);
     }
 
     text += fmt::format("\n{} — {}\n", id, c.workload);
-    text += fmt::format("{:<14} {:>7}  {:<5} {:>11} {:>9} {:>9} {:>11} {:>11} {:>9} {:>9}  {}\n", "engine", "threads",
-                        "trace", "clocks", "wall_s", "cpu_s", "clocks/s", "pixels/s", "ratio", "compiled", "bit-identical");
+    text += fmt::format("{:<14} {:>7}  {:<5} {:>11} {:>9} {:>9} {:>11} {:>11} {:>9} {:>9} {:>9}  {}\n", "engine",
+                        "threads", "trace", "clocks", "wall_s", "cpu_s", "clocks/s", "pixels/s", "ratio", "compiled",
+                        "lanes", "bit-identical");
     for (const Row& r : rows) {
       const Summary s = summarise(r);
       nlohmann::json j{{"schematic", id}, {"engine", r.engine}, {"threads", r.threads},
@@ -621,8 +647,9 @@ int cmd_bench(const BenchOptions& o) {
                        {"repeats", r.runs.size()}};
       if (!r.runs.empty()) j["hash"] = fmt::format("{:016x}", r.runs.front().hash);
       if (!r.scheduling.empty()) j["scheduling"] = r.scheduling;
-      const bool delta = r.scheduling == "delta", comp = r.scheduling == "compiled";
-      std::string ratio = "-", cratio = "-";
+      const bool delta = r.scheduling == "delta", comp = r.scheduling == "compiled", lanes = r.scheduling == "lanes";
+      if (lanes) j["lanes"] = r.lanes;
+      std::string ratio = "-", cratio = "-", lratio = "-";
       if (!r.error.empty()) {
         j["error"] = r.error;
       } else if (r.engine == "hwsim" && !delta) {
@@ -631,9 +658,9 @@ int cmd_bench(const BenchOptions& o) {
           ratio = fmt::format("{:.2f}×", scale);
           j["scaling"] = scale;
         }
-        if (comp && base[r.trace].clocks_per_s > 0 && r.identical.value_or(false)) {
+        if ((comp || lanes) && base[r.trace].clocks_per_s > 0 && r.identical.value_or(false)) {
           const double x = s.clocks_per_s / base[r.trace].clocks_per_s;
-          cratio = fmt::format("{:.2f}×", x);
+          (lanes ? lratio : cratio) = fmt::format("{:.2f}×", x);
           j["speedup"] = x; // over the levelised schedule
         }
       } else if (s.clocks_per_s > 0 && r.identical.value_or(false)) {
@@ -645,14 +672,22 @@ int cmd_bench(const BenchOptions& o) {
           cratio = fmt::format("{:.2f}", y);
           j["hwsim_compiled_ratio"] = y;
         }
+        if (!r.trace && laned.clocks_per_s > 0) {
+          const double y = laned.clocks_per_s / s.clocks_per_s;
+          lratio = fmt::format("{:.2f}", y);
+          j["hwsim_lanes_ratio"] = y;
+        }
       }
       if (r.trace) j["vcd_bytes"] = s.vcd_bytes;
       jrows.push_back(j);
       const std::string ident = !r.error.empty() ? "FAILED: " + r.error : r.identical.value_or(false) ? "yes" : "NO";
-      text += fmt::format("{:<14} {:>7}  {:<5} {:>11} {:>9.3f} {:>9.3f} {:>11.3e} {:>11.3e} {:>9} {:>9}  {}\n",
-                          delta ? "hwsim/delta" : comp ? "hwsim/compiled" : r.engine, r.threads,
-                          r.trace ? "all" : "off", r.clocks, s.wall_s, s.cpu_s, s.clocks_per_s, s.pixels_per_s, ratio,
-                          cratio, ident);
+      const std::string name = delta  ? "hwsim/delta"
+                               : comp ? "hwsim/compiled"
+                               : lanes ? fmt::format("hwsim/lanes×{}", r.lanes)
+                                       : r.engine;
+      text += fmt::format("{:<14} {:>7}  {:<5} {:>11} {:>9.3f} {:>9.3f} {:>11.3e} {:>11.3e} {:>9} {:>9} {:>9}  {}\n",
+                          name, r.threads, r.trace ? "all" : "off", r.clocks, s.wall_s, s.cpu_s, s.clocks_per_s,
+                          s.pixels_per_s, ratio, cratio, lratio, ident);
     }
   }
 
@@ -661,7 +696,10 @@ int cmd_bench(const BenchOptions& o) {
           "hwsim is faster; for hwsim on several threads, its scaling over one. trace all: every signal into a VCD.\n"
           "hwsim: the levelised schedule; hwsim/delta: the same netlist with every process in delta cycles;\n"
           "hwsim/compiled: the levelised schedule built into C++ by the system's compiler (--scheduling compiled).\n"
-          "compiled: the same ratio for hwsim/compiled; on its own row, its speed-up over hwsim.\n";
+          "compiled: the same ratio for hwsim/compiled; on its own row, its speed-up over hwsim.\n"
+          "hwsim/lanes×L: L independent instances in lock-step lanes of the compiled schedule on one thread\n"
+          "(lane 0 the stimulus above, whose hash it must match; lane l the same drawn from seed + l); clocks/s\n"
+          "counts every lane's clocks. lanes: the same ratio for it; on its own row, its speed-up over hwsim.\n";
   // Each missing engine once, with the step that makes it.
   std::vector<std::pair<std::string, std::string>> steps; // engine, step
   if (!missing.empty()) {

@@ -1,6 +1,7 @@
 // `hwsim sweep`: drive a schematic over its documented domain and tabulate
 // its error against the float reference.
 #include "host/cli/sweep_core.hpp"
+#include "blocks/benches/bench_lanes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -173,12 +174,48 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
     std::unique_ptr<BlockCheck> check;
     if (run.blocks) check = std::make_unique<BlockCheck>(s);
     const auto inputs = s.sweep_inputs(samples, seed, ranges);
+    // In lanes, every sample's outputs and clocks first; a sample the
+    // lanes refuse (bad input) and everything after it run one at a time
+    // below, so its error is the one a sweep without lanes gives.
+    std::vector<schematics::Values> laned;
+    std::vector<std::uint64_t> laned_clocks;
+    if (run.lanes > 1 && !check && !inputs.empty()) {
+      try {
+        schematics::BenchLanes lanes(s, run.lanes);
+        laned.resize(inputs.size());
+        laned_clocks.resize(inputs.size());
+        std::vector<char> ok(inputs.size(), 0);
+        try {
+          lanes.run(
+              inputs.size(),
+              [&](std::size_t j, int step, schematics::Bench& b, bool) {
+                if (step > 0) return false;
+                b.load(inputs[j]);
+                return true;
+              },
+              [&](std::size_t j, int, schematics::Bench& b, std::uint64_t c) {
+                laned[j] = b.outputs();
+                laned_clocks[j] = c;
+                ok[j] = 1;
+              });
+        } catch (const std::exception&) {
+        }
+        std::size_t n = 0;
+        while (n < inputs.size() && ok[n]) ++n;
+        laned.resize(n);
+        // The bench is left as the last sample's run left it, for what follows.
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(fmt::format("--lanes: {}", e.what()));
+      }
+    }
+    std::size_t k = 0;
     for (const auto& in : inputs) {
       const std::string in_cells = csv != nullptr ? csv_inputs(specs, in) : std::string();
       if (!s.domain_warnings(in).empty()) ++r.outside;
       std::uint64_t clocks;
+      const bool from_lanes = k < laned.size();
       try {
-        clocks = s.run(in);
+        clocks = from_lanes ? laned_clocks[k] : s.run(in);
       } catch (const schematics::InputError& e) {
         throw UsageError(e.what());
       }
@@ -186,7 +223,8 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
       if (progress) progress->tick();
       ++r.runs;
       r.clocks += clocks;
-      const auto hw = s.outputs();
+      const auto hw = from_lanes ? std::move(laned[k]) : s.outputs();
+      ++k;
       const auto ref = s.reference(in);
       std::size_t oi = 0;
       for (const auto& p : specs) {

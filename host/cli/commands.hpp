@@ -19,6 +19,7 @@ struct RunOptions {
   bool json = false;
   std::string scheduling = "levelised"; ///< levelised | delta
   bool blocks = false; ///< run: every arithmetic block against exact arithmetic on its inputs
+  int lanes = 1;        ///< sweep: samples simulated side by side in lock-step lanes (compiled::Lanes)
 };
 
 struct SweepOptions {
@@ -102,6 +103,7 @@ struct BenchOptions {
   std::string trace_dir;         ///< where traced runs write their VCDs; empty: a temporary directory
   std::vector<std::string> engines; ///< hwsim, hwsim-delta, handwritten, verilator, systemc, icarus; empty: all
   bool untraced = false;         ///< skip the traced rows
+  int lanes = 8;                 ///< the hwsim-lanes rows' instances in lock-step
 };
 int cmd_bench(const BenchOptions& o);
 

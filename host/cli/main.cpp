@@ -128,6 +128,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--seed", sweep_o.seed, "seed of the random inputs");
   sweep->add_flag("--blocks", sweep_o.run.blocks,
                   "also check every multiplier, adder and wired shift against exact arithmetic, over every sample");
+  sweep->add_option("--lanes", sweep_o.run.lanes,
+                    "simulate this many samples side by side in lock-step lanes of the compiled schedule (the "
+                    "results are the same; 1: one at a time)")
+      ->check(CLI::Range(1, 64));
   sweep->add_option("--csv", sweep_o.csv, "write every sample's outputs, errors and inputs here");
   sweep->add_flag("--json", sweep_o.run.json, "print JSON");
   sweep->footer("--param NAME=LO:HI narrows what the sweep draws, inside its domain: a scalar input, or\n"
@@ -189,9 +193,11 @@ int main(int argc, char** argv) {
   bench->add_option("--trace-dir", bench_o.trace_dir, "where traced runs write their VCDs (default: a temporary directory)");
   bench->add_option("--engines", bench_o.engines,
                     "only these engines: hwsim, hwsim-delta (hwsim with --scheduling delta), hwsim-compiled (with "
-                    "--scheduling compiled), handwritten, verilator, systemc, icarus")
+                    "--scheduling compiled), hwsim-lanes (--lanes instances in lock-step), handwritten, verilator, systemc, icarus")
       ->delimiter(',')
-      ->check(CLI::IsMember({"hwsim", "hwsim-delta", "hwsim-compiled", "handwritten", "verilator", "systemc", "icarus"}));
+      ->check(CLI::IsMember(
+          {"hwsim", "hwsim-delta", "hwsim-compiled", "hwsim-lanes", "handwritten", "verilator", "systemc", "icarus"}));
+  bench->add_option("--lanes", bench_o.lanes, "instances in lock-step on the hwsim-lanes rows")->check(CLI::Range(2, 64));
   bench->add_flag("--untraced", bench_o.untraced, "skip the rows with every signal traced");
   bench->footer("The peers are built by the target `peers`, each when its Debian package is installed: verilator,\n"
                 "iverilog, libsystemc-dev (scripts/setup.sh bench does both). A peer's speed counts only when its\n"

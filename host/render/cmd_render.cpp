@@ -31,6 +31,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 namespace hwsim::host {
@@ -234,11 +235,8 @@ int cmd_render(const RenderCmdOptions& o) {
       throw UsageError(e.what());
     }
     if (hw.lanes > 1) {
-      // The lanes' library, built (or found) once here; every shader finds it loaded.
       try {
-        const render::HardwareShader probe(hw, nullptr);
-        build_s = probe.lanes()->lanes().build_seconds();
-        built = probe.lanes()->lanes().library().built;
+        std::tie(build_s, built) = render::prepare_lanes(hw);
       } catch (const std::exception& e) {
         if (!auto_schedule) throw std::runtime_error(e.what());
         schedule_note = fmt::format("note: no compiled schedule ({}); the levelised schedule ran", e.what());
@@ -494,11 +492,9 @@ int cmd_render(const RenderCmdOptions& o) {
                      j["sim"]["threads"].get<std::uint64_t>() == 1 ? "" : "s", seconds(cpu),
                      per_s(wall > 0 ? double(st.clocks) / wall : 0), per_s(wall > 0 ? pixels_shaded / wall : 0),
                      per_s(cpu > 0 ? double(st.clocks) / cpu : 0));
-    if (hw.lanes > 1)
-      t += fmt::format("  schedule: compiled, {} spans at a time in lock-step lanes (its library {} {}, once a netlist)\n",
-                       hw.lanes, built ? "built in" : "found built:", seconds(build_s));
-    else
-      t += fmt::format("  schedule: {}, one instance a thread\n", schedule);
+    t += hw.lanes > 1 ? fmt::format("  schedule: compiled, {} spans at a time in lock-step lanes ({} {})\n", hw.lanes,
+                                    built ? "its library built once, in" : "its library from the cache,", seconds(build_s))
+                      : fmt::format("  schedule: {}, one instance a thread\n", schedule);
     if (!schedule_note.empty()) t += "  " + schedule_note + "\n";
     if (st.max_n_rounding > 0)
       t += fmt::format("  note: a material's n is not whole; the exponent register takes it rounded (by up to {})\n",

@@ -304,6 +304,12 @@ ShaderFactory hardware_factory(const HardwareOptions& o, std::shared_ptr<Hardwar
   return [o, frame] { return std::make_unique<HardwareShader>(o, frame); };
 }
 
+std::pair<double, bool> prepare_lanes(const HardwareOptions& o) {
+  const HardwareShader probe(o, nullptr);
+  if (probe.lanes() == nullptr) return {0.0, false};
+  return {probe.lanes()->lanes().build_seconds(), probe.lanes()->lanes().library().built};
+}
+
 // ---------------------------------------------------------------- Gouraud ----
 
 namespace {

@@ -15,6 +15,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hwsim::render {
@@ -110,6 +111,11 @@ private:
 };
 
 ShaderFactory hardware_factory(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame);
+
+/// With lanes: their library built (or found in the cache) once, before the
+/// shaders, which then find it loaded; the seconds it took and whether it was
+/// built now. Throws what compiled::Lanes throws (no compiler, say).
+std::pair<double, bool> prepare_lanes(const HardwareOptions& o);
 
 /// Gouraud: exact lighting at the triangle's vertices, interpolated
 /// screen-linearly (barycentric at each pixel centre), per channel.

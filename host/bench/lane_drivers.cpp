@@ -1,0 +1,187 @@
+// The lane rows' drivers: the one-instance drivers' loops (cmd_bench.cpp),
+// lane by lane.
+#include "host/bench/lane_drivers.hpp"
+
+#include "blocks/benches/bench_lanes.hpp"
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/ch3/fig3_2.hpp"
+#include "blocks/benches/ch3/fig3_6.hpp"
+#include "blocks/benches/ch4/fig4_10.hpp"
+#include "host/bench/workload.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <stdexcept>
+#include <vector>
+
+namespace hwsim::host {
+
+namespace {
+
+double thread_cpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Timer {
+  std::chrono::steady_clock::time_point w0 = std::chrono::steady_clock::now();
+  double c0 = thread_cpu();
+  void stop(LaneRun& r) const {
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    r.cpu_s = thread_cpu() - c0;
+  }
+};
+
+schematics::Instance levelised(const char* id) {
+  schematics::Params p;
+  p.scheduling = Scheduling::levelised; // the lanes' template: loads and reads, nothing compiled for one
+  return schematics::instantiate(id, p);
+}
+
+} // namespace
+
+LaneRun lanes_fig3_2(std::uint64_t clocks, int L) {
+  auto inst = levelised("fig3_2");
+  auto& b = static_cast<schematics::Fig3_2Bench&>(*inst.top);
+  auto& s = b.dev;
+  schematics::BenchLanes lanes(b, L);
+  std::vector<peers::SplitMix64> rng;
+  std::vector<peers::Hash> h(static_cast<std::size_t>(L));
+  for (int l = 0; l < L; ++l) rng.emplace_back(peers::seed + static_cast<std::uint64_t>(l));
+  LaneRun r;
+  const auto mix_writes = [&](peers::Hash& hl) {
+    const auto& x = s.fbx.words();
+    const auto& d = s.fbd.words();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      hl.mix(x[i]);
+      hl.mix(d[i]);
+    }
+    r.pixels += x.size();
+  };
+  const Timer t;
+  // Every lane a span as soon as its last is done, as the one-instance loop.
+  lanes.drive(
+      [&](int l) {
+        const peers::Span32 sp = peers::next_span(rng[static_cast<std::size_t>(l)]);
+        s.dphi.write(sp.dphi);
+        s.phi.write(sp.phi);
+        s.psi.write(sp.psi);
+        s.cos_beta.write(sp.cos_beta);
+        s.m1.write(sp.m1);
+        s.fbx.clear(sp.m1 + 1);
+        s.fbd.clear(sp.m1 + 1);
+        return true;
+      },
+      [&](int l, std::uint64_t k) {
+        mix_writes(h[static_cast<std::size_t>(l)]);
+        h[static_cast<std::size_t>(l)].mix(k);
+        return true;
+      },
+      clocks);
+  // Lane 0's span in flight at the last clock: its writes so far.
+  lanes.lanes().get(0);
+  mix_writes(h[0]);
+  t.stop(r);
+  r.clocks = clocks;
+  r.all_clocks = clocks * static_cast<std::uint64_t>(L); // no lane idles
+  r.hash = h[0].h;
+  return r;
+}
+
+LaneRun lanes_fig3_6(std::uint64_t clocks, int L) {
+  auto inst = levelised("fig3_6");
+  auto& b = static_cast<schematics::Fig3_6Bench&>(*inst.top);
+  auto& s = b.dev;
+  b.start().write(1); // held high: RG1–RG5 load every clock
+  inst.sim->settle();
+  compiled::Lanes lanes(*inst.sim, L);
+  std::vector<peers::SplitMix64> rng;
+  std::vector<peers::Hash> h(static_cast<std::size_t>(L));
+  for (int l = 0; l < L; ++l) rng.emplace_back(peers::seed + static_cast<std::uint64_t>(l));
+  const auto put = [&](int l) {
+    const peers::Pixel36 p = peers::next_pixel(rng[static_cast<std::size_t>(l)]);
+    lanes.write(s.cos_gamma, l, p.cos_gamma);
+    lanes.write(s.n, l, p.n);
+    lanes.write(s.ks_r, l, p.ks_r);
+    lanes.write(s.ks_g, l, p.ks_g);
+    lanes.write(s.ks_b, l, p.ks_b);
+  };
+  LaneRun r;
+  const Timer t;
+  for (int l = 0; l < L; ++l) put(l);
+  lanes.settle();
+  const Signal& w = s.w_word();
+  for (std::uint64_t k = 0; k < clocks; ++k) {
+    lanes.cycle();
+    for (int l = 0; l < L; ++l) {
+      peers::Hash& hl = h[static_cast<std::size_t>(l)];
+      hl.mix(lanes.word(w, l));
+      hl.mix(lanes.word(s.mul3.p, l));
+      hl.mix(lanes.word(s.mul4.p, l));
+      hl.mix(lanes.word(s.mul5.p, l));
+      put(l); // pixel k+1's words, for the next cycle's falling edge
+    }
+  }
+  t.stop(r);
+  r.clocks = clocks;
+  r.all_clocks = r.pixels = clocks * static_cast<std::uint64_t>(L);
+  r.hash = h[0].h;
+  return r;
+}
+
+LaneRun lanes_fig4_10(std::uint64_t clocks, int L) {
+  auto inst = levelised("fig4_10");
+  auto& s = static_cast<schematics::Fig4_10Bench&>(*inst.top);
+  schematics::BenchLanes lanes(s, L);
+  std::vector<schematics::Rng> rng;
+  for (int l = 0; l < L; ++l) rng.emplace_back(peers::seed + static_cast<std::uint64_t>(l));
+  std::vector<peers::Hash> h(static_cast<std::size_t>(L));
+  std::vector<int> m(static_cast<std::size_t>(L), 0);
+  std::vector<std::uint8_t> px(3 * schematics::Fig4_10Bench::max_m);
+  LaneRun r;
+  const Timer t;
+  // The spans of the one-instance driver (hwsim_fig4_10), from each lane's stream.
+  lanes.drive(
+      [&](int l) {
+        schematics::Rng& g = rng[static_cast<std::size_t>(l)];
+        const auto unit = [&] {
+          for (;;) {
+            const schematics::subsystem::Vec3 v{g.uniform(-1, 1), g.uniform(-1, 1), g.uniform(0.2, 1)};
+            const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+            if (n > 0.3 && n <= 1) return schematics::subsystem::Vec3{v[0] / n, v[1] / n, v[2] / n};
+          }
+        };
+        schematics::Fig4_10Bench::SpanInput in;
+        in.m = 2 + static_cast<int>(g.next() % 255);
+        in.na = unit();
+        do in.nb = unit();
+        while (in.na[0] * in.nb[0] + in.na[1] * in.nb[1] + in.na[2] * in.nb[2] < 0.5);
+        in.la = in.lb = unit();
+        in.v = {0, 0, 1};
+        in.ambient = {0.1, 0.1, 0.1};
+        in.kd = {g.uniform(0, 0.6), g.uniform(0, 0.6), g.uniform(0, 0.6)};
+        in.ks = {g.uniform(0, 0.3), g.uniform(0, 0.3), g.uniform(0, 0.3)};
+        in.n = static_cast<double>(1 + g.next() % 200);
+        s.load_span(in);
+        m[static_cast<std::size_t>(l)] = in.m;
+        return true;
+      },
+      [&](int l, std::uint64_t k) {
+        const int ml = m[static_cast<std::size_t>(l)];
+        if (!s.read_pixels(px.data(), ml)) throw std::runtime_error("fig4_10: a pixel was not written exactly once");
+        peers::Hash& hl = h[static_cast<std::size_t>(l)];
+        for (int i = 0; i < 3 * ml; ++i) hl.mix(px[static_cast<std::size_t>(i)]);
+        hl.mix(k);
+        r.all_clocks += k;
+        r.pixels += static_cast<std::uint64_t>(ml);
+        if (l == 0) r.clocks += k;
+        return r.clocks < clocks; // lane 0 ends where one instance ends; the others' spans in flight do not count
+      });
+  t.stop(r);
+  r.hash = h[0].h;
+  return r;
+}
+
+} // namespace hwsim::host
