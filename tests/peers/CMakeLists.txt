@@ -12,7 +12,7 @@ set(PEER_CXX_FLAGS -O3)
 
 # ROM images from hwsim's own schematics, so every engine holds the same words.
 add_executable(peer_gen_roms gen_roms.cpp)
-target_link_libraries(peer_gen_roms PRIVATE hwsim_figures)
+target_link_libraries(peer_gen_roms PRIVATE hwsim_benches)
 set(PEER_ROMS ${PEERS_OUT}/fig3_2_prom.hex ${PEERS_OUT}/fig3_2_crom.hex ${PEERS_OUT}/fig3_6_prom.hex
     ${PEERS_OUT}/fig3_6_crom.hex)
 add_custom_command(OUTPUT ${PEER_ROMS}

@@ -7,8 +7,9 @@
 // The peers hard-wire the control-word layout of the two microprograms; if a
 // schematic or microprogram has changed under them, this warns (the bench's
 // hash check then shows which peer no longer matches).
-#include "blocks/figures/ch3/fig3_2.hpp"
-#include "blocks/figures/ch3/fig3_6.hpp"
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/ch3/fig3_2.hpp"
+#include "blocks/benches/ch3/fig3_6.hpp"
 
 #include <cstdio>
 #include <fmt/format.h>
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
 
   {
     auto inst = instantiate("fig3_2");
-    auto& s = static_cast<Fig3_2&>(*inst.top);
+    auto& s = static_cast<Fig3_2Bench&>(*inst.top).dev;
     const auto& p = s.seq.program();
     check_program(p, {"RG1.en", "RG2.en", "MS.sel", "PSm.load", "PSm.en", "CT.clr", "CT.load", "CT.up", "WE"},
                   {"PSm.sign", "Sm.sign", "CT.tc", "Cmp.eq"}, 9, "fig3_2");
@@ -81,11 +82,12 @@ int main(int argc, char** argv) {
   }
   {
     auto inst = instantiate("fig3_6");
-    auto& s = static_cast<Fig3_6&>(*inst.top);
+    auto& b = static_cast<Fig3_6Bench&>(*inst.top);
+    auto& s = b.dev;
     const auto& p = s.seq.program();
     check_program(p, {"RG.en"}, {}, 1, "fig3_6");
     expect(p.select_bits() == 1 && p.target_bits() == 1, "fig3_6: control word layout");
-    expect(s.clamp() == "prom" && s.prom != nullptr, "fig3_6: default clamp");
+    expect(b.clamp() == "prom" && s.prom != nullptr, "fig3_6: default clamp");
     expect(s.cos_gamma.format() == Format::s(18, 16) && s.n.format() == Format::u(8, 0) &&
                s.ks_r.format() == Format::u(17, 16) && s.w_word().format() == Format::u(17, 16),
            "fig3_6: port formats");
