@@ -8,7 +8,7 @@ namespace hwsim::schematics {
 
 BenchLanes::BenchLanes(Bench& bench, int lanes) : bench_(bench), lanes_(bench.sim(), lanes) {}
 
-void BenchLanes::run(std::size_t jobs, const Load& load, const Done& done, std::uint64_t max_clocks) {
+void BenchLanes::run(std::size_t jobs, const Load& load, const Done& done, std::uint64_t max_clocks, Reads reads) {
   Bench& b = bench_;
   Simulator& sim = b.sim();
   Signal& start = b.start();
@@ -46,15 +46,18 @@ void BenchLanes::run(std::size_t jobs, const Load& load, const Done& done, std::
       },
       [&](int l, std::uint64_t clocks) {
         const At& a = at[static_cast<std::size_t>(l)];
-        if (load(a.job, a.step, b, true)) lanes_.get(l);
+        if (load(a.job, a.step, b, true)) {
+          if (reads == Reads::all) lanes_.get(l);
+          else lanes_.end(l);
+        }
         done(a.job, a.step, b, clocks);
         return true;
       },
-      ~std::uint64_t{0}, max_clocks);
+      ~std::uint64_t{0}, max_clocks, reads);
 }
 
 void BenchLanes::drive(const Take& take, const Finished& finished, std::uint64_t max_cycles,
-                       std::uint64_t max_clocks) {
+                       std::uint64_t max_clocks, Reads reads) {
   Bench& b = bench_;
   Simulator& sim = b.sim();
   Signal& start = b.start();
@@ -69,14 +72,20 @@ void BenchLanes::drive(const Take& take, const Finished& finished, std::uint64_t
   std::vector<Lane> lane(static_cast<std::size_t>(L));
   int active = 0;
   // A run begins as Bench::run_loaded begins it: the inputs loaded, start
-  // raised and settled, on the bench; then its lane takes the bench's state.
+  // raised and settled, on the bench; then its lane takes the bench's state
+  // (or only the inputs and cells' state, settled in the lane).
+  const bool all = reads == Reads::all;
   const auto begin = [&](int l) {
     Lane& s = lane[static_cast<std::size_t>(l)];
     s = {};
     if (!take(l)) return false;
     start.write(1);
-    sim.settle();
-    lanes_.put(l);
+    if (all) {
+      sim.settle();
+      lanes_.put(l);
+    } else {
+      lanes_.begin(l);
+    }
     s = {0, true, true};
     return true;
   };
@@ -101,7 +110,8 @@ void BenchLanes::drive(const Take& take, const Finished& finished, std::uint64_t
       Lane& s = lane[static_cast<std::size_t>(l)];
       if (!s.busy) continue;
       if ((lanes_.word(done_s, l) & 1) != 0 && (lanes_.word(busy_s, l) & 1) == 0) {
-        lanes_.get(l);
+        if (all) lanes_.get(l);
+        else lanes_.end(l);
         if (!finished(l, s.clocks)) return;
         if (!begin(l)) --active;
       } else if (s.clocks == max_clocks) {

@@ -38,7 +38,12 @@ public:
   /// instance); `done` is called in the order runs finish. A device with
   /// no sequencer runs each on the bench itself. Throws std::runtime_error
   /// if a run has no `done` within `max_clocks`.
-  void run(std::size_t jobs, const Load& load, const Done& done, std::uint64_t max_clocks = Bench::kMaxClocks);
+  /// What a run's end gives the bench: all of the lane's state
+  /// (compiled::Lanes::get), or, cheaper, only its inputs and cells' state
+  /// (a sink's record: Lanes::end; loads then go in by Lanes::begin).
+  enum class Reads { all, state };
+  void run(std::size_t jobs, const Load& load, const Done& done, std::uint64_t max_clocks = Bench::kMaxClocks,
+           Reads reads = Reads::all);
 
   /// The loop run() is made of, for a caller that feeds each lane a stream
   /// of its own: `take(l)` loads lane l's next run into the bench (false:
@@ -46,10 +51,11 @@ public:
   /// lane l, the bench holding its state — false stops every lane there.
   /// Stops too when no lane has a run, or after `max_cycles` cycles (the
   /// lanes then hold their runs' state as it stands). Needs a sequencer.
+  /// `reads`: what `finished` finds in the bench (as for run()).
   using Take = std::function<bool(int lane)>;
   using Finished = std::function<bool(int lane, std::uint64_t clocks)>;
   void drive(const Take& take, const Finished& finished, std::uint64_t max_cycles = ~std::uint64_t{0},
-             std::uint64_t max_clocks = Bench::kMaxClocks);
+             std::uint64_t max_clocks = Bench::kMaxClocks, Reads reads = Reads::all);
 
   int size() const { return lanes_.size(); }
   compiled::Lanes& lanes() { return lanes_; }

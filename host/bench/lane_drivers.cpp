@@ -79,7 +79,7 @@ LaneRun lanes_fig3_2(std::uint64_t clocks, int L) {
         h[static_cast<std::size_t>(l)].mix(k);
         return true;
       },
-      clocks);
+      clocks, schematics::Bench::kMaxClocks, schematics::BenchLanes::Reads::state);
   // Lane 0's span in flight at the last clock: its writes so far.
   lanes.lanes().get(0);
   mix_writes(h[0]);
@@ -178,7 +178,8 @@ LaneRun lanes_fig4_10(std::uint64_t clocks, int L) {
         r.pixels += static_cast<std::uint64_t>(ml);
         if (l == 0) r.clocks += k;
         return r.clocks < clocks; // lane 0 ends where one instance ends; the others' spans in flight do not count
-      });
+      },
+      ~std::uint64_t{0}, schematics::Bench::kMaxClocks, schematics::BenchLanes::Reads::state);
   t.stop(r);
   r.hash = h[0].h;
   return r;

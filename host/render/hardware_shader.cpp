@@ -213,12 +213,14 @@ void HardwareShader::flush() {
           stats_.pixels += static_cast<std::uint64_t>(s.pixels);
           stats_.pixel_runs += s.runs.size() * static_cast<std::uint64_t>(s.pixels);
           if (frame_) frame_->pixels_done += static_cast<std::uint64_t>(s.pixels);
-        });
+        },
+        schematics::Fig4_10Bench::kMaxClocks, schematics::BenchLanes::Reads::state); // (the pixels are FB's record)
   } catch (const std::exception&) {
     // The segment that failed, again on the one instance: its message is
     // the one a render on one instance gives.
     const Segment s = queued_[at];
     queued_.clear();
+    lanes_->lanes().get(0); // (a whole lane's state: the bench holds only some of one)
     shade_segment(s);
     throw;
   }

@@ -34,6 +34,7 @@ Lanes::Lanes(Simulator& sim, int lanes) : sim_(sim), n_(lanes) {
   const Plan plan = sim.compiled_plan();
   if (!plan.off.empty()) throw std::invalid_argument("lanes: " + plan.off);
   clk_ = plan.clk->index();
+  inputs_ = plan.hosted;
   const std::size_t L = static_cast<std::size_t>(n_);
 
   Emitter e;
@@ -138,6 +139,31 @@ void Lanes::get(int l) {
   // next_: the word they hold now.
   for (Signal* s : sim_.signals_)
     if (s->hosted_ && !s->queued_) s->next_ = *s->cur_;
+}
+
+void Lanes::begin(int l) {
+  sim_.queue_hosted(); // (a compiled template's waiting writes)
+  (void)sim_.commit_host_writes();
+  const std::size_t L = static_cast<std::size_t>(n_), lane = static_cast<std::size_t>(l);
+  for (const Signal* s : inputs_) w_[s->index_ * L + lane] = *s->cur_;
+  for (Store& s : stores_) {
+    if (s.grows) s.record[lane] = *s.of;
+    else if (s.n != 0) std::memcpy(s.words.data() + lane * s.n, s.of->data(), s.n * sizeof(std::uint64_t));
+  }
+  dirty_[lane] = 1;
+  any_dirty_ = true;
+}
+
+void Lanes::end(int l) {
+  const std::size_t L = static_cast<std::size_t>(n_), lane = static_cast<std::size_t>(l);
+  for (Signal* s : inputs_) {
+    *s->cur_ = w_[s->index_ * L + lane];
+    if (s->hosted_ && !s->queued_) s->next_ = *s->cur_;
+  }
+  for (Store& s : stores_) {
+    if (s.grows) *s.of = s.record[lane];
+    else if (s.n != 0) std::memcpy(s.of->data(), s.words.data() + lane * s.n, s.n * sizeof(std::uint64_t));
+  }
 }
 
 std::uint64_t Lanes::word(const Signal& s, int l) const {

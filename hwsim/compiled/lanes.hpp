@@ -45,6 +45,17 @@ public:
   void put(int l);
   /// The template takes lane `l`'s state; its clock keeps its own.
   void get(int l);
+  /// The cheaper pair, for a host that reads only its cells' state (a
+  /// sink's record) and writes only inputs: begin() commits the template's
+  /// pending host writes and gives lane `l` its inputs' words (the signals
+  /// no process drives) and its cells' state, lane l keeping its other
+  /// words; the inputs' readers run in that lane at the next cycle(), as a
+  /// settle of the template would have run them. end() gives the template
+  /// lane l's inputs and cells' state. Between the two the template's other
+  /// words are stale: what it settles or reads after them is not lane l's
+  /// until a get().
+  void begin(int l);
+  void end(int l);
   std::uint64_t word(const Signal& s, int l) const;
   /// A host write to lane `l`'s word of an input (masked to its format): its
   /// readers in that lane run at the next settle() or cycle().
@@ -76,6 +87,7 @@ private:
   std::vector<unsigned char> dirty_;
   bool any_dirty_ = false;
   std::vector<Store> stores_;
+  std::vector<Signal*> inputs_; // the undriven signals
   std::vector<void*> ctx_;
   Library lib_;
   std::string source_;
