@@ -97,37 +97,47 @@ LaneRun lanes_fig3_6(std::uint64_t clocks, int L) {
   b.start().write(1); // held high: RG1–RG5 load every clock
   inst.sim->settle();
   compiled::Lanes lanes(*inst.sim, L);
-  std::vector<peers::SplitMix64> rng;
-  std::vector<peers::Hash> h(static_cast<std::size_t>(L));
-  for (int l = 0; l < L; ++l) rng.emplace_back(peers::seed + static_cast<std::uint64_t>(l));
-  const auto put = [&](int l) {
-    const peers::Pixel36 p = peers::next_pixel(rng[static_cast<std::size_t>(l)]);
-    lanes.write(s.cos_gamma, l, p.cos_gamma);
-    lanes.write(s.n, l, p.n);
-    lanes.write(s.ks_r, l, p.ks_r);
-    lanes.write(s.ks_g, l, p.ks_g);
-    lanes.write(s.ks_b, l, p.ks_b);
+  const std::size_t n = static_cast<std::size_t>(L);
+  // Every lane's stream, hash and words side by side: the host's loop over
+  // the lanes is one the compiler vectorises, as the lanes' own are.
+  std::vector<std::uint64_t> rng(n), h(n, peers::Hash{}.h);
+  for (std::size_t l = 0; l < n; ++l) rng[l] = peers::seed + l;
+  std::uint64_t* const cg = lanes.words(s.cos_gamma);
+  std::uint64_t* const nn = lanes.words(s.n);
+  std::uint64_t* const kr = lanes.words(s.ks_r);
+  std::uint64_t* const kg = lanes.words(s.ks_g);
+  std::uint64_t* const kb = lanes.words(s.ks_b);
+  const std::uint64_t* const ww = lanes.words(s.w_word());
+  const std::uint64_t* const pr = lanes.words(s.mul3.p);
+  const std::uint64_t* const pg = lanes.words(s.mul4.p);
+  const std::uint64_t* const pb = lanes.words(s.mul5.p);
+  const auto put = [&] {
+    for (std::size_t l = 0; l < n; ++l) {
+      peers::SplitMix64 g(rng[l]);
+      const peers::Pixel36 p = peers::next_pixel(g);
+      rng[l] = g.s;
+      cg[l] = p.cos_gamma;
+      nn[l] = p.n;
+      kr[l] = p.ks_r;
+      kg[l] = p.ks_g;
+      kb[l] = p.ks_b;
+    }
+    lanes.written();
   };
+  const auto mix = [](std::uint64_t hv, std::uint64_t w) { return (hv ^ w) * 0x100000001b3ull; };
   LaneRun r;
   const Timer t;
-  for (int l = 0; l < L; ++l) put(l);
+  put();
   lanes.settle();
-  const Signal& w = s.w_word();
   for (std::uint64_t k = 0; k < clocks; ++k) {
     lanes.cycle();
-    for (int l = 0; l < L; ++l) {
-      peers::Hash& hl = h[static_cast<std::size_t>(l)];
-      hl.mix(lanes.word(w, l));
-      hl.mix(lanes.word(s.mul3.p, l));
-      hl.mix(lanes.word(s.mul4.p, l));
-      hl.mix(lanes.word(s.mul5.p, l));
-      put(l); // pixel k+1's words, for the next cycle's falling edge
-    }
+    for (std::size_t l = 0; l < n; ++l) h[l] = mix(mix(mix(mix(h[l], ww[l]), pr[l]), pg[l]), pb[l]);
+    put(); // pixel k+1's words, for the next cycle's falling edge
   }
   t.stop(r);
   r.clocks = clocks;
   r.all_clocks = r.pixels = clocks * static_cast<std::uint64_t>(L);
-  r.hash = h[0].h;
+  r.hash = h[0];
   return r;
 }
 

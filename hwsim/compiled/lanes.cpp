@@ -47,10 +47,12 @@ Lanes::Lanes(Simulator& sim, int lanes) : sim_(sim), n_(lanes) {
     e.end();
     return e.code().substr(from);
   };
-  std::string edge_code, inputs_code;
+  std::string edge_code, inputs_code, all_inputs_code;
   for (const Process* p : plan.rise) edge_code += emit(*p);
   for (const Plan::Static& st : plan.statics)
     if (st.edge) edge_code += emit(*st.p);
+  for (const Plan::Static& st : plan.statics)
+    if (st.inputs) all_inputs_code += emit(*st.p);
   e.set_guard("if (!hwsim_written[l]) continue;");
   for (const Plan::Static& st : plan.statics)
     if (st.inputs) inputs_code += emit(*st.p);
@@ -66,12 +68,17 @@ Lanes::Lanes(Simulator& sim, int lanes) : sim_(sim), n_(lanes) {
   src += "\nHWSIM_INLINE void inputs(u64* __restrict w, void* const* ctx) {\n"
          "  const unsigned char* const hwsim_written = static_cast<const unsigned char*>(ctx[0]);\n" +
          inputs_code + "}\n";
+  // Every lane written (a stimulus each clock): the loops without the guard,
+  // which the compiler vectorises.
+  src += "\nHWSIM_INLINE void all_inputs(u64* __restrict w, void* const* ctx) {\n" + all_inputs_code + "}\n";
   src += "#define HWSIM_ENTRY extern \"C\" __attribute__((flatten)) void\n";
   src += "\nHWSIM_ENTRY hwsim_edge(u64* __restrict w, void* const* ctx) { edge(w, ctx); }\n";
-  src += "HWSIM_ENTRY hwsim_inputs(u64* __restrict w, void* const* ctx, int) { inputs(w, ctx); }\n";
+  src += "HWSIM_ENTRY hwsim_inputs(u64* __restrict w, void* const* ctx, int all) {\n"
+         "  if (all) all_inputs(w, ctx);\n  else inputs(w, ctx);\n}\n";
   src += fmt::format("HWSIM_ENTRY hwsim_cycle(u64* __restrict w, void* const* ctx, int written) {{\n"
                      "  for (int l = 0; l < {}; ++l) w[{} + l] = 0;\n"
-                     "  if (written) inputs(w, ctx);\n  edge(w, ctx);\n}}\n",
+                     "  if (written > 1) all_inputs(w, ctx);\n  else if (written) inputs(w, ctx);\n"
+                     "  edge(w, ctx);\n}}\n",
                      L, clk_ * L);
 
   // The lanes' state: one copy of each cell state a call reaches, per lane.
@@ -179,15 +186,32 @@ void Lanes::write(const Signal& s, int l, std::uint64_t v) {
   any_dirty_ = true;
 }
 
+std::uint64_t* Lanes::words(const Signal& s) {
+  return w_.data() + static_cast<std::size_t>(s.index()) * static_cast<std::size_t>(n_);
+}
+
+void Lanes::written() {
+  std::memset(dirty_.data(), 1, dirty_.size());
+  any_dirty_ = true;
+}
+
+// 2: every lane written (the inputs' function without its guard), 1: some, 0: none.
+int Lanes::how_written() const {
+  if (!any_dirty_) return 0;
+  for (unsigned char d : dirty_)
+    if (d == 0) return 1;
+  return 2;
+}
+
 void Lanes::settle() {
   if (!any_dirty_) return;
-  lib_.inputs(w_.data(), ctx_.data(), 0);
+  lib_.inputs(w_.data(), ctx_.data(), how_written() == 2 ? 1 : 0);
   std::memset(dirty_.data(), 0, dirty_.size());
   any_dirty_ = false;
 }
 
 void Lanes::cycle() {
-  lib_.cycle(w_.data(), ctx_.data(), any_dirty_ ? 1 : 0);
+  lib_.cycle(w_.data(), ctx_.data(), how_written());
   if (any_dirty_) {
     std::memset(dirty_.data(), 0, dirty_.size());
     any_dirty_ = false;

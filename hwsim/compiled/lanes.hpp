@@ -60,6 +60,12 @@ public:
   /// A host write to lane `l`'s word of an input (masked to its format): its
   /// readers in that lane run at the next settle() or cycle().
   void write(const Signal& s, int l, std::uint64_t v);
+  /// Lane 0's word of `s`, lane l's at [l]: for a host that writes every
+  /// lane's input at once (each word within its format's mask), then says
+  /// so with written(), or reads every lane's output.
+  std::uint64_t* words(const Signal& s);
+  /// Every lane's inputs written (through words()).
+  void written();
   /// The static processes the written lanes' inputs reach, in those lanes.
   void settle();
   /// One clock cycle in every lane: the written lanes' inputs settle, then
@@ -80,6 +86,7 @@ private:
     std::vector<std::uint64_t> words;               // n per lane, lane after lane
     std::vector<std::vector<std::uint64_t>> record; // one per lane
   };
+  int how_written() const;
   Simulator& sim_;
   int n_;
   std::uint32_t clk_ = 0;
