@@ -239,7 +239,9 @@ int cmd_render(const RenderCmdOptions& o) {
         std::tie(build_s, built) = render::prepare_lanes(hw);
       } catch (const std::exception& e) {
         if (!auto_schedule) throw std::runtime_error(e.what());
-        schedule_note = fmt::format("note: no compiled schedule ({}); the levelised schedule ran", e.what());
+        std::string why = e.what();
+        if (why.rfind("compiled schedule: ", 0) == 0) why.erase(0, 19);
+        schedule_note = fmt::format("note: no compiled schedule ({}); the levelised schedule ran", why);
         hw.scheduling = Scheduling::levelised;
         hw.lanes = 0;
       }
