@@ -637,6 +637,34 @@ TEST_CASE("hwsim render writes the images and a report with every documented fie
   CHECK(r::compare(b, a, nullptr).overall.max_abs == j["metrics"]["max_abs"].get<int>());
 }
 
+TEST_CASE("hwsim render says which schedule ran; without a C++ compiler it runs levelised, says so, same pixels") {
+  const fs::path dir = out_dir("schedule");
+  write_scene(dir);
+  const Result lanes = run_hwsim(dir, "render hwtest.toml --out a.png --report a.json --threads 1");
+  REQUIRE(lanes.status == 0);
+  CHECK(lanes.out.find("  schedule: compiled, 8 spans at a time in lock-step lanes (its library ") != std::string::npos);
+  const auto ja = nlohmann::json::parse(slurp(dir / "a.json"));
+  CHECK(ja["sim"]["schedule"] == "compiled");
+  CHECK(ja["sim"]["lanes"] == 8);
+  // A compiler that cannot be run, and a cache without the library: a note, levelised, the same image.
+  const Result none = run_hwsim(dir, "render hwtest.toml --out b.png --report b.json --threads 1",
+                                "HWSIM_CXX=/nonexistent/c++ HWSIM_CACHE_DIR=" + quoted((dir / "no-cache").string()));
+  REQUIRE(none.status == 0);
+  CHECK(none.out.find("  schedule: levelised, one instance a thread\n  note: no compiled schedule (the C++ compiler "
+                      "/nonexistent/c++ failed: could not be run); the levelised schedule ran\n") != std::string::npos);
+  const auto jb = nlohmann::json::parse(slurp(dir / "b.json"));
+  CHECK(jb["sim"]["schedule"] == "levelised");
+  CHECK(jb["sim"]["lanes"] == 1);
+  CHECK(jb["clocks"] == ja["clocks"]);
+  CHECK(slurp(dir / "b.png") == slurp(dir / "a.png"));
+  // Asked for: the schedule named, no note.
+  const Result lev = run_hwsim(dir, "render hwtest.toml --out c.png --scheduling levelised --threads 1");
+  REQUIRE(lev.status == 0);
+  CHECK(lev.out.find("  schedule: levelised, one instance a thread\n") != std::string::npos);
+  CHECK(lev.out.find("note: no compiled") == std::string::npos);
+  CHECK(slurp(dir / "c.png") == slurp(dir / "a.png"));
+}
+
 TEST_CASE("hwsim render writes its PNGs without loading OpenImageIO, which only an EXR loads") {
   // The dynamic loader's own log (LD_DEBUG=files) names every library the
   // process maps, the ones dlopen() brings included.
