@@ -43,7 +43,7 @@ TEST_CASE("the default scene rendered in lanes has the pixels and clocks of one 
   const Run one = render(scene, 0, 1);
   REQUIRE(one.stats.pixels > 10000);
   REQUIRE(one.stats.runs > one.stats.segments); // two lights: runs chained on a lane
-  for (const std::pair<int, int> lt : {std::pair{8, 1}, std::pair{3, 2}}) {
+  for (const std::pair<int, int>& lt : {std::pair{8, 1}, std::pair{3, 2}}) {
     const int lanes = lt.first, threads = lt.second; // (no structured binding: clang 14 cannot capture one)
     CAPTURE(lanes);
     CAPTURE(threads);
