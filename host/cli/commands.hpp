@@ -19,6 +19,7 @@ struct RunOptions {
   bool json = false;
   std::string scheduling = "levelised"; ///< levelised | delta
   bool blocks = false; ///< run: every arithmetic block against exact arithmetic on its inputs
+  int lanes = 1;        ///< sweep: samples simulated side by side in lock-step lanes (compiled::Lanes)
 };
 
 struct SweepOptions {
@@ -65,7 +66,10 @@ struct RenderCmdOptions {
   std::string point_light;          ///< "centre": the angular method holds a point light's L, H per span
   bool blocks = false;              ///< check every arithmetic block of fig4_10 over the frame
   int diff_levels = 8;              ///< the heat map's full scale, 8-bit levels
-  std::string scheduling = "levelised"; ///< the simulator's: levelised | delta
+  /// The simulator's: levelised | delta | compiled; empty: compiled in lanes
+  /// where a C++ compiler builds the netlist, else levelised.
+  std::string scheduling;
+  int lanes = 8; ///< under the compiled schedule: instances in lock-step (1: one instance, as before)
   bool json = false;
 };
 int cmd_render(const RenderCmdOptions& o);
@@ -99,6 +103,7 @@ struct BenchOptions {
   std::string trace_dir;         ///< where traced runs write their VCDs; empty: a temporary directory
   std::vector<std::string> engines; ///< hwsim, hwsim-delta, handwritten, verilator, systemc, icarus; empty: all
   bool untraced = false;         ///< skip the traced rows
+  int lanes = 8;                 ///< the hwsim-lanes rows' instances in lock-step
 };
 int cmd_bench(const BenchOptions& o);
 

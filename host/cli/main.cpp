@@ -128,6 +128,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--seed", sweep_o.seed, "seed of the random inputs");
   sweep->add_flag("--blocks", sweep_o.run.blocks,
                   "also check every multiplier, adder and wired shift against exact arithmetic, over every sample");
+  sweep->add_option("--lanes", sweep_o.run.lanes,
+                    "simulate this many samples side by side in lock-step lanes of the compiled schedule (the "
+                    "results are the same; 1: one at a time)")
+      ->check(CLI::Range(1, 64));
   sweep->add_option("--csv", sweep_o.csv, "write every sample's outputs, errors and inputs here");
   sweep->add_flag("--json", sweep_o.run.json, "print JSON");
   sweep->footer("--param NAME=LO:HI narrows what the sweep draws, inside its domain: a scalar input, or\n"
@@ -189,9 +193,11 @@ int main(int argc, char** argv) {
   bench->add_option("--trace-dir", bench_o.trace_dir, "where traced runs write their VCDs (default: a temporary directory)");
   bench->add_option("--engines", bench_o.engines,
                     "only these engines: hwsim, hwsim-delta (hwsim with --scheduling delta), hwsim-compiled (with "
-                    "--scheduling compiled), handwritten, verilator, systemc, icarus")
+                    "--scheduling compiled), hwsim-lanes (--lanes instances in lock-step), handwritten, verilator, systemc, icarus")
       ->delimiter(',')
-      ->check(CLI::IsMember({"hwsim", "hwsim-delta", "hwsim-compiled", "handwritten", "verilator", "systemc", "icarus"}));
+      ->check(CLI::IsMember(
+          {"hwsim", "hwsim-delta", "hwsim-compiled", "hwsim-lanes", "handwritten", "verilator", "systemc", "icarus"}));
+  bench->add_option("--lanes", bench_o.lanes, "instances in lock-step on the hwsim-lanes rows")->check(CLI::Range(2, 64));
   bench->add_flag("--untraced", bench_o.untraced, "skip the rows with every signal traced");
   bench->footer("The peers are built by the target `peers`, each when its Debian package is installed: verilator,\n"
                 "iverilog, libsystemc-dev (scripts/setup.sh bench does both). A peer's speed counts only when its\n"
@@ -224,8 +230,13 @@ int main(int argc, char** argv) {
   render->add_option("--vcd-signals", render_o.vcd_signals, "dump only signals matching these globs, e.g. 'BVBRDF.*'")->delimiter(',');
   render->add_flag("--vcd-real", render_o.vcd_reals,
                    "also dump fixed-point words as reals; the .gtkw shows the reals in place of the words");
-  render->add_option("--scheduling", render_o.scheduling, "the simulator's: levelised (default), delta or compiled")
+  render->add_option("--scheduling", render_o.scheduling,
+                     "the simulator's: levelised, delta or compiled (default: compiled in lanes where a C++ compiler "
+                     "is present, else levelised); the pixels are the same")
       ->check(CLI::IsMember({"levelised", "delta", "compiled"}));
+  render->add_option("--lanes", render_o.lanes,
+                     "under the compiled schedule, spans simulated side by side in lock-step (1: one instance)")
+      ->check(CLI::Range(1, 64));
   render->add_option("--threads", render_o.threads, "hardware instances (bands of scanlines); 0: every core");
   render->add_option("--param", render_o.params, "fig4_10 parameter NAME=VALUE: suspend=off, margin=0.05, bvnt.d=0.005, …");
   render->add_option("--ref-interp", render_o.ref_interp, "the reference's normals: linear (classic Phong) or slerp");
