@@ -149,6 +149,11 @@ add_custom_command(
   DEPENDS ${HWSIM_SCENES} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/embed.cmake
   COMMENT "Embedding scenes")
 target_sources(hwsim_host PRIVATE ${HWSIM_SCENES_GEN})
+# The primitives' Verilog modules, which `hwsim verilog` writes beside a
+# schematic's export.
+file(GLOB HWSIM_VERILOG_LIBRARY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blocks/primitives/verilog/*.v)
+hwsim_embed(hwsim_host verilog_library KEY path INCLUDE hwsim/core/embedded.hpp TYPE hwsim::EmbeddedFile
+  NAMESPACE hwsim::hardware FUNCTION verilog_library FILES ${HWSIM_VERILOG_LIBRARY})
 
 # `hwsim --version`: the commit and compiler, written at every build (only a
 # change of them rebuilds the one file).

@@ -3,6 +3,7 @@
 #include "host/cli/version.hpp"
 #include "host/io/file_error.hpp"
 #include "host/hardware/synth_command.hpp"
+#include "host/hardware/verilog_command.hpp"
 
 #include "microcode/assembler.hpp"
 
@@ -200,6 +201,12 @@ int main(int argc, char** argv) {
 
   SynthVerilogOptions synth_o;
   auto* synth_verilog = add_synth_verilog(app, synth_o);
+  VerilogOptions verilog_o;
+  auto* verilog_cmd = add_verilog(app, verilog_o);
+  CosimOptions cosim_o;
+  auto* cosim_cmd = add_cosim(app, cosim_o);
+  SynthOptions synth_id_o;
+  auto* synth_cmd = add_synth(app, synth_id_o);
 
   RenderCmdOptions render_o;
   auto* render = app.add_subcommand("render", "render a scene through the simulated shading subsystem (Fig. 4.10)");
@@ -292,6 +299,9 @@ int main(int argc, char** argv) {
     if (*report) return cmd_report(report_o);
     if (*bench) return cmd_bench(bench_o);
     if (*synth_verilog) return cmd_synth_verilog(synth_o);
+    if (*verilog_cmd) return cmd_verilog(verilog_o);
+    if (*cosim_cmd) return cmd_cosim(cosim_o);
+    if (*synth_cmd) return cmd_synth(synth_id_o);
   } catch (const UsageError& e) {
     // Several problems (an assembler's list): each on its own line.
     say("hwsim: ", e.what());
