@@ -58,8 +58,16 @@ const std::set<std::string>& keywords() {
 std::string class_name(const Module& m) {
   int status = 0;
   std::unique_ptr<char, void (*)(void*)> d(abi::__cxa_demangle(typeid(m).name(), nullptr, nullptr, &status), std::free);
-  std::string n = status == 0 && d ? d.get() : typeid(m).name();
-  if (const auto colon = n.rfind("::"); colon != std::string::npos) n = n.substr(colon + 2);
+  std::string full = status == 0 && d ? d.get() : typeid(m).name();
+  // A template names its argument too: Trio<blocks::Register> → trio_register.
+  auto last = [](std::string t) {
+    while (!t.empty() && (t.back() == '>' || t.back() == ' ')) t.pop_back();
+    if (const auto colon = t.rfind("::"); colon != std::string::npos) t = t.substr(colon + 2);
+    return t;
+  };
+  const auto lt = full.find('<');
+  std::string n = last(full.substr(0, lt));
+  if (lt != std::string::npos) n += "_" + last(full.substr(lt + 1));
   std::string out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const char c = n[i];
@@ -70,7 +78,13 @@ std::string class_name(const Module& m) {
       out += c;
     }
   }
-  return identifier(out);
+  out = identifier(out);
+  // Never a primitive library module's name.
+  static const std::set<std::string> library = {
+      "accumulating_adder", "adder", "comparator", "constant", "counter", "half_lsb_wire", "interval_comparator",
+      "key_block", "line_buffer", "multi_operand_adder", "multiplexer", "multiplier", "prom", "register",
+      "requantize", "sequencer", "wired_shift"};
+  return library.count(out) != 0 ? out + "_device" : out;
 }
 
 bool is_device(const Module* m) { return m->cell() == nullptr && dynamic_cast<const Clock*>(m) == nullptr; }
@@ -268,6 +282,16 @@ private:
     return p.nets.size() == 1 ? c : "{" + c + "}";
   }
 
+  // An instance is named as in hwsim, unless that is also a port of the
+  // module it instantiates (a Trio's x, y, z): Verilog would hide one by
+  // the other.
+  std::string instance_name(const Module* m, const std::set<std::string>& ports) {
+    std::string n = identifier(m->name());
+    if (ports.count(n) != 0) n += "_u";
+    instance_names_[m] = n;
+    return n;
+  }
+
   void write_device(const Module* d, Design& design);
   void probes(Design& d);
 
@@ -282,6 +306,7 @@ private:
   std::set<std::string> library_;
   std::map<std::string, std::string> module_texts_; // key (body and images) → module name
   std::map<std::string, int> module_count_;
+  std::map<const Module*, std::string> instance_names_;
 };
 
 void Writer::write_device(const Module* d, Design& design) {
@@ -316,7 +341,9 @@ void Writer::write_device(const Module* d, Design& design) {
           for (const Signal* s : p.nets) read.insert(nets_.at(s).get());
         ports += (ports.empty() ? "\n    ." : ",\n    .") + p.port + "(" + connection(info, p, d) + ")";
       }
-      body += "  " + inst.module + " #(" + params + ") " + identifier(ch->name()) + " (" + ports + ");\n";
+      std::set<std::string> inner;
+      for (const auto& p : inst.ports) inner.insert(p.port);
+      body += "  " + inst.module + " #(" + params + ") " + instance_name(ch, inner) + " (" + ports + ");\n";
     } else if (is_device(ch)) {
       DeviceInfo& sub = devices_[ch];
       std::string ports;
@@ -324,7 +351,9 @@ void Writer::write_device(const Module* d, Design& design) {
         if (!p.output) read.insert(p.net);
         ports += (ports.empty() ? "\n    ." : ",\n    .") + sub.names.at(p.net) + "(" + name(info, *p.net, d) + ")";
       }
-      body += "  " + sub.module + " " + identifier(ch->name()) + " (" + ports + ");\n";
+      std::set<std::string> inner;
+      for (const Port& p : sub.ports) inner.insert(sub.names.at(p.net));
+      body += "  " + sub.module + " " + instance_name(ch, inner) + " (" + ports + ");\n";
     }
   }
 
@@ -406,7 +435,10 @@ void Writer::probes(Design& d) {
   // Verilog scopes follow the instance names, the top's being its module.
   auto scope = [&](const Module* m) {
     std::string s;
-    for (; m != &top_; m = m->parent()) s = "." + identifier(m->name()) + s;
+    for (; m != &top_; m = m->parent()) {
+      const auto it = instance_names_.find(m);
+      s = "." + (it != instance_names_.end() ? it->second : identifier(m->name())) + s;
+    }
     return d.top + s;
   };
   std::unordered_map<const Signal*, Probe> where;
