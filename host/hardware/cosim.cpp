@@ -29,7 +29,7 @@ std::string harness_source(const verilog::Design& d) {
   std::string probes, loads_pre, loads_post;
   std::size_t ni = 0;
   for (const auto& p : d.probes)
-    probes += fmt::format("    {{\"{}.{}\", {}, {}}},\n", p.scope, p.var, p.lsb, p.width);
+    probes += fmt::format("    {{\"TOP.{}.{}\", {}, {}}},\n", p.scope, p.var, p.lsb, p.width);
   std::string clock = "";
   for (const auto& in : d.inputs) {
     if (in.clock) {
