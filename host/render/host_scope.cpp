@@ -18,36 +18,20 @@ const Signal& frame_buffer_address(const Module& hw) {
 HostScope::HostScope(Simulator& sim, const Module& hw, int width)
     : Module(sim, "host"), y(*this, "y", screen), x0(*this, "x0", screen), i0(*this, "i0", screen),
       addr(*this, "addr", frame_buffer_address(hw).format()), x(*this, "x", screen), i(*this, "i", screen),
-      pixel(*this, "pixel", Format::u(24, 0)), width_(static_cast<std::uint64_t>(width)) {
+      pixel(*this, "pixel", Format::u(24, 0)),
+      op_{static_cast<std::uint64_t>(width), screen.mask(), Format::u(24, 0).mask()} {
   y.set_external();
   x0.set_external();
   i0.set_external();
   addr(frame_buffer_address(hw));
-  process<&HostScope::eval>(this, "eval")
-      .sensitive(y).sensitive(x0).sensitive(i0).sensitive(addr)
-      .drives(x).drives(i).drives(pixel)
-      .emits<&HostScope::emit_eval>();
+  cell(op_, host_op_sources());
+  combinational<&ops::HostScope::eval>("eval", {y, x0, i0, addr}, {x, i, pixel});
 }
 
 void HostScope::segment(int row, int first_x, int first_i) {
   y.write(static_cast<std::uint64_t>(row));
   x0.write(static_cast<std::uint64_t>(first_x));
   i0.write(static_cast<std::uint64_t>(first_i));
-}
-
-void HostScope::eval() {
-  const std::uint64_t a = addr.read(), px = (x0.read() + a) & screen.mask();
-  x.write(px);
-  i.write((i0.read() + a) & screen.mask());
-  pixel.write((y.read() * width_ + px) & pixel.format().mask());
-}
-
-void HostScope::emit_eval(Emitter& e) const {
-  const std::string px = e.local();
-  e.line(fmt::format("const u64 {} = ({} + {}) & {};", px, e.word(x0), e.word(addr), Emitter::u64(screen.mask())));
-  e.write(x, px);
-  e.write(i, fmt::format("{} + {}", e.word(i0), e.word(addr)));
-  e.write(pixel, fmt::format("{} * {} + {}", e.word(y), Emitter::u64(width_), px));
 }
 
 } // namespace hwsim::render
