@@ -61,19 +61,19 @@ int cmd_synth(const SynthOptions& o) {
   } catch (const hardware::SynthInputError& err) {
     throw UsageError(err.what());
   }
-  const std::optional<double> rate =
-      rep.fmax_mhz ? std::optional<double>(*rep.fmax_mhz * 1e6 / static_cast<double>(clocks)) : std::nullopt;
+  const bool has_rate = rep.fmax_mhz.has_value();
+  const double rate = has_rate ? *rep.fmax_mhz * 1e6 / static_cast<double>(clocks) : 0.0;
   if (o.json) {
     nlohmann::json j = hardware::to_json(rep);
     j["schematic"] = o.e.id;
     j["clocks_per_result"] = clocks;
-    j["results_per_second"] = rate ? nlohmann::json(*rate) : nlohmann::json(nullptr);
+    j["results_per_second"] = has_rate ? nlohmann::json(rate) : nlohmann::json(nullptr);
     std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::cout << hardware::to_text(rep);
   std::cout << fmt::format("clocks per result: {} (the bench's example input)\n", clocks);
-  if (rate) std::cout << fmt::format("results per second at Fmax: {:.4g}\n", *rate);
+  if (has_rate) std::cout << fmt::format("results per second at Fmax: {:.4g}\n", rate);
   return 0;
 }
 

@@ -1,0 +1,210 @@
+// The Verilog export (hwsim/verilog/writer.hpp) and what stands on it:
+// every catalogue schematic exports and lints clean under Verilator and
+// Icarus; Fig. 3.3's netlist reads like the figure; bad input leaves
+// nothing behind; small schematics co-simulate under Verilator bit for bit
+// with hwsim for thousands of clocks, and an adder exported one bit narrow
+// is caught by name; `hwsim synth` of Fig. 2.4 end to end. Verilator,
+// Icarus and Yosys must be installed (scripts/setup.sh test installs them).
+#include "host/hardware/cosim.hpp"
+#include "host/hardware/export.hpp"
+#include "host/hardware/tool_run.hpp"
+#include "tests/support/hwsim_process.hpp"
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+
+namespace fs = std::filesystem;
+using namespace hwsim;
+using hwsim::testing::run_hwsim;
+using hwsim::testing::slurp;
+
+namespace {
+
+fs::path out_dir(const std::string& test) {
+  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "verilog_export_test" / test;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write_files(const verilog::Design& d, const fs::path& dir) {
+  fs::create_directories(dir);
+  for (const auto& f : d.files) std::ofstream(dir / f.name) << f.text;
+}
+
+// Runs a tool in `dir`; its status and its whole output.
+std::pair<int, std::string> tool(const std::vector<std::string>& argv, const fs::path& dir) {
+  const fs::path log = dir / (argv[0] + ".log");
+  const auto r = hardware::run_tool(argv, dir, log, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+  return {r.status, slurp(log)};
+}
+
+struct FaultEnv {
+  explicit FaultEnv(const char* kind) { setenv("HWSIM_VERILOG_FAULT", kind, 1); }
+  ~FaultEnv() { unsetenv("HWSIM_VERILOG_FAULT"); }
+};
+
+} // namespace
+
+TEST_CASE("every catalogue schematic exports Verilog that Verilator -Wall and Icarus -g2005 pass without a warning") {
+  REQUIRE_MESSAGE(hardware::on_path("verilator"), "verilator is not installed (scripts/setup.sh test installs it)");
+  REQUIRE_MESSAGE(hardware::on_path("iverilog"), "iverilog is not installed (scripts/setup.sh test installs it)");
+  const fs::path root = out_dir("lint");
+  std::size_t n = 0;
+  for (const auto& entry : schematics::catalogue()) {
+    CAPTURE(entry.info.id);
+    auto e = hardware::export_schematic(entry.info.id, {});
+    const fs::path dir = root / entry.info.id;
+    write_files(e.design, dir);
+    CHECK(e.design.top == entry.info.id);
+    std::vector<std::string> v = {"verilator", "--lint-only", "-Wall", "--top-module", e.design.top};
+    std::vector<std::string> i = {"iverilog", "-g2005", "-Wall", "-o", "/dev/null", "-s", e.design.top};
+    for (const auto& m : e.design.modules) {
+      v.push_back(m);
+      i.push_back(m);
+    }
+    const auto [vs, vlog] = tool(v, dir);
+    CHECK_MESSAGE(vs == 0, vlog);
+    CHECK_MESSAGE(vlog.find("%Warning") == std::string::npos, vlog);
+    const auto [is, ilog] = tool(i, dir);
+    CHECK_MESSAGE(is == 0, ilog);
+    CHECK_MESSAGE(ilog.empty(), ilog);
+    // Every signal hwsim has is either in the export or inside one block.
+    CHECK(e.design.probes.size() + e.design.unprobed.size() == e.bench.sim->signals().size());
+    ++n;
+  }
+  CHECK(n == schematics::catalogue().size());
+  CHECK(n >= 21);
+}
+
+TEST_CASE("Fig. 3.3's export reads like the figure: its instance names, one library module per kind, its PROM images") {
+  auto e = hardware::export_schematic("fig3_3", {});
+  const auto& d = e.design;
+  std::string top;
+  std::set<std::string> names;
+  for (const auto& f : d.files) {
+    names.insert(f.name);
+    if (f.name == "fig3_3.v") top = f.text;
+  }
+  REQUIRE(!top.empty());
+  // The blocks Fig. 3.3 draws (blocks/figures/ch3/fig3_3.hpp), each an
+  // instance of its kind's module under the figure's label.
+  const std::pair<const char*, const char*> blocks[] = {
+      {"interval_comparator", "Cmp"}, {"prom", "KA"},      {"prom", "KB"},       {"prom", "KC"},
+      {"counter", "CT2"},             {"multiplexer", "MS"}, {"multiplier", "MUL"}, {"register", "RG"},
+      {"accumulating_adder", "PSm"},  {"sequencer", "SEQ"}};
+  for (const auto& [kind, label] : blocks) {
+    CAPTURE(label);
+    CHECK(std::regex_search(top, std::regex(std::string("\\n  ") + kind + " #\\([^;]*\\) " + label + " \\(")));
+    CHECK(names.count(std::string(kind) + ".v") == 1);
+  }
+  // Four intervals' coefficients (Table 3.1) in 16-word PROMs addressed by
+  // the 4-bit {neg, interval} code: 16 lines of ⌈25/4⌉ = 7 hex digits.
+  for (const char* p : {"fig3_3_KA.hex", "fig3_3_KB.hex", "fig3_3_KC.hex"}) {
+    CAPTURE(p);
+    const auto it = std::find_if(d.files.begin(), d.files.end(), [&](const auto& f) { return f.name == p; });
+    REQUIRE(it != d.files.end());
+    CHECK(std::regex_match(it->text, std::regex("([0-9a-f]{7}\\n){16}")));
+  }
+  // The top's inputs: the clock, start and the 18-bit argument x.
+  REQUIRE(d.inputs.size() == 3);
+  CHECK(d.inputs[0].name == "clk");
+  CHECK(d.inputs[0].clock);
+  CHECK(d.inputs[1].name == "start");
+  CHECK(d.inputs[2].name == "x");
+  CHECK(d.inputs[2].width == 18);
+  // The accumulator's word is where hwsim's VCD has it.
+  bool found = false;
+  for (const auto& p : d.probes)
+    if (p.signal->path() == "fig3_3.PSm.q") found = p.scope == "fig3_3.PSm" && p.var == "q" && p.lsb == 0;
+  CHECK(found);
+}
+
+TEST_CASE("hwsim verilog refuses an unknown schematic, a bad parameter and an unwritable folder in one line, writing nothing") {
+  const fs::path dir = out_dir("bad_input");
+  hwsim::testing::spit(dir / "file", "not a folder\n");
+  struct Case {
+    std::vector<std::string> args;
+    const char* says;
+  };
+  const Case cases[] = {
+      {{"verilog", "fig9_9", "--out", "a"}, "fig9_9"},
+      {{"verilog", "fig3_3", "--param", "coeffs=nonesuch", "--out", "b"}, "coeffs"},
+      {{"verilog", "fig3_3", "--out", "file/sub"}, "file"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.args[1]);
+    const auto r = run_hwsim(dir, c.args);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.err.find(c.says) != std::string::npos);
+  }
+  CHECK(hwsim::testing::files_below(dir) == std::vector<std::string>{"file"});
+}
+
+TEST_CASE("hwsim verilog writes every file into --out at once") {
+  const fs::path dir = out_dir("written");
+  const auto r = run_hwsim(dir, {"verilog", "fig3_6", "--out", "rtl/fig3_6"});
+  REQUIRE(r.status == 0);
+  auto e = hardware::export_schematic("fig3_6", {});
+  std::vector<std::string> want;
+  for (const auto& f : e.design.files) want.push_back("rtl/fig3_6/" + f.name);
+  std::sort(want.begin(), want.end());
+  CHECK(hwsim::testing::files_below(dir) == want);
+  for (const auto& f : e.design.files) CHECK(slurp(dir / "rtl/fig3_6" / f.name) == f.text);
+}
+
+TEST_CASE("small schematics run bit for bit alike under Verilator and hwsim for thousands of clocks") {
+  REQUIRE_MESSAGE(hardware::on_path("verilator"), "verilator is not installed (scripts/setup.sh test installs it)");
+  for (const char* id : {"fig3_3", "fig2_5", "fig3_6"}) {
+    CAPTURE(id);
+    auto e = hardware::export_schematic(id, {});
+    hardware::CosimRequest r;
+    r.clocks = 3000;
+    r.work = out_dir(std::string("cosim_") + id);
+    const auto res = hardware::cosim(e, r);
+    CHECK_MESSAGE(!res.first, res.first ? res.first->signal : "");
+    CHECK(res.clocks == 3000);
+    CHECK(res.signals == e.bench.sim->signals().size() - e.design.unprobed.size());
+    CHECK(res.signals > 10);
+    CHECK(res.computations > 1);
+  }
+}
+
+TEST_CASE("an adder exported one bit narrow makes cosim fail at the adder's sum, with both words") {
+  REQUIRE_MESSAGE(hardware::on_path("verilator"), "verilator is not installed (scripts/setup.sh test installs it)");
+  FaultEnv fault("Adder");
+  auto e = hardware::export_schematic("fig2_5", {});
+  hardware::CosimRequest r;
+  r.clocks = 2000;
+  r.work = out_dir("cosim_fault");
+  const auto res = hardware::cosim(e, r);
+  REQUIRE(res.first);
+  // Fig. 2.5's first adder is Sm1 of the Horner chain POLY; a sum one bit
+  // narrower loses its top bit, so the Verilog word is hwsim's without it.
+  CHECK(res.first->signal == "fig2_5.POLY.Sm1.sum");
+  const std::uint64_t top_bit = std::uint64_t{1} << (res.first->width - 1);
+  CHECK((res.first->hwsim & top_bit) != 0);
+  CHECK(res.first->rtl == (res.first->hwsim & ~top_bit));
+}
+
+TEST_CASE("hwsim synth of Fig. 2.4 gives its gates, no flip-flop of its own and one result a clock") {
+  REQUIRE_MESSAGE(hardware::on_path("yosys"), "yosys is not installed (scripts/setup.sh test installs it)");
+  const fs::path dir = out_dir("synth");
+  const auto r = run_hwsim(dir, {"synth", "fig2_4", "--json"});
+  REQUIRE_MESSAGE(r.status == 0, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["schematic"] == "fig2_4");
+  CHECK(j["top"] == "fig2_4");
+  // Fig. 2.4 is three multipliers and two adders, no register: all gates.
+  CHECK(j["design"]["flip_flops"] == 0);
+  CHECK(j["design"]["gates"].get<long>() > 1000);
+  CHECK(j["clocks_per_result"] == 1);
+}
