@@ -62,7 +62,9 @@ int cmd_verilog(const VerilogOptions& o) {
     j["files"] = files;
     j["inputs"] = in;
     j["signals"] = d.probes.size();
-    j["signals_inside_cells"] = d.unprobed.size();
+    nlohmann::json inside = nlohmann::json::array();
+    for (const Signal* s : d.unprobed) inside.push_back(s->path());
+    j["signals_inside_blocks"] = inside;
     std::cout << j.dump(2) << "\n";
     return 0;
   }

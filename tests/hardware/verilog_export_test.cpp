@@ -170,7 +170,7 @@ TEST_CASE("small schematics run bit for bit alike under Verilator and hwsim for 
     r.clocks = 3000;
     r.work = out_dir(std::string("cosim_") + id);
     const auto res = hardware::cosim(e, r);
-    CHECK_MESSAGE(!res.first, res.first ? res.first->signal : "");
+    CHECK_MESSAGE(!res.first.has_value(), (res.first ? res.first->signal : std::string()));
     CHECK(res.clocks == 3000);
     CHECK(res.signals == e.bench.sim->signals().size() - e.design.unprobed.size());
     CHECK(res.signals > 10);
@@ -186,7 +186,7 @@ TEST_CASE("an adder exported one bit narrow makes cosim fail at the adder's sum,
   r.clocks = 2000;
   r.work = out_dir("cosim_fault");
   const auto res = hardware::cosim(e, r);
-  REQUIRE(res.first);
+  REQUIRE(res.first.has_value());
   // Fig. 2.5's first adder is Sm1 of the Horner chain POLY; a sum one bit
   // narrower loses its top bit, so the Verilog word is hwsim's without it.
   CHECK(res.first->signal == "fig2_5.POLY.Sm1.sum");
