@@ -62,9 +62,13 @@ int cmd_cosim(const CosimOptions& o) {
                              o.e.id, f.clock, f.signal, f.hwsim, digits, f.rtl, digits, f.verilog, res.clocks);
   } else {
     std::cout << fmt::format("{}: {} clocks, {} signals agree ({} computations; Verilator build {:.1f} s, run {:.1f} "
-                             "s; {} signals inside blocks not compared)\n",
+                             "s{})\n",
                              o.e.id, res.clocks, res.signals, res.computations, res.build_s, res.run_s,
-                             res.inside_blocks);
+                             res.inside_blocks == 0
+                                 ? std::string()
+                                 : fmt::format("; {} with no word in the export: a block's inner state, unconnected "
+                                               "pins",
+                                               res.inside_blocks));
   }
   return res.first ? 1 : 0;
 }

@@ -76,8 +76,9 @@ int cmd_verilog(const VerilogOptions& o) {
   std::string ins;
   for (const auto& i : d.inputs) ins += (ins.empty() ? "" : ", ") + (i.width == 1 ? i.name : fmt::format("{}[{}]", i.name, i.width));
   std::cout << "inputs: " << ins << "\n";
-  std::cout << fmt::format("signals: {} of hwsim's {} have a word in the export (the rest are inside a block)\n",
-                           d.probes.size(), d.probes.size() + d.unprobed.size());
+  std::cout << fmt::format("signals: {} of hwsim's {} have a word in the export{}\n", d.probes.size(),
+                           d.probes.size() + d.unprobed.size(),
+                           d.unprobed.empty() ? "" : " (the rest: a block's inner state, or pins left unconnected)");
   return 0;
 }
 
