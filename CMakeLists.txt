@@ -168,6 +168,11 @@ hwsim_embed(hwsim_host scenes KEY stem INCLUDE host/render/scene.hpp TYPE Embedd
 # The host's own ops (the render's host scope), for the compiled schedule.
 hwsim_embed(hwsim_host host_op_sources KEY path INCLUDE hwsim/core/embedded.hpp TYPE hwsim::EmbeddedFile
   NAMESPACE hwsim::render FUNCTION host_op_sources FILES ${CMAKE_CURRENT_SOURCE_DIR}/host/render/ops/host_scope.hpp)
+# The primitives' Verilog modules, which `hwsim verilog` writes beside a
+# schematic's export.
+file(GLOB HWSIM_VERILOG_LIBRARY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blocks/primitives/verilog/*.v)
+hwsim_embed(hwsim_host verilog_library KEY path INCLUDE hwsim/core/embedded.hpp TYPE hwsim::EmbeddedFile
+  NAMESPACE hwsim::hardware FUNCTION verilog_library FILES ${HWSIM_VERILOG_LIBRARY})
 
 # `hwsim --version`: the commit and compiler, written at every build (only a
 # change of them rebuilds the one file).
