@@ -41,7 +41,10 @@ if [ -n "$missing" ]; then
 fi
 
 jobs=$(nproc)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# ccache, where the machine has it, for rebuilds (a fresh machine has none).
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
 # The main job and synthesis need the tool alone; the tests and the bench build everything.
 if [ "$mode" = run ] || [ "$mode" = synth ]; then cmake --build build -j"$jobs" --target hwsim; else cmake --build build -j"$jobs"; fi
 
@@ -72,7 +75,7 @@ if [ "$mode" = run ]; then
 fi
 
 (cd build && ctest --output-on-failure -j"$jobs")
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHWSIM_SANITIZE=ON -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" >/dev/null
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHWSIM_SANITIZE=ON -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" "${launcher[@]}" >/dev/null
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
 # A minute of fuzzing per reader of hostile text (a clang build in build-fuzz).
