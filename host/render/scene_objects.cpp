@@ -62,6 +62,8 @@ ObjMesh Reader::obj_mesh(const toml::table& t, std::string& shown) const {
   const std::string name = str(t, "obj", "");
   const std::filesystem::path path = base_ / name; // an absolute name replaces base_
   shown = path.lexically_normal().string();
+  for (char& c : shown) // a message is one line: a name's control characters shown as '?'
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
   std::string text;
   try {
     text = host::io::read_input(path.string(), host::io::kObjLimit, "OBJ file");
