@@ -2,6 +2,7 @@
 // host's writes and the one run loop.
 #include "blocks/benches/bench.hpp"
 
+#include "blocks/benches/vec3.hpp"
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/counter.hpp"
 #include "blocks/primitives/register.hpp"
@@ -51,13 +52,8 @@ std::vector<Values> Bench::sweep_inputs(std::size_t samples, std::uint64_t seed,
       Range r{p.lo, p.hi};
       if (auto it = ranges.find(p.name); it != ranges.end()) r = it->second;
       if (p.shape == Shape::vector3) {
-        double x, y, z, n2;
-        do {
-          x = rng.uniform(-1, 1), y = rng.uniform(-1, 1), z = rng.uniform(-1, 1);
-          n2 = x * x + y * y + z * z;
-        } while (n2 < 1e-6 || n2 > 1);
-        const double n = std::sqrt(n2);
-        v[p.name] = {x / n, y / n, z / n};
+        const vec::Vec3 u = vec::random_unit(rng);
+        v[p.name] = {u[0], u[1], u[2]};
       } else {
         const double t = grid ? (g > 1 ? static_cast<double>(k) / static_cast<double>(g - 1) : 0.5) : rng.uniform(0, 1);
         v[p.name] = {r.lo + (r.hi - r.lo) * t};

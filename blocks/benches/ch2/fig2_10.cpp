@@ -15,7 +15,7 @@ const Info& Fig2_10Bench::static_info() {
 
 Fig2_10Bench::Fig2_10Bench(Simulator& sim, const Params& p) : Fig2_10Bench(sim, ParamReader(p, "fig2_10")) {}
 
-Fig2_10Bench::Fig2_10Bench(Simulator& sim, ParamReader r) : QuadraticSpanBench(r), dev(sim, "fig2_10", config(r)) {
+Fig2_10Bench::Fig2_10Bench(Simulator& sim, ParamReader r) : FigureBench(r), dev(sim, "fig2_10", config(r)) {
   r.finish();
   bind(dev, dev.seq);
 }

@@ -1,16 +1,16 @@
 // The bench of Fig. 2.10: the span normals by forward differences, and the growth of their rounding.
 #pragma once
 
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/ch2/quad_span.hpp"
 #include "blocks/figures/ch2/fig2_10.hpp"
 
 namespace hwsim::schematics {
 
-class Fig2_10Bench final : public QuadraticSpanBench {
+class Fig2_10Bench final : public FigureBench<Fig2_10Bench, QuadraticSpanBench> {
 public:
   Fig2_10Bench(Simulator& sim, const Params& p);
   static const Info& static_info();
-  const Info& info() const override { return static_info(); }
   static figures::QuadraticSpan::Config config(ParamReader& r) {
     return QuadraticSpanBench::config(r, "fig2_10", figures::Fig2_10::control_fields(), figures::Fig2_10::status_inputs());
   }

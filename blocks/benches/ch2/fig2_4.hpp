@@ -2,17 +2,16 @@
 // warning where the sum saturates (non-unit inputs whose products add past ±2).
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/figures/ch2/fig2_4.hpp"
 
 namespace hwsim::schematics {
 
-class Fig2_4Bench final : public Bench {
+class Fig2_4Bench final : public FigureBench<Fig2_4Bench> {
 public:
   Fig2_4Bench(Simulator& sim, const Params& p);
   static const Info& static_info();
-  const Info& info() const override { return static_info(); }
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
   Values outputs() const override;

@@ -2,7 +2,7 @@
 // coefficient set by name, and the sets' own errors beside the hardware's.
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/figures/ch2/fig2_5.hpp"
 
@@ -12,16 +12,14 @@ namespace hwsim::schematics {
 /// the set the thesis builds Fig. 2.6 with).
 const approx::CoeffSet& inv_sqrt_set(ParamReader& r);
 
-class Fig2_5Bench final : public Bench {
+class Fig2_5Bench final : public FigureBench<Fig2_5Bench> {
 public:
   Fig2_5Bench(Simulator& sim, const Params& p);
   static const Info& static_info();
-  const Info& info() const override { return static_info(); }
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
   Values outputs() const override;
   Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &dev.seq; }
   std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
   std::vector<Table> sweep_analysis(std::size_t samples) override;

@@ -3,22 +3,20 @@
 // polynomial's domain.
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/figures/ch2/fig2_6.hpp"
 
 namespace hwsim::schematics {
 
-class Fig2_6Bench final : public Bench {
+class Fig2_6Bench final : public FigureBench<Fig2_6Bench> {
 public:
   Fig2_6Bench(Simulator& sim, const Params& p);
   static const Info& static_info();
-  const Info& info() const override { return static_info(); }
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
   Values outputs() const override;
   Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &dev.seq; }
   std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,

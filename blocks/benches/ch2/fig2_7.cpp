@@ -2,7 +2,6 @@
 #include "blocks/benches/ch2/fig2_7.hpp"
 
 #include "blocks/benches/ch2/fig2_5.hpp"
-#include "blocks/benches/ch2/span_io.hpp"
 #include "blocks/benches/ch2/norm_common.hpp"
 
 #include <algorithm>
@@ -32,18 +31,11 @@ Fig2_7Bench::Fig2_7Bench(Simulator& sim, const Params& p) : Fig2_7Bench(sim, Par
 Fig2_7Bench::Fig2_7Bench(Simulator& sim, ParamReader r)
     : set_(&inv_sqrt_set(r)), cfg_(config(r)), dev(sim, "fig2_7", cfg_) {
   r.finish();
-  attach(dev);
+  bind(dev);
 }
 
-std::vector<PortSpec> Fig2_7Bench::ports() const {
-  const Format f = dev.nax.format();
-  const std::string dom = cfg_.wide ? "unit vectors at most 90° apart" : "unit vectors at most 90° apart (45° for the thesis's polynomial)";
-  return {
-      {"na", true, Shape::vector3, f, "left end normal N_a (x,y,z)", -1, 1, dom, {0.6, 0.8, 0.0}},
-      {"nb", true, Shape::vector3, f, "right end normal N_b (x,y,z)", -1, 1, dom, {0.0, 0.6, 0.8}},
-      {"m", true, Shape::scalar, dev.m.format(), "span length in pixels, both ends included", 2, 256, "2–256", {16}},
-      {"n", false, Shape::vector_span, f, "the m pixel normals, x y z per pixel (OUT)", 0, 0, "", {}},
-  };
+std::string Fig2_7Bench::ends_domain() const {
+  return cfg_.wide ? "unit vectors at most 90° apart" : "unit vectors at most 90° apart (45° for the thesis's polynomial)";
 }
 
 std::map<std::string, std::string> Fig2_7Bench::parameters() const {
@@ -53,51 +45,20 @@ std::map<std::string, std::string> Fig2_7Bench::parameters() const {
           {"domain", cfg_.wide ? "wide" : "thesis"}};
 }
 
-void Fig2_7Bench::load(const Values& in) {
-  const auto& a = get(in, "na", 3);
-  const auto& b = get(in, "nb", 3);
-  const int mv = normc::span_length(in);
-  load_ends(dev, a, b, mv);
-  m_ = static_cast<std::size_t>(mv);
-  for (std::size_t i = 0; i < 3; ++i) dev.out[i].clear(m_ + 1);
-}
-
-Values Fig2_7Bench::outputs() const {
-  refuse_overrun();
-  return {{"n", normc::interleave(dev.out.x, dev.out.y, dev.out.z, m_)}};
-}
-
-std::string Fig2_7Bench::overrun() const { return span_overrun("OUT", dev.out.x, dev.out.y, dev.out.z, m_); }
-
 Values Fig2_7Bench::reference(const Values& in) const {
   // The exact spherical (slerp) normal at t = i/(m − 1): what bisection
   // approximates (every bisection point lies on it exactly).
-  const normc::Vec a = normc::vec_of(in, "na"), b = normc::vec_of(in, "nb");
-  const int mv = normc::span_length(in);
-  std::vector<double> n;
-  for (int i = 0; i < mv; ++i) {
-    const normc::Vec v = normc::slerp(a, b, mv > 1 ? static_cast<double>(i) / (mv - 1) : 0.0);
-    n.insert(n.end(), v.begin(), v.end());
-  }
-  return {{"n", n}};
+  return span_reference(in, normc::slerp);
 }
 
 std::vector<std::string> Fig2_7Bench::domain_warnings(const Values& in) const {
-  auto w = Bench::domain_warnings(in);
-  for (auto& s : normc::unit_warnings(in, {"na", "nb"})) w.push_back(s);
-  for (auto& s : normc::angle_warnings(in, 90, "the error estimate no longer bounds the error and z₀ < 0 is below "
-                                               "the polynomial's pieces"))
-    w.push_back(s);
+  auto w = span_warnings(in, "the error estimate no longer bounds the error and z₀ < 0 is below the polynomial's "
+                            "pieces");
   if (!cfg_.wide)
     for (auto& s : normc::angle_warnings(in, 45, "domain=thesis: the first halving's z₀ < √2 is outside the "
                                                  "thesis's polynomial (its length error skews every later halving)"))
       w.push_back(s);
   return w;
-}
-
-std::vector<Values> Fig2_7Bench::sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                         const std::map<std::string, Range>& ranges) const {
-  return normc::span_sweep_inputs(samples, seed, ranges, 90);
 }
 
 std::vector<Table> Fig2_7Bench::sweep_analysis(std::size_t samples) {

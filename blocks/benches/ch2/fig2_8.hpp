@@ -2,17 +2,16 @@
 // formulas in double.
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/figures/ch2/fig2_8.hpp"
 
 namespace hwsim::schematics {
 
-class Fig2_8Bench final : public Bench {
+class Fig2_8Bench final : public FigureBench<Fig2_8Bench> {
 public:
   Fig2_8Bench(Simulator& sim, const Params& p);
   static const Info& static_info();
-  const Info& info() const override { return static_info(); }
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
   Values outputs() const override;

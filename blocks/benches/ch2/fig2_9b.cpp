@@ -11,7 +11,7 @@ const Info& Fig2_9bBench::static_info() {
 
 Fig2_9bBench::Fig2_9bBench(Simulator& sim, const Params& p) : Fig2_9bBench(sim, ParamReader(p, "fig2_9b")) {}
 
-Fig2_9bBench::Fig2_9bBench(Simulator& sim, ParamReader r) : QuadraticSpanBench(r), dev(sim, "fig2_9b", config(r)) {
+Fig2_9bBench::Fig2_9bBench(Simulator& sim, ParamReader r) : FigureBench(r), dev(sim, "fig2_9b", config(r)) {
   r.finish();
   bind(dev, dev.seq);
 }

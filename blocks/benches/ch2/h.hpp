@@ -2,7 +2,7 @@
 // coefficient set by name, and the sets' own errors beside the thesis's claims.
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/figures/ch2/h_block.hpp"
 
@@ -20,11 +20,10 @@ std::vector<std::string> h_sweep_sets();
 /// The h coefficient set named by parameter `coeffs` (default "thesis-3").
 const approx::CoeffSet& h_set(ParamReader& r);
 
-class HBench final : public Bench {
+class HBench final : public FigureBench<HBench> {
 public:
   HBench(Simulator& sim, const Params& p);
   static const Info& static_info();
-  const Info& info() const override { return static_info(); }
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
   Values outputs() const override;

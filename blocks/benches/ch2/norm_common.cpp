@@ -8,8 +8,6 @@
 
 namespace hwsim::schematics::normc {
 
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
 Vec normalize(const Vec& a) {
   const double n = norm(a);
   if (n == 0) return a;
@@ -17,7 +15,7 @@ Vec normalize(const Vec& a) {
 }
 
 double angle_deg(const Vec& a, const Vec& b) {
-  const Vec c{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  const Vec c = vec::cross(a, b);
   return std::atan2(norm(c), dot(a, b)) * 180 / std::numbers::pi;
 }
 
@@ -26,20 +24,6 @@ Vec slerp(const Vec& a, const Vec& b, double t) {
   if (psi < 1e-12) return a;
   const double s = std::sin(psi), wa = std::sin((1 - t) * psi) / s, wb = std::sin(t * psi) / s;
   return {wa * a[0] + wb * b[0], wa * a[1] + wb * b[1], wa * a[2] + wb * b[2]};
-}
-
-Vec lerp(const Vec& a, const Vec& b, double t) {
-  return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
-}
-
-Vec random_unit(Rng& rng) {
-  double x, y, z, n2;
-  do {
-    x = rng.uniform(-1, 1), y = rng.uniform(-1, 1), z = rng.uniform(-1, 1);
-    n2 = x * x + y * y + z * z;
-  } while (n2 < 1e-6 || n2 > 1);
-  const double n = std::sqrt(n2);
-  return {x / n, y / n, z / n};
 }
 
 Vec at_angle(const Vec& a, double deg, Rng& rng) {
@@ -104,7 +88,7 @@ std::vector<Values> pair_sweep_inputs(std::size_t samples, std::uint64_t seed, d
 }
 
 std::vector<Values> span_sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                      const std::map<std::string, Range>& ranges, double max_deg) {
+                                      const std::map<std::string, Range>& ranges, double angle_lo, double angle_hi) {
   Rng rng(seed);
   double mlo = 2, mhi = 256;
   if (auto it = ranges.find("m"); it != ranges.end()) {
@@ -116,7 +100,7 @@ std::vector<Values> span_sweep_inputs(std::size_t samples, std::uint64_t seed,
     return Values{{"na", {a[0], a[1], a[2]}}, {"nb", {b[0], b[1], b[2]}}, {"m", {std::round(mv)}}};
   };
   std::vector<Values> out;
-  const std::pair<double, double> corners[] = {{mhi, max_deg}, {mlo, max_deg}, {mhi, 0}, {mlo, 0}};
+  const std::pair<double, double> corners[] = {{mhi, angle_hi}, {mlo, angle_hi}, {mhi, angle_lo}, {mlo, angle_lo}};
   for (const auto& [mv, ang] : corners)
     if (out.size() < samples) out.push_back(sample(mv, ang));
   const std::size_t g = samples / 2 > out.size() ? samples / 2 - out.size() : 0;
@@ -125,9 +109,10 @@ std::vector<Values> span_sweep_inputs(std::size_t samples, std::uint64_t seed,
   for (std::size_t k = 0; k < g; ++k) {
     const double u = nm > 1 ? static_cast<double>(k % nm) / static_cast<double>(nm - 1) : 0.5;
     const double v = na > 1 ? static_cast<double>(k / nm) / static_cast<double>(na - 1) : 0.5;
-    out.push_back(sample(mlo + (mhi - mlo) * u, max_deg * v));
+    out.push_back(sample(mlo + (mhi - mlo) * u, angle_lo + (angle_hi - angle_lo) * v));
   }
-  while (out.size() < samples) out.push_back(sample(std::floor(rng.uniform(mlo, mhi + 1 - 1e-9)), rng.uniform(0, max_deg)));
+  while (out.size() < samples)
+    out.push_back(sample(std::floor(rng.uniform(mlo, mhi + 1 - 1e-9)), rng.uniform(angle_lo, angle_hi)));
   return out;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "blocks/benches/ports.hpp"
+#include "blocks/benches/vec3.hpp"
 #include "blocks/numerics/approx.hpp"
 #include "blocks/primitives/sink.hpp"
 
@@ -15,19 +16,18 @@
 
 namespace hwsim::schematics::normc {
 
-using Vec = std::array<double, 3>;
+using Vec = vec::Vec3;
 
-double dot(const Vec& a, const Vec& b);
-double norm(const Vec& a);
+using vec::dot;
+using vec::lerp; // a + t(b − a), not normalised
+using vec::norm;
+using vec::random_unit;
 Vec normalize(const Vec& a);
 /// The angle between two non-zero vectors in degrees (atan2 of |a × b| and
 /// a·b, accurate at small angles where acos is not).
 double angle_deg(const Vec& a, const Vec& b);
 /// The unit slerp normal at t between unit a and b (a for a ≈ b).
 Vec slerp(const Vec& a, const Vec& b, double t);
-/// a + t(b − a), not normalised.
-Vec lerp(const Vec& a, const Vec& b, double t);
-Vec random_unit(Rng& rng);
 /// A unit vector at `deg` degrees from unit `a`, in a random direction.
 Vec at_angle(const Vec& a, double deg, Rng& rng);
 /// The three values of vector port `name` (InputError if absent or not three).
@@ -44,11 +44,12 @@ std::vector<std::string> angle_warnings(const Values& in, double max_deg, const 
 /// Sweep inputs for a pair schematic: random unit na, nb at angles from 0 to
 /// `max_deg` — half a grid of angles (ends included), half random.
 std::vector<Values> pair_sweep_inputs(std::size_t samples, std::uint64_t seed, double max_deg);
-/// Sweep inputs for a span schematic: the corners (m = 2 and 256 at 0° and
-/// 90°), then a grid over (m, angle), then random spans; `ranges` may narrow
-/// m ("--param m=LO:HI").
+/// Sweep inputs for a span schematic: the documented worst cases first (the
+/// longest span at the widest angle, then the other corners of m = 2–256 and
+/// angles `angle_lo`–`angle_hi` degrees), then a grid over (m, angle), then
+/// random spans; `ranges` may narrow m ("--param m=LO:HI").
 std::vector<Values> span_sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                      const std::map<std::string, Range>& ranges, double max_deg = 90);
+                                      const std::map<std::string, Range>& ranges, double angle_lo, double angle_hi);
 
 /// The span length m: a whole number (InputError otherwise).
 int span_length(const Values& in);

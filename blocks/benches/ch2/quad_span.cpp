@@ -195,35 +195,8 @@ std::vector<std::string> QuadraticSpanBench::domain_warnings(const Values& in) c
 }
 
 std::vector<Values> QuadraticSpanBench::sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                                const std::map<std::string, Range>& ranges) const {
-  Rng rng(seed);
-  double mlo = 2, mhi = 256;
-  if (auto it = ranges.find("m"); it != ranges.end()) {
-    mlo = std::clamp(std::ceil(it->second.lo), 2.0, 511.0);
-    mhi = std::clamp(std::floor(it->second.hi), mlo, 511.0);
-  }
-  const double alo = angle_lo_, ahi = angle_hi_;
-  auto sample = [&](double mv, double ang) {
-    const quad::Vec a = quad::random_unit(rng), b = quad::at_angle(a, ang, rng);
-    return Values{{"na", {a[0], a[1], a[2]}}, {"nb", {b[0], b[1], b[2]}}, {"m", {std::round(mv)}}};
-  };
-  std::vector<Values> out;
-  // The documented worst cases first (longest span at the widest angle, and
-  // the other corners), then a grid over (m, angle), then random spans.
-  const std::pair<double, double> corners[] = {{mhi, ahi}, {mlo, ahi}, {mhi, alo}, {mlo, alo}};
-  for (const auto& [mv, ang] : corners)
-    if (out.size() < samples) out.push_back(sample(mv, ang));
-  const std::size_t g = samples / 2 > out.size() ? samples / 2 - out.size() : 0;
-  const auto nm = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(g))));
-  const std::size_t na = nm ? (g + nm - 1) / nm : 0;
-  for (std::size_t k = 0; k < g; ++k) {
-    const double u = nm > 1 ? static_cast<double>(k % nm) / static_cast<double>(nm - 1) : 0.5;
-    const double v = na > 1 ? static_cast<double>(k / nm) / static_cast<double>(na - 1) : 0.5;
-    out.push_back(sample(mlo + (mhi - mlo) * u, alo + (ahi - alo) * v));
-  }
-  while (out.size() < samples)
-    out.push_back(sample(std::floor(rng.uniform(mlo, mhi + 1 - 1e-9)), rng.uniform(alo, ahi)));
-  return out;
+                                                     const std::map<std::string, Range>& ranges) const {
+  return normc::span_sweep_inputs(samples, seed, ranges, angle_lo_, angle_hi_);
 }
 
 std::vector<Table> QuadraticSpanBench::sweep_analysis(std::size_t samples) {

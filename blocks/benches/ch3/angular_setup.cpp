@@ -1,6 +1,7 @@
 // The angular method's span set-up (angular_setup.hpp).
 #include "blocks/benches/ch3/angular_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -9,12 +10,12 @@ namespace hwsim::schematics {
 
 namespace angular {
 
+using vec::cross;
+using vec::norm;
+using vec::scaled;
+
 namespace {
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-Vec3 scaled(const Vec3& a, double k) { return {a[0] * k, a[1] * k, a[2] * k}; }
+// Unlike vec::unit, a zero vector here is a caller's error.
 Vec3 unit(const Vec3& a) {
   const double n = norm(a);
   if (!(n > 0)) throw std::invalid_argument("a zero vector has no direction");
@@ -79,6 +80,33 @@ std::pair<Vec3, Vec3> random_pair(Rng& rng, double angle) {
   const Vec3 b{std::cos(angle) * a[0] + std::sin(angle) * t[0], std::cos(angle) * a[1] + std::sin(angle) * t[1],
                std::cos(angle) * a[2] + std::sin(angle) * t[2]};
   return {a, b};
+}
+
+std::vector<SweepSpan> sweep_spans(std::size_t samples, std::uint64_t seed, const std::map<std::string, Range>& ranges,
+                                   int max_m, double angle_min, double angle_max) {
+  Range ra{0, std::numbers::pi / 2}, rm{2, double(max_m)};
+  if (auto it = ranges.find("phi"); it != ranges.end()) ra = it->second;
+  if (auto it = ranges.find("m"); it != ranges.end()) rm = it->second;
+  rm.lo = std::clamp(std::ceil(rm.lo), 2.0, double(max_m));
+  rm.hi = std::clamp(std::floor(rm.hi), rm.lo, double(max_m));
+  Rng rng(seed);
+  std::vector<SweepSpan> out;
+  const std::size_t g = samples / 2;
+  for (std::size_t k = 0; k < samples; ++k) {
+    double ta, tm;
+    if (k < g) {
+      ta = static_cast<double>(k % 10) / 9;
+      tm = static_cast<double>((k / 10) % 10) / 9;
+    } else {
+      ta = rng.uniform(0, 1);
+      tm = rng.uniform(0, 1);
+    }
+    const double angle = std::clamp(ra.lo + (ra.hi - ra.lo) * ta, angle_min, angle_max);
+    const int m = static_cast<int>(std::lround(rm.lo * std::pow(rm.hi / rm.lo, tm)));
+    auto [na, nb] = random_pair(rng, angle);
+    out.push_back({na, nb, random_unit(rng), m});
+  }
+  return out;
 }
 
 } // namespace angular

@@ -5,15 +5,19 @@
 #pragma once
 
 #include "blocks/benches/ports.hpp"
+#include "blocks/benches/vec3.hpp"
 
 #include <array>
+#include <map>
+#include <string>
 #include <utility>
+#include <vector>
 
 namespace hwsim::schematics {
 
 namespace angular {
 
-using Vec3 = std::array<double, 3>;
+using vec::Vec3;
 
 /// What the software computes per span for Fig. 3.2 (thesis Fig. 3.1: arccos,
 /// division and the geometry of H stay in software).
@@ -44,12 +48,26 @@ SpanSetup span_setup(const Vec3& na, const Vec3& nb, const Vec3& h, int m);
 /// The slerp normal at t ∈ [0, 1] (the equal-angle interpolation the scheme models).
 Vec3 slerp(const Vec3& na, const Vec3& nb, double t);
 
-inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+using vec::dot;
 
 /// A random unit vector, and a random unit pair at angle `angle` (radians):
 /// the sweeps' end normals.
 Vec3 random_unit(Rng& rng);
 std::pair<Vec3, Vec3> random_pair(Rng& rng, double angle);
+
+/// One span of an angular sweep: end normals, a random unit third vector
+/// (H or V) and the length.
+struct SweepSpan {
+  Vec3 na, nb, h;
+  int m;
+};
+/// The spans the angular benches (Figs. 3.2, 3.5) sweep: end normals at an
+/// angle over `ranges`' "phi" (default [0, π/2], kept within [angle_min,
+/// angle_max]), a random unit H, m over 2–`max_m` (narrowed by "m") spread
+/// geometrically as spans in a frame are. The first half is a 10 × 10 grid
+/// over angle × length, the rest random.
+std::vector<SweepSpan> sweep_spans(std::size_t samples, std::uint64_t seed, const std::map<std::string, Range>& ranges,
+                                   int max_m, double angle_min, double angle_max);
 
 } // namespace angular
 

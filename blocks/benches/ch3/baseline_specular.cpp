@@ -163,7 +163,7 @@ std::vector<Values> BaselineSpecularBench::sweep_inputs(std::size_t samples, std
   // baseline_norm's spans (corners, a grid over m × angle, random), each with
   // an H near the span half the time (so the highlight is on it), an exponent
   // from a ladder, and ks = 1 on the first half, random on the rest.
-  auto spans = normc::span_sweep_inputs(samples, seed, ranges, 90);
+  auto spans = normc::span_sweep_inputs(samples, seed, ranges, 0, 90);
   Rng rng(seed ^ 0x5bd1e995u);
   static constexpr double ladder[] = {1, 5, 10, 20, 50, 100, 200, 255};
   for (std::size_t k = 0; k < spans.size(); ++k) {

@@ -3,24 +3,22 @@
 // against the method in double.
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/figures/ch3/baseline_specular.hpp"
 
 namespace hwsim::schematics {
 
-class BaselineSpecularBench final : public Bench {
+class BaselineSpecularBench final : public FigureBench<BaselineSpecularBench> {
 public:
   BaselineSpecularBench(Simulator& sim, const Params& p);
   static const Info& static_info();
   /// The device's configuration from frac_bits, seed_bits, nr, guard_bits.
   static figures::BaselineSpecular::Config config(ParamReader& r);
-  const Info& info() const override { return static_info(); }
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
   Values outputs() const override;
   Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &dev.seq; }
   std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"guard_bits", {"0", "8"}};

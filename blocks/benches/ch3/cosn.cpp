@@ -20,7 +20,7 @@ figures::Cosn::Config CosnBench::config(ParamReader& r) {
 CosnBench::CosnBench(Simulator& sim, const Params& p) : CosnBench(sim, ParamReader(p, "cosn"), p) {}
 
 CosnBench::CosnBench(Simulator& sim, ParamReader r, const Params& p)
-    : SpecularBench(r, p), cfg_(config(r)), dev(sim, "cosn", cfg_) {
+    : FigureBench(r, p), cfg_(config(r)), dev(sim, "cosn", cfg_) {
   r.finish();
   bind(dev);
 }

@@ -2,18 +2,18 @@
 // reduced-degree models are measured against.
 #pragma once
 
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/ch3/specular.hpp"
 #include "blocks/figures/ch3/cosn.hpp"
 
 namespace hwsim::schematics {
 
-class CosnBench final : public SpecularBench {
+class CosnBench final : public FigureBench<CosnBench, SpecularBench> {
 public:
   CosnBench(Simulator& sim, const Params& p);
   static const Info& static_info();
   /// The device's configuration from frac_bits, n_bits, guard_bits.
   static figures::Cosn::Config config(ParamReader& r);
-  const Info& info() const override { return static_info(); }
   double model(double c, double n) const override { return specular::phong(c, n); }
   microcode::Sequencer* sequencer() override { return &dev.unit.seq; }
   std::map<std::string, std::string> parameters() const override;

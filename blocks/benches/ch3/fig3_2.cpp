@@ -143,29 +143,10 @@ std::vector<Values> Fig3_2Bench::sweep_inputs(std::size_t samples, std::uint64_t
   // Spans as the renderer makes them: end normals at an angle in [0, 90°], H
   // random, m over its whole domain 2–1024 (--param m=LO:HI narrows it). The
   // first half is a grid over angle × length, the rest random.
-  Range ra{0, pi / 2}, rm{2, double(figures::Fig3_2::max_m)};
-  if (auto it = ranges.find("phi"); it != ranges.end()) ra = it->second;
-  if (auto it = ranges.find("m"); it != ranges.end()) rm = it->second;
-  rm.lo = std::clamp(std::ceil(rm.lo), 2.0, double(figures::Fig3_2::max_m));
-  rm.hi = std::clamp(std::floor(rm.hi), rm.lo, double(figures::Fig3_2::max_m));
-  Rng rng(seed);
   std::vector<Values> out;
-  const std::size_t g = samples / 2;
-  for (std::size_t k = 0; k < samples; ++k) {
-    double ta, tm;
-    if (k < g) {
-      ta = static_cast<double>(k % 10) / 9;
-      tm = static_cast<double>((k / 10) % 10) / 9;
-    } else {
-      ta = rng.uniform(0, 1);
-      tm = rng.uniform(0, 1);
-    }
-    const double angle = std::min(ra.lo + (ra.hi - ra.lo) * ta, pi - 1e-6);
-    // Span lengths spread geometrically, as spans in a frame are.
-    const int m = static_cast<int>(std::lround(rm.lo * std::pow(rm.hi / rm.lo, tm)));
-    auto [na, nb] = angular::random_pair(rng, angle);
-    out.push_back(inputs_for(na, nb, angular::random_unit(rng), m));
-  }
+  for (const auto& sp : angular::sweep_spans(samples, seed, ranges, figures::Fig3_2::max_m,
+                                             -std::numeric_limits<double>::infinity(), pi - 1e-6))
+    out.push_back(inputs_for(sp.na, sp.nb, sp.h, sp.m));
   return out;
 }
 

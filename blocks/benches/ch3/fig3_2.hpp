@@ -3,25 +3,23 @@
 // against the PROM's size.
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/benches/ch3/angular_setup.hpp"
 #include "blocks/figures/ch3/fig3_2.hpp"
 
 namespace hwsim::schematics {
 
-class Fig3_2Bench final : public Bench {
+class Fig3_2Bench final : public FigureBench<Fig3_2Bench> {
 public:
   Fig3_2Bench(Simulator& sim, const Params& p);
   static const Info& static_info();
   /// The device's configuration from frac_bits, prom_addr_bits, prom_data_bits.
   static figures::Fig3_2::Config config(ParamReader& r);
-  const Info& info() const override { return static_info(); }
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
   Values outputs() const override;
   Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &dev.seq; }
   std::map<std::string, std::string> parameters() const override;
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;

@@ -2,22 +2,20 @@
 // Table 3.1 or the fitted coefficients.
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/figures/ch3/fig3_3.hpp"
 
 namespace hwsim::schematics {
 
-class Fig3_3Bench final : public Bench {
+class Fig3_3Bench final : public FigureBench<Fig3_3Bench> {
 public:
   Fig3_3Bench(Simulator& sim, const Params& p);
   static const Info& static_info();
-  const Info& info() const override { return static_info(); }
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
   Values outputs() const override;
   Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &dev.seq; }
   std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"coeffs", {"thesis", "fitted"}};

@@ -168,30 +168,11 @@ std::vector<Values> Fig3_5Bench::sweep_inputs(std::size_t samples, std::uint64_t
   // End normals at an angle in [0, 90°] (phi's range under cos=thesis), a
   // random light direction, m over its whole domain 2–1024, spread
   // geometrically. The same seed gives the same spans under both cos variants.
-  Range ra{0, pi / 2}, rm{2, double(figures::Fig3_5::max_m)};
-  if (auto it = ranges.find("phi"); it != ranges.end()) ra = it->second;
-  if (auto it = ranges.find("m"); it != ranges.end()) rm = it->second;
-  rm.lo = std::clamp(std::ceil(rm.lo), 2.0, double(figures::Fig3_5::max_m));
-  rm.hi = std::clamp(std::floor(rm.hi), rm.lo, double(figures::Fig3_5::max_m));
-  Rng rng(seed);
+  // Just inside 90°: φ is recomputed from the vectors, and a rounding past
+  // π/2 would leave phi's documented domain.
   std::vector<Values> out;
-  const std::size_t g = samples / 2;
-  for (std::size_t k = 0; k < samples; ++k) {
-    double ta, tm;
-    if (k < g) {
-      ta = static_cast<double>(k % 10) / 9;
-      tm = static_cast<double>((k / 10) % 10) / 9;
-    } else {
-      ta = rng.uniform(0, 1);
-      tm = rng.uniform(0, 1);
-    }
-    // Just inside 90°: φ is recomputed from the vectors, and a rounding past
-    // π/2 would leave phi's documented domain.
-    const double angle = std::clamp(ra.lo + (ra.hi - ra.lo) * ta, 0.0, pi / 2 - 1e-12);
-    const int m = static_cast<int>(std::lround(rm.lo * std::pow(rm.hi / rm.lo, tm)));
-    auto [na, nb] = angular::random_pair(rng, angle);
-    out.push_back(inputs_for(na, nb, angular::random_unit(rng), m, thesis_));
-  }
+  for (const auto& sp : angular::sweep_spans(samples, seed, ranges, figures::Fig3_5::max_m, 0.0, pi / 2 - 1e-12))
+    out.push_back(inputs_for(sp.na, sp.nb, sp.h, sp.m, thesis_));
   return out;
 }
 

@@ -3,7 +3,7 @@
 // step-cosine approximation against the exact one.
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/benches/ch3/angular_setup.hpp"
 #include "blocks/figures/ch3/fig3_5.hpp"
@@ -12,18 +12,16 @@
 
 namespace hwsim::schematics {
 
-class Fig3_5Bench final : public Bench {
+class Fig3_5Bench final : public FigureBench<Fig3_5Bench> {
 public:
   Fig3_5Bench(Simulator& sim, const Params& p);
   static const Info& static_info();
   /// The device's configuration from frac_bits.
   static figures::Fig3_5::Config config(ParamReader& r);
-  const Info& info() const override { return static_info(); }
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
   Values outputs() const override;
   Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &dev.seq; }
   std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"cos", {"exact", "thesis"}};

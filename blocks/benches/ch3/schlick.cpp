@@ -21,7 +21,7 @@ figures::Schlick::Config SchlickBench::config(ParamReader& r) {
 SchlickBench::SchlickBench(Simulator& sim, const Params& p) : SchlickBench(sim, ParamReader(p, "schlick"), p) {}
 
 SchlickBench::SchlickBench(Simulator& sim, ParamReader r, const Params& p)
-    : SpecularBench(r, p), cfg_(config(r)), dev(sim, "schlick", cfg_) {
+    : FigureBench(r, p), cfg_(config(r)), dev(sim, "schlick", cfg_) {
   r.finish();
   bind(dev);
 }

@@ -2,22 +2,21 @@
 // Newton step of its reciprocal.
 #pragma once
 
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/ch3/specular.hpp"
 #include "blocks/figures/ch3/schlick.hpp"
 
 namespace hwsim::schematics {
 
-class SchlickBench final : public SpecularBench {
+class SchlickBench final : public FigureBench<SchlickBench, SpecularBench> {
 public:
   SchlickBench(Simulator& sim, const Params& p);
   static const Info& static_info();
   /// The device's configuration from frac_bits, n_bits, newton, recip_bits.
   static figures::Schlick::Config config(ParamReader& r);
-  const Info& info() const override { return static_info(); }
   /// c / (n − n·c + c) for c > 0, else 0 (the hardware's W saturates at 0).
   double model(double c, double n) const override { return formula(c, n); }
   static double formula(double c, double n) { return c > 0 ? c / (n - n * c + c) : 0.0; }
-  microcode::Sequencer* sequencer() override { return &dev.seq; }
   std::map<std::string, std::string> parameters() const override;
   /// With and without the Newton step (at the default PROM size of each).
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {

@@ -32,16 +32,6 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr int max_m = figures::Fig4_10::max_m;
 
-double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double len3(const Vec3& a) { return std::sqrt(dot3(a, a)); }
-Vec3 add3(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 sub3(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 mul3(const Vec3& a, double k) { return {a[0] * k, a[1] * k, a[2] * k}; }
-Vec3 unit3(const Vec3& a) {
-  const double l = len3(a);
-  return l > 0 ? mul3(a, 1 / l) : Vec3{0, 0, 0};
-}
-Vec3 lerp3(const Vec3& a, const Vec3& b, double t) { return add3(a, mul3(sub3(b, a), t)); }
 
 std::string choices_of(bool methods) {
   std::string list;
@@ -210,7 +200,7 @@ void Fig4_10Bench::load(const Values& in) {
   if ((f != 0 && f != 1) || (l != 0 && l != 1)) throw InputError("inputs first and last are 0 or 1");
   s.first = f == 1;
   s.last = l == 1;
-  if (std::fabs(len3(s.v) - 1) > 1e-3) throw InputError("input v must be a unit vector");
+  if (std::fabs(vec::norm(s.v) - 1) > 1e-3) throw InputError("input v must be a unit vector");
   load_span(s);
 }
 
@@ -234,7 +224,7 @@ Values Fig4_10Bench::reference(const Values& in) const {
     const auto& x = in.at(name);
     return Vec3{x[0], x[1], x[2]};
   };
-  const Vec3 na = unit3(vec("na")), nb = unit3(vec("nb")), v = vec("v");
+  const Vec3 na = vec::unit(vec("na")), nb = vec::unit(vec("nb")), v = vec("v");
   const Vec3 la = vec("la"), lb = in.count("lb") ? vec("lb") : la;
   const Vec3 amb = vec("ambient"), kd = vec("kd"), ks = vec("ks");
   const double n = in.at("n")[0];
@@ -242,15 +232,15 @@ Values Fig4_10Bench::reference(const Values& in) const {
   std::vector<double> out;
   for (int i = 0; i < m; ++i) {
     const double t = static_cast<double>(i) / (m - 1);
-    const Vec3 nv = dev.angular() ? angular::slerp(na, nb, t) : unit3(lerp3(na, nb, t));
-    const Vec3 l = unit3(lerp3(la, lb, t));
-    const double nl = dot3(nv, l);
+    const Vec3 nv = dev.angular() ? angular::slerp(na, nb, t) : vec::unit(vec::lerp(na, nb, t));
+    const Vec3 l = vec::unit(vec::lerp(la, lb, t));
+    const double nl = vec::dot(nv, l);
     double c;
     if (dev.brdf() == figures::Brdf::phong) {
-      const Vec3 r = sub3(mul3(nv, 2 * nl), l);
-      c = dot3(r, v);
+      const Vec3 r = vec::sub(vec::scaled(nv, 2 * nl), l);
+      c = vec::dot(r, v);
     } else {
-      c = dot3(nv, unit3(add3(l, v)));
+      c = vec::dot(nv, vec::unit(vec::add(l, v)));
     }
     const double w = c > 0 ? std::pow(c, n) : 0.0;
     for (int ch = 0; ch < 3; ++ch) {
@@ -303,10 +293,10 @@ std::vector<Values> Fig4_10Bench::sweep_inputs(std::size_t samples, std::uint64_
   Rng rng(seed);
   std::vector<Values> out;
   for (std::size_t k = 0; k < samples; ++k) {
-    const Vec3 c = unit3({rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 1});
+    const Vec3 c = vec::unit({rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 1});
     const auto [na, nb] = angular::random_pair(rng, rng.uniform(0, 20 * pi / 180));
-    const Vec3 a = unit3(add3(mul3(c, 2), na)), b = unit3(add3(mul3(c, 2), nb));
-    const Vec3 l = unit3({rng.uniform(-1, 1), rng.uniform(0, 1), rng.uniform(0.5, 1.5)});
+    const Vec3 a = vec::unit(vec::add(vec::scaled(c, 2), na)), b = vec::unit(vec::add(vec::scaled(c, 2), nb));
+    const Vec3 l = vec::unit({rng.uniform(-1, 1), rng.uniform(0, 1), rng.uniform(0.5, 1.5)});
     const int m = static_cast<int>(std::lround(rm.lo * std::pow(rm.hi / rm.lo, rng.uniform(0, 1))));
     Values v{{"na", {a[0], a[1], a[2]}}, {"nb", {b[0], b[1], b[2]}}, {"m", {double(m)}},
              {"la", {l[0], l[1], l[2]}}, {"lb", {l[0], l[1], l[2]}}, {"v", {0, 0, 1}},
@@ -318,7 +308,7 @@ std::vector<Values> Fig4_10Bench::sweep_inputs(std::size_t samples, std::uint64_
       v["kd"] = colour(3.99);
       v["ks"] = colour(1);
       v["n"] = {std::min(n_hi, 1 + std::floor(rng.uniform(0, n_hi)))};
-      const Vec3 view = unit3({rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.05, 1)});
+      const Vec3 view = vec::unit({rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.05, 1)});
       v["v"] = {view[0], view[1], view[2]};
     }
     out.push_back(std::move(v));

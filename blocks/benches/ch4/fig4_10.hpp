@@ -4,7 +4,7 @@
 // and what the renderer drives span after span (run_span, read_pixels).
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/ch4/span_setup.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/figures/ch4/fig4_10.hpp"
@@ -17,7 +17,7 @@ namespace hwsim::schematics {
 figures::Method parse_method(const std::string& s);
 figures::Brdf parse_brdf(const std::string& s);
 
-class Fig4_10Bench final : public Bench {
+class Fig4_10Bench final : public FigureBench<Fig4_10Bench> {
 public:
   using SpanInput = subsystem::SpanInput;
   static constexpr int max_m = figures::Fig4_10::max_m;
@@ -28,12 +28,10 @@ public:
   /// blocks' bvnt.NAME, bvcos.NAME, bvds.NAME, bvbrdf.NAME (their figures'
   /// own parameters); `n_bits` receives n_bits.
   static figures::Fig4_10::Config config(ParamReader& r, int* n_bits);
-  const Info& info() const override { return static_info(); }
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
   Values outputs() const override;
   Values reference(const Values& in) const override;
-  microcode::Sequencer* sequencer() override { return &dev.seq; }
   std::map<std::string, std::string> parameters() const override;
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;

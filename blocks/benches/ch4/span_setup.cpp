@@ -46,15 +46,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double len3(const Vec3& a) { return std::sqrt(dot3(a, a)); }
-Vec3 add3(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 sub3(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 mul3(const Vec3& a, double k) { return {a[0] * k, a[1] * k, a[2] * k}; }
-Vec3 unit3(const Vec3& a) {
-  const double l = len3(a);
-  return l > 0 ? mul3(a, 1 / l) : Vec3{0, 0, 0};
-}
 
 /// The extremes of f(x) = cos β·cos x over the arc x ∈ [ψ − φ, ψ] of a span
 /// (its ends, and x = kπ inside it).
@@ -76,7 +67,7 @@ std::pair<double, double> arc_extremes(const Vec3& na, const Vec3& nb, const Vec
 
 double angle_between(const Vec3& a, const Vec3& b) {
   const Vec3 c{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  return std::atan2(len3(c), dot3(a, b));
+  return std::atan2(vec::norm(c), vec::dot(a, b));
 }
 
 
@@ -146,27 +137,27 @@ HighlightTest SpanSetup::highlight_test(const SpanInput& s) const {
     t.cos_threshold = -2;
     return t;
   }
-  const Vec3 na = unit3(s.na), nb = unit3(s.nb);
-  const Vec3 la = unit3(s.la), lb = unit3(s.lb);
+  const Vec3 na = vec::unit(s.na), nb = vec::unit(s.nb);
+  const Vec3 la = vec::unit(s.la), lb = vec::unit(s.lb);
   const bool varying = angle_between(la, lb) > 1e-12;
   std::vector<std::pair<Vec3, Vec3>> ends; // (L, H) whose arcs bound the span
   double turn = 0;
   if (method_ == figures::Method::angular && varying) {
-    const Vec3 lc = unit3(add3(la, lb));
-    ends.push_back({lc, unit3(add3(lc, s.v))});
+    const Vec3 lc = vec::unit(vec::add(la, lb));
+    ends.push_back({lc, vec::unit(vec::add(lc, s.v))});
   } else {
-    ends.push_back({la, unit3(add3(la, s.v))});
+    ends.push_back({la, vec::unit(vec::add(la, s.v))});
     if (varying) {
-      ends.push_back({lb, unit3(add3(lb, s.v))});
+      ends.push_back({lb, vec::unit(vec::add(lb, s.v))});
       turn = angle_between(ends[0].second, ends[1].second) + angle_between(la, lb);
     }
   }
   double bound = -2;
   for (const auto& [l, h] : ends) {
-    if (len3(add3(l, s.v)) < 1e-6) continue; // L = −V: no halfway vector, no highlight
+    if (vec::norm(vec::add(l, s.v)) < 1e-6) continue; // L = −V: no halfway vector, no highlight
     const auto [lo, hi] = arc_extremes(na, nb, h, std::max(2, s.m));
     if (brdf_ == figures::Brdf::phong) {
-      const double mm = std::max(std::fabs(lo), std::fabs(hi)), c = dot3(l, s.v);
+      const double mm = std::max(std::fabs(lo), std::fabs(hi)), c = vec::dot(l, s.v);
       bound = std::max(bound, (1 + c) * mm * mm - c);
     } else {
       bound = std::max(bound, hi);
@@ -181,9 +172,9 @@ bool SpanSetup::load(figures::Fig4_10& dev, const SpanInput& s) const {
   constexpr int max_m = figures::Fig4_10::max_m;
   if (s.m < 2 || s.m > max_m)
     throw InputError(fmt::format("input m = {}: a span of the subsystem has 2 to {} pixels", s.m, max_m));
-  const Vec3 na = unit3(s.na), nb = unit3(s.nb);
-  if (len3(s.na) == 0 || len3(s.nb) == 0) throw InputError("input na or nb is a zero vector: no normal");
-  if (len3(s.la) == 0 || len3(s.lb) == 0) throw InputError("input la or lb is a zero vector: no light direction");
+  const Vec3 na = vec::unit(s.na), nb = vec::unit(s.nb);
+  if (vec::norm(s.na) == 0 || vec::norm(s.nb) == 0) throw InputError("input na or nb is a zero vector: no normal");
+  if (vec::norm(s.la) == 0 || vec::norm(s.lb) == 0) throw InputError("input la or lb is a zero vector: no light direction");
   const int m = s.m;
   dev.m1.write(static_cast<std::uint64_t>(m - 1));
   dev.first.write(s.first ? 1 : 0);
@@ -214,8 +205,8 @@ bool SpanSetup::load(figures::Fig4_10& dev, const SpanInput& s) const {
     put(g.m, "m", m);
     for (blocks::Sink* k : g.sinks()) k->clear(static_cast<std::size_t>(m) + 1);
     // BVN: L at the ends on a common scale (the longer one unit), its step.
-    const double k = 1 / std::max(len3(s.la), len3(s.lb));
-    const Vec3 l0 = mul3(s.la, k), l1 = mul3(s.lb, k);
+    const double k = 1 / std::max(vec::norm(s.la), vec::norm(s.lb));
+    const Vec3 l0 = vec::scaled(s.la, k), l1 = vec::scaled(s.lb, k);
     Signal* la[] = {dev.la_x.get(), dev.la_y.get(), dev.la_z.get()};
     Signal* dl[] = {dev.dl_x.get(), dev.dl_y.get(), dev.dl_z.get()};
     Signal* v[] = {dev.v_x.get(), dev.v_y.get(), dev.v_z.get()};
@@ -228,17 +219,17 @@ bool SpanSetup::load(figures::Fig4_10& dev, const SpanInput& s) const {
   } else {
     // The angular set-up (thesis Fig. 3.1: arccos, division, the geometry of
     // H in software), with L and H at the span's centre for a point light.
-    const Vec3 la = unit3(s.la), lb = unit3(s.lb);
-    const Vec3 l = angle_between(la, lb) > 1e-12 ? unit3(add3(la, lb)) : la;
-    Vec3 hv = unit3(add3(l, s.v));
-    if (len3(add3(l, s.v)) < 1e-6) hv = s.v; // no halfway vector: HL is 0 anyway
+    const Vec3 la = vec::unit(s.la), lb = vec::unit(s.lb);
+    const Vec3 l = angle_between(la, lb) > 1e-12 ? vec::unit(vec::add(la, lb)) : la;
+    Vec3 hv = vec::unit(vec::add(l, s.v));
+    if (vec::norm(vec::add(l, s.v)) < 1e-6) hv = s.v; // no halfway vector: HL is 0 anyway
     const double phi = angle_between(na, nb);
     const Vec3 n1 = angular::slerp(na, nb, 1.0 / (m - 1));
     const double cstep = std::cos(phi / (m - 1));
-    Fig3_5Bench::load_span(*dev.bvds->f35, dot3(na, l), dot3(n1, l), cstep, m, "cos_step");
+    Fig3_5Bench::load_span(*dev.bvds->f35, vec::dot(na, l), vec::dot(n1, l), cstep, m, "cos_step");
     if (brdf_ == figures::Brdf::phong) {
-      Fig3_5Bench::load_span(*dev.bvcos->f35, dot3(na, s.v), dot3(n1, s.v), cstep, m, "cos_step");
-      put(*dev.lv, "lv", dot3(l, s.v));
+      Fig3_5Bench::load_span(*dev.bvcos->f35, vec::dot(na, s.v), vec::dot(n1, s.v), cstep, m, "cos_step");
+      put(*dev.lv, "lv", vec::dot(l, s.v));
     } else if (hl) {
       const auto st = angular::span_setup(na, nb, hv, m);
       Fig3_2Bench::load_span(*dev.bvcos->f32, st.dphi, st.cos_beta, st.psi, st.phi, m);

@@ -7,6 +7,7 @@
 // fig4_10` and the renderer both set spans up through this one module.
 #pragma once
 
+#include "blocks/benches/vec3.hpp"
 #include "blocks/figures/ch4/fig4_10.hpp"
 
 #include <array>
@@ -14,7 +15,7 @@
 
 namespace hwsim::schematics::subsystem {
 
-using Vec3 = std::array<double, 3>;
+using vec::Vec3;
 
 /// One span of one light, in double: what the software half hands the
 /// subsystem.
