@@ -119,14 +119,7 @@ Fig3_6::Fig3_6(Place& place, std::string name, const Signal* clk_in, const Confi
   const Variant v = c.variant;
   const int nb = n_bits();
   const Format fc = cos_gamma.format(), fw = mul2.p.format();
-  const Signal& load = seq.control("RG.en");
-  seq.clk(clk);
-  rg1.clk(clk); rg1.clr(zero.y);
-  if (!parent()) { // alone; inside a parent, cos_stream() and start_on()
-    seq.start(start());
-    cos_stream(cos_gamma, load);
-  }
-  rg2.clk(clk); rg2.d(n); rg2.en(load); rg2.clr(zero.y);
+  const Signal& load = load_stage(seq, rg1, rg2);
 
   // Sm1 = RG1 − 1: the hardware's subtraction, inverted addend and carry-in 1.
   sm1.a(rg1.q); sm1.b(k1.y); sm1.sub(one.y); sm1.cin(one.y);

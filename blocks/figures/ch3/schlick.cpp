@@ -86,14 +86,7 @@ Schlick::Schlick(Place& place, std::string name, const Signal* clk_in, const Con
            Quant::round_half_even, Overflow::saturate),
       seq(*this, "SEQ", c.program) {
   const int f = c.frac, nb = c.n_bits;
-  const Signal& load = seq.control("RG.en");
-  seq.clk(clk);
-  rg1.clk(clk); rg1.clr(zero.y);
-  if (!parent()) { // alone; inside a parent, cos_stream() and start_on()
-    seq.start(start());
-    cos_stream(cos_gamma, load);
-  }
-  rg2.clk(clk); rg2.d(n); rg2.en(load); rg2.clr(zero.y);
+  const Signal& load = load_stage(seq, rg1, rg2);
 
   sm1.a(k1.y); sm1.b(rg1.q); sm1.sub(one.y); sm1.cin(one.y); // 1 − c
   mul1.a(rg2.q); mul1.b(sm1.sum); mul1.clk(clk);             // n(1 − c): integer × word, exact

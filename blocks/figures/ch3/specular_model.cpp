@@ -10,6 +10,8 @@
 //    max(0, ·) does).
 #include "blocks/figures/ch3/specular_model.hpp"
 
+#include "microcode/sequencer.hpp"
+
 namespace hwsim::figures {
 
 template <class Place>
@@ -28,6 +30,19 @@ SpecularModel::SpecularModel(Place& place, std::string name, const Signal* clk_i
 
 template SpecularModel::SpecularModel(Simulator&, std::string, const Signal*, int, int, Format);
 template SpecularModel::SpecularModel(Module&, std::string, const Signal*, int, int, Format);
+
+const Signal& SpecularModel::load_stage(microcode::Sequencer& seq, blocks::Register& rg1, blocks::Register& rg2) {
+  const Signal& load = seq.control("RG.en");
+  seq.clk(clk);
+  rg1.clk(clk); rg1.clr(zero.y);
+  if (!parent()) {
+    seq.start(start());
+    rg1.d(cos_gamma);
+    rg1.en(load);
+  }
+  rg2.clk(clk); rg2.d(n); rg2.en(load); rg2.clr(zero.y);
+  return load;
+}
 
 void SpecularModel::colour_stage(const Signal& w, const Signal& load) {
   w_ = &w;

@@ -1,7 +1,8 @@
 // What every specular-model device of chapter 3 shares (Figs. 3.6, 3.7 and
 // the models beside them: exact cos^n, Lyon's, Schlick's): the pins cos γ,
 // n and ks·I_light for R, G, B, and the colour stage RG3–RG5 / MUL3–MUL5
-// that turns the model's W into the R, G, B specular intensities.
+// that turns the model's W into the R, G, B specular intensities, and the
+// operand registers' wiring of the microcoded ones (Figs. 3.6, 3.7, Schlick).
 #pragma once
 
 #include "blocks/figures/device.hpp"
@@ -10,6 +11,10 @@
 #include "blocks/primitives/register.hpp"
 
 #include <string>
+
+namespace hwsim::microcode {
+class Sequencer;
+}
 
 namespace hwsim::figures {
 
@@ -29,6 +34,11 @@ protected:
   /// top of a simulator, or inside a parent module on its `clk`, keeping
   /// the pins.
   template <class Place> SpecularModel(Place& place, std::string name, const Signal* clk, int frac, int n_bits, Format fw);
+  /// Wires the load program's sequencer `seq` and the operand registers
+  /// RG1 (cos γ) and RG2 (n), both loaded on its RG.en, which it returns.
+  /// Alone, the sequencer starts on the start pin and RG1 takes the cos γ
+  /// pin; inside a parent, its cos_stream() and start_on() wire them.
+  const Signal& load_stage(microcode::Sequencer& seq, blocks::Register& rg1, blocks::Register& rg2);
   /// Wires MUL3–MUL5 to the W word and RG3–RG5 to their load enable.
   void colour_stage(const Signal& w, const Signal& load);
 
