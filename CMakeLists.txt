@@ -45,7 +45,16 @@ find_package(PNG REQUIRED)
 # pkg-config works.
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# OpenImageIO is optional: only EXR output (--ref-exr) and the tests' image
+# reading need it. Without it (not found, or -DHWSIM_WITH_OIIO=OFF) hwsim
+# builds all the same and refuses --ref-exr with a one-line error.
+option(HWSIM_WITH_OIIO "build the OpenImageIO module (EXR output, reading images)" ON)
+if(HWSIM_WITH_OIIO)
+  pkg_check_modules(OIIO IMPORTED_TARGET OpenImageIO)
+endif()
+if(NOT OIIO_FOUND)
+  message(STATUS "OpenImageIO not used: hwsim is built without EXR output")
+endif()
 # Line editing for `hwsim step` at a terminal: libedit (BSD-licensed).
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
@@ -155,12 +164,21 @@ target_link_libraries(hwsim_host PUBLIC hwsim_benches CLI11::CLI11 nlohmann_json
 target_link_libraries(hwsim_host PRIVATE PkgConfig::LIBEDIT)
 # OpenImageIO only in a module loaded on the first EXR written or image read
 # (host/image/oiio/module.h says why), built beside the hwsim executable.
-add_library(hwsim_oiio MODULE host/image/oiio/module.cpp)
-target_include_directories(hwsim_oiio PRIVATE ${HWSIM_INCLUDE_ROOT}/hwsim_host)
-target_link_libraries(hwsim_oiio PRIVATE PkgConfig::OIIO)
-set_target_properties(hwsim_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_compile_definitions(hwsim_host PRIVATE HWSIM_MODULE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_dependencies(hwsim_host hwsim_oiio)
+if(OIIO_FOUND)
+  add_library(hwsim_oiio MODULE host/image/oiio/module.cpp)
+  target_include_directories(hwsim_oiio PRIVATE ${HWSIM_INCLUDE_ROOT}/hwsim_host)
+  target_link_libraries(hwsim_oiio PRIVATE PkgConfig::OIIO)
+  set_target_properties(hwsim_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(hwsim_host hwsim_oiio)
+endif()
+# Only the module's loader needs to know (so that the host's other objects
+# compile alike with and without it, and in any build folder).
+if(OIIO_FOUND)
+  set_source_files_properties(host/image/image.cpp PROPERTIES
+    COMPILE_DEFINITIONS "HWSIM_MODULE_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\";HWSIM_HAVE_OIIO=1")
+else()
+  set_source_files_properties(host/image/image.cpp PROPERTIES COMPILE_DEFINITIONS "HWSIM_HAVE_OIIO=0")
+endif()
 # Shipped scenes (scenes/*.toml), built into the binary like the microprograms.
 file(GLOB HWSIM_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.toml)
 hwsim_embed(hwsim_host scenes KEY stem INCLUDE host/render/scene.hpp TYPE EmbeddedScene

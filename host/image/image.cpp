@@ -39,6 +39,7 @@ struct ImageModule {
 };
 
 ImageModule load_image_module() {
+  if (!image_module_built()) throw std::runtime_error(kNoImageModule);
   const char* const name = "libhwsim_oiio.so";
   std::vector<std::filesystem::path> places;
   std::error_code ec;
@@ -70,6 +71,12 @@ const ImageModule& image_module() {
 }
 
 } // namespace
+
+const char* const kNoImageModule =
+    "this hwsim was built without OpenImageIO (configured with HWSIM_WITH_OIIO=OFF or without the library), "
+    "which EXR files need";
+
+bool image_module_built() { return HWSIM_HAVE_OIIO != 0; }
 
 void ensure_image_module() { (void)image_module(); }
 

@@ -69,6 +69,12 @@ void write_exr(const FloatImage& image, const std::filesystem::path& path);
 /// Reads any image OpenImageIO can read, as 8-bit RGB (grey is replicated).
 Image read_image(const std::filesystem::path& path);
 
+/// False where hwsim was configured without OpenImageIO: there is no image
+/// module, and EXR output (and image reading) are refused.
+bool image_module_built();
+/// What is missing where image_module_built() is false, in one sentence.
+extern const char* const kNoImageModule;
+
 /// Loads the image module now unless it is loaded (waiting for a preload
 /// still running). A load that fails throws here and is retried by the next
 /// EXR write or read.
