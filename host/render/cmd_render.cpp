@@ -18,12 +18,11 @@
 #include "host/cli/trace.hpp"
 #include "host/io/output.hpp"
 #include "host/render/raster.hpp"
+#include "host/render/render_summary.hpp"
 #include "host/render/render_support.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <functional>
@@ -78,33 +77,12 @@ private:
   render::SpanShader& s_;
 };
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json channel_json(const render::ChannelMetrics& c) {
-  return {{"psnr", finite_or_null(c.psnr)},   {"nmse", finite_or_null(c.nmse)},
-          {"mnse_thesis", finite_or_null(c.mnse)}, {"mnse_zero_denominator", c.mnse_skipped},
-          {"mse", c.mse},                     {"rmse", c.rmse},
-          {"max_abs", c.max_abs},             {"over_1", c.over_1},
-          {"over_4", c.over_4}};
-}
-
-std::string seconds(double s) { return s < 10 ? fmt::format("{:.2f} s", s) : fmt::format("{:.1f} s", s); }
-std::string per_s(double v) {
-  return v >= 1e6 ? fmt::format("{:.2f} M", v / 1e6) : v >= 1e3 ? fmt::format("{:.1f} k", v / 1e3) : fmt::format("{:.0f} ", v);
-}
-
 } // namespace
 
 int cmd_render(const RenderCmdOptions& o) {
   // Where the command's time goes, stage by stage: the report's "time"
   // (key_s) and the text's "time:" line (label).
-  struct Lap {
-    const char* key;
-    const char* label;
-    double s;
-    bool in_text; ///< shown on the "time:" line (every stage is in the report)
-  };
-  std::vector<Lap> laps;
+  std::vector<RenderLap> laps;
   auto t_lap = std::chrono::steady_clock::now();
   const auto lap = [&](const char* key, const char* label, bool in_text = true) {
     const auto now = std::chrono::steady_clock::now();
@@ -136,6 +114,8 @@ int cmd_render(const RenderCmdOptions& o) {
     throw UsageError("--vcd-window needs --vcd FILE");
   if (o.width < 0 || o.height < 0) throw UsageError("--width and --height are positive");
   if (o.threads < 0) throw UsageError("--threads is 0 (every core) or more");
+  if (!o.ref_exr.empty() && !render::image_module_built())
+    throw UsageError(fmt::format("--ref-exr {}: {}", clip(o.ref_exr), render::kNoImageModule));
 
   // The scene first: outputs are named after it.
   Scene scene;
@@ -364,107 +344,47 @@ int cmd_render(const RenderCmdOptions& o) {
   // by side on the render's threads (PNG compression is ~25 ms an image),
   // the VCD finished meanwhile, each into its temporary. The first failure
   // in option order is reported.
-  struct ImageJob {
-    std::function<void()> write;
-    std::exception_ptr error = nullptr;
-  };
-  std::vector<ImageJob> jobs;
-  const auto image_job = [&](const std::unique_ptr<io::OutputFile>& file, std::function<void()> write) {
-    if (file) jobs.push_back({std::move(write)});
-  };
-  image_job(out_file, [&] { render::write_png(tf.image, *out_file); });
-  image_job(ref_file, [&] { render::write_png(rf.image, *ref_file); });
-  image_job(diff_file, [&] {
-    render::write_png(render::heat_map(rf.image, tf.image, o.diff_levels, &rf.coverage), *diff_file);
-  });
-  image_job(exr_file, [&] { render::write_exr(rf.linear, *exr_file); });
-  {
-    std::atomic<std::size_t> taken{0};
-    const auto work = [&] {
-      for (std::size_t k; (k = taken++) < jobs.size();) {
-        try {
-          jobs[k].write();
-        } catch (...) {
-          jobs[k].error = std::current_exception();
-        }
-      }
-    };
-    std::vector<std::jthread> helpers;
-    for (std::size_t k = 1; k < std::min<std::size_t>(threads_used, jobs.size()); ++k) helpers.emplace_back(work);
+  std::vector<std::function<void()>> jobs;
+  if (out_file) jobs.push_back([&] { render::write_png(tf.image, *out_file); });
+  if (ref_file) jobs.push_back([&] { render::write_png(rf.image, *ref_file); });
+  if (diff_file)
+    jobs.push_back([&] {
+      render::write_png(render::heat_map(rf.image, tf.image, o.diff_levels, &rf.coverage), *diff_file);
+    });
+  if (exr_file) jobs.push_back([&] { render::write_exr(rf.linear, *exr_file); });
+  render::side_by_side(jobs, threads_used, [&] {
     if (trace) trace->finish();
-    work();
-  }
-  for (const ImageJob& job : jobs)
-    if (job.error) std::rethrow_exception(job.error);
+  });
   lap("files", "files");
 
-  const double pixels_shaded = static_cast<double>(st.pixels);
-  const double clocks_per_pixel = st.pixels ? static_cast<double>(st.clocks) / pixels_shaded : 0;
-  nlohmann::json j{
-      {"scene", scene.name},
-      {"scene_file", scene.file},
-      {"method", o.method},
-      {"brdf", o.brdf},
-      {"width", scene.camera.width},
-      {"height", scene.camera.height},
-      {"reference", {{"model", o.brdf == "phong" ? "phong" : "blinn"}, {"interp", o.ref_interp},
-                     {"viewer", "distant"}, {"wall_s", ref_s}}},
-      {"triangles", tf.triangles},
-      {"spans", tf.spans},
-      {"pixels", mx.pixels},
-      {"metrics", channel_json(mx.overall)},
-  };
-  j["metrics"]["channels"] = {{"r", channel_json(mx.channel[0])}, {"g", channel_json(mx.channel[1])},
-                              {"b", channel_json(mx.channel[2])}};
-  if (hardware) {
-    j["clocks"] = st.clocks;
-    j["clocks_per_pixel"] = clocks_per_pixel;
-    j["shaded_pixels"] = st.pixels;
-    j["segments"] = st.segments;
-    j["runs"] = st.runs;
-    j["lights"] = scene.lights.size();
-    j["suspended_specular"] = {{"pixel_runs", st.suspended},
-                               {"fraction", st.pixel_runs ? double(st.suspended) / double(st.pixel_runs) : 0.0}};
-    j["sim"] = {{"wall_s", wall},
-                {"cpu_s", cpu},
-                {"clocks_per_s", wall > 0 ? double(st.clocks) / wall : 0.0},
-                {"clocks_per_cpu_s", cpu > 0 ? double(st.clocks) / cpu : 0.0},
-                {"pixels_per_s", wall > 0 ? pixels_shaded / wall : 0.0},
-                {"threads", std::min<std::uint64_t>(threads_used, (scene.camera.height + 7) / 8)},
-                {"schedule", schedule},
-                {"lanes", hw.lanes > 1 ? hw.lanes : 1},
-                {"build_s", build_s}};
-  } else {
-    j["clocks"] = nullptr;
-    j["clocks_per_pixel"] = nullptr;
-    j["sim"] = {{"wall_s", wall}, {"cpu_s", cpu}, {"clocks_per_s", nullptr}, {"pixels_per_s", nullptr},
-                {"threads", std::min<std::uint64_t>(threads_used, (scene.camera.height + 7) / 8)}};
-    if (o.method == "adaptive") {
-      const double p = double(counts->phong_spans), g = double(counts->gouraud_spans);
-      j["adaptive"] = {{"rule", o.adaptive_rule}, {"phong_spans", counts->phong_spans.load()},
-                       {"gouraud_spans", counts->gouraud_spans.load()},
-                       {"gouraud_fraction", p + g > 0 ? g / (p + g) : 0.0}};
-    }
-  }
-  j["outputs"] = {{"image", out.empty() ? nlohmann::json(nullptr) : nlohmann::json(out)},
-                  {"reference", ref.empty() ? nlohmann::json(nullptr) : nlohmann::json(ref)},
-                  {"diff", diff.empty() ? nlohmann::json(nullptr) : nlohmann::json(diff)},
-                  {"report", report.empty() ? nlohmann::json(nullptr) : nlohmann::json(report)},
-                  {"reference_exr", o.ref_exr.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.ref_exr)},
-                  {"vcd", vcd.empty() ? nlohmann::json(nullptr) : nlohmann::json(vcd)},
-                  {"gtkw", !trace || trace->gtkw_path().empty() ? nlohmann::json(nullptr)
-                                                                : nlohmann::json(trace->gtkw_path())}};
-  if (o.blocks) j["blocks"] = block_json(frame->blocks);
-  // The stages' wall times (the report itself, written next, not counted).
-  double total_s = 0;
-  j["time"] = nlohmann::json::object();
-  for (const Lap& l : laps) {
-    j["time"][std::string(l.key) + "_s"] = l.s;
-    total_s += l.s;
-  }
-  j["time"]["total_s"] = total_s;
-  if (!vcd.empty())
-    j["vcd_window"] = {{"x0", win.x0}, {"y0", win.y0}, {"x1", win.x1}, {"y1", win.y1}, {"spans", traced_spans}};
+  const RenderSummary sum{.o = o,
+                          .scene = scene,
+                          .hardware = hardware,
+                          .method = tf,
+                          .metrics = mx,
+                          .stats = st,
+                          .counts = *counts,
+                          .blocks = frame->blocks,
+                          .reference_s = ref_s,
+                          .wall = wall,
+                          .cpu = cpu,
+                          .threads_used = threads_used,
+                          .schedule = schedule,
+                          .lanes = hw.lanes,
+                          .build_s = build_s,
+                          .built = built,
+                          .schedule_note = schedule_note,
+                          .laps = laps,
+                          .out = out,
+                          .ref = ref,
+                          .diff = diff,
+                          .report = report,
+                          .vcd = vcd,
+                          .gtkw = trace ? trace->gtkw_path() : std::string(),
+                          .traced = trace != nullptr,
+                          .window = win,
+                          .traced_spans = traced_spans};
+  const nlohmann::json j = render_report(sum);
   if (report_file) report_file->write(j.dump(2) + "\n");
   // All in place together, or none: the old images never beside a new report.
   std::vector<io::OutputFile*> set{out_file.get(), ref_file.get(), diff_file.get(), report_file.get(), exr_file.get()};
@@ -476,64 +396,7 @@ int cmd_render(const RenderCmdOptions& o) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  const auto& m = mx.overall;
-  std::string t = fmt::format("hwsim render: {} ({}×{}), method {}, brdf {}\n", scene.name, scene.camera.width,
-                              scene.camera.height, o.method, o.brdf);
-  t += fmt::format("  reference: exact {} per pixel, normals {}, distant viewer ({})\n",
-                   o.brdf == "phong" ? "Phong (R·V)" : "Blinn–Phong (N·H)",
-                   o.ref_interp == "slerp" ? "by slerp" : "interpolated linearly and normalised", seconds(ref_s));
-  t += fmt::format("  triangles {}, spans {}, covered pixels {}\n", tf.triangles, tf.spans, mx.pixels);
-  if (hardware) {
-    t += fmt::format("  hardware: {} runs of fig4_10 ({} lights × {} segments), {} pixels shaded\n", st.runs,
-                     scene.lights.size(), st.segments, st.pixels);
-    t += fmt::format("  clocks {} ({:.2f} a pixel); specular blocks suspended on {} of {} pixel-light runs ({:.1f} %)\n",
-                     st.clocks, clocks_per_pixel, st.suspended, st.pixel_runs,
-                     st.pixel_runs ? 100.0 * double(st.suspended) / double(st.pixel_runs) : 0.0);
-    t += fmt::format("  simulation: {} on {} thread{} ({} of CPU): {}clocks/s, {}pixels/s ({}clocks per CPU second)\n",
-                     seconds(wall), j["sim"]["threads"].get<std::uint64_t>(),
-                     j["sim"]["threads"].get<std::uint64_t>() == 1 ? "" : "s", seconds(cpu),
-                     per_s(wall > 0 ? double(st.clocks) / wall : 0), per_s(wall > 0 ? pixels_shaded / wall : 0),
-                     per_s(cpu > 0 ? double(st.clocks) / cpu : 0));
-    t += hw.lanes > 1 ? fmt::format("  schedule: compiled, {} spans at a time in lock-step lanes ({} {})\n", hw.lanes,
-                                    built ? "its library built once, in" : "its library from the cache,", seconds(build_s))
-                      : fmt::format("  schedule: {}, one instance a thread\n", schedule);
-    if (!schedule_note.empty()) t += "  " + schedule_note + "\n";
-    if (st.max_n_rounding > 0)
-      t += fmt::format("  note: a material's n is not whole; the exponent register takes it rounded (by up to {})\n",
-                       st.max_n_rounding);
-  } else {
-    t += fmt::format("  software method: {} ({} of CPU)\n", seconds(wall), seconds(cpu));
-    if (o.method == "adaptive")
-      t += fmt::format("  adaptive ({} rule): {} spans Gouraud, {} Phong\n", o.adaptive_rule,
-                       counts->gouraud_spans.load(), counts->phong_spans.load());
-  }
-  if (mx.pixels == 0) {
-    t += "  against the reference: no covered pixel to compare (no triangle of the scene in view)\n";
-  } else {
-    t += fmt::format("  against the reference (8-bit levels, covered pixels): PSNR {} dB, RMSE {:.3f}, max {}, "
-                     ">1 level {:.2f} %, >4 levels {:.2f} %\n",
-                     std::isfinite(m.psnr) ? fmt::format("{:.2f}", m.psnr) : "∞", m.rmse, m.max_abs, 100 * m.over_1,
-                     100 * m.over_4);
-    // Both divide by the reference's deviation: over a uniform reference
-    // (every covered pixel one level, black say) there is none to divide by.
-    const auto ratio = [](double v) { return std::isnan(v) ? std::string("undefined") : fmt::format("{:.3e}", v); };
-    t += fmt::format("  NMSE {}, the thesis's MNSE {} ({} zero-denominator terms skipped){}\n", ratio(m.nmse),
-                     ratio(m.mnse), m.mnse_skipped,
-                     std::isnan(m.nmse) || std::isnan(m.mnse) ? ": the reference has no deviation to divide by" : "");
-  }
-  std::string outs;
-  for (const std::string* p : std::initializer_list<const std::string*>{&out, &ref, &diff, &report, &o.ref_exr, &vcd})
-    if (!p->empty()) outs += (outs.empty() ? "" : ", ") + *p;
-  if (trace)
-    outs += fmt::format(" (window {},{}–{},{}: {} spans{})", win.x0, win.y0, win.x1, win.y1, traced_spans,
-                        trace->gtkw_path().empty() ? "" : "; gtkwave " + trace->gtkw_path());
-  if (!outs.empty()) t += "  outputs: " + outs + "\n";
-  std::string stages;
-  for (const Lap& l : laps)
-    if (l.in_text) stages += fmt::format("{}{} {:.2f}", stages.empty() ? "" : ", ", l.label, l.s);
-  t += fmt::format("  time: {} in all ({} s)\n", seconds(total_s), stages);
-  if (o.blocks) t += "\n" + block_table(frame->blocks, BlockWhere::place);
-  std::cout << t;
+  std::cout << render_text(sum, j);
   return 0;
 }
 

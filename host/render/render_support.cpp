@@ -3,6 +3,9 @@
 #include "host/cli/cli_support.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
 #include <fmt/format.h>
 
 namespace hwsim::render {
@@ -51,6 +54,29 @@ Window highlight_window(const Frame& ref) {
   w.y0 = by;
   w.y1 = std::min(ref.image.height - 1, by + 1);
   return w;
+}
+
+void side_by_side(const std::vector<std::function<void()>>& jobs, unsigned threads,
+                  const std::function<void()>& meanwhile) {
+  std::vector<std::exception_ptr> errors(jobs.size());
+  {
+    std::atomic<std::size_t> taken{0};
+    const auto work = [&] {
+      for (std::size_t k; (k = taken++) < jobs.size();) {
+        try {
+          jobs[k]();
+        } catch (...) {
+          errors[k] = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::jthread> helpers;
+    for (std::size_t k = 1; k < std::min<std::size_t>(threads, jobs.size()); ++k) helpers.emplace_back(work);
+    meanwhile();
+    work();
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 } // namespace hwsim::render
