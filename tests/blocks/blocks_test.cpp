@@ -14,6 +14,8 @@
 #include "blocks/primitives/register.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 #include "hwsim/core/clock.hpp"
+#include "tests/support/exact.hpp"
+#include "tests/support/testbench.hpp"
 
 #include <doctest/doctest.h>
 
@@ -27,20 +29,10 @@ using namespace hwsim::blocks;
 
 namespace {
 
-// A testbench-driven net: the test is its one driver.
-struct Input : Signal {
-  Input(Module& m, std::string name, Format f, std::uint64_t init = 0) : Signal(m, std::move(name), f, init) {
-    set_external();
-  }
-};
+using testing::drive;
+using testing::Input;
+using testing::raw;
 
-long long raw(const Signal& s) { return static_cast<long long>(s.raw()); }
-
-// Writes a raw value (keeping the low bits) and lets the netlist settle.
-void drive(Simulator& sim, Signal& s, long long raw_value) {
-  s.write_raw(raw_value);
-  sim.settle();
-}
 
 // ---- reference arithmetic, independent of hwsim/fixed/format.cpp ----
 
@@ -56,19 +48,9 @@ long long wrap(long long v, int w, bool is_signed) {
   return is_signed && u >= m / 2 ? u - m : u;
 }
 long long clamp(long long v, long long lo, long long hi) { return v < lo ? lo : v > hi ? hi : v; }
-// ⌊n/d⌋ for d > 0 and any sign of n.
-long long floor_div(long long n, long long d) {
-  long long q = n / d;
-  if (n % d != 0 && n < 0) --q;
-  return q;
-}
+using testing::floor_div;
+using testing::round_half_even;
 long long round_half_up(long long n, long long d) { return floor_div(2 * n + d, 2 * d); } // ⌊n/d + 1/2⌋
-long long round_half_even(long long n, long long d) {
-  const long long q = floor_div(n, d), r2 = 2 * (n - q * d);
-  if (r2 > d) return q + 1;
-  if (r2 == d) return q % 2 != 0 ? q + 1 : q;
-  return q;
-}
 
 // Expects `value()` to keep `before` up to the picosecond before the next
 // rising edge and to read `after` once the edge has settled.
@@ -161,6 +143,13 @@ struct AdderBench : Module {
     sm.cin(cin);
     sm.sub(sub);
   }
+  // Drives the four inputs (raw words) and lets the adder settle.
+  void apply(Simulator& sim, long long va, long long vb, long long vsub, long long vcin) {
+    drive(sim, a, va);
+    drive(sim, b, vb);
+    drive(sim, sub, vsub);
+    drive(sim, cin, vcin);
+  }
 };
 } // namespace
 
@@ -172,10 +161,7 @@ TEST_CASE("a 4-bit adder adds, subtracts with sub = cin = 1, and wraps, exhausti
     for (unsigned b = 0; b < 16; ++b)
       for (int sub = 0; sub <= 1; ++sub)
         for (int cin = 0; cin <= 1; ++cin) {
-          drive(sim, t.a, a);
-          drive(sim, t.b, b);
-          drive(sim, t.sub, sub);
-          drive(sim, t.cin, cin);
+          t.apply(sim, a, b, sub, cin);
           // a + (sub ? ¬b : b) + cin, and ¬b = −b − 1 in two's complement.
           const long long exact = sext(a, 4) + (sub ? -sext(b, 4) - 1 : sext(b, 4)) + cin;
           // Carry out of bit 3 of the unsigned 4-bit sum (¬b = 15 − b).
@@ -224,10 +210,7 @@ TEST_CASE("a saturating 4-bit adder clamps to the format's range, signed and uns
       for (unsigned b = 0; b < 16; ++b)
         for (int sub = 0; sub <= 1; ++sub)
           for (int cin = 0; cin <= 1; ++cin) {
-            drive(sim, t.a, a);
-            drive(sim, t.b, b);
-            drive(sim, t.sub, sub);
-            drive(sim, t.cin, cin);
+            t.apply(sim, a, b, sub, cin);
             const long long va = is_signed ? sext(a, 4) : a, vb = is_signed ? sext(b, 4) : b;
             const long long sum = clamp(va + (sub ? -vb - 1 : vb) + cin, lo, hi);
             const unsigned usum = a + (sub ? 15 - b : b) + cin;
@@ -327,6 +310,15 @@ struct AccBench : Module {
     drive(sim, sub, s);
     gen.step();
   }
+  // Loads `from` at a clock, then leaves it subtracting `step` at every clock.
+  void count_down(Simulator& sim, long long from, long long step) {
+    drive(sim, ld, from);
+    drive(sim, d, step);
+    clock(sim, 0, 1, 0, 0);
+    drive(sim, load, 0);
+    drive(sim, en, 1);
+    drive(sim, sub, 1);
+  }
 };
 } // namespace
 
@@ -396,12 +388,7 @@ TEST_CASE("counting ψ down by Δφ in subtract mode stops when the sign flips")
   AccBench t(sim, Format::s(8, 4), Format::s(8, 4), Format::s(8, 4));
   sim.elaborate();
   // ψ = 2.75 (raw 44), Δφ = 0.5 (raw 8): 44 − 8k < 0 first for k = 44/8 + 1 = 6.
-  drive(sim, t.ld, 44);
-  drive(sim, t.d, 8);
-  t.clock(sim, 0, 1, 0, 0);
-  drive(sim, t.load, 0);
-  drive(sim, t.en, 1);
-  drive(sim, t.sub, 1);
+  t.count_down(sim, 44, 8);
   const std::uint64_t k = t.gen.run_until([&] { return t.psm.sign.bit(); }, 100);
   CHECK(k == 44 / 8 + 1);
   CHECK(raw(t.psm.q) == 44 - 8 * 6); // −0.25
@@ -413,12 +400,7 @@ TEST_CASE("an unsigned accumulator's carry out drops on the subtraction that bor
   AccBench t(sim, Format::u(8, 0), Format::u(8, 0), Format::u(8, 0));
   sim.elaborate();
   // 20 − 7 = 13, 13 − 7 = 6 keep the carry; 6 − 7 borrows and wraps to 255.
-  drive(sim, t.ld, 20);
-  drive(sim, t.d, 7);
-  t.clock(sim, 0, 1, 0, 0);
-  drive(sim, t.load, 0);
-  drive(sim, t.en, 1);
-  drive(sim, t.sub, 1);
+  t.count_down(sim, 20, 7);
   t.gen.step();
   CHECK(raw(t.psm.q) == 13);
   CHECK(t.psm.co.read() == 1);

@@ -12,6 +12,7 @@
 #include "blocks/benches/ch2/fig2_9a.hpp"
 #include "blocks/benches/ch2/fig2_9b.hpp"
 #include "blocks/benches/ch2/h.hpp"
+#include "tests/support/hwsim_process.hpp"
 #include "tests/support/vcd_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -403,39 +404,11 @@ i128 raw(const Signal& s) { return s.raw(); }
 
 // ---- the command line ----
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "ch2_quadratic_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using hwsim::testing::quoted;
+using Result = hwsim::testing::Exit;
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("ch2_quadratic_test", test); }
 Result hwsim_cli(const fs::path& dir, const std::string& args, const std::string& input = "") {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt", in = dir / "stdin.txt";
-  {
-    std::ofstream f(in, std::ios::binary);
-    f << input;
-  }
-  const std::string cmd = quoted(HWSIM_BINARY) + " " + args + " >" + quoted(out.string()) + " 2>" +
-                          quoted(err.string()) + " <" + quoted(in.string());
-  const int rc = std::system(cmd.c_str());
-  Result r;
-  REQUIRE(rc != -1);
-  REQUIRE(WIFEXITED(rc));
-  r.status = WEXITSTATUS(rc);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return hwsim::testing::hwsim_shell(dir, args, input);
 }
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
@@ -692,6 +665,17 @@ TEST_CASE("Fig. 2.9b has one multiplier and one adder a component, Fig. 2.10 non
 
 // ---------------------------------------------------------------- per-clock tables
 
+namespace {
+// The m pixels a run left in `fig`, against the integer model's words `out`
+// (s.16), word for word.
+template <class B, class Words> void check_pixels(B& fig, const Words& out, unsigned m) {
+  REQUIRE(out.size() == m);
+  const auto n = fig.outputs().at("n");
+  for (unsigned i = 0; i < m; ++i)
+    for (int j = 0; j < 3; ++j) CHECK(n[3 * i + j] == value(out[i][j], 16));
+}
+} // namespace
+
 TEST_CASE("Fig. 2.9b clock by clock: uPC, t, the products, Rg and CT follow the integer model (m = 4 and 5)") {
   for (unsigned m : {4u, 5u}) {
     CAPTURE(m);
@@ -727,10 +711,7 @@ TEST_CASE("Fig. 2.9b clock by clock: uPC, t, the products, Rg and CT follow the 
     } while (!fig.finished());
     CHECK(k == sched.size());
     // The pixels, word for word.
-    REQUIRE(st.out.size() == m);
-    const auto n = fig.outputs().at("n");
-    for (unsigned i = 0; i < m; ++i)
-      for (int j = 0; j < 3; ++j) CHECK(n[3 * i + j] == value(st.out[i][j], 16));
+    check_pixels(fig, st.out, m);
     // t ends where the last pair's second pixel is: (m − 1)·Δt, or m·Δt
     // (the phantom) for odd m — each step exact, none lost.
     CHECK(ll(raw(fig.dev.tg.t())) == ll(static_cast<i128>(m % 2 ? m : m - 1) * u.dt));
@@ -768,10 +749,7 @@ TEST_CASE("Fig. 2.10 clock by clock: uPC, SU's RG, W (Rg1), N (Rg2) and CT follo
       }
     } while (!fig.finished());
     CHECK(k == sched.size());
-    REQUIRE(st.out.size() == m);
-    const auto n = fig.outputs().at("n");
-    for (unsigned i = 0; i < m; ++i)
-      for (int j = 0; j < 3; ++j) CHECK(n[3 * i + j] == value(st.out[i][j], 16));
+    check_pixels(fig, st.out, m);
     // What SU left: RG = G·Δt², Rg1 = W_0 + (m − 1)·D.
     const int Y = 16 + figures::quad::kFdGuardBits;
     for (int j = 0; j < 3; ++j) {

@@ -59,6 +59,19 @@ fs::path out_dir(const std::string& test) {
   fs::create_directories(dir);
   return dir;
 }
+// Runs `in` on `b` traced into `vcd`, from the state after the load to one
+// clock past done; returns the clocks run() took.
+std::uint64_t traced_run(schematics::Bench& b, const Values& in, const std::string& vcd) {
+  host::VcdRequest req;
+  req.path = vcd;
+  b.load(in);
+  b.sim().settle();
+  host::Trace trace(b, req);
+  const std::uint64_t clocks = b.run(in);
+  b.clock().step();
+  trace.close();
+  return clocks;
+}
 // The clock (period 10 ns) rises at 5000 + (c − 1)·10000 ps for clock c;
 // time 0 holds the state with start raised. The state during clock c (what
 // its edge samples) is therefore the dump's value at during(c).
@@ -396,16 +409,7 @@ TEST_CASE("a VCD of a Fig. 3.2 span shows PSm, CT, the uPC and the write strobe 
   const Values in = f32_in(0.1, 0.9, 0.23, 6);
   const F32Words w = f32_words(f, 0.1, 0.9, 0.23);
   const auto table = f32_model(f, w.d, w.cb, w.psi, 6);
-  host::VcdRequest req;
-  req.path = vcd;
-  {
-    s.load(in);
-    s.sim().settle();
-    host::Trace trace(*inst.top, req);
-    CHECK(s.run(in) == table.size());
-    s.clock().step();
-    trace.close();
-  }
+  CHECK(traced_run(s, in, vcd) == table.size());
   const testing::VcdFile v = testing::read_vcd_file(vcd); // strict: throws on any violation
   for (const char* p : {"fig3_2.PSm.q", "fig3_2.CT.q", "fig3_2.SEQ.uPC", "fig3_2.WG.y", "fig3_2.PROM.data"}) {
     CAPTURE(p);
@@ -664,16 +668,7 @@ TEST_CASE("a VCD of a Fig. 3.5 span shows RG1, RG3, CT and Kin as the integer mo
   const double th = 0.2, i0 = 0.6, i1 = 0.6 * std::cos(th) + 0.8 * std::sin(th);
   const Values in = f35_exact(i0, i1, std::cos(th), m);
   const auto table = f35_model(F, quantise(i0, F), quantise(i1, F), quantise(std::cos(th), F), m);
-  host::VcdRequest req;
-  req.path = vcd;
-  {
-    s.load(in);
-    s.sim().settle();
-    host::Trace trace(*inst.top, req);
-    CHECK(s.run(in) == table.size());
-    s.clock().step();
-    trace.close();
-  }
+  CHECK(traced_run(s, in, vcd) == table.size());
   const testing::VcdFile v = testing::read_vcd_file(vcd);
   const int w = s.dev.rg1.q.format().width;
   for (std::size_t k = 0; k < table.size(); ++k) {
@@ -871,16 +866,7 @@ TEST_CASE("a VCD of baseline_specular shows a write every k clocks, on the clock
   const int m = 3;
   const unsigned n = 10, k = 5; // bit length 4: 1 + 4 clocks a pixel
   const Values in = spec_in({0.6, 0.8, 0}, {0, 0.6, 0.8}, unit({0.3, 0.9, 0.4}), n, {1, 1, 1}, m);
-  host::VcdRequest req;
-  req.path = vcd;
-  {
-    s.load(in);
-    s.sim().settle();
-    host::Trace trace(*inst.top, req);
-    CHECK(s.run(in) == m * k + 3);
-    s.clock().step();
-    trace.close();
-  }
+  CHECK(traced_run(s, in, vcd) == m * k + 3);
   const testing::VcdFile v = testing::read_vcd_file(vcd);
   for (const char* p : {"baseline_specular.WO.y", "baseline_specular.WG.y", "baseline_specular.COSN.SEQ.busy",
                         "baseline_specular.NORM.MUL.x.p", "baseline_specular.COSN.RGP.q"}) {

@@ -7,6 +7,8 @@
 #include "blocks/benches/ch3/cosn.hpp"
 #include "blocks/benches/ch3/fig3_6.hpp"
 #include "blocks/benches/ch3/schlick.hpp"
+#include "tests/support/exact.hpp"
+#include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -33,23 +35,11 @@ namespace {
 
 // ---- integer arithmetic, independent of hwsim/fixed/format.cpp ----
 
-// ⌊a/b⌋ for b > 0, any sign of a.
-long long floor_div(long long a, long long b) {
-  long long q = a / b;
-  if (a % b != 0 && a < 0) --q;
-  return q;
-}
+using testing::floor_div;
+using testing::quantise;
+using testing::round_half_even;
 // ⌈a/b⌉ for b > 0.
 long long ceil_div(long long a, long long b) { return -floor_div(-a, b); }
-// a/b to nearest, ties to even (b > 0).
-long long round_half_even(long long a, long long b) {
-  const long long q = floor_div(a, b), r2 = 2 * (a - q * b);
-  if (r2 > b) return q + 1;
-  if (r2 == b) return q % 2 != 0 ? q + 1 : q;
-  return q;
-}
-// v·2^f to nearest, ties to even (the scaling is exact).
-long long quantise(double v, int f) { return static_cast<long long>(std::nearbyint(std::ldexp(v, f))); }
 
 long long raw(const Signal& s) { return static_cast<long long>(s.raw()); }
 
@@ -107,23 +97,10 @@ double run_w(SpecularBench& s, double c, double n, std::vector<double> ks = {1, 
 
 // ---- the shell ----
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Runs `hwsim ARGS`; returns its exit status and standard output.
 std::pair<int, std::string> hwsim_cli(const std::string& args, const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "ch3_specular_test" / test;
-  fs::create_directories(dir);
-  const fs::path out = dir / "stdout.txt";
-  const std::string cmd = "'" + std::string(HWSIM_BINARY) + "' " + args + " >'" + out.string() + "' 2>/dev/null </dev/null";
-  const int rc = std::system(cmd.c_str());
-  REQUIRE(rc != -1);
-  REQUIRE(WIFEXITED(rc));
-  return {WEXITSTATUS(rc), slurp(out)};
+  const auto r = hwsim::testing::hwsim_shell(hwsim::testing::test_dir("ch3_specular_test", test), args);
+  return {r.status, r.out};
 }
 
 } // namespace

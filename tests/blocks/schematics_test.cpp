@@ -7,6 +7,7 @@
 #include "blocks/benches/ch2/fig2_4.hpp"
 #include "blocks/benches/ch3/fig3_3.hpp"
 #include "host/cli/trace.hpp"
+#include "tests/support/exact.hpp"
 #include "tests/support/gtkwave.hpp"
 #include "tests/support/vcd_reader.hpp"
 
@@ -33,23 +34,10 @@ namespace {
 
 // ---- reference arithmetic, independent of hwsim/fixed/format.cpp ----
 
-// v·2^frac rounded to the nearest integer, ties to even: std::nearbyint in the
-// default rounding mode (round to nearest even); the scaling is exact.
-long long quantise(double v, int frac) { return static_cast<long long>(std::nearbyint(std::ldexp(v, frac))); }
+using testing::floor_div;
+using testing::quantise;
+using testing::round_half_even;
 
-// ⌊n/d⌋ for d > 0 and any sign of n.
-long long floor_div(long long n, long long d) {
-  long long q = n / d;
-  if (n % d != 0 && n < 0) --q;
-  return q;
-}
-// n/d rounded to nearest, ties to even (d > 0).
-long long round_half_even(long long n, long long d) {
-  const long long q = floor_div(n, d), r2 = 2 * (n - q * d);
-  if (r2 > d) return q + 1;
-  if (r2 == d) return q % 2 != 0 ? q + 1 : q;
-  return q;
-}
 // The product of two words with `frac` fraction bits each, back to `frac`
 // bits, as a round-half-even multiplier does it.
 long long product(long long a, long long b, int frac) { return round_half_even(a * b, 1ll << frac); }

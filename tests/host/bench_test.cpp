@@ -6,6 +6,7 @@
 #include "blocks/benches/catalogue.hpp"
 #include "blocks/benches/ch3/fig3_2.hpp"
 #include "blocks/benches/ch3/fig3_6.hpp"
+#include "tests/support/hwsim_process.hpp"
 #include "tests/peers/handwritten.hpp"
 
 #include <doctest/doctest.h>
@@ -27,29 +28,11 @@ using namespace hwsim::figures;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using hwsim::testing::slurp;
+using Result = hwsim::testing::Exit;
 
 Result hwsim_cli(const std::string& test, const std::string& args) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "bench_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = "'" + std::string(HWSIM_BINARY) + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
-  const int rc = std::system(cmd.c_str());
-  REQUIRE(rc != -1);
-  REQUIRE(WIFEXITED(rc));
-  return {WEXITSTATUS(rc), slurp(out), slurp(err)};
+  return hwsim::testing::hwsim_shell(hwsim::testing::test_dir("bench_test", test), args);
 }
 
 // A ROM image as gen_roms writes it: `size` words, the past-end rule applied.

@@ -10,6 +10,7 @@
 #include "host/report/claims.hpp"
 #include "host/report/cpu_kernels.hpp"
 #include "host/report/plot.hpp"
+#include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -35,34 +36,12 @@ using nlohmann::json;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "claims_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using hwsim::testing::slurp;
+using Result = hwsim::testing::Exit;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("claims_test", test); }
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-Result run_hwsim(const fs::path& dir, const std::string& args) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + HWSIM_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
-  const int rc = std::system(cmd.c_str());
-  REQUIRE(rc != -1);
-  REQUIRE(WIFEXITED(rc));
-  return {WEXITSTATUS(rc), slurp(out), slurp(err)};
-}
+Result run_hwsim(const fs::path& dir, const std::string& args) { return hwsim::testing::hwsim_shell(dir, args); }
 
 constexpr int kSamples = 4001; // the grid `hwsim claims` is run with here
 

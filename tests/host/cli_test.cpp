@@ -3,6 +3,8 @@
 // one `hwsim:` line on stderr, no file left behind), a user microprogram, the
 // Graphviz netlist and the examples in every --help.
 #include <doctest/doctest.h>
+#include "tests/support/exact.hpp"
+#include "tests/support/hwsim_process.hpp"
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -20,52 +22,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "cli_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using hwsim::testing::quoted;
+using hwsim::testing::slurp;
+using hwsim::testing::spit;
+using Result = hwsim::testing::Exit;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  REQUIRE(out.good());
-}
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("cli_test", test); }
 
 // Runs `hwsim ARGS` through the shell (ARGS as written, already quoted),
 // optionally with `input` on its standard input.
-Result hwsim(const fs::path& dir, const std::string& args, const std::string& input = "") {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt", in = dir / "stdin.txt";
-  std::string cmd = quoted(HWSIM_BINARY) + " " + args + " >" + quoted(out.string()) + " 2>" + quoted(err.string());
-  if (!input.empty()) {
-    spit(in, input);
-    cmd += " <" + quoted(in.string());
-  } else {
-    cmd += " </dev/null";
-  }
-  const int rc = std::system(cmd.c_str());
-  Result r;
-  REQUIRE(rc != -1);
-  REQUIRE(WIFEXITED(rc));
-  r.status = WEXITSTATUS(rc);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+Result hwsim_cli(const fs::path& dir, const std::string& args, const std::string& input = "") {
+  return hwsim::testing::hwsim_shell(dir, args, input);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -97,18 +64,9 @@ void check_no_vcd(const fs::path& vcd) {
 
 // ---- the Fig. 3.3 datapath in integers (see tests/blocks/schematics_test.cpp) ----
 
-long long quantise(double v, int frac) { return static_cast<long long>(std::nearbyint(std::ldexp(v, frac))); }
-long long floor_div(long long n, long long d) {
-  long long q = n / d;
-  if (n % d != 0 && n < 0) --q;
-  return q;
-}
-long long round_half_even(long long n, long long d) {
-  const long long q = floor_div(n, d), r2 = 2 * (n - q * d);
-  if (r2 > d) return q + 1;
-  if (r2 == d) return q % 2 != 0 ? q + 1 : q;
-  return q;
-}
+using hwsim::testing::quantise;
+using hwsim::testing::round_half_even;
+
 long long product(long long a, long long b) { return round_half_even(a * b, 1ll << 16); }
 
 // Table 3.1, row 1 (0 ≤ x < 0.5) and row 2 (0.5 ≤ x < 0.75): C, B, A in print order.
@@ -149,7 +107,7 @@ std::string builtin_microcode() {
 }
 
 nlohmann::json run_json(const fs::path& dir, const std::string& args) {
-  const Result r = hwsim(dir, "run fig3_3 " + args + " --json");
+  const Result r = hwsim_cli(dir, "run fig3_3 " + args + " --json");
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   return nlohmann::json::parse(r.out);
@@ -159,7 +117,7 @@ nlohmann::json run_json(const fs::path& dir, const std::string& args) {
 
 TEST_CASE("hwsim run --json prints the schematic, clocks, inputs, outputs, reference and consistent errors") {
   const fs::path dir = out_dir("run_json");
-  const Result r = hwsim(dir, "run fig3_3 --in x=0.3 --json");
+  const Result r = hwsim_cli(dir, "run fig3_3 --in x=0.3 --json");
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   nlohmann::json j;
@@ -185,7 +143,7 @@ TEST_CASE("hwsim run --json prints the schematic, clocks, inputs, outputs, refer
 TEST_CASE("hwsim run --blocks compares each block with exact arithmetic on its input words") {
   const fs::path dir = out_dir("run_blocks");
   const auto blocks = [&](const std::string& args) {
-    const Result r = hwsim(dir, "run fig2_4 --blocks --json " + args);
+    const Result r = hwsim_cli(dir, "run fig2_4 --blocks --json " + args);
     REQUIRE(r.status == 0);
     std::map<std::string, nlohmann::json> by_name;
     const auto j = nlohmann::json::parse(r.out);
@@ -225,7 +183,7 @@ TEST_CASE("hwsim run --blocks compares each block with exact arithmetic on its i
   // Fig. 3.2, clocked: MUL rounds to nearest (≤ ½ LSB); AW, the PROM's
   // address wired from PSm, drops 14 low wires (truncation, < 1 LSB) and the
   // high ones on purpose (a negative phase's address wraps, not counted).
-  const Result r = hwsim(dir, "run fig3_2 --blocks --json");
+  const Result r = hwsim_cli(dir, "run fig3_2 --blocks --json");
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   std::size_t seen = 0;
@@ -243,7 +201,7 @@ TEST_CASE("hwsim run --blocks compares each block with exact arithmetic on its i
 TEST_CASE("hwsim run labels a vector's rows by pixel and component") {
   const fs::path dir = out_dir("run_labels");
   const auto first_column = [&](const std::string& args) {
-    const Result r = hwsim(dir, args);
+    const Result r = hwsim_cli(dir, args);
     REQUIRE(r.status == 0);
     std::vector<std::string> labels;
     const auto l = lines_of(r.out);
@@ -260,7 +218,7 @@ TEST_CASE("hwsim run labels a vector's rows by pixel and component") {
 
 TEST_CASE("hwsim summary names each variant with its parameter, and takes only chapters it has") {
   const fs::path dir = out_dir("summary");
-  Result r = hwsim(dir, "summary --chapter 2 --samples 20 --json");
+  Result r = hwsim_cli(dir, "summary --chapter 2 --samples 20 --json");
   REQUIRE(r.status == 0);
   std::vector<std::string> fig2_7;
   const auto j = nlohmann::json::parse(r.out);
@@ -268,7 +226,7 @@ TEST_CASE("hwsim summary names each variant with its parameter, and takes only c
     if (row["id"] == "fig2_7") fig2_7.push_back(row["variant"].get<std::string>());
   CHECK(fig2_7 == std::vector<std::string>{"d=0.02", "d=0.005", "d=0.001"}); // fig2_7's threshold d
   // Text: every row's variant starts where the heading's does, "§2.2 (no figure)" included.
-  r = hwsim(dir, "summary --chapter 2 --samples 20");
+  r = hwsim_cli(dir, "summary --chapter 2 --samples 20");
   REQUIRE(r.status == 0);
   const auto l = lines_of(r.out);
   const auto col = [](const std::string& line, const std::string& cell) {
@@ -278,14 +236,14 @@ TEST_CASE("hwsim summary names each variant with its parameter, and takes only c
   const std::size_t variant = col(l.at(0), "variant");
   for (const auto& line : l)
     if (line.rfind("h ", 0) == 0) CHECK(col(line, "coeffs=") == variant);
-  r = hwsim(dir, "summary --chapter 1");
+  r = hwsim_cli(dir, "summary --chapter 1");
   check_usage_error(r);
   CHECK(contains(r.err, "--chapter"));
 }
 
 TEST_CASE("hwsim step runs clock by clock from standard input and ends on the run's result") {
   const fs::path dir = out_dir("step");
-  const Result r = hwsim(dir, "step fig3_3 --in x=0.3", "step\nregs\nrun\nprint PSm.q\nquit\n");
+  const Result r = hwsim_cli(dir, "step fig3_3 --in x=0.3", "step\nregs\nrun\nprint PSm.q\nquit\n");
   CAPTURE(r.out);
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
@@ -335,7 +293,7 @@ TEST_CASE("a step session's print and watch take a block's name or a glob") {
   const fs::path dir = out_dir("step_globs");
   // Fig. 3.2's labels: RG1, RG2 (registers, output q); PSm the accumulator
   // (sum q, its sign and carry out co).
-  const Result r = hwsim(dir, "step fig3_2", "print RG*\nprint PSm\nprint RG9*\ndisplay RG?.q\nstep\nquit\n");
+  const Result r = hwsim_cli(dir, "step fig3_2", "print RG*\nprint PSm\nprint RG9*\ndisplay RG?.q\nstep\nquit\n");
   // The bad glob fails the script (status 1), on standard error.
   REQUIRE(r.status == 1);
   CHECK(r.err == "<stdin>:3: error: no signal matches 'RG9*'\n");
@@ -351,7 +309,7 @@ TEST_CASE("a step session's print and watch take a block's name or a glob") {
 TEST_CASE("a step session's vcd takes globs, as --vcd-signals does") {
   const fs::path dir = out_dir("step_vcd_globs");
   const fs::path vcd = dir / "s.vcd";
-  const Result r = hwsim(dir, "step fig3_2", "vcd " + vcd.string() + " RG*\nstep 2\nquit\n");
+  const Result r = hwsim_cli(dir, "step fig3_2", "vcd " + vcd.string() + " RG*\nstep 2\nquit\n");
   REQUIRE(r.status == 0);
   // The scopes holding a var: RG1 and RG2 alone, one q each.
   std::vector<std::string> scopes;
@@ -370,7 +328,7 @@ TEST_CASE("a step session's vcd takes globs, as --vcd-signals does") {
 
 TEST_CASE("an unknown signal in a step session is an error message and the session goes on") {
   const fs::path dir = out_dir("step_unknown");
-  const Result r = hwsim(dir, "step fig3_3 --in x=0.3", "print nosuch\nstep\nprint CT2.q\nquit\n");
+  const Result r = hwsim_cli(dir, "step fig3_3 --in x=0.3", "print nosuch\nstep\nprint CT2.q\nquit\n");
   CAPTURE(r.out);
   // A script whose command failed ends with status 1, the error on
   // standard error naming its line.
@@ -406,7 +364,7 @@ std::size_t line_index(const std::vector<std::string>& lines, const std::string&
 // status 0 if it has none, 1 if it has.
 std::pair<std::vector<std::string>, std::vector<std::string>> session_lines(const fs::path& dir, const std::string& args,
                                                                             const std::string& input) {
-  const Result r = hwsim(dir, "step " + args, input);
+  const Result r = hwsim_cli(dir, "step " + args, input);
   CAPTURE(r.out);
   CAPTURE(r.err);
   REQUIRE(r.status == (r.err.empty() ? 0 : 1));
@@ -463,30 +421,30 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
   const fs::path vcd = dir / "out.vcd";
   const std::string with_vcd = " --vcd " + quoted(vcd.string());
   SUBCASE("a flag hwsim does not have") {
-    const Result r = hwsim(dir, "run fig3_3 --bogus" + with_vcd);
+    const Result r = hwsim_cli(dir, "run fig3_3 --bogus" + with_vcd);
     check_usage_error(r);
     CHECK(contains(r.err, "--bogus"));
     CHECK(contains(r.err, "(see hwsim run --help)")); // that command's help, not the top's
   }
   SUBCASE("a command hwsim does not have") {
-    const Result r = hwsim(dir, "frob fig3_3" + with_vcd);
+    const Result r = hwsim_cli(dir, "frob fig3_3" + with_vcd);
     check_usage_error(r);
     CHECK(contains(r.err, "unknown command 'frob'"));
     CHECK(contains(r.err, "render")); // lists the ones there are
   }
   SUBCASE("an unknown schematic") {
-    const Result r = hwsim(dir, "run nosuch" + with_vcd);
+    const Result r = hwsim_cli(dir, "run nosuch" + with_vcd);
     check_usage_error(r);
     CHECK(contains(r.err, "nosuch"));
     CHECK(contains(r.err, "fig3_3")); // lists the ones there are
   }
   SUBCASE("an input the schematic does not have") {
-    const Result r = hwsim(dir, "run fig3_3 --in zz=1" + with_vcd);
+    const Result r = hwsim_cli(dir, "run fig3_3 --in zz=1" + with_vcd);
     check_usage_error(r);
     CHECK(contains(r.err, "zz"));
   }
   SUBCASE("a value outside its format") {
-    const Result r = hwsim(dir, "run fig3_3 --in x=5" + with_vcd);
+    const Result r = hwsim_cli(dir, "run fig3_3 --in x=5" + with_vcd);
     check_usage_error(r);
     CHECK(contains(r.err, "x"));
     CHECK(contains(r.err, "5"));
@@ -495,31 +453,31 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
   SUBCASE("a value that is no finite double") {
     for (const char* v : {"nan", "inf", "1e400", "0.5x"}) {
       CAPTURE(v);
-      const Result r = hwsim(dir, std::string("run fig3_3 --in x=") + v + with_vcd);
+      const Result r = hwsim_cli(dir, std::string("run fig3_3 --in x=") + v + with_vcd);
       check_usage_error(r);
       CHECK(contains(r.err, std::string("--in x: '") + v + "' is "));
     }
   }
   SUBCASE("a --scheduling hwsim does not have") {
-    const Result r = hwsim(dir, "run fig3_3 --scheduling fast" + with_vcd);
+    const Result r = hwsim_cli(dir, "run fig3_3 --scheduling fast" + with_vcd);
     check_usage_error(r);
     CHECK(contains(r.err, "--scheduling"));
     CHECK(contains(r.err, "fast"));
   }
   SUBCASE("a missing --microcode file") {
-    const Result r = hwsim(dir, "run fig3_3 --microcode " + quoted((dir / "no_such.uc").string()) + with_vcd);
+    const Result r = hwsim_cli(dir, "run fig3_3 --microcode " + quoted((dir / "no_such.uc").string()) + with_vcd);
     check_usage_error(r);
     CHECK(contains(r.err, "no_such.uc"));
   }
   SUBCASE("a malformed --vcd-time") {
-    const Result r = hwsim(dir, "run fig3_3 --vcd-time 100" + with_vcd);
+    const Result r = hwsim_cli(dir, "run fig3_3 --vcd-time 100" + with_vcd);
     check_usage_error(r);
     CHECK(contains(r.err, "--vcd-time '100': expected FROM:TO"));
   }
   SUBCASE("a --vcd-time that ends before it begins, or with a unit it does not know") {
-    Result r = hwsim(dir, "run fig3_3 --vcd-time 9000:100" + with_vcd);
+    Result r = hwsim_cli(dir, "run fig3_3 --vcd-time 9000:100" + with_vcd);
     check_usage_error(r);
-    r = hwsim(dir, "run fig3_3 --vcd-time 1ms:2ms" + with_vcd);
+    r = hwsim_cli(dir, "run fig3_3 --vcd-time 1ms:2ms" + with_vcd);
     check_usage_error(r);
   }
   SUBCASE("a malformed microprogram: one file:line: line per mistake") {
@@ -528,7 +486,7 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
              "FOO.en\n"             // 2 unknown control
              "# a comment\n"        // 3
              "PSm.en=3 done\n");    // 4 too wide for a 1-bit control
-    const Result r = hwsim(dir, "run fig3_3 --microcode " + quoted(uc.string()) + with_vcd);
+    const Result r = hwsim_cli(dir, "run fig3_3 --microcode " + quoted(uc.string()) + with_vcd);
     CAPTURE(r.err);
     CHECK(r.status == 2);
     CHECK(r.out.empty());
@@ -547,12 +505,12 @@ TEST_CASE("hwsim sweep --csv into a folder that cannot hold a file: one line, st
   const fs::path dir = out_dir("sweep_csv");
   // /proc/hwsim-cli-test does not exist and cannot be made (/proc holds no
   // folders but the kernel's).
-  const Result r = hwsim(dir, "sweep fig3_3 --samples 20 --csv /proc/hwsim-cli-test/s.csv");
+  const Result r = hwsim_cli(dir, "sweep fig3_3 --samples 20 --csv /proc/hwsim-cli-test/s.csv");
   check_usage_error(r);
   CHECK(contains(r.err, "--csv /proc/hwsim-cli-test/s.csv: cannot make the folder /proc/hwsim-cli-test"));
   CHECK_FALSE(fs::exists("/proc/hwsim-cli-test"));
   // A file that cannot be created names the file asked for, not its temporary.
-  const Result v = hwsim(dir, "run fig3_3 --vcd /proc/hwsim-cli-test.vcd");
+  const Result v = hwsim_cli(dir, "run fig3_3 --vcd /proc/hwsim-cli-test.vcd");
   check_usage_error(v);
   CHECK(contains(v.err, "--vcd /proc/hwsim-cli-test.vcd: cannot write /proc/hwsim-cli-test.vcd: "));
   CHECK_FALSE(contains(v.err, ".tmp"));
@@ -580,7 +538,7 @@ struct SweepCsv {
 };
 SweepCsv sweep_csv(const fs::path& dir, const std::string& args) {
   const fs::path csv = dir / "s.csv";
-  const Result r = hwsim(dir, "sweep " + args + " --csv " + quoted(csv.string()));
+  const Result r = hwsim_cli(dir, "sweep " + args + " --csv " + quoted(csv.string()));
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   const auto lines = lines_of(slurp(csv));
@@ -616,7 +574,7 @@ TEST_CASE("hwsim sweep --csv lists each sample's inputs, and hwsim run on them g
   REQUIRE(!hw3.empty());
   std::string args = "run fig3_2 --json";
   for (std::size_t i = 0; i < in3.size(); ++i) args += " --in " + head[7 + i] + "=" + in3[i];
-  const Result r = hwsim(dir, args);
+  const Result r = hwsim_cli(dir, args);
   REQUIRE(r.status == 0);
   const auto out = nlohmann::json::parse(r.out)["outputs"]["cos_gamma"].get<std::vector<double>>();
   CHECK(out == hw3); // 17 digits: the same inputs, the same words
@@ -624,11 +582,11 @@ TEST_CASE("hwsim sweep --csv lists each sample's inputs, and hwsim run on them g
 
 TEST_CASE("hwsim sweep --json gives the worst sample's inputs, and hwsim run on them gives the worst error") {
   const fs::path dir = out_dir("sweep_worst");
-  Result r = hwsim(dir, "sweep fig3_3 --samples 50 --param coeffs=fitted --json");
+  Result r = hwsim_cli(dir, "sweep fig3_3 --samples 50 --param coeffs=fitted --json");
   REQUIRE(r.status == 0);
   const auto sweep = nlohmann::json::parse(r.out);
   const auto& row = sweep["rows"].at(0);
-  r = hwsim(dir, "run fig3_3 --param coeffs=fitted --json --in x=" + row["worst_inputs"]["x"].dump());
+  r = hwsim_cli(dir, "run fig3_3 --param coeffs=fitted --json --in x=" + row["worst_inputs"]["x"].dump());
   REQUIRE(r.status == 0);
   CHECK(nlohmann::json::parse(r.out)["error"]["y"]["abs"].get<double>() == row["max_abs"].get<double>());
 }
@@ -636,7 +594,7 @@ TEST_CASE("hwsim sweep --json gives the worst sample's inputs, and hwsim run on 
 TEST_CASE("hwsim sweep --blocks names the sample of each block's worst error, and run --blocks repeats it") {
   const fs::path dir = out_dir("sweep_blocks");
   const fs::path csv = dir / "s.csv";
-  Result r = hwsim(dir, "sweep fig3_3 --samples 40 --param coeffs=fitted --blocks --json --csv " + quoted(csv.string()));
+  Result r = hwsim_cli(dir, "sweep fig3_3 --samples 40 --param coeffs=fitted --blocks --json --csv " + quoted(csv.string()));
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   const auto& mul = j["blocks"].at(0)["blocks"].at(0);
@@ -650,7 +608,7 @@ TEST_CASE("hwsim sweep --blocks names the sample of each block's worst error, an
     if (c[1] == std::to_string(mul["worst_sample"].get<int>())) x = c.back();
   }
   REQUIRE(!x.empty());
-  r = hwsim(dir, "run fig3_3 --param coeffs=fitted --blocks --json --in x=" + x);
+  r = hwsim_cli(dir, "run fig3_3 --param coeffs=fitted --blocks --json --in x=" + x);
   REQUIRE(r.status == 0);
   const auto run = nlohmann::json::parse(r.out);
   CHECK(run["blocks"].at(0)["max_err_lsb"].get<double>() == mul["max_err_lsb"].get<double>());
@@ -679,19 +637,19 @@ TEST_CASE("hwsim sweep narrows what it draws, and refuses a range it cannot take
            {"fig2_7 --param m=2:1000", "outside m's domain 2–256"},
        }) {
     CAPTURE(b.args);
-    r = hwsim(dir, "sweep " + b.args + " --samples 4");
+    r = hwsim_cli(dir, "sweep " + b.args + " --samples 4");
     check_usage_error(r);
     CHECK(contains(r.err, b.says));
   }
   // The domain is the one the schematic's parameters make: n_bits=10 holds n up to 1023.
-  CHECK(hwsim(dir, "sweep fig3_6 --samples 4 --param n=1:300").status == 2);
-  CHECK(hwsim(dir, "sweep fig3_6 --samples 4 --param n=1:300 --param n_bits=10").status == 0);
+  CHECK(hwsim_cli(dir, "sweep fig3_6 --samples 4 --param n=1:300").status == 2);
+  CHECK(hwsim_cli(dir, "sweep fig3_6 --samples 4 --param n=1:300 --param n_bits=10").status == 0);
 }
 
 TEST_CASE("hwsim sweep compares a normal's angle and length, and a colour's neither") {
   const fs::path dir = out_dir("sweep_vectors");
   const auto rows_of = [&](const std::string& id) {
-    const Result r = hwsim(dir, "sweep " + id + " --samples 20 --json");
+    const Result r = hwsim_cli(dir, "sweep " + id + " --samples 20 --json");
     CAPTURE(r.err);
     REQUIRE(r.status == 0);
     return nlohmann::json::parse(r.out)["rows"];
@@ -711,7 +669,7 @@ TEST_CASE("hwsim sweep compares a normal's angle and length, and a colour's neit
     spec += row["output"] == "spec";
   }
   CHECK(spec == 2); // one per clamp variant
-  const Result text = hwsim(dir, "sweep fig3_6 --samples 20");
+  const Result text = hwsim_cli(dir, "sweep fig3_6 --samples 20");
   for (const auto& line : lines_of(text.out))
     if (line.rfind("clamp=prom       spec", 0) == 0) CHECK_FALSE(contains(line, "°"));
 }
@@ -719,42 +677,42 @@ TEST_CASE("hwsim sweep compares a normal's angle and length, and a colour's neit
 TEST_CASE("a VCD or CSV into folders not there yet makes them, and removes them again if it fails") {
   const fs::path dir = out_dir("folders");
   const fs::path vcd = dir / "a" / "b" / "x.vcd";
-  Result r = hwsim(dir, "run fig3_3 --in x=0.3 --vcd " + quoted(vcd.string()));
+  Result r = hwsim_cli(dir, "run fig3_3 --in x=0.3 --vcd " + quoted(vcd.string()));
   CHECK(r.status == 0);
   CHECK(fs::is_regular_file(vcd));
   CHECK(fs::is_regular_file(dir / "a" / "b" / "x.gtkw"));
   const fs::path csv = dir / "c" / "s.csv";
-  r = hwsim(dir, "sweep fig3_3 --samples 20 --csv " + quoted(csv.string()));
+  r = hwsim_cli(dir, "sweep fig3_3 --samples 20 --csv " + quoted(csv.string()));
   CHECK(r.status == 0);
   CHECK(contains(slurp(csv), "variant,sample,output,index,hardware,reference,abs_err,x\n"));
   const fs::path sv = dir / "d" / "s.vcd";
-  r = hwsim(dir, "step fig3_3 --in x=0.3", "vcd " + sv.string() + "\nstep\nquit\n");
+  r = hwsim_cli(dir, "step fig3_3 --in x=0.3", "vcd " + sv.string() + "\nstep\nquit\n");
   CHECK(r.status == 0);
   CHECK(contains(r.out, "tracing to " + sv.string()));
   CHECK(fs::is_regular_file(sv));
   // A glob that matches nothing: status 2, and the folders it made are gone;
   // a folder that was there before (a) stays.
-  r = hwsim(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "e" / "f" / "x.vcd").string()) +
+  r = hwsim_cli(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "e" / "f" / "x.vcd").string()) +
                      " --vcd-signals 'nomatch*'");
   check_usage_error(r);
   CHECK(contains(r.err, "no signal matches 'nomatch*'"));
   CHECK_FALSE(fs::exists(dir / "e"));
-  r = hwsim(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "a" / "g" / "x.vcd").string()) +
+  r = hwsim_cli(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "a" / "g" / "x.vcd").string()) +
                      " --vcd-signals 'nomatch*'");
   check_usage_error(r);
   CHECK_FALSE(fs::exists(dir / "a" / "g"));
   CHECK(fs::is_directory(dir / "a" / "b"));
   // A folder where the file is to go: refused before anything runs.
-  r = hwsim(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "a").string()));
+  r = hwsim_cli(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "a").string()));
   check_usage_error(r);
   CHECK(contains(r.err, "--vcd " + (dir / "a").string() + ": is a directory"));
-  r = hwsim(dir, "sweep fig3_3 --samples 20 --csv " + quoted((dir / "a").string()));
+  r = hwsim_cli(dir, "sweep fig3_3 --samples 20 --csv " + quoted((dir / "a").string()));
   check_usage_error(r);
   CHECK(contains(r.err, "--csv " + (dir / "a").string() + ": is a directory"));
   CHECK_FALSE(fs::exists((dir / "a").string() + ".tmp"));
   // In a step session the error names the command, and the session goes on
   // (a script with a failed command ends with status 1).
-  r = hwsim(dir, "step fig3_3 --in x=0.3", "vcd /proc/hwsim-cli-test.vcd\nstep\nquit\n");
+  r = hwsim_cli(dir, "step fig3_3 --in x=0.3", "vcd /proc/hwsim-cli-test.vcd\nstep\nquit\n");
   CHECK(r.status == 1);
   CHECK(contains(r.err, "<stdin>:1: error: vcd /proc/hwsim-cli-test.vcd: cannot write /proc/hwsim-cli-test.vcd: "));
   CHECK(contains(r.out, "clock 1"));
@@ -804,7 +762,7 @@ TEST_CASE("a user microprogram changes the behaviour as predicted: no negative b
 
 TEST_CASE("hwsim describe says how the schedule runs the netlist and its clock") {
   const fs::path dir = out_dir("describe_schedule");
-  const Result r = hwsim(dir, "describe fig3_6");
+  const Result r = hwsim_cli(dir, "describe fig3_6");
   REQUIRE(r.status == 0);
   // Fig. 3.6 on its rising edge: RG1–RG5 and the sequencer's micro-PC, and
   // nothing combinational reads its clock.
@@ -815,7 +773,7 @@ TEST_CASE("hwsim describe says how the schedule runs the netlist and its clock")
   // register reads another's output, so none needs to wait for the update.
   CHECK(r.out.find("  fig3_6.clk: the 8 outputs of its rising-edge processes commit as written (no process later in "
                    "the edge reads them)\n") != std::string::npos);
-  const auto j = nlohmann::json::parse(hwsim(dir, "describe fig3_6 --json").out);
+  const auto j = nlohmann::json::parse(hwsim_cli(dir, "describe fig3_6 --json").out);
   REQUIRE(j["schedule"]["clocks"].size() == 1);
   CHECK(j["schedule"]["clocks"][0]["signal"] == "clk");
   CHECK(j["schedule"]["clocks"][0]["edge_committed"] == 8);
@@ -824,7 +782,7 @@ TEST_CASE("hwsim describe says how the schedule runs the netlist and its clock")
 
 TEST_CASE("hwsim describe --compiled says what the compiled schedule runs, and --cpp prints its C++") {
   const fs::path dir = out_dir("describe_compiled");
-  const Result r = hwsim(dir, "describe fig3_6 --compiled");
+  const Result r = hwsim_cli(dir, "describe fig3_6 --compiled");
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   // A rising edge: the 6 clocked processes (RG1–RG5, the sequencer's tick),
@@ -836,14 +794,14 @@ TEST_CASE("hwsim describe --compiled says what the compiled schedule runs, and -
   CHECK(contains(r.out, "\nCompiled (--scheduling compiled)\n  a rising edge runs 20 processes (6 clocked, 14 "
                         "combinational); the host's 6 inputs commit together and run 1\n  library "));
   CHECK(contains(r.out, "  17 combinational processes in a static order"));
-  const auto j = nlohmann::json::parse(hwsim(dir, "describe fig3_6 --compiled --json").out);
+  const auto j = nlohmann::json::parse(hwsim_cli(dir, "describe fig3_6 --compiled --json").out);
   CHECK(j["schedule"]["compiled"]["edge_processes"] == 20);
   CHECK(j["schedule"]["compiled"]["input_processes"] == 1);
   CHECK(j["schedule"]["compiled"]["hosted_inputs"] == 6);
   CHECK(fs::exists(j["schedule"]["compiled"]["library"].get<std::string>()));
   // Found in the cache the first command filled.
   CHECK(j["schedule"]["compiled"]["built"] == false);
-  const Result cpp = hwsim(dir, "describe fig3_6 --cpp");
+  const Result cpp = hwsim_cli(dir, "describe fig3_6 --cpp");
   REQUIRE(cpp.status == 0);
   CHECK(contains(cpp.out, "HWSIM_INLINE void edge(u64* __restrict w, void* const* ctx) {\n  { // fig3_6.RG3 (process tick)"));
   CHECK(contains(cpp.out, "extern \"C\" void hwsim_inputs("));
@@ -854,13 +812,13 @@ TEST_CASE("hwsim describe --compiled says what the compiled schedule runs, and -
     CHECK(contains(cpp.out, std::string("= nx; // fig3_6.") + in + "\n"));
   CHECK(contains(cpp.out, "// fig3_6.MUL5 (process eval)"));
   // Without --compiled, no such section.
-  CHECK(!contains(hwsim(dir, "describe fig3_6").out, "Compiled"));
+  CHECK(!contains(hwsim_cli(dir, "describe fig3_6").out, "Compiled"));
 }
 
 TEST_CASE("hwsim run --scheduling compiled prints the default's result; a compiler that cannot run is one line") {
   const fs::path dir = out_dir("run_compiled");
-  const Result lev = hwsim(dir, "run fig3_2 --in m=40 --in dphi=0.025 --in phi=0.975");
-  const Result com = hwsim(dir, "run fig3_2 --in m=40 --in dphi=0.025 --in phi=0.975 --scheduling compiled");
+  const Result lev = hwsim_cli(dir, "run fig3_2 --in m=40 --in dphi=0.025 --in phi=0.975");
+  const Result com = hwsim_cli(dir, "run fig3_2 --in m=40 --in dphi=0.025 --in phi=0.975 --scheduling compiled");
   CAPTURE(com.err);
   REQUIRE(lev.status == 0);
   REQUIRE(com.status == 0);
@@ -872,7 +830,7 @@ TEST_CASE("hwsim run --scheduling compiled prints the default's result; a compil
   fs::remove_all(cache);
   setenv("HWSIM_CXX", "/nonexistent/c++", 1);
   setenv("HWSIM_CACHE_DIR", cache.string().c_str(), 1);
-  const Result bad = hwsim(dir, "run fig3_6 --scheduling compiled");
+  const Result bad = hwsim_cli(dir, "run fig3_6 --scheduling compiled");
   unsetenv("HWSIM_CXX");
   setenv("HWSIM_CACHE_DIR", (std::string(HWSIM_TEST_OUT) + "/compiled-cache").c_str(), 1);
   CHECK(bad.status == 1);
@@ -882,7 +840,7 @@ TEST_CASE("hwsim run --scheduling compiled prints the default's result; a compil
 
 TEST_CASE("hwsim describe --json gives the ports' formats and the signals the VCD holds, by the same names") {
   const fs::path dir = out_dir("describe_json");
-  Result r = hwsim(dir, "describe fig3_3 --json");
+  Result r = hwsim_cli(dir, "describe fig3_3 --json");
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["id"] == "fig3_3");
@@ -895,7 +853,7 @@ TEST_CASE("hwsim describe --json gives the ports' formats and the signals the VC
   CHECK(j["clocks_per_result"] == 4);
   CHECK(j["microprogram"]["code"].at(0)["address"] == 0);
   // Every signal is a VCD var of the same width at the same path below the top, and the other way round.
-  r = hwsim(dir, "run fig3_3 --vcd " + quoted((dir / "f.vcd").string()));
+  r = hwsim_cli(dir, "run fig3_3 --vcd " + quoted((dir / "f.vcd").string()));
   REQUIRE(r.status == 0);
   std::map<std::string, int> vars;
   std::vector<std::string> scopes;
@@ -920,7 +878,7 @@ TEST_CASE("hwsim describe --json gives the ports' formats and the signals the VC
 
 TEST_CASE("hwsim describe --dot prints a Graphviz digraph of the netlist with dashed control edges") {
   const fs::path dir = out_dir("dot");
-  const Result r = hwsim(dir, "describe fig3_3 --dot");
+  const Result r = hwsim_cli(dir, "describe fig3_3 --dot");
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.out.rfind("digraph", 0) == 0);
@@ -951,7 +909,7 @@ TEST_CASE("every subcommand's --help shows an example") {
   const fs::path dir = out_dir("help");
   for (const char* sub : {"list", "describe", "run", "step"}) {
     CAPTURE(sub);
-    const Result r = hwsim(dir, std::string(sub) + " --help");
+    const Result r = hwsim_cli(dir, std::string(sub) + " --help");
     CHECK(r.status == 0);
     const auto l = lines_of(r.out);
     CHECK(std::any_of(l.begin(), l.end(), [](const std::string& s) { return s.rfind("Example", 0) == 0; }));
@@ -961,8 +919,8 @@ TEST_CASE("every subcommand's --help shows an example") {
 TEST_CASE("hwsim run --scheduling delta prints the same result and writes the same VCD as the default") {
   const fs::path dir = out_dir("scheduling");
   const fs::path a = dir / "levelised.vcd", b = dir / "delta.vcd";
-  const Result lev = hwsim(dir, "run fig3_2 --vcd " + quoted(a.string()));
-  const Result del = hwsim(dir, "run fig3_2 --scheduling delta --vcd " + quoted(b.string()));
+  const Result lev = hwsim_cli(dir, "run fig3_2 --vcd " + quoted(a.string()));
+  const Result del = hwsim_cli(dir, "run fig3_2 --scheduling delta --vcd " + quoted(b.string()));
   CAPTURE(lev.err);
   CAPTURE(del.err);
   REQUIRE(lev.status == 0);

@@ -6,6 +6,7 @@
 #include "host/bench/missing_peers.hpp"
 #include "host/cli/reference_error.hpp"
 #include "host/report/claims_detail.hpp"
+#include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -26,34 +27,13 @@ using nlohmann::json;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "numbers_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using hwsim::testing::slurp;
+using Result = hwsim::testing::Exit;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("numbers_test", test); }
 
 Result run_hwsim(const std::string& test, const std::string& args) {
-  const fs::path dir = out_dir(test);
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + HWSIM_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
-  const int rc = std::system(cmd.c_str());
-  REQUIRE(rc != -1);
-  REQUIRE(WIFEXITED(rc));
-  return {WEXITSTATUS(rc), slurp(out), slurp(err)};
+  return hwsim::testing::hwsim_shell(out_dir(test), args);
 }
 
 json json_of(const std::string& test, const std::string& args) {

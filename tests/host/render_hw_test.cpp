@@ -16,6 +16,7 @@
 #include "host/render/reference.hpp"
 #include "host/render/scene.hpp"
 #include "tests/support/gtkwave.hpp"
+#include "tests/support/hwsim_process.hpp"
 #include "tests/support/vcd_reader.hpp"
 
 #include <fmt/format.h>
@@ -247,39 +248,15 @@ Bound bound_for(const std::string& method, const std::string& brdf) {
 
 // ---------------------------------------------------------------- CLI ----
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "render_hw_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using hwsim::testing::quoted;
+using hwsim::testing::slurp;
+using Result = hwsim::testing::Exit;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string quoted(const std::string& x) { return "'" + x + "'"; }
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("render_hw_test", test); }
 
 /// Runs hwsim in `dir`; `env` ("NAME=value …") is set for it alone.
 Result run_hwsim(const fs::path& dir, const std::string& args, const std::string& env = "") {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = "cd " + quoted(dir.string()) + " && " + env + (env.empty() ? "" : " ") +
-                          quoted(HWSIM_BINARY) + " " + args + " >" +
-                          quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
-  const int rc = std::system(cmd.c_str());
-  Result res;
-  res.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  res.out = slurp(out);
-  res.err = slurp(err);
-  return res;
+  return hwsim::testing::hwsim_shell_in(dir, args, env);
 }
 
 fs::path write_scene(const fs::path& dir, const std::string& text = kScene) {
@@ -508,31 +485,27 @@ TEST_CASE("suspending the specular blocks where BVNV sees no highlight changes n
     }
 }
 
+namespace {
+
+// Scene `name`: a plane `size` units a side in two squares a side under a
+// directional light, seen by the camera `camera` (its table's lines). The
+// normals are flat, so every pixel's exact value is the same.
+r::Scene flat_plane(const std::string& name, const std::string& camera, int size) {
+  const std::string text = "name = \"" + name + "\"\n[camera]\n" + camera +
+                           "[[light]]\ndirection = [0.3, 1, 0.5]\n[[material]]\nname = \"m\"\nn = 10\n"
+                           "[[object]]\nmesh = \"plane\"\nsize = " + std::to_string(size) + "\nsubdivisions = 2\n";
+  return r::parse_scene(text, name + ".toml");
+}
+
+} // namespace
+
 TEST_CASE("spans longer than 256 pixels run as segments and shade as the reference does") {
   // A plane seen from above filling a 600-pixel-wide frame, in two 20-unit
   // squares a side: spans of ~300 pixels, cut into two segments each. Flat
   // normals under a directional light make every pixel's exact value the
   // same, so a cut must not show.
-  const std::string text = R"(
-name = "wide"
-[camera]
-position = [0, 20, 0]
-target = [0, 0, 0]
-up = [0, 0, -1]
-fov = 4
-width = 600
-height = 24
-[[light]]
-direction = [0.3, 1, 0.5]
-[[material]]
-name = "m"
-n = 10
-[[object]]
-mesh = "plane"
-size = 40
-subdivisions = 2
-)";
-  const r::Scene scene = r::parse_scene(text, "wide.toml");
+  const r::Scene scene = flat_plane("wide", "position = [0, 20, 0]\ntarget = [0, 0, 0]\nup = [0, 0, -1]\nfov = 4\n"
+                                             "width = 600\nheight = 24\n", 40);
   const auto tris = r::transform(scene);
   const auto spans = r::walk_triangles(tris);
   const r::Frame ref = r::render_spans(scene, tris, spans, r::reference_factory(), 1, distant());
@@ -552,25 +525,8 @@ TEST_CASE("Gouraud is exact on a flat plane, and the adaptive rules differ on it
   // A flat plane under a directional light and a distant viewer: N, L, V
   // and H are the same at every point, so lighting at the vertices
   // interpolated is the per-pixel value.
-  const std::string text = R"(
-name = "flat"
-[camera]
-position = [0, 6, 10]
-target = [0, 0, 0]
-fov = 20
-width = 64
-height = 48
-[[light]]
-direction = [0.3, 1, 0.5]
-[[material]]
-name = "m"
-n = 10
-[[object]]
-mesh = "plane"
-size = 4
-subdivisions = 2
-)";
-  const r::Scene scene = r::parse_scene(text, "flat.toml");
+  const r::Scene scene =
+      flat_plane("flat", "position = [0, 6, 10]\ntarget = [0, 0, 0]\nfov = 20\nwidth = 64\nheight = 48\n", 4);
   const auto tris = r::transform(scene);
   const auto spans = r::walk_triangles(tris);
   const r::Frame ref = r::render_spans(scene, tris, spans, r::reference_factory(), 1, distant());

@@ -5,6 +5,7 @@
 // (35 ns), and `run` dumps one clock more (to 45 ns).
 #include "host/cli/trace.hpp"
 #include "tests/support/gtkwave.hpp"
+#include "tests/support/hwsim_process.hpp"
 #include "tests/support/vcd_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -23,19 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "trace_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using hwsim::testing::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("trace_test", test); }
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> v;

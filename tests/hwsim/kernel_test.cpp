@@ -10,6 +10,7 @@
 #include "blocks/primitives/wired_shift.hpp"
 #include "hwsim/core/clock.hpp"
 #include "hwsim/trace/vcd.hpp"
+#include "tests/support/testbench.hpp"
 
 #if __has_include("tests/support/vcd_reader.hpp")
 #include "tests/support/vcd_reader.hpp"
@@ -32,18 +33,21 @@ using namespace hwsim::blocks;
 
 namespace {
 
-// A testbench-driven net: the test is its one driver.
-struct Input : Signal {
-  Input(Module& m, std::string name, Format f, std::uint64_t init = 0) : Signal(m, std::move(name), f, init) {
-    set_external();
+using testing::drive;
+using testing::Input;
+using testing::raw;
+
+
+// What elaborate() refuses the netlist with; a failure (`accepted` says of
+// what) if it accepts it.
+std::string elaboration_error(Simulator& sim, const char* accepted) {
+  try {
+    sim.elaborate();
+  } catch (const ElaborationError& e) {
+    return e.what();
   }
-};
-
-long long raw(const Signal& s) { return static_cast<long long>(s.raw()); }
-
-void drive(Simulator& sim, Signal& s, long long raw_value) {
-  s.write_raw(raw_value);
-  sim.settle();
+  FAIL(accepted);
+  return {};
 }
 
 std::filesystem::path out_dir(const std::string& test) {
@@ -878,12 +882,8 @@ TEST_CASE("an unbound input is an elaboration error naming the port") {
       rg.clr(zero.y); // rg.d left unbound
     }
   } t(sim);
-  try {
-    sim.elaborate();
-    FAIL("elaborate() accepted an unbound input");
-  } catch (const ElaborationError& e) {
-    CHECK(std::string(e.what()) == "elaboration failed (1 problem):\n  top.RG.d: input is not bound");
-  }
+  CHECK(elaboration_error(sim, "elaborate() accepted an unbound input") ==
+        "elaboration failed (1 problem):\n  top.RG.d: input is not bound");
   CHECK_FALSE(sim.elaborated());
 }
 
@@ -901,12 +901,8 @@ TEST_CASE("an input bound to a signal of another format is an elaboration error 
       sm.sub(zero.y);
     }
   } t(sim);
-  try {
-    sim.elaborate();
-    FAIL("elaborate() accepted a format mismatch");
-  } catch (const ElaborationError& e) {
-    CHECK(std::string(e.what()) == "elaboration failed (1 problem):\n  top.Sm.a: expects s2.16 but is bound to top.x (s4.4)");
-  }
+  CHECK(elaboration_error(sim, "elaborate() accepted a format mismatch") ==
+        "elaboration failed (1 problem):\n  top.Sm.a: expects s2.16 but is bound to top.x (s4.4)");
 }
 
 TEST_CASE("two processes driving one signal is an elaboration error naming both drivers") {
@@ -917,13 +913,8 @@ TEST_CASE("two processes driving one signal is an elaboration error naming both 
     Driver d2{*this, "D2", net, 5};
     explicit Top(Simulator& s) : Module(s, "top") {}
   } t(sim);
-  try {
-    sim.elaborate();
-    FAIL("elaborate() accepted two drivers");
-  } catch (const ElaborationError& e) {
-    CHECK(std::string(e.what()) ==
+  CHECK(elaboration_error(sim, "elaborate() accepted two drivers") ==
           "elaboration failed (1 problem):\n  top.net: driven by both top.D1 (process drive) and top.D2 (process drive)");
-  }
 }
 
 TEST_CASE("a signal that is read but driven by nothing is an elaboration error naming the reader") {
@@ -937,12 +928,8 @@ TEST_CASE("a signal that is read but driven by nothing is an elaboration error n
       bk.open(x);
     }
   } t(sim);
-  try {
-    sim.elaborate();
-    FAIL("elaborate() accepted an undriven net");
-  } catch (const ElaborationError& e) {
-    CHECK(std::string(e.what()) == "elaboration failed (1 problem):\n  top.x: read by top.BK.open but has no driver");
-  }
+  CHECK(elaboration_error(sim, "elaborate() accepted an undriven net") ==
+        "elaboration failed (1 problem):\n  top.x: read by top.BK.open but has no driver");
 }
 
 TEST_CASE("elaboration lists every problem of the netlist in one error") {
@@ -970,12 +957,7 @@ TEST_CASE("elaboration lists every problem of the netlist in one error") {
       sm.sub(zero.y);
     }
   } t(sim);
-  std::string msg;
-  try {
-    sim.elaborate();
-  } catch (const ElaborationError& e) {
-    msg = e.what();
-  }
+  const std::string msg = elaboration_error(sim, "elaborate() accepted a netlist with five problems");
   REQUIRE_FALSE(msg.empty());
   const std::vector<std::string> expected = {
       "elaboration failed (5 problems):",

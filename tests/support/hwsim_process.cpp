@@ -1,6 +1,7 @@
 #include "tests/support/hwsim_process.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cerrno>
 #include <csignal>
 #include <fcntl.h>
@@ -84,6 +85,45 @@ Exit run_hwsim(const fs::path& dir, const std::vector<std::string>& args, const 
   Exit x = wait_hwsim(spawn(dir, args, in), dir);
   if (!input.empty()) fs::remove(in);
   return x;
+}
+
+fs::path test_dir(const std::string& suite, const std::string& test) {
+  const fs::path dir = fs::path(HWSIM_TEST_OUT) / suite / test;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+namespace {
+Exit shell(const fs::path& dir, const std::string& args, const std::string& input, const std::string& prefix) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt", in = dir / "stdin.txt";
+  std::string cmd = prefix + quoted(HWSIM_BINARY) + " " + args + " >" + quoted(out.string()) + " 2>" +
+                    quoted(err.string());
+  if (!input.empty()) {
+    spit(in, input);
+    cmd += " <" + quoted(in.string());
+  } else {
+    cmd += " </dev/null";
+  }
+  const int rc = std::system(cmd.c_str());
+  if (rc == -1) throw std::runtime_error("cannot run the shell for: " + cmd);
+  Exit x;
+  if (WIFEXITED(rc)) x.status = WEXITSTATUS(rc);
+  if (WIFSIGNALED(rc)) x.signal = WTERMSIG(rc);
+  x.out = slurp(out);
+  x.err = slurp(err);
+  return x;
+}
+} // namespace
+
+Exit hwsim_shell(const fs::path& dir, const std::string& args, const std::string& input) {
+  return shell(dir, args, input, "");
+}
+
+Exit hwsim_shell_in(const fs::path& dir, const std::string& args, const std::string& env) {
+  return shell(dir, args, "", "cd " + quoted(dir.string()) + " && " + env + (env.empty() ? "" : " "));
 }
 
 std::vector<std::string> files_below(const fs::path& dir) {

@@ -1,5 +1,7 @@
 // The built hwsim as a process, for the tests of what it leaves behind: run
-// to its end with its output captured, or started and sent a signal.
+// to its end with its output captured, or started and sent a signal; and
+// run through the shell, as a user types it, by the tests of the command
+// line.
 #pragma once
 
 #include <filesystem>
@@ -31,6 +33,19 @@ Exit wait_hwsim(pid_t pid, const std::filesystem::path& dir);
 /// holds ".tmp" (a temporary left behind).
 std::vector<std::string> files_below(const std::filesystem::path& dir);
 bool has_temporary(const std::filesystem::path& dir);
+
+/// A fresh, empty folder `suite/test` below the build's test output.
+std::filesystem::path test_dir(const std::string& suite, const std::string& test);
+
+/// Runs `hwsim ARGS` through the shell (ARGS as written, already quoted),
+/// standard input from `input` (through DIR/stdin.txt) or /dev/null, its
+/// standard output and error captured through DIR/stdout.txt and
+/// DIR/stderr.txt (left there); throws if the shell cannot be run.
+Exit hwsim_shell(const std::filesystem::path& dir, const std::string& args, const std::string& input = "");
+/// The same run in DIR, with `env` ("NAME=value …") set for hwsim alone.
+Exit hwsim_shell_in(const std::filesystem::path& dir, const std::string& args, const std::string& env = "");
+/// `s` in single quotes, for the shell.
+std::string quoted(const std::string& s);
 
 std::string slurp(const std::filesystem::path& p);
 void spit(const std::filesystem::path& p, const std::string& text);
