@@ -5,400 +5,37 @@
 // clock; a peer's speed counts only when its hash equals hwsim's.
 //
 // A schematic joins the bench with a driver (the loop that feeds it its
-// stimulus through hwsim and hashes its outputs) and a row in `cases`; its
-// peers are found by name in the peers' build directory:
+// stimulus through hwsim and hashes its outputs, hwsim_drivers.cpp) and a
+// row in cases(); its peers are found by name in the peers' build directory:
 // peer_<id>_{handwritten,verilator,verilator_trace,systemc} and
 // <id>_icarus.vvp with <id>_prom.hex / <id>_crom.hex.
 #include "host/cli/commands.hpp"
 #include "host/cli/progress.hpp"
 
-#include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/ch3/fig3_2.hpp"
-#include "blocks/benches/ch3/fig3_6.hpp"
-#include "blocks/benches/ch4/fig4_10.hpp"
-#include "hwsim/trace/vcd.hpp"
-#include "host/bench/lane_drivers.hpp"
+#include "host/bench/bench_rows.hpp"
 #include "host/bench/missing_peers.hpp"
-#include "host/bench/workload.hpp"
 
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
-#include <functional>
 #include <iostream>
 #include <latch>
 #include <map>
-#include <memory>
 #include <nlohmann/json.hpp>
-#include <optional>
-#include <spawn.h>
 #include <sstream>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
-
-extern char** environ;
 
 namespace hwsim::host {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-/// One run of one engine: what it did, what it hashed, how long its clock
-/// loop took (elaboration, ROM loading and file opening excluded).
-struct Run {
-  std::uint64_t clocks = 0;
-  std::uint64_t pixels = 0; ///< results delivered (frame-buffer writes, pixels)
-  std::uint64_t hash = 0;
-  double wall_s = 0;
-  double cpu_s = 0;         ///< CPU time of the simulating thread(s)
-  std::uint64_t vcd_bytes = 0;
-  std::uint64_t all_clocks = 0; ///< lanes: every lane's clocks together (0: clocks)
-};
-
-double thread_cpu_now() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-/// Times the clock loop: wall clock and this thread's CPU time.
-struct Timer {
-  std::chrono::steady_clock::time_point w0 = std::chrono::steady_clock::now();
-  double c0 = thread_cpu_now();
-  void stop(Run& r) const {
-    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-    r.cpu_s = thread_cpu_now() - c0;
-  }
-};
-
-// ---- hwsim drivers ----------------------------------------------------------
-// Each builds its schematic, attaches a VCD of every signal when asked, waits
-// at `go` (so parallel instances start together) and times its clock loop,
-// the VCD's close (its last flush) included.
-
-/// Where parallel instances wait for each other once built.
-struct StartLine {
-  std::latch& all;
-  bool passed = false;
-  void wait() {
-    passed = true;
-    all.arrive_and_wait();
-  }
-};
-
-struct Traced {
-  std::unique_ptr<VcdWriter> vcd;
-  std::string path;
-  Traced(Simulator& sim, const std::string& p) : path(p) {
-    if (!p.empty()) vcd = std::make_unique<VcdWriter>(sim, p);
-  }
-  void close(Run& r) {
-    if (!vcd) return;
-    vcd->close();
-    r.vcd_bytes = fs::file_size(path);
-  }
-};
-
-using Driver = Run (*)(std::uint64_t clocks, const std::string& vcd, StartLine* go, Scheduling scheduling);
-
-schematics::Params with(Scheduling scheduling) {
-  schematics::Params p;
-  p.scheduling = scheduling;
-  return p;
-}
-
-Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
-  auto inst = schematics::instantiate("fig3_2", with(scheduling));
-  auto& b = static_cast<schematics::Fig3_2Bench&>(*inst.top);
-  auto& s = b.dev;
-  Traced tr(*inst.sim, vcd_path);
-  if (go) go->wait();
-  peers::SplitMix64 rng(peers::seed);
-  peers::Hash h;
-  Run r;
-  const Timer t;
-  bool first = true;
-  while (r.clocks < clocks) {
-    const peers::Span32 sp = peers::next_span(rng);
-    s.dphi.write(sp.dphi);
-    s.phi.write(sp.phi);
-    s.psi.write(sp.psi);
-    s.cos_beta.write(sp.cos_beta);
-    s.m1.write(sp.m1);
-    s.fbx.clear(sp.m1 + 1);
-    s.fbd.clear(sp.m1 + 1);
-    b.start().write(1);
-    // A later span is written after a rising edge and committed with the
-    // falling one; the first must settle before the first edge.
-    if (first) inst.sim->settle();
-    first = false;
-    std::uint64_t k = 0;
-    bool done = false;
-    while (r.clocks < clocks) {
-      b.clock().step();
-      ++k;
-      ++r.clocks;
-      if (k == 1) b.start().write(0);
-      if ((done = b.finished())) break;
-    }
-    const auto& x = s.fbx.words();
-    const auto& d = s.fbd.words();
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      h.mix(x[i]);
-      h.mix(d[i]);
-    }
-    r.pixels += x.size();
-    if (done) h.mix(k);
-  }
-  tr.close(r);
-  t.stop(r);
-  r.hash = h.h;
-  return r;
-}
-
-Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
-  auto inst = schematics::instantiate("fig3_6", with(scheduling));
-  auto& b = static_cast<schematics::Fig3_6Bench&>(*inst.top);
-  auto& s = b.dev;
-  Traced tr(*inst.sim, vcd_path);
-  if (go) go->wait();
-  peers::SplitMix64 rng(peers::seed);
-  peers::Hash h;
-  Run r;
-  const Timer t;
-  const auto put = [&](const peers::Pixel36& p) {
-    s.cos_gamma.write(p.cos_gamma);
-    s.n.write(p.n);
-    s.ks_r.write(p.ks_r);
-    s.ks_g.write(p.ks_g);
-    s.ks_b.write(p.ks_b);
-  };
-  b.start().write(1);
-  put(peers::next_pixel(rng));
-  inst.sim->settle();
-  const Signal& w = s.w_word();
-  for (; r.clocks < clocks; ++r.clocks) {
-    b.clock().step();
-    h.mix(w.read());
-    h.mix(s.mul3.p.read());
-    h.mix(s.mul4.p.read());
-    h.mix(s.mul5.p.read());
-    // Pixel k+1's words, committed with the falling edge before edge k+1.
-    put(peers::next_pixel(rng));
-  }
-  r.pixels = r.clocks;
-  tr.close(r);
-  t.stop(r);
-  r.hash = h.h;
-  return r;
-}
-
-// The whole Fig. 4.10 subsystem (its default method and model), span after
-// span as the renderer drives it: one light, end normals up to 60° apart, H
-// anywhere, m = 2 … 256. No peer models the subsystem: its rows are hwsim's.
-Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
-  auto inst = schematics::instantiate("fig4_10", with(scheduling));
-  auto& s = static_cast<schematics::Fig4_10Bench&>(*inst.top);
-  Traced tr(*inst.sim, vcd_path);
-  if (go) go->wait();
-  schematics::Rng rng(peers::seed);
-  peers::Hash h;
-  Run r;
-  std::vector<std::uint8_t> px(3 * schematics::Fig4_10Bench::max_m);
-  const auto unit = [&] {
-    for (;;) {
-      const schematics::subsystem::Vec3 v{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.2, 1)};
-      const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      if (n > 0.3 && n <= 1) return schematics::subsystem::Vec3{v[0] / n, v[1] / n, v[2] / n};
-    }
-  };
-  const Timer t;
-  while (r.clocks < clocks) {
-    schematics::Fig4_10Bench::SpanInput in;
-    in.m = 2 + static_cast<int>(rng.next() % 255);
-    in.na = unit();
-    do in.nb = unit();
-    while (in.na[0] * in.nb[0] + in.na[1] * in.nb[1] + in.na[2] * in.nb[2] < 0.5); // ≤ 60° apart
-    in.la = in.lb = unit();
-    in.v = {0, 0, 1};
-    in.ambient = {0.1, 0.1, 0.1};
-    in.kd = {rng.uniform(0, 0.6), rng.uniform(0, 0.6), rng.uniform(0, 0.6)};
-    in.ks = {rng.uniform(0, 0.3), rng.uniform(0, 0.3), rng.uniform(0, 0.3)};
-    in.n = static_cast<double>(1 + rng.next() % 200);
-    const std::uint64_t k = s.run_span(in);
-    if (!s.read_pixels(px.data())) throw std::runtime_error("fig4_10: a pixel was not written exactly once");
-    for (int i = 0; i < 3 * in.m; ++i) h.mix(px[static_cast<std::size_t>(i)]);
-    h.mix(k);
-    r.clocks += k;
-    r.pixels += static_cast<std::uint64_t>(in.m);
-  }
-  tr.close(r);
-  t.stop(r);
-  r.hash = h.h;
-  return r;
-}
-
-/// A schematic in the bench. To add one: a driver like the two above (and
-/// the stimulus in host/bench/workload.hpp), a row here, and its peers in
-/// tests/peers/.
-struct Case {
-  const char* id;
-  const char* workload;
-  std::uint64_t clocks, quick_clocks; ///< untraced runs; traced ones run a tenth
-  Driver hwsim;
-  bool peers = true; ///< false: no peer models it (hwsim's rows only)
-  LaneRun (*lanes)(std::uint64_t clocks, int lanes) = nullptr;
-};
-
-const Case cases[] = {
-    {"fig3_2", "cos γ along spans of 2–257 pixels back to back (microcoded: m + 2 … m + 5 clocks a span)", 4'000'000,
-     1'000'000, &hwsim_fig3_2, true, &lanes_fig3_2},
-    {"fig3_6", "specular W and R, G, B, one pixel a clock (RG1–RG5 load every clock)", 4'000'000, 1'000'000,
-     &hwsim_fig3_6, true, &lanes_fig3_6},
-    {"fig4_10", "the whole subsystem, span after span (m = 2 … 256, one light; whole spans, so a run may pass N clocks)",
-     400'000, 100'000, &hwsim_fig4_10, false, &lanes_fig4_10},
-};
-
-// ---- peers --------------------------------------------------------------------
-
-struct Spawned {
-  int status = -1; ///< exit status, or -1 if it could not run or was killed
-  std::string out, err;
-  double wall_s = 0, cpu_s = 0; ///< of the whole process
-};
-
-/// Runs argv[0] with its standard output and error captured.
-Spawned spawn(const std::vector<std::string>& argv) {
-  Spawned r;
-  int out[2], err[2];
-  if (pipe(out) != 0) return r;
-  if (pipe(err) != 0) {
-    close(out[0]);
-    close(out[1]);
-    return r;
-  }
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, out[1], 1);
-  posix_spawn_file_actions_adddup2(&fa, err[1], 2);
-  posix_spawn_file_actions_addclose(&fa, out[0]);
-  posix_spawn_file_actions_addclose(&fa, err[0]);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const auto w0 = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  close(out[1]);
-  close(err[1]);
-  if (rc != 0) {
-    close(out[0]);
-    close(err[0]);
-    r.err = std::strerror(rc);
-    return r;
-  }
-  // The outputs are a line or two: read stdout to its end, then stderr.
-  char buf[4096];
-  for (ssize_t n; (n = read(out[0], buf, sizeof buf)) > 0;) r.out.append(buf, static_cast<std::size_t>(n));
-  for (ssize_t n; (n = read(err[0], buf, sizeof buf)) > 0;) r.err.append(buf, static_cast<std::size_t>(n));
-  close(out[0]);
-  close(err[0]);
-  int st = 0;
-  rusage ru{};
-  if (wait4(pid, &st, 0, &ru) == pid && WIFEXITED(st)) r.status = WEXITSTATUS(st);
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-  r.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-            1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
-  return r;
-}
-
-/// The result line: clocks=N pixels=P hash=H [wall_s=T cpu_s=C].
-std::optional<Run> parse_result(const std::string& out) {
-  std::istringstream in(out);
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("clocks=", 0) != 0) continue;
-    std::map<std::string, std::string> kv;
-    std::istringstream words(line);
-    for (std::string w; words >> w;)
-      if (auto eq = w.find('='); eq != std::string::npos) kv[w.substr(0, eq)] = w.substr(eq + 1);
-    try {
-      Run r;
-      r.clocks = std::stoull(kv.at("clocks"));
-      r.pixels = std::stoull(kv.at("pixels"));
-      r.hash = std::stoull(kv.at("hash"), nullptr, 16);
-      if (kv.count("wall_s")) r.wall_s = std::stod(kv["wall_s"]);
-      if (kv.count("cpu_s")) r.cpu_s = std::stod(kv["cpu_s"]);
-      return r;
-    } catch (...) {
-      return std::nullopt;
-    }
-  }
-  return std::nullopt;
-}
-
-std::string first_line(const std::string& s) {
-  std::string l = s.substr(0, s.find('\n'));
-  return l.empty() ? "no output" : l;
-}
-
-/// One row of the table: an engine in one configuration, run `repeats` times.
-struct Row {
-  std::string engine;
-  std::string scheduling; ///< hwsim's: levelised or delta; empty for the peers
-  unsigned threads = 1;
-  bool trace = false;
-  std::uint64_t clocks = 0;
-  std::function<Run()> run; ///< throws std::runtime_error with a one-line reason
-  std::vector<Run> runs;
-  std::string error;        ///< the peer failed; its speed does not count
-  std::optional<bool> identical;
-  int lanes = 1; ///< instances in lock-step (scheduling "lanes")
-};
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
-struct Summary {
-  double wall_s = 0, cpu_s = 0, clocks_per_s = 0, pixels_per_s = 0;
-  std::uint64_t pixels = 0, vcd_bytes = 0;
-};
-
-Summary summarise(const Row& r) {
-  Summary s;
-  if (r.runs.empty()) return s;
-  std::vector<double> w, c;
-  for (const Run& x : r.runs) {
-    w.push_back(x.wall_s);
-    c.push_back(x.cpu_s);
-  }
-  s.wall_s = median(w);
-  s.cpu_s = median(c);
-  s.pixels = r.runs.front().pixels;
-  s.vcd_bytes = r.runs.front().vcd_bytes;
-  // One thread: per CPU second (what the other tenants of a shared machine
-  // disturb least). Several: throughput, per wall-clock second.
-  const double t = r.threads > 1 || s.cpu_s <= 0 ? s.wall_s : s.cpu_s;
-  const std::uint64_t all = r.runs.front().all_clocks;
-  const double total = all != 0 ? static_cast<double>(all) : static_cast<double>(r.clocks) * r.threads;
-  s.clocks_per_s = t > 0 ? total / t : 0;
-  s.pixels_per_s = t > 0 ? static_cast<double>(s.pixels) * (all != 0 ? 1 : r.threads) / t : 0;
-  return s;
-}
+using namespace bench;
 
 std::string self_dir() {
   std::error_code ec;
@@ -431,7 +68,7 @@ int cmd_bench(const BenchOptions& o) {
   const std::string peers = peers_dir(o);
   const unsigned repeats = o.repeats ? o.repeats : o.quick ? 3 : 5;
   const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-  if (!o.only.empty() && std::none_of(std::begin(cases), std::end(cases), [&](const Case& c) { return o.only == c.id; }))
+  if (!o.only.empty() && std::none_of(cases().begin(), cases().end(), [&](const Case& c) { return o.only == c.id; }))
     throw UsageError(fmt::format("--schematic {}: not in the bench (fig3_2, fig3_6, fig4_10)", o.only));
   // A folder named on the command line must be there (the build's own may
   // not be: the peers are built on request).
@@ -461,7 +98,7 @@ int cmd_bench(const BenchOptions& o) {
   std::vector<std::string> missing;
   std::string text = fmt::format("hwsim bench — {}; median of {} run{}\n", machine(), repeats, repeats == 1 ? "" : "s");
 
-  for (const Case& c : cases) {
+  for (const Case& c : cases()) {
     if (!o.only.empty() && o.only != c.id) continue;
     const std::uint64_t n = o.clocks ? o.clocks : o.quick ? c.quick_clocks : c.clocks;
     const std::uint64_t n_trace = std::max<std::uint64_t>(n / 10, 1000);
@@ -624,71 +261,7 @@ int cmd_bench(const BenchOptions& o) {
       r.clocks = r.runs.front().clocks; // as run
     }
 
-    // hwsim's speed in each tracing mode, one thread: the ratios' numerator.
-    std::map<bool, Summary> base;
-    std::map<bool, Summary> compiled;
-    Summary laned;
-    for (const Row& r : rows) {
-      if (r.engine == "hwsim" && r.scheduling == "levelised" && r.threads == 1) base[r.trace] = summarise(r);
-      if (r.scheduling == "compiled" && r.identical.value_or(false)) compiled[r.trace] = summarise(r);
-      if (r.scheduling == "lanes" && r.identical.value_or(false)) laned = summarise(r);
-    }
-
-    text += fmt::format("\n{} — {}\n", id, c.workload);
-    text += fmt::format("{:<14} {:>7}  {:<5} {:>11} {:>9} {:>9} {:>11} {:>11} {:>9} {:>9} {:>9}  {}\n", "engine",
-                        "threads", "trace", "clocks", "wall_s", "cpu_s", "clocks/s", "pixels/s", "ratio", "compiled",
-                        "lanes", "bit-identical");
-    for (const Row& r : rows) {
-      const Summary s = summarise(r);
-      nlohmann::json j{{"schematic", id}, {"engine", r.engine}, {"threads", r.threads},
-                       {"trace", r.trace ? "all" : "off"}, {"clocks", r.clocks}, {"wall_s", s.wall_s},
-                       {"cpu_s", s.cpu_s}, {"clocks_per_s", s.clocks_per_s}, {"pixels", s.pixels},
-                       {"pixels_per_s", s.pixels_per_s}, {"bit_identical", r.identical.value_or(false)},
-                       {"repeats", r.runs.size()}};
-      if (!r.runs.empty()) j["hash"] = fmt::format("{:016x}", r.runs.front().hash);
-      if (!r.scheduling.empty()) j["scheduling"] = r.scheduling;
-      const bool delta = r.scheduling == "delta", comp = r.scheduling == "compiled", lanes = r.scheduling == "lanes";
-      if (lanes) j["lanes"] = r.lanes;
-      std::string ratio = "-", cratio = "-", lratio = "-";
-      if (!r.error.empty()) {
-        j["error"] = r.error;
-      } else if (r.engine == "hwsim" && !delta) {
-        if (r.threads > 1 && base[false].clocks_per_s > 0) {
-          const double scale = s.clocks_per_s / base[false].clocks_per_s;
-          ratio = fmt::format("{:.2f}×", scale);
-          j["scaling"] = scale;
-        }
-        if ((comp || lanes) && base[r.trace].clocks_per_s > 0 && r.identical.value_or(false)) {
-          const double x = s.clocks_per_s / base[r.trace].clocks_per_s;
-          (lanes ? lratio : cratio) = fmt::format("{:.2f}×", x);
-          j["speedup"] = x; // over the levelised schedule
-        }
-      } else if (s.clocks_per_s > 0 && r.identical.value_or(false)) {
-        const double x = base[r.trace].clocks_per_s / s.clocks_per_s;
-        ratio = fmt::format("{:.2f}", x);
-        j["hwsim_ratio"] = x;
-        if (compiled[r.trace].clocks_per_s > 0) {
-          const double y = compiled[r.trace].clocks_per_s / s.clocks_per_s;
-          cratio = fmt::format("{:.2f}", y);
-          j["hwsim_compiled_ratio"] = y;
-        }
-        if (!r.trace && laned.clocks_per_s > 0) {
-          const double y = laned.clocks_per_s / s.clocks_per_s;
-          lratio = fmt::format("{:.2f}", y);
-          j["hwsim_lanes_ratio"] = y;
-        }
-      }
-      if (r.trace) j["vcd_bytes"] = s.vcd_bytes;
-      jrows.push_back(j);
-      const std::string ident = !r.error.empty() ? "FAILED: " + r.error : r.identical.value_or(false) ? "yes" : "NO";
-      const std::string name = delta  ? "hwsim/delta"
-                               : comp ? "hwsim/compiled"
-                               : lanes ? fmt::format("hwsim/lanes×{}", r.lanes)
-                                       : r.engine;
-      text += fmt::format("{:<14} {:>7}  {:<5} {:>11} {:>9.3f} {:>9.3f} {:>11.3e} {:>11.3e} {:>9} {:>9} {:>9}  {}\n",
-                          name, r.threads, r.trace ? "all" : "off", r.clocks, s.wall_s, s.cpu_s, s.clocks_per_s,
-                          s.pixels_per_s, ratio, cratio, lratio, ident);
-    }
+    text += table(c, rows, jrows);
   }
 
   text += "\nclocks/s: per CPU second of the simulating thread for one thread, per wall-clock second (all threads\n"
