@@ -4,6 +4,7 @@
 // medians and ratios (bench_table.cpp).
 #pragma once
 
+#include "blocks/benches/ch4/fig4_10.hpp"
 #include "hwsim/schedule/schedule.hpp"
 #include "host/bench/lane_drivers.hpp"
 
@@ -69,12 +70,17 @@ struct Case {
   const char* workload;
   std::uint64_t clocks, quick_clocks; ///< untraced runs; traced ones run a tenth
   Driver hwsim;
-  bool peers = true; ///< false: no peer models it (hwsim's rows only)
+  bool peers = true; ///< false: no hand-written peer (tests/peers/) models it
   LaneRun (*lanes)(std::uint64_t clocks, int lanes) = nullptr;
+  bool export_verilator = false; ///< a row of Verilator on its export (export_peer.hpp)
 };
 
 /// The schematics in the bench, in the table's order.
 std::span<const Case> cases();
+
+/// fig4_10's workload, span after span: one light, end normals up to 60°
+/// apart, H anywhere, m = 2 … 256 (one draw after another from `rng`).
+schematics::Fig4_10Bench::SpanInput fig4_10_span(schematics::Rng& rng);
 
 // ---- peers (peer_process.cpp) ------------------------------------------------
 
@@ -107,6 +113,7 @@ struct Row {
   std::string error;        ///< the peer failed; its speed does not count
   std::optional<bool> identical;
   int lanes = 1; ///< instances in lock-step (scheduling "lanes")
+  bool exported = false; ///< a Verilog peer on hwsim's export, not on tests/peers/
 };
 
 struct Summary {

@@ -69,6 +69,7 @@ std::string table(const Case& c, const std::vector<Row>& rows, nlohmann::json& j
     if (!r.scheduling.empty()) j["scheduling"] = r.scheduling;
     const bool delta = r.scheduling == "delta", comp = r.scheduling == "compiled", lanes = r.scheduling == "lanes";
     if (lanes) j["lanes"] = r.lanes;
+    if (r.exported) j["verilog"] = "export";
     std::string ratio = "-", cratio = "-", lratio = "-";
     if (!r.error.empty()) {
       j["error"] = r.error;

@@ -13,6 +13,8 @@
 #include "host/cli/progress.hpp"
 
 #include "host/bench/bench_rows.hpp"
+#include "host/bench/export_peer.hpp"
+#include "host/hardware/tool_run.hpp"
 #include "host/bench/missing_peers.hpp"
 
 #include <algorithm>
@@ -96,6 +98,7 @@ int cmd_bench(const BenchOptions& o) {
 
   nlohmann::json jrows = nlohmann::json::array();
   std::vector<std::string> missing;
+  std::vector<std::string> notes; // rows skipped, with why
   std::string text = fmt::format("hwsim bench — {}; median of {} run{}\n", machine(), repeats, repeats == 1 ? "" : "s");
 
   for (const Case& c : cases()) {
@@ -221,6 +224,23 @@ int cmd_bench(const BenchOptions& o) {
     if (wanted("hwsim-lanes") && c.lanes != nullptr) lanes_row(n);
     if (wanted("handwritten")) peer_row("handwritten", "peer_" + id + "_handwritten", false, n);
     if (wanted("verilator")) peer_row("verilator", "peer_" + id + "_verilator", false, n);
+    std::string export_note;
+    if (c.export_verilator && (o.engines.empty() || std::find(o.engines.begin(), o.engines.end(), "verilator") != o.engines.end())) {
+      if (!hardware::on_path("verilator")) {
+        notes.push_back(id + " verilator (on its export): not run, verilator is not on PATH (apt-get install verilator)");
+      } else {
+        std::cerr << "bench " << id << ": its export under Verilator (built once, then cached)…\n";
+        const std::string stim = (fs::path(trace_dir) / (id + ".stimulus")).string();
+        const ExportPeer p = prepare_fig4_10_export(stim, n);
+        export_note = fmt::format("verilator on {}: hwsim's export (hwsim verilog {}) under {}, -O3, one thread; {}\n",
+                                  id, id, p.verilator,
+                                  p.build_s > 0 ? fmt::format("built in {:.0f} s", p.build_s) : "built before (cached)");
+        Row r{"verilator", {}, 1, false, n, {}, {}, {}, {}};
+        r.exported = true;
+        r.run = [p, stim, n] { return run_export_peer(p, stim, n); };
+        rows.push_back(std::move(r));
+      }
+    }
     if (wanted("systemc")) peer_row("systemc", "peer_" + id + "_systemc", false, n_systemc);
     if (wanted("icarus")) peer_row("icarus", id + "_icarus.vvp", false, n_icarus);
     if (!o.untraced && wanted("hwsim")) hwsim_row(1, true, n_trace);
@@ -260,8 +280,18 @@ int cmd_bench(const BenchOptions& o) {
       r.identical = same;
       r.clocks = r.runs.front().clocks; // as run
     }
+    // The export is the netlist hwsim simulates: any difference is a bug, not a slow row.
+    for (const Row& r : rows)
+      if (r.exported && !r.identical.value_or(false))
+        throw std::runtime_error(
+            r.error.empty()
+                ? fmt::format("bench {}: Verilator on the export and hwsim disagree over {} clocks (hash {:016x}, "
+                              "hwsim's {:016x})",
+                              id, r.clocks, r.runs.front().hash, reference[r.clocks].hash)
+                : fmt::format("bench {}: Verilator on the export failed: {}", id, r.error));
 
     text += table(c, rows, jrows);
+    text += export_note;
   }
 
   text += "\nclocks/s: per CPU second of the simulating thread for one thread, per wall-clock second (all threads\n"
@@ -272,7 +302,10 @@ int cmd_bench(const BenchOptions& o) {
           "compiled: the same ratio for hwsim/compiled; on its own row, its speed-up over hwsim.\n"
           "hwsim/lanes×L: L independent instances in lock-step lanes of the compiled schedule on one thread\n"
           "(lane 0 the stimulus above, whose hash it must match; lane l the same drawn from seed + l); clocks/s\n"
-          "counts every lane's clocks. lanes: the same ratio for it; on its own row, its speed-up over hwsim.\n";
+          "counts every lane's clocks. lanes: the same ratio for it; on its own row, its speed-up over hwsim.\n"
+          "verilator: for fig3_2 and fig3_6 the hand-written Verilog of tests/peers/; for fig4_10 hwsim's export\n"
+          "(hwsim verilog) driven with the input words of the same spans, which must hash equal or the bench fails.\n";
+  for (const auto& n : notes) text += "not run: " + n + "\n";
   // Each missing engine once, with the step that makes it.
   std::vector<std::pair<std::string, std::string>> steps; // engine, step
   if (!missing.empty()) {
@@ -315,6 +348,7 @@ int cmd_bench(const BenchOptions& o) {
       for (const auto& [engine, step] : steps) st[engine] = step;
       out["missing_steps"] = st;
     }
+    if (!notes.empty()) out["notes"] = notes;
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << text;

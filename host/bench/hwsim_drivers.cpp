@@ -129,7 +129,8 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
 
 // The whole Fig. 4.10 subsystem (its default method and model), span after
 // span as the renderer drives it: one light, end normals up to 60° apart, H
-// anywhere, m = 2 … 256. No peer models the subsystem: its rows are hwsim's.
+// anywhere, m = 2 … 256 (fig4_10_span). Its peer is Verilator on its export
+// (export_peer.cpp).
 Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
   auto inst = schematics::instantiate("fig4_10", with(scheduling));
   auto& s = static_cast<schematics::Fig4_10Bench&>(*inst.top);
@@ -139,26 +140,9 @@ Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* 
   peers::Hash h;
   Run r;
   std::vector<std::uint8_t> px(3 * schematics::Fig4_10Bench::max_m);
-  const auto unit = [&] {
-    for (;;) {
-      const schematics::subsystem::Vec3 v{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.2, 1)};
-      const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      if (n > 0.3 && n <= 1) return schematics::subsystem::Vec3{v[0] / n, v[1] / n, v[2] / n};
-    }
-  };
   const Timer t;
   while (r.clocks < clocks) {
-    schematics::Fig4_10Bench::SpanInput in;
-    in.m = 2 + static_cast<int>(rng.next() % 255);
-    in.na = unit();
-    do in.nb = unit();
-    while (in.na[0] * in.nb[0] + in.na[1] * in.nb[1] + in.na[2] * in.nb[2] < 0.5); // ≤ 60° apart
-    in.la = in.lb = unit();
-    in.v = {0, 0, 1};
-    in.ambient = {0.1, 0.1, 0.1};
-    in.kd = {rng.uniform(0, 0.6), rng.uniform(0, 0.6), rng.uniform(0, 0.6)};
-    in.ks = {rng.uniform(0, 0.3), rng.uniform(0, 0.3), rng.uniform(0, 0.3)};
-    in.n = static_cast<double>(1 + rng.next() % 200);
+    const schematics::Fig4_10Bench::SpanInput in = fig4_10_span(rng);
     const std::uint64_t k = s.run_span(in);
     if (!s.read_pixels(px.data())) throw std::runtime_error("fig4_10: a pixel was not written exactly once");
     for (int i = 0; i < 3 * in.m; ++i) h.mix(px[static_cast<std::size_t>(i)]);
@@ -174,13 +158,35 @@ Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* 
 
 } // namespace
 
+schematics::Fig4_10Bench::SpanInput fig4_10_span(schematics::Rng& rng) {
+  const auto unit = [&] {
+    for (;;) {
+      const schematics::subsystem::Vec3 v{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.2, 1)};
+      const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (n > 0.3 && n <= 1) return schematics::subsystem::Vec3{v[0] / n, v[1] / n, v[2] / n};
+    }
+  };
+  schematics::Fig4_10Bench::SpanInput in;
+  in.m = 2 + static_cast<int>(rng.next() % 255);
+  in.na = unit();
+  do in.nb = unit();
+  while (in.na[0] * in.nb[0] + in.na[1] * in.nb[1] + in.na[2] * in.nb[2] < 0.5); // ≤ 60° apart
+  in.la = in.lb = unit();
+  in.v = {0, 0, 1};
+  in.ambient = {0.1, 0.1, 0.1};
+  in.kd = {rng.uniform(0, 0.6), rng.uniform(0, 0.6), rng.uniform(0, 0.6)};
+  in.ks = {rng.uniform(0, 0.3), rng.uniform(0, 0.3), rng.uniform(0, 0.3)};
+  in.n = static_cast<double>(1 + rng.next() % 200);
+  return in;
+}
+
 const Case bench_cases[] = {
     {"fig3_2", "cos γ along spans of 2–257 pixels back to back (microcoded: m + 2 … m + 5 clocks a span)", 4'000'000,
      1'000'000, &hwsim_fig3_2, true, &lanes_fig3_2},
     {"fig3_6", "specular W and R, G, B, one pixel a clock (RG1–RG5 load every clock)", 4'000'000, 1'000'000,
      &hwsim_fig3_6, true, &lanes_fig3_6},
     {"fig4_10", "the whole subsystem, span after span (m = 2 … 256, one light; whole spans, so a run may pass N clocks)",
-     400'000, 100'000, &hwsim_fig4_10, false, &lanes_fig4_10},
+     400'000, 100'000, &hwsim_fig4_10, false, &lanes_fig4_10, true},
 };
 
 std::span<const Case> cases() { return bench_cases; }
