@@ -15,6 +15,7 @@
 #include "host/bench/bench_rows.hpp"
 #include "host/bench/export_peer.hpp"
 #include "host/hardware/tool_run.hpp"
+#include "host/io/cleanup.hpp"
 #include "host/bench/missing_peers.hpp"
 
 #include <algorithm>
@@ -87,13 +88,14 @@ int cmd_bench(const BenchOptions& o) {
   } else if (!fs::is_directory(trace_dir)) {
     throw UsageError(fmt::format("--trace-dir {}: not a directory", trace_dir));
   }
-  struct Cleanup {
+  struct Cleanup { // at the end, and by an interrupt before it
     std::string dir;
+    io::Cleanup on_signal;
     ~Cleanup() {
       std::error_code ec;
       if (!dir.empty()) fs::remove_all(dir, ec);
     }
-  } cleanup{own_dir ? trace_dir : std::string()};
+  } cleanup{own_dir ? trace_dir : std::string(), own_dir ? io::Cleanup::tree(trace_dir) : io::Cleanup()};
   setenv("SYSC_DISABLE_COPYRIGHT_MESSAGE", "1", 1); // SystemC's banner on stdout
 
   nlohmann::json jrows = nlohmann::json::array();

@@ -9,6 +9,7 @@
 #include "hwsim/compiled/compiled.hpp"
 #include "host/hardware/export.hpp"
 #include "host/hardware/tool_run.hpp"
+#include "host/io/cleanup.hpp"
 #include "host/bench/workload.hpp"
 
 #include <chrono>
@@ -263,13 +264,14 @@ ExportPeer prepare_fig4_10_export(const std::string& stimulus, std::uint64_t clo
   if (fs::exists(p.exe)) return p;
 
   const fs::path work = hardware::make_temp_dir((cache / "build-").string());
-  struct Remove {
+  struct Remove { // at the end, and by an interrupt before it
     fs::path p;
+    io::Cleanup on_signal;
     ~Remove() {
       std::error_code ec;
       fs::remove_all(p, ec);
     }
-  } remove{work};
+  } remove{work, io::Cleanup::tree(work.string())};
   for (const auto& f : d.files) std::ofstream(work / f.name) << f.text;
   std::ofstream(work / "bench_top.v") << top_v;
   std::ofstream(work / "harness.cpp") << harness_cpp;

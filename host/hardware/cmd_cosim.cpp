@@ -1,5 +1,5 @@
-// `hwsim cosim ID`: the export under Verilator beside hwsim, every signal
-// compared after every clock (cosim.hpp); `hwsim synth ID`: the export
+// `hwsim cosim ID`: the export under Verilator (or Icarus) beside hwsim,
+// every signal compared after every clock (cosim.hpp); `hwsim synth ID`: the export
 // through the synthesis driver (synth.hpp) with the bench's clocks per
 // result.
 #include "host/cli/cli_support.hpp"
@@ -19,17 +19,20 @@ void add_export_options(CLI::App* c, ExportOptions& o);
 hardware::Export export_for(const ExportOptions& o);
 
 CLI::App* add_cosim(CLI::App& app, CosimOptions& o) {
-  auto* c = app.add_subcommand("cosim", "run a schematic's Verilog export under Verilator in lock-step with hwsim");
+  auto* c = app.add_subcommand("cosim", "run a schematic's Verilog export under Verilator (or Icarus) in lock-step with hwsim");
   add_export_options(c, o.e);
   c->add_option("--clocks", o.clocks, "clocks to compare (default 10000)")->check(CLI::Range(1ull, 1ull << 40));
   c->add_option("--seed", o.seed, "seed of the bench's random sweep inputs");
-  c->add_option("--keep", o.keep, "build in this folder and keep it (the export, the harness, Verilator's logs)");
-  c->add_flag("--json", o.json, "print JSON: clocks, signals, the first divergence, times, Verilator's version");
+  c->add_option("--simulator", o.simulator, "verilator (default) or icarus (iverilog -g2005 and vvp: slower, for shorter runs)")
+      ->check(CLI::IsMember({"verilator", "icarus"}));
+  c->add_option("--keep", o.keep, "build in this folder and keep it (the export, the harness, the simulator's logs)");
+  c->add_flag("--json", o.json, "print JSON: clocks, signals, the first divergence, times, the simulator's version");
   c->footer("Both sides get the same words: the bench's sweep inputs, one computation after another\n"
             "(load, start, clock until done, the next), the host's pins before and after every rising\n"
             "edge. After each clock every hwsim signal with a word in the export is compared by its\n"
             "hierarchical name; the first that differs is printed with both words, exit status 1.\n"
-            "Examples:\n  hwsim cosim fig3_3\n  hwsim cosim fig4_10 --param method=angular --clocks 100000");
+            "Examples:\n  hwsim cosim fig3_3\n  hwsim cosim fig4_10 --param method=angular --clocks 100000\n"
+            "  hwsim cosim fig3_2 --simulator icarus --clocks 2000");
   return c;
 }
 
@@ -38,6 +41,8 @@ int cmd_cosim(const CosimOptions& o) {
   hardware::CosimRequest r;
   r.clocks = o.clocks;
   r.seed = o.seed;
+  const bool icarus = o.simulator == "icarus";
+  if (icarus) r.simulator = hardware::Simulator::icarus;
   if (!o.keep.empty()) r.work = o.keep;
   hardware::CosimResult res;
   try {
@@ -49,10 +54,10 @@ int cmd_cosim(const CosimOptions& o) {
     nlohmann::json j{{"schematic", o.e.id}, {"clocks", res.clocks}, {"signals", res.signals},
                      {"signals_inside_blocks", res.inside_blocks}, {"computations", res.computations},
                      {"agree", !res.first}, {"build_s", res.build_s}, {"run_s", res.run_s},
-                     {"verilator", res.verilator}};
+                     {"simulator", icarus ? "icarus" : "verilator"}, {icarus ? "icarus" : "verilator", res.simulator}};
     if (res.first)
       j["divergence"] = {{"signal", res.first->signal}, {"verilog", res.first->verilog}, {"clock", res.first->clock},
-                         {"hwsim", res.first->hwsim}, {"verilator", res.first->rtl}};
+                         {"hwsim", res.first->hwsim}, {icarus ? "icarus" : "verilator", res.first->rtl}};
     std::cout << j.dump(2) << "\n";
   } else if (res.first) {
     const auto& f = *res.first;
@@ -61,9 +66,10 @@ int cmd_cosim(const CosimOptions& o) {
                              "agreed before\n",
                              o.e.id, f.clock, f.signal, f.hwsim, digits, f.rtl, digits, f.verilog, res.clocks);
   } else {
-    std::cout << fmt::format("{}: {} clocks, {} signals agree ({} computations; Verilator build {:.1f} s, run {:.1f} "
+    std::cout << fmt::format("{}: {} clocks, {} signals agree ({} computations; {} build {:.1f} s, run {:.1f} "
                              "s{})\n",
-                             o.e.id, res.clocks, res.signals, res.computations, res.build_s, res.run_s,
+                             o.e.id, res.clocks, res.signals, res.computations, icarus ? "Icarus" : "Verilator",
+                             res.build_s, res.run_s,
                              res.inside_blocks == 0
                                  ? std::string()
                                  : fmt::format("; {} with no word in the export: a block's inner state, unconnected "

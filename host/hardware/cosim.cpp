@@ -6,6 +6,8 @@
 // buffer, so writing them never waits on the child.
 #include "host/hardware/cosim.hpp"
 
+#include "host/hardware/cosim_drive.hpp"
+
 #include "host/hardware/synth.hpp"
 #include "host/hardware/tool_run.hpp"
 
@@ -168,31 +170,68 @@ bool read_all(int fd, void* p, std::size_t n) {
   return true;
 }
 
+} // namespace
+
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-} // namespace
+CosimWork::CosimWork(const CosimRequest& r)
+    : path(r.work.empty() ? make_temp_dir("hwsim-cosim-") : r.work), temp_(r.work.empty()) {
+  // (A simulator's build fills it with files not known here: a tree.)
+  if (temp_) on_signal_ = host::io::Cleanup::tree(path.string());
+  fs::create_directories(path);
+}
 
-CosimResult cosim(Export& e, const CosimRequest& r) {
+CosimWork::~CosimWork() {
+  std::error_code ec;
+  if (temp_) fs::remove_all(path, ec);
+}
+
+CosimDrive::CosimDrive(Export& e, const CosimRequest& r) : e_(e) {
+  for (const auto& i : e.design.inputs)
+    if (!i.clock) ins_.push_back(i.signal);
+  sweep_ = e.bench.top->sweep_inputs(r.inputs, r.seed, {});
+  if (sweep_.empty()) throw SynthToolError("cosim: the bench has no sweep inputs");
+}
+
+void CosimDrive::clock(std::vector<std::uint64_t>& stim, std::vector<std::uint64_t>& want) {
+  schematics::Bench& b = *e_.bench.top;
+  if (idle_) {
+    b.begin(sweep_[next_++ % sweep_.size()]);
+    ++computations_;
+    idle_ = false;
+  }
+  b.sim().settle();
+  for (const Signal* s : ins_) stim.push_back(s->read());
+  try {
+    b.step_clock();
+  } catch (const schematics::InputError&) {
+    idle_ = true; // a microprogram that writes past the span: the next input
+  }
+  for (const Signal* s : ins_) stim.push_back(s->read());
+  for (const auto& p : e_.design.probes) want.push_back(p.signal->read());
+  if (b.finished()) idle_ = true;
+}
+
+Divergence divergence(const verilog::Probe& p, std::uint64_t clock, std::uint64_t hwsim, std::uint64_t rtl) {
+  const std::string bits =
+      p.lsb == 0 && p.width == p.signal->format().width ? "" : fmt::format("[{}:{}]", p.lsb + p.width - 1, p.lsb);
+  return Divergence{p.signal->path(), p.scope + "." + p.var + bits, clock, hwsim, rtl, p.width};
+}
+
+namespace {
+
+CosimResult cosim_verilator(Export& e, const CosimRequest& r) {
   const verilog::Design& d = e.design;
   if (!on_path("verilator")) throw SynthToolError("cosim needs verilator on PATH (Debian package verilator)");
-  const bool temp = r.work.empty();
-  const fs::path work = temp ? make_temp_dir("hwsim-cosim-") : r.work;
-  struct Remove {
-    fs::path p;
-    bool on;
-    ~Remove() {
-      std::error_code ec;
-      if (on) fs::remove_all(p, ec);
-    }
-  } remove{work, temp};
-  fs::create_directories(work);
+  const CosimWork scratch(r);
+  const fs::path& work = scratch.path;
   for (const auto& f : d.files) std::ofstream(work / f.name) << f.text;
   std::ofstream(work / "harness.cpp") << harness_source(d);
 
   CosimResult res;
-  res.verilator = tool_version("verilator", "--version", work);
+  res.simulator = tool_version("verilator", "--version", work);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::string> argv = {"verilator", "--cc", "--exe", "--build", "-j", "2", "--vpi", "--public-flat-rw",
                                    "-Wno-fatal", "-Wno-lint", "-Wno-style", "--top-module", d.top,
@@ -206,47 +245,21 @@ CosimResult cosim(Export& e, const CosimRequest& r) {
                                      first_error_line(log), log.string()));
   res.build_s = seconds_since(t0);
 
-  schematics::Bench& b = *e.bench.top;
-  std::vector<const Signal*> ins;
-  for (const auto& i : d.inputs)
-    if (!i.clock) ins.push_back(i.signal);
-  const std::size_t ni = ins.size(), np = d.probes.size();
+  CosimDrive drive(e, r);
+  const std::size_t ni = drive.inputs().size(), np = d.probes.size();
   res.signals = np;
   res.inside_blocks = d.unprobed.size();
-  const auto inputs = b.sweep_inputs(r.inputs, r.seed, {});
-  if (inputs.empty()) throw SynthToolError("cosim: the bench has no sweep inputs");
 
   Child child;
   spawn(child, work / "obj_dir" / "harness", work, work / "harness.log");
   const auto t1 = std::chrono::steady_clock::now();
   const std::size_t chunk = std::max<std::size_t>(1, std::min<std::size_t>(1024, 32768 / (16 * std::max<std::size_t>(ni, 1))));
   std::vector<std::uint64_t> stim, want, got;
-  std::size_t next_input = 0;
-  bool idle = true;
-  auto words = [&](std::vector<std::uint64_t>& v) {
-    for (const Signal* s : ins) v.push_back(s->read());
-  };
   for (std::uint64_t done = 0; done < r.clocks && !res.first;) {
     const std::size_t k = static_cast<std::size_t>(std::min<std::uint64_t>(chunk, r.clocks - done));
     stim.clear();
     want.clear();
-    for (std::size_t c = 0; c < k; ++c) {
-      if (idle) {
-        b.begin(inputs[next_input++ % inputs.size()]);
-        ++res.computations;
-        idle = false;
-      }
-      b.sim().settle();
-      words(stim);
-      try {
-        b.step_clock();
-      } catch (const schematics::InputError&) {
-        idle = true; // a microprogram that writes past the span: the next input
-      }
-      words(stim);
-      for (const auto& p : d.probes) want.push_back(p.signal->read());
-      if (b.finished()) idle = true;
-    }
+    for (std::size_t c = 0; c < k; ++c) drive.clock(stim, want);
     write_all(child.to, stim.data(), stim.size() * 8);
     got.resize(k * np);
     if (!read_all(child.from, got.data(), got.size() * 8))
@@ -255,12 +268,7 @@ CosimResult cosim(Export& e, const CosimRequest& r) {
     for (std::size_t c = 0; c < k && !res.first; ++c)
       for (std::size_t i = 0; i < np; ++i)
         if (want[c * np + i] != got[c * np + i]) {
-          const auto& p = d.probes[i];
-          const std::string bits = p.lsb == 0 && p.width == p.signal->format().width
-                                       ? ""
-                                       : fmt::format("[{}:{}]", p.lsb + p.width - 1, p.lsb);
-          res.first = Divergence{p.signal->path(), p.scope + "." + p.var + bits, done + c + 1, want[c * np + i],
-                                 got[c * np + i], p.width};
+          res.first = divergence(d.probes[i], done + c + 1, want[c * np + i], got[c * np + i]);
           res.clocks = done + c;
           break;
         }
@@ -268,7 +276,14 @@ CosimResult cosim(Export& e, const CosimRequest& r) {
     done += k;
   }
   res.run_s = seconds_since(t1);
+  res.computations = drive.computations();
   return res;
+}
+
+} // namespace
+
+CosimResult cosim(Export& e, const CosimRequest& r) {
+  return r.simulator == Simulator::icarus ? cosim_icarus(e, r) : cosim_verilator(e, r);
 }
 
 } // namespace hwsim::hardware

@@ -32,7 +32,8 @@ struct CosimOptions {
   ExportOptions e;
   std::uint64_t clocks = 10000;
   std::uint64_t seed = 1;
-  std::string keep; ///< keep the Verilator build here
+  std::string keep; ///< keep the simulator's build here
+  std::string simulator = "verilator"; ///< or "icarus"
   bool json = false;
 };
 

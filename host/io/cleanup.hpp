@@ -21,6 +21,9 @@ public:
   Cleanup() = default;
   /// Throws std::runtime_error if the table is full or the path too long.
   explicit Cleanup(const std::string& path, bool folder = false);
+  /// A folder removed with everything below it: a scratch folder another
+  /// program fills (a compiler's build), whose files are not known here.
+  static Cleanup tree(const std::string& path);
   ~Cleanup() { release(); }
   Cleanup(Cleanup&& o) noexcept : slot_(o.slot_) { o.slot_ = -1; }
   Cleanup& operator=(Cleanup&& o) noexcept;
@@ -32,6 +35,7 @@ public:
   bool armed() const { return slot_ >= 0; }
 
 private:
+  Cleanup(const std::string& path, bool folder, bool tree);
   int slot_ = -1;
 };
 
