@@ -166,9 +166,11 @@ const std::map<std::string, std::pair<std::string, Mapper>>& table() {
         }}},
       {"Multiplier",
        {"multiplier",
-        [](Builder& b, const Cell& c, bool) {
+        [](Builder& b, const Cell& c, bool fault) {
           b.format("WA", "SA", fmt_of(c, "a"), "FA").format("WB", "SB", fmt_of(c, "b"), "FB");
-          b.format("WP", "SP", fmt_of(c, "p"), "FP");
+          Format p = fmt_of(c, "p");
+          if (fault) p.frac -= 1; // (the product half what it is: a test's broken export)
+          b.format("WP", "SP", p, "FP");
           b.param("QUANT", num(int_of(c, "quant"))).param("OVF", num(ovf_param(c, "ovf")));
           b.param("LATENCY", num(int_of(c, "latency")));
           b.in("clk").in("a").in("b").out("p");
