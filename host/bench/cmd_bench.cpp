@@ -226,13 +226,13 @@ int cmd_bench(const BenchOptions& o) {
     if (wanted("hwsim-lanes") && c.lanes != nullptr) lanes_row(n);
     if (wanted("handwritten")) peer_row("handwritten", "peer_" + id + "_handwritten", false, n);
     if (wanted("verilator")) peer_row("verilator", "peer_" + id + "_verilator", false, n);
-    std::string export_note;
+    std::string export_note, stim;
     if (c.export_verilator && (o.engines.empty() || std::find(o.engines.begin(), o.engines.end(), "verilator") != o.engines.end())) {
       if (!hardware::on_path("verilator")) {
         notes.push_back(id + " verilator (on its export): not run, verilator is not on PATH (apt-get install verilator)");
       } else {
         std::cerr << "bench " << id << ": its export under Verilator (built once, then cached)…\n";
-        const std::string stim = (fs::path(trace_dir) / (id + ".stimulus")).string();
+        stim = (fs::path(trace_dir) / (id + ".stimulus")).string();
         const ExportPeer p = prepare_fig4_10_export(stim, n);
         export_note = fmt::format("verilator on {}: hwsim's export (hwsim verilog {}) under {}, -O3, one thread; {}\n",
                                   id, id, p.verilator,
@@ -294,6 +294,10 @@ int cmd_bench(const BenchOptions& o) {
 
     text += table(c, rows, jrows);
     text += export_note;
+    if (!stim.empty()) {
+      std::error_code ec;
+      fs::remove(stim, ec);
+    }
   }
 
   text += "\nclocks/s: per CPU second of the simulating thread for one thread, per wall-clock second (all threads\n"

@@ -37,9 +37,9 @@ struct Tap {
 Tap tap(const verilog::Design& d, const std::string& name, const Signal& s) {
   for (const auto& p : d.probes) {
     if (p.signal != &s) continue;
-    std::string scope = "dut" + p.scope.substr(d.top.size()); // the scope starts with the top's name
-    std::string ref = scope + "." + p.var;
-    if (p.lsb != 0 || p.width != s.format().width) ref += fmt::format("[{}:{}]", p.lsb + p.width - 1, p.lsb);
+    // The scope starts with the top's name. Shifted, not part-selected: a
+    // 1-bit field of a control word may be a scalar.
+    const std::string ref = fmt::format("dut{}.{} >> {}", p.scope.substr(d.top.size()), p.var, p.lsb);
     return {name, &s, ref, p.width};
   }
   throw std::runtime_error(fmt::format("bench: {} has no word in fig4_10's export", s.path()));
