@@ -7,10 +7,10 @@
 #include "blocks/benches/ch3/fig3_2.hpp"
 #include "blocks/benches/ch3/fig3_6.hpp"
 #include "blocks/benches/ch4/fig4_10.hpp"
+#include "host/bench/bench_rows.hpp"
 #include "host/bench/workload.hpp"
 
 #include <chrono>
-#include <cmath>
 #include <ctime>
 #include <stdexcept>
 #include <vector>
@@ -152,28 +152,10 @@ LaneRun lanes_fig4_10(std::uint64_t clocks, int L) {
   std::vector<std::uint8_t> px(3 * schematics::Fig4_10Bench::max_m);
   LaneRun r;
   const Timer t;
-  // The spans of the one-instance driver (hwsim_fig4_10), from each lane's stream.
+  // The spans of the one-instance driver (fig4_10_span), from each lane's stream.
   lanes.drive(
       [&](int l) {
-        schematics::Rng& g = rng[static_cast<std::size_t>(l)];
-        const auto unit = [&] {
-          for (;;) {
-            const schematics::subsystem::Vec3 v{g.uniform(-1, 1), g.uniform(-1, 1), g.uniform(0.2, 1)};
-            const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-            if (n > 0.3 && n <= 1) return schematics::subsystem::Vec3{v[0] / n, v[1] / n, v[2] / n};
-          }
-        };
-        schematics::Fig4_10Bench::SpanInput in;
-        in.m = 2 + static_cast<int>(g.next() % 255);
-        in.na = unit();
-        do in.nb = unit();
-        while (in.na[0] * in.nb[0] + in.na[1] * in.nb[1] + in.na[2] * in.nb[2] < 0.5);
-        in.la = in.lb = unit();
-        in.v = {0, 0, 1};
-        in.ambient = {0.1, 0.1, 0.1};
-        in.kd = {g.uniform(0, 0.6), g.uniform(0, 0.6), g.uniform(0, 0.6)};
-        in.ks = {g.uniform(0, 0.3), g.uniform(0, 0.3), g.uniform(0, 0.3)};
-        in.n = static_cast<double>(1 + g.next() % 200);
+        const schematics::Fig4_10Bench::SpanInput in = bench::fig4_10_span(rng[static_cast<std::size_t>(l)]);
         s.load_span(in);
         m[static_cast<std::size_t>(l)] = in.m;
         return true;
