@@ -68,6 +68,7 @@ std::string machine() {
 } // namespace
 
 int cmd_bench(const BenchOptions& o) {
+  if (o.render_scaling) return cmd_render_scaling(o);
   const std::string peers = peers_dir(o);
   const unsigned repeats = o.repeats ? o.repeats : o.quick ? 3 : 5;
   const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());

@@ -104,7 +104,9 @@ struct BenchOptions {
   std::vector<std::string> engines; ///< hwsim, hwsim-delta, handwritten, verilator, systemc, icarus; empty: all
   bool untraced = false;         ///< skip the traced rows
   int lanes = 8;                 ///< the hwsim-lanes rows' instances in lock-step
+  bool render_scaling = false;   ///< the default render's time against its size instead of the rows
 };
 int cmd_bench(const BenchOptions& o);
+int cmd_render_scaling(const BenchOptions& o);
 
 } // namespace hwsim::host

@@ -200,10 +200,12 @@ int main(int argc, char** argv) {
           {"hwsim", "hwsim-delta", "hwsim-compiled", "hwsim-lanes", "handwritten", "verilator", "systemc", "icarus"}));
   bench->add_option("--lanes", bench_o.lanes, "instances in lock-step on the hwsim-lanes rows")->check(CLI::Range(2, 64));
   bench->add_flag("--untraced", bench_o.untraced, "skip the rows with every signal traced");
+  bench->add_flag("--render-scaling", bench_o.render_scaling,
+                  "instead of the rows: the default render at 320×240 … 1920×1080 on one thread, time against pixels");
   bench->footer("The peers are built by the target `peers`, each when its Debian package is installed: verilator,\n"
                 "iverilog, libsystemc-dev (scripts/setup.sh bench does both). A peer's speed counts only when its\n"
                 "outputs hash equal to hwsim's. Results and method: docs/PERFORMANCE.md.\n"
-                "Examples:\n  hwsim bench --quick\n  hwsim bench --json --schematic fig3_6");
+                "Examples:\n  hwsim bench --quick\n  hwsim bench --json --schematic fig3_6\n  hwsim bench --render-scaling");
 
   SynthVerilogOptions synth_o;
   auto* synth_verilog = add_synth_verilog(app, synth_o);
