@@ -1,7 +1,7 @@
 // `hwsim list`, `hwsim scenes` and `hwsim describe`.
-#include "blocks/primitives/constant.hpp"
 #include "blocks/benches/bench.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/netlist_dot.hpp"
 #include "host/render/scene.hpp"
 #include "host/report/claims.hpp"
 
@@ -10,7 +10,6 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <set>
 
 namespace hwsim::host {
 
@@ -97,64 +96,6 @@ int cmd_scenes(bool json) {
 }
 
 namespace {
-
-void dot_graph(schematics::Bench& s) {
-  // Leaves are the primitives; an edge runs from the block that owns a
-  // signal to each block reading it, labelled with the signal's format.
-  std::string out = fmt::format("digraph {} {{\n  rankdir=LR;\n  label=\"{} — {}\";\n  labelloc=t;\n"
-                                "  node [shape=box, fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\", fontsize=9];\n",
-                                s.info().id, s.info().figure, s.info().title);
-  const Module& top = s.device();
-  auto node_of = [&](const Module& m) { return fmt::format("\"{}\"", m.path()); };
-  std::set<std::string> inputs_drawn;
-  std::vector<const Module*> stack{&top};
-  std::vector<const Module*> leaves;
-  while (!stack.empty()) {
-    const Module* m = stack.back();
-    stack.pop_back();
-    if (m != &top && m->children().empty()) leaves.push_back(m);
-    if (m != &top && dynamic_cast<const microcode::Sequencer*>(m)) {
-      leaves.push_back(m);
-      continue;
-    }
-    for (const Module* c : m->children()) stack.push_back(c);
-  }
-  // Tie-off constants and the clock generator are not part of the figure.
-  std::erase_if(leaves, [](const Module* m) { return m->name() == "CLKGEN" || dynamic_cast<const blocks::Constant*>(m); });
-  for (const Module* m : leaves) {
-    const bool seq = dynamic_cast<const microcode::Sequencer*>(m) != nullptr;
-    out += fmt::format("  {} [label=\"{}\"{}];\n", node_of(*m), m->name(), seq ? ", style=dashed" : "");
-  }
-  for (const Module* m : leaves) {
-    for (const In* in : m->inputs()) {
-      if (in->name() == "clk" || !in->bound()) continue;
-      const Signal& sig = in->signal();
-      const Module* from = &sig.owner();
-      // Constants (ties) clutter the drawing: show them as a label on the port.
-      std::string src;
-      if (from == &top) {
-        src = fmt::format("\"in:{}\"", sig.name());
-        if (inputs_drawn.insert(sig.name()).second)
-          out += fmt::format("  {} [label=\"{}\", shape=ellipse];\n", src, sig.name());
-      } else {
-        if (dynamic_cast<const blocks::Constant*>(from) || from == m) continue; // ties and unused feedback
-        // A signal owned by a sequencer's child (CROM) is the sequencer's.
-        while (from->parent() && from->parent() != &top && !dynamic_cast<const microcode::Sequencer*>(from)) from = from->parent();
-        src = node_of(*from);
-      }
-      const bool control = dynamic_cast<const microcode::Sequencer*>(&sig.owner()) != nullptr;
-      out += fmt::format("  {} -> {} [label=\"{}{}\"{}];\n", src, node_of(*m),
-                         control ? sig.name() + " " : "", control ? "" : in->name() + " " + sig.format().str(),
-                         control ? ", style=dashed" : "");
-    }
-  }
-  out += "}\n";
-  std::cout << out;
-}
-
-} // namespace
-
-namespace {
 nlohmann::json format_json(const Format& f) {
   return {{"text", f.str()}, {"width", f.width}, {"frac", f.frac}, {"signed", f.is_signed}};
 }
@@ -234,7 +175,7 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
     return 0;
   }
   if (dot) {
-    dot_graph(s);
+    std::cout << netlist_dot(s.device(), s.info().figure + " — " + s.info().title);
     return 0;
   }
   if (json) {

@@ -926,7 +926,7 @@ TEST_CASE("hwsim describe --dot prints a Graphviz digraph of the netlist with da
   CHECK(r.out.rfind("digraph", 0) == 0);
   for (const char* block : {"CT2", "MS", "RG", "PSm", "MUL", "Cmp"}) {
     CAPTURE(block);
-    CHECK(contains(r.out, std::string("[label=\"") + block + "\""));
+    CHECK(contains(r.out, std::string("[label=\"") + block + "\\n"));
   }
   const auto l = lines_of(r.out);
   CHECK(std::any_of(l.begin(), l.end(),
