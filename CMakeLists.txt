@@ -165,6 +165,11 @@ add_dependencies(hwsim_host hwsim_oiio)
 file(GLOB HWSIM_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.toml)
 hwsim_embed(hwsim_host scenes KEY stem INCLUDE host/render/scene.hpp TYPE EmbeddedScene
   NAMESPACE hwsim::render::detail FUNCTION embedded_scenes FILES ${HWSIM_SCENES})
+# The committed synthesis of every method (scripts/synth-ice40.sh), which
+# hwsim report shows without running the tools.
+hwsim_embed(hwsim_host synth_data KEY stem INCLUDE hwsim/core/embedded.hpp TYPE hwsim::EmbeddedFile
+  NAMESPACE hwsim::host::report::detail FUNCTION embedded_synth
+  FILES ${CMAKE_CURRENT_SOURCE_DIR}/docs/report/synth-ice40.json)
 # The host's own ops (the render's host scope), for the compiled schedule.
 hwsim_embed(hwsim_host host_op_sources KEY path INCLUDE hwsim/core/embedded.hpp TYPE hwsim::EmbeddedFile
   NAMESPACE hwsim::render FUNCTION host_op_sources FILES ${CMAKE_CURRENT_SOURCE_DIR}/host/render/ops/host_scope.hpp)
