@@ -11,6 +11,7 @@
 #include "hwsim/compiled/state.hpp"
 #include "hwsim/core/process.hpp"
 #include "hwsim/core/signal.hpp"
+#include "hwsim/core/snapshot.hpp"
 #include "hwsim/schedule/schedule.hpp"
 #include "hwsim/schedule/static_pass.hpp"
 
@@ -134,6 +135,19 @@ public:
   /// Edges whose clock word committed directly (see set_inline_clock_edges).
   std::uint64_t direct_edge_count() const { return direct_edges_; }
 
+  /// The whole mutable state between time steps (core/snapshot.cpp): after
+  /// restore() the simulator runs on exactly as it did from where the
+  /// snapshot was taken. Throws std::logic_error before elaboration, or in
+  /// the middle of a time step (a process runnable or pending: only the
+  /// host's writes may wait, which it saves).
+  Snapshot snapshot() const;
+  /// Puts a snapshot of this netlist back (taken here or in another
+  /// simulator built the same way): words, time, events, clocks and cells'
+  /// state. Throws std::invalid_argument for a snapshot of another netlist
+  /// (other signals, processes, cells or constants), std::logic_error with a
+  /// tracer attached (what it recorded cannot go back).
+  void restore(const Snapshot& s);
+
 private:
   friend class Signal;
   friend class In;
@@ -145,6 +159,9 @@ private:
   void register_top(Module& m) { tops_.push_back(&m); }
   Process& new_process();
   void require_not_elaborated(const char* what) const;
+
+  // ---- snapshots (core/snapshot.cpp) ----
+  std::uint64_t netlist_id() const; // a fingerprint of the netlist, computed once
 
   // ---- elaboration (core/elaborate.cpp) ----
   void levelise();
@@ -250,6 +267,7 @@ private:
   std::vector<Cell*> cells_;
   std::vector<void*> frames_;
   std::vector<std::uint64_t> call_scratch_;
+  mutable std::uint64_t netlist_id_ = 0; // 0: not computed yet
 };
 
 } // namespace hwsim
