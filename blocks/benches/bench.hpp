@@ -91,6 +91,22 @@ public:
   /// the span (overrun()).
   void step_clock();
 
+  /// The bench's and its simulator's state between clocks (save, restore).
+  struct Saved {
+    Snapshot sim;
+    std::uint64_t begun_at = 0;
+  };
+  Saved save() const { return {sim().snapshot(), begun_at_}; }
+  /// Back to `s`, given `in`, the inputs last loaded before it was saved.
+  /// A bench's own state (the span's length, its set-up, the sinks' sizes)
+  /// is what loading those inputs made it, so they are loaded again, and
+  /// the simulator's state, restored over it, undoes what loading wrote.
+  void restore(const Saved& s, const Values& in) {
+    load(in);
+    sim().restore(s.sim);
+    begun_at_ = s.begun_at;
+  }
+
   static constexpr std::uint64_t kMaxClocks = 1u << 20;
 
 protected:

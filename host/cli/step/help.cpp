@@ -53,8 +53,9 @@ const std::vector<CommandHelp>& command_table() {
        "session ends with exit status 1 (as does any command that failed)."},
       {"back", {}, "back [N]", "go back N clocks (default 1)",
        "The state equals, bit for bit, a fresh session's at that clock with the same loads:\n"
-       "the schematic is replayed from its start. Stepping on makes the same loads again at\n"
-       "the same clocks, until a new load. An open vcd is closed first (a dump cannot go back)."},
+       "the nearest snapshot before it is restored and replayed. Stepping on makes the same\n"
+       "loads again at the same clocks, until a new load. An open vcd is closed first (a\n"
+       "dump cannot go back)."},
       {"goto", {}, "goto CLOCK", "go to clock CLOCK, back or forward (no breakpoint stops it)", ""},
       {"restart", {}, "restart", "go back to clock 0, the first inputs loaded", ""},
       {"load", {}, "load NAME=VALUE...", "new inputs (the others kept) and start, once the computation is done", ""},
