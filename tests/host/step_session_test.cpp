@@ -10,6 +10,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <csignal>
 #include <sstream>
 #include <string>
@@ -202,4 +203,21 @@ TEST_CASE("Ctrl-C interrupts a run after the clock it came in, and the session g
   const auto l = s.run("run\nprint/x PSm.q\n");
   CHECK(l[0] == "done after clock 4");
   CHECK(l.back() == "PSm.q = 0x00143f5"); // the result of a run without a stop (README: 1.26545715)
+}
+
+TEST_CASE("going forward with a vcd open steps every clock into it, past the snapshots of a history gone back over") {
+  // Fig. 4.10 idles once done: 1000 clocks lay down snapshots at 256, 512
+  // and 768; back at clock 10 with the clock traced, `goto 900` dumps all
+  // 890 rising edges after the first (none jumped over by a snapshot).
+  const std::string vcd = std::string(HWSIM_TEST_OUT) + "/step_forward_traced.vcd";
+  Script s("fig4_10");
+  s.run("set quiet on\nstep 1000\ngoto 10\nvcd " + vcd + " clk");
+  const auto lines = s.run("goto 900");
+  CHECK(s.err.str().empty());
+  CHECK(starting(lines, "clock 900 ") == 1);
+  s.session.finish();
+  std::ifstream in(vcd);
+  std::size_t rises = 0;
+  for (std::string l; std::getline(in, l);) rises += l == "1!";
+  CHECK(rises == 1 + 890); // clock 10's level in $dumpvars, then each edge
 }

@@ -312,7 +312,7 @@ void Session::travel(std::uint64_t clock) {
     out_ << fmt::format("vcd {} closed at clock {}: a dump cannot go back\n", trace_->path(), tm_.clock());
     trace_.reset();
   }
-  tm_.go_to(clock, &interrupted);
+  tm_.go_to(clock, &interrupted, trace_ == nullptr);
   bind();
   breaks_.rebase(sigs_);
   const bool cut = interrupted() && tm_.clock() != clock;

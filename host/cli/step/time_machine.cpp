@@ -51,7 +51,7 @@ void TimeMachine::loaded(schematics::Values in) {
   applied_ = loads_.size();
 }
 
-void TimeMachine::go_to(std::uint64_t c, bool (*stop)()) {
+void TimeMachine::go_to(std::uint64_t c, bool (*stop)(), bool jump) {
   // The last snapshot at or before c (clock 0's is always kept): back, or
   // forward over a history gone back over when it is ahead of where the
   // session is. The loads recorded at its clock after it was taken are
@@ -59,7 +59,7 @@ void TimeMachine::go_to(std::uint64_t c, bool (*stop)()) {
   auto m = std::upper_bound(marks_.begin(), marks_.end(), c,
                             [](std::uint64_t at, const Mark& k) { return at < k.clock; });
   --m;
-  if (c < clock() || m->clock > clock()) {
+  if (c < clock() || (jump && m->clock > clock())) {
     inst_.top->restore(m->saved, loads_[m->applied - 1].in);
     applied_ = apply_due(*inst_.top, m->applied);
   }

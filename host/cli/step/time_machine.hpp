@@ -49,8 +49,10 @@ public:
   /// To clock `c`, back or forward: the state a fresh session reaches there
   /// with the same loads (each made at its clock, after that clock's edge).
   /// `stop`, polled each clock (Ctrl-C), ends the trip early where it is.
-  /// top() stays the same object (restored in place).
-  void go_to(std::uint64_t c, bool (*stop)() = nullptr);
+  /// Forward, a snapshot ahead (of a history gone back over) is taken only
+  /// with `jump`: a session tracing to a VCD steps every clock, so the dump
+  /// has them all. top() stays the same object (restored in place).
+  void go_to(std::uint64_t c, bool (*stop)() = nullptr, bool jump = true);
 
   /// The clocks of the snapshots kept, in order (the first is clock 0).
   std::vector<std::uint64_t> snapshot_clocks() const;
