@@ -111,7 +111,13 @@ std::string clip(std::string_view text, std::size_t max) {
   std::size_t chars = 0, end = 0;
   for (; end < text.size(); ++end)
     if ((static_cast<unsigned char>(text[end]) & 0xC0) != 0x80 && chars++ == max) break;
-  return end == text.size() ? std::string(text) : std::string(text.substr(0, end)) + "…";
+  return printable(end == text.size() ? std::string(text) : std::string(text.substr(0, end)) + "…");
+}
+
+std::string printable(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return text;
 }
 
 std::string format_value(double v) { return fmt::format("{:.9g}", v); }

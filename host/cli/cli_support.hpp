@@ -61,6 +61,9 @@ void write_file_atomic(const std::string& path, const std::string& text);
 /// (whole UTF-8 sequences), the rest elided as "…", so that a megabyte of
 /// input makes a line of a message, not a megabyte of one.
 std::string clip(std::string_view text, std::size_t max = 64);
+/// `text` with its control characters (a newline, a tab, DEL) shown as '?':
+/// a message stays one line whatever the user's text holds.
+std::string printable(std::string text);
 
 std::string format_value(double v);
 

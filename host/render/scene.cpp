@@ -184,9 +184,11 @@ Scene Reader::read(std::string_view text) {
 using scene_detail::Reader;
 using host::clip;
 
+// A scene's message quotes what the file holds (a key, a name), which may
+// hold a newline; the message stays one line.
 SceneError::SceneError(std::string file_, int line_, std::string problem_)
-    : std::runtime_error(located(file_, line_, problem_)), file(std::move(file_)), line(line_),
-      problem(std::move(problem_)) {}
+    : std::runtime_error(located(host::printable(file_), line_, host::printable(problem_))), file(std::move(file_)),
+      line(line_), problem(host::printable(std::move(problem_))) {}
 
 Scene parse_scene(std::string_view text, const std::string& file) {
   return Reader(file, std::filesystem::path(file).parent_path()).read(text);
