@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace hwsim::schematics {
 
@@ -42,8 +43,26 @@ public:
   /// (compiled::Lanes::get), or, cheaper, only its inputs and cells' state
   /// (a sink's record: Lanes::end; loads then go in by Lanes::begin).
   enum class Reads { all, state };
+  /// Tracing: `show(job, lane)`, called as lane `lane` takes job `job`
+  /// (before its first load), names the bench whose tracers see the job
+  /// (its simulator of the same netlist: a fresh instance with a VcdWriter,
+  /// say), or nullptr: untraced. A bench other than this one is a single
+  /// instance the job starts on: the lane takes its state (so a fresh one's
+  /// VCD is a fresh single instance's run, byte for byte); this one
+  /// continues from the state and time the last job it saw left (one VCD
+  /// over jobs run one after another, as one instance runs them — with one
+  /// lane, or one such job at a time). See show().
+  using Show = std::function<Bench*(std::size_t job, int lane)>;
   void run(std::size_t jobs, const Load& load, const Done& done, std::uint64_t max_clocks = Bench::kMaxClocks,
-           Reads reads = Reads::all);
+           Reads reads = Reads::all, const Show& show = {});
+
+  /// Lane `l`'s runs from its next on are shown to `to`'s simulator
+  /// (compiled::Lanes::show) at every point a single instance's tracers
+  /// sample — after the host's load and start, after each falling and
+  /// rising edge, after start is lowered — at the time a single instance on
+  /// `to`'s clock would stand; nullptr: no longer. The traced lane's state
+  /// goes through the bench whole (Reads::all), whatever `reads` says.
+  void show(int l, Bench* to);
 
   /// The loop run() is made of, for a caller that feeds each lane a stream
   /// of its own: `take(l)` loads lane l's next run into the bench (false:
@@ -64,9 +83,22 @@ public:
   std::uint64_t cycles() const { return cycles_; }
 
 private:
+  // Where a shown bench's time stands: its clock's next rising edge, and
+  // whether the clock is high (it has risen: a bench stops at rising edges).
+  struct Time {
+    const Bench* of = nullptr;
+    std::uint64_t now = 0, next_rise = 0;
+    bool high = false;
+  };
+  Time& time_of(const Bench& b);
+  void sample(int l, std::uint64_t t);
+
   Bench& bench_;
   compiled::Lanes lanes_;
   std::uint64_t cycles_ = 0;
+  std::vector<Bench*> shown_; // per lane
+  int n_shown_ = 0;           // lanes shown to a bench
+  std::vector<Time> times_;
 };
 
 } // namespace hwsim::schematics

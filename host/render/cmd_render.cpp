@@ -72,6 +72,10 @@ public:
   void shade(const render::Span& span, const render::SpanContext& ctx, std::span<render::RGB8> out) override {
     s_.shade(span, ctx, out);
   }
+  bool queue(const render::Span& span, const render::SpanContext& ctx, std::span<render::RGB8> out) override {
+    return s_.queue(span, ctx, out);
+  }
+  void flush() override { s_.flush(); }
 
 private:
   render::SpanShader& s_;
@@ -302,6 +306,8 @@ int cmd_render(const RenderCmdOptions& o) {
   std::unique_ptr<render::HardwareShader> traced;
   std::unique_ptr<Trace> trace;
   std::size_t traced_spans = 0;
+  bool traced_in_lane = false, traced_built = false;
+  double traced_build_s = 0;
   if (hardware && !vcd.empty()) {
     if (win.empty()) win = render::highlight_window(rf);
     std::vector<render::Span> wspans;
@@ -309,9 +315,26 @@ int cmd_render(const RenderCmdOptions& o) {
       if (s.y >= win.y0 && s.y <= win.y1 && s.xr >= win.x0 && s.xl <= win.x1) wspans.push_back(s);
     traced_spans = wspans.size();
     render::HardwareOptions traced_hw = hw;
-    traced_hw.lanes = 0; // one instance, under the schedule one instance takes
+    traced_hw.lanes = 0;
     traced_hw.host_scope_width = scene.camera.width; // host.y, host.x, host.pixel: where each clock's pixel is
-    traced = std::make_unique<render::HardwareShader>(traced_hw, nullptr);
+    // Rendered in lanes, the traced pass runs in one lane of its own (its
+    // VCD the one instance's, byte for byte: BenchLanes::show); else, or if
+    // that lane has no library, on one instance under the schedule one
+    // instance takes.
+    traced_hw.traced_lane = hw.lanes > 1;
+    if (traced_hw.traced_lane) {
+      try {
+        traced = std::make_unique<render::HardwareShader>(traced_hw, nullptr);
+      } catch (const std::exception&) {
+        traced_hw.traced_lane = false;
+      }
+    }
+    if (!traced) traced = std::make_unique<render::HardwareShader>(traced_hw, nullptr);
+    if (const auto* tl = traced->lanes(); tl != nullptr) {
+      traced_in_lane = true;
+      traced_build_s = tl->lanes().build_seconds();
+      traced_built = tl->lanes().library().built;
+    }
     // The host's scope whatever the globs choose of the subsystem (if they
     // choose nothing, the error says so).
     const auto& sigs = traced->hardware().sim().signals();
@@ -382,6 +405,9 @@ int cmd_render(const RenderCmdOptions& o) {
                           .vcd = vcd,
                           .gtkw = trace ? trace->gtkw_path() : std::string(),
                           .traced = trace != nullptr,
+                          .traced_in_lane = traced_in_lane,
+                          .traced_build_s = traced_build_s,
+                          .traced_built = traced_built,
                           .window = win,
                           .traced_spans = traced_spans};
   const nlohmann::json j = render_report(sum);

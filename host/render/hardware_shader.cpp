@@ -129,11 +129,12 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
 
 HardwareShader::HardwareShader(const HardwareOptions& o, std::shared_ptr<HardwareFrame> frame)
     : frame_(std::move(frame)), px_(3 * Fig4_10Bench::max_m) {
-  const bool lanes = o.lanes > 1 && o.host_scope_width == 0 && !o.blocks;
+  const bool lanes = ((o.lanes > 1 && o.host_scope_width == 0) || o.traced_lane) && !o.blocks;
   if (o.host_scope_width > 0) {
     // As schematics::instantiate builds it, with the host's scope added
     // beside the subsystem before the netlist is elaborated.
-    const schematics::Params p = fig4_10_params(o);
+    schematics::Params p = fig4_10_params(o);
+    if (lanes) p.scheduling = Scheduling::levelised; // (as below)
     inst_.sim = std::make_unique<Simulator>(1000, p.scheduling);
     inst_.top = schematics::find("fig4_10")->make(*inst_.sim, p);
     hw_ = &static_cast<Fig4_10Bench&>(*inst_.top);
@@ -148,7 +149,8 @@ HardwareShader::HardwareShader(const HardwareOptions& o, std::shared_ptr<Hardwar
     hw_ = &static_cast<Fig4_10Bench&>(*inst_.top);
   }
   if (o.blocks && frame_) check_ = std::make_unique<host::BlockCheck>(*inst_.top);
-  if (lanes) lanes_ = std::make_unique<schematics::BenchLanes>(*inst_.top, o.lanes);
+  if (lanes) lanes_ = std::make_unique<schematics::BenchLanes>(*inst_.top, o.traced_lane ? 1 : o.lanes);
+  traced_lane_ = lanes && o.traced_lane;
 }
 
 HardwareShader::~HardwareShader() {
@@ -196,6 +198,7 @@ void HardwareShader::flush() {
           // (read_pixels takes the span's length: nothing to load again)
           if (again || static_cast<std::size_t>(step) == s.runs.size()) return false;
           at = j;
+          if (host_ && step == 0) host_->segment(s.y, s.x0, s.a);
           hw_->load_span(s.runs[static_cast<std::size_t>(step)]);
           s.highlight.push_back(hw_->highlight() ? 1 : 0);
           return true;
@@ -214,7 +217,9 @@ void HardwareShader::flush() {
           stats_.pixel_runs += s.runs.size() * static_cast<std::uint64_t>(s.pixels);
           if (frame_) frame_->pixels_done += static_cast<std::uint64_t>(s.pixels);
         },
-        schematics::Fig4_10Bench::kMaxClocks, schematics::BenchLanes::Reads::state); // (the pixels are FB's record)
+        schematics::Fig4_10Bench::kMaxClocks, schematics::BenchLanes::Reads::state, // (the pixels are FB's record)
+        traced_lane_ ? schematics::BenchLanes::Show([&](std::size_t, int) { return inst_.top.get(); })
+                     : schematics::BenchLanes::Show());
   } catch (const std::exception&) {
     // The segment that failed, again on the one instance: its message is
     // the one a render on one instance gives.

@@ -37,6 +37,12 @@ struct HardwareOptions {
   /// them as they free (not with a host scope or `blocks`). 0 or 1: one
   /// instance under `scheduling`.
   int lanes = 0;
+  /// The traced pass (with a host scope): its spans in one lane of the
+  /// compiled schedule, shown to this instance's own tracers as it runs
+  /// them (schematics::BenchLanes::show): its VCD is the one instance's,
+  /// byte for byte, with the instance's simulator levelised (it only loads,
+  /// settles and is read).
+  bool traced_lane = false;
 };
 
 /// What the hardware did over a frame, summed over every shader (thread).
@@ -107,6 +113,7 @@ private:
   std::vector<std::uint8_t> px_;
   std::unique_ptr<host::BlockCheck> check_; // after inst_: detaches from its simulator first
   std::unique_ptr<schematics::BenchLanes> lanes_;
+  bool traced_lane_ = false; // the lane shown to this instance's tracers (HardwareOptions::traced_lane)
   std::vector<Segment> queued_;
 };
 

@@ -122,9 +122,13 @@ std::string render_text(const RenderSummary& s, const nlohmann::json& j) {
                      j["sim"]["threads"].get<std::uint64_t>() == 1 ? "" : "s", seconds(s.cpu),
                      per_s(s.wall > 0 ? double(st.clocks) / s.wall : 0), per_s(s.wall > 0 ? pixels_shaded / s.wall : 0),
                      per_s(s.cpu > 0 ? double(st.clocks) / s.cpu : 0));
-    t += s.lanes > 1 ? fmt::format("  schedule: compiled, {} spans at a time in lock-step lanes ({} {})\n", s.lanes,
+    t += s.lanes > 1 ? fmt::format("  schedule: compiled, {} spans at a time in lock-step lanes ({} {}){}\n", s.lanes,
                                    s.built ? "its library built once, in" : "its library from the cache,",
-                                   seconds(s.build_s))
+                                   seconds(s.build_s),
+                                   !s.traced         ? ""
+                                   : s.traced_in_lane ? fmt::format("; the traced pass in one lane of its own{}",
+                                                                    s.traced_built ? fmt::format(", its library built in {}", seconds(s.traced_build_s)) : "")
+                                                      : "; the traced pass on one instance")
                      : fmt::format("  schedule: {}, one instance a thread\n", s.schedule);
     if (!s.schedule_note.empty()) t += "  " + s.schedule_note + "\n";
     if (st.max_n_rounding > 0)

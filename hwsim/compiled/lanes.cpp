@@ -218,4 +218,30 @@ void Lanes::cycle() {
   }
 }
 
+void Lanes::fall() {
+  const std::size_t L = static_cast<std::size_t>(n_);
+  std::uint64_t* const clk = w_.data() + static_cast<std::size_t>(clk_) * L;
+  for (std::size_t l = 0; l < L; ++l) clk[l] = 0;
+  settle();
+}
+
+void Lanes::rise() { lib_.edge(w_.data(), ctx_.data()); }
+
+void Lanes::show(int l, Simulator& to, std::uint64_t t_ps) const {
+  if (to.signals_.size() * static_cast<std::size_t>(n_) != w_.size())
+    throw std::invalid_argument("lanes: show() to a simulator of another netlist");
+  const std::size_t L = static_cast<std::size_t>(n_);
+  const std::uint64_t* const from = w_.data() + static_cast<std::size_t>(l);
+  const bool traced = !to.tracers_.empty();
+  for (Signal* s : to.signals_) {
+    const std::uint64_t v = from[static_cast<std::size_t>(s->index_) * L];
+    if (s->hosted_ && !s->queued_) s->next_ = v; // (a compiled one's next write compares with it)
+    if (v == *s->cur_) continue;
+    *s->cur_ = v;
+    if (traced) to.list_change(*s);
+  }
+  to.now_ = t_ps;
+  if (traced) to.sample_tracers();
+}
+
 } // namespace hwsim::compiled

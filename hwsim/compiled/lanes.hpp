@@ -71,6 +71,19 @@ public:
   /// One clock cycle in every lane: the written lanes' inputs settle, then
   /// the rising edge (the clocked processes and their static readers).
   void cycle();
+  /// cycle() in its two halves, for a host that looks at the lanes between
+  /// them (a traced lane's falling edge): the clock low and the written
+  /// lanes' inputs settled; then the rising edge.
+  void fall();
+  void rise();
+
+  /// Tracing (issue: lanes that can be traced): simulator `to`, of the same
+  /// netlist, takes lane `l`'s words — every signal's — with the changes of
+  /// its marked signals listed for its tracers, and its time stands at
+  /// `t_ps`; then its tracers sample, as after a time step of its own. Its
+  /// tracers (a VcdWriter, say) so see what a single instance would show
+  /// them at that point, without a line of tracing code of the lanes'.
+  void show(int l, Simulator& to, std::uint64_t t_ps) const;
 
   /// The library: its path and whether this run compiled it.
   const Library& library() const { return lib_; }

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -73,4 +74,38 @@ TEST_CASE("the render's VCD host scope names the image pixel the frame buffer ta
       REQUIRE(taken.count({y, x}) == 1);
       CHECK(taken.at({y, x}).count({px.r, px.g, px.b}) == 1);
     }
+}
+
+TEST_CASE("the render's traced pass in a lane writes the VCD one instance writes, byte for byte") {
+  // Rendered in lanes (the default), the traced pass runs in one lane of its
+  // own, shown to the traced instance's tracers; --lanes 1 --scheduling
+  // levelised traces on that one instance itself. The two VCDs must be the
+  // same file, over the default window, a window of its own and with reals.
+  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "render_vcd_lane_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto slurp = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  for (const std::string extra : {"", " --vcd-window 30,20,41,23", " --vcd-real --threads 2"}) {
+    CAPTURE(extra);
+    std::string vcd[2], text[2];
+    for (int k = 0; k < 2; ++k) {
+      const std::string cmd = "cd '" + dir.string() + "' && '" + HWSIM_BINARY +
+                              "' render spheres --width 96 --height 64 --out a.png --vcd w" + std::to_string(k) +
+                              ".vcd" + extra + (k == 1 ? " --lanes 1 --scheduling levelised" : "") +
+                              " >out.txt 2>err.txt";
+      const int rc = std::system(cmd.c_str());
+      REQUIRE(WIFEXITED(rc));
+      REQUIRE(WEXITSTATUS(rc) == 0);
+      vcd[k] = slurp(dir / ("w" + std::to_string(k) + ".vcd"));
+      text[k] = slurp(dir / "out.txt");
+    }
+    CHECK(text[0].find("the traced pass in one lane of its own") != std::string::npos);
+    CHECK(text[1].find("the traced pass in one lane") == std::string::npos);
+    CHECK(vcd[0].size() > 10000);
+    CHECK(vcd[0].find("$scope module host $end") != std::string::npos);
+    CHECK(vcd[0] == vcd[1]);
+  }
 }
