@@ -28,9 +28,9 @@ BenchLanes::Time& BenchLanes::time_of(const Bench& b) {
   return times_.emplace_back(Time{&b, b.sim().now(), b.clock().next_rise(), b.clock().cycles() > 0});
 }
 
-void BenchLanes::sample(int l, std::uint64_t t) {
+void BenchLanes::sample(int l, std::uint64_t t, compiled::Lanes::Since since) {
   Bench& to = *shown_[static_cast<std::size_t>(l)];
-  lanes_.show(l, to.sim(), t);
+  lanes_.show(l, to.sim(), t, since);
 }
 
 void BenchLanes::run(std::size_t jobs, const Load& load, const Done& done, std::uint64_t max_clocks, Reads reads,
@@ -127,7 +127,7 @@ void BenchLanes::drive(const Take& take, const Finished& finished, std::uint64_t
       lanes_.begin(l);
     }
     // Bench::raise_start's sample, at the time the shown bench stands.
-    if (shown(l)) sample(l, time_of(*shown_[static_cast<std::size_t>(l)]).now);
+    if (shown(l)) sample(l, time_of(*shown_[static_cast<std::size_t>(l)]).now, compiled::Lanes::Since::put);
     s = {0, true, true};
     return true;
   };
@@ -146,9 +146,10 @@ void BenchLanes::drive(const Take& take, const Finished& finished, std::uint64_t
       for (int l = 0; l < L; ++l) {
         Bench* const to = shown_[static_cast<std::size_t>(l)];
         if (to == nullptr) continue;
-        const Time& t = time_of(*to);
+        Time& t = time_of(*to);
         const std::uint64_t period = to->clock().period();
-        if (t.high) sample(l, t.next_rise - period + period / 2);
+        t.fell = t.high;
+        if (t.high) sample(l, t.next_rise - period + period / 2, compiled::Lanes::Since::fall);
       }
       lanes_.rise();
       for (int l = 0; l < L; ++l) {
@@ -158,7 +159,8 @@ void BenchLanes::drive(const Take& take, const Finished& finished, std::uint64_t
         t.now = t.next_rise;
         t.next_rise += to->clock().period();
         t.high = true;
-        sample(l, t.now);
+        // (After a fall not shown, whatever it changed too.)
+        sample(l, t.now, t.fell ? compiled::Lanes::Since::rise : compiled::Lanes::Since::all);
       }
     }
     ++cycles_;
@@ -182,7 +184,7 @@ void BenchLanes::drive(const Take& take, const Finished& finished, std::uint64_t
     if (any_lowered)
       for (int l = 0; l < L; ++l)
         if (std::exchange(lowered[static_cast<std::size_t>(l)], 0) != 0)
-          sample(l, time_of(*shown_[static_cast<std::size_t>(l)]).now);
+          sample(l, time_of(*shown_[static_cast<std::size_t>(l)]).now, compiled::Lanes::Since::settle);
     for (int l = 0; l < L; ++l) {
       Lane& s = lane[static_cast<std::size_t>(l)];
       if (!s.busy) continue;

@@ -89,9 +89,10 @@ private:
     const Bench* of = nullptr;
     std::uint64_t now = 0, next_rise = 0;
     bool high = false;
+    bool fell = false; // this cycle's falling edge was shown
   };
   Time& time_of(const Bench& b);
-  void sample(int l, std::uint64_t t);
+  void sample(int l, std::uint64_t t, compiled::Lanes::Since since);
 
   Bench& bench_;
   compiled::Lanes lanes_;

@@ -8,6 +8,7 @@
 #include "hwsim/core/process.hpp"
 #include "hwsim/core/simulator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <fmt/format.h>
@@ -35,6 +36,23 @@ Lanes::Lanes(Simulator& sim, int lanes) : sim_(sim), n_(lanes) {
   if (!plan.off.empty()) throw std::invalid_argument("lanes: " + plan.off);
   clk_ = plan.clk->index();
   inputs_ = plan.hosted;
+  {
+    std::vector<unsigned char> in_edge(sim.signals().size(), 0), in_inputs(sim.signals().size(), 0);
+    const auto add = [](std::vector<std::uint32_t>& to, std::vector<unsigned char>& seen, const Signal* s) {
+      if (seen[s->index()] == 0) seen[s->index()] = 1, to.push_back(s->index());
+    };
+    add(edge_words_, in_edge, plan.clk);
+    for (const Process* p : plan.rise)
+      for (const Signal* s : p->outputs) add(edge_words_, in_edge, s);
+    for (const Signal* s : inputs_) add(input_words_, in_inputs, s);
+    for (const Plan::Static& st : plan.statics)
+      for (const Signal* s : st.p->outputs) {
+        if (st.edge) add(edge_words_, in_edge, s);
+        if (st.inputs) add(input_words_, in_inputs, s);
+      }
+    std::sort(edge_words_.begin(), edge_words_.end());
+    std::sort(input_words_.begin(), input_words_.end());
+  }
   const std::size_t L = static_cast<std::size_t>(n_);
 
   Emitter e;
@@ -222,24 +240,50 @@ void Lanes::fall() {
   const std::size_t L = static_cast<std::size_t>(n_);
   std::uint64_t* const clk = w_.data() + static_cast<std::size_t>(clk_) * L;
   for (std::size_t l = 0; l < L; ++l) clk[l] = 0;
+  fall_settled_ = any_dirty_;
   settle();
 }
 
 void Lanes::rise() { lib_.edge(w_.data(), ctx_.data()); }
 
-void Lanes::show(int l, Simulator& to, std::uint64_t t_ps) const {
-  if (to.signals_.size() * static_cast<std::size_t>(n_) != w_.size())
-    throw std::invalid_argument("lanes: show() to a simulator of another netlist");
-  const std::size_t L = static_cast<std::size_t>(n_);
+void Lanes::show(int l, Simulator& to, std::uint64_t t_ps, Since since) const {
+  const std::size_t L = static_cast<std::size_t>(n_), n = to.words_.size();
+  if (n * L != w_.size()) throw std::invalid_argument("lanes: show() to a simulator of another netlist");
+  // Word after word (signal i's word is words_[i]), of those that can have
+  // changed, a signal touched only when its word has.
   const std::uint64_t* const from = w_.data() + static_cast<std::size_t>(l);
+  std::uint64_t* const words = to.words_.data();
+  Signal* const* const sig = to.signals_.data();
   const bool traced = !to.tracers_.empty();
-  for (Signal* s : to.signals_) {
-    const std::uint64_t v = from[static_cast<std::size_t>(s->index_) * L];
-    if (s->hosted_ && !s->queued_) s->next_ = v; // (a compiled one's next write compares with it)
-    if (v == *s->cur_) continue;
-    *s->cur_ = v;
-    if (traced) to.list_change(*s);
+  const auto take = [&](std::size_t i) {
+    const std::uint64_t v = from[i * L];
+    if (v == words[i]) return;
+    words[i] = v;
+    if (traced) to.list_change(*sig[i]);
+  };
+  switch (since) {
+  case Since::put:
+    if (&to == &sim_) break;
+    [[fallthrough]];
+  case Since::all:
+    for (std::size_t i = 0; i < n; ++i) take(i);
+    break;
+  case Since::fall:
+    take(clk_);
+    if (fall_settled_)
+      for (std::uint32_t i : input_words_) take(i);
+    break;
+  case Since::rise:
+    for (std::uint32_t i : edge_words_) take(i);
+    break;
+  case Since::settle:
+    for (std::uint32_t i : input_words_) take(i);
+    break;
   }
+  // A compiled simulator's hosted inputs wait for the host's next write in
+  // next_: the word they hold now (as get()).
+  for (Signal* s : to.compiled_.hosted)
+    if (!s->queued_) s->next_ = *s->cur_;
   to.now_ = t_ps;
   if (traced) to.sample_tracers();
 }

@@ -83,7 +83,14 @@ public:
   /// `t_ps`; then its tracers sample, as after a time step of its own. Its
   /// tracers (a VcdWriter, say) so see what a single instance would show
   /// them at that point, without a line of tracing code of the lanes'.
-  void show(int l, Simulator& to, std::uint64_t t_ps) const;
+  /// `since`: what ran in the lane since `to` last took its words — only
+  /// the words that can have changed are compared: put(l) (every word; none
+  /// when `to` is the template, which put() copied), fall() (the clock, and
+  /// what the inputs reach if it settled any), rise() (what the edge
+  /// writes), a settle() of a host write to lane l (what inputs reach), or
+  /// anything (all: every word).
+  enum class Since { put, fall, rise, settle, all };
+  void show(int l, Simulator& to, std::uint64_t t_ps, Since since = Since::put) const;
 
   /// The library: its path and whether this run compiled it.
   const Library& library() const { return lib_; }
@@ -108,6 +115,10 @@ private:
   bool any_dirty_ = false;
   std::vector<Store> stores_;
   std::vector<Signal*> inputs_; // the undriven signals
+  // The words a rising edge writes (the clock's among them), and those the
+  // inputs' settle writes (the inputs' among them): what show() compares.
+  std::vector<std::uint32_t> edge_words_, input_words_;
+  bool fall_settled_ = false; // the last fall() ran the inputs' readers
   std::vector<void*> ctx_;
   Library lib_;
   std::string source_;
