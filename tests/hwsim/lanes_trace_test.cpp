@@ -84,7 +84,8 @@ struct Got {
   std::uint64_t cycles = 0;
 };
 
-Got traced_lanes(const std::string& id, const schematics::Params& p, const std::vector<Values>& inputs, int lanes) {
+Got traced_lanes(const std::string& id, const schematics::Params& p, const std::vector<Values>& inputs, int lanes,
+                 schematics::BenchLanes::Reads reads) {
   Got g;
   g.vcd.resize(inputs.size());
   g.outputs.resize(inputs.size());
@@ -105,7 +106,7 @@ Got traced_lanes(const std::string& id, const schematics::Params& p, const std::
         if (dumps[j]) g.vcd[j] = dumps[j]->text();
         dumps[j].reset();
       },
-      schematics::Bench::kMaxClocks, schematics::BenchLanes::Reads::state,
+      schematics::Bench::kMaxClocks, reads,
       [&](std::size_t j, int) -> schematics::Bench* {
         if (j % 3 == 1) return nullptr; // untraced, beside traced lanes
         dumps[j] = std::make_unique<Dump>(id, p);
@@ -115,12 +116,17 @@ Got traced_lanes(const std::string& id, const schematics::Params& p, const std::
   return g;
 }
 
-void check_same(const std::string& id, const schematics::Params& p, std::size_t n, std::uint64_t seed, int lanes) {
+// Whether the runs took different numbers of clocks (so lanes retired at
+// different clocks); a microprogram of fixed length cannot.
+bool check_same(const std::string& id, const schematics::Params& p, std::size_t n, std::uint64_t seed, int lanes) {
   schematics::Instance probe = schematics::instantiate(id, p);
   const std::vector<Values> inputs = probe.top->sweep_inputs(n, seed, {});
   REQUIRE(inputs.size() >= 3);
   const Expected e = single_instances(id, p, inputs);
-  const Got g = traced_lanes(id, p, inputs, lanes);
+  // A sink's record is fig4_10's output (the render reads only the state);
+  // the others' are words, which only a whole lane's state gives back.
+  const Got g = traced_lanes(id, p, inputs, lanes,
+                             id == "fig4_10" ? schematics::BenchLanes::Reads::state : schematics::BenchLanes::Reads::all);
   std::set<std::string> distinct;
   for (std::size_t j = 0; j < inputs.size(); ++j) {
     CAPTURE(j);
@@ -135,9 +141,8 @@ void check_same(const std::string& id, const schematics::Params& p, std::size_t 
   // Different stimuli write different VCDs: a lane shown another lane's
   // words, or one clock early or late, could not pass.
   CHECK(distinct.size() >= 3);
+  const bool varied = std::set<std::uint64_t>(e.clocks.begin(), e.clocks.end()).size() >= 2;
   if (probe.top->sequencer() != nullptr) {
-    // Runs of different lengths: lanes retire at different clocks.
-    CHECK(std::set<std::uint64_t>(e.clocks.begin(), e.clocks.end()).size() >= 2);
     for (const std::string& v : e.vcd) CHECK(v.find(fmt::format("\n#{}\n", probe.top->clock().period() / 2)) != std::string::npos);
     if (lanes > 1) {
       std::uint64_t sum = 0;
@@ -145,17 +150,23 @@ void check_same(const std::string& id, const schematics::Params& p, std::size_t 
       CHECK(g.cycles < sum); // the lanes ran side by side
     }
   }
+  return varied;
 }
 
 } // namespace
 
 TEST_CASE("every catalogue schematic's traced lanes each write a single instance's VCD, byte for byte") {
+  std::set<std::string> varied;
   for (const auto& e : schematics::catalogue()) {
     const std::string id = e.info.id;
     CAPTURE(id);
     // More stimuli than lanes: a lane that finishes takes the next mid-batch.
-    check_same(id, {}, 7, 5, 3);
+    if (check_same(id, {}, 7, 5, 3)) varied.insert(id);
   }
+  // Runs of different lengths, lanes retiring at different clocks: the
+  // span benches (the others' microprograms take a fixed number of clocks).
+  CHECK(varied.count("fig4_10") == 1);
+  CHECK(varied.size() >= 3);
 }
 
 TEST_CASE("traced lanes write fig4_10's single-instance VCDs under other methods and BRDFs") {
@@ -166,7 +177,7 @@ TEST_CASE("traced lanes write fig4_10's single-instance VCDs under other methods
     schematics::Params p;
     p.values["method"] = method;
     p.values["brdf"] = brdf;
-    check_same("fig4_10", p, 6, 9, 4);
+    CHECK(check_same("fig4_10", p, 6, 9, 4));
   }
 }
 
