@@ -59,6 +59,7 @@ struct RenderCmdOptions {
   std::string out, ref, diff, report, ref_exr, vcd, vcd_window;
   std::vector<std::string> vcd_signals;
   bool vcd_reals = false;
+  bool vcd_lane = false;            ///< the traced pass in one lane of the compiled schedule (BenchLanes::show)
   int threads = 0;                  ///< 0: every core
   std::vector<std::string> params;  ///< fig4_10 parameters NAME=VALUE
   std::string ref_interp = "linear";

@@ -239,6 +239,10 @@ int main(int argc, char** argv) {
   render->add_option("--vcd-signals", render_o.vcd_signals, "dump only signals matching these globs, e.g. 'BVBRDF.*'")->delimiter(',');
   render->add_flag("--vcd-real", render_o.vcd_reals,
                    "also dump fixed-point words as reals; the .gtkw shows the reals in place of the words");
+  render->add_flag("--vcd-lane", render_o.vcd_lane,
+                   "run the traced spans in one lane of the compiled schedule, shown to the traced instance: the "
+                   "same VCD byte for byte (a check of the lanes on this scene), at the cost of a library of its own")
+      ->needs("--vcd");
   render->add_option("--scheduling", render_o.scheduling,
                      "the simulator's: levelised, delta or compiled (default: compiled in lanes where a C++ compiler "
                      "is present, else levelised); the pixels are the same")

@@ -317,11 +317,12 @@ int cmd_render(const RenderCmdOptions& o) {
     render::HardwareOptions traced_hw = hw;
     traced_hw.lanes = 0;
     traced_hw.host_scope_width = scene.camera.width; // host.y, host.x, host.pixel: where each clock's pixel is
-    // Rendered in lanes, the traced pass runs in one lane of its own (its
-    // VCD the one instance's, byte for byte: BenchLanes::show); else, or if
-    // that lane has no library, on one instance under the schedule one
-    // instance takes.
-    traced_hw.traced_lane = hw.lanes > 1;
+    // One instance under the schedule one instance takes: the levelised
+    // schedule runs only what changed, faster than a lane's whole edge, and
+    // needs no library of its own. With --vcd-lane, rendered in lanes, one
+    // lane of its own shown to this instance (BenchLanes::show): the same
+    // VCD, byte for byte; if that lane has no library, the instance itself.
+    traced_hw.traced_lane = o.vcd_lane && hw.lanes > 1;
     if (traced_hw.traced_lane) {
       try {
         traced = std::make_unique<render::HardwareShader>(traced_hw, nullptr);

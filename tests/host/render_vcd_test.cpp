@@ -77,9 +77,9 @@ TEST_CASE("the render's VCD host scope names the image pixel the frame buffer ta
 }
 
 TEST_CASE("the render's traced pass in a lane writes the VCD one instance writes, byte for byte") {
-  // Rendered in lanes (the default), the traced pass runs in one lane of its
-  // own, shown to the traced instance's tracers; --lanes 1 --scheduling
-  // levelised traces on that one instance itself. The two VCDs must be the
+  // With --vcd-lane, rendered in lanes (the default), the traced pass runs in
+  // one lane of its own, shown to the traced instance's tracers; --lanes 1
+  // --scheduling levelised traces on that one instance itself. The two VCDs must be the
   // same file, over the default window, a window of its own and with reals.
   const fs::path dir = fs::path(HWSIM_TEST_OUT) / "render_vcd_lane_test";
   fs::remove_all(dir);
@@ -94,7 +94,7 @@ TEST_CASE("the render's traced pass in a lane writes the VCD one instance writes
     for (int k = 0; k < 2; ++k) {
       const std::string cmd = "cd '" + dir.string() + "' && '" + HWSIM_BINARY +
                               "' render spheres --width 96 --height 64 --out a.png --vcd w" + std::to_string(k) +
-                              ".vcd" + extra + (k == 1 ? " --lanes 1 --scheduling levelised" : "") +
+                              ".vcd" + extra + (k == 1 ? " --lanes 1 --scheduling levelised" : " --vcd-lane") +
                               " >out.txt 2>err.txt";
       const int rc = std::system(cmd.c_str());
       REQUIRE(WIFEXITED(rc));
