@@ -21,6 +21,7 @@
 #include <span>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace hwsim {
@@ -190,27 +191,53 @@ inline constexpr std::size_t run_time_arity = ~std::size_t{0};
 enum CallSlot : std::size_t { slot_op, slot_state, slot_scratch, slot_counts, slot_words };
 
 // The interpreter's process for a call: the words in, the op, the signals
-// written in order. With the arity known at compile time the loops unroll
-// and the words stay in registers.
+// written in order. With the arity known at compile time every read and
+// write is unrolled (a pack, not a loop: GCC keeps a loop over writes, whose
+// bodies are large, and passes the words through memory) and the words stay
+// in registers. `Direct`: every output commits as written (a statically
+// scheduled process, or a clocked one whose outputs nothing later in its
+// edge reads; Simulator::use_direct_calls), so a write is a compare and a
+// commit, without the test for the two-phase and hosted cases.
 // (Flattened: the op's function inlined whatever its size, so its constants
 // load once and its words stay in registers.)
-template <auto Fn, std::size_t NI, std::size_t NO> [[gnu::flatten]] void call_thunk(void* p) {
-  void* const* const f = static_cast<void* const*>(p);
+template <auto Fn, bool Direct, std::size_t NI, std::size_t NO, std::size_t... I, std::size_t... O>
+[[gnu::always_inline]] inline void call_fixed(void* const* f, std::index_sequence<I...>, std::index_sequence<O...>) {
   void* const* const words = f + slot_words;
+  const std::uint64_t in[NI > 0 ? NI : 1] = {*static_cast<const std::uint64_t*>(words[I])...};
+  std::uint64_t out[NO > 0 ? NO : 1];
+  if (!invoke<Fn>(f[slot_op], f[slot_state], in, out)) return;
+  if constexpr (Direct) (static_cast<Signal*>(words[NI + O])->write_direct(out[O]), ...);
+  else (static_cast<Signal*>(words[NI + O])->write(out[O]), ...);
+}
+
+template <auto Fn, std::size_t NI, std::size_t NO, bool Direct = false> [[gnu::flatten]] void call_thunk(void* p) {
+  void* const* const f = static_cast<void* const*>(p);
   if constexpr (NI == run_time_arity) {
+    void* const* const words = f + slot_words;
     const auto counts = reinterpret_cast<std::uintptr_t>(f[slot_counts]);
     const std::size_t n_in = counts & 0xffffffffu, n_out = counts >> 32;
     std::uint64_t* const in = static_cast<std::uint64_t*>(f[slot_scratch]);
     std::uint64_t* const out = in + n_in;
     for (std::size_t k = 0; k < n_in; ++k) in[k] = *static_cast<const std::uint64_t*>(words[k]);
     if (!invoke<Fn>(f[slot_op], f[slot_state], in, out)) return;
-    for (std::size_t k = 0; k < n_out; ++k) static_cast<Signal*>(words[n_in + k])->write(out[k]);
+    for (std::size_t k = 0; k < n_out; ++k) {
+      Signal* const s = static_cast<Signal*>(words[n_in + k]);
+      if constexpr (Direct) s->write_direct(out[k]);
+      else s->write(out[k]);
+    }
   } else {
-    std::uint64_t in[NI > 0 ? NI : 1], out[NO > 0 ? NO : 1];
-    for (std::size_t k = 0; k < NI; ++k) in[k] = *static_cast<const std::uint64_t*>(words[k]);
-    if (!invoke<Fn>(f[slot_op], f[slot_state], in, out)) return;
-    for (std::size_t k = 0; k < NO; ++k) static_cast<Signal*>(words[NI + k])->write(out[k]);
+    call_fixed<Fn, Direct, NI, NO>(f, std::make_index_sequence<NI>{}, std::make_index_sequence<NO>{});
   }
+}
+
+/// A call's two processes: the general one, and the one for outputs that
+/// all commit as written (call_thunk's `Direct`).
+struct Thunks {
+  void (*general)(void*);
+  void (*direct)(void*);
+};
+template <auto Fn, std::size_t NI, std::size_t NO> constexpr Thunks thunks() {
+  return {&call_thunk<Fn, NI, NO, false>, &call_thunk<Fn, NI, NO, true>};
 }
 
 } // namespace detail

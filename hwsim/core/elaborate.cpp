@@ -88,6 +88,7 @@ void Simulator::elaborate() {
   }
 
   flatten_sensitivity();
+  use_direct_calls();
   events_.reserve(64);
   updates_.traced.resize(signals_.size(), nullptr);
   if (scheduling_ == Scheduling::compiled) compile_schedule();
@@ -233,6 +234,19 @@ void Simulator::lay_out_calls() {
     sc += c->in.size() + c->out.size();
     p->obj = f;
     if (p->static_pos != Process::kNotStatic) static_.calls[p->static_pos].obj = f;
+  }
+}
+
+// A call whose outputs all commit as written runs the process that writes
+// them so (detail::call_thunk's Direct), here and in the static pass.
+void Simulator::use_direct_calls() {
+  for (Process& p : processes_) {
+    if (p.direct_fn == nullptr) continue;
+    bool direct = true;
+    for (const Signal* s : p.outputs) direct = direct && s->direct_;
+    if (!direct) continue;
+    p.fn = p.direct_fn;
+    if (p.static_pos != Process::kNotStatic) static_.calls[p.static_pos].fn = p.fn;
   }
 }
 

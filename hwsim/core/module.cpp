@@ -78,7 +78,7 @@ int Module::state(const char* name, std::vector<std::uint64_t>& words, bool grow
   return static_cast<int>(cell_->state.size() - 1);
 }
 
-Process& Module::add_call(void (*thunk)(void*),
+Process& Module::add_call(detail::Thunks thunk,
                           bool (*invoke)(const void*, void*, const std::uint64_t*, std::uint64_t*), bool holds,
                           const char* state_type, std::string fn, const In* clk, std::span<const Wire> in,
                           std::span<const Drive> out, int state) {
@@ -103,8 +103,9 @@ Process& Module::add_call(void (*thunk)(void*),
   }
 
   // (Its object is the call's frame, laid out at elaboration.)
-  Process& p = add_process(thunk, nullptr, std::move(fn), clk != nullptr ? ProcessKind::clocked : ProcessKind::combinational);
+  Process& p = add_process(thunk.general, nullptr, std::move(fn), clk != nullptr ? ProcessKind::clocked : ProcessKind::combinational);
   p.call = &c;
+  p.direct_fn = thunk.direct;
   if (clk != nullptr) {
     p.on_rise(*clk);
     for (const Wire& w : c.in) w.port() != nullptr ? p.reads(*w.port()) : p.reads(w.signal());

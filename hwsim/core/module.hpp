@@ -77,12 +77,12 @@ protected:
   /// after the function ("eval"), which takes `state` if it takes any.
   template <auto Fn, std::size_t NI, std::size_t NO>
   Process& combinational(std::string fn, const Wire (&in)[NI], const Drive (&out)[NO], int state = -1) {
-    return add_call(&detail::call_thunk<Fn, NI, NO>, &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr,
+    return add_call(detail::thunks<Fn, NI, NO>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr,
                     in, out, state);
   }
   /// The same with no inputs (a constant: it runs once, at elaboration).
   template <auto Fn, std::size_t NO> Process& combinational(std::string fn, const Drive (&out)[NO]) {
-    return add_call(&detail::call_thunk<Fn, 0, NO>, &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr,
+    return add_call(detail::thunks<Fn, 0, NO>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr,
                     {}, out, -1);
   }
   /// The same with as many words as the block was built with: `in` a
@@ -91,7 +91,7 @@ protected:
     requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>> &&
              std::same_as<std::remove_cvref_t<Drives>, std::vector<Drive>>
   Process& combinational(std::string fn, const Wires& in, const Drives& out, int state = -1) {
-    return add_call(&detail::call_thunk<Fn, detail::run_time_arity, detail::run_time_arity>, &detail::invoke<Fn>,
+    return add_call(detail::thunks<Fn, detail::run_time_arity, detail::run_time_arity>(), &detail::invoke<Fn>,
                     detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr, in, out, state);
   }
   /// The same with a fixed number of outputs: the call runs with its arity
@@ -107,19 +107,19 @@ protected:
   /// (its declared reads, Process::reads), writing `out`.
   template <auto Fn, std::size_t NI, std::size_t NO>
   Process& clocked(std::string fn, const In& clk, const Wire (&in)[NI], const Drive (&out)[NO], int state = -1) {
-    return add_call(&detail::call_thunk<Fn, NI, NO>, &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in,
+    return add_call(detail::thunks<Fn, NI, NO>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in,
                     out, state);
   }
   /// The same writing no signal (a sink: only its state).
   template <auto Fn, std::size_t NI> Process& clocked(std::string fn, const In& clk, const Wire (&in)[NI], int state) {
-    return add_call(&detail::call_thunk<Fn, NI, 0>, &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in,
+    return add_call(detail::thunks<Fn, NI, 0>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in,
                     {}, state);
   }
   template <auto Fn, class Wires, class Drives>
     requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>> &&
              std::same_as<std::remove_cvref_t<Drives>, std::vector<Drive>>
   Process& clocked(std::string fn, const In& clk, const Wires& in, const Drives& out, int state = -1) {
-    return add_call(&detail::call_thunk<Fn, detail::run_time_arity, detail::run_time_arity>, &detail::invoke<Fn>,
+    return add_call(detail::thunks<Fn, detail::run_time_arity, detail::run_time_arity>(), &detail::invoke<Fn>,
                     detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in, out, state);
   }
 
@@ -132,13 +132,13 @@ protected:
 
 private:
   template <auto Fn, std::size_t Min, std::size_t NO, std::size_t... K>
-  static constexpr std::array<void (*)(void*), sizeof...(K)> fixed_thunks(std::index_sequence<K...>) {
-    return {&detail::call_thunk<Fn, Min + K, NO>...};
+  static constexpr std::array<detail::Thunks, sizeof...(K)> fixed_thunks(std::index_sequence<K...>) {
+    return {detail::thunks<Fn, Min + K, NO>()...};
   }
-  template <auto Fn, std::size_t Min, std::size_t NO> static void (*thunk_for(std::size_t n_in))(void*) {
+  template <auto Fn, std::size_t Min, std::size_t NO> static detail::Thunks thunk_for(std::size_t n_in) {
     static constexpr auto fixed = fixed_thunks<Fn, Min, NO>(std::make_index_sequence<13>{});
     return n_in >= Min && n_in - Min < fixed.size() ? fixed[n_in - Min]
-                                                     : &detail::call_thunk<Fn, detail::run_time_arity, detail::run_time_arity>;
+                                                     : detail::thunks<Fn, detail::run_time_arity, detail::run_time_arity>();
   }
   friend class Signal;
   friend class In;
@@ -147,7 +147,7 @@ private:
   template <auto Fn> static constexpr const char* state_type() {
     return detail::state_type<typename detail::OpFn<decltype(Fn)>::state>();
   }
-  Process& add_call(void (*thunk)(void*), bool (*invoke)(const void*, void*, const std::uint64_t*, std::uint64_t*),
+  Process& add_call(detail::Thunks thunk, bool (*invoke)(const void*, void*, const std::uint64_t*, std::uint64_t*),
                     bool holds, const char* state_type, std::string fn, const In* clk, std::span<const Wire> in,
                     std::span<const Drive> out, int state);
 

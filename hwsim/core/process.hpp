@@ -74,6 +74,9 @@ struct Process {
   /// Module::clocked): what the compiled schedule writes for it; nullptr for
   /// a process written by hand, which has no compiled form.
   const CellCall* call = nullptr;
+  /// The same call for outputs that all commit as written, which
+  /// elaboration runs instead when they do (Simulator::use_direct_calls).
+  void (*direct_fn)(void*) = nullptr;
 
   void run() { fn(obj); }
 

@@ -127,6 +127,14 @@ public:
       updates_->push(this);
     }
   }
+  /// write() for a signal that commits as written (direct): what a call
+  /// whose outputs are all direct writes (detail::call_thunk), without the
+  /// tests for the other cases.
+  [[gnu::always_inline]] void write_direct(std::uint64_t bits) {
+    HWSIM_AUDIT_WRITE(*this);
+    bits &= mask_;
+    if (bits != *cur_) commit_now(bits);
+  }
   /// Writes a raw integer, keeping the low `width` bits (the caller has
   /// already applied the block's overflow rule).
   void write_raw(i128 raw) { write(format_.bits_of(raw)); }

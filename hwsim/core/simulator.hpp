@@ -166,6 +166,7 @@ private:
   // ---- elaboration (core/elaborate.cpp) ----
   void levelise();
   void lay_out_calls();
+  void use_direct_calls();
   void flatten_sensitivity(); // per signal, its readers; and what commits at once
 
   // ---- the scheduler (schedule/scheduler.cpp) ----
