@@ -6,6 +6,7 @@
 // the one run loop (load, start, clock until done).
 #pragma once
 
+#include "blocks/benches/params.hpp"
 #include "blocks/benches/ports.hpp"
 #include "blocks/figures/cost.hpp"
 #include "blocks/figures/device.hpp"
@@ -39,8 +40,9 @@ public:
   virtual Values reference(const Values& in) const = 0;
   /// The sequencer of a microcoded device, else nullptr.
   virtual microcode::Sequencer* sequencer() { return nullptr; }
-  /// Parameters and their values in force (for describe and reports).
-  virtual std::map<std::string, std::string> parameters() const { return {}; }
+  /// Parameters and their values in force (for describe and reports): by
+  /// default what the reader given to attach() read.
+  virtual std::map<std::string, std::string> parameters() const { return in_force_; }
   /// Registers, in the order `regs` prints them.
   virtual std::vector<const Signal*> registers() const;
   /// Inputs for `hwsim sweep`: a grid over each scalar input's domain (or
@@ -114,6 +116,13 @@ protected:
   /// Binds the bench to `top`, the device at the top of the simulator: its
   /// clock generator the bench's to step, its start pin the host's.
   void attach(figures::Device& top);
+  /// The same, once `r` has read every parameter: refuses one nobody read
+  /// (ParamReader::finish) and keeps those read as parameters().
+  void attach(figures::Device& top, const ParamReader& r) {
+    r.finish();
+    in_force_ = r.in_force();
+    attach(top);
+  }
 
   /// Empty while the device's outputs fit the span loaded; else what has
   /// more results than the span ("NX–NZ hold 17 normals for a span of 16
@@ -143,6 +152,7 @@ private:
   Signal* start_ = nullptr;
   Clock* clock_ = nullptr;
   std::uint64_t begun_at_ = 0; // the clock count at the last begin()
+  std::map<std::string, std::string> in_force_;
 };
 
 /// The device's cost, counted from its instances.

@@ -20,10 +20,19 @@
 #include "blocks/benches/ch3/schlick.hpp"
 #include "blocks/benches/ch4/fig4_10.hpp"
 
+#include <type_traits>
+
 namespace hwsim::schematics {
 
 namespace {
-template <class B> std::unique_ptr<Bench> make(Simulator& sim, const Params& p) { return std::make_unique<B>(sim, p); }
+// A bench reads its parameters from a reader named by its id (messages say
+// "fig2_4 has no parameter …"); the specular ones keep the Params too.
+template <class B> std::unique_ptr<Bench> make(Simulator& sim, const Params& p) {
+  if constexpr (std::is_constructible_v<B, Simulator&, ParamReader>)
+    return std::make_unique<B>(sim, ParamReader(p, B::static_info().id));
+  else
+    return std::make_unique<B>(sim, p);
+}
 template <Fig3_6Bench::Variant V> std::unique_ptr<Bench> make_variant(Simulator& sim, const Params& p) {
   return std::make_unique<Fig3_6Bench>(sim, p, V);
 }

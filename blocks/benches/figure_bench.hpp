@@ -1,8 +1,10 @@
 // What a figure's bench says by its type alone, written once: its Info (a
 // static function, so that the catalogue lists benches without building
 // them) and its device's sequencer, where the device `dev` has one. A
-// bench derives from FigureBench<itself> (or <itself, a shared bench>) and
-// states only its ports, loading, outputs, reference and parameters.
+// bench derives from FigureBench<itself> (or <itself, a shared bench>), or
+// from PinBench (pin_bench.hpp) when its ports are its device's pins, and
+// states only its ports, loading, outputs and reference; the parameters in
+// force are what its constructor's ParamReader read (Bench::attach).
 #pragma once
 
 #include "blocks/benches/bench.hpp"

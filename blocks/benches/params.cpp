@@ -26,28 +26,30 @@ const std::string* ParamReader::given(const std::string& name) {
 
 int ParamReader::whole(const std::string& name, int dflt, int lo, int hi) {
   const std::string* v = given(name);
-  if (!v) return dflt;
+  if (!v) return keep(name, dflt);
+  int x = 0;
   try {
     std::size_t used = 0;
-    const int x = std::stoi(*v, &used);
+    x = std::stoi(*v, &used);
     if (used != v->size() || x < lo || x > hi) throw std::invalid_argument("");
-    return x;
   } catch (...) {
     throw InputError(fmt::format("{}{} must be a whole number from {} to {}, not '{}'", prefix_, name, lo, hi, *v));
   }
+  return keep(name, x);
 }
 
 double ParamReader::real(const std::string& name, double dflt, double lo, double hi) {
   const std::string* v = given(name);
-  if (!v) return dflt;
+  if (!v) return keep(name, dflt);
+  double x = 0;
   try {
     std::size_t used = 0;
-    const double x = std::stod(*v, &used);
+    x = std::stod(*v, &used);
     if (used != v->size() || !(x >= lo && x <= hi)) throw std::invalid_argument("");
-    return x;
   } catch (...) {
     throw InputError(fmt::format("{}{} must be a number from {} to {}, not '{}'", prefix_, name, lo, hi, *v));
   }
+  return keep(name, x);
 }
 
 std::string ParamReader::choice(const std::string& name, const std::vector<std::string>& choices) {
@@ -57,9 +59,9 @@ std::string ParamReader::choice(const std::string& name, const std::vector<std::
 std::string ParamReader::choice(const std::string& name, const std::vector<std::string>& choices,
                                 const std::string& dflt) {
   const std::string* v = given(name);
-  if (!v) return dflt;
+  if (!v) return keep(name, dflt);
   for (const auto& c : choices)
-    if (c == *v) return c;
+    if (c == *v) return keep(name, c);
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
   throw InputError(fmt::format("{}{} must be one of {}, not '{}'", prefix_, name, list, *v));
@@ -67,7 +69,22 @@ std::string ParamReader::choice(const std::string& name, const std::vector<std::
 
 std::string ParamReader::text(const std::string& name, const std::string& dflt) {
   const std::string* v = given(name);
-  return v ? *v : dflt;
+  return keep(name, v ? *v : dflt);
+}
+
+int ParamReader::keep(const std::string& name, int v) {
+  in_force_[name] = std::to_string(v);
+  return v;
+}
+
+double ParamReader::keep(const std::string& name, double v) {
+  in_force_[name] = fmt::format("{}", v);
+  return v;
+}
+
+std::string ParamReader::keep(const std::string& name, const std::string& v) {
+  in_force_[name] = v;
+  return v;
 }
 
 ParamReader ParamReader::block(const std::string& prefix, std::map<std::string, std::string> base) {

@@ -49,16 +49,24 @@ public:
 
   /// InputError if a parameter was given that nothing read.
   void finish() const;
+  /// Each parameter read, with the value in force as text (whole numbers as
+  /// std::to_string, reals as fmt's shortest "{}"): what describe and the
+  /// reports print.
+  const std::map<std::string, std::string>& in_force() const { return in_force_; }
 
 private:
   ParamReader(std::map<std::string, std::string> values, std::string id, std::string prefix);
   const std::string* given(const std::string& name);
+  int keep(const std::string& name, int v);
+  double keep(const std::string& name, double v);
+  std::string keep(const std::string& name, const std::string& v);
 
   std::map<std::string, std::string> values_;
   std::string id_;     // the bench, for messages
   std::string prefix_; // "bvnt." for a block's reader: how the user wrote the names
   std::string microcode_text_, microcode_file_;
   std::vector<std::string> known_;
+  std::map<std::string, std::string> in_force_;
 };
 
 } // namespace hwsim::schematics

@@ -19,19 +19,9 @@ figures::BaselineNorm::Config BaselineNormBench::config(ParamReader& r) {
   return c;
 }
 
-BaselineNormBench::BaselineNormBench(Simulator& sim, const Params& p)
-    : BaselineNormBench(sim, ParamReader(p, "baseline_norm")) {}
-
 BaselineNormBench::BaselineNormBench(Simulator& sim, ParamReader r)
     : cfg_(config(r)), dev(sim, "baseline_norm", cfg_) {
-  r.finish();
-  bind(dev);
-}
-
-std::map<std::string, std::string> BaselineNormBench::parameters() const {
-  return {{"frac_bits", std::to_string(cfg_.frac)},
-          {"seed_bits", std::to_string(cfg_.seed_bits)},
-          {"nr", std::to_string(cfg_.nr)}};
+  bind(dev, r);
 }
 
 Values BaselineNormBench::reference(const Values& in) const {

@@ -11,17 +11,15 @@ namespace hwsim::schematics {
 
 class BaselineNormBench final : public FigureBench<BaselineNormBench, SpanNormalsBench> {
 public:
-  BaselineNormBench(Simulator& sim, const Params& p);
+  BaselineNormBench(Simulator& sim, ParamReader r);
   static const Info& static_info();
   /// The device's configuration from parameters frac_bits, seed_bits, nr.
   static figures::BaselineNorm::Config config(ParamReader& r);
   Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override { return {"nr", {"1", "2", "3"}}; }
   std::vector<std::string> domain_warnings(const Values& in) const override;
 
 private:
-  BaselineNormBench(Simulator& sim, ParamReader r);
   figures::BaselineNorm::Config cfg_;
 
 public:

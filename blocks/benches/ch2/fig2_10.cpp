@@ -13,8 +13,6 @@ const Info& Fig2_10Bench::static_info() {
   return i;
 }
 
-Fig2_10Bench::Fig2_10Bench(Simulator& sim, const Params& p) : Fig2_10Bench(sim, ParamReader(p, "fig2_10")) {}
-
 Fig2_10Bench::Fig2_10Bench(Simulator& sim, ParamReader r) : FigureBench(r), dev(sim, "fig2_10", config(r)) {
   r.finish();
   bind(dev, dev.seq);

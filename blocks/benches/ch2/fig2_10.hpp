@@ -9,7 +9,7 @@ namespace hwsim::schematics {
 
 class Fig2_10Bench final : public FigureBench<Fig2_10Bench, QuadraticSpanBench> {
 public:
-  Fig2_10Bench(Simulator& sim, const Params& p);
+  Fig2_10Bench(Simulator& sim, ParamReader r);
   static const Info& static_info();
   static figures::QuadraticSpan::Config config(ParamReader& r) {
     return QuadraticSpanBench::config(r, "fig2_10", figures::Fig2_10::control_fields(), figures::Fig2_10::status_inputs());
@@ -20,9 +20,6 @@ public:
 
 protected:
   std::vector<Table> scheme_analysis(std::size_t samples) override;
-
-private:
-  Fig2_10Bench(Simulator& sim, ParamReader r);
 
 public:
   figures::Fig2_10 dev;

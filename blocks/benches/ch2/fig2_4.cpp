@@ -11,33 +11,19 @@ const Info& Fig2_4Bench::static_info() {
   return i;
 }
 
-Fig2_4Bench::Fig2_4Bench(Simulator& sim, const Params& p) : Fig2_4Bench(sim, ParamReader(p, "fig2_4")) {}
-
-Fig2_4Bench::Fig2_4Bench(Simulator& sim, ParamReader r)
-    : frac_(r.whole("frac_bits", 16, 4, 30)), dev(sim, "fig2_4", frac_) {
-  r.finish();
-  attach(dev);
+Fig2_4Bench::Fig2_4Bench(Simulator& sim, ParamReader r) : dev(sim, "fig2_4", r.whole("frac_bits", 16, 4, 30)) {
+  attach(dev, r);
 }
 
-std::vector<PortSpec> Fig2_4Bench::ports() const {
-  const Format f = dev.a[0]->format();
+std::vector<Pin> Fig2_4Bench::pins() const {
   return {
-      {"a", true, Shape::vector3, f, "unit vector N_a (x,y,z)", -1, 1, "components in [−1, 1]", {0.6, 0.8, 0.0}},
-      {"b", true, Shape::vector3, f, "unit vector N_b (x,y,z)", -1, 1, "components in [−1, 1]", {0.0, 0.6, 0.8}},
-      {"dot", false, Shape::scalar, dev.dot().format(), "a·b = cos ψ (Sm.sum)", 0, 0, "", {}},
+      input("a", {dev.a[0].get(), dev.a[1].get(), dev.a[2].get()}, "unit vector N_a (x,y,z)", -1, 1,
+            "components in [−1, 1]", {0.6, 0.8, 0.0}),
+      input("b", {dev.b[0].get(), dev.b[1].get(), dev.b[2].get()}, "unit vector N_b (x,y,z)", -1, 1,
+            "components in [−1, 1]", {0.0, 0.6, 0.8}),
+      output("dot", {&dev.dot()}, "a·b = cos ψ (Sm.sum)"),
   };
 }
-
-std::map<std::string, std::string> Fig2_4Bench::parameters() const { return {{"frac_bits", std::to_string(frac_)}}; }
-
-void Fig2_4Bench::load(const Values& in) {
-  const auto& a = get(in, "a", 3);
-  const auto& b = get(in, "b", 3);
-  for (std::size_t i = 0; i < 3; ++i) put(*dev.a[i], "a", a[i]);
-  for (std::size_t i = 0; i < 3; ++i) put(*dev.b[i], "b", b[i]);
-}
-
-Values Fig2_4Bench::outputs() const { return {{"dot", {dev.dot().to_double()}}}; }
 
 Values Fig2_4Bench::reference(const Values& in) const {
   const auto& a = in.at("a");

@@ -2,28 +2,19 @@
 // warning where the sum saturates (non-unit inputs whose products add past ±2).
 #pragma once
 
-#include "blocks/benches/figure_bench.hpp"
-#include "blocks/benches/params.hpp"
+#include "blocks/benches/pin_bench.hpp"
 #include "blocks/figures/ch2/fig2_4.hpp"
 
 namespace hwsim::schematics {
 
-class Fig2_4Bench final : public FigureBench<Fig2_4Bench> {
+class Fig2_4Bench final : public PinBench<Fig2_4Bench> {
 public:
-  Fig2_4Bench(Simulator& sim, const Params& p);
+  Fig2_4Bench(Simulator& sim, ParamReader r);
   static const Info& static_info();
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
+  std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
   std::vector<std::string> domain_warnings(const Values& in) const override;
 
-private:
-  Fig2_4Bench(Simulator& sim, ParamReader r);
-  int frac_;
-
-public:
   figures::Fig2_4 dev;
 };
 

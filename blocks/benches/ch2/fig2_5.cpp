@@ -22,27 +22,20 @@ const Info& Fig2_5Bench::static_info() {
   return i;
 }
 
-Fig2_5Bench::Fig2_5Bench(Simulator& sim, const Params& p) : Fig2_5Bench(sim, ParamReader(p, "fig2_5")) {}
-
 Fig2_5Bench::Fig2_5Bench(Simulator& sim, ParamReader r)
     : set_(inv_sqrt_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)),
       wide_(r.choice("domain", {"thesis", "wide"}) == "wide"),
       dev(sim, "fig2_5", {set_.a, wide_, frac_, r.program("fig2_5", figures::Fig2_5::control_fields())}) {
-  r.finish();
-  attach(dev);
+  attach(dev, r);
 }
 
-std::vector<PortSpec> Fig2_5Bench::ports() const {
+std::vector<Pin> Fig2_5Bench::pins() const {
   const double lo = wide_ ? 0.0 : std::numbers::sqrt2;
   return {
-      {"z", true, Shape::scalar, dev.z.format(), "z = 2·(N_a·N_b) = 2 cos ψ of the pair", lo, 2.0,
-       wide_ ? "[0, 2] (pair angles up to 90°)" : "[√2, 2] (pair angles up to 45°)", {1.7}},
-      {"y", false, Shape::scalar, dev.poly.y().format(), "≈ 1/sqrt(2 + z) (POLY.Sm3.sum)", 0, 0, "", {}},
+      input("z", {&dev.z}, "z = 2·(N_a·N_b) = 2 cos ψ of the pair", lo, 2.0,
+            wide_ ? "[0, 2] (pair angles up to 90°)" : "[√2, 2] (pair angles up to 45°)", {1.7}),
+      output("y", {&dev.poly.y()}, "≈ 1/sqrt(2 + z) (POLY.Sm3.sum)"),
   };
-}
-
-std::map<std::string, std::string> Fig2_5Bench::parameters() const {
-  return {{"coeffs", set_.name}, {"frac_bits", std::to_string(frac_)}, {"domain", wide_ ? "wide" : "thesis"}};
 }
 
 namespace {
@@ -64,10 +57,6 @@ std::pair<std::string, std::vector<std::string>> Fig2_5Bench::sweep_variants() c
     if (!same_as_earlier(s)) names.push_back(s.name);
   return {"coeffs", names};
 }
-
-void Fig2_5Bench::load(const Values& in) { put(dev.z, "z", get(in, "z", 1)[0]); }
-
-Values Fig2_5Bench::outputs() const { return {{"y", {dev.poly.y().to_double()}}}; }
 
 Values Fig2_5Bench::reference(const Values& in) const { return {{"y", {approx::inv_sqrt_2pz(in.at("z").at(0))}}}; }
 

@@ -2,8 +2,7 @@
 // coefficient set by name, and the sets' own errors beside the hardware's.
 #pragma once
 
-#include "blocks/benches/figure_bench.hpp"
-#include "blocks/benches/params.hpp"
+#include "blocks/benches/pin_bench.hpp"
 #include "blocks/figures/ch2/fig2_5.hpp"
 
 namespace hwsim::schematics {
@@ -12,22 +11,18 @@ namespace hwsim::schematics {
 /// the set the thesis builds Fig. 2.6 with).
 const approx::CoeffSet& inv_sqrt_set(ParamReader& r);
 
-class Fig2_5Bench final : public FigureBench<Fig2_5Bench> {
+class Fig2_5Bench final : public PinBench<Fig2_5Bench> {
 public:
-  Fig2_5Bench(Simulator& sim, const Params& p);
+  Fig2_5Bench(Simulator& sim, ParamReader r);
   static const Info& static_info();
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
+  std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
   std::vector<Table> sweep_analysis(std::size_t samples) override;
 
   const approx::CoeffSet& set() const { return set_; }
 
 private:
-  Fig2_5Bench(Simulator& sim, ParamReader r);
   const approx::CoeffSet& set_;
   int frac_;
   bool wide_;

@@ -15,43 +15,24 @@ const Info& Fig2_6Bench::static_info() {
   return i;
 }
 
-Fig2_6Bench::Fig2_6Bench(Simulator& sim, const Params& p) : Fig2_6Bench(sim, ParamReader(p, "fig2_6")) {}
-
 Fig2_6Bench::Fig2_6Bench(Simulator& sim, ParamReader r)
     : set_(inv_sqrt_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)),
       wide_(r.choice("domain", {"thesis", "wide"}) == "wide"),
       dev(sim, "fig2_6", {set_.a, wide_, frac_, r.program("fig2_6", figures::Fig2_6::control_fields())}) {
-  r.finish();
-  attach(dev);
+  attach(dev, r);
 }
 
-std::vector<PortSpec> Fig2_6Bench::ports() const {
-  const Format f = dev.nax.format();
+std::vector<Pin> Fig2_6Bench::pins() const {
   const std::string dom = fmt::format("unit vectors at most {}° apart", max_angle());
   return {
-      {"na", true, Shape::vector3, f, "unit normal N_a (x,y,z)", -1, 1, dom, {0.6, 0.8, 0.0}},
-      {"nb", true, Shape::vector3, f, "unit normal N_b (x,y,z)", -1, 1, dom, {0.48, 0.64, 0.6}},
-      {"n", false, Shape::vector3, f, "(N_a + N_b)/sqrt(2 + z) (NORM.MUL3)", 0, 0, "", {}},
+      input("na", {&dev.nax, &dev.nay, &dev.naz}, "unit normal N_a (x,y,z)", -1, 1, dom, {0.6, 0.8, 0.0}),
+      input("nb", {&dev.nbx, &dev.nby, &dev.nbz}, "unit normal N_b (x,y,z)", -1, 1, dom, {0.48, 0.64, 0.6}),
+      output("n", {&dev.norm.n(0), &dev.norm.n(1), &dev.norm.n(2)}, "(N_a + N_b)/sqrt(2 + z) (NORM.MUL3)"),
   };
-}
-
-std::map<std::string, std::string> Fig2_6Bench::parameters() const {
-  return {{"coeffs", set_.name}, {"frac_bits", std::to_string(frac_)}, {"domain", wide_ ? "wide" : "thesis"}};
 }
 
 std::pair<std::string, std::vector<std::string>> Fig2_6Bench::sweep_variants() const {
   return {"coeffs", {"thesis-1", "thesis-2", "minimax-rel-1", "minimax-rel-2"}};
-}
-
-void Fig2_6Bench::load(const Values& in) {
-  const auto& a = get(in, "na", 3);
-  const auto& b = get(in, "nb", 3);
-  put(dev.nax, "na", a[0]); put(dev.nay, "na", a[1]); put(dev.naz, "na", a[2]);
-  put(dev.nbx, "nb", b[0]); put(dev.nby, "nb", b[1]); put(dev.nbz, "nb", b[2]);
-}
-
-Values Fig2_6Bench::outputs() const {
-  return {{"n", {dev.norm.n(0).to_double(), dev.norm.n(1).to_double(), dev.norm.n(2).to_double()}}};
 }
 
 Values Fig2_6Bench::reference(const Values& in) const {

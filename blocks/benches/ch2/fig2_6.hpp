@@ -3,21 +3,17 @@
 // polynomial's domain.
 #pragma once
 
-#include "blocks/benches/figure_bench.hpp"
-#include "blocks/benches/params.hpp"
+#include "blocks/benches/pin_bench.hpp"
 #include "blocks/figures/ch2/fig2_6.hpp"
 
 namespace hwsim::schematics {
 
-class Fig2_6Bench final : public FigureBench<Fig2_6Bench> {
+class Fig2_6Bench final : public PinBench<Fig2_6Bench> {
 public:
-  Fig2_6Bench(Simulator& sim, const Params& p);
+  Fig2_6Bench(Simulator& sim, ParamReader r);
   static const Info& static_info();
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
+  std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
@@ -29,7 +25,6 @@ public:
   double max_angle() const { return wide_ ? 90.0 : 45.0; }
 
 private:
-  Fig2_6Bench(Simulator& sim, ParamReader r);
   const approx::CoeffSet& set_;
   int frac_;
   bool wide_;

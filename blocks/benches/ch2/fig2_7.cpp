@@ -26,23 +26,13 @@ figures::Fig2_7::Config Fig2_7Bench::config(ParamReader& r) {
   return c;
 }
 
-Fig2_7Bench::Fig2_7Bench(Simulator& sim, const Params& p) : Fig2_7Bench(sim, ParamReader(p, "fig2_7")) {}
-
 Fig2_7Bench::Fig2_7Bench(Simulator& sim, ParamReader r)
     : set_(&inv_sqrt_set(r)), cfg_(config(r)), dev(sim, "fig2_7", cfg_) {
-  r.finish();
-  bind(dev);
+  bind(dev, r);
 }
 
 std::string Fig2_7Bench::ends_domain() const {
   return cfg_.wide ? "unit vectors at most 90° apart" : "unit vectors at most 90° apart (45° for the thesis's polynomial)";
-}
-
-std::map<std::string, std::string> Fig2_7Bench::parameters() const {
-  return {{"coeffs", set_->name},
-          {"frac_bits", std::to_string(cfg_.frac)},
-          {"d", fmt::format("{}", cfg_.d)},
-          {"domain", cfg_.wide ? "wide" : "thesis"}};
 }
 
 Values Fig2_7Bench::reference(const Values& in) const {

@@ -12,12 +12,11 @@ namespace hwsim::schematics {
 
 class Fig2_7Bench final : public FigureBench<Fig2_7Bench, SpanNormalsBench> {
 public:
-  Fig2_7Bench(Simulator& sim, const Params& p);
+  Fig2_7Bench(Simulator& sim, ParamReader r);
   static const Info& static_info();
   /// The device's configuration from parameters coeffs, frac_bits, d, domain.
   static figures::Fig2_7::Config config(ParamReader& r);
   Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"d", {"0.02", "0.005", "0.001"}};
   }
@@ -33,7 +32,6 @@ protected:
   std::string ends_domain() const override;
 
 private:
-  Fig2_7Bench(Simulator& sim, ParamReader r);
   const approx::CoeffSet* set_ = nullptr;
   figures::Fig2_7::Config cfg_;
 

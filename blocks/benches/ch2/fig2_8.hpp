@@ -2,27 +2,18 @@
 // formulas in double.
 #pragma once
 
-#include "blocks/benches/figure_bench.hpp"
-#include "blocks/benches/params.hpp"
+#include "blocks/benches/pin_bench.hpp"
 #include "blocks/figures/ch2/fig2_8.hpp"
 
 namespace hwsim::schematics {
 
-class Fig2_8Bench final : public FigureBench<Fig2_8Bench> {
+class Fig2_8Bench final : public PinBench<Fig2_8Bench> {
 public:
-  Fig2_8Bench(Simulator& sim, const Params& p);
-  static const Info& static_info();
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
-  Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
-
-private:
   Fig2_8Bench(Simulator& sim, ParamReader r);
-  int frac_;
+  static const Info& static_info();
+  std::vector<Pin> pins() const;
+  Values reference(const Values& in) const override;
 
-public:
   figures::Fig2_8 dev;
 };
 

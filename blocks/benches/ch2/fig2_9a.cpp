@@ -8,8 +8,6 @@ const Info& Fig2_9aBench::static_info() {
   return i;
 }
 
-Fig2_9aBench::Fig2_9aBench(Simulator& sim, const Params& p) : Fig2_9aBench(sim, ParamReader(p, "fig2_9a")) {}
-
 Fig2_9aBench::Fig2_9aBench(Simulator& sim, ParamReader r) : FigureBench(r), dev(sim, "fig2_9a", config(r)) {
   r.finish();
   bind(dev, dev.seq);

@@ -9,14 +9,11 @@ namespace hwsim::schematics {
 
 class Fig2_9aBench final : public FigureBench<Fig2_9aBench, QuadraticSpanBench> {
 public:
-  Fig2_9aBench(Simulator& sim, const Params& p);
+  Fig2_9aBench(Simulator& sim, ParamReader r);
   static const Info& static_info();
   static figures::QuadraticSpan::Config config(ParamReader& r) {
     return QuadraticSpanBench::config(r, "fig2_9a", figures::Fig2_9a::control_fields(), figures::Fig2_9a::status_inputs());
   }
-
-private:
-  Fig2_9aBench(Simulator& sim, ParamReader r);
 
 public:
   figures::Fig2_9a dev;

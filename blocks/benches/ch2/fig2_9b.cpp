@@ -9,8 +9,6 @@ const Info& Fig2_9bBench::static_info() {
   return i;
 }
 
-Fig2_9bBench::Fig2_9bBench(Simulator& sim, const Params& p) : Fig2_9bBench(sim, ParamReader(p, "fig2_9b")) {}
-
 Fig2_9bBench::Fig2_9bBench(Simulator& sim, ParamReader r) : FigureBench(r), dev(sim, "fig2_9b", config(r)) {
   r.finish();
   bind(dev, dev.seq);

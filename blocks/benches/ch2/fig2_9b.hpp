@@ -9,14 +9,11 @@ namespace hwsim::schematics {
 
 class Fig2_9bBench final : public FigureBench<Fig2_9bBench, QuadraticSpanBench> {
 public:
-  Fig2_9bBench(Simulator& sim, const Params& p);
+  Fig2_9bBench(Simulator& sim, ParamReader r);
   static const Info& static_info();
   static figures::QuadraticSpan::Config config(ParamReader& r) {
     return QuadraticSpanBench::config(r, "fig2_9b", figures::Fig2_9b::control_fields(), figures::Fig2_9b::status_inputs());
   }
-
-private:
-  Fig2_9bBench(Simulator& sim, ParamReader r);
 
 public:
   figures::Fig2_9b dev;

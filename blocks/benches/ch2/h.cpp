@@ -34,31 +34,19 @@ const Info& HBench::static_info() {
   return i;
 }
 
-HBench::HBench(Simulator& sim, const Params& p) : HBench(sim, ParamReader(p, "h")) {}
-
 HBench::HBench(Simulator& sim, ParamReader r)
     : set_(h_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)), dev(sim, "h", set_.a, frac_) {
-  r.finish();
-  attach(dev);
+  attach(dev, r);
 }
 
-std::vector<PortSpec> HBench::ports() const {
+std::vector<Pin> HBench::pins() const {
   return {
-      {"r", true, Shape::scalar, dev.r.format(), "r = N_l·N_p = cos ψ", 0, 1, "[0, 1] (spans up to 90°)", {0.5}},
-      {"h", false, Shape::scalar, dev.h.h().format(),
-       fmt::format("h(r) ≈ 1/sqrt(2(1 + r)) (H.Sm{}.sum)", dev.h.degree()), 0, 0, "", {}},
+      input("r", {&dev.r}, "r = N_l·N_p = cos ψ", 0, 1, "[0, 1] (spans up to 90°)", {0.5}),
+      output("h", {&dev.h.h()}, fmt::format("h(r) ≈ 1/sqrt(2(1 + r)) (H.Sm{}.sum)", dev.h.degree())),
   };
 }
 
-std::map<std::string, std::string> HBench::parameters() const {
-  return {{"coeffs", set_.name}, {"frac_bits", std::to_string(frac_)}};
-}
-
 std::pair<std::string, std::vector<std::string>> HBench::sweep_variants() const { return {"coeffs", h_sweep_sets()}; }
-
-void HBench::load(const Values& in) { put(dev.r, "r", get(in, "r", 1)[0]); }
-
-Values HBench::outputs() const { return {{"h", {dev.h.h().to_double()}}}; }
 
 // The exact value; NaN at r ≤ −1, where h does not exist (run has warned).
 Values HBench::reference(const Values& in) const { return {{"h", {approx::h_of_r(in.at("r").at(0))}}}; }

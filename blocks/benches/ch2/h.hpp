@@ -2,8 +2,7 @@
 // coefficient set by name, and the sets' own errors beside the thesis's claims.
 #pragma once
 
-#include "blocks/benches/figure_bench.hpp"
-#include "blocks/benches/params.hpp"
+#include "blocks/benches/pin_bench.hpp"
 #include "blocks/figures/ch2/h_block.hpp"
 
 namespace hwsim::schematics {
@@ -20,22 +19,18 @@ std::vector<std::string> h_sweep_sets();
 /// The h coefficient set named by parameter `coeffs` (default "thesis-3").
 const approx::CoeffSet& h_set(ParamReader& r);
 
-class HBench final : public FigureBench<HBench> {
+class HBench final : public PinBench<HBench> {
 public:
-  HBench(Simulator& sim, const Params& p);
+  HBench(Simulator& sim, ParamReader r);
   static const Info& static_info();
-  std::vector<PortSpec> ports() const override;
-  void load(const Values& in) override;
-  Values outputs() const override;
+  std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
   std::vector<Table> sweep_analysis(std::size_t samples) override;
 
   const approx::CoeffSet& set() const { return set_; }
 
 private:
-  HBench(Simulator& sim, ParamReader r);
   const approx::CoeffSet& set_;
   int frac_;
 

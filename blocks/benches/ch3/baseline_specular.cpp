@@ -60,13 +60,9 @@ figures::BaselineSpecular::Config BaselineSpecularBench::config(ParamReader& r) 
   return c;
 }
 
-BaselineSpecularBench::BaselineSpecularBench(Simulator& sim, const Params& p)
-    : BaselineSpecularBench(sim, ParamReader(p, "baseline_specular")) {}
-
 BaselineSpecularBench::BaselineSpecularBench(Simulator& sim, ParamReader r)
     : cfg_(config(r)), dev(sim, "baseline_specular", cfg_) {
-  r.finish();
-  attach(dev);
+  attach(dev, r);
 }
 
 std::string BaselineSpecularBench::overrun() const {
@@ -97,13 +93,6 @@ std::vector<PortSpec> BaselineSpecularBench::ports() const {
       {"spec", false, Shape::vector_span, dev.outs.x.d.format(), "ks·W for R, G, B per pixel (MUL3–MUL5 → OUTS)", 0, 0,
        "", {}, true},
   };
-}
-
-std::map<std::string, std::string> BaselineSpecularBench::parameters() const {
-  return {{"frac_bits", std::to_string(cfg_.frac)},
-          {"seed_bits", std::to_string(cfg_.seed_bits)},
-          {"nr", std::to_string(cfg_.nr)},
-          {"guard_bits", std::to_string(cfg_.guard_bits)}};
 }
 
 void BaselineSpecularBench::load(const Values& given) {

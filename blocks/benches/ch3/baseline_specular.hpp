@@ -11,7 +11,7 @@ namespace hwsim::schematics {
 
 class BaselineSpecularBench final : public FigureBench<BaselineSpecularBench> {
 public:
-  BaselineSpecularBench(Simulator& sim, const Params& p);
+  BaselineSpecularBench(Simulator& sim, ParamReader r);
   static const Info& static_info();
   /// The device's configuration from frac_bits, seed_bits, nr, guard_bits.
   static figures::BaselineSpecular::Config config(ParamReader& r);
@@ -19,7 +19,6 @@ public:
   void load(const Values& in) override;
   Values outputs() const override;
   Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"guard_bits", {"0", "8"}};
   }
@@ -36,7 +35,6 @@ protected:
   std::string overrun() const override;
 
 private:
-  BaselineSpecularBench(Simulator& sim, ParamReader r);
   figures::BaselineSpecular::Config cfg_;
   std::size_t m_ = 2;
 

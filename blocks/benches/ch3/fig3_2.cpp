@@ -38,11 +38,8 @@ figures::Fig3_2::Config Fig3_2Bench::config(ParamReader& r) {
   return c;
 }
 
-Fig3_2Bench::Fig3_2Bench(Simulator& sim, const Params& p) : Fig3_2Bench(sim, ParamReader(p, "fig3_2")) {}
-
 Fig3_2Bench::Fig3_2Bench(Simulator& sim, ParamReader r) : cfg_(config(r)), dev(sim, "fig3_2", cfg_) {
-  r.finish();
-  attach(dev);
+  attach(dev, r);
 }
 
 std::string Fig3_2Bench::overrun() const {
@@ -69,10 +66,9 @@ std::vector<PortSpec> Fig3_2Bench::ports() const {
 }
 
 std::map<std::string, std::string> Fig3_2Bench::parameters() const {
-  return {{"frac_bits", std::to_string(cfg_.frac)},
-          {"prom_addr_bits", std::to_string(cfg_.addr_bits)},
-          {"prom_data_bits", std::to_string(cfg_.data_bits)},
-          {"prom_words", std::to_string(dev.prom.words().size())}};
+  auto m = Bench::parameters(); // frac_bits, prom_addr_bits, prom_data_bits
+  m["prom_words"] = std::to_string(dev.prom.words().size());
+  return m;
 }
 
 void Fig3_2Bench::load(const Values& in) {

@@ -12,7 +12,7 @@ namespace hwsim::schematics {
 
 class Fig3_2Bench final : public FigureBench<Fig3_2Bench> {
 public:
-  Fig3_2Bench(Simulator& sim, const Params& p);
+  Fig3_2Bench(Simulator& sim, ParamReader r);
   static const Info& static_info();
   /// The device's configuration from frac_bits, prom_addr_bits, prom_data_bits.
   static figures::Fig3_2::Config config(ParamReader& r);
@@ -37,7 +37,6 @@ protected:
   std::string overrun() const override;
 
 private:
-  Fig3_2Bench(Simulator& sim, ParamReader r);
   figures::Fig3_2::Config cfg_;
   int m_ = 0; // span length of the last load
 

@@ -45,12 +45,9 @@ figures::Fig3_5::Config Fig3_5Bench::config(ParamReader& r) {
   return c;
 }
 
-Fig3_5Bench::Fig3_5Bench(Simulator& sim, const Params& p) : Fig3_5Bench(sim, ParamReader(p, "fig3_5")) {}
-
 Fig3_5Bench::Fig3_5Bench(Simulator& sim, ParamReader r)
     : cfg_(config(r)), thesis_(r.choice("cos", {"exact", "thesis"}) == "thesis"), dev(sim, "fig3_5", cfg_) {
-  r.finish();
-  attach(dev);
+  attach(dev, r);
 }
 
 const Info& Fig3_5Bench::static_info() {
@@ -84,10 +81,6 @@ std::vector<PortSpec> Fig3_5Bench::ports() const {
   p.push_back({"i", false, Shape::span, dev.fb.d.format(), "I per pixel, pixel i at t = i/(m−1) (frame buffer FB)", 0, 0,
                "", {}});
   return p;
-}
-
-std::map<std::string, std::string> Fig3_5Bench::parameters() const {
-  return {{"frac_bits", std::to_string(cfg_.frac)}, {"cos", thesis_ ? "thesis" : "exact"}};
 }
 
 void Fig3_5Bench::load(const Values& in) {

@@ -14,7 +14,7 @@ namespace hwsim::schematics {
 
 class Fig3_5Bench final : public FigureBench<Fig3_5Bench> {
 public:
-  Fig3_5Bench(Simulator& sim, const Params& p);
+  Fig3_5Bench(Simulator& sim, ParamReader r);
   static const Info& static_info();
   /// The device's configuration from frac_bits.
   static figures::Fig3_5::Config config(ParamReader& r);
@@ -22,7 +22,6 @@ public:
   void load(const Values& in) override;
   Values outputs() const override;
   Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"cos", {"exact", "thesis"}};
   }
@@ -52,7 +51,6 @@ protected:
   std::string overrun() const override;
 
 private:
-  Fig3_5Bench(Simulator& sim, ParamReader r);
   figures::Fig3_5::Config cfg_;
   bool thesis_;
   int m_ = 0;

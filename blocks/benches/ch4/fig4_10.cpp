@@ -103,14 +103,11 @@ figures::Fig4_10::Config Fig4_10Bench::config(ParamReader& r, int* n_bits) {
   return c;
 }
 
-Fig4_10Bench::Fig4_10Bench(Simulator& sim, const Params& p) : Fig4_10Bench(sim, ParamReader(p, "fig4_10")) {}
-
 Fig4_10Bench::Fig4_10Bench(Simulator& sim, ParamReader r)
     : cfg_(config(r, &nbits_)), suspend_(r.choice("suspend", {"on", "off"}) == "on"),
       margin_(r.real("margin", 0.02, 0, 1)), setup_(cfg_.method, cfg_.brdf, cfg_.frac, suspend_, margin_),
       dev(sim, "fig4_10", cfg_) {
-  r.finish();
-  attach(dev);
+  attach(dev, r);
 }
 
 std::uint64_t Fig4_10Bench::run_span(const SpanInput& s) {

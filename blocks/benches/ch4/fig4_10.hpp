@@ -22,7 +22,7 @@ public:
   using SpanInput = subsystem::SpanInput;
   static constexpr int max_m = figures::Fig4_10::max_m;
 
-  Fig4_10Bench(Simulator& sim, const Params& p);
+  Fig4_10Bench(Simulator& sim, ParamReader r);
   static const Info& static_info();
   /// The device's configuration from method, brdf, frac_bits, n_bits and the
   /// blocks' bvnt.NAME, bvcos.NAME, bvds.NAME, bvbrdf.NAME (their figures'
@@ -56,7 +56,6 @@ protected:
   std::string overrun() const override;
 
 private:
-  Fig4_10Bench(Simulator& sim, ParamReader r);
   int nbits_ = 8;
   figures::Fig4_10::Config cfg_;
   bool suspend_;
