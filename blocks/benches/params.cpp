@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <optional>
 
 namespace hwsim::schematics {
 
@@ -24,32 +25,34 @@ const std::string* ParamReader::given(const std::string& name) {
   return it == values_.end() ? nullptr : &it->second;
 }
 
+namespace {
+// All of `v` read by `parse` (std::stoi or std::stod) if it lies in [lo, hi]
+// (NaN does not), else nothing.
+template <class T, class Parse> std::optional<T> number_in(const std::string& v, Parse parse, T lo, T hi) {
+  try {
+    std::size_t used = 0;
+    const T x = parse(v, &used);
+    if (used == v.size() && x >= lo && x <= hi) return x;
+  } catch (...) {
+  }
+  return std::nullopt;
+}
+} // namespace
+
 int ParamReader::whole(const std::string& name, int dflt, int lo, int hi) {
   const std::string* v = given(name);
   if (!v) return keep(name, dflt);
-  int x = 0;
-  try {
-    std::size_t used = 0;
-    x = std::stoi(*v, &used);
-    if (used != v->size() || x < lo || x > hi) throw std::invalid_argument("");
-  } catch (...) {
-    throw InputError(fmt::format("{}{} must be a whole number from {} to {}, not '{}'", prefix_, name, lo, hi, *v));
-  }
-  return keep(name, x);
+  const auto x = number_in(*v, [](const std::string& t, std::size_t* used) { return std::stoi(t, used); }, lo, hi);
+  if (!x) throw InputError(fmt::format("{}{} must be a whole number from {} to {}, not '{}'", prefix_, name, lo, hi, *v));
+  return keep(name, *x);
 }
 
 double ParamReader::real(const std::string& name, double dflt, double lo, double hi) {
   const std::string* v = given(name);
   if (!v) return keep(name, dflt);
-  double x = 0;
-  try {
-    std::size_t used = 0;
-    x = std::stod(*v, &used);
-    if (used != v->size() || !(x >= lo && x <= hi)) throw std::invalid_argument("");
-  } catch (...) {
-    throw InputError(fmt::format("{}{} must be a number from {} to {}, not '{}'", prefix_, name, lo, hi, *v));
-  }
-  return keep(name, x);
+  const auto x = number_in(*v, [](const std::string& t, std::size_t* used) { return std::stod(t, used); }, lo, hi);
+  if (!x) throw InputError(fmt::format("{}{} must be a number from {} to {}, not '{}'", prefix_, name, lo, hi, *v));
+  return keep(name, *x);
 }
 
 std::string ParamReader::choice(const std::string& name, const std::vector<std::string>& choices) {

@@ -21,14 +21,7 @@ CosnBench::CosnBench(Simulator& sim, const Params& p) : CosnBench(sim, ParamRead
 
 CosnBench::CosnBench(Simulator& sim, ParamReader r, const Params& p)
     : FigureBench(r, p), cfg_(config(r)), dev(sim, "cosn", cfg_) {
-  r.finish();
-  bind(dev);
-}
-
-std::map<std::string, std::string> CosnBench::parameters() const {
-  auto m = SpecularBench::parameters();
-  m["guard_bits"] = std::to_string(cfg_.guard_bits);
-  return m;
+  bind(dev, r);
 }
 
 } // namespace hwsim::schematics

@@ -16,7 +16,6 @@ public:
   static figures::Cosn::Config config(ParamReader& r);
   double model(double c, double n) const override { return specular::phong(c, n); }
   microcode::Sequencer* sequencer() override { return &dev.unit.seq; }
-  std::map<std::string, std::string> parameters() const override;
 
 private:
   CosnBench(Simulator& sim, ParamReader r, const Params& p);

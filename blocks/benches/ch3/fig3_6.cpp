@@ -38,8 +38,7 @@ Fig3_6Bench::Fig3_6Bench(Simulator& sim, const Params& p, Variant v)
 Fig3_6Bench::Fig3_6Bench(Simulator& sim, ParamReader r, const Params& p, Variant v)
     : SpecularBench(r, p), cfg_(config(r, v)), clamp_(cfg_.prom_clamp ? "prom" : "sign"),
       dev(sim, static_info(v).id, cfg_) {
-  r.finish();
-  bind(dev);
+  bind(dev, r);
 }
 
 double Fig3_6Bench::model(Variant v, double c, double nv) {
@@ -54,12 +53,6 @@ double Fig3_6Bench::clamp_cos(double nv) const {
   if (nv <= 0) return -1;
   const auto lobe = figures::Fig3_6::lobe_of(cfg_.variant);
   return std::max(-1.0, 1 - static_cast<double>(lobe.den) / (lobe.num * nv));
-}
-
-std::map<std::string, std::string> Fig3_6Bench::parameters() const {
-  auto m = SpecularBench::parameters();
-  m["clamp"] = clamp_;
-  return m;
 }
 
 std::string Fig3_6Bench::w_meaning() const {

@@ -20,7 +20,6 @@ public:
   /// 1 − 1/a(n): 1 − 2/n (Fig. 3.6), 1 − 16/(7n) (Fig. 3.7), 1 − k/n (Lyon).
   double clamp_cos(double n) const override;
   microcode::Sequencer* sequencer() override { return &dev.seq; }
-  std::map<std::string, std::string> parameters() const override;
   /// The two clamps side by side: their rows come out identical.
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"clamp", {"prom", "sign"}};

@@ -22,15 +22,7 @@ SchlickBench::SchlickBench(Simulator& sim, const Params& p) : SchlickBench(sim, 
 
 SchlickBench::SchlickBench(Simulator& sim, ParamReader r, const Params& p)
     : FigureBench(r, p), cfg_(config(r)), dev(sim, "schlick", cfg_) {
-  r.finish();
-  bind(dev);
-}
-
-std::map<std::string, std::string> SchlickBench::parameters() const {
-  auto m = SpecularBench::parameters();
-  m["newton"] = std::to_string(cfg_.newton ? 1 : 0);
-  m["recip_bits"] = std::to_string(cfg_.recip_bits);
-  return m;
+  bind(dev, r);
 }
 
 } // namespace hwsim::schematics

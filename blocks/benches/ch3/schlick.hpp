@@ -17,7 +17,6 @@ public:
   /// c / (n − n·c + c) for c > 0, else 0 (the hardware's W saturates at 0).
   double model(double c, double n) const override { return formula(c, n); }
   static double formula(double c, double n) { return c > 0 ? c / (n - n * c + c) : 0.0; }
-  std::map<std::string, std::string> parameters() const override;
   /// With and without the Newton step (at the default PROM size of each).
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"newton", {"1", "0"}};

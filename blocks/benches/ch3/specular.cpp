@@ -104,9 +104,9 @@ std::string deg(double rad) { return std::isnan(rad) ? "-" : fmt::format("{:.2f}
 SpecularBench::SpecularBench(ParamReader& r, const Params& p)
     : params_(p), ref_(r.choice("reference", {"phong", "model"})) {}
 
-void SpecularBench::bind(figures::SpecularModel& dev) {
+void SpecularBench::bind(figures::SpecularModel& dev, const ParamReader& r) {
   dev_ = &dev;
-  attach(dev);
+  attach(dev, r);
 }
 
 microcode::Program SpecularBench::load_program(ParamReader& r) {
@@ -164,10 +164,6 @@ Values SpecularBench::reference(const Values& in) const {
     w = specular::phong(c, nv);
   }
   return {{"w", {w}}, {"spec", {ks[0] * w, ks[1] * w, ks[2] * w}}};
-}
-
-std::map<std::string, std::string> SpecularBench::parameters() const {
-  return {{"frac_bits", std::to_string(frac_bits())}, {"n_bits", std::to_string(n_bits())}, {"reference", ref_}};
 }
 
 std::vector<Values> SpecularBench::sweep_inputs(std::size_t samples, std::uint64_t seed,

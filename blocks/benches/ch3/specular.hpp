@@ -66,7 +66,6 @@ public:
   /// input words (cos γ and ks as loaded), so the difference is the
   /// datapath's own rounding.
   Values reference(const Values& in) const override;
-  std::map<std::string, std::string> parameters() const override;
   /// Registers by name (RG1, RG2, RG3, …), whatever the construction order.
   std::vector<const Signal*> registers() const override;
   /// n whole numbers over its domain (or --param n=LO:HI); half a grid in γ
@@ -108,7 +107,8 @@ public:
 protected:
   /// Reads parameter `reference`; `p` is kept to rebuild the bench at other widths.
   SpecularBench(ParamReader& r, const Params& p);
-  void bind(figures::SpecularModel& dev);
+  /// Attaches the bench to `dev` once `r` has read every parameter.
+  void bind(figures::SpecularModel& dev, const ParamReader& r);
   /// What `w` is in this scheme (for the port table).
   virtual std::string w_meaning() const = 0;
 
