@@ -13,11 +13,6 @@ const Info& Fig2_10Bench::static_info() {
   return i;
 }
 
-Fig2_10Bench::Fig2_10Bench(Simulator& sim, ParamReader r) : FigureBench(r), dev(sim, "fig2_10", config(r)) {
-  r.finish();
-  bind(dev, dev.seq);
-}
-
 double Fig2_10Bench::accumulated_bound(unsigned i, double dt) const {
   const double u = std::ldexp(1.0, -(formats().F + figures::quad::kFdGuardBits + 1));
   return u * (1 + dt) * static_cast<double>(i) * static_cast<double>(i);

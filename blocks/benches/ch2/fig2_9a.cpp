@@ -8,9 +8,4 @@ const Info& Fig2_9aBench::static_info() {
   return i;
 }
 
-Fig2_9aBench::Fig2_9aBench(Simulator& sim, ParamReader r) : FigureBench(r), dev(sim, "fig2_9a", config(r)) {
-  r.finish();
-  bind(dev, dev.seq);
-}
-
 } // namespace hwsim::schematics

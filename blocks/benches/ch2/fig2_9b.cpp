@@ -9,9 +9,4 @@ const Info& Fig2_9bBench::static_info() {
   return i;
 }
 
-Fig2_9bBench::Fig2_9bBench(Simulator& sim, ParamReader r) : FigureBench(r), dev(sim, "fig2_9b", config(r)) {
-  r.finish();
-  bind(dev, dev.seq);
-}
-
 } // namespace hwsim::schematics

@@ -13,7 +13,7 @@
 //    (same h polynomial), which isolates the rounding.
 #pragma once
 
-#include "blocks/benches/bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/ch2/h.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/benches/ch2/norm_common.hpp"
@@ -105,6 +105,23 @@ private:
   figures::QuadraticSpan* dev_ = nullptr;
   microcode::Sequencer* seq_ = nullptr;
   std::size_t m_ = 0;
+};
+
+/// The bench of one quadratic span figure `Fig` (its device, with its
+/// sequencer `seq`): built from the parameters QuadraticSpanBench reads and
+/// the microprogram named by the bench's id against the figure's fields.
+template <class Self, class Fig> class QuadraticFigureBench : public FigureBench<Self, QuadraticSpanBench> {
+public:
+  QuadraticFigureBench(Simulator& sim, ParamReader r)
+      : FigureBench<Self, QuadraticSpanBench>(r), dev(sim, Self::static_info().id, config(r)) {
+    r.finish();
+    this->bind(dev, dev.seq);
+  }
+  static figures::QuadraticSpan::Config config(ParamReader& r) {
+    return QuadraticSpanBench::config(r, Self::static_info().id, Fig::control_fields(), Fig::status_inputs());
+  }
+
+  Fig dev;
 };
 
 } // namespace hwsim::schematics
