@@ -67,14 +67,21 @@ struct Builder {
     return *this;
   }
   Builder& in(const std::string& name) {
-    inst.ports.push_back({name, false, {&in_port(m, name).signal()}, 0});
+    inst.ports.push_back({port_name(name), false, {&in_port(m, name).signal()}, 0});
     return *this;
   }
   Builder& out(const std::string& name) {
     const Signal& s = out_sig(m, name);
-    inst.ports.push_back({name, true, {&s}, 0});
-    inst.probes.push_back({&s, "", name, 0});
+    const std::string port = port_name(name);
+    inst.ports.push_back({port, true, {&s}, 0});
+    inst.probes.push_back({&s, "", port, 0});
     return *this;
+  }
+  // A block's port x or y is the library's x_in or y_out: a Trio's members
+  // are named x, y and z, and an instance named like a port of its module
+  // is a name Verilator sees hidden (VARHIDDEN).
+  static std::string port_name(const std::string& name) {
+    return name == "x" ? "x_in" : name == "y" ? "y_out" : name;
   }
   // The inputs named prefix0, prefix1, … as one bus.
   Builder& packed_in(const std::string& port, const std::string& prefix, long long n) {

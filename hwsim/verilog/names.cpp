@@ -36,9 +36,7 @@ const std::set<std::string>& keywords() {
       "throughout", "time", "timeprecision", "timeunit", "tran", "tranif0", "tranif1", "tri", "tri0", "tri1",
       "triand", "trior", "trireg", "type", "typedef", "union", "unique", "unique0", "unsigned", "until",
       "untyped", "use", "uwire", "var", "vectored", "virtual", "void", "wait", "wait_order", "wand", "weak",
-      "weak0", "weak1", "while", "wildcard", "wire", "with", "within", "wor", "xnor", "xor",
-      // Verilator's own hierarchy separator (a scope "a.DOT.b" is read as "a.b").
-      "DOT"};
+      "weak0", "weak1", "while", "wildcard", "wire", "with", "within", "wor", "xnor", "xor"};
   return k;
 }
 

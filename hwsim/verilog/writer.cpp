@@ -221,16 +221,6 @@ private:
     return p.nets.size() == 1 ? c : "{" + c + "}";
   }
 
-  // An instance is named as in hwsim, unless that is also a port of the
-  // module it instantiates (a Trio's x, y, z): Verilog would hide one by
-  // the other.
-  std::string instance_name(const Module* m, const std::set<std::string>& ports) {
-    std::string n = identifier(m->name());
-    if (ports.count(n) != 0) n += "_u";
-    instance_names_[m] = n;
-    return n;
-  }
-
   void write_device(const Module* d, Design& design);
   void probes(Design& d);
 
@@ -245,7 +235,6 @@ private:
   std::set<std::string> library_;
   std::map<std::string, std::string> module_texts_; // key (body and images) → module name
   std::map<std::string, int> module_count_;
-  std::map<const Module*, std::string> instance_names_;
 };
 
 void Writer::write_device(const Module* d, Design& design) {
@@ -280,9 +269,7 @@ void Writer::write_device(const Module* d, Design& design) {
           for (const Signal* s : p.nets) read.insert(nets_.at(s).get());
         ports += (ports.empty() ? "\n    ." : ",\n    .") + p.port + "(" + connection(info, p, d) + ")";
       }
-      std::set<std::string> inner;
-      for (const auto& p : inst.ports) inner.insert(p.port);
-      body += "  " + inst.module + " #(" + params + ") " + instance_name(ch, inner) + " (" + ports + ");\n";
+      body += "  " + inst.module + " #(" + params + ") " + identifier(ch->name()) + " (" + ports + ");\n";
     } else if (is_device(ch)) {
       DeviceInfo& sub = devices_[ch];
       std::string ports;
@@ -290,9 +277,7 @@ void Writer::write_device(const Module* d, Design& design) {
         if (!p.output) read.insert(p.net);
         ports += (ports.empty() ? "\n    ." : ",\n    .") + sub.names.at(p.net) + "(" + name(info, *p.net, d) + ")";
       }
-      std::set<std::string> inner;
-      for (const Port& p : sub.ports) inner.insert(sub.names.at(p.net));
-      body += "  " + sub.module + " " + instance_name(ch, inner) + " (" + ports + ");\n";
+      body += "  " + sub.module + " " + identifier(ch->name()) + " (" + ports + ");\n";
     }
   }
 
@@ -374,10 +359,7 @@ void Writer::probes(Design& d) {
   // Verilog scopes follow the instance names, the top's being its module.
   auto scope = [&](const Module* m) {
     std::string s;
-    for (; m != &top_; m = m->parent()) {
-      const auto it = instance_names_.find(m);
-      s = "." + (it != instance_names_.end() ? it->second : identifier(m->name())) + s;
-    }
+    for (; m != &top_; m = m->parent()) s = "." + identifier(m->name()) + s;
     return d.top + s;
   };
   std::unordered_map<const Signal*, Probe> where;

@@ -213,8 +213,8 @@ Bisect bisect(const W3& a, const W3& b, const PolyModel& pm) {
   const int f = pm.f, w = f + 6;
   Bisect r;
   i64 s = 0;
-  for (int i = 0; i < 3; ++i) s += sat(rhe(static_cast<i128>(a[i]) * b[i], f - 4), w); // DOT.MULi, F+4 bits
-  r.dot = sat(s, w);                                                                    // DOT.Sm
+  for (int i = 0; i < 3; ++i) s += sat(rhe(static_cast<i128>(a[i]) * b[i], f - 4), w); // DOTAB.MULi, F+4 bits
+  r.dot = sat(s, w);                                                                    // DOTAB.Sm
   r.y = pm.eval(r.dot);                                                                 // X2 is wiring: z = dot
   for (int i = 0; i < 3; ++i) r.n[i] = sat(rhe(static_cast<i128>(a[i] + b[i]) * r.y, f + 4), f + 2); // Sm2, MUL3
   return r;

@@ -123,7 +123,7 @@ TEST_CASE("the Verilog key block and constant equal hwsim's") {
     auto& bk = c.add<KeyBlock>("BK", f);
     bk.d(d), bk.open(open);
     c.param("W", f.width);
-    c.output("y", bk.y);
+    c.output("y_out", bk.y);
   }
   const std::pair<Format, std::uint64_t> constants[] = {
       {Format::bit(), 1}, {Format::s(12, 4), 0xA5C}, {Format::u(64, 0), 0xFEDCBA9876543210ull}};
@@ -132,7 +132,7 @@ TEST_CASE("the Verilog key block and constant equal hwsim's") {
     auto& k = c.add<Constant>("K", f, bits);
     c.param("W", f.width);
     c.param("VALUE", fmt::format("{}'h{:x}", f.width, bits));
-    c.output("y", k.y);
+    c.output("y_out", k.y);
   }
   expect_agreement(ls, {"key_block.v", "constant.v"});
 }
@@ -189,7 +189,7 @@ TEST_CASE("the Verilog multiplexer equals hwsim's for 2, 3, 5 and 8 channels, a 
     mx.sel(sel);
     c.param("W", f.width);
     c.param("N", n);
-    c.output("y", mx.y);
+    c.output("y_out", mx.y);
   }
   expect_agreement(ls, {"multiplexer.v"});
 }
@@ -382,13 +382,13 @@ TEST_CASE("the Verilog wired shift equals hwsim's: lossless, and truncating and 
   LockStep ls("wired_shift");
   for (const Spec& s : specs) {
     auto& c = ls.add(fmt::format("{} k{} -> {}", s.x.str(), s.k, s.y.str()), "wired_shift");
-    auto& x = c.input("x", s.x);
+    auto& x = c.input("x_in", s.x);
     auto& ws = c.add<WiredShift>("WS", s.x, s.k, s.y);
     ws.x(x);
     format_params(c, "X", s.x);
     c.param("K", s.k);
     format_params(c, "Y", s.y);
-    c.output("y", ws.y);
+    c.output("y_out", ws.y);
   }
   expect_agreement(ls, {"wired_shift.v", "requantize.v"});
 }
@@ -408,13 +408,13 @@ TEST_CASE("the Verilog half-LSB wire equals hwsim's") {
   LockStep ls("half_lsb_wire");
   for (const Spec& s : specs) {
     auto& c = ls.add(fmt::format("{} r{} -> {}", s.x.str(), s.round_frac, s.y.str()), "half_lsb_wire");
-    auto& x = c.input("x", s.x);
+    auto& x = c.input("x_in", s.x);
     auto& h = c.add<HalfLsbWire>("QX", x, s.round_frac, s.y);
     format_params(c, "X", s.x);
     c.param("R", s.round_frac);
     c.param("WY", s.y.width);
     c.param("FY", s.y.frac);
-    c.output("y", h.y);
+    c.output("y_out", h.y);
   }
   expect_agreement(ls, {"half_lsb_wire.v"});
 }
@@ -437,7 +437,7 @@ TEST_CASE("the Verilog interval comparator equals hwsim's at and beside every bo
   for (const Spec& s : specs) {
     auto& c = ls.add(fmt::format("{} {} bounds", s.x.str(), s.bounds.size()), "interval_comparator");
     auto bounds = s.bounds;
-    auto& x = c.input("x", s.x, Draw::custom([bounds](Rng& r, const Format& f) {
+    auto& x = c.input("x_in", s.x, Draw::custom([bounds](Rng& r, const Format& f) {
                         if (r() % 2) return corner_word(r, f);
                         const i128 b = bounds[r() % bounds.size()] + static_cast<int>(r() % 3) - 1;
                         return static_cast<std::uint64_t>(r() % 2 && f.is_signed ? -b : b) & f.mask();

@@ -670,8 +670,8 @@ TEST_CASE("a VCD window traces only the spans touching it, passes the strict rea
   for (const auto& v : f.vars) // every scope on the way to each var
     for (auto dot = v.path.find('.'); dot != std::string::npos; dot = v.path.find('.', dot + 1))
       scopes.insert(v.path.substr(0, dot));
-  for (const char* sc : {"fig4_10", "fig4_10.BVN", "fig4_10.BVNV", "fig4_10.BVNT.baseline_norm", "fig4_10.BVcos.DOT",
-                         "fig4_10.BVDS.DOT", "fig4_10.BVBRDF.fig3_6", "fig4_10.BVSS", "fig4_10.BVIK.ACC.x",
+  for (const char* sc : {"fig4_10", "fig4_10.BVN", "fig4_10.BVNV", "fig4_10.BVNT.baseline_norm", "fig4_10.BVcos.DOTNH",
+                         "fig4_10.BVDS.DOTNL", "fig4_10.BVBRDF.fig3_6", "fig4_10.BVSS", "fig4_10.BVIK.ACC.x",
                          "fig4_10.SEQ", "fig4_10.BVNT.baseline_norm.NORM"})
     CHECK_MESSAGE(scopes.count(sc) == 1, std::string(sc));
   // One run per span and light: start rises 2·spans times; the frame

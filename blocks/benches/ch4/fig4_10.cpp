@@ -262,8 +262,8 @@ std::map<std::string, std::string> Fig4_10Bench::parameters() const {
                                        {"bvbrdf", figures::brdf_of(dev.brdf()).device}};
   // The blocks (Ukrainian abbreviations of Fig. 4.10, transliterated) and
   // what each is in this build.
-  const std::string ds = dev.bvds->f35 ? "fig3_5 (the recurrence)" : "DOT (N·L)";
-  std::string cs = dev.bvcos->f32 ? "fig3_2" : dev.bvcos->f35 ? "fig3_5 (N·V) with N·L: R·V" : phong ? "DOTV, DOTLV: R·V" : "DOT (N·H)";
+  const std::string ds = dev.bvds->f35 ? "fig3_5 (the recurrence)" : "DOTNL (N·L)";
+  std::string cs = dev.bvcos->f32 ? "fig3_2" : dev.bvcos->f35 ? "fig3_5 (N·V) with N·L: R·V" : phong ? "DOTV, DOTLV: R·V" : "DOTNH (N·H)";
   if (dev.bvcos->cgb) cs += ", line buffer CGB";
   if (dev.bvn) p["block BVN"] = "vector H (vektor H): L per pixel (LA, NORML), H = (L + V)/|L + V| (NORMH)";
   p["block BVNV"] = "highlight presence (nayavnist vidblysku): CMP raises HL; without it the specular blocks stay idle";

@@ -9,7 +9,7 @@ namespace hwsim::figures {
 Bisector::Bisector(Module& parent, std::string name, const Signal& clk, const Signal& en, Signals3 na, Signals3 nb,
                    const std::vector<double>& coeffs, bool wide, int frac)
     : Module(parent, std::move(name)), zero(*this, "ZERO", Format::bit(), 0),
-      dot(*this, "DOT", clk, na, nb, Format::s(frac + 6, frac + 4)), x2(*this, "X2", dot.dot().format(), 1),
+      dot(*this, "DOTAB", clk, na, nb, Format::s(frac + 6, frac + 4)), x2(*this, "X2", dot.dot().format(), 1),
       poly(*this, "POLY", clk, x2.y, en, coeffs, wide, frac), rg3(*this, "Rg3", unit(frac)),
       rg2(*this, "Rg2", unit(frac)), sm2(*this, "Sm2", unit(frac), unit(frac), Format::s(frac + 3, frac)),
       mul3(*this, "MUL3", Format::s(frac + 3, frac), poly.y().format(), unit(frac), Quant::round_half_even,

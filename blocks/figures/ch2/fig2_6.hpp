@@ -1,5 +1,5 @@
 // Fig. 2.6 — one bisection step N = (N_a + N_b)/sqrt(2 + z), z = 2(N_a·N_b)
-// (docs/THESIS.md §3.1, §3.3.2): the dot product of Fig. 2.4 (DOT), the ×2 by wiring
+// (docs/THESIS.md §3.1, §3.3.2): the dot product of Fig. 2.4 (DOTAB), the ×2 by wiring
 // (X2), registers Rg3, Rg2 holding N_a, N_b and Rg1 (inside the Fig. 2.5
 // polynomial POLY) holding z, adders Sm2 forming N_a + N_b, and the third
 // multiplier block MUL3 scaling it by POLY's y. One clock: Rg1–Rg3 load
@@ -57,7 +57,7 @@ public:
   const Signal& z_in() const { return x2.y; } ///< 2·(a·b) of the inputs, before Rg1
 
   blocks::Constant zero;          // tie-off 0
-  Fig2_4 dot;                     // DOT: N_a·N_b (Fig. 2.4)
+  Fig2_4 dot;                     // DOTAB: N_a·N_b (Fig. 2.4)
   blocks::WiredShift x2;          // X2: z = 2·dot, by wiring
   InvSqrtPoly poly;               // POLY: Rg1 and 1/sqrt(2 + z) (Fig. 2.5)
   Trio<blocks::Register> rg3;     // Rg3: N_a

@@ -16,7 +16,7 @@ CosGamma::CosGamma(Module& parent, std::string name, const Nets& in, Method meth
     if (phong) f35 = std::make_unique<Fig3_5>(*this, "fig3_5", clk, *in.np_start, recurrence); // in step with BVDS's
     else f32 = std::make_unique<Fig3_2>(*this, "fig3_2", clk, angle);
   } else if (!phong) {
-    dot = std::make_unique<Fig2_4>(*this, "DOT", clk, in.n, in.h, unit_f(frac), Fig2_4::Labels::vector);
+    dot = std::make_unique<Fig2_4>(*this, "DOTNH", clk, in.n, in.h, unit_f(frac), Fig2_4::Labels::vector);
     cosg = &dot->dot();
   } else {
     dotv = std::make_unique<Fig2_4>(*this, "DOTV", clk, in.n, in.v, unit_f(frac), Fig2_4::Labels::vector);

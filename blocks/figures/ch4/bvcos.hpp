@@ -47,7 +47,7 @@ public:
   /// max(0, cos γ), BVBRDF's input.
   const Signal& out() const { return clc->y; }
 
-  std::unique_ptr<Fig2_4> dot;                 // DOT: N·H (normal path, not Phong)
+  std::unique_ptr<Fig2_4> dot;                 // DOTNH: N·H (normal path, not Phong)
   std::unique_ptr<Fig2_4> dotv, dotlv;         // DOTV, DOTLV: N·V, L·V (normal path, Phong)
   std::unique_ptr<Fig3_2> f32;                 // fig3_2: cos γ (angular, not Phong)
   std::unique_ptr<Fig3_5> f35;                 // fig3_5: N·V by the recurrence (angular, Phong)

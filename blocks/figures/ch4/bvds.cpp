@@ -9,7 +9,7 @@ Diffuse::Diffuse(Module& parent, std::string name, const Signal& clk, bool angul
                  const Signal& np_start, const Fig3_5::Config& recurrence, Signals3 kd, int frac)
     : Module(parent, std::move(name)) {
   if (angular) f35 = std::make_unique<Fig3_5>(*this, "fig3_5", clk, np_start, recurrence);
-  else dot = std::make_unique<Fig2_4>(*this, "DOT", clk, n, l, unit_f(frac), Fig2_4::Labels::vector);
+  else dot = std::make_unique<Fig2_4>(*this, "DOTNL", clk, n, l, unit_f(frac), Fig2_4::Labels::vector);
   const Signal& nl = ndotl();
   const Format f = nl.format();
   z = std::make_unique<blocks::Constant>(*this, "Z", f, 0);

@@ -25,7 +25,7 @@ public:
   /// N·L of this clock.
   const Signal& ndotl() const { return f35 ? f35->fb.d.signal() : dot->dot(); }
 
-  std::unique_ptr<Fig2_4> dot;                   // DOT: N·L (normal path)
+  std::unique_ptr<Fig2_4> dot;                   // DOTNL: N·L (normal path)
   std::unique_ptr<Fig3_5> f35;                   // fig3_5: N·L by the recurrence (angular)
   std::unique_ptr<blocks::Constant> z;           // the 0 word
   std::unique_ptr<blocks::Comparator> cmp;       // CMP: N·L < 0

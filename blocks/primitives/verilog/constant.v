@@ -4,7 +4,7 @@ module constant #(
     parameter W = 8,                   // word width
     parameter [W-1:0] VALUE = {W{1'b0}} // the word's bits
 ) (
-    output [W-1:0] y // the constant word
+    output [W-1:0] y_out // the constant word
 );
-  assign y = VALUE;
+  assign y_out = VALUE;
 endmodule

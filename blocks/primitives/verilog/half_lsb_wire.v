@@ -8,8 +8,8 @@ module half_lsb_wire #(
     parameter WY = 10, FY = 2         // y's width and fraction bits (its signedness
                                       // changes no bit)
 ) (
-    input [WX-1:0] x, // Q (FX fraction bits)
-    output [WY-1:0] y // Q + 2^−(R+1) on the wider bus
+    input [WX-1:0] x_in, // Q (FX fraction bits)
+    output [WY-1:0] y_out // Q + 2^−(R+1) on the wider bus
 );
   localparam SH = FY - FX;   // zero bits below x
   localparam XW = WY - SH;   // x's part of y, sign- or zero-extended
@@ -17,10 +17,10 @@ module half_lsb_wire #(
   wire [XW-1:0] xe;
   generate
     if (XW == WX) begin : g_x
-      assign xe = x;
+      assign xe = x_in;
     end else begin : g_x_ext
-      assign xe = {{(XW - WX){SX != 0 && x[WX-1]}}, x};
+      assign xe = {{(XW - WX){SX != 0 && x_in[WX-1]}}, x_in};
     end
   endgenerate
-  assign y = {xe, TIE << (FY - R - 1)};
+  assign y_out = {xe, TIE << (FY - R - 1)};
 endmodule

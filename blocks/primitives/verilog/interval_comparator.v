@@ -8,13 +8,13 @@ module interval_comparator #(
     parameter N = 1,                            // boundaries (1 or more)
     parameter [N*(W+1)-1:0] BOUNDS = {N*(W+1){1'b0}} // the boundaries, boundary 0 in the low bits
 ) (
-    input [W-1:0] x,                                    // the word to classify
+    input [W-1:0] x_in,                                 // the word to classify
     output [($clog2(N + 1) > 1 ? $clog2(N + 1) : 1):0] code, // {neg, interval number}
     output neg                                          // x < 0
 );
   localparam IB = $clog2(N + 1) > 1 ? $clog2(N + 1) : 1; // hwsim's index_bits
-  assign neg = S != 0 && x[W-1];
-  wire [W:0] xe = {neg, x};
+  assign neg = S != 0 && x_in[W-1];
+  wire [W:0] xe = {neg, x_in};
   wire [W:0] mag = neg ? -xe : xe;
   reg [IB-1:0] idx;
   integer i;

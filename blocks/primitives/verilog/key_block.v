@@ -4,7 +4,7 @@ module key_block #(
 ) (
     input [W-1:0] d,   // word to gate
     input open,        // 1: pass d, 0: output zero
-    output [W-1:0] y   // d or 0
+    output [W-1:0] y_out   // d or 0
 );
-  assign y = open ? d : {W{1'b0}};
+  assign y_out = open ? d : {W{1'b0}};
 endmodule

@@ -7,13 +7,13 @@ module multiplexer #(
 ) (
     input [N*W-1:0] in,        // the channels, channel 0 in the low bits
     input [$clog2(N)-1:0] sel, // channel number (hwsim's select_width: N ≥ 2 makes it 1 bit or more)
-    output reg [W-1:0] y       // the selected channel
+    output reg [W-1:0] y_out       // the selected channel
 );
   localparam SW = $clog2(N);
   integer i;
   always @* begin
-    y = {W{1'b0}};
+    y_out = {W{1'b0}};
     for (i = 0; i < N; i = i + 1)
-      if (sel == i[SW-1:0]) y = in[i*W +: W];
+      if (sel == i[SW-1:0]) y_out = in[i*W +: W];
   end
 endmodule

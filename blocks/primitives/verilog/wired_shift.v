@@ -7,9 +7,9 @@ module wired_shift #(
     parameter K = 0,                  // the power of two
     parameter WY = 8, FY = 0, SY = 1  // y's
 ) (
-    input [WX-1:0] x, // word in
-    output [WY-1:0] y // x · 2^K
+    input [WX-1:0] x_in, // word in
+    output [WY-1:0] y_out // x · 2^K
 );
-  wire signed [WX:0] xs = {SX != 0 && x[WX-1], x};
-  requantize #(.IW(WX + 1), .SHIFT(FX - K - FY), .W(WY), .S(SY), .QUANT(0), .OVF(0)) fit (.x(xs), .y(y));
+  wire signed [WX:0] xs = {SX != 0 && x_in[WX-1], x_in};
+  requantize #(.IW(WX + 1), .SHIFT(FX - K - FY), .W(WY), .S(SY), .QUANT(0), .OVF(0)) fit (.x(xs), .y(y_out));
 endmodule
