@@ -43,6 +43,7 @@ struct SynthOptions {
   double freq_mhz = 0;
   int timeout_s = 0;
   bool json = false;
+  bool no_parts = false; ///< no Fmax bound from the parts
 };
 
 CLI::App* add_verilog(CLI::App& app, VerilogOptions& o);

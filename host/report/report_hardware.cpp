@@ -3,6 +3,7 @@
 
 #include "hwsim/core/embedded.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -105,6 +106,35 @@ SynthData read_synth_data(const std::string& text_in, const std::string& name) {
     if (f.is_number() && f.get<double>() > 0) r.fmax_mhz = f.get<double>();
     else if (!f.is_null()) throw SynthDataError(where + ": synth.fmax_mhz is neither a clock nor null");
     r.fmax_note = text(m, "synth.fmax_note", where);
+    if (m.contains("synth") && m["synth"].contains("fmax_bound")) {
+      const json& b = m["synth"]["fmax_bound"];
+      const json& bf = at(b, "fmax_mhz", where + ": synth.fmax_bound");
+      if (bf.is_number() && bf.get<double>() > 0) {
+        r.bound_mhz = bf.get<double>();
+        r.bounding_part = text(b, "bounding_part", where + ": synth.fmax_bound");
+        r.bounding_target = text(b, "bounding_target", where + ": synth.fmax_bound");
+      } else if (!bf.is_null()) {
+        throw SynthDataError(where + ": synth.fmax_bound.fmax_mhz is neither a clock nor null");
+      }
+      const json& parts = at(b, "parts", where + ": synth.fmax_bound");
+      if (!parts.is_array()) throw SynthDataError(where + ": synth.fmax_bound.parts is not a list");
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        const std::string pw = fmt::format("{}: synth.fmax_bound.parts[{}]", where, k);
+        SynthPart p;
+        p.path = text(parts[k], "path", pw);
+        p.module = text(parts[k], "module", pw);
+        const json& t = at(parts[k], "target", pw);
+        if (t.is_string()) p.target = t.get<std::string>();
+        const json& pf = at(parts[k], "fmax_mhz", pw);
+        if (pf.is_number()) p.fmax_mhz = pf.get<double>();
+        const json& fb = at(parts[k], "fallback", pw);
+        p.fallback = fb.is_boolean() && fb.get<bool>();
+        p.luts = number(parts[k], "luts", pw);
+        p.dsps = number(parts[k], "dsps", pw);
+        if (p.target.empty()) r.unplaced.push_back(p.path);
+        r.parts.push_back(p);
+      }
+    }
     const std::string device = text(m, "synth.device", where), yosys = text(m, "synth.tools.yosys", where);
     const std::string nextpnr = text(m, "synth.tools.nextpnr-ice40", where);
     if (i == 0) {
@@ -126,11 +156,12 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
       if (c.subsystem.available && c.subsystem.params == m.params()) return &c;
     return nullptr;
   };
-  bool all_fit = true, any_fmax = false, any_dsp = false;
+  bool all_fit = true, any_fmax = false, any_dsp = false, any_bound = false;
   for (const auto& m : s.methods) {
     all_fit = all_fit && m.fits;
     any_fmax = any_fmax || m.fmax_mhz.has_value();
     any_dsp = any_dsp || m.dsps > 0;
+    any_bound = any_bound || m.bound_mhz.has_value();
   }
   d.para(fmt::format(
       "The whole Fig. 4.10 subsystem (fig4_10) built for each complete method, exported as Verilog (hwsim verilog) "
@@ -142,7 +173,16 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
       s.device, s.yosys, any_dsp ? ", multipliers in DSPs" : "; the device has no DSPs, so the multipliers are LUTs "
                                                               "and carries and the area is on one scale",
       s.nextpnr));
-  if (!all_fit)
+  if (!all_fit && any_bound)
+    d.para("Where a method does not fit the device, the cells are the logic alone as Yosys maps it, not placed. "
+           "Its clock is then an Fmax bound (hwsim synth's): each part of the subsystem (the devices the export "
+           "writes as sub-modules: the normal path, BVCOS, BVBRDF, BVDS, …) placed and routed alone with registers "
+           "on its ports, on the " + s.device + " or, where that cannot hold it, on the other iCE40, and the least "
+           "of their Fmax taken. It is an upper bound: every path of the whole runs through some part's logic, so "
+           "none is shorter than the longest inside a part, while the paths between parts and the longer routes "
+           "of the whole on one chip are not in it. The pixel rates at the bound are as much as the subsystem "
+           "could reach, not what it reaches.");
+  else if (!all_fit)
     d.para("Where a method does not fit the device, the numbers are the logic alone as Yosys maps it, not placed, "
            "and there is no Fmax: the rates below are then per clock, each method at the same clock.");
 
@@ -155,23 +195,70 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
   std::vector<std::vector<std::string>> rows;
   const SynthMethod* conv = nullptr;
   const SynthMethod* conv_cq2 = nullptr;
+  const auto part_name = [](const std::string& path) {
+    // fig4_10.BVCOS → BVCOS; a split part keeps its device: BVNT.N1
+    const auto dot = path.find('.');
+    return dot == std::string::npos ? path : path.substr(dot + 1);
+  };
   for (const auto& m : s.methods) {
     if (m.normals == "baseline" && m.specular == "blinn") conv = &m;
     if (m.normals == "baseline" && m.specular == "cq2") conv_cq2 = &m;
     const claims::MethodCost* c = cost_of(m);
     const double cpp = m.clocks_per_pixel();
-    const std::string rate = m.fmax_mhz ? fmt::format("{:.3g}", *m.fmax_mhz / cpp) : "—";
+    const auto clk = m.clock_mhz();
+    const std::string rate =
+        clk ? fmt::format("{}{:.3g}", m.fmax_mhz ? "" : "≤ ", *clk / cpp) : "—";
     const std::string ge = c ? fmt::format("{:.1f}", c->subsystem.gates.ge / 1000) : "—";
     const std::string per = c ? fmt::format("{:.1f}", static_cast<double>(m.luts) / (c->subsystem.gates.ge / 1000))
                               : "—";
-    rows.push_back({label(m.normals, m.specular), std::to_string(m.luts), std::to_string(m.carries),
-                    std::to_string(m.flip_flops), std::to_string(m.dsps), std::to_string(m.ram_bits),
-                    fit_text(m), m.fmax_mhz ? fmt::format("{:.1f}", *m.fmax_mhz) : "not placed",
-                    fmt::format("{:.2f}", cpp), rate, ge, per});
+    std::vector<std::string> row{label(m.normals, m.specular), std::to_string(m.luts), std::to_string(m.carries),
+                                 std::to_string(m.flip_flops), std::to_string(m.dsps), std::to_string(m.ram_bits),
+                                 fit_text(m), m.fmax_mhz ? fmt::format("{:.1f}", *m.fmax_mhz) : "not placed"};
+    if (any_bound) {
+      row.push_back(m.bound_mhz ? fmt::format("≤ {:.1f}", *m.bound_mhz) : "—");
+      row.push_back(m.bound_mhz ? part_name(m.bounding_part) + " (" + m.bounding_target + ")" : "—");
+    }
+    row.insert(row.end(), {fmt::format("{:.2f}", cpp), rate, ge, per});
+    rows.push_back(row);
   }
-  d.table({"method", "LUT4", "carries", "flip-flops", "DSPs", "RAM bits", "fits " + s.device, "Fmax MHz",
-           "clocks/pixel", "Mpixels/s at Fmax", "estimate kGE", "LUT4 per kGE"},
-          rows);
+  std::vector<std::string> head{"method", "LUT4", "carries", "flip-flops", "DSPs", "RAM bits", "fits " + s.device,
+                                "Fmax MHz"};
+  if (any_bound) head.insert(head.end(), {"Fmax bound MHz", "bounded by"});
+  head.insert(head.end(), {"clocks/pixel", any_bound ? "Mpixels/s at Fmax or bound" : "Mpixels/s at Fmax",
+                           "estimate kGE", "LUT4 per kGE"});
+  d.table(head, rows);
+
+  // The parts behind the bounds: each module once, with the methods that use it.
+  if (any_bound) {
+    struct Row {
+      SynthPart p;
+      std::vector<std::string> methods;
+    };
+    std::vector<Row> parts;
+    for (const auto& m : s.methods)
+      for (const auto& p : m.parts) {
+        auto it = std::find_if(parts.begin(), parts.end(), [&](const Row& r) {
+          return r.p.module == p.module && r.p.target == p.target && r.p.fmax_mhz == p.fmax_mhz;
+        });
+        if (it == parts.end()) parts.push_back({p, {label(m.normals, m.specular)}});
+        else it->methods.push_back(label(m.normals, m.specular));
+      }
+    std::vector<std::vector<std::string>> prow;
+    for (const auto& r : parts) {
+      std::string used;
+      for (const auto& x : r.methods) used += (used.empty() ? "" : ", ") + x;
+      prow.push_back({part_name(r.p.path), r.p.module,
+                      r.p.target.empty() ? "neither" : r.p.target + (r.p.fallback ? " (fallback)" : ""),
+                      std::to_string(r.p.luts), std::to_string(r.p.dsps),
+                      r.p.fmax_mhz ? fmt::format("{:.1f}", *r.p.fmax_mhz) : "—",
+                      r.methods.size() == s.methods.size() ? "all" : used});
+    }
+    d.para("The parts, each placed and routed alone (a module shared by several methods, the same Verilog, "
+           "once); the LUT4s and DSPs are its own as placed, on the device named. A part that fits neither iCE40 "
+           "was split into its sub-modules where it has any; one named \"neither\" has none and is not in the "
+           "bound.");
+    d.table({"part", "module", "placed on", "LUT4", "DSPs", "Fmax MHz", "methods"}, prow);
+  }
 
   // How far the estimate was off: its ratios between methods against the
   // FPGA's, the absolute scale (LUTs per GE) being the cell library's. With
@@ -232,9 +319,11 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
     for (const auto& m : s.methods) {
       const SynthMethod* r = ref_for(m);
       if (r == nullptr || &m == r || m.normals == "baseline") continue;
-      const bool clocked = m.fmax_mhz && r->fmax_mhz;
-      const double rate_m = (clocked ? *m.fmax_mhz : 1.0) / m.clocks_per_pixel();
-      const double rate_r = (clocked ? *r->fmax_mhz : 1.0) / r->clocks_per_pixel();
+      const bool clocked = m.clock_mhz() && r->clock_mhz();
+      const bool bounded = clocked && !(m.fmax_mhz && r->fmax_mhz);
+      const bool mixed = bounded && (m.fmax_mhz || r->fmax_mhz);
+      const double rate_m = (clocked ? *m.clock_mhz() : 1.0) / m.clocks_per_pixel();
+      const double rate_r = (clocked ? *r->clock_mhz() : 1.0) / r->clocks_per_pixel();
       const double q = rate_m / rate_r;
       std::vector<std::string> row{label(m.normals, m.specular), claim_of(m.normals), ratio(q)};
       const auto per = [&](long a, long b) {
@@ -244,7 +333,7 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
       for (const auto& x : per(m.luts, r->luts)) row.push_back(x);
       if (any_dsp)
         for (const auto& x : per(m.dsps, r->dsps)) row.push_back(x);
-      row.push_back(clocked ? "at each one's Fmax" : "at one clock for both");
+      row.push_back(!clocked ? "at one clock for both" : mixed ? "at one's Fmax, the other's bound" : bounded ? "at each one's Fmax bound" : "at each one's Fmax");
       sp.push_back(row);
     }
     d.para("The thesis's speed-up claims are for software; in hardware every method here makes a pixel a clock "
@@ -252,7 +341,11 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
            "model: the rate of one subsystem, the rate at equal area (pixels per second per LUT4" +
            std::string(any_dsp ? ", and per DSP" : "") +
            ") and the area at equal rate (LUT4s" + std::string(any_dsp ? ", DSPs" : "") +
-           " for the same pixels per second; below 1 is smaller).");
+           " for the same pixels per second; below 1 is smaller)." +
+           std::string(any_bound ? " Where the clocks are Fmax bounds the ratios are of bounds: how far each "
+                                   "whole subsystem would fall below its bound is not known, and may differ "
+                                   "between methods."
+                                 : ""));
     std::vector<std::string> head{"method", "thesis's claim (software)", "rate, one subsystem",
                                   "rate at equal LUT4s", "LUT4s at equal rate"};
     if (any_dsp) head.insert(head.end(), {"rate at equal DSPs", "DSPs at equal rate"});

@@ -24,6 +24,14 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// One part of a subsystem placed alone (hwsim synth's Fmax bound).
+struct SynthPart {
+  std::string path, module, target; ///< target empty: placed on neither iCE40
+  bool fallback = false;            ///< on the other iCE40 than the data's
+  std::optional<double> fmax_mhz;
+  long luts = 0, dsps = 0;
+};
+
 /// One method's subsystem as synthesised (the design alone, without the
 /// wrapper's pin registers).
 struct SynthMethod {
@@ -33,7 +41,13 @@ struct SynthMethod {
   std::string fit_reason;
   std::optional<double> fmax_mhz;
   std::string fmax_note;
+  std::optional<double> bound_mhz; ///< the least Fmax of the parts, each placed alone: an upper bound
+  std::string bounding_part, bounding_target;
+  std::vector<SynthPart> parts;     ///< empty: no bound in the data
+  std::vector<std::string> unplaced;
   long span_m9 = 0, span_m33 = 0; ///< clocks of one span of 9 and of 33 pixels
+  /// The clock the rates are at: the Fmax when the whole was placed, else the bound.
+  std::optional<double> clock_mhz() const { return fmax_mhz ? fmax_mhz : bound_mhz; }
   /// The slope of the span's clocks over its pixels.
   double clocks_per_pixel() const { return static_cast<double>(span_m33 - span_m9) / 24.0; }
   /// "method=bisect brdf=cq2", as claims::SubsystemCost::params.

@@ -8,6 +8,7 @@
 #include <doctest/doctest.h>
 
 #include <string>
+#include <vector>
 
 using namespace hwsim;
 using namespace hwsim::host;
@@ -16,8 +17,9 @@ namespace {
 
 // Two methods: the conventional normal path, 1000 LUTs and 20 DSPs at 50 MHz,
 // a pixel a clock (13 clocks for 9 pixels, 37 for 33); bisection, 720 LUTs
-// and 12 DSPs at 60 MHz, also a pixel a clock. The bisection's does not fit:
-// 9000 logic cells.
+// and 12 DSPs, also a pixel a clock. The bisection's does not fit (9000
+// logic cells): its clock is the bound, 60 MHz, the least of its placed
+// parts' (BVcos's, below BVNT.N1's 70 on the fallback device; BVN unplaced).
 const char* kData = R"({
   "schematic": "fig4_10", "target": "ice40-hx8k",
   "methods": [
@@ -28,7 +30,15 @@ const char* kData = R"({
     {"normals": "bisect", "specular": "cq2", "span_clocks": {"m9": 22, "m33": 46},
      "synth": {"design": {"luts": 720, "carries": 250, "flip_flops": 400, "dsps": 12, "ram_bits": 4096},
                "fits": false, "reason": "I/O pins: 700 needed, 206 available; logic cells: 9000 needed, 7680 available",
-               "fmax_mhz": 60.0, "fmax_note": "", "device": "iCE40HX8K",
+               "fmax_mhz": null, "fmax_note": "", "device": "iCE40HX8K",
+               "fmax_bound": {"fmax_mhz": 60.0, "bounding_part": "fig4_10.BVcos", "bounding_target": "ice40-hx8k",
+                 "parts": [
+                   {"path": "fig4_10.BVcos", "module": "cos_gamma", "target": "ice40-hx8k", "fallback": false,
+                    "fmax_mhz": 60.0, "luts": 300, "dsps": 0},
+                   {"path": "fig4_10.BVNT.N1", "module": "interp", "target": "ice40-up5k", "fallback": true,
+                    "fmax_mhz": 70.0, "luts": 500, "dsps": 4},
+                   {"path": "fig4_10.BVN", "module": "vector_h", "target": null, "fallback": false,
+                    "fmax_mhz": null, "luts": 4556, "dsps": 0}]},
                "tools": {"yosys": "0.23", "nextpnr-ice40": "0.4"}}}
   ]
 })";
@@ -62,8 +72,16 @@ TEST_CASE("the synthesis data file reads into methods with their clocks per pixe
   CHECK(s.methods[1].dsps == 12);
   CHECK(s.methods[1].ram_bits == 4096);
   CHECK(!s.methods[1].fits);
-  REQUIRE(s.methods[1].fmax_mhz.has_value());
-  CHECK(*s.methods[1].fmax_mhz == doctest::Approx(60.0));
+  CHECK_FALSE(s.methods[1].fmax_mhz.has_value());
+  REQUIRE(s.methods[1].bound_mhz.has_value());
+  CHECK(*s.methods[1].bound_mhz == doctest::Approx(60.0));
+  CHECK(*s.methods[1].clock_mhz() == doctest::Approx(60.0));
+  CHECK(s.methods[1].bounding_part == "fig4_10.BVcos");
+  REQUIRE(s.methods[1].parts.size() == 3);
+  CHECK(s.methods[1].parts[1].fallback);
+  CHECK(s.methods[1].unplaced == std::vector<std::string>{"fig4_10.BVN"});
+  CHECK(*s.methods[0].clock_mhz() == doctest::Approx(50.0)); // placed whole: its own Fmax, no bound
+  CHECK(s.methods[0].parts.empty());
 }
 
 TEST_CASE("a synthesis data file without a field, or not JSON, is refused with the file and the field named") {
@@ -85,14 +103,19 @@ TEST_CASE("the hardware section shows cells, Fmax and rate beside the estimate, 
   CAPTURE(md);
   // Cells, the fit without the pins, Fmax, rate (60 MHz / 1 clock), the
   // estimate (76 kGE) and LUT4 per kGE (720 / 76 = 9.47).
-  CHECK(has(md, "| bisect + cq2 | 720 | 250 | 400 | 12 | 4096 | no: logic cells: 9000 needed, 7680 available | 60.0 | "
-                "1.00 | 60 | 76.0 | 9.5 |"));
-  CHECK(has(md, "| conventional + cq2 | 1000 | 300 | 200 | 20 | 0 | fits | 50.0 | 1.00 | 50 | 100.0 | 10.0 |"));
+  CHECK(has(md, "| bisect + cq2 | 720 | 250 | 400 | 12 | 4096 | no: logic cells: 9000 needed, 7680 available | not placed | "
+                "≤ 60.0 | BVcos (ice40-hx8k) | 1.00 | ≤ 60 | 76.0 | 9.5 |"));
+  CHECK(has(md, "| conventional + cq2 | 1000 | 300 | 200 | 20 | 0 | fits | 50.0 | — | — | 1.00 | 50 | 100.0 | 10.0 |"));
+  // The parts: each with its device (the fallback marked), the unplaced one named "neither".
+  CHECK(has(md, "| BVcos | cos_gamma | ice40-hx8k | 300 | 0 | 60.0 | bisect + cq2 |"));
+  CHECK(has(md, "| BVNT.N1 | interp | ice40-up5k (fallback) | 500 | 4 | 70.0 | bisect + cq2 |"));
+  CHECK(has(md, "| BVN | vector_h | neither | 4556 | 0 | — | bisect + cq2 |"));
+  CHECK(has(md, "upper bound"));
   // Multipliers: the estimate's 40/60 = 0.67 against the DSPs' 12/20 = 0.60,
   // off by 0.667/0.6 − 1 = +11 %; the rest 36/40 = 0.90 against the LUTs'
   // 720/1000 = 0.72, off by +25 %.
   CHECK(has(md, "| bisect + cq2 | conventional + cq2 | 0.67× | 0.60× | +11 % | 0.90× | 0.72× | +25 % |"));
   // Rate 60/50 = 1.20×; per LUT 1.2/0.72 = 1.67×, LUTs per rate 0.72/1.2 =
   // 0.60×; per DSP 1.2/0.6 = 2.00×, DSPs per rate 0.50×; at their Fmax.
-  CHECK(has(md, ": 2.4× faster | 1.20× | 1.67× | 0.60× | 2.00× | 0.50× | at each one's Fmax |"));
+  CHECK(has(md, ": 2.4× faster | 1.20× | 1.67× | 0.60× | 2.00× | 0.50× | at one's Fmax, the other's bound |"));
 }
