@@ -179,7 +179,10 @@ public:
   std::vector<PartResult> run() {
     const SourceFile* top = file_of(r_.files, r_.top + ".v");
     if (top == nullptr) throw SynthInputError(fmt::format("no module {} in the design", r_.top));
-    split(top->text, r_.top_path.empty() ? r_.top : r_.top_path);
+    const std::string path = r_.top_path.empty() ? r_.top : r_.top_path;
+    // A top without sub-modules is its one part: on the other device, then.
+    if (sub_instances(top->text, modules_).empty()) part(r_.top, path);
+    else split(top->text, path);
     std::vector<PartResult> out;
     for (const auto& m : order_) out.push_back(results_.at(m));
     return out;

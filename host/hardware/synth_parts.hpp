@@ -7,7 +7,8 @@
 // Fmax of the parts is an upper bound of the whole's (paths between parts,
 // and the routing of the whole, are not in it). A part that fits neither
 // device is split into its own sub-modules where it has any; one without
-// any is reported unplaced, its logic alone.
+// any is reported unplaced, its logic alone. A top without sub-modules is
+// its own one part (so it is tried on the other iCE40).
 #pragma once
 
 #include "host/hardware/synth.hpp"

@@ -147,6 +147,20 @@ TEST_CASE("the bound is the least Fmax over the parts, the part named; a split p
   CHECK(t.find("Fmax bound 60.00 MHz, set by t.BIG.D") != std::string::npos);
 }
 
+TEST_CASE("a top without sub-modules is its own one part, placed on the other iCE40 when the chosen cannot hold it") {
+  std::vector<SourceFile> files{{"register.v", "module register; endmodule\n"}, {"c.v", module("c", {})}};
+  PartsRequest r = request(files, "ice40-up5k");
+  r.top = "c";
+  r.top_path = "c";
+  Stub stub;
+  const FmaxBound b = fmax_bound(r, std::ref(stub));
+  REQUIRE(b.parts.size() == 1);
+  CHECK(b.bounding_path == "c");
+  CHECK(b.bounding_target == "ice40-hx8k"); // C fits the HX8K alone
+  CHECK(*b.fmax_mhz == doctest::Approx(150.0));
+  CHECK(b.parts[0].fallback);
+}
+
 TEST_CASE("bound_of: none when no part has an Fmax; the generic target has no bound") {
   PartResult p;
   p.path = "t.X";
