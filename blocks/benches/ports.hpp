@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hwsim/core/simulator.hpp"
+#include "blocks/numerics/splitmix.hpp"
 #include "hwsim/fixed/format.hpp"
 
 #include <cstdint>
@@ -38,23 +39,9 @@ struct SweepDimension {
   std::string domain; ///< the range in words, for errors
 };
 
-/// A tiny portable generator (SplitMix64) so sweeps give the same points on
-/// every platform for the same seed.
-class Rng {
-public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [lo, hi].
-  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1p-53; }
-
-private:
-  std::uint64_t s_;
-};
+/// Sweeps draw from SplitMix64, so they give the same points on every
+/// platform for the same seed.
+using Rng = numerics::SplitMix64;
 
 struct PortSpec {
   std::string name;

@@ -5,6 +5,8 @@
 #pragma once
 
 #include "blocks/benches/ch4/fig4_10.hpp"
+#include "blocks/figures/ch3/fig3_2.hpp"
+#include "host/bench/workload.hpp"
 #include "hwsim/schedule/schedule.hpp"
 #include "host/bench/lane_drivers.hpp"
 
@@ -40,11 +42,12 @@ inline double thread_cpu_now() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-/// Times the clock loop: wall clock and this thread's CPU time.
+/// Times the clock loop: wall clock and this thread's CPU time, into a Run
+/// or a LaneRun.
 struct Timer {
   std::chrono::steady_clock::time_point w0 = std::chrono::steady_clock::now();
   double c0 = thread_cpu_now();
-  void stop(Run& r) const {
+  template <class R> void stop(R& r) const {
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     r.cpu_s = thread_cpu_now() - c0;
   }
@@ -77,6 +80,13 @@ struct Case {
 
 /// The schematics in the bench, in the table's order.
 std::span<const Case> cases();
+
+/// Span `sp` of the peers' stimulus into Fig. 3.2's inputs, its frame
+/// buffer cleared for the span's m pixels (start is the caller's).
+void load_span(figures::Fig3_2& s, const peers::Span32& sp);
+/// Fig. 3.2's frame-buffer writes of the span into `h` in order, address
+/// then data each; how many there were.
+std::uint64_t mix_writes(const figures::Fig3_2& s, peers::Hash& h);
 
 /// fig4_10's workload, span after span: one light, end normals up to 60°
 /// apart, H anywhere, m = 2 … 256 (one draw after another from `rng`).

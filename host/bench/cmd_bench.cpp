@@ -166,14 +166,8 @@ int cmd_bench(const BenchOptions& o) {
       r.lanes = o.lanes;
       r.run = [&c, clocks, L = o.lanes] {
         const LaneRun x = c.lanes(clocks, L);
-        Run y;
-        y.clocks = x.clocks;
-        y.pixels = x.pixels;
-        y.hash = x.hash;
-        y.wall_s = x.wall_s;
-        y.cpu_s = x.cpu_s;
-        y.all_clocks = x.all_clocks;
-        return y;
+        return Run{.clocks = x.clocks, .pixels = x.pixels, .hash = x.hash, .wall_s = x.wall_s, .cpu_s = x.cpu_s,
+                   .all_clocks = x.all_clocks};
       };
       rows.push_back(std::move(r));
     };

@@ -41,30 +41,40 @@ schematics::Params with(Scheduling scheduling) {
   return p;
 }
 
+// What every driver does before its clock loop (the schematic built, its
+// VCD opened, the wait at `go`) and after it (the VCD closed inside the
+// timing, the hash).
+struct Setup {
+  schematics::Instance inst;
+  Traced tr;
+  Setup(const char* id, Scheduling scheduling, const std::string& vcd_path, StartLine* go)
+      : inst(schematics::instantiate(id, with(scheduling))), tr(*inst.sim, vcd_path) {
+    if (go) go->wait();
+  }
+  template <class B> B& bench() { return static_cast<B&>(*inst.top); }
+  Run finish(Run r, const Timer& t, const peers::Hash& h) {
+    tr.close(r);
+    t.stop(r);
+    r.hash = h.h;
+    return r;
+  }
+};
+
 Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
-  auto inst = schematics::instantiate("fig3_2", with(scheduling));
-  auto& b = static_cast<schematics::Fig3_2Bench&>(*inst.top);
+  Setup set("fig3_2", scheduling, vcd_path, go);
+  auto& b = set.bench<schematics::Fig3_2Bench>();
   auto& s = b.dev;
-  Traced tr(*inst.sim, vcd_path);
-  if (go) go->wait();
   peers::SplitMix64 rng(peers::seed);
   peers::Hash h;
   Run r;
   const Timer t;
   bool first = true;
   while (r.clocks < clocks) {
-    const peers::Span32 sp = peers::next_span(rng);
-    s.dphi.write(sp.dphi);
-    s.phi.write(sp.phi);
-    s.psi.write(sp.psi);
-    s.cos_beta.write(sp.cos_beta);
-    s.m1.write(sp.m1);
-    s.fbx.clear(sp.m1 + 1);
-    s.fbd.clear(sp.m1 + 1);
+    load_span(s, peers::next_span(rng));
     b.start().write(1);
     // A later span is written after a rising edge and committed with the
     // falling one; the first must settle before the first edge.
-    if (first) inst.sim->settle();
+    if (first) set.inst.sim->settle();
     first = false;
     std::uint64_t k = 0;
     bool done = false;
@@ -75,27 +85,16 @@ Run hwsim_fig3_2(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
       if (k == 1) b.start().write(0);
       if ((done = b.finished())) break;
     }
-    const auto& x = s.fbx.words();
-    const auto& d = s.fbd.words();
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      h.mix(x[i]);
-      h.mix(d[i]);
-    }
-    r.pixels += x.size();
+    r.pixels += mix_writes(s, h);
     if (done) h.mix(k);
   }
-  tr.close(r);
-  t.stop(r);
-  r.hash = h.h;
-  return r;
+  return set.finish(r, t, h);
 }
 
 Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
-  auto inst = schematics::instantiate("fig3_6", with(scheduling));
-  auto& b = static_cast<schematics::Fig3_6Bench&>(*inst.top);
+  Setup set("fig3_6", scheduling, vcd_path, go);
+  auto& b = set.bench<schematics::Fig3_6Bench>();
   auto& s = b.dev;
-  Traced tr(*inst.sim, vcd_path);
-  if (go) go->wait();
   peers::SplitMix64 rng(peers::seed);
   peers::Hash h;
   Run r;
@@ -109,7 +108,7 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
   };
   b.start().write(1);
   put(peers::next_pixel(rng));
-  inst.sim->settle();
+  set.inst.sim->settle();
   const Signal& w = s.w_word();
   for (; r.clocks < clocks; ++r.clocks) {
     b.clock().step();
@@ -121,10 +120,7 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
     put(peers::next_pixel(rng));
   }
   r.pixels = r.clocks;
-  tr.close(r);
-  t.stop(r);
-  r.hash = h.h;
-  return r;
+  return set.finish(r, t, h);
 }
 
 // The whole Fig. 4.10 subsystem (its default method and model), span after
@@ -132,10 +128,8 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
 // anywhere, m = 2 … 256 (fig4_10_span). Its peer is Verilator on its export
 // (export_peer.cpp).
 Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* go, Scheduling scheduling) {
-  auto inst = schematics::instantiate("fig4_10", with(scheduling));
-  auto& s = static_cast<schematics::Fig4_10Bench&>(*inst.top);
-  Traced tr(*inst.sim, vcd_path);
-  if (go) go->wait();
+  Setup set("fig4_10", scheduling, vcd_path, go);
+  auto& s = set.bench<schematics::Fig4_10Bench>();
   schematics::Rng rng(peers::seed);
   peers::Hash h;
   Run r;
@@ -150,13 +144,30 @@ Run hwsim_fig4_10(std::uint64_t clocks, const std::string& vcd_path, StartLine* 
     r.clocks += k;
     r.pixels += static_cast<std::uint64_t>(in.m);
   }
-  tr.close(r);
-  t.stop(r);
-  r.hash = h.h;
-  return r;
+  return set.finish(r, t, h);
 }
 
 } // namespace
+
+void load_span(figures::Fig3_2& s, const peers::Span32& sp) {
+  s.dphi.write(sp.dphi);
+  s.phi.write(sp.phi);
+  s.psi.write(sp.psi);
+  s.cos_beta.write(sp.cos_beta);
+  s.m1.write(sp.m1);
+  s.fbx.clear(sp.m1 + 1);
+  s.fbd.clear(sp.m1 + 1);
+}
+
+std::uint64_t mix_writes(const figures::Fig3_2& s, peers::Hash& h) {
+  const auto& x = s.fbx.words();
+  const auto& d = s.fbd.words();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    h.mix(x[i]);
+    h.mix(d[i]);
+  }
+  return x.size();
+}
 
 schematics::Fig4_10Bench::SpanInput fig4_10_span(schematics::Rng& rng) {
   const auto unit = [&] {

@@ -1,4 +1,4 @@
-// The lane rows' drivers: the one-instance drivers' loops (cmd_bench.cpp),
+// The lane rows' drivers: the one-instance drivers' loops (hwsim_drivers.cpp),
 // lane by lane.
 #include "host/bench/lane_drivers.hpp"
 
@@ -10,8 +10,6 @@
 #include "host/bench/bench_rows.hpp"
 #include "host/bench/workload.hpp"
 
-#include <chrono>
-#include <ctime>
 #include <stdexcept>
 #include <vector>
 
@@ -19,20 +17,7 @@ namespace hwsim::host {
 
 namespace {
 
-double thread_cpu() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-struct Timer {
-  std::chrono::steady_clock::time_point w0 = std::chrono::steady_clock::now();
-  double c0 = thread_cpu();
-  void stop(LaneRun& r) const {
-    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-    r.cpu_s = thread_cpu() - c0;
-  }
-};
+using bench::Timer;
 
 schematics::Instance levelised(const char* id) {
   schematics::Params p;
@@ -51,27 +36,12 @@ LaneRun lanes_fig3_2(std::uint64_t clocks, int L) {
   std::vector<peers::Hash> h(static_cast<std::size_t>(L));
   for (int l = 0; l < L; ++l) rng.emplace_back(peers::seed + static_cast<std::uint64_t>(l));
   LaneRun r;
-  const auto mix_writes = [&](peers::Hash& hl) {
-    const auto& x = s.fbx.words();
-    const auto& d = s.fbd.words();
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      hl.mix(x[i]);
-      hl.mix(d[i]);
-    }
-    r.pixels += x.size();
-  };
+  const auto mix_writes = [&](peers::Hash& hl) { r.pixels += bench::mix_writes(s, hl); };
   const Timer t;
   // Every lane a span as soon as its last is done, as the one-instance loop.
   lanes.drive(
       [&](int l) {
-        const peers::Span32 sp = peers::next_span(rng[static_cast<std::size_t>(l)]);
-        s.dphi.write(sp.dphi);
-        s.phi.write(sp.phi);
-        s.psi.write(sp.psi);
-        s.cos_beta.write(sp.cos_beta);
-        s.m1.write(sp.m1);
-        s.fbx.clear(sp.m1 + 1);
-        s.fbd.clear(sp.m1 + 1);
+        bench::load_span(s, peers::next_span(rng[static_cast<std::size_t>(l)]));
         return true;
       },
       [&](int l, std::uint64_t k) {
@@ -115,7 +85,7 @@ LaneRun lanes_fig3_6(std::uint64_t clocks, int L) {
     for (std::size_t l = 0; l < n; ++l) {
       peers::SplitMix64 g(rng[l]);
       const peers::Pixel36 p = peers::next_pixel(g);
-      rng[l] = g.s;
+      rng[l] = g.state;
       cg[l] = p.cos_gamma;
       nn[l] = p.n;
       kr[l] = p.ks_r;

@@ -5,21 +5,14 @@
 // every engine sees the same words: no doubles, no formats.
 #pragma once
 
+#include "blocks/numerics/splitmix.hpp"
+
 #include <cstdint>
 
 namespace hwsim::peers {
 
-/// SplitMix64, as schematics::Rng: one draw per span (fig3_2) or per clock (fig3_6).
-struct SplitMix64 {
-  std::uint64_t s;
-  explicit SplitMix64(std::uint64_t seed) : s(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-};
+/// The sweeps' generator: one draw per span (fig3_2) or per clock (fig3_6).
+using numerics::SplitMix64;
 
 /// FNV-1a over 64-bit words: h = (h ^ w) · 0x100000001b3. Every output word
 /// of every clock goes in, so equal hashes mean equal outputs (up to a 2^−64

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "host/io/output.hpp"
+#include "host/io/scoped.hpp"
 
 #include <array>
 #include <cstddef>
@@ -85,12 +86,10 @@ void ensure_image_module();
 /// first EXR written does not wait for it. The first EXR write or read waits
 /// for the load if it is still running; a load that failed is retried there,
 /// which reports the error. Joined on destruction.
-class ImageModulePreload {
+class ImageModulePreload : host::io::Scoped {
 public:
   ImageModulePreload();
   ~ImageModulePreload();
-  ImageModulePreload(const ImageModulePreload&) = delete;
-  ImageModulePreload& operator=(const ImageModulePreload&) = delete;
 
 private:
   std::thread thread_;

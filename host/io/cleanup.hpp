@@ -6,6 +6,8 @@
 // outputs or the whole new set, never a mix.
 #pragma once
 
+#include "host/io/scoped.hpp"
+
 #include <string>
 
 namespace hwsim::host::io {
@@ -41,12 +43,10 @@ private:
 
 /// While one lives, a signal that would remove the temporaries is held; the
 /// last one to go delivers it (temporaries removed, then the default action).
-class HoldSignals {
+class HoldSignals : io::Scoped {
 public:
   HoldSignals();
   ~HoldSignals();
-  HoldSignals(const HoldSignals&) = delete;
-  HoldSignals& operator=(const HoldSignals&) = delete;
 };
 
 /// Removes every registered path now. Async-signal-safe: for a program's own

@@ -63,20 +63,20 @@ SceneImages render_scene(const std::string& name, bool quick, const claims::Meth
   cells.push_back({{name + "_reference.png", name + ": reference (exact Blinn–Phong)"}});
   SceneImages si;
   si.scene = name;
+  // The hardware's image where the renderer gives one, else the formulas'.
+  const auto image = [&](const claims::MethodSpec& m) -> std::pair<render::Image, std::string> {
+    if (renderer)
+      if (std::optional<render::Image> img = renderer(scene, m)) return {std::move(*img), "hardware"};
+    return {claims::render_formulas(scene, m).image, "formulas"};
+  };
   for (const auto& [m, rows] : kSheet) {
-    std::optional<render::Image> img;
-    std::string source = "formulas";
-    if (renderer) {
-      img = renderer(scene, m);
-      if (img) source = "hardware";
-    }
-    if (!img) img = claims::render_formulas(scene, m).image;
-    const render::Metrics met = render::compare(ref.image, *img, &ref.coverage);
+    const auto [img, source] = image(m);
+    const render::Metrics met = render::compare(ref.image, img, &ref.coverage);
     si.metrics.emplace_back(m, met);
     si.sources.push_back(source);
     const std::string stem = name + "_" + file_stem(m);
-    out.png.emplace_back(stem + ".png", *img);
-    out.png.emplace_back(stem + "_diff.png", render::heat_map(ref.image, *img, 16, &ref.coverage));
+    out.png.emplace_back(stem + ".png", img);
+    out.png.emplace_back(stem + "_diff.png", render::heat_map(ref.image, img, 16, &ref.coverage));
     cells.push_back({{stem + ".png", fmt::format("{}: {} ({}; PSNR {:.1f} dB)", name, m.label(), source,
                                                  met.overall.psnr)},
                      {stem + "_diff.png", fmt::format("{}: difference from the reference, max {} levels", name,
@@ -85,14 +85,8 @@ SceneImages render_scene(const std::string& name, bool quick, const claims::Meth
   // The normal paths alone (exact cos^n): metrics only, for the cost plot.
   for (const std::string normals : {"bisect", "quadratic", "fwd-diff", "angular"}) {
     const claims::MethodSpec m{normals, "blinn"};
-    std::optional<render::Image> img;
-    std::string source = "formulas";
-    if (renderer) {
-      img = renderer(scene, m);
-      if (img) source = "hardware";
-    }
-    if (!img) img = claims::render_formulas(scene, m).image;
-    si.metrics.emplace_back(m, render::compare(ref.image, *img, &ref.coverage));
+    const auto [img, source] = image(m);
+    si.metrics.emplace_back(m, render::compare(ref.image, img, &ref.coverage));
     si.sources.push_back(source);
   }
   return si;

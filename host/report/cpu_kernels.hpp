@@ -63,30 +63,27 @@ inline float rsqrt_fast(float x) {
 // ---------------------------------------------------- per-pixel normalisation
 
 /// The conventional way: v = N_a + t(N_b − N_a) interpolated linearly, then
-/// v/|v| with std::sqrt and a division. v is formed from t, not accumulated,
-/// so the compiler can vectorise the loop: the best plain C++ baseline.
-inline void lerp_sqrt(const SpanIn& s, V3* out) {
+/// `unit(v)`. v is formed from t, not accumulated, so the compiler can
+/// vectorise the loop: the best plain C++ baseline.
+template <class Unit> inline void lerp_then(const SpanIn& s, V3* out, Unit unit) {
   const V3 na = s.na, nb = s.nb;
   const int m = s.m;
   const float dt = 1.0f / static_cast<float>(m - 1);
   const V3 d = nb - na;
-  for (int i = 0; i < m; ++i) {
-    const V3 v = na + d * (static_cast<float>(i) * dt);
+  for (int i = 0; i < m; ++i) out[i] = unit(na + d * (static_cast<float>(i) * dt));
+}
+
+/// v/|v| with std::sqrt and a division.
+inline void lerp_sqrt(const SpanIn& s, V3* out) {
+  lerp_then(s, out, [](const V3& v) {
     const float len = std::sqrt(dot(v, v));
-    out[i] = {v.x / len, v.y / len, v.z / len};
-  }
+    return V3{v.x / len, v.y / len, v.z / len};
+  });
 }
 
 /// The same with the fast reciprocal square root.
 inline void lerp_rsqrt(const SpanIn& s, V3* out) {
-  const V3 na = s.na, nb = s.nb;
-  const int m = s.m;
-  const float dt = 1.0f / static_cast<float>(m - 1);
-  const V3 d = nb - na;
-  for (int i = 0; i < m; ++i) {
-    const V3 v = na + d * (static_cast<float>(i) * dt);
-    out[i] = v * rsqrt_fast(dot(v, v));
-  }
+  lerp_then(s, out, [](const V3& v) { return v * rsqrt_fast(dot(v, v)); });
 }
 
 // ----------------------------------------------------------- binary bisection

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
+#include <string>
+#include <utility>
 
 namespace hwsim::host::report {
 
@@ -37,17 +39,24 @@ plot::Series hw_abs_series(const std::string& label, const std::string& id, cons
   return s;
 }
 
+// An approximation's error over its domain: log y from `ymin`, the legend
+// outside (inside, it covers the curves at the domain's ends).
+plot::Plot error_plot(std::string title, std::string xlabel, std::string ylabel, double ymin) {
+  plot::Plot p;
+  p.title = std::move(title);
+  p.xlabel = std::move(xlabel);
+  p.ylabel = std::move(ylabel);
+  p.log_y = true;
+  p.ymin = ymin;
+  p.legend_outside = true;
+  return p;
+}
+
 } // namespace
 
 plot::Plot inv_sqrt_plot(int n, int hw_n) {
   const auto sets = approx::inv_sqrt_sets();
-  plot::Plot p;
-  p.title = "1/sqrt(2 + z) on [√2, 2]: |p(z) − f(z)|";
-  p.xlabel = "z = 2 cos ψ";
-  p.ylabel = "absolute error";
-  p.log_y = true;
-  p.ymin = 1e-7;
-  p.legend_outside = true; // inside, it covers the curves at the domain's ends
+  plot::Plot p = error_plot("1/sqrt(2 + z) on [√2, 2]: |p(z) − f(z)|", "z = 2 cos ψ", "absolute error", 1e-7);
   const double lo = std::numbers::sqrt2, hi = 2;
   for (const char* name : {"thesis-1", "thesis-2", "minimax-abs-1", "chebyshev-2", "minimax-abs-2"})
     p.series.push_back(poly_abs_series(name, approx::inv_sqrt_2pz, approx::find_set(sets, name).a, lo, hi, n));
@@ -58,13 +67,7 @@ plot::Plot inv_sqrt_plot(int n, int hw_n) {
 
 plot::Plot h_plot(int n, int hw_n) {
   const auto sets = approx::h_sets();
-  plot::Plot p;
-  p.title = "h(r) = 1/sqrt(2(1 + r)) on [0, 1]: |p(r) − h(r)|";
-  p.xlabel = "r = N_l·N_p";
-  p.ylabel = "absolute error";
-  p.log_y = true;
-  p.ymin = 1e-7;
-  p.legend_outside = true; // inside, it covers the curves at the domain's ends
+  plot::Plot p = error_plot("h(r) = 1/sqrt(2(1 + r)) on [0, 1]: |p(r) − h(r)|", "r = N_l·N_p", "absolute error", 1e-7);
   for (const char* name : {"thesis-3", "chebyshev-2", "minimax-abs-2", "chebyshev-3", "minimax-rel-3"})
     p.series.push_back(poly_abs_series(name, approx::h_of_r, approx::find_set(sets, name).a, 0, 1, n));
   p.series.push_back(hw_abs_series("h, thesis-3, 16 bits", "h", "coeffs=thesis-3", "r", "h", 0, 1, hw_n));
@@ -74,13 +77,8 @@ plot::Plot h_plot(int n, int hw_n) {
 plot::Plot arccos_plot(int n, int hw_n) {
   const auto rows = approx::table31_printed();
   const auto fitted = approx::fitted_arccos_rows();
-  plot::Plot p;
-  p.title = "arccos x by Table 3.1: |p(x) − arccos x|";
-  p.xlabel = "x";
-  p.ylabel = "absolute error (rad)";
-  p.log_y = true;
-  p.ymin = 1e-6;
-  p.legend_outside = true; // inside, it covers the last row's error near x = 1
+  // (The legend inside would cover the last row's error near x = 1.)
+  plot::Plot p = error_plot("arccos x by Table 3.1: |p(x) − arccos x|", "x", "absolute error (rad)", 1e-6);
   plot::Series printed, fit;
   printed.label = "Table 3.1 as printed";
   fit.label = "minimax fits (rel; abs on the last row)";

@@ -13,6 +13,7 @@
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
 #include "blocks/primitives/wired_shift.hpp"
+#include "blocks/numerics/splitmix.hpp"
 #include "hwsim/core/clock.hpp"
 #include "tests/support/exact.hpp"
 #include "tests/support/testbench.hpp"
@@ -974,27 +975,21 @@ wide wfloor_div(wide n, wide d) {
   if (n % d != 0 && n < 0) --q;
   return q;
 }
-std::uint64_t next_random(std::uint64_t& s) { // SplitMix64
-  std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
 // Random bits biased toward the words' extremes (all ones, the sign bit alone, 0).
-std::uint64_t edgy(std::uint64_t& s) {
-  const std::uint64_t r = next_random(s);
+std::uint64_t edgy(numerics::SplitMix64& s) {
+  const std::uint64_t r = s.next();
   switch (r % 8) {
   case 0: return ~0ull;
   case 1: return 0;
   case 2: return 1ull << 63 >> (r >> 58);
   case 3: return (1ull << 63 >> (r >> 58)) - 1;
-  default: return next_random(s);
+  default: return s.next();
   }
 }
 } // namespace
 
 TEST_CASE("adders, comparators and multi-operand adders of 60–64 bits wrap, saturate and order exactly") {
-  std::uint64_t seed = 0xadd5;
+  numerics::SplitMix64 rng(0xadd5);
   for (int w : {60, 61, 62, 63, 64})
     for (bool is_signed : {true, false}) {
       CAPTURE(w);
@@ -1029,7 +1024,7 @@ TEST_CASE("adders, comparators and multi-operand adders of 60–64 bits wrap, sa
       sim.elaborate();
       int bad = 0;
       for (int n = 0; n < 4000; ++n) {
-        const std::uint64_t ab = wbits(edgy(seed), w), bb = wbits(edgy(seed), w), cb = wbits(edgy(seed), w - 2);
+        const std::uint64_t ab = wbits(edgy(rng), w), bb = wbits(edgy(rng), w), cb = wbits(edgy(rng), w - 2);
         const int s = n & 1, ci = (n >> 1) & 1;
         t.a.write(ab);
         t.b.write(bb);
@@ -1055,7 +1050,7 @@ TEST_CASE("adders, comparators and multi-operand adders of 60–64 bits wrap, sa
 }
 
 TEST_CASE("multipliers of 58–64 bits together round and saturate the exact product") {
-  std::uint64_t seed = 0x3a1;
+  numerics::SplitMix64 rng(0x3a1);
   // (wa, wb): products of 58 … 64 bits, either side of the 64-bit path's 61.
   for (auto [wa, wb] : {std::pair{29, 29}, {31, 30}, {31, 31}, {32, 31}, {32, 32}})
     for (bool is_signed : {true, false}) {
@@ -1084,7 +1079,7 @@ TEST_CASE("multipliers of 58–64 bits together round and saturate the exact pro
       sim.elaborate();
       int bad = 0;
       for (int n = 0; n < 4000; ++n) {
-        const std::uint64_t ab = wbits(edgy(seed), wa), bb = wbits(edgy(seed), wb);
+        const std::uint64_t ab = wbits(edgy(rng), wa), bb = wbits(edgy(rng), wb);
         t.a.write(ab);
         t.b.write(bb);
         sim.settle();
@@ -1102,7 +1097,7 @@ TEST_CASE("multipliers of 58–64 bits together round and saturate the exact pro
 }
 
 TEST_CASE("accumulators of 60–64 bits add, subtract and saturate exactly") {
-  std::uint64_t seed = 0xacc;
+  numerics::SplitMix64 rng(0xacc);
   for (int w : {60, 62, 63, 64})
     for (bool is_signed : {true, false}) {
       CAPTURE(w);
@@ -1116,7 +1111,7 @@ TEST_CASE("accumulators of 60–64 bits add, subtract and saturate exactly") {
       sim2.elaborate();
       int bad = 0;
       for (int n = 0; n < 2000; ++n) {
-        const std::uint64_t qb = wbits(edgy(seed), w), db = wbits(edgy(seed), w);
+        const std::uint64_t qb = wbits(edgy(rng), w), db = wbits(edgy(rng), w);
         const int s = n & 1;
         const wide vq = wvalue(qb, w, is_signed), vd = wvalue(db, w, is_signed);
         const wide ud = s ? static_cast<wide>(wbits(~db, w)) : static_cast<wide>(db);

@@ -15,6 +15,7 @@
 #include "blocks/benches/ch2/h.hpp"
 #include "host/cli/sweep_core.hpp"
 #include "host/cli/trace.hpp"
+#include "tests/support/hwsim_process.hpp"
 #include "tests/support/vcd_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -75,12 +76,7 @@ std::string binary(i64 r, int w) {
 
 Params params(std::initializer_list<std::pair<const std::string, std::string>> kv) { return Params{kv, "", ""}; }
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "ch2_norm_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("ch2_norm_test", test); }
 
 // ---- vectors in double ----
 

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <type_traits>
 #include <cmath>
 #include <filesystem>
@@ -28,6 +29,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <sys/wait.h>
 #include <vector>
 
@@ -674,6 +676,40 @@ template <class B, class Words> void check_pixels(B& fig, const Words& out, unsi
   for (unsigned i = 0; i < m; ++i)
     for (int j = 0; j < 3; ++j) CHECK(n[3 * i + j] == value(out[i][j], 16));
 }
+
+// Runs `fig` through the example span with `m` pixels clock by clock beside
+// the integer model, whose `schedule(m)` has as many steps as the figure
+// takes clocks: before each edge the sequencer's `controls` (a control's
+// name and the step's bit for it) are the step's; after the edge the model takes the step
+// (`model(u, step, st)`), uPC must be the step's, and `registers(st)`
+// checks the rest. Every step runs, no more, and the pixels are the model's
+// word for word. Returns the span's set-up.
+template <class Schedule> using StepOf = typename std::invoke_result_t<Schedule, unsigned>::value_type;
+template <class B, class Schedule, class State, class Model, class Registers>
+SetUp clock_by_clock(B& fig, unsigned m, Schedule schedule, State st,
+                     std::initializer_list<std::pair<const char*, bool StepOf<Schedule>::*>> controls, Model model,
+                     Registers registers) {
+  Span s = kExample;
+  s.m = m;
+  const SetUp u = set_up(s, fig.set().a);
+  const auto sched = schedule(m);
+  REQUIRE(sched.size() == std::remove_cvref_t<decltype(fig.dev)>::clocks_for(m));
+  fig.begin(values_of(s));
+  std::size_t k = 0;
+  do {
+    REQUIRE(k < sched.size());
+    for (const auto& [name, bit] : controls) CHECK(fig.dev.seq.control(name).bit() == sched[k].*bit);
+    fig.step_clock();
+    model(u, sched[k], st);
+    ++k;
+    CAPTURE(k);
+    CHECK(fig.dev.seq.upc.read() == sched[k - 1].upc_after);
+    registers(st);
+  } while (!fig.finished());
+  CHECK(k == sched.size());
+  check_pixels(fig, st.out, m);
+  return u;
+}
 } // namespace
 
 TEST_CASE("Fig. 2.9b clock by clock: uPC, t, the products, Rg and CT follow the integer model (m = 4 and 5)") {
@@ -681,37 +717,20 @@ TEST_CASE("Fig. 2.9b clock by clock: uPC, t, the products, Rg and CT follow the 
     CAPTURE(m);
     Hw<Fig2_9bBench> hw("fig2_9b");
     auto& fig = hw.fig;
-    Span s = kExample;
-    s.m = m;
-    const SetUp u = set_up(s, fig.set().a);
-    const auto sched = horner_schedule(m);
-    REQUIRE(sched.size() == Fig2_9b::clocks_for(m));
-    HornerState st;
-    fig.begin(values_of(s));
-    std::size_t k = 0;
-    do {
-      REQUIRE(k < sched.size());
-      // The controls of this clock, before its edge, are the schedule's.
-      CHECK(fig.dev.seq.control("OUT.valid").bit() == sched[k].out);
-      CHECK(fig.dev.seq.control("Mx1.sel").bit() == sched[k].mx1);
-      CHECK(fig.dev.seq.control("Mx2.sel").bit() == sched[k].mx2);
-      fig.step_clock();
-      horner_clock(u, sched[k], st);
-      ++k;
-      CAPTURE(k);
-      CHECK(fig.dev.seq.upc.read() == sched[k - 1].upc_after);
-      CHECK(ll(raw(fig.dev.tg.t())) == ll(st.t));
-      CHECK(ll(raw(fig.dev.ct.q)) == ll(st.ct));
-      const Fig2_9bLane* lanes[3] = {&fig.dev.x, &fig.dev.y, &fig.dev.z};
-      for (int j = 0; j < 3; ++j) {
-        CAPTURE(j);
-        CHECK(ll(raw(lanes[j]->mul.p)) == ll(st.mul[j]));
-        CHECK(ll(raw(lanes[j]->rg.q)) == ll(st.rg[j]));
-      }
-    } while (!fig.finished());
-    CHECK(k == sched.size());
-    // The pixels, word for word.
-    check_pixels(fig, st.out, m);
+    const SetUp u = clock_by_clock(
+        fig, m, horner_schedule, HornerState{},
+        {{"OUT.valid", &HornerClock::out}, {"Mx1.sel", &HornerClock::mx1}, {"Mx2.sel", &HornerClock::mx2}},
+        horner_clock,
+        [&](const HornerState& model) {
+          CHECK(ll(raw(fig.dev.tg.t())) == ll(model.t));
+          CHECK(ll(raw(fig.dev.ct.q)) == ll(model.ct));
+          const Fig2_9bLane* lanes[3] = {&fig.dev.x, &fig.dev.y, &fig.dev.z};
+          for (int j = 0; j < 3; ++j) {
+            CAPTURE(j);
+            CHECK(ll(raw(lanes[j]->mul.p)) == ll(model.mul[j]));
+            CHECK(ll(raw(lanes[j]->rg.q)) == ll(model.rg[j]));
+          }
+        });
     // t ends where the last pair's second pixel is: (m − 1)·Δt, or m·Δt
     // (the phantom) for odd m — each step exact, none lost.
     CHECK(ll(raw(fig.dev.tg.t())) == ll(static_cast<i128>(m % 2 ? m : m - 1) * u.dt));
@@ -723,33 +742,17 @@ TEST_CASE("Fig. 2.10 clock by clock: uPC, SU's RG, W (Rg1), N (Rg2) and CT follo
     CAPTURE(m);
     Hw<Fig2_10Bench> hw("fig2_10");
     auto& fig = hw.fig;
-    Span s = kExample;
-    s.m = m;
-    const SetUp u = set_up(s, fig.set().a);
-    const auto sched = fd_schedule(m);
-    REQUIRE(sched.size() == Fig2_10::clocks_for(m));
-    FdState st;
-    fig.begin(values_of(s));
-    std::size_t k = 0;
-    do {
-      REQUIRE(k < sched.size());
-      CHECK(fig.dev.seq.control("SU.BK.open").bit() == sched[k].bk);
-      CHECK(fig.dev.seq.control("OUT.valid").bit() == sched[k].out);
-      fig.step_clock();
-      fd_clock(u, sched[k], st);
-      ++k;
-      CAPTURE(k);
-      CHECK(fig.dev.seq.upc.read() == sched[k - 1].upc_after);
-      CHECK(ll(raw(fig.dev.ct.q)) == ll(st.ct));
-      for (int j = 0; j < 3; ++j) {
-        CAPTURE(j);
-        CHECK(ll(raw(fig.dev.lane(j).su.rg.q)) == ll(st.rg[j]));
-        CHECK(ll(raw(fig.dev.lane(j).rg1.q)) == ll(st.rg1[j]));
-        CHECK(ll(raw(fig.dev.lane(j).rg2.q)) == ll(st.rg2[j]));
-      }
-    } while (!fig.finished());
-    CHECK(k == sched.size());
-    check_pixels(fig, st.out, m);
+    const SetUp u = clock_by_clock(fig, m, fd_schedule, FdState{},
+                                   {{"SU.BK.open", &FdClock::bk}, {"OUT.valid", &FdClock::out}}, fd_clock,
+        [&](const FdState& model) {
+          CHECK(ll(raw(fig.dev.ct.q)) == ll(model.ct));
+          for (int j = 0; j < 3; ++j) {
+            CAPTURE(j);
+            CHECK(ll(raw(fig.dev.lane(j).su.rg.q)) == ll(model.rg[j]));
+            CHECK(ll(raw(fig.dev.lane(j).rg1.q)) == ll(model.rg1[j]));
+            CHECK(ll(raw(fig.dev.lane(j).rg2.q)) == ll(model.rg2[j]));
+          }
+        });
     // What SU left: RG = G·Δt², Rg1 = W_0 + (m − 1)·D.
     const int Y = 16 + figures::quad::kFdGuardBits;
     for (int j = 0; j < 3; ++j) {
@@ -785,21 +788,19 @@ TEST_CASE("forward differences equal direct evaluation within the accumulated ro
     CAPTURE(s.m);
     const SetUp u = set_up(s, f.fig.set().a);
     const int Y = u.F + figures::quad::kFdGuardBits, scale = u.X + 2 * u.T;
-    std::vector<std::array<i128, 3>> fd_pre, direct_pre;
-    // Fig. 2.10: Rg2 whenever the sinks take a pixel.
-    f.fig.begin(values_of(s));
-    do {
-      if (f.fig.dev.seq.control("OUT.valid").bit())
-        fd_pre.push_back({raw(f.fig.dev.x.rg2.q), raw(f.fig.dev.y.rg2.q), raw(f.fig.dev.z.rg2.q)});
-      f.fig.step_clock();
-    } while (!f.fig.finished());
-    // Fig. 2.9a: Sm3 (combinational) whenever the sinks take a pixel.
-    a.fig.begin(values_of(s));
-    do {
-      if (a.fig.dev.seq.control("OUT.valid").bit())
-        direct_pre.push_back({raw(a.fig.dev.x.sm3.sum), raw(a.fig.dev.y.sm3.sum), raw(a.fig.dev.z.sm3.sum)});
-      a.fig.step_clock();
-    } while (!a.fig.finished());
+    // A lane's word before the output rounding, whenever the sinks take a pixel.
+    const auto pre_rounding = [&](auto& fig, auto word) {
+      std::vector<std::array<i128, 3>> v;
+      fig.begin(values_of(s));
+      do {
+        if (fig.dev.seq.control("OUT.valid").bit()) v.push_back({word(fig.dev.x), word(fig.dev.y), word(fig.dev.z)});
+        fig.step_clock();
+      } while (!fig.finished());
+      return v;
+    };
+    // Fig. 2.10: Rg2. Fig. 2.9a: Sm3 (combinational).
+    const auto fd_pre = pre_rounding(f.fig, [](const auto& lane) { return i128(raw(lane.rg2.q)); });
+    const auto direct_pre = pre_rounding(a.fig, [](const auto& lane) { return i128(raw(lane.sm3.sum)); });
     REQUIRE(fd_pre.size() == s.m);
     REQUIRE(direct_pre.size() == s.m);
     const auto nf = f.fig.outputs().at("n"), na = a.fig.outputs().at("n");
@@ -908,36 +909,36 @@ TEST_CASE("hwsim run --vcd of Figs. 2.9b and 2.10 passes the strict reader and s
     const testing::VcdFile f = testing::read_vcd_file(vcd.string()); // throws on any violation
     const SetUp u = set_up(kExample, coefficients("thesis-3"));
     const std::string top = id;
+    // The model takes the schedule's steps; `words(step, state, t)` checks
+    // the VCD after each edge against it.
+    const auto each_clock = [&](const auto& sched, auto st, auto model, auto words) {
+      for (std::size_t k = 1; k <= sched.size(); ++k) {
+        model(u, sched[k - 1], st);
+        CAPTURE(k);
+        words(sched[k - 1], st, after_clock(k));
+      }
+    };
     if (top == "fig2_9b") {
       for (const char* v : {"fig2_9b.SEQ.uPC", "fig2_9b.TG.Rg.q", "fig2_9b.X.Mx1.y", "fig2_9b.X.MUL.p",
                             "fig2_9b.X.Mx2.y", "fig2_9b.X.Sm.sum", "fig2_9b.Z.Rg.q", "fig2_9b.CT.q"})
         CHECK(testing::find_var(f, v) != nullptr);
-      const auto sched = horner_schedule(4);
-      HornerState st;
-      for (std::size_t k = 1; k <= sched.size(); ++k) {
-        horner_clock(u, sched[k - 1], st);
-        CAPTURE(k);
-        const std::uint64_t t = after_clock(k);
-        CHECK(testing::value_at(f, "fig2_9b.SEQ.uPC", t) == binary(sched[k - 1].upc_after, 4));
-        CHECK(testing::value_at(f, "fig2_9b.TG.Rg.q", t) == binary(st.t, 26));
-        CHECK(testing::value_at(f, "fig2_9b.X.MUL.p", t) == binary(st.mul[0], 27));
-        CHECK(testing::value_at(f, "fig2_9b.Z.Rg.q", t) == binary(st.rg[2], 27));
-      }
+      each_clock(horner_schedule(4), HornerState{}, horner_clock,
+                 [&](const HornerClock& c, const HornerState& st, std::uint64_t t) {
+                   CHECK(testing::value_at(f, "fig2_9b.SEQ.uPC", t) == binary(c.upc_after, 4));
+                   CHECK(testing::value_at(f, "fig2_9b.TG.Rg.q", t) == binary(st.t, 26));
+                   CHECK(testing::value_at(f, "fig2_9b.X.MUL.p", t) == binary(st.mul[0], 27));
+                   CHECK(testing::value_at(f, "fig2_9b.Z.Rg.q", t) == binary(st.rg[2], 27));
+                 });
     } else {
       for (const char* v : {"fig2_10.SEQ.uPC", "fig2_10.X.SU.RG.q", "fig2_10.X.SU.BK.y", "fig2_10.X.SU.MUL.p",
                             "fig2_10.X.Rg1.q", "fig2_10.X.Rg2.q", "fig2_10.CT.q"})
         CHECK(testing::find_var(f, v) != nullptr);
-      const auto sched = fd_schedule(4);
-      FdState st;
-      for (std::size_t k = 1; k <= sched.size(); ++k) {
-        fd_clock(u, sched[k - 1], st);
-        CAPTURE(k);
-        const std::uint64_t t = after_clock(k);
-        CHECK(testing::value_at(f, "fig2_10.SEQ.uPC", t) == binary(sched[k - 1].upc_after, 3));
+      each_clock(fd_schedule(4), FdState{}, fd_clock, [&](const FdClock& c, const FdState& st, std::uint64_t t) {
+        CHECK(testing::value_at(f, "fig2_10.SEQ.uPC", t) == binary(c.upc_after, 3));
         CHECK(testing::value_at(f, "fig2_10.X.SU.RG.q", t) == binary(st.rg[0], 40));
         CHECK(testing::value_at(f, "fig2_10.X.Rg1.q", t) == binary(st.rg1[0], 40));
         CHECK(testing::value_at(f, "fig2_10.Y.Rg2.q", t) == binary(st.rg2[1], 40));
-      }
+      });
     }
   }
 }

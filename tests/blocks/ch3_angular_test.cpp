@@ -9,6 +9,7 @@
 #include "blocks/benches/ch3/fig3_2.hpp"
 #include "blocks/benches/ch3/fig3_5.hpp"
 #include "host/cli/trace.hpp"
+#include "tests/support/hwsim_process.hpp"
 #include "tests/support/vcd_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -53,12 +54,7 @@ std::string binary(long long v, int width) {
   for (int i = width - 1; i >= 0; --i) s += ((static_cast<unsigned long long>(v) >> i) & 1) ? '1' : '0';
   return s;
 }
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "ch3_angular_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("ch3_angular_test", test); }
 // Runs `in` on `b` traced into `vcd`, from the state after the load to one
 // clock past done; returns the clocks run() took.
 std::uint64_t traced_run(schematics::Bench& b, const Values& in, const std::string& vcd) {

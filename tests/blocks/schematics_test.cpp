@@ -9,6 +9,7 @@
 #include "host/cli/trace.hpp"
 #include "tests/support/exact.hpp"
 #include "tests/support/gtkwave.hpp"
+#include "tests/support/hwsim_process.hpp"
 #include "tests/support/vcd_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -54,12 +55,7 @@ std::string binary(long long raw, int width) {
 
 long long raw(const Signal& s) { return static_cast<long long>(s.raw()); }
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "schematics_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("schematics_test", test); }
 
 // ---- Fig. 2.4 ----
 
@@ -507,14 +503,8 @@ TEST_CASE("a VCD of a Fig. 3.3 run has the sequence of docs/THESIS.md §4.2.3 pe
   // save file opens the datapath with fixed-point words shown as decimals.
   // Markers: 10000 ps (after clock 1) and 40000 ps (after clock 4).
   const testing::GtkwaveView view = testing::probe_with_gtkwave(vcd, gtkw, {10000, 40000});
-  if (!view.ran) {
-    MESSAGE("gtkwave or xvfb-run is not installed; GTKWave check skipped");
-    return;
-  }
-  std::vector<std::string> declared;
-  for (const auto& v : f.vars) declared.push_back(v.path);
-  std::sort(declared.begin(), declared.end());
-  CHECK(testing::gtkwave_base_names(view.facs) == declared);
+  if (!testing::gtkwave_ran(view)) return;
+  CHECK(testing::gtkwave_base_names(view.facs) == testing::var_paths(f));
   CHECK(view.save_file.find("fig3_3.gtkw") != std::string::npos);
 
   // Signal rows (no blank/group flag 0x200) pair up with `shown`, in order.

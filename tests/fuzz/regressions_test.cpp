@@ -4,6 +4,7 @@
 // microprogram goes through its target as libFuzzer runs it, so a finding
 // that comes back fails here without a fuzzing run.
 #include "tests/fuzz/targets.hpp"
+#include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
 
@@ -18,12 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using hwsim::testing::slurp;
 
 std::vector<fs::path> files_in(const fs::path& dir) {
   std::vector<fs::path> v;

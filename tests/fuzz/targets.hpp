@@ -2,7 +2,7 @@
 // a scene, an OBJ mesh, a microprogram, `--in`/`--param` values — with the
 // errors it may report accepted and everything else (a crash, a sanitizer
 // report, an exception it does not document, a broken invariant of what it
-// returns) a finding. libFuzzer's entry points (fuzz_*.cpp) call these, and
+// returns) a finding. libFuzzer's entry point (fuzz_entry.cpp, built once a target) calls these, and
 // the doctest suite replays the kept regression inputs through the same.
 #pragma once
 

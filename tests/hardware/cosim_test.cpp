@@ -12,6 +12,7 @@
 #include "host/hardware/cosim.hpp"
 #include "host/hardware/export.hpp"
 #include "host/hardware/tool_run.hpp"
+#include "tests/support/cosim_fault.hpp"
 #include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
@@ -34,12 +35,7 @@ using hwsim::testing::slurp;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "cosim_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("cosim_test", test); }
 
 /// An environment variable set for the scope (for this process and the
 /// hwsim it starts).
@@ -85,21 +81,7 @@ TEST_CASE("small schematics run bit for bit alike under Icarus and hwsim, every 
 }
 
 TEST_CASE("an adder exported one bit narrow makes the Icarus cosim fail at the adder's sum, with both words") {
-  REQUIRE_MESSAGE(hardware::on_path("iverilog"), "iverilog is not installed (scripts/setup.sh test installs it)");
-  Env fault("HWSIM_VERILOG_FAULT", "Adder");
-  auto e = hardware::export_schematic("fig2_5", {});
-  hardware::CosimRequest r;
-  r.simulator = hardware::Simulator::icarus;
-  r.clocks = 500;
-  r.work = out_dir("icarus_fault");
-  const auto res = hardware::cosim(e, r);
-  REQUIRE(res.first.has_value());
-  // Fig. 2.5's first adder is Sm1 of the Horner chain POLY; its sum one bit
-  // narrower loses the top bit, so the Verilog word is hwsim's without it.
-  CHECK(res.first->signal == "fig2_5.POLY.Sm1.sum");
-  const std::uint64_t top_bit = std::uint64_t{1} << (res.first->width - 1);
-  CHECK((res.first->hwsim & top_bit) != 0);
-  CHECK(res.first->rtl == (res.first->hwsim & ~top_bit));
+  testing::check_narrow_adder_caught(hardware::Simulator::icarus, 500, out_dir("icarus_fault"));
 }
 
 TEST_CASE("cosim ended by a signal while Verilator builds or while the model runs leaves no folder of its own") {
@@ -203,7 +185,7 @@ TEST_CASE("the hand-written peers' testbenches, driving the export instead, hash
     }
     std::ofstream(dir / "adapter.v") << fmt::format("module {0} (\n{1}\n);\n  {0}_export e ({2});\n{3}endmodule\n", id,
                                                     ports, conns, assigns);
-    std::vector<std::string> argv{"iverilog", "-g2005", "-o", "tb.vvp"};
+    std::vector<std::string> argv{"iverilog", "-g2005", "-I" + peers_src.string(), "-o", "tb.vvp"};
     for (const auto& m : d.modules) argv.push_back(m);
     argv.push_back("adapter.v");
     argv.push_back((peers_src / (id + "_tb.v")).string());

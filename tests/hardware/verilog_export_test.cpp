@@ -8,6 +8,7 @@
 #include "host/hardware/cosim.hpp"
 #include "host/hardware/export.hpp"
 #include "host/hardware/tool_run.hpp"
+#include "tests/support/cosim_fault.hpp"
 #include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
@@ -26,12 +27,7 @@ using hwsim::testing::slurp;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "verilog_export_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("verilog_export_test", test); }
 
 void write_files(const verilog::Design& d, const fs::path& dir) {
   fs::create_directories(dir);
@@ -44,11 +40,6 @@ std::pair<int, std::string> tool(const std::vector<std::string>& argv, const fs:
   const auto r = hardware::run_tool(argv, dir, log, std::chrono::steady_clock::now() + std::chrono::minutes(5));
   return {r.status, slurp(log)};
 }
-
-struct FaultEnv {
-  explicit FaultEnv(const char* kind) { setenv("HWSIM_VERILOG_FAULT", kind, 1); }
-  ~FaultEnv() { unsetenv("HWSIM_VERILOG_FAULT"); }
-};
 
 } // namespace
 
@@ -179,20 +170,7 @@ TEST_CASE("small schematics run bit for bit alike under Verilator and hwsim for 
 }
 
 TEST_CASE("an adder exported one bit narrow makes cosim fail at the adder's sum, with both words") {
-  REQUIRE_MESSAGE(hardware::on_path("verilator"), "verilator is not installed (scripts/setup.sh test installs it)");
-  FaultEnv fault("Adder");
-  auto e = hardware::export_schematic("fig2_5", {});
-  hardware::CosimRequest r;
-  r.clocks = 2000;
-  r.work = out_dir("cosim_fault");
-  const auto res = hardware::cosim(e, r);
-  REQUIRE(res.first.has_value());
-  // Fig. 2.5's first adder is Sm1 of the Horner chain POLY; a sum one bit
-  // narrower loses its top bit, so the Verilog word is hwsim's without it.
-  CHECK(res.first->signal == "fig2_5.POLY.Sm1.sum");
-  const std::uint64_t top_bit = std::uint64_t{1} << (res.first->width - 1);
-  CHECK((res.first->hwsim & top_bit) != 0);
-  CHECK(res.first->rtl == (res.first->hwsim & ~top_bit));
+  testing::check_narrow_adder_caught(hardware::Simulator::verilator, 2000, out_dir("cosim_fault"));
 }
 
 TEST_CASE("hwsim synth of Fig. 2.4 gives its gates, no flip-flop of its own and one result a clock") {

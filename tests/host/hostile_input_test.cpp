@@ -29,12 +29,7 @@ using hwsim::testing::spit;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "hostile_input" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("hostile_input", test); }
 
 hwsim::render::SceneError scene_error(const std::string& text, const std::string& file = "t.toml") {
   try {

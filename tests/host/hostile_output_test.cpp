@@ -35,12 +35,7 @@ using hwsim::testing::spit;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "hostile_output" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("hostile_output", test); }
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 

@@ -697,14 +697,8 @@ TEST_CASE("a VCD window traces only the spans touching it, passes the strict rea
 
   // GTKWave loads it headless with the subsystem's hierarchy.
   const auto view = hwsim::testing::probe_with_gtkwave((dir / "w.vcd").string(), (dir / "w.gtkw").string());
-  if (!view.ran) {
-    MESSAGE("gtkwave or xvfb-run is not installed; GTKWave check skipped");
-    return;
-  }
-  std::vector<std::string> declared;
-  for (const auto& v : f.vars) declared.push_back(v.path);
-  std::sort(declared.begin(), declared.end());
-  CHECK(hwsim::testing::gtkwave_base_names(view.facs) == declared);
+  if (!hwsim::testing::gtkwave_ran(view)) return;
+  CHECK(hwsim::testing::gtkwave_base_names(view.facs) == hwsim::testing::var_paths(f));
   bool seen = false;
   for (const auto& fac : view.facs) seen |= fac.rfind("fig4_10.BVBRDF.fig3_6.MUL2.p", 0) == 0;
   CHECK(seen);

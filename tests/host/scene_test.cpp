@@ -4,6 +4,7 @@
 // files with and without normals. Expected values are worked out here.
 #include "host/render/meshes.hpp"
 #include "host/render/scene.hpp"
+#include "tests/support/hwsim_process.hpp"
 
 #include <fmt/format.h>
 #include <doctest/doctest.h>
@@ -23,12 +24,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "scene_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("scene_test", test); }
 
 void write(const fs::path& p, const std::string& text) {
   std::ofstream f(p, std::ios::binary);

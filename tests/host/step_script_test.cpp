@@ -2,6 +2,7 @@
 // output on stdout, errors and failed expectations on stderr naming their
 // line, and exit status 1 when anything failed.
 #include <doctest/doctest.h>
+#include "tests/support/hwsim_process.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -14,28 +15,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = hwsim::testing::Exit;
 
 Result step(const std::string& test, const std::string& args, const std::string& script) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "step_script_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "in.txt", std::ios::binary) << script;
-  const std::string cmd = "'" + std::string(HWSIM_BINARY) + "' step " + args + " <'" + (dir / "in.txt").string() +
-                          "' >'" + (dir / "out.txt").string() + "' 2>'" + (dir / "err.txt").string() + "'";
-  const int rc = std::system(cmd.c_str());
-  REQUIRE(WIFEXITED(rc));
-  return {WEXITSTATUS(rc), slurp(dir / "out.txt"), slurp(dir / "err.txt")};
+  const Result x = hwsim::testing::hwsim_shell(hwsim::testing::test_dir("step_script_test", test), "step " + args, script);
+  REQUIRE(x.signal == 0);
+  return x;
 }
 
 } // namespace

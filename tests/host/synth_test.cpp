@@ -8,6 +8,7 @@
 #include "host/hardware/synth.hpp"
 #include "host/hardware/synth_parse.hpp"
 #include "host/hardware/tool_run.hpp"
+#include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -26,12 +27,7 @@ using namespace hwsim::hardware;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "synth_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("synth_test", test); }
 
 std::string library(const std::string& module) {
   return (fs::path(HWSIM_SOURCE_DIR) / "blocks/primitives/verilog" / (module + ".v")).string();
@@ -275,25 +271,13 @@ TEST_CASE("the wrapper reads the top's ports from Yosys's RTLIL and registers ea
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = hwsim::testing::Exit;
+using hwsim::testing::slurp;
 
 Result run_hwsim(const fs::path& dir, const std::string& args) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd =
-      "'" + std::string(HWSIM_BINARY) + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int rc = std::system(cmd.c_str());
-  REQUIRE(WIFEXITED(rc));
-  return {WEXITSTATUS(rc), slurp(out), slurp(err)};
+  const Result x = hwsim::testing::hwsim_shell(dir, args);
+  REQUIRE(x.signal == 0);
+  return x;
 }
 
 long lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }

@@ -70,10 +70,7 @@ TEST_CASE("a run's .gtkw opens zoomed to the whole dump, the primary marker and 
   // GTKWave, headless: the window starts at 0 and holds the whole dump with
   // under a tenth to spare; the primary marker is at done.
   const auto view = hwsim::testing::probe_with_gtkwave((dir / "f.vcd").string(), (dir / "f.gtkw").string());
-  if (!view.ran) {
-    MESSAGE("gtkwave or xvfb-run is not installed; GTKWave check skipped");
-    return;
-  }
+  if (!hwsim::testing::gtkwave_ran(view)) return;
   CHECK(view.max_time == 45000);
   CHECK(view.window_start == 0);
   CHECK(view.window_end >= 45000);

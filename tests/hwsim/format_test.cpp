@@ -9,6 +9,7 @@
 // model calls requantize, from_double, Format::raw or the shifts format.cpp
 // uses. The loops under test count their cases and report at most a dozen
 // mismatches each, so a broken rule gives a readable failure, not millions.
+#include "blocks/numerics/splitmix.hpp"
 #include "hwsim/fixed/format.hpp"
 #include "hwsim/fixed/requantize.hpp"
 
@@ -287,15 +288,9 @@ void check_overflow_modes(Tally& t, Call call, Want want, Label label) {
   }
 }
 
-/// Deterministic pseudo-random numbers (splitmix64).
-struct Random {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
+/// Deterministic pseudo-random numbers.
+struct Random : hwsim::numerics::SplitMix64 {
+  using SplitMix64::SplitMix64;
   int between(int lo, int hi) { return lo + (int)(next() % (std::uint64_t)(hi - lo + 1)); }
 };
 

@@ -10,6 +10,8 @@
 #include "blocks/primitives/wired_shift.hpp"
 #include "hwsim/core/clock.hpp"
 #include "hwsim/trace/vcd.hpp"
+#include "tests/support/counting_top.hpp"
+#include "tests/support/hwsim_process.hpp"
 #include "tests/support/testbench.hpp"
 
 #if __has_include("tests/support/vcd_reader.hpp")
@@ -50,18 +52,9 @@ std::string elaboration_error(Simulator& sim, const char* accepted) {
   return {};
 }
 
-std::filesystem::path out_dir(const std::string& test) {
-  const auto dir = std::filesystem::path(HWSIM_TEST_OUT) / "kernel_test" / test;
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path out_dir(const std::string& test) { return hwsim::testing::test_dir("kernel_test", test); }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using hwsim::testing::slurp;
 
 // A process that drives `net` with a fixed word: a second, competing driver.
 class Driver final : public Module {
@@ -1275,22 +1268,7 @@ TEST_CASE("a clock rejects a period under 2 ps and a multi-bit signal") {
 
 TEST_CASE("run_until(pred, max) returns the clocks it took and throws past max") {
   Simulator sim;
-  struct Top : Module {
-    Signal clk{*this, "clk", Format::bit()};
-    Clock gen{*this, clk};
-    Constant one{*this, "ONE", Format::bit(), 1};
-    Constant zero{*this, "ZERO", Format::bit(), 0};
-    Constant ld{*this, "LD", Format::u(4, 0), 0};
-    Counter ct{*this, "CT", 4};
-    explicit Top(Simulator& s) : Module(s, "top") {
-      ct.clk(clk);
-      ct.ld(ld.y);
-      ct.load(zero.y);
-      ct.clr(zero.y);
-      ct.en(one.y);
-      ct.up(one.y);
-    }
-  } t(sim);
+  testing::CountingTop t(sim, 4);
   sim.elaborate();
   // Counting up from 0, q = 5 after the fifth edge.
   CHECK(t.gen.run_until([&] { return t.ct.q.read() == 5; }, 100) == 5);

@@ -10,6 +10,9 @@
 #include "hwsim/core/clock.hpp"
 #include "hwsim/trace/vcd.hpp"
 
+#include "tests/support/counting_top.hpp"
+#include "tests/support/hwsim_process.hpp"
+
 #if __has_include("tests/support/vcd_reader.hpp")
 #include "tests/support/vcd_reader.hpp"
 #define HWSIM_HAVE_VCD_READER 1
@@ -33,12 +36,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path out_dir(const std::string& test) {
-  const fs::path dir = fs::path(HWSIM_TEST_OUT) / "vcd_golden_test" / test;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("vcd_golden_test", test); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -58,24 +56,8 @@ void check_strict(const std::string& text) {
 }
 
 // The golden circuit: a 2-bit counter counting up, everything tied.
-// Declaration order (and so identifier order): top.clk, then the children in
-// construction order — CLKGEN (no signals, no scope), ONE.y, ZERO.y, LD.y,
-// CT.q, CT.tc.
-struct CounterTop : Module {
-  Signal clk{*this, "clk", Format::bit()};
-  Clock gen{*this, clk}; // period 10000 ps: rises at 5000 + k·10000
-  Constant one{*this, "ONE", Format::bit(), 1};
-  Constant zero{*this, "ZERO", Format::bit(), 0};
-  Constant ld{*this, "LD", Format::u(2, 0), 0};
-  Counter ct{*this, "CT", 2};
-  explicit CounterTop(Simulator& s) : Module(s, "top") {
-    ct.clk(clk);
-    ct.ld(ld.y);
-    ct.load(zero.y);
-    ct.clr(zero.y);
-    ct.en(one.y);
-    ct.up(one.y);
-  }
+struct CounterTop : testing::CountingTop {
+  explicit CounterTop(Simulator& s) : CountingTop(s, 2) {}
 };
 
 // Elaborates CounterTop, traces it into `file` with `opt`, runs 4 clocks

@@ -23,12 +23,17 @@ add_custom_target(peer_roms DEPENDS ${PEER_ROMS})
 
 set(PEER_TARGETS peer_roms)
 
+# A peer program in C++, the repository root on its include path.
+function(peer_program target source)
+  add_executable(${target} ${source})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_compile_options(${target} PRIVATE ${PEER_CXX_FLAGS})
+  set(PEER_TARGETS ${PEER_TARGETS} ${target} PARENT_SCOPE)
+endfunction()
+
 # Hand-written loops.
 foreach(id ${PEER_SCHEMATICS})
-  add_executable(peer_${id}_handwritten handwritten_${id}.cpp)
-  target_include_directories(peer_${id}_handwritten PRIVATE ${CMAKE_SOURCE_DIR})
-  target_compile_options(peer_${id}_handwritten PRIVATE ${PEER_CXX_FLAGS})
-  list(APPEND PEER_TARGETS peer_${id}_handwritten)
+  peer_program(peer_${id}_handwritten handwritten_${id}.cpp)
 endforeach()
 
 # Icarus Verilog: the testbench and the netlist compiled to a vvp script.
@@ -37,9 +42,9 @@ find_program(VVP_EXECUTABLE vvp)
 if(IVERILOG_EXECUTABLE AND VVP_EXECUTABLE)
   foreach(id ${PEER_SCHEMATICS})
     add_custom_command(OUTPUT ${PEERS_OUT}/${id}_icarus.vvp
-      COMMAND ${IVERILOG_EXECUTABLE} -g2005 -Wall -o ${PEERS_OUT}/${id}_icarus.vvp
+      COMMAND ${IVERILOG_EXECUTABLE} -g2005 -Wall -I${PEERS_SRC} -o ${PEERS_OUT}/${id}_icarus.vvp
               ${PEERS_SRC}/primitives.v ${PEERS_SRC}/${id}.v ${PEERS_SRC}/${id}_tb.v
-      DEPENDS ${PEERS_SRC}/primitives.v ${PEERS_SRC}/${id}.v ${PEERS_SRC}/${id}_tb.v
+      DEPENDS ${PEERS_SRC}/primitives.v ${PEERS_SRC}/${id}.v ${PEERS_SRC}/${id}_tb.v ${PEERS_SRC}/workload.vh
       COMMENT "Peers: Icarus ${id}")
     add_custom_target(peer_${id}_icarus DEPENDS ${PEERS_OUT}/${id}_icarus.vvp)
     list(APPEND PEER_TARGETS peer_${id}_icarus)
@@ -71,7 +76,8 @@ if(VERILATOR_EXECUTABLE)
                 ${PEERS_SRC}/primitives.v ${PEERS_SRC}/${id}.v ${PEERS_SRC}/verilator_${id}.cpp
         COMMAND ${CMAKE_COMMAND} -E copy ${mdir}/V${id} ${PEERS_OUT}/${t}
         DEPENDS ${PEERS_SRC}/primitives.v ${PEERS_SRC}/${id}.v ${PEERS_SRC}/verilator_${id}.cpp
-                ${PEERS_SRC}/peer_common.hpp ${CMAKE_SOURCE_DIR}/host/bench/workload.hpp
+                ${PEERS_SRC}/peer_common.hpp ${PEERS_SRC}/verilator_peer.hpp ${CMAKE_SOURCE_DIR}/host/bench/workload.hpp
+                ${CMAKE_SOURCE_DIR}/blocks/numerics/splitmix.hpp
         COMMENT "Peers: Verilator ${t}"
         VERBATIM)
       add_custom_target(${t}_build DEPENDS ${PEERS_OUT}/${t})
@@ -90,14 +96,11 @@ if(PkgConfig_FOUND)
 endif()
 if(SYSTEMC_FOUND)
   foreach(id ${PEER_SCHEMATICS})
-    add_executable(peer_${id}_systemc systemc_${id}.cpp)
-    target_include_directories(peer_${id}_systemc PRIVATE ${CMAKE_SOURCE_DIR})
-    target_compile_options(peer_${id}_systemc PRIVATE ${PEER_CXX_FLAGS})
+    peer_program(peer_${id}_systemc systemc_${id}.cpp)
     target_link_libraries(peer_${id}_systemc PRIVATE PkgConfig::SYSTEMC)
     # Debian builds libsystemc as C++17, and SystemC checks the API version
     # (sc_api_version_2_3_4_cxx201703L) at link time.
     set_target_properties(peer_${id}_systemc PROPERTIES CXX_STANDARD 17)
-    list(APPEND PEER_TARGETS peer_${id}_systemc)
   endforeach()
   message(STATUS "bench peers: SystemC ${SYSTEMC_VERSION}")
 else()

@@ -15,20 +15,9 @@ module tb;
   fig3_2 dut (.clk(clk), .start(start), .dphi(dphi), .cos_beta(cos_beta), .psi(psi), .phi(phi), .m1(m1),
               .fb_we(fb_we), .fb_addr(fb_addr), .fb_data(fb_data), .busy(busy), .done(done));
 
-  reg [63:0] s, h, z, r, r2, m, dp, clocks, n, k, pixels;
+`include "workload.vh"
+  reg [63:0] r, r2, m, dp, k, pixels;
 
-  task next; // SplitMix64 into z
-    begin
-      s = s + 64'h9e3779b97f4a7c15;
-      z = s;
-      z = (z ^ (z >> 30)) * 64'hbf58476d1ce4e5b9;
-      z = (z ^ (z >> 27)) * 64'h94d049bb133111eb;
-      z = z ^ (z >> 31);
-    end
-  endtask
-  task mix(input [63:0] w);
-    h = (h ^ w) * 64'h100000001b3;
-  endtask
   task load_span;
     begin
       next; r = z;
@@ -46,10 +35,7 @@ module tb;
   endtask
 
   initial begin
-    if (!$value$plusargs("clocks=%d", n)) n = 1000;
-    s = 1;
-    h = 64'hcbf29ce484222325;
-    clocks = 0;
+    begin_run;
     pixels = 0;
     load_span;
     #5000;

@@ -12,20 +12,8 @@ module tb;
   fig3_6 dut (.clk(clk), .start(start), .cos_gamma(cos_gamma), .n(n_exp), .ks_r(ks_r), .ks_g(ks_g), .ks_b(ks_b),
               .w(w), .spec_r(spec_r), .spec_g(spec_g), .spec_b(spec_b), .busy(busy), .done(done));
 
-  reg [63:0] s, h, z, clocks, n;
+`include "workload.vh"
 
-  task next; // SplitMix64 into z
-    begin
-      s = s + 64'h9e3779b97f4a7c15;
-      z = s;
-      z = (z ^ (z >> 30)) * 64'hbf58476d1ce4e5b9;
-      z = (z ^ (z >> 27)) * 64'h94d049bb133111eb;
-      z = z ^ (z >> 31);
-    end
-  endtask
-  task mix(input [63:0] v);
-    h = (h ^ v) * 64'h100000001b3;
-  endtask
   task load_pixel;
     begin
       next;
@@ -38,10 +26,7 @@ module tb;
   endtask
 
   initial begin
-    if (!$value$plusargs("clocks=%d", n)) n = 1000;
-    s = 1;
-    h = 64'hcbf29ce484222325;
-    clocks = 0;
+    begin_run;
     load_pixel;
     #5000;
     while (clocks < n) begin

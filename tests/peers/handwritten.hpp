@@ -10,6 +10,7 @@
 #include "tests/peers/peer_common.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace hwsim::peers {
@@ -138,6 +139,23 @@ inline Outcome handwritten_fig3_6(std::uint64_t n, const std::vector<std::uint64
   }
   (void)done;
   return {clocks, clocks, h.h};
+}
+
+/// A hand-written peer's main: its arguments, the ROM images of schematic
+/// `id` (ID_prom.hex and ID_crom.hex in --roms, of the sizes given), then
+/// `loop(clocks, prom, crom)` timed and reported.
+template <class Loop>
+int handwritten_main(int argc, char** argv, const std::string& id, std::size_t prom_words, std::size_t crom_words,
+                     Loop loop) {
+  const Args a = parse_args(argc, argv);
+  if (!a.vcd.empty()) fail("the hand-written loop does not trace");
+  const auto prom = load_image(a.roms + "/" + id + "_prom.hex", prom_words);
+  const auto crom = load_image(a.roms + "/" + id + "_crom.hex", crom_words);
+  const Stopwatch t0;
+  const Outcome r = loop(a.clocks, prom, crom);
+  const double wall = t0.wall(), cpu = t0.cpu();
+  report(r.clocks, r.pixels, r.hash, wall, cpu);
+  return 0;
 }
 
 } // namespace hwsim::peers

@@ -3,14 +3,4 @@
 
 using namespace hwsim::peers;
 
-int main(int argc, char** argv) {
-  const Args a = parse_args(argc, argv);
-  if (!a.vcd.empty()) fail("the hand-written loop does not trace");
-  const auto prom = load_image(a.roms + "/fig3_6_prom.hex", 256);
-  const auto crom = load_image(a.roms + "/fig3_6_crom.hex", 2);
-  const Stopwatch t0;
-  const Outcome r = handwritten_fig3_6(a.clocks, prom, crom);
-  const double wall = t0.wall(), cpu = t0.cpu();
-  report(r.clocks, r.pixels, r.hash, wall, cpu);
-  return 0;
-}
+int main(int argc, char** argv) { return handwritten_main(argc, argv, "fig3_6", 256, 2, handwritten_fig3_6); }

@@ -128,15 +128,5 @@ struct Testbench : sc_module {
 } // namespace
 
 int sc_main(int argc, char** argv) {
-  const Args a = parse_args(argc, argv);
-  if (!a.vcd.empty()) fail("the SystemC peer does not trace");
-  sc_clock clk("clk", sc_time(10, SC_NS), 0.5, sc_time(5, SC_NS), true);
-  Testbench tb("tb", a.roms, a.clocks);
-  tb.clk(clk);
-  sc_start(SC_ZERO_TIME);
-  const Stopwatch t0;
-  sc_start();
-  const double wall = t0.wall(), cpu = t0.cpu();
-  report(tb.clocks, tb.clocks, tb.h.h, wall, cpu);
-  return 0;
+  return sc::systemc_main<Testbench>(argc, argv, [](const Testbench& tb) { return tb.clocks; });
 }

@@ -190,4 +190,21 @@ template <int AW, int NF, int SW, int TW, int NS> struct Sequencer : sc_module {
   }
 };
 
+/// A SystemC peer's sc_main: its arguments, a 10 ns clock into a
+/// `Testbench(name, roms, clocks)`, elaborated outside the timing, then run
+/// to the testbench's sc_stop() timed, and reported with `pixels(tb)`.
+template <class Testbench, class Pixels> int systemc_main(int argc, char** argv, Pixels pixels) {
+  const Args a = parse_args(argc, argv);
+  if (!a.vcd.empty()) fail("the SystemC peer does not trace");
+  sc_clock clk("clk", sc_time(10, SC_NS), 0.5, sc_time(5, SC_NS), true);
+  Testbench tb("tb", a.roms, a.clocks);
+  tb.clk(clk);
+  sc_start(SC_ZERO_TIME); // elaboration and initialisation, outside the timing
+  const Stopwatch t0;
+  sc_start();
+  const double wall = t0.wall(), cpu = t0.cpu();
+  report(tb.clocks, pixels(tb), tb.h.h, wall, cpu);
+  return 0;
+}
+
 } // namespace hwsim::peers::sc

@@ -1,36 +1,15 @@
 // Verilator harness for fig3_6.v: the stimulus and hash of
 // host/bench/workload.hpp; with PEER_TRACE every signal into a VCD.
-#include "tests/peers/peer_common.hpp"
+#include "tests/peers/verilator_peer.hpp"
 
 #include "Vfig3_6.h"
-#include "verilated.h"
-#ifdef PEER_TRACE
-#include "verilated_vcd_c.h"
-#endif
-
-#include <memory>
 
 using namespace hwsim::peers;
 
 int main(int argc, char** argv) {
   const Args a = parse_args(argc, argv);
-  const std::string prom = "+prom=" + a.roms + "/fig3_6_prom.hex", crom = "+crom=" + a.roms + "/fig3_6_crom.hex";
-  const char* vargv[] = {argv[0], prom.c_str(), crom.c_str()};
-  auto ctx = std::make_unique<VerilatedContext>();
-  ctx->commandArgs(3, vargv);
-  auto top = std::make_unique<Vfig3_6>(ctx.get());
-#ifdef PEER_TRACE
-  ctx->traceEverOn(true);
-  auto vcd = std::make_unique<VerilatedVcdC>();
-  top->trace(vcd.get(), 99);
-  if (a.vcd.empty()) fail("this peer traces: give --vcd FILE");
-  vcd->open(a.vcd.c_str());
-#define DUMP() vcd->dump(t += 5000)
-#else
-  if (!a.vcd.empty()) fail("this peer was built without tracing (use peer_fig3_6_verilator_trace)");
-#define DUMP() (void)0
-#endif
-  std::uint64_t t = 0;
+  VerilatorPeer<Vfig3_6> peer(a, argv[0], "fig3_6");
+  const auto& top = peer.top;
 
   SplitMix64 rng(seed);
   Hash h;
@@ -47,7 +26,7 @@ int main(int argc, char** argv) {
   for (; clocks < a.clocks; ++clocks) {
     top->clk = 1;
     top->eval();
-    DUMP();
+    peer.dump();
     h.mix(top->w);
     h.mix(top->spec_r);
     h.mix(top->spec_g);
@@ -55,11 +34,9 @@ int main(int argc, char** argv) {
     load();
     top->clk = 0;
     top->eval();
-    DUMP();
+    peer.dump();
   }
-#ifdef PEER_TRACE
-  vcd->close();
-#endif
+  peer.close_trace();
   const double wall = t0.wall(), cpu = t0.cpu();
   top->final();
   report(clocks, clocks, h.h, wall, cpu);

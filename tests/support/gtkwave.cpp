@@ -1,6 +1,8 @@
 // Headless GTKWave probe; see gtkwave.hpp.
 #include "tests/support/gtkwave.hpp"
 
+#include <doctest/doctest.h>
+
 #include <algorithm>
 #include <atomic>
 #include <charconv>
@@ -207,6 +209,11 @@ std::vector<std::string> gtkwave_base_names(const std::vector<std::string>& facs
     for (const auto& f : facs) names.push_back(gtkwave_base_name(f));
     std::sort(names.begin(), names.end());
     return names;
+}
+
+bool gtkwave_ran(const GtkwaveView& view) {
+  if (!view.ran) MESSAGE("gtkwave or xvfb-run is not installed; GTKWave check skipped");
+  return view.ran;
 }
 
 }  // namespace hwsim::testing

@@ -70,6 +70,10 @@ bool gtkwave_available();
 GtkwaveView probe_with_gtkwave(const std::string& vcd_path, const std::string& gtkw_path = "",
                                const std::vector<std::uint64_t>& marker_times = {});
 
+// Whether the probe ran; if not (the tools are not installed), the test's
+// log says its GTKWave check is skipped.
+bool gtkwave_ran(const GtkwaveView& view);
+
 // "top.sub.data[7:0]" -> "top.sub.data"; "top.one[0]" -> "top.one"; "top.clk" unchanged.
 std::string gtkwave_base_name(const std::string& fac);
 

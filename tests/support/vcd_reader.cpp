@@ -501,6 +501,13 @@ VcdFile read_vcd_file(const std::string& path) {
     }
 }
 
+std::vector<std::string> var_paths(const VcdFile& file) {
+    std::vector<std::string> v;
+    for (const auto& var : file.vars) v.push_back(var.path);
+    std::sort(v.begin(), v.end());
+    return v;
+}
+
 const VcdVar* find_var(const VcdFile& file, const std::string& path) {
     for (const auto& v : file.vars) {
         if (v.path == path) return &v;

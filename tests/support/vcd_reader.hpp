@@ -81,6 +81,9 @@ VcdFile read_vcd_file(const std::string& path);
 // The variable with that full dotted path (e.g. "top.sub.data"); nullptr if none.
 const VcdVar* find_var(const VcdFile& file, const std::string& path);
 
+// The full dotted paths of its variables, sorted.
+std::vector<std::string> var_paths(const VcdFile& file);
+
 // Value of the variable with that full dotted path at time t: the latest
 // change at or before t, else its $dumpvars value. Throws std::runtime_error
 // if the path is unknown.

@@ -376,20 +376,14 @@ TEST_CASE("GTKWave loads the hand-written VCD and lists exactly its declared var
     const GtkwaveView view = probe_with_gtkwave(vcd);
     const auto ms =
         std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start).count();
-    if (!view.ran) {
-        MESSAGE("gtkwave or xvfb-run is not installed; GTKWave check skipped");
-        return;
-    }
+    if (!gtkwave_ran(view)) return;
     MESSAGE("GTKWave probe took " << ms << " ms");
 
     // GTKWave shows vectors with their range and sorts by name.
     CHECK(view.facs == std::vector<std::string>{"top.clk", "top.sub.data[7:0]", "top.sub.temp"});
     CHECK(view.fac_types == std::vector<std::string>{"wire", "wire", "real"});
 
-    std::vector<std::string> declared;
-    for (const auto& v : f.vars) declared.push_back(v.path);
-    std::sort(declared.begin(), declared.end());
-    CHECK(gtkwave_base_names(view.facs) == declared);
+    CHECK(gtkwave_base_names(view.facs) == var_paths(f));
 
     CHECK(view.min_time == 0);
     CHECK(view.max_time == f.end_time);
@@ -425,10 +419,7 @@ TEST_CASE("GTKWave applies a save file's groups and hex, decimal, signed and fix
                                                                     "top.sub.no_such_signal",
                                                                 }));
     const GtkwaveView view = probe_with_gtkwave(vcd, gtkw, {10, 20});
-    if (!view.ran) {
-        MESSAGE("gtkwave or xvfb-run is not installed; GTKWave check skipped");
-        return;
-    }
+    if (!gtkwave_ran(view)) return;
     // Unknown names in a save file are dropped silently: compare `shown`.
     CHECK(view.shown == std::vector<std::string>{"top.clk", "top.sub.data[7:0]", "top.sub.data[7:0]",
                                                  "top.sub.data[7:0]", "top.sub.data[7:0]", "top.sub.temp"});

@@ -4,18 +4,18 @@
 // the flag is the one piece of global state here; the session polls it.
 #pragma once
 
+#include "host/io/scoped.hpp"
+
 namespace hwsim::host::step {
 
 /// While alive, SIGINT sets the flag instead of doing what it did before
 /// (ending the process, or the handler that removes temporary files); the
 /// handler before is put back at its end. Installed without SA_RESTART, so a
 /// Ctrl-C at the prompt also ends the read in progress.
-class InterruptScope {
+class InterruptScope : io::Scoped {
 public:
   InterruptScope();
   ~InterruptScope();
-  InterruptScope(const InterruptScope&) = delete;
-  InterruptScope& operator=(const InterruptScope&) = delete;
 };
 
 /// A Ctrl-C came since the last clear_interrupt().
