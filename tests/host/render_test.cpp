@@ -109,6 +109,22 @@ std::vector<int> coverage_counts(const std::vector<r::ScreenTriangle>& tris, int
   return count;
 }
 
+/// The camera at `eye` over w × h pixels, and one quad with the corners
+/// given, its normals +z, as two triangles (counter-clockwise seen from +z
+/// for corners given so).
+r::Scene quad_scene(dvec3 eye, int w, int h, std::vector<dvec3> corners) {
+  r::Scene s;
+  s.camera.position = eye;
+  s.camera.width = w;
+  s.camera.height = h;
+  r::Object quad;
+  quad.mesh.positions = std::move(corners);
+  quad.mesh.normals.assign(4, {0, 0, 1});
+  quad.mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  s.objects = {quad};
+  return s;
+}
+
 /// Screen-linear (barycentric) interpolation of the vertex values at (px, py).
 template <class F> auto barycentric(const r::ScreenTriangle& t, double px, double py, F value) {
   const auto E = [&](int i, int j, double x, double y) {
@@ -381,15 +397,8 @@ TEST_CASE("a vertex outside the 12-bit screen address range is rejected with an 
 // ------------------------------------------------------------- transform ----
 
 TEST_CASE("a perspective camera culls back faces, keeps front faces and maps the target to the centre") {
-  r::Scene s;
-  s.camera.position = {0, 0, 5};
-  s.camera.width = 64;
-  s.camera.height = 48;
-  r::Object quad;
-  quad.mesh.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-  quad.mesh.normals.assign(4, {0, 0, 1});
-  quad.mesh.triangles = {{0, 1, 2}, {0, 2, 3}}; // counter-clockwise seen from +z: front
-  s.objects = {quad};
+  // Counter-clockwise seen from +z: front.
+  r::Scene s = quad_scene({0, 0, 5}, 64, 48, {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}});
   const auto front = r::transform(s);
   REQUIRE(front.size() == 2);
   // The quad's centre projects to the image centre, pixel address (31.5, 23.5).
@@ -429,15 +438,7 @@ TEST_CASE("world normals go through the inverse-transpose of the model matrix") 
 }
 
 TEST_CASE("triangles larger than the viewport are clipped and cover every pixel once") {
-  r::Scene s;
-  s.camera.position = {0, 0, 1.5};
-  s.camera.width = 40;
-  s.camera.height = 30;
-  r::Object quad;
-  quad.mesh.positions = {{-3, -2, 0}, {3, -2.5, 0}, {2.5, 3, 0}, {-3.5, 2, 0}};
-  quad.mesh.normals.assign(4, {0, 0, 1});
-  quad.mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
-  s.objects = {quad};
+  r::Scene s = quad_scene({0, 0, 1.5}, 40, 30, {{-3, -2, 0}, {3, -2.5, 0}, {2.5, 3, 0}, {-3.5, 2, 0}});
   const auto tris = r::transform(s);
   CHECK(tris.size() > 2);
   const auto count = coverage_counts(tris, 40, 30);

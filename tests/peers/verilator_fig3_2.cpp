@@ -32,22 +32,14 @@ int main(int argc, char** argv) {
       h.mix(top->fb_data);
       ++pixels;
     }
-    top->clk = 1;
-    top->eval();
-    peer.dump();
+    peer.clock(1);
     ++clocks;
     if (++k == 1) top->start = 0;
     if (top->done && !top->busy) {
       h.mix(k);
       load();
     }
-    top->clk = 0;
-    top->eval();
-    peer.dump();
+    peer.clock(0);
   }
-  peer.close_trace();
-  const double wall = t0.wall(), cpu = t0.cpu();
-  top->final();
-  report(clocks, pixels, h.h, wall, cpu);
-  return 0;
+  return peer.finish(t0, clocks, pixels, h.h);
 }

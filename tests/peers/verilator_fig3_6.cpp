@@ -24,21 +24,13 @@ int main(int argc, char** argv) {
   top->eval();
   std::uint64_t clocks = 0;
   for (; clocks < a.clocks; ++clocks) {
-    top->clk = 1;
-    top->eval();
-    peer.dump();
+    peer.clock(1);
     h.mix(top->w);
     h.mix(top->spec_r);
     h.mix(top->spec_g);
     h.mix(top->spec_b);
     load();
-    top->clk = 0;
-    top->eval();
-    peer.dump();
+    peer.clock(0);
   }
-  peer.close_trace();
-  const double wall = t0.wall(), cpu = t0.cpu();
-  top->final();
-  report(clocks, clocks, h.h, wall, cpu);
-  return 0;
+  return peer.finish(t0, clocks, clocks, h.h);
 }

@@ -34,16 +34,26 @@ public:
 #endif
   }
 
-  /// After an eval: the model's signals into the VCD, half a clock on.
-  void dump() {
+  /// The clock to `level` and the model evaluated; with PEER_TRACE its
+  /// signals then into the VCD, half a clock on.
+  void clock(int level) {
+    top->clk = level;
+    top->eval();
 #ifdef PEER_TRACE
     vcd_->dump(t_ += 5000);
 #endif
   }
-  void close_trace() {
+
+  /// The run's end: the VCD closed (inside the timing, as hwsim's), the
+  /// times taken, the model finalised, the outcome reported.
+  int finish(const Stopwatch& t0, std::uint64_t clocks, std::uint64_t pixels, std::uint64_t hash) {
 #ifdef PEER_TRACE
     vcd_->close();
 #endif
+    const double wall = t0.wall(), cpu = t0.cpu();
+    top->final();
+    report(clocks, pixels, hash, wall, cpu);
+    return 0;
   }
 
 private:
