@@ -8,6 +8,7 @@
 #include "blocks/benches/catalogue.hpp"
 #include "blocks/benches/ch4/fig4_10.hpp"
 #include "hwsim/core/simulator.hpp"
+#include "tests/hwsim/lane_jobs.hpp"
 
 #include <doctest/doctest.h>
 #include <fmt/format.h>
@@ -91,28 +92,7 @@ TEST_CASE("a lane's later run starts from the state its earlier run left, as on 
   // Two lights on one span: the second run's ACC starts from the first's
   // pixels, so the lane must carry the state from one run to the next.
   using SpanInput = schematics::Fig4_10Bench::SpanInput;
-  std::vector<std::vector<SpanInput>> jobs;
-  for (int k = 0; k < 7; ++k) {
-    SpanInput a;
-    a.m = 5 + 37 * k;
-    a.na = {0.3, 0.2 - 0.02 * k, 0.933};
-    a.nb = {-0.25, 0.15, 0.956};
-    a.la = a.lb = {0.2, 0.3 + 0.05 * k, 0.932};
-    a.v = {0, 0, 1};
-    a.ambient = {0.05, 0.04, 0.03};
-    a.kd = {0.6, 0.25, 0.15};
-    a.ks = {0.5, 0.5, 0.5};
-    a.n = 20 + 5 * k;
-    a.first = true;
-    a.last = false;
-    SpanInput b = a;
-    b.la = b.lb = {-0.4, 0.5, 0.77};
-    b.ambient = {0, 0, 0};
-    b.kd = {0.2, 0.3, 0.4};
-    b.first = false;
-    b.last = true;
-    jobs.push_back({a, b});
-  }
+  const auto jobs = testing::two_light_jobs(7, 37);
   constexpr int px = 3 * schematics::Fig4_10Bench::max_m;
   std::vector<std::vector<std::uint8_t>> expected;
   {

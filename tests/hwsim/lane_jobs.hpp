@@ -1,0 +1,39 @@
+// Jobs for the lanes' tests: fig4_10 spans of two lights each (the second
+// light's run starts from the pixels the first left in ACC), `count` of
+// them, the k-th of 5 + m_step·k pixels, so runs differ in length.
+#pragma once
+
+#include "blocks/benches/ch4/fig4_10.hpp"
+
+#include <vector>
+
+namespace hwsim::testing {
+
+inline std::vector<std::vector<schematics::Fig4_10Bench::SpanInput>> two_light_jobs(int count, int m_step) {
+  using SpanInput = schematics::Fig4_10Bench::SpanInput;
+  std::vector<std::vector<SpanInput>> jobs;
+  for (int k = 0; k < count; ++k) {
+    SpanInput a;
+    a.m = 5 + m_step * k;
+    a.na = {0.3, 0.2 - 0.02 * k, 0.933};
+    a.nb = {-0.25, 0.15, 0.956};
+    a.la = a.lb = {0.2, 0.3 + 0.05 * k, 0.932};
+    a.v = {0, 0, 1};
+    a.ambient = {0.05, 0.04, 0.03};
+    a.kd = {0.6, 0.25, 0.15};
+    a.ks = {0.5, 0.5, 0.5};
+    a.n = 20 + 5 * k;
+    a.first = true;
+    a.last = false;
+    SpanInput b = a;
+    b.la = b.lb = {-0.4, 0.5, 0.77};
+    b.ambient = {0, 0, 0};
+    b.kd = {0.2, 0.3, 0.4};
+    b.first = false;
+    b.last = true;
+    jobs.push_back({a, b});
+  }
+  return jobs;
+}
+
+} // namespace hwsim::testing
