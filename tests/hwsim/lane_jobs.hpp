@@ -1,13 +1,28 @@
-// Jobs for the lanes' tests: fig4_10 spans of two lights each (the second
+// The lanes' tests' shared pieces. show_words: every output's words as the
+// bench reads them (as doubles of exact words: equal doubles, equal words).
+// two_light_jobs: fig4_10 spans of two lights each (the second
 // light's run starts from the pixels the first left in ACC), `count` of
 // them, the k-th of 5 + m_step·k pixels, so runs differ in length.
 #pragma once
 
 #include "blocks/benches/ch4/fig4_10.hpp"
 
+#include <fmt/format.h>
+
+#include <string>
 #include <vector>
 
 namespace hwsim::testing {
+
+inline std::string show_words(const schematics::Values& v) {
+  std::string s;
+  for (const auto& [name, xs] : v) {
+    s += name + ":";
+    for (double x : xs) s += fmt::format(" {:a}", x);
+    s += "\n";
+  }
+  return s;
+}
 
 inline std::vector<std::vector<schematics::Fig4_10Bench::SpanInput>> two_light_jobs(int count, int m_step) {
   using SpanInput = schematics::Fig4_10Bench::SpanInput;

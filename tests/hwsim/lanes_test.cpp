@@ -23,17 +23,7 @@ using schematics::Values;
 
 namespace {
 
-// Every output's words as the bench reads them (as doubles of exact words:
-// equal doubles, equal words).
-std::string show(const Values& v) {
-  std::string s;
-  for (const auto& [name, xs] : v) {
-    s += name + ":";
-    for (double x : xs) s += fmt::format(" {:a}", x);
-    s += "\n";
-  }
-  return s;
-}
+using testing::show_words;
 
 } // namespace
 
@@ -53,7 +43,7 @@ TEST_CASE("every catalogue schematic's lanes each give a single instance's outpu
       std::vector<std::uint64_t> expected_clocks;
       for (const Values& in : inputs) {
         expected_clocks.push_back(one.top->run(in));
-        expected.push_back(show(one.top->outputs()));
+        expected.push_back(show_words(one.top->outputs()));
       }
       schematics::Instance tmpl = schematics::instantiate(id);
       schematics::BenchLanes batch(*tmpl.top, lanes);
@@ -70,7 +60,7 @@ TEST_CASE("every catalogue schematic's lanes each give a single instance's outpu
           [&](std::size_t j, int, schematics::Bench& b, std::uint64_t c) {
             ++runs[j];
             clocks[j] = c;
-            got[j] = show(b.outputs());
+            got[j] = show_words(b.outputs());
           });
       for (std::size_t j = 0; j < inputs.size(); ++j) {
         CAPTURE(j);

@@ -27,15 +27,7 @@ using schematics::Values;
 
 namespace {
 
-std::string show(const Values& v) {
-  std::string s;
-  for (const auto& [name, xs] : v) {
-    s += name + ":";
-    for (double x : xs) s += fmt::format(" {:a}", x);
-    s += "\n";
-  }
-  return s;
-}
+using testing::show_words;
 
 // A VCD written into memory: a fresh instance of the schematic with a
 // VcdWriter on it, opened before anything is loaded (as `hwsim run --vcd`).
@@ -72,7 +64,7 @@ Expected single_instances(const std::string& id, const schematics::Params& p, co
   for (const Values& in : inputs) {
     Dump d(id, p);
     e.clocks.push_back(d.inst.top->run(in));
-    e.outputs.push_back(show(d.inst.top->outputs()));
+    e.outputs.push_back(show_words(d.inst.top->outputs()));
     e.vcd.push_back(d.text());
   }
   return e;
@@ -103,7 +95,7 @@ Got traced_lanes(const std::string& id, const schematics::Params& p, const std::
       },
       [&](std::size_t j, int, schematics::Bench& b, std::uint64_t c) {
         g.clocks[j] = c;
-        g.outputs[j] = show(b.outputs());
+        g.outputs[j] = show_words(b.outputs());
         if (dumps[j]) g.vcd[j] = dumps[j]->text();
         dumps[j].reset();
       },
