@@ -184,6 +184,10 @@ private:
     }
     const Module* home = n.source == Source::constant ? n.readers.front() : n.driver;
     for (const Module* r : n.readers) home = common(home, r);
+    // What a sink records the host reads off the chip (a frame buffer's
+    // words and strobe): a pin of the top wherever the sink sits, or
+    // synthesis would remove all that only feeds it.
+    if (n.sink_read) home = &top_;
     n.home = home;
     devices_[home]; // declared there
     std::vector<const Module*> users(n.readers);

@@ -14,6 +14,7 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -115,6 +116,62 @@ TEST_CASE("Fig. 3.3's export reads like the figure: its instance names, one libr
   for (const auto& p : d.probes)
     if (p.signal->path() == "fig3_3.PSm.q") found = p.scope == "fig3_3.PSm" && p.var == "q" && p.lsb == 0;
   CHECK(found);
+}
+
+namespace {
+
+// Every signal a sink records (what the host reads: a frame buffer's words
+// and write strobe), gathered by a walk of the netlist; not the top's own
+// inputs (the clock it samples on).
+void sink_inputs(const Module& m, const verilog::Design& d, std::vector<const Signal*>& out) {
+  if (m.cell() != nullptr && std::string(m.cell()->kind) == "Sink")
+    for (const In* in : m.inputs())
+      if (std::none_of(d.inputs.begin(), d.inputs.end(), [&](const auto& i) { return i.signal == &in->signal(); }))
+        out.push_back(&in->signal());
+  for (const Module* ch : m.children()) sink_inputs(*ch, d, out);
+}
+
+// The top module's port declarations, one a line ("output [7:0] CTX_q").
+std::set<std::string> top_ports(const verilog::Design& d) {
+  std::set<std::string> ports;
+  for (const auto& f : d.files)
+    if (f.name == d.top + ".v") {
+      const std::regex decl("\\n    ((input|output) (\\[[0-9]+:0\\] )?[A-Za-z0-9_]+)[,\\n]");
+      for (std::sregex_iterator it(f.text.begin(), f.text.end(), decl), end; it != end; ++it) ports.insert((*it)[1]);
+    }
+  return ports;
+}
+
+} // namespace
+
+TEST_CASE("what a sink records is an output pin of the top, wherever the sink sits, so synthesis keeps its logic") {
+  std::size_t sinks = 0;
+  for (const auto& entry : schematics::catalogue()) {
+    CAPTURE(entry.info.id);
+    auto e = hardware::export_schematic(entry.info.id, {});
+    const std::set<std::string> ports = top_ports(e.design);
+    REQUIRE(!ports.empty());
+    std::vector<const Signal*> recorded;
+    sink_inputs(e.bench.top->device(), e.design, recorded);
+    for (const Signal* s : recorded) {
+      // The pin's name is the signal's path below the top, '.' as '_'.
+      std::string name = s->path().substr(entry.info.id.size() + 1);
+      std::replace(name.begin(), name.end(), '.', '_');
+      const int w = s->format().width;
+      const std::string decl = "output " + (w == 1 ? std::string() : "[" + std::to_string(w - 1) + ":0] ") + name;
+      CHECK_MESSAGE(ports.count(decl) == 1, decl);
+      ++sinks;
+    }
+  }
+  CHECK(sinks > 0);
+  // Fig. 4.10's frame buffer sits in BVIK: the three 8-bit pixel words of
+  // Q8 (round(255·I), blocks/figures/ch4/fig4_10.cpp) and the strobe GE2.
+  auto e = hardware::export_schematic("fig4_10", {});
+  const std::set<std::string> ports = top_ports(e.design);
+  for (const char* p : {"output [7:0] BVIK_Q8_x_p", "output [7:0] BVIK_Q8_y_p", "output [7:0] BVIK_Q8_z_p", "output BVIK_GE2_y"}) {
+    CAPTURE(p);
+    CHECK(ports.count(p) == 1);
+  }
 }
 
 TEST_CASE("hwsim verilog refuses an unknown schematic, a bad parameter and an unwritable folder in one line, writing nothing") {
