@@ -126,11 +126,7 @@ struct ClockBench : Module {
 
 // Two registers cross-coupled through multiplexers: sel = 0 loads a and b,
 // sel = 1 makes RG1.d <- RG2.q and RG2.d <- RG1.q.
-struct SwapBench : Module {
-  Signal clk{*this, "clk", Format::bit()};
-  Clock gen{*this, clk};
-  Constant one{*this, "ONE", Format::bit(), 1};
-  Constant zero{*this, "ZERO", Format::bit(), 0};
+struct SwapBench : testing::TiedTop {
   Input sel{*this, "sel", Format::bit()};
   Input a{*this, "a", Format::u(8, 0)};
   Input b{*this, "b", Format::u(8, 0)};
@@ -138,39 +134,28 @@ struct SwapBench : Module {
   Multiplexer mx2{*this, "Mx2", Format::u(8, 0), 2};
   Register rg1{*this, "RG1", Format::u(8, 0)};
   Register rg2{*this, "RG2", Format::u(8, 0)};
-  explicit SwapBench(Simulator& s) : Module(s, "top") {
+  explicit SwapBench(Simulator& s) : TiedTop(s) {
     mx1.sel(sel);
     mx1.in(0)(a);
     mx1.in(1)(rg2.q);
     mx2.sel(sel);
     mx2.in(0)(b);
     mx2.in(1)(rg1.q);
-    for (Register* r : {&rg1, &rg2}) {
-      r->clk(clk);
-      r->en(one.y);
-      r->clr(zero.y);
-    }
+    every_edge(rg1);
+    every_edge(rg2);
     rg1.d(mx1.y);
     rg2.d(mx2.y);
   }
 };
 
 // x -> RG1 -> RG2 -> RG3.
-struct ShiftBench : Module {
-  Signal clk{*this, "clk", Format::bit()};
-  Clock gen{*this, clk};
-  Constant one{*this, "ONE", Format::bit(), 1};
-  Constant zero{*this, "ZERO", Format::bit(), 0};
+struct ShiftBench : testing::TiedTop {
   Input x{*this, "x", Format::u(8, 0)};
   Register rg1{*this, "RG1", Format::u(8, 0)};
   Register rg2{*this, "RG2", Format::u(8, 0)};
   Register rg3{*this, "RG3", Format::u(8, 0)};
-  explicit ShiftBench(Simulator& s) : Module(s, "top") {
-    for (Register* r : {&rg1, &rg2, &rg3}) {
-      r->clk(clk);
-      r->en(one.y);
-      r->clr(zero.y);
-    }
+  explicit ShiftBench(Simulator& s) : TiedTop(s) {
+    for (Register* r : {&rg1, &rg2, &rg3}) every_edge(*r);
     rg1.d(x);
     rg2.d(rg1.q);
     rg3.d(rg2.q);
@@ -181,11 +166,7 @@ struct ShiftBench : Module {
 // chain of three combinational blocks.
 constexpr Format chain_in = Format::s(8, 4);
 constexpr Format chain_out{8, 3, true}; // the lossless shift's format
-struct ChainBench : Module {
-  Signal clk{*this, "clk", Format::bit()};
-  Clock gen{*this, clk};
-  Constant one{*this, "ONE", Format::bit(), 1};
-  Constant zero{*this, "ZERO", Format::bit(), 0};
+struct ChainBench : testing::TiedTop {
   Constant five{*this, "C5", chain_out, 5};
   Input x{*this, "x", chain_in};
   Input open{*this, "open", Format::bit(), 1};
@@ -193,11 +174,9 @@ struct ChainBench : Module {
   WiredShift ws{*this, "WS", chain_in, 1};
   KeyBlock bk{*this, "BK", chain_out};
   Adder sm{*this, "Sm", chain_out};
-  explicit ChainBench(Simulator& s) : Module(s, "top") {
-    rg.clk(clk);
+  explicit ChainBench(Simulator& s) : TiedTop(s) {
+    every_edge(rg);
     rg.d(x);
-    rg.en(one.y);
-    rg.clr(zero.y);
     ws.x(rg.q);
     bk.d(ws.y);
     bk.open(open);
@@ -307,26 +286,14 @@ namespace {
 // parallel-load input reads RG1 (never loaded: load = 0, but declared), so
 // the two read each other's outputs on the edge: a cycle. RG2 holds RG1's
 // word of the edge before, off the cycle.
-struct CycleBench : Module {
-  Signal clk{*this, "clk", Format::bit()};
-  Clock gen{*this, clk};
-  Constant one{*this, "ONE", Format::bit(), 1};
-  Constant zero{*this, "ZERO", Format::bit(), 0};
+struct CycleBench : testing::TiedTop {
   Counter ct{*this, "CT", 8};
   Register rg1{*this, "RG1", Format::u(8, 0)};
   Register rg2{*this, "RG2", Format::u(8, 0)};
-  explicit CycleBench(Simulator& s) : Module(s, "top") {
-    ct.clk(clk);
-    ct.ld(rg1.q);
-    ct.load(zero.y);
-    ct.clr(zero.y);
-    ct.en(one.y);
-    ct.up(one.y);
-    for (Register* r : {&rg1, &rg2}) {
-      r->clk(clk);
-      r->en(one.y);
-      r->clr(zero.y);
-    }
+  explicit CycleBench(Simulator& s) : TiedTop(s) {
+    count_up(ct, rg1.q);
+    every_edge(rg1);
+    every_edge(rg2);
     rg1.d(ct.q);
     rg2.d(rg1.q);
   }
@@ -822,16 +789,12 @@ TEST_CASE("levelised, a loop keeps delta cycles between statically scheduled log
 TEST_CASE("levelised, a clock gated by combinational logic still clocks its register") {
   // clk through a key block (a static process) into RG's clock: a statically
   // driven signal with a rising-edge reader. RG loads only while en = 1.
-  struct Top : Module {
-    Signal clk{*this, "clk", Format::bit()};
-    Clock gen{*this, clk};
-    Constant one{*this, "ONE", Format::bit(), 1};
-    Constant zero{*this, "ZERO", Format::bit(), 0};
+  struct Top : testing::TiedTop {
     Input en{*this, "en", Format::bit()};
     Input x{*this, "x", Format::u(8, 0)};
     KeyBlock gate{*this, "GATE", Format::bit()};
     Register rg{*this, "RG", Format::u(8, 0)};
-    explicit Top(Simulator& s) : Module(s, "top") {
+    explicit Top(Simulator& s) : TiedTop(s) {
       gate.d(clk);
       gate.open(en);
       rg.clk(gate.y);
@@ -863,16 +826,10 @@ TEST_CASE("levelised, a clock gated by combinational logic still clocks its regi
 
 TEST_CASE("an unbound input is an elaboration error naming the port") {
   Simulator sim;
-  struct Top : Module {
-    Signal clk{*this, "clk", Format::bit()};
-    Clock gen{*this, clk};
-    Constant one{*this, "ONE", Format::bit(), 1};
-    Constant zero{*this, "ZERO", Format::bit(), 0};
+  struct Top : testing::TiedTop {
     Register rg{*this, "RG", Format::u(4, 0)};
-    explicit Top(Simulator& s) : Module(s, "top") {
-      rg.clk(clk);
-      rg.en(one.y);
-      rg.clr(zero.y); // rg.d left unbound
+    explicit Top(Simulator& s) : TiedTop(s) {
+      every_edge(rg); // rg.d left unbound
     }
   } t(sim);
   CHECK(elaboration_error(sim, "elaborate() accepted an unbound input") ==

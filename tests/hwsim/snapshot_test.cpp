@@ -13,6 +13,7 @@
 #include "blocks/primitives/register.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "hwsim/core/clock.hpp"
+#include "tests/support/counting_top.hpp"
 
 #include <doctest/doctest.h>
 
@@ -38,11 +39,7 @@ std::vector<std::uint64_t> rom_words(std::uint64_t salt) {
 // Every kind of registered state: registers, an accumulator, a counter
 // addressing a PROM, a pipelined multiplier (its stages), a line buffer (a
 // memory) and a sink (a record that grows).
-struct Design : Module {
-  Signal clk{*this, "clk", Format::bit()};
-  Clock gen{*this, clk};
-  Constant one{*this, "ONE", Format::bit(), 1};
-  Constant zero{*this, "ZERO", Format::bit(), 0};
+struct Design : testing::TiedTop {
   Input x{*this, "x", Format::u(8, 0)};
   Input y{*this, "y", Format::u(4, 0)};
   Counter ct{*this, "CT", 4};
@@ -55,10 +52,10 @@ struct Design : Module {
   Sink out{*this, "OUT", Format::u(16, 0)};
 
   Design(Simulator& s, std::uint64_t salt = 0)
-      : Module(s, "top"), rom(*this, "ROM", Format::u(4, 0), Format::u(8, 0), rom_words(salt)) {
-    ct.clk(clk), ct.ld(y), ct.load(zero.y), ct.clr(zero.y), ct.en(one.y), ct.up(one.y);
+      : TiedTop(s), rom(*this, "ROM", Format::u(4, 0), Format::u(8, 0), rom_words(salt)) {
+    count_up(ct, y);
     rom.addr(ct.q);
-    rg.clk(clk), rg.d(rom.data), rg.en(one.y), rg.clr(zero.y);
+    every_edge(rg), rg.d(rom.data);
     acc.clk(clk), acc.d(rg.q), acc.ld(x), acc.load(zero.y), acc.clr(zero.y), acc.en(one.y), acc.sub(zero.y);
     mul.clk(clk), mul.a(acc.q), mul.b(x);
     lb.clk(clk), lb.waddr(ct.q), lb.wdata(acc.q), lb.we(one.y), lb.raddr(y);
