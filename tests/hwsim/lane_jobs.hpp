@@ -3,8 +3,10 @@
 // two_light_jobs: fig4_10 spans of two lights each (the second
 // light's run starts from the pixels the first left in ACC), `count` of
 // them, the k-th of 5 + m_step·k pixels, so runs differ in length.
+// load_jobs: BenchLanes' load of such jobs into fig4_10.
 #pragma once
 
+#include "blocks/benches/bench_lanes.hpp"
 #include "blocks/benches/ch4/fig4_10.hpp"
 
 #include <fmt/format.h>
@@ -49,6 +51,18 @@ inline std::vector<std::vector<schematics::Fig4_10Bench::SpanInput>> two_light_j
     jobs.push_back({a, b});
   }
   return jobs;
+}
+
+// Loads run `step` of job j, its step-th span, into `hw`; false past the
+// job's last span, and false when asked again at a run's end (a span's
+// load has nothing to redo).
+inline schematics::BenchLanes::Load load_jobs(schematics::Fig4_10Bench& hw,
+                                              const std::vector<std::vector<schematics::Fig4_10Bench::SpanInput>>& jobs) {
+  return [&hw, &jobs](std::size_t j, int step, schematics::Bench&, bool again) {
+    if (again || static_cast<std::size_t>(step) == jobs[j].size()) return false;
+    hw.load_span(jobs[j][static_cast<std::size_t>(step)]);
+    return true;
+  };
 }
 
 } // namespace hwsim::testing

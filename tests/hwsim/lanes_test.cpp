@@ -101,11 +101,7 @@ TEST_CASE("a lane's later run starts from the state its earlier run left, as on 
   std::vector<std::vector<std::uint8_t>> got(jobs.size(), std::vector<std::uint8_t>(px, 0));
   batch.run(
       jobs.size(),
-      [&](std::size_t j, int step, schematics::Bench&, bool again) {
-        if (again || static_cast<std::size_t>(step) == jobs[j].size()) return false;
-        hw.load_span(jobs[j][static_cast<std::size_t>(step)]);
-        return true;
-      },
+      testing::load_jobs(hw, jobs),
       [&](std::size_t j, int step, schematics::Bench&, std::uint64_t) {
         if (step == 1) CHECK(hw.read_pixels(got[j].data(), jobs[j][1].m));
       });

@@ -193,11 +193,7 @@ TEST_CASE("one traced lane carries one VCD over jobs run one after another, as o
   schematics::BenchLanes batch(hw, 1);
   batch.run(
       jobs.size(),
-      [&](std::size_t j, int step, schematics::Bench&, bool again) {
-        if (again || static_cast<std::size_t>(step) == jobs[j].size()) return false;
-        hw.load_span(jobs[j][static_cast<std::size_t>(step)]);
-        return true;
-      },
+      testing::load_jobs(hw, jobs),
       [&](std::size_t, int, schematics::Bench&, std::uint64_t) {}, schematics::Bench::kMaxClocks,
       schematics::BenchLanes::Reads::state, [&](std::size_t, int) { return &hw; });
   const std::string got = d.text();
