@@ -811,14 +811,14 @@ struct Fig27Run {
   }
 };
 
-// Words of the span's pixels as the sinks stored them.
-std::vector<W3> pixels(const Fig2_7Bench& fig) {
+// Words of the span's pixels as the OUT sinks (of Fig. 2.7 or
+// baseline_norm) stored them.
+std::vector<W3> pixels(const Trio<blocks::Sink>& out) {
   std::vector<W3> p;
-  const auto& x = fig.dev.out.x.words();
-  for (std::size_t i = 0; i < x.size(); ++i)
-    p.push_back({static_cast<i64>(fig.dev.out.x.d.format().raw(fig.dev.out.x.words()[i])),
-                 static_cast<i64>(fig.dev.out.y.d.format().raw(fig.dev.out.y.words()[i])),
-                 static_cast<i64>(fig.dev.out.z.d.format().raw(fig.dev.out.z.words()[i]))});
+  for (std::size_t i = 0; i < out.x.words().size(); ++i)
+    p.push_back({static_cast<i64>(out.x.d.format().raw(out.x.words()[i])),
+                 static_cast<i64>(out.y.d.format().raw(out.y.words()[i])),
+                 static_cast<i64>(out.z.d.format().raw(out.z.words()[i]))});
   return p;
 }
 
@@ -895,7 +895,7 @@ TEST_CASE("Fig. 2.7 for m = 3 follows microcode/fig2_7.uc clock by clock, with t
   }
   CHECK(fig.finished());
   // The pixels: N_a exactly, the bisector, N_b exactly (s = 1: R − L whole).
-  const auto p = pixels(fig);
+  const auto p = pixels(fig.dev.out);
   REQUIRE(p.size() == 3);
   CHECK(p[0] == na);
   CHECK(p[1] == M);
@@ -941,7 +941,7 @@ TEST_CASE("Fig. 2.7 equals its integer model bit for bit, at the depth the estim
     const std::uint64_t clocks = hw.fig.run(hw.in(a, b, c.m, F));
     CHECK(raw(hw.fig.dev.rgdu.q) == sp.dt << sp.K); // the depth reached: Du = Δt·2^K
     CHECK(clocks == clocks27(sp.K, c.m));
-    const auto p = pixels(hw.fig);
+    const auto p = pixels(hw.fig.dev.out);
     REQUIRE(p.size() == static_cast<std::size_t>(c.m));
     for (int i = 0; i < c.m; ++i) {
       CAPTURE(i);
@@ -1124,14 +1124,6 @@ struct BaseRun {
   Values in(const W3& a, const W3& b, int m, int f) const {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
-  std::vector<W3> pixels() const {
-    std::vector<W3> p;
-    for (std::size_t i = 0; i < fig.dev.out.x.words().size(); ++i)
-      p.push_back({static_cast<i64>(fig.dev.out.x.d.format().raw(fig.dev.out.x.words()[i])),
-                   static_cast<i64>(fig.dev.out.y.d.format().raw(fig.dev.out.y.words()[i])),
-                   static_cast<i64>(fig.dev.out.z.d.format().raw(fig.dev.out.z.words()[i]))});
-    return p;
-  }
 };
 
 } // namespace
@@ -1243,7 +1235,7 @@ TEST_CASE("baseline_norm for m = 3 follows microcode/baseline_norm.uc clock by c
     CHECK(raw(fig.dev.ct.q) == r.ct);
     CHECK(fig.dev.out.x.words().size() == r.pixels);
   }
-  const auto p = hw.pixels();
+  const auto p = pixels(hw.fig.dev.out);
   REQUIRE(p.size() == 3);
   for (int i = 0; i < 3; ++i) {
     CAPTURE(i);
