@@ -57,7 +57,8 @@ void expect_agreement(LockStep& ls, const std::vector<std::string>& sources, lon
   }
 }
 
-// The W/F/S parameters of a port's format ("A" gives WA, FA, SA).
+// The W/F/S parameters of a port's format ("A" gives WA, FA, SA; "" the
+// block's own W, F, S).
 void format_params(LockStepCase& c, const std::string& port, Format f, bool frac = true) {
   c.param("W" + port, f.width);
   if (frac) c.param("F" + port, f.frac);
@@ -166,8 +167,7 @@ TEST_CASE("the Verilog comparator equals hwsim's on signed and unsigned words ei
     auto& b = c.input("b", f, pair.near(Draw::word()));
     auto& cmp = c.add<Comparator>("Cmp", f);
     cmp.a(a), cmp.b(b);
-    c.param("W", f.width);
-    c.param("S", f.is_signed ? 1 : 0);
+    format_params(c, "", f, false);
     c.output("lt", cmp.lt);
     c.output("eq", cmp.eq);
     c.output("gt", cmp.gt);
@@ -221,8 +221,7 @@ TEST_CASE("the Verilog adder equals hwsim's: add and subtract, carry and sign, w
     sm.a(a), sm.b(b), sm.cin(cin), sm.sub(sub);
     format_params(c, "A", s.a, false);
     format_params(c, "B", s.b, false);
-    c.param("W", s.sum.width);
-    c.param("S", s.sum.is_signed ? 1 : 0);
+    format_params(c, "", s.sum, false);
     c.param("OVF", ovf_param(s.ovf));
     c.output("sum", sm.sum);
     c.output("co", sm.co);
@@ -258,8 +257,7 @@ TEST_CASE("the Verilog accumulating adder equals hwsim's: clear, load, accumulat
     auto& psm = c.add<AccumulatingAdder>("PSm", s.q, s.d, s.ld, s.ovf);
     psm.clk(c.clk), psm.d(d), psm.ld(ld), psm.load(load), psm.clr(clr), psm.en(en), psm.sub(sub);
     c.clocked();
-    c.param("W", s.q.width);
-    c.param("S", s.q.is_signed ? 1 : 0);
+    format_params(c, "", s.q, false);
     format_params(c, "D", s.d, false);
     format_params(c, "L", s.ld, false);
     c.param("OVF", ovf_param(s.ovf));
@@ -296,8 +294,7 @@ TEST_CASE("the Verilog multi-operand adder equals hwsim's for 2 to 8 operands, w
     for (unsigned i = 0; i < s.n; ++i) sm.in(i)(*in[i]);
     format_params(c, "I", s.in, false);
     c.param("N", s.n);
-    c.param("W", s.sum.width);
-    c.param("S", s.sum.is_signed ? 1 : 0);
+    format_params(c, "", s.sum, false);
     c.param("OVF", ovf_param(s.ovf));
     c.output("sum", sm.sum);
   }
@@ -444,8 +441,7 @@ TEST_CASE("the Verilog interval comparator equals hwsim's at and beside every bo
                       }));
     auto& cmp = c.add<IntervalComparator>("Cmp", s.x, s.bounds);
     cmp.x(x);
-    c.param("W", s.x.width);
-    c.param("S", s.x.is_signed ? 1 : 0);
+    format_params(c, "", s.x, false);
     c.param("N", static_cast<long long>(s.bounds.size()));
     std::vector<i128> clamped;
     const i128 limit = (i128)1 << s.x.width; // |x| < 2^W: a boundary above counts as 2^W, never reached
