@@ -11,6 +11,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace hwsim::testing;
@@ -232,140 +233,86 @@ TEST_CASE("the VCD reader accepts the optional forms the standard allows") {
 }
 
 TEST_CASE("the VCD reader rejects every violation and names the line") {
-    using doctest::Contains;
+    // The valid VCD broken one way, and what the error must contain.
+    const std::pair<std::string, const char*> cases[] = {
+        // Header.
+        {without_line(4), "line 11: missing $timescale"},
+        {with_line(4, "$timescale 2ns $end"), "line 4: $timescale number must be 1, 10 or 100"},
+        {with_line(4, "$timescale 1 xs $end"), "line 4: $timescale unit must be"},
+        {inserted_before(5, "$timescale 1ps $end"), "line 5: second $timescale"},
+        {with_line(4, "$timescale 1ns"), "line 4: $timescale must be"},
+        {inserted_before(2, "$date again $end"), "line 2: second $date"},
+        {inserted_before(5, "$bogus $end"), "line 5: unknown declaration command '$bogus'"},
 
-    // Header.
-    CHECK_THROWS_WITH_AS(parse_vcd(without_line(4)), Contains("line 11: missing $timescale"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(4, "$timescale 2ns $end")),
-                         Contains("line 4: $timescale number must be 1, 10 or 100"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(4, "$timescale 1 xs $end")),
-                         Contains("line 4: $timescale unit must be"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(5, "$timescale 1ps $end")), Contains("line 5: second $timescale"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(4, "$timescale 1ns")), Contains("line 4: $timescale must be"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(2, "$date again $end")), Contains("line 2: second $date"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(5, "$bogus $end")),
-                         Contains("line 5: unknown declaration command '$bogus'"), std::runtime_error);
+        // Scopes.
+        {without_line(11), "line 11: $enddefinitions with 1 unclosed $scope"},
+        {inserted_before(12, "$upscope $end"), "line 12: $upscope without an open $scope"},
+        {with_line(5, "$scope modul top $end"), "line 5: unknown scope type"},
+        {with_line(5, "$scope module $end"), "line 5: $scope must be"},
 
-    // Scopes.
-    CHECK_THROWS_WITH_AS(parse_vcd(without_line(11)), Contains("line 11: $enddefinitions with 1 unclosed $scope"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(12, "$upscope $end")),
-                         Contains("line 12: $upscope without an open $scope"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(5, "$scope modul top $end")), Contains("line 5: unknown scope type"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(5, "$scope module $end")), Contains("line 5: $scope must be"),
-                         std::runtime_error);
+        // Variables.
+        {with_line(6, "$var wyre 1 ! clk $end"), "line 6: unknown variable type 'wyre'"},
+        {with_line(6, "$var wire 0 ! clk $end"), "line 6: variable width"},
+        {with_line(6, "$var wire -1 ! clk $end"), "line 6: variable width"},
+        {with_line(6, "$var wire 1 \x7f clk $end"), "line 6: identifier code must be printable ASCII"},
+        {with_line(9, "$var real 64 ! temp $end"), "line 9: identifier code '!' declared twice"},
+        {with_line(9, "$var real 64 # data $end"), "line 9: variable 'top.sub.data' declared twice"},
+        {with_line(8, "$var wire 8 \" data [3:0] $end"), "line 8: range '[3:0]' has 4 bits but width is 8"},
+        {with_line(8, "$var wire 8 \" data[8:0] $end"), "line 8: range '[8:0]' has 9 bits but width is 8"},
+        {with_line(8, "$var wire 8 \" data [3] $end"), "line 8: bit-select '[3]' on a variable of width 8"},
+        {with_line(8, "$var wire 8 \" data [7-0] $end"), "line 8: bad range"},
+        {with_line(6, "$var wire 1 ! $end"), "line 6: $var must be"},
+        {join({"$timescale 1ns $end", "$scope module top $end", "$var wire 1 ! clk"}),
+         "line 3: $var is not closed by $end"},
 
-    // Variables.
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(6, "$var wyre 1 ! clk $end")),
-                         Contains("line 6: unknown variable type 'wyre'"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(6, "$var wire 0 ! clk $end")), Contains("line 6: variable width"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(6, "$var wire -1 ! clk $end")), Contains("line 6: variable width"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(6, "$var wire 1 \x7f clk $end")),
-                         Contains("line 6: identifier code must be printable ASCII"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(9, "$var real 64 ! temp $end")),
-                         Contains("line 9: identifier code '!' declared twice"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(9, "$var real 64 # data $end")),
-                         Contains("line 9: variable 'top.sub.data' declared twice"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(8, "$var wire 8 \" data [3:0] $end")),
-                         Contains("line 8: range '[3:0]' has 4 bits but width is 8"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(8, "$var wire 8 \" data[8:0] $end")),
-                         Contains("line 8: range '[8:0]' has 9 bits but width is 8"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(8, "$var wire 8 \" data [3] $end")),
-                         Contains("line 8: bit-select '[3]' on a variable of width 8"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(8, "$var wire 8 \" data [7-0] $end")), Contains("line 8: bad range"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(6, "$var wire 1 ! $end")), Contains("line 6: $var must be"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(join({"$timescale 1ns $end", "$scope module top $end", "$var wire 1 ! clk"})),
-                         Contains("line 3: $var is not closed by $end"), std::runtime_error);
+        // $enddefinitions.
+        {without_line(12), "line 12: '#0' before $enddefinitions"},
+        {join({"$timescale 1ns $end", "$scope module top $end"}), "line 2: missing $enddefinitions"},
 
-    // $enddefinitions.
-    CHECK_THROWS_WITH_AS(parse_vcd(without_line(12)), Contains("line 12: '#0' before $enddefinitions"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(join({"$timescale 1ns $end", "$scope module top $end"})),
-                         Contains("line 2: missing $enddefinitions"), std::runtime_error);
+        // Times.
+        {with_line(23, "#10"), "line 23: simulation time #10 is not after #10"},
+        {with_line(23, "#5"), "line 23: simulation time #5 is not after #10"},
+        {with_line(23, "#2x"), "line 23: bad simulation time '#2x'"},
+        {with_line(23, "#99999999999999999999"), "line 23: bad simulation time"},
 
-    // Times.
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(23, "#10")), Contains("line 23: simulation time #10 is not after #10"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(23, "#5")), Contains("line 23: simulation time #5 is not after #10"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(23, "#2x")), Contains("line 23: bad simulation time '#2x'"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(23, "#99999999999999999999")), Contains("line 23: bad simulation time"),
-                         std::runtime_error);
+        // $dumpvars.
+        {without_line(13), "line 13: $dumpvars before #0"},
+        {with_line(13, "#5"), "line 14: $dumpvars at #5, expected #0"},
+        {without_line(17), "line 17: $dumpvars does not initialise: top.sub.temp"},
+        {inserted_before(18, "1!"), "line 18: $dumpvars sets 'top.clk' twice"},
+        {inserted_before(20, "$dumpvars 1! b00000000 \" r0 # $end"), "line 20: second $dumpvars"},
+        {join({kValid.begin(), kValid.begin() + 13}), "line 13: no $dumpvars section"},
+        {join({kValid.begin(), kValid.begin() + 17}), "line 14: $dumpvars is not closed by $end"},
+        {inserted_before(14, "1!"), "line 14: value change '1!' before $dumpvars"},
 
-    // $dumpvars.
-    CHECK_THROWS_WITH_AS(parse_vcd(without_line(13)), Contains("line 13: $dumpvars before #0"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(13, "#5")), Contains("line 14: $dumpvars at #5, expected #0"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(without_line(17)),
-                         Contains("line 17: $dumpvars does not initialise: top.sub.temp"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(18, "1!")), Contains("line 18: $dumpvars sets 'top.clk' twice"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(20, "$dumpvars 1! b00000000 \" r0 # $end")),
-                         Contains("line 20: second $dumpvars"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(join({kValid.begin(), kValid.begin() + 13})),
-                         Contains("line 13: no $dumpvars section"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(join({kValid.begin(), kValid.begin() + 17})),
-                         Contains("line 14: $dumpvars is not closed by $end"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(14, "1!")), Contains("line 14: value change '1!' before $dumpvars"),
-                         std::runtime_error);
+        // Value changes.
+        {inserted_before(13, "1!"), "line 13: value change '1!' before any #time"},
+        {with_line(20, "1%"), "line 20: unknown identifier code '%'"},
+        {with_line(21, "b00001100 %"), "line 21: unknown identifier code '%'"},
+        {with_line(20, "1\""), "line 20: scalar value change for 'top.sub.data' of width 8"},
+        {with_line(20, "b1 !"), "line 20: vector value change for 1-bit variable 'top.clk'"},
+        {with_line(21, "b1100 \""), "line 21: vector value change for 'top.sub.data' has 4 bits, declared width is 8"},
+        {with_line(21, "b000001100 \""), "line 21: vector value change for 'top.sub.data' has 9 bits"},
+        {with_line(21, "b0000110u \""), "line 21: bad bits"},
+        {with_line(21, "b00001100"), "line 21: vector value change 'b00001100' has no identifier code"},
+        {with_line(21, "r12 \""), "line 21: real value change for non-real variable 'top.sub.data'"},
+        {with_line(22, "1#"), "line 22: scalar value change for real variable 'top.sub.temp'"},
+        {with_line(22, "b0 #"), "line 22: vector value change for real variable 'top.sub.temp'"},
+        {with_line(22, "r2.5x #"), "line 22: bad real number in 'r2.5x'"},
+        {with_line(22, "rnan #"), "line 22: bad real number"},
+        {with_line(20, "2!"), "line 20: invalid value change '2!'"},
+        {with_line(20, "1"), "line 20: scalar value change '1' has no identifier"},
 
-    // Value changes.
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(13, "1!")), Contains("line 13: value change '1!' before any #time"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(20, "1%")), Contains("line 20: unknown identifier code '%'"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(21, "b00001100 %")), Contains("line 21: unknown identifier code '%'"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(20, "1\"")),
-                         Contains("line 20: scalar value change for 'top.sub.data' of width 8"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(20, "b1 !")),
-                         Contains("line 20: vector value change for 1-bit variable 'top.clk'"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(21, "b1100 \"")),
-                         Contains("line 21: vector value change for 'top.sub.data' has 4 bits, declared width is 8"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(21, "b000001100 \"")),
-                         Contains("line 21: vector value change for 'top.sub.data' has 9 bits"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(21, "b0000110u \"")), Contains("line 21: bad bits"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(21, "b00001100")),
-                         Contains("line 21: vector value change 'b00001100' has no identifier code"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(21, "r12 \"")),
-                         Contains("line 21: real value change for non-real variable 'top.sub.data'"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(22, "1#")),
-                         Contains("line 22: scalar value change for real variable 'top.sub.temp'"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(22, "b0 #")),
-                         Contains("line 22: vector value change for real variable 'top.sub.temp'"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(22, "r2.5x #")), Contains("line 22: bad real number in 'r2.5x'"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(22, "rnan #")), Contains("line 22: bad real number"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(20, "2!")), Contains("line 20: invalid value change '2!'"),
-                         std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(with_line(20, "1")), Contains("line 20: scalar value change '1' has no identifier"),
-                         std::runtime_error);
-
-    // Stray commands in the simulation section.
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(20, "$end")),
-                         Contains("line 20: '$end' not allowed in the simulation section"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(20, "$var wire 1 % late $end")),
-                         Contains("line 20: '$var' not allowed in the simulation section"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(20, "$dumpoff #5 $end")),
-                         Contains("line 20: '#5' inside $dumpoff"), std::runtime_error);
-    CHECK_THROWS_WITH_AS(parse_vcd(inserted_before(14, "$dumpall 0! $end")),
-                         Contains("line 14: $dumpall before $dumpvars"), std::runtime_error);
+        // Stray commands in the simulation section.
+        {inserted_before(20, "$end"), "line 20: '$end' not allowed in the simulation section"},
+        {inserted_before(20, "$var wire 1 % late $end"), "line 20: '$var' not allowed in the simulation section"},
+        {inserted_before(20, "$dumpoff #5 $end"), "line 20: '#5' inside $dumpoff"},
+        {inserted_before(14, "$dumpall 0! $end"), "line 14: $dumpall before $dumpvars"},
+    };
+    for (const auto& [vcd, error] : cases) {
+        CAPTURE(error);
+        CHECK_THROWS_WITH_AS(parse_vcd(vcd), doctest::Contains(error), std::runtime_error);
+    }
 }
 
 TEST_CASE("GTKWave loads the hand-written VCD and lists exactly its declared vars") {
