@@ -124,24 +124,40 @@ TwoWay two_way(const std::vector<Ratio>& rs, const std::string& w, const std::st
   return t;
 }
 
+/// A claim that `method` computes normals `claimed`× faster than linear
+/// interpolation + v/|v| over the spans `w`, timed against std::sqrt and
+/// the fast rsqrt: the claim with its id, place and wording, the speed
+/// measurements and two_way's verdict; the caller adds its method, its own
+/// measurements and its finding (from t's text and acc, the kernel's error).
+struct SpeedClaim {
+  Claim c;
+  TwoWay t;
+  KernelAccuracy acc;
+};
+SpeedClaim speed_claim(const std::vector<Ratio>& rs, const SpeedResults& sp, const char* id, const char* where,
+                       const char* claimed_text, const std::string& w, const std::string& method, double claimed) {
+  SpeedClaim s{{}, two_way(rs, w, method, claimed), kernel_accuracy(method, w)};
+  s.c.id = id;
+  s.c.where = where;
+  s.c.claimed = claimed_text;
+  s.c.measured = speed_measured(sp, rs, w, method, {"lerp_sqrt", "lerp_rsqrt"}, claimed);
+  s.c.verdict = s.t.verdict;
+  return s;
+}
+
 } // namespace
 
 Claim c3(const std::vector<Ratio>& rs, const SpeedResults& sp) {
   constexpr double claimed = 2.4;
-  const TwoWay t = two_way(rs, "pow2", "bisect", claimed);
-  const KernelAccuracy acc = kernel_accuracy("bisect", "pow2");
-  Claim c;
-  c.id = "C3";
-  c.where = "§2.1";
-  c.claimed = "bisection with the second-order polynomial computes a vector 2.4× faster than v/|v|";
+  auto [c, t, acc] = speed_claim(rs, sp, "C3", "§2.1",
+                                 "bisection with the second-order polynomial computes a vector 2.4× faster than v/|v|",
+                                 "pow2", "bisect", claimed);
   c.method = "CPU, single precision: every pixel normal of a span by binary angle division (one y = thesis-2 "
              "polynomial per level, (a + b)·y per pixel) against linear interpolation + v/|v| (std::sqrt and a "
              "division; and a fast reciprocal square root), over " + spans_text("pow2") +
              " (the teapot's spans with m − 1 moved to a power of two, which pure bisection needs); " + rule_text();
-  c.measured = speed_measured(sp, rs, "pow2", "bisect", {"lerp_sqrt", "lerp_rsqrt"}, claimed);
   c.measured["max_angle_deg"] = acc.max_angle_slerp_deg;
   c.measured["max_length_err"] = acc.max_len_err;
-  c.verdict = t.verdict;
   c.finding = fmt::format("{} (claimed 2.4×); the normals are off the great circle by ≤ {:.3g}° and their length by "
                           "≤ {:.2g} (the polynomial's error compounds over the levels).",
                           t.text, acc.max_angle_slerp_deg, acc.max_len_err);
@@ -192,23 +208,19 @@ Claim c4(const Options& o, const std::vector<Ratio>& rs, const SpeedResults& sp)
 
 Claim c6(const std::vector<Ratio>& rs, const SpeedResults& sp) {
   constexpr double claimed = 3.6;
-  const TwoWay t = two_way(rs, "triangle", "quad_fwd", claimed);
+  auto [c, t, acc] = speed_claim(
+      rs, sp, "C6", "§2.2",
+      "forward differences compute the normals of a typical triangle 3.6× faster than the traditional approach",
+      "triangle", "quad_fwd", claimed);
   const Ratio* d = find_ratio(rs, "triangle", "lerp_sqrt", "quad_direct");
   const Ratio* tp = find_ratio(rs, "teapot", "lerp_sqrt", "quad_fwd");
-  const KernelAccuracy acc = kernel_accuracy("quad_fwd", "triangle");
-  Claim c;
-  c.id = "C6";
-  c.where = "§2.2";
-  c.claimed = "forward differences compute the normals of a typical triangle 3.6× faster than the traditional approach";
   c.method = "CPU, single precision: per span the set-up (h by the thesis's cubic, G, P, Q, W₀, 2GΔt²), then "
              "N += W, W += 2GΔt² per pixel, against linear interpolation + v/|v|, over the Fig. 4.9 triangle (" +
              spans_text("triangle") + "); also direct evaluation, and the teapot's spans; " + rule_text();
-  c.measured = speed_measured(sp, rs, "triangle", "quad_fwd", {"lerp_sqrt", "lerp_rsqrt"}, claimed);
   c.measured["ratio_direct"] = d ? num(d->ratio) : json(nullptr);
   c.measured["ratio_teapot"] = tp ? num(tp->ratio) : json(nullptr);
   c.measured["max_angle_deg"] = acc.max_angle_lerp_deg;
   c.measured["max_length_err"] = acc.max_len_err;
-  c.verdict = t.verdict;
   c.finding = fmt::format("{} (claimed 3.6×); direct evaluation {}: its pixels are independent and go four at a time "
                           "(SSE), where each forward difference waits for the one before; on the teapot's short spans "
                           "{}.",
@@ -218,20 +230,15 @@ Claim c6(const std::vector<Ratio>& rs, const SpeedResults& sp) {
 
 Claim c7(const std::vector<Ratio>& rs, const SpeedResults& sp) {
   constexpr double claimed = 1.7;
-  const TwoWay t = two_way(rs, "triangle", "angular", claimed);
+  auto [c, t, acc] = speed_claim(rs, sp, "C7", "§3.3",
+                                 "spherical-angular interpolation computes normals 1.7× faster for a mid-size triangle",
+                                 "triangle", "angular", claimed);
   const Ratio* tp = find_ratio(rs, "teapot", "lerp_sqrt", "angular");
-  const KernelAccuracy acc = kernel_accuracy("angular", "triangle");
-  Claim c;
-  c.id = "C7";
-  c.where = "§3.3";
-  c.claimed = "spherical-angular interpolation computes normals 1.7× faster for a mid-size triangle";
   c.method = "CPU, single precision: per span acos, cos and two sines for N(1), then N(t+1) = 2cos θ·N(t) − N(t−1) "
              "per pixel, against linear interpolation + v/|v|, over the Fig. 4.9 triangle (" +
              spans_text("triangle") + "); also the teapot's spans; " + rule_text();
-  c.measured = speed_measured(sp, rs, "triangle", "angular", {"lerp_sqrt", "lerp_rsqrt"}, claimed);
   c.measured["ratio_teapot"] = tp ? num(tp->ratio) : json(nullptr);
   c.measured["max_angle_slerp_deg"] = acc.max_angle_slerp_deg;
-  c.verdict = t.verdict;
   c.finding = fmt::format("{} (claimed 1.7×); on the teapot's short spans {} (the per-span acos/sin/cos weighs more); "
                           "drift off the slerp ≤ {:.2g}° in single precision.",
                           t.text, ratio_text(tp), acc.max_angle_slerp_deg);
