@@ -12,7 +12,7 @@
 #include "host/hardware/cosim.hpp"
 #include "host/hardware/export.hpp"
 #include "host/hardware/tool_run.hpp"
-#include "tests/support/cosim_fault.hpp"
+#include "tests/support/export_support.hpp"
 #include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
@@ -31,26 +31,13 @@
 namespace fs = std::filesystem;
 using namespace hwsim;
 using hwsim::testing::run_hwsim;
+using hwsim::testing::tool;
+using hwsim::testing::ScopedEnv;
 using hwsim::testing::slurp;
 
 namespace {
 
 fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("cosim_test", test); }
-
-/// An environment variable set for the scope (for this process and the
-/// hwsim it starts).
-struct Env {
-  std::string name;
-  Env(const char* n, const std::string& v) : name(n) { setenv(n, v.c_str(), 1); }
-  ~Env() { unsetenv(name.c_str()); }
-};
-
-// Runs a tool in `dir`; its status and its whole output.
-std::pair<int, std::string> tool(const std::vector<std::string>& argv, const fs::path& dir) {
-  const fs::path log = dir / (argv[0] + ".log");
-  const auto r = hardware::run_tool(argv, dir, log, std::chrono::steady_clock::now() + std::chrono::minutes(5));
-  return {r.status, slurp(log)};
-}
 
 std::vector<fs::path> cosim_folders(const fs::path& tmp) {
   std::vector<fs::path> v;
@@ -65,17 +52,8 @@ TEST_CASE("small schematics run bit for bit alike under Icarus and hwsim, every 
   REQUIRE_MESSAGE(hardware::on_path("iverilog"), "iverilog is not installed (scripts/setup.sh test installs it)");
   for (const char* id : {"fig3_3", "fig2_5", "fig3_2"}) {
     CAPTURE(id);
-    auto e = hardware::export_schematic(id, {});
-    hardware::CosimRequest r;
-    r.simulator = hardware::Simulator::icarus;
-    r.clocks = 1500;
-    r.work = out_dir(std::string("icarus_") + id);
-    const auto res = hardware::cosim(e, r);
-    CHECK_MESSAGE(!res.first.has_value(), (res.first ? res.first->signal : std::string()));
-    CHECK(res.clocks == 1500);
-    CHECK(res.signals == e.bench.sim->signals().size() - e.design.unprobed.size());
-    CHECK(res.signals > 10);
-    CHECK(res.computations > 1);
+    const auto res =
+        testing::check_cosim_agrees(hardware::Simulator::icarus, id, 1500, out_dir(std::string("icarus_") + id));
     CHECK(res.simulator.find("Icarus Verilog") != std::string::npos);
   }
 }
@@ -89,7 +67,7 @@ TEST_CASE("cosim ended by a signal while Verilator builds or while the model run
   const fs::path dir = out_dir("interrupted");
   const fs::path tmp = dir / "tmp";
   fs::create_directories(tmp);
-  Env tmpdir("TMPDIR", tmp.string());
+  ScopedEnv tmpdir("TMPDIR", tmp.string());
   // In the build: once Verilator has made its obj_dir. In the run: once the
   // harness has started (its log), with clocks enough to outlast the test.
   for (const char* phase : {"obj_dir", "harness.log"})
@@ -115,7 +93,7 @@ TEST_CASE("hwsim bench runs fig4_10's export under Verilator to hwsim's hash, an
   REQUIRE_MESSAGE(hardware::on_path("verilator"), "verilator is not installed (scripts/setup.sh test installs it)");
   const fs::path dir = out_dir("bench_export");
   // Kept between runs of the suite: Verilator's -O3 build takes a while.
-  Env cache("HWSIM_CACHE_DIR", (fs::path(HWSIM_TEST_OUT) / "cosim_test_cache").string());
+  ScopedEnv cache("HWSIM_CACHE_DIR", (fs::path(HWSIM_TEST_OUT) / "cosim_test_cache").string());
   const std::vector<std::string> args{"bench",   "--schematic", "fig4_10", "--engines", "verilator", "--clocks",
                                       "3000",    "--repeats",   "1",       "--untraced", "--json"};
   {
@@ -132,7 +110,7 @@ TEST_CASE("hwsim bench runs fig4_10's export under Verilator to hwsim's hash, an
     CHECK(rows[1].at("clocks").get<std::uint64_t>() >= 3000);
   }
   {
-    Env fault("HWSIM_VERILOG_FAULT", "Multiplier"); // (fig4_10's first adder never reaches its top bit here)
+    ScopedEnv fault("HWSIM_VERILOG_FAULT", "Multiplier"); // (fig4_10's first adder never reaches its top bit here)
     const auto r = run_hwsim(dir, args);
     CHECK(r.status == 1);
     CHECK(r.out.empty());

@@ -8,7 +8,7 @@
 #include "host/hardware/cosim.hpp"
 #include "host/hardware/export.hpp"
 #include "host/hardware/tool_run.hpp"
-#include "tests/support/cosim_fault.hpp"
+#include "tests/support/export_support.hpp"
 #include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
@@ -23,6 +23,7 @@
 namespace fs = std::filesystem;
 using namespace hwsim;
 using hwsim::testing::run_hwsim;
+using hwsim::testing::tool;
 using hwsim::testing::slurp;
 
 namespace {
@@ -32,13 +33,6 @@ fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("ver
 void write_files(const verilog::Design& d, const fs::path& dir) {
   fs::create_directories(dir);
   for (const auto& f : d.files) std::ofstream(dir / f.name) << f.text;
-}
-
-// Runs a tool in `dir`; its status and its whole output.
-std::pair<int, std::string> tool(const std::vector<std::string>& argv, const fs::path& dir) {
-  const fs::path log = dir / (argv[0] + ".log");
-  const auto r = hardware::run_tool(argv, dir, log, std::chrono::steady_clock::now() + std::chrono::minutes(5));
-  return {r.status, slurp(log)};
 }
 
 } // namespace
@@ -156,16 +150,7 @@ TEST_CASE("small schematics run bit for bit alike under Verilator and hwsim for 
   REQUIRE_MESSAGE(hardware::on_path("verilator"), "verilator is not installed (scripts/setup.sh test installs it)");
   for (const char* id : {"fig3_3", "fig2_5", "fig3_6"}) {
     CAPTURE(id);
-    auto e = hardware::export_schematic(id, {});
-    hardware::CosimRequest r;
-    r.clocks = 3000;
-    r.work = out_dir(std::string("cosim_") + id);
-    const auto res = hardware::cosim(e, r);
-    CHECK_MESSAGE(!res.first.has_value(), (res.first ? res.first->signal : std::string()));
-    CHECK(res.clocks == 3000);
-    CHECK(res.signals == e.bench.sim->signals().size() - e.design.unprobed.size());
-    CHECK(res.signals > 10);
-    CHECK(res.computations > 1);
+    testing::check_cosim_agrees(hardware::Simulator::verilator, id, 3000, out_dir(std::string("cosim_") + id));
   }
 }
 
