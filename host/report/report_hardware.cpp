@@ -189,16 +189,25 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
   bool any_ram = false;
   for (const auto& m : s.methods) any_ram = any_ram || m.ram_bits > 0;
   if (!any_ram)
-    d.para("No method uses block RAM: the PROMs are read combinationally (prom.v's address to its word within "
-           "the clock), which the iCE40's RAM blocks, read on a clock edge, cannot do, so Yosys builds them from "
-           "LUTs, and the LUT counts include every PROM.");
+    d.para("No method uses block RAM: the PROMs and the line buffers (CGB, ACC) are read combinationally "
+           "(prom.v's and line_buffer.v's address to its word within the clock), which the iCE40's RAM blocks, "
+           "read on a clock edge, cannot do, so Yosys builds the PROMs from LUTs and the line buffers' words from "
+           "flip-flops: the LUT counts include every PROM, the flip-flop counts every word of the line buffers.");
   std::vector<std::vector<std::string>> rows;
   const SynthMethod* conv = nullptr;
   const SynthMethod* conv_cq2 = nullptr;
-  const auto part_name = [](const std::string& path) {
-    // fig4_10.BVCOS → BVCOS; a split part keeps its device: BVNT.N1
-    const auto dot = path.find('.');
-    return dot == std::string::npos ? path : path.substr(dot + 1);
+  const auto part_name = [](const std::string& paths) {
+    // fig4_10.BVCOS → BVCOS; a split part keeps its device: BVNT.N1; a
+    // module several parts share names them all ("fig4_10.A.NR1, fig4_10.B.NR1").
+    std::string out;
+    for (std::size_t from = 0; from <= paths.size();) {
+      const std::size_t comma = std::min(paths.find(", ", from), paths.size());
+      const std::string path = paths.substr(from, comma - from);
+      const auto dot = path.find('.');
+      out += (out.empty() ? "" : ", ") + (dot == std::string::npos ? path : path.substr(dot + 1));
+      from = comma + 2;
+    }
+    return out;
   };
   for (const auto& m : s.methods) {
     if (m.normals == "baseline" && m.specular == "blinn") conv = &m;

@@ -35,7 +35,7 @@ const char* kData = R"({
                  "parts": [
                    {"path": "fig4_10.BVcos", "module": "cos_gamma", "target": "ice40-hx8k", "fallback": false,
                     "fmax_mhz": 60.0, "luts": 300, "dsps": 0},
-                   {"path": "fig4_10.BVNT.N1", "module": "interp", "target": "ice40-up5k", "fallback": true,
+                   {"path": "fig4_10.BVNT.N1, fig4_10.BVNT.N2", "module": "interp", "target": "ice40-up5k", "fallback": true,
                     "fmax_mhz": 70.0, "luts": 500, "dsps": 4},
                    {"path": "fig4_10.BVN", "module": "vector_h", "target": null, "fallback": false,
                     "fmax_mhz": null, "luts": 4556, "dsps": 0}]},
@@ -108,7 +108,8 @@ TEST_CASE("the hardware section shows cells, Fmax and rate beside the estimate, 
   CHECK(has(md, "| conventional + cq2 | 1000 | 300 | 200 | 20 | 0 | fits | 50.0 | — | — | 1.00 | 50 | 100.0 | 10.0 |"));
   // The parts: each with its device (the fallback marked), the unplaced one named "neither".
   CHECK(has(md, "| BVcos | cos_gamma | ice40-hx8k | 300 | 0 | 60.0 | bisect + cq2 |"));
-  CHECK(has(md, "| BVNT.N1 | interp | ice40-up5k (fallback) | 500 | 4 | 70.0 | bisect + cq2 |"));
+  // A module two parts share is placed once and names both, each shortened.
+  CHECK(has(md, "| BVNT.N1, BVNT.N2 | interp | ice40-up5k (fallback) | 500 | 4 | 70.0 | bisect + cq2 |"));
   CHECK(has(md, "| BVN | vector_h | neither | 4556 | 0 | — | bisect + cq2 |"));
   CHECK(has(md, "upper bound"));
   // Multipliers: the estimate's 40/60 = 0.67 against the DSPs' 12/20 = 0.60,
