@@ -331,11 +331,13 @@ json to_json(const FmaxBound& b) {
 
 std::string to_text(const FmaxBound& b) {
   std::string s = "  Fmax bound, part by part (each placed and routed alone, its ports registered):\n";
-  s += fmt::format("    {:<34}{:<12}{:>7}{:>6}{:>7}{:>10}\n", "part (module)", "device", "LUT4", "DSPs", "LCs",
+  const auto name = [](const PartResult& p) { return fmt::format("{} ({})", p.path, p.module); };
+  std::size_t w = 32; // the name column: the longest name and two spaces
+  for (const auto& p : b.parts) w = std::max(w, name(p).size());
+  s += fmt::format("    {:<{}}{:<12}{:>7}{:>6}{:>7}{:>10}\n", "part (module)", w + 2, "device", "LUT4", "DSPs", "LCs",
                    "Fmax MHz");
   for (const auto& p : b.parts) {
-    const std::string name = fmt::format("{} ({})", p.path, p.module);
-    s += fmt::format("    {:<34}{:<12}{:>7}{:>6}{:>7}{:>10}\n", name,
+    s += fmt::format("    {:<{}}{:<12}{:>7}{:>6}{:>7}{:>10}\n", name(p), w + 2,
                      p.target.empty() ? "neither" : p.target + (p.fallback ? "*" : ""), p.luts, p.dsps,
                      p.target.empty() ? std::string("—") : std::to_string(p.logic_cells),
                      p.fmax_mhz ? fmt::format("{:.2f}", *p.fmax_mhz) : std::string("—"));

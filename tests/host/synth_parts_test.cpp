@@ -192,3 +192,31 @@ TEST_CASE("the parts' results are cached by their text: a second run places noth
   CHECK(std::count(third.calls.begin(), third.calls.end(), "a@ice40-up5k") == 0);
   CHECK(std::count(third.calls.begin(), third.calls.end(), "big@ice40-up5k") == 1);
 }
+
+TEST_CASE("the parts table keeps its columns apart however long a part's name") {
+  FmaxBound b;
+  PartResult shared;
+  shared.path = "fig4_10.BVN.NORML.NR1, fig4_10.BVN.NORMH.NR1"; // 44 characters, with its module 58
+  shared.module = "newton_step";
+  shared.target = "ice40-hx8k";
+  shared.fallback = true;
+  shared.fmax_mhz = 10.8;
+  shared.luts = 4260;
+  shared.logic_cells = 4372;
+  PartResult small;
+  small.path = "fig4_10.BVSS";
+  small.module = "specular";
+  small.target = "ice40-up5k";
+  small.fmax_mhz = 134.26;
+  b.parts = {shared, small};
+  b.fmax_mhz = 10.8;
+  const std::string t = to_text(b);
+  CAPTURE(t);
+  // The name column is the longest name and two spaces: the device starts
+  // at the same column on every line.
+  const std::string longest = shared.path + " (newton_step)";
+  CHECK(t.find("    " + longest + "  ice40-hx8k*") != std::string::npos);
+  CHECK(t.find("    fig4_10.BVSS (specular)" + std::string(longest.size() + 2 - 23, ' ') + "ice40-up5k") !=
+        std::string::npos);
+  CHECK(t.find("    part (module)" + std::string(longest.size() + 2 - 13, ' ') + "device") != std::string::npos);
+}
