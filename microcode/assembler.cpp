@@ -50,6 +50,15 @@ std::string clip(std::string_view t) {
   return end == t.size() ? std::string(t) : std::string(t.substr(0, end)) + "…";
 }
 
+// A control or status name a declaration may give: letters, digits, '_' and
+// '.', not starting with a digit or '.', and not a word of the syntax.
+bool valid_name(const std::string& n) {
+  if (n.empty() || n == "done" || n == "goto" || n == "if") return false;
+  for (char c : n)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) return false;
+  return !std::isdigit(static_cast<unsigned char>(n[0])) && n[0] != '.';
+}
+
 bool parse_number(const std::string& t, std::uint64_t& v) {
   try {
     std::size_t used = 0;
@@ -105,12 +114,19 @@ std::string Program::listing() const {
   return out;
 }
 
-Program assemble(std::string_view text, std::string file, std::vector<ControlField> fields,
-                 std::vector<StatusInput> status) {
+namespace {
+
+/// The control word a device wires, which a program for it must use.
+struct ControlWord {
+  std::vector<ControlField> fields;
+  std::vector<StatusInput> status;
+};
+
+// Against the control word `text` declares, or, given `device`, against that
+// one (the text's declarations, if any, checked to be the same).
+Program assemble_text(std::string_view text, std::string file, const ControlWord* device) {
   Program prog;
   prog.file = std::move(file);
-  prog.fields = std::move(fields);
-  prog.status = std::move(status);
   std::vector<std::string> errors;
   std::size_t more = 0; // mistakes past max_messages, counted
   auto error = [&](int line, std::string msg) {
@@ -139,12 +155,73 @@ Program assemble(std::string_view text, std::string file, std::vector<ControlFie
   };
   std::vector<Line> lines;
 
-  // Pass 1: strip comments, take labels.
+  // The control word the text declares, and the line of each declaration.
+  ControlWord declared;
+  std::vector<int> field_lines, status_lines;
+  int last_declaration = 0;
+  bool bad_declaration = false;
+  const auto declare = [&](int line, std::string_view s) {
+    last_declaration = line;
+    const auto fail_here = [&](std::string msg) {
+      error(line, std::move(msg));
+      bad_declaration = true;
+    };
+    // The meaning is quoted; a comment may follow it.
+    const auto q1 = s.find('"');
+    const auto q2 = q1 == std::string_view::npos ? q1 : s.find('"', q1 + 1);
+    std::string_view head = s.substr(0, std::min(q1, s.find_first_of("#;")));
+    std::string_view tail = q2 == std::string_view::npos ? std::string_view{} : s.substr(q2 + 1);
+    tail = tail.substr(0, tail.find_first_of("#;"));
+    const auto words = split_ws(head);
+    const bool field = words[0] == ".field";
+    if (!field && words[0] != ".status") {
+      fail_here(fmt::format("unknown declaration '{}' (declarations: .field, .status)", clip(words[0])));
+      return;
+    }
+    if (q2 == std::string_view::npos || !split_ws(tail).empty() || words.size() != (field ? 3u : 2u)) {
+      fail_here(field ? "expected '.field NAME WIDTH \"MEANING\"'" : "expected '.status NAME \"MEANING\"'");
+      return;
+    }
+    const std::string& name = words[1];
+    const std::string meaning(s.substr(q1 + 1, q2 - q1 - 1));
+    if (!valid_name(name)) {
+      fail_here(fmt::format("'{}' is not a valid {} name", clip(name), field ? "field" : "status"));
+      return;
+    }
+    if (field) {
+      std::uint64_t width = 0;
+      if (!parse_number(words[2], width) || width < 1 || width > 64) {
+        fail_here(fmt::format("field '{}': width '{}' is not a whole number from 1 to 64", name, clip(words[2])));
+        return;
+      }
+      for (std::size_t k = 0; k < declared.fields.size(); ++k)
+        if (declared.fields[k].name == name) {
+          fail_here(fmt::format("field '{}' declared twice (first at line {})", name, field_lines[k]));
+          return;
+        }
+      declared.fields.push_back({name, static_cast<int>(width), meaning});
+      field_lines.push_back(line);
+    } else {
+      for (std::size_t k = 0; k < declared.status.size(); ++k)
+        if (declared.status[k].name == name) {
+          fail_here(fmt::format("status '{}' declared twice (first at line {})", name, status_lines[k]));
+          return;
+        }
+      declared.status.push_back({name, meaning});
+      status_lines.push_back(line);
+    }
+  };
+
+  // Pass 1: take declarations, strip comments, take labels.
   std::istringstream in{std::string(text)};
   std::string raw;
   int number = 0;
   while (std::getline(in, raw)) {
     ++number;
+    if (const auto first = raw.find_first_not_of(" \t\r"); first != std::string::npos && raw[first] == '.') {
+      declare(number, std::string_view(raw).substr(first));
+      continue;
+    }
     std::string s = raw;
     const auto c = s.find_first_of("#;");
     if (c != std::string::npos) s.resize(c);
@@ -173,8 +250,49 @@ Program assemble(std::string_view text, std::string file, std::vector<ControlFie
   }
   if (lines.empty()) error(number == 0 ? 1 : number, "the microprogram has no instructions");
 
+  // The first difference between the declared list of `what` and the device's.
+  const auto match = [&](const char* what, const char* plural, const auto& mine, const std::vector<int>& at,
+                         const auto& wired) {
+    std::string names;
+    for (auto& w : wired) names += (names.empty() ? "" : ", ") + w.name;
+    if (names.empty()) names = "none";
+    for (std::size_t i = 0; i < std::max(mine.size(), wired.size()); ++i) {
+      if (i == mine.size()) {
+        error(last_declaration, fmt::format("the device's {} '{}' is not declared (its {}: {})", what, wired[i].name,
+                                            plural, names));
+        return;
+      }
+      const std::string& name = mine[i].name;
+      if (i == wired.size())
+        error(at[i], fmt::format("{} '{}' is not in the device's control word (its {}: {})", what, clip(name), plural, names));
+      else if (name != wired[i].name)
+        error(at[i], fmt::format("{} '{}' is not the device's {} {}, '{}' (its {}: {})", what, clip(name), what, i + 1,
+                                 wired[i].name, plural, names));
+      else if constexpr (requires { mine[i].width; }) {
+        if (mine[i].width == wired[i].width) continue;
+        error(at[i], fmt::format("{} '{}' is {} bits wide in the device, not {}", what, name, wired[i].width,
+                                 mine[i].width));
+      } else {
+        continue;
+      }
+      return;
+    }
+  };
+  if (!device) {
+    prog.fields = std::move(declared.fields);
+    prog.status = std::move(declared.status);
+  } else {
+    if (last_declaration > 0 && !bad_declaration) {
+      match("field", "fields", declared.fields, field_lines, device->fields);
+      match("status", "status signals", declared.status, status_lines, device->status);
+    }
+    prog.fields = device->fields;
+    prog.status = device->status;
+  }
+
   std::string control_names;
   for (auto& f : prog.fields) control_names += (control_names.empty() ? "" : ", ") + f.name;
+  if (control_names.empty()) control_names = "none";
   std::string status_names;
   for (auto& s : prog.status) status_names += (status_names.empty() ? "" : ", ") + s.name;
   if (status_names.empty()) status_names = "none";
@@ -280,6 +398,16 @@ Program assemble(std::string_view text, std::string file, std::vector<ControlFie
 
   if (!errors.empty()) fail();
   return prog;
+}
+
+} // namespace
+
+Program assemble(std::string_view text, std::string file) { return assemble_text(text, std::move(file), nullptr); }
+
+Program assemble(std::string_view text, std::string file, std::vector<ControlField> fields,
+                 std::vector<StatusInput> status) {
+  const ControlWord device{std::move(fields), std::move(status)};
+  return assemble_text(text, std::move(file), &device);
 }
 
 namespace detail {

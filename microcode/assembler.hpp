@@ -6,6 +6,14 @@
 //   [label:] {CONTROL | CONTROL=VALUE} [if [!]STATUS goto LABEL | goto LABEL] [done]
 // A 1-bit control named alone is asserted; a wider one needs `=VALUE`
 // (decimal or 0x hex). Controls not named are 0 during that clock.
+//
+// The control word is declared in the text, as the definition part of the
+// old microassemblers did it (each line anywhere, in order, LSB first):
+//   .field  NAME WIDTH "MEANING"     a control field, WIDTH 1 to 64 bits
+//   .status NAME "MEANING"           a status signal the program may branch on
+// The built-in programs declare the control word their device wires; a
+// program for a device (a --microcode file) may leave the declarations out,
+// or must declare that same word.
 #pragma once
 
 #include <cstddef>
@@ -77,8 +85,15 @@ inline constexpr std::size_t max_instructions = 4096;
 /// The most mistakes an AssemblyError lists (then "… and N more").
 inline constexpr std::size_t max_messages = 20;
 
-/// Assembles `text`; throws AssemblyError listing every problem (up to
-/// max_messages), each quoting at most 64 characters of a token.
+/// Assembles `text` against the control word it declares; throws
+/// AssemblyError listing every problem (up to max_messages), each quoting at
+/// most 64 characters of a token.
+Program assemble(std::string_view text, std::string file);
+/// Assembles `text` against a device's control word: `fields` and `status`
+/// (their meanings are what the program keeps). Declarations in `text` are
+/// optional; where it has any, they must name the same fields, of the same
+/// widths, and the same status signals, in the same order: the first that
+/// differs is the error.
 Program assemble(std::string_view text, std::string file, std::vector<ControlField> fields,
                  std::vector<StatusInput> status);
 

@@ -10,3 +10,13 @@
 pix:    GO OUT.we if more goto pix       ; COSN idle: W(i−1) out, pixel i in, v += Δv, CT−−
 last:   OUT.we if COSN.busy goto last    ; COSN idle: W(m−1) out
         done
+
+# The control word as the device wires it: its fields (LSB first) and the
+# status signals it may branch on. A --microcode file may leave these out or
+# must declare the same.
+.field  VA.load     1  "load VA with N_a"
+.field  CT.load     1  "load CT with m − 1"
+.field  GO          1  "start COSN on this pixel's cos γ, VA += Δv, CT−− (held off while COSN is busy: WG)"
+.field  OUT.we      1  "write COSN's W and the R, G, B products (held off while COSN is busy: WO)"
+.status more           "CT ≠ 0 or COSN busy (MSL): a pixel is still to start"
+.status COSN.busy      "COSN is computing"

@@ -5,3 +5,12 @@
         LD RGX.en RGN.en RGP.en              ; X ← cos γ, N ← n, P ← 1
 loop:   RGX.en RGN.en RGP.en if N_gt3 goto loop ; a pass; again while two or more remain
         RGX.en RGN.en RGP.en done            ; the last pass
+
+# The control word as the device wires it: its fields (LSB first) and the
+# status signals it may branch on. A --microcode file may leave these out or
+# must declare the same.
+.field  LD       1  "MSX, MSN, MSP pass cos γ, n and 1 (load) instead of X², N >> 1 and the product"
+.field  RGX.en   1  "load RGX"
+.field  RGN.en   1  "load RGN"
+.field  RGP.en   1  "load RGP"
+.status N_gt3       "RGN > 3 (CMPN.gt): after this pass at least two remain"

@@ -8,3 +8,18 @@
         SU.Mx.sel SU.RG.en                                  ; RG ← G·Δt² (BK closed): D = 2G·Δt² on SHL's wires
 pix:    OUT.valid Rg1.en Rg2.en CT.en if !CT.tc goto pix    ; emit N_i; N ← N + W; W ← W + D
         OUT.valid done                                      ; the last pixel, N_(m−1)
+
+# The control word as the device wires it: its fields (LSB first) and the
+# status signals it may branch on. A --microcode file may leave these out or
+# must declare the same.
+.field  CT.load      1  "load CT with the pixel count (SmM: m − offset)"
+.field  CT.en        1  "count CT down (one pixel done)"
+.field  OUT.valid    1  "the sinks NX–NZ store this clock's pixel normal"
+.field  SU.Mx.sel    1  "SU's adder takes 0 G, 1 RG"
+.field  SU.BK.open   1  "BK passes P (else 0) to SU's adder"
+.field  SU.RG.en     1  "RG ← MUL (Sm·Δt)"
+.field  Rg1.load     1  "Rg1 ← W_0 (SU.MUL)"
+.field  Rg1.en       1  "Rg1 ← Rg1 + D (W_t+Δt)"
+.field  Rg2.load     1  "Rg2 ← Q' (Q with the rounding half LSB)"
+.field  Rg2.en       1  "Rg2 ← Rg2 + Rg1 (N_t+Δt)"
+.status CT.tc           "CT = 0: the last pixels (the thesis's Kin)"

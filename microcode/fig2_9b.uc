@@ -21,3 +21,18 @@ last:   Mx1.sel Mx2.sel Rg.en if M0 goto odd                     ; 3 of the last
         Mx2.sel Rg.en OUT.valid                                  ; emit N_a, Rg ← N_b
         OUT.valid done                                           ; emit N_b = N_(m−1)
 odd:    OUT.valid done                                           ; odd m: emit N_a = N_(m−1)
+
+# The control word as the device wires it: its fields (LSB first) and the
+# status signals it may branch on. A --microcode file may leave these out or
+# must declare the same.
+.field  CT.load     1  "load CT with the pixel count (SmM: m − offset)"
+.field  CT.en       1  "count CT down (one pixel done)"
+.field  OUT.valid   1  "the sinks NX–NZ store this clock's pixel normal"
+.field  TG.Rg.clr   1  "clear TG.Rg: t ← 0"
+.field  TG.Rg.en    1  "TG.Rg ← t + Δt (t − Δt with TG.Rg.sub)"
+.field  TG.Rg.sub   1  "TG.Rg steps back: t ← t − Δt"
+.field  Mx1.sel     1  "⊗'s multiplicand: 0 G, 1 Rg (the running Horner value)"
+.field  Mx2.sel     1  "the adder's second operand: 0 P, 1 Q' (Q with the rounding half LSB)"
+.field  Rg.en       1  "Rg ← Sm (product + Mx2)"
+.status CT.tc          "CT = 0: the last pixels (the thesis's Kin)"
+.status M0             "the lowest wire of m: an odd span (its last pair has one pixel)"

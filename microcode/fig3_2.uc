@@ -13,3 +13,20 @@ only_right: WE PSm.en if !CT.tc goto only_right    ; ψ < 0: every pixel, from N
         done
 only_left:  WE CT.up PSm.en if !Cmp.eq goto only_left ; ψ ≥ φ: every pixel, from N_a to N_b
         done
+
+# The control word as the device wires it: its fields (LSB first) and the
+# status signals it may branch on. A --microcode file may leave these out or
+# must declare the same.
+.field  RG1.en     1  "load RG1 ← Δφ"
+.field  RG2.en     1  "load RG2 ← cos β"
+.field  MS.sel     1  "PSm's load value: 0 ψ, 1 φ − ψ (Sm)"
+.field  PSm.load   1  "load PSm from MS"
+.field  PSm.en     1  "PSm −= RG1 (PSm's sub input, the carry-in P, is wired to 1)"
+.field  CT.clr     1  "clear CT (address of pixel 0)"
+.field  CT.load    1  "load CT ← m − 1 (address of the last pixel)"
+.field  CT.up      1  "CT counts up (left part); down otherwise"
+.field  WE         1  "write MUL's cos γ at address CT and count CT (gated off by PSm.sign)"
+.status PSm.sign      "PSm < 0: the part has passed the foot of H"
+.status Sm.sign       "φ − ψ − 1 LSB < 0: ψ ≥ φ, the foot at or past N_b"
+.status CT.tc         "CT = 0 counting down (Kin)"
+.status Cmp.eq        "CT = m − 1"

@@ -9,3 +9,14 @@
 neg:    RG.en CT2.inc                        ; RG ← A·x; MS → RG
         PSm.en PSm.sub CT2.inc               ; PSm ← C' − A·x²; MS → B
         PSm.en CT2.clr done                  ; PSm ← C' − A·x² + B·x
+
+# The control word as the device wires it: its fields (LSB first) and the
+# status signals it may branch on. A --microcode file may leave these out or
+# must declare the same.
+.field  CT2.inc    1  "count CT2 up (steps MS to the next channel)"
+.field  CT2.clr    1  "clear CT2 (MS back to C)"
+.field  RG.en      1  "load RG from MUL"
+.field  PSm.load   1  "load PSm from MS (C, bypassing the multiplier)"
+.field  PSm.en     1  "accumulate MUL into PSm"
+.field  PSm.sub    1  "PSm subtracts (inverted addend, carry-in 1)"
+.status Xneg          "x < 0 (Cmp.neg)"

@@ -30,3 +30,21 @@ pw:     P2 EMIT if !BRDF.done goto pw
         P2 RD EMIT if !CTX.last goto pm          ; the result is in RGP: stage 0, CTX++
         P2 EMIT
         P2 EMIT done
+
+# The control word as the device wires it: its fields (LSB first) and the
+# status signals it may branch on. A --microcode file may leave these out or
+# must declare the same.
+.field  NP.start     1  "start the pass-1 source: BVNT's generator, or BVDS's (and BVcos's) Fig. 3.5"
+.field  COS.start    1  "start BVcos's Fig. 3.2 (angular; BVcos.GC closes it without a highlight)"
+.field  BRDF.load    1  "start a one-clock model: RG2–RG5 ← n, ks·I_s (BVBRDF.GB closes it without a highlight)"
+.field  BRDF.start   1  "start one cos^n run (COSN loads CGB[CTX])"
+.field  LA.load      1  "BVN: LA ← L at pixel 0"
+.field  CTX.clr      1  "CTX ← 0"
+.field  P2           1  "pass 2: the stage-0 strobe is RD, the diffuse terms are 0, ACC is the base"
+.field  RD           1  "pass 2: stage 0 takes pixel CTX (RG1 ← CGB[CTX]), CTX++"
+.field  EMIT         1  "BVIK writes stage 2's sums to the frame buffer (on the last light)"
+.status P1.done         "the pass-1 sources have finished (GD: NP.done ∧ COS.done)"
+.status BRDF.done       "the cos^n run has finished"
+.status TWO             "a second pass is due: HL, for the angular method and cos^n (else a tie to 0)"
+.status CTX.last        "CTX = m − 1"
+.status MULTI           "the model takes several clocks a pixel (cos^n; a tie)"

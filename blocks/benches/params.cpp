@@ -7,10 +7,8 @@
 
 namespace hwsim::schematics {
 
-microcode::Program builtin_program(const std::string& id, std::vector<microcode::ControlField> fields,
-                                   std::vector<microcode::StatusInput> status) {
-  return microcode::assemble(microcode::builtin(id), "builtin:microcode/" + id + ".uc", std::move(fields),
-                             std::move(status));
+microcode::Program builtin_program(const std::string& id) {
+  return microcode::assemble(microcode::builtin(id), "builtin:microcode/" + id + ".uc");
 }
 
 ParamReader::ParamReader(const Params& p, std::string id)
@@ -102,10 +100,10 @@ ParamReader ParamReader::block(const std::string& prefix, std::map<std::string, 
   return ParamReader(std::move(base), id_, prefix_ + prefix);
 }
 
-microcode::Program ParamReader::program(const std::string& id, std::vector<microcode::ControlField> fields,
-                                        std::vector<microcode::StatusInput> status) {
-  if (microcode_text_.empty()) return builtin_program(id, std::move(fields), std::move(status));
-  return microcode::assemble(microcode_text_, microcode_file_, std::move(fields), std::move(status));
+microcode::Program ParamReader::program(const std::string& id) {
+  microcode::Program builtin = builtin_program(id);
+  if (microcode_text_.empty()) return builtin;
+  return microcode::assemble(microcode_text_, microcode_file_, std::move(builtin.fields), std::move(builtin.status));
 }
 
 void ParamReader::finish() const {

@@ -15,10 +15,10 @@
 
 namespace hwsim::schematics {
 
-/// Assembles the built-in microprogram `id` (microcode/<id>.uc): a block's
-/// own program, which --microcode does not replace.
-microcode::Program builtin_program(const std::string& id, std::vector<microcode::ControlField> fields,
-                                   std::vector<microcode::StatusInput> status = {});
+/// Assembles the built-in microprogram `id` (microcode/<id>.uc) against the
+/// control word it declares: a block's own program, which --microcode does
+/// not replace.
+microcode::Program builtin_program(const std::string& id);
 
 class ParamReader {
 public:
@@ -43,9 +43,9 @@ public:
   ParamReader block(const std::string& prefix, std::map<std::string, std::string> base);
 
   /// Assembles the built-in microprogram `id` (microcode/<id>.uc), or the
-  /// user's --microcode for the bench itself (not for its blocks).
-  microcode::Program program(const std::string& id, std::vector<microcode::ControlField> fields,
-                             std::vector<microcode::StatusInput> status = {});
+  /// user's --microcode for the bench itself (not for its blocks) against
+  /// the control word the built-in one declares.
+  microcode::Program program(const std::string& id);
 
   /// InputError if a parameter was given that nothing read.
   void finish() const;

@@ -14,8 +14,7 @@ figures::BaselineNorm::Config BaselineNormBench::config(ParamReader& r) {
   c.frac = r.whole("frac_bits", 16, 4, 30);
   c.seed_bits = r.whole("seed_bits", 6, 3, 12);
   c.nr = r.whole("nr", 2, 0, 4);
-  c.program = r.program("baseline_norm", figures::BaselineNorm::control_fields(),
-                        figures::BaselineNorm::status_inputs());
+  c.program = r.program("baseline_norm");
   return c;
 }
 

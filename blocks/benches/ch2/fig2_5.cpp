@@ -25,7 +25,7 @@ const Info& Fig2_5Bench::static_info() {
 Fig2_5Bench::Fig2_5Bench(Simulator& sim, ParamReader r)
     : set_(inv_sqrt_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)),
       wide_(r.choice("domain", {"thesis", "wide"}) == "wide"),
-      dev(sim, "fig2_5", {set_.a, wide_, frac_, r.program("fig2_5", figures::Fig2_5::control_fields())}) {
+      dev(sim, "fig2_5", {set_.a, wide_, frac_, r.program("fig2_5")}) {
   attach(dev, r);
 }
 

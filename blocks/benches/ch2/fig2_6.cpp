@@ -18,7 +18,7 @@ const Info& Fig2_6Bench::static_info() {
 Fig2_6Bench::Fig2_6Bench(Simulator& sim, ParamReader r)
     : set_(inv_sqrt_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)),
       wide_(r.choice("domain", {"thesis", "wide"}) == "wide"),
-      dev(sim, "fig2_6", {set_.a, wide_, frac_, r.program("fig2_6", figures::Fig2_6::control_fields())}) {
+      dev(sim, "fig2_6", {set_.a, wide_, frac_, r.program("fig2_6")}) {
   attach(dev, r);
 }
 

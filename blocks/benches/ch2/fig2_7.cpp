@@ -22,7 +22,7 @@ figures::Fig2_7::Config Fig2_7Bench::config(ParamReader& r) {
   c.frac = r.whole("frac_bits", 16, 4, 30);
   c.d = r.real("d", 0.02, 1e-4, 0.5);
   c.wide = r.choice("domain", {"wide", "thesis"}) == "wide";
-  c.program = r.program("fig2_7", figures::Fig2_7::control_fields(), figures::Fig2_7::status_inputs());
+  c.program = r.program("fig2_7");
   return c;
 }
 

@@ -68,13 +68,11 @@ quad::Vec vec_of(const std::vector<double>& v) { return {v.at(0), v.at(1), v.at(
 
 } // namespace
 
-figures::QuadraticSpan::Config QuadraticSpanBench::config(ParamReader& r, const std::string& id,
-                                                          std::vector<microcode::ControlField> fields,
-                                                          std::vector<microcode::StatusInput> status) {
+figures::QuadraticSpan::Config QuadraticSpanBench::config(ParamReader& r, const std::string& id) {
   figures::QuadraticSpan::Config c;
   c.h = h_set(r).a;
   c.frac = r.whole("frac_bits", 16, 4, 30);
-  c.program = r.program(id, std::move(fields), std::move(status));
+  c.program = r.program(id);
   return c;
 }
 

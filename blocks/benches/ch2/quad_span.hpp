@@ -68,10 +68,8 @@ public:
   std::vector<std::string> domain_warnings(const Values& in) const override;
 
   /// The device's configuration from parameters coeffs and frac_bits, and
-  /// the microprogram `id` against its fields.
-  static figures::QuadraticSpan::Config config(ParamReader& r, const std::string& id,
-                                               std::vector<microcode::ControlField> fields,
-                                               std::vector<microcode::StatusInput> status);
+  /// the microprogram `id`.
+  static figures::QuadraticSpan::Config config(ParamReader& r, const std::string& id);
 
   /// The device the bench drives.
   figures::QuadraticSpan& span() const { return *dev_; }
@@ -109,7 +107,7 @@ private:
 
 /// The bench of one quadratic span figure `Fig` (its device, with its
 /// sequencer `seq`): built from the parameters QuadraticSpanBench reads and
-/// the microprogram named by the bench's id against the figure's fields.
+/// the microprogram named by the bench's id.
 template <class Self, class Fig> class QuadraticFigureBench : public FigureBench<Self, QuadraticSpanBench> {
 public:
   QuadraticFigureBench(Simulator& sim, ParamReader r)
@@ -117,9 +115,7 @@ public:
     r.finish();
     this->bind(dev, dev.seq);
   }
-  static figures::QuadraticSpan::Config config(ParamReader& r) {
-    return QuadraticSpanBench::config(r, Self::static_info().id, Fig::control_fields(), Fig::status_inputs());
-  }
+  static figures::QuadraticSpan::Config config(ParamReader& r) { return QuadraticSpanBench::config(r, Self::static_info().id); }
 
   Fig dev;
 };

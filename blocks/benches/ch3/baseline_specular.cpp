@@ -54,9 +54,8 @@ figures::BaselineSpecular::Config BaselineSpecularBench::config(ParamReader& r) 
   c.seed_bits = r.whole("seed_bits", 6, 3, 12);
   c.nr = r.whole("nr", 2, 0, 4);
   c.guard_bits = r.whole("guard_bits", 0, 0, 16);
-  c.program = r.program("baseline_specular", figures::BaselineSpecular::control_fields(),
-                        figures::BaselineSpecular::status_inputs());
-  c.cosn_program = builtin_program("cosn", figures::CosnUnit::control_fields(), figures::CosnUnit::status_inputs());
+  c.program = r.program("baseline_specular");
+  c.cosn_program = builtin_program("cosn");
   return c;
 }
 

@@ -13,7 +13,7 @@ figures::Cosn::Config CosnBench::config(ParamReader& r) {
   c.frac = frac_param(r);
   c.n_bits = n_bits_param(r);
   c.guard_bits = r.whole("guard_bits", 0, 0, 16);
-  c.program = r.program("cosn", figures::CosnUnit::control_fields(), figures::CosnUnit::status_inputs());
+  c.program = r.program("cosn");
   return c;
 }
 

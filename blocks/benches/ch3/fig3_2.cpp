@@ -34,7 +34,7 @@ figures::Fig3_2::Config Fig3_2Bench::config(ParamReader& r) {
   c.frac = r.whole("frac_bits", 16, 8, 24);
   c.addr_bits = r.whole("prom_addr_bits", 14, 4, 20);
   c.data_bits = r.whole("prom_data_bits", c.frac + 2, 6, 30);
-  c.program = r.program("fig3_2", figures::Fig3_2::control_fields(), figures::Fig3_2::status_inputs());
+  c.program = r.program("fig3_2");
   return c;
 }
 

@@ -13,7 +13,7 @@ const Info& Fig3_3Bench::static_info() {
 Fig3_3Bench::Fig3_3Bench(Simulator& sim, ParamReader r)
     : dev(sim, "fig3_3",
           {figures::Fig3_3::coefficient_rows(r.choice("coeffs", {"thesis", "fitted"})), r.whole("frac_bits", 16, 6, 28),
-           r.program("fig3_3", figures::Fig3_3::control_fields(), figures::Fig3_3::status_inputs())}) {
+           r.program("fig3_3")}) {
   attach(dev, r);
 }
 

@@ -41,7 +41,7 @@ double closed_form_theta(double i0, double i1, double theta, int t) {
 figures::Fig3_5::Config Fig3_5Bench::config(ParamReader& r) {
   figures::Fig3_5::Config c;
   c.frac = r.whole("frac_bits", 29, 8, 48);
-  c.program = r.program("fig3_5", figures::Fig3_5::control_fields(), figures::Fig3_5::status_inputs());
+  c.program = r.program("fig3_5");
   return c;
 }
 

@@ -110,7 +110,7 @@ void SpecularBench::bind(figures::SpecularModel& dev, const ParamReader& r) {
 }
 
 microcode::Program SpecularBench::load_program(ParamReader& r) {
-  return r.program("specular_load", figures::Fig3_6::load_fields());
+  return r.program("specular_load");
 }
 
 std::vector<PortSpec> SpecularBench::ports() const {

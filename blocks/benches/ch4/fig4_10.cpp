@@ -99,7 +99,7 @@ figures::Fig4_10::Config Fig4_10Bench::config(ParamReader& r, int* n_bits) {
   }
   (void)bd.choice("reference", {"phong", "model"}); // the model's bench's own; no meaning here
   for (const ParamReader* b : {&nt, &cs, &ds, &bd}) b->finish();
-  c.program = r.program("fig4_10", figures::Fig4_10::control_fields(), figures::Fig4_10::status_inputs());
+  c.program = r.program("fig4_10");
   return c;
 }
 

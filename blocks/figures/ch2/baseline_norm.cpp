@@ -113,18 +113,6 @@ Normaliser::Normaliser(Module& parent, std::string name, const Signal& clk, std:
 
 // ---- the device ----
 
-std::vector<microcode::ControlField> BaselineNorm::control_fields() {
-  return {
-      {"VA.load", 1, "load VA with N_a"},
-      {"VA.en", 1, "VA += Δv"},
-      {"CT.load", 1, "load CT with m − 1"},
-      {"CT.en", 1, "count CT down"},
-      {"OUT.valid", 1, "write the normal to the sinks"},
-  };
-}
-
-std::vector<microcode::StatusInput> BaselineNorm::status_inputs() { return {{"CT.tc", "the last pixel (CT = 0)"}}; }
-
 template <class Place>
 BaselineNorm::BaselineNorm(Place& place, std::string name, const Signal* clk_in, const Signal* start_in,
                            const Config& c)

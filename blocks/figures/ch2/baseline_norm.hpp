@@ -107,10 +107,8 @@ public:
     int frac = 16;              ///< F
     int seed_bits = 6;          ///< the PROM seed's address bits k
     int nr = 2;                 ///< Newton–Raphson steps
-    microcode::Program program; ///< against control_fields(), status_inputs()
+    microcode::Program program; ///< assembled against the control word it declares
   };
-  static std::vector<microcode::ControlField> control_fields();
-  static std::vector<microcode::StatusInput> status_inputs();
   static Format unit(int f) { return SpanNormals::unit(f); }
   /// v and Δv: s3.(F+10), so m − 1 ≤ 255 additions of a rounded Δv stay
   /// within 255·2^−(F+11) = 0.12 LSB.

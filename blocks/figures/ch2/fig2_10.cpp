@@ -16,18 +16,6 @@ Fig2_10Lane::Fig2_10Lane(Module& parent, std::string name, const Signal& clk, co
   // SU's Mx.sel, BK.open, RG.en and Rg1/Rg2's load and en come from the sequencer.
 }
 
-std::vector<microcode::ControlField> Fig2_10::control_fields() {
-  auto f = common_controls();
-  f.push_back({"SU.Mx.sel", 1, "SU's adder takes 0 G, 1 RG"});
-  f.push_back({"SU.BK.open", 1, "BK passes P (else 0) to SU's adder"});
-  f.push_back({"SU.RG.en", 1, "RG ← MUL (Sm·Δt)"});
-  f.push_back({"Rg1.load", 1, "Rg1 ← W_0 (SU.MUL)"});
-  f.push_back({"Rg1.en", 1, "Rg1 ← Rg1 + D (W_t+Δt)"});
-  f.push_back({"Rg2.load", 1, "Rg2 ← Q' (Q with the rounding half LSB)"});
-  f.push_back({"Rg2.en", 1, "Rg2 ← Rg2 + Rg1 (N_t+Δt)"});
-  return f;
-}
-
 // CT is loaded with m − 2, as in Fig. 2.9a: the loop emits m − 1 pixels and
 // the last instruction the m-th.
 template <class Place>

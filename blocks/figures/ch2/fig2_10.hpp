@@ -70,8 +70,6 @@ public:
 
 class Fig2_10 final : public QuadraticSpan {
 public:
-  static std::vector<microcode::ControlField> control_fields();
-  static std::vector<microcode::StatusInput> status_inputs() { return common_status(); }
   /// Clocks of a span of m pixels: 3 set-up, then one a pixel.
   static std::uint64_t clocks_for(unsigned m) { return m + 3ull; }
   const Fig2_10Lane& lane(int i) const { return i == 0 ? x : i == 1 ? y : z; }

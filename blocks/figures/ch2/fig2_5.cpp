@@ -122,8 +122,6 @@ const Signal& InvSqrtPoly::coef(int j) const {
 
 // ---- the figure ----
 
-std::vector<microcode::ControlField> Fig2_5::control_fields() { return {{"Rg1.en", 1, "load z into Rg1"}}; }
-
 Fig2_5::Fig2_5(Simulator& sim, std::string name, const Config& c)
     : Device(sim, std::move(name)), z(*this, "z", Format::s(c.frac + 6, c.frac + 3)), seq(*this, "SEQ", c.program),
       poly(*this, "POLY", clk, z, seq.control("Rg1.en"), c.coeffs, c.wide, c.frac) {

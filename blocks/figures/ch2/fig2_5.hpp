@@ -92,9 +92,8 @@ public:
     std::vector<double> coeffs; ///< the main set a0..ad on [√2, 2]
     bool wide = false;          ///< the fitted pieces below √2 too (InvSqrtPoly)
     int frac = 16;              ///< F
-    microcode::Program program; ///< against control_fields()
+    microcode::Program program; ///< assembled against the control word it declares
   };
-  static std::vector<microcode::ControlField> control_fields();
 
   Fig2_5(Simulator& sim, std::string name, const Config& c);
 

@@ -35,10 +35,6 @@ Bisector::Bisector(Module& parent, std::string name, const Signal& clk, const Si
 
 // ---- the figure ----
 
-std::vector<microcode::ControlField> Fig2_6::control_fields() {
-  return {{"NORM.en", 1, "load Rg3 ← N_a, Rg2 ← N_b, Rg1 ← z"}};
-}
-
 Fig2_6::Fig2_6(Simulator& sim, std::string name, const Config& c)
     : Device(sim, std::move(name)), nax(*this, "nax", Bisector::unit(c.frac)), nay(*this, "nay", nax.format()),
       naz(*this, "naz", nax.format()), nbx(*this, "nbx", nax.format()), nby(*this, "nby", nax.format()),

@@ -72,9 +72,8 @@ public:
     std::vector<double> coeffs; ///< 1/sqrt(2 + z): a0..ad (Fig. 2.5)
     bool wide = false;          ///< POLY's fitted pieces below √2
     int frac = 16;              ///< F
-    microcode::Program program; ///< against control_fields()
+    microcode::Program program; ///< assembled against the control word it declares
   };
-  static std::vector<microcode::ControlField> control_fields();
 
   Fig2_6(Simulator& sim, std::string name, const Config& c);
 

@@ -117,46 +117,6 @@ LinearInterpolator::LinearInterpolator(Module& parent, std::string name, const S
 
 // ---- the device ----
 
-std::vector<microcode::ControlField> Fig2_7::control_fields() {
-  return {
-      {"NORM.en", 1, "load the bisection device: Rg3 ← MxA, Rg2 ← MxB, Rg1 ← z"},
-      {"MxA.sel", 2, "device's N_a input: 0 N_a, 1 R (Rg2), 2 L (Rg3)"},
-      {"MxB.sel", 2, "device's N_b input: 0 N_b, 1 the midpoint, 2 STK's top"},
-      {"STK.en", 1, "shift the stack (push, or pop with STK.pop)"},
-      {"STK.pop", 1, "the stack shift is a pop"},
-      {"CTS.en", 1, "count the stack's entries (up with CTS.up)"},
-      {"CTS.up", 1, "CTS counts up"},
-      {"CTS.clr", 1, "clear CTS"},
-      {"CTL.en", 1, "count CTL (up with CTL.up)"},
-      {"CTL.up", 1, "CTL counts up"},
-      {"CTL.load", 1, "load CTL from the stack's top level"},
-      {"CTL.clr", 1, "clear CTL"},
-      {"CT.load", 1, "load CT with m − 1"},
-      {"CT.en", 1, "count CT down"},
-      {"RgS.en", 1, "load RgS from MxS"},
-      {"RgS.clr", 1, "clear RgS"},
-      {"MxS.sel", 1, "RgS's input: 0 s + Du, 1 s − 1"},
-      {"RgE.en", 1, "load RgE from MxE"},
-      {"MxE.sel", 1, "RgE's input: 0 E₀, 1 E/4"},
-      {"RgDu.en", 1, "load RgDu from MxDu"},
-      {"MxDu.sel", 1, "RgDu's input: 0 Δt (PROM), 1 2·Du"},
-      {"OUT.valid", 1, "write LI's normal to the sinks"},
-  };
-}
-
-std::vector<microcode::StatusInput> Fig2_7::status_inputs() {
-  return {
-      {"Stop", "the current level is fine enough (CMP.lt: E < d, or every pixel is a segment end)"},
-      {"Leaf", "no halvings left for this segment (CTL.tc)"},
-      {"Lvl1", "one halving left (CMPL.eq)"},
-      {"Last", "the stack is empty: this is the span's last segment (CTS.tc)"},
-      {"Sge1", "s ≥ 1: this segment holds no more pixels (CMPS.lt)"},
-      {"Snlt1", "s + Du < 1: the next pixel is in this segment too (CMPN.lt)"},
-      {"TopLeaf", "the segment on top of the stack needs no halving (CMPT.eq)"},
-      {"CT.tc", "the last pixel (CT = 0)"},
-  };
-}
-
 template <class Place>
 Fig2_7::Fig2_7(Place& place, std::string name, const Signal* clk_in, const Signal* start_in, const Config& c)
     : SpanNormals(place, std::move(name), clk_in, start_in, c.frac), frac_(c.frac),

@@ -132,10 +132,8 @@ public:
     bool wide = true;           ///< POLY's fitted pieces below √2 (the first halving)
     double d = 0.02;            ///< the threshold of the error estimate (CD's constant)
     int frac = 16;              ///< F
-    microcode::Program program; ///< against control_fields(), status_inputs()
+    microcode::Program program; ///< assembled against the control word it declares
   };
-  static std::vector<microcode::ControlField> control_fields();
-  static std::vector<microcode::StatusInput> status_inputs();
   /// E₀ ≤ 5/8 and d ≥ 10⁻⁴ bound the depth: E₇ = (5/8)/4⁷ < 10⁻⁴, so K ≤ 7
   /// and the stack never holds more than 7 entries.
   static constexpr int kStackDepth = 8;

@@ -22,13 +22,6 @@ Fig2_9aLane::Fig2_9aLane(Module& parent, std::string name, const Signal& clk, co
   trn.x(sm3.sum);
 }
 
-std::vector<microcode::ControlField> Fig2_9a::control_fields() {
-  auto f = common_controls();
-  f.push_back({"Rg.clr", 1, "clear Rg: t ← 0"});
-  f.push_back({"Rg.en", 1, "Rg ← Rg + Δt (the next pixel's t)"});
-  return f;
-}
-
 // CT is loaded with m − 2 (the thesis's CT ← m − 2): the loop emits m − 1
 // pixels, the last instruction the m-th.
 template <class Place>

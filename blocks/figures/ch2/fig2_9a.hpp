@@ -28,8 +28,6 @@ public:
 
 class Fig2_9a final : public QuadraticSpan {
 public:
-  static std::vector<microcode::ControlField> control_fields();
-  static std::vector<microcode::StatusInput> status_inputs() { return common_status(); }
 
   /// Alone, on its own pins.
   Fig2_9a(Simulator& sim, std::string name, const Config& c) : Fig2_9a(sim, std::move(name), nullptr, nullptr, c) {}

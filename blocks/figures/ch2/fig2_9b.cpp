@@ -27,23 +27,6 @@ Fig2_9bLane::Fig2_9bLane(Module& parent, std::string name, const Signal& clk, co
   // Mx1.sel, Mx2.sel, Rg.en, Rg.clr and Sm's carry/sub are bound by the device.
 }
 
-std::vector<microcode::ControlField> Fig2_9b::control_fields() {
-  auto f = common_controls();
-  f.push_back({"TG.Rg.clr", 1, "clear TG.Rg: t ← 0"});
-  f.push_back({"TG.Rg.en", 1, "TG.Rg ← t + Δt (t − Δt with TG.Rg.sub)"});
-  f.push_back({"TG.Rg.sub", 1, "TG.Rg steps back: t ← t − Δt"});
-  f.push_back({"Mx1.sel", 1, "⊗'s multiplicand: 0 G, 1 Rg (the running Horner value)"});
-  f.push_back({"Mx2.sel", 1, "the adder's second operand: 0 P, 1 Q' (Q with the rounding half LSB)"});
-  f.push_back({"Rg.en", 1, "Rg ← Sm (product + Mx2)"});
-  return f;
-}
-
-std::vector<microcode::StatusInput> Fig2_9b::status_inputs() {
-  auto s = common_status();
-  s.push_back({"M0", "the lowest wire of m: an odd span (its last pair has one pixel)"});
-  return s;
-}
-
 // CT is loaded with ⌊(m − 1)/2⌋: SmM forms m − 1, CTH drops its lowest wire.
 template <class Place>
 Fig2_9b::Fig2_9b(Place& place, std::string name, const Signal* clk_in, const Signal* start_in, const Config& c)

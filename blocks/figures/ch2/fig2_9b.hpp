@@ -83,9 +83,6 @@ public:
 
 class Fig2_9b final : public QuadraticSpan {
 public:
-  static std::vector<microcode::ControlField> control_fields();
-  /// common_status() and M0.
-  static std::vector<microcode::StatusInput> status_inputs();
   /// Clocks of a span of m pixels: 2m + 3 (even m), 2m + 4 (odd m).
   static std::uint64_t clocks_for(unsigned m) { return 2ull * m + (m % 2 ? 4 : 3); }
 

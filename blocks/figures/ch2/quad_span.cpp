@@ -37,18 +37,6 @@ QuadraticSpan::QuadraticSpan(Place& place, std::string name, const Signal* clk_i
 template QuadraticSpan::QuadraticSpan(Simulator&, std::string, const Signal*, const Signal*, const Config&, int, int);
 template QuadraticSpan::QuadraticSpan(Module&, std::string, const Signal*, const Signal*, const Config&, int, int);
 
-std::vector<microcode::ControlField> QuadraticSpan::common_controls() {
-  return {
-      {"CT.load", 1, "load CT with the pixel count (SmM: m − offset)"},
-      {"CT.en", 1, "count CT down (one pixel done)"},
-      {"OUT.valid", 1, "the sinks NX–NZ store this clock's pixel normal"},
-  };
-}
-
-std::vector<microcode::StatusInput> QuadraticSpan::common_status() {
-  return {{"CT.tc", "CT = 0: the last pixels (the thesis's Kin)"}};
-}
-
 void QuadraticSpan::wire_common(microcode::Sequencer& seq, std::array<const Signal*, 3> out, const Signal* ct_load) {
   ct.clk(clk);
   ct.ld(ct_load ? *ct_load : smm.sum);

@@ -62,7 +62,7 @@ public:
   struct Config {
     std::vector<double> h;      ///< h(r)'s coefficients a0..ad (the centre normal's scale)
     int frac = 16;              ///< F
-    microcode::Program program; ///< against the device's control_fields() and status_inputs()
+    microcode::Program program; ///< assembled against the control word it declares
   };
 
   const quad::Formats& formats() const { return fm_; }
@@ -70,9 +70,6 @@ public:
   const Signal& valid() override { return out_[0]->valid.signal(); }
   std::array<blocks::Sink*, 3> sinks() override { return {&nx, &ny, &nz}; }
 
-  /// Controls and status every span program has: CT.load, CT.en, OUT.valid; CT.tc.
-  static std::vector<microcode::ControlField> common_controls();
-  static std::vector<microcode::StatusInput> common_status();
 
 protected:
   /// `ct_offset`: CT is loaded with m − ct_offset. `q_frac`: the fraction of

@@ -37,19 +37,6 @@ Format ks_f(int f) { return Format::u(f + 1, f); }
 
 } // namespace
 
-std::vector<microcode::ControlField> BaselineSpecular::control_fields() {
-  return {
-      {"VA.load", 1, "load VA with N_a"},
-      {"CT.load", 1, "load CT with m − 1"},
-      {"GO", 1, "start COSN on this pixel's cos γ, VA += Δv, CT−− (held off while COSN is busy: WG)"},
-      {"OUT.we", 1, "write COSN's W and the R, G, B products (held off while COSN is busy: WO)"},
-  };
-}
-
-std::vector<microcode::StatusInput> BaselineSpecular::status_inputs() {
-  return {{"more", "CT ≠ 0 or COSN busy (MSL): a pixel is still to start"}, {"COSN.busy", "COSN is computing"}};
-}
-
 BaselineSpecular::BaselineSpecular(Simulator& sim, std::string name, const Config& c)
     : Device(sim, std::move(name)), frac_(c.frac), guard_(c.guard_bits), nax(*this, "nax", unit_f(frac_)),
       nay(*this, "nay", unit_f(frac_)), naz(*this, "naz", unit_f(frac_)), nbx(*this, "nbx", unit_f(frac_)),

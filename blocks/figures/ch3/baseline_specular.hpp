@@ -24,11 +24,9 @@ public:
     int seed_bits = 6;               ///< the normaliser's PROM seed (BaselineNorm's)
     int nr = 2;                      ///< its Newton–Raphson steps
     int guard_bits = 0;              ///< COSN's X and P beyond cos γ's fraction bits
-    microcode::Program program;      ///< the span's, against control_fields(), status_inputs()
+    microcode::Program program;      ///< the span's, assembled against the control word it declares
     microcode::Program cosn_program; ///< COSN's own (microcode/cosn.uc)
   };
-  static std::vector<microcode::ControlField> control_fields();
-  static std::vector<microcode::StatusInput> status_inputs();
   /// Largest span: the Δt PROM (1/(m − 1)) has 256 words.
   static constexpr int max_m = 256;
   /// Clocks for a span of m pixels at exponent n: m·k + 3, k = CosnUnit::clocks(n).

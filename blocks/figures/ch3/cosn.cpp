@@ -54,19 +54,6 @@ void CosnUnit::connect(const Signal& clk, const Signal& start, const Signal& c, 
   seq.start(start);
 }
 
-std::vector<microcode::ControlField> CosnUnit::control_fields() {
-  return {
-      {"LD", 1, "MSX, MSN, MSP pass cos γ, n and 1 (load) instead of X², N >> 1 and the product"},
-      {"RGX.en", 1, "load RGX"},
-      {"RGN.en", 1, "load RGN"},
-      {"RGP.en", 1, "load RGP"},
-  };
-}
-
-std::vector<microcode::StatusInput> CosnUnit::status_inputs() {
-  return {{"N_gt3", "RGN > 3 (CMPN.gt): after this pass at least two remain"}};
-}
-
 unsigned CosnUnit::clocks(unsigned n) { return 1 + std::max(2u, static_cast<unsigned>(std::bit_width(n))); }
 
 template <class Place>

@@ -28,8 +28,6 @@ public:
   /// Binds the clock, the start pulse and the operands.
   void connect(const Signal& clk, const Signal& start, const Signal& c, const Signal& n);
 
-  static std::vector<microcode::ControlField> control_fields();
-  static std::vector<microcode::StatusInput> status_inputs();
   /// Clocks from start to done for exponent n: 1 + max(2, bit length of n).
   static unsigned clocks(unsigned n);
 
@@ -64,7 +62,7 @@ public:
     int frac = 16;              ///< F
     int n_bits = 8;             ///< the exponent's width
     int guard_bits = 0;         ///< of X and P beyond cos γ's fraction bits
-    microcode::Program program; ///< against CosnUnit::control_fields(), status_inputs()
+    microcode::Program program; ///< assembled against the control word it declares
   };
   /// Alone, on its own pins.
   Cosn(Simulator& sim, std::string name, const Config& c) : Cosn(sim, std::move(name), nullptr, c) {}

@@ -77,27 +77,6 @@ std::vector<std::uint64_t> cos_table(int addr_bits, int data_bits) {
 
 // ---------------------------------------------------------------- the scheme
 
-std::vector<microcode::ControlField> Fig3_2::control_fields() {
-  return {
-      {"RG1.en", 1, "load RG1 ← Δφ"},
-      {"RG2.en", 1, "load RG2 ← cos β"},
-      {"MS.sel", 1, "PSm's load value: 0 ψ, 1 φ − ψ (Sm)"},
-      {"PSm.load", 1, "load PSm from MS"},
-      {"PSm.en", 1, "PSm −= RG1 (PSm's sub input, the carry-in P, is wired to 1)"},
-      {"CT.clr", 1, "clear CT (address of pixel 0)"},
-      {"CT.load", 1, "load CT ← m − 1 (address of the last pixel)"},
-      {"CT.up", 1, "CT counts up (left part); down otherwise"},
-      {"WE", 1, "write MUL's cos γ at address CT and count CT (gated off by PSm.sign)"},
-  };
-}
-
-std::vector<microcode::StatusInput> Fig3_2::status_inputs() {
-  return {{"PSm.sign", "PSm < 0: the part has passed the foot of H"},
-          {"Sm.sign", "φ − ψ − 1 LSB < 0: ψ ≥ φ, the foot at or past N_b"},
-          {"CT.tc", "CT = 0 counting down (Kin)"},
-          {"Cmp.eq", "CT = m − 1"}};
-}
-
 double Fig3_2::prom_value(std::size_t a, int addr_bits) {
   const double s = std::ldexp(1.0, 2 - addr_bits);
   const double lo = std::min(static_cast<double>(a) * s, pi), hi = std::min(static_cast<double>(a + 1) * s, pi);

@@ -30,10 +30,8 @@ public:
     int frac = 16;              ///< fraction bits of cos β and cos γ
     int addr_bits = 14;         ///< PROM address width
     int data_bits = 18;         ///< PROM data width
-    microcode::Program program; ///< against control_fields(), status_inputs()
+    microcode::Program program; ///< assembled against the control word it declares
   };
-  static std::vector<microcode::ControlField> control_fields();
-  static std::vector<microcode::StatusInput> status_inputs();
   /// The angle words (Δφ, ψ, φ, PSm): s3.(F+10), radians.
   static Format angle_format(int frac) { return Format::s(frac + 13, frac + 10); }
 

@@ -45,19 +45,6 @@ std::vector<i128> boundaries(const std::vector<Fig3_3::Row>& rows, Format f) {
 
 } // namespace
 
-std::vector<microcode::ControlField> Fig3_3::control_fields() {
-  return {
-      {"CT2.inc", 1, "count CT2 up (steps MS to the next channel)"},
-      {"CT2.clr", 1, "clear CT2 (MS back to C)"},
-      {"RG.en", 1, "load RG from MUL"},
-      {"PSm.load", 1, "load PSm from MS (C, bypassing the multiplier)"},
-      {"PSm.en", 1, "accumulate MUL into PSm"},
-      {"PSm.sub", 1, "PSm subtracts (inverted addend, carry-in 1)"},
-  };
-}
-
-std::vector<microcode::StatusInput> Fig3_3::status_inputs() { return {{"Xneg", "x < 0 (Cmp.neg)"}}; }
-
 std::vector<Fig3_3::Row> Fig3_3::coefficient_rows(const std::string& set) {
   std::vector<Row> rows;
   if (set == "thesis") {

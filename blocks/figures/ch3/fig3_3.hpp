@@ -30,10 +30,8 @@ public:
   struct Config {
     std::vector<Row> rows;      ///< the intervals and their coefficients (the PROMs' words)
     int frac = 16;              ///< F
-    microcode::Program program; ///< against control_fields(), status_inputs()
+    microcode::Program program; ///< assembled against the control word it declares
   };
-  static std::vector<microcode::ControlField> control_fields();
-  static std::vector<microcode::StatusInput> status_inputs();
 
   Fig3_3(Simulator& sim, std::string name, const Config& c);
   const std::vector<Row>& rows() const { return rows_; }

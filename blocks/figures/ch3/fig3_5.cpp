@@ -56,20 +56,6 @@
 
 namespace hwsim::figures {
 
-std::vector<microcode::ControlField> Fig3_5::control_fields() {
-  return {
-      {"MS.sel", 1, "MS1/MS3 pass the host's I(0), I(1) (set-up) instead of RG3, Sm"},
-      {"RG1.en", 1, "load RG1 from MS1"},
-      {"RG2.en", 1, "load RG2 ← cos θ"},
-      {"RG3.en", 1, "load RG3 from MS3"},
-      {"CT.load", 1, "load CT ← m − 2"},
-      {"CT.en", 1, "count CT down"},
-      {"FB.we", 1, "write RG1 to the frame buffer (next pixel)"},
-  };
-}
-
-std::vector<microcode::StatusInput> Fig3_5::status_inputs() { return {{"CT.tc", "Kin: CT = 0"}}; }
-
 template <class Place>
 Fig3_5::Fig3_5(Place& place, std::string name, const Signal* clk_in, const Signal* start_in, const Config& c)
     : Device(place, std::move(name), clk_in, start_in, Pins::keep), frac_(c.frac), i0(*this, "i0", value_format(frac_)),

@@ -25,10 +25,8 @@ class Fig3_5 final : public Device {
 public:
   struct Config {
     int frac = 29;              ///< F (see fig3_5.cpp: why 29)
-    microcode::Program program; ///< against control_fields(), status_inputs()
+    microcode::Program program; ///< assembled against the control word it declares
   };
-  static std::vector<microcode::ControlField> control_fields();
-  static std::vector<microcode::StatusInput> status_inputs();
   static constexpr int max_m = 1024;
   /// The intensities' word, s3.F, and cos θ's, u1.F.
   static Format value_format(int f) { return Format::s(f + 3, f); }

@@ -88,10 +88,6 @@ Fig3_6::Lobe Fig3_6::lobe_of(Variant v) {
   return {2, 1, 2};
 }
 
-std::vector<microcode::ControlField> Fig3_6::load_fields() {
-  return {{"RG.en", 1, "load RG1–RG5 (cos γ, n, ks·I_light for R, G, B)"}};
-}
-
 i128 Fig3_6::boundary_below(Lobe l, unsigned n, int frac) {
   const Format fc = Format::s(2 + frac, frac);
   if (n == 0) return fc.raw_min(); // a = 0: t = 1 for every cos γ

@@ -39,10 +39,8 @@ public:
     int frac = 16;              ///< F
     int n_bits = 8;             ///< the exponent's width (the clamp PROM's depth)
     bool prom_clamp = true;     ///< the figure's PROM + CMP, or Sm2's sign (fig3_6.cpp)
-    microcode::Program program; ///< against load_fields() (microcode/specular_load.uc)
+    microcode::Program program; ///< assembled against the control word it declares (microcode/specular_load.uc)
   };
-  /// The one control of the load program: RG.en.
-  static std::vector<microcode::ControlField> load_fields();
 
   /// Alone, on its own pins.
   Fig3_6(Simulator& sim, std::string name, const Config& c) : Fig3_6(sim, std::move(name), nullptr, c) {}

@@ -24,7 +24,7 @@ public:
     int n_bits = 8;             ///< the exponent's width
     bool newton = true;         ///< one Newton step after the PROM seed
     int recip_bits = 8;         ///< the PROM's address bits k (default_recip_bits)
-    microcode::Program program; ///< against Fig3_6::load_fields() (microcode/specular_load.uc)
+    microcode::Program program; ///< assembled against the control word it declares (microcode/specular_load.uc)
   };
   /// The PROM size each choice needs: ⌈(F + 1)/2⌉ with the Newton step, else F + 1 (at most 16).
   static int default_recip_bits(bool newton, int frac);

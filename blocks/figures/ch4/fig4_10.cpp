@@ -50,28 +50,6 @@ namespace hwsim::figures {
 
 using namespace subsystem;
 
-std::vector<microcode::ControlField> Fig4_10::control_fields() {
-  return {
-      {"NP.start", 1, "start the pass-1 source: BVNT's generator, or BVDS's (and BVcos's) Fig. 3.5"},
-      {"COS.start", 1, "start BVcos's Fig. 3.2 (angular; BVcos.GC closes it without a highlight)"},
-      {"BRDF.load", 1, "start a one-clock model: RG2–RG5 ← n, ks·I_s (BVBRDF.GB closes it without a highlight)"},
-      {"BRDF.start", 1, "start one cos^n run (COSN loads CGB[CTX])"},
-      {"LA.load", 1, "BVN: LA ← L at pixel 0"},
-      {"CTX.clr", 1, "CTX ← 0"},
-      {"P2", 1, "pass 2: the stage-0 strobe is RD, the diffuse terms are 0, ACC is the base"},
-      {"RD", 1, "pass 2: stage 0 takes pixel CTX (RG1 ← CGB[CTX]), CTX++"},
-      {"EMIT", 1, "BVIK writes stage 2's sums to the frame buffer (on the last light)"},
-  };
-}
-
-std::vector<microcode::StatusInput> Fig4_10::status_inputs() {
-  return {{"P1.done", "the pass-1 sources have finished (GD: NP.done ∧ COS.done)"},
-          {"BRDF.done", "the cos^n run has finished"},
-          {"TWO", "a second pass is due: HL, for the angular method and cos^n (else a tie to 0)"},
-          {"CTX.last", "CTX = m − 1"},
-          {"MULTI", "the model takes several clocks a pixel (cos^n; a tie)"}};
-}
-
 Fig4_10::Fig4_10(Simulator& sim, std::string name, const Config& c)
     : Device(sim, std::move(name)), method_(c.method), brdf_(c.brdf), frac_(c.frac), m1(*this, "m1", addr_f()),
       first(*this, "first", Format::bit()), last(*this, "last", Format::bit()), amb_r(*this, "amb_r", colour_f(frac_)),

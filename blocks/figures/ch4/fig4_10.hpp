@@ -48,15 +48,13 @@ public:
     Method method = Method::baseline;
     Brdf brdf = Brdf::blinn;
     int frac = 16;                          ///< F of every word (words.hpp)
-    microcode::Program program;             ///< against control_fields(), status_inputs()
+    microcode::Program program;             ///< assembled against the control word it declares
     subsystem::PointNormals::Config normals; ///< BVNT's generator (normal path)
     Fig3_2::Config angle;                   ///< BVcos's Fig. 3.2 (angular, not Phong)
     Fig3_5::Config recurrence;              ///< BVDS's Fig. 3.5 (angular)
     Fig3_5::Config cos_recurrence;          ///< BVcos's Fig. 3.5 (angular, Phong: N·V)
     subsystem::Distribution::Config model;  ///< BVBRDF's model
   };
-  static std::vector<microcode::ControlField> control_fields();
-  static std::vector<microcode::StatusInput> status_inputs();
 
   /// Longest span the blocks take (the normal generators' Δt PROM and the
   /// 8-bit line-buffer addresses); the host cuts longer spans.
