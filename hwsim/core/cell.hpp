@@ -194,23 +194,32 @@ enum CallSlot : std::size_t { slot_op, slot_state, slot_scratch, slot_counts, sl
 // written in order. With the arity known at compile time every read and
 // write is unrolled (a pack, not a loop: GCC keeps a loop over writes, whose
 // bodies are large, and passes the words through memory) and the words stay
-// in registers. `Direct`: every output commits as written (a statically
-// scheduled process, or a clocked one whose outputs nothing later in its
-// edge reads; Simulator::use_direct_calls), so a write is a compare and a
-// commit, without the test for the two-phase and hosted cases.
+// in registers. How the outputs commit (Simulator::use_direct_calls):
+// `direct`, every one as written (a statically scheduled process, or a
+// clocked one whose outputs nothing later in its edge reads), so a write is
+// a compare and a commit; `queued`, every one in the update phase (the
+// delta schedule's processes, a clocked one whose outputs are read later in
+// its edge), so a write is a queueing — either without the tests for the
+// other cases; `any`, each as its signal says (Signal::write).
 // (Flattened: the op's function inlined whatever its size, so its constants
 // load once and its words stay in registers.)
-template <auto Fn, bool Direct, std::size_t NI, std::size_t NO, std::size_t... I, std::size_t... O>
+enum class Commit : std::uint8_t { any, direct, queued };
+template <Commit C> [[gnu::always_inline]] inline void commit(Signal* s, std::uint64_t bits) {
+  if constexpr (C == Commit::direct) s->write_direct(bits);
+  else if constexpr (C == Commit::queued) s->write_queued(bits);
+  else s->write(bits);
+}
+
+template <auto Fn, Commit C, std::size_t NI, std::size_t NO, std::size_t... I, std::size_t... O>
 [[gnu::always_inline]] inline void call_fixed(void* const* f, std::index_sequence<I...>, std::index_sequence<O...>) {
   void* const* const words = f + slot_words;
   const std::uint64_t in[NI > 0 ? NI : 1] = {*static_cast<const std::uint64_t*>(words[I])...};
   std::uint64_t out[NO > 0 ? NO : 1];
   if (!invoke<Fn>(f[slot_op], f[slot_state], in, out)) return;
-  if constexpr (Direct) (static_cast<Signal*>(words[NI + O])->write_direct(out[O]), ...);
-  else (static_cast<Signal*>(words[NI + O])->write(out[O]), ...);
+  (commit<C>(static_cast<Signal*>(words[NI + O]), out[O]), ...);
 }
 
-template <auto Fn, std::size_t NI, std::size_t NO, bool Direct = false> [[gnu::flatten]] void call_thunk(void* p) {
+template <auto Fn, std::size_t NI, std::size_t NO, Commit C = Commit::any> [[gnu::flatten]] void call_thunk(void* p) {
   void* const* const f = static_cast<void* const*>(p);
   if constexpr (NI == run_time_arity) {
     void* const* const words = f + slot_words;
@@ -220,24 +229,22 @@ template <auto Fn, std::size_t NI, std::size_t NO, bool Direct = false> [[gnu::f
     std::uint64_t* const out = in + n_in;
     for (std::size_t k = 0; k < n_in; ++k) in[k] = *static_cast<const std::uint64_t*>(words[k]);
     if (!invoke<Fn>(f[slot_op], f[slot_state], in, out)) return;
-    for (std::size_t k = 0; k < n_out; ++k) {
-      Signal* const s = static_cast<Signal*>(words[n_in + k]);
-      if constexpr (Direct) s->write_direct(out[k]);
-      else s->write(out[k]);
-    }
+    for (std::size_t k = 0; k < n_out; ++k) commit<C>(static_cast<Signal*>(words[n_in + k]), out[k]);
   } else {
-    call_fixed<Fn, Direct, NI, NO>(f, std::make_index_sequence<NI>{}, std::make_index_sequence<NO>{});
+    call_fixed<Fn, C, NI, NO>(f, std::make_index_sequence<NI>{}, std::make_index_sequence<NO>{});
   }
 }
 
-/// A call's two processes: the general one, and the one for outputs that
-/// all commit as written (call_thunk's `Direct`).
+/// A call's processes: the general one, and those for outputs that all
+/// commit as written or all in the update phase (call_thunk's Commit).
 struct Thunks {
   void (*general)(void*);
   void (*direct)(void*);
+  void (*queued)(void*);
 };
 template <auto Fn, std::size_t NI, std::size_t NO> constexpr Thunks thunks() {
-  return {&call_thunk<Fn, NI, NO, false>, &call_thunk<Fn, NI, NO, true>};
+  return {&call_thunk<Fn, NI, NO, Commit::any>, &call_thunk<Fn, NI, NO, Commit::direct>,
+          &call_thunk<Fn, NI, NO, Commit::queued>};
 }
 
 } // namespace detail

@@ -238,14 +238,21 @@ void Simulator::lay_out_calls() {
 }
 
 // A call whose outputs all commit as written runs the process that writes
-// them so (detail::call_thunk's Direct), here and in the static pass.
+// them so (detail::call_thunk's Commit::direct), here and in the static
+// pass; one whose outputs all commit in the update phase (none direct; a
+// call's output is never a hosted input, which nothing drives) the one
+// that queues them (Commit::queued).
 void Simulator::use_direct_calls() {
   for (Process& p : processes_) {
     if (p.direct_fn == nullptr) continue;
-    bool direct = true;
-    for (const Signal* s : p.outputs) direct = direct && s->direct_;
-    if (!direct) continue;
-    p.fn = p.direct_fn;
+    bool direct = true, queued = true;
+    for (const Signal* s : p.outputs) {
+      direct = direct && s->direct_;
+      queued = queued && !s->direct_ && !s->hosted_;
+    }
+    if (direct) p.fn = p.direct_fn;
+    else if (queued) p.fn = p.queued_fn;
+    else continue;
     if (p.static_pos != Process::kNotStatic) static_.calls[p.static_pos].fn = p.fn;
   }
 }

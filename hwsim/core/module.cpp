@@ -106,6 +106,7 @@ Process& Module::add_call(detail::Thunks thunk,
   Process& p = add_process(thunk.general, nullptr, std::move(fn), clk != nullptr ? ProcessKind::clocked : ProcessKind::combinational);
   p.call = &c;
   p.direct_fn = thunk.direct;
+  p.queued_fn = thunk.queued;
   if (clk != nullptr) {
     p.on_rise(*clk);
     for (const Wire& w : c.in) w.port() != nullptr ? p.reads(*w.port()) : p.reads(w.signal());

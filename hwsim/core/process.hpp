@@ -77,6 +77,8 @@ struct Process {
   /// The same call for outputs that all commit as written, which
   /// elaboration runs instead when they do (Simulator::use_direct_calls).
   void (*direct_fn)(void*) = nullptr;
+  /// And for outputs that all commit in the update phase.
+  void (*queued_fn)(void*) = nullptr;
 
   void run() { fn(obj); }
 

@@ -119,13 +119,15 @@ public:
       *hosted_dirty_ = 1;
       return;
     }
-    // Two-phase write: queue the signal once per delta, only if it would
-    // change (or was already queued with another value this delta).
-    next_ = bits;
-    if (!queued_ && bits != *cur_) {
-      queued_ = true;
-      updates_->push(this);
-    }
+    queue(bits);
+  }
+  /// write() for a signal that commits in the update phase (its driver is
+  /// neither statically scheduled nor committed at its edge, and it is no
+  /// hosted input): what a call whose outputs are all such writes runs
+  /// (detail::call_thunk), without the tests for the other cases.
+  [[gnu::always_inline]] void write_queued(std::uint64_t bits) {
+    HWSIM_AUDIT_WRITE(*this);
+    queue(bits & mask_);
   }
   /// write() for a signal that commits as written (direct): what a call
   /// whose outputs are all direct writes (detail::call_thunk), without the
@@ -158,6 +160,15 @@ private:
   friend struct Process;
   friend class compiled::Lanes;
 
+  // Two-phase write: queue the signal once per delta, only if it would
+  // change (or was already queued with another value this delta).
+  [[gnu::always_inline]] void queue(std::uint64_t bits) {
+    next_ = bits;
+    if (!queued_ && bits != *cur_) {
+      queued_ = true;
+      updates_->push(this);
+    }
+  }
   // A direct write that changed the word: its statically scheduled readers
   // become pending; tracing and the other readers go out of line.
   [[gnu::always_inline]] void commit_now(std::uint64_t bits) {

@@ -63,8 +63,10 @@ struct Format {
   }
   /// The same in 64 bits, for a word narrower than 64 bits or signed
   /// (`bits` masked to the width, as a signal's word is).
+  // (One test, not two: a signed word of 64 bits shifts by 0. An op's
+  // word read at run time, the interpreter's, pays one branch less.)
   constexpr std::int64_t raw64(std::uint64_t bits) const {
-    if (!is_signed || width >= 64) return (std::int64_t)bits;
+    if (!is_signed) return (std::int64_t)bits;
     const int up = 64 - width;
     return (std::int64_t)(bits << up) >> up;
   }

@@ -91,7 +91,13 @@ public:
     const auto x = static_cast<std::int64_t>(static_cast<std::uint64_t>(v) << left_);
     // Round half to even: add half − 1, plus 1 when the kept part is odd.
     std::int64_t r = (x + bias_ + ((x >> right_) & odd_)) >> right_;
-    if (saturate_) r = r < lo_ ? lo_ : (r > hi_ ? hi_ : r);
+    // Saturation as a branch on one range test (r − lo above hi − lo,
+    // unsigned), taken rarely: written as the clamp r < lo ? lo : r > hi ?
+    // hi : r, GCC makes it two conditional moves, whose latency every word
+    // after it waits on (fig3_6's Sm1 → MUL1 → Sm2 chain: 0.95× compiled).
+    if (saturate_ && static_cast<std::uint64_t>(r) - static_cast<std::uint64_t>(lo_) >
+                         static_cast<std::uint64_t>(hi_) - static_cast<std::uint64_t>(lo_)) [[unlikely]]
+      r = r < lo_ ? lo_ : hi_;
     return static_cast<std::uint64_t>(r) & mask_;
   }
   /// The same for any value, through the 128-bit definition.
