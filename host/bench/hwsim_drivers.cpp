@@ -99,7 +99,8 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
   peers::Hash h;
   Run r;
   const Timer t;
-  const auto put = [&](const peers::Pixel36& p) {
+  // (Inlined: called once a clock, a call costs more than its five writes.)
+  const auto put = [&](const peers::Pixel36& p) __attribute__((always_inline)) {
     s.cos_gamma.write(p.cos_gamma);
     s.n.write(p.n);
     s.ks_r.write(p.ks_r);
