@@ -10,18 +10,13 @@
 
 #include "host/hardware/synth.hpp"
 #include "host/hardware/tool_run.hpp"
+#include "hwsim/os/child.hpp"
 
+#include <cerrno>
 #include <chrono>
-#include <csignal>
-#include <cstring>
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <fstream>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
-
-extern char** environ;
 
 namespace hwsim::hardware {
 
@@ -111,42 +106,6 @@ int main(int argc, char** argv) {{
 }
 
 namespace {
-
-struct Child {
-  pid_t pid = -1;
-  int to = -1, from = -1;
-  ~Child() {
-    if (to >= 0) ::close(to);
-    if (from >= 0) ::close(from);
-    if (pid > 0) {
-      int st = 0;
-      if (::waitpid(pid, &st, WNOHANG) == 0) {
-        ::kill(pid, SIGKILL);
-        ::waitpid(pid, &st, 0);
-      }
-    }
-  }
-};
-
-void spawn(Child& c, const fs::path& exe, const fs::path& cwd, const fs::path& log) {
-  int in[2], out[2];
-  if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0) throw SynthToolError("cosim: cannot make a pipe");
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, in[0], 0);
-  posix_spawn_file_actions_adddup2(&fa, out[1], 1);
-  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addchdir_np(&fa, cwd.c_str());
-  std::string path = exe.string();
-  char* argv[] = {path.data(), nullptr};
-  const int rc = posix_spawn(&c.pid, path.c_str(), &fa, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&fa);
-  ::close(in[0]);
-  ::close(out[1]);
-  c.to = in[1];
-  c.from = out[0];
-  if (rc != 0) throw SynthToolError(fmt::format("cosim: cannot start {}: {}", path, std::strerror(rc)));
-}
 
 void write_all(int fd, const void* p, std::size_t n) {
   const char* b = static_cast<const char*>(p);
@@ -250,8 +209,12 @@ CosimResult cosim_verilator(Export& e, const CosimRequest& r) {
   res.signals = np;
   res.inside_blocks = d.unprobed.size();
 
-  Child child;
-  spawn(child, work / "obj_dir" / "harness", work, work / "harness.log");
+  // The harness on two pipes: its standard input the stimulus, its standard
+  // output the probes' words.
+  const fs::path harness = work / "obj_dir" / "harness";
+  os::Child child({{harness.string()}, false, work.string(), os::Stream::pipe(), os::Stream::pipe(),
+                   os::Stream::file((work / "harness.log").string())});
+  if (!child.started()) throw SynthToolError(fmt::format("cosim: cannot start {}: {}", harness.string(), child.error()));
   const auto t1 = std::chrono::steady_clock::now();
   const std::size_t chunk = std::max<std::size_t>(1, std::min<std::size_t>(1024, 32768 / (16 * std::max<std::size_t>(ni, 1))));
   std::vector<std::uint64_t> stim, want, got;
@@ -260,9 +223,9 @@ CosimResult cosim_verilator(Export& e, const CosimRequest& r) {
     stim.clear();
     want.clear();
     for (std::size_t c = 0; c < k; ++c) drive.clock(stim, want);
-    write_all(child.to, stim.data(), stim.size() * 8);
+    write_all(child.to_child(), stim.data(), stim.size() * 8);
     got.resize(k * np);
-    if (!read_all(child.from, got.data(), got.size() * 8))
+    if (!read_all(child.from_out(), got.data(), got.size() * 8))
       throw SynthToolError(fmt::format("cosim: the Verilated model stopped at clock {} ({})", done + 1,
                                        first_error_line(work / "harness.log")));
     for (std::size_t c = 0; c < k && !res.first; ++c)

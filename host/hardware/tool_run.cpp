@@ -1,21 +1,17 @@
-// Child processes through posix_spawn: the log file as both output streams,
-// the working directory set in the child, polled until it exits or its
-// deadline passes.
+// The tools as child processes (hwsim/os/child.hpp): the log file as both
+// output streams, the working directory set in the child, polled until it
+// exits or its deadline passes.
 #include "host/hardware/tool_run.hpp"
 
+#include "hwsim/os/child.hpp"
+
 #include <cerrno>
-#include <csignal>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
-#include <spawn.h>
 #include <stdexcept>
-#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
-
-extern char** environ;
 
 namespace hwsim::hardware {
 
@@ -33,41 +29,23 @@ std::string trim(const std::string& s) {
 
 ToolRun run_tool(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& log,
                  std::chrono::steady_clock::time_point deadline) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  posix_spawn_file_actions_addchdir_np(&fa, cwd.c_str());
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
+  os::Child c({argv, true, cwd.string(), os::Stream::null(), os::Stream::file(log.string()), os::Stream::same_as_out()});
   ToolRun r;
-  if (rc != 0) {
-    std::ofstream(log, std::ios::app) << "cannot start " << argv[0] << ": " << std::strerror(rc) << "\n";
+  if (!c.started()) {
+    std::ofstream(log, std::ios::app) << "cannot start " << argv[0] << ": " << c.error() << "\n";
     return r;
   }
   // Polled rather than blocked on, so the deadline holds without a signal
   // handler; a tool run lasts seconds, so 20 ms of latency is nothing.
-  for (;;) {
-    int st = 0;
-    const pid_t w = waitpid(pid, &st, WNOHANG);
-    if (w == pid) {
-      if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
-      return r;
-    }
-    if (w < 0) return r;
+  while (!c.poll(r.status)) {
     if (std::chrono::steady_clock::now() >= deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &st, 0);
+      c.kill();
       r.timed_out = true;
       return r;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  return r;
 }
 
 bool on_path(const std::string& tool) {

@@ -1,9 +1,8 @@
 #include "hwsim/compiled/compiled.hpp"
 
+#include "hwsim/os/child.hpp"
+
 #include <dlfcn.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -14,8 +13,6 @@
 #include <mutex>
 #include <stdexcept>
 #include <vector>
-
-extern char** environ;
 
 namespace hwsim::compiled {
 
@@ -62,26 +59,12 @@ std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 0xcbf29ce484222325ul
 // Runs the compiler on `src` into `out`, its messages into `log`; its exit status.
 int run_compiler(const std::string& cxx, const std::vector<std::string>& more, const std::string& src,
                  const std::string& out, const std::string& log) {
-  std::vector<std::string> args{cxx};
-  for (const auto& f : flags()) args.push_back(f);
-  for (const auto& f : more) args.push_back(f);
-  args.insert(args.end(), {"-o", out, src});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, cxx.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  os::Spawn s{{cxx}, true, {}, os::Stream::inherit(), os::Stream::file(log), os::Stream::same_as_out()};
+  for (const auto& f : flags()) s.argv.push_back(f);
+  for (const auto& f : more) s.argv.push_back(f);
+  s.argv.insert(s.argv.end(), {"-o", out, src});
+  os::Child c(s);
+  return c.wait();
 }
 
 std::string first_error(const std::string& log, int status) {
