@@ -100,8 +100,13 @@ public:
       r = r < lo_ ? lo_ : hi_;
     return static_cast<std::uint64_t>(r) & mask_;
   }
-  /// The same for any value, through the 128-bit definition.
-  constexpr std::uint64_t general(i128 v) const { return requantize128(v, from_frac_, to_, q_, o_).bits; }
+  /// The same for any value, through the 128-bit definition. (Never
+  /// inlined: the interpreter's call processes inline their op whole, and
+  /// this rare path, copied into each, made them several times the size of
+  /// their usual path, more than the instruction cache holds for a netlist.)
+  [[gnu::noinline]] constexpr std::uint64_t general(i128 v) const {
+    return requantize128(v, from_frac_, to_, q_, o_).bits;
+  }
 
 private:
   int from_frac_ = 0;
