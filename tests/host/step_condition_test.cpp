@@ -126,18 +126,27 @@ TEST_CASE("conditions compare decimals, raw bits and microcode labels as a reade
 
 TEST_CASE("a condition the parser cannot read says what it expected and at which column") {
   Fig3_3 f(0.3, 1);
-  CHECK(f.error("PSm.q = 1") == "column 7: '=' assigns nothing here: write '==' to compare");
-  CHECK(f.error("PSm.q ==") == "column 9: expected a value after the comparison with PSm.q");
-  CHECK(f.error("nosuch > 1") == "column 1: unknown signal 'nosuch'");
-  CHECK(f.error("CT2.q == 1 && zz > 2") == "column 15: unknown signal 'zz'");
-  CHECK(f.error("SEQ.uPC == nolabel") == "column 12: no label 'nolabel' in microcode/fig3_3.uc (labels: neg)");
-  CHECK(f.error("PSm.q == loop") == "column 10: 'loop' is not a number, 0x or 0b bits");
-  // CT2 counts 0–3: two bits.
-  CHECK(f.error("CT2.q == 0x4") == "column 10: 0x4 does not fit CT2.q's 2 bits");
-  CHECK(f.error("CT2.q == 0b12") == "column 10: '0b12' is not binary bits");
-  CHECK(f.error("(PSm.q > 1") == "column 11: expected ')'");
-  CHECK(f.error("PSm.q > 1 )") == "column 11: unexpected ')'");
-  CHECK(f.error("PSm.q 1") == "column 7: expected a comparison (== != < <= > >=) or 'changed' after 'PSm.q'");
-  CHECK(f.error("") == "expected a condition, e.g. PSm.q>1 or SEQ.uPC==3 && CT2.q!=0");
-  CHECK(f.error("== 1") == "column 1: expected a signal name here");
+  const struct {
+    const char* text;
+    const char* error;
+  } cases[] = {
+      {"PSm.q = 1", "column 7: '=' assigns nothing here: write '==' to compare"},
+      {"PSm.q ==", "column 9: expected a value after the comparison with PSm.q"},
+      {"nosuch > 1", "column 1: unknown signal 'nosuch'"},
+      {"CT2.q == 1 && zz > 2", "column 15: unknown signal 'zz'"},
+      {"SEQ.uPC == nolabel", "column 12: no label 'nolabel' in microcode/fig3_3.uc (labels: neg)"},
+      {"PSm.q == loop", "column 10: 'loop' is not a number, 0x or 0b bits"},
+      // CT2 counts 0–3: two bits.
+      {"CT2.q == 0x4", "column 10: 0x4 does not fit CT2.q's 2 bits"},
+      {"CT2.q == 0b12", "column 10: '0b12' is not binary bits"},
+      {"(PSm.q > 1", "column 11: expected ')'"},
+      {"PSm.q > 1 )", "column 11: unexpected ')'"},
+      {"PSm.q 1", "column 7: expected a comparison (== != < <= > >=) or 'changed' after 'PSm.q'"},
+      {"", "expected a condition, e.g. PSm.q>1 or SEQ.uPC==3 && CT2.q!=0"},
+      {"== 1", "column 1: expected a signal name here"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.text);
+    CHECK(f.error(c.text) == c.error);
+  }
 }
