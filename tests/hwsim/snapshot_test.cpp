@@ -92,14 +92,22 @@ std::vector<Frame> run(Simulator& sim, Design& d, std::uint64_t from, std::uint6
   return out;
 }
 
+// A Design in its own simulator, elaborated.
+struct Elaborated {
+  Simulator sim;
+  Design d;
+  explicit Elaborated(Scheduling sch = Scheduling::levelised, std::uint64_t salt = 0) : sim(1000, sch), d(sim, salt) {
+    sim.elaborate();
+  }
+};
+
 } // namespace
 
 TEST_CASE("a restored simulator runs on bit for bit as it ran from the snapshot, and returns to it after other inputs") {
   for (const Scheduling sch : {Scheduling::levelised, Scheduling::delta, Scheduling::compiled}) {
     CAPTURE(static_cast<int>(sch));
-    Simulator sim(1000, sch);
-    Design d(sim);
-    sim.elaborate();
+    Elaborated e(sch);
+    auto& [sim, d] = e;
     run(sim, d, 0, 37);
     const Snapshot snap = sim.snapshot();
     const Frame at = frame(sim, d);
@@ -123,9 +131,8 @@ TEST_CASE("a restored simulator runs on bit for bit as it ran from the snapshot,
 }
 
 TEST_CASE("a snapshot keeps the host's writes not yet committed") {
-  Simulator sim;
-  Design d(sim);
-  sim.elaborate();
+  Elaborated e;
+  auto& [sim, d] = e;
   run(sim, d, 0, 5);
   d.drive(5); // written, not settled: the next edge commits them
   const Snapshot snap = sim.snapshot();
@@ -137,30 +144,23 @@ TEST_CASE("a snapshot keeps the host's writes not yet committed") {
 }
 
 TEST_CASE("a snapshot restores into another simulator of the same netlist, and no other") {
-  Simulator a;
-  Design da(a);
-  a.elaborate();
+  Elaborated ea;
+  auto& [a, da] = ea;
   run(a, da, 0, 23);
   const Snapshot snap = a.snapshot();
   CHECK(snap.time() == a.now());
   CHECK(snap.bytes() > a.signals().size() * sizeof(std::uint64_t));
   const std::vector<Frame> first = run(a, da, 23, 30);
 
-  Simulator b;
-  Design db(b);
-  b.elaborate();
-  b.restore(snap);
-  CHECK(run(b, db, 23, 30) == first);
+  Elaborated eb;
+  eb.sim.restore(snap);
+  CHECK(run(eb.sim, eb.d, 23, 30) == first);
 
   // The same blocks with other PROM contents, or another scheduling: refused.
-  Simulator c;
-  Design dc(c, 1);
-  c.elaborate();
-  CHECK_THROWS_WITH_AS(c.restore(snap), doctest::Contains("another netlist"), std::invalid_argument);
-  Simulator e(1000, Scheduling::delta);
-  Design de(e);
-  e.elaborate();
-  CHECK_THROWS_AS(e.restore(snap), std::invalid_argument);
+  Elaborated other_prom(Scheduling::levelised, 1);
+  CHECK_THROWS_WITH_AS(other_prom.sim.restore(snap), doctest::Contains("another netlist"), std::invalid_argument);
+  Elaborated delta(Scheduling::delta);
+  CHECK_THROWS_AS(delta.sim.restore(snap), std::invalid_argument);
   auto other = schematics::instantiate("fig3_5");
   CHECK_THROWS_AS(other.sim->restore(snap), std::invalid_argument);
 }
