@@ -70,6 +70,14 @@ private:
   std::uint64_t bits_;
 };
 
+// The deltas `action` takes.
+template <class F>
+std::uint64_t deltas(Simulator& sim, F&& action) {
+  const std::uint64_t d0 = sim.delta_count();
+  action();
+  return sim.delta_count() - d0;
+}
+
 // y = !in: bound to its own output it can never settle.
 class Inverter final : public Module {
 public:
@@ -485,22 +493,16 @@ TEST_CASE("a chain of three combinational blocks settles within the edge's time 
 
   // x = 19/16. The register's d does not wake it, so the only delta is the
   // one that commits x.
-  std::uint64_t d0 = sim.delta_count();
-  drive(sim, t.x, 19);
-  CHECK(sim.delta_count() - d0 == 1);
+  CHECK(deltas(sim, [&] { drive(sim, t.x, 19); }) == 1);
   CHECK(raw(t.rg.q) == 0);
 
   // Writing the value a net already holds queues nothing: no delta at all.
-  d0 = sim.delta_count();
-  drive(sim, t.x, 19);
-  CHECK(sim.delta_count() - d0 == 0);
+  CHECK(deltas(sim, [&] { drive(sim, t.x, 19); }) == 0);
 
   // The edge at 5000: (1) clock writes clk; (2) RG ticks; (3) WS; (4) BK;
   // (5) Sm. Five deltas, all at time 5000.
-  d0 = sim.delta_count();
-  t.gen.step();
+  CHECK(deltas(sim, [&] { t.gen.step(); }) == 5);
   CHECK(sim.now() == 5000);
-  CHECK(sim.delta_count() - d0 == 5);
   CHECK(raw(t.rg.q) == 19);
   CHECK(raw(t.ws.y) == 19);       // same bits, value ×2: 19/8
   CHECK(raw(t.bk.y) == 19);
@@ -508,14 +510,10 @@ TEST_CASE("a chain of three combinational blocks settles within the edge's time 
   CHECK(t.sm.sum.to_double() == 3.0);
 
   // The falling edge wakes nobody: one delta for the clock alone.
-  d0 = sim.delta_count();
-  sim.run_until(10000);
-  CHECK(sim.delta_count() - d0 == 1);
+  CHECK(deltas(sim, [&] { sim.run_until(10000); }) == 1);
 
   // Closing the key block: (1) commit open; (2) BK -> 0; (3) Sm -> 5.
-  d0 = sim.delta_count();
-  drive(sim, t.open, 0);
-  CHECK(sim.delta_count() - d0 == 3);
+  CHECK(deltas(sim, [&] { drive(sim, t.open, 0); }) == 3);
   CHECK(raw(t.bk.y) == 0);
   CHECK(raw(t.sm.sum) == 5);
   CHECK(sim.now() == 10000);
@@ -523,10 +521,8 @@ TEST_CASE("a chain of three combinational blocks settles within the edge's time 
   // With the key closed the edge stops at BK: (1) clk; (2) RG; (3) WS;
   // (4) BK runs and changes nothing — still a delta; Sm never runs.
   drive(sim, t.x, 40);
-  d0 = sim.delta_count();
-  t.gen.step();
+  CHECK(deltas(sim, [&] { t.gen.step(); }) == 4);
   CHECK(sim.now() == 15000);
-  CHECK(sim.delta_count() - d0 == 4);
   CHECK(raw(t.ws.y) == 40);
   CHECK(raw(t.sm.sum) == 5);
 }
@@ -544,29 +540,21 @@ TEST_CASE("levelised, the chain settles in one static pass after the register's 
   CHECK(sim.schedule_stats().levels == 3);
   CHECK(sim.schedule_stats().in_loops.empty());
 
-  std::uint64_t d0 = sim.delta_count();
-  drive(sim, t.x, 19);
-  CHECK(sim.delta_count() - d0 == 1); // commits x; nothing static reads it
+  CHECK(deltas(sim, [&] { drive(sim, t.x, 19); }) == 1); // commits x; nothing static reads it
   CHECK(raw(t.rg.q) == 0);
 
   // The edge: (1) the clock writes clk; (2) RG ticks; then one pass runs WS,
   // BK and Sm in that order and counts as one delta: three, not five.
-  d0 = sim.delta_count();
-  t.gen.step();
-  CHECK(sim.delta_count() - d0 == 3);
+  CHECK(deltas(sim, [&] { t.gen.step(); }) == 3);
   CHECK(raw(t.ws.y) == 19);
   CHECK(raw(t.bk.y) == 19);
   CHECK(raw(t.sm.sum) == 19 + 5);
 
   // The falling edge: the clock's delta; no static reader, so no pass.
-  d0 = sim.delta_count();
-  sim.run_until(10000);
-  CHECK(sim.delta_count() - d0 == 1);
+  CHECK(deltas(sim, [&] { sim.run_until(10000); }) == 1);
 
   // Closing the key block: (1) commit open; the pass runs BK, then Sm.
-  d0 = sim.delta_count();
-  drive(sim, t.open, 0);
-  CHECK(sim.delta_count() - d0 == 2);
+  CHECK(deltas(sim, [&] { drive(sim, t.open, 0); }) == 2);
   CHECK(raw(t.bk.y) == 0);
   CHECK(raw(t.sm.sum) == 5);
 
