@@ -76,6 +76,19 @@ std::string binary(i64 r, int w) {
 
 Params params(std::initializer_list<std::pair<const std::string, std::string>> kv) { return Params{kv, "", ""}; }
 
+// Schematic `id` instantiated with `p`, and its bench as a B.
+template <class B>
+struct Run {
+  Instance inst;
+  B& fig;
+  Run(const std::string& id, const Params& p) : inst(instantiate(id, p)), fig(static_cast<B&>(*inst.top)) {}
+};
+
+// Fig. 2.5's or 2.6's parameters: the coefficient set, fraction bits and domain.
+Params coeffs_params(const std::string& coeffs, int frac, const std::string& domain) {
+  return params({{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}, {"domain", domain}});
+}
+
 fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("ch2_norm_test", test); }
 
 // ---- vectors in double ----
@@ -328,12 +341,9 @@ TEST_CASE("the printed 1/sqrt(2+z) sets are the Chebyshev interpolants rounded t
 
 namespace {
 
-struct Fig25Run {
-  Instance inst;
-  Fig2_5Bench& fig;
+struct Fig25Run : Run<Fig2_5Bench> {
   explicit Fig25Run(const std::string& coeffs, int frac = 16, const std::string& domain = "thesis")
-      : inst(instantiate("fig2_5", params({{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}, {"domain", domain}}))),
-        fig(static_cast<Fig2_5Bench&>(*inst.top)) {}
+      : Run("fig2_5", coeffs_params(coeffs, frac, domain)) {}
 };
 
 } // namespace
@@ -480,12 +490,9 @@ TEST_CASE("hwsim sweep fig2_5 compares every distinct coefficient set: the print
 
 namespace {
 
-struct Fig26Run {
-  Instance inst;
-  Fig2_6Bench& fig;
+struct Fig26Run : Run<Fig2_6Bench> {
   explicit Fig26Run(const std::string& coeffs, int frac = 16, const std::string& domain = "thesis")
-      : inst(instantiate("fig2_6", params({{"coeffs", coeffs}, {"frac_bits", std::to_string(frac)}, {"domain", domain}}))),
-        fig(static_cast<Fig2_6Bench&>(*inst.top)) {}
+      : Run("fig2_6", coeffs_params(coeffs, frac, domain)) {}
   V run(const W3& a, const W3& b, int f) {
     fig.run({{"na", vals(a, f)}, {"nb", vals(b, f)}});
     const auto n = fig.outputs().at("n");
@@ -796,16 +803,13 @@ std::uint64_t clocks27(int K, int m) {
   return 1 + (2 * K + 1) + 1 + (n - 1) + 3 * (n - 1) + (n / 2 - 1) + 2 + static_cast<std::uint64_t>(m);
 }
 
-struct Fig27Run {
-  Instance inst;
-  Fig2_7Bench& fig;
+struct Fig27Run : Run<Fig2_7Bench> {
   explicit Fig27Run(const std::string& coeffs = "thesis-2", double d = 0.02, int frac = 16,
                     const std::string& domain = "wide")
-      : inst(instantiate("fig2_7", params({{"coeffs", coeffs},
-                                           {"frac_bits", std::to_string(frac)},
-                                           {"d", std::to_string(d)},
-                                           {"domain", domain}}))),
-        fig(static_cast<Fig2_7Bench&>(*inst.top)) {}
+      : Run("fig2_7", params({{"coeffs", coeffs},
+                              {"frac_bits", std::to_string(frac)},
+                              {"d", std::to_string(d)},
+                              {"domain", domain}})) {}
   Values in(const W3& a, const W3& b, int m, int f) const {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
@@ -1115,12 +1119,9 @@ NormOut normalise(const W3& v10, int F, int k, int steps) { // v10: v in units o
   return o;
 }
 
-struct BaseRun {
-  Instance inst;
-  BaselineNormBench& fig;
+struct BaseRun : Run<BaselineNormBench> {
   explicit BaseRun(int nr = 2, int frac = 16)
-      : inst(instantiate("baseline_norm", params({{"nr", std::to_string(nr)}, {"frac_bits", std::to_string(frac)}}))),
-        fig(static_cast<BaselineNormBench&>(*inst.top)) {}
+      : Run("baseline_norm", params({{"nr", std::to_string(nr)}, {"frac_bits", std::to_string(frac)}})) {}
   Values in(const W3& a, const W3& b, int m, int f) const {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
