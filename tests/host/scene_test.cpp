@@ -31,6 +31,15 @@ void write(const fs::path& p, const std::string& text) {
   f << text;
 }
 
+// Writes `obj` as DIR/FILE and DIR/scene.toml, one object loading it with
+// the TOML lines `before` and `after` its obj line; returns the scene's path.
+fs::path obj_scene(const fs::path& dir, const std::string& file, const std::string& obj, const std::string& before = "",
+                   const std::string& after = "") {
+  write(dir / file, obj);
+  write(dir / "scene.toml", "[[object]]\n" + before + "obj = \"" + file + "\"\n" + after);
+  return dir / "scene.toml";
+}
+
 // The SceneError `text` raises, parsed as file "t.toml".
 SceneError error_of(const std::string& text) {
   try {
@@ -522,11 +531,12 @@ TEST_CASE("an OBJ file with normals keeps them, relative to the scene file") {
   const fs::path dir = out_dir("obj_normals");
   fs::create_directories(dir / "models");
   // A unit square as one quad (triangulated on load) with a normal per corner.
-  write(dir / "models" / "quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
-                                     "vn 0 0 2\nvn 0 0.6 0.8\n"
-                                     "f 1//1 2//1 3//2 4//1\n");
-  write(dir / "scene.toml", "[[object]]\nobj = \"models/quad.obj\"\ntranslate = [0, 0, 1]\n");
-  const Scene s = load_scene((dir / "scene.toml").string());
+  const fs::path scene = obj_scene(dir, "models/quad.obj",
+                                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                   "vn 0 0 2\nvn 0 0.6 0.8\n"
+                                   "f 1//1 2//1 3//2 4//1\n",
+                                   "", "translate = [0, 0, 1]\n");
+  const Scene s = load_scene(scene.string());
   REQUIRE(s.objects.size() == 1);
   const Object& o = s.objects[0];
   CHECK(o.name == "quad");
@@ -544,10 +554,11 @@ TEST_CASE("an OBJ file without normals gets area-weighted smooth normals") {
   const fs::path dir = out_dir("obj_plain");
   // Two faces sharing the edge v1–v2: 1 2 3 in z = 0, (b − a) × (c − a) =
   // (0, 0, 1); 1 4 2 in y = 0, (0, 0, 2) × (1, 0, 0) = (0, 2, 0).
-  write(dir / "tent.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 2\n"
-                          "f 1 2 3\nf 1 4 2\n");
-  write(dir / "scene.toml", "[[object]]\nname = \"tent\"\nobj = \"tent.obj\"\n");
-  const Scene s = load_scene((dir / "scene.toml").string());
+  const fs::path scene = obj_scene(dir, "tent.obj",
+                                   "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 2\n"
+                                   "f 1 2 3\nf 1 4 2\n",
+                                   "name = \"tent\"\n");
+  const Scene s = load_scene(scene.string());
   const Mesh& m = s.objects[0].mesh;
   REQUIRE(m.positions.size() == 4u);
   CHECK(m.triangles.size() == 2u);
@@ -567,9 +578,7 @@ TEST_CASE("an OBJ file without normals gets area-weighted smooth normals") {
 
 TEST_CASE("a broken OBJ file is an error on the scene line that names it") {
   const fs::path dir = out_dir("obj_broken");
-  write(dir / "empty.obj", "v 0 0 0\nv 1 0 0\n");
-  write(dir / "scene.toml", "[[object]]\nname = \"x\"\nobj = \"empty.obj\"\n");
-  const SceneError e = load_error_of(dir / "scene.toml");
+  const SceneError e = load_error_of(obj_scene(dir, "empty.obj", "v 0 0 0\nv 1 0 0\n", "name = \"x\"\n"));
   CHECK(e.line == 3);
   CHECK(e.problem.find("has no faces") != std::string::npos);
 }
@@ -585,15 +594,11 @@ TEST_CASE("OBJ faces of no area are left out, so a repeated pole without a norma
   obj += "v 1 0 0\nv 0 0 -1\nv -1 0 0\nv 0 0 1\n";
   for (int j = 0; j < 4; ++j)
     obj += fmt::format("f {} {} {} {}\n", 1 + j, 1 + (j + 1) % 4, 5 + (j + 1) % 4, 5 + j);
-  write(dir / "cone.obj", obj);
-  write(dir / "scene.toml", "[[object]]\nobj = \"cone.obj\"\n");
-  const Mesh m = load_scene((dir / "scene.toml").string()).objects.at(0).mesh;
+  const Mesh m = load_scene(obj_scene(dir, "cone.obj", obj).string()).objects.at(0).mesh;
   CHECK(m.triangles.size() == 4u);
   check_unit_normals(m);
   // Only degenerate faces: nothing to draw.
-  write(dir / "flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
-  write(dir / "scene.toml", "[[object]]\nobj = \"flat.obj\"\n");
-  const SceneError e = load_error_of(dir / "scene.toml");
+  const SceneError e = load_error_of(obj_scene(dir, "flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"));
   CHECK(e.line == 2);
   CHECK(e.problem.find("has no faces with an area") != std::string::npos);
 }
@@ -609,16 +614,13 @@ TEST_CASE("an OBJ face with an index past the vertices is an error on its line, 
   } bad[] = {{"quad.obj", "f 1 3 4 5\n"}, {"tri.obj", "f 1 2 9\n"}, {"neg.obj", "f -1 -2 -7\n"}};
   for (const auto& b : bad) {
     CAPTURE(b.file);
-    write(dir / b.file, square + b.faces);
-    write(dir / "scene.toml", "[[object]]\nobj = \"" + b.file + "\"\n");
-    const SceneError e = load_error_of(dir / "scene.toml");
+    const SceneError e = load_error_of(obj_scene(dir, b.file, square + b.faces));
     CHECK(e.file == (dir / b.file).string());
     CHECK(e.line == 6);
     CHECK(e.problem == "a corner's vertex index is out of range (the file has 4 vertices)");
   }
-  write(dir / "mtl.obj", "mtllib none.mtl\nusemtl gold\n" + square);
-  write(dir / "scene.toml", "[[object]]\nobj = \"mtl.obj\"\n");
-  CHECK(load_scene((dir / "scene.toml").string()).objects.at(0).mesh.triangles.size() == 1u);
+  const fs::path scene = obj_scene(dir, "mtl.obj", "mtllib none.mtl\nusemtl gold\n" + square);
+  CHECK(load_scene(scene.string()).objects.at(0).mesh.triangles.size() == 1u);
 }
 
 TEST_CASE("the examples in scenes/FORMAT.md load") {
