@@ -92,20 +92,31 @@ private:
   void eval() { y.write(!in.bit()); }
 };
 
-// y = !(a & b): an inverter on itself once b = 1.
-class Nand final : public Module {
+// A two-input gate y = f(a, b), counting its evaluations.
+class Gate final : public Module {
 public:
-  Nand(Module& parent, std::string name)
+  using Fn = bool (*)(bool, bool);
+  Gate(Module& parent, std::string name, Fn f)
       : Module(parent, std::move(name)), a(*this, "a", Format::bit()), b(*this, "b", Format::bit()),
-        y(*this, "y", Format::bit()) {
-    process<&Nand::eval>(this, "eval").sensitive(a).sensitive(b).drives(y);
+        y(*this, "y", Format::bit()), f_(f) {
+    process<&Gate::eval>(this, "eval").sensitive(a).sensitive(b).drives(y);
   }
   In a, b;
   Signal y;
+  int runs = 0;
 
 private:
-  void eval() { y.write(!(a.bit() && b.bit())); }
+  void eval() {
+    ++runs;
+    y.write(f_(a.bit(), b.bit()));
+  }
+  Fn f_;
 };
+
+// A Gate's functions; a NAND bound to its own output is an inverter on
+// itself once b = 1.
+bool nand(bool a, bool b) { return !(a && b); }
+bool exclusive_or(bool a, bool b) { return a != b; }
 
 // Records (time, level) each time `clk` changes, and the time of each rise.
 class EdgeLog final : public Module {
@@ -568,24 +579,6 @@ TEST_CASE("levelised, the chain settles in one static pass after the register's 
 
 namespace {
 
-// y = a XOR b, counting its evaluations.
-class CountingXor final : public Module {
-public:
-  CountingXor(Module& parent, std::string name)
-      : Module(parent, std::move(name)), a(*this, "a", Format::bit()), b(*this, "b", Format::bit()),
-        y(*this, "y", Format::bit()) {
-    process<&CountingXor::eval>(this, "eval").sensitive(a).sensitive(b).drives(y);
-  }
-  In a, b;
-  Signal y;
-  int runs = 0;
-
-private:
-  void eval() {
-    ++runs;
-    y.write(a.bit() != b.bit());
-  }
-};
 
 // x and x delayed through two inverters into one XOR: reconvergent paths of
 // unequal depth, so under delta cycles the XOR sees x change before its
@@ -594,7 +587,7 @@ struct DiamondBench : Module {
   Input x{*this, "x", Format::bit()};
   Inverter i1{*this, "I1"};
   Inverter i2{*this, "I2"};
-  CountingXor xr{*this, "X"};
+  Gate xr{*this, "X", exclusive_or};
   explicit DiamondBench(Simulator& s) : Module(s, "top") {
     i1.in(x);
     i2.in(i1.y);
@@ -734,8 +727,8 @@ struct LatchBench : Module {
   Input r{*this, "r", Format::bit()};
   Inverter is{*this, "IS"};
   Inverter ir{*this, "IR"};
-  Nand g1{*this, "G1"}; // q = !(s_n & q_n)
-  Nand g2{*this, "G2"}; // q_n = !(r_n & q)
+  Gate g1{*this, "G1", nand}; // q = !(s_n & q_n)
+  Gate g2{*this, "G2", nand}; // q_n = !(r_n & q)
   Inverter iq{*this, "IQ"};
   explicit LatchBench(Simulator& sim) : Module(sim, "top") {
     is.in(s);
@@ -949,7 +942,7 @@ TEST_CASE("a loop closed at run time throws after the delta limit and can be bro
   Simulator sim(20);
   struct Top : Module {
     Input en{*this, "en", Format::bit()};
-    Nand g{*this, "G"};
+    Gate g{*this, "G", nand};
     explicit Top(Simulator& s) : Module(s, "top") {
       g.a(g.y);
       g.b(en);
