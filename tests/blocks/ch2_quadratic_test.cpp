@@ -12,6 +12,7 @@
 #include "blocks/benches/ch2/fig2_9a.hpp"
 #include "blocks/benches/ch2/fig2_9b.hpp"
 #include "blocks/benches/ch2/h.hpp"
+#include "tests/support/hwsim_json.hpp"
 #include "tests/support/hwsim_process.hpp"
 #include "tests/support/vcd_reader.hpp"
 
@@ -833,12 +834,8 @@ TEST_CASE("forward differences equal direct evaluation within the accumulated ro
 // ---------------------------------------------------------------- the command line
 
 TEST_CASE("hwsim run fig2_10 --json gives the span's five normals, its clocks and its reference") {
-  const fs::path dir = out_dir("run_json");
-  const Result r = hwsim_cli(dir, "run fig2_10 --in na=0.8,0,0.6 --in nb=0,0.6,0.8 --in m=5 --json");
-  CAPTURE(r.err);
-  REQUIRE(r.status == 0);
-  nlohmann::json j;
-  REQUIRE_NOTHROW(j = nlohmann::json::parse(r.out));
+  const nlohmann::json j =
+      hwsim::testing::hwsim_json(out_dir("run_json"), "run fig2_10 --in na=0.8,0,0.6 --in nb=0,0.6,0.8 --in m=5 --json");
   CHECK(j["schematic"] == "fig2_10");
   CHECK(j["clocks"] == 8);
   CHECK(j["inputs"]["m"].get<double>() == 5);

@@ -10,6 +10,7 @@
 #include "host/report/claims.hpp"
 #include "host/report/cpu_kernels.hpp"
 #include "host/report/plot.hpp"
+#include "tests/support/hwsim_json.hpp"
 #include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
@@ -37,11 +38,9 @@ using nlohmann::json;
 namespace {
 
 using hwsim::testing::slurp;
-using Result = hwsim::testing::Exit;
+using hwsim::testing::hwsim_shell;
 
 fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("claims_test", test); }
-
-Result run_hwsim(const fs::path& dir, const std::string& args) { return hwsim::testing::hwsim_shell(dir, args); }
 
 constexpr int kSamples = 4001; // the grid `hwsim claims` is run with here
 
@@ -52,9 +51,7 @@ const json& claims_output() {
     // process gets its own folder.
     const fs::path dir = out_dir("claims_json." + std::to_string(::getpid()));
     // --formulas: C10's images from the methods' formulas (the hardware's take seconds).
-    const Result r = run_hwsim(dir, "claims --json --formulas --samples " + std::to_string(kSamples));
-    REQUIRE(r.status == 0);
-    return json::parse(r.out);
+    return hwsim::testing::hwsim_json(dir, "claims --json --formulas --samples " + std::to_string(kSamples));
   }();
   return j;
 }
@@ -492,7 +489,7 @@ TEST_CASE("speed ratios are baseline time over method time, and a summary file r
   }
   CHECK_THROWS_WITH_AS(hwsim::claims::read_speed((dir / "bad.json").string()),
                        doctest::Contains("bad.json"), std::runtime_error);
-  const Result bad = run_hwsim(dir, "claims --bench '" + (dir / "bad.json").string() + "'");
+  const hwsim::testing::Exit bad = hwsim_shell(dir, "claims --bench '" + (dir / "bad.json").string() + "'");
   CHECK(bad.status == 2);
   CHECK(bad.out.empty());
   CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
@@ -535,7 +532,7 @@ TEST_CASE("the conventional method's clocks per pixel are cos^n's: 1 + bit lengt
 
 TEST_CASE("hwsim report writes well-formed HTML and SVG that reference only files it wrote") {
   const fs::path dir = out_dir("report") / "out";
-  const Result r = run_hwsim(dir.parent_path(), "report --quick --out '" + dir.string() + "'");
+  const hwsim::testing::Exit r = hwsim_shell(dir.parent_path(), "report --quick --out '" + dir.string() + "'");
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   const std::string html = slurp(dir / "index.html"), md = slurp(dir / "report.md");
@@ -604,8 +601,8 @@ TEST_CASE("hwsim report writes well-formed HTML and SVG that reference only file
 TEST_CASE("hwsim report with a --bench file that does not exist makes no output folder") {
   const fs::path dir = out_dir("report_no_bench");
   const fs::path bench = dir / "nowhere.json";
-  const Result r =
-      run_hwsim(dir, "report --quick --bench '" + bench.string() + "' --out '" + (dir / "rep").string() + "'");
+  const hwsim::testing::Exit r =
+      hwsim_shell(dir, "report --quick --bench '" + bench.string() + "' --out '" + (dir / "rep").string() + "'");
   CHECK(r.status == 2);
   CHECK(r.out.empty());
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
@@ -616,7 +613,7 @@ TEST_CASE("hwsim report with a --bench file that does not exist makes no output 
 TEST_CASE("hwsim report into a path that cannot be a folder is a usage error") {
   const fs::path dir = out_dir("report_bad");
   { std::ofstream(dir / "file") << "x"; }
-  const Result r = run_hwsim(dir, "report --quick --out '" + (dir / "file" / "sub").string() + "'");
+  const hwsim::testing::Exit r = hwsim_shell(dir, "report --quick --out '" + (dir / "file" / "sub").string() + "'");
   CHECK(r.status == 2);
   CHECK(r.out.empty());
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);

@@ -4,6 +4,7 @@
 // Graphviz netlist and the examples in every --help.
 #include <doctest/doctest.h>
 #include "tests/support/exact.hpp"
+#include "tests/support/hwsim_json.hpp"
 #include "tests/support/hwsim_process.hpp"
 #include <nlohmann/json.hpp>
 
@@ -107,21 +108,13 @@ std::string builtin_microcode() {
 }
 
 nlohmann::json run_json(const fs::path& dir, const std::string& args) {
-  const Result r = hwsim_cli(dir, "run fig3_3 " + args + " --json");
-  CAPTURE(r.err);
-  REQUIRE(r.status == 0);
-  return nlohmann::json::parse(r.out);
+  return hwsim::testing::hwsim_json(dir, "run fig3_3 " + args + " --json");
 }
 
 } // namespace
 
 TEST_CASE("hwsim run --json prints the schematic, clocks, inputs, outputs, reference and consistent errors") {
-  const fs::path dir = out_dir("run_json");
-  const Result r = hwsim_cli(dir, "run fig3_3 --in x=0.3 --json");
-  CAPTURE(r.err);
-  REQUIRE(r.status == 0);
-  nlohmann::json j;
-  REQUIRE_NOTHROW(j = nlohmann::json::parse(r.out));
+  const nlohmann::json j = run_json(out_dir("run_json"), "--in x=0.3");
   for (const char* key : {"schematic", "clocks", "inputs", "outputs", "reference", "error"}) {
     CAPTURE(key);
     CHECK(j.contains(key));

@@ -6,6 +6,7 @@
 #include "host/bench/missing_peers.hpp"
 #include "host/cli/reference_error.hpp"
 #include "host/report/claims_detail.hpp"
+#include "tests/support/hwsim_json.hpp"
 #include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
@@ -36,14 +37,7 @@ Result run_hwsim(const std::string& test, const std::string& args) {
   return hwsim::testing::hwsim_shell(out_dir(test), args);
 }
 
-json json_of(const std::string& test, const std::string& args) {
-  const Result r = run_hwsim(test, args);
-  CAPTURE(r.err);
-  REQUIRE(r.status == 0);
-  json j;
-  REQUIRE_NOTHROW(j = json::parse(r.out));
-  return j;
-}
+json json_of(const std::string& test, const std::string& args) { return hwsim::testing::hwsim_json(out_dir(test), args); }
 
 constexpr double kLsb16 = 0x1p-16;
 
