@@ -127,8 +127,7 @@ TEST_CASE("conditions compare decimals, raw bits and microcode labels as a reade
 TEST_CASE("a condition the parser cannot read says what it expected and at which column") {
   Fig3_3 f(0.3, 1);
   const struct {
-    const char* text;
-    const char* error;
+    std::string text, error;
   } cases[] = {
       {"PSm.q = 1", "column 7: '=' assigns nothing here: write '==' to compare"},
       {"PSm.q ==", "column 9: expected a value after the comparison with PSm.q"},
