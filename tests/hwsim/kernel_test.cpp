@@ -249,15 +249,28 @@ private:
   std::vector<std::string>& log_;
 };
 
+// P and Q, handing over `delay` apart.
 struct PingBench : Module {
   std::vector<std::string> log;
   Pinger p{*this, "P", log};
   Pinger q{*this, "Q", log};
-  explicit PingBench(Simulator& s) : Module(s, "top") {
+  PingBench(Simulator& s, std::uint64_t delay) : Module(s, "top") {
     p.peer = &q;
     q.peer = &p;
+    p.delay = q.delay = delay;
   }
 };
+
+// The log of a PingBench in `sim`, elaborated, `left` runs each, P scheduled
+// at `start`, run until `until`.
+std::vector<std::string> ping(Simulator& sim, int left, std::uint64_t delay, std::uint64_t start, std::uint64_t until) {
+  PingBench t(sim, delay);
+  sim.elaborate();
+  t.p.left = t.q.left = left; // after elaboration's initialisation runs
+  sim.schedule(*t.p.self, start);
+  sim.run_until(until);
+  return t.log;
+}
 
 } // namespace
 
@@ -1247,24 +1260,12 @@ TEST_CASE("timed events due at the same time run in the order they were schedule
 
 TEST_CASE("two timed processes scheduling each other alternate at the given delay") {
   Simulator sim;
-  PingBench t(sim);
-  sim.elaborate();
-  t.p.left = 3;
-  t.q.left = 3;
-  t.p.delay = t.q.delay = 10;
-  sim.schedule(*t.p.self, 100);
-  sim.run_until(1000);
-  CHECK(t.log == std::vector<std::string>{"P@100", "Q@110", "P@120", "Q@130", "P@140", "Q@150"});
+  CHECK(ping(sim, 3, 10, 100, 1000) == std::vector<std::string>{"P@100", "Q@110", "P@120", "Q@130", "P@140", "Q@150"});
 }
 
 TEST_CASE("a timed process scheduled for the current time runs after its scheduler, at the same time") {
   Simulator sim;
-  PingBench t(sim);
-  sim.elaborate();
-  t.p.left = 2;
-  t.q.left = 2;
-  sim.schedule(*t.p.self, 40); // delay 0: every run schedules the peer at now
-  sim.run_until(40);
-  CHECK(t.log == std::vector<std::string>{"P@40", "Q@40", "P@40", "Q@40"});
+  // Delay 0: every run schedules the peer at now.
+  CHECK(ping(sim, 2, 0, 40, 40) == std::vector<std::string>{"P@40", "Q@40", "P@40", "Q@40"});
   CHECK(sim.now() == 40);
 }
