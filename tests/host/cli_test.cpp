@@ -45,14 +45,22 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-// A usage error: status 2, nothing on stdout, exactly one line on stderr starting "hwsim:".
-void check_usage_error(const Result& r) {
+// An error exit: status 2, nothing on stdout, `n` lines on stderr, the
+// first starting "hwsim:"; returns those lines.
+std::vector<std::string> check_error_lines(const Result& r, std::size_t n) {
   CAPTURE(r.err);
   CHECK(r.status == 2);
   CHECK(r.out.empty());
   const auto l = lines_of(r.err);
-  REQUIRE(l.size() == 1);
+  REQUIRE(l.size() == n);
   CHECK(l[0].rfind("hwsim: ", 0) == 0);
+  return l;
+}
+
+// A usage error: exactly one such line, ended.
+void check_usage_error(const Result& r) {
+  check_error_lines(r, 1);
+  CAPTURE(r.err);
   CHECK(r.err.back() == '\n');
 }
 
@@ -413,35 +421,35 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
   const fs::path dir = out_dir("errors");
   const fs::path vcd = dir / "out.vcd";
   const std::string with_vcd = " --vcd " + quoted(vcd.string());
-  SUBCASE("a flag hwsim does not have") {
-    const Result r = hwsim_cli(dir, "run fig3_3 --bogus" + with_vcd);
-    check_usage_error(r);
-    CHECK(contains(r.err, "--bogus"));
-    CHECK(contains(r.err, "(see hwsim run --help)")); // that command's help, not the top's
-  }
-  SUBCASE("a command hwsim does not have") {
-    const Result r = hwsim_cli(dir, "frob fig3_3" + with_vcd);
-    check_usage_error(r);
-    CHECK(contains(r.err, "unknown command 'frob'"));
-    CHECK(contains(r.err, "render")); // lists the ones there are
-  }
-  SUBCASE("an unknown schematic") {
-    const Result r = hwsim_cli(dir, "run nosuch" + with_vcd);
-    check_usage_error(r);
-    CHECK(contains(r.err, "nosuch"));
-    CHECK(contains(r.err, "fig3_3")); // lists the ones there are
-  }
-  SUBCASE("an input the schematic does not have") {
-    const Result r = hwsim_cli(dir, "run fig3_3 --in zz=1" + with_vcd);
-    check_usage_error(r);
-    CHECK(contains(r.err, "zz"));
-  }
-  SUBCASE("a value outside its format") {
-    const Result r = hwsim_cli(dir, "run fig3_3 --in x=5" + with_vcd);
-    check_usage_error(r);
-    CHECK(contains(r.err, "x"));
-    CHECK(contains(r.err, "5"));
-    CHECK(contains(r.err, "s2.16")); // the format of x
+  SUBCASE("one mistake each: the line names it") {
+    const struct {
+      std::string what, args;
+      std::vector<std::string> parts; // what the line holds
+    } cases[] = {
+        // That command's help, not the top's.
+        {"a flag hwsim does not have", "run fig3_3 --bogus", {"--bogus", "(see hwsim run --help)"}},
+        // It lists the commands there are.
+        {"a command hwsim does not have", "frob fig3_3", {"unknown command 'frob'", "render"}},
+        // It lists the schematics there are.
+        {"an unknown schematic", "run nosuch", {"nosuch", "fig3_3"}},
+        {"an input the schematic does not have", "run fig3_3 --in zz=1", {"zz"}},
+        // s2.16 is the format of x.
+        {"a value outside its format", "run fig3_3 --in x=5", {"x", "5", "s2.16"}},
+        {"a --scheduling hwsim does not have", "run fig3_3 --scheduling fast", {"--scheduling", "fast"}},
+        {"a missing --microcode file", "run fig3_3 --microcode " + quoted((dir / "no_such.uc").string()),
+         {"no_such.uc"}},
+        {"a malformed --vcd-time", "run fig3_3 --vcd-time 100", {"--vcd-time '100': expected FROM:TO"}},
+    };
+    for (const auto& c : cases) {
+      CAPTURE(c.what);
+      const Result r = hwsim_cli(dir, c.args + with_vcd);
+      check_usage_error(r);
+      for (const std::string& part : c.parts) {
+        CAPTURE(part);
+        CHECK(contains(r.err, part));
+      }
+      check_no_vcd(vcd);
+    }
   }
   SUBCASE("a value that is no finite double") {
     for (const char* v : {"nan", "inf", "1e400", "0.5x"}) {
@@ -450,22 +458,6 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
       check_usage_error(r);
       CHECK(contains(r.err, std::string("--in x: '") + v + "' is "));
     }
-  }
-  SUBCASE("a --scheduling hwsim does not have") {
-    const Result r = hwsim_cli(dir, "run fig3_3 --scheduling fast" + with_vcd);
-    check_usage_error(r);
-    CHECK(contains(r.err, "--scheduling"));
-    CHECK(contains(r.err, "fast"));
-  }
-  SUBCASE("a missing --microcode file") {
-    const Result r = hwsim_cli(dir, "run fig3_3 --microcode " + quoted((dir / "no_such.uc").string()) + with_vcd);
-    check_usage_error(r);
-    CHECK(contains(r.err, "no_such.uc"));
-  }
-  SUBCASE("a malformed --vcd-time") {
-    const Result r = hwsim_cli(dir, "run fig3_3 --vcd-time 100" + with_vcd);
-    check_usage_error(r);
-    CHECK(contains(r.err, "--vcd-time '100': expected FROM:TO"));
   }
   SUBCASE("a --vcd-time that ends before it begins, or with a unit it does not know") {
     Result r = hwsim_cli(dir, "run fig3_3 --vcd-time 9000:100" + with_vcd);
@@ -480,12 +472,8 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
              "# a comment\n"        // 3
              "PSm.en=3 done\n");    // 4 too wide for a 1-bit control
     const Result r = hwsim_cli(dir, "run fig3_3 --microcode " + quoted(uc.string()) + with_vcd);
+    const auto l = check_error_lines(r, 2);
     CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.out.empty());
-    const auto l = lines_of(r.err);
-    REQUIRE(l.size() == 2);
-    CHECK(l[0].rfind("hwsim: ", 0) == 0);
     CHECK(contains(l[0], uc.string() + ":2: "));
     CHECK(contains(l[0], "FOO.en"));
     CHECK(contains(l[1], uc.string() + ":4: "));
