@@ -55,6 +55,14 @@ std::size_t starting(const std::vector<std::string>& lines, const std::string& p
       std::count_if(lines.begin(), lines.end(), [&](const std::string& l) { return l.rfind(prefix, 0) == 0; }));
 }
 
+// Checks each (i, text): line i of `lines` is `text`.
+void check_lines(const std::vector<std::string>& lines, std::initializer_list<std::pair<std::size_t, std::string>> expect) {
+  for (const auto& [i, text] : expect) {
+    CAPTURE(i);
+    CHECK(lines.at(i) == text);
+  }
+}
+
 } // namespace
 
 TEST_CASE("a breakpoint in a micro-loop fires once, on entry, and the next run leaves the loop") {
@@ -63,24 +71,23 @@ TEST_CASE("a breakpoint in a micro-loop fires once, on entry, and the next run l
   // example's m = 16, uPC is `loop` after clocks 1–15 and done after 17.
   Script s("fig3_5");
   auto l = s.run("break SEQ.uPC==loop\nrun\n");
-  CHECK(l[0] == "breakpoint 1: stops when SEQ.uPC==loop becomes true");
-  CHECK(l[1] == "breakpoint 1: SEQ.uPC==loop");
+  check_lines(l, {{0, "breakpoint 1: stops when SEQ.uPC==loop becomes true"}, {1, "breakpoint 1: SEQ.uPC==loop"}});
   CHECK(l[2].rfind("clock 1  uPC=1  5 ns  microcode/fig3_5.uc:7  loop: ", 0) == 0);
   // Level-sensitive, it would stop at clock 2; on entry only, it runs out.
   l = s.run("run\ninfo breaks\n");
-  CHECK(l[0] == "done after clock 17");
-  CHECK(l[1] == "clock 17  uPC=0 (done)  165 ns");
-  CHECK(l[3] == "1    breakpoint  y       1  SEQ.uPC==loop");
+  check_lines(l, {{0, "done after clock 17"},
+                  {1, "clock 17  uPC=0 (done)  165 ns"},
+                  {3, "1    breakpoint  y       1  SEQ.uPC==loop"}});
   // The next computation enters the loop again: one more hit, at clock 18.
   l = s.run("load m=16\nrun\n");
   CHECK(l[1] == "breakpoint 1: SEQ.uPC==loop");
   CHECK(l[2].rfind("clock 18  uPC=1", 0) == 0);
   // Disabled it does not stop; deleted it is gone.
   l = s.run("run\nload m=16\ndisable 1\nrun\nenable 1\ninfo breaks\ndelete 1\ninfo breaks\n");
-  CHECK(l[0] == "done after clock 34");
-  CHECK(l[3] == "done after clock 51");
-  CHECK(l[6] == "1    breakpoint  y       2  SEQ.uPC==loop");
-  CHECK(l[7] == "no breakpoints or watchpoints");
+  check_lines(l, {{0, "done after clock 34"},
+                  {3, "done after clock 51"},
+                  {6, "1    breakpoint  y       2  SEQ.uPC==loop"},
+                  {7, "no breakpoints or watchpoints"}});
   CHECK(s.session.failures() == 0);
   // A number with no breakpoint is an error.
   s.run("delete 7\n");
