@@ -22,6 +22,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -35,23 +36,22 @@ using hwsim::Requantizer;
 
 constexpr Quant kQuants[] = {Quant::truncate, Quant::round_half_up, Quant::round_half_even};
 
-const char* name(Quant q) {
-  switch (q) {
-  case Quant::truncate: return "truncate";
-  case Quant::round_half_up: return "round_half_up";
-  case Quant::round_half_even: return "round_half_even";
-  }
-  return "?";
-}
+// The modes' names, for the failure messages.
+template <class Mode>
+using Names = std::pair<Mode, const char*>[3];
+constexpr Names<Quant> kQuantNames = {
+    {Quant::truncate, "truncate"}, {Quant::round_half_up, "round_half_up"}, {Quant::round_half_even, "round_half_even"}};
+constexpr Names<Overflow> kOverflowNames = {
+    {Overflow::wrap, "wrap"}, {Overflow::saturate, "saturate"}, {Overflow::error, "error"}};
 
-const char* name(Overflow o) {
-  switch (o) {
-  case Overflow::wrap: return "wrap";
-  case Overflow::saturate: return "saturate";
-  case Overflow::error: return "error";
-  }
+template <class Mode>
+const char* name_in(const Names<Mode>& names, Mode m) {
+  for (const auto& [mode, text] : names)
+    if (mode == m) return text;
   return "?";
 }
+const char* name(Quant q) { return name_in(kQuantNames, q); }
+const char* name(Overflow o) { return name_in(kOverflowNames, o); }
 
 std::string dec(i128 v) {
   if (v == 0) return "0";
@@ -288,6 +288,26 @@ void check_overflow_modes(Tally& t, Call call, Want want, Label label) {
   }
 }
 
+/// hwsim::requantize(raw, from_frac, to, q, ·) against the model; a
+/// failure names the source as `source` = `value` (from_frac, or the shift).
+void check_requantize(Tally& t, i128 raw, int from_frac, const Format& to, Quant q, const char* source, int value) {
+  check_overflow_modes(
+      t, [&](Overflow o) { return hwsim::requantize(raw, from_frac, to, q, o); },
+      [&](Overflow o) { return model::requantize(raw, from_frac, to, q, o); },
+      [&] {
+        return "requantize(raw " + dec(raw) + ", " + source + " " + std::to_string(value) + ") into " + describe(to) +
+               ", " + name(q);
+      });
+}
+
+/// hwsim::from_double(v, to, q, ·) against the model.
+void check_from_double(Tally& t, double v, const Format& to, Quant q) {
+  check_overflow_modes(
+      t, [&](Overflow o) { return hwsim::from_double(v, to, q, o); },
+      [&](Overflow o) { return model::from_double(v, to, q, o); },
+      [&] { return "from_double(" + describe(v) + ") into " + describe(to) + ", " + name(q); });
+}
+
 /// Deterministic pseudo-random numbers.
 struct Random : hwsim::numerics::SplitMix64 {
   using SplitMix64::SplitMix64;
@@ -337,13 +357,7 @@ TEST_CASE("requantize matches exact rounding and overflow for every raw value of
           ++sources;
           for (const Format& to : targets)
             for (Quant q : kQuants)
-              check_overflow_modes(
-                  t, [&](Overflow o) { return hwsim::requantize(raw, sf, to, q, o); },
-                  [&](Overflow o) { return model::requantize(raw, sf, to, q, o); },
-                  [&] {
-                    return "requantize(raw " + dec(raw) + ", from_frac " + std::to_string(sf) +
-                           ") into " + describe(to) + ", " + name(q);
-                  });
+              check_requantize(t, raw, sf, to, q, "from_frac", sf);
         }
       }
   CHECK(sources == 4LL * 2 * 510); // 4 fracs × 2 signednesses × Σ_{w=1..8} 2^w
@@ -367,13 +381,7 @@ TEST_CASE("requantize matches the model for random raw values up to 2^120, extre
     int from_frac = to.frac + rng.between(-140, 140);
     if (n % 50 == 0) from_frac = to.frac + (rng.next() & 1 ? 300 : -300);
     for (Quant q : kQuants)
-      check_overflow_modes(
-          t, [&](Overflow o) { return hwsim::requantize(raw, from_frac, to, q, o); },
-          [&](Overflow o) { return model::requantize(raw, from_frac, to, q, o); },
-          [&] {
-            return "requantize(raw " + dec(raw) + ", from_frac " + std::to_string(from_frac) +
-                   ") into " + describe(to) + ", " + name(q);
-          });
+      check_requantize(t, raw, from_frac, to, q, "from_frac", from_frac);
   }
   // Shifts right at the edges of the 128-bit intermediate.
   for (int s : {-130, -127, -126, -125, -124, -64, -63, -62, 62, 63, 64, 65, 119, 120, 121, 124, 125,
@@ -384,13 +392,7 @@ TEST_CASE("requantize matches the model for random raw values up to 2^120, extre
       for (const Format& to : {Format{64, 0, true}, Format{64, 0, false}, Format{64, 10, true},
                                Format{8, 27, true}, Format{5, -3, false}, Format{1, 0, false}})
         for (Quant q : kQuants)
-          check_overflow_modes(
-              t, [&](Overflow o) { return hwsim::requantize(raw, to.frac + s, to, q, o); },
-              [&](Overflow o) { return model::requantize(raw, to.frac + s, to, q, o); },
-              [&] {
-                return "requantize(raw " + dec(raw) + ", shift " + std::to_string(s) + ") into " +
-                       describe(to) + ", " + name(q);
-              });
+          check_requantize(t, raw, to.frac + s, to, q, "shift", s);
   CHECK(t.cases == (20000LL + 22 * 10 * 6) * 3 * 3);
   CHECK(t.failures == 0);
 }
@@ -468,10 +470,7 @@ TEST_CASE("from_double matches exact rounding on a fine grid, at every tie and j
     for (double v : all) {
       ++values;
       for (Quant q : kQuants)
-        check_overflow_modes(
-            t, [&](Overflow o) { return hwsim::from_double(v, to, q, o); },
-            [&](Overflow o) { return model::from_double(v, to, q, o); },
-            [&] { return "from_double(" + describe(v) + ") into " + describe(to) + ", " + name(q); });
+        check_from_double(t, v, to, q);
     }
   }
   CHECK(values > 96 * 601);
@@ -498,10 +497,7 @@ TEST_CASE("from_double matches the model for random doubles of every magnitude i
     ++n;
     const Format to{widths[rng.next() % 10], fracs[rng.next() % 11], (rng.next() & 1) != 0};
     for (Quant q : kQuants)
-      check_overflow_modes(
-          t, [&](Overflow o) { return hwsim::from_double(v, to, q, o); },
-          [&](Overflow o) { return model::from_double(v, to, q, o); },
-          [&] { return "from_double(" + describe(v) + ") into " + describe(to) + ", " + name(q); });
+      check_from_double(t, v, to, q);
   }
   CHECK(t.cases == 20000LL * 3 * 3);
   CHECK(t.failures == 0);
