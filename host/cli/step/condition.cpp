@@ -58,11 +58,7 @@ class Condition::Parser {
 public:
   Parser(std::string_view text, const Resolve& resolve, Condition& c) : t_(text), resolve_(resolve), c_(c) {}
 
-  int condition() {
-    int a = conjunction();
-    while (take("||")) a = node({Op::or_, 0, {}, 0, a, conjunction()});
-    return a;
-  }
+  int condition() { return chain("||", Op::or_, &Parser::conjunction); }
 
   void end() {
     skip();
@@ -70,9 +66,12 @@ public:
   }
 
 private:
-  int conjunction() {
-    int a = unary();
-    while (take("&&")) a = node({Op::and_, 0, {}, 0, a, unary()});
+  int conjunction() { return chain("&&", Op::and_, &Parser::unary); }
+
+  // operand (op operand)*, grouped from the left.
+  int chain(std::string_view op_text, Op op, int (Parser::*operand)()) {
+    int a = (this->*operand)();
+    while (take(op_text)) a = node({op, 0, {}, 0, a, (this->*operand)()});
     return a;
   }
 
