@@ -15,12 +15,9 @@
 
 namespace hwsim::host {
 
-void add_export_options(CLI::App* c, ExportOptions& o);
-hardware::Export export_for(const ExportOptions& o);
-
 CLI::App* add_cosim(CLI::App& app, CosimOptions& o) {
-  auto* c = app.add_subcommand("cosim", "run a schematic's Verilog export under Verilator (or Icarus) in lock-step with hwsim");
-  add_export_options(c, o.e);
+  auto* c = add_export_command(
+      app, "cosim", "run a schematic's Verilog export under Verilator (or Icarus) in lock-step with hwsim", o.e);
   c->add_option("--clocks", o.clocks, "clocks to compare (default 10000)")->check(CLI::Range(1ull, 1ull << 40));
   c->add_option("--seed", o.seed, "seed of the bench's random sweep inputs");
   c->add_option("--simulator", o.simulator, "verilator (default) or icarus (iverilog -g2005 and vvp: slower, for shorter runs)")

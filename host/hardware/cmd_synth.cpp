@@ -18,12 +18,9 @@
 
 namespace hwsim::host {
 
-void add_export_options(CLI::App* c, ExportOptions& o);
-hardware::Export export_for(const ExportOptions& o);
-
 CLI::App* add_synth(CLI::App& app, SynthOptions& o) {
-  auto* c = app.add_subcommand("synth", "synthesise a schematic's Verilog export: cells, Fmax, results per second");
-  add_export_options(c, o.e);
+  auto* c =
+      add_export_command(app, "synth", "synthesise a schematic's Verilog export: cells, Fmax, results per second", o.e);
   c->add_option("--target", o.target, "generic, ice40-hx8k or ice40-up5k (default generic)");
   c->add_option("--freq", o.freq_mhz, "nextpnr's target clock in MHz (default 100)");
   c->add_option("--timeout", o.timeout_s, "seconds the tools may take together (default 600)");

@@ -11,12 +11,15 @@
 
 namespace hwsim::host {
 
-void add_export_options(CLI::App* c, ExportOptions& o) {
+CLI::App* add_export_command(CLI::App& app, const std::string& name, const std::string& description,
+                             ExportOptions& o) {
+  auto* c = app.add_subcommand(name, description);
   c->add_option("schematic", o.id, "schematic id (see `hwsim list`)")->required();
   c->add_option("--param", o.params, "schematic parameter NAME=VALUE, e.g. coeffs=fitted (repeatable)");
   c->add_option("--frac-bits", o.frac_bits, "fraction bits of the datapath words")->check(CLI::Range(4, 30));
   c->add_option("--microcode", o.microcode, "this microprogram file instead of the built-in one")
       ->check(CLI::ExistingFile);
+  return c;
 }
 
 hardware::Export export_for(const ExportOptions& o) {
@@ -30,8 +33,8 @@ hardware::Export export_for(const ExportOptions& o) {
 }
 
 CLI::App* add_verilog(CLI::App& app, VerilogOptions& o) {
-  auto* c = app.add_subcommand("verilog", "write a schematic as synthesizable Verilog-2005 (one module per device)");
-  add_export_options(c, o.e);
+  auto* c =
+      add_export_command(app, "verilog", "write a schematic as synthesizable Verilog-2005 (one module per device)", o.e);
   c->add_option("--out", o.out, "the folder the files go to (default out/verilog/ID)");
   c->add_flag("--json", o.json, "print JSON: the folder, the files, the top and its ports");
   c->footer("One file per module: the primitive library's modules the schematic uses\n"

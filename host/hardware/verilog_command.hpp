@@ -12,6 +12,10 @@ namespace CLI {
 class App;
 }
 
+namespace hwsim::hardware {
+struct Export;
+}
+
 namespace hwsim::host {
 
 /// The schematic and its parameters, as `hwsim run` takes them.
@@ -45,6 +49,13 @@ struct SynthOptions {
   bool json = false;
   bool no_parts = false; ///< no Fmax bound from the parts
 };
+
+/// The subcommand `name` of `app`, taking a schematic and its parameters
+/// into `e`: the start of each of the three commands.
+CLI::App* add_export_command(CLI::App& app, const std::string& name, const std::string& description,
+                             ExportOptions& e);
+/// `e`'s schematic exported; the catalogue's errors as usage errors.
+hardware::Export export_for(const ExportOptions& e);
 
 CLI::App* add_verilog(CLI::App& app, VerilogOptions& o);
 CLI::App* add_cosim(CLI::App& app, CosimOptions& o);
