@@ -140,6 +140,14 @@ struct Attempt {
   std::string note;
 };
 
+// The cells `a` mapped the part to, LUTs to DSPs, as the part's.
+void take_cells(PartResult& res, const Attempt& a) {
+  res.luts = a.luts;
+  res.carries = a.carries;
+  res.flip_flops = a.flip_flops;
+  res.dsps = a.dsps;
+}
+
 json attempt_json(const Attempt& a) {
   return {{"placed", a.placed},         {"fmax_mhz", a.fmax_mhz ? json(*a.fmax_mhz) : json(nullptr)},
           {"luts", a.luts},             {"carries", a.carries},
@@ -224,22 +232,14 @@ private:
         res.target = t;
         res.fallback = t != r_.target;
         res.fmax_mhz = a.fmax_mhz;
-        res.luts = a.luts;
-        res.carries = a.carries;
-        res.flip_flops = a.flip_flops;
-        res.dsps = a.dsps;
+        take_cells(res, a);
         res.logic_cells = a.logic_cells;
         res.note = res.fallback ? fmt::format("on {}: {}; ", r_.target, why) + a.note : a.note;
         res.cached = cached;
         break;
       }
       why += (why.empty() ? "" : "; ") + a.note;
-      if (t == r_.target) { // the cells as the chosen device maps them
-        res.luts = a.luts;
-        res.carries = a.carries;
-        res.flip_flops = a.flip_flops;
-        res.dsps = a.dsps;
-      }
+      if (t == r_.target) take_cells(res, a); // the cells as the chosen device maps them
     }
     if (res.target.empty()) {
       const SourceFile* f = file_of(r_.files, module + ".v");
