@@ -181,29 +181,30 @@ GateCount gate_count(const Module& top, const GateModel& model) {
 }
 
 std::vector<MethodCost> method_costs(const GateModel& model) {
+  using Stages = std::vector<std::pair<const char*, const char*>>; // id, role
   struct Def {
     const char *name, *normals, *specular;
-    std::vector<std::pair<const char*, const char*>> stages; // id, role
+    Stages stages;
     const char* subsystem; // fig4_10's method and brdf, or nullptr
+  };
+  // A method that interpolates normals: its normal unit, N·L and N·H by
+  // Fig. 2.4's dot product, then its specular unit.
+  const auto by_normals = [](const char* normals, const char* specular) -> Stages {
+    return {{normals, "normals"}, {"fig2_4", "N·L"}, {"fig2_4", "N·H"}, {specular, "specular"}};
   };
   const std::vector<Def> defs{
       {"conventional", "linear interpolation + 1/sqrt (PROM seed, Newton–Raphson)", "exact cos^n (repeated squaring)",
-       {{"baseline_norm", "normals"}, {"fig2_4", "N·L"}, {"fig2_4", "N·H"}, {"cosn", "specular"}},
-       "method=baseline brdf=blinn"},
+       by_normals("baseline_norm", "cosn"), "method=baseline brdf=blinn"},
       {"conventional + cq2", "linear interpolation + 1/sqrt (PROM seed, Newton–Raphson)", "cosine-quadratic (Fig. 3.6)",
-       {{"baseline_norm", "normals"}, {"fig2_4", "N·L"}, {"fig2_4", "N·H"}, {"fig3_6", "specular"}},
-       "method=baseline brdf=cq2"},
+       by_normals("baseline_norm", "fig3_6"), "method=baseline brdf=cq2"},
       {"bisection", "adaptive binary angle division (Fig. 2.7)", "cosine-quadratic (Fig. 3.6)",
-       {{"fig2_7", "normals"}, {"fig2_4", "N·L"}, {"fig2_4", "N·H"}, {"fig3_6", "specular"}},
-       "method=bisect brdf=cq2"},
+       by_normals("fig2_7", "fig3_6"), "method=bisect brdf=cq2"},
       {"quadratic, direct", "G t² + P t + Q evaluated directly (Fig. 2.9a)", "cosine-quadratic (Fig. 3.6)",
-       {{"fig2_9a", "normals"}, {"fig2_4", "N·L"}, {"fig2_4", "N·H"}, {"fig3_6", "specular"}},
-       "method=quadratic brdf=cq2"},
+       by_normals("fig2_9a", "fig3_6"), "method=quadratic brdf=cq2"},
       {"quadratic, Horner", "(G t + P) t + Q, one multiplier (Fig. 2.9b)", "cosine-quadratic (Fig. 3.6)",
-       {{"fig2_9b", "normals"}, {"fig2_4", "N·L"}, {"fig2_4", "N·H"}, {"fig3_6", "specular"}}, nullptr},
+       by_normals("fig2_9b", "fig3_6"), nullptr},
       {"forward differences", "accumulating adders (Figs. 2.10, 2.11)", "cosine-quadratic (Fig. 3.6)",
-       {{"fig2_10", "normals"}, {"fig2_4", "N·L"}, {"fig2_4", "N·H"}, {"fig3_6", "specular"}},
-       "method=fwd-diff brdf=cq2"},
+       by_normals("fig2_10", "fig3_6"), "method=fwd-diff brdf=cq2"},
       {"angular", "none: cos γ by angular interpolation (Fig. 3.2), N·L by the recurrence (Fig. 3.5)",
        "cosine-quadratic (Fig. 3.6)", {{"fig3_2", "cos γ"}, {"fig3_5", "diffuse"}, {"fig3_6", "specular"}},
        "method=angular brdf=cq2"},
