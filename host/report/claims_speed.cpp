@@ -70,6 +70,16 @@ std::size_t run_centres(const std::vector<SpanIn>& spans, V3* out) {
   return spans.size();
 }
 
+// A kernel giving one normal per pixel (K), or one per span (C).
+template <void (*K)(const SpanIn&, V3*)>
+Kernel per_pixel(const char* name, const char* what, bool pow2_only = false) {
+  return {name, what, false, pow2_only, &run_pixels<K>};
+}
+template <V3 (*C)(V3, V3)>
+Kernel per_span(const char* name, const char* what) {
+  return {name, what, true, false, &run_centres<C>};
+}
+
 /// Keeps the compiler from dropping the stores into `p` (GCC/Clang).
 inline void clobber(const void* p) { __asm__ __volatile__("" : : "r"(p) : "memory"); }
 
@@ -108,22 +118,15 @@ std::size_t pixels_of(const std::vector<SpanIn>& spans) {
 
 const std::vector<Kernel>& kernels() {
   static const std::vector<Kernel> k{
-      {"lerp_sqrt", "linear interpolation, v/|v| with std::sqrt (the conventional way)", false, false,
-       &run_pixels<&cpu::lerp_sqrt>},
-      {"lerp_rsqrt", "linear interpolation, v·rsqrt(v·v) with the fast reciprocal square root", false, false,
-       &run_pixels<&cpu::lerp_rsqrt>},
-      {"bisect", "binary angle division with the thesis's 1/sqrt(2+z) polynomial (§2.1)", false, true,
-       &run_pixels<&cpu::bisect>},
-      {"quad_direct", "quadratic interpolation, N = (Gt + P)t + Q per pixel (§2.2)", false, false,
-       &run_pixels<&cpu::quad_direct>},
-      {"quad_fwd", "quadratic interpolation by forward differences (§2.2)", false, false,
-       &run_pixels<&cpu::quad_fwd>},
-      {"angular", "spherical-angular recurrence N(t+1) = 2cos θ N(t) − N(t−1) (§3.3)", false, false,
-       &run_pixels<&cpu::angular>},
-      {"centre_sqrt", "span centre normal (N_l + N_p)/|N_l + N_p| with std::sqrt", true, false,
-       &run_centres<&cpu::centre_sqrt>},
-      {"centre_poly", "span centre normal h(N_l·N_p)·(N_l + N_p), second-order h (§2.2)", true, false,
-       &run_centres<&cpu::centre_poly>},
+      per_pixel<&cpu::lerp_sqrt>("lerp_sqrt", "linear interpolation, v/|v| with std::sqrt (the conventional way)"),
+      per_pixel<&cpu::lerp_rsqrt>("lerp_rsqrt",
+                                  "linear interpolation, v·rsqrt(v·v) with the fast reciprocal square root"),
+      per_pixel<&cpu::bisect>("bisect", "binary angle division with the thesis's 1/sqrt(2+z) polynomial (§2.1)", true),
+      per_pixel<&cpu::quad_direct>("quad_direct", "quadratic interpolation, N = (Gt + P)t + Q per pixel (§2.2)"),
+      per_pixel<&cpu::quad_fwd>("quad_fwd", "quadratic interpolation by forward differences (§2.2)"),
+      per_pixel<&cpu::angular>("angular", "spherical-angular recurrence N(t+1) = 2cos θ N(t) − N(t−1) (§3.3)"),
+      per_span<&cpu::centre_sqrt>("centre_sqrt", "span centre normal (N_l + N_p)/|N_l + N_p| with std::sqrt"),
+      per_span<&cpu::centre_poly>("centre_poly", "span centre normal h(N_l·N_p)·(N_l + N_p), second-order h (§2.2)"),
   };
   return k;
 }
