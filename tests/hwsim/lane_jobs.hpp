@@ -3,7 +3,8 @@
 // two_light_jobs: fig4_10 spans of two lights each (the second
 // light's run starts from the pixels the first left in ACC), `count` of
 // them, the k-th of 5 + m_step·k pixels, so runs differ in length.
-// load_jobs: BenchLanes' load of such jobs into fig4_10.
+// load_jobs: BenchLanes' load of such jobs into fig4_10; load_once: its
+// load of one set of inputs per job.
 #pragma once
 
 #include "blocks/benches/bench_lanes.hpp"
@@ -61,6 +62,17 @@ inline schematics::BenchLanes::Load load_jobs(schematics::Fig4_10Bench& hw,
   return [&hw, &jobs](std::size_t j, int step, schematics::Bench&, bool again) {
     if (again || static_cast<std::size_t>(step) == jobs[j].size()) return false;
     hw.load_span(jobs[j][static_cast<std::size_t>(step)]);
+    return true;
+  };
+}
+
+// Loads job j's `inputs[j]` as its one run; false for any later step. Asked
+// again at the run's end it loads again: a span bench's outputs need its
+// length.
+inline schematics::BenchLanes::Load load_once(const std::vector<schematics::Values>& inputs) {
+  return [&inputs](std::size_t j, int step, schematics::Bench& b, bool) {
+    if (step > 0) return false;
+    b.load(inputs[j]);
     return true;
   };
 }

@@ -51,12 +51,7 @@ TEST_CASE("every catalogue schematic's lanes each give a single instance's outpu
       std::vector<std::uint64_t> clocks(inputs.size(), 0);
       std::vector<int> runs(inputs.size(), 0);
       batch.run(
-          inputs.size(),
-          [&](std::size_t j, int step, schematics::Bench& b, bool) {
-            if (step > 0) return false;
-            b.load(inputs[j]); // (again too: a span bench's outputs need its length)
-            return true;
-          },
+          inputs.size(), testing::load_once(inputs),
           [&](std::size_t j, int, schematics::Bench& b, std::uint64_t c) {
             ++runs[j];
             clocks[j] = c;

@@ -87,12 +87,7 @@ Got traced_lanes(const std::string& id, const schematics::Params& p, const std::
   schematics::Instance tmpl = schematics::instantiate(id, p);
   schematics::BenchLanes batch(*tmpl.top, lanes);
   batch.run(
-      inputs.size(),
-      [&](std::size_t j, int step, schematics::Bench& b, bool) {
-        if (step > 0) return false;
-        b.load(inputs[j]);
-        return true;
-      },
+      inputs.size(), testing::load_once(inputs),
       [&](std::size_t j, int, schematics::Bench& b, std::uint64_t c) {
         g.clocks[j] = c;
         g.outputs[j] = show_words(b.outputs());
