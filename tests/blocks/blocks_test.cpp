@@ -15,6 +15,7 @@
 #include "blocks/primitives/wired_shift.hpp"
 #include "blocks/numerics/splitmix.hpp"
 #include "hwsim/core/clock.hpp"
+#include "tests/support/counting_top.hpp"
 #include "tests/support/exact.hpp"
 #include "tests/support/testbench.hpp"
 
@@ -70,14 +71,12 @@ void check_edge(Simulator& sim, Clock& gen, F value, long long before, long long
 // ---- Register -----------------------------------------------------------
 
 namespace {
-struct RegisterBench : Module {
-  Signal clk{*this, "clk", Format::bit()};
-  Clock gen{*this, clk};
+struct RegisterBench : testing::ClockedTop {
   Input d{*this, "d", Format::u(8, 0)};
   Input en{*this, "en", Format::bit()};
   Input clr{*this, "clr", Format::bit()};
   Register rg{*this, "RG", Format::u(8, 0)};
-  explicit RegisterBench(Simulator& s) : Module(s, "top") {
+  explicit RegisterBench(Simulator& s) : ClockedTop(s) {
     rg.clk(clk);
     rg.d(d);
     rg.en(en);
@@ -284,9 +283,7 @@ TEST_CASE("an adder rejects inputs with another binary point or wider than the s
 // ---- AccumulatingAdder --------------------------------------------------
 
 namespace {
-struct AccBench : Module {
-  Signal clk{*this, "clk", Format::bit()};
-  Clock gen{*this, clk};
+struct AccBench : testing::ClockedTop {
   Input d, ld;
   Input load{*this, "load", Format::bit()};
   Input clr{*this, "clr", Format::bit()};
@@ -294,7 +291,7 @@ struct AccBench : Module {
   Input sub{*this, "sub", Format::bit()};
   AccumulatingAdder psm;
   AccBench(Simulator& s, Format f, Format fd, Format fl, Overflow o = Overflow::wrap)
-      : Module(s, "top"), d(*this, "d", fd), ld(*this, "ld", fl), psm(*this, "PSm", f, fd, fl, o) {
+      : ClockedTop(s), d(*this, "d", fd), ld(*this, "ld", fl), psm(*this, "PSm", f, fd, fl, o) {
     psm.clk(clk);
     psm.d(d);
     psm.ld(ld);
@@ -529,16 +526,14 @@ TEST_CASE("a multiplier requantises the exact product by truncation or rounding 
 }
 
 namespace {
-struct PipeBench : Module {
-  Signal clk{*this, "clk", Format::bit()};
-  Clock gen{*this, clk};
+struct PipeBench : testing::ClockedTop {
   Input a{*this, "a", Format::u(8, 0)};
   Input b{*this, "b", Format::u(8, 0)};
   Multiplier mul1{*this, "MUL1", Format::u(8, 0), Format::u(8, 0), Format::u(16, 0), Quant::truncate,
                   Overflow::saturate, 1};
   Multiplier mul2{*this, "MUL2", Format::u(8, 0), Format::u(8, 0), Format::u(16, 0), Quant::truncate,
                   Overflow::saturate, 2};
-  explicit PipeBench(Simulator& s) : Module(s, "top") {
+  explicit PipeBench(Simulator& s) : ClockedTop(s) {
     for (Multiplier* m : {&mul1, &mul2}) {
       m->clk(clk);
       m->a(a);
@@ -675,16 +670,14 @@ TEST_CASE("a 4-bit comparator orders words signed and unsigned, exhaustively") {
 // ---- Counter ------------------------------------------------------------
 
 namespace {
-struct CounterBench : Module {
-  Signal clk{*this, "clk", Format::bit()};
-  Clock gen{*this, clk};
+struct CounterBench : testing::ClockedTop {
   Input ld{*this, "ld", Format::u(3, 0)};
   Input load{*this, "load", Format::bit()};
   Input clr{*this, "clr", Format::bit()};
   Input en{*this, "en", Format::bit()};
   Input up{*this, "up", Format::bit(), 1};
   Counter ct{*this, "CT", 3};
-  explicit CounterBench(Simulator& s) : Module(s, "top") {
+  explicit CounterBench(Simulator& s) : ClockedTop(s) {
     ct.clk(clk);
     ct.ld(ld);
     ct.load(load);

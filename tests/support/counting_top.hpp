@@ -1,6 +1,6 @@
-// Test tops whose blocks run free on the clock. TiedTop is a top with a
-// clock and the two constants a block's unused controls are tied to, and
-// wires a register or a counter to run on every rising edge. CountingTop is
+// Test tops whose blocks run free on the clock. ClockedTop is a top with a
+// clock; TiedTop adds the two constants a block's unused controls are tied
+// to, and wires a register or a counter to run on every rising edge. CountingTop is
 // a free-running counter as a whole netlist: the top's clock into a Counter
 // counting up from 0 on every rising edge, every other control tied. Its
 // signals in declaration order (a VCD's identifier order): top.clk, then the
@@ -15,12 +15,16 @@
 
 namespace hwsim::testing {
 
-struct TiedTop : Module {
+struct ClockedTop : Module {
   Signal clk{*this, "clk", Format::bit()};
   Clock gen{*this, clk}; // period 10000 ps: rises at 5000 + k·10000
+  explicit ClockedTop(Simulator& s) : Module(s, "top") {}
+};
+
+struct TiedTop : ClockedTop {
   blocks::Constant one{*this, "ONE", Format::bit(), 1};
   blocks::Constant zero{*this, "ZERO", Format::bit(), 0};
-  explicit TiedTop(Simulator& s) : Module(s, "top") {}
+  explicit TiedTop(Simulator& s) : ClockedTop(s) {}
 
   // r loads its d on every rising edge of clk: en = 1, clr = 0.
   void every_edge(blocks::Register& r) {
