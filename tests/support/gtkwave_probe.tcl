@@ -30,25 +30,27 @@
 #   PROBE_ERROR: <message>         if a Tcl error interrupted the probe
 #   PROBE_END
 
+# Prints "LABEL: value" for each LABEL and gtkwave:: command of `facts`.
+proc puts_facts {facts} {
+    foreach {label command} $facts {
+        puts "$label: [gtkwave::$command]"
+    }
+}
+
 proc hwsim_probe {} {
     puts "PROBE_BEGIN"
-    puts "DUMPFILE: [gtkwave::getDumpFileName]"
-    puts "SAVEFILE: [gtkwave::getSaveFileName]"
+    puts_facts {DUMPFILE getDumpFileName SAVEFILE getSaveFileName NUMFACS getNumFacs}
     set nfacs [gtkwave::getNumFacs]
-    puts "NUMFACS: $nfacs"
     for {set i 0} {$i < $nfacs} {incr i} {
         puts "FAC: [gtkwave::getFacName $i]"
     }
     for {set i 0} {$i < $nfacs} {incr i} {
         puts "FACTYPE: [gtkwave::getFacVtype $i] [gtkwave::getFacName $i]"
     }
-    puts "MINTIME: [gtkwave::getMinTime]"
-    puts "MAXTIME: [gtkwave::getMaxTime]"
-    puts "TIMEDIM: [gtkwave::getTimeDimension]"
-    puts "MARKER: [gtkwave::getMarker]"
+    puts_facts {MINTIME getMinTime MAXTIME getMaxTime TIMEDIM getTimeDimension MARKER getMarker}
     puts "WINDOW: [gtkwave::getWindowStartTime] [gtkwave::getWindowEndTime]"
+    puts_facts {NUMTRACES getTotalNumTraces}
     set ntraces [gtkwave::getTotalNumTraces]
-    puts "NUMTRACES: $ntraces"
     for {set i 0} {$i < $ntraces} {incr i} {
         puts "TRACE: $i [gtkwave::getTraceFlagsFromIndex $i] [gtkwave::getTraceNameFromIndex $i]"
     }
