@@ -122,6 +122,12 @@ std::string printable(std::string text) {
 
 std::string format_value(double v) { return fmt::format("{:.9g}", v); }
 
+nlohmann::json cost_json(const schematics::Cost& c) {
+  return {{"multipliers", c.multipliers}, {"adders", c.adders},     {"comparators", c.comparators},
+          {"muxes", c.muxes},             {"registers", c.registers}, {"register_bits", c.register_bits},
+          {"prom_bits", c.prom_bits}};
+}
+
 nlohmann::json shaped_json(const schematics::PortSpec& port, const std::vector<double>& v) {
   using schematics::Shape;
   const auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };

@@ -73,6 +73,11 @@ std::string format_value(double v);
 /// null.
 nlohmann::json shaped_json(const schematics::PortSpec& port, const std::vector<double>& v);
 
+/// A schematic's cost as `hwsim list --json` and `hwsim models --json` give
+/// it: multipliers, adders, comparators, muxes, registers, register_bits,
+/// prom_bits.
+nlohmann::json cost_json(const schematics::Cost& c);
+
 /// Columns a UTF-8 string takes on a terminal: one per code point (the
 /// figure labels and tables hold Greek and Cyrillic letters, "§", "°", "×",
 /// "→", no wide characters).

@@ -63,10 +63,9 @@ int cmd_list(bool json) {
                 std::to_string(cost.adders), fmt::format("{} ({})", cost.registers, cost.register_bits),
                 std::to_string(cost.muxes), std::to_string(cost.comparators), std::to_string(cost.prom_bits),
                 e.info.title);
-    rows.push_back({{"id", e.info.id}, {"figure", e.info.figure}, {"title", e.info.title},
-                    {"clocks_per_result", clocks}, {"multipliers", cost.multipliers}, {"adders", cost.adders},
-                    {"registers", cost.registers}, {"register_bits", cost.register_bits}, {"muxes", cost.muxes},
-                    {"comparators", cost.comparators}, {"prom_bits", cost.prom_bits}});
+    nlohmann::json row = cost_json(cost);
+    row.update({{"id", e.info.id}, {"figure", e.info.figure}, {"title", e.info.title}, {"clocks_per_result", clocks}});
+    rows.push_back(row);
   }
   if (json) std::cout << nlohmann::json{{"schematics", rows}}.dump(2) << "\n";
   else std::cout << text;
@@ -123,9 +122,8 @@ nlohmann::json describe_json(schematics::Bench& s, const ScheduleStats& st) {
   nlohmann::json parts = nlohmann::json::array();
   for (const auto& c : cost.parts) parts.push_back({{"instance", rel(c.path)}, {"kind", c.kind}, {"detail", c.detail}, {"bits", c.bits}});
   j["components"] = parts;
-  j["cost"] = {{"multipliers", cost.multipliers}, {"adders", cost.adders},       {"registers", cost.registers},
-               {"register_bits", cost.register_bits}, {"muxes", cost.muxes},     {"comparators", cost.comparators},
-               {"prom_bits", cost.prom_bits},         {"ram_bits", cost.ram_bits}};
+  j["cost"] = cost_json(cost);
+  j["cost"]["ram_bits"] = cost.ram_bits;
   if (const auto hw = claims::host_work(s.info().id); !hw.what.empty())
     j["cost"]["host_work"] = {{"what", hw.what}, {"per", "span and light"}, {"multiplications", hw.mul},
                               {"additions", hw.add}, {"divisions", hw.div}, {"square_roots", hw.sqrt},

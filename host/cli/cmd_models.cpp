@@ -41,15 +41,9 @@ int cmd_models(const ModelsOptions& o) {
     auto inst = build(r.id, make_params(r.params, o.frac_bits, ""));
     auto& s = *inst.top;
     const auto cost = schematics::cost_of(s);
-    nlohmann::json j{{"id", r.id},
-                     {"params", r.params},
-                     {"multipliers", cost.multipliers},
-                     {"adders", cost.adders},
-                     {"comparators", cost.comparators},
-                     {"muxes", cost.muxes},
-                     {"registers", cost.registers},
-                     {"register_bits", cost.register_bits},
-                     {"prom_bits", cost.prom_bits}};
+    nlohmann::json j = cost_json(cost);
+    j["id"] = r.id;
+    j["params"] = r.params;
     std::string errs, clocks;
     std::vector<std::uint64_t> clock_list;
     for (unsigned n : table_n) {
