@@ -10,6 +10,7 @@
 #include "tests/support/exact.hpp"
 #include "tests/support/gtkwave.hpp"
 #include "tests/support/hwsim_process.hpp"
+#include "tests/support/traced_example.hpp"
 #include "tests/support/vcd_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -548,25 +549,17 @@ TEST_CASE("every schematic settles to the same words and writes the same VCD und
     schematics::Values out[2];
     std::uint64_t clocks[2] = {0, 0};
     for (int k = 0; k < 2; ++k) {
-      schematics::Params p;
-      p.scheduling = k == 0 ? Scheduling::delta : Scheduling::levelised;
-      auto inst = schematics::instantiate(id, p);
-      REQUIRE(inst.sim->scheduling() == p.scheduling);
+      const Scheduling sch = k == 0 ? Scheduling::delta : Scheduling::levelised;
+      auto [inst, in] = testing::example_under(id, sch);
+      REQUIRE(inst.sim->scheduling() == sch);
       auto& s = *inst.top;
-      schematics::Values in;
-      host::default_inputs(s, in);
       s.load(in);
       s.sim().settle();
-      const auto path = dir / (id + (k == 0 ? ".delta.vcd" : ".levelised.vcd"));
-      {
-        host::Trace trace(s, host::VcdRequest{path.string(), {}, {}, false});
+      vcd[k] = testing::traced_vcd(s, dir / (id + (k == 0 ? ".delta.vcd" : ".levelised.vcd")), [&] {
         clocks[k] = s.run(in);
         s.clock().step();
-        trace.close();
-      }
+      });
       out[k] = s.outputs();
-      std::ifstream f(path, std::ios::binary);
-      vcd[k].assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
       if (k == 1) {
         // Every combinational process of these netlists is outside loops.
         CHECK(inst.sim->schedule_stats().in_loops.empty());

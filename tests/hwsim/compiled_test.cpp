@@ -25,6 +25,7 @@
 #include "host/cli/trace.hpp"
 #include "hwsim/core/clock.hpp"
 #include "hwsim/trace/vcd.hpp"
+#include "tests/support/traced_example.hpp"
 
 #include <doctest/doctest.h>
 #include <fmt/format.h>
@@ -220,24 +221,15 @@ TEST_CASE("every catalogue schematic traced under the compiled schedule writes t
     std::string vcd[2];
     std::uint64_t deltas[2] = {0, 0};
     for (int k = 0; k < 2; ++k) {
-      schematics::Params p;
-      p.scheduling = k == 0 ? Scheduling::levelised : Scheduling::compiled;
-      auto inst = schematics::instantiate(id, p);
+      auto [inst, in] = testing::example_under(id, k == 0 ? Scheduling::levelised : Scheduling::compiled);
       REQUIRE(inst.sim->schedule_stats().compiled_off.empty());
       auto& s = *inst.top;
-      schematics::Values in;
-      host::default_inputs(s, in);
-      const auto path = dir / (id + (k == 0 ? ".levelised.vcd" : ".compiled.vcd"));
-      {
-        host::Trace trace(s, host::VcdRequest{path.string(), {}, {}, false});
+      vcd[k] = testing::traced_vcd(s, dir / (id + (k == 0 ? ".levelised.vcd" : ".compiled.vcd")), [&] {
         const std::uint64_t d0 = inst.sim->delta_count();
         s.run(in);
         s.clock().step(3);
         deltas[k] = inst.sim->delta_count() - d0;
-        trace.close();
-      }
-      std::ifstream f(path, std::ios::binary);
-      vcd[k].assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+      });
     }
     CHECK(vcd[0].size() > 200);
     CHECK(vcd[0] == vcd[1]);
