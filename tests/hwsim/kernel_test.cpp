@@ -744,13 +744,15 @@ struct LatchBench : Module {
   Gate g2{*this, "G2", nand}; // q_n = !(r_n & q)
   Inverter iq{*this, "IQ"};
   explicit LatchBench(Simulator& sim) : Module(sim, "top") {
-    is.in(s);
-    ir.in(r);
-    g1.a(is.y);
-    g1.b(g2.y);
-    g2.a(ir.y);
-    g2.b(g1.y);
+    half(is, s, g1, g2.y);
+    half(ir, r, g2, g1.y);
     iq.in(g1.y);
+  }
+  // One half of the latch: g = !(!in & other), the other half's output.
+  static void half(Inverter& inv, const Signal& in, Gate& g, const Signal& other) {
+    inv.in(in);
+    g.a(inv.y);
+    g.b(other);
   }
 };
 
