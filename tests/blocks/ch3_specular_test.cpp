@@ -35,11 +35,7 @@ namespace {
 
 // ---- integer arithmetic, independent of hwsim/fixed/format.cpp ----
 
-using testing::floor_div;
-using testing::quantise;
-using testing::round_half_even;
-// ⌈a/b⌉ for b > 0.
-long long ceil_div(long long a, long long b) { return -floor_div(-a, b); }
+using namespace testing; // floor_div, ceil_div, quantise, round_half_even; hwsim_shell, test_dir
 
 long long raw(const Signal& s) { return static_cast<long long>(s.raw()); }
 

@@ -23,17 +23,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using hwsim::testing::quoted;
-using hwsim::testing::slurp;
-using hwsim::testing::spit;
-using Result = hwsim::testing::Exit;
+using namespace hwsim::testing; // the built hwsim as a process, its files, the reference arithmetic
+using Result = Exit;
 
-fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("cli_test", test); }
+fs::path out_dir(const std::string& test) { return test_dir("cli_test", test); }
 
 // Runs `hwsim ARGS` through the shell (ARGS as written, already quoted),
 // optionally with `input` on its standard input.
 Result hwsim_cli(const fs::path& dir, const std::string& args, const std::string& input = "") {
-  return hwsim::testing::hwsim_shell(dir, args, input);
+  return hwsim_shell(dir, args, input);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -72,9 +70,6 @@ void check_no_vcd(const fs::path& vcd) {
 }
 
 // ---- the Fig. 3.3 datapath in integers (see tests/blocks/schematics_test.cpp) ----
-
-using hwsim::testing::quantise;
-using hwsim::testing::round_half_even;
 
 long long product(long long a, long long b) { return round_half_even(a * b, 1ll << 16); }
 
@@ -116,7 +111,7 @@ std::string builtin_microcode() {
 }
 
 nlohmann::json run_json(const fs::path& dir, const std::string& args) {
-  return hwsim::testing::hwsim_json(dir, "run fig3_3 " + args + " --json");
+  return hwsim_json(dir, "run fig3_3 " + args + " --json");
 }
 
 } // namespace

@@ -26,16 +26,11 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
-using hwsim::testing::Exit;
-using hwsim::testing::files_below;
-using hwsim::testing::has_temporary;
-using hwsim::testing::run_hwsim;
-using hwsim::testing::slurp;
-using hwsim::testing::spit;
+using namespace hwsim::testing; // the built hwsim as a process, and the files it leaves
 
 namespace {
 
-fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("hostile_output", test); }
+fs::path out_dir(const std::string& test) { return test_dir("hostile_output", test); }
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 

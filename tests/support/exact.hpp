@@ -16,6 +16,8 @@ inline long long floor_div(long long n, long long d) {
   if (n % d != 0 && n < 0) --q;
   return q;
 }
+/// ⌈n/d⌉ for d > 0.
+inline long long ceil_div(long long n, long long d) { return -floor_div(-n, d); }
 /// n/d rounded to nearest, ties to even (d > 0).
 inline long long round_half_even(long long n, long long d) {
   const long long q = floor_div(n, d), r2 = 2 * (n - q * d);
