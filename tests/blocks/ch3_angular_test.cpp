@@ -174,31 +174,25 @@ std::vector<F32Row> f32_model(const F32& f, long long d, long long cb, long long
       }
     };
     const long long p = psm, ct0 = ct;
+    // The sweeping instructions: a write (CT up or down), PSm steps by −d;
+    // `stay` again while `more`, else on to `then`.
+    auto sweep = [&](bool up, bool more, int stay, int then) {
+      write(up), psm = p - d;
+      next = more ? stay : then;
+    };
     switch (pc) {
     case I0:
       psm = psi, ct = 0;
       next = (ph - psi - 1 < 0) ? ONLY_L : LEFT;
       break;
-    case LEFT:
-      write(true), psm = p - d;
-      next = p >= 0 ? LEFT : SEAM;
-      break;
+    case LEFT: sweep(true, p >= 0, LEFT, SEAM); break;
     case SEAM:
       psm = ph - psi - 1, ct = m - 1;
       next = ct0 == 0 ? ONLY_R : RIGHT;
       break;
-    case RIGHT:
-      write(false), psm = p - d;
-      next = p >= 0 ? RIGHT : DONE_R;
-      break;
-    case ONLY_R:
-      write(false), psm = p - d;
-      next = ct0 == 0 ? DONE_OR : ONLY_R;
-      break;
-    case ONLY_L:
-      write(true), psm = p - d;
-      next = ct0 == m - 1 ? DONE_OL : ONLY_L;
-      break;
+    case RIGHT: sweep(false, p >= 0, RIGHT, DONE_R); break;
+    case ONLY_R: sweep(false, ct0 != 0, ONLY_R, DONE_OR); break;
+    case ONLY_L: sweep(true, ct0 != m - 1, ONLY_L, DONE_OL); break;
     default:
       done = true;
       next = 0;
