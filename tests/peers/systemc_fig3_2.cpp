@@ -45,16 +45,8 @@ struct WriteGate : sc_module { // WG: WE, or 0 while PSm is negative
   void eval() { y.write(sign.read() ? false : we.read()); }
 };
 
-struct Equal : sc_module { // Cmp: CT = m − 1
-  sc_in<word<10>> a, b;
-  sc_out<bool> eq;
-  SC_HAS_PROCESS(Equal);
-  explicit Equal(sc_module_name n) : sc_module(n) {
-    SC_METHOD(eval);
-    sensitive << a << b;
-  }
-  void eval() { eq.write(a.read() == b.read()); }
-};
+// Cmp: CT = m − 1.
+bool equal_words(std::uint64_t a, std::uint64_t b) { return a == b; }
 
 struct Fig3_2 : sc_module {
   sc_in<bool> clk, start;
@@ -79,7 +71,7 @@ struct Fig3_2 : sc_module {
   Prom<14, 18> prom;
   Multiplier<18, true, 18, true, 16, true, 18, true> mul{"MUL"};
   Counter<10> ct{"CT"};
-  Equal cmp{"Cmp"};
+  Comparator<10, equal_words> cmp{"Cmp"};
   WriteGate wg{"WG"};
   Sequencer<4, 9, 4, 4, 4> seq;
 
@@ -100,7 +92,7 @@ struct Fig3_2 : sc_module {
     mul.a(rg2_q); mul.b(prom_data); mul.p(mul_p);
     wg.we(ctl[8]); wg.sign(psm_sign); wg.y(wg_y);
     ct.clk(clk); ct.ld(m1); ct.load(ctl[6]); ct.clr(ctl[5]); ct.en(wg_y); ct.up(ctl[7]); ct.q(ct_q); ct.tc(ct_tc);
-    cmp.a(ct_q); cmp.b(m1); cmp.eq(cmp_eq);
+    cmp.a(ct_q); cmp.b(m1); cmp.y(cmp_eq);
   }
 };
 

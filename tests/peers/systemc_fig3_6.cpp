@@ -9,16 +9,8 @@ using namespace hwsim::peers::sc;
 
 namespace {
 
-struct Greater : sc_module { // CMP: cos γ > boundary word (signed)
-  sc_in<word<18>> a, b;
-  sc_out<bool> gt;
-  SC_HAS_PROCESS(Greater);
-  explicit Greater(sc_module_name n) : sc_module(n) {
-    SC_METHOD(eval);
-    sensitive << a << b;
-  }
-  void eval() { gt.write(sext(a.read().to_uint64(), 18) > sext(b.read().to_uint64(), 18)); }
-};
+// CMP: cos γ > boundary word (signed).
+bool greater_signed(std::uint64_t a, std::uint64_t b) { return sext(a, 18) > sext(b, 18); }
 
 struct KeyBlock : sc_module { // BK: d when open, else 0
   sc_in<word<17>> d;
@@ -56,7 +48,7 @@ struct Fig3_6 : sc_module {
   Multiplier<18, true, 8, false, 1, false, 18, true> mul1{"MUL1"}; // × n/2 (N2: RG2's bits, u7.1), truncated
   Multiplier<18, true, 18, true, 16, true, 17, false> mul2{"MUL2"};
   Prom<8, 18> prom;
-  Greater cmp{"CMP"};
+  Comparator<18, greater_signed> cmp{"CMP"};
   KeyBlock bk{"BK"};
   ColourMul mul3{"MUL3"}, mul4{"MUL4"}, mul5{"MUL5"};
   Sequencer<1, 1, 1, 1, 0> seq;
@@ -78,7 +70,7 @@ struct Fig3_6 : sc_module {
     sm2.a(mul1_p); sm2.b(k1); sm2.sub(zero); sm2.cin(zero); sm2.sum(sm2_sum); sm2.sign(sm2_sign);
     mul2.a(sm2_sum); mul2.b(sm2_sum); mul2.p(mul2_p);
     prom.addr(rg2_q); prom.data(prom_data);
-    cmp.a(rg1_q); cmp.b(prom_data); cmp.gt(cmp_gt);
+    cmp.a(rg1_q); cmp.b(prom_data); cmp.y(cmp_gt);
     bk.d(mul2_p); bk.open(cmp_gt); bk.y(w);
     mul3.a(w); mul3.b(rg3_q); mul3.p(spec_r);
     mul4.a(w); mul4.b(rg4_q); mul4.p(spec_g);

@@ -190,6 +190,18 @@ template <int AW, int NF, int SW, int TW, int NS> struct Sequencer : sc_module {
   }
 };
 
+// CMP: y = holds(a, b) on the two W-bit words, combinational.
+template <int W, bool (*Holds)(std::uint64_t, std::uint64_t)> struct Comparator : sc_module {
+  sc_in<word<W>> a, b;
+  sc_out<bool> y;
+  SC_HAS_PROCESS(Comparator);
+  explicit Comparator(sc_module_name n) : sc_module(n) {
+    SC_METHOD(eval);
+    sensitive << a << b;
+  }
+  void eval() { y.write(Holds(a.read().to_uint64(), b.read().to_uint64())); }
+};
+
 /// A SystemC peer's sc_main: its arguments, a 10 ns clock into a
 /// `Testbench(name, roms, clocks)`, elaborated outside the timing, then run
 /// to the testbench's sc_stop() timed, and reported with `pixels(tb)`.
