@@ -70,6 +70,14 @@ private:
   std::uint64_t bits_;
 };
 
+// The deltas `action` takes.
+template <class F>
+std::uint64_t deltas(Simulator& sim, F&& action) {
+  const std::uint64_t d0 = sim.delta_count();
+  action();
+  return sim.delta_count() - d0;
+}
+
 // y = !in: bound to its own output it can never settle.
 class Inverter final : public Module {
 public:
@@ -84,20 +92,31 @@ private:
   void eval() { y.write(!in.bit()); }
 };
 
-// y = !(a & b): an inverter on itself once b = 1.
-class Nand final : public Module {
+// A two-input gate y = f(a, b), counting its evaluations.
+class Gate final : public Module {
 public:
-  Nand(Module& parent, std::string name)
+  using Fn = bool (*)(bool, bool);
+  Gate(Module& parent, std::string name, Fn f)
       : Module(parent, std::move(name)), a(*this, "a", Format::bit()), b(*this, "b", Format::bit()),
-        y(*this, "y", Format::bit()) {
-    process<&Nand::eval>(this, "eval").sensitive(a).sensitive(b).drives(y);
+        y(*this, "y", Format::bit()), f_(f) {
+    process<&Gate::eval>(this, "eval").sensitive(a).sensitive(b).drives(y);
   }
   In a, b;
   Signal y;
+  int runs = 0;
 
 private:
-  void eval() { y.write(!(a.bit() && b.bit())); }
+  void eval() {
+    ++runs;
+    y.write(f_(a.bit(), b.bit()));
+  }
+  Fn f_;
 };
+
+// A Gate's functions; a NAND bound to its own output is an inverter on
+// itself once b = 1.
+bool nand(bool a, bool b) { return !(a && b); }
+bool exclusive_or(bool a, bool b) { return a != b; }
 
 // Records (time, level) each time `clk` changes, and the time of each rise.
 class EdgeLog final : public Module {
@@ -230,15 +249,28 @@ private:
   std::vector<std::string>& log_;
 };
 
+// P and Q, handing over `delay` apart.
 struct PingBench : Module {
   std::vector<std::string> log;
   Pinger p{*this, "P", log};
   Pinger q{*this, "Q", log};
-  explicit PingBench(Simulator& s) : Module(s, "top") {
+  PingBench(Simulator& s, std::uint64_t delay) : Module(s, "top") {
     p.peer = &q;
     q.peer = &p;
+    p.delay = q.delay = delay;
   }
 };
+
+// The log of a PingBench in `sim`, elaborated, `left` runs each, P scheduled
+// at `start`, run until `until`.
+std::vector<std::string> ping(Simulator& sim, int left, std::uint64_t delay, std::uint64_t start, std::uint64_t until) {
+  PingBench t(sim, delay);
+  sim.elaborate();
+  t.p.left = t.q.left = left; // after elaboration's initialisation runs
+  sim.schedule(*t.p.self, start);
+  sim.run_until(until);
+  return t.log;
+}
 
 } // namespace
 
@@ -485,22 +517,16 @@ TEST_CASE("a chain of three combinational blocks settles within the edge's time 
 
   // x = 19/16. The register's d does not wake it, so the only delta is the
   // one that commits x.
-  std::uint64_t d0 = sim.delta_count();
-  drive(sim, t.x, 19);
-  CHECK(sim.delta_count() - d0 == 1);
+  CHECK(deltas(sim, [&] { drive(sim, t.x, 19); }) == 1);
   CHECK(raw(t.rg.q) == 0);
 
   // Writing the value a net already holds queues nothing: no delta at all.
-  d0 = sim.delta_count();
-  drive(sim, t.x, 19);
-  CHECK(sim.delta_count() - d0 == 0);
+  CHECK(deltas(sim, [&] { drive(sim, t.x, 19); }) == 0);
 
   // The edge at 5000: (1) clock writes clk; (2) RG ticks; (3) WS; (4) BK;
   // (5) Sm. Five deltas, all at time 5000.
-  d0 = sim.delta_count();
-  t.gen.step();
+  CHECK(deltas(sim, [&] { t.gen.step(); }) == 5);
   CHECK(sim.now() == 5000);
-  CHECK(sim.delta_count() - d0 == 5);
   CHECK(raw(t.rg.q) == 19);
   CHECK(raw(t.ws.y) == 19);       // same bits, value ×2: 19/8
   CHECK(raw(t.bk.y) == 19);
@@ -508,14 +534,10 @@ TEST_CASE("a chain of three combinational blocks settles within the edge's time 
   CHECK(t.sm.sum.to_double() == 3.0);
 
   // The falling edge wakes nobody: one delta for the clock alone.
-  d0 = sim.delta_count();
-  sim.run_until(10000);
-  CHECK(sim.delta_count() - d0 == 1);
+  CHECK(deltas(sim, [&] { sim.run_until(10000); }) == 1);
 
   // Closing the key block: (1) commit open; (2) BK -> 0; (3) Sm -> 5.
-  d0 = sim.delta_count();
-  drive(sim, t.open, 0);
-  CHECK(sim.delta_count() - d0 == 3);
+  CHECK(deltas(sim, [&] { drive(sim, t.open, 0); }) == 3);
   CHECK(raw(t.bk.y) == 0);
   CHECK(raw(t.sm.sum) == 5);
   CHECK(sim.now() == 10000);
@@ -523,10 +545,8 @@ TEST_CASE("a chain of three combinational blocks settles within the edge's time 
   // With the key closed the edge stops at BK: (1) clk; (2) RG; (3) WS;
   // (4) BK runs and changes nothing — still a delta; Sm never runs.
   drive(sim, t.x, 40);
-  d0 = sim.delta_count();
-  t.gen.step();
+  CHECK(deltas(sim, [&] { t.gen.step(); }) == 4);
   CHECK(sim.now() == 15000);
-  CHECK(sim.delta_count() - d0 == 4);
   CHECK(raw(t.ws.y) == 40);
   CHECK(raw(t.sm.sum) == 5);
 }
@@ -544,29 +564,21 @@ TEST_CASE("levelised, the chain settles in one static pass after the register's 
   CHECK(sim.schedule_stats().levels == 3);
   CHECK(sim.schedule_stats().in_loops.empty());
 
-  std::uint64_t d0 = sim.delta_count();
-  drive(sim, t.x, 19);
-  CHECK(sim.delta_count() - d0 == 1); // commits x; nothing static reads it
+  CHECK(deltas(sim, [&] { drive(sim, t.x, 19); }) == 1); // commits x; nothing static reads it
   CHECK(raw(t.rg.q) == 0);
 
   // The edge: (1) the clock writes clk; (2) RG ticks; then one pass runs WS,
   // BK and Sm in that order and counts as one delta: three, not five.
-  d0 = sim.delta_count();
-  t.gen.step();
-  CHECK(sim.delta_count() - d0 == 3);
+  CHECK(deltas(sim, [&] { t.gen.step(); }) == 3);
   CHECK(raw(t.ws.y) == 19);
   CHECK(raw(t.bk.y) == 19);
   CHECK(raw(t.sm.sum) == 19 + 5);
 
   // The falling edge: the clock's delta; no static reader, so no pass.
-  d0 = sim.delta_count();
-  sim.run_until(10000);
-  CHECK(sim.delta_count() - d0 == 1);
+  CHECK(deltas(sim, [&] { sim.run_until(10000); }) == 1);
 
   // Closing the key block: (1) commit open; the pass runs BK, then Sm.
-  d0 = sim.delta_count();
-  drive(sim, t.open, 0);
-  CHECK(sim.delta_count() - d0 == 2);
+  CHECK(deltas(sim, [&] { drive(sim, t.open, 0); }) == 2);
   CHECK(raw(t.bk.y) == 0);
   CHECK(raw(t.sm.sum) == 5);
 
@@ -580,24 +592,6 @@ TEST_CASE("levelised, the chain settles in one static pass after the register's 
 
 namespace {
 
-// y = a XOR b, counting its evaluations.
-class CountingXor final : public Module {
-public:
-  CountingXor(Module& parent, std::string name)
-      : Module(parent, std::move(name)), a(*this, "a", Format::bit()), b(*this, "b", Format::bit()),
-        y(*this, "y", Format::bit()) {
-    process<&CountingXor::eval>(this, "eval").sensitive(a).sensitive(b).drives(y);
-  }
-  In a, b;
-  Signal y;
-  int runs = 0;
-
-private:
-  void eval() {
-    ++runs;
-    y.write(a.bit() != b.bit());
-  }
-};
 
 // x and x delayed through two inverters into one XOR: reconvergent paths of
 // unequal depth, so under delta cycles the XOR sees x change before its
@@ -606,7 +600,7 @@ struct DiamondBench : Module {
   Input x{*this, "x", Format::bit()};
   Inverter i1{*this, "I1"};
   Inverter i2{*this, "I2"};
-  CountingXor xr{*this, "X"};
+  Gate xr{*this, "X", exclusive_or};
   explicit DiamondBench(Simulator& s) : Module(s, "top") {
     i1.in(x);
     i2.in(i1.y);
@@ -746,17 +740,19 @@ struct LatchBench : Module {
   Input r{*this, "r", Format::bit()};
   Inverter is{*this, "IS"};
   Inverter ir{*this, "IR"};
-  Nand g1{*this, "G1"}; // q = !(s_n & q_n)
-  Nand g2{*this, "G2"}; // q_n = !(r_n & q)
+  Gate g1{*this, "G1", nand}; // q = !(s_n & q_n)
+  Gate g2{*this, "G2", nand}; // q_n = !(r_n & q)
   Inverter iq{*this, "IQ"};
   explicit LatchBench(Simulator& sim) : Module(sim, "top") {
-    is.in(s);
-    ir.in(r);
-    g1.a(is.y);
-    g1.b(g2.y);
-    g2.a(ir.y);
-    g2.b(g1.y);
+    half(is, s, g1, g2.y);
+    half(ir, r, g2, g1.y);
     iq.in(g1.y);
+  }
+  // One half of the latch: g = !(!in & other), the other half's output.
+  static void half(Inverter& inv, const Signal& in, Gate& g, const Signal& other) {
+    inv.in(in);
+    g.a(inv.y);
+    g.b(other);
   }
 };
 
@@ -961,7 +957,7 @@ TEST_CASE("a loop closed at run time throws after the delta limit and can be bro
   Simulator sim(20);
   struct Top : Module {
     Input en{*this, "en", Format::bit()};
-    Nand g{*this, "G"};
+    Gate g{*this, "G", nand};
     explicit Top(Simulator& s) : Module(s, "top") {
       g.a(g.y);
       g.b(en);
@@ -1266,24 +1262,12 @@ TEST_CASE("timed events due at the same time run in the order they were schedule
 
 TEST_CASE("two timed processes scheduling each other alternate at the given delay") {
   Simulator sim;
-  PingBench t(sim);
-  sim.elaborate();
-  t.p.left = 3;
-  t.q.left = 3;
-  t.p.delay = t.q.delay = 10;
-  sim.schedule(*t.p.self, 100);
-  sim.run_until(1000);
-  CHECK(t.log == std::vector<std::string>{"P@100", "Q@110", "P@120", "Q@130", "P@140", "Q@150"});
+  CHECK(ping(sim, 3, 10, 100, 1000) == std::vector<std::string>{"P@100", "Q@110", "P@120", "Q@130", "P@140", "Q@150"});
 }
 
 TEST_CASE("a timed process scheduled for the current time runs after its scheduler, at the same time") {
   Simulator sim;
-  PingBench t(sim);
-  sim.elaborate();
-  t.p.left = 2;
-  t.q.left = 2;
-  sim.schedule(*t.p.self, 40); // delay 0: every run schedules the peer at now
-  sim.run_until(40);
-  CHECK(t.log == std::vector<std::string>{"P@40", "Q@40", "P@40", "Q@40"});
+  // Delay 0: every run schedules the peer at now.
+  CHECK(ping(sim, 2, 0, 40, 40) == std::vector<std::string>{"P@40", "Q@40", "P@40", "Q@40"});
   CHECK(sim.now() == 40);
 }
