@@ -25,6 +25,10 @@ namespace hwsim::schematics {
 using figures::Component;
 using figures::Cost;
 
+/// The mark of a shared bench built from the bench's ParamReader (it reads
+/// parameters of its own first): DeviceBench gives it the reader.
+struct ReadsParams {};
+
 class Bench {
 public:
   virtual ~Bench();

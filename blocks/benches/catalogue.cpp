@@ -20,48 +20,30 @@
 #include "blocks/benches/ch3/schlick.hpp"
 #include "blocks/benches/ch4/fig4_10.hpp"
 
-#include <type_traits>
-
 namespace hwsim::schematics {
 
 namespace {
 // A bench reads its parameters from a reader named by its id (messages say
-// "fig2_4 has no parameter …"); the specular ones keep the Params too.
+// "fig2_4 has no parameter …").
 template <class B> std::unique_ptr<Bench> make(Simulator& sim, const Params& p) {
-  if constexpr (std::is_constructible_v<B, Simulator&, ParamReader>)
-    return std::make_unique<B>(sim, ParamReader(p, B::static_info().id));
-  else
-    return std::make_unique<B>(sim, p);
+  return std::make_unique<B>(sim, ParamReader(p, B::static_info().id));
 }
 template <Fig3_6Bench::Variant V> std::unique_ptr<Bench> make_variant(Simulator& sim, const Params& p) {
-  return std::make_unique<Fig3_6Bench>(sim, p, V);
+  return std::make_unique<Fig3_6Bench>(sim, ParamReader(p, Fig3_6Bench::static_info(V).id), V);
 }
+template <class B> Entry entry() { return {B::static_info(), &make<B>}; }
+template <Fig3_6Bench::Variant V> Entry entry() { return {Fig3_6Bench::static_info(V), &make_variant<V>}; }
 using V = Fig3_6Bench::Variant;
 } // namespace
 
 const std::vector<Entry>& catalogue() {
   static const std::vector<Entry> c{
-      {Fig2_4Bench::static_info(), &make<Fig2_4Bench>},
-      {Fig2_5Bench::static_info(), &make<Fig2_5Bench>},
-      {Fig2_6Bench::static_info(), &make<Fig2_6Bench>},
-      {Fig2_7Bench::static_info(), &make<Fig2_7Bench>},
-      {BaselineNormBench::static_info(), &make<BaselineNormBench>},
-      {HBench::static_info(), &make<HBench>},
-      {Fig2_8Bench::static_info(), &make<Fig2_8Bench>},
-      {Fig2_9aBench::static_info(), &make<Fig2_9aBench>},
-      {Fig2_9bBench::static_info(), &make<Fig2_9bBench>},
-      {Fig2_10Bench::static_info(), &make<Fig2_10Bench>},
-      {Fig3_2Bench::static_info(), &make<Fig3_2Bench>},
-      {Fig3_3Bench::static_info(), &make<Fig3_3Bench>},
-      {Fig3_5Bench::static_info(), &make<Fig3_5Bench>},
-      {Fig3_6Bench::static_info(V::fig3_6), &make_variant<V::fig3_6>},
-      {Fig3_6Bench::static_info(V::fig3_7), &make_variant<V::fig3_7>},
-      {CosnBench::static_info(), &make<CosnBench>},
-      {Fig3_6Bench::static_info(V::lyon4), &make_variant<V::lyon4>},
-      {Fig3_6Bench::static_info(V::lyon8), &make_variant<V::lyon8>},
-      {SchlickBench::static_info(), &make<SchlickBench>},
-      {BaselineSpecularBench::static_info(), &make<BaselineSpecularBench>},
-      {Fig4_10Bench::static_info(), &make<Fig4_10Bench>},
+      entry<Fig2_4Bench>(),       entry<Fig2_5Bench>(),  entry<Fig2_6Bench>(),  entry<Fig2_7Bench>(),
+      entry<BaselineNormBench>(), entry<HBench>(),       entry<Fig2_8Bench>(),  entry<Fig2_9aBench>(),
+      entry<Fig2_9bBench>(),      entry<Fig2_10Bench>(), entry<Fig3_2Bench>(),  entry<Fig3_3Bench>(),
+      entry<Fig3_5Bench>(),       entry<V::fig3_6>(),    entry<V::fig3_7>(),    entry<CosnBench>(),
+      entry<V::lyon4>(),          entry<V::lyon8>(),     entry<SchlickBench>(), entry<BaselineSpecularBench>(),
+      entry<Fig4_10Bench>(),
   };
   return c;
 }

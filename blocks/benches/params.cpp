@@ -12,7 +12,7 @@ microcode::Program builtin_program(const std::string& id) {
 }
 
 ParamReader::ParamReader(const Params& p, std::string id)
-    : values_(p.values), id_(std::move(id)), microcode_text_(p.microcode_text), microcode_file_(p.microcode_file) {}
+    : given_(p), values_(p.values), id_(std::move(id)), microcode_text_(p.microcode_text), microcode_file_(p.microcode_file) {}
 
 ParamReader::ParamReader(std::map<std::string, std::string> values, std::string id, std::string prefix)
     : values_(std::move(values)), id_(std::move(id)), prefix_(std::move(prefix)) {}

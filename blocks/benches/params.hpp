@@ -25,6 +25,9 @@ public:
   /// `id` names the bench in messages.
   ParamReader(const Params& p, std::string id);
 
+  /// The parameters this reader reads (a block's: none of the user's).
+  const Params& given() const { return given_; }
+
   /// A whole number in [lo, hi].
   int whole(const std::string& name, int dflt, int lo, int hi);
   /// A real number in [lo, hi].
@@ -61,6 +64,7 @@ private:
   double keep(const std::string& name, double v);
   std::string keep(const std::string& name, const std::string& v);
 
+  Params given_;
   std::map<std::string, std::string> values_;
   std::string id_;     // the bench, for messages
   std::string prefix_; // "bvnt." for a block's reader: how the user wrote the names

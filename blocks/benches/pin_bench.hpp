@@ -34,8 +34,9 @@ inline Pin output(std::string name, std::vector<const Signal*> s, std::string me
   return {{std::move(name), false, shape, s.front()->format(), std::move(meaning), 0, 0, "", {}}, std::move(s)};
 }
 
-template <class Self, class Base = Bench>
-class PinBench : public FigureBench<Self, Base> {
+/// `Base` is the bench's FigureBench, or its DeviceBench (DevicePinBench).
+template <class Self, class Base = FigureBench<Self>>
+class PinBench : public Base {
 public:
   std::vector<PortSpec> ports() const final {
     std::vector<PortSpec> out;
@@ -70,10 +71,14 @@ public:
   }
 
 protected:
-  using FigureBench<Self, Base>::FigureBench;
+  using Base::Base;
 
 private:
   const Self& self() const { return static_cast<const Self&>(*this); }
 };
+
+/// A pin bench that builds its device from one configuration (DeviceBench).
+template <class Self, class Device, class Config = typename Device::Config>
+using DevicePinBench = PinBench<Self, DeviceBench<Self, Device, Config>>;
 
 } // namespace hwsim::schematics

@@ -81,5 +81,12 @@ struct Info {
   std::string figure; ///< "Fig. 3.3"
   std::string title;
 };
+/// A bench type's Info as literals, so that the type states it at compile
+/// time (FigureBench::static_info makes the Info of it).
+struct About {
+  const char* id;
+  const char* figure;
+  const char* title;
+};
 
 } // namespace hwsim::schematics

@@ -3,12 +3,6 @@
 
 namespace hwsim::schematics {
 
-const Info& BaselineNormBench::static_info() {
-  static const Info i{"baseline_norm", "baseline",
-                      "conventional: linear interpolation, then 1/sqrt by PROM seed and Newton–Raphson"};
-  return i;
-}
-
 figures::BaselineNorm::Config BaselineNormBench::config(ParamReader& r) {
   figures::BaselineNorm::Config c;
   c.frac = r.whole("frac_bits", 16, 4, 30);
@@ -20,7 +14,7 @@ figures::BaselineNorm::Config BaselineNormBench::config(ParamReader& r) {
 
 BaselineNormBench::BaselineNormBench(Simulator& sim, ParamReader r)
     : cfg_(config(r)), dev(sim, "baseline_norm", cfg_) {
-  bind(dev, r);
+  attach(dev, r);
 }
 
 Values BaselineNormBench::reference(const Values& in) const {

@@ -12,7 +12,7 @@ namespace hwsim::schematics {
 class BaselineNormBench final : public FigureBench<BaselineNormBench, SpanNormalsBench> {
 public:
   BaselineNormBench(Simulator& sim, ParamReader r);
-  static const Info& static_info();
+  static constexpr About about{"baseline_norm", "baseline", "conventional: linear interpolation, then 1/sqrt by PROM seed and Newton–Raphson"};
   /// The device's configuration from parameters frac_bits, seed_bits, nr.
   static figures::BaselineNorm::Config config(ParamReader& r);
   Values reference(const Values& in) const override;

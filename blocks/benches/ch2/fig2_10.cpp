@@ -7,12 +7,6 @@
 
 namespace hwsim::schematics {
 
-const Info& Fig2_10Bench::static_info() {
-  static const Info i{"fig2_10", "Fig. 2.10",
-                      "span normals by forward differences, set-up by Fig. 2.11 (RG, Sm, MUL, BK), microcoded"};
-  return i;
-}
-
 double Fig2_10Bench::accumulated_bound(unsigned i, double dt) const {
   const double u = std::ldexp(1.0, -(formats().F + figures::quad::kFdGuardBits + 1));
   return u * (1 + dt) * static_cast<double>(i) * static_cast<double>(i);

@@ -6,15 +6,6 @@
 
 namespace hwsim::schematics {
 
-const Info& Fig2_4Bench::static_info() {
-  static const Info i{"fig2_4", "Fig. 2.4", "dot product of two unit vectors (cos ψ)"};
-  return i;
-}
-
-Fig2_4Bench::Fig2_4Bench(Simulator& sim, ParamReader r) : dev(sim, "fig2_4", r.whole("frac_bits", 16, 4, 30)) {
-  attach(dev, r);
-}
-
 std::vector<Pin> Fig2_4Bench::pins() const {
   return {
       input("a", {dev.a[0].get(), dev.a[1].get(), dev.a[2].get()}, "unit vector N_a (x,y,z)", -1, 1,

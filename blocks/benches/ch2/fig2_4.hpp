@@ -7,15 +7,15 @@
 
 namespace hwsim::schematics {
 
-class Fig2_4Bench final : public PinBench<Fig2_4Bench> {
+class Fig2_4Bench final : public DevicePinBench<Fig2_4Bench, figures::Fig2_4, int> {
 public:
-  Fig2_4Bench(Simulator& sim, ParamReader r);
-  static const Info& static_info();
+  using PinBench::PinBench;
+  /// The device's fraction bits F: parameter frac_bits.
+  static int config(ParamReader& r) { return r.whole("frac_bits", 16, 4, 30); }
+  static constexpr About about{"fig2_4", "Fig. 2.4", "dot product of two unit vectors (cos ψ)"};
   std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
   std::vector<std::string> domain_warnings(const Values& in) const override;
-
-  figures::Fig2_4 dev;
 };
 
 } // namespace hwsim::schematics

@@ -17,11 +17,6 @@ const approx::CoeffSet& inv_sqrt_set(ParamReader& r) {
   throw std::logic_error("inv_sqrt_set: " + name);
 }
 
-const Info& Fig2_5Bench::static_info() {
-  static const Info i{"fig2_5", "Fig. 2.5", "1/sqrt(2+z) by a polynomial in Horner form (Rg1, ⊗1, Sm1, ⊗2, Sm3)"};
-  return i;
-}
-
 Fig2_5Bench::Fig2_5Bench(Simulator& sim, ParamReader r)
     : set_(inv_sqrt_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)),
       wide_(r.choice("domain", {"thesis", "wide"}) == "wide"),

@@ -14,7 +14,7 @@ const approx::CoeffSet& inv_sqrt_set(ParamReader& r);
 class Fig2_5Bench final : public PinBench<Fig2_5Bench> {
 public:
   Fig2_5Bench(Simulator& sim, ParamReader r);
-  static const Info& static_info();
+  static constexpr About about{"fig2_5", "Fig. 2.5", "1/sqrt(2+z) by a polynomial in Horner form (Rg1, ⊗1, Sm1, ⊗2, Sm3)"};
   std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override;

@@ -10,11 +10,6 @@
 
 namespace hwsim::schematics {
 
-const Info& Fig2_6Bench::static_info() {
-  static const Info i{"fig2_6", "Fig. 2.6", "bisection step N = (N_a + N_b)/sqrt(2+z), z = 2 N_a·N_b"};
-  return i;
-}
-
 Fig2_6Bench::Fig2_6Bench(Simulator& sim, ParamReader r)
     : set_(inv_sqrt_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)),
       wide_(r.choice("domain", {"thesis", "wide"}) == "wide"),

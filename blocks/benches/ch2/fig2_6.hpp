@@ -11,7 +11,7 @@ namespace hwsim::schematics {
 class Fig2_6Bench final : public PinBench<Fig2_6Bench> {
 public:
   Fig2_6Bench(Simulator& sim, ParamReader r);
-  static const Info& static_info();
+  static constexpr About about{"fig2_6", "Fig. 2.6", "bisection step N = (N_a + N_b)/sqrt(2+z), z = 2 N_a·N_b"};
   std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override;

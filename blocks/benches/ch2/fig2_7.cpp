@@ -10,12 +10,6 @@
 
 namespace hwsim::schematics {
 
-const Info& Fig2_7Bench::static_info() {
-  static const Info i{"fig2_7", "Fig. 2.7",
-                      "adaptive normalisation of a span: bisection to error d, then linear interpolation"};
-  return i;
-}
-
 figures::Fig2_7::Config Fig2_7Bench::config(ParamReader& r) {
   figures::Fig2_7::Config c;
   c.coeffs = inv_sqrt_set(r).a;
@@ -28,7 +22,7 @@ figures::Fig2_7::Config Fig2_7Bench::config(ParamReader& r) {
 
 Fig2_7Bench::Fig2_7Bench(Simulator& sim, ParamReader r)
     : set_(&inv_sqrt_set(r)), cfg_(config(r)), dev(sim, "fig2_7", cfg_) {
-  bind(dev, r);
+  attach(dev, r);
 }
 
 std::string Fig2_7Bench::ends_domain() const {

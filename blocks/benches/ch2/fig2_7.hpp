@@ -13,7 +13,7 @@ namespace hwsim::schematics {
 class Fig2_7Bench final : public FigureBench<Fig2_7Bench, SpanNormalsBench> {
 public:
   Fig2_7Bench(Simulator& sim, ParamReader r);
-  static const Info& static_info();
+  static constexpr About about{"fig2_7", "Fig. 2.7", "adaptive normalisation of a span: bisection to error d, then linear interpolation"};
   /// The device's configuration from parameters coeffs, frac_bits, d, domain.
   static figures::Fig2_7::Config config(ParamReader& r);
   Values reference(const Values& in) const override;

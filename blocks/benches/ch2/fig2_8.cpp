@@ -5,15 +5,6 @@
 
 namespace hwsim::schematics {
 
-const Info& Fig2_8Bench::static_info() {
-  static const Info i{"fig2_8", "Fig. 2.8", "G, P, Q of quadratic interpolation from N_l, N_p, N_c (adders only)"};
-  return i;
-}
-
-Fig2_8Bench::Fig2_8Bench(Simulator& sim, ParamReader r) : dev(sim, "fig2_8", r.whole("frac_bits", 16, 4, 30)) {
-  attach(dev, r);
-}
-
 std::vector<Pin> Fig2_8Bench::pins() const {
   const double r = 1 / std::sqrt(2.0);
   const auto& l = dev.gpq; // lanes x, y, z

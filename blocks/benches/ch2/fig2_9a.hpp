@@ -9,7 +9,7 @@ namespace hwsim::schematics {
 class Fig2_9aBench final : public QuadraticFigureBench<Fig2_9aBench, figures::Fig2_9a> {
 public:
   using QuadraticFigureBench::QuadraticFigureBench;
-  static const Info& static_info();
+  static constexpr About about{"fig2_9a", "Fig. 2.9a", "span normals by direct evaluation of G t² + P t + Q, microcoded"};
 };
 
 } // namespace hwsim::schematics

@@ -29,11 +29,6 @@ const approx::CoeffSet& h_set(ParamReader& r) {
   return h_coefficient_set(r.choice("coeffs", names, "thesis-3"));
 }
 
-const Info& HBench::static_info() {
-  static const Info i{"h", "§2.2 (no figure)", "h(r) = 1/sqrt(2(1 + r)), the centre-normal scale, by a Horner chain"};
-  return i;
-}
-
 HBench::HBench(Simulator& sim, ParamReader r)
     : set_(h_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)), dev(sim, "h", set_.a, frac_) {
   attach(dev, r);

@@ -5,9 +5,9 @@
 
 namespace hwsim::schematics {
 
-void SpanNormalsBench::bind(figures::SpanNormals& dev, const ParamReader& r) {
+void SpanNormalsBench::attach(figures::SpanNormals& dev, const ParamReader& r) {
   span_ = &dev;
-  attach(dev, r);
+  Bench::attach(dev, r);
 }
 
 std::vector<PortSpec> SpanNormalsBench::ports() const {

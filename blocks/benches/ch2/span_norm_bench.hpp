@@ -24,7 +24,7 @@ public:
 protected:
   SpanNormalsBench() = default;
   /// The derived bench's device; attaches the bench (Bench::attach).
-  void bind(figures::SpanNormals& dev, const ParamReader& r);
+  void attach(figures::SpanNormals& dev, const ParamReader& r);
   /// The end normals' domain, as the port table states it.
   virtual std::string ends_domain() const { return "unit vectors at most 90° apart"; }
   std::string overrun() const override;

@@ -42,12 +42,6 @@ int whole(double v, const char* port, int lo, int hi) {
 
 } // namespace
 
-const Info& BaselineSpecularBench::static_info() {
-  static const Info i{"baseline_specular", "baseline",
-                      "conventional specular: interpolated normal normalised per pixel, N·H, exact cos^n, microcoded"};
-  return i;
-}
-
 figures::BaselineSpecular::Config BaselineSpecularBench::config(ParamReader& r) {
   figures::BaselineSpecular::Config c;
   c.frac = r.whole("frac_bits", 16, 4, 30);

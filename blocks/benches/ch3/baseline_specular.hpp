@@ -12,7 +12,7 @@ namespace hwsim::schematics {
 class BaselineSpecularBench final : public FigureBench<BaselineSpecularBench> {
 public:
   BaselineSpecularBench(Simulator& sim, ParamReader r);
-  static const Info& static_info();
+  static constexpr About about{"baseline_specular", "baseline", "conventional specular: interpolated normal normalised per pixel, N·H, exact cos^n, microcoded"};
   /// The device's configuration from frac_bits, seed_bits, nr, guard_bits.
   static figures::BaselineSpecular::Config config(ParamReader& r);
   std::vector<PortSpec> ports() const override;

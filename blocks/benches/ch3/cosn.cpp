@@ -3,11 +3,6 @@
 
 namespace hwsim::schematics {
 
-const Info& CosnBench::static_info() {
-  static const Info i{"cosn", "cos^n", "exact cos^n γ by repeated squaring, one pass a clock per bit of n, microcoded"};
-  return i;
-}
-
 figures::Cosn::Config CosnBench::config(ParamReader& r) {
   figures::Cosn::Config c;
   c.frac = frac_param(r);
@@ -15,13 +10,6 @@ figures::Cosn::Config CosnBench::config(ParamReader& r) {
   c.guard_bits = r.whole("guard_bits", 0, 0, 16);
   c.program = r.program("cosn");
   return c;
-}
-
-CosnBench::CosnBench(Simulator& sim, const Params& p) : CosnBench(sim, ParamReader(p, "cosn"), p) {}
-
-CosnBench::CosnBench(Simulator& sim, ParamReader r, const Params& p)
-    : FigureBench(r, p), cfg_(config(r)), dev(sim, "cosn", cfg_) {
-  bind(dev, r);
 }
 
 } // namespace hwsim::schematics

@@ -8,22 +8,17 @@
 
 namespace hwsim::schematics {
 
-class CosnBench final : public FigureBench<CosnBench, SpecularBench> {
+class CosnBench final : public DeviceBench<CosnBench, figures::Cosn, figures::Cosn::Config, SpecularBench> {
 public:
-  CosnBench(Simulator& sim, const Params& p);
-  static const Info& static_info();
+  static constexpr About about{"cosn", "cos^n", "exact cos^n γ by repeated squaring, one pass a clock per bit of n, microcoded"};
+  using DeviceBench::DeviceBench;
   /// The device's configuration from frac_bits, n_bits, guard_bits.
   static figures::Cosn::Config config(ParamReader& r);
   double model(double c, double n) const override { return specular::phong(c, n); }
   microcode::Sequencer* sequencer() override { return &dev.unit.seq; }
 
 private:
-  CosnBench(Simulator& sim, ParamReader r, const Params& p);
   std::string w_meaning() const override { return "W = cos^n γ (COSN.RGP)"; }
-  figures::Cosn::Config cfg_;
-
-public:
-  figures::Cosn dev;
 };
 
 } // namespace hwsim::schematics

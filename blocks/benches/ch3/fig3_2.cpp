@@ -24,11 +24,6 @@ int whole(double v, const char* port, int lo, int hi) {
 
 } // namespace
 
-const Info& Fig3_2Bench::static_info() {
-  static const Info i{"fig3_2", "Fig. 3.2", "cos γ = cos β·cos(ψ − tΔφ) along a span (PSm, PROM of cosines), microcoded"};
-  return i;
-}
-
 figures::Fig3_2::Config Fig3_2Bench::config(ParamReader& r) {
   figures::Fig3_2::Config c;
   c.frac = r.whole("frac_bits", 16, 8, 24);

@@ -13,7 +13,7 @@ namespace hwsim::schematics {
 class Fig3_2Bench final : public FigureBench<Fig3_2Bench> {
 public:
   Fig3_2Bench(Simulator& sim, ParamReader r);
-  static const Info& static_info();
+  static constexpr About about{"fig3_2", "Fig. 3.2", "cos γ = cos β·cos(ψ − tΔφ) along a span (PSm, PROM of cosines), microcoded"};
   /// The device's configuration from frac_bits, prom_addr_bits, prom_data_bits.
   static figures::Fig3_2::Config config(ParamReader& r);
   std::vector<PortSpec> ports() const override;

@@ -5,16 +5,9 @@
 
 namespace hwsim::schematics {
 
-const Info& Fig3_3Bench::static_info() {
-  static const Info i{"fig3_3", "Fig. 3.3", "arccos x by a piecewise quadratic (Table 3.1), microcoded"};
-  return i;
-}
-
-Fig3_3Bench::Fig3_3Bench(Simulator& sim, ParamReader r)
-    : dev(sim, "fig3_3",
-          {figures::Fig3_3::coefficient_rows(r.choice("coeffs", {"thesis", "fitted"})), r.whole("frac_bits", 16, 6, 28),
-           r.program("fig3_3")}) {
-  attach(dev, r);
+figures::Fig3_3::Config Fig3_3Bench::config(ParamReader& r) {
+  return {figures::Fig3_3::coefficient_rows(r.choice("coeffs", {"thesis", "fitted"})), r.whole("frac_bits", 16, 6, 28),
+          r.program("fig3_3")};
 }
 
 std::vector<Pin> Fig3_3Bench::pins() const {

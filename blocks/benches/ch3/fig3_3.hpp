@@ -7,17 +7,17 @@
 
 namespace hwsim::schematics {
 
-class Fig3_3Bench final : public PinBench<Fig3_3Bench> {
+class Fig3_3Bench final : public DevicePinBench<Fig3_3Bench, figures::Fig3_3> {
 public:
-  Fig3_3Bench(Simulator& sim, ParamReader r);
-  static const Info& static_info();
+  using PinBench::PinBench;
+  /// The device's configuration from coeffs, frac_bits.
+  static figures::Fig3_3::Config config(ParamReader& r);
+  static constexpr About about{"fig3_3", "Fig. 3.3", "arccos x by a piecewise quadratic (Table 3.1), microcoded"};
   std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"coeffs", {"thesis", "fitted"}};
   }
-
-  figures::Fig3_3 dev;
 };
 
 } // namespace hwsim::schematics

@@ -50,12 +50,6 @@ Fig3_5Bench::Fig3_5Bench(Simulator& sim, ParamReader r)
   attach(dev, r);
 }
 
-const Info& Fig3_5Bench::static_info() {
-  static const Info i{"fig3_5", "Fig. 3.5",
-                      "diffuse N·L by the spherical-angular recurrence (serves N·H too: it is linear), microcoded"};
-  return i;
-}
-
 double Fig3_5Bench::thesis_cos(double phi, int m) { return (std::cos(phi) - 1) / ((m - 1.0) * (m - 1.0)) + 1; }
 
 double Fig3_5Bench::closed_form(double i0, double i1, double c, int t) {

@@ -15,7 +15,7 @@ namespace hwsim::schematics {
 class Fig3_5Bench final : public FigureBench<Fig3_5Bench> {
 public:
   Fig3_5Bench(Simulator& sim, ParamReader r);
-  static const Info& static_info();
+  static constexpr About about{"fig3_5", "Fig. 3.5", "diffuse N·L by the spherical-angular recurrence (serves N·H too: it is linear), microcoded"};
   /// The device's configuration from frac_bits.
   static figures::Fig3_5::Config config(ParamReader& r);
   std::vector<PortSpec> ports() const override;

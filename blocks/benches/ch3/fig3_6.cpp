@@ -32,13 +32,10 @@ figures::Fig3_6::Config Fig3_6Bench::config(ParamReader& r, Variant v) {
   return c;
 }
 
-Fig3_6Bench::Fig3_6Bench(Simulator& sim, const Params& p, Variant v)
-    : Fig3_6Bench(sim, ParamReader(p, static_info(v).id), p, v) {}
-
-Fig3_6Bench::Fig3_6Bench(Simulator& sim, ParamReader r, const Params& p, Variant v)
-    : SpecularBench(r, p), cfg_(config(r, v)), clamp_(cfg_.prom_clamp ? "prom" : "sign"),
+Fig3_6Bench::Fig3_6Bench(Simulator& sim, ParamReader r, Variant v)
+    : SpecularBench(r), cfg_(config(r, v)), clamp_(cfg_.prom_clamp ? "prom" : "sign"),
       dev(sim, static_info(v).id, cfg_) {
-  bind(dev, r);
+  attach(dev, r);
 }
 
 double Fig3_6Bench::model(Variant v, double c, double nv) {

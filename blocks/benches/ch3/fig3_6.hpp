@@ -10,7 +10,7 @@ namespace hwsim::schematics {
 class Fig3_6Bench final : public SpecularBench {
 public:
   using Variant = figures::Fig3_6::Variant;
-  Fig3_6Bench(Simulator& sim, const Params& p, Variant v);
+  Fig3_6Bench(Simulator& sim, ParamReader r, Variant v);
   static const Info& static_info(Variant v);
   /// The device's configuration from frac_bits, n_bits, clamp (Lyon's models
   /// default to the sign, Figs. 3.6, 3.7 to the figure's PROM).
@@ -29,7 +29,6 @@ public:
   static double model(Variant v, double c, double n);
 
 private:
-  Fig3_6Bench(Simulator& sim, ParamReader r, const Params& p, Variant v);
   std::string w_meaning() const override;
   figures::Fig3_6::Config cfg_;
   std::string clamp_;

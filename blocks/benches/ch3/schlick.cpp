@@ -3,11 +3,6 @@
 
 namespace hwsim::schematics {
 
-const Info& SchlickBench::static_info() {
-  static const Info i{"schlick", "Schlick", "Schlick's specular W = c/(n − nc + c): reciprocal PROM + Newton step"};
-  return i;
-}
-
 figures::Schlick::Config SchlickBench::config(ParamReader& r) {
   figures::Schlick::Config c;
   c.frac = frac_param(r);
@@ -16,13 +11,6 @@ figures::Schlick::Config SchlickBench::config(ParamReader& r) {
   c.recip_bits = r.whole("recip_bits", figures::Schlick::default_recip_bits(c.newton, c.frac), 2, 16);
   c.program = load_program(r);
   return c;
-}
-
-SchlickBench::SchlickBench(Simulator& sim, const Params& p) : SchlickBench(sim, ParamReader(p, "schlick"), p) {}
-
-SchlickBench::SchlickBench(Simulator& sim, ParamReader r, const Params& p)
-    : FigureBench(r, p), cfg_(config(r)), dev(sim, "schlick", cfg_) {
-  bind(dev, r);
 }
 
 } // namespace hwsim::schematics

@@ -8,10 +8,10 @@
 
 namespace hwsim::schematics {
 
-class SchlickBench final : public FigureBench<SchlickBench, SpecularBench> {
+class SchlickBench final : public DeviceBench<SchlickBench, figures::Schlick, figures::Schlick::Config, SpecularBench> {
 public:
-  SchlickBench(Simulator& sim, const Params& p);
-  static const Info& static_info();
+  static constexpr About about{"schlick", "Schlick", "Schlick's specular W = c/(n − nc + c): reciprocal PROM + Newton step"};
+  using DeviceBench::DeviceBench;
   /// The device's configuration from frac_bits, n_bits, newton, recip_bits.
   static figures::Schlick::Config config(ParamReader& r);
   /// c / (n − n·c + c) for c > 0, else 0 (the hardware's W saturates at 0).
@@ -23,12 +23,7 @@ public:
   }
 
 private:
-  SchlickBench(Simulator& sim, ParamReader r, const Params& p);
   std::string w_meaning() const override { return "W = cos γ/(n − n cos γ + cos γ) (MUL2: cos γ · r·2^−e)"; }
-  figures::Schlick::Config cfg_;
-
-public:
-  figures::Schlick dev;
 };
 
 } // namespace hwsim::schematics

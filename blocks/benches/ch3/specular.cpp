@@ -101,12 +101,12 @@ namespace {
 std::string deg(double rad) { return std::isnan(rad) ? "-" : fmt::format("{:.2f}°", rad * 180 / std::numbers::pi); }
 } // namespace
 
-SpecularBench::SpecularBench(ParamReader& r, const Params& p)
-    : params_(p), ref_(r.choice("reference", {"phong", "model"})) {}
+SpecularBench::SpecularBench(ParamReader& r)
+    : params_(r.given()), ref_(r.choice("reference", {"phong", "model"})) {}
 
-void SpecularBench::bind(figures::SpecularModel& dev, const ParamReader& r) {
+void SpecularBench::attach(figures::SpecularModel& dev, const ParamReader& r) {
   dev_ = &dev;
-  attach(dev, r);
+  Bench::attach(dev, r);
 }
 
 microcode::Program SpecularBench::load_program(ParamReader& r) {

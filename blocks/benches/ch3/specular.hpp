@@ -56,7 +56,7 @@ FormulaLobe formula_lobe(const std::function<double(double)>& w, unsigned n, std
 
 } // namespace specular
 
-class SpecularBench : public Bench {
+class SpecularBench : public Bench, protected ReadsParams {
 public:
   std::vector<PortSpec> ports() const override;
   void load(const Values& in) override;
@@ -105,10 +105,10 @@ public:
   static void load_words(figures::SpecularModel& dev, double cos_gamma, double n, const std::vector<double>& ks);
 
 protected:
-  /// Reads parameter `reference`; `p` is kept to rebuild the bench at other widths.
-  SpecularBench(ParamReader& r, const Params& p);
+  /// Reads parameter `reference`; keeps r's Params to rebuild the bench at other widths.
+  explicit SpecularBench(ParamReader& r);
   /// Attaches the bench to `dev` once `r` has read every parameter.
-  void bind(figures::SpecularModel& dev, const ParamReader& r);
+  void attach(figures::SpecularModel& dev, const ParamReader& r);
   /// What `w` is in this scheme (for the port table).
   virtual std::string w_meaning() const = 0;
 

@@ -54,12 +54,6 @@ Brdf parse_brdf(const std::string& s) {
   throw InputError(fmt::format("unknown brdf '{}' (models: {})", s, choices_of(false)));
 }
 
-const Info& Fig4_10Bench::static_info() {
-  static const Info i{"fig4_10", "Fig. 4.10",
-                      "the shading subsystem: one span of one light a run, method and specular model by parameter"};
-  return i;
-}
-
 figures::Fig4_10::Config Fig4_10Bench::config(ParamReader& r, int* n_bits) {
   figures::Fig4_10::Config c;
   // The first of each list is the default (blinn: the model the thesis shades with).

@@ -23,7 +23,7 @@ public:
   static constexpr int max_m = figures::Fig4_10::max_m;
 
   Fig4_10Bench(Simulator& sim, ParamReader r);
-  static const Info& static_info();
+  static constexpr About about{"fig4_10", "Fig. 4.10", "the shading subsystem: one span of one light a run, method and specular model by parameter"};
   /// The device's configuration from method, brdf, frac_bits, n_bits and the
   /// blocks' bvnt.NAME, bvcos.NAME, bvds.NAME, bvbrdf.NAME (their figures'
   /// own parameters); `n_bits` receives n_bits.
