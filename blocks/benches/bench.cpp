@@ -113,6 +113,13 @@ const std::vector<double>& Bench::get(const Values& in, const std::string& port,
   return it->second;
 }
 
+int Bench::get_whole(const Values& in, const std::string& port, int lo, int hi) {
+  const double v = get(in, port, 1)[0];
+  if (!(v == std::floor(v)) || v < lo || v > hi)
+    throw InputError(fmt::format("input {} must be a whole number from {} to {}, not {}", port, lo, hi, v));
+  return static_cast<int>(v);
+}
+
 void Bench::begin(const Values& in) {
   load(in);
   raise_start();

@@ -140,6 +140,8 @@ protected:
   /// InputError if it does not fit the signal's format.
   static void put(Signal& s, const std::string& port, double v);
   static const std::vector<double>& get(const Values& in, const std::string& port, std::size_t n);
+  /// The one value of port `name`, a whole number in [lo, hi]; else InputError.
+  static int get_whole(const Values& in, const std::string& port, int lo, int hi);
 
   /// The one run loop: raises start on the inputs already loaded and clocks
   /// until done (run() after its load; a bench that loads otherwise, as

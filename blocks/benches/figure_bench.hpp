@@ -39,7 +39,7 @@ protected:
 /// attach: a shared bench's keeps its typed device too), which refuses a
 /// parameter nobody read. A Base that reads parameters of its own (marked
 /// ReadsParams: the specular models') is given the reader first.
-template <class Self, class Device, class Config = typename Device::Config, class Base = Bench>
+template <class Self, class Device, class Base = Bench, class Config = typename Device::Config>
 class DeviceBench : public FigureBench<Self, Base> {
 public:
   DeviceBench(Simulator& sim, ParamReader r) : DeviceBench(sim, r, std::is_base_of<ReadsParams, Base>{}) {}

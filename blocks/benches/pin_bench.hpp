@@ -79,6 +79,6 @@ private:
 
 /// A pin bench that builds its device from one configuration (DeviceBench).
 template <class Self, class Device, class Config = typename Device::Config>
-using DevicePinBench = PinBench<Self, DeviceBench<Self, Device, Config>>;
+using DevicePinBench = PinBench<Self, DeviceBench<Self, Device, Bench, Config>>;
 
 } // namespace hwsim::schematics

@@ -12,11 +12,6 @@ figures::BaselineNorm::Config BaselineNormBench::config(ParamReader& r) {
   return c;
 }
 
-BaselineNormBench::BaselineNormBench(Simulator& sim, ParamReader r)
-    : cfg_(config(r)), dev(sim, "baseline_norm", cfg_) {
-  attach(dev, r);
-}
-
 Values BaselineNormBench::reference(const Values& in) const {
   // Classic normalised linear interpolation, normalize(N_a + t(N_b − N_a)) at
   // t = i/(m − 1): what this hardware computes, without its rounding. (Its

@@ -9,21 +9,15 @@
 
 namespace hwsim::schematics {
 
-class BaselineNormBench final : public FigureBench<BaselineNormBench, SpanNormalsBench> {
+class BaselineNormBench final : public DeviceBench<BaselineNormBench, figures::BaselineNorm, SpanNormalsBench> {
 public:
-  BaselineNormBench(Simulator& sim, ParamReader r);
+  using DeviceBench::DeviceBench;
   static constexpr About about{"baseline_norm", "baseline", "conventional: linear interpolation, then 1/sqrt by PROM seed and Newton–Raphson"};
   /// The device's configuration from parameters frac_bits, seed_bits, nr.
   static figures::BaselineNorm::Config config(ParamReader& r);
   Values reference(const Values& in) const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override { return {"nr", {"1", "2", "3"}}; }
   std::vector<std::string> domain_warnings(const Values& in) const override;
-
-private:
-  figures::BaselineNorm::Config cfg_;
-
-public:
-  figures::BaselineNorm dev;
 };
 
 } // namespace hwsim::schematics

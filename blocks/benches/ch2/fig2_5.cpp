@@ -17,18 +17,11 @@ const approx::CoeffSet& inv_sqrt_set(ParamReader& r) {
   throw std::logic_error("inv_sqrt_set: " + name);
 }
 
-Fig2_5Bench::Fig2_5Bench(Simulator& sim, ParamReader r)
-    : set_(inv_sqrt_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)),
-      wide_(r.choice("domain", {"thesis", "wide"}) == "wide"),
-      dev(sim, "fig2_5", {set_.a, wide_, frac_, r.program("fig2_5")}) {
-  attach(dev, r);
-}
-
 std::vector<Pin> Fig2_5Bench::pins() const {
-  const double lo = wide_ ? 0.0 : std::numbers::sqrt2;
+  const double lo = cfg_.wide ? 0.0 : std::numbers::sqrt2;
   return {
       input("z", {&dev.z}, "z = 2·(N_a·N_b) = 2 cos ψ of the pair", lo, 2.0,
-            wide_ ? "[0, 2] (pair angles up to 90°)" : "[√2, 2] (pair angles up to 45°)", {1.7}),
+            cfg_.wide ? "[0, 2] (pair angles up to 90°)" : "[√2, 2] (pair angles up to 45°)", {1.7}),
       output("y", {&dev.poly.y()}, "≈ 1/sqrt(2 + z) (POLY.Sm3.sum)"),
   };
 }
@@ -70,7 +63,7 @@ std::vector<Table> Fig2_5Bench::sweep_analysis(std::size_t) {
                       fmt::format("{:.4f} %", s.err.max_rel * 100)});
   }
   std::vector<Table> out{t};
-  if (wide_) {
+  if (cfg_.wide) {
     Table w;
     w.title = "domain=wide: pieces below √2 (fitted here, minimax relative), in double";
     w.columns = {"z from", "to", "a0", "a1", "a2", "max abs", "max rel"};

@@ -1,7 +1,6 @@
 // Fig. 2.6's bench.
 #include "blocks/benches/ch2/fig2_6.hpp"
 
-#include "blocks/benches/ch2/fig2_5.hpp"
 #include "blocks/benches/ch2/norm_common.hpp"
 
 #include <cmath>
@@ -9,13 +8,6 @@
 #include <numbers>
 
 namespace hwsim::schematics {
-
-Fig2_6Bench::Fig2_6Bench(Simulator& sim, ParamReader r)
-    : set_(inv_sqrt_set(r)), frac_(r.whole("frac_bits", 16, 4, 30)),
-      wide_(r.choice("domain", {"thesis", "wide"}) == "wide"),
-      dev(sim, "fig2_6", {set_.a, wide_, frac_, r.program("fig2_6")}) {
-  attach(dev, r);
-}
 
 std::vector<Pin> Fig2_6Bench::pins() const {
   const std::string dom = fmt::format("unit vectors at most {}° apart", max_angle());
@@ -42,9 +34,9 @@ std::vector<std::string> Fig2_6Bench::domain_warnings(const Values& in) const {
   auto w = Bench::domain_warnings(in);
   for (auto& s : normc::unit_warnings(in, {"na", "nb"})) w.push_back(s);
   for (auto& s : normc::angle_warnings(in, max_angle(),
-                                       wide_ ? "z = 2 cos ψ < 0 is below the lowest fitted piece"
-                                             : "z = 2 cos ψ < √2 is outside the polynomial's interval [√2, 2]; "
-                                               "N keeps its direction but not its length (domain=wide extends it)"))
+                                       cfg_.wide ? "z = 2 cos ψ < 0 is below the lowest fitted piece"
+                                                 : "z = 2 cos ψ < √2 is outside the polynomial's interval [√2, 2]; "
+                                                   "N keeps its direction but not its length (domain=wide extends it)"))
     w.push_back(s);
   return w;
 }
@@ -58,7 +50,7 @@ std::vector<Table> Fig2_6Bench::sweep_analysis(std::size_t samples) {
   // The error by pair angle, past the domain too: what the first halving of
   // a span wider than 45° costs with the thesis's polynomial.
   Table t;
-  t.title = fmt::format("{} by pair angle (domain ends at {}°), {} pairs per row", set_.name, max_angle(),
+  t.title = fmt::format("{} by pair angle (domain ends at {}°), {} pairs per row", set().name, max_angle(),
                         std::max<std::size_t>(samples / 20, 10));
   t.columns = {"angle", "z = 2cos ψ", "poly rel err", "max | |N| − 1 |", "max angle err", "in domain"};
   Rng rng(7);

@@ -3,15 +3,17 @@
 // polynomial's domain.
 #pragma once
 
+#include "blocks/benches/ch2/fig2_5.hpp"
 #include "blocks/benches/pin_bench.hpp"
 #include "blocks/figures/ch2/fig2_6.hpp"
 
 namespace hwsim::schematics {
 
-class Fig2_6Bench final : public PinBench<Fig2_6Bench> {
+class Fig2_6Bench final : public DevicePinBench<Fig2_6Bench, figures::Fig2_6, InvSqrtConfig<figures::Fig2_6::Config>> {
 public:
-  Fig2_6Bench(Simulator& sim, ParamReader r);
+  using PinBench::PinBench;
   static constexpr About about{"fig2_6", "Fig. 2.6", "bisection step N = (N_a + N_b)/sqrt(2+z), z = 2 N_a·N_b"};
+  static auto config(ParamReader& r) { return InvSqrtConfig<figures::Fig2_6::Config>::read(r, about.id); }
   std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override;
@@ -21,16 +23,8 @@ public:
   std::vector<Table> sweep_analysis(std::size_t samples) override;
   std::vector<std::string> domain_warnings(const Values& in) const override;
 
-  const approx::CoeffSet& set() const { return set_; }
-  double max_angle() const { return wide_ ? 90.0 : 45.0; }
-
-private:
-  const approx::CoeffSet& set_;
-  int frac_;
-  bool wide_;
-
-public:
-  figures::Fig2_6 dev;
+  const approx::CoeffSet& set() const { return *cfg_.set; }
+  double max_angle() const { return cfg_.wide ? 90.0 : 45.0; }
 };
 
 } // namespace hwsim::schematics

@@ -34,12 +34,6 @@ Values span_of(const Values& in) {
   return out;
 }
 
-int whole(double v, const char* port, int lo, int hi) {
-  if (!(v == std::floor(v)) || v < lo || v > hi)
-    throw InputError(fmt::format("input {} must be a whole number from {} to {}, not {}", port, lo, hi, v));
-  return static_cast<int>(v);
-}
-
 } // namespace
 
 figures::BaselineSpecular::Config BaselineSpecularBench::config(ParamReader& r) {
@@ -51,11 +45,6 @@ figures::BaselineSpecular::Config BaselineSpecularBench::config(ParamReader& r) 
   c.program = r.program("baseline_specular");
   c.cosn_program = builtin_program("cosn");
   return c;
-}
-
-BaselineSpecularBench::BaselineSpecularBench(Simulator& sim, ParamReader r)
-    : cfg_(config(r)), dev(sim, "baseline_specular", cfg_) {
-  attach(dev, r);
 }
 
 std::string BaselineSpecularBench::overrun() const {
@@ -94,8 +83,8 @@ void BaselineSpecularBench::load(const Values& given) {
   const auto& b = get(in, "nb", 3);
   const auto& hv = get(in, "h", 3);
   const auto& ks = get(in, "ks", 3);
-  const int mv = whole(get(in, "m", 1)[0], "m", 2, max_m);
-  const int nv = whole(get(in, "n", 1)[0], "n", 0, 255);
+  const int mv = get_whole(in, "m", 2, max_m);
+  const int nv = get_whole(in, "n", 0, 255);
   put(dev.nax, "na", a[0]); put(dev.nay, "na", a[1]); put(dev.naz, "na", a[2]);
   put(dev.nbx, "nb", b[0]); put(dev.nby, "nb", b[1]); put(dev.nbz, "nb", b[2]);
   put(dev.hx, "h", hv[0]); put(dev.hy, "h", hv[1]); put(dev.hz, "h", hv[2]);

@@ -9,9 +9,9 @@
 
 namespace hwsim::schematics {
 
-class BaselineSpecularBench final : public FigureBench<BaselineSpecularBench> {
+class BaselineSpecularBench final : public DeviceBench<BaselineSpecularBench, figures::BaselineSpecular> {
 public:
-  BaselineSpecularBench(Simulator& sim, ParamReader r);
+  using DeviceBench::DeviceBench;
   static constexpr About about{"baseline_specular", "baseline", "conventional specular: interpolated normal normalised per pixel, N·H, exact cos^n, microcoded"};
   /// The device's configuration from frac_bits, seed_bits, nr, guard_bits.
   static figures::BaselineSpecular::Config config(ParamReader& r);
@@ -35,11 +35,7 @@ protected:
   std::string overrun() const override;
 
 private:
-  figures::BaselineSpecular::Config cfg_;
   std::size_t m_ = 2;
-
-public:
-  figures::BaselineSpecular dev;
 };
 
 } // namespace hwsim::schematics

@@ -8,7 +8,7 @@
 
 namespace hwsim::schematics {
 
-class CosnBench final : public DeviceBench<CosnBench, figures::Cosn, figures::Cosn::Config, SpecularBench> {
+class CosnBench final : public DeviceBench<CosnBench, figures::Cosn, SpecularBench> {
 public:
   static constexpr About about{"cosn", "cos^n", "exact cos^n γ by repeated squaring, one pass a clock per bit of n, microcoded"};
   using DeviceBench::DeviceBench;

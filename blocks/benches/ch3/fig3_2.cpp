@@ -16,12 +16,6 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr int max_m = figures::Fig3_2::max_m;
 
-int whole(double v, const char* port, int lo, int hi) {
-  if (!(v == std::floor(v)) || v < lo || v > hi)
-    throw InputError(fmt::format("input {} must be a whole number from {} to {}, not {}", port, lo, hi, v));
-  return static_cast<int>(v);
-}
-
 } // namespace
 
 figures::Fig3_2::Config Fig3_2Bench::config(ParamReader& r) {
@@ -31,10 +25,6 @@ figures::Fig3_2::Config Fig3_2Bench::config(ParamReader& r) {
   c.data_bits = r.whole("prom_data_bits", c.frac + 2, 6, 30);
   c.program = r.program("fig3_2");
   return c;
-}
-
-Fig3_2Bench::Fig3_2Bench(Simulator& sim, ParamReader r) : cfg_(config(r)), dev(sim, "fig3_2", cfg_) {
-  attach(dev, r);
 }
 
 std::string Fig3_2Bench::overrun() const {
@@ -67,7 +57,7 @@ std::map<std::string, std::string> Fig3_2Bench::parameters() const {
 }
 
 void Fig3_2Bench::load(const Values& in) {
-  const int m = whole(get(in, "m", 1)[0], "m", 2, figures::Fig3_2::max_m);
+  const int m = get_whole(in, "m", 2, figures::Fig3_2::max_m);
   load_span(dev, get(in, "dphi", 1)[0], get(in, "cos_beta", 1)[0], get(in, "psi", 1)[0], get(in, "phi", 1)[0], m);
   m_ = m;
 }

@@ -10,9 +10,9 @@
 
 namespace hwsim::schematics {
 
-class Fig3_2Bench final : public FigureBench<Fig3_2Bench> {
+class Fig3_2Bench final : public DeviceBench<Fig3_2Bench, figures::Fig3_2> {
 public:
-  Fig3_2Bench(Simulator& sim, ParamReader r);
+  using DeviceBench::DeviceBench;
   static constexpr About about{"fig3_2", "Fig. 3.2", "cos γ = cos β·cos(ψ − tΔφ) along a span (PSm, PROM of cosines), microcoded"};
   /// The device's configuration from frac_bits, prom_addr_bits, prom_data_bits.
   static figures::Fig3_2::Config config(ParamReader& r);
@@ -37,11 +37,7 @@ protected:
   std::string overrun() const override;
 
 private:
-  figures::Fig3_2::Config cfg_;
   int m_ = 0; // span length of the last load
-
-public:
-  figures::Fig3_2 dev;
 };
 
 } // namespace hwsim::schematics

@@ -15,12 +15,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-int whole(double v, const char* port, int lo, int hi) {
-  if (!(v == std::floor(v)) || v < lo || v > hi)
-    throw InputError(fmt::format("input {} must be a whole number from {} to {}, not {}", port, lo, hi, v));
-  return static_cast<int>(v);
-}
-
 // θ of the reference: the exact step the inputs describe.
 double theta_of(const Values& in, bool thesis, int m) {
   return thesis ? in.at("phi")[0] / (m - 1) : std::acos(std::clamp(in.at("cos_step")[0], -1.0, 1.0));
@@ -78,7 +72,7 @@ std::vector<PortSpec> Fig3_5Bench::ports() const {
 }
 
 void Fig3_5Bench::load(const Values& in) {
-  const int m = whole(get(in, "m", 1)[0], "m", 2, figures::Fig3_5::max_m);
+  const int m = get_whole(in, "m", 2, figures::Fig3_5::max_m);
   const double a = get(in, "i0", 1)[0], b = get(in, "i1", 1)[0];
   const double c = thesis_ ? thesis_cos(get(in, "phi", 1)[0], m) : get(in, "cos_step", 1)[0];
   load_span(dev, a, b, c, m, thesis_ ? "phi" : "cos_step");

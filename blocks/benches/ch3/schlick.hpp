@@ -8,7 +8,7 @@
 
 namespace hwsim::schematics {
 
-class SchlickBench final : public DeviceBench<SchlickBench, figures::Schlick, figures::Schlick::Config, SpecularBench> {
+class SchlickBench final : public DeviceBench<SchlickBench, figures::Schlick, SpecularBench> {
 public:
   static constexpr About about{"schlick", "Schlick", "Schlick's specular W = c/(n − nc + c): reciprocal PROM + Newton step"};
   using DeviceBench::DeviceBench;
