@@ -115,6 +115,11 @@ public:
 
   static constexpr std::uint64_t kMaxClocks = 1u << 20;
 
+  /// Writes port `name`'s value `v` into `s` (rounded to the nearest word);
+  /// InputError if it does not fit the signal's format. The benches' write
+  /// of an input word, and their helpers' (span_io, span_setup).
+  static void put(Signal& s, const std::string& port, double v);
+
 protected:
   Bench() = default;
   /// Binds the bench to `top`, the device at the top of the simulator: its
@@ -136,9 +141,6 @@ protected:
   /// calls it, so no caller sees more results than the span has.
   void refuse_overrun() const;
 
-  /// Writes port `name`'s value `v` into `s` (rounded to the nearest word);
-  /// InputError if it does not fit the signal's format.
-  static void put(Signal& s, const std::string& port, double v);
   static const std::vector<double>& get(const Values& in, const std::string& port, std::size_t n);
   /// The one value of port `name`, a whole number in [lo, hi]; else InputError.
   static int get_whole(const Values& in, const std::string& port, int lo, int hi);

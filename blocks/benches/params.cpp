@@ -37,20 +37,23 @@ template <class T, class Parse> std::optional<T> number_in(const std::string& v,
 }
 } // namespace
 
-int ParamReader::whole(const std::string& name, int dflt, int lo, int hi) {
+template <class T, class Parse>
+T ParamReader::number(const std::string& name, T dflt, T lo, T hi, Parse parse, const char* kind) {
   const std::string* v = given(name);
   if (!v) return keep(name, dflt);
-  const auto x = number_in(*v, [](const std::string& t, std::size_t* used) { return std::stoi(t, used); }, lo, hi);
-  if (!x) throw InputError(fmt::format("{}{} must be a whole number from {} to {}, not '{}'", prefix_, name, lo, hi, *v));
+  const auto x = number_in(*v, parse, lo, hi);
+  if (!x) throw InputError(fmt::format("{}{} must be {} from {} to {}, not '{}'", prefix_, name, kind, lo, hi, *v));
   return keep(name, *x);
 }
 
+int ParamReader::whole(const std::string& name, int dflt, int lo, int hi) {
+  return number(name, dflt, lo, hi, [](const std::string& t, std::size_t* used) { return std::stoi(t, used); },
+                "a whole number");
+}
+
 double ParamReader::real(const std::string& name, double dflt, double lo, double hi) {
-  const std::string* v = given(name);
-  if (!v) return keep(name, dflt);
-  const auto x = number_in(*v, [](const std::string& t, std::size_t* used) { return std::stod(t, used); }, lo, hi);
-  if (!x) throw InputError(fmt::format("{}{} must be a number from {} to {}, not '{}'", prefix_, name, lo, hi, *v));
-  return keep(name, *x);
+  return number(name, dflt, lo, hi, [](const std::string& t, std::size_t* used) { return std::stod(t, used); },
+                "a number");
 }
 
 std::string ParamReader::choice(const std::string& name, const std::vector<std::string>& choices) {

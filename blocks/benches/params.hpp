@@ -60,6 +60,10 @@ public:
 private:
   ParamReader(std::map<std::string, std::string> values, std::string id, std::string prefix);
   const std::string* given(const std::string& name);
+  /// whole() and real(): `parse` is std::stoi or std::stod, `kind` what the
+  /// error says the value must be ("a whole number").
+  template <class T, class Parse>
+  T number(const std::string& name, T dflt, T lo, T hi, Parse parse, const char* kind);
   int keep(const std::string& name, int v);
   double keep(const std::string& name, double v);
   std::string keep(const std::string& name, const std::string& v);

@@ -120,4 +120,13 @@ public:
   Fig dev;
 };
 
+/// The bench of a quadratic span figure that is its device and its Info `A`
+/// alone (Figs. 2.9a, 2.9b).
+template <class Fig, const About& A>
+class PlainQuadraticBench final : public QuadraticFigureBench<PlainQuadraticBench<Fig, A>, Fig> {
+public:
+  static constexpr const About& about = A;
+  using QuadraticFigureBench<PlainQuadraticBench, Fig>::QuadraticFigureBench;
+};
+
 } // namespace hwsim::schematics

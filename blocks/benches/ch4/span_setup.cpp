@@ -70,16 +70,6 @@ double angle_between(const Vec3& a, const Vec3& b) {
   return std::atan2(vec::norm(c), vec::dot(a, b));
 }
 
-
-// The host's write of one input word (Bench::put's wording).
-void put(Signal& s, const std::string& port, double v) {
-  try {
-    s.write(from_double(v, s.format()).bits);
-  } catch (const std::exception& e) {
-    throw InputError(fmt::format("input {}: {}", port, e.what()));
-  }
-}
-
 } // namespace
 
 double brdf_model(figures::Brdf b, double c, double n) {
@@ -182,8 +172,8 @@ bool SpanSetup::load(figures::Fig4_10& dev, const SpanInput& s) const {
   Signal* amb[] = {&dev.amb_r, &dev.amb_g, &dev.amb_b};
   Signal* kd[] = {&dev.kd_r, &dev.kd_g, &dev.kd_b};
   for (int c = 0; c < 3; ++c) {
-    put(*amb[c], "ambient", s.ambient[c]);
-    put(*kd[c], "kd", s.kd[c]);
+    Bench::put(*amb[c], "ambient", s.ambient[c]);
+    Bench::put(*kd[c], "kd", s.kd[c]);
   }
   // BVNV's words.
   const HighlightTest ht = highlight_test(s);
@@ -200,9 +190,9 @@ bool SpanSetup::load(figures::Fig4_10& dev, const SpanInput& s) const {
   if (method_ != figures::Method::angular) {
     // BVNT's generator: the end normals.
     auto& g = *dev.bvnt->gen;
-    put(g.nax, "na", na[0]); put(g.nay, "na", na[1]); put(g.naz, "na", na[2]);
-    put(g.nbx, "nb", nb[0]); put(g.nby, "nb", nb[1]); put(g.nbz, "nb", nb[2]);
-    put(g.m, "m", m);
+    Bench::put(g.nax, "na", na[0]); Bench::put(g.nay, "na", na[1]); Bench::put(g.naz, "na", na[2]);
+    Bench::put(g.nbx, "nb", nb[0]); Bench::put(g.nby, "nb", nb[1]); Bench::put(g.nbz, "nb", nb[2]);
+    Bench::put(g.m, "m", m);
     for (blocks::Sink* k : g.sinks()) k->clear(static_cast<std::size_t>(m) + 1);
     // BVN: L at the ends on a common scale (the longer one unit), its step.
     const double k = 1 / std::max(vec::norm(s.la), vec::norm(s.lb));
@@ -214,7 +204,7 @@ bool SpanSetup::load(figures::Fig4_10& dev, const SpanInput& s) const {
     for (int i = 0; i < 3; ++i) {
       la[i]->write(from_double(l0[i], fs).bits);
       dl[i]->write(from_double((l1[i] - l0[i]) / (m - 1), fs).bits);
-      put(*v[i], "v", s.v[i]);
+      Bench::put(*v[i], "v", s.v[i]);
     }
   } else {
     // The angular set-up (thesis Fig. 3.1: arccos, division, the geometry of
@@ -229,7 +219,7 @@ bool SpanSetup::load(figures::Fig4_10& dev, const SpanInput& s) const {
     Fig3_5Bench::load_span(*dev.bvds->f35, vec::dot(na, l), vec::dot(n1, l), cstep, m, "cos_step");
     if (brdf_ == figures::Brdf::phong) {
       Fig3_5Bench::load_span(*dev.bvcos->f35, vec::dot(na, s.v), vec::dot(n1, s.v), cstep, m, "cos_step");
-      put(*dev.lv, "lv", vec::dot(l, s.v));
+      Bench::put(*dev.lv, "lv", vec::dot(l, s.v));
     } else if (hl) {
       const auto st = angular::span_setup(na, nb, hv, m);
       Fig3_2Bench::load_span(*dev.bvcos->f32, st.dphi, st.cos_beta, st.psi, st.phi, m);
