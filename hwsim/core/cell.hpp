@@ -103,7 +103,7 @@ struct CellCall {
 struct Cell {
   const Module* module = nullptr;
   const char* kind = "";   ///< the op's name: hwsim::ops::<kind>, the Verilog module's
-  const char* header = ""; ///< the op's header, from the repository's root
+  const char* header = ""; ///< the op's header, from the repository's root (its kind's file: Module::cell)
   /// Where the op's header and the project headers it includes are
   /// embedded (the kernel's own, hwsim/fixed/, are found without).
   std::span<const EmbeddedFile> sources;

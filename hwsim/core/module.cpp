@@ -4,8 +4,10 @@
 #include "hwsim/core/simulator.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <fmt/format.h>
 #include <stdexcept>
+#include <string_view>
 
 namespace hwsim {
 
@@ -59,9 +61,25 @@ Process& Module::add_process(void (*fn)(void*), void* obj, std::string name, Pro
   return p;
 }
 
-Cell& Module::new_cell(const char* kind, const char* header, std::span<const EmbeddedFile> sources, const void* op) {
+namespace {
+// The op's header among `sources`: the one at ops/<kind in snake case>.hpp.
+const char* op_header(const char* kind, std::span<const EmbeddedFile> sources) {
+  std::string file = "/ops/";
+  for (const char* k = kind; *k != '\0'; ++k) {
+    if (std::isupper(static_cast<unsigned char>(*k)) && k != kind) file += '_';
+    file += static_cast<char>(std::tolower(static_cast<unsigned char>(*k)));
+  }
+  file += ".hpp";
+  for (const EmbeddedFile& f : sources)
+    if (std::string_view(f.path).ends_with(file)) return f.path;
+  throw std::logic_error(fmt::format("cell kind {}: no {} among its op sources", kind, file.substr(1)));
+}
+} // namespace
+
+Cell& Module::new_cell(const char* kind, std::span<const EmbeddedFile> sources, const void* op) {
   sim_->require_not_elaborated("declare a cell");
   if (cell_) throw std::logic_error(fmt::format("{}: declares its cell twice", path()));
+  const char* header = op_header(kind, sources);
   cell_ = std::make_unique<Cell>();
   cell_->module = this;
   cell_->kind = kind;

@@ -58,12 +58,13 @@ protected:
     return add_process(&Process::thunk<Fn, T>, obj, std::move(name), kind);
   }
 
-  /// Declares this block the cell of `op`: its kind, its header and its
-  /// constants (Op::kind, Op::header, Op::visit). `op` stays the block's for
-  /// the simulator's life; its header and the project headers it includes
-  /// are among `sources`. Once per block, before its calls.
+  /// Declares this block the cell of `op`: its kind and its constants
+  /// (Op::kind, Op::visit). `op` stays the block's for the simulator's life;
+  /// its header, ops/<kind in snake case>.hpp ("HalfLsbWire":
+  /// ops/half_lsb_wire.hpp), and the project headers it includes are among
+  /// `sources`. Once per block, before its calls.
   template <class Op> Cell& cell(const Op& op, std::span<const EmbeddedFile> sources) {
-    Cell& c = new_cell(Op::kind, Op::header, sources, &op);
+    Cell& c = new_cell(Op::kind, sources, &op);
     op.visit(detail::FieldRecorder{c.fields});
     return c;
   }
@@ -143,7 +144,7 @@ private:
   friend class Signal;
   friend class In;
   Process& add_process(void (*fn)(void*), void* obj, std::string name, ProcessKind kind);
-  Cell& new_cell(const char* kind, const char* header, std::span<const EmbeddedFile> sources, const void* op);
+  Cell& new_cell(const char* kind, std::span<const EmbeddedFile> sources, const void* op);
   template <auto Fn> static constexpr const char* state_type() {
     return detail::state_type<typename detail::OpFn<decltype(Fn)>::state>();
   }

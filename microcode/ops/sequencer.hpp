@@ -11,7 +11,6 @@ namespace hwsim::ops {
 
 struct Sequencer {
   static constexpr const char* kind = "Sequencer";
-  static constexpr const char* header = "microcode/ops/sequencer.hpp";
   std::span<const std::uint64_t> shift, mask; // per control field: its place in the word, its width's mask
   int sel_shift;                              // the condition select: 0 next, 1 jump, 2 + 2k(+1) status k (inverted)
   std::uint64_t sel_mask;

@@ -12,7 +12,6 @@ namespace hwsim::ops {
 
 struct AccumulatingAdder {
   static constexpr const char* kind = "AccumulatingAdder";
-  static constexpr const char* header = "blocks/primitives/ops/accumulating_adder.hpp";
   Format f, fd, fl; // the accumulator's, the addend's and the load value's (same binary point, no wider)
   Overflow ovf;     // wrap or saturate
   // Derived: as the adder's.

@@ -22,7 +22,6 @@ constexpr AddBits add_bits(std::uint64_t a, std::uint64_t b, bool invert_b, std:
 
 struct Adder {
   static constexpr const char* kind = "Adder";
-  static constexpr const char* header = "blocks/primitives/ops/adder.hpp";
   Format a, b, sum; // a and b share the sum's binary point and are no wider
   Overflow ovf;     // wrap or saturate
   // Derived. A sum no wider than 62 bits: the extended operands, their sum

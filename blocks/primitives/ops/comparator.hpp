@@ -10,7 +10,6 @@ namespace hwsim::ops {
 
 struct Comparator {
   static constexpr const char* kind = "Comparator";
-  static constexpr const char* header = "blocks/primitives/ops/comparator.hpp";
   Format f; // both operands'
   // Derived: words that fit int64 (narrower than 64 bits, or signed).
   bool fast = f.width < 64 || f.is_signed;

@@ -9,7 +9,6 @@ namespace hwsim::ops {
 
 struct Constant {
   static constexpr const char* kind = "Constant";
-  static constexpr const char* header = "blocks/primitives/ops/constant.hpp";
   Format f;
   std::uint64_t bits; // masked to f's width
 

@@ -10,7 +10,6 @@ namespace hwsim::ops {
 
 struct Counter {
   static constexpr const char* kind = "Counter";
-  static constexpr const char* header = "blocks/primitives/ops/counter.hpp";
   int width;
   std::uint64_t mask = Format::u(width, 0).mask(); // derived
 

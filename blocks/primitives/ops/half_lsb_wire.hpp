@@ -10,7 +10,6 @@ namespace hwsim::ops {
 
 struct HalfLsbWire {
   static constexpr const char* kind = "HalfLsbWire";
-  static constexpr const char* header = "blocks/primitives/ops/half_lsb_wire.hpp";
   Format fx;      // Q's
   int round_frac; // the tie is 2^−(round_frac + 1): fx.frac ≤ round_frac < fy.frac
   Format fy;      // the bus's

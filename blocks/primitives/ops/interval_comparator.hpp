@@ -11,7 +11,6 @@ namespace hwsim::ops {
 
 struct IntervalComparator {
   static constexpr const char* kind = "IntervalComparator";
-  static constexpr const char* header = "blocks/primitives/ops/interval_comparator.hpp";
   Format f;                     // x's
   std::span<const i128> bounds; // ascending raw words of f, all positive
   // Derived: the code's top bit (the index's width), and whether |x| and

@@ -9,7 +9,6 @@ namespace hwsim::ops {
 
 struct KeyBlock {
   static constexpr const char* kind = "KeyBlock";
-  static constexpr const char* header = "blocks/primitives/ops/key_block.hpp";
   Format f; // the word's
 
   template <class V> constexpr void visit(V&& v) const { v("f", f); }

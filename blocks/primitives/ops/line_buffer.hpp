@@ -11,7 +11,6 @@ namespace hwsim::ops {
 
 struct LineBuffer {
   static constexpr const char* kind = "LineBuffer";
-  static constexpr const char* header = "blocks/primitives/ops/line_buffer.hpp";
   Format f;      // a word's
   int addr_bits; // the memory holds 2^addr_bits words
 

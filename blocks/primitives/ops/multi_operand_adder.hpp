@@ -10,7 +10,6 @@ namespace hwsim::ops {
 
 struct MultiOperandAdder {
   static constexpr const char* kind = "MultiOperandAdder";
-  static constexpr const char* header = "blocks/primitives/ops/multi_operand_adder.hpp";
   Format fin;        // every operand's (the sum's binary point, no wider)
   unsigned operands; // two or more
   Format sum;

@@ -10,7 +10,6 @@ namespace hwsim::ops {
 
 struct Multiplexer {
   static constexpr const char* kind = "Multiplexer";
-  static constexpr const char* header = "blocks/primitives/ops/multiplexer.hpp";
   Format f; // every channel's
   unsigned channels;
 

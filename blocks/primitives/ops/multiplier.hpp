@@ -10,7 +10,6 @@ namespace hwsim::ops {
 
 struct Multiplier {
   static constexpr const char* kind = "Multiplier";
-  static constexpr const char* header = "blocks/primitives/ops/multiplier.hpp";
   Format a, b, p;
   Quant quant;
   Overflow ovf; // wrap or saturate

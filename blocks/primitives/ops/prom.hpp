@@ -11,7 +11,6 @@ namespace hwsim::ops {
 
 struct Prom {
   static constexpr const char* kind = "Prom";
-  static constexpr const char* header = "blocks/primitives/ops/prom.hpp";
   Format faddr, fdata;
   std::span<const std::uint64_t> words; // the contents, masked to fdata's width
   bool last_word;                       // past the end: the last word (else zero)

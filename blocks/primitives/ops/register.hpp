@@ -10,7 +10,6 @@ namespace hwsim::ops {
 
 struct Register {
   static constexpr const char* kind = "Register";
-  static constexpr const char* header = "blocks/primitives/ops/register.hpp";
   Format f; // the word's
 
   template <class V> constexpr void visit(V&& v) const { v("f", f); }

@@ -11,7 +11,6 @@ namespace hwsim::ops {
 
 struct Sink {
   static constexpr const char* kind = "Sink";
-  static constexpr const char* header = "blocks/primitives/ops/sink.hpp";
   Format f; // the word's
 
   template <class V> constexpr void visit(V&& v) const { v("f", f); }

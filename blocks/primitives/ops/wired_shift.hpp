@@ -10,7 +10,6 @@ namespace hwsim::ops {
 
 struct WiredShift {
   static constexpr const char* kind = "WiredShift";
-  static constexpr const char* header = "blocks/primitives/ops/wired_shift.hpp";
   Format fx; // x's
   int k;
   Format fy; // y's

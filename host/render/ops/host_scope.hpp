@@ -9,7 +9,6 @@ namespace hwsim::ops {
 
 struct HostScope {
   static constexpr const char* kind = "HostScope";
-  static constexpr const char* header = "host/render/ops/host_scope.hpp";
   std::uint64_t width;       // the image's, in pixels
   std::uint64_t screen_mask; // x and i: 12-bit screen addresses
   std::uint64_t pixel_mask;  // the image index's width
