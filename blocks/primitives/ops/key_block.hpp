@@ -1,17 +1,14 @@
 // BK's words (blocks/primitives/key_block.hpp): d when open, else zero.
 #pragma once
 
-#include "hwsim/fixed/format.hpp"
+#include "blocks/primitives/ops/word_format.hpp"
 
 #include <cstdint>
 
 namespace hwsim::ops {
 
-struct KeyBlock {
+struct KeyBlock : WordFormat {
   static constexpr const char* kind = "KeyBlock";
-  Format f; // the word's
-
-  template <class V> constexpr void visit(V&& v) const { v("f", f); }
 
   /// in: d, open; out: y.
   constexpr void eval(const std::uint64_t* in, std::uint64_t* out) const { out[0] = in[1] & 1 ? in[0] : 0; }

@@ -2,17 +2,14 @@
 // d when enabled, else what it holds.
 #pragma once
 
-#include "hwsim/fixed/format.hpp"
+#include "blocks/primitives/ops/word_format.hpp"
 
 #include <cstdint>
 
 namespace hwsim::ops {
 
-struct Register {
+struct Register : WordFormat {
   static constexpr const char* kind = "Register";
-  Format f; // the word's
-
-  template <class V> constexpr void visit(V&& v) const { v("f", f); }
 
   /// in: d, en, clr, q; out: q. False: it holds.
   constexpr bool tick(const std::uint64_t* in, std::uint64_t* out) const {
