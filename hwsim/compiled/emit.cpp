@@ -2,6 +2,7 @@
 #include "hwsim/compiled/compiled.hpp"
 #include "hwsim/core/cell.hpp"
 #include "hwsim/core/module.hpp"
+#include "hwsim/core/process.hpp"
 #include "hwsim/core/signal.hpp"
 
 #include <sstream>
@@ -144,11 +145,13 @@ void Emitter::include(const std::string& path, std::span<const EmbeddedFile> sou
   headers_ += body;
 }
 
-void Emitter::begin(std::string label) {
-  label_ = std::move(label);
+std::string Emitter::process(const Process& p) {
+  const std::size_t from = code_.size();
+  label_ = process_label(p);
   code_ += "  { // " + label_ + "\n";
+  call(*p.call);
+  code_ += "  }\n";
+  return code_.substr(from);
 }
-
-void Emitter::end() { code_ += "  }\n"; }
 
 } // namespace hwsim

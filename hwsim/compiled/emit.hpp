@@ -19,6 +19,7 @@
 namespace hwsim {
 
 class Signal;
+struct Process;
 struct Cell;
 struct CellCall;
 struct CellField;
@@ -48,8 +49,9 @@ public:
   std::string preamble() const { return headers_ + constants_code_; }
 
   // ---- for the simulator -------------------------------------------------
-  void begin(std::string label);
-  void end();
+  /// A block of code for process `p`, a call (Process::call), labelled
+  /// with it: appended to code() and returned.
+  std::string process(const Process& p);
   const std::string& code() const { return code_; }
   const std::string& declined() const { return declined_; }
   const std::vector<const void*>& pointers() const { return pointers_; }

@@ -58,22 +58,15 @@ Lanes::Lanes(Simulator& sim, int lanes) : sim_(sim), n_(lanes) {
   Emitter e;
   e.set_lanes(n_);
   (void)e.pointer(&dirty_, "const unsigned char*"); // ctx[0]: the lanes the host wrote
-  const auto emit = [&](const Process& p) {
-    const std::size_t from = e.code().size();
-    e.begin(process_label(p));
-    e.call(*p.call);
-    e.end();
-    return e.code().substr(from);
-  };
   std::string edge_code, inputs_code, all_inputs_code;
-  for (const Process* p : plan.rise) edge_code += emit(*p);
+  for (const Process* p : plan.rise) edge_code += e.process(*p);
   for (const Plan::Static& st : plan.statics)
-    if (st.edge) edge_code += emit(*st.p);
+    if (st.edge) edge_code += e.process(*st.p);
   for (const Plan::Static& st : plan.statics)
-    if (st.inputs) all_inputs_code += emit(*st.p);
+    if (st.inputs) all_inputs_code += e.process(*st.p);
   e.set_guard("if (!hwsim_written[l]) continue;");
   for (const Plan::Static& st : plan.statics)
-    if (st.inputs) inputs_code += emit(*st.p);
+    if (st.inputs) inputs_code += e.process(*st.p);
   if (!e.declined().empty()) throw std::invalid_argument("lanes: " + e.declined());
 
   std::string src = prelude() + e.preamble();

@@ -94,22 +94,15 @@ void Simulator::compile_schedule() {
   }
   const Signal& clk = *plan.clk;
   Emitter e;
-  const auto emit = [&](const Process& p) {
-    const std::size_t from = e.code().size();
-    e.begin(process_label(p));
-    e.call(*p.call);
-    e.end();
-    return e.code().substr(from);
-  };
   std::string rise_code, static_code[2]; // [0] the edge's, [1] the inputs'
   compiled_.edge_writes.assign(1, const_cast<Signal*>(&clk));
   compiled_.input_writes.clear();
   for (const Process* p : plan.rise) {
-    rise_code += emit(*p);
+    rise_code += e.process(*p);
     compiled_.edge_writes.insert(compiled_.edge_writes.end(), p->outputs.begin(), p->outputs.end());
   }
   for (const compiled::Plan::Static& st : plan.statics) {
-    const std::string c = emit(*st.p);
+    const std::string c = e.process(*st.p);
     const auto& outs = st.p->outputs;
     if (st.edge) static_code[0] += c, ++stats_.compiled_edge, compiled_.edge_writes.insert(compiled_.edge_writes.end(), outs.begin(), outs.end());
     if (st.inputs) static_code[1] += c, ++stats_.compiled_inputs, compiled_.input_writes.insert(compiled_.input_writes.end(), outs.begin(), outs.end());
