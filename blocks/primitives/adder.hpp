@@ -35,6 +35,16 @@ public:
   }
   Adder(Module& parent, std::string name, Format f, Overflow ovf = Overflow::wrap)
       : Adder(parent, std::move(name), f, f, f, ovf) {}
+  /// Ties sub and cin to `zero` (a constant 0): a + b.
+  void adds(const Signal& zero) {
+    cin(zero);
+    sub(zero);
+  }
+  /// Ties sub and cin to `one` (a constant 1): a − b, the subtractor.
+  void subtracts(const Signal& one) {
+    sub(one);
+    cin(one);
+  }
 
   In a;        // augend
   In b;        // addend (inverted when sub = 1)

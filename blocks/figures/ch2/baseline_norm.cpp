@@ -27,7 +27,7 @@ NewtonStep::NewtonStep(Module& parent, std::string name, const Signal& clk, cons
   mul1.clk(clk); mul1.a(y); mul1.b(y);
   mul2.clk(clk); mul2.a(x); mul2.b(mul1.p);
   h.x(mul2.p);
-  sm.a(c15.y); sm.b(h.y); sm.sub(one.y); sm.cin(one.y);
+  sm.a(c15.y); sm.b(h.y); sm.subtracts(one.y);
   mul3.clk(clk); mul3.a(y); mul3.b(sm.sum);
 }
 
@@ -129,14 +129,14 @@ BaselineNorm::BaselineNorm(Place& place, std::string name, const Signal* clk_in,
       norm(*this, "NORM", clk, {&vt.x.y, &vt.y.y, &vt.z.y}, c.frac, c.seed_bits, c.nr), out(*this, "OUT", unit(c.frac)) {
   seq.clk(clk);
   seq.start(this->start());
-  decm.a(m); decm.b(one9.y); decm.sub(one.y); decm.cin(one.y);
+  decm.a(m); decm.b(one9.y); decm.subtracts(one.y);
   prom.addr(decm.sum);
   ct.clk(clk); ct.ld(decm.sum); ct.load(seq.control("CT.load")); ct.en(seq.control("CT.en"));
   ct.up(zero.y); ct.clr(zero.y);
   const Signal* na[] = {&nax, &nay, &naz};
   const Signal* nb[] = {&nbx, &nby, &nbz};
   for (std::size_t i = 0; i < 3; ++i) {
-    smd[i].a(*nb[i]); smd[i].b(*na[i]); smd[i].sub(one.y); smd[i].cin(one.y);
+    smd[i].a(*nb[i]); smd[i].b(*na[i]); smd[i].subtracts(one.y);
     muld[i].clk(clk); muld[i].a(smd[i].sum); muld[i].b(prom.data);
     naw[i].x(*na[i]);
     va[i].clk(clk); va[i].d(muld[i].p); va[i].ld(naw[i].y);

@@ -26,8 +26,7 @@ Fig2_11Block::Fig2_11Block(Module& parent, std::string name, const Signal& clk, 
   bk.d(wp.y);
   sm.a(mx.y);
   sm.b(bk.y);
-  sm.cin(zero.y);
-  sm.sub(zero.y);
+  sm.adds(zero.y);
   mul.clk(clk);
   mul.a(sm.sum);
   mul.b(dt);

@@ -100,8 +100,7 @@ InvSqrtPoly::InvSqrtPoly(Module& parent, std::string name, const Signal& clk, co
     sm1 = std::make_unique<blocks::Adder>(*this, "Sm1", fc, Overflow::saturate);
     sm1->a(mul1->p);
     sm1->b(coef(1));
-    sm1->cin(zero.y);
-    sm1->sub(zero.y);
+    sm1->adds(zero.y);
     inner = &sm1->sum;
   }
   mul2 = std::make_unique<blocks::Multiplier>(*this, "MUL2", fc, fz, fc, Quant::round_half_even, Overflow::saturate);
@@ -111,8 +110,7 @@ InvSqrtPoly::InvSqrtPoly(Module& parent, std::string name, const Signal& clk, co
   sm3 = std::make_unique<blocks::Adder>(*this, "Sm3", fc, Overflow::saturate);
   sm3->a(mul2->p);
   sm3->b(coef(0));
-  sm3->cin(zero.y);
-  sm3->sub(zero.y);
+  sm3->adds(zero.y);
 }
 
 const Signal& InvSqrtPoly::coef(int j) const {

@@ -25,8 +25,7 @@ Bisector::Bisector(Module& parent, std::string name, const Signal& clk, const Si
     rg2[i].d(*nb[i]);
     sm2[i].a(rg3[i].q);
     sm2[i].b(rg2[i].q);
-    sm2[i].cin(zero.y);
-    sm2[i].sub(zero.y);
+    sm2[i].adds(zero.y);
     mul3[i].clk(clk);
     mul3[i].a(sm2[i].sum);
     mul3[i].b(poly.y());

@@ -103,15 +103,13 @@ LinearInterpolator::LinearInterpolator(Module& parent, std::string name, const S
   for (std::size_t i = 0; i < 3; ++i) {
     smd[i].a(*r[i]);
     smd[i].b(*l[i]);
-    smd[i].sub(one.y);
-    smd[i].cin(one.y);
+    smd[i].subtracts(one.y);
     mul[i].clk(clk);
     mul[i].a(smd[i].sum);
     mul[i].b(sn.y);
     sm[i].a(*l[i]);
     sm[i].b(mul[i].p);
-    sm[i].sub(zero.y);
-    sm[i].cin(zero.y);
+    sm[i].adds(zero.y);
   }
 }
 
@@ -156,7 +154,7 @@ Fig2_7::Fig2_7(Place& place, std::string name, const Signal* clk_in, const Signa
   seq.start(this->start());
 
   // Δt = 1/(m − 1) and the pixel count.
-  decm.a(m); decm.b(one9.y); decm.sub(one.y); decm.cin(one.y);
+  decm.a(m); decm.b(one9.y); decm.subtracts(one.y);
   prom.addr(decm.sum);
   ct.clk(clk); ct.ld(decm.sum); ct.load(seq.control("CT.load")); ct.en(seq.control("CT.en"));
   ct.up(zero.y); ct.clr(zero.y);
@@ -173,9 +171,9 @@ Fig2_7::Fig2_7(Place& place, std::string name, const Signal* clk_in, const Signa
   }
 
   // Error estimate: E₀ = (2 − z₀)/8 + (2 − z₀)/32 from the set-up pair's z.
-  sme1.a(two.y); sme1.b(norm.z_in()); sme1.sub(one.y); sme1.cin(one.y);
+  sme1.a(two.y); sme1.b(norm.z_in()); sme1.subtracts(one.y);
   e3.x(sme1.sum); e5.x(sme1.sum);
-  sme2.a(e3.y); sme2.b(e5.y); sme2.sub(zero.y); sme2.cin(zero.y);
+  sme2.a(e3.y); sme2.b(e5.y); sme2.adds(zero.y);
   e2.x(rge.q);
   mxe.in(0)(sme2.sum); mxe.in(1)(e2.y); mxe.sel(seq.control("MxE.sel"));
   rge.clk(clk); rge.d(mxe.y); rge.en(seq.control("RgE.en")); rge.clr(zero.y);
@@ -194,15 +192,15 @@ Fig2_7::Fig2_7(Place& place, std::string name, const Signal* clk_in, const Signa
   // The walk: CTL, the stack, CTS.
   ctl.clk(clk); ctl.ld(stk.top_level()); ctl.load(seq.control("CTL.load")); ctl.en(seq.control("CTL.en"));
   ctl.up(seq.control("CTL.up")); ctl.clr(seq.control("CTL.clr"));
-  decl.a(ctl.q); decl.b(one4.y); decl.sub(one.y); decl.cin(one.y);
+  decl.a(ctl.q); decl.b(one4.y); decl.subtracts(one.y);
   cmpl.a(ctl.q); cmpl.b(one4.y);
   cmpt.a(stk.top_level()); cmpt.b(zero4.y);
   cts.clk(clk); cts.ld(cts.q); cts.load(zero.y); cts.en(seq.control("CTS.en")); cts.up(seq.control("CTS.up"));
   cts.clr(seq.control("CTS.clr"));
 
   // Position within the segment.
-  sms.a(rgs.q); sms.b(rgdu.q); sms.sub(zero.y); sms.cin(zero.y);
-  sms1.a(rgs.q); sms1.b(sone.y); sms1.sub(one.y); sms1.cin(one.y);
+  sms.a(rgs.q); sms.b(rgdu.q); sms.adds(zero.y);
+  sms1.a(rgs.q); sms1.b(sone.y); sms1.subtracts(one.y);
   mxs.in(0)(sms.sum); mxs.in(1)(sms1.sum); mxs.sel(seq.control("MxS.sel"));
   rgs.clk(clk); rgs.d(mxs.y); rgs.en(seq.control("RgS.en")); rgs.clr(seq.control("RgS.clr"));
   cmps.a(slim.y); cmps.b(rgs.q);

@@ -17,8 +17,8 @@ Fig2_9aLane::Fig2_9aLane(Module& parent, std::string name, const Signal& clk, co
       trn(*this, "TRN", gpq.g().format(), 0, out) {
   mul1.clk(clk); mul1.a(gpq.p()); mul1.b(t);
   mul2.clk(clk); mul2.a(gpq.g()); mul2.b(t2);
-  sm2.a(mul1.p); sm2.b(mul2.p); sm2.cin(zero.y); sm2.sub(zero.y);
-  sm3.a(sm2.sum); sm3.b(q_rounded); sm3.cin(zero.y); sm3.sub(zero.y);
+  sm2.a(mul1.p); sm2.b(mul2.p); sm2.adds(zero.y);
+  sm3.a(sm2.sum); sm3.b(q_rounded); sm3.adds(zero.y);
   trn.x(sm3.sum);
 }
 

@@ -44,8 +44,7 @@ Fig2_9b::Fig2_9b(Place& place, std::string name, const Signal* clk_in, const Sig
   for (Fig2_9bLane* l : {&x, &y, &z}) {
     l->mx1.sel(seq.control("Mx1.sel"));
     l->mx2.sel(seq.control("Mx2.sel"));
-    l->sm.cin(zero.y);
-    l->sm.sub(zero.y);
+    l->sm.adds(zero.y);
     l->rg.en(seq.control("Rg.en"));
     l->rg.clr(zero.y);
   }

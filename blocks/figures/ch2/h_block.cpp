@@ -34,8 +34,7 @@ HPoly::HPoly(Module& parent, std::string name, const Signal& clk, const Signal& 
     auto& s = *sm.back();
     s.a(m.p);
     s.b(c[d - j]->y);
-    s.cin(zero.y);
-    s.sub(zero.y);
+    s.adds(zero.y);
     v = &s.sum;
   }
 }
@@ -76,8 +75,7 @@ CentreNormal::CentreNormal(Module& parent, std::string name, const Signal& clk, 
     sm.in(static_cast<unsigned>(i))(m[i]->p);
     s[i]->a(*nl[static_cast<std::size_t>(i)]);
     s[i]->b(*np[static_cast<std::size_t>(i)]);
-    s[i]->cin(zero.y);
-    s[i]->sub(zero.y);
+    s[i]->adds(zero.y);
     // |N_c,i| ≤ 1 for unit inputs; s2.X, rounded half-even, saturating.
     auto& mc = mulc[static_cast<std::size_t>(i)];
     mc = std::make_unique<blocks::Multiplier>(*this, names[i], h.h().format(), s[i]->sum.format(),

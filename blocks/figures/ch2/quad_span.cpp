@@ -30,8 +30,7 @@ QuadraticSpan::QuadraticSpan(Place& place, std::string name, const Signal* clk_i
   dt.addr(m);
   smm.a(m);
   smm.b(kct.y);
-  smm.sub(one.y);
-  smm.cin(one.y);
+  smm.subtracts(one.y);
 }
 
 template QuadraticSpan::QuadraticSpan(Simulator&, std::string, const Signal*, const Signal*, const Config&, int, int);

@@ -76,7 +76,7 @@ BaselineSpecular::BaselineSpecular(Simulator& sim, std::string name, const Confi
   wg.in(0)(seq.control("GO")); wg.in(1)(zero.y); wg.sel(busy);
   wo.in(0)(seq.control("OUT.we")); wo.in(1)(zero.y); wo.sel(busy);
   // The span's interpolator, as baseline_norm's.
-  decm.a(m); decm.b(one9.y); decm.sub(one.y); decm.cin(one.y);
+  decm.a(m); decm.b(one9.y); decm.subtracts(one.y);
   prom.addr(decm.sum);
   ct.clk(clk); ct.ld(decm.sum); ct.load(seq.control("CT.load")); ct.en(wg.y);
   ct.up(zero.y); ct.clr(zero.y);
@@ -84,7 +84,7 @@ BaselineSpecular::BaselineSpecular(Simulator& sim, std::string name, const Confi
   const Signal* nb[] = {&nbx, &nby, &nbz};
   const Signal* h[] = {&hx, &hy, &hz};
   for (std::size_t i = 0; i < 3; ++i) {
-    smd[i].a(*nb[i]); smd[i].b(*na[i]); smd[i].sub(one.y); smd[i].cin(one.y);
+    smd[i].a(*nb[i]); smd[i].b(*na[i]); smd[i].subtracts(one.y);
     muld[i].clk(clk); muld[i].a(smd[i].sum); muld[i].b(prom.data);
     naw[i].x(*na[i]);
     va[i].clk(clk); va[i].d(muld[i].p); va[i].ld(naw[i].y);

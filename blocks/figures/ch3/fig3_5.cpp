@@ -77,7 +77,7 @@ Fig3_5::Fig3_5(Place& place, std::string name, const Signal* clk_in, const Signa
   x2.x(rg3.q);
   mul.clk(clk); mul.a(x2.y); mul.b(rg2.q);
   // Sm = MUL − RG1: the subtractor is an adder with b inverted and carry-in 1.
-  sm.a(mul.p); sm.b(rg1.q); sm.sub(one.y); sm.cin(one.y);
+  sm.a(mul.p); sm.b(rg1.q); sm.subtracts(one.y);
   ct.clk(clk); ct.ld(m2); ct.load(seq.control("CT.load")); ct.clr(zero.y); ct.en(seq.control("CT.en"));
   ct.up(zero.y);
   fb.clk(clk); fb.d(rg1.q); fb.valid(seq.control("FB.we"));

@@ -118,7 +118,7 @@ Fig3_6::Fig3_6(Place& place, std::string name, const Signal* clk_in, const Confi
   const Signal& load = load_stage(seq, rg1, rg2);
 
   // Sm1 = RG1 − 1: the hardware's subtraction, inverted addend and carry-in 1.
-  sm1.a(rg1.q); sm1.b(k1.y); sm1.sub(one.y); sm1.cin(one.y);
+  sm1.a(rg1.q); sm1.b(k1.y); sm1.subtracts(one.y);
 
   // a(n) by wiring; Fig. 3.7's 7n/16 = n/2 − n/16 needs the one extra adder
   // (labelled Sm1 in the thesis's own drawing of that sub-block; Sm3 here,
@@ -129,11 +129,11 @@ Fig3_6::Fig3_6(Place& place, std::string name, const Signal* clk_in, const Confi
     n16 = std::make_unique<blocks::WiredShift>(*this, "N16", n.format(), -4);
     n16->x(rg2.q);
     sm3 = std::make_unique<blocks::Adder>(*this, "Sm3", nsh.y.format(), n16->y.format(), coefficient_format(v, nb));
-    sm3->a(nsh.y); sm3->b(n16->y); sm3->sub(one.y); sm3->cin(one.y);
+    sm3->a(nsh.y); sm3->b(n16->y); sm3->subtracts(one.y);
     a = &sm3->sum;
   }
   mul1.a(sm1.sum); mul1.b(*a); mul1.clk(clk);
-  sm2.a(mul1.p); sm2.b(k1.y); sm2.sub(zero.y); sm2.cin(zero.y);
+  sm2.a(mul1.p); sm2.b(k1.y); sm2.adds(zero.y);
   mul2.a(sm2.sum); mul2.b(sm2.sum); mul2.clk(clk);
 
   // Lyon's higher powers: square again (t⁴, t⁸).

@@ -88,9 +88,9 @@ Schlick::Schlick(Place& place, std::string name, const Signal* clk_in, const Con
   const int f = c.frac, nb = c.n_bits;
   const Signal& load = load_stage(seq, rg1, rg2);
 
-  sm1.a(k1.y); sm1.b(rg1.q); sm1.sub(one.y); sm1.cin(one.y); // 1 − c
+  sm1.a(k1.y); sm1.b(rg1.q); sm1.subtracts(one.y); // 1 − c
   mul1.a(rg2.q); mul1.b(sm1.sum); mul1.clk(clk);             // n(1 − c): integer × word, exact
-  sm2.a(mul1.p); sm2.b(rg1.q); sm2.sub(zero.y); sm2.cin(zero.y);
+  sm2.a(mul1.p); sm2.b(rg1.q); sm2.adds(zero.y);
 
   // Normalise: e from CMP's code, m = d·2^−e through MSD's wired shifts.
   cmp.x(sm2.sum);
@@ -113,7 +113,7 @@ Schlick::Schlick(Place& place, std::string name, const Signal* clk_in, const Con
     mul6->a(msd.y); mul6->b(prom.data); mul6->clk(clk);
     k2 = std::make_unique<blocks::Constant>(*this, "K2", Format::u(2 + g, g), blocks::Constant::bits_for(Format::u(2 + g, g), 2.0));
     sm3 = std::make_unique<blocks::Adder>(*this, "Sm3", k2->y.format(), mul6->p.format(), k2->y.format(), Overflow::saturate);
-    sm3->a(k2->y); sm3->b(mul6->p); sm3->sub(one.y); sm3->cin(one.y);
+    sm3->a(k2->y); sm3->b(mul6->p); sm3->subtracts(one.y);
     mul7 = std::make_unique<blocks::Multiplier>(*this, "MUL7", prom.data.format(), sm3->sum.format(), Format::u(g, g),
                                                 Quant::round_half_even, Overflow::saturate);
     mul7->a(prom.data); mul7->b(sm3->sum); mul7->clk(clk);

@@ -15,7 +15,7 @@ VectorH::VectorH(Module& parent, std::string name, const Signal& clk, Signals3 l
       normh(*this, "NORMH", clk, {&smh.x.sum, &smh.y.sum, &smh.z.sum}, frac, 6, 2) {
   for (std::size_t i = 0; i < 3; ++i) {
     lt[i].x(la[i].q);
-    smh[i].a(norml.n(i)); smh[i].b(*v[i]); smh[i].cin(zero.y); smh[i].sub(zero.y);
+    smh[i].a(norml.n(i)); smh[i].b(*v[i]); smh[i].adds(zero.y);
     la[i].clk(clk); la[i].d(*dl[i]); la[i].ld(*la_in[i]); la[i].load(load); la[i].clr(zero.y); la[i].sub(zero.y);
   }
 }
