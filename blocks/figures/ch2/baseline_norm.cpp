@@ -129,22 +129,12 @@ BaselineNorm::BaselineNorm(Place& place, std::string name, const Signal* clk_in,
       norm(*this, "NORM", clk, {&vt.x.y, &vt.y.y, &vt.z.y}, c.frac, c.seed_bits, c.nr), out(*this, "OUT", unit(c.frac)) {
   seq.clk(clk);
   seq.start(this->start());
-  decm.a(m); decm.b(one9.y); decm.subtracts(one.y);
-  prom.addr(decm.sum);
-  ct.clk(clk); ct.ld(decm.sum); ct.load(seq.control("CT.load")); ct.en(seq.control("CT.en"));
-  ct.up(zero.y); ct.clr(zero.y);
-  const Signal* na[] = {&nax, &nay, &naz};
-  const Signal* nb[] = {&nbx, &nby, &nbz};
+  wire_delta_t_and_count(*this, seq.control("CT.en"));
+  wire_interpolator(*this, seq.control("VA.en"));
   for (std::size_t i = 0; i < 3; ++i) {
-    smd[i].a(*nb[i]); smd[i].b(*na[i]); smd[i].subtracts(one.y);
-    muld[i].clk(clk); muld[i].a(smd[i].sum); muld[i].b(prom.data);
-    naw[i].x(*na[i]);
-    va[i].clk(clk); va[i].d(muld[i].p); va[i].ld(naw[i].y);
-    va[i].load(seq.control("VA.load")); va[i].en(seq.control("VA.en"));
-    va[i].clr(zero.y); va[i].sub(zero.y);
-    vt[i].x(va[i].q);
     out[i].clk(clk); out[i].d(norm.n(i)); out[i].valid(seq.control("OUT.valid"));
   }
+  streams_into({&out.x, &out.y, &out.z}, seq.done);
   seq.status("CT.tc")(ct.tc);
 }
 

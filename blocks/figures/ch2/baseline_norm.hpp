@@ -121,11 +121,6 @@ public:
   BaselineNorm(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
       : BaselineNorm(parent, std::move(name), &clk, &start, c) {}
 
-  const Signal& n(std::size_t i) const override { return norm.n(i); }
-  const Signal& valid() override { return seq.control("OUT.valid"); }
-  const Signal& done() override { return seq.done; }
-  std::array<blocks::Sink*, 3> sinks() override { return {&out.x, &out.y, &out.z}; }
-
 private:
   template <class Place>
   BaselineNorm(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
@@ -145,5 +140,23 @@ public:
   Normaliser norm;               // NORM
   Trio<blocks::Sink> out;        // OUT
 };
+
+/// BaselineNorm's interpolator, which BaselineSpecular shares, in a
+/// device's members of these names: per lane, SmD = N_b − N_a, MULD: Δv =
+/// SmD·Δt (the PROM's word), NAW: N_a on v's bus, VA: v ← N_a on SEQ's
+/// VA.load, v += Δv on `en`, and VT: v for the normaliser.
+template <class D> void wire_interpolator(D& d, const Signal& en) {
+  const Signal* na[] = {&d.nax, &d.nay, &d.naz};
+  const Signal* nb[] = {&d.nbx, &d.nby, &d.nbz};
+  for (std::size_t i = 0; i < 3; ++i) {
+    d.smd[i].a(*nb[i]); d.smd[i].b(*na[i]); d.smd[i].subtracts(d.one.y);
+    d.muld[i].clk(d.clk); d.muld[i].a(d.smd[i].sum); d.muld[i].b(d.prom.data);
+    d.naw[i].x(*na[i]);
+    d.va[i].clk(d.clk); d.va[i].d(d.muld[i].p); d.va[i].ld(d.naw[i].y);
+    d.va[i].load(d.seq.control("VA.load")); d.va[i].en(en);
+    d.va[i].clr(d.zero.y); d.va[i].sub(d.zero.y);
+    d.vt[i].x(d.va[i].q);
+  }
+}
 
 } // namespace hwsim::figures

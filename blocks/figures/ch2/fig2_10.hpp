@@ -79,7 +79,6 @@ public:
   /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
   Fig2_10(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
       : Fig2_10(parent, std::move(name), &clk, &start, c) {}
-  const Signal& done() override { return seq.done; }
 
 private:
   template <class Place>

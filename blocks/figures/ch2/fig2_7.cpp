@@ -154,10 +154,7 @@ Fig2_7::Fig2_7(Place& place, std::string name, const Signal* clk_in, const Signa
   seq.start(this->start());
 
   // Δt = 1/(m − 1) and the pixel count.
-  decm.a(m); decm.b(one9.y); decm.subtracts(one.y);
-  prom.addr(decm.sum);
-  ct.clk(clk); ct.ld(decm.sum); ct.load(seq.control("CT.load")); ct.en(seq.control("CT.en"));
-  ct.up(zero.y); ct.clr(zero.y);
+  wire_delta_t_and_count(*this, seq.control("CT.en"));
 
   // The device's inputs: set-up (N_a, N_b), a halving (L, midpoint), the
   // next segment (R, STK's top).
@@ -211,6 +208,7 @@ Fig2_7::Fig2_7(Place& place, std::string name, const Signal* clk_in, const Signa
     out[i].d(li.n(i));
     out[i].valid(seq.control("OUT.valid"));
   }
+  streams_into({&out.x, &out.y, &out.z}, seq.done);
 
   seq.status("Stop")(cmp.lt);
   seq.status("Leaf")(ctl.tc);

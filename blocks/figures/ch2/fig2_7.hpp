@@ -152,11 +152,6 @@ public:
   Fig2_7(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
       : Fig2_7(parent, std::move(name), &clk, &start, c) {}
 
-  const Signal& n(std::size_t i) const override { return li.n(i); }
-  const Signal& valid() override { return seq.control("OUT.valid"); }
-  const Signal& done() override { return seq.done; }
-  std::array<blocks::Sink*, 3> sinks() override { return {&out.x, &out.y, &out.z}; }
-
 private:
   template <class Place>
   Fig2_7(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);

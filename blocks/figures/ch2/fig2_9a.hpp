@@ -34,7 +34,6 @@ public:
   /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
   Fig2_9a(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
       : Fig2_9a(parent, std::move(name), &clk, &start, c) {}
-  const Signal& done() override { return seq.done; }
 
 private:
   template <class Place>

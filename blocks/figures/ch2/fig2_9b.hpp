@@ -91,7 +91,6 @@ public:
   /// Inside `parent`, on its clock and start.
   Fig2_9b(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
       : Fig2_9b(parent, std::move(name), &clk, &start, c) {}
-  const Signal& done() override { return seq.done; }
 
 private:
   template <class Place>

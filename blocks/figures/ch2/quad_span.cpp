@@ -48,11 +48,11 @@ void QuadraticSpan::wire_common(microcode::Sequencer& seq, std::array<const Sign
   seq.status("CT.tc")(ct.tc);
   blocks::Sink* s[3] = {&nx, &ny, &nz};
   for (int i = 0; i < 3; ++i) {
-    out_[static_cast<std::size_t>(i)] = s[i];
     s[i]->clk(clk);
     s[i]->d(*out[static_cast<std::size_t>(i)]);
     s[i]->valid(seq.control("OUT.valid"));
   }
+  streams_into({&nx, &ny, &nz}, seq.done);
 }
 
 } // namespace hwsim::figures

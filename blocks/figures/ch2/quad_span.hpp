@@ -66,10 +66,6 @@ public:
   };
 
   const quad::Formats& formats() const { return fm_; }
-  const Signal& n(std::size_t i) const override { return out_[i]->d.signal(); }
-  const Signal& valid() override { return out_[0]->valid.signal(); }
-  std::array<blocks::Sink*, 3> sinks() override { return {&nx, &ny, &nz}; }
-
 
 protected:
   /// `ct_offset`: CT is loaded with m − ct_offset. `q_frac`: the fraction of
@@ -78,14 +74,14 @@ protected:
   template <class Place>
   QuadraticSpan(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c,
                 int ct_offset, int q_frac);
-  /// Binds CT and the sinks to `seq`, and the sinks' data to `out` (s2.F words).
+  /// Binds CT and the sinks to `seq`, and the sinks' data to `out` (s2.F
+  /// words): the span's stream, which ends with `seq`'s done.
   /// CT loads SmM's m − offset, or `ct_load` where given (a scheme that
   /// counts something other than pixels wires it from SmM).
   void wire_common(microcode::Sequencer& seq, std::array<const Signal*, 3> out, const Signal* ct_load = nullptr);
 
 private:
   quad::Formats fm_;
-  std::array<blocks::Sink*, 3> out_{};
 
 public:
   blocks::Constant zero, one; // tie-offs

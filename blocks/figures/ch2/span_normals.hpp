@@ -2,7 +2,8 @@
 // end normals N_a, N_b and its length m in input registers (pins the host
 // loads), and one pixel normal a clock out with its strobe — the baseline's
 // normaliser, Fig. 2.7's linear interpolators, the quadratic schemes' output
-// words. Its done is its sequencer's.
+// words. Its done is its sequencer's; its pixel normals and their strobe
+// are what its sinks store and on what.
 #pragma once
 
 #include "blocks/figures/device.hpp"
@@ -22,14 +23,14 @@ public:
   Signal nbx, nby, nbz; // N_b
   Signal m;             // span length, both ends included
 
-  /// The pixel normal of this clock, component i (s2.F).
-  virtual const Signal& n(std::size_t i) const = 0;
-  /// High in a clock that streams a pixel.
-  virtual const Signal& valid() = 0;
+  /// The pixel normal of this clock, component i (s2.F): sink i's word.
+  const Signal& n(std::size_t i) const { return sinks_[i]->d.signal(); }
+  /// High in a clock that streams a pixel: the sinks' strobe.
+  const Signal& valid() const { return sinks_[0]->valid.signal(); }
   /// The span has finished (the sequencer's done).
-  virtual const Signal& done() = 0;
+  const Signal& done() const { return *done_; }
   /// The sinks that store the stream (x, y, z), which whoever loads a span clears.
-  virtual std::array<blocks::Sink*, 3> sinks() = 0;
+  std::array<blocks::Sink*, 3> sinks() const { return sinks_; }
 
   /// The end normals' and the pixels' word, s2.F.
   static Format unit(int frac) { return Format::s(frac + 2, frac); }
@@ -46,11 +47,33 @@ protected:
         nby(*this, "nby", unit(frac)), nbz(*this, "nbz", unit(frac)), m(*this, "m", m_format()) {
     for (Signal* s : {&nax, &nay, &naz, &nbx, &nby, &nbz, &m}) s->set_external();
   }
+  /// Names the sinks the device streams into (x, y, z, their d and valid
+  /// wired) and its sequencer's done: what n(), valid(), sinks() and done()
+  /// return. Once, in the device's constructor.
+  void streams_into(std::array<blocks::Sink*, 3> sinks, const Signal& done) {
+    sinks_ = sinks;
+    done_ = &done;
+  }
+
+private:
+  std::array<blocks::Sink*, 3> sinks_{};
+  const Signal* done_ = nullptr;
 };
 
 /// Contents of the Δt PROM addressed by m − 1 (0…255): word k = 1/k rounded
 /// to nearest in `f` (u1.T); word 0 (m = 1, outside the domain) holds 1 so
 /// the hardware still ends.
 std::vector<std::uint64_t> reciprocal_words(Format f);
+
+/// Δt = 1/(m − 1) and the pixel count of a device that steps t by Δt a
+/// pixel (BaselineNorm, Fig2_7, BaselineSpecular), in its members of the
+/// names below: DECM = m − 1 addresses the Δt PROM (reciprocal_words) and
+/// is CT's load value; CT loads on SEQ's CT.load and counts down on `en`.
+template <class D> void wire_delta_t_and_count(D& d, const Signal& en) {
+  d.decm.a(d.m); d.decm.b(d.one9.y); d.decm.subtracts(d.one.y);
+  d.prom.addr(d.decm.sum);
+  d.ct.clk(d.clk); d.ct.ld(d.decm.sum); d.ct.load(d.seq.control("CT.load")); d.ct.en(en);
+  d.ct.up(d.zero.y); d.ct.clr(d.zero.y);
+}
 
 } // namespace hwsim::figures

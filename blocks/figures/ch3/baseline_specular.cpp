@@ -76,21 +76,10 @@ BaselineSpecular::BaselineSpecular(Simulator& sim, std::string name, const Confi
   wg.in(0)(seq.control("GO")); wg.in(1)(zero.y); wg.sel(busy);
   wo.in(0)(seq.control("OUT.we")); wo.in(1)(zero.y); wo.sel(busy);
   // The span's interpolator, as baseline_norm's.
-  decm.a(m); decm.b(one9.y); decm.subtracts(one.y);
-  prom.addr(decm.sum);
-  ct.clk(clk); ct.ld(decm.sum); ct.load(seq.control("CT.load")); ct.en(wg.y);
-  ct.up(zero.y); ct.clr(zero.y);
-  const Signal* na[] = {&nax, &nay, &naz};
-  const Signal* nb[] = {&nbx, &nby, &nbz};
+  wire_delta_t_and_count(*this, wg.y);
+  wire_interpolator(*this, wg.y);
   const Signal* h[] = {&hx, &hy, &hz};
   for (std::size_t i = 0; i < 3; ++i) {
-    smd[i].a(*nb[i]); smd[i].b(*na[i]); smd[i].subtracts(one.y);
-    muld[i].clk(clk); muld[i].a(smd[i].sum); muld[i].b(prom.data);
-    naw[i].x(*na[i]);
-    va[i].clk(clk); va[i].d(muld[i].p); va[i].ld(naw[i].y);
-    va[i].load(seq.control("VA.load")); va[i].en(wg.y);
-    va[i].clr(zero.y); va[i].sub(zero.y);
-    vt[i].x(va[i].q);
     mulh[i].clk(clk); mulh[i].a(norm.n(i)); mulh[i].b(*h[i]);
     smh.in(static_cast<unsigned>(i))(mulh[i].p);
   }
