@@ -69,7 +69,7 @@ public:
   /// Inside `parent` on its clock, the pins kept; cos_stream() gives COSN its operand and start.
   Cosn(Module& parent, std::string name, const Signal& clk, const Config& c) : Cosn(parent, std::move(name), &clk, c) {}
   /// Inside a parent: one powering run of `cos` (and the exponent pin n) on each `go`.
-  void cos_stream(const Signal& cos, const Signal& go) { unit.connect(clk, go, cos, n); }
+  void cos_stream(const Signal& cos, const Signal& go) override { unit.connect(clk, go, cos, n); }
 
 private:
   template <class Place> Cosn(Place& place, std::string name, const Signal* clk, const Config& c);

@@ -47,13 +47,6 @@ public:
   /// Inside `parent` on its clock, the pins kept: the parent streams cos γ
   /// into RG1 (cos_stream) and starts the load of RG2–RG5 (start_on).
   Fig3_6(Module& parent, std::string name, const Signal& clk, const Config& c) : Fig3_6(parent, std::move(name), &clk, c) {}
-  /// RG1 ← `cos` on `load` (the parent's strobe), one pixel a clock.
-  void cos_stream(const Signal& cos, const Signal& load) {
-    rg1.d(cos);
-    rg1.en(load);
-  }
-  /// The start of the load program.
-  void start_on(const Signal& go) { seq.start(go); }
 
   /// The clamp PROM's word for exponent n (raw, in cos γ's format with F
   /// fraction bits): the largest cos γ word strictly below 1 − 1/a(n), so that

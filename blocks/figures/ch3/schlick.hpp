@@ -33,13 +33,6 @@ public:
   Schlick(Simulator& sim, std::string name, const Config& c) : Schlick(sim, std::move(name), nullptr, c) {}
   /// Inside `parent` on its clock, the pins kept (cos_stream, start_on as Fig3_6's).
   Schlick(Module& parent, std::string name, const Signal& clk, const Config& c) : Schlick(parent, std::move(name), &clk, c) {}
-  /// RG1 ← `cos` on `load` (the parent's strobe), one pixel a clock.
-  void cos_stream(const Signal& cos, const Signal& load) {
-    rg1.d(cos);
-    rg1.en(load);
-  }
-  /// The start of the load program.
-  void start_on(const Signal& go) { seq.start(go); }
 
   /// The reciprocal seed of interval j of m ∈ [1, 2) (2^k intervals): the
   /// reciprocal of its midpoint, which levels |1 − m·r| at both ends.

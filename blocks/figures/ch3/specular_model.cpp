@@ -12,6 +12,8 @@
 
 #include "microcode/sequencer.hpp"
 
+#include <stdexcept>
+
 namespace hwsim::figures {
 
 template <class Place>
@@ -33,6 +35,8 @@ template SpecularModel::SpecularModel(Module&, std::string, const Signal*, int, 
 
 const Signal& SpecularModel::load_stage(microcode::Sequencer& seq, blocks::Register& rg1, blocks::Register& rg2) {
   const Signal& load = seq.control("RG.en");
+  rg1_ = &rg1;
+  seq_ = &seq;
   seq.clk(clk);
   rg1.clk(clk); rg1.clr(zero.y);
   if (!parent()) {
@@ -42,6 +46,17 @@ const Signal& SpecularModel::load_stage(microcode::Sequencer& seq, blocks::Regis
   }
   rg2.clk(clk); rg2.d(n); rg2.en(load); rg2.clr(zero.y);
   return load;
+}
+
+void SpecularModel::cos_stream(const Signal& cos, const Signal& strobe) {
+  if (rg1_ == nullptr) throw std::logic_error(path() + ": no load stage to stream cos γ into");
+  rg1_->d(cos);
+  rg1_->en(strobe);
+}
+
+void SpecularModel::start_on(const Signal& go) {
+  if (seq_ == nullptr) throw std::logic_error(path() + ": no load program to start");
+  seq_->start(go);
 }
 
 void SpecularModel::colour_stage(const Signal& w, const Signal& load) {

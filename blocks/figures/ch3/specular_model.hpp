@@ -28,6 +28,12 @@ public:
   /// cos γ's word, s2.F; ks·I_light's, u1.F.
   static Format cos_format(int frac) { return Format::s(2 + frac, frac); }
   static Format ks_format(int frac) { return Format::u(1 + frac, frac); }
+  /// Inside a parent: cos γ from `cos`, one pixel on each of the parent's
+  /// `strobe` — RG1 ← cos on it, for a model with a load stage (Cosn runs
+  /// its unit instead).
+  virtual void cos_stream(const Signal& cos, const Signal& strobe);
+  /// Inside a parent: the start of the load stage's program.
+  void start_on(const Signal& go);
 
 protected:
   /// `fw` is the format of the W word the colour stage multiplies. At the
@@ -37,7 +43,7 @@ protected:
   /// Wires the load program's sequencer `seq` and the operand registers
   /// RG1 (cos γ) and RG2 (n), both loaded on its RG.en, which it returns.
   /// Alone, the sequencer starts on the start pin and RG1 takes the cos γ
-  /// pin; inside a parent, its cos_stream() and start_on() wire them.
+  /// pin; inside a parent, cos_stream() and start_on() wire them.
   const Signal& load_stage(microcode::Sequencer& seq, blocks::Register& rg1, blocks::Register& rg2);
   /// Wires MUL3–MUL5 to the W word and RG3–RG5 to their load enable.
   void colour_stage(const Signal& w, const Signal& load);
@@ -57,6 +63,8 @@ public:
 
 private:
   const Signal* w_ = nullptr;
+  blocks::Register* rg1_ = nullptr;      // load_stage's
+  microcode::Sequencer* seq_ = nullptr; // load_stage's
 };
 
 } // namespace hwsim::figures

@@ -26,13 +26,8 @@ Distribution::Distribution(Module& parent, std::string name, const Nets& in, Brd
   }
   gb = std::make_unique<blocks::KeyBlock>(*this, "GB", Format::bit());
   gb->d(*in.brdf_load); gb->open(*in.hl);
-  if (schlick) {
-    schlick->cos_stream(*in.cos, *load);
-    schlick->start_on(gb->y);
-  } else {
-    quadratic->cos_stream(*in.cos, *load);
-    quadratic->start_on(gb->y);
-  }
+  model_->cos_stream(*in.cos, *load);
+  model_->start_on(gb->y);
 }
 
 const Signal& Distribution::done() const {
