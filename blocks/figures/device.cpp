@@ -27,6 +27,15 @@ Device::Device(Simulator& sim, std::string name, const Signal*, const Signal*, P
 Device::Device(Module& parent, std::string name, const Signal* clock, const Signal* go, Pins pins)
     : Device(parent, std::move(name), *clock, go, pins) {}
 
+Device::Device(const Placement& at, std::string name)
+    : Module(*at.sim, at.parent, std::move(name)),
+      clk_pin_(at.parent == nullptr || at.pins == Pins::keep ? pin(*this, "clk") : nullptr),
+      start_pin_(at.parent == nullptr || at.pins == Pins::keep ? pin(*this, "start") : nullptr),
+      clock_gen_(at.parent == nullptr ? std::make_unique<Clock>(*this, *clk_pin_) : nullptr),
+      clk(at.parent == nullptr ? *clk_pin_ : *at.clock), start_(at.parent == nullptr ? start_pin_.get() : at.go) {
+  if (at.parent == nullptr) start_pin_->set_external();
+}
+
 const Signal& Device::start() const {
   if (!start_) throw std::logic_error(path() + ": no start was given to this device");
   return *start_;

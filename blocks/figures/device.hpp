@@ -35,6 +35,21 @@ enum class Pins : std::uint8_t {
   keep, ///< its clk and start pins stay, unconnected (see the file comment)
 };
 
+/// Where a device is built, as a value, for a device whose caller chooses:
+/// at the top of `sim` (converted from the Simulator), or inside `parent` on
+/// the parent's `clock` and `go`, keeping its own pins or not.
+struct Placement {
+  Placement(Simulator& sim) : sim(&sim) {} // NOLINT(google-explicit-constructor): a device "on" a simulator
+  Placement(Module& parent, const Signal& clock, const Signal& go, Pins pins = Pins::keep)
+      : sim(&parent.sim()), parent(&parent), clock(&clock), go(&go), pins(pins) {}
+
+  Simulator* sim;
+  Module* parent = nullptr; ///< nullptr: the top
+  const Signal* clock = nullptr;
+  const Signal* go = nullptr;
+  Pins pins = Pins::none;
+};
+
 class Device : public Module {
   // First, so that they exist when the references below bind to them.
   std::unique_ptr<Signal> clk_pin_, start_pin_;
@@ -64,6 +79,8 @@ protected:
   /// Inside `parent`, combinational: a clock (its multipliers' latency
   /// input) and no start, no pins.
   Device(Module& parent, std::string name, const Signal& clock);
+  /// The first two as one, where `at` says which.
+  explicit Device(const Placement& at, std::string name);
   /// The first two with one parameter list, for a device's constructor
   /// template over its place (Simulator or Module): at the top `clock`, `go`
   /// and `pins` are not used.

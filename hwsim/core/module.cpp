@@ -22,6 +22,17 @@ Module::Module(Module& parent, std::string name)
   parent.children_.push_back(this);
 }
 
+Module::Module(Simulator& sim, Module* parent, std::string name) : sim_(&sim), parent_(parent), name_(std::move(name)) {
+  sim.require_not_elaborated("add a module");
+  if (parent == nullptr) {
+    sim.register_top(*this);
+    return;
+  }
+  if (parent->sim_ != &sim)
+    throw std::invalid_argument(fmt::format("{}: cannot hold {}: it belongs to another simulator", parent->path(), name_));
+  parent->children_.push_back(this);
+}
+
 void Module::adopt(Module& child, std::string name) {
   sim_->require_not_elaborated("adopt a module");
   if (child.sim_ != sim_ || child.parent_ != nullptr)

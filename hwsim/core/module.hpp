@@ -25,6 +25,9 @@ public:
   Module(Simulator& sim, std::string name);
   /// A child of `parent`, named by it (the instance label of the figure).
   Module(Module& parent, std::string name);
+  /// A child of `parent` if one is given, else a top-level module of `sim`:
+  /// for a module whose place its caller chooses (figures::Placement).
+  Module(Simulator& sim, Module* parent, std::string name);
   virtual ~Module() = default;
   Module(const Module&) = delete;
   Module& operator=(const Module&) = delete;

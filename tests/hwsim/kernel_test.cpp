@@ -1271,3 +1271,22 @@ TEST_CASE("a timed process scheduled for the current time runs after its schedul
   CHECK(ping(sim, 2, 0, 40, 40) == std::vector<std::string>{"P@40", "Q@40", "P@40", "Q@40"});
   CHECK(sim.now() == 40);
 }
+
+TEST_CASE("a module whose caller chooses its place is a top without a parent and a child with one") {
+  Simulator sim, other;
+  Module top(sim, nullptr, "top");
+  Module child(sim, &top, "child");
+  Module plain(top, "plain");
+  CHECK(sim.tops() == std::vector<Module*>{&top});
+  CHECK(top.children() == std::vector<Module*>{&child, &plain});
+  CHECK(child.path() == "top.child");
+  CHECK(top.path() == "top");
+  // A parent of another simulator is refused, naming both.
+  try {
+    Module stray(other, &top, "stray");
+    FAIL("a child in another simulator's module was accepted");
+  } catch (const std::invalid_argument& e) {
+    CHECK(std::string(e.what()) == "top: cannot hold stray: it belongs to another simulator");
+  }
+  CHECK(top.children().size() == 2);
+}

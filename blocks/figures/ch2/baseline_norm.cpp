@@ -113,10 +113,8 @@ Normaliser::Normaliser(Module& parent, std::string name, const Signal& clk, std:
 
 // ---- the device ----
 
-template <class Place>
-BaselineNorm::BaselineNorm(Place& place, std::string name, const Signal* clk_in, const Signal* start_in,
-                           const Config& c)
-    : SpanNormals(place, std::move(name), clk_in, start_in, c.frac), zero(*this, "ZERO", Format::bit(), 0),
+BaselineNorm::BaselineNorm(const Placement& at, std::string name, const Config& c)
+    : SpanNormals(at, std::move(name), c.frac), zero(*this, "ZERO", Format::bit(), 0),
       one(*this, "ONE", Format::bit(), 1), seq(*this, "SEQ", c.program), one9(*this, "ONE9", Format::u(9, 0), 1),
       decm(*this, "DECM", Format::u(9, 0)),
       prom(*this, "PROM", Format::u(9, 0), t_format(c.frac), reciprocal_words(t_format(c.frac)),
@@ -138,7 +136,5 @@ BaselineNorm::BaselineNorm(Place& place, std::string name, const Signal* clk_in,
   seq.status("CT.tc")(ct.tc);
 }
 
-template BaselineNorm::BaselineNorm(Simulator&, std::string, const Signal*, const Signal*, const Config&);
-template BaselineNorm::BaselineNorm(Module&, std::string, const Signal*, const Signal*, const Config&);
 
 } // namespace hwsim::figures

@@ -115,17 +115,10 @@ public:
   static Format v_format(int f) { return Format::s(f + 13, f + 10); }
   static Format t_format(int f) { return Format::u(f + 11, f + 10); }
 
-  /// Alone, on its own pins.
-  BaselineNorm(Simulator& sim, std::string name, const Config& c) : BaselineNorm(sim, std::move(name), nullptr, nullptr, c) {}
-  /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
-  BaselineNorm(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
-      : BaselineNorm(parent, std::move(name), &clk, &start, c) {}
+  /// Alone, on its own pins (`sim`), or inside a parent on its clock and
+  /// start (`{parent, clk, start}`: Fig. 4.10's BVNT).
+  BaselineNorm(const Placement& at, std::string name, const Config& c);
 
-private:
-  template <class Place>
-  BaselineNorm(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
-
-public:
   blocks::Constant zero, one;    // tie-offs
   microcode::Sequencer seq;      // SEQ
   blocks::Constant one9;         // 1, for m − 1

@@ -18,9 +18,8 @@ Fig2_10Lane::Fig2_10Lane(Module& parent, std::string name, const Signal& clk, co
 
 // CT is loaded with m − 2, as in Fig. 2.9a: the loop emits m − 1 pixels and
 // the last instruction the m-th.
-template <class Place>
-Fig2_10::Fig2_10(Place& place, std::string name, const Signal* clk_in, const Signal* start_in, const Config& c)
-    : QuadraticSpan(place, std::move(name), clk_in, start_in, c, 2, c.frac + quad::kFdGuardBits),
+Fig2_10::Fig2_10(const Placement& at, std::string name, const Config& c)
+    : QuadraticSpan(at, std::move(name), c, 2, c.frac + quad::kFdGuardBits),
       x(*this, "X", clk, gpq.x, qx.y, dt.data, quad::fd_format(formats().F), formats().unit()),
       y(*this, "Y", clk, gpq.y, qy.y, dt.data, quad::fd_format(formats().F), formats().unit()),
       z(*this, "Z", clk, gpq.z, qz.y, dt.data, quad::fd_format(formats().F), formats().unit()),
@@ -37,7 +36,5 @@ Fig2_10::Fig2_10(Place& place, std::string name, const Signal* clk_in, const Sig
   wire_common(seq, {&x.trn.y, &y.trn.y, &z.trn.y});
 }
 
-template Fig2_10::Fig2_10(Simulator&, std::string, const Signal*, const Signal*, const Config&);
-template Fig2_10::Fig2_10(Module&, std::string, const Signal*, const Signal*, const Config&);
 
 } // namespace hwsim::figures

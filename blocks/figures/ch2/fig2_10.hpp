@@ -74,17 +74,10 @@ public:
   static std::uint64_t clocks_for(unsigned m) { return m + 3ull; }
   const Fig2_10Lane& lane(int i) const { return i == 0 ? x : i == 1 ? y : z; }
 
-  /// Alone, on its own pins.
-  Fig2_10(Simulator& sim, std::string name, const Config& c) : Fig2_10(sim, std::move(name), nullptr, nullptr, c) {}
-  /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
-  Fig2_10(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
-      : Fig2_10(parent, std::move(name), &clk, &start, c) {}
+  /// Alone, on its own pins (`sim`), or inside a parent on its clock and
+  /// start (`{parent, clk, start}`: Fig. 4.10's BVNT).
+  Fig2_10(const Placement& at, std::string name, const Config& c);
 
-private:
-  template <class Place>
-  Fig2_10(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
-
-public:
   Fig2_10Lane x, y, z;      // X, Y, Z
   microcode::Sequencer seq; // SEQ: uPC + CROM
 };

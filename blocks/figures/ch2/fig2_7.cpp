@@ -115,9 +115,8 @@ LinearInterpolator::LinearInterpolator(Module& parent, std::string name, const S
 
 // ---- the device ----
 
-template <class Place>
-Fig2_7::Fig2_7(Place& place, std::string name, const Signal* clk_in, const Signal* start_in, const Config& c)
-    : SpanNormals(place, std::move(name), clk_in, start_in, c.frac), frac_(c.frac),
+Fig2_7::Fig2_7(const Placement& at, std::string name, const Config& c)
+    : SpanNormals(at, std::move(name), c.frac), frac_(c.frac),
       zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1), seq(*this, "SEQ", c.program),
       one9(*this, "ONE9", Format::u(9, 0), 1),
       decm(*this, "DECM", Format::u(9, 0)),
@@ -220,7 +219,5 @@ Fig2_7::Fig2_7(Place& place, std::string name, const Signal* clk_in, const Signa
   seq.status("CT.tc")(ct.tc);
 }
 
-template Fig2_7::Fig2_7(Simulator&, std::string, const Signal*, const Signal*, const Config&);
-template Fig2_7::Fig2_7(Module&, std::string, const Signal*, const Signal*, const Config&);
 
 } // namespace hwsim::figures

@@ -146,15 +146,11 @@ public:
 
   int frac() const { return frac_; }
 
-  /// Alone, on its own pins.
-  Fig2_7(Simulator& sim, std::string name, const Config& c) : Fig2_7(sim, std::move(name), nullptr, nullptr, c) {}
-  /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
-  Fig2_7(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
-      : Fig2_7(parent, std::move(name), &clk, &start, c) {}
+  /// Alone, on its own pins (`sim`), or inside a parent on its clock and
+  /// start (`{parent, clk, start}`: Fig. 4.10's BVNT).
+  Fig2_7(const Placement& at, std::string name, const Config& c);
 
 private:
-  template <class Place>
-  Fig2_7(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
   int frac_;
 
 public:

@@ -24,9 +24,8 @@ Fig2_9aLane::Fig2_9aLane(Module& parent, std::string name, const Signal& clk, co
 
 // CT is loaded with m − 2 (the thesis's CT ← m − 2): the loop emits m − 1
 // pixels, the last instruction the m-th.
-template <class Place>
-Fig2_9a::Fig2_9a(Place& place, std::string name, const Signal* clk_in, const Signal* start_in, const Config& c)
-    : QuadraticSpan(place, std::move(name), clk_in, start_in, c, 2, quad::Formats(c.frac).X),
+Fig2_9a::Fig2_9a(const Placement& at, std::string name, const Config& c)
+    : QuadraticSpan(at, std::move(name), c, 2, quad::Formats(c.frac).X),
       zt(*this, "ZT", formats().t(), 0), rg(*this, "Rg", formats().t()),
       mul(*this, "MUL", formats().t(), formats().t(), Format::u(1 + formats().X, formats().X), Quant::round_half_even,
           Overflow::saturate),
@@ -40,7 +39,5 @@ Fig2_9a::Fig2_9a(Place& place, std::string name, const Signal* clk_in, const Sig
   wire_common(seq, {&x.trn.y, &y.trn.y, &z.trn.y});
 }
 
-template Fig2_9a::Fig2_9a(Simulator&, std::string, const Signal*, const Signal*, const Config&);
-template Fig2_9a::Fig2_9a(Module&, std::string, const Signal*, const Signal*, const Config&);
 
 } // namespace hwsim::figures

@@ -28,18 +28,9 @@ public:
 
 class Fig2_9a final : public QuadraticSpan {
 public:
-
-  /// Alone, on its own pins.
-  Fig2_9a(Simulator& sim, std::string name, const Config& c) : Fig2_9a(sim, std::move(name), nullptr, nullptr, c) {}
-  /// Inside `parent` (Fig. 4.10's BVNT), on its clock and start.
-  Fig2_9a(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
-      : Fig2_9a(parent, std::move(name), &clk, &start, c) {}
-
-private:
-  template <class Place>
-  Fig2_9a(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
-
-public:
+  /// Alone, on its own pins (`sim`), or inside a parent on its clock and
+  /// start (`{parent, clk, start}`: Fig. 4.10's BVNT).
+  Fig2_9a(const Placement& at, std::string name, const Config& c);
 
   blocks::Constant zt;          // tie-off 0 (Rg's unused parallel load)
   blocks::AccumulatingAdder rg; // Rg (with its adder Sm1): t ← t + Δt

@@ -28,9 +28,8 @@ Fig2_9bLane::Fig2_9bLane(Module& parent, std::string name, const Signal& clk, co
 }
 
 // CT is loaded with ⌊(m − 1)/2⌋: SmM forms m − 1, CTH drops its lowest wire.
-template <class Place>
-Fig2_9b::Fig2_9b(Place& place, std::string name, const Signal* clk_in, const Signal* start_in, const Config& c)
-    : QuadraticSpan(place, std::move(name), clk_in, start_in, c, 1, quad::Formats(c.frac).X),
+Fig2_9b::Fig2_9b(const Placement& at, std::string name, const Config& c)
+    : QuadraticSpan(at, std::move(name), c, 1, quad::Formats(c.frac).X),
       cth(*this, "CTH", quad::Formats::m(), -1, quad::Formats::m()), m0(*this, "M0", quad::Formats::m(), 0, Format::bit()),
       tg(*this, "TG", clk, dt.data), x(*this, "X", clk, gpq.x, qx.y, tg.t(), formats().unit()),
       y(*this, "Y", clk, gpq.y, qy.y, tg.t(), formats().unit()),
@@ -52,7 +51,5 @@ Fig2_9b::Fig2_9b(Place& place, std::string name, const Signal* clk_in, const Sig
   wire_common(seq, {&x.trn.y, &y.trn.y, &z.trn.y}, &cth.y);
 }
 
-template Fig2_9b::Fig2_9b(Simulator&, std::string, const Signal*, const Signal*, const Config&);
-template Fig2_9b::Fig2_9b(Module&, std::string, const Signal*, const Signal*, const Config&);
 
 } // namespace hwsim::figures

@@ -86,17 +86,9 @@ public:
   /// Clocks of a span of m pixels: 2m + 3 (even m), 2m + 4 (odd m).
   static std::uint64_t clocks_for(unsigned m) { return 2ull * m + (m % 2 ? 4 : 3); }
 
-  /// Alone, on its own pins.
-  Fig2_9b(Simulator& sim, std::string name, const Config& c) : Fig2_9b(sim, std::move(name), nullptr, nullptr, c) {}
-  /// Inside `parent`, on its clock and start.
-  Fig2_9b(Module& parent, std::string name, const Signal& clk, const Signal& start, const Config& c)
-      : Fig2_9b(parent, std::move(name), &clk, &start, c) {}
-
-private:
-  template <class Place>
-  Fig2_9b(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
-
-public:
+  /// Alone, on its own pins (`sim`), or inside a parent on its clock and
+  /// start (`{parent, clk, start}`).
+  Fig2_9b(const Placement& at, std::string name, const Config& c);
 
   blocks::WiredShift cth;   // CTH: ⌊(m − 1)/2⌋, CT's load (pairs after the first), a wired right shift of SmM
   blocks::WiredShift m0;    // M0: the lowest wire of m (odd span)

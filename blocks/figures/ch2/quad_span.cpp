@@ -14,10 +14,9 @@ std::vector<std::uint64_t> delta_t_table(Format fm, Format ft) {
 
 } // namespace
 
-template <class Place>
-QuadraticSpan::QuadraticSpan(Place& place, std::string name, const Signal* clk_in, const Signal* start_in,
+QuadraticSpan::QuadraticSpan(const Placement& at, std::string name,
                              const Config& c, int ct_offset, int q_frac)
-    : SpanNormals(place, std::move(name), clk_in, start_in, c.frac), fm_(c.frac),
+    : SpanNormals(at, std::move(name), c.frac), fm_(c.frac),
       zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1),
       hn(*this, "HN", clk, {&nax, &nay, &naz}, {&nbx, &nby, &nbz}, c.h, fm_.X),
       gpq(*this, "GPQ", {&nax, &nay, &naz}, {&nbx, &nby, &nbz}, {&hn.nc(0), &hn.nc(1), &hn.nc(2)}),
@@ -33,8 +32,6 @@ QuadraticSpan::QuadraticSpan(Place& place, std::string name, const Signal* clk_i
   smm.subtracts(one.y);
 }
 
-template QuadraticSpan::QuadraticSpan(Simulator&, std::string, const Signal*, const Signal*, const Config&, int, int);
-template QuadraticSpan::QuadraticSpan(Module&, std::string, const Signal*, const Signal*, const Config&, int, int);
 
 void QuadraticSpan::wire_common(microcode::Sequencer& seq, std::array<const Signal*, 3> out, const Signal* ct_load) {
   ct.clk(clk);

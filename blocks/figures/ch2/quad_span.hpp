@@ -69,11 +69,8 @@ public:
 
 protected:
   /// `ct_offset`: CT is loaded with m − ct_offset. `q_frac`: the fraction of
-  /// the rounded Q' words QX–QZ. At the top of a simulator (`place` a
-  /// Simulator), or inside a parent Module on its `clk` and `start`.
-  template <class Place>
-  QuadraticSpan(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c,
-                int ct_offset, int q_frac);
+  /// the rounded Q' words QX–QZ. Where `at` says (SpanNormals).
+  QuadraticSpan(const Placement& at, std::string name, const Config& c, int ct_offset, int q_frac);
   /// Binds CT and the sinks to `seq`, and the sinks' data to `out` (s2.F
   /// words): the span's stream, which ends with `seq`'s done.
   /// CT loads SmM's m − offset, or `ct_load` where given (a scheme that

@@ -38,11 +38,10 @@ public:
   static Format m_format() { return Format::u(9, 0); }
 
 protected:
-  /// At the top of a simulator (`clk`, `start` unused: its own pins), or
-  /// inside a parent module on its `clk` and `start`, keeping its pins.
-  template <class Place>
-  SpanNormals(Place& place, std::string name, const Signal* clk, const Signal* start, int frac)
-      : Device(place, std::move(name), clk, start, Pins::keep), nax(*this, "nax", unit(frac)),
+  /// At the top of a simulator, on pins of its own, or inside a parent
+  /// module on its clock and start, keeping its pins (Placement).
+  SpanNormals(const Placement& at, std::string name, int frac)
+      : Device(at, std::move(name)), nax(*this, "nax", unit(frac)),
         nay(*this, "nay", unit(frac)), naz(*this, "naz", unit(frac)), nbx(*this, "nbx", unit(frac)),
         nby(*this, "nby", unit(frac)), nbz(*this, "nbz", unit(frac)), m(*this, "m", m_format()) {
     for (Signal* s : {&nax, &nay, &naz, &nbx, &nby, &nbz, &m}) s->set_external();

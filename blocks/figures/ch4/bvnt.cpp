@@ -14,14 +14,14 @@ PointNormals::PointNormals(Module& parent, std::string name, const Signal& clk, 
   const char* id = method_of(method).device;
   switch (method) {
   case Method::baseline:
-    gen = std::make_unique<BaselineNorm>(*this, id, clk, start, std::get<BaselineNorm::Config>(c));
+    gen = std::make_unique<BaselineNorm>(Placement{*this, clk, start}, id, std::get<BaselineNorm::Config>(c));
     break;
-  case Method::bisect: gen = std::make_unique<Fig2_7>(*this, id, clk, start, std::get<Fig2_7::Config>(c)); break;
+  case Method::bisect: gen = std::make_unique<Fig2_7>(Placement{*this, clk, start}, id, std::get<Fig2_7::Config>(c)); break;
   case Method::quadratic:
-    gen = std::make_unique<Fig2_9a>(*this, id, clk, start, std::get<QuadraticSpan::Config>(c));
+    gen = std::make_unique<Fig2_9a>(Placement{*this, clk, start}, id, std::get<QuadraticSpan::Config>(c));
     break;
   case Method::fwd_diff:
-    gen = std::make_unique<Fig2_10>(*this, id, clk, start, std::get<QuadraticSpan::Config>(c));
+    gen = std::make_unique<Fig2_10>(Placement{*this, clk, start}, id, std::get<QuadraticSpan::Config>(c));
     break;
   case Method::angular: throw std::logic_error("BVNT: the angular method has no point normals");
   }
