@@ -624,10 +624,11 @@ TEST_CASE("hwsim render says which schedule ran; without a C++ compiler it runs 
 TEST_CASE("hwsim render writes its PNGs without loading OpenImageIO, which only an EXR loads") {
   // The dynamic loader's own log (LD_DEBUG=files) names every library the
   // process maps, the ones dlopen() brings included.
-  const auto libraries_loaded = [](const fs::path& dir, const std::string& args) {
+  const auto libraries_loaded = [](const fs::path& dir, const std::string& args, const std::string& env = "") {
     for (const auto& e : fs::directory_iterator(dir))
       if (e.path().filename().string().starts_with("ld.")) fs::remove(e.path());
-    const Result res = run_hwsim(dir, args, "LD_DEBUG=files LD_DEBUG_OUTPUT=ld");
+    const Result res = run_hwsim(dir, args, "LD_DEBUG=files LD_DEBUG_OUTPUT=ld " + env);
+    INFO("hwsim's stderr:\n" << res.err);
     REQUIRE(res.status == 0);
     std::string log;
     for (const auto& e : fs::directory_iterator(dir))
@@ -643,7 +644,13 @@ TEST_CASE("hwsim render writes its PNGs without loading OpenImageIO, which only 
     CHECK(libraries_loaded(dir, pngs + threads).find("libOpenImageIO") == std::string::npos);
     CHECK(r::read_image(dir / "a.png").width == 80); // and the PNGs are complete
   }
-  CHECK(libraries_loaded(dir, pngs + "2 --ref-exr r.exr").find("file=libOpenImageIO") != std::string::npos);
+  // OpenImageIO brings in DCMTK, whose logger (log4cplus) starts a pool of
+  // threads as it loads. The leak checker stops every thread at exit, and
+  // when one of those is stopping at that moment it gives up and fails the
+  // run (status 1). The libraries loaded are what this case asks; the
+  // render's own leaks are checked by the two runs above.
+  CHECK(libraries_loaded(dir, pngs + "2 --ref-exr r.exr", "ASAN_OPTIONS=detect_leaks=0").find("file=libOpenImageIO") !=
+        std::string::npos);
   CHECK(fs::exists(dir / "r.exr"));
 }
 
