@@ -12,7 +12,7 @@ microcode::Program builtin_program(const std::string& id) {
 }
 
 ParamReader::ParamReader(const Params& p, std::string id)
-    : given_(p), values_(p.values), id_(std::move(id)), microcode_text_(p.microcode_text), microcode_file_(p.microcode_file) {}
+    : given_(p), values_(p.values), id_(std::move(id)) {}
 
 ParamReader::ParamReader(std::map<std::string, std::string> values, std::string id, std::string prefix)
     : values_(std::move(values)), id_(std::move(id)), prefix_(std::move(prefix)) {}
@@ -105,8 +105,9 @@ ParamReader ParamReader::block(const std::string& prefix, std::map<std::string, 
 
 microcode::Program ParamReader::program(const std::string& id) {
   microcode::Program builtin = builtin_program(id);
-  if (microcode_text_.empty()) return builtin;
-  return microcode::assemble(microcode_text_, microcode_file_, std::move(builtin.fields), std::move(builtin.status));
+  if (given_.microcode_text.empty()) return builtin;
+  return microcode::assemble(given_.microcode_text, given_.microcode_file, std::move(builtin.fields),
+                             std::move(builtin.status));
 }
 
 void ParamReader::finish() const {

@@ -68,11 +68,10 @@ private:
   double keep(const std::string& name, double v);
   std::string keep(const std::string& name, const std::string& v);
 
-  Params given_;
+  Params given_; // the user's, --microcode's text and file among them (a block's reader: none)
   std::map<std::string, std::string> values_;
   std::string id_;     // the bench, for messages
   std::string prefix_; // "bvnt." for a block's reader: how the user wrote the names
-  std::string microcode_text_, microcode_file_;
   std::vector<std::string> known_;
   std::map<std::string, std::string> in_force_;
 };
