@@ -343,25 +343,33 @@ std::string format_metrics(const Metrics& m) {
   char line[200];
   std::snprintf(line, sizeof line, "%-22s %12s %12s %12s %12s\n", "metric", "R", "G", "B", "overall");
   s += line;
-  const auto row = [&](const char* name, auto get, const char* fmt) {
-    std::snprintf(line, sizeof line, "%-22s", name);
+  // A row a metric: its name, its value in one channel, its printf format.
+  struct Row {
+    const char* name;
+    double (*get)(const ChannelMetrics&);
+    const char* fmt;
+  };
+  static constexpr Row rows[] = {
+      {"MNSE (thesis)", [](const ChannelMetrics& c) { return c.mnse; }, "%12.6g"},
+      {"  zero-denominator", [](const ChannelMetrics& c) { return static_cast<double>(c.mnse_skipped); }, "%12.0f"},
+      {"NMSE", [](const ChannelMetrics& c) { return c.nmse; }, "%12.6g"},
+      {"RMSE (levels)", [](const ChannelMetrics& c) { return c.rmse; }, "%12.4f"},
+      {"PSNR (dB)", [](const ChannelMetrics& c) { return c.psnr; }, "%12.2f"},
+      {"max |I-O| (levels)", [](const ChannelMetrics& c) { return static_cast<double>(c.max_abs); }, "%12.0f"},
+      {"fraction > 1 level", [](const ChannelMetrics& c) { return c.over_1; }, "%12.6f"},
+      {"fraction > 4 levels", [](const ChannelMetrics& c) { return c.over_4; }, "%12.6f"},
+  };
+  for (const Row& r : rows) {
+    std::snprintf(line, sizeof line, "%-22s", r.name);
     s += line;
     for (int c = 0; c <= 3; ++c) {
       const ChannelMetrics& cm = c < 3 ? m.channel[c] : m.overall;
-      std::snprintf(line, sizeof line, fmt, get(cm));
+      std::snprintf(line, sizeof line, r.fmt, r.get(cm));
       s += " ";
       s += line;
     }
     s += "\n";
-  };
-  row("MNSE (thesis)", [](const ChannelMetrics& c) { return c.mnse; }, "%12.6g");
-  row("  zero-denominator", [](const ChannelMetrics& c) { return static_cast<double>(c.mnse_skipped); }, "%12.0f");
-  row("NMSE", [](const ChannelMetrics& c) { return c.nmse; }, "%12.6g");
-  row("RMSE (levels)", [](const ChannelMetrics& c) { return c.rmse; }, "%12.4f");
-  row("PSNR (dB)", [](const ChannelMetrics& c) { return c.psnr; }, "%12.2f");
-  row("max |I-O| (levels)", [](const ChannelMetrics& c) { return static_cast<double>(c.max_abs); }, "%12.0f");
-  row("fraction > 1 level", [](const ChannelMetrics& c) { return c.over_1; }, "%12.6f");
-  row("fraction > 4 levels", [](const ChannelMetrics& c) { return c.over_4; }, "%12.6f");
+  }
   return s;
 }
 

@@ -6,7 +6,7 @@
 
 namespace hwsim::schematics {
 
-void load_ends(figures::SpanNormals& dev, const std::vector<double>& na, const std::vector<double>& nb, double m) {
+void load_ends(figures::SpanNormals& dev, std::span<const double> na, std::span<const double> nb, double m) {
   Bench::put(dev.nax, "na", na[0]); Bench::put(dev.nay, "na", na[1]); Bench::put(dev.naz, "na", na[2]);
   Bench::put(dev.nbx, "nb", nb[0]); Bench::put(dev.nby, "nb", nb[1]); Bench::put(dev.nbz, "nb", nb[2]);
   Bench::put(dev.m, "m", m);

@@ -7,13 +7,14 @@
 #include "blocks/figures/trio.hpp"
 #include "blocks/primitives/sink.hpp"
 
+#include <span>
 #include <string>
 
 namespace hwsim::schematics {
 
-/// Writes na, nb and the span length `m` into the generator's pins, in that
-/// order (InputError naming the port if a value does not fit).
-void load_ends(figures::SpanNormals& dev, const std::vector<double>& na, const std::vector<double>& nb, double m);
+/// Writes na, nb (three components each) and the span length `m` into the
+/// generator's pins, in that order (InputError naming the port if a value does not fit).
+void load_ends(figures::SpanNormals& dev, std::span<const double> na, std::span<const double> nb, double m);
 
 /// Empty while no sink holds more than `m` words, else what does ("OUT
 /// holds 17 normals for a span of 16 pixels").

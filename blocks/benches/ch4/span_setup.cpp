@@ -27,6 +27,7 @@
 //
 #include "blocks/benches/ch4/span_setup.hpp"
 
+#include "blocks/benches/ch2/span_io.hpp"
 #include "blocks/benches/ch3/angular_setup.hpp"
 #include "blocks/benches/ch3/fig3_2.hpp"
 #include "blocks/benches/ch3/fig3_5.hpp"
@@ -190,9 +191,7 @@ bool SpanSetup::load(figures::Fig4_10& dev, const SpanInput& s) const {
   if (method_ != figures::Method::angular) {
     // BVNT's generator: the end normals.
     auto& g = *dev.bvnt->gen;
-    Bench::put(g.nax, "na", na[0]); Bench::put(g.nay, "na", na[1]); Bench::put(g.naz, "na", na[2]);
-    Bench::put(g.nbx, "nb", nb[0]); Bench::put(g.nby, "nb", nb[1]); Bench::put(g.nbz, "nb", nb[2]);
-    Bench::put(g.m, "m", m);
+    load_ends(g, na, nb, m);
     for (blocks::Sink* k : g.sinks()) k->clear(static_cast<std::size_t>(m) + 1);
     // BVN: L at the ends on a common scale (the longer one unit), its step.
     const double k = 1 / std::max(vec::norm(s.la), vec::norm(s.lb));
