@@ -8,8 +8,8 @@
 //   cpu_bench [--summary FILE] [--repeats N] [Google Benchmark flags]
 //
 // --summary (default cpu_bench.json) is written through a temporary file.
-#include "host/report/claims.hpp"
 #include "host/cli/cli_support.hpp"
+#include "host/report/claims.hpp"
 
 #include <benchmark/benchmark.h>
 

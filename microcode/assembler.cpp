@@ -103,8 +103,8 @@ std::uint64_t Program::encode(std::size_t pc) const {
 }
 
 std::string Program::listing() const {
-  std::string out = fmt::format("microprogram {} — {} instructions, {}-bit control word\n", file,
-                                code.size(), word_bits());
+  std::string out =
+      fmt::format("microprogram {} — {} instructions, {}-bit control word\n", file, code.size(), word_bits());
   const int hex_digits = (word_bits() + 3) / 4;
   for (std::size_t pc = 0; pc < code.size(); ++pc) {
     const auto& mi = code[pc];
@@ -232,8 +232,7 @@ Program assemble_text(std::string_view text, std::string file, const ControlWord
       l.label = toks[0].substr(0, toks[0].size() - 1);
       toks.erase(toks.begin());
       if (!valid_label(l.label)) error(number, fmt::format("'{}' is not a valid label", clip(l.label)));
-      else if (prog.labels.count(l.label))
-        error(number, fmt::format("label '{}' defined twice", clip(l.label)));
+      else if (prog.labels.count(l.label)) error(number, fmt::format("label '{}' defined twice", clip(l.label)));
       else prog.labels[l.label] = static_cast<int>(lines.size());
       if (toks.empty()) {
         error(number, fmt::format("label '{}' has no instruction on its line", clip(l.label)));
@@ -258,20 +257,21 @@ Program assemble_text(std::string_view text, std::string file, const ControlWord
     if (names.empty()) names = "none";
     for (std::size_t i = 0; i < std::max(mine.size(), wired.size()); ++i) {
       if (i == mine.size()) {
-        error(last_declaration, fmt::format("the device's {} '{}' is not declared (its {}: {})", what, wired[i].name,
-                                            plural, names));
+        error(last_declaration,
+              fmt::format("the device's {} '{}' is not declared (its {}: {})", what, wired[i].name, plural, names));
         return;
       }
       const std::string& name = mine[i].name;
       if (i == wired.size())
-        error(at[i], fmt::format("{} '{}' is not in the device's control word (its {}: {})", what, clip(name), plural, names));
+        error(at[i],
+              fmt::format("{} '{}' is not in the device's control word (its {}: {})", what, clip(name), plural, names));
       else if (name != wired[i].name)
         error(at[i], fmt::format("{} '{}' is not the device's {} {}, '{}' (its {}: {})", what, clip(name), what, i + 1,
                                  wired[i].name, plural, names));
       else if constexpr (requires { mine[i].width; }) {
         if (mine[i].width == wired[i].width) continue;
-        error(at[i], fmt::format("{} '{}' is {} bits wide in the device, not {}", what, name, wired[i].width,
-                                 mine[i].width));
+        error(at[i],
+              fmt::format("{} '{}' is {} bits wide in the device, not {}", what, name, wired[i].width, mine[i].width));
       } else {
         continue;
       }
@@ -380,8 +380,7 @@ Program assemble_text(std::string_view text, std::string file, const ControlWord
       given[idx] = true;
       mi.values[idx] = v;
     }
-    if (mi.done && mi.branch != Branch::next)
-      error(l.number, "'done' and a branch in one instruction");
+    if (mi.done && mi.branch != Branch::next) error(l.number, "'done' and a branch in one instruction");
     prog.code.push_back(std::move(mi));
   }
 

@@ -29,12 +29,11 @@ std::vector<std::uint64_t> Sequencer::contents(const Program& p) {
 }
 
 Sequencer::Sequencer(Module& parent, std::string name, Program program)
-    : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()),
-      start(*this, "start", Format::bit()), addr(*this, "addr", Format::u(width_for(program.code.size()), 0)),
+    : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), start(*this, "start", Format::bit()),
+      addr(*this, "addr", Format::u(width_for(program.code.size()), 0)),
       upc(*this, "uPC", Format::u(width_for(program.code.size()), 0)), busy(*this, "busy", Format::bit()),
-      done(*this, "done", Format::bit()),
-      crom(*this, "CROM", Format::u(width_for(program.code.size()), 0), Format::u(program.word_bits(), 0),
-           contents(program)),
+      done(*this, "done", Format::bit()), crom(*this, "CROM", Format::u(width_for(program.code.size()), 0),
+                                               Format::u(program.word_bits(), 0), contents(program)),
       program_(std::move(program)) {
   int pos = 0;
   for (auto& f : program_.fields) {

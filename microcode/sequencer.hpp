@@ -19,12 +19,12 @@ class Sequencer final : public Module {
 public:
   Sequencer(Module& parent, std::string name, Program program);
 
-  In clk;       // clock
-  In start;     // begin the program at address 0
-  Signal addr;  // address presented to the CROM (uPC, or 0 when starting)
-  Signal upc;   // micro-program counter register
-  Signal busy;  // running
-  Signal done;  // the last run has finished (until the next start)
+  In clk;            // clock
+  In start;          // begin the program at address 0
+  Signal addr;       // address presented to the CROM (uPC, or 0 when starting)
+  Signal upc;        // micro-program counter register
+  Signal busy;       // running
+  Signal done;       // the last run has finished (until the next start)
   blocks::Prom crom; // control PROM (CROM.data is the control word)
 
   /// The control signal of field `name` ("PSm.en"); throws if unknown.

@@ -88,8 +88,8 @@ std::vector<std::string> Bench::domain_warnings(const Values& in) const {
     if (it == in.end()) continue;
     for (double v : it->second)
       if (v < p.lo || v > p.hi) {
-        w.push_back(fmt::format("{} = {} is outside the scheme's domain {}: the result is not meaningful",
-                                p.name, v, p.domain.empty() ? fmt::format("[{}, {}]", p.lo, p.hi) : p.domain));
+        w.push_back(fmt::format("{} = {} is outside the scheme's domain {}: the result is not meaningful", p.name, v,
+                                p.domain.empty() ? fmt::format("[{}, {}]", p.lo, p.hi) : p.domain));
         break;
       }
   }
@@ -108,8 +108,7 @@ const std::vector<double>& Bench::get(const Values& in, const std::string& port,
   auto it = in.find(port);
   if (it == in.end()) throw InputError(fmt::format("input {} is missing", port));
   if (it->second.size() != n)
-    throw InputError(fmt::format("input {} takes {} value{}, got {}", port, n, n == 1 ? "" : "s",
-                                 it->second.size()));
+    throw InputError(fmt::format("input {} takes {} value{}, got {}", port, n, n == 1 ? "" : "s", it->second.size()));
   return it->second;
 }
 
@@ -145,7 +144,8 @@ std::string Bench::program_file() const {
 
 void Bench::refuse_overrun() const {
   if (const std::string what = overrun(); !what.empty())
-    throw InputError(fmt::format("{}: {}: the microprogram writes more results than the span has", program_file(), what));
+    throw InputError(
+        fmt::format("{}: {}: the microprogram writes more results than the span has", program_file(), what));
 }
 
 std::uint64_t Bench::run(const Values& in, std::uint64_t max_clocks) {
@@ -167,7 +167,8 @@ std::uint64_t Bench::run_loaded(std::uint64_t max_clocks, const std::function<vo
     if (n == max_clocks) {
       // A built-in program that does not end is a bug here; the user's is their input.
       const std::string file = program_file();
-      const std::string what = fmt::format("{}: no 'done' within {} clocks (microprogram {})", path(), max_clocks, file);
+      const std::string what =
+          fmt::format("{}: no 'done' within {} clocks (microprogram {})", path(), max_clocks, file);
       if (file.rfind("builtin:", 0) == 0) throw std::runtime_error(what);
       throw InputError(what);
     }

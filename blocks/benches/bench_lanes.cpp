@@ -1,7 +1,7 @@
 #include "blocks/benches/bench_lanes.hpp"
 
-#include <fmt/format.h>
 #include <algorithm>
+#include <fmt/format.h>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -17,8 +17,7 @@ void BenchLanes::show(int l, Bench* to) {
   at = to;
   // A single instance of its own starts where its clock stands (a bench
   // made since may have the address of one seen before).
-  if (to != nullptr && to != &bench_)
-    std::erase_if(times_, [&](const Time& t) { return t.of == to; });
+  if (to != nullptr && to != &bench_) std::erase_if(times_, [&](const Time& t) { return t.of == to; });
 }
 
 BenchLanes::Time& BenchLanes::time_of(const Bench& b) {
@@ -95,8 +94,8 @@ void BenchLanes::run(std::size_t jobs, const Load& load, const Done& done, std::
       ~std::uint64_t{0}, max_clocks, reads);
 }
 
-void BenchLanes::drive(const Take& take, const Finished& finished, std::uint64_t max_cycles,
-                       std::uint64_t max_clocks, Reads reads) {
+void BenchLanes::drive(const Take& take, const Finished& finished, std::uint64_t max_cycles, std::uint64_t max_clocks,
+                       Reads reads) {
   Bench& b = bench_;
   Simulator& sim = b.sim();
   Signal& start = b.start();

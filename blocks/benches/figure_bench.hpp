@@ -14,8 +14,7 @@
 
 namespace hwsim::schematics {
 
-template <class Self, class Base = Bench>
-class FigureBench : public Base {
+template <class Self, class Base = Bench> class FigureBench : public Base {
 public:
   static const Info& static_info() {
     static const Info i{Self::about.id, Self::about.figure, Self::about.title};
@@ -23,10 +22,8 @@ public:
   }
   const Info& info() const final { return static_info(); }
   microcode::Sequencer* sequencer() override {
-    if constexpr (requires(Self& s) { s.dev.seq; })
-      return &static_cast<Self*>(this)->dev.seq;
-    else
-      return Base::sequencer();
+    if constexpr (requires(Self & s) { s.dev.seq; }) return &static_cast<Self*>(this)->dev.seq;
+    else return Base::sequencer();
   }
 
 protected:
@@ -39,8 +36,8 @@ protected:
 /// attach: a shared bench's keeps its typed device too), which refuses a
 /// parameter nobody read. A Base that reads parameters of its own (marked
 /// ReadsParams: the specular models') is given the reader first.
-template <class Self, class Device, class Base = Bench, class Config = typename Device::Config>
-class DeviceBench : public FigureBench<Self, Base> {
+template <class Self, class Device, class Base = Bench, class Config = typename Device::Config> class DeviceBench
+    : public FigureBench<Self, Base> {
 public:
   DeviceBench(Simulator& sim, ParamReader r) : DeviceBench(sim, r, std::is_base_of<ReadsParams, Base>{}) {}
 

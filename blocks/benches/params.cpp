@@ -11,8 +11,7 @@ microcode::Program builtin_program(const std::string& id) {
   return microcode::assemble(microcode::builtin(id), "builtin:microcode/" + id + ".uc");
 }
 
-ParamReader::ParamReader(const Params& p, std::string id)
-    : given_(p), values_(p.values), id_(std::move(id)) {}
+ParamReader::ParamReader(const Params& p, std::string id) : given_(p), values_(p.values), id_(std::move(id)) {}
 
 ParamReader::ParamReader(std::map<std::string, std::string> values, std::string id, std::string prefix)
     : values_(std::move(values)), id_(std::move(id)), prefix_(std::move(prefix)) {}
@@ -31,8 +30,7 @@ template <class T, class Parse> std::optional<T> number_in(const std::string& v,
     std::size_t used = 0;
     const T x = parse(v, &used);
     if (used == v.size() && x >= lo && x <= hi) return x;
-  } catch (...) {
-  }
+  } catch (...) {}
   return std::nullopt;
 }
 } // namespace
@@ -47,13 +45,13 @@ T ParamReader::number(const std::string& name, T dflt, T lo, T hi, Parse parse, 
 }
 
 int ParamReader::whole(const std::string& name, int dflt, int lo, int hi) {
-  return number(name, dflt, lo, hi, [](const std::string& t, std::size_t* used) { return std::stoi(t, used); },
-                "a whole number");
+  return number(
+      name, dflt, lo, hi, [](const std::string& t, std::size_t* used) { return std::stoi(t, used); }, "a whole number");
 }
 
 double ParamReader::real(const std::string& name, double dflt, double lo, double hi) {
-  return number(name, dflt, lo, hi, [](const std::string& t, std::size_t* used) { return std::stod(t, used); },
-                "a number");
+  return number(
+      name, dflt, lo, hi, [](const std::string& t, std::size_t* used) { return std::stod(t, used); }, "a number");
 }
 
 std::string ParamReader::choice(const std::string& name, const std::vector<std::string>& choices) {

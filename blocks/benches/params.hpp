@@ -62,8 +62,7 @@ private:
   const std::string* given(const std::string& name);
   /// whole() and real(): `parse` is std::stoi or std::stod, `kind` what the
   /// error says the value must be ("a whole number").
-  template <class T, class Parse>
-  T number(const std::string& name, T dflt, T lo, T hi, Parse parse, const char* kind);
+  template <class T, class Parse> T number(const std::string& name, T dflt, T lo, T hi, Parse parse, const char* kind);
   int keep(const std::string& name, int v);
   double keep(const std::string& name, double v);
   std::string keep(const std::string& name, const std::string& v);

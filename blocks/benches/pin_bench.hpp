@@ -35,8 +35,7 @@ inline Pin output(std::string name, std::vector<const Signal*> s, std::string me
 }
 
 /// `Base` is the bench's FigureBench, or its DeviceBench (DevicePinBench).
-template <class Self, class Base = FigureBench<Self>>
-class PinBench : public Base {
+template <class Self, class Base = FigureBench<Self>> class PinBench : public Base {
 public:
   std::vector<PortSpec> ports() const final {
     std::vector<PortSpec> out;
@@ -78,7 +77,7 @@ private:
 };
 
 /// A pin bench that builds its device from one configuration (DeviceBench).
-template <class Self, class Device, class Config = typename Device::Config>
-using DevicePinBench = PinBench<Self, DeviceBench<Self, Device, Bench, Config>>;
+template <class Self, class Device, class Config = typename Device::Config> using DevicePinBench =
+    PinBench<Self, DeviceBench<Self, Device, Bench, Config>>;
 
 } // namespace hwsim::schematics

@@ -3,8 +3,8 @@
 // parameters and microcode a user gives, and the error for bad input.
 #pragma once
 
-#include "hwsim/core/simulator.hpp"
 #include "blocks/numerics/splitmix.hpp"
+#include "hwsim/core/simulator.hpp"
 #include "hwsim/fixed/format.hpp"
 
 #include <cstdint>
@@ -49,8 +49,8 @@ struct PortSpec {
   Shape shape = Shape::scalar;
   Format format;
   std::string meaning;
-  double lo = 0, hi = 0; ///< documented domain of each element (inputs)
-  std::string domain;    ///< the domain in words
+  double lo = 0, hi = 0;       ///< documented domain of each element (inputs)
+  std::string domain;          ///< the domain in words
   std::vector<double> example; ///< inputs: the value `run` uses when none is given
   /// A vector of R, G, B (not a direction): no angle or length to compare.
   bool colour = false;
@@ -70,9 +70,9 @@ struct Table {
 };
 
 struct Params {
-  std::map<std::string, std::string> values; ///< --param NAME=VALUE
-  std::string microcode_text;                ///< empty: the built-in program
-  std::string microcode_file;                ///< its name in error messages
+  std::map<std::string, std::string> values;     ///< --param NAME=VALUE
+  std::string microcode_text;                    ///< empty: the built-in program
+  std::string microcode_file;                    ///< its name in error messages
   Scheduling scheduling = Scheduling::levelised; ///< how the simulator schedules it
 };
 

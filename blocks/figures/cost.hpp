@@ -11,17 +11,17 @@
 namespace hwsim::figures {
 
 struct Component {
-  std::string path;   ///< instance path, e.g. "fig3_3.MUL"
-  std::string kind;   ///< multiplier, adder, accumulator, register, counter, mux, comparator, prom, key
-  std::string detail; ///< widths, e.g. "24×18 → 24"
+  std::string path;     ///< instance path, e.g. "fig3_3.MUL"
+  std::string kind;     ///< multiplier, adder, accumulator, register, counter, mux, comparator, prom, key
+  std::string detail;   ///< widths, e.g. "24×18 → 24"
   std::size_t bits = 0; ///< stored bits (registers, PROMs)
 };
 
 struct Cost {
   std::vector<Component> parts;
   int multipliers = 0;
-  int adders = 0;        ///< two-operand adders (an accumulator counts one, an n-operand adder n−1)
-  int registers = 0;     ///< registers, including accumulators' and counters'
+  int adders = 0;    ///< two-operand adders (an accumulator counts one, an n-operand adder n−1)
+  int registers = 0; ///< registers, including accumulators' and counters'
   std::size_t register_bits = 0;
   int muxes = 0;
   int comparators = 0;

@@ -13,8 +13,7 @@ namespace hwsim::figures {
 template <class Block> class Trio final : public Module {
 public:
   /// Each component is built with the same arguments after its parent and name.
-  template <class... Args>
-  Trio(Module& parent, std::string name, const Args&... args)
+  template <class... Args> Trio(Module& parent, std::string name, const Args&... args)
       : Module(parent, std::move(name)), x(*this, "x", args...), y(*this, "y", args...), z(*this, "z", args...) {}
 
   Block& operator[](std::size_t i) { return i == 0 ? x : i == 1 ? y : z; }

@@ -22,7 +22,7 @@ using ld = long double;
 using Poly = std::vector<ld>; // power basis, low order first
 
 constexpr int kMaxDegree = 4;
-constexpr int kGridPoints = 20001;  // per half of the search grid
+constexpr int kGridPoints = 20001; // per half of the search grid
 constexpr int kMaxIterations = 100;
 constexpr double kConvergedSpread = 1e-9;
 
@@ -178,16 +178,15 @@ MinimaxResult remez(const Func& f, double lo, double hi, int d, ErrorKind kind) 
   double fscale = 0;
   for (std::size_t i = 0; i < G; ++i) {
     gf[i] = f(gx[i]);
-    if (!std::isfinite(gf[i]))
-      throw std::domain_error(fmt::format("remez: f({}) = {} is not finite", gx[i], gf[i]));
+    if (!std::isfinite(gf[i])) throw std::domain_error(fmt::format("remez: f({}) = {} is not finite", gx[i], gf[i]));
     fscale = std::max(fscale, std::fabs(gf[i]));
   }
   if (rel) {
     for (std::size_t i = 0; i < G; ++i)
       if (gf[i] == 0.0 || (i > 0 && std::signbit(gf[i]) != std::signbit(gf[i - 1])))
-        throw std::domain_error(fmt::format(
-            "remez: relative error needs f != 0 on [{}, {}] (f({}) = {}); fit absolute error instead", lo,
-            hi, gx[i], gf[i]));
+        throw std::domain_error(
+            fmt::format("remez: relative error needs f != 0 on [{}, {}] (f({}) = {}); fit absolute error instead", lo,
+                        hi, gx[i], gf[i]));
   }
   const auto weight = [&](double fx) -> ld { return rel ? std::fabs(static_cast<ld>(fx)) : 1.0L; };
   // Weighted errors below this are rounding noise: f is a polynomial of degree ≤ d.
@@ -203,8 +202,7 @@ MinimaxResult remez(const Func& f, double lo, double hi, int d, ErrorKind kind) 
     }
     return m;
   };
-  const auto consider = [&](std::vector<double> a, double levelled, const std::vector<double>& ref, int it,
-                            bool conv) {
+  const auto consider = [&](std::vector<double> a, double levelled, const std::vector<double>& ref, int it, bool conv) {
     const double m = grid_error_of(a);
     // A converged iterate wins over an unconverged one of (nearly) the same error.
     if (m < best.max_error * (1 - 1e-12) || (conv && !best.converged && m <= best.max_error * (1 + 1e-6))) {
@@ -279,7 +277,10 @@ MinimaxResult remez(const Func& f, double lo, double hi, int d, ErrorKind kind) 
       }
 
       // The largest |error| of each run of constant sign (alternating by construction).
-      struct Ext { std::size_t lo, hi, arg; ld v; };
+      struct Ext {
+        std::size_t lo, hi, arg;
+        ld v;
+      };
       std::vector<Ext> ex;
       for (std::size_t s = 0; s < scan.size();) {
         const bool neg = scan[s].second < 0;
@@ -329,16 +330,25 @@ MinimaxResult remez(const Func& f, double lo, double hi, int d, ErrorKind kind) 
           ld g1 = g(x1), g2 = g(x2);
           for (int i = 0; i < 60 && bb - a > 1e-15 * std::max(1.0, std::fabs(a)); ++i) {
             if (g1 > g2) {
-              bb = x2; x2 = x1; g2 = g1;
-              x1 = bb - r * (bb - a); g1 = g(x1);
+              bb = x2;
+              x2 = x1;
+              g2 = g1;
+              x1 = bb - r * (bb - a);
+              g1 = g(x1);
             } else {
-              a = x1; x1 = x2; g1 = g2;
-              x2 = a + r * (bb - a); g2 = g(x2);
+              a = x1;
+              x1 = x2;
+              g1 = g2;
+              x2 = a + r * (bb - a);
+              g2 = g(x2);
             }
           }
           const double xm = g1 > g2 ? x1 : x2;
           const ld vm = std::max(g1, g2);
-          if (vm > vbest) { vbest = vm; xbest = xm; }
+          if (vm > vbest) {
+            vbest = vm;
+            xbest = xm;
+          }
         }
         next[k] = xbest;
         emax = std::max(emax, vbest);
@@ -383,14 +393,18 @@ ErrorStats measure(const Func& f, const std::vector<double>& poly, double lo, do
   if (samples < 2) throw std::invalid_argument("measure: samples < 2");
   ErrorStats s{0.0, lo, 0.0, lo};
   for (int i = 0; i < samples; ++i) {
-    const double x = i == samples - 1
-                         ? hi
-                         : static_cast<double>(lo + (static_cast<ld>(hi) - lo) * i / (samples - 1));
+    const double x = i == samples - 1 ? hi : static_cast<double>(lo + (static_cast<ld>(hi) - lo) * i / (samples - 1));
     const double fx = f(x), px = eval_poly(poly, x);
     const double ae = std::fabs(px - fx);
     const double re = fx != 0.0 ? ae / std::fabs(fx) : (ae == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
-    if (ae > s.max_abs) { s.max_abs = ae; s.at_abs = x; }
-    if (re > s.max_rel) { s.max_rel = re; s.at_rel = x; }
+    if (ae > s.max_abs) {
+      s.max_abs = ae;
+      s.at_abs = x;
+    }
+    if (re > s.max_rel) {
+      s.max_rel = re;
+      s.at_rel = x;
+    }
   }
   return s;
 }

@@ -41,12 +41,12 @@ std::vector<double> chebyshev_fit(const Func& f, double lo, double hi, int d);
 
 /// The outcome of a Remez exchange.
 struct MinimaxResult {
-  std::vector<double> a;        ///< a0..ad, power basis in x
-  double levelled_error = 0;    ///< |E| of the last reference system solved
-  double max_error = 0;         ///< max weighted |error| of `a` on the search grid
-  std::vector<double> reference;///< the last d+2 alternation points
-  int iterations = 0;           ///< Remez iterations run in all (over every start)
-  bool converged = false;       ///< (max − min)/max of the reference extrema ≤ 1e−9
+  std::vector<double> a;         ///< a0..ad, power basis in x
+  double levelled_error = 0;     ///< |E| of the last reference system solved
+  double max_error = 0;          ///< max weighted |error| of `a` on the search grid
+  std::vector<double> reference; ///< the last d+2 alternation points
+  int iterations = 0;            ///< Remez iterations run in all (over every start)
+  bool converged = false;        ///< (max − min)/max of the reference extrema ≤ 1e−9
 };
 
 /// Remez exchange for the minimax polynomial of degree d (0..4) on [lo, hi].
@@ -76,8 +76,7 @@ struct ErrorStats {
 
 /// Errors of `poly` against f on `samples` (≥ 2) uniformly spaced points of
 /// [lo, hi], both end points included (the last point is exactly hi).
-ErrorStats measure(const Func& f, const std::vector<double>& poly, double lo, double hi,
-                   int samples = 100001);
+ErrorStats measure(const Func& f, const std::vector<double>& poly, double lo, double hi, int samples = 100001);
 
 // --- Table 3.1: piecewise-quadratic arccos (docs/THESIS.md §4.2.3) -------------------
 
@@ -100,18 +99,18 @@ struct Table31Order {
 
 struct Table31Analysis {
   Table31Row row;
-  std::array<Table31Order, 6> orders; ///< all six permutations, lexicographic
-  int best = 0;                       ///< index into orders: smallest max_abs
-  double fitted_abs = 0;              ///< max abs error of the minimax-absolute quadratic on the interval
-  std::vector<double> chebyshev;      ///< the Chebyshev-node interpolant (the thesis's method), a0..a2
-  ErrorStats chebyshev_err;           ///< its errors, unrounded
+  std::array<Table31Order, 6> orders;        ///< all six permutations, lexicographic
+  int best = 0;                              ///< index into orders: smallest max_abs
+  double fitted_abs = 0;                     ///< max abs error of the minimax-absolute quadratic on the interval
+  std::vector<double> chebyshev;             ///< the Chebyshev-node interpolant (the thesis's method), a0..a2
+  ErrorStats chebyshev_err;                  ///< its errors, unrounded
   bool printed_is_rounded_chebyshev = false; ///< best order == chebyshev rounded to 1e−3, all three
-  bool exceeds_claim = false;         ///< best order's max_rel > 0.2 % (the thesis's claim)
+  bool exceeds_claim = false;                ///< best order's max_rel > 0.2 % (the thesis's claim)
   /// Best order's max_abs > (1 + Λ)·fitted_abs + 5e−4·(1 + hi + hi²): worse than
   /// any Chebyshev-node interpolant can be (Lebesgue constant Λ = 5/3 for 3
   /// nodes) plus the worst cost of rounding each coefficient to 1e−3.
   bool not_a_fit = false;
-  std::string note;                   ///< human-readable verdict
+  std::string note; ///< human-readable verdict
 };
 
 /// For each printed row: all six orders measured, the best picked, flags set.
@@ -123,10 +122,10 @@ std::vector<Table31Analysis> analyse_table31();
 struct CoeffSet {
   std::string name;
   double lo = 0, hi = 0;
-  std::vector<double> a;  ///< a0..ad
-  std::string source;     ///< "thesis (printed)", "minimax abs", "minimax rel",
-                          ///< "minimax abs, rounded to 1e-3", ...
-  ErrorStats err;         ///< measured on [lo, hi] (measure() defaults)
+  std::vector<double> a;             ///< a0..ad
+  std::string source;                ///< "thesis (printed)", "minimax abs", "minimax rel",
+                                     ///< "minimax abs, rounded to 1e-3", ...
+  ErrorStats err;                    ///< measured on [lo, hi] (measure() defaults)
   std::optional<double> claimed_abs; ///< the thesis's claim, where it makes one
   std::optional<double> claimed_rel; ///< as a fraction (0.0012 = 0.12 %)
 };

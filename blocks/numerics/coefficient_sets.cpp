@@ -107,11 +107,8 @@ double acos_f(double x) { return std::acos(x); }
 
 std::vector<Table31Row> table31_printed() {
   return {
-      {0.0, 0.5, 1.57, -0.972, -0.144},
-      {0.5, 0.75, 1.439, -0.447, -0.677},
-      {0.75, 0.9, 0.454, 2.154, -2.397},
-      {0.9, 0.96, -5.529, 15.47, -9.806},
-      {0.96, 1.0, -33.838, 74.547, -40.535},
+      {0.0, 0.5, 1.57, -0.972, -0.144},   {0.5, 0.75, 1.439, -0.447, -0.677},    {0.75, 0.9, 0.454, 2.154, -2.397},
+      {0.9, 0.96, -5.529, 15.47, -9.806}, {0.96, 1.0, -33.838, 74.547, -40.535},
   };
 }
 
@@ -136,7 +133,8 @@ std::vector<Table31Analysis> analyse_table31() {
       ++k;
     } while (std::next_permutation(p.begin(), p.end()));
     const Table31Order& b = an.orders[static_cast<std::size_t>(an.best)];
-    an.fitted_abs = measure(acos_f, minimax_fit(acos_f, row.lo, row.hi, 2, ErrorKind::absolute), row.lo, row.hi).max_abs;
+    an.fitted_abs =
+        measure(acos_f, minimax_fit(acos_f, row.lo, row.hi, 2, ErrorKind::absolute), row.lo, row.hi).max_abs;
     an.chebyshev = chebyshev_fit(acos_f, row.lo, row.hi, 2);
     an.chebyshev_err = measure(acos_f, an.chebyshev, row.lo, row.hi);
     an.printed_is_rounded_chebyshev = true;
@@ -147,8 +145,8 @@ std::vector<Table31Analysis> analyse_table31() {
     an.not_a_fit = b.err.max_abs > (1 + kLebesgue3) * an.fitted_abs + 5e-4 * (1 + row.hi + row.hi * row.hi);
     an.note = fmt::format("best {}: max abs {:.4g} at x={:.4g}, max rel {:.4g} % at x={:.4g} (minimax abs "
                           "quadratic: {:.3g}; Chebyshev interpolant: abs {:.4g}, rel {:.4g} %){}{}{}",
-                          b.label(), b.err.max_abs, b.err.at_abs, 100 * b.err.max_rel, b.err.at_rel,
-                          an.fitted_abs, an.chebyshev_err.max_abs, 100 * an.chebyshev_err.max_rel,
+                          b.label(), b.err.max_abs, b.err.at_abs, 100 * b.err.max_rel, b.err.at_rel, an.fitted_abs,
+                          an.chebyshev_err.max_abs, 100 * an.chebyshev_err.max_rel,
                           an.printed_is_rounded_chebyshev ? "; printed = Chebyshev interpolant rounded to 1e-3" : "",
                           an.exceeds_claim ? "; exceeds the claimed 0.2 %" : "",
                           an.not_a_fit ? "; NOT A FIT in any order" : "");
@@ -259,8 +257,8 @@ std::vector<CoeffSet> inv_sqrt_sets() {
 std::vector<CoeffSet> h_sets() {
   const double lo = 0.0, hi = 1.0;
   std::vector<CoeffSet> out;
-  out.push_back(make_set(h_of_r, "thesis-3", lo, hi, {0.707, -0.341, 0.193, -0.059}, "thesis (printed)", 3.8e-4,
-                         0.00054));
+  out.push_back(
+      make_set(h_of_r, "thesis-3", lo, hi, {0.707, -0.341, 0.193, -0.059}, "thesis (printed)", 3.8e-4, 0.00054));
   add_fitted(out, h_of_r, lo, hi, 2, 0.002, 0.0036);
   add_fitted(out, h_of_r, lo, hi, 3, 3.8e-4, 0.00054);
   return out;

@@ -13,12 +13,11 @@ class AccumulatingAdder final : public Module {
 public:
   /// `f` is the accumulator's format; `fd` the addend's and `fl` the load
   /// value's (same binary point, no wider).
-  AccumulatingAdder(Module& parent, std::string name, Format f, Format fd, Format fl,
-                    Overflow ovf = Overflow::wrap)
-      : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), d(*this, "d", fd),
-        ld(*this, "ld", fl), load(*this, "load", Format::bit()), clr(*this, "clr", Format::bit()),
-        en(*this, "en", Format::bit()), sub(*this, "sub", Format::bit()), q(*this, "q", f),
-        sign(*this, "sign", Format::bit()), co(*this, "co", Format::bit()), op_{f, fd, fl, ovf} {
+  AccumulatingAdder(Module& parent, std::string name, Format f, Format fd, Format fl, Overflow ovf = Overflow::wrap)
+      : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), d(*this, "d", fd), ld(*this, "ld", fl),
+        load(*this, "load", Format::bit()), clr(*this, "clr", Format::bit()), en(*this, "en", Format::bit()),
+        sub(*this, "sub", Format::bit()), q(*this, "q", f), sign(*this, "sign", Format::bit()),
+        co(*this, "co", Format::bit()), op_{f, fd, fl, ovf} {
     detail::require_aligned(fd, f, "accumulator addend");
     detail::require_aligned(fl, f, "accumulator load value");
     if (ovf == Overflow::error) throw std::invalid_argument("an accumulator wraps or saturates");

@@ -21,12 +21,10 @@ inline void require_aligned(const Format& in, const Format& out, const char* wha
 
 class Adder final : public Module {
 public:
-  Adder(Module& parent, std::string name, Format fa, Format fb, Format fsum,
-        Overflow ovf = Overflow::wrap)
-      : Module(parent, std::move(name)), a(*this, "a", fa), b(*this, "b", fb),
-        cin(*this, "cin", Format::bit()), sub(*this, "sub", Format::bit()),
-        sum(*this, "sum", fsum), co(*this, "co", Format::bit()), sign(*this, "sign", Format::bit()),
-        op_{fa, fb, fsum, ovf} {
+  Adder(Module& parent, std::string name, Format fa, Format fb, Format fsum, Overflow ovf = Overflow::wrap)
+      : Module(parent, std::move(name)), a(*this, "a", fa), b(*this, "b", fb), cin(*this, "cin", Format::bit()),
+        sub(*this, "sub", Format::bit()), sum(*this, "sum", fsum), co(*this, "co", Format::bit()),
+        sign(*this, "sign", Format::bit()), op_{fa, fb, fsum, ovf} {
     detail::require_aligned(fa, fsum, "adder input a");
     detail::require_aligned(fb, fsum, "adder input b");
     if (ovf == Overflow::error) throw std::invalid_argument("an adder wraps or saturates");

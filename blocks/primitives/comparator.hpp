@@ -11,8 +11,8 @@ namespace hwsim::blocks {
 class Comparator final : public Module {
 public:
   Comparator(Module& parent, std::string name, Format f)
-      : Module(parent, std::move(name)), a(*this, "a", f), b(*this, "b", f),
-        lt(*this, "lt", Format::bit()), eq(*this, "eq", Format::bit()), gt(*this, "gt", Format::bit()), op_{f} {
+      : Module(parent, std::move(name)), a(*this, "a", f), b(*this, "b", f), lt(*this, "lt", Format::bit()),
+        eq(*this, "eq", Format::bit()), gt(*this, "gt", Format::bit()), op_{f} {
     cell(op_, op_sources());
     combinational<&ops::Comparator::eval>("eval", {a, b}, {lt, eq, gt});
   }

@@ -12,10 +12,10 @@ namespace hwsim::blocks {
 class Counter final : public Module {
 public:
   Counter(Module& parent, std::string name, int width)
-      : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()),
-        ld(*this, "ld", Format::u(width, 0)), load(*this, "load", Format::bit()),
-        clr(*this, "clr", Format::bit()), en(*this, "en", Format::bit()), up(*this, "up", Format::bit()),
-        q(*this, "q", Format::u(width, 0)), tc(*this, "tc", Format::bit(), 1), op_{width} {
+      : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), ld(*this, "ld", Format::u(width, 0)),
+        load(*this, "load", Format::bit()), clr(*this, "clr", Format::bit()), en(*this, "en", Format::bit()),
+        up(*this, "up", Format::bit()), q(*this, "q", Format::u(width, 0)),
+        tc(*this, "tc", Format::bit(), 1), op_{width} {
     cell(op_, op_sources());
     clocked<&ops::Counter::tick>("tick", clk, {ld, load, clr, en, up, q}, {q});
     combinational<&ops::Counter::terminal>("terminal", {q, up}, {tc});

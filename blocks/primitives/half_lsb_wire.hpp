@@ -15,8 +15,8 @@ namespace hwsim::blocks {
 class HalfLsbWire final : public Module {
 public:
   HalfLsbWire(Module& parent, std::string name, const Signal& q, int round_frac, Format out)
-      : Module(parent, std::move(name)), x(*this, "x", q.format()), y(*this, "y", out),
-        op_{q.format(), round_frac, out} {
+      : Module(parent, std::move(name)), x(*this, "x", q.format()),
+        y(*this, "y", out), op_{q.format(), round_frac, out} {
     // The tie must fall in the bits Q does not have, or it would be an adder.
     if (!(q.format().frac <= round_frac && round_frac < out.frac) || out.int_bits() < q.format().int_bits())
       throw std::invalid_argument("HalfLsbWire: the half LSB must lie below Q's lowest bit, on a bus that holds Q");

@@ -15,10 +15,10 @@ namespace hwsim::blocks {
 class LineBuffer final : public Module {
 public:
   LineBuffer(Module& parent, std::string name, Format f, int addr_bits)
-      : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), waddr(*this, "waddr", Format::u(addr_bits, 0)),
-        wdata(*this, "wdata", f), we(*this, "we", Format::bit()), raddr(*this, "raddr", Format::u(addr_bits, 0)),
-        rdata(*this, "rdata", f), mem_(std::size_t{1} << addr_bits, 0), wseq_(*this, "wseq", Format::bit()),
-        op_{f, addr_bits} {
+      : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()),
+        waddr(*this, "waddr", Format::u(addr_bits, 0)), wdata(*this, "wdata", f), we(*this, "we", Format::bit()),
+        raddr(*this, "raddr", Format::u(addr_bits, 0)), rdata(*this, "rdata", f), mem_(std::size_t{1} << addr_bits, 0),
+        wseq_(*this, "wseq", Format::bit()), op_{f, addr_bits} {
     cell(op_, op_sources()).internal.push_back(&wseq_);
     const int mem = state("mem", mem_);
     clocked<&ops::LineBuffer::tick>("tick", clk, {we, waddr, wdata, wseq_}, {wseq_}, mem);

@@ -12,8 +12,8 @@ class MultiOperandAdder final : public Module {
 public:
   MultiOperandAdder(Module& parent, std::string name, Format fin, unsigned operands, Format fsum,
                     Overflow ovf = Overflow::wrap)
-      : Module(parent, std::move(name)), sum(*this, "sum", fsum), in_(*this, operands, fin),
-        op_{fin, operands, fsum, ovf} {
+      : Module(parent, std::move(name)), sum(*this, "sum", fsum),
+        in_(*this, operands, fin), op_{fin, operands, fsum, ovf} {
     detail::require_aligned(fin, fsum, "adder operand");
     if (operands < 2) throw std::invalid_argument("a multi-operand adder needs two operands or more");
     if (ovf == Overflow::error) throw std::invalid_argument("an adder wraps or saturates");

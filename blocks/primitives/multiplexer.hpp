@@ -14,8 +14,8 @@ namespace hwsim::blocks {
 class Multiplexer final : public Module {
 public:
   Multiplexer(Module& parent, std::string name, Format f, unsigned channels)
-      : Module(parent, std::move(name)), sel(*this, "sel", Format::u(select_width(channels), 0)),
-        y(*this, "y", f), in_(*this, channels, f), op_{f, channels} {
+      : Module(parent, std::move(name)), sel(*this, "sel", Format::u(select_width(channels), 0)), y(*this, "y", f),
+        in_(*this, channels, f), op_{f, channels} {
     cell(op_, op_sources());
     combinational<&ops::Multiplexer::eval, 2>("eval", in_.wires({sel}), {y});
   }

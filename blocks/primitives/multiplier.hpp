@@ -16,11 +16,10 @@ class Multiplier final : public Module {
 public:
   /// `latency` 0 is combinational (clk may then be left tied); each further
   /// stage adds one register clocked by clk.
-  Multiplier(Module& parent, std::string name, Format fa, Format fb, Format fp,
-             Quant quant = Quant::round_half_even, Overflow ovf = Overflow::saturate,
-             unsigned latency = 0)
-      : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), a(*this, "a", fa),
-        b(*this, "b", fb), p(*this, "p", fp), stages_(latency, 0), op_{fa, fb, fp, quant, ovf, latency} {
+  Multiplier(Module& parent, std::string name, Format fa, Format fb, Format fp, Quant quant = Quant::round_half_even,
+             Overflow ovf = Overflow::saturate, unsigned latency = 0)
+      : Module(parent, std::move(name)), clk(*this, "clk", Format::bit()), a(*this, "a", fa), b(*this, "b", fb),
+        p(*this, "p", fp), stages_(latency, 0), op_{fa, fb, fp, quant, ovf, latency} {
     if (ovf == Overflow::error) throw std::invalid_argument("a multiplier wraps or saturates");
     if (fa.width + fb.width > 120) throw std::invalid_argument("multiplier operands wider than 120 bits together");
     cell(op_, op_sources());

@@ -22,8 +22,8 @@ public:
   WiredShift(Module& parent, std::string name, Format in, int k)
       : WiredShift(parent, std::move(name), in, k, Format{in.width, in.frac - k, in.is_signed}) {}
 
-  In x;     // word in
-  Signal y; // x · 2^k
+  In x;                               // word in
+  Signal y;                           // x · 2^k
   int shift() const { return op_.k; } ///< k
 
 private:

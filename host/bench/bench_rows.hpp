@@ -6,9 +6,9 @@
 
 #include "blocks/benches/ch4/fig4_10.hpp"
 #include "blocks/figures/ch3/fig3_2.hpp"
+#include "host/bench/lane_drivers.hpp"
 #include "host/bench/workload.hpp"
 #include "hwsim/schedule/schedule.hpp"
-#include "host/bench/lane_drivers.hpp"
 
 #include <chrono>
 #include <cstdint>
@@ -23,7 +23,6 @@
 
 namespace hwsim::host::bench {
 
-
 /// One run of one engine: what it did, what it hashed, how long its clock
 /// loop took (elaboration, ROM loading and file opening excluded).
 struct Run {
@@ -31,7 +30,7 @@ struct Run {
   std::uint64_t pixels = 0; ///< results delivered (frame-buffer writes, pixels)
   std::uint64_t hash = 0;
   double wall_s = 0;
-  double cpu_s = 0;         ///< CPU time of the simulating thread(s)
+  double cpu_s = 0; ///< CPU time of the simulating thread(s)
   std::uint64_t vcd_bytes = 0;
   std::uint64_t all_clocks = 0; ///< lanes: every lane's clocks together (0: clocks)
 };
@@ -120,9 +119,9 @@ struct Row {
   std::uint64_t clocks = 0;
   std::function<Run()> run; ///< throws std::runtime_error with a one-line reason
   std::vector<Run> runs;
-  std::string error;        ///< the peer failed; its speed does not count
+  std::string error; ///< the peer failed; its speed does not count
   std::optional<bool> identical;
-  int lanes = 1; ///< instances in lock-step (scheduling "lanes")
+  int lanes = 1;         ///< instances in lock-step (scheduling "lanes")
   bool exported = false; ///< a Verilog peer on hwsim's export, not on tests/peers/
 };
 

@@ -60,11 +60,13 @@ std::string table(const Case& c, const std::vector<Row>& rows, nlohmann::json& j
                       "lanes", "bit-identical");
   for (const Row& r : rows) {
     const Summary s = summarise(r);
+    // clang-format off
     nlohmann::json j{{"schematic", id}, {"engine", r.engine}, {"threads", r.threads},
                      {"trace", r.trace ? "all" : "off"}, {"clocks", r.clocks}, {"wall_s", s.wall_s},
                      {"cpu_s", s.cpu_s}, {"clocks_per_s", s.clocks_per_s}, {"pixels", s.pixels},
                      {"pixels_per_s", s.pixels_per_s}, {"bit_identical", r.identical.value_or(false)},
                      {"repeats", r.runs.size()}};
+    // clang-format on
     if (!r.runs.empty()) j["hash"] = fmt::format("{:016x}", r.runs.front().hash);
     if (!r.scheduling.empty()) j["scheduling"] = r.scheduling;
     const bool delta = r.scheduling == "delta", comp = r.scheduling == "compiled", lanes = r.scheduling == "lanes";
@@ -102,8 +104,8 @@ std::string table(const Case& c, const std::vector<Row>& rows, nlohmann::json& j
     if (r.trace) j["vcd_bytes"] = s.vcd_bytes;
     jrows.push_back(j);
     const std::string ident = !r.error.empty() ? "FAILED: " + r.error : r.identical.value_or(false) ? "yes" : "NO";
-    const std::string name = delta  ? "hwsim/delta"
-                             : comp ? "hwsim/compiled"
+    const std::string name = delta   ? "hwsim/delta"
+                             : comp  ? "hwsim/compiled"
                              : lanes ? fmt::format("hwsim/lanes×{}", r.lanes)
                                      : r.engine;
     text += fmt::format("{:<14} {:>7}  {:<5} {:>11} {:>9.3f} {:>9.3f} {:>11.3e} {:>11.3e} {:>9} {:>9} {:>9}  {}\n",

@@ -14,9 +14,9 @@
 
 #include "host/bench/bench_rows.hpp"
 #include "host/bench/export_peer.hpp"
+#include "host/bench/missing_peers.hpp"
 #include "host/hardware/tool_run.hpp"
 #include "host/io/cleanup.hpp"
-#include "host/bench/missing_peers.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -83,7 +83,8 @@ int cmd_bench(const BenchOptions& o) {
   bool own_dir = false;
   if (trace_dir.empty()) {
     std::string tmpl = (fs::temp_directory_path() / "hwsim-bench-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error(fmt::format("cannot make a temporary directory: {}", std::strerror(errno)));
+    if (!mkdtemp(tmpl.data()))
+      throw std::runtime_error(fmt::format("cannot make a temporary directory: {}", std::strerror(errno)));
     trace_dir = tmpl;
     own_dir = true;
   } else if (!fs::is_directory(trace_dir)) {
@@ -116,10 +117,12 @@ int cmd_bench(const BenchOptions& o) {
     const std::string vcd = (fs::path(trace_dir) / (id + ".vcd")).string();
 
     std::vector<Row> rows;
-    const auto hwsim_row = [&](unsigned t, bool trace, std::uint64_t clocks,
-                               Scheduling sched = Scheduling::levelised) {
+    const auto hwsim_row = [&](unsigned t, bool trace, std::uint64_t clocks, Scheduling sched = Scheduling::levelised) {
       Row r{"hwsim", sched == Scheduling::delta ? "delta" : sched == Scheduling::compiled ? "compiled" : "levelised",
-            t, trace, clocks, {}, {}, {}, {}};
+            t,       trace,
+            clocks,  {},
+            {},      {},
+            {}};
       if (t == 1) {
         r.run = [&c, clocks, trace, vcd, sched] {
           Run x = c.hwsim(clocks, trace ? vcd : "", nullptr, sched);
@@ -166,7 +169,11 @@ int cmd_bench(const BenchOptions& o) {
       r.lanes = o.lanes;
       r.run = [&c, clocks, L = o.lanes] {
         const LaneRun x = c.lanes(clocks, L);
-        return Run{.clocks = x.clocks, .pixels = x.pixels, .hash = x.hash, .wall_s = x.wall_s, .cpu_s = x.cpu_s,
+        return Run{.clocks = x.clocks,
+                   .pixels = x.pixels,
+                   .hash = x.hash,
+                   .wall_s = x.wall_s,
+                   .cpu_s = x.cpu_s,
                    .all_clocks = x.all_clocks};
       };
       rows.push_back(std::move(r));
@@ -222,16 +229,18 @@ int cmd_bench(const BenchOptions& o) {
     if (wanted("handwritten")) peer_row("handwritten", "peer_" + id + "_handwritten", false, n);
     if (wanted("verilator")) peer_row("verilator", "peer_" + id + "_verilator", false, n);
     std::string export_note, stim;
-    if (c.export_verilator && (o.engines.empty() || std::find(o.engines.begin(), o.engines.end(), "verilator") != o.engines.end())) {
+    if (c.export_verilator &&
+        (o.engines.empty() || std::find(o.engines.begin(), o.engines.end(), "verilator") != o.engines.end())) {
       if (!hardware::on_path("verilator")) {
-        notes.push_back(id + " verilator (on its export): not run, verilator is not on PATH (apt-get install verilator)");
+        notes.push_back(id +
+                        " verilator (on its export): not run, verilator is not on PATH (apt-get install verilator)");
       } else {
         std::cerr << "bench " << id << ": its export under Verilator (built once, then cached)…\n";
         stim = (fs::path(trace_dir) / (id + ".stimulus")).string();
         const ExportPeer p = prepare_fig4_10_export(stim, n);
-        export_note = fmt::format("verilator on {}: hwsim's export (hwsim verilog {}) under {}, -O3, one thread; {}\n",
-                                  id, id, p.verilator,
-                                  p.build_s > 0 ? fmt::format("built in {:.0f} s", p.build_s) : "built before (cached)");
+        export_note = fmt::format(
+            "verilator on {}: hwsim's export (hwsim verilog {}) under {}, -O3, one thread; {}\n", id, id, p.verilator,
+            p.build_s > 0 ? fmt::format("built in {:.0f} s", p.build_s) : "built before (cached)");
         Row r{"verilator", {}, 1, false, n, {}, {}, {}, {}};
         r.exported = true;
         r.run = [p, stim, n] { return run_export_peer(p, stim, n); };
@@ -334,7 +343,7 @@ int cmd_bench(const BenchOptions& o) {
     text.back() = '\n';
     // Engines that need the same step share its line.
     std::vector<std::pair<std::string, std::string>> lines; // engines, step
-    for (const auto& es : steps) { // (no structured binding: clang 14 cannot capture one)
+    for (const auto& es : steps) {                          // (no structured binding: clang 14 cannot capture one)
       auto it = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.second == es.second; });
       if (it == lines.end()) lines.emplace_back(es.first, es.second);
       else it->first += ", " + es.first;

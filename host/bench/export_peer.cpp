@@ -6,11 +6,11 @@
 // whole stimulus before its clock loop starts, and times that loop alone.
 #include "host/bench/export_peer.hpp"
 
-#include "hwsim/compiled/compiled.hpp"
+#include "host/bench/workload.hpp"
 #include "host/hardware/export.hpp"
 #include "host/hardware/tool_run.hpp"
 #include "host/io/cleanup.hpp"
-#include "host/bench/workload.hpp"
+#include "hwsim/compiled/compiled.hpp"
 
 #include <chrono>
 #include <cstring>
@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 struct Tap {
   std::string name; ///< the wrapper's output
   const Signal* signal;
-  std::string ref;  ///< the hierarchical reference, from the wrapper
+  std::string ref; ///< the hierarchical reference, from the wrapper
   int width = 1;
 };
 
@@ -204,10 +204,12 @@ std::uint64_t fnv1a(const std::string& s, std::uint64_t h) {
   return h;
 }
 
+// clang-format off
 const std::vector<std::string> verilator_flags{
     "--cc", "--exe", "--build", "-j", "2", "-O3", "--x-assign", "fast", "--x-initial", "fast", "-Wno-fatal",
     "-Wno-lint", "-Wno-style", "--top-module", "bench_top", "-CFLAGS", "-O3", "-MAKEFLAGS",
     "OPT_FAST=-O3 OPT_SLOW=-O3 OPT_GLOBAL=-O3", "-o", "harness"};
+// clang-format on
 
 } // namespace
 
@@ -219,7 +221,8 @@ ExportPeer prepare_fig4_10_export(const std::string& stimulus, std::uint64_t clo
   auto& b = static_cast<schematics::Fig4_10Bench&>(*e.bench.top);
   const verilog::Design& d = e.design;
   for (const auto& in : d.inputs)
-    if (in.width > 64) throw std::runtime_error(fmt::format("bench: fig4_10's input {} is wider than 64 bits", in.name));
+    if (in.width > 64)
+      throw std::runtime_error(fmt::format("bench: fig4_10's input {} is wider than 64 bits", in.name));
   const auto& ik = *b.dev.bvik;
   const std::vector<Tap> taps{tap(d, "tap_we", ik.fba.valid.signal()), tap(d, "tap_addr", ik.fba.d.signal()),
                               tap(d, "tap_r", ik.fb[0].d.signal()),    tap(d, "tap_g", ik.fb[1].d.signal()),

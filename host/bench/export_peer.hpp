@@ -14,10 +14,10 @@
 namespace hwsim::host::bench {
 
 struct ExportPeer {
-  std::string dir;      ///< the build: the harness and the ROM images it reads
-  std::string exe;      ///< the harness
+  std::string dir;       ///< the build: the harness and the ROM images it reads
+  std::string exe;       ///< the harness
   std::string verilator; ///< its version line
-  double build_s = 0;   ///< 0 when found in the cache
+  double build_s = 0;    ///< 0 when found in the cache
 };
 
 /// Builds fig4_10's export and its harness with Verilator (or finds the

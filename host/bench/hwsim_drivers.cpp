@@ -8,8 +8,8 @@
 #include "blocks/benches/ch3/fig3_2.hpp"
 #include "blocks/benches/ch3/fig3_6.hpp"
 #include "blocks/benches/ch4/fig4_10.hpp"
-#include "hwsim/trace/vcd.hpp"
 #include "host/bench/workload.hpp"
+#include "hwsim/trace/vcd.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -197,8 +197,9 @@ const Case bench_cases[] = {
      1'000'000, &hwsim_fig3_2, true, &lanes_fig3_2},
     {"fig3_6", "specular W and R, G, B, one pixel a clock (RG1–RG5 load every clock)", 4'000'000, 1'000'000,
      &hwsim_fig3_6, true, &lanes_fig3_6},
-    {"fig4_10", "the whole subsystem, span after span (m = 2 … 256, one light; whole spans, so a run may pass N clocks)",
-     400'000, 100'000, &hwsim_fig4_10, false, &lanes_fig4_10, true},
+    {"fig4_10",
+     "the whole subsystem, span after span (m = 2 … 256, one light; whole spans, so a run may pass N clocks)", 400'000,
+     100'000, &hwsim_fig4_10, false, &lanes_fig4_10, true},
 };
 
 std::span<const Case> cases() { return bench_cases; }

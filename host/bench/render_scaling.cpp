@@ -79,8 +79,8 @@ int cmd_render_scaling(const BenchOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
   std::string text = fmt::format("hwsim bench --render-scaling — the default scene, one thread, median of {} run{}\n",
                                  repeats, repeats == 1 ? "" : "s");
-  text += fmt::format("{:>11} {:>9} {:>9} {:>7} {:>10} {:>9} {:>10} {:>8} {:>8}\n", "size", "pixels", "shaded",
-                      "spans", "clocks", "sim CPU s", "Mclocks/s", "ns/px", "÷ first");
+  text += fmt::format("{:>11} {:>9} {:>9} {:>7} {:>10} {:>9} {:>10} {:>8} {:>8}\n", "size", "pixels", "shaded", "spans",
+                      "clocks", "sim CPU s", "Mclocks/s", "ns/px", "÷ first");
   double first = 0;
   std::string schedule;
   for (const Size& s : sizes) {
@@ -99,17 +99,17 @@ int cmd_render_scaling(const BenchOptions& o) {
     text += fmt::format("{:>11} {:>9.0f} {:>9.0f} {:>7.0f} {:>10.0f} {:>9.3f} {:>10.2f} {:>8.1f} {:>8.2f}\n",
                         fmt::format("{}×{}", s.w, s.h), last.pixels, last.shaded, last.spans, last.clocks, t,
                         last.clocks / t / 1e6, per_px, per_px / first);
+    // clang-format off
     rows.push_back({{"width", s.w}, {"height", s.h}, {"pixels", last.pixels}, {"shaded_pixels", last.shaded},
                     {"spans", last.spans}, {"clocks", last.clocks}, {"sim_cpu_s", t},
                     {"clocks_per_cpu_s", last.clocks / t}, {"ns_per_shaded_pixel", per_px},
                     {"relative", per_px / first}});
+    // clang-format on
   }
   text += fmt::format("schedule: {} (the render's default); sim CPU s: the simulation's, set-up and files aside\n",
                       schedule);
-  if (o.json)
-    std::cout << nlohmann::json{{"render_scaling", rows}, {"schedule", schedule}}.dump(2) << "\n";
-  else
-    std::cout << text;
+  if (o.json) std::cout << nlohmann::json{{"render_scaling", rows}, {"schedule", schedule}}.dump(2) << "\n";
+  else std::cout << text;
   return 0;
 }
 

@@ -22,8 +22,8 @@ enum class Kind : std::uint8_t { multiplier, adder, multi_adder, wired_shift };
 double err_lsb(i128 out, int out_frac, i128 exact, int exact_frac) {
   const int s = exact_frac - out_frac;
   if (s <= 0) return static_cast<double>(out - exact * (i128{1} << -s));
-  const i128 whole = exact >> s;                 // ⌊exact · 2^−s⌋
-  const i128 below = exact - (whole << s);       // 0 ≤ below < 2^s
+  const i128 whole = exact >> s;           // ⌊exact · 2^−s⌋
+  const i128 below = exact - (whole << s); // 0 ≤ below < 2^s
   return static_cast<double>(static_cast<long double>(out - whole) - std::ldexp(static_cast<long double>(below), -s));
 }
 } // namespace
@@ -32,7 +32,7 @@ struct BlockCheck::Entry {
   Kind kind;
   std::vector<const In*> in; // the words it reads, compared with the last change
   const Signal* out;
-  int exact_frac;            // fraction bits of the exact value (a product's: both operands')
+  int exact_frac; // fraction bits of the exact value (a product's: both operands')
   std::vector<std::uint64_t> last = std::vector<std::uint64_t>(in.size());
   bool seen = false;
 };
@@ -143,9 +143,11 @@ void BlockCheck::check() {
 nlohmann::json block_json(const std::vector<BlockStats>& stats) {
   nlohmann::json b = nlohmann::json::array();
   for (const auto& st : stats)
+    // clang-format off
     b.push_back({{"instance", st.instance}, {"kind", st.kind}, {"formats", st.formats}, {"changes", st.changes},
                  {"max_err_lsb", st.max_err_lsb}, {"worst_clock", st.worst_clock}, {"worst_sample", st.worst_run},
                  {"worst_at", st.worst_where}, {"overflows", st.overflows}});
+  // clang-format on
   return b;
 }
 

@@ -21,15 +21,15 @@
 namespace hwsim::host {
 
 struct BlockStats {
-  std::string instance; ///< path below the schematic, as the figure labels it
-  std::string kind;     ///< multiplier, adder, wired shift
-  std::string formats;  ///< "s2.16 × s2.16 → s2.16"
-  std::size_t changes = 0;    ///< time steps at which its inputs held new words
-  double max_err_lsb = 0;     ///< max |output − exact| in the output's LSBs
+  std::string instance;          ///< path below the schematic, as the figure labels it
+  std::string kind;              ///< multiplier, adder, wired shift
+  std::string formats;           ///< "s2.16 × s2.16 → s2.16"
+  std::size_t changes = 0;       ///< time steps at which its inputs held new words
+  double max_err_lsb = 0;        ///< max |output − exact| in the output's LSBs
   std::uint64_t worst_clock = 0; ///< the schematic's clock count when it occurred
   std::size_t worst_run = 0;     ///< in which computation (finish() calls before it)
   std::string worst_where;       ///< the caller's word for where it was (set_where), e.g. a render's span
-  std::size_t overflows = 0;  ///< changes with |output − exact| ≥ 1 LSB: wrapped or saturated
+  std::size_t overflows = 0;     ///< changes with |output − exact| ≥ 1 LSB: wrapped or saturated
 };
 
 /// What the table's last column says of each worst case: the clock (run),

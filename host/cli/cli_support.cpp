@@ -55,8 +55,8 @@ Scheduling scheduling_of(const std::string& name) {
   throw UsageError(fmt::format("--scheduling {}: expected levelised, delta or compiled", clip(name)));
 }
 
-schematics::Params make_params(const std::vector<std::string>& items, int frac_bits,
-                               const std::string& microcode_path, const std::string& scheduling) {
+schematics::Params make_params(const std::vector<std::string>& items, int frac_bits, const std::string& microcode_path,
+                               const std::string& scheduling) {
   schematics::Params p;
   p.scheduling = scheduling_of(scheduling);
   for (const auto& item : items) {
@@ -123,9 +123,11 @@ std::string printable(std::string text) {
 std::string format_value(double v) { return fmt::format("{:.9g}", v); }
 
 nlohmann::json cost_json(const schematics::Cost& c) {
+  // clang-format off
   return {{"multipliers", c.multipliers}, {"adders", c.adders},     {"comparators", c.comparators},
           {"muxes", c.muxes},             {"registers", c.registers}, {"register_bits", c.register_bits},
           {"prom_bits", c.prom_bits}};
+  // clang-format on
 }
 
 nlohmann::json shaped_json(const schematics::PortSpec& port, const std::vector<double>& v) {
@@ -184,8 +186,8 @@ std::string result_table(const schematics::Bench& s, const schematics::Values& i
       width = std::max(width, rows.back().label.size());
     }
   }
-  std::string text = fmt::format("{:<{}} {:>14} {:>14} {:>11} {:>11} {:>8}\n", "output", width, "hardware",
-                                 "reference", "abs err", "rel err", "LSBs");
+  std::string text = fmt::format("{:<{}} {:>14} {:>14} {:>11} {:>11} {:>8}\n", "output", width, "hardware", "reference",
+                                 "abs err", "rel err", "LSBs");
   std::size_t no_ref = 0, below = 0;
   for (const Row& r : rows) {
     ReferenceError e(r.lsb);

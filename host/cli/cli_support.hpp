@@ -33,8 +33,8 @@ template <class F> void as_usage_error(const std::string& prefix, F&& f) {
 /// Parses `NAME=VALUE` pairs (`x=0.3`, `a=0.6,0.8,0`) into values.
 schematics::Values parse_inputs(const std::vector<std::string>& items);
 /// Parses `NAME=VALUE` parameters; --frac-bits adds frac_bits.
-schematics::Params make_params(const std::vector<std::string>& items, int frac_bits,
-                               const std::string& microcode_path, const std::string& scheduling = "levelised");
+schematics::Params make_params(const std::vector<std::string>& items, int frac_bits, const std::string& microcode_path,
+                               const std::string& scheduling = "levelised");
 /// --scheduling's value: "levelised" or "delta" (anything else: UsageError).
 Scheduling scheduling_of(const std::string& name);
 /// Builds the schematic, turning its construction errors into UsageErrors.

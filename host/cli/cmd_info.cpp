@@ -59,10 +59,10 @@ int cmd_list(bool json) {
     auto inst = build(e.info.id, {});
     const auto clocks = clocks_per_result(*inst.top);
     const auto cost = schematics::cost_of(*inst.top);
-    text += row(e.info.id, e.info.figure, std::to_string(clocks), std::to_string(cost.multipliers),
-                std::to_string(cost.adders), fmt::format("{} ({})", cost.registers, cost.register_bits),
-                std::to_string(cost.muxes), std::to_string(cost.comparators), std::to_string(cost.prom_bits),
-                e.info.title);
+    text +=
+        row(e.info.id, e.info.figure, std::to_string(clocks), std::to_string(cost.multipliers),
+            std::to_string(cost.adders), fmt::format("{} ({})", cost.registers, cost.register_bits),
+            std::to_string(cost.muxes), std::to_string(cost.comparators), std::to_string(cost.prom_bits), e.info.title);
     nlohmann::json row = cost_json(cost);
     row.update({{"id", e.info.id}, {"figure", e.info.figure}, {"title", e.info.title}, {"clocks_per_result", clocks}});
     rows.push_back(row);
@@ -79,8 +79,10 @@ int cmd_scenes(bool json) {
     const render::Scene s = render::load_scene(name);
     const std::string size = fmt::format("{}×{}", s.camera.width, s.camera.height);
     table.push_back({name, size, std::to_string(s.lights.size()), s.description});
+    // clang-format off
     rows.push_back({{"name", name}, {"width", s.camera.width}, {"height", s.camera.height},
                     {"lights", s.lights.size()}, {"description", s.description}});
+    // clang-format on
   }
   if (json) {
     std::cout << nlohmann::json{{"scenes", rows}}.dump(2) << "\n";
@@ -105,8 +107,10 @@ nlohmann::json describe_json(schematics::Bench& s, const ScheduleStats& st) {
   const auto rel = [&](const std::string& path) { return path.substr(s.path().size() + 1); };
   nlohmann::json ports = nlohmann::json::array();
   for (const auto& p : s.ports()) {
+    // clang-format off
     nlohmann::json q{{"name", p.name},     {"direction", p.input ? "in" : "out"}, {"shape", shape_text(p)},
                      {"format", format_json(p.format)}, {"meaning", p.meaning}};
+    // clang-format on
     if (p.input) {
       q["domain"] = p.domain;
       q["lo"] = p.lo;
@@ -120,43 +124,56 @@ nlohmann::json describe_json(schematics::Bench& s, const ScheduleStats& st) {
   j["parameters"] = s.parameters();
   const auto cost = schematics::cost_of(s);
   nlohmann::json parts = nlohmann::json::array();
-  for (const auto& c : cost.parts) parts.push_back({{"instance", rel(c.path)}, {"kind", c.kind}, {"detail", c.detail}, {"bits", c.bits}});
+  for (const auto& c : cost.parts)
+    parts.push_back({{"instance", rel(c.path)}, {"kind", c.kind}, {"detail", c.detail}, {"bits", c.bits}});
   j["components"] = parts;
   j["cost"] = cost_json(cost);
   j["cost"]["ram_bits"] = cost.ram_bits;
   if (const auto hw = claims::host_work(s.info().id); !hw.what.empty())
+    // clang-format off
     j["cost"]["host_work"] = {{"what", hw.what}, {"per", "span and light"}, {"multiplications", hw.mul},
                               {"additions", hw.add}, {"divisions", hw.div}, {"square_roots", hw.sqrt},
                               {"in_gate_count", false}};
+  // clang-format on
   j["clocks_per_result"] = clocks_per_result(s);
   if (auto* seq = s.sequencer()) {
     const auto& prog = seq->program();
     nlohmann::json controls = nlohmann::json::array(), status = nlohmann::json::array(), code = nlohmann::json::array();
-    for (const auto& f : prog.fields) controls.push_back({{"name", f.name}, {"width", f.width}, {"meaning", f.meaning}});
+    for (const auto& f : prog.fields)
+      controls.push_back({{"name", f.name}, {"width", f.width}, {"meaning", f.meaning}});
     for (const auto& x : prog.status) status.push_back({{"name", x.name}, {"meaning", x.meaning}});
     for (std::size_t pc = 0; pc < prog.code.size(); ++pc)
-      code.push_back({{"address", pc}, {"word", prog.encode(pc)}, {"text", prog.code[pc].text}, {"line", prog.code[pc].line}});
+      code.push_back(
+          {{"address", pc}, {"word", prog.encode(pc)}, {"text", prog.code[pc].text}, {"line", prog.code[pc].line}});
+    // clang-format off
     j["microprogram"] = {{"file", prog.file},         {"word_bits", prog.word_bits()}, {"controls", controls},
                          {"status", status},          {"code", code}};
+    // clang-format on
   }
   nlohmann::json signals = nlohmann::json::array();
-  for (const Signal* sig : s.sim().signals()) signals.push_back({{"name", rel(sig->path())}, {"format", format_json(sig->format())}});
+  for (const Signal* sig : s.sim().signals())
+    signals.push_back({{"name", rel(sig->path())}, {"format", format_json(sig->format())}});
   j["signals"] = signals; // as the VCD names them below the top
+  // clang-format off
   j["schedule"] = {{"static_processes", st.static_processes}, {"levels", st.levels},
                    {"delta_processes", st.delta_processes},   {"in_loops", st.in_loops}};
+  // clang-format on
   nlohmann::json clocks = nlohmann::json::array();
   for (const auto& c : st.clocks)
+    // clang-format off
     clocks.push_back({{"signal", rel(c.signal)}, {"rise_readers", c.rise_readers}, {"direct", c.direct},
                       {"edge_committed", c.edge_committed}, {"two_phase", c.two_phase}});
+  // clang-format on
   j["schedule"]["clocks"] = clocks;
   if (!st.edge_commits_off.empty()) j["schedule"]["edge_commits_off"] = st.edge_commits_off;
   if (s.sim().scheduling() == Scheduling::compiled) {
     if (st.compiled_off.empty())
+      // clang-format off
       j["schedule"]["compiled"] = {{"edge_processes", st.compiled_edge}, {"input_processes", st.compiled_inputs},
                                    {"hosted_inputs", st.compiled_hosted},
                                    {"library", st.compiled_library}, {"built", st.compiled_built}};
-    else
-      j["schedule"]["compiled"] = {{"off", st.compiled_off}};
+    // clang-format on
+    else j["schedule"]["compiled"] = {{"off", st.compiled_off}};
   }
   return j;
 }
@@ -201,7 +218,8 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
     const auto& prog = seq->program();
     out += "  controls: ";
     for (std::size_t i = 0; i < prog.fields.size(); ++i)
-      out += (i ? ", " : "") + prog.fields[i].name + (prog.fields[i].width > 1 ? fmt::format("[{}]", prog.fields[i].width) : "");
+      out += (i ? ", " : "") + prog.fields[i].name +
+             (prog.fields[i].width > 1 ? fmt::format("[{}]", prog.fields[i].width) : "");
     out += "\n  status: ";
     for (std::size_t i = 0; i < prog.status.size(); ++i) out += (i ? ", " : "") + prog.status[i].name;
     out += "\n";
@@ -218,9 +236,10 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
     out += fmt::format("  host work per span and light, in software (not in the counts above): {} — {}\n", hw.what,
                        hw.ops());
   const ScheduleStats& st = inst.sim->schedule_stats();
-  out += fmt::format("\nSchedule (levelised)\n  {} combinational processes in a static order of {} levels, each run at most "
-                     "once a pass;\n  {} in delta cycles (clocked, timed{})\n",
-                     st.static_processes, st.levels, st.delta_processes, st.in_loops.empty() ? "" : ", in loops");
+  out += fmt::format(
+      "\nSchedule (levelised)\n  {} combinational processes in a static order of {} levels, each run at most "
+      "once a pass;\n  {} in delta cycles (clocked, timed{})\n",
+      st.static_processes, st.levels, st.delta_processes, st.in_loops.empty() ? "" : ", in loops");
   for (const auto& p : st.in_loops) out += fmt::format("  in a loop: {}\n", p);
   for (const auto& c : st.clocks)
     out += !c.direct ? fmt::format("  {}: read by combinational logic too; each edge a delta of its own\n", c.signal)
@@ -253,7 +272,8 @@ int cmd_describe(const std::string& id, bool dot, bool json, const std::vector<s
       out += fmt::format("  a rising edge runs {} processes ({} clocked, {} combinational); the host's {} inputs "
                          "commit together and run {}\n",
                          st.compiled_edge, clocked, st.compiled_edge - clocked, st.compiled_hosted, st.compiled_inputs);
-      out += fmt::format("  library {} ({})\n", st.compiled_library, st.compiled_built ? "built now" : "from the cache");
+      out +=
+          fmt::format("  library {} ({})\n", st.compiled_library, st.compiled_built ? "built now" : "from the cache");
     }
   }
   std::cout << out;

@@ -25,9 +25,11 @@ constexpr unsigned table_n[] = {10, 50, 100};
 } // namespace
 
 int cmd_models(const ModelsOptions& o) {
+  // clang-format off
   std::vector<Row> rows{{"fig3_6", {}},  {"fig3_6", {"clamp=sign"}}, {"fig3_7", {}},
                         {"lyon4", {}},   {"lyon8", {}},               {"cosn", {}},
                         {"schlick", {}}, {"schlick", {"newton=0"}}};
+  // clang-format on
   if (schematics::find("baseline_specular")) rows.push_back({"baseline_specular", {}});
 
   nlohmann::json out = nlohmann::json::array();
@@ -65,10 +67,8 @@ int cmd_models(const ModelsOptions& o) {
   text += "\nclocks/pixel: from start to done, at n = 10/50/100 where they differ; one result a clock when streamed "
           "for the one-clock blocks.\nPROM bits include each sequencer's control PROM. cmp counts comparators "
           "(CMP's boundary words, CMPN, Schlick's exponent bank).\n";
-  if (o.json)
-    std::cout << nlohmann::json{{"samples", o.samples}, {"n", table_n}, {"models", out}}.dump(2) << "\n";
-  else
-    std::cout << text;
+  if (o.json) std::cout << nlohmann::json{{"samples", o.samples}, {"n", table_n}, {"models", out}}.dump(2) << "\n";
+  else std::cout << text;
   return 0;
 }
 

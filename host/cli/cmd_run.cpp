@@ -64,11 +64,14 @@ int cmd_run(const RunOptions& o) {
   }
   if (check) text += "\n" + check->table();
   if (trace)
-    text += trace->gtkw_path().empty() ? fmt::format("vcd: {}\n", trace->path())
-                                       : fmt::format("vcd: {} (GTKWave: gtkwave {})\n", trace->path(), trace->gtkw_path());
+    text += trace->gtkw_path().empty()
+                ? fmt::format("vcd: {}\n", trace->path())
+                : fmt::format("vcd: {} (GTKWave: gtkwave {})\n", trace->path(), trace->gtkw_path());
   if (o.json) {
+    // clang-format off
     nlohmann::json j{{"schematic", s.info().id}, {"clocks", clocks}, {"inputs", j_in}, {"outputs", j_out},
                      {"reference", j_ref}, {"error", j_err}};
+    // clang-format on
     if (!warnings.empty()) j["warnings"] = warnings;
     if (check) j["blocks"] = block_json(check->stats());
     std::cout << j.dump(2) << "\n";

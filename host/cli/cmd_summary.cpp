@@ -38,8 +38,10 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
     const std::string cost = fmt::format("{} MUL, {} add, {} reg ({} b), PROM {} b", c.multipliers, c.adders,
                                          c.registers, c.register_bits, c.prom_bits);
     for (std::size_t v = 0; v < plan.variant_params.size(); ++v) {
-      const auto r = sweep_variant(run, plan.variant_params[v], plan.variant_names[v], samples, 1, plan.ranges, nullptr);
-      for (auto& w : sweep_warnings(r, e.info.id + (plan.variant_names[v].empty() ? "" : " " + plan.variant_names[v]) + ": "))
+      const auto r =
+          sweep_variant(run, plan.variant_params[v], plan.variant_names[v], samples, 1, plan.ranges, nullptr);
+      for (auto& w :
+           sweep_warnings(r, e.info.id + (plan.variant_names[v].empty() ? "" : " " + plan.variant_names[v]) + ": "))
         warnings.push_back(std::move(w));
       for (const auto& st : r.outputs) {
         Row row;
@@ -53,11 +55,13 @@ int cmd_summary(int chapter, std::size_t samples, bool markdown, bool json) {
         const double cpo = r.results ? double(r.clocks) / double(r.results) : 0.0;
         row.clocks = fmt::format("{:.2f}", cpo);
         row.cost = cost;
+        // clang-format off
         row.j = {{"id", row.id}, {"figure", row.figure}, {"variant", row.variant}, {"output", st.name},
                  {"max_abs", json_or_null(st.err.max_abs())}, {"max_rel", json_or_null(st.err.max_rel())},
                  {"rel_skipped", st.err.rel_skipped()}, {"no_reference", st.err.no_reference()}, {"clocks_per_output", cpo},
                  {"multipliers", c.multipliers}, {"adders", c.adders}, {"registers", c.registers},
                  {"register_bits", c.register_bits}, {"prom_bits", c.prom_bits}, {"samples", r.runs}};
+        // clang-format on
         if (st.direction) {
           row.j["max_angle_deg"] = st.max_angle_deg;
           row.j["max_length_err"] = st.max_len_err;

@@ -1,13 +1,13 @@
 // `hwsim sweep`: drive a schematic over its documented domain and tabulate
 // its error against the float reference.
-#include "host/cli/sweep_core.hpp"
 #include "blocks/benches/bench_lanes.hpp"
+#include "host/cli/sweep_core.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <fmt/format.h>
 #include <iostream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 namespace hwsim::host {
@@ -116,12 +116,13 @@ SweepPlan plan_sweep(const RunOptions& run) {
     const auto dims = probe.top->sweep_dimensions();
     for (const auto& [name, r] : ranges) {
       const std::string& item = range_items.at(name);
-      const auto d = std::find_if(dims.begin(), dims.end(), [&n = name](const schematics::SweepDimension& x) { return x.name == n; });
+      const auto d = std::find_if(dims.begin(), dims.end(),
+                                  [&n = name](const schematics::SweepDimension& x) { return x.name == n; });
       if (d == dims.end()) {
         std::string names;
         for (const auto& x : dims) names += (names.empty() ? "" : ", ") + x.name;
-        throw UsageError(fmt::format("--param {}: {}'s sweep takes no range on {}; it takes one on {}", item,
-                                     run.id, name, names.empty() ? "nothing" : names));
+        throw UsageError(fmt::format("--param {}: {}'s sweep takes no range on {}; it takes one on {}", item, run.id,
+                                     name, names.empty() ? "nothing" : names));
       }
       if (d->lo < d->hi && (r.lo < d->lo || r.hi > d->hi))
         throw UsageError(fmt::format("--param {}: outside {}'s domain {}", item, name, d->domain));
@@ -149,121 +150,121 @@ VariantResult sweep_variant(const RunOptions& run, const std::vector<std::string
                             std::size_t samples, std::uint64_t seed,
                             const std::map<std::string, schematics::Range>& ranges, CsvStream* csv,
                             Progress* progress) {
-    auto inst = build(run.id, make_params(params, run.frac_bits, run.microcode, run.scheduling));
-    auto& s = *inst.top;
-    VariantResult r;
-    r.variant = name;
-    const auto specs = s.ports();
-    r.ports = specs;
+  auto inst = build(run.id, make_params(params, run.frac_bits, run.microcode, run.scheduling));
+  auto& s = *inst.top;
+  VariantResult r;
+  r.variant = name;
+  const auto specs = s.ports();
+  r.ports = specs;
+  for (const auto& p : specs)
+    if (!p.input) {
+      OutputStats st;
+      st.name = p.name;
+      st.err = ReferenceError(p.format.lsb());
+      st.vector = p.shape == schematics::Shape::vector3 || p.shape == schematics::Shape::vector_span;
+      st.direction = st.vector && !p.colour;
+      r.outputs.push_back(std::move(st));
+    }
+  if (csv != nullptr && !csv->header_written) {
+    csv->buffer += "variant,sample,output,index,hardware,reference,abs_err";
     for (const auto& p : specs)
-      if (!p.input) {
-        OutputStats st;
-        st.name = p.name;
-        st.err = ReferenceError(p.format.lsb());
-        st.vector = p.shape == schematics::Shape::vector3 || p.shape == schematics::Shape::vector_span;
-        st.direction = st.vector && !p.colour;
-        r.outputs.push_back(std::move(st));
-      }
-    if (csv != nullptr && !csv->header_written) {
-      csv->buffer += "variant,sample,output,index,hardware,reference,abs_err";
-      for (const auto& p : specs)
-        if (p.input) csv->buffer += "," + p.name;
-      csv->buffer += '\n';
-      csv->header_written = true;
-    }
-    std::unique_ptr<BlockCheck> check;
-    if (run.blocks) check = std::make_unique<BlockCheck>(s);
-    const auto inputs = s.sweep_inputs(samples, seed, ranges);
-    // In lanes, every sample's outputs and clocks first; a sample the
-    // lanes refuse (bad input) and everything after it run one at a time
-    // below, so its error is the one a sweep without lanes gives.
-    std::vector<schematics::Values> laned;
-    std::vector<std::uint64_t> laned_clocks;
-    if (run.lanes > 1 && !check && !inputs.empty()) {
+      if (p.input) csv->buffer += "," + p.name;
+    csv->buffer += '\n';
+    csv->header_written = true;
+  }
+  std::unique_ptr<BlockCheck> check;
+  if (run.blocks) check = std::make_unique<BlockCheck>(s);
+  const auto inputs = s.sweep_inputs(samples, seed, ranges);
+  // In lanes, every sample's outputs and clocks first; a sample the
+  // lanes refuse (bad input) and everything after it run one at a time
+  // below, so its error is the one a sweep without lanes gives.
+  std::vector<schematics::Values> laned;
+  std::vector<std::uint64_t> laned_clocks;
+  if (run.lanes > 1 && !check && !inputs.empty()) {
+    try {
+      schematics::BenchLanes lanes(s, run.lanes);
+      laned.resize(inputs.size());
+      laned_clocks.resize(inputs.size());
+      std::vector<char> ok(inputs.size(), 0);
       try {
-        schematics::BenchLanes lanes(s, run.lanes);
-        laned.resize(inputs.size());
-        laned_clocks.resize(inputs.size());
-        std::vector<char> ok(inputs.size(), 0);
-        try {
-          lanes.run(
-              inputs.size(),
-              [&](std::size_t j, int step, schematics::Bench& b, bool) {
-                if (step > 0) return false;
-                b.load(inputs[j]);
-                return true;
-              },
-              [&](std::size_t j, int, schematics::Bench& b, std::uint64_t c) {
-                laned[j] = b.outputs();
-                laned_clocks[j] = c;
-                ok[j] = 1;
-              });
-        } catch (const std::exception&) {
-        }
-        std::size_t n = 0;
-        while (n < inputs.size() && ok[n]) ++n;
-        laned.resize(n);
-        // The bench is left as the last sample's run left it, for what follows.
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(fmt::format("--lanes: {}", e.what()));
-      }
+        lanes.run(
+            inputs.size(),
+            [&](std::size_t j, int step, schematics::Bench& b, bool) {
+              if (step > 0) return false;
+              b.load(inputs[j]);
+              return true;
+            },
+            [&](std::size_t j, int, schematics::Bench& b, std::uint64_t c) {
+              laned[j] = b.outputs();
+              laned_clocks[j] = c;
+              ok[j] = 1;
+            });
+      } catch (const std::exception&) {}
+      std::size_t n = 0;
+      while (n < inputs.size() && ok[n]) ++n;
+      laned.resize(n);
+      // The bench is left as the last sample's run left it, for what follows.
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(fmt::format("--lanes: {}", e.what()));
     }
-    std::size_t k = 0;
-    for (const auto& in : inputs) {
-      const std::string in_cells = csv != nullptr ? csv_inputs(specs, in) : std::string();
-      if (!s.domain_warnings(in).empty()) ++r.outside;
-      std::uint64_t clocks;
-      const bool from_lanes = k < laned.size();
-      try {
-        clocks = from_lanes ? laned_clocks[k] : s.run(in);
-      } catch (const schematics::InputError& e) {
-        throw UsageError(e.what());
-      }
-      if (check) check->finish();
-      if (progress) progress->tick();
-      ++r.runs;
-      r.clocks += clocks;
-      const auto hw = from_lanes ? std::move(laned[k]) : s.outputs();
-      ++k;
-      const auto ref = s.reference(in);
-      std::size_t oi = 0;
-      for (const auto& p : specs) {
-        if (p.input) continue;
-        auto& st = r.outputs[oi++];
-        const auto& h = hw.at(p.name);
-        const auto& f = ref.at(p.name);
-        const std::size_t stride = st.vector ? 3 : 1;
-        if (oi == 1) r.results += h.size() / stride;
-        for (std::size_t i = 0; i < h.size(); ++i) {
-          const double before = st.err.max_abs().value_or(-1);
-          st.err.add(h[i], f[i]);
-          if (st.err.max_abs().value_or(-1) > before) {
-            st.worst = describe_inputs(in);
-            st.worst_inputs = in;
-          }
-        }
-        if (st.direction)
-          for (std::size_t i = 0; i + 2 < h.size(); i += 3) {
-            bool finite = true;
-            for (std::size_t k = i; k < i + 3; ++k) finite = finite && std::isfinite(h[k]) && std::isfinite(f[k]);
-            if (!finite) continue;
-            const double hn = std::sqrt(h[i] * h[i] + h[i + 1] * h[i + 1] + h[i + 2] * h[i + 2]);
-            const double fn = std::sqrt(f[i] * f[i] + f[i + 1] * f[i + 1] + f[i + 2] * f[i + 2]);
-            if (hn > 0 && fn > 0) {
-              const double c = std::clamp((h[i] * f[i] + h[i + 1] * f[i + 1] + h[i + 2] * f[i + 2]) / (hn * fn), -1.0, 1.0);
-              st.max_angle_deg = std::max(st.max_angle_deg, std::acos(c) * 180 / M_PI);
-            }
-            st.max_len_err = std::max(st.max_len_err, std::fabs(hn - fn));
-          }
-        if (csv)
-          for (std::size_t i = 0; i < h.size(); ++i)
-            fmt::format_to(std::back_inserter(csv->buffer), "{},{},{},{},{:.17g},{:.17g},{:.6e}{}\n", r.variant,
-                           r.runs - 1, p.name, i, h[i], f[i], std::fabs(h[i] - f[i]), in_cells);
-      }
-      if (csv && csv->buffer.size() >= (std::size_t{1} << 16)) csv->flush();
+  }
+  std::size_t k = 0;
+  for (const auto& in : inputs) {
+    const std::string in_cells = csv != nullptr ? csv_inputs(specs, in) : std::string();
+    if (!s.domain_warnings(in).empty()) ++r.outside;
+    std::uint64_t clocks;
+    const bool from_lanes = k < laned.size();
+    try {
+      clocks = from_lanes ? laned_clocks[k] : s.run(in);
+    } catch (const schematics::InputError& e) {
+      throw UsageError(e.what());
     }
-    if (check) r.blocks = check->stats();
-    return r;
+    if (check) check->finish();
+    if (progress) progress->tick();
+    ++r.runs;
+    r.clocks += clocks;
+    const auto hw = from_lanes ? std::move(laned[k]) : s.outputs();
+    ++k;
+    const auto ref = s.reference(in);
+    std::size_t oi = 0;
+    for (const auto& p : specs) {
+      if (p.input) continue;
+      auto& st = r.outputs[oi++];
+      const auto& h = hw.at(p.name);
+      const auto& f = ref.at(p.name);
+      const std::size_t stride = st.vector ? 3 : 1;
+      if (oi == 1) r.results += h.size() / stride;
+      for (std::size_t i = 0; i < h.size(); ++i) {
+        const double before = st.err.max_abs().value_or(-1);
+        st.err.add(h[i], f[i]);
+        if (st.err.max_abs().value_or(-1) > before) {
+          st.worst = describe_inputs(in);
+          st.worst_inputs = in;
+        }
+      }
+      if (st.direction)
+        for (std::size_t i = 0; i + 2 < h.size(); i += 3) {
+          bool finite = true;
+          for (std::size_t k = i; k < i + 3; ++k) finite = finite && std::isfinite(h[k]) && std::isfinite(f[k]);
+          if (!finite) continue;
+          const double hn = std::sqrt(h[i] * h[i] + h[i + 1] * h[i + 1] + h[i + 2] * h[i + 2]);
+          const double fn = std::sqrt(f[i] * f[i] + f[i + 1] * f[i + 1] + f[i + 2] * f[i + 2]);
+          if (hn > 0 && fn > 0) {
+            const double c =
+                std::clamp((h[i] * f[i] + h[i + 1] * f[i + 1] + h[i + 2] * f[i + 2]) / (hn * fn), -1.0, 1.0);
+            st.max_angle_deg = std::max(st.max_angle_deg, std::acos(c) * 180 / M_PI);
+          }
+          st.max_len_err = std::max(st.max_len_err, std::fabs(hn - fn));
+        }
+      if (csv)
+        for (std::size_t i = 0; i < h.size(); ++i)
+          fmt::format_to(std::back_inserter(csv->buffer), "{},{},{},{},{:.17g},{:.17g},{:.6e}{}\n", r.variant,
+                         r.runs - 1, p.name, i, h[i], f[i], std::fabs(h[i] - f[i]), in_cells);
+    }
+    if (csv && csv->buffer.size() >= (std::size_t{1} << 16)) csv->flush();
+  }
+  if (check) r.blocks = check->stats();
+  return r;
 }
 
 std::vector<std::string> sweep_warnings(const VariantResult& r, const std::string& who) {
@@ -316,6 +317,7 @@ int cmd_sweep(const SweepOptions& o) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& r : results)
       for (const auto& st : r.outputs) {
+        // clang-format off
         nlohmann::json row{{"variant", r.variant},
                            {"output", st.name},
                            {"samples", r.runs},
@@ -329,6 +331,7 @@ int cmd_sweep(const SweepOptions& o) {
                            {"worst_at", st.worst},
                            {"clocks_per_output", r.results ? double(r.clocks) / double(r.results) : 0.0},
                            {"outside_domain", r.outside}};
+        // clang-format on
         if (!st.err.max_abs()) row["max_abs_reason"] = st.err.abs_reason();
         if (!st.err.max_rel()) row["max_rel_reason"] = st.err.rel_reason();
         // The worst sample's inputs as `hwsim run --in` takes them, shaped like the data.
@@ -367,16 +370,17 @@ int cmd_sweep(const SweepOptions& o) {
   for (const auto& r : results)
     for (const auto& st : r.outputs)
       text += fmt::format("{:<{}} {:<{}} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8.2f}  {}\n",
-                          r.variant.empty() ? "-" : r.variant, wv, st.name, wo, text_or_dash(st.err.max_abs(), "{:.3e}"),
-                          text_or_dash(st.err.mean_abs(), "{:.3e}"), text_or_dash(st.err.max_rel(), "{:.3e}"),
-                          text_or_dash(st.err.max_lsb(), "{:.1f}"),
+                          r.variant.empty() ? "-" : r.variant, wv, st.name, wo,
+                          text_or_dash(st.err.max_abs(), "{:.3e}"), text_or_dash(st.err.mean_abs(), "{:.3e}"),
+                          text_or_dash(st.err.max_rel(), "{:.3e}"), text_or_dash(st.err.max_lsb(), "{:.1f}"),
                           st.direction ? fmt::format("{:.4f}°", st.max_angle_deg) : "-",
                           st.direction ? fmt::format("{:.2e}", st.max_len_err) : "-",
                           r.results ? double(r.clocks) / double(r.results) : 0.0, st.worst);
   for (const auto& w : warnings) text += "  (" + w + ")\n";
   if (o.run.blocks)
     for (const auto& r : results)
-      text += "\n" + (r.variant.empty() ? std::string() : r.variant + " — ") + block_table(r.blocks, BlockWhere::sample);
+      text +=
+          "\n" + (r.variant.empty() ? std::string() : r.variant + " — ") + block_table(r.blocks, BlockWhere::sample);
   for (const auto& t : analyses) text += table_text(t);
   if (!o.csv.empty()) text += fmt::format("csv: {}\n", o.csv);
   std::cout << text;

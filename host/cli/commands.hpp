@@ -18,8 +18,8 @@ struct RunOptions {
   VcdRequest vcd;
   bool json = false;
   std::string scheduling = "levelised"; ///< levelised | delta
-  bool blocks = false; ///< run: every arithmetic block against exact arithmetic on its inputs
-  int lanes = 1;        ///< sweep: samples simulated side by side in lock-step lanes (compiled::Lanes)
+  bool blocks = false;                  ///< run: every arithmetic block against exact arithmetic on its inputs
+  int lanes = 1;                        ///< sweep: samples simulated side by side in lock-step lanes (compiled::Lanes)
 };
 
 struct SweepOptions {
@@ -52,21 +52,21 @@ struct ModelsOptions {
 int cmd_models(const ModelsOptions& o);
 
 struct RenderCmdOptions {
-  std::string scene;                ///< name or path; empty: the default job
-  std::string method = "baseline";  ///< baseline|bisect|quadratic|fwd-diff|angular (hardware), gouraud|adaptive
-  std::string brdf = "blinn";       ///< phong|blinn|cq2|cq7|lyon4|lyon8|schlick
-  int width = 0, height = 0;        ///< 0: the scene's
+  std::string scene;               ///< name or path; empty: the default job
+  std::string method = "baseline"; ///< baseline|bisect|quadratic|fwd-diff|angular (hardware), gouraud|adaptive
+  std::string brdf = "blinn";      ///< phong|blinn|cq2|cq7|lyon4|lyon8|schlick
+  int width = 0, height = 0;       ///< 0: the scene's
   std::string out, ref, diff, report, ref_exr, vcd, vcd_window;
   std::vector<std::string> vcd_signals;
   bool vcd_reals = false;
-  bool vcd_lane = false;            ///< the traced pass in one lane of the compiled schedule (BenchLanes::show)
-  int threads = 0;                  ///< 0: every core
-  std::vector<std::string> params;  ///< fig4_10 parameters NAME=VALUE
+  bool vcd_lane = false;           ///< the traced pass in one lane of the compiled schedule (BenchLanes::show)
+  int threads = 0;                 ///< 0: every core
+  std::vector<std::string> params; ///< fig4_10 parameters NAME=VALUE
   std::string ref_interp = "linear";
   std::string adaptive_rule = "corrected";
-  std::string point_light;          ///< "centre": the angular method holds a point light's L, H per span
-  bool blocks = false;              ///< check every arithmetic block of fig4_10 over the frame
-  int diff_levels = 8;              ///< the heat map's full scale, 8-bit levels
+  std::string point_light; ///< "centre": the angular method holds a point light's L, H per span
+  bool blocks = false;     ///< check every arithmetic block of fig4_10 over the frame
+  int diff_levels = 8;     ///< the heat map's full scale, 8-bit levels
   /// The simulator's: levelised | delta | compiled; empty: compiled in lanes
   /// where a C++ compiler builds the netlist, else levelised.
   std::string scheduling;
@@ -95,17 +95,17 @@ int cmd_report(const ReportOptions& o);
 
 struct BenchOptions {
   bool json = false;
-  bool quick = false;            ///< shorter runs, fewer repeats: under a minute
-  std::uint64_t clocks = 0;      ///< 0: each schematic's default
-  unsigned repeats = 0;          ///< 0: 5 (3 with --quick)
-  unsigned threads = 0;          ///< hwsim's multi-threaded rows; 0: the machine's cores
-  std::string only;              ///< one schematic id; empty: all
-  std::string peers;             ///< the peers' build directory; empty: the one built with hwsim
-  std::string trace_dir;         ///< where traced runs write their VCDs; empty: a temporary directory
+  bool quick = false;               ///< shorter runs, fewer repeats: under a minute
+  std::uint64_t clocks = 0;         ///< 0: each schematic's default
+  unsigned repeats = 0;             ///< 0: 5 (3 with --quick)
+  unsigned threads = 0;             ///< hwsim's multi-threaded rows; 0: the machine's cores
+  std::string only;                 ///< one schematic id; empty: all
+  std::string peers;                ///< the peers' build directory; empty: the one built with hwsim
+  std::string trace_dir;            ///< where traced runs write their VCDs; empty: a temporary directory
   std::vector<std::string> engines; ///< hwsim, hwsim-delta, handwritten, verilator, systemc, icarus; empty: all
-  bool untraced = false;         ///< skip the traced rows
-  int lanes = 8;                 ///< the hwsim-lanes rows' instances in lock-step
-  bool render_scaling = false;   ///< the default render's time against its size instead of the rows
+  bool untraced = false;            ///< skip the traced rows
+  int lanes = 8;                    ///< the hwsim-lanes rows' instances in lock-step
+  bool render_scaling = false;      ///< the default render's time against its size instead of the rows
 };
 int cmd_bench(const BenchOptions& o);
 int cmd_render_scaling(const BenchOptions& o);

@@ -82,10 +82,11 @@ public:
   std::string run(const std::string& title) {
     collect(&top_);
     edges();
-    std::string out = fmt::format("digraph {} {{\n  rankdir=LR;\n  label={};\n  labelloc=t;\n  fontname=\"Helvetica\";\n"
-                                  "  node [shape=box, fontname=\"Helvetica\", fontsize=10];\n"
-                                  "  edge [color=\"#555555\", arrowsize=0.6];\n",
-                                  quoted(verilog::identifier(top_.name())), quoted(title));
+    std::string out =
+        fmt::format("digraph {} {{\n  rankdir=LR;\n  label={};\n  labelloc=t;\n  fontname=\"Helvetica\";\n"
+                    "  node [shape=box, fontname=\"Helvetica\", fontsize=10];\n"
+                    "  edge [color=\"#555555\", arrowsize=0.6];\n",
+                    quoted(verilog::identifier(top_.name())), quoted(title));
     out += body(&top_, "  ");
     for (const auto& [name, id] : inputs_)
       out += fmt::format("  {} [label={}, shape=ellipse, style=filled, fillcolor=\"#eef3ff\"];\n", id, quoted(name));
@@ -156,7 +157,8 @@ private:
         bool control = false;
         const std::string from = source(in->signal(), control);
         if (from.empty()) continue;
-        const auto [it, fresh] = outputs_.emplace(sink->path().substr(top_.path().size() + 1), "out" + std::to_string(outputs_.size()));
+        const auto [it, fresh] =
+            outputs_.emplace(sink->path().substr(top_.path().size() + 1), "out" + std::to_string(outputs_.size()));
         edges_.emplace(std::make_pair(from, it->second), false);
       }
   }

@@ -64,11 +64,13 @@ std::string ReferenceError::rel_reason() const {
 }
 
 nlohmann::json ReferenceError::json() const {
+  // clang-format off
   nlohmann::json j{{"abs", json_or_null(max_abs())},
                    {"rel", json_or_null(max_rel())},
                    {"lsb", json_or_null(max_lsb())},
                    {"no_reference", no_reference_},
                    {"rel_skipped", rel_skipped_}};
+  // clang-format on
   if (!measured_) j["abs_reason"] = abs_reason();
   if (!rel_measured_) j["rel_reason"] = rel_reason();
   return j;

@@ -15,11 +15,11 @@ namespace hwsim::host {
 
 struct OutputStats {
   std::string name;
-  bool vector = false;    ///< three values a result (x, y, z or R, G, B)
-  bool direction = false; ///< a geometric vector: its angle and length are compared too
+  bool vector = false;     ///< three values a result (x, y, z or R, G, B)
+  bool direction = false;  ///< a geometric vector: its angle and length are compared too
   ReferenceError err{1.0}; ///< every element against the reference, in LSBs of the output word
   double max_angle_deg = 0, max_len_err = 0;
-  std::string worst;              ///< the inputs of the worst absolute error, 4 digits
+  std::string worst;               ///< the inputs of the worst absolute error, 4 digits
   schematics::Values worst_inputs; ///< the same in full
 };
 
@@ -28,7 +28,7 @@ struct VariantResult {
   std::vector<OutputStats> outputs;
   std::size_t runs = 0, outside = 0;
   std::uint64_t clocks = 0, results = 0;
-  std::vector<BlockStats> blocks; ///< with RunOptions::blocks: the block check over every sample
+  std::vector<BlockStats> blocks;          ///< with RunOptions::blocks: the block check over every sample
   std::vector<schematics::PortSpec> ports; ///< the variant's ports (a variant may have inputs the others lack)
 };
 

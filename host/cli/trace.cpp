@@ -18,8 +18,8 @@ std::string gtkw_path_for(const std::string& vcd_path) {
 
 std::pair<std::uint64_t, std::uint64_t> parse_time_window(const std::string& text, const std::string& option) {
   const auto bad = [&] {
-    return UsageError(fmt::format("{} '{}': expected FROM:TO, each in ps (the default), ns or us, FROM ≤ TO", option,
-                                  clip(text)));
+    return UsageError(
+        fmt::format("{} '{}': expected FROM:TO, each in ps (the default), ns or us, FROM ≤ TO", option, clip(text)));
   };
   const auto time = [&](std::string t) {
     std::uint64_t scale = 1;

@@ -20,7 +20,8 @@ CLI::App* add_cosim(CLI::App& app, CosimOptions& o) {
       app, "cosim", "run a schematic's Verilog export under Verilator (or Icarus) in lock-step with hwsim", o.e);
   c->add_option("--clocks", o.clocks, "clocks to compare (default 10000)")->check(CLI::Range(1ull, 1ull << 40));
   c->add_option("--seed", o.seed, "seed of the bench's random sweep inputs");
-  c->add_option("--simulator", o.simulator, "verilator (default) or icarus (iverilog -g2005 and vvp: slower, for shorter runs)")
+  c->add_option("--simulator", o.simulator,
+                "verilator (default) or icarus (iverilog -g2005 and vvp: slower, for shorter runs)")
       ->check(CLI::IsMember({"verilator", "icarus"}));
   c->add_option("--keep", o.keep, "build in this folder and keep it (the export, the harness, the simulator's logs)");
   c->add_flag("--json", o.json, "print JSON: clocks, signals, the first divergence, times, the simulator's version");
@@ -48,13 +49,17 @@ int cmd_cosim(const CosimOptions& o) {
     throw std::runtime_error(err.what());
   }
   if (o.json) {
+    // clang-format off
     nlohmann::json j{{"schematic", o.e.id}, {"clocks", res.clocks}, {"signals", res.signals},
                      {"signals_inside_blocks", res.inside_blocks}, {"computations", res.computations},
                      {"agree", !res.first}, {"build_s", res.build_s}, {"run_s", res.run_s},
                      {"simulator", icarus ? "icarus" : "verilator"}, {icarus ? "icarus" : "verilator", res.simulator}};
+    // clang-format on
     if (res.first)
+      // clang-format off
       j["divergence"] = {{"signal", res.first->signal}, {"verilog", res.first->verilog}, {"clock", res.first->clock},
                          {"hwsim", res.first->hwsim}, {icarus ? "icarus" : "verilator", res.first->rtl}};
+    // clang-format on
     std::cout << j.dump(2) << "\n";
   } else if (res.first) {
     const auto& f = *res.first;
@@ -63,15 +68,14 @@ int cmd_cosim(const CosimOptions& o) {
                              "agreed before\n",
                              o.e.id, f.clock, f.signal, f.hwsim, digits, f.rtl, digits, f.verilog, res.clocks);
   } else {
-    std::cout << fmt::format("{}: {} clocks, {} signals agree ({} computations; {} build {:.1f} s, run {:.1f} "
-                             "s{})\n",
-                             o.e.id, res.clocks, res.signals, res.computations, icarus ? "Icarus" : "Verilator",
-                             res.build_s, res.run_s,
-                             res.inside_blocks == 0
-                                 ? std::string()
-                                 : fmt::format("; {} with no word in the export: a block's inner state, unconnected "
-                                               "pins",
-                                               res.inside_blocks));
+    std::cout << fmt::format(
+        "{}: {} clocks, {} signals agree ({} computations; {} build {:.1f} s, run {:.1f} "
+        "s{})\n",
+        o.e.id, res.clocks, res.signals, res.computations, icarus ? "Icarus" : "Verilator", res.build_s, res.run_s,
+        res.inside_blocks == 0 ? std::string()
+                               : fmt::format("; {} with no word in the export: a block's inner state, unconnected "
+                                             "pins",
+                                             res.inside_blocks));
   }
   return res.first ? 1 : 0;
 }

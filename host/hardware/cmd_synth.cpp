@@ -5,9 +5,9 @@
 #include "host/hardware/export.hpp"
 #include "host/hardware/synth.hpp"
 #include "host/hardware/synth_parts.hpp"
-#include "hwsim/compiled/compiled.hpp"
 #include "host/hardware/tool_run.hpp"
 #include "host/hardware/verilog_command.hpp"
+#include "hwsim/compiled/compiled.hpp"
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -94,13 +94,14 @@ int cmd_synth(const SynthOptions& o) {
   if (ice40 && !rep.placed && !o.no_parts) {
     hardware::PartsRequest pr;
     for (const auto& f : e.design.files) pr.files.push_back({f.name, f.text});
-    for (const auto& f : hardware::verilog_library()) pr.library.push_back(std::filesystem::path(f.path).filename().string());
+    for (const auto& f : hardware::verilog_library())
+      pr.library.push_back(std::filesystem::path(f.path).filename().string());
     pr.top = e.design.top;
     pr.top_path = e.design.top;
     pr.target = o.target;
     pr.cache = std::filesystem::path(compiled::cache_dir()) / "synth-parts";
-    pr.cache_key = fmt::format("parts-1 yosys {} nextpnr {} freq {:g} seed {}", rep.yosys_version,
-                               rep.nextpnr_version, r.freq_mhz, r.seed);
+    pr.cache_key = fmt::format("parts-1 yosys {} nextpnr {} freq {:g} seed {}", rep.yosys_version, rep.nextpnr_version,
+                               r.freq_mhz, r.seed);
     bound = hardware::fmax_bound(pr, [&](const std::string& top, const std::string& target) {
       hardware::SynthRequest pq = r;
       pq.top = top;
@@ -128,7 +129,8 @@ int cmd_synth(const SynthOptions& o) {
       j["clocks_per_pixel"] = *cpp;
       j["pixels_per_second"] = has_rate ? nlohmann::json(*rep.fmax_mhz * 1e6 / *cpp) : nlohmann::json(nullptr);
       if (bound)
-        j["pixels_per_second_at_bound"] = has_bound ? nlohmann::json(*bound->fmax_mhz * 1e6 / *cpp) : nlohmann::json(nullptr);
+        j["pixels_per_second_at_bound"] =
+            has_bound ? nlohmann::json(*bound->fmax_mhz * 1e6 / *cpp) : nlohmann::json(nullptr);
     }
     std::cout << j.dump(2) << "\n";
     return 0;

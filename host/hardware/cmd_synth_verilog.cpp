@@ -12,8 +12,8 @@ namespace hwsim::host {
 
 CLI::App* add_synth_verilog(CLI::App& app, SynthVerilogOptions& o) {
   hardware::SynthRequest& r = o.request;
-  auto* c = app.add_subcommand("synth-verilog",
-                               "synthesise Verilog with Yosys (and nextpnr on an iCE40): cells, fit, Fmax");
+  auto* c =
+      app.add_subcommand("synth-verilog", "synthesise Verilog with Yosys (and nextpnr on an iCE40): cells, fit, Fmax");
   c->add_option("files", r.files, "the Verilog files (the primitives' modules too: blocks/primitives/verilog/*.v)")
       ->required();
   c->add_option("--top", r.top, "the top module")->required();
@@ -28,18 +28,17 @@ CLI::App* add_synth_verilog(CLI::App& app, SynthVerilogOptions& o) {
                 "where $readmemh file names are found: Yosys's working directory (default: the current one)");
   c->add_flag("--keep", r.keep, "keep the work directory (scripts, wrapper, logs, netlist) and print its path");
   c->add_flag("--json", o.json, "print JSON: cells of the design, the wrapper and both, fits, Fmax, tools");
-  c->footer(
-      "The top gets a wrapper with a register on every input and output, so the clock is register to\n"
-      "register; the top stays a module of its own, so its cells are counted apart from the wrapper's.\n"
-      "Where the pins do not fit the package, the wrapper's pads become a shift chain (3 pins) and the\n"
-      "report says so: the cells and Fmax are then the logic's alone. Where the cells do not fit, the\n"
-      "report names the resource and gives Yosys's cells, unplaced. The tools run in a directory under\n"
-      "$TMPDIR; a tool's failure names its first error line and its log. Method: docs/ARCHITECTURE.md.\n"
-      "Examples:\n"
-      "  hwsim synth-verilog blocks/primitives/verilog/*.v --top multiplier\n"
-      "  hwsim synth-verilog blocks/primitives/verilog/*.v --top multiplier --target ice40-hx8k\n"
-      "  hwsim synth-verilog blocks/primitives/verilog/*.v my_block.v --top my_block --target ice40-up5k --json\n"
-      "  hwsim synth-verilog netlist/*.v --top fig3_6 --readmem-dir netlist --target ice40-hx8k --keep");
+  c->footer("The top gets a wrapper with a register on every input and output, so the clock is register to\n"
+            "register; the top stays a module of its own, so its cells are counted apart from the wrapper's.\n"
+            "Where the pins do not fit the package, the wrapper's pads become a shift chain (3 pins) and the\n"
+            "report says so: the cells and Fmax are then the logic's alone. Where the cells do not fit, the\n"
+            "report names the resource and gives Yosys's cells, unplaced. The tools run in a directory under\n"
+            "$TMPDIR; a tool's failure names its first error line and its log. Method: docs/ARCHITECTURE.md.\n"
+            "Examples:\n"
+            "  hwsim synth-verilog blocks/primitives/verilog/*.v --top multiplier\n"
+            "  hwsim synth-verilog blocks/primitives/verilog/*.v --top multiplier --target ice40-hx8k\n"
+            "  hwsim synth-verilog blocks/primitives/verilog/*.v my_block.v --top my_block --target ice40-up5k --json\n"
+            "  hwsim synth-verilog netlist/*.v --top fig3_6 --readmem-dir netlist --target ice40-hx8k --keep");
   return c;
 }
 

@@ -11,8 +11,7 @@
 
 namespace hwsim::host {
 
-CLI::App* add_export_command(CLI::App& app, const std::string& name, const std::string& description,
-                             ExportOptions& o) {
+CLI::App* add_export_command(CLI::App& app, const std::string& name, const std::string& description, ExportOptions& o) {
   auto* c = app.add_subcommand(name, description);
   c->add_option("schematic", o.id, "schematic id (see `hwsim list`)")->required();
   c->add_option("--param", o.params, "schematic parameter NAME=VALUE, e.g. coeffs=fitted (repeatable)");
@@ -33,8 +32,8 @@ hardware::Export export_for(const ExportOptions& o) {
 }
 
 CLI::App* add_verilog(CLI::App& app, VerilogOptions& o) {
-  auto* c =
-      add_export_command(app, "verilog", "write a schematic as synthesizable Verilog-2005 (one module per device)", o.e);
+  auto* c = add_export_command(app, "verilog",
+                               "write a schematic as synthesizable Verilog-2005 (one module per device)", o.e);
   c->add_option("--out", o.out, "the folder the files go to (default out/verilog/ID)");
   c->add_flag("--json", o.json, "print JSON: the folder, the files, the top and its ports");
   c->footer("One file per module: the primitive library's modules the schematic uses\n"
@@ -77,7 +76,8 @@ int cmd_verilog(const VerilogOptions& o) {
                            d.modules.size() - lib == 1 ? "" : "s", lib, lib == 1 ? "" : "s", images,
                            images == 1 ? "" : "s");
   std::string ins;
-  for (const auto& i : d.inputs) ins += (ins.empty() ? "" : ", ") + (i.width == 1 ? i.name : fmt::format("{}[{}]", i.name, i.width));
+  for (const auto& i : d.inputs)
+    ins += (ins.empty() ? "" : ", ") + (i.width == 1 ? i.name : fmt::format("{}[{}]", i.name, i.width));
   std::cout << "inputs: " << ins << "\n";
   std::cout << fmt::format("signals: {} of hwsim's {} have a word in the export{}\n", d.probes.size(),
                            d.probes.size() + d.unprobed.size(),

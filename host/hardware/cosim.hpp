@@ -28,17 +28,17 @@ struct CosimRequest {
 };
 
 struct Divergence {
-  std::string signal;   ///< hwsim's path ("fig3_3.PSm.q")
-  std::string verilog;  ///< the export's scope.variable[bits]
+  std::string signal;  ///< hwsim's path ("fig3_3.PSm.q")
+  std::string verilog; ///< the export's scope.variable[bits]
   std::uint64_t clock = 0;
   std::uint64_t hwsim = 0, rtl = 0;
   int width = 1;
 };
 
 struct CosimResult {
-  std::uint64_t clocks = 0;      ///< clocks compared
-  std::size_t signals = 0;       ///< signals compared at each
-  std::size_t inside_blocks = 0; ///< hwsim signals with no word in the export (a block's inner state)
+  std::uint64_t clocks = 0;       ///< clocks compared
+  std::size_t signals = 0;        ///< signals compared at each
+  std::size_t inside_blocks = 0;  ///< hwsim signals with no word in the export (a block's inner state)
   std::uint64_t computations = 0; ///< computations started (an input loaded, start raised)
   std::optional<Divergence> first;
   double build_s = 0, run_s = 0;

@@ -108,8 +108,8 @@ endmodule
 )",
                      fmt::arg("top", d.top), fmt::arg("regs", regs), fmt::arg("conns", conns),
                      fmt::arg("last", words == 0 ? 0 : words - 1), fmt::arg("words", words), fmt::arg("clocks", clocks),
-                     fmt::arg("loads", loads), fmt::arg("ni", ni), fmt::arg("edge", edge),
-                     fmt::arg("probes", probes), fmt::arg("fall", fall));
+                     fmt::arg("loads", loads), fmt::arg("ni", ni), fmt::arg("edge", edge), fmt::arg("probes", probes),
+                     fmt::arg("fall", fall));
 }
 
 CosimResult cosim_icarus(Export& e, const CosimRequest& r) {
@@ -160,8 +160,8 @@ CosimResult cosim_icarus(Export& e, const CosimRequest& r) {
   std::string line;
   for (std::uint64_t c = 0; c < r.clocks; ++c) {
     if (!std::getline(in, line))
-      throw SynthToolError(fmt::format("cosim: the Icarus testbench stopped at clock {} (log {})", c + 1,
-                                       run_log.string()));
+      throw SynthToolError(
+          fmt::format("cosim: the Icarus testbench stopped at clock {} (log {})", c + 1, run_log.string()));
     std::istringstream words(line);
     for (std::size_t i = 0; i < np; ++i) {
       std::string tok;

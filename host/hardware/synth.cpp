@@ -124,7 +124,8 @@ public:
 
     synthesise();
     const bool generic = t_.device.empty();
-    const detail::CellStats cs = detail::read_cell_stats(dir_ / "cells.json", generic ? dir_ / "area.json" : fs::path());
+    const detail::CellStats cs =
+        detail::read_cell_stats(dir_ / "cells.json", generic ? dir_ / "area.json" : fs::path());
     rep.design = cs.design;
     rep.wrapper = cs.wrapper;
     rep.total = cs.total;
@@ -178,8 +179,8 @@ private:
     long outputs = 0;
     for (const Port& p : ports) {
       if (p.dir == Port::Dir::inout)
-        throw SynthInputError(fmt::format("{}.{} is an inout: the wrapper registers inputs and outputs only", r_.top,
-                                          p.name));
+        throw SynthInputError(
+            fmt::format("{}.{} is an inout: the wrapper registers inputs and outputs only", r_.top, p.name));
       if (p.name.rfind("hwsim_", 0) == 0)
         throw SynthInputError(fmt::format("{}.{}: names beginning hwsim_ are the wrapper's", r_.top, p.name));
       if (p.dir == Port::Dir::out) outputs += p.width;
@@ -226,25 +227,25 @@ private:
     if (lc_least > t_.logic_cells) rep.misfits.push_back({"logic cells", lc_least, t_.logic_cells});
     if (c.dsps > t_.dsps) rep.misfits.push_back({"DSPs", c.dsps, t_.dsps});
     if (c.ram_blocks > t_.ram_blocks) rep.misfits.push_back({"RAM blocks", c.ram_blocks, t_.ram_blocks});
-    const bool cells_fit = std::none_of(rep.misfits.begin(), rep.misfits.end(),
-                                        [](const Misfit& m) { return m.resource != "I/O pins"; });
+    const bool cells_fit =
+        std::none_of(rep.misfits.begin(), rep.misfits.end(), [](const Misfit& m) { return m.resource != "I/O pins"; });
     if (!cells_fit) {
       rep.fmax_note = "not placed: the logic does not fit the device; the cells are Yosys's";
       return;
     }
     const fs::path log = dir_ / "nextpnr.log", report = dir_ / "report.json";
-    const ToolRun tr = run_tool({"nextpnr-ice40", t_.nextpnr_chip, "--package", t_.package, "--json",
-                                 (dir_ / "netlist.json").string(), "--pcf-allow-unconstrained", "--freq",
-                                 fmt::format("{:g}", r_.freq_mhz), "--seed", std::to_string(r_.seed),
-                                 "--timing-allow-fail", "--report", report.string()},
-                                dir_, log, deadline_);
+    const ToolRun tr =
+        run_tool({"nextpnr-ice40", t_.nextpnr_chip, "--package", t_.package, "--json", (dir_ / "netlist.json").string(),
+                  "--pcf-allow-unconstrained", "--freq", fmt::format("{:g}", r_.freq_mhz), "--seed",
+                  std::to_string(r_.seed), "--timing-allow-fail", "--report", report.string()},
+                 dir_, log, deadline_);
     if (tr.status != 0) {
       const std::vector<Misfit> over = tr.timed_out ? std::vector<Misfit>{} : detail::read_overuse(log);
       if (over.empty()) {
         work_.keep();
         if (tr.timed_out)
-          throw SynthToolError(fmt::format("nextpnr-ice40 ran past the time limit ({:g} s); its log: {}", r_.timeout_s,
-                                           log.string()));
+          throw SynthToolError(
+              fmt::format("nextpnr-ice40 ran past the time limit ({:g} s); its log: {}", r_.timeout_s, log.string()));
         throw SynthToolError(fmt::format("nextpnr-ice40 failed: {} (log: {})", first_error_line(log), log.string()));
       }
       rep.misfits.insert(rep.misfits.end(), over.begin(), over.end());
@@ -284,7 +285,8 @@ void check_request(const SynthRequest& r) {
     if (fs::is_directory(f, ec)) throw SynthInputError(f + ": a directory, not a Verilog file");
   }
   if (r.top.empty()) throw SynthInputError("no top module given");
-  if (r.top.find_first_of(" \t\n\"") != std::string::npos) throw SynthInputError("--top '" + r.top + "': not a module name");
+  if (r.top.find_first_of(" \t\n\"") != std::string::npos)
+    throw SynthInputError("--top '" + r.top + "': not a module name");
   if (!r.readmem_dir.empty() && !fs::is_directory(r.readmem_dir))
     throw SynthInputError(r.readmem_dir + ": no such directory");
   if (!(r.freq_mhz > 0)) throw SynthInputError(fmt::format("--freq {:g}: not a positive frequency", r.freq_mhz));
@@ -304,8 +306,8 @@ SynthReport hwsim_synth(const SynthRequest& r) {
   for (const char* tool : {"yosys", "nextpnr-ice40"}) {
     if (std::string(tool) == "nextpnr-ice40" && t->device.empty()) continue;
     if (!on_path(tool))
-      throw SynthToolError(fmt::format("{} is not installed (the Debian package {}; scripts/setup.sh synth installs it)",
-                                       tool, tool));
+      throw SynthToolError(
+          fmt::format("{} is not installed (the Debian package {}; scripts/setup.sh synth installs it)", tool, tool));
   }
   WorkDir dir(r.keep);
   try {

@@ -54,12 +54,12 @@ struct SynthRequest {
   std::vector<std::string> files; ///< Verilog-2005 sources
   std::string top;                ///< the top module
   std::string target = "generic";
-  std::string clock;              ///< the top's clock input; empty: `clk` if it has one, else none
-  std::string readmem_dir;        ///< where $readmemh names resolve (Yosys's working directory); empty: the current one
-  double freq_mhz = 100;          ///< nextpnr's target clock
-  unsigned seed = 1;              ///< nextpnr's placer seed (fixed, so runs repeat)
-  double timeout_s = 600;         ///< for all the tools' runs together
-  bool keep = false;              ///< keep the work directory (its path in SynthReport::work_dir)
+  std::string clock;       ///< the top's clock input; empty: `clk` if it has one, else none
+  std::string readmem_dir; ///< where $readmemh names resolve (Yosys's working directory); empty: the current one
+  double freq_mhz = 100;   ///< nextpnr's target clock
+  unsigned seed = 1;       ///< nextpnr's placer seed (fixed, so runs repeat)
+  double timeout_s = 600;  ///< for all the tools' runs together
+  bool keep = false;       ///< keep the work directory (its path in SynthReport::work_dir)
 };
 
 /// One netlist's cells: by Yosys's cell type, and summed by role.
@@ -87,27 +87,27 @@ struct Misfit {
 struct SynthReport {
   std::string top;
   Target target;
-  std::string clock;          ///< the top's clock port; empty: none
-  long input_bits = 0;        ///< the top's, the clock not counted
+  std::string clock;   ///< the top's clock port; empty: none
+  long input_bits = 0; ///< the top's, the clock not counted
   long output_bits = 0;
-  Pads pads = Pads::pins;     ///< serial when the pins do not fit the package
+  Pads pads = Pads::pins; ///< serial when the pins do not fit the package
   long wrapper_pins = 0;
-  Cells design;               ///< the top alone
-  Cells wrapper;              ///< the wrapper's registers (and serial chain)
-  Cells total;                ///< both, as placed
-  bool transistors_exact = true; ///< generic: every cell had a CMOS estimate
-  long io_needed = 0;         ///< the top's pins: its bits and the clock
-  long io_used = 0;           ///< as placed (the wrapper's pins)
-  bool placed = false;        ///< nextpnr placed and routed it
-  long logic_cells_used = 0;  ///< as placed
+  Cells design;                   ///< the top alone
+  Cells wrapper;                  ///< the wrapper's registers (and serial chain)
+  Cells total;                    ///< both, as placed
+  bool transistors_exact = true;  ///< generic: every cell had a CMOS estimate
+  long io_needed = 0;             ///< the top's pins: its bits and the clock
+  long io_used = 0;               ///< as placed (the wrapper's pins)
+  bool placed = false;            ///< nextpnr placed and routed it
+  long logic_cells_used = 0;      ///< as placed
   std::optional<double> fmax_mhz; ///< the wrapper's clock, register to register
   double freq_mhz = 0;
   unsigned seed = 0;
-  std::string fmax_note;      ///< what the Fmax leaves out, or why there is none
+  std::string fmax_note; ///< what the Fmax leaves out, or why there is none
   bool fits = true;
   std::vector<Misfit> misfits;
   std::string yosys_version, nextpnr_version;
-  std::string work_dir;       ///< set when kept
+  std::string work_dir; ///< set when kept
   /// "fits", or the misfits: "I/O pins: 50 needed, 39 available".
   std::string fit_reason() const;
 };

@@ -60,7 +60,7 @@ json keyed(const json& modules) {
 long transistors(const json& stat, bool& exact) {
   if (!stat.contains("estimated_num_transistors")) return 0;
   std::string s = stat["estimated_num_transistors"].is_string() ? stat["estimated_num_transistors"].get<std::string>()
-                                                                 : stat["estimated_num_transistors"].dump();
+                                                                : stat["estimated_num_transistors"].dump();
   if (!s.empty() && s.back() == '+') {
     exact = false;
     s.pop_back();
@@ -82,7 +82,8 @@ CellStats read_cell_stats(const fs::path& cells_path, const fs::path& area_path)
     if (modules.contains("\\" + k)) dut = k;
     else count(s.wrapper, k, n.get<long>());
   }
-  if (dut.empty()) throw SynthToolError("Yosys's statistics show no design inside the wrapper (" + cells_path.string() + ")");
+  if (dut.empty())
+    throw SynthToolError("Yosys's statistics show no design inside the wrapper (" + cells_path.string() + ")");
   add_module(modules, dut, 1, s.design);
   if (!area_path.empty()) {
     const json area = read_json(area_path);
@@ -116,11 +117,13 @@ PlaceStats read_place_report(const fs::path& report, const std::string& clock) {
 }
 
 std::vector<Misfit> read_overuse(const fs::path& log) {
+  // clang-format off
   static const std::map<std::string, std::string> names{{"ICESTORM_LC", "logic cells"},
                                                         {"ICESTORM_RAM", "RAM blocks"},
                                                         {"ICESTORM_DSP", "DSPs"},
                                                         {"SB_IO", "I/O pins"},
                                                         {"SB_GB", "global buffers"}};
+  // clang-format on
   static const std::regex row(R"(^Info:\s+(\w+):\s+(\d+)/\s*(\d+)\s+\d+%)");
   std::vector<Misfit> out;
   std::ifstream in(log);

@@ -109,7 +109,8 @@ std::string FmaxBound::note() const {
   if (!unplaced.empty()) {
     std::string names;
     for (const auto& u : unplaced) names += (names.empty() ? "" : "; ") + u;
-    s += fmt::format(", and {} fit{} neither iCE40 (the logic alone, not in the bound): {}", unplaced.size() == 1 ? "one part" : fmt::format("{} parts", unplaced.size()),
+    s += fmt::format(", and {} fit{} neither iCE40 (the logic alone, not in the bound): {}",
+                     unplaced.size() == 1 ? "one part" : fmt::format("{} parts", unplaced.size()),
                      unplaced.size() == 1 ? "s" : "", names);
   }
   return s;
@@ -118,6 +119,7 @@ std::string FmaxBound::note() const {
 namespace {
 
 json part_json(const PartResult& p) {
+  // clang-format off
   return {{"path", p.path},
           {"module", p.module},
           {"target", p.target.empty() ? json(nullptr) : json(p.target)},
@@ -129,6 +131,7 @@ json part_json(const PartResult& p) {
           {"dsps", p.dsps},
           {"logic_cells", p.logic_cells},
           {"note", p.note}};
+  // clang-format on
 }
 
 // A part's result on one device, as kept in the cache: placed or not, and
@@ -149,10 +152,12 @@ void take_cells(PartResult& res, const Attempt& a) {
 }
 
 json attempt_json(const Attempt& a) {
+  // clang-format off
   return {{"placed", a.placed},         {"fmax_mhz", a.fmax_mhz ? json(*a.fmax_mhz) : json(nullptr)},
           {"luts", a.luts},             {"carries", a.carries},
           {"flip_flops", a.flip_flops}, {"dsps", a.dsps},
           {"logic_cells", a.logic_cells}, {"note", a.note}};
+  // clang-format on
 }
 
 std::optional<Attempt> read_attempt(const fs::path& p) {
@@ -221,7 +226,13 @@ private:
       const Target* tt = find_target(t);
       const long least = first ? std::max({first->luts, first->carries, first->flip_flops}) : 0;
       const bool hopeless = first && t == "ice40-hx8k" && tt && least > tt->logic_cells;
-      const Attempt a = hopeless ? Attempt{false, std::nullopt, 0, 0, 0, 0, 0,
+      const Attempt a = hopeless ? Attempt{false,
+                                           std::nullopt,
+                                           0,
+                                           0,
+                                           0,
+                                           0,
+                                           0,
                                            fmt::format("{} not tried: {} cells on {} (multipliers in DSPs) are "
                                                        "already more than its {} logic cells",
                                                        t, least, r_.target, tt->logic_cells)}
@@ -310,8 +321,8 @@ private:
 
 FmaxBound fmax_bound(const PartsRequest& r, const PlaceFn& place) {
   if (fallback_target(r.target).empty())
-    throw SynthInputError(fmt::format("an Fmax bound needs an iCE40 target (ice40-up5k or ice40-hx8k), not '{}'",
-                                      r.target));
+    throw SynthInputError(
+        fmt::format("an Fmax bound needs an iCE40 target (ice40-up5k or ice40-hx8k), not '{}'", r.target));
   return bound_of(Walk(r, place).run());
 }
 
@@ -346,8 +357,8 @@ std::string to_text(const FmaxBound& b) {
   for (const auto& p : b.parts) any_fallback = any_fallback || p.fallback;
   if (any_fallback) s += "    (* the chosen device does not hold it: placed on the other iCE40)\n";
   if (b.fmax_mhz)
-    s += fmt::format("  Fmax bound {:.2f} MHz, set by {} ({} on {})\n", *b.fmax_mhz, b.bounding_path,
-                     b.bounding_module, b.bounding_target);
+    s += fmt::format("  Fmax bound {:.2f} MHz, set by {} ({} on {})\n", *b.fmax_mhz, b.bounding_path, b.bounding_module,
+                     b.bounding_target);
   else s += "  Fmax bound: none (no part was placed)\n";
   s += fmt::format("  ({})\n", b.note());
   return s;

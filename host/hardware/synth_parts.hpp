@@ -46,9 +46,9 @@ std::uint64_t module_hash(const std::vector<SourceFile>& files, const std::strin
 
 /// One part as placed (or not).
 struct PartResult {
-  std::string path;   ///< its instance path: fig4_10.BVCOS (several, joined by ", ", when it repeats)
-  std::string module; ///< its Verilog module
-  std::string target; ///< where it was placed: ice40-up5k; empty: nowhere
+  std::string path;      ///< its instance path: fig4_10.BVCOS (several, joined by ", ", when it repeats)
+  std::string module;    ///< its Verilog module
+  std::string target;    ///< where it was placed: ice40-up5k; empty: nowhere
   bool fallback = false; ///< placed on the other iCE40, not the chosen one
   std::optional<double> fmax_mhz;
   long luts = 0, carries = 0, flip_flops = 0, dsps = 0, logic_cells = 0;

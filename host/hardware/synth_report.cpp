@@ -60,10 +60,12 @@ json to_json(const SynthReport& r) {
   if (g) {
     j["transistors_exact"] = r.transistors_exact;
   } else {
+    // clang-format off
     j["available"] = {{"logic_cells", r.target.logic_cells},
                       {"ram_blocks", r.target.ram_blocks},
                       {"dsps", r.target.dsps},
                       {"pins", r.target.pins}};
+    // clang-format on
     j["io"] = {{"needed", r.io_needed}, {"used", r.io_used}, {"available", r.target.pins}};
     j["placed"] = r.placed;
     j["logic_cells_used"] = r.logic_cells_used;
@@ -82,7 +84,9 @@ std::string to_text(const SynthReport& r) {
   const bool g = generic(r);
   std::string s;
   if (g) s += fmt::format("{} in Yosys's generic gates (no device)\n", r.top);
-  else s += fmt::format("{} on {} ({}, {}): {}\n", r.top, r.target.name, r.target.device, r.target.package, r.fit_reason());
+  else
+    s +=
+        fmt::format("{} on {} ({}, {}): {}\n", r.top, r.target.name, r.target.device, r.target.package, r.fit_reason());
   s += fmt::format("  clock {}; {} input and {} output bits, each through a register of the wrapper",
                    r.clock.empty() ? "(none: a combinational top)" : r.clock, r.input_bits, r.output_bits);
   s += r.pads == Pads::pins ? "\n" : fmt::format(" ({} pins: a shift chain for the pads)\n", r.wrapper_pins);

@@ -29,7 +29,8 @@ std::string trim(const std::string& s) {
 
 ToolRun run_tool(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& log,
                  std::chrono::steady_clock::time_point deadline) {
-  os::Child c({argv, true, cwd.string(), os::Stream::null(), os::Stream::file(log.string()), os::Stream::same_as_out()});
+  os::Child c(
+      {argv, true, cwd.string(), os::Stream::null(), os::Stream::file(log.string()), os::Stream::same_as_out()});
   ToolRun r;
   if (!c.started()) {
     std::ofstream(log, std::ios::app) << "cannot start " << argv[0] << ": " << c.error() << "\n";

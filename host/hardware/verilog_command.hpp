@@ -36,7 +36,7 @@ struct CosimOptions {
   ExportOptions e;
   std::uint64_t clocks = 10000;
   std::uint64_t seed = 1;
-  std::string keep; ///< keep the simulator's build here
+  std::string keep;                    ///< keep the simulator's build here
   std::string simulator = "verilator"; ///< or "icarus"
   bool json = false;
 };
@@ -52,8 +52,7 @@ struct SynthOptions {
 
 /// The subcommand `name` of `app`, taking a schematic and its parameters
 /// into `e`: the start of each of the three commands.
-CLI::App* add_export_command(CLI::App& app, const std::string& name, const std::string& description,
-                             ExportOptions& e);
+CLI::App* add_export_command(CLI::App& app, const std::string& name, const std::string& description, ExportOptions& e);
 /// `e`'s schematic exported; the catalogue's errors as usage errors.
 hardware::Export export_for(const ExportOptions& e);
 

@@ -318,10 +318,8 @@ Metrics compare(const Image& reference, const Image& test, const Mask* mask) {
       for (Sums* s : {&ch[c], &all}) {
         s->sq_err += e2;
         s->sq_dev += dev2;
-        if (dev2 == 0)
-          ++s->mnse_skipped;
-        else
-          s->mnse_sum += e2 / dev2;
+        if (dev2 == 0) ++s->mnse_skipped;
+        else s->mnse_sum += e2 / dev2;
         ++s->samples;
         s->max_abs = std::max(s->max_abs, d);
       }

@@ -117,8 +117,8 @@ struct ChannelMetrics {
   /// The usual normalised MSE Σ (I − O)² / Σ (I − Ī)² (NaN for 0/0, ∞ for x/0).
   double nmse = 0;
   double mse = 0, rmse = 0;
-  double psnr = 0; ///< 10·log10(255² / MSE) dB; +∞ when identical
-  int max_abs = 0; ///< largest |I − O|
+  double psnr = 0;               ///< 10·log10(255² / MSE) dB; +∞ when identical
+  int max_abs = 0;               ///< largest |I − O|
   double over_1 = 0, over_4 = 0; ///< fraction of pixels with |I − O| > 1, > 4
 };
 

@@ -102,8 +102,8 @@ OutputFile::OutputFile(std::string option, std::string path) : option_(std::move
   }
   std::string base = std::filesystem::path(target_).filename().string();
   if (base.size() > 128) base.resize(128);
-  write_path_ = (std::filesystem::path(dir) / (base + ".tmp-" + unique_suffix() +
-                                               std::filesystem::path(target_).extension().string()))
+  write_path_ = (std::filesystem::path(dir) /
+                 (base + ".tmp-" + unique_suffix() + std::filesystem::path(target_).extension().string()))
                     .string();
   open_temporary();
 }
@@ -216,7 +216,7 @@ void commit(std::span<OutputFile* const> given) {
   // With more than one file, each old one is kept under another name until
   // every new one is in place, to be put back if a rename fails.
   struct Step {
-    std::string backup; ///< the old file's other name; empty: none
+    std::string backup;  ///< the old file's other name; empty: none
     bool linked = false; ///< backup is a second link (the old name still holds it)
     bool renamed = false;
   };

@@ -54,7 +54,7 @@ public:
   void finish();
 
   const std::string& option() const { return option_; }
-  const std::string& path() const { return path_; } ///< as given
+  const std::string& path() const { return path_; }     ///< as given
   const std::string& target() const { return target_; } ///< after symbolic links
   bool in_place() const { return in_place_; }
   bool committed() const { return committed_; }

@@ -11,15 +11,15 @@
 // interrupt: host/io/output.hpp).
 #include "host/cli/commands.hpp"
 #include "host/cli/progress.hpp"
-#include "host/render/hardware_shader.hpp"
-#include "host/image/image.hpp"
-#include "host/render/reference.hpp"
-#include "host/render/scene.hpp"
 #include "host/cli/trace.hpp"
+#include "host/image/image.hpp"
 #include "host/io/output.hpp"
+#include "host/render/hardware_shader.hpp"
 #include "host/render/raster.hpp"
+#include "host/render/reference.hpp"
 #include "host/render/render_summary.hpp"
 #include "host/render/render_support.hpp"
+#include "host/render/scene.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -99,12 +99,12 @@ int cmd_render(const RenderCmdOptions& o) {
   const std::string scene_name = default_job ? "default" : o.scene;
   const bool hardware = one_of(o.method, kHardware);
   if (!hardware && !one_of(o.method, kSoftware))
-    throw UsageError(fmt::format("--method '{}': unknown (hardware: {}; software: {})", o.method, list(kHardware),
-                                 list(kSoftware)));
+    throw UsageError(
+        fmt::format("--method '{}': unknown (hardware: {}; software: {})", o.method, list(kHardware), list(kSoftware)));
   if (!one_of(o.brdf, kBrdfs)) throw UsageError(fmt::format("--brdf '{}': unknown (models: {})", o.brdf, list(kBrdfs)));
   if (!hardware && o.brdf != "phong" && o.brdf != "blinn")
-    throw UsageError(fmt::format("--brdf '{}': the software method {} shades with the exact phong or blinn lobe",
-                                 o.brdf, o.method));
+    throw UsageError(
+        fmt::format("--brdf '{}': the software method {} shades with the exact phong or blinn lobe", o.brdf, o.method));
   if (o.ref_interp != "linear" && o.ref_interp != "slerp")
     throw UsageError(fmt::format("--ref-interp '{}': linear or slerp", o.ref_interp));
   if (o.adaptive_rule != "corrected" && o.adaptive_rule != "literal")
@@ -114,8 +114,7 @@ int cmd_render(const RenderCmdOptions& o) {
   if (!hardware && (!o.vcd.empty() || !o.vcd_window.empty() || !o.params.empty() || o.blocks))
     throw UsageError(
         fmt::format("--vcd, --vcd-window, --param and --blocks are for the hardware methods, not {}", o.method));
-  if (!o.vcd_window.empty() && o.vcd.empty() && !default_job)
-    throw UsageError("--vcd-window needs --vcd FILE");
+  if (!o.vcd_window.empty() && o.vcd.empty() && !default_job) throw UsageError("--vcd-window needs --vcd FILE");
   if (o.width < 0 || o.height < 0) throw UsageError("--width and --height are positive");
   if (o.threads < 0) throw UsageError("--threads is 0 (every core) or more");
   if (!o.ref_exr.empty() && !render::image_module_built())
@@ -169,9 +168,8 @@ int cmd_render(const RenderCmdOptions& o) {
   }
   {
     // Two outputs onto one file would leave one of them (which, by chance).
-    const io::OutputFile* files[] = {out_file.get(), ref_file.get(),       diff_file.get(),
-                                     report_file.get(), exr_file.get(), vcd_files.vcd.get(),
-                                     vcd_files.gtkw.get()};
+    const io::OutputFile* files[] = {out_file.get(), ref_file.get(),      diff_file.get(),     report_file.get(),
+                                     exr_file.get(), vcd_files.vcd.get(), vcd_files.gtkw.get()};
     for (std::size_t i = 0; i < std::size(files); ++i)
       for (std::size_t k = 0; k < i; ++k)
         if (files[i] && files[k] && !files[i]->in_place() &&
@@ -202,7 +200,8 @@ int cmd_render(const RenderCmdOptions& o) {
   // The schedule: by default the compiled one in lanes (a one-instance part
   // of the render — the traced pass, --blocks — levelised).
   const bool auto_schedule = o.scheduling.empty();
-  hw.scheduling = auto_schedule ? (o.lanes > 1 ? Scheduling::levelised : Scheduling::compiled) : scheduling_of(o.scheduling);
+  hw.scheduling =
+      auto_schedule ? (o.lanes > 1 ? Scheduling::levelised : Scheduling::compiled) : scheduling_of(o.scheduling);
   hw.lanes = (auto_schedule || hw.scheduling == Scheduling::compiled) && !o.blocks ? o.lanes : 0;
   hw.point_light_centre = o.point_light == "centre";
   hw.blocks = o.blocks;
@@ -231,8 +230,10 @@ int cmd_render(const RenderCmdOptions& o) {
       }
     }
   }
-  const std::string schedule =
-      hw.lanes > 1 ? "compiled" : hw.scheduling == Scheduling::compiled ? "compiled" : hw.scheduling == Scheduling::delta ? "delta" : "levelised";
+  const std::string schedule = hw.lanes > 1                            ? "compiled"
+                               : hw.scheduling == Scheduling::compiled ? "compiled"
+                               : hw.scheduling == Scheduling::delta    ? "delta"
+                                                                       : "levelised";
   // Only now: under --scheduling compiled the check above loaded the
   // netlist's library, which would have waited for the dynamic loader's
   // lock while the image module held it.
@@ -279,8 +280,8 @@ int cmd_render(const RenderCmdOptions& o) {
   if (hardware) factory = render::hardware_factory(hw, frame);
   else if (o.method == "gouraud") factory = [m = refo.model] { return std::make_unique<render::GouraudShader>(m); };
   else
-    factory = [refo, counts, rule = o.adaptive_rule == "literal" ? render::AdaptiveRule::literal
-                                                                 : render::AdaptiveRule::corrected] {
+    factory = [refo, counts,
+               rule = o.adaptive_rule == "literal" ? render::AdaptiveRule::literal : render::AdaptiveRule::corrected] {
       return std::make_unique<render::AdaptiveShader>(refo, rule, counts);
     };
   Frame tf;
@@ -360,8 +361,7 @@ int cmd_render(const RenderCmdOptions& o) {
   if (exr) {
     try {
       render::ensure_image_module(); // or the write reports why not
-    } catch (const std::exception&) {
-    }
+    } catch (const std::exception&) {}
   }
   lap("library", "loading OpenImageIO", exr);
   // The images are independent of each other and of the VCD: written side
@@ -372,9 +372,8 @@ int cmd_render(const RenderCmdOptions& o) {
   if (out_file) jobs.push_back([&] { render::write_png(tf.image, *out_file); });
   if (ref_file) jobs.push_back([&] { render::write_png(rf.image, *ref_file); });
   if (diff_file)
-    jobs.push_back([&] {
-      render::write_png(render::heat_map(rf.image, tf.image, o.diff_levels, &rf.coverage), *diff_file);
-    });
+    jobs.push_back(
+        [&] { render::write_png(render::heat_map(rf.image, tf.image, o.diff_levels, &rf.coverage), *diff_file); });
   if (exr_file) jobs.push_back([&] { render::write_exr(rf.linear, *exr_file); });
   render::side_by_side(jobs, threads_used, [&] {
     if (trace) trace->finish();

@@ -64,11 +64,11 @@ void check_hardware_scene(const Scene& scene, const HardwareOptions& o) {
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
     if (l.kind == "point" && angular && !o.point_light_centre)
-      throw std::invalid_argument(fmt::format(
-          "{}: {} is a point light, and the angular method needs L and H constant over a span "
-          "(Figs. 3.1, 3.2, 3.5 assume a directional light); use another method, a directional light, or "
-          "--point-light centre to hold L and H at each span's centre",
-          at(l.line), light_name(i)));
+      throw std::invalid_argument(
+          fmt::format("{}: {} is a point light, and the angular method needs L and H constant over a span "
+                      "(Figs. 3.1, 3.2, 3.5 assume a directional light); use another method, a directional light, or "
+                      "--point-light centre to hold L and H at each span's centre",
+                      at(l.line), light_name(i)));
   }
   // The words the set-up loads, as the subsystem declares them: a value
   // passes if it rounds (to nearest, ties to even, as the set-up rounds) to

@@ -47,13 +47,13 @@ struct HardwareOptions {
 
 /// What the hardware did over a frame, summed over every shader (thread).
 struct HardwareStats {
-  std::uint64_t clocks = 0;        ///< simulated clocks, all runs
-  std::uint64_t runs = 0;          ///< subsystem runs (segments × lights)
-  std::uint64_t segments = 0;      ///< spans as fed (spans longer than 256 pixels are cut)
-  std::uint64_t pixels = 0;        ///< pixels shaded (of every segment)
-  std::uint64_t pixel_runs = 0;    ///< pixels × lights
-  std::uint64_t suspended = 0;     ///< pixel-light runs whose specular blocks BVNV suspended
-  double max_n_rounding = 0;       ///< largest |n − round(n)| of a material (the exponent register is whole)
+  std::uint64_t clocks = 0;     ///< simulated clocks, all runs
+  std::uint64_t runs = 0;       ///< subsystem runs (segments × lights)
+  std::uint64_t segments = 0;   ///< spans as fed (spans longer than 256 pixels are cut)
+  std::uint64_t pixels = 0;     ///< pixels shaded (of every segment)
+  std::uint64_t pixel_runs = 0; ///< pixels × lights
+  std::uint64_t suspended = 0;  ///< pixel-light runs whose specular blocks BVNV suspended
+  double max_n_rounding = 0;    ///< largest |n − round(n)| of a material (the exponent register is whole)
   void add(const HardwareStats& o);
 };
 

@@ -18,8 +18,8 @@ const Signal& frame_buffer_address(const Module& hw) {
 HostScope::HostScope(Simulator& sim, const Module& hw, int width)
     : Module(sim, "host"), y(*this, "y", screen), x0(*this, "x0", screen), i0(*this, "i0", screen),
       addr(*this, "addr", frame_buffer_address(hw).format()), x(*this, "x", screen), i(*this, "i", screen),
-      pixel(*this, "pixel", Format::u(24, 0)),
-      op_{static_cast<std::uint64_t>(width), screen.mask(), Format::u(24, 0).mask()} {
+      pixel(*this, "pixel", Format::u(24, 0)), op_{static_cast<std::uint64_t>(width), screen.mask(),
+                                                   Format::u(24, 0).mask()} {
   y.set_external();
   x0.set_external();
   i0.set_external();

@@ -86,7 +86,7 @@ Mesh make_plane(double size, int subdivisions) {
   require_size(double(subdivisions + 1) * (subdivisions + 1));
   Mesh m;
   const int n = subdivisions;
-  for (int i = 0; i <= n; ++i)   // along x
+  for (int i = 0; i <= n; ++i)     // along x
     for (int j = 0; j <= n; ++j) { // along z
       m.positions.push_back({size * (double(i) / n - 0.5), 0, size * (double(j) / n - 0.5)});
       m.normals.push_back({0, 1, 0});

@@ -38,7 +38,8 @@ ObjLines scan_lines(std::string_view t) {
   for (std::size_t i = 0; i < t.size();) {
     std::size_t end = i;
     while (end < t.size() && t[end] != '\n' && t[end] != '\r') ++end;
-    const std::size_t next = end + (end < t.size() && t[end] == '\r' && end + 1 < t.size() && t[end + 1] == '\n' ? 2 : 1);
+    const std::size_t next =
+        end + (end < t.size() && t[end] == '\r' && end + 1 < t.size() && t[end + 1] == '\n' ? 2 : 1);
     ++line;
     std::string_view l = t.substr(i, end - i);
     if (const auto nul = l.find('\0'); nul != std::string_view::npos) l = l.substr(0, nul);
@@ -124,8 +125,8 @@ ObjMesh read_obj(std::string_view text, std::size_t max_triangles) {
   std::vector<bool> position_ok(npos, false);
   const auto check_position = [&](int i, int face_line) {
     if (i < 0 || static_cast<std::size_t>(i) >= npos)
-      throw ObjError(face_line, "a corner's vertex index is out of range (the file has " + std::to_string(npos) +
-                                    " vertices)");
+      throw ObjError(face_line,
+                     "a corner's vertex index is out of range (the file has " + std::to_string(npos) + " vertices)");
     const auto k = static_cast<std::size_t>(i);
     if (!position_ok[k]) {
       position[k] = dvec3(at.vertices[3 * k], at.vertices[3 * k + 1], at.vertices[3 * k + 2]);
@@ -139,8 +140,8 @@ ObjMesh read_obj(std::string_view text, std::size_t max_triangles) {
       const tinyobj::index_t& ix = faces[k].first[c];
       check_position(ix.vertex_index, faces[k].line);
       if (ix.normal_index >= 0 && static_cast<std::size_t>(ix.normal_index) >= nnorm)
-        throw ObjError(faces[k].line, "a corner's normal index is out of range (the file has " +
-                                          std::to_string(nnorm) + " normals)");
+        throw ObjError(faces[k].line,
+                       "a corner's normal index is out of range (the file has " + std::to_string(nnorm) + " normals)");
       if (ix.normal_index < -1) throw ObjError(faces[k].line, "a corner's normal index is out of range");
     }
 

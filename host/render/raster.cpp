@@ -96,8 +96,7 @@ bool step_OF(int of1, int delta1, int mp, int& of1_out) {
 class EdgeWalker {
 public:
   EdgeWalker(const WalkVertex& top, const WalkVertex& bottom)
-      : x0_(top.x), y0_(top.y), dx_(bottom.x - top.x), dy_(bottom.y - top.y), x_(top.x), y_(top.y),
-        a_(top.a) {
+      : x0_(top.x), y0_(top.y), dx_(bottom.x - top.x), dy_(bottom.y - top.y), x_(top.x), y_(top.y), a_(top.a) {
     assert(dy_ > 0);
     const int adx = dx_ < 0 ? -dx_ : dx_;
     ddx_ = dx_ < 0 ? -1 : 1;
@@ -257,14 +256,12 @@ std::vector<ScreenTriangle> transform(const Scene& scene, const TransformOptions
   double far_plane = 0;
   if (!screen)
     for (const Object& o : scene.objects)
-      for (const dvec3& p : o.mesh.positions)
-        far_plane = std::max(far_plane, -(view * (o.model * glm::dvec4(p, 1))).z);
+      for (const dvec3& p : o.mesh.positions) far_plane = std::max(far_plane, -(view * (o.model * glm::dvec4(p, 1))).z);
   const double near_plane = far_plane * 1e-6;
-  const glm::dmat4 proj =
-      screen || far_plane <= 0
-          ? glm::dmat4(1.0)
-          : glm::perspective(glm::radians(cam.fov_deg), static_cast<double>(cam.width) / cam.height, near_plane,
-                             far_plane * 1.01);
+  const glm::dmat4 proj = screen || far_plane <= 0
+                              ? glm::dmat4(1.0)
+                              : glm::perspective(glm::radians(cam.fov_deg), static_cast<double>(cam.width) / cam.height,
+                                                 near_plane, far_plane * 1.01);
 
   std::vector<ScreenTriangle> out;
   std::vector<ClipVertex> poly, tmp;
@@ -292,8 +289,7 @@ std::vector<ScreenTriangle> transform(const Scene& scene, const TransformOptions
           if (-eye.z <= near_plane) behind = true;
           const glm::dvec4 c = proj * eye;
           const dvec3 ndc = dvec3(c) / c.w;
-          cv[k].s = {(ndc.x + 1) * 0.5 * cam.width - 0.5, (1 - ndc.y) * 0.5 * cam.height - 0.5,
-                     (ndc.z + 1) * 0.5};
+          cv[k].s = {(ndc.x + 1) * 0.5 * cam.width - 0.5, (1 - ndc.y) * 0.5 * cam.height - 0.5, (ndc.z + 1) * 0.5};
         }
       }
       if (screen) {
@@ -355,10 +351,8 @@ void walk_triangle(const ScreenTriangle& triangle, int index, std::vector<Span>&
   for (int y = top.y; y < bottom.y; ++y) {
     if (y > top.y) {
       long_side.next_row();
-      if (y == mid.y)
-        short_side = EdgeWalker(mid, bottom);
-      else
-        short_side.next_row();
+      if (y == mid.y) short_side = EdgeWalker(mid, bottom);
+      else short_side.next_row();
     }
     const EdgeWalker& left = short_left ? short_side : long_side;
     const EdgeWalker& right = short_left ? long_side : short_side;

@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <ctime>
 #include <exception>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <string>
-#include <ctime>
 #include <thread>
 
 namespace hwsim::render {
@@ -292,7 +292,8 @@ Frame render_spans(const Scene& scene, const std::vector<ScreenTriangle>& triang
             if (!options.linear) {
               const std::span<RGB8> slot(band_rgb.data() + used, static_cast<std::size_t>(m));
               if (shader.queue(s, ctx, slot)) {
-                std::copy(visible.begin(), visible.begin() + m, band_visible.begin() + static_cast<std::ptrdiff_t>(used));
+                std::copy(visible.begin(), visible.begin() + m,
+                          band_visible.begin() + static_cast<std::ptrdiff_t>(used));
                 queued.push_back({row, used, s.xl, m});
                 used += static_cast<std::size_t>(m);
                 count += static_cast<std::size_t>(m);

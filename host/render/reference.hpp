@@ -53,12 +53,12 @@ struct LightAtEnds {
 struct SpanContext {
   const ScreenTriangle* triangle = nullptr; ///< the span's triangle (vertex normals, for per-triangle choices)
   const Material* material = nullptr;
-  dvec3 ambient_light;     ///< Ia
+  dvec3 ambient_light; ///< Ia
   Viewer viewer;
-  int m = 0;               ///< pixels in the span, xr − xl + 1 (ends included: t = i/(m − 1))
-  dvec3 n_walked[2];       ///< end normals as walked (Span::nl, nr), not normalised
-  dvec3 n[2];              ///< end normals normalised: N_a (xl), N_b (xr)
-  dvec3 v[2];              ///< unit point → viewer at both ends
+  int m = 0;         ///< pixels in the span, xr − xl + 1 (ends included: t = i/(m − 1))
+  dvec3 n_walked[2]; ///< end normals as walked (Span::nl, nr), not normalised
+  dvec3 n[2];        ///< end normals normalised: N_a (xl), N_b (xr)
+  dvec3 v[2];        ///< unit point → viewer at both ends
   std::span<const LightAtEnds> lights;
 };
 

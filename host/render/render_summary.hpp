@@ -44,11 +44,11 @@ struct RenderSummary {
   std::string schedule_note; ///< why the compiled schedule did not run, if it did not
   std::vector<RenderLap> laps;
   std::string out, ref, diff, report, vcd, gtkw; ///< the outputs written ("" where none)
-  bool traced = false;                            ///< a traced pass wrote the VCD
-  bool traced_in_lane = false;                    ///< that pass ran in a lane (HardwareOptions::traced_lane)
-  double traced_build_s = 0;                      ///< building or finding that lane's library (in the pass)
-  bool traced_built = false;                      ///< built by this run
-  render::Window window;                          ///< the traced pass's
+  bool traced = false;                           ///< a traced pass wrote the VCD
+  bool traced_in_lane = false;                   ///< that pass ran in a lane (HardwareOptions::traced_lane)
+  double traced_build_s = 0;                     ///< building or finding that lane's library (in the pass)
+  bool traced_built = false;                     ///< built by this run
+  render::Window window;                         ///< the traced pass's
   std::size_t traced_spans = 0;
 };
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
-#include <thread>
 #include <fmt/format.h>
+#include <thread>
 
 namespace hwsim::render {
 
@@ -31,8 +31,8 @@ Window parse_window(const std::string& text, int w, int h) {
     pos = comma + 1;
   }
   if (win.x0 > win.x1 || win.y0 > win.y1 || win.x0 < 0 || win.y0 < 0 || win.x1 >= w || win.y1 >= h)
-    throw UsageError(fmt::format("--vcd-window '{}': need 0 ≤ X0 ≤ X1 < {} and 0 ≤ Y0 ≤ Y1 < {} (the image)", text, w,
-                                 h));
+    throw UsageError(
+        fmt::format("--vcd-window '{}': need 0 ≤ X0 ≤ X1 < {} and 0 ≤ Y0 ≤ Y1 < {} (the image)", text, w, h));
   if (static_cast<long>(win.x1 - win.x0 + 1) * (win.y1 - win.y0 + 1) > 4096)
     throw UsageError(fmt::format("--vcd-window '{}': at most 4096 pixels (a frame's VCD would be gigabytes)", text));
   return win;

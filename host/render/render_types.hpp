@@ -52,14 +52,14 @@ struct Mesh {
 
 struct Object {
   std::string name;
-  Mesh mesh;      ///< in object space
+  Mesh mesh; ///< in object space
   glm::dmat4 model{1.0};
   int material = 0; ///< index into Scene::materials
 };
 
 struct Scene {
-  std::string name; ///< e.g. "spheres"
-  std::string file; ///< where it was read from
+  std::string name;        ///< e.g. "spheres"
+  std::string file;        ///< where it was read from
   std::string description; ///< one line from the scene file (may be empty)
   Camera camera;
   std::vector<Light> lights;
@@ -91,9 +91,9 @@ struct ScreenTriangle {
 struct Span {
   int y = 0;
   int xl = 0, xr = 0;
-  dvec3 nl, nr;   ///< edge normals at the two ends
+  dvec3 nl, nr; ///< edge normals at the two ends
   double zl = 0, zr = 0;
-  dvec3 wl, wr;   ///< world positions at the two ends
+  dvec3 wl, wr; ///< world positions at the two ends
   int triangle = 0;
 };
 

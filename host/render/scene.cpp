@@ -36,7 +36,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     for (std::size_t j = 1; j <= b.size(); ++j) {
       const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   return d[a.size()][b.size()];
 }
@@ -181,8 +182,8 @@ Scene Reader::read(std::string_view text) {
 
 } // namespace scene_detail
 
-using scene_detail::Reader;
 using host::clip;
+using scene_detail::Reader;
 
 // A scene's message quotes what the file holds (a key, a name), which may
 // hold a newline; the message stays one line.
@@ -202,8 +203,8 @@ std::vector<std::string> shipped_scenes() {
 }
 
 Scene load_scene(const std::string& name_or_path) {
-  const bool is_path = name_or_path.find('/') != std::string::npos ||
-                       (name_or_path.size() >= 5 && name_or_path.ends_with(".toml"));
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos || (name_or_path.size() >= 5 && name_or_path.ends_with(".toml"));
   if (is_path) {
     std::string text;
     try {
@@ -222,8 +223,9 @@ Scene load_scene(const std::string& name_or_path) {
     }
   std::string list;
   for (const auto& n : shipped_scenes()) list += (list.empty() ? "" : ", ") + n;
-  throw SceneError("", 0, "unknown scene '" + clip(name_or_path) + "'; the shipped scenes are " + list +
-                              " (or give the path of a .toml file)");
+  throw SceneError("", 0,
+                   "unknown scene '" + clip(name_or_path) + "'; the shipped scenes are " + list +
+                       " (or give the path of a .toml file)");
 }
 
 } // namespace hwsim::render

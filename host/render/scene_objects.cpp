@@ -32,8 +32,9 @@ Mesh Reader::builtin_mesh(const toml::table& t, const std::string& kind) const {
     if (kind == "torus") {
       const double major = number(t, "major", 1, 0, true);
       const double minor = number(t, "minor", 0.35, 0, true);
-      if (minor >= major) fail(*(t.get("minor") ? t.get("minor") : t.get("major")),
-                               "torus 'minor' (" + fmt_num(minor) + ") must be less than 'major' (" + fmt_num(major) + ")");
+      if (minor >= major)
+        fail(*(t.get("minor") ? t.get("minor") : t.get("major")),
+             "torus 'minor' (" + fmt_num(minor) + ") must be less than 'major' (" + fmt_num(major) + ")");
       return make_torus(major, minor, integer(t, "segments", 48, 3, 1024), integer(t, "sides", 24, 3, 1024));
     }
     if (kind == "plane") return make_plane(number(t, "size", 2, 0, true), integer(t, "subdivisions", 1, 1, 1024));
@@ -91,8 +92,9 @@ void Reader::check_normals(const toml::table& t, const Object& o, const std::str
     const std::string problem =
         "the normals at the triangle's corners cancel inside it (opposite normals): no direction to shade with there";
     if (!obj_lines.empty()) return SceneError(obj, obj_lines[tri], problem);
-    return SceneError(file_, int((t.get("normals") ? t.get("normals") : &static_cast<const toml::node&>(t))->source().begin.line),
-                      problem);
+    return SceneError(
+        file_, int((t.get("normals") ? t.get("normals") : &static_cast<const toml::node&>(t))->source().begin.line),
+        problem);
   };
   for (std::size_t i = 0; i < world.size(); ++i) {
     const dvec3 n = normal_matrix * o.mesh.normals[i];
@@ -112,13 +114,14 @@ Object Reader::object(const toml::table& t, const std::vector<Material>& materia
   const std::string kind = has_mesh ? str(t, "mesh", "") : "obj";
   // The parameters each kind of mesh takes, besides the common keys.
   static const std::vector<std::pair<std::string, Keys>> kinds = {
-      {"sphere", {"radius", "segments", "rings"}},  {"torus", {"major", "minor", "segments", "sides"}},
-      {"plane", {"size", "subdivisions"}},          {"teapot", {"tessellation"}},
-      {"triangle", {"vertices", "normals"}},        {"obj", {}}};
+      {"sphere", {"radius", "segments", "rings"}}, {"torus", {"major", "minor", "segments", "sides"}},
+      {"plane", {"size", "subdivisions"}},         {"teapot", {"tessellation"}},
+      {"triangle", {"vertices", "normals"}},       {"obj", {}}};
   auto k = std::find_if(kinds.begin(), kinds.end(), [&](const auto& c) { return c.first == kind; });
   if (k == kinds.end() || (has_mesh && kind == "obj"))
-    fail(*t.get("mesh"), "unknown mesh '" + clip(kind) + "'" + hint(kind, {"sphere", "torus", "plane", "teapot", "triangle"}) +
-                             ": the built-ins are sphere, torus, plane, teapot and triangle; or use obj = \"file.obj\"");
+    fail(*t.get("mesh"),
+         "unknown mesh '" + clip(kind) + "'" + hint(kind, {"sphere", "torus", "plane", "teapot", "triangle"}) +
+             ": the built-ins are sphere, torus, plane, teapot and triangle; or use obj = \"file.obj\"");
   Keys allowed = {"name", "mesh", "obj", "material", "translate", "rotate", "scale"};
   allowed.insert(allowed.end(), k->second.begin(), k->second.end());
   Keys elsewhere;
@@ -126,8 +129,9 @@ Object Reader::object(const toml::table& t, const std::vector<Material>& materia
   check_keys(t, "in [[object]]", allowed, elsewhere, kind == "obj" ? "an OBJ object" : "a " + kind);
 
   Object o;
-  o.name = str(t, "name", kind == "obj" ? std::filesystem::path(str(t, "obj", "")).stem().string()
-                                           : kind + " " + std::to_string(index + 1));
+  o.name = str(t, "name",
+               kind == "obj" ? std::filesystem::path(str(t, "obj", "")).stem().string()
+                             : kind + " " + std::to_string(index + 1));
   if (const toml::node* n = t.get("material")) {
     const std::string name = str(t, "material", "");
     auto it = std::find_if(materials.begin(), materials.end(), [&](const Material& m) { return m.name == name; });

@@ -173,5 +173,4 @@ private:
   std::size_t triangles_ = 0; // so far, against kMaxTriangles
 };
 
-
 } // namespace hwsim::render::scene_detail

@@ -11,6 +11,7 @@ namespace hwsim::render {
 namespace detail {
 
 // z up, as published; make_teapot turns it y-up.
+// clang-format off
 const double teapot_points[306][3] = {
     // 1–48: rim
     {1.4, 0.0, 2.4}, {1.4, -0.784, 2.4}, {0.784, -1.4, 2.4}, {0.0, -1.4, 2.4},
@@ -116,8 +117,10 @@ const double teapot_points[306][3] = {
     {0.84, -1.5, 0.075}, {1.5, -0.84, 0.075},
     {0.798, -1.425, 0.0}, {1.425, -0.798, 0.0},
 };
+// clang-format on
 
 // Four rows of four control-point numbers (1-based) per patch.
+// clang-format off
 const int teapot_patches[32][16] = {
     // rim
     {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16},
@@ -158,6 +161,7 @@ const int teapot_patches[32][16] = {
     {270, 270, 270, 270, 291, 298, 299, 300, 288, 295, 296, 297, 285, 292, 293, 294},
     {270, 270, 270, 270, 300, 305, 306, 279, 297, 303, 304, 275, 294, 301, 302, 271},
 };
+// clang-format on
 
 } // namespace detail
 

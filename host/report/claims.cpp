@@ -65,7 +65,8 @@ json set_json(const SetResult& r, const std::string& schematic) {
 }
 
 std::string hw_text(const SetResult& r, const std::string& schematic) {
-  return r.hw ? fmt::format("; {} at 16 fraction bits: abs {}, rel {}", schematic, sci(r.hw->max_abs), pct(r.hw->max_rel))
+  return r.hw ? fmt::format("; {} at 16 fraction bits: abs {}, rel {}", schematic, sci(r.hw->max_abs),
+                            pct(r.hw->max_rel))
               : "";
 }
 
@@ -156,7 +157,8 @@ Claim c1_c2(const Options& o, int degree) {
   const auto& sets = inv_sqrt_sets();
   const double cabs = degree == 1 ? 5e-4 : 2e-5, crel = degree == 1 ? 0.0012 : 0.00004;
   const std::string d = std::to_string(degree);
-  const SetResult printed = measure_set(approx::find_set(sets, "thesis-" + d), approx::inv_sqrt_2pz, "fig2_5", "z", "y", o.samples);
+  const SetResult printed =
+      measure_set(approx::find_set(sets, "thesis-" + d), approx::inv_sqrt_2pz, "fig2_5", "z", "y", o.samples);
   std::vector<SetResult> fitted;
   for (const char* n : {"chebyshev-", "minimax-abs-", "minimax-rel-", "best-abs-"})
     fitted.push_back(measure_set(approx::find_set(sets, n + d + (std::string(n) == "best-abs-" ? "-r3" : "")),
@@ -168,9 +170,12 @@ Claim c1_c2(const Options& o, int degree) {
                           : "1/sqrt(2+z) ≈ 0.014z² − 0.119z + 0.681 on [√2, 2]: max abs error ≤ 2·10⁻⁵, rel ≤ 0.004 %";
   c.method = fmt::format("printed coefficients against 1/sqrt(2+z) in double on {} uniform points of [√2, 2], "
                          "and the fig2_5 schematic (16 fraction bits) on the same points rounded to its s3.19 input; "
-                         "fitted sets beside them", o.samples);
+                         "fitted sets beside them",
+                         o.samples);
+  // clang-format off
   c.measured = {{"max_abs", num(printed.dbl.max_abs)}, {"max_rel", num(printed.dbl.max_rel)},
                 {"printed", set_json(printed, "fig2_5")}};
+  // clang-format on
   for (const auto& f : fitted) c.measured["fitted"].push_back(set_json(f, "fig2_5"));
   const bool ok = meets(printed.dbl, cabs, crel);
   bool any_fit = false;
@@ -202,8 +207,10 @@ Claim c5(const Options& o) {
   c.method = fmt::format("printed coefficients against h(r) = 1/sqrt(2(1+r)) in double on {} points of [0, 1] and "
                          "through the h schematic (16 fraction bits, s2.16 input); fitted sets beside them",
                          o.samples);
+  // clang-format off
   c.measured = {{"max_abs", num(printed.dbl.max_abs)}, {"max_rel", num(printed.dbl.max_rel)},
                 {"printed", set_json(printed, "h")}};
+  // clang-format on
   for (const auto& f : fitted) c.measured["fitted"].push_back(set_json(f, "h"));
   c.verdict = meets(printed.dbl, 3.8e-4, 0.00054) ? Verdict::holds : Verdict::fails;
   c.finding = fmt::format("printed: abs {}, rel {}{} (claimed 3.8e-4, 0.054 %). The claim is the unrounded "
@@ -267,22 +274,26 @@ Claim c8(const Options& o) {
     rows_text += fmt::format("{}[{}, {}] {}{}", i ? "; " : "", r.lo, r.hi, pct(best.max_rel),
                              best_p == std::array<int, 3>{0, 1, 2} ? "" : " (not in print order)");
   }
+  // clang-format off
   c.measured = {{"max_abs", num(all.max_abs)},
                 {"max_rel", num(all.max_rel)},
                 {"rel_skipped", all.rel_skipped},
                 {"intervals", iv},
                 {"fitted", {{"intervals", fit_iv}}},
                 {"schematic", {{"id", "fig3_3"}, {"thesis", {{"intervals", hw_iv}}}, {"fitted", {{"intervals", hwf_iv}}}}}};
-  c.verdict = failing == 0 ? Verdict::holds : failing < static_cast<int>(rows.size()) ? Verdict::conditional : Verdict::fails;
+  // clang-format on
+  c.verdict = failing == 0                              ? Verdict::holds
+              : failing < static_cast<int>(rows.size()) ? Verdict::conditional
+                                                        : Verdict::fails;
   // The last interval is not a fit: no verdict better than "fails" while it stays.
   if (!(iv.back()["max_abs"].is_number() && iv.back()["max_abs"].get<double>() < 0.01)) c.verdict = Verdict::fails;
-  c.finding = fmt::format("max relative error by interval: {}. Row [0.96, 1] is off by {} rad at x = 1 (the "
-                          "minimax quadratic there: {}); arccos 1 = 0, so no polynomial bounds the relative error "
-                          "on the last interval. Fitted minimax rows 1–4: {}, {}, {}, {}.",
-                          rows_text, sci(iv.back()["max_abs"].get<double>()),
-                          sci(fit_iv.back()["max_abs"].get<double>()), pct(fit_iv[0]["max_rel"].get<double>()),
-                          pct(fit_iv[1]["max_rel"].get<double>()), pct(fit_iv[2]["max_rel"].get<double>()),
-                          pct(fit_iv[3]["max_rel"].get<double>()));
+  c.finding =
+      fmt::format("max relative error by interval: {}. Row [0.96, 1] is off by {} rad at x = 1 (the "
+                  "minimax quadratic there: {}); arccos 1 = 0, so no polynomial bounds the relative error "
+                  "on the last interval. Fitted minimax rows 1–4: {}, {}, {}, {}.",
+                  rows_text, sci(iv.back()["max_abs"].get<double>()), sci(fit_iv.back()["max_abs"].get<double>()),
+                  pct(fit_iv[0]["max_rel"].get<double>()), pct(fit_iv[1]["max_rel"].get<double>()),
+                  pct(fit_iv[2]["max_rel"].get<double>()), pct(fit_iv[3]["max_rel"].get<double>()));
   return c;
 }
 
@@ -295,10 +306,12 @@ Claim c9() {
               "Ia 0.2, Id 0.8, Is 1, n = 10): ambient 0.02, diffuse 0.323, specular 0.5 × 0.003 = 0.0015, total 0.3445";
   c.method = "recomputed in double: R = 2(N·L)N − L, specular ks·Is·(R·V)^n, with L as printed and with the exact "
              "unit (1,1,1)/√3";
+  // clang-format off
   c.measured = {{"ambient", p.ambient},   {"diffuse", p.diffuse}, {"specular", p.specular}, {"total", p.total},
                 {"r_dot_v", p.r_dot_v},   {"power", p.power},
                 {"exact_l", {{"ambient", e.ambient}, {"diffuse", e.diffuse}, {"specular", e.specular}, {"total", e.total}, {"power", e.power}}},
                 {"thesis", {{"ambient", 0.02}, {"diffuse", 0.323}, {"specular", 0.0015}, {"total", 0.3445}, {"power", 0.003}}}};
+  // clang-format on
   c.verdict = std::fabs(p.total - 0.3445) <= 5e-5 ? Verdict::holds : Verdict::fails;
   c.finding = fmt::format("0.577^10 = {:.5f}, not 0.003, so specular = {:.5f} and total = {:.5f} (thesis 0.3445, "
                           "off by {:.2g}); with the exact unit L: R·V = {:.5f}, specular {:.5f}, total {:.5f}.",
@@ -308,8 +321,8 @@ Claim c9() {
 
 } // namespace detail
 
-using nlohmann::json;
 using detail::num;
+using nlohmann::json;
 
 const char* verdict_name(Verdict v) {
   switch (v) {
@@ -342,8 +355,7 @@ void tally(ErrorMax& e, double x, double got, double ref, double floor) {
 
 nlohmann::json error_json(const ErrorMax& e) {
   json j{{"max_abs", num(e.max_abs)}, {"max_rel", num(e.max_rel)}, {"rel_skipped", e.rel_skipped}};
-  if (std::isnan(e.max_rel))
-    j["max_rel_reason"] = fmt::format("the reference is below {:g} at every point", kRelFloor);
+  if (std::isnan(e.max_rel)) j["max_rel_reason"] = fmt::format("the reference is below {:g} at every point", kRelFloor);
   if (e.no_reference) j["no_reference"] = e.no_reference;
   return j;
 }
@@ -447,8 +459,10 @@ Options make_options(const std::string& bench, int samples, SpeedResults& storag
 json claims_json(const std::vector<Claim>& claims) {
   json a = json::array();
   for (const Claim& c : claims)
+    // clang-format off
     a.push_back({{"id", c.id}, {"claimed", c.claimed}, {"measured", c.measured}, {"verdict", verdict_name(c.verdict)},
                  {"method", c.method}});
+  // clang-format on
   return {{"claims", a}};
 }
 

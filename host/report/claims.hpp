@@ -8,10 +8,10 @@
 #pragma once
 
 #include "blocks/benches/bench.hpp"
-#include "host/report/cpu_kernels.hpp"
 #include "host/image/image.hpp"
 #include "host/render/reference.hpp"
 #include "host/render/render_types.hpp"
+#include "host/report/cpu_kernels.hpp"
 
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -31,13 +31,13 @@ const char* verdict_name(Verdict v);
 
 /// One row of the table.
 struct Claim {
-  std::string id;       ///< "C1"
-  std::string where;    ///< "§2.1"
-  std::string claimed;  ///< what the thesis says
-  std::string method;   ///< how this tool measured it
+  std::string id;      ///< "C1"
+  std::string where;   ///< "§2.1"
+  std::string claimed; ///< what the thesis says
+  std::string method;  ///< how this tool measured it
   nlohmann::json measured;
   Verdict verdict = Verdict::fails;
-  std::string finding;  ///< the result in a sentence: claimed beside measured
+  std::string finding; ///< the result in a sentence: claimed beside measured
 };
 
 // ------------------------------------------------------------------ errors ---
@@ -163,8 +163,9 @@ std::string build_flags();
 /// summary has no runs).
 struct Ratio {
   std::string claim, workload, baseline, method;
-  double ratio = 0;        ///< the baseline's fastest run ÷ the method's fastest run
-  double lo = 0, hi = 0;   ///< smallest and largest baseline ÷ method over each one's fastest eighth: the verdict's interval
+  double ratio = 0; ///< the baseline's fastest run ÷ the method's fastest run
+  double lo = 0,
+         hi = 0; ///< smallest and largest baseline ÷ method over each one's fastest eighth: the verdict's interval
   double min = 0, max = 0; ///< the same over all runs: the whole spread
   std::size_t runs = 1;    ///< runs of each kernel
 };
@@ -242,15 +243,15 @@ struct ImageResult {
 /// The gate-equivalent model (1 GE = one two-input NAND). Documented in
 /// claims.cpp; the numbers are those of a generic standard-cell library.
 struct GateModel {
-  double full_adder = 7.0;  ///< per bit of an adder (ripple carry)
-  double half_adder = 3.5;  ///< per bit of a counter's incrementer
-  double flip_flop = 6.0;   ///< per stored bit (D flip-flop)
-  double enable = 2.0;      ///< per register bit with a load enable (its 2:1 mux)
-  double mult_cell = 8.0;   ///< per cell of an a×b array multiplier (AND + full adder)
-  double mux2 = 2.25;       ///< per bit per extra channel of a multiplexer
-  double comparator = 3.5;  ///< per bit of a magnitude comparator (a carry chain)
-  double key = 1.25;        ///< per bit of a key block (an AND gate)
-  double prom_bit = 0.25;   ///< per bit of a mask PROM (one transistor), decoder not counted
+  double full_adder = 7.0; ///< per bit of an adder (ripple carry)
+  double half_adder = 3.5; ///< per bit of a counter's incrementer
+  double flip_flop = 6.0;  ///< per stored bit (D flip-flop)
+  double enable = 2.0;     ///< per register bit with a load enable (its 2:1 mux)
+  double mult_cell = 8.0;  ///< per cell of an a×b array multiplier (AND + full adder)
+  double mux2 = 2.25;      ///< per bit per extra channel of a multiplexer
+  double comparator = 3.5; ///< per bit of a magnitude comparator (a carry chain)
+  double key = 1.25;       ///< per bit of a key block (an AND gate)
+  double prom_bit = 0.25;  ///< per bit of a mask PROM (one transistor), decoder not counted
 };
 
 /// A netlist's cost with widths, and its gate equivalents.
@@ -264,10 +265,10 @@ GateCount gate_count(const Module& top, const GateModel& model = {});
 
 /// One schematic a method uses.
 struct Stage {
-  std::string id;     ///< catalogue id
-  std::string role;   ///< "normals", "N·L", "N·H", "specular", "cos γ", "diffuse"
-  int count = 1;      ///< instances (two dot products, …)
-  bool available = false; ///< in the catalogue and runs
+  std::string id;              ///< catalogue id
+  std::string role;            ///< "normals", "N·L", "N·H", "specular", "cos γ", "diffuse"
+  int count = 1;               ///< instances (two dot products, …)
+  bool available = false;      ///< in the catalogue and runs
   double clocks_per_pixel = 0; ///< throughput (span stages: the slope of clocks over m)
   double latency = 0;          ///< clocks to the first result
   GateCount gates;
@@ -302,11 +303,11 @@ struct HostWork {
 HostWork host_work(const std::string& id);
 
 struct MethodCost {
-  std::string name;   ///< "conventional", "bisection (Fig. 2.7)", …
+  std::string name; ///< "conventional", "bisection (Fig. 2.7)", …
   std::string normals, specular;
   std::vector<Stage> stages;
   SubsystemCost subsystem;
-  bool complete = false;     ///< every stage available
+  bool complete = false; ///< every stage available
   double clocks_per_pixel = 0, latency = 0;
   int multipliers = 0, adders = 0, registers = 0, muxes = 0, comparators = 0;
   std::size_t register_bits = 0, prom_bits = 0;
@@ -322,12 +323,12 @@ std::vector<MethodCost> method_costs(const GateModel& model = {});
 // ------------------------------------------------------------------ claims ---
 
 struct Options {
-  int samples = 20001;           ///< dense grid points per interval (error claims)
-  std::size_t span_samples = 150; ///< sweep inputs for the span schematics (C11)
+  int samples = 20001;                 ///< dense grid points per interval (error claims)
+  std::size_t span_samples = 150;      ///< sweep inputs for the span schematics (C11)
   const SpeedResults* speed = nullptr; ///< null: run the built-in timing loop
-  double timing_seconds = 0.005; ///< built-in loop: minimum length of one run
-  MethodRenderer renderer;       ///< C10: hardware images when wired
-  int threads = 0;               ///< rendering threads (0: all)
+  double timing_seconds = 0.005;       ///< built-in loop: minimum length of one run
+  MethodRenderer renderer;             ///< C10: hardware images when wired
+  int threads = 0;                     ///< rendering threads (0: all)
 };
 
 /// Everything the claims and the report show, measured once.

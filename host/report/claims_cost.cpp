@@ -20,6 +20,9 @@
 // makes, about ±30 %; the comparison between methods is what it is for.
 #include "host/report/claims.hpp"
 
+#include "blocks/benches/catalogue.hpp"
+#include "blocks/benches/ch3/fig3_2.hpp"
+#include "blocks/benches/ch3/fig3_5.hpp"
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/comparator.hpp"
@@ -31,9 +34,6 @@
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
-#include "blocks/benches/catalogue.hpp"
-#include "blocks/benches/ch3/fig3_2.hpp"
-#include "blocks/benches/ch3/fig3_5.hpp"
 #include "microcode/sequencer.hpp"
 
 #include <cmath>
@@ -150,9 +150,7 @@ void measure_stage(Stage& st, const GateModel& g, const schematics::Params& para
 
 } // namespace
 
-std::string HostWork::ops() const {
-  return fmt::format("{} mul, {} add, {} div, {} sqrt", mul, add, div, sqrt);
-}
+std::string HostWork::ops() const { return fmt::format("{} mul, {} add, {} div, {} sqrt", mul, add, div, sqrt); }
 
 std::string HostWork::short_ops() const {
   return what.empty() ? "—" : fmt::format("{}×, {}+, {}÷, {}√", mul, add, div, sqrt);
@@ -205,8 +203,10 @@ std::vector<MethodCost> method_costs(const GateModel& model) {
        by_normals("fig2_9b", "fig3_6"), nullptr},
       {"forward differences", "accumulating adders (Figs. 2.10, 2.11)", "cosine-quadratic (Fig. 3.6)",
        by_normals("fig2_10", "fig3_6"), "method=fwd-diff brdf=cq2"},
-      {"angular", "none: cos γ by angular interpolation (Fig. 3.2), N·L by the recurrence (Fig. 3.5)",
-       "cosine-quadratic (Fig. 3.6)", {{"fig3_2", "cos γ"}, {"fig3_5", "diffuse"}, {"fig3_6", "specular"}},
+      {"angular",
+       "none: cos γ by angular interpolation (Fig. 3.2), N·L by the recurrence (Fig. 3.5)",
+       "cosine-quadratic (Fig. 3.6)",
+       {{"fig3_2", "cos γ"}, {"fig3_5", "diffuse"}, {"fig3_6", "specular"}},
        "method=angular brdf=cq2"},
   };
   // Each schematic measured once, then shared by the methods that use it.
@@ -255,7 +255,8 @@ std::vector<MethodCost> method_costs(const GateModel& model) {
       mc.ge += s.count * s.gates.ge;
       for (const auto& [w, b] : s.gates.proms) proms[fmt::format("{}×{}", w, b)] += s.count;
     }
-    for (const auto& [k, n] : proms) mc.prom_words += (mc.prom_words.empty() ? "" : " + ") + (n > 1 ? fmt::format("{}·", n) : "") + k;
+    for (const auto& [k, n] : proms)
+      mc.prom_words += (mc.prom_words.empty() ? "" : " + ") + (n > 1 ? fmt::format("{}·", n) : "") + k;
     if (mc.prom_words.empty()) mc.prom_words = "none";
     // Every method's spans go through fig4_10's set-up (and the stage
     // schematics take unit end normals): its software normalisation is part

@@ -36,8 +36,8 @@ nlohmann::json set_json(const SetResult& r, const std::string& schematic);
 std::string hw_text(const SetResult& r, const std::string& schematic);
 /// Weighted minimax polynomial of degree `d` by Lawson's iteration: the
 /// smallest max over x of |p − f| / min(cabs, crel·|f|), and the coefficients.
-std::pair<std::vector<double>, double> both_claims_fit(const approx::Func& f, double lo, double hi, int d,
-                                                       double cabs, double crel);
+std::pair<std::vector<double>, double> both_claims_fit(const approx::Func& f, double lo, double hi, int d, double cabs,
+                                                       double crel);
 /// The fitted sets (Remez fits and lattice searches), made once per process.
 const std::vector<approx::CoeffSet>& inv_sqrt_sets();
 const std::vector<approx::CoeffSet>& h_sets();

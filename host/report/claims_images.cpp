@@ -110,15 +110,16 @@ private:
     for (int stride = segs / 2; stride >= 1; stride /= 2) {
       const double y = z >= std::sqrt(2.0) ? thesis2(z) : 1 / std::sqrt(2 + z);
       for (int i = stride; i < segs; i += 2 * stride)
-        pts_[static_cast<std::size_t>(i)] = (pts_[static_cast<std::size_t>(i - stride)] + pts_[static_cast<std::size_t>(i + stride)]) * y;
+        pts_[static_cast<std::size_t>(i)] =
+            (pts_[static_cast<std::size_t>(i - stride)] + pts_[static_cast<std::size_t>(i + stride)]) * y;
       z = (2 + z) * y;
     }
     for (int i = 0; i < m; ++i) {
       const double u = (m > 1 ? static_cast<double>(i) / (m - 1) : 0.0) * segs;
       const int j = std::min(static_cast<int>(u), segs - 1);
       const double s = u - j;
-      n_[static_cast<std::size_t>(i)] =
-          pts_[static_cast<std::size_t>(j)] + (pts_[static_cast<std::size_t>(j) + 1] - pts_[static_cast<std::size_t>(j)]) * s;
+      n_[static_cast<std::size_t>(i)] = pts_[static_cast<std::size_t>(j)] +
+                                        (pts_[static_cast<std::size_t>(j) + 1] - pts_[static_cast<std::size_t>(j)]) * s;
     }
   }
 
@@ -141,15 +142,18 @@ double specular_model(const std::string& name, double c, double n) {
 }
 
 std::vector<MethodSpec> image_methods() {
+  // clang-format off
   return {{"baseline", "blinn"},  {"baseline", "cq2"},   {"baseline", "cq7"},   {"baseline", "lyon4"},
           {"baseline", "lyon8"},  {"baseline", "schlick"}, {"bisect", "blinn"}, {"quadratic", "blinn"},
           {"fwd-diff", "blinn"},  {"angular", "blinn"},  {"bisect", "cq2"},     {"quadratic", "cq2"},
           {"fwd-diff", "cq2"},    {"angular", "cq2"}};
+  // clang-format on
 }
 
 render::Frame render_formulas(const render::Scene& scene, const MethodSpec& method, int threads) {
   (void)FormulaShader(method); // a bad name fails here, on this thread
-  return render::render_frame(scene, [method] { return std::make_unique<FormulaShader>(method); }, threads, distant());
+  return render::render_frame(
+      scene, [method] { return std::make_unique<FormulaShader>(method); }, threads, distant());
 }
 
 MethodRenderer hardware_renderer(int threads) {
@@ -178,8 +182,8 @@ render::Frame render_reference(const render::Scene& scene, int threads) {
 
 namespace {
 
-using nlohmann::json;
 using detail::num;
+using nlohmann::json;
 
 std::vector<ImageResult> triangle_images(const std::string& scene_name, const Options& o) {
   const render::Scene scene = render::load_scene(scene_name);
@@ -201,6 +205,7 @@ std::vector<ImageResult> triangle_images(const std::string& scene_name, const Op
 json images_json(const std::vector<ImageResult>& rs) {
   json a = json::array();
   for (const ImageResult& r : rs)
+    // clang-format off
     a.push_back({{"method", r.method.label()},
                  {"source", r.source},
                  {"mnse", num(r.metrics.overall.mnse)},
@@ -208,6 +213,7 @@ json images_json(const std::vector<ImageResult>& rs) {
                  {"nmse", num(r.metrics.overall.nmse)},
                  {"psnr", num(r.metrics.overall.psnr)},
                  {"max_abs", r.metrics.overall.max_abs}});
+  // clang-format on
   return a;
 }
 
@@ -263,9 +269,11 @@ Claim c10(const Options& o, std::vector<ImageResult>& keep) {
       }
     }
   }
+  // clang-format off
   c.measured = {{"mnse_min", num(mnse.lo)}, {"mnse_max", num(mnse.hi)}, {"nmse_min", num(nmse.lo)}, {"worst", worst},
                 {"nmse_max", num(nmse.hi)}, {"closest", closest}, {"methods", images_json(keep)},
                 {"n50", images_json(n50)}, {"source", hw ? "hardware where available" : "formulas in double"}};
+  // clang-format on
   c.verdict = Verdict::conditional;
   c.finding = fmt::format("the printed MNSE ranges {:.3g} … {:.3g} over the methods, the usual NMSE {:.3g} … {:.3g} "
                           "(closest to 0.005535: {}). The printed per-pixel formula is dominated by pixels near the "

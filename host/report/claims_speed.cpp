@@ -10,10 +10,10 @@
 #include "host/render/scene.hpp"
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
-#include <fmt/format.h>
+#include <ctime>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <glm/glm.hpp>
 #include <numbers>
@@ -54,8 +54,7 @@ std::vector<SpanIn> pow2_of(std::vector<SpanIn> spans) {
   return spans;
 }
 
-template <void (*K)(const SpanIn&, V3*)>
-std::size_t run_pixels(const std::vector<SpanIn>& spans, V3* out) {
+template <void (*K)(const SpanIn&, V3*)> std::size_t run_pixels(const std::vector<SpanIn>& spans, V3* out) {
   std::size_t n = 0;
   for (const SpanIn& s : spans) {
     K(s, out + n);
@@ -64,19 +63,16 @@ std::size_t run_pixels(const std::vector<SpanIn>& spans, V3* out) {
   return n;
 }
 
-template <V3 (*C)(V3, V3)>
-std::size_t run_centres(const std::vector<SpanIn>& spans, V3* out) {
+template <V3 (*C)(V3, V3)> std::size_t run_centres(const std::vector<SpanIn>& spans, V3* out) {
   for (std::size_t i = 0; i < spans.size(); ++i) out[i] = C(spans[i].na, spans[i].nb);
   return spans.size();
 }
 
 // A kernel giving one normal per pixel (K), or one per span (C).
-template <void (*K)(const SpanIn&, V3*)>
-Kernel per_pixel(const char* name, const char* what, bool pow2_only = false) {
+template <void (*K)(const SpanIn&, V3*)> Kernel per_pixel(const char* name, const char* what, bool pow2_only = false) {
   return {name, what, false, pow2_only, &run_pixels<K>};
 }
-template <V3 (*C)(V3, V3)>
-Kernel per_span(const char* name, const char* what) {
+template <V3 (*C)(V3, V3)> Kernel per_span(const char* name, const char* what) {
   return {name, what, true, false, &run_centres<C>};
 }
 
@@ -225,10 +221,14 @@ SpeedResults time_builtin(double min_seconds, int repeats) {
 nlohmann::json speed_json(const SpeedResults& r) {
   nlohmann::json t = nlohmann::json::array();
   for (const Timing& x : r.timings)
+    // clang-format off
     t.push_back({{"workload", x.workload}, {"kernel", x.kernel}, {"ns_per_item", x.ns_per_item}, {"items", x.items},
                  {"runs", x.runs}});
+  // clang-format on
+  // clang-format off
   return {{"format", "hwsim-cpu-bench-1"}, {"source", r.source}, {"compiler", r.compiler}, {"flags", r.flags},
           {"timings", t}};
+  // clang-format on
 }
 
 SpeedResults read_speed(const std::string& path) {
@@ -253,8 +253,11 @@ SpeedResults read_speed(const std::string& path) {
     if (!t.is_object() || !t.contains("workload") || !t.contains("kernel") || !t.contains("ns_per_item") ||
         !t["ns_per_item"].is_number() || !(t["ns_per_item"].get<double>() > 0))
       throw std::runtime_error(fmt::format("{}: a timing lacks workload, kernel or a positive ns_per_item", path));
-    Timing x{t["workload"].get<std::string>(), t["kernel"].get<std::string>(), t["ns_per_item"].get<double>(),
-             t.value("items", std::size_t{0}), {}};
+    Timing x{t["workload"].get<std::string>(),
+             t["kernel"].get<std::string>(),
+             t["ns_per_item"].get<double>(),
+             t.value("items", std::size_t{0}),
+             {}};
     // Each repeated run, if the summary has them (else the median alone).
     if (t.contains("runs")) {
       if (!t["runs"].is_array()) throw std::runtime_error(fmt::format("{}: a timing's runs are not an array", path));
@@ -275,7 +278,7 @@ std::vector<Ratio> speed_ratios(const SpeedResults& r) {
     const char *claim, *workload, *baseline, *method;
   };
   static constexpr Want wants[] = {
-      {"C3", "pow2", "lerp_sqrt", "bisect"},         {"C3", "pow2", "lerp_rsqrt", "bisect"},
+      {"C3", "pow2", "lerp_sqrt", "bisect"},          {"C3", "pow2", "lerp_rsqrt", "bisect"},
       {"C4", "teapot", "centre_sqrt", "centre_poly"}, {"C4", "triangle", "centre_sqrt", "centre_poly"},
       {"C6", "triangle", "lerp_sqrt", "quad_fwd"},    {"C6", "triangle", "lerp_rsqrt", "quad_fwd"},
       {"C6", "triangle", "lerp_sqrt", "quad_direct"}, {"C6", "teapot", "lerp_sqrt", "quad_fwd"},
@@ -359,8 +362,7 @@ KernelAccuracy kernel_accuracy(const std::string& name, const std::string& wl) {
     for (int i = 0; i < count; ++i) {
       const double t = k.per_span ? 0.5 : static_cast<double>(i) / (s.m - 1);
       const glm::dvec3 lerp = glm::normalize(a + (b - a) * t);
-      const glm::dvec3 slerp =
-          sp < 1e-9 ? lerp : (std::sin((1 - t) * phi) * a + std::sin(t * phi) * b) / sp;
+      const glm::dvec3 slerp = sp < 1e-9 ? lerp : (std::sin((1 - t) * phi) * a + std::sin(t * phi) * b) / sp;
       const glm::dvec3 got = d(buf[at++]);
       acc.max_angle_lerp_deg = std::max(acc.max_angle_lerp_deg, angle(got, lerp));
       acc.max_angle_slerp_deg = std::max(acc.max_angle_slerp_deg, angle(got, slerp));

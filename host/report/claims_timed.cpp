@@ -17,7 +17,8 @@ namespace {
 
 using nlohmann::json;
 
-const Ratio* find_ratio(const std::vector<Ratio>& rs, const std::string& w, const std::string& b, const std::string& m) {
+const Ratio* find_ratio(const std::vector<Ratio>& rs, const std::string& w, const std::string& b,
+                        const std::string& m) {
   for (const Ratio& r : rs)
     if (r.workload == w && r.baseline == b && r.method == m) return &r;
   return nullptr;
@@ -31,8 +32,8 @@ json spread_json(const Ratio& r) {
 std::string ratio_text(const Ratio* r) {
   if (!r) return "not timed";
   if (r->runs < 2) return fmt::format("{:.2f}× (one run)", r->ratio);
-  return fmt::format("{:.2f}× (fastest eighth {:.2f}–{:.2f}; all runs {:.2f}–{:.2f}, {} each)", r->ratio, r->lo,
-                     r->hi, r->min, r->max, r->runs);
+  return fmt::format("{:.2f}× (fastest eighth {:.2f}–{:.2f}; all runs {:.2f}–{:.2f}, {} each)", r->ratio, r->lo, r->hi,
+                     r->min, r->max, r->runs);
 }
 
 /// How the spread lies against the bar, in words.
@@ -76,10 +77,12 @@ json speed_measured(const SpeedResults& sp, const std::vector<Ratio>& rs, const 
   for (const Timing& t : sp.timings)
     if (t.workload == w) {
       ns[t.kernel] = t.ns_per_item;
+      // clang-format off
       spread[t.kernel] = {{"median", t.ns_per_item},
                           {"min", *std::min_element(t.runs.begin(), t.runs.end())},
                           {"max", *std::max_element(t.runs.begin(), t.runs.end())},
                           {"runs", t.runs.size()}};
+      // clang-format on
     }
   j["ns_per_item"] = ns;
   j["ns_spread"] = spread;
@@ -154,7 +157,8 @@ Claim c3(const std::vector<Ratio>& rs, const SpeedResults& sp) {
                                  "pow2", "bisect", claimed);
   c.method = "CPU, single precision: every pixel normal of a span by binary angle division (one y = thesis-2 "
              "polynomial per level, (a + b)·y per pixel) against linear interpolation + v/|v| (std::sqrt and a "
-             "division; and a fast reciprocal square root), over " + spans_text("pow2") +
+             "division; and a fast reciprocal square root), over " +
+             spans_text("pow2") +
              " (the teapot's spans with m − 1 moved to a power of two, which pure bisection needs); " + rule_text();
   c.measured["max_angle_deg"] = acc.max_angle_slerp_deg;
   c.measured["max_length_err"] = acc.max_len_err;
@@ -187,9 +191,11 @@ Claim c4(const Options& o, const std::vector<Ratio>& rs, const SpeedResults& sp)
   c.measured["max_abs"] = num(fitted[0].dbl.max_abs);
   c.measured["max_rel"] = num(fitted[0].dbl.max_rel);
   for (const auto& f : fitted) c.measured["fitted"].push_back(set_json(f, "h"));
+  // clang-format off
   c.measured["fitted"].push_back({{"name", "both-bounds-2"},
                                   {"source", "weighted minimax against min(0.002, 0.0036·h)"},
                                   {"coefficients", both}});
+  // clang-format on
   c.measured["fitted"].back().update(error_json(both_err));
   const bool err_ok = meets(both_err, 0.002, 0.0036);
   // Both halves must hold; the error half needs fitted coefficients, so at best conditional.
@@ -264,9 +270,12 @@ Claim c11(const Options& o, const std::vector<Ratio>& rs, const SpeedResults& sp
     run.id = id;
     const auto v = host::sweep_variant(run, params, id, o.span_samples, 1, {}, nullptr);
     const auto& st = v.outputs.front();
+    // clang-format off
     hw.push_back({{"id", id}, {"samples", v.runs}, {"max_angle_deg", st.max_angle_deg}, {"max_length_err", st.max_len_err},
                   {"clocks_per_pixel", v.results ? double(v.clocks) / double(v.results) : 0.0}});
-    hw_text_all += fmt::format("{}{} {:.3g}° / {:.2g}", hw_text_all.empty() ? "" : ", ", id, st.max_angle_deg, st.max_len_err);
+    // clang-format on
+    hw_text_all +=
+        fmt::format("{}{} {:.3g}° / {:.2g}", hw_text_all.empty() ? "" : ", ", id, st.max_angle_deg, st.max_len_err);
   }
   Claim c;
   c.id = "C11";
@@ -276,7 +285,9 @@ Claim c11(const Options& o, const std::vector<Ratio>& rs, const SpeedResults& sp
              "the same kernels against the exact normalised normal in double; \"insignificant\" read as below one "
              "8-bit level of a diffuse term (angle from the slerp normal < 0.11°, | |N| − 1 | < 2⁻⁹); and the "
              "schematics' own sweeps (max angle / length error against their references, 16 fraction bits); the "
-             "claimed factor is the range's lower end, 2×; " + rule_text();
+             "claimed factor is the range's lower end, 2×; " +
+             rule_text();
+  // clang-format off
   c.measured = {{"ratio", bis ? num(bis->ratio) : json(nullptr)},
                 {"ratio_bisect_vs_rsqrt", bisr ? num(bisr->ratio) : json(nullptr)},
                 {"ratio_fwd", fwd ? num(fwd->ratio) : json(nullptr)},
@@ -291,8 +302,11 @@ Claim c11(const Options& o, const std::vector<Ratio>& rs, const SpeedResults& sp
                               {"max_length_err", aq.max_len_err}}},
                 {"schematics", hw},
                 {"source", sp.source}};
-  for (const auto& [name, r] : {std::pair<const char*, const Ratio*>{"bisect_vs_sqrt", bis}, {"bisect_vs_rsqrt", bisr},
-                                {"fwd_vs_sqrt", fwd}, {"fwd_vs_rsqrt", fwdr}})
+  // clang-format on
+  for (const auto& [name, r] : {std::pair<const char*, const Ratio*>{"bisect_vs_sqrt", bis},
+                                {"bisect_vs_rsqrt", bisr},
+                                {"fwd_vs_sqrt", fwd},
+                                {"fwd_vs_rsqrt", fwdr}})
     if (r) c.measured["ratio_spreads"][name] = spread_json(*r);
   // Both methods aim at the equal-angle (slerp) normal; its difference from
   // the normalised linear one is the interpolation's, not the method's error.
@@ -307,15 +321,15 @@ Claim c11(const Options& o, const std::vector<Ratio>& rs, const SpeedResults& sp
                                    : fast && (small_b || small_q) ? Verdict::conditional
                                                                   : Verdict::fails;
                           });
-  c.finding = fmt::format("bisection {} against std::sqrt, {} against the fast rsqrt; angle {:.2g}°, length error "
-                          "{:.2g}{}; forward differences on the teapot's spans {} against std::sqrt, {} against the "
-                          "fast rsqrt; angle {:.2g}° ({:.2g}° from the normalised linear normal), length error {:.2g}{}. "
-                          "Bar: {:.2f}×. Schematics (angle / length): {}. The error that matters for a highlight is "
-                          "the length: the specular term scales as |N|^n.",
-                          ratio_text(bis), ratio_text(bisr), ab.max_angle_slerp_deg, ab.max_len_err,
-                          small_b ? "" : " (above 2⁻⁹: visible)", ratio_text(fwd), ratio_text(fwdr),
-                          aq.max_angle_slerp_deg, aq.max_angle_lerp_deg, aq.max_len_err, small_q ? "" : " (visible)",
-                          kSpeedTolerance * claimed, hw_text_all);
+  c.finding = fmt::format(
+      "bisection {} against std::sqrt, {} against the fast rsqrt; angle {:.2g}°, length error "
+      "{:.2g}{}; forward differences on the teapot's spans {} against std::sqrt, {} against the "
+      "fast rsqrt; angle {:.2g}° ({:.2g}° from the normalised linear normal), length error {:.2g}{}. "
+      "Bar: {:.2f}×. Schematics (angle / length): {}. The error that matters for a highlight is "
+      "the length: the specular term scales as |N|^n.",
+      ratio_text(bis), ratio_text(bisr), ab.max_angle_slerp_deg, ab.max_len_err, small_b ? "" : " (above 2⁻⁹: visible)",
+      ratio_text(fwd), ratio_text(fwdr), aq.max_angle_slerp_deg, aq.max_angle_lerp_deg, aq.max_len_err,
+      small_q ? "" : " (visible)", kSpeedTolerance * claimed, hw_text_all);
   return c;
 }
 

@@ -1,8 +1,8 @@
 // `hwsim claims`: the thesis's claims C1–C11 measured, one row each with a
 // verdict; `--hardware` the cost of each complete method instead.
-#include "host/report/claims.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/progress.hpp"
+#include "host/report/claims.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -47,13 +47,13 @@ std::string cost_text(const std::vector<claims::MethodCost>& ms) {
       t += fmt::format("{:<22} not available: {}\n", m.name, missing);
       continue;
     }
-    t += fmt::format("{:<22} {:>8.2f} {:>8.1f} {:>4} {:>4} {:>11} {:>4} {:>4} {:>9} {:>8.1f} {:>14}  {}  {}\n",
-                     m.name, m.clocks_per_pixel, m.latency, m.multipliers, m.adders,
+    t += fmt::format("{:<22} {:>8.2f} {:>8.1f} {:>4} {:>4} {:>11} {:>4} {:>4} {:>9} {:>8.1f} {:>14}  {}  {}\n", m.name,
+                     m.clocks_per_pixel, m.latency, m.multipliers, m.adders,
                      fmt::format("{} ({})", m.registers, m.register_bits), m.muxes, m.comparators, m.prom_bits,
                      m.ge / 1000,
-                     m.subsystem.available ? fmt::format("{:.1f} ({:.2f} clk)", m.subsystem.gates.ge / 1000,
-                                                         m.subsystem.clocks_per_pixel)
-                                           : "—",
+                     m.subsystem.available
+                         ? fmt::format("{:.1f} ({:.2f} clk)", m.subsystem.gates.ge / 1000, m.subsystem.clocks_per_pixel)
+                         : "—",
                      pad_right(m.host.short_ops(), 16), m.prom_words);
   }
   t += "(fig4_10 kGE: the whole Fig. 4.10 subsystem built for the method, with its own H, highlight and colour "
@@ -77,9 +77,12 @@ nlohmann::json cost_json(const std::vector<claims::MethodCost>& ms) {
   for (const auto& m : ms) {
     nlohmann::json st = nlohmann::json::array();
     for (const auto& s : m.stages)
+      // clang-format off
       st.push_back({{"id", s.id}, {"role", s.role}, {"count", s.count}, {"available", s.available},
                     {"clocks_per_pixel", s.clocks_per_pixel}, {"latency", s.latency}, {"ge", s.gates.ge},
                     {"note", s.note}});
+    // clang-format on
+    // clang-format off
     a.push_back({{"method", m.name}, {"normals", m.normals}, {"specular", m.specular}, {"complete", m.complete},
                  {"clocks_per_pixel", m.clocks_per_pixel}, {"latency", m.latency}, {"multipliers", m.multipliers},
                  {"adders", m.adders}, {"registers", m.registers}, {"register_bits", m.register_bits},
@@ -92,6 +95,7 @@ nlohmann::json cost_json(const std::vector<claims::MethodCost>& ms) {
                                 {"clocks_per_pixel", m.subsystem.clocks_per_pixel}, {"latency", m.subsystem.latency},
                                 {"ge", m.subsystem.gates.ge}, {"multipliers", m.subsystem.gates.cost.multipliers},
                                 {"note", m.subsystem.note}}}});
+    // clang-format on
   }
   return {{"methods", a}};
 }
@@ -107,7 +111,10 @@ int cmd_claims(const ClaimsOptions& co) {
   claims::SpeedResults storage;
   claims::Options options;
   as_usage_error("--bench", [&] { options = claims::make_options(co.bench, co.samples, storage, !co.formulas); });
-  const claims::Evaluation ev = [&] { Progress progress("claims"); return claims::evaluate(options); }();
+  const claims::Evaluation ev = [&] {
+    Progress progress("claims");
+    return claims::evaluate(options);
+  }();
   if (co.json) {
     std::cout << claims::claims_json(ev.claims).dump(2) << "\n";
     return 0;
@@ -119,10 +126,10 @@ int cmd_claims(const ClaimsOptions& co) {
     t += "     measured: " + wrap(c.finding, 96, std::string(15, ' ')) + "\n";
     t += "     how:      " + wrap(c.method, 96, std::string(15, ' ')) + "\n\n";
   }
-  t += fmt::format("CPU timings: {}{}; {}, {}\n", ev.speed.source, ev.speed.file.empty() ? "" : ", read from " + ev.speed.file,
-                   ev.speed.compiler, ev.speed.flags);
-  t += fmt::format("  {:<10} {:<12} {:>9} {:>9} {:>9} {:>5}\n", "workload", "kernel", "ns median", "min", "max",
-                   "runs");
+  t += fmt::format("CPU timings: {}{}; {}, {}\n", ev.speed.source,
+                   ev.speed.file.empty() ? "" : ", read from " + ev.speed.file, ev.speed.compiler, ev.speed.flags);
+  t +=
+      fmt::format("  {:<10} {:<12} {:>9} {:>9} {:>9} {:>5}\n", "workload", "kernel", "ns median", "min", "max", "runs");
   for (const auto& x : ev.speed.timings)
     t += fmt::format("  {:<10} {:<12} {:>9.3f} {:>9.3f} {:>9.3f} {:>5}\n", x.workload, x.kernel, x.ns_per_item,
                      *std::min_element(x.runs.begin(), x.runs.end()), *std::max_element(x.runs.begin(), x.runs.end()),
@@ -134,8 +141,8 @@ int cmd_claims(const ClaimsOptions& co) {
   t += fmt::format("\n    {:<4} {:<9} {:>11}   {:<12} {:>7} {:>15} {:>7} {:>7} {:>5}", "", "workload", "baseline",
                    "method", "fastest", "fastest 1/8", "min", "max", "runs");
   for (const auto& r : claims::speed_ratios(ev.speed))
-    t += fmt::format("\n    {:<4} {:<9} {:>11} ÷ {:<12} {:>6.2f}× {:>6.2f}–{:<6.2f}×  {:>6.2f}× {:>6.2f}× {:>5}", r.claim,
-                     r.workload, r.baseline, r.method, r.ratio, r.lo, r.hi, r.min, r.max, r.runs);
+    t += fmt::format("\n    {:<4} {:<9} {:>11} ÷ {:<12} {:>6.2f}× {:>6.2f}–{:<6.2f}×  {:>6.2f}× {:>6.2f}× {:>5}",
+                     r.claim, r.workload, r.baseline, r.method, r.ratio, r.lo, r.hi, r.min, r.max, r.runs);
   t += "\n\nHardware cost per method: hwsim claims --hardware\n";
   std::cout << t;
   return 0;

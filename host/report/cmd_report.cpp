@@ -29,7 +29,6 @@ namespace fs = std::filesystem;
 using report::Doc;
 using report::Output;
 
-
 // ---------------------------------------------------------- images, costs ---
 
 /// The complete methods the contact sheet and the cost plot show, with the
@@ -77,10 +76,10 @@ SceneImages render_scene(const std::string& name, bool quick, const claims::Meth
     const std::string stem = name + "_" + file_stem(m);
     out.png.emplace_back(stem + ".png", img);
     out.png.emplace_back(stem + "_diff.png", render::heat_map(ref.image, img, 16, &ref.coverage));
-    cells.push_back({{stem + ".png", fmt::format("{}: {} ({}; PSNR {:.1f} dB)", name, m.label(), source,
-                                                 met.overall.psnr)},
-                     {stem + "_diff.png", fmt::format("{}: difference from the reference, max {} levels", name,
-                                                      met.overall.max_abs)}});
+    cells.push_back(
+        {{stem + ".png", fmt::format("{}: {} ({}; PSNR {:.1f} dB)", name, m.label(), source, met.overall.psnr)},
+         {stem + "_diff.png",
+          fmt::format("{}: difference from the reference, max {} levels", name, met.overall.max_abs)}});
   }
   // The normal paths alone (exact cos^n): metrics only, for the cost plot.
   for (const std::string normals : {"bisect", "quadratic", "fwd-diff", "angular"}) {
@@ -143,8 +142,7 @@ int cmd_report(const ReportOptions& ro) {
   claims::SpeedResults storage;
   claims::Options options;
   as_usage_error("--bench", [&] {
-    options = claims::make_options(ro.bench, ro.quick ? std::min(ro.samples, 2001) : ro.samples, storage,
-                                   !ro.formulas);
+    options = claims::make_options(ro.bench, ro.quick ? std::min(ro.samples, 2001) : ro.samples, storage, !ro.formulas);
   });
   // The folder only once the options are good: a bad --bench leaves none.
   const fs::path dir = ro.out;
@@ -233,7 +231,8 @@ int cmd_report(const ReportOptions& ro) {
 
   d.heading(2, "Rendered comparison", "images");
   d.para("Each complete method against the exact Blinn–Phong reference on the same pixels; beside each image its "
-         "difference as a heat map (0 black … 16 levels and above pale yellow). " + back({"C10"}));
+         "difference as a heat map (0 black … 16 levels and above pale yellow). " +
+         back({"C10"}));
   std::vector<SceneImages> scenes;
   for (const std::string name : {"spheres", "teapot"}) {
     std::vector<std::vector<std::pair<std::string, std::string>>> cells;
@@ -301,4 +300,3 @@ int cmd_report(const ReportOptions& ro) {
 }
 
 } // namespace hwsim::host
-

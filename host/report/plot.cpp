@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <initializer_list>
 #include <cmath>
 #include <fmt/format.h>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 
@@ -21,8 +21,8 @@ constexpr std::size_t kColours = sizeof kPalette / sizeof kPalette[0];
 /// pixel range it maps to.
 struct Axis {
   bool log = false;
-  double lo = 0, hi = 1;     // plotted units
-  double p0 = 0, p1 = 1;     // pixels of lo and hi
+  double lo = 0, hi = 1; // plotted units
+  double p0 = 0, p1 = 1; // pixels of lo and hi
   bool usable(double v) const { return std::isfinite(v) && (!log || v > 0); }
   double unit(double v) const { return log ? std::log10(v) : v; }
   double px(double v) const { return p0 + (unit(v) - lo) / (hi - lo) * (p1 - p0); }
@@ -215,11 +215,13 @@ std::string marker(std::size_t shape, double x, double y, const std::string& col
   };
   switch (shape % 7) {
   case 0: return fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" {}/>\n", f2(x), f2(y), r, style);
-  case 1: return fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" {}/>\n", f2(x - r), f2(y - r), 2 * r, 2 * r, style);
+  case 1:
+    return fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" {}/>\n", f2(x - r), f2(y - r), 2 * r, 2 * r,
+                       style);
   case 2: return poly({{0, -r - 1}, {r + 0.5, r}, {-r - 0.5, r}});
   case 3: return poly({{0, -r - 1}, {r + 1, 0}, {0, r + 1}, {-r - 1, 0}});
   case 4: return poly({{0, r + 1}, {r + 0.5, -r}, {-r - 0.5, -r}});
-  case 5: return poly({{-r, -r}, {r, -r}, {-r, r}, {r, r}}); // an hourglass
+  case 5: return poly({{-r, -r}, {r, -r}, {-r, r}, {r, r}});                                 // an hourglass
   default: return poly({{-r - 1, 0}, {0, -r}, {r + 1, 0}, {0, r}, {-r - 1, 0}, {r + 1, 0}}); // a flat diamond
   }
 }
@@ -244,9 +246,10 @@ std::string to_svg(const Plot& p) {
   const double W = l.W, H = l.H, left = l.left, right = l.right, top = l.top, bottom = l.bottom;
   const Axis &ax = l.ax, &ay = l.ay;
 
-  std::string o = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
-                              "font-family=\"sans-serif\" font-size=\"12\">\n",
-                              static_cast<int>(std::lround(W)), p.height);
+  std::string o =
+      fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
+                  "font-family=\"sans-serif\" font-size=\"12\">\n",
+                  static_cast<int>(std::lround(W)), p.height);
   o += fmt::format("<title>{}</title>\n", xml_escape(p.title));
   o += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", f2(W), p.height);
   o += fmt::format("<clipPath id=\"area\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", f2(left),
@@ -259,18 +262,21 @@ std::string to_svg(const Plot& p) {
   const auto px_of = [](const Axis& a, double unit) { return a.p0 + (unit - a.lo) / (a.hi - a.lo) * (a.p1 - a.p0); };
   o += "<g stroke=\"#dddddd\" stroke-width=\"1\">\n";
   for (const auto& [v, label] : ticks_of(ax))
-    o += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\"/>\n", f2(px_of(ax, v)), f2(top), f2(H - bottom));
+    o +=
+        fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\"/>\n", f2(px_of(ax, v)), f2(top), f2(H - bottom));
   for (const auto& [v, label] : ticks_of(ay))
-    o += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\"/>\n", f2(left), f2(px_of(ay, v)), f2(W - right));
+    o +=
+        fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\"/>\n", f2(left), f2(px_of(ay, v)), f2(W - right));
   o += "</g>\n";
   o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", f2(left),
                    f2(top), f2(W - left - right), f2(H - top - bottom));
   o += "<g>\n";
   for (const auto& [v, label] : ticks_of(ax))
-    o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", f2(px_of(ax, v)), f2(H - bottom + 16),
-                     label);
+    o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", f2(px_of(ax, v)),
+                     f2(H - bottom + 16), label);
   for (const auto& [v, label] : ticks_of(ay))
-    o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n", f2(left - 6), f2(px_of(ay, v) + 4), label);
+    o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n", f2(left - 6), f2(px_of(ay, v) + 4),
+                     label);
   o += "</g>\n";
   o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", f2((left + W - right) / 2), f2(H - 10),
                    xml_escape(p.xlabel));
@@ -282,7 +288,9 @@ std::string to_svg(const Plot& p) {
   std::size_t next = 0;
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const Series& s = p.series[k];
-    colours.push_back(drawn_as[k] != k ? colours[drawn_as[k]] : s.colour.empty() ? kPalette[next++ % kColours] : s.colour);
+    colours.push_back(drawn_as[k] != k   ? colours[drawn_as[k]]
+                      : s.colour.empty() ? kPalette[next++ % kColours]
+                                         : s.colour);
   }
   // Every point of every points series, for the labels to keep clear of.
   std::vector<std::array<double, 2>> dots;
@@ -384,7 +392,8 @@ std::string to_svg(const Plot& p) {
       const double y = ly + 14 + 16.0 * static_cast<double>(r);
       const Series& s = p.series[k];
       if (drawn_as[k] != k) {
-        o += fmt::format("<text x=\"{}\" y=\"{}\">= {} (the same line)</text>\n", f2(lx + 30), f2(y), xml_escape(s.label));
+        o += fmt::format("<text x=\"{}\" y=\"{}\">= {} (the same line)</text>\n", f2(lx + 30), f2(y),
+                         xml_escape(s.label));
         continue;
       }
       if (s.points) {

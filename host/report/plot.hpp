@@ -12,17 +12,17 @@ namespace hwsim::plot {
 
 struct Series {
   std::string label;
-  std::vector<double> x, y;  ///< same length; a non-finite y breaks the line
-  bool points = false;       ///< markers instead of a line
+  std::vector<double> x, y; ///< same length; a non-finite y breaks the line
+  bool points = false;      ///< markers instead of a line
   bool dashed = false;
   std::vector<std::string> point_labels; ///< with points: a label beside each (may be empty)
-  std::string colour;        ///< "#rrggbb"; empty: the next colour of the palette
+  std::string colour;                    ///< "#rrggbb"; empty: the next colour of the palette
 };
 
 struct Plot {
   std::string title, xlabel, ylabel;
   std::vector<Series> series;
-  bool log_x = false, log_y = false; ///< log axes skip values ≤ 0
+  bool log_x = false, log_y = false;            ///< log axes skip values ≤ 0
   std::optional<double> xmin, xmax, ymin, ymax; ///< default: the data's range (log y: clipped to 10 decades)
   int width = 640, height = 400;
   bool legend_outside = false; ///< the legend right of the plot (always with more than 6 series)

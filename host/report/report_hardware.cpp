@@ -170,14 +170,18 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
       "are fig4_10's, simulated: the slope of one span's clocks from 9 to 33 pixels, one light. The data are "
       "scripts/synth-ice40.sh's (docs/report/synth-ice40.json, minutes a method); this page does not run "
       "synthesis.",
-      s.device, s.yosys, any_dsp ? ", multipliers in DSPs" : "; the device has no DSPs, so the multipliers are LUTs "
-                                                              "and carries and the area is on one scale",
+      s.device, s.yosys,
+      any_dsp ? ", multipliers in DSPs"
+              : "; the device has no DSPs, so the multipliers are LUTs "
+                "and carries and the area is on one scale",
       s.nextpnr));
   if (!all_fit && any_bound)
     d.para("Where a method does not fit the device, the cells are the logic alone as Yosys maps it, not placed. "
            "Its clock is then an Fmax bound (hwsim synth's): each part of the subsystem (the devices the export "
            "writes as sub-modules: the normal path, BVCOS, BVBRDF, BVDS, …) placed and routed alone with registers "
-           "on its ports, on the " + s.device + " or, where that cannot hold it, on the other iCE40, and the least "
+           "on its ports, on the " +
+           s.device +
+           " or, where that cannot hold it, on the other iCE40, and the least "
            "of their Fmax taken. It is an upper bound: every path of the whole runs through some part's logic, so "
            "none is shorter than the longest inside a part, while the paths between parts and the longer routes "
            "of the whole on one chip are not in it. The pixel rates at the bound are as much as the subsystem "
@@ -215,14 +219,18 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
     const claims::MethodCost* c = cost_of(m);
     const double cpp = m.clocks_per_pixel();
     const auto clk = m.clock_mhz();
-    const std::string rate =
-        clk ? fmt::format("{}{:.3g}", m.fmax_mhz ? "" : "≤ ", *clk / cpp) : "—";
+    const std::string rate = clk ? fmt::format("{}{:.3g}", m.fmax_mhz ? "" : "≤ ", *clk / cpp) : "—";
     const std::string ge = c ? fmt::format("{:.1f}", c->subsystem.gates.ge / 1000) : "—";
-    const std::string per = c ? fmt::format("{:.1f}", static_cast<double>(m.luts) / (c->subsystem.gates.ge / 1000))
-                              : "—";
-    std::vector<std::string> row{label(m.normals, m.specular), std::to_string(m.luts), std::to_string(m.carries),
-                                 std::to_string(m.flip_flops), std::to_string(m.dsps), std::to_string(m.ram_bits),
-                                 fit_text(m), m.fmax_mhz ? fmt::format("{:.1f}", *m.fmax_mhz) : "not placed"};
+    const std::string per =
+        c ? fmt::format("{:.1f}", static_cast<double>(m.luts) / (c->subsystem.gates.ge / 1000)) : "—";
+    std::vector<std::string> row{label(m.normals, m.specular),
+                                 std::to_string(m.luts),
+                                 std::to_string(m.carries),
+                                 std::to_string(m.flip_flops),
+                                 std::to_string(m.dsps),
+                                 std::to_string(m.ram_bits),
+                                 fit_text(m),
+                                 m.fmax_mhz ? fmt::format("{:.1f}", *m.fmax_mhz) : "not placed"};
     if (any_bound) {
       row.push_back(m.bound_mhz ? fmt::format("≤ {:.1f}", *m.bound_mhz) : "—");
       row.push_back(m.bound_mhz ? part_name(m.bounding_part) + " (" + m.bounding_target + ")" : "—");
@@ -230,8 +238,8 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
     row.insert(row.end(), {fmt::format("{:.2f}", cpp), rate, ge, per});
     rows.push_back(row);
   }
-  std::vector<std::string> head{"method", "LUT4", "carries", "flip-flops", "DSPs", "RAM bits", "fits " + s.device,
-                                "Fmax MHz"};
+  std::vector<std::string> head{"method", "LUT4",     "carries",          "flip-flops",
+                                "DSPs",   "RAM bits", "fits " + s.device, "Fmax MHz"};
   if (any_bound) head.insert(head.end(), {"Fmax bound MHz", "bounded by"});
   head.insert(head.end(), {"clocks/pixel", any_bound ? "Mpixels/s at Fmax or bound" : "Mpixels/s at Fmax",
                            "estimate kGE", "LUT4 per kGE"});
@@ -307,11 +315,10 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
                                  "the DSPs and the rest of its GE against the LUT4s."
                                : ""));
     if (any_dsp)
-      d.table({"method", "against", "multipliers, estimate (GE)", "DSPs", "off by", "the rest, estimate (GE)",
-               "LUT4", "off by"},
+      d.table({"method", "against", "multipliers, estimate (GE)", "DSPs", "off by", "the rest, estimate (GE)", "LUT4",
+               "off by"},
               est);
-    else
-      d.table({"method", "against", "area ratio, estimate (GE)", "area ratio, FPGA (LUT4)", "off by"}, est);
+    else d.table({"method", "against", "area ratio, estimate (GE)", "area ratio, FPGA (LUT4)", "off by"}, est);
   }
 
   // The speed-up claims as hardware: the rate per area, and the area for a
@@ -342,21 +349,23 @@ void hardware_section(Doc& d, const SynthData& s, const std::vector<claims::Meth
       for (const auto& x : per(m.luts, r->luts)) row.push_back(x);
       if (any_dsp)
         for (const auto& x : per(m.dsps, r->dsps)) row.push_back(x);
-      row.push_back(!clocked ? "at one clock for both" : mixed ? "at one's Fmax, the other's bound" : bounded ? "at each one's Fmax bound" : "at each one's Fmax");
+      row.push_back(!clocked  ? "at one clock for both"
+                    : mixed   ? "at one's Fmax, the other's bound"
+                    : bounded ? "at each one's Fmax bound"
+                              : "at each one's Fmax");
       sp.push_back(row);
     }
     d.para("The thesis's speed-up claims are for software; in hardware every method here makes a pixel a clock "
            "or so, and the question becomes area. Against the conventional normal path with the same specular "
            "model: the rate of one subsystem, the rate at equal area (pixels per second per LUT4" +
-           std::string(any_dsp ? ", and per DSP" : "") +
-           ") and the area at equal rate (LUT4s" + std::string(any_dsp ? ", DSPs" : "") +
-           " for the same pixels per second; below 1 is smaller)." +
+           std::string(any_dsp ? ", and per DSP" : "") + ") and the area at equal rate (LUT4s" +
+           std::string(any_dsp ? ", DSPs" : "") + " for the same pixels per second; below 1 is smaller)." +
            std::string(any_bound ? " Where the clocks are Fmax bounds the ratios are of bounds: how far each "
                                    "whole subsystem would fall below its bound is not known, and may differ "
                                    "between methods."
                                  : ""));
-    std::vector<std::string> head{"method", "thesis's claim (software)", "rate, one subsystem",
-                                  "rate at equal LUT4s", "LUT4s at equal rate"};
+    std::vector<std::string> head{"method", "thesis's claim (software)", "rate, one subsystem", "rate at equal LUT4s",
+                                  "LUT4s at equal rate"};
     if (any_dsp) head.insert(head.end(), {"rate at equal DSPs", "DSPs at equal rate"});
     head.push_back("clock");
     d.table(head, sp);

@@ -43,7 +43,7 @@ struct SynthMethod {
   std::string fmax_note;
   std::optional<double> bound_mhz; ///< the least Fmax of the parts, each placed alone: an upper bound
   std::string bounding_part, bounding_target;
-  std::vector<SynthPart> parts;     ///< empty: no bound in the data
+  std::vector<SynthPart> parts; ///< empty: no bound in the data
   std::vector<std::string> unplaced;
   long span_m9 = 0, span_m33 = 0; ///< clocks of one span of 9 and of 33 pixels
   /// The clock the rates are at: the Fmax when the whole was placed, else the bound.

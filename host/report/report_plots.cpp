@@ -61,7 +61,8 @@ plot::Plot inv_sqrt_plot(int n, int hw_n) {
   for (const char* name : {"thesis-1", "thesis-2", "minimax-abs-1", "chebyshev-2", "minimax-abs-2"})
     p.series.push_back(poly_abs_series(name, approx::inv_sqrt_2pz, approx::find_set(sets, name).a, lo, hi, n));
   p.series.push_back(hw_abs_series("fig2_5, thesis-2, 16 bits", "fig2_5", "coeffs=thesis-2", "z", "y", lo, hi, hw_n));
-  p.series.push_back(hw_abs_series("fig2_5, minimax-abs-2, 16 bits", "fig2_5", "coeffs=minimax-abs-2", "z", "y", lo, hi, hw_n));
+  p.series.push_back(
+      hw_abs_series("fig2_5, minimax-abs-2, 16 bits", "fig2_5", "coeffs=minimax-abs-2", "z", "y", lo, hi, hw_n));
   return p;
 }
 
@@ -99,8 +100,9 @@ plot::Plot arccos_plot(int n, int hw_n) {
 }
 
 const std::vector<std::pair<std::string, std::string>> kSpecular{
-    {"blinn", "cos^n γ (exact)"},      {"cq2", "cosine-quadratic, Fig. 3.6"}, {"cq7", "7n/16 variant, Fig. 3.7"},
-    {"lyon4", "Lyon, k = 4"},          {"lyon8", "Lyon, k = 8"},              {"schlick", "Schlick"}};
+    {"blinn", "cos^n γ (exact)"},       {"cq2", "cosine-quadratic, Fig. 3.6"},
+    {"cq7", "7n/16 variant, Fig. 3.7"}, {"lyon4", "Lyon, k = 4"},
+    {"lyon8", "Lyon, k = 8"},           {"schlick", "Schlick"}};
 
 plot::Plot specular_plot(double n, int points) {
   plot::Plot p;

@@ -18,11 +18,16 @@ struct Where {
   const char* what;
 };
 constexpr Where kWhere[] = {
-    {"C1", "plot-inv-sqrt", "the 1/sqrt(2+z) plot"}, {"C2", "plot-inv-sqrt", "the 1/sqrt(2+z) plot"},
-    {"C3", "speed", "the CPU timings"},             {"C4", "speed", "the CPU timings, the h(r) plot"},
-    {"C5", "plot-h", "the h(r) plot"},              {"C6", "speed", "the CPU timings"},
-    {"C7", "speed", "the CPU timings"},             {"C8", "plot-arccos", "the arccos plot"},
-    {"C9", "claims-how", "how it was measured"},    {"C10", "images", "the rendered comparison"},
+    {"C1", "plot-inv-sqrt", "the 1/sqrt(2+z) plot"},
+    {"C2", "plot-inv-sqrt", "the 1/sqrt(2+z) plot"},
+    {"C3", "speed", "the CPU timings"},
+    {"C4", "speed", "the CPU timings, the h(r) plot"},
+    {"C5", "plot-h", "the h(r) plot"},
+    {"C6", "speed", "the CPU timings"},
+    {"C7", "speed", "the CPU timings"},
+    {"C8", "plot-arccos", "the arccos plot"},
+    {"C9", "claims-how", "how it was measured"},
+    {"C10", "images", "the rendered comparison"},
     {"C11", "speed", "the CPU timings"},
 };
 const Where* where_of(const std::string& id) {
@@ -210,7 +215,8 @@ void prior_art_section(Doc& d, const claims::Evaluation& ev) {
       {"equal-angle recurrence N(t+1) = 2cos θ·N(t) − N(t−1) (§3.3, Fig. 3.5)",
        "T. Barrera, A. Hast, E. Bengtsson, Faster shading by equal angle interpolation of vectors, IEEE TVCG 10(2), "
        "2004: the same Chebyshev recurrence for normals and directly for intensities; its set-up by table look-up.",
-       "C7: " + ratio("C7") + " on the Fig. 4.9 triangle (claimed 1.7×); slower than v/|v| on short spans, where "
+       "C7: " + ratio("C7") +
+           " on the Fig. 4.9 triangle (claimed 1.7×); slower than v/|v| on short spans, where "
            "the per-span acos, sin and cos dominate — the set-up cost Barrera et al. move into tables."},
       {"angular interpolation of cos γ = cos β·cos(ψ − tΔφ) with a PROM of cosines (§3.2, Fig. 3.2)",
        "A. A. M. Kuijk, E. H. Blake, Faster Phong shading via angular interpolation, Computer Graphics Forum 8(4), "
@@ -228,7 +234,8 @@ void prior_art_section(Doc& d, const claims::Evaluation& ev) {
        "Recursive midpoint subdivision on the sphere (the chord midpoint renormalised) is the classic slerp "
        "construction; the conventional baseline here is the reciprocal square root by a PROM seed and "
        "Newton–Raphson steps, and on a CPU a fast reciprocal square root (a bit-level seed and one Newton step).",
-       "C3: " + ratio("C3") + " against std::sqrt on the teapot's spans (claimed 2.4×); C1, C2: the printed "
+       "C3: " + ratio("C3") +
+           " against std::sqrt on the teapot's spans (claimed 2.4×); C1, C2: the printed "
            "polynomials miss their error claims (rounded to three decimals)."},
   };
   d.table({"method", "published work", "this tool's measurements"}, rows);

@@ -36,8 +36,10 @@ std::string compiler() {
 
 std::string cache_dir() {
   if (const char* d = std::getenv("HWSIM_CACHE_DIR"); d != nullptr && *d != '\0') return d;
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x != '\0') return (fs::path(x) / "hwsim").string();
-  if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') return (fs::path(h) / ".cache" / "hwsim").string();
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x != '\0')
+    return (fs::path(x) / "hwsim").string();
+  if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0')
+    return (fs::path(h) / ".cache" / "hwsim").string();
   return (fs::temp_directory_path() / "hwsim").string();
 }
 
@@ -103,7 +105,9 @@ Library load(const std::string& source, const std::vector<std::string>& more) {
   const fs::path dir = cache_dir();
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(fmt::format("compiled schedule: cannot create the cache {}: {}", dir.string(), ec.message()));
+  if (ec)
+    throw std::runtime_error(
+        fmt::format("compiled schedule: cannot create the cache {}: {}", dir.string(), ec.message()));
   const std::string stem = fmt::format("netlist-{:016x}", h);
   const fs::path so = dir / (stem + ".so");
   Library lib;
@@ -133,7 +137,8 @@ Library load(const std::string& source, const std::vector<std::string>& more) {
     lib.built = true;
   }
   void* handle = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) throw std::runtime_error(fmt::format("compiled schedule: cannot load {}: {}", so.string(), dlerror()));
+  if (handle == nullptr)
+    throw std::runtime_error(fmt::format("compiled schedule: cannot load {}: {}", so.string(), dlerror()));
   lib.inputs = reinterpret_cast<InputsFn>(dlsym(handle, "hwsim_inputs"));
   lib.edge = reinterpret_cast<Fn>(dlsym(handle, "hwsim_edge"));
   lib.cycle = reinterpret_cast<InputsFn>(dlsym(handle, "hwsim_cycle"));

@@ -27,13 +27,13 @@ using InputsFn = void (*)(std::uint64_t* w, void* const* ctx, int force);
 
 struct Library {
   InputsFn inputs = nullptr; ///< the host's inputs: hwsim_inputs
-  Fn edge = nullptr;     ///< a rising edge: the clocked processes, then their static readers
+  Fn edge = nullptr;         ///< a rising edge: the clocked processes, then their static readers
   /// A falling edge and the rising edge after it: the inputs' function
   /// (without force) if the host wrote an input (the int, here), then the
   /// clock's word 1 and the edge's function.
   InputsFn cycle = nullptr;
-  std::string path;      ///< the shared library
-  bool built = false;    ///< compiled now (false: found in the cache or loaded already)
+  std::string path;   ///< the shared library
+  bool built = false; ///< compiled now (false: found in the cache or loaded already)
 };
 
 /// The prelude every compiled netlist starts with: its types.

@@ -21,7 +21,8 @@ std::string i64(std::int64_t v) {
 } // namespace
 
 std::string Emitter::word(const Signal& s) const {
-  if (lanes_ > 0) return fmt::format("w[{} + l]", static_cast<std::size_t>(s.index()) * static_cast<std::size_t>(lanes_));
+  if (lanes_ > 0)
+    return fmt::format("w[{} + l]", static_cast<std::size_t>(s.index()) * static_cast<std::size_t>(lanes_));
   return fmt::format("w[{}]", s.index());
 }
 
@@ -77,7 +78,8 @@ const std::string& Emitter::constant(const Cell& c) {
   const std::string name = fmt::format("k{}", constants_.size());
   std::string args;
   for (const CellField& f : c.fields) args += (args.empty() ? "" : ", ") + literal(f, name);
-  constants_code_ += fmt::format("static constexpr hwsim::ops::{} {}{{{}}}; // {}\n", c.kind, name, args, c.module->path());
+  constants_code_ +=
+      fmt::format("static constexpr hwsim::ops::{} {}{{{}}}; // {}\n", c.kind, name, args, c.module->path());
   return constants_.emplace_back(&c, name).second;
 }
 
@@ -109,12 +111,14 @@ std::string Emitter::literal(const CellField& f, const std::string& name) {
     for (std::size_t i = 0; i < f.wide.size(); ++i) {
       const i128 v = f.wide[i];
       const auto hi = static_cast<std::uint64_t>(static_cast<u128>(v) >> 64), lo = static_cast<std::uint64_t>(v);
-      items += (i == 0 ? "" : ", ") + (hi == 0 || hi == ~std::uint64_t{0}
-                                           ? fmt::format("(hwsim::i128){}", int_literal(v))
-                                           : fmt::format("(hwsim::i128)(((hwsim::u128){} << 64) | {})", u64(hi), u64(lo)));
+      items +=
+          (i == 0 ? "" : ", ") + (hi == 0 || hi == ~std::uint64_t{0}
+                                      ? fmt::format("(hwsim::i128){}", int_literal(v))
+                                      : fmt::format("(hwsim::i128)(((hwsim::u128){} << 64) | {})", u64(hi), u64(lo)));
     }
     const std::string array = fmt::format("{}_{}", name, f.name);
-    constants_code_ += fmt::format("static constexpr hwsim::i128 {}[] = {{{}}};\n", array, f.wide.empty() ? "0" : items);
+    constants_code_ +=
+        fmt::format("static constexpr hwsim::i128 {}[] = {{{}}};\n", array, f.wide.empty() ? "0" : items);
     return fmt::format("std::span<const hwsim::i128>({}, {})", array, f.wide.size());
   }
   }

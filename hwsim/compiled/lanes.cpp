@@ -31,7 +31,8 @@ const std::vector<std::string>& lane_flags() {
 Lanes::Lanes(Simulator& sim, int lanes) : sim_(sim), n_(lanes) {
   if (!sim.elaborated()) throw std::invalid_argument("lanes: the netlist is not elaborated");
   if (lanes < 1 || lanes > 64) throw std::invalid_argument(fmt::format("lanes: {} lanes (1–64)", lanes));
-  if (sim.scheduling() == Scheduling::delta) throw std::invalid_argument("lanes: the delta schedule has no static order");
+  if (sim.scheduling() == Scheduling::delta)
+    throw std::invalid_argument("lanes: the delta schedule has no static order");
   const Plan plan = sim.compiled_plan();
   if (!plan.off.empty()) throw std::invalid_argument("lanes: " + plan.off);
   clk_ = plan.clk->index();
@@ -189,7 +190,8 @@ std::uint64_t Lanes::word(const Signal& s, int l) const {
 }
 
 void Lanes::write(const Signal& s, int l, std::uint64_t v) {
-  std::uint64_t& word = w_[static_cast<std::size_t>(s.index()) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(l)];
+  std::uint64_t& word =
+      w_[static_cast<std::size_t>(s.index()) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(l)];
   v &= s.format().mask();
   if (v == word) return; // (a single instance's unchanged write reaches nothing either)
   word = v;

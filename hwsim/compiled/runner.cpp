@@ -103,7 +103,7 @@ bool Simulator::compiled_run_traced(Event& ev, Clock& clock, std::uint64_t t_ps)
   bool ran = false;
   while (ev.time <= t_ps) {
     const bool rising = !c->level_;
-    if (!rising) queue_hosted(); // (listed below with the host's other writes)
+    if (!rising) queue_hosted();                               // (listed below with the host's other writes)
     else if (updates_.n != 0 || compiled_.hosted_dirty) break; // the generic step takes it
     now_ = ev.time;
     ev.time = c->advance();

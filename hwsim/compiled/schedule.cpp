@@ -104,8 +104,12 @@ void Simulator::compile_schedule() {
   for (const compiled::Plan::Static& st : plan.statics) {
     const std::string c = e.process(*st.p);
     const auto& outs = st.p->outputs;
-    if (st.edge) static_code[0] += c, ++stats_.compiled_edge, compiled_.edge_writes.insert(compiled_.edge_writes.end(), outs.begin(), outs.end());
-    if (st.inputs) static_code[1] += c, ++stats_.compiled_inputs, compiled_.input_writes.insert(compiled_.input_writes.end(), outs.begin(), outs.end());
+    if (st.edge)
+      static_code[0] += c, ++stats_.compiled_edge,
+          compiled_.edge_writes.insert(compiled_.edge_writes.end(), outs.begin(), outs.end());
+    if (st.inputs)
+      static_code[1] += c, ++stats_.compiled_inputs,
+          compiled_.input_writes.insert(compiled_.input_writes.end(), outs.begin(), outs.end());
   }
   if (!e.declined().empty()) {
     stats_.compiled_off = e.declined();
@@ -118,8 +122,8 @@ void Simulator::compile_schedule() {
   std::string commit;
   for (Signal* s : plan.hosted) {
     compiled_.hosted.push_back(s);
-    commit += fmt::format("  nx = *{}; ch |= nx ^ {}; {} = nx; // {}\n", e.pointer(&s->next_, "const u64*"),
-                          e.word(*s), e.word(*s), s->path());
+    commit += fmt::format("  nx = *{}; ch |= nx ^ {}; {} = nx; // {}\n", e.pointer(&s->next_, "const u64*"), e.word(*s),
+                          e.word(*s), s->path());
   }
 
   // hwsim_cycle: a falling edge and the rising edge after it, in one call.

@@ -11,7 +11,7 @@
 namespace hwsim {
 class Signal;
 struct Process;
-}
+} // namespace hwsim
 
 namespace hwsim::compiled {
 

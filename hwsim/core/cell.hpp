@@ -16,8 +16,8 @@
 #include "hwsim/core/signal.hpp"
 
 #include <concepts>
-#include <memory>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -84,7 +84,7 @@ struct CellCall {
   std::string fn; ///< the op's member function ("eval", "tick")
   std::vector<Wire> in;
   std::vector<Signal*> out;
-  int state_index = -1; ///< into cell->state, or −1
+  int state_index = -1;  ///< into cell->state, or −1
   void* state = nullptr; ///< the state as the op takes it (the words, or the record)
   /// How the op takes the state, as C++ ("u64*", "const u64*",
   /// "std::vector<u64>*"; empty: no state).

@@ -36,9 +36,8 @@ void Simulator::elaborate() {
         continue;
       }
       if (!in->any_format() && !(in->signal().format() == in->expected()))
-        problems.push_back(fmt::format("{}: expects {} but is bound to {} ({})", in->path(),
-                                       in->expected().str(), in->signal().path(),
-                                       in->signal().format().str()));
+        problems.push_back(fmt::format("{}: expects {} but is bound to {} ({})", in->path(), in->expected().str(),
+                                       in->signal().path(), in->signal().format().str()));
       first_reader.emplace(&in->signal(), in->path());
     }
   }
@@ -53,8 +52,8 @@ void Simulator::elaborate() {
       }
       auto [it, fresh] = driver.emplace(s, &p);
       if (!fresh && it->second != &p)
-        problems.push_back(fmt::format("{}: driven by both {} and {}", s->path(),
-                                       process_label(*it->second), process_label(p)));
+        problems.push_back(
+            fmt::format("{}: driven by both {} and {}", s->path(), process_label(*it->second), process_label(p)));
     }
   }
   for (auto& [sig, reader] : first_reader)
@@ -62,8 +61,8 @@ void Simulator::elaborate() {
       problems.push_back(fmt::format("{}: read by {} but has no driver", sig->path(), reader));
 
   if (!problems.empty()) {
-    std::string msg = fmt::format("elaboration failed ({} problem{}):", problems.size(),
-                                  problems.size() == 1 ? "" : "s");
+    std::string msg =
+        fmt::format("elaboration failed ({} problem{}):", problems.size(), problems.size() == 1 ? "" : "s");
     for (auto& p : problems) msg += "\n  " + p;
     throw ElaborationError(msg);
   }
@@ -103,7 +102,6 @@ void Simulator::elaborate() {
   }
   settle();
 }
-
 
 void Simulator::flatten_sensitivity() {
   // Sensitivity into contiguous arrays: per signal, its
@@ -155,9 +153,7 @@ void Simulator::flatten_sensitivity() {
     if (p.static_pos != Process::kNotStatic)
       for (Signal* s : p.outputs) {
         s->direct_ = true;
-        s->slow_ = s->n_on_change_ != 0 || s->n_on_rise_ != 0 ? Signal::kCall
-                   : s->traced_                             ? Signal::kListOnly
-                                                            : 0;
+        s->slow_ = s->n_on_change_ != 0 || s->n_on_rise_ != 0 ? Signal::kCall : s->traced_ ? Signal::kListOnly : 0;
       }
   // A clocked output no later process of its edge reads commits as written
   // too; none of its readers is delta-scheduled.
@@ -176,7 +172,8 @@ void Simulator::flatten_sensitivity() {
       for (std::uint32_t j = 0; j < i && once; ++j) once = clk.on_rise_[i] != clk.on_rise_[j];
     p.direct_edge = once && clk.n_on_change_ == 0 && clk.n_wake_ == 0 && !clk.direct_;
     if (p.clock->stopped_) continue;
-    auto& c = stats_.clocks.emplace_back(ScheduleStats::ClockEdges{clk.path(), clk.n_on_rise_, inline_edges_ && p.direct_edge});
+    auto& c = stats_.clocks.emplace_back(
+        ScheduleStats::ClockEdges{clk.path(), clk.n_on_rise_, inline_edges_ && p.direct_edge});
     for (std::uint32_t i = 0; i < clk.n_on_rise_; ++i)
       for (const Signal* s : clk.on_rise_[i]->outputs) ++(s->direct_ ? c.edge_committed : c.two_phase);
   }

@@ -16,8 +16,7 @@ Module::Module(Simulator& sim, std::string name) : sim_(&sim), name_(std::move(n
   sim.register_top(*this);
 }
 
-Module::Module(Module& parent, std::string name)
-    : sim_(parent.sim_), parent_(&parent), name_(std::move(name)) {
+Module::Module(Module& parent, std::string name) : sim_(parent.sim_), parent_(&parent), name_(std::move(name)) {
   sim_->require_not_elaborated("add a module");
   parent.children_.push_back(this);
 }
@@ -29,15 +28,16 @@ Module::Module(Simulator& sim, Module* parent, std::string name) : sim_(&sim), p
     return;
   }
   if (parent->sim_ != &sim)
-    throw std::invalid_argument(fmt::format("{}: cannot hold {}: it belongs to another simulator", parent->path(), name_));
+    throw std::invalid_argument(
+        fmt::format("{}: cannot hold {}: it belongs to another simulator", parent->path(), name_));
   parent->children_.push_back(this);
 }
 
 void Module::adopt(Module& child, std::string name) {
   sim_->require_not_elaborated("adopt a module");
   if (child.sim_ != sim_ || child.parent_ != nullptr)
-    throw std::invalid_argument(fmt::format("{}: cannot adopt {}: not a top-level module of this simulator", path(),
-                                            child.path()));
+    throw std::invalid_argument(
+        fmt::format("{}: cannot adopt {}: not a top-level module of this simulator", path(), child.path()));
   for (const Module* m = this; m != nullptr; m = m->parent_)
     if (m == &child) throw std::invalid_argument(fmt::format("{}: cannot adopt its own ancestor", path()));
   auto& tops = sim_->tops_;
@@ -132,7 +132,8 @@ Process& Module::add_call(detail::Thunks thunk,
   }
 
   // (Its object is the call's frame, laid out at elaboration.)
-  Process& p = add_process(thunk.general, nullptr, std::move(fn), clk != nullptr ? ProcessKind::clocked : ProcessKind::combinational);
+  Process& p = add_process(thunk.general, nullptr, std::move(fn),
+                           clk != nullptr ? ProcessKind::clocked : ProcessKind::combinational);
   p.call = &c;
   p.direct_fn = thunk.direct;
   p.queued_fn = thunk.queued;
@@ -148,11 +149,10 @@ Process& Module::add_call(detail::Thunks thunk,
 }
 
 Signal::Signal(Module& owner, std::string name, Format format, std::uint64_t init)
-    : cur_(&own_), next_(init & format.mask()), mask_(format.mask()),
-      updates_(&owner.sim().updates_), signed_(format.is_signed),
-      sext_(static_cast<std::uint8_t>(format.is_signed && format.width < 64 ? 64 - format.width : 0)),
-      format_(format), any_wake_(&owner.sim().static_.scratch), own_(init & format.mask()), owner_(&owner),
-      name_(std::move(name)) {
+    : cur_(&own_), next_(init & format.mask()), mask_(format.mask()), updates_(&owner.sim().updates_),
+      signed_(format.is_signed),
+      sext_(static_cast<std::uint8_t>(format.is_signed && format.width < 64 ? 64 - format.width : 0)), format_(format),
+      any_wake_(&owner.sim().static_.scratch), own_(init & format.mask()), owner_(&owner), name_(std::move(name)) {
   format.validate();
   owner.signals_.push_back(this);
   owner.sim().register_signal(*this);
@@ -160,13 +160,11 @@ Signal::Signal(Module& owner, std::string name, Format format, std::uint64_t ini
 
 std::string Signal::path() const { return owner_->path() + "." + name_; }
 
-In::In(Module& owner, std::string name, Format expect)
-    : owner_(&owner), name_(std::move(name)), expect_(expect) {
+In::In(Module& owner, std::string name, Format expect) : owner_(&owner), name_(std::move(name)), expect_(expect) {
   owner.inputs_.push_back(this);
 }
 
-In::In(Module& owner, std::string name, AnyFormat)
-    : owner_(&owner), name_(std::move(name)), any_(true) {
+In::In(Module& owner, std::string name, AnyFormat) : owner_(&owner), name_(std::move(name)), any_(true) {
   owner.inputs_.push_back(this);
 }
 

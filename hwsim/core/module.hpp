@@ -10,9 +10,9 @@
 #include <concepts>
 #include <memory>
 #include <span>
+#include <string>
 #include <type_traits>
 #include <utility>
-#include <string>
 #include <vector>
 
 namespace hwsim {
@@ -81,20 +81,20 @@ protected:
   /// after the function ("eval"), which takes `state` if it takes any.
   template <auto Fn, std::size_t NI, std::size_t NO>
   Process& combinational(std::string fn, const Wire (&in)[NI], const Drive (&out)[NO], int state = -1) {
-    return add_call(detail::thunks<Fn, NI, NO>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr,
-                    in, out, state);
+    return add_call(detail::thunks<Fn, NI, NO>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds,
+                    state_type<Fn>(), std::move(fn), nullptr, in, out, state);
   }
   /// The same with no inputs (a constant: it runs once, at elaboration).
   template <auto Fn, std::size_t NO> Process& combinational(std::string fn, const Drive (&out)[NO]) {
-    return add_call(detail::thunks<Fn, 0, NO>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr,
-                    {}, out, -1);
+    return add_call(detail::thunks<Fn, 0, NO>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds,
+                    state_type<Fn>(), std::move(fn), nullptr, {}, out, -1);
   }
   /// The same with as many words as the block was built with: `in` a
   /// std::vector<Wire> (a braced list takes the overloads above).
   template <auto Fn, class Wires, class Drives>
-    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>> &&
-             std::same_as<std::remove_cvref_t<Drives>, std::vector<Drive>>
-  Process& combinational(std::string fn, const Wires& in, const Drives& out, int state = -1) {
+  requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>> &&
+      std::same_as<std::remove_cvref_t<Drives>, std::vector<Drive>>
+          Process& combinational(std::string fn, const Wires& in, const Drives& out, int state = -1) {
     return add_call(detail::thunks<Fn, detail::run_time_arity, detail::run_time_arity>(), &detail::invoke<Fn>,
                     detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), nullptr, in, out, state);
   }
@@ -102,8 +102,8 @@ protected:
   /// a template argument for Min to Min + 12 words in (Min: the fewest the
   /// op takes), unrolled as a braced list's.
   template <auto Fn, std::size_t Min = 0, class Wires, std::size_t NO>
-    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>>
-  Process& combinational(std::string fn, const Wires& in, const Drive (&out)[NO], int state = -1) {
+  requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>> Process&
+  combinational(std::string fn, const Wires& in, const Drive (&out)[NO], int state = -1) {
     return add_call(thunk_for<Fn, Min, NO>(in.size()), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds,
                     state_type<Fn>(), std::move(fn), nullptr, in, out, state);
   }
@@ -111,25 +111,25 @@ protected:
   /// (its declared reads, Process::reads), writing `out`.
   template <auto Fn, std::size_t NI, std::size_t NO>
   Process& clocked(std::string fn, const In& clk, const Wire (&in)[NI], const Drive (&out)[NO], int state = -1) {
-    return add_call(detail::thunks<Fn, NI, NO>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in,
-                    out, state);
+    return add_call(detail::thunks<Fn, NI, NO>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds,
+                    state_type<Fn>(), std::move(fn), &clk, in, out, state);
   }
   /// The same writing no signal (a sink: only its state).
   template <auto Fn, std::size_t NI> Process& clocked(std::string fn, const In& clk, const Wire (&in)[NI], int state) {
-    return add_call(detail::thunks<Fn, NI, 0>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in,
-                    {}, state);
+    return add_call(detail::thunks<Fn, NI, 0>(), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds,
+                    state_type<Fn>(), std::move(fn), &clk, in, {}, state);
   }
   template <auto Fn, class Wires, class Drives>
-    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>> &&
-             std::same_as<std::remove_cvref_t<Drives>, std::vector<Drive>>
-  Process& clocked(std::string fn, const In& clk, const Wires& in, const Drives& out, int state = -1) {
+  requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>> &&
+      std::same_as<std::remove_cvref_t<Drives>, std::vector<Drive>>
+          Process& clocked(std::string fn, const In& clk, const Wires& in, const Drives& out, int state = -1) {
     return add_call(detail::thunks<Fn, detail::run_time_arity, detail::run_time_arity>(), &detail::invoke<Fn>,
                     detail::OpFn<decltype(Fn)>::holds, state_type<Fn>(), std::move(fn), &clk, in, out, state);
   }
 
   template <auto Fn, std::size_t Min = 0, class Wires, std::size_t NO>
-    requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>>
-  Process& clocked(std::string fn, const In& clk, const Wires& in, const Drive (&out)[NO], int state = -1) {
+  requires std::same_as<std::remove_cvref_t<Wires>, std::vector<Wire>> Process&
+  clocked(std::string fn, const In& clk, const Wires& in, const Drive (&out)[NO], int state = -1) {
     return add_call(thunk_for<Fn, Min, NO>(in.size()), &detail::invoke<Fn>, detail::OpFn<decltype(Fn)>::holds,
                     state_type<Fn>(), std::move(fn), &clk, in, out, state);
   }
@@ -141,8 +141,9 @@ private:
   }
   template <auto Fn, std::size_t Min, std::size_t NO> static detail::Thunks thunk_for(std::size_t n_in) {
     static constexpr auto fixed = fixed_thunks<Fn, Min, NO>(std::make_index_sequence<13>{});
-    return n_in >= Min && n_in - Min < fixed.size() ? fixed[n_in - Min]
-                                                     : detail::thunks<Fn, detail::run_time_arity, detail::run_time_arity>();
+    return n_in >= Min && n_in - Min < fixed.size()
+               ? fixed[n_in - Min]
+               : detail::thunks<Fn, detail::run_time_arity, detail::run_time_arity>();
   }
   friend class Signal;
   friend class In;

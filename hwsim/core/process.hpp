@@ -26,7 +26,7 @@ struct Process {
   Module* owner = nullptr;
   std::string name;
   ProcessKind kind = ProcessKind::combinational;
-  bool queued = false; // on the runnable list
+  bool queued = false;     // on the runnable list
   std::uint32_t index = 0; // declaration order in the simulator
   /// Position in the static order (levelised scheduling), or kNotStatic.
   std::uint32_t static_pos = kNotStatic;
@@ -41,6 +41,7 @@ struct Process {
 
   /// Sensitivity: declared at construction, resolved at elaboration (ports
   /// are bound by the parent after the child is built).
+  // clang-format off
   Process& sensitive(const In& in) { sens_in.push_back(&in); return *this; }
   Process& sensitive(const Signal& s) { sens_sig.push_back(&s); return *this; }
   /// Rising edge of a 1-bit signal (the clock) — for clocked processes.
@@ -57,6 +58,7 @@ struct Process {
   /// builds check the declaration as the process runs (detail::ReadAudit).
   Process& reads(const In& in) { read_in.push_back(&in); reads_declared = true; return *this; }
   Process& reads(const Signal& s) { read_sig.push_back(&s); reads_declared = true; return *this; }
+  // clang-format on
 
   std::vector<const In*> sens_in;
   std::vector<const Signal*> sens_sig;

@@ -50,7 +50,7 @@ struct Wake {
 /// is checked — a read it did not declare, or of an output after writing
 /// it, throws std::logic_error naming both.
 struct ReadAudit {
-  const Process* proc = nullptr;     // the process running, if it declared its reads
+  const Process* proc = nullptr;      // the process running, if it declared its reads
   std::vector<const Signal*> written; // what it has written in this run
 };
 inline thread_local ReadAudit read_audit;
@@ -58,9 +58,9 @@ void audit_read(const Signal& s);
 inline void audit_write(const Signal& s) {
   if (read_audit.proc != nullptr) read_audit.written.push_back(&s);
 }
-#define HWSIM_AUDIT_READ(sig)                                                                                         \
-  do {                                                                                                                \
-    if (::hwsim::detail::read_audit.proc != nullptr) ::hwsim::detail::audit_read(sig);                                \
+#define HWSIM_AUDIT_READ(sig)                                                                                          \
+  do {                                                                                                                 \
+    if (::hwsim::detail::read_audit.proc != nullptr) ::hwsim::detail::audit_read(sig);                                 \
   } while (0)
 #define HWSIM_AUDIT_WRITE(sig) ::hwsim::detail::audit_write(sig)
 #else
@@ -174,7 +174,7 @@ private:
   [[gnu::always_inline]] void commit_now(std::uint64_t bits) {
     const std::uint64_t old = *cur_;
     *cur_ = bits; // (next_ is read only for a queued or hosted signal, never this)
-    for (const detail::Wake* w = wake_, *end = wake_ + n_wake_; w != end; ++w) *w->mark = *w->group = 1;
+    for (const detail::Wake *w = wake_, *end = wake_ + n_wake_; w != end; ++w) *w->mark = *w->group = 1;
     *any_wake_ = 1;
     if (slow_ != 0) committed_slow(old);
   }
@@ -190,12 +190,12 @@ private:
   std::uint64_t mask_;
   detail::UpdateList* updates_;
   std::uint64_t listed_ = ~std::uint64_t{0}; // the tracers' sample it was listed for (UpdateList::sample)
-  bool queued_ = false;   // already on the update list this delta
-  bool direct_ = false;   // driven by a statically scheduled process: writes commit at once
-  bool hosted_ = false;   // an input of a compiled netlist: next_ holds its next word, never queued
-  std::uint8_t slow_ = 0; // direct, and kListOnly: traced; kCall: read by a delta-scheduled process
-  bool traced_ = false;   // a tracer watches it
-  bool signed_ = false;   // format_.is_signed
+  bool queued_ = false;                      // already on the update list this delta
+  bool direct_ = false;                      // driven by a statically scheduled process: writes commit at once
+  bool hosted_ = false;                      // an input of a compiled netlist: next_ holds its next word, never queued
+  std::uint8_t slow_ = 0;                    // direct, and kListOnly: traced; kCall: read by a delta-scheduled process
+  bool traced_ = false;                      // a tracer watches it
+  bool signed_ = false;                      // format_.is_signed
   std::uint8_t sext_ = 0; // 64 − width for a signed word narrower than 64: the sign-extending shift
   bool external_ = false;
   Format format_;
@@ -237,7 +237,10 @@ public:
     signed_ = s.signed_;
     sext_ = s.sext_;
   }
-  In& operator()(const Signal& s) { bind(s); return *this; }
+  In& operator()(const Signal& s) {
+    bind(s);
+    return *this;
+  }
 
   // Straight from the word, as the bound signal would read it.
   std::uint64_t read() const {

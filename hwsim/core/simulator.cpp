@@ -1,14 +1,13 @@
 // The simulator's registry: what modules declare as the netlist is built.
-#include "hwsim/core/module.hpp"
 #include "hwsim/core/simulator.hpp"
+#include "hwsim/core/module.hpp"
 
 #include <fmt/format.h>
 
 namespace hwsim {
 
 void Simulator::require_not_elaborated(const char* what) const {
-  if (elaborated_)
-    throw ElaborationError(fmt::format("cannot {} after elaboration", what));
+  if (elaborated_) throw ElaborationError(fmt::format("cannot {} after elaboration", what));
 }
 
 void Simulator::register_signal(Signal& s) {

@@ -17,9 +17,9 @@
 
 #include <cstdint>
 #include <deque>
+#include <span>
 #include <stdexcept>
 #include <string>
-#include <span>
 #include <vector>
 
 namespace hwsim {
@@ -248,7 +248,7 @@ private:
   std::vector<Module*> tops_;
   std::vector<Signal*> signals_;
   std::vector<std::uint64_t> words_; // every signal's current word, by index (from elaboration)
-  std::deque<Process> processes_; // stable addresses
+  std::deque<Process> processes_;    // stable addresses
 
   // The event-driven scheduler's arrays, sized at elaboration; never grown
   // in the cycle loop.

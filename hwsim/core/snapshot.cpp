@@ -90,7 +90,8 @@ Snapshot Simulator::snapshot() const {
   s.deltas_ = deltas_;
   s.direct_edges_ = direct_edges_;
   s.words_ = words_;
-  for (std::size_t i = 0; i < updates_.n; ++i) s.queued_.push_back({updates_.items[i]->index_, updates_.items[i]->next_});
+  for (std::size_t i = 0; i < updates_.n; ++i)
+    s.queued_.push_back({updates_.items[i]->index_, updates_.items[i]->next_});
   for (const Signal* h : compiled_.hosted) s.hosted_.push_back(h->next_);
   s.hosted_dirty_ = compiled_.hosted_dirty;
   for (const Event& e : events_) s.events_.push_back({e.time, e.seq, e.p->index});

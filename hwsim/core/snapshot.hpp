@@ -42,10 +42,10 @@ private:
   std::vector<Pending> queued_;       // two-phase writes queued and not yet committed (the host's)
   std::vector<std::uint64_t> hosted_; // the compiled schedule's hosted inputs' next words
   std::uint8_t hosted_dirty_ = 0;
-  std::vector<Event> events_;         // the event heap, as it stands
-  std::vector<ClockState> clocks_;    // per clock process, in declaration order
-  std::vector<std::uint64_t> state_;  // every cell's state, end to end
-  std::vector<std::size_t> records_;  // the length of each record that grows, in the same order
+  std::vector<Event> events_;        // the event heap, as it stands
+  std::vector<ClockState> clocks_;   // per clock process, in declaration order
+  std::vector<std::uint64_t> state_; // every cell's state, end to end
+  std::vector<std::size_t> records_; // the length of each record that grows, in the same order
 };
 
 } // namespace hwsim

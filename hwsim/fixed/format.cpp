@@ -14,22 +14,16 @@ double Format::lsb() const { return std::ldexp(1.0, -frac); }
 
 double Format::to_double(std::uint64_t b) const { return std::ldexp((double)raw(b), -frac); }
 
-long double Format::to_long_double(std::uint64_t b) const {
-  return std::ldexp((long double)raw(b), -frac);
-}
+long double Format::to_long_double(std::uint64_t b) const { return std::ldexp((long double)raw(b), -frac); }
 
 double Format::min_value() const { return std::ldexp((double)raw_min(), -frac); }
 double Format::max_value() const { return std::ldexp((double)raw_max(), -frac); }
 
-std::string Format::str() const {
-  return fmt::format("{}{}.{}", is_signed ? 's' : 'u', width - frac, frac);
-}
+std::string Format::str() const { return fmt::format("{}{}.{}", is_signed ? 's' : 'u', width - frac, frac); }
 
 void Format::validate() const {
-  if (width < 1 || width > 64)
-    throw std::invalid_argument(fmt::format("word width {} outside 1–64", width));
-  if (frac < -64 || frac > 127)
-    throw std::invalid_argument(fmt::format("binary point {} outside −64…127", frac));
+  if (width < 1 || width > 64) throw std::invalid_argument(fmt::format("word width {} outside 1–64", width));
+  if (frac < -64 || frac > 127) throw std::invalid_argument(fmt::format("binary point {} outside −64…127", frac));
 }
 
 Format parse_format(const std::string& text) {
@@ -58,15 +52,13 @@ Format parse_format(const std::string& text) {
 Quantised requantize(i128 raw, int from_frac, Format to, Quant q, Overflow o) {
   const Quantised r = requantize128(raw, from_frac, to, q, o);
   if (r.overflow && o == Overflow::error)
-    throw std::out_of_range(fmt::format("value {} does not fit {} (range {} … {})",
-                                        std::ldexp((double)raw, -from_frac), to.str(), to.min_value(),
-                                        to.max_value()));
+    throw std::out_of_range(fmt::format("value {} does not fit {} (range {} … {})", std::ldexp((double)raw, -from_frac),
+                                        to.str(), to.min_value(), to.max_value()));
   return r;
 }
 
 Quantised from_double(double value, Format to, Quant q, Overflow o) {
-  if (!std::isfinite(value))
-    throw std::invalid_argument(fmt::format("value {} is not a finite number", value));
+  if (!std::isfinite(value)) throw std::invalid_argument(fmt::format("value {} is not a finite number", value));
   // value = m · 2^e exactly, m an integer of at most 53 bits: requantise it.
   int e = 0;
   const double m = std::frexp(value, &e);

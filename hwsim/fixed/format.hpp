@@ -43,16 +43,12 @@ struct Format {
   static constexpr Format u(int w, int f) { return {w, f, false}; }
 
   constexpr int int_bits() const { return width - frac; }
-  constexpr std::uint64_t mask() const {
-    return width >= 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << width) - 1);
-  }
+  constexpr std::uint64_t mask() const { return width >= 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << width) - 1); }
   /// Smallest and largest raw integers the format holds.
   constexpr std::int64_t raw_min() const {
     return is_signed ? -(std::int64_t)((std::uint64_t{1} << (width - 1)) - 1) - 1 : 0;
   }
-  constexpr i128 raw_max() const {
-    return is_signed ? (i128)((std::uint64_t{1} << (width - 1)) - 1) : (i128)mask();
-  }
+  constexpr i128 raw_max() const { return is_signed ? (i128)((std::uint64_t{1} << (width - 1)) - 1) : (i128)mask(); }
   /// Raw integer (sign-extended) held in `bits`.
   constexpr i128 raw(std::uint64_t bits) const {
     // Every block reads its operands through this: shifts, no 128-bit compare.
@@ -96,8 +92,7 @@ struct Quantised {
 /// Converts a double into `to` (through requantize(), exactly). Non-finite
 /// input throws std::invalid_argument; a value outside the format throws
 /// std::out_of_range unless `o` is wrap or saturate.
-Quantised from_double(double value, Format to, Quant q = Quant::round_half_even,
-                      Overflow o = Overflow::error);
+Quantised from_double(double value, Format to, Quant q = Quant::round_half_even, Overflow o = Overflow::error);
 
 /// Sign-extends/zero-extends `bits` of `f` to the raw integer. Shorthand.
 inline i128 raw_of(std::uint64_t bits, Format f) { return f.raw(bits); }

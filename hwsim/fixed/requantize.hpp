@@ -30,7 +30,7 @@ constexpr Quantised requantize128(i128 raw, int from_frac, Format to, Quant q, O
     const i128 rem = raw - (floor_q << s);
     const i128 half = (i128)1 << (s - 1);
     v = floor_q;
-    if (q == Quant::round_half_up ? rem >= half
+    if (q == Quant::round_half_up     ? rem >= half
         : q == Quant::round_half_even ? rem > half || (rem == half && (floor_q & 1))
                                       : false)
       ++v;

@@ -48,7 +48,9 @@ Child::Child(const Spawn& s) {
     const Stream& st = *streams[k];
     switch (st.to) {
     case Stream::To::inherit: break;
-    case Stream::To::null: posix_spawn_file_actions_addopen(&fa, k, "/dev/null", k == 0 ? O_RDONLY : O_WRONLY, 0); break;
+    case Stream::To::null:
+      posix_spawn_file_actions_addopen(&fa, k, "/dev/null", k == 0 ? O_RDONLY : O_WRONLY, 0);
+      break;
     case Stream::To::file:
       posix_spawn_file_actions_addopen(&fa, k, st.path.c_str(), k == 0 ? O_RDONLY : O_WRONLY | O_CREAT | O_TRUNC, 0644);
       break;
@@ -108,8 +110,7 @@ int Child::wait(rusage* usage) {
   if (pid_ <= 0) return -1;
   int st = 0;
   pid_t w;
-  while ((w = usage ? ::wait4(pid_, &st, 0, usage) : ::waitpid(pid_, &st, 0)) < 0 && errno == EINTR) {
-  }
+  while ((w = usage ? ::wait4(pid_, &st, 0, usage) : ::waitpid(pid_, &st, 0)) < 0 && errno == EINTR) {}
   pid_ = -1;
   return w < 0 ? -1 : exit_status(st);
 }
@@ -131,8 +132,7 @@ void Child::kill() {
   if (pid_ <= 0) return;
   ::kill(pid_, SIGKILL);
   int st = 0;
-  while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {}
   pid_ = -1;
 }
 

@@ -7,8 +7,8 @@
 
 #include <string>
 #include <sys/resource.h>
-#include <utility>
 #include <sys/types.h>
+#include <utility>
 #include <vector>
 
 namespace hwsim::os {

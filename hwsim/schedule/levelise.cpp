@@ -135,7 +135,6 @@ StaticOrder levelise(std::deque<Process>& processes, std::size_t n_signals) {
   return out;
 }
 
-
 // Under two-phase writes the processes of a rising edge all read the values
 // from before it, whatever order they run in. The same holds with an output
 // committed as it is written if every process of the edge that reads it
@@ -151,8 +150,7 @@ StaticOrder levelise(std::deque<Process>& processes, std::size_t n_signals) {
 // process first; an output read around a cycle of such reads stays
 // two-phase, and the order is found again without it.
 EdgePlan plan_edge_commits(std::deque<Process>& processes, std::size_t n_signals,
-                           const std::vector<std::vector<Process*>>& change,
-                           std::vector<std::vector<Process*>>& rise) {
+                           const std::vector<std::vector<Process*>>& change, std::vector<std::vector<Process*>>& rise) {
   std::vector<Process*> clocked;
   std::string why; // the first reason not to
   const Signal* clk = nullptr;
@@ -229,6 +227,5 @@ EdgePlan plan_edge_commits(std::deque<Process>& processes, std::size_t n_signals
       if (candidate[s->index()]) out.at_edge.push_back(s);
   return out;
 }
-
 
 } // namespace hwsim::schedule

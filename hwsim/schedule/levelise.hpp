@@ -33,7 +33,6 @@ struct EdgePlan {
 /// rising-edge readers of signal i. Puts the clock's rising-edge readers
 /// (its `rise` entry) in an order that lets `at_edge` commit as written.
 EdgePlan plan_edge_commits(std::deque<Process>& processes, std::size_t n_signals,
-                           const std::vector<std::vector<Process*>>& change,
-                           std::vector<std::vector<Process*>>& rise);
+                           const std::vector<std::vector<Process*>>& change, std::vector<std::vector<Process*>>& rise);
 
 } // namespace hwsim::schedule

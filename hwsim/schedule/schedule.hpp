@@ -40,9 +40,9 @@ enum class Scheduling : std::uint8_t {
 
 /// What the levelised schedule made of the netlist (zero for `delta`).
 struct ScheduleStats {
-  std::size_t static_processes = 0; ///< combinational processes in the static order
-  std::size_t levels = 0;           ///< longest chain of them, drivers before readers
-  std::size_t delta_processes = 0;  ///< the rest: clocked, timed, and those in loops
+  std::size_t static_processes = 0;  ///< combinational processes in the static order
+  std::size_t levels = 0;            ///< longest chain of them, drivers before readers
+  std::size_t delta_processes = 0;   ///< the rest: clocked, timed, and those in loops
   std::vector<std::string> in_loops; ///< combinational processes left to delta cycles
   /// Per running clock (not stopped), how its edges run (see
   /// Simulator::set_inline_clock_edges).

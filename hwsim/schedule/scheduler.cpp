@@ -190,8 +190,8 @@ void Simulator::check_delta_limit(std::size_t n_changed) {
   for (std::size_t i = 0; i < updates_.n; ++i) updates_.items[i]->queued_ = false;
   updates_.n = 0;
   throw CombinationalLoopError(
-      fmt::format("combinational loop: no settling after {} delta cycles at {} ps; still changing: {}",
-                  delta_limit_, now_, list),
+      fmt::format("combinational loop: no settling after {} delta cycles at {} ps; still changing: {}", delta_limit_,
+                  now_, list),
       std::move(nets));
 }
 
@@ -273,8 +273,8 @@ void Simulator::run_until(std::uint64_t t_ps) {
   // while the clock is the only event and nothing is runnable, pending or
   // queued (none of which the compiled code changes). compiled_run() below
   // takes the rest.
-  if (compiled_.lib.cycle != nullptr && tracers_.empty() && events_.size() == 1 && n_runnable_ == 0 && updates_.n == 0 &&
-      !static_.any) {
+  if (compiled_.lib.cycle != nullptr && tracers_.empty() && events_.size() == 1 && n_runnable_ == 0 &&
+      updates_.n == 0 && !static_.any) {
     Event& ev = events_.front();
     Clock& c = *ev.p->clock; // (a compiled netlist's one timed process is its running clock)
     std::uint64_t* const w = words_.data();
@@ -297,9 +297,7 @@ void Simulator::run_until(std::uint64_t t_ps) {
       return;
     }
   }
-  const auto later = [](const Event& a, const Event& b) {
-    return a.time != b.time ? a.time > b.time : a.seq > b.seq;
-  };
+  const auto later = [](const Event& a, const Event& b) { return a.time != b.time ? a.time > b.time : a.seq > b.seq; };
   while (!events_.empty() && events_.front().time <= t_ps) {
     if (compiled_.lib.edge != nullptr) {
       if (compiled_run(t_ps)) continue;

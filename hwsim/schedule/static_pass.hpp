@@ -14,11 +14,11 @@ struct StaticPass {
     void (*fn)(void*);
     void* obj;
   };
-  std::vector<Call> calls;           // the static order's functions, side by side
-  std::vector<std::uint8_t> pending; // per process of the static order
-  std::vector<std::uint8_t> group;   // per 8 of them: any pending
-  std::uint8_t any = 0;              // any of them pending
-  std::uint8_t scratch = 0;          // what a change with no static reader sets instead
+  std::vector<Call> calls;                // the static order's functions, side by side
+  std::vector<std::uint8_t> pending;      // per process of the static order
+  std::vector<std::uint8_t> group;        // per 8 of them: any pending
+  std::uint8_t any = 0;                   // any of them pending
+  std::uint8_t scratch = 0;               // what a change with no static reader sets instead
   std::vector<detail::Wake> wake_storage; // per signal, its static readers' flags
 
   /// Marks the process at `pos` of the order pending.

@@ -9,10 +9,10 @@
 #include <bit>
 #include <cerrno>
 #include <cstring>
-#include <utility>
 #include <fmt/format.h>
 #include <fnmatch.h>
 #include <stdexcept>
+#include <utility>
 
 namespace hwsim {
 
@@ -44,8 +44,8 @@ inline char* write_bits(char* out, std::uint64_t bits, int top, int shift) {
   std::memcpy(out, &c, 8);
   char* p = out + 8 - shift / 8;
   // The bytes below the top one, unrolled.
-#define HWSIM_VCD_BYTE(k)                                          \
-  std::memcpy(p, bit_chars.c[(bits >> (8 * (k))) & 0xff], 8); \
+#define HWSIM_VCD_BYTE(k)                                                                                              \
+  std::memcpy(p, bit_chars.c[(bits >> (8 * (k))) & 0xff], 8);                                                          \
   p += 8
   switch (top) {
   case 7: HWSIM_VCD_BYTE(6); [[fallthrough]];

@@ -113,9 +113,9 @@ private:
     bool real;          // also dumped as a real
   };
   std::vector<Record> records_;
-  std::vector<std::int32_t> var_of_;    // by signal index: its var, or −1
-  std::vector<std::uint64_t> changed_;  // this sample's candidate vars, a bit each (emptied as visited)
-  std::size_t codes_ = 0; // identifier codes handed out, in declaration order
+  std::vector<std::int32_t> var_of_;   // by signal index: its var, or −1
+  std::vector<std::uint64_t> changed_; // this sample's candidate vars, a bit each (emptied as visited)
+  std::size_t codes_ = 0;              // identifier codes handed out, in declaration order
   std::uint64_t last_time_ = 0;
   bool started_ = false;  // initial $dumpvars written
   bool any_time_ = false; // a #t written

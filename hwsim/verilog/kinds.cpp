@@ -80,9 +80,7 @@ struct Builder {
   // A block's port x or y is the library's x_in or y_out: a Trio's members
   // are named x, y and z, and an instance named like a port of its module
   // is a name Verilator sees hidden (VARHIDDEN).
-  static std::string port_name(const std::string& name) {
-    return name == "x" ? "x_in" : name == "y" ? "y_out" : name;
-  }
+  static std::string port_name(const std::string& name) { return name == "x" ? "x_in" : name == "y" ? "y_out" : name; }
   // The inputs named prefix0, prefix1, … as one bus.
   Builder& packed_in(const std::string& port, const std::string& prefix, long long n) {
     PortMap p{port, false, {}, 0};
@@ -113,8 +111,8 @@ void sequencer(Builder& b, const Cell& c) {
       .param("FW", num(int_of(c, "sel_shift")))
       .param("NS", num(ns))
       .param("CROM_FILE", "");
-  b.inst.memories.push_back({"CROM_FILE", crom->name(), {words.words.begin(), words.words.end()},
-                             fmt_of(*crom->cell(), "fdata").width});
+  b.inst.memories.push_back(
+      {"CROM_FILE", crom->name(), {words.words.begin(), words.words.end()}, fmt_of(*crom->cell(), "fdata").width});
   b.in("clk").in("start");
   PortMap st{"status", false, {}, 0};
   // The status inputs are the block's inputs after clk and start, in the program's order.
@@ -190,10 +188,8 @@ const std::map<std::string, std::pair<std::string, Mapper>>& table() {
           b.packed_in("in", "in", n).in("sel").out("y");
         }}},
       {"Comparator",
-       {"comparator",
-        [](Builder& b, const Cell& c, bool) {
-          b.format("W", "S", fmt_of(c, "f")).in("a").in("b").out("lt").out("eq").out("gt");
-        }}},
+       {"comparator", [](Builder& b, const Cell& c,
+                         bool) { b.format("W", "S", fmt_of(c, "f")).in("a").in("b").out("lt").out("eq").out("gt"); }}},
       {"IntervalComparator",
        {"interval_comparator",
         [](Builder& b, const Cell& c, bool) {
@@ -205,7 +201,8 @@ const std::map<std::string, std::pair<std::string, Mapper>>& table() {
           std::vector<bool> bits(bounds.size() * static_cast<std::size_t>(bw));
           for (std::size_t i = 0; i < bounds.size(); ++i) {
             const i128 v = bounds[i] < 0 ? 0 : bounds[i] > limit ? limit : bounds[i];
-            for (int k = 0; k < bw; ++k) bits[i * static_cast<std::size_t>(bw) + static_cast<std::size_t>(k)] = (v >> k) & 1;
+            for (int k = 0; k < bw; ++k)
+              bits[i * static_cast<std::size_t>(bw) + static_cast<std::size_t>(k)] = (v >> k) & 1;
           }
           b.format("W", "S", f).param("N", num(static_cast<long long>(bounds.size())));
           b.param("BOUNDS", hex_literal(static_cast<int>(bits.size()), bits));

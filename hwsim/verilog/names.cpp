@@ -14,6 +14,7 @@ namespace hwsim::verilog {
 namespace {
 
 const std::set<std::string>& keywords() {
+  // clang-format off
   static const std::set<std::string> k = {
       "alias", "always", "always_comb", "always_ff", "always_latch", "and", "assert", "assign", "assume",
       "automatic", "before", "begin", "bind", "bins", "binsof", "bit", "break", "buf", "bufif0", "bufif1", "byte",
@@ -37,6 +38,7 @@ const std::set<std::string>& keywords() {
       "triand", "trior", "trireg", "type", "typedef", "union", "unique", "unique0", "unsigned", "until",
       "untyped", "use", "uwire", "var", "vectored", "virtual", "void", "wait", "wait_order", "wand", "weak",
       "weak0", "weak1", "while", "wildcard", "wire", "with", "within", "wor", "xnor", "xor"};
+  // clang-format on
   return k;
 }
 
@@ -69,10 +71,12 @@ std::string class_name(const Module& m) {
   }
   out = identifier(out);
   // Never a primitive library module's name.
+  // clang-format off
   static const std::set<std::string> library = {
       "accumulating_adder", "adder", "comparator", "constant", "counter", "half_lsb_wire", "interval_comparator",
       "key_block", "line_buffer", "multi_operand_adder", "multiplexer", "multiplier", "prom", "register",
       "requantize", "sequencer", "wired_shift"};
+  // clang-format on
   return library.count(out) != 0 ? out + "_device" : out;
 }
 

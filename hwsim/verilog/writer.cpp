@@ -63,11 +63,11 @@ enum class Source : std::uint8_t { none, cell, host, constant };
 struct Net {
   const Signal* signal = nullptr;
   Source source = Source::none;
-  const Module* driver = nullptr;  // the device whose module drives it (the top for the host's words)
-  bool inner = false;              // a signal inside a library module (no port of it)
+  const Module* driver = nullptr;     // the device whose module drives it (the top for the host's words)
+  bool inner = false;                 // a signal inside a library module (no port of it)
   std::vector<const Module*> readers; // devices whose instances read it
-  const Module* home = nullptr;    // where the net is declared
-  bool sink_read = false;          // recorded by a sink (the host reads it)
+  const Module* home = nullptr;       // where the net is declared
+  bool sink_read = false;             // recorded by a sink (the host reads it)
 };
 
 struct Port {
@@ -93,11 +93,10 @@ public:
     d.top = identifier(top_.name());
     write_device(&top_, d);
     for (const std::string& f : library_) {
-      const auto it = std::find_if(opt_.library.begin(), opt_.library.end(),
-                                   [&](const EmbeddedFile& e) {
-                                     const std::string path = e.path;
-                                     return path == f || (path.size() > f.size() && path.ends_with("/" + f));
-                                   });
+      const auto it = std::find_if(opt_.library.begin(), opt_.library.end(), [&](const EmbeddedFile& e) {
+        const std::string path = e.path;
+        return path == f || (path.size() > f.size() && path.ends_with("/" + f));
+      });
       if (it == opt_.library.end()) throw ExportError("the primitive library has no " + f);
       d.files.push_back({f, it->text});
       d.modules.insert(d.modules.begin(), f);
@@ -261,7 +260,8 @@ void Writer::write_device(const Module* d, Design& design) {
         std::string value = v;
         for (const auto& mem : inst.memories)
           if (mem.param == k) {
-            const std::string file = "@M@_" + identifier(ch->name()) + (mem.inner.empty() ? "" : "_" + mem.inner) + ".hex";
+            const std::string file =
+                "@M@_" + identifier(ch->name()) + (mem.inner.empty() ? "" : "_" + mem.inner) + ".hex";
             value = "\"" + file + "\"";
             images.emplace_back(file, &mem);
           }
@@ -296,7 +296,8 @@ void Writer::write_device(const Module* d, Design& design) {
   std::vector<const Net*> here;
   for (const auto& [s, n] : nets_)
     if (n->home == d) here.push_back(n.get());
-  std::sort(here.begin(), here.end(), [](const Net* a, const Net* b) { return a->signal->index() < b->signal->index(); });
+  std::sort(here.begin(), here.end(),
+            [](const Net* a, const Net* b) { return a->signal->index() < b->signal->index(); });
   if (at_top) {
     for (const Net* n : top_inputs_) {
       port_list.push_back("input " + range(n->signal->format().width) + info.names.at(n));
@@ -324,7 +325,8 @@ void Writer::write_device(const Module* d, Design& design) {
   if (!unused.empty()) decl += "  wire unused_nets = &{1'b0" + unused + "}; // driven here, read by nothing\n";
 
   std::string ports;
-  for (std::size_t i = 0; i < port_list.size(); ++i) ports += "    " + port_list[i] + (i + 1 < port_list.size() ? ",\n" : "\n");
+  for (std::size_t i = 0; i < port_list.size(); ++i)
+    ports += "    " + port_list[i] + (i + 1 < port_list.size() ? ",\n" : "\n");
   const std::string base = at_top ? identifier(d->name()) : class_name(*d);
   std::string text = "(\n" + ports + ");\n" + decl + body + "endmodule\n";
 
@@ -342,8 +344,8 @@ void Writer::write_device(const Module* d, Design& design) {
       for (std::size_t p; (p = t.find("@M@")) != std::string::npos;) t.replace(p, 3, mod);
       return t;
     };
-    design.files.push_back({mod + ".v", "// " + d->path() + ": written by hwsim verilog from its netlist\nmodule " + mod +
-                                            " " + subst(text)});
+    design.files.push_back({mod + ".v", "// " + d->path() + ": written by hwsim verilog from its netlist\nmodule " +
+                                            mod + " " + subst(text)});
     design.modules.push_back(mod + ".v");
     for (const auto& [file, mem] : images) {
       std::string hex;
@@ -375,8 +377,8 @@ void Writer::probes(Design& d) {
     if (n->home != nullptr && where.count(s) == 0)
       where[s] = {s, scope(n->home), devices_.at(n->home).names.at(n.get()), 0, s->format().width};
   for (const Net* n : top_inputs_)
-    d.inputs.push_back({n->signal, devices_.at(&top_).names.at(n), n->signal->format().width,
-                        clocks_.count(n->signal) != 0});
+    d.inputs.push_back(
+        {n->signal, devices_.at(&top_).names.at(n), n->signal->format().width, clocks_.count(n->signal) != 0});
   for (const Signal* s : top_.sim().signals()) {
     if (const auto it = where.find(s); it != where.end()) d.probes.push_back(it->second);
     else d.unprobed.push_back(s);

@@ -48,11 +48,11 @@ struct File {
 };
 
 struct Design {
-  std::string top;                   ///< the top module's name
-  std::vector<File> files;           ///< the modules (NAME.v, library ones too) and the memory images (.hex)
-  std::vector<std::string> modules;  ///< the .v files, the top's last
-  std::vector<TopInput> inputs;      ///< the top's inputs in port order
-  std::vector<Probe> probes;         ///< every signal the export carries, in the simulator's order
+  std::string top;                     ///< the top module's name
+  std::vector<File> files;             ///< the modules (NAME.v, library ones too) and the memory images (.hex)
+  std::vector<std::string> modules;    ///< the .v files, the top's last
+  std::vector<TopInput> inputs;        ///< the top's inputs in port order
+  std::vector<Probe> probes;           ///< every signal the export carries, in the simulator's order
   std::vector<const Signal*> unprobed; ///< signals with no word in the export (a cell's inner state, unread pins)
 };
 

@@ -44,16 +44,26 @@ TEST_CASE("the parameter reader gives typed values, its defaults, and one wordin
       r.finish();
     });
   };
+  // clang-format off
   CHECK(bad({{"frac_bits", "12x"}}, [](ParamReader& r) { r.whole("frac_bits", 16, 4, 30); }) ==
         "frac_bits must be a whole number from 4 to 30, not '12x'");
+  // clang-format on
+  // clang-format off
   CHECK(bad({{"frac_bits", "31"}}, [](ParamReader& r) { r.whole("frac_bits", 16, 4, 30); }) ==
         "frac_bits must be a whole number from 4 to 30, not '31'");
+  // clang-format on
+  // clang-format off
   CHECK(bad({{"d", "nan"}}, [](ParamReader& r) { r.real("d", 0.02, 1e-4, 0.5); }) ==
         "d must be a number from 0.0001 to 0.5, not 'nan'");
+  // clang-format on
+  // clang-format off
   CHECK(bad({{"domain", "all"}}, [](ParamReader& r) { r.choice("domain", {"thesis", "wide"}); }) ==
         "domain must be one of thesis, wide, not 'all'");
+  // clang-format on
+  // clang-format off
   CHECK(bad({{"depth", "3"}}, [](ParamReader& r) { r.whole("frac_bits", 16, 4, 30); }) ==
         "fig2_7 has no parameter 'depth' (parameters: frac_bits)");
+  // clang-format on
 }
 
 TEST_CASE("a block's parameters are read under their prefix, over the values the bench fixes") {
@@ -65,7 +75,8 @@ TEST_CASE("a block's parameters are read under their prefix, over the values the
   CHECK_NOTHROW(r.finish()); // bvnt.* belong to the block
   CHECK(b.whole("frac_bits", 8, 4, 30) == 16);
   CHECK(b.whole("nr", 2, 0, 4) == 3);
-  CHECK(message_of([&] { b.finish(); }) == "fig4_10 has no parameter 'bvnt.bogus' (parameters: bvnt.frac_bits, bvnt.nr)");
+  CHECK(message_of([&] { b.finish(); }) ==
+        "fig4_10 has no parameter 'bvnt.bogus' (parameters: bvnt.frac_bits, bvnt.nr)");
 }
 
 TEST_CASE("Fig. 2.4 warns when its sum saturates, as (1,1,1)·(1,1,1) = 3 does, and not for unit vectors") {
@@ -136,7 +147,8 @@ TEST_CASE("Fig. 2.9b without its done falls into the next instruction's write: a
         "nodone.uc: NX–NZ holds 17 normals for a span of 16 pixels (the extra write at clock 36 after start)");
 }
 
-TEST_CASE("a span's outputs are refused once its microprogram has written past it, as a debugger's result would read them") {
+TEST_CASE(
+    "a span's outputs are refused once its microprogram has written past it, as a debugger's result would read them") {
   Params p;
   p.microcode_text = mutate(builtin_text("fig2_10"), "        SU.RG.en ", "        SU.RG.en OUT.valid ");
   p.microcode_file = "extra.uc";
@@ -160,7 +172,8 @@ TEST_CASE("a user's microprogram that never reaches done is an input error namin
   // The baseline's pixel loop without its exit and its writes: it steps v
   // for ever, and the done after it is never reached.
   Params p;
-  p.microcode_text = mutate(builtin_text("baseline_norm"), "OUT.valid VA.en CT.en if !CT.tc goto pix", "VA.en goto pix");
+  p.microcode_text =
+      mutate(builtin_text("baseline_norm"), "OUT.valid VA.en CT.en if !CT.tc goto pix", "VA.en goto pix");
   p.microcode_file = "loop.uc";
   auto inst = instantiate("baseline_norm", p);
   Values in;

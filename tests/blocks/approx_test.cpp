@@ -93,12 +93,13 @@ TEST_CASE("A minimax fit of a polynomial of degree at most d reproduces it to 1e
     for (int d = 3; d <= 4; ++d) {
       const auto a = ax::minimax_fit(f, -1.0, 2.0, d, kind);
       REQUIRE(a.size() == static_cast<std::size_t>(d + 1));
-      for (int k = 0; k <= d; ++k) CHECK(std::fabs(a[static_cast<std::size_t>(k)] - want[static_cast<std::size_t>(k)]) < 1e-12);
+      for (int k = 0; k <= d; ++k)
+        CHECK(std::fabs(a[static_cast<std::size_t>(k)] - want[static_cast<std::size_t>(k)]) < 1e-12);
     }
   }
   // A straight line fitted with degree 1 on an interval away from 0.
-  const auto a = ax::minimax_fit([](double x) { return 0.64 - 0.07 * x; }, std::numbers::sqrt2, 2.0, 1,
-                                 ax::ErrorKind::absolute);
+  const auto a =
+      ax::minimax_fit([](double x) { return 0.64 - 0.07 * x; }, std::numbers::sqrt2, 2.0, 1, ax::ErrorKind::absolute);
   CHECK(std::fabs(a[0] - 0.64) < 1e-12);
   CHECK(std::fabs(a[1] + 0.07) < 1e-12);
 }
@@ -149,7 +150,8 @@ TEST_CASE("chebyshev_fit interpolates f exactly at its Chebyshev nodes") {
   }
   // And on a thesis interval with large power-basis coefficients.
   const auto a = ax::chebyshev_fit(acos_f, 0.9, 0.96, 2);
-  for (const double x : ax::chebyshev_nodes(0.9, 0.96, 3)) CHECK(ax::eval_poly(a, x) == doctest::Approx(std::acos(x)).epsilon(1e-12));
+  for (const double x : ax::chebyshev_nodes(0.9, 0.96, 3))
+    CHECK(ax::eval_poly(a, x) == doctest::Approx(std::acos(x)).epsilon(1e-12));
 }
 
 TEST_CASE("measure includes both end points and reports relative error as infinite where f is zero") {
@@ -263,7 +265,9 @@ TEST_CASE("Fitted arccos quadratics meet 0.2 % relative error on the four interv
     CHECK(s.a.size() == 3);
     CHECK(s.err.max_rel < 0.002);
     // Better (relative) than the printed row.
-    CHECK(s.err.max_rel < an[static_cast<std::size_t>(i)].orders[static_cast<std::size_t>(an[static_cast<std::size_t>(i)].best)].err.max_rel);
+    CHECK(s.err.max_rel < an[static_cast<std::size_t>(i)]
+                              .orders[static_cast<std::size_t>(an[static_cast<std::size_t>(i)].best)]
+                              .err.max_rel);
   }
   // [0.96, 1]: arccos(1) = 0, so this one is minimax absolute.
   const auto& last = rows[4];

@@ -1,19 +1,19 @@
 // Every primitive of blocks/: a truth table against arithmetic written here
 // (exhaustive where the widths allow), and for the sequential ones a timing
 // test that the output changes at the clock edge and not before.
+#include "blocks/numerics/splitmix.hpp"
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/comparator.hpp"
 #include "blocks/primitives/constant.hpp"
 #include "blocks/primitives/counter.hpp"
 #include "blocks/primitives/key_block.hpp"
-#include "blocks/primitives/multiplexer.hpp"
 #include "blocks/primitives/multi_operand_adder.hpp"
+#include "blocks/primitives/multiplexer.hpp"
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
 #include "blocks/primitives/wired_shift.hpp"
-#include "blocks/numerics/splitmix.hpp"
 #include "hwsim/core/clock.hpp"
 #include "tests/support/counting_top.hpp"
 #include "tests/support/exact.hpp"
@@ -35,7 +35,6 @@ using testing::drive;
 using testing::Input;
 using testing::raw;
 
-
 // ---- reference arithmetic, independent of hwsim/fixed/format.cpp ----
 
 // Two's-complement value of the low `w` bits of x.
@@ -56,8 +55,7 @@ long long round_half_up(long long n, long long d) { return floor_div(2 * n + d, 
 
 // Expects `value()` to keep `before` up to the picosecond before the next
 // rising edge and to read `after` once the edge has settled.
-template <class F>
-void check_edge(Simulator& sim, Clock& gen, F value, long long before, long long after) {
+template <class F> void check_edge(Simulator& sim, Clock& gen, F value, long long before, long long after) {
   const std::uint64_t edge = gen.next_rise();
   sim.run_until(edge - 1);
   CHECK(value() == before);
@@ -121,11 +119,14 @@ TEST_CASE("a register's output changes at the rising edge, not before") {
   sim.elaborate();
   drive(sim, t.en, 1);
   drive(sim, t.d, 200);
-  check_edge(sim, t.gen, [&] { return raw(t.rg.q); }, 0, 200);
+  check_edge(
+      sim, t.gen, [&] { return raw(t.rg.q); }, 0, 200);
   drive(sim, t.d, 17);
-  check_edge(sim, t.gen, [&] { return raw(t.rg.q); }, 200, 17);
+  check_edge(
+      sim, t.gen, [&] { return raw(t.rg.q); }, 200, 17);
   drive(sim, t.clr, 1);
-  check_edge(sim, t.gen, [&] { return raw(t.rg.q); }, 17, 0);
+  check_edge(
+      sim, t.gen, [&] { return raw(t.rg.q); }, 17, 0);
 }
 
 // ---- Adder --------------------------------------------------------------
@@ -331,12 +332,12 @@ TEST_CASE("an accumulator: clear wins over load, load over enable, and no contro
     long long q; // q before each row is 40
   };
   const Row table[] = {
-      {0, 0, 0, 40},     // hold
-      {0, 0, 1, 43},     // add
-      {0, 1, 0, 40},     // load
-      {0, 1, 1, 40},     // load wins over en
-      {1, 0, 0, 0},      // clear
-      {1, 1, 1, 0},      // clear wins over everything
+      {0, 0, 0, 40}, // hold
+      {0, 0, 1, 43}, // add
+      {0, 1, 0, 40}, // load
+      {0, 1, 1, 40}, // load wins over en
+      {1, 0, 0, 0},  // clear
+      {1, 1, 1, 0},  // clear wins over everything
   };
   for (const Row& r : table) {
     CAPTURE(r.clr);
@@ -436,12 +437,16 @@ TEST_CASE("an accumulator's output changes at the rising edge, not before") {
   sim.elaborate();
   drive(sim, t.d, 5);
   drive(sim, t.en, 1);
-  check_edge(sim, t.gen, [&] { return raw(t.psm.q); }, 0, 5);
-  check_edge(sim, t.gen, [&] { return raw(t.psm.q); }, 5, 10);
+  check_edge(
+      sim, t.gen, [&] { return raw(t.psm.q); }, 0, 5);
+  check_edge(
+      sim, t.gen, [&] { return raw(t.psm.q); }, 5, 10);
   drive(sim, t.sub, 1);
   drive(sim, t.d, 15);
-  check_edge(sim, t.gen, [&] { return raw(t.psm.q); }, 10, -5);
-  check_edge(sim, t.gen, [&] { return raw(t.psm.q); }, -5, -20);
+  check_edge(
+      sim, t.gen, [&] { return raw(t.psm.q); }, 10, -5);
+  check_edge(
+      sim, t.gen, [&] { return raw(t.psm.q); }, -5, -20);
 }
 
 // ---- Multiplier ---------------------------------------------------------
@@ -456,8 +461,7 @@ struct MulBench : Module {
   Multiplier trn{*this, "MULT", Format::s(5, 1), Format::s(5, 1), Format::s(6, 0), Quant::truncate};
   Multiplier rhu{*this, "MULU", Format::s(5, 1), Format::s(5, 1), Format::s(6, 0), Quant::round_half_up};
   Multiplier rhe{*this, "MULE", Format::s(5, 1), Format::s(5, 1), Format::s(6, 0), Quant::round_half_even};
-  Multiplier wrp{*this, "MULW", Format::s(5, 1), Format::s(5, 1), Format::s(6, 0), Quant::truncate,
-                 Overflow::wrap};
+  Multiplier wrp{*this, "MULW", Format::s(5, 1), Format::s(5, 1), Format::s(6, 0), Quant::truncate, Overflow::wrap};
   explicit MulBench(Simulator& s) : Module(s, "top") {
     for (Multiplier* m : {&trn, &rhu, &rhe, &wrp}) {
       m->clk(zero.y);
@@ -488,17 +492,17 @@ TEST_CASE("a multiplier requantises the exact product by truncation or rounding 
 
   // By hand, each product as a × 1 or a × 0.5 (raw a/2 and b/2):
   struct Row {
-    int a2, b2;             // operands ×2
+    int a2, b2;              // operands ×2
     long long trn, rhu, rhe; // results
   };
   const Row table[] = {
-      {5, 2, 2, 3, 2},      //  2.5  → 2 | 3 |  2 (tie to even)
-      {7, 2, 3, 4, 4},      //  3.5  → 3 | 4 |  4
-      {-5, 2, -3, -2, -2},  // −2.5  → −3 | −2 | −2
-      {-3, 2, -2, -1, -2},  // −1.5  → −2 | −1 | −2
-      {3, 1, 0, 1, 1},      //  0.75 → 0 | 1 | 1
-      {-1, 1, -1, 0, 0},    // −0.25 → −1 | 0 | 0
-      {-16, -16, 31, 31, 31}, // (−8)·(−8) = 64 saturates
+      {5, 2, 2, 3, 2},          //  2.5  → 2 | 3 |  2 (tie to even)
+      {7, 2, 3, 4, 4},          //  3.5  → 3 | 4 |  4
+      {-5, 2, -3, -2, -2},      // −2.5  → −3 | −2 | −2
+      {-3, 2, -2, -1, -2},      // −1.5  → −2 | −1 | −2
+      {3, 1, 0, 1, 1},          //  0.75 → 0 | 1 | 1
+      {-1, 1, -1, 0, 0},        // −0.25 → −1 | 0 | 0
+      {-16, -16, 31, 31, 31},   // (−8)·(−8) = 64 saturates
       {-16, 15, -32, -32, -32}, // (−8)·7.5 = −60 saturates
   };
   for (const Row& r : table) {
@@ -529,10 +533,10 @@ namespace {
 struct PipeBench : testing::ClockedTop {
   Input a{*this, "a", Format::u(8, 0)};
   Input b{*this, "b", Format::u(8, 0)};
-  Multiplier mul1{*this, "MUL1", Format::u(8, 0), Format::u(8, 0), Format::u(16, 0), Quant::truncate,
-                  Overflow::saturate, 1};
-  Multiplier mul2{*this, "MUL2", Format::u(8, 0), Format::u(8, 0), Format::u(16, 0), Quant::truncate,
-                  Overflow::saturate, 2};
+  Multiplier mul1{
+      *this, "MUL1", Format::u(8, 0), Format::u(8, 0), Format::u(16, 0), Quant::truncate, Overflow::saturate, 1};
+  Multiplier mul2{
+      *this, "MUL2", Format::u(8, 0), Format::u(8, 0), Format::u(16, 0), Quant::truncate, Overflow::saturate, 2};
   explicit PipeBench(Simulator& s) : ClockedTop(s) {
     for (Multiplier* m : {&mul1, &mul2}) {
       m->clk(clk);
@@ -576,11 +580,10 @@ TEST_CASE("a multiplier rejects Overflow::error and operands wider than 120 bits
   struct Top : Module {
     explicit Top(Simulator& s) : Module(s, "top") {}
   } t(sim);
-  CHECK_THROWS_AS(Multiplier(t, "M1", Format::s(8, 4), Format::s(8, 4), Format::s(8, 4), Quant::truncate,
-                             Overflow::error),
-                  std::invalid_argument);
-  CHECK_THROWS_AS(Multiplier(t, "M2", Format::s(61, 0), Format::s(60, 0), Format::s(64, 0)),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(
+      Multiplier(t, "M1", Format::s(8, 4), Format::s(8, 4), Format::s(8, 4), Quant::truncate, Overflow::error),
+      std::invalid_argument);
+  CHECK_THROWS_AS(Multiplier(t, "M2", Format::s(61, 0), Format::s(60, 0), Format::s(64, 0)), std::invalid_argument);
 }
 
 // ---- Multiplexer --------------------------------------------------------
@@ -767,11 +770,14 @@ TEST_CASE("a counter's output changes at the rising edge, not before") {
   CounterBench t(sim);
   sim.elaborate();
   drive(sim, t.en, 1);
-  check_edge(sim, t.gen, [&] { return raw(t.ct.q); }, 0, 1);
-  check_edge(sim, t.gen, [&] { return raw(t.ct.q); }, 1, 2);
+  check_edge(
+      sim, t.gen, [&] { return raw(t.ct.q); }, 0, 1);
+  check_edge(
+      sim, t.gen, [&] { return raw(t.ct.q); }, 1, 2);
   drive(sim, t.ld, 6);
   drive(sim, t.load, 1);
-  check_edge(sim, t.gen, [&] { return raw(t.ct.q); }, 2, 6);
+  check_edge(
+      sim, t.gen, [&] { return raw(t.ct.q); }, 2, 6);
 }
 
 // ---- Prom ---------------------------------------------------------------
@@ -865,7 +871,7 @@ TEST_CASE("a lossless wired shift keeps the bits and multiplies the value by 2^k
   Simulator sim;
   struct Top : Module {
     Input x{*this, "x", Format::s(8, 4)};
-    WiredShift up{*this, "WS1", Format::s(8, 4), 2};   // ×4
+    WiredShift up{*this, "WS1", Format::s(8, 4), 2};    // ×4
     WiredShift down{*this, "WS2", Format::s(8, 4), -3}; // ÷8
     explicit Top(Simulator& s) : Module(s, "top") {
       up.x(x);
@@ -1058,9 +1064,8 @@ TEST_CASE("multipliers of 58–64 bits together round and saturate the exact pro
         Input clk{*this, "clk", Format::bit()}; // tied: the multipliers are combinational
         Multiplier trn, rhu, rhe, wrp;
         Top(Simulator& s, Format fa, Format fb, Format fp)
-            : Module(s, "top"), a(*this, "a", fa), b(*this, "b", fb),
-              trn(*this, "MT", fa, fb, fp, Quant::truncate), rhu(*this, "MU", fa, fb, fp, Quant::round_half_up),
-              rhe(*this, "ME", fa, fb, fp, Quant::round_half_even),
+            : Module(s, "top"), a(*this, "a", fa), b(*this, "b", fb), trn(*this, "MT", fa, fb, fp, Quant::truncate),
+              rhu(*this, "MU", fa, fb, fp, Quant::round_half_up), rhe(*this, "ME", fa, fb, fp, Quant::round_half_even),
               wrp(*this, "MW", fa, fb, fp, Quant::round_half_even, Overflow::wrap) {
           for (Multiplier* m : {&trn, &rhu, &rhe, &wrp}) {
             m->a(a);

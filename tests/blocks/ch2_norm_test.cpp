@@ -7,12 +7,12 @@
 // from the thesis's structure and the documented formats; their clocks per
 // output; and one waveform per microcoded scheme through the strict VCD reader.
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/numerics/approx.hpp"
 #include "blocks/benches/ch2/baseline_norm.hpp"
 #include "blocks/benches/ch2/fig2_5.hpp"
 #include "blocks/benches/ch2/fig2_6.hpp"
 #include "blocks/benches/ch2/fig2_7.hpp"
 #include "blocks/benches/ch2/h.hpp"
+#include "blocks/numerics/approx.hpp"
 #include "host/cli/sweep_core.hpp"
 #include "host/cli/trace.hpp"
 #include "tests/support/hwsim_process.hpp"
@@ -77,8 +77,7 @@ std::string binary(i64 r, int w) {
 Params params(std::initializer_list<std::pair<const std::string, std::string>> kv) { return Params{kv, "", ""}; }
 
 // Schematic `id` instantiated with `p`, and its bench as a B.
-template <class B>
-struct Run {
+template <class B> struct Run {
   Instance inst;
   B& fig;
   Run(const std::string& id, const Params& p) : inst(instantiate(id, p)), fig(static_cast<B&>(*inst.top)) {}
@@ -174,8 +173,8 @@ const double kSqrt2 = std::numbers::sqrt2;
 
 struct PolyModel {
   int f = 16;
-  std::vector<std::vector<i64>> pieces; // coefficient words a0..ad per piece (one piece unless wide)
-  std::vector<i64> cuts;                // z words of the boundaries 0.5, 1, √2 (wide only)
+  std::vector<std::vector<i64>> pieces;  // coefficient words a0..ad per piece (one piece unless wide)
+  std::vector<i64> cuts;                 // z words of the boundaries 0.5, 1, √2 (wide only)
   std::vector<std::vector<double>> real; // the same pieces in double
   PolyModel(int frac, const std::vector<InvSqrtPoly::Piece>& ps) : f(frac) {
     for (const auto& p : ps) {
@@ -223,8 +222,8 @@ Bisect bisect(const W3& a, const W3& b, const PolyModel& pm) {
   Bisect r;
   i64 s = 0;
   for (int i = 0; i < 3; ++i) s += sat(rhe(static_cast<i128>(a[i]) * b[i], f - 4), w); // DOTAB.MULi, F+4 bits
-  r.dot = sat(s, w);                                                                    // DOTAB.Sm
-  r.y = pm.eval(r.dot);                                                                 // X2 is wiring: z = dot
+  r.dot = sat(s, w);                                                                   // DOTAB.Sm
+  r.y = pm.eval(r.dot);                                                                // X2 is wiring: z = dot
   for (int i = 0; i < 3; ++i) r.n[i] = sat(rhe(static_cast<i128>(a[i] + b[i]) * r.y, f + 4), f + 2); // Sm2, MUL3
   return r;
 }
@@ -287,7 +286,8 @@ TEST_CASE("the thesis's printed 1/sqrt(2+z) sets err by 1.13e-3 (first order) an
   CHECK(approx::find_set(inv_sqrt_sets(), "thesis-2").err.max_abs == doctest::Approx(e2.abs).epsilon(1e-4));
 }
 
-TEST_CASE("the printed 1/sqrt(2+z) sets are the Chebyshev interpolants rounded to 1e-3, and no straight line meets 5e-4") {
+TEST_CASE(
+    "the printed 1/sqrt(2+z) sets are the Chebyshev interpolants rounded to 1e-3, and no straight line meets 5e-4") {
   // Chebyshev interpolation at the d+1 zeros of T_{d+1} mapped to [√2, 2],
   // solved here by Lagrange's formula in the power basis.
   auto cheb = [](int d) {
@@ -313,7 +313,8 @@ TEST_CASE("the printed 1/sqrt(2+z) sets are the Chebyshev interpolants rounded t
   for (int d : {1, 2}) {
     CAPTURE(d);
     const auto a = cheb(d);
-    for (int i = 0; i <= d; ++i) CHECK(std::round(a[i] * 1000) / 1000 == doctest::Approx(printed[d - 1][i]).epsilon(1e-12));
+    for (int i = 0; i <= d; ++i)
+      CHECK(std::round(a[i] * 1000) / 1000 == doctest::Approx(printed[d - 1][i]).epsilon(1e-12));
     // The claims are the unrounded interpolants' errors: 0.12 % and 2e-5 / 0.004 %.
     const Err e = dense_error([&](double z) { return poly(a, z); }, inv_sqrt, kSqrt2, 2);
     MESSAGE("Chebyshev degree " << d << " unrounded: abs " << e.abs << ", rel " << e.rel);
@@ -378,7 +379,8 @@ TEST_CASE("Fig. 2.5 follows its one-clock program: Rg1 takes z on the edge and y
       // Clock 1: Rg1 = ẑ, y = the model's word, done.
       CHECK(raw(fig.dev.poly.rg1.q) == z);
       CHECK(raw(fig.dev.poly.y()) == pm.eval(z));
-      if (fig.dev.poly.degree() == 2) CHECK(raw(fig.dev.poly.mul1->p) == rhe(static_cast<i128>(pm.pieces[0][2]) * z, F + 3));
+      if (fig.dev.poly.degree() == 2)
+        CHECK(raw(fig.dev.poly.mul1->p) == rhe(static_cast<i128>(pm.pieces[0][2]) * z, F + 3));
       CHECK(fig.dev.seq.done.read() == 1);
       CHECK(fig.dev.seq.busy.read() == 0);
       CHECK(fig.finished());
@@ -397,8 +399,8 @@ TEST_CASE("Fig. 2.5 gives 1/sqrt(2+z) within each set's own error plus the datap
   // within the rounding bound of E_set.
   std::mt19937_64 rng(25);
   for (int F : {16, 10})
-    for (const std::string set : {"thesis-1", "thesis-2", "chebyshev-1", "minimax-abs-1", "minimax-abs-2", "minimax-rel-2",
-                            "best-abs-2-r3"}) {
+    for (const std::string set :
+         {"thesis-1", "thesis-2", "chebyshev-1", "minimax-abs-1", "minimax-abs-2", "minimax-rel-2", "best-abs-2-r3"}) {
       CAPTURE(F);
       CAPTURE(set);
       Fig25Run hw(set, F);
@@ -438,7 +440,8 @@ TEST_CASE("Fig. 2.5 warns outside [√2, 2] and its sweep counts the samples out
   // random half about as many).
   host::RunOptions run;
   run.id = "fig2_5";
-  const auto outside = host::sweep_variant(run, {"coeffs=thesis-2"}, "coeffs=thesis-2", 200, 1, {{"z", {0, 2}}}, nullptr);
+  const auto outside =
+      host::sweep_variant(run, {"coeffs=thesis-2"}, "coeffs=thesis-2", 200, 1, {{"z", {0, 2}}}, nullptr);
   CHECK(outside.runs == 200);
   CHECK(outside.outside >= 100);
   CHECK(outside.outside <= 180);
@@ -478,7 +481,7 @@ TEST_CASE("hwsim sweep fig2_5 compares every distinct coefficient set: the print
   for (const auto& row : t.rows)
     if (row[0] == "thesis-2") {
       saw_thesis2 = true;
-      CHECK(row[5] == "2.0e-05");  // claimed abs
+      CHECK(row[5] == "2.0e-05");   // claimed abs
       CHECK(row[6] == "1.000e-03"); // measured
     }
   CHECK(saw_thesis2);
@@ -624,8 +627,8 @@ TEST_CASE("Fig. 2.6 keeps N's direction to rounding and its length to the polyno
       const PolyModel pm(F, hw.fig.dev.norm.poly.piece_list());
       const double rho = length_error(pm, kSqrt2 - 1e-3, 2);
       const double lsb = std::ldexp(1.0, -F);
-      const double eps_y = y_datapath(F, static_cast<int>(pm.real[0].size()) - 1) +
-                           slope_max(pm, kSqrt2 - 1e-3, 2) * z_rounding(F);
+      const double eps_y =
+          y_datapath(F, static_cast<int>(pm.real[0].size()) - 1) + slope_max(pm, kSqrt2 - 1e-3, 2) * z_rounding(F);
       const double delta = 2 * (std::sqrt(3.0) * lsb + 0.75 * lsb * lsb);
       double worst_len = 0, worst_ang = 0;
       for (int k = 0; k < 300; ++k) {
@@ -666,7 +669,8 @@ TEST_CASE("Fig. 2.6 beyond 45°: run warns; the thesis's polynomial shortens N b
   CHECK(thesis.fig.domain_warnings({{"na", {1, 0, 0}}, {"nb", {0.8, 0.6, 0}}}).empty()); // 36.9°
   // At 90°, z = 0: |N| = √2·p(0) = √2·0.681 = 0.9631.
   const V n = thesis.run(a, b, F);
-  CHECK(std::fabs(len(n) - kSqrt2 * 0.681) <= len({1, 1, 0}) * y_datapath(F, 2) + std::sqrt(3.0) / 2 * std::ldexp(1.0, -F));
+  CHECK(std::fabs(len(n) - kSqrt2 * 0.681) <=
+        len({1, 1, 0}) * y_datapath(F, 2) + std::sqrt(3.0) / 2 * std::ldexp(1.0, -F));
   CHECK(1 - len(n) > 0.036);
   // The sweep's by-angle table marks the pairs past the domain.
   const auto t = thesis.fig.sweep_analysis(200);
@@ -806,6 +810,7 @@ std::uint64_t clocks27(int K, int m) {
 struct Fig27Run : Run<Fig2_7Bench> {
   explicit Fig27Run(const std::string& coeffs = "thesis-2", double d = 0.02, int frac = 16,
                     const std::string& domain = "wide")
+      // clang-format off
       : Run("fig2_7", params({{"coeffs", coeffs},
                               {"frac_bits", std::to_string(frac)},
                               {"d", std::to_string(d)},
@@ -814,6 +819,7 @@ struct Fig27Run : Run<Fig2_7Bench> {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
 };
+// clang-format on
 
 // Words of the span's pixels as the OUT sinks (of Fig. 2.7 or
 // baseline_norm) stored them.
@@ -856,20 +862,20 @@ TEST_CASE("Fig. 2.7 for m = 3 follows microcode/fig2_7.uc clock by clock, with t
   // clk uPC busy done  Rg3 Rg2  Rg1          RgE RgDu  CT   CTL CTS RgS   pixels
   const std::vector<Row> table{
       {0, 0, 0, 0, zero, zero, 0, 0, 0, 0, 0, 0, 0, 0},
-      {1, 1, 1, 0, na, nb, first.dot, e0, half, 2, 0, 0, 0, 0},            // set-up
-      {2, 2, 1, 0, na, nb, first.dot, e0, half, 2, 0, 0, 0, 0},            // depth: E₀ ≥ d
-      {3, 1, 1, 0, na, nb, first.dot, e1, one, 2, 1, 0, 0, 0},             // E/4, 2·Du, K = 1
-      {4, 3, 1, 0, na, nb, first.dot, e1, one, 2, 1, 0, 0, 0},             // depth: Du = 1 → stop
-      {5, 4, 1, 0, na, nb, first.dot, e1, one, 2, 1, 0, 0, 0},             // tree: CTL = 1, not a leaf
-      {6, 5, 1, 0, na, M, second.dot, e1, one, 2, 0, 1, 0, 0},             // desc: push N_b, R ← M
-      {7, 6, 1, 0, na, M, second.dot, e1, one, 2, 0, 1, 0, 0},             // leaf: stack not empty
-      {8, 7, 1, 0, na, M, second.dot, e1, one, 2, 0, 1, 0, 0},             // s = 0 < 1
-      {9, 8, 1, 0, na, M, second.dot, e1, one, 1, 0, 1, one, 1},           // pmid: pixel 0; s + Du = 1
-      {10, 5, 1, 0, M, nb, third.dot, e1, one, 1, 0, 0, 0, 1},             // segend: pop, s − 1; a leaf
-      {11, 10, 1, 0, M, nb, third.dot, e1, one, 1, 0, 0, 0, 1},            // leaf: the last segment
-      {12, 10, 1, 0, M, nb, third.dot, e1, one, 0, 0, 0, one, 2},          // plast: pixel 1
-      {13, 11, 1, 0, M, nb, third.dot, e1, one, 511, 0, 0, 2 * one, 3},    // plast: pixel 2, CT wraps
-      {14, 0, 0, 1, M, nb, third.dot, e1, one, 511, 0, 0, 2 * one, 3},     // done
+      {1, 1, 1, 0, na, nb, first.dot, e0, half, 2, 0, 0, 0, 0},         // set-up
+      {2, 2, 1, 0, na, nb, first.dot, e0, half, 2, 0, 0, 0, 0},         // depth: E₀ ≥ d
+      {3, 1, 1, 0, na, nb, first.dot, e1, one, 2, 1, 0, 0, 0},          // E/4, 2·Du, K = 1
+      {4, 3, 1, 0, na, nb, first.dot, e1, one, 2, 1, 0, 0, 0},          // depth: Du = 1 → stop
+      {5, 4, 1, 0, na, nb, first.dot, e1, one, 2, 1, 0, 0, 0},          // tree: CTL = 1, not a leaf
+      {6, 5, 1, 0, na, M, second.dot, e1, one, 2, 0, 1, 0, 0},          // desc: push N_b, R ← M
+      {7, 6, 1, 0, na, M, second.dot, e1, one, 2, 0, 1, 0, 0},          // leaf: stack not empty
+      {8, 7, 1, 0, na, M, second.dot, e1, one, 2, 0, 1, 0, 0},          // s = 0 < 1
+      {9, 8, 1, 0, na, M, second.dot, e1, one, 1, 0, 1, one, 1},        // pmid: pixel 0; s + Du = 1
+      {10, 5, 1, 0, M, nb, third.dot, e1, one, 1, 0, 0, 0, 1},          // segend: pop, s − 1; a leaf
+      {11, 10, 1, 0, M, nb, third.dot, e1, one, 1, 0, 0, 0, 1},         // leaf: the last segment
+      {12, 10, 1, 0, M, nb, third.dot, e1, one, 0, 0, 0, one, 2},       // plast: pixel 1
+      {13, 11, 1, 0, M, nb, third.dot, e1, one, 511, 0, 0, 2 * one, 3}, // plast: pixel 2, CT wraps
+      {14, 0, 0, 1, M, nb, third.dot, e1, one, 511, 0, 0, 2 * one, 3},  // done
   };
   fig.begin(hw.in(na, nb, m, F));
   for (const Row& r : table) {
@@ -917,6 +923,7 @@ TEST_CASE("Fig. 2.7 equals its integer model bit for bit, at the depth the estim
     int frac;
     const char* domain;
   };
+  // clang-format off
   const Case cases[] = {
       {30, 2, "thesis-2", 0.02, 16, "wide"},      {90, 3, "thesis-2", 0.02, 16, "wide"},
       {45, 5, "thesis-2", 0.02, 16, "wide"},      {90, 9, "thesis-2", 0.02, 16, "wide"},   // m − 1 = 2³
@@ -927,6 +934,7 @@ TEST_CASE("Fig. 2.7 equals its integer model bit for bit, at the depth the estim
       {40, 33, "thesis-2", 0.02, 16, "thesis"},   {85, 50, "thesis-2", 0.02, 12, "wide"},
       {90, 129, "minimax-rel-2", 0.0001, 16, "wide"},
   };
+  // clang-format on
   std::mt19937_64 rng(27);
   for (const Case& c : cases) {
     CAPTURE(c.psi);
@@ -957,7 +965,8 @@ TEST_CASE("Fig. 2.7 equals its integer model bit for bit, at the depth the estim
   }
 }
 
-TEST_CASE("Fig. 2.7 is within its approximation's error plus the derived rounding of the slerp normal, m a power of two or not") {
+TEST_CASE(
+    "Fig. 2.7 is within its approximation's error plus the derived rounding of the slerp normal, m a power of two or not") {
   // The scheme's approximation alone (real27: the same depth, the polynomial
   // and the interpolation in double) against slerp is measured per pixel; the
   // hardware must be within B of that model:
@@ -997,7 +1006,8 @@ TEST_CASE("Fig. 2.7 is within its approximation's error plus the derived roundin
         const W3 a = qv(av, F), b = qv(at_angle(av, psi, rng), F);
         const V A = dv(a, F), B = dv(b, F);
         hw.fig.run(hw.in(a, b, m, F));
-        const int K = static_cast<int>(std::lround(std::log2(hw.fig.dev.rgdu.q.to_double() / hw.fig.dev.prom.data.to_double())));
+        const int K =
+            static_cast<int>(std::lround(std::log2(hw.fig.dev.rgdu.q.to_double() / hw.fig.dev.prom.data.to_double())));
         const Real27 model = real27(A, B, m, K, pm);
         double e = 0;
         for (int lvl = 1; lvl <= K; ++lvl) e = lvl == 1 ? r : g * e + r;
@@ -1121,15 +1131,18 @@ NormOut normalise(const W3& v10, int F, int k, int steps) { // v10: v in units o
 
 struct BaseRun : Run<BaselineNormBench> {
   explicit BaseRun(int nr = 2, int frac = 16)
+      // clang-format off
       : Run("baseline_norm", params({{"nr", std::to_string(nr)}, {"frac_bits", std::to_string(frac)}})) {}
   Values in(const W3& a, const W3& b, int m, int f) const {
     return {{"na", vals(a, f)}, {"nb", vals(b, f)}, {"m", {double(m)}}};
   }
 };
+// clang-format on
 
 } // namespace
 
-TEST_CASE("baseline_norm's Newton–Raphson steps square the PROM seed's error: 1.5e-2, 3.5e-4, 1.8e-7, then the rounding floor") {
+TEST_CASE(
+    "baseline_norm's Newton–Raphson steps square the PROM seed's error: 1.5e-2, 3.5e-4, 1.8e-7, then the rounding floor") {
   // The seed: x' ∈ [1/4, 1), 2^6 cells; cell [a, b) holds 2/(√a + √b), whose
   // relative error |y₀√x − 1| is largest at the cell's ends,
   // (√b − √a)/(√a + √b), worst in the first cell [1/4, 1/4 + 1/64): 1.516e-2
@@ -1196,7 +1209,6 @@ TEST_CASE("baseline_norm's Newton–Raphson steps square the PROM seed's error: 
     CHECK(emax[2] <= 1.5 * emax[1] * emax[1] + 1.01 * ulp);
     CHECK(emax[2] >= 1.5 * 0.97 * emax[1] * emax[1] - 1.01 * ulp);
     CHECK(emax[3] <= 1.5 * emax[2] * emax[2] + 1.01 * ulp);
-
   }
 }
 
@@ -1245,7 +1257,8 @@ TEST_CASE("baseline_norm for m = 3 follows microcode/baseline_norm.uc clock by c
   for (int m2 : {2, 5, 16, 100, 256}) CHECK(hw.fig.run(hw.in(na, nb, m2, F)) == static_cast<std::uint64_t>(m2) + 2);
 }
 
-TEST_CASE("baseline_norm gives the normalised linear interpolation within the Newton–Raphson error and rounding, nr = 1, 2, 3") {
+TEST_CASE(
+    "baseline_norm gives the normalised linear interpolation within the Newton–Raphson error and rounding, nr = 1, 2, 3") {
   // Inputs on the grid; reference r = (v/|v|), v = N̂_a + t(N̂_b − N̂_a), t = i/(m − 1).
   //   v's words: Δv rounded (≤ 2^−(F+11) per component, plus Δt's rounding
   //   ≤ 2^−(F+11) times |N̂_b − N̂_a| ≤ 2), added up to 255 times: ≤ 765·2^−(F+11)
@@ -1313,10 +1326,11 @@ TEST_CASE("h gives h(r) within each set's own error plus (2d + 1) half-LSBs, bit
     const auto& a = hb.set().a;
     const int d = static_cast<int>(a.size()) - 1;
     REQUIRE(hb.dev.h.h().format() == Format::s(X + 3, X));
-    const Err e = dense_error([&](double r) { return poly(a, r); }, [](double r) { return 1 / std::sqrt(2 * (1 + r)); },
-                              0, 1);
+    const Err e =
+        dense_error([&](double r) { return poly(a, r); }, [](double r) { return 1 / std::sqrt(2 * (1 + r)); }, 0, 1);
     std::vector<double> rs{0, 1, std::round(e.at * 65536) / 65536};
-    for (int i = 0; i < 300; ++i) rs.push_back(std::round(std::uniform_real_distribution<double>(0, 1)(rng) * 65536) / 65536);
+    for (int i = 0; i < 300; ++i)
+      rs.push_back(std::round(std::uniform_real_distribution<double>(0, 1)(rng) * 65536) / 65536);
     for (double r : rs) {
       CAPTURE(r);
       CHECK(hb.run({{"r", {r}}}) == 0);

@@ -5,13 +5,13 @@
 // model written here; forward differences against direct evaluation; and
 // the command line (run --json, step, --vcd through the strict reader).
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/numerics/approx.hpp"
-#include "blocks/figures/cost.hpp"
 #include "blocks/benches/ch2/fig2_10.hpp"
 #include "blocks/benches/ch2/fig2_8.hpp"
 #include "blocks/benches/ch2/fig2_9a.hpp"
 #include "blocks/benches/ch2/fig2_9b.hpp"
 #include "blocks/benches/ch2/h.hpp"
+#include "blocks/figures/cost.hpp"
+#include "blocks/numerics/approx.hpp"
 #include "tests/support/hwsim_json.hpp"
 #include "tests/support/hwsim_process.hpp"
 #include "tests/support/vcd_reader.hpp"
@@ -21,17 +21,17 @@
 
 #include <algorithm>
 #include <array>
-#include <initializer_list>
-#include <type_traits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <random>
 #include <sstream>
 #include <string>
-#include <utility>
 #include <sys/wait.h>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 using namespace hwsim;
@@ -142,10 +142,10 @@ std::vector<Span> test_spans(int frac, std::size_t random_count, unsigned seed) 
 struct SetUp {
   int F, X, T;
   unsigned m;
-  std::array<i128, 3> nl, np; // F fraction bits
-  i128 r, h;                  // X
+  std::array<i128, 3> nl, np;      // F fraction bits
+  i128 r, h;                       // X
   std::array<i128, 3> nc, g, p, q; // X (q = N_l on the X bus)
-  i128 dt;                    // T
+  i128 dt;                         // T
   // Q + ½·2^−F on a bus of `frac` fraction bits.
   i128 q_rounded(int j, int frac) const { return q[j] * pow2(frac - X) + pow2(frac - F - 1); }
 };
@@ -275,8 +275,8 @@ void check_against_reference(Scheme s, const Span& sp, const std::vector<double>
     const double dt = std::fabs(t2 - t), L1 = 4 * t * (1 - t);
     for (int j = 0; j < 3; ++j) {
       const double G = std::fabs(value(u.g[j], u.X)), P = std::fabs(value(u.p[j], u.X));
-      const double bound = 0.5 * lsb + scheme_rounding(s, u, j, i) + (2 * G * std::max(t, t2) + P) * dt +
-                           G * dt * dt + L1 * (std::fabs(S[j]) * (dh_poly + dh_round) + 0.5 * ux) + 1e-12;
+      const double bound = 0.5 * lsb + scheme_rounding(s, u, j, i) + (2 * G * std::max(t, t2) + P) * dt + G * dt * dt +
+                           L1 * (std::fabs(S[j]) * (dh_poly + dh_round) + 0.5 * ux) + 1e-12;
       const double e = std::fabs(hw[3 * i + j] - f[3 * i + j]);
       CAPTURE(i);
       CAPTURE(j);
@@ -301,8 +301,8 @@ void check_against_reference(Scheme s, const Span& sp, const std::vector<double>
 // 0 set-up, 1–2 the first pair's phases 0–1, 3–6 the loop's phases 2, 3, 0,
 // 1, 7 the last phase 3, 8–9 the even drain, 10 the odd one.
 struct HornerClock {
-  bool tclr = false, ten = false, tsub = false, mx1 = false, mx2 = false, rgen = false, ctload = false,
-       cten = false, out = false;
+  bool tclr = false, ten = false, tsub = false, mx1 = false, mx2 = false, rgen = false, ctload = false, cten = false,
+       out = false;
   unsigned upc_after = 0;
 };
 
@@ -310,6 +310,7 @@ std::vector<HornerClock> horner_schedule(unsigned m) {
   std::vector<HornerClock> v;
   auto add = [&](HornerClock c) { v.push_back(c); };
   HornerClock c;
+  // clang-format off
   c = {}; c.tclr = c.ctload = true; c.upc_after = 1; add(c);
   c = {}; c.ten = true; c.upc_after = 2; add(c);                         // MUL ← G·t_0
   c = {}; c.ten = c.tsub = c.rgen = true; c.upc_after = 3; add(c);       // MUL ← G·t_1; Rg ← G·t_0 + P
@@ -332,6 +333,7 @@ std::vector<HornerClock> horner_schedule(unsigned m) {
     }
   }
   return v;
+  // clang-format on
 }
 
 struct HornerState {
@@ -366,13 +368,28 @@ struct FdClock {
 std::vector<FdClock> fd_schedule(unsigned m) {
   std::vector<FdClock> v;
   FdClock c;
-  c = {}; c.rgen = true; c.upc_after = 1; v.push_back(c);                                  // RG ← G·Δt
-  c = {}; c.mx = c.bk = c.rg1load = c.rg2load = c.ctload = true; c.upc_after = 2; v.push_back(c); // W_0, Q'
-  c = {}; c.mx = c.rgen = true; c.upc_after = 3; v.push_back(c);                           // RG ← G·Δt²
+  c = {};
+  c.rgen = true;
+  c.upc_after = 1;
+  v.push_back(c); // RG ← G·Δt
+  c = {};
+  c.mx = c.bk = c.rg1load = c.rg2load = c.ctload = true;
+  c.upc_after = 2;
+  v.push_back(c); // W_0, Q'
+  c = {};
+  c.mx = c.rgen = true;
+  c.upc_after = 3;
+  v.push_back(c); // RG ← G·Δt²
   for (unsigned i = 0; i + 1 < m; ++i) {
-    c = {}; c.out = c.rg1en = c.rg2en = c.cten = true; c.upc_after = i + 2 < m ? 3 : 4; v.push_back(c);
+    c = {};
+    c.out = c.rg1en = c.rg2en = c.cten = true;
+    c.upc_after = i + 2 < m ? 3 : 4;
+    v.push_back(c);
   }
-  c = {}; c.out = true; c.upc_after = 0; v.push_back(c);
+  c = {};
+  c.out = true;
+  c.upc_after = 0;
+  v.push_back(c);
   return v;
 }
 
@@ -440,8 +457,10 @@ TEST_CASE("Fig. 2.8 forms G, P and Q bit for bit from its inputs, with adders an
     cases.push_back({Vec{any(g), any(g), any(g)}, Vec{any(g), any(g), any(g)}, Vec{any(g), any(g), any(g)}});
   REQUIRE(fig.dev.gpq.x.g().format() == Format::s(21, 16));
   for (const auto& c : cases) {
+    // clang-format off
     fig.run({{"na", {c[0][0], c[0][1], c[0][2]}}, {"nb", {c[1][0], c[1][1], c[1][2]}},
              {"nc", {c[2][0], c[2][1], c[2][2]}}});
+    // clang-format on
     for (int j = 0; j < 3; ++j) {
       const i128 l = quantise(c[0][j], 16), p = quantise(c[1][j], 16), n = quantise(c[2][j], 16);
       CAPTURE(j);
@@ -568,10 +587,10 @@ TEST_CASE("Figs. 2.9a, 2.9b and 2.10 stay within the derived bound of the exact 
           CHECK(std::fabs(n[3 * (s.m - 1) + j] - s.nb[j]) <= std::ldexp(0.5 + 0.125, -16) + slope * std::fabs(t1 - 1));
         }
     }
-    MESSAGE(set << ": max error against the exact quadratic — Fig. 2.9a " << ra.max_lsb << " LSB, "
-                << ra.max_angle << "°, ||n|−1| " << ra.max_len << "; Fig. 2.9b " << rb.max_lsb << " LSB, "
-                << rb.max_angle << "°; Fig. 2.10 " << rf.max_lsb << " LSB, " << rf.max_angle << "°, ||n|−1| "
-                << rf.max_len << "; worst error/bound " << std::max({ra.max_ratio, rb.max_ratio, rf.max_ratio}));
+    MESSAGE(set << ": max error against the exact quadratic — Fig. 2.9a " << ra.max_lsb << " LSB, " << ra.max_angle
+                << "°, ||n|−1| " << ra.max_len << "; Fig. 2.9b " << rb.max_lsb << " LSB, " << rb.max_angle
+                << "°; Fig. 2.10 " << rf.max_lsb << " LSB, " << rf.max_angle << "°, ||n|−1| " << rf.max_len
+                << "; worst error/bound " << std::max({ra.max_ratio, rb.max_ratio, rf.max_ratio}));
     // The bound is not slack: the h polynomial's error shows at the centre.
     CHECK(std::max({ra.max_ratio, rb.max_ratio, rf.max_ratio}) > 0.5);
   }
@@ -586,7 +605,7 @@ TEST_CASE("with 10 fraction bits the schemes keep to the same bound at F = 10, a
     Instance inst = instantiate(id, Params{{{"frac_bits", "10"}}, "", ""});
     auto& q = static_cast<QuadraticSpanBench&>(*inst.top);
     CHECK(q.ports().back().format == Format::s(12, 10));
-    const Scheme sc = std::string(id) == "fig2_9a" ? Scheme::direct
+    const Scheme sc = std::string(id) == "fig2_9a"   ? Scheme::direct
                       : std::string(id) == "fig2_9b" ? Scheme::horner
                                                      : Scheme::forward;
     RefCheck rc;
@@ -651,9 +670,9 @@ TEST_CASE("Fig. 2.9b has one multiplier and one adder a component, Fig. 2.10 non
   CHECK(ca.multipliers - count(ca, "fig2_9a.HN.", "multiplier") == 7);
   CHECK(cb.multipliers - count(cb, "fig2_9b.HN.", "multiplier") == 3);
   // The instance names of the figures.
-  for (const std::string p : {"fig2_10.X.SU.RG", "fig2_10.X.SU.Sm", "fig2_10.X.SU.MUL", "fig2_10.X.SU.BK", "fig2_10.X.Rg1",
-                        "fig2_10.Z.Rg2", "fig2_9b.X.Mx1", "fig2_9b.X.MUL", "fig2_9b.X.Mx2", "fig2_9b.X.Sm",
-                        "fig2_9b.Z.Rg", "fig2_9b.TG.Rg"}) {
+  for (const std::string p :
+       {"fig2_10.X.SU.RG", "fig2_10.X.SU.Sm", "fig2_10.X.SU.MUL", "fig2_10.X.SU.BK", "fig2_10.X.Rg1", "fig2_10.Z.Rg2",
+        "fig2_9b.X.Mx1", "fig2_9b.X.MUL", "fig2_9b.X.Mx2", "fig2_9b.X.Sm", "fig2_9b.Z.Rg", "fig2_9b.TG.Rg"}) {
     CAPTURE(p);
     bool found = false;
     for (const auto* c : {&cb, &cf})
@@ -721,8 +740,7 @@ TEST_CASE("Fig. 2.9b clock by clock: uPC, t, the products, Rg and CT follow the 
     const SetUp u = clock_by_clock(
         fig, m, horner_schedule, HornerState{},
         {{"OUT.valid", &HornerClock::out}, {"Mx1.sel", &HornerClock::mx1}, {"Mx2.sel", &HornerClock::mx2}},
-        horner_clock,
-        [&](const HornerState& model) {
+        horner_clock, [&](const HornerState& model) {
           CHECK(ll(raw(fig.dev.tg.t())) == ll(model.t));
           CHECK(ll(raw(fig.dev.ct.q)) == ll(model.ct));
           const Fig2_9bLane* lanes[3] = {&fig.dev.x, &fig.dev.y, &fig.dev.z};
@@ -743,17 +761,17 @@ TEST_CASE("Fig. 2.10 clock by clock: uPC, SU's RG, W (Rg1), N (Rg2) and CT follo
     CAPTURE(m);
     Hw<Fig2_10Bench> hw("fig2_10");
     auto& fig = hw.fig;
-    const SetUp u = clock_by_clock(fig, m, fd_schedule, FdState{},
-                                   {{"SU.BK.open", &FdClock::bk}, {"OUT.valid", &FdClock::out}}, fd_clock,
-        [&](const FdState& model) {
-          CHECK(ll(raw(fig.dev.ct.q)) == ll(model.ct));
-          for (int j = 0; j < 3; ++j) {
-            CAPTURE(j);
-            CHECK(ll(raw(fig.dev.lane(j).su.rg.q)) == ll(model.rg[j]));
-            CHECK(ll(raw(fig.dev.lane(j).rg1.q)) == ll(model.rg1[j]));
-            CHECK(ll(raw(fig.dev.lane(j).rg2.q)) == ll(model.rg2[j]));
-          }
-        });
+    const SetUp u =
+        clock_by_clock(fig, m, fd_schedule, FdState{}, {{"SU.BK.open", &FdClock::bk}, {"OUT.valid", &FdClock::out}},
+                       fd_clock, [&](const FdState& model) {
+                         CHECK(ll(raw(fig.dev.ct.q)) == ll(model.ct));
+                         for (int j = 0; j < 3; ++j) {
+                           CAPTURE(j);
+                           CHECK(ll(raw(fig.dev.lane(j).su.rg.q)) == ll(model.rg[j]));
+                           CHECK(ll(raw(fig.dev.lane(j).rg1.q)) == ll(model.rg1[j]));
+                           CHECK(ll(raw(fig.dev.lane(j).rg2.q)) == ll(model.rg2[j]));
+                         }
+                       });
     // What SU left: RG = G·Δt², Rg1 = W_0 + (m − 1)·D.
     const int Y = 16 + figures::quad::kFdGuardBits;
     for (int j = 0; j < 3; ++j) {
@@ -824,8 +842,11 @@ TEST_CASE("forward differences equal direct evaluation within the accumulated ro
         differ += d > 0;
       }
   }
-  MESSAGE("before the output rounding: forward differences within " << worst_fd << " LSB of the quadratic, direct "
-          "evaluation within " << worst_direct << " LSB; " << differ << " of " << words << " output words differ by one LSB");
+  MESSAGE("before the output rounding: forward differences within " << worst_fd
+                                                                    << " LSB of the quadratic, direct "
+                                                                       "evaluation within "
+                                                                    << worst_direct << " LSB; " << differ << " of "
+                                                                    << words << " output words differ by one LSB");
   // At m = 256 the accumulated rounding is a sizeable part of its bound (1/8 LSB).
   CHECK(worst_fd > 0.03);
   CHECK(worst_fd <= 0.125);
@@ -834,8 +855,8 @@ TEST_CASE("forward differences equal direct evaluation within the accumulated ro
 // ---------------------------------------------------------------- the command line
 
 TEST_CASE("hwsim run fig2_10 --json gives the span's five normals, its clocks and its reference") {
-  const nlohmann::json j =
-      hwsim::testing::hwsim_json(out_dir("run_json"), "run fig2_10 --in na=0.8,0,0.6 --in nb=0,0.6,0.8 --in m=5 --json");
+  const nlohmann::json j = hwsim::testing::hwsim_json(
+      out_dir("run_json"), "run fig2_10 --in na=0.8,0,0.6 --in nb=0,0.6,0.8 --in m=5 --json");
   CHECK(j["schematic"] == "fig2_10");
   CHECK(j["clocks"] == 8);
   CHECK(j["inputs"]["m"].get<double>() == 5);
@@ -897,8 +918,8 @@ TEST_CASE("hwsim run --vcd of Figs. 2.9b and 2.10 passes the strict reader and s
   for (const std::string id : {"fig2_9b", "fig2_10"}) {
     CAPTURE(id);
     const fs::path vcd = dir / (std::string(id) + ".vcd");
-    const Result r = hwsim_cli(dir, std::string("run ") + id +
-                                        " --in na=0.8,0,0.6 --in nb=0,0.6,0.8 --in m=4 --vcd " + quoted(vcd.string()));
+    const Result r = hwsim_cli(dir, std::string("run ") + id + " --in na=0.8,0,0.6 --in nb=0,0.6,0.8 --in m=4 --vcd " +
+                                        quoted(vcd.string()));
     CAPTURE(r.err);
     REQUIRE(r.status == 0);
     REQUIRE(fs::exists(vcd));

@@ -193,9 +193,7 @@ std::vector<F32Row> f32_model(const F32& f, long long d, long long cb, long long
     case RIGHT: sweep(false, p >= 0, RIGHT, DONE_R); break;
     case ONLY_R: sweep(false, ct0 != 0, ONLY_R, DONE_OR); break;
     case ONLY_L: sweep(true, ct0 != m - 1, ONLY_L, DONE_OL); break;
-    default:
-      done = true;
-      next = 0;
+    default: done = true; next = 0;
     }
     rows.push_back({static_cast<unsigned>(next), psm, ct, done, w});
     if (done) return rows;
@@ -264,17 +262,21 @@ TEST_CASE("Fig. 3.2 switches from the left to the right part on the sign of PSm 
   struct Case {
     const char* what;
     double psi;
-    int k;     // left pixels, from iΔφ ≤ ψ in real numbers (−1: take it from the words)
+    int k; // left pixels, from iΔφ ≤ ψ in real numbers (−1: take it from the words)
     unsigned clocks;
   };
   // ψ = 0.37: iΔφ ≤ ψ for i ≤ 7 (0.35), so 8 left pixels; the other cases
   // are the ends: ψ < 0 (no left pixel, m + 4 clocks), ψ = 0 (pixel 0 only),
   // ψ ≥ φ = 0.95 (no right part, m + 2 clocks), ψ just below φ (all but the last).
   const Case cases[] = {
-      {"foot inside", 0.37, 8, m + 5},      {"foot just past pixel 1", 0.0501, 2, m + 5},
-      {"foot on pixel 0", 0.0, 1, m + 5},    {"foot before N_a", -0.2, 0, m + 4},
-      {"foot past N_b", 1.3, m, m + 2},      {"foot just before N_b", 0.949, 19, m + 5},
-      {"foot exactly on pixel 5's word", -1, 6, m + 5}, {"one angle LSB short of pixel 5", -2, 5, m + 5},
+      {"foot inside", 0.37, 8, m + 5},
+      {"foot just past pixel 1", 0.0501, 2, m + 5},
+      {"foot on pixel 0", 0.0, 1, m + 5},
+      {"foot before N_a", -0.2, 0, m + 4},
+      {"foot past N_b", 1.3, m, m + 2},
+      {"foot just before N_b", 0.949, 19, m + 5},
+      {"foot exactly on pixel 5's word", -1, 6, m + 5},
+      {"one angle LSB short of pixel 5", -2, 5, m + 5},
   };
   for (const Case& c : cases) {
     INFO(c.what);
@@ -727,8 +729,10 @@ long long cosn_word(long long c, unsigned n, int fx) {
 }
 
 Values spec_in(const V3& a, const V3& b, const V3& h, unsigned n, const V3& ks, int m) {
+  // clang-format off
   return {{"na", {a[0], a[1], a[2]}}, {"nb", {b[0], b[1], b[2]}}, {"h", {h[0], h[1], h[2]}},
           {"n", {double(n)}},          {"ks", {ks[0], ks[1], ks[2]}}, {"m", {double(m)}}};
+  // clang-format on
 }
 
 // A halfway vector near the span (the highlight on it), from the test's generator.

@@ -154,7 +154,8 @@ TEST_CASE("At every n, one LSB below the boundary word W is 0 and at it W = t²:
   }
 }
 
-TEST_CASE("Exhaustively at F = 6, the PROM clamp and the sign clamp give the integer model's W for every n and cos γ word") {
+TEST_CASE(
+    "Exhaustively at F = 6, the PROM clamp and the sign clamp give the integer model's W for every n and cos γ word") {
   const int frac = 6;
   for (const auto& f : {families[0], families[1]}) {
     auto prom = build(f.id, {{"clamp", "prom"}, {"frac_bits", "6"}});
@@ -189,7 +190,8 @@ TEST_CASE("Exhaustively at F = 6, the PROM clamp and the sign clamp give the int
 // x, x̂ ≤ 1) and rounds: e₂ = 2.5, e₄ = 2e₂ + ½ = 5.5, e₈ = 11.5. Where
 // t < 0 both are 0; at t ∈ [0, 1 LSB) the formula's t^k < 1 LSB too.
 // The colour products round W·ks once more: + ½ against W_hw·ks exactly.
-TEST_CASE("The family's W is its formula at the input word within the derived LSB bound, at worst cases and random points") {
+TEST_CASE(
+    "The family's W is its formula at the input word within the derived LSB bound, at worst cases and random points") {
   const int frac = 16;
   const double lsb = std::ldexp(1.0, -frac);
   for (const auto& f : families) {
@@ -299,8 +301,8 @@ TEST_CASE("cosn steps RGX, RGN, RGP and the uPC clock by clock as the integer ta
   auto b = build("cosn");
   auto& s = b.s;
   auto& dev = dynamic_cast<CosnBench&>(b.s).dev;
-  std::vector<std::pair<double, long long>> cases{{0.9, 10}, {0.99, 200}, {0.5, 1}, {0.7, 0}, {0.999, 255},
-                                                  {1.0, 128}, {0.3, 3}, {-0.6, 5}, {0.95, 64}};
+  std::vector<std::pair<double, long long>> cases{{0.9, 10},  {0.99, 200}, {0.5, 1},  {0.7, 0},  {0.999, 255},
+                                                  {1.0, 128}, {0.3, 3},    {-0.6, 5}, {0.95, 64}};
   for (auto [c, n] : cases) {
     const long long c_raw = quantise(c, frac);
     const auto table = cosn_table(c_raw, n, frac);
@@ -423,10 +425,10 @@ TEST_CASE("hwsim sweep prints the lobe, error-shape and width tables, and hwsim 
     auto b = build("fig3_6");
     const auto tables = b.s.sweep_analysis(200);
     REQUIRE(tables.size() == 4);
-    CHECK(tables[0].rows.size() == 4); // n = 10, 50, 100, 200
+    CHECK(tables[0].rows.size() == 4);       // n = 10, 50, 100, 200
     CHECK(tables[0].rows[0][3] == "36.87°"); // clamp at n = 10: acos(0.8)
-    CHECK(tables[1].rows.size() == 2);        // the rounding over every n: even, odd
-    CHECK(tables[3].rows.size() == 8);        // frac_bits 8 … 24
+    CHECK(tables[1].rows.size() == 2);       // the rounding over every n: even, odd
+    CHECK(tables[3].rows.size() == 8);       // frac_bits 8 … 24
   }
   const auto [rc, out] = hwsim_cli("models --json --samples 100", "models_json");
   REQUIRE(rc == 0);

@@ -3,9 +3,9 @@
 // by integer arithmetic, and a Fig. 3.3 waveform read back by the strict VCD
 // reader and by GTKWave.
 #include "blocks/benches/catalogue.hpp"
-#include "blocks/numerics/approx.hpp"
 #include "blocks/benches/ch2/fig2_4.hpp"
 #include "blocks/benches/ch3/fig3_3.hpp"
+#include "blocks/numerics/approx.hpp"
 #include "host/cli/trace.hpp"
 #include "tests/support/exact.hpp"
 #include "tests/support/gtkwave.hpp"
@@ -157,7 +157,8 @@ TEST_CASE("Fig. 2.4 gives the dot product within the format's bound at its worst
   CHECK(hw.dot({1, 0, 0}, {-1, 0, 0}) == -1.0);
 }
 
-TEST_CASE("Fig. 2.4 gives the dot product of 1000 random pairs of unit vectors within u(2√3 + 3 + 3u), at 16 and 10 bits") {
+TEST_CASE(
+    "Fig. 2.4 gives the dot product of 1000 random pairs of unit vectors within u(2√3 + 3 + 3u), at 16 and 10 bits") {
   const auto v = unit_vectors(2001);
   for (int frac : {16, 10}) {
     CAPTURE(frac);
@@ -188,9 +189,8 @@ struct Printed {
   double lo, hi, v1, v2, v3;
 };
 const Printed kTable31[] = {
-    {0.0, 0.5, 1.57, -0.972, -0.144},      {0.5, 0.75, 1.439, -0.447, -0.677},
-    {0.75, 0.9, 0.454, 2.154, -2.397},     {0.9, 0.96, -5.529, 15.47, -9.806},
-    {0.96, 1.0, -33.838, 74.547, -40.535},
+    {0.0, 0.5, 1.57, -0.972, -0.144},   {0.5, 0.75, 1.439, -0.447, -0.677},    {0.75, 0.9, 0.454, 2.154, -2.397},
+    {0.9, 0.96, -5.529, 15.47, -9.806}, {0.96, 1.0, -33.838, 74.547, -40.535},
 };
 
 // A x² + B x + C.
@@ -449,7 +449,8 @@ TEST_CASE("Fig. 3.3 with 12 fraction bits stays within the bound rescaled to 2^�
   }
 }
 
-TEST_CASE("a VCD of a Fig. 3.3 run has the sequence of docs/THESIS.md §4.2.3 per clock, and GTKWave shows it with its save file") {
+TEST_CASE(
+    "a VCD of a Fig. 3.3 run has the sequence of docs/THESIS.md §4.2.3 per clock, and GTKWave shows it with its save file") {
   const fs::path dir = out_dir("fig3_3_vcd");
   const std::string vcd = (dir / "fig3_3.vcd").string();
   Fig33Run hw("thesis");
@@ -476,8 +477,7 @@ TEST_CASE("a VCD of a Fig. 3.3 run has the sequence of docs/THESIS.md §4.2.3 pe
     CHECK(testing::find_var(f, v) != nullptr);
   }
   // Expected words, as in the x = 0.3 table above.
-  const long long C = quantise(1.57, 16), B = quantise(-0.972, 16), A = quantise(-0.144, 16),
-                  X = quantise(0.3, 16);
+  const long long C = quantise(1.57, 16), B = quantise(-0.972, 16), A = quantise(-0.144, 16), X = quantise(0.3, 16);
   const long long r1 = product(A, X, 16), r2 = product(r1, X, 16), r3 = product(B, X, 16);
   // The clock (period 10000 ps, first rise at half a period) rises at 5000 + (k−1)·10000 ps;
   // time 0 holds the state with start raised, before clock 1.
@@ -486,8 +486,11 @@ TEST_CASE("a VCD of a Fig. 3.3 run has the sequence of docs/THESIS.md §4.2.3 pe
     long long ct2, ms, rg, psm, upc;
   };
   const At seq[] = {
-      {0, 0, C, 0, 0, 0},        {5000, 1, A, 0, C, 1},       {15000, 2, r1, r1, C, 2},
-      {25000, 3, B, r1, C + r2, 3}, {35000, 0, C, r1, C + r2 + r3, 0},
+      {0, 0, C, 0, 0, 0},
+      {5000, 1, A, 0, C, 1},
+      {15000, 2, r1, r1, C, 2},
+      {25000, 3, B, r1, C + r2, 3},
+      {35000, 0, C, r1, C + r2 + r3, 0},
   };
   for (const At& a : seq) {
     CAPTURE(a.t);

@@ -67,9 +67,7 @@ void format_params(LockStepCase& c, const std::string& port, Format f, bool frac
 
 int quant_param(Quant q) { return static_cast<int>(q); } // 0 truncate, 1 half up, 2 half even
 int ovf_param(Overflow o) { return o == Overflow::saturate ? 1 : 0; }
-const char* quant_name(Quant q) {
-  return q == Quant::truncate ? "trn" : q == Quant::round_half_up ? "rhu" : "rhe";
-}
+const char* quant_name(Quant q) { return q == Quant::truncate ? "trn" : q == Quant::round_half_up ? "rhu" : "rhe"; }
 const char* ovf_name(Overflow o) { return o == Overflow::saturate ? "sat" : "wrap"; }
 
 // Any word of the format, uniformly.
@@ -159,8 +157,8 @@ TEST_CASE("the Verilog counter equals hwsim's: clear over load over count, up an
 
 TEST_CASE("the Verilog comparator equals hwsim's on signed and unsigned words either side of 64 bits") {
   LockStep ls("comparator");
-  for (Format f : {Format::s(8, 0), Format::u(8, 3), Format::s(63, 0), Format::u(63, 0), Format::s(64, 10),
-                   Format::u(64, 0)}) {
+  for (Format f :
+       {Format::s(8, 0), Format::u(8, 3), Format::s(63, 0), Format::u(63, 0), Format::s(64, 10), Format::u(64, 0)}) {
     auto& c = ls.add(f.str(), "comparator");
     Pair pair;
     auto& a = c.input("a", f, pair.first(Draw::word()));
@@ -246,8 +244,8 @@ TEST_CASE("the Verilog accumulating adder equals hwsim's: clear, load, accumulat
   };
   LockStep ls("accumulating_adder");
   for (const Spec& s : specs) {
-    auto& c = ls.add(fmt::format("{}+={} ld {} {}", s.q.str(), s.d.str(), s.ld.str(), ovf_name(s.ovf)),
-                     "accumulating_adder");
+    auto& c =
+        ls.add(fmt::format("{}+={} ld {} {}", s.q.str(), s.d.str(), s.ld.str(), ovf_name(s.ovf)), "accumulating_adder");
     auto& d = c.input("d", s.d);
     auto& ld = c.input("ld", s.ld);
     auto& load = c.input("load", Format::bit(), Draw::bit(0.1));
@@ -286,8 +284,7 @@ TEST_CASE("the Verilog multi-operand adder equals hwsim's for 2 to 8 operands, w
   };
   LockStep ls("multi_operand_adder");
   for (const Spec& s : specs) {
-    auto& c = ls.add(fmt::format("{}x{}->{} {}", s.in.str(), s.n, s.sum.str(), ovf_name(s.ovf)),
-                     "multi_operand_adder");
+    auto& c = ls.add(fmt::format("{}x{}->{} {}", s.in.str(), s.n, s.sum.str(), ovf_name(s.ovf)), "multi_operand_adder");
     std::vector<Signal*> in;
     for (unsigned i = 0; i < s.n; ++i) in.push_back(&c.input("in", s.in));
     auto& sm = c.add<MultiOperandAdder>("Sm", s.in, s.n, s.sum, s.ovf);
@@ -341,14 +338,14 @@ TEST_CASE("the Verilog multiplier equals hwsim's: every rounding and overflow mo
       {F::s(8, 4), F::s(8, 4), F::s(8, 4), rhe, sat, 0},
       {F::s(8, 4), F::s(8, 4), F::s(8, 4), trn, wrap, 1},
       {F::s(8, 4), F::s(8, 4), F::s(8, 4), rhu, sat, 3},
-      {F::s(8, 4), F::s(8, 4), F::u(8, 6), rhe, sat, 0},     // a signed product into an unsigned p
+      {F::s(8, 4), F::s(8, 4), F::u(8, 6), rhe, sat, 0}, // a signed product into an unsigned p
       {F::u(8, 0), F::u(8, 0), F::u(16, 0), trn, sat, 0},
-      {F::s(8, 3), F::s(8, 2), F::s(10, 4), rhe, sat, 0},    // one bit dropped
+      {F::s(8, 3), F::s(8, 2), F::s(10, 4), rhe, sat, 0}, // one bit dropped
       {F::u(7, 1), F::s(8, 0), F::s(9, 0), rhu, wrap, 0},
-      {F::u(4, 0), F::u(4, 1), F::u(12, 3), trn, sat, 0},    // p wider than the product
+      {F::u(4, 0), F::u(4, 1), F::u(12, 3), trn, sat, 0}, // p wider than the product
       {F::s(4, 0), F::u(4, 0), F::s(12, 0), rhu, sat, 0},
       {F::u(10, 10), F::s(10, 5), F::s(12, 6), rhu, wrap, 1},
-      {F::s(6, 2), F::s(6, 1), F::s(16, 8), rhe, sat, 0},    // p's point lower: zeros appended
+      {F::s(6, 2), F::s(6, 1), F::s(16, 8), rhe, sat, 0},      // p's point lower: zeros appended
       {F::s(30, 20), F::s(30, 20), F::s(40, 30), rhe, sat, 0}, // a 60-bit product: the 64-bit path
       {F::s(31, 20), F::s(31, 20), F::s(40, 30), rhe, sat, 0}, // 62 bits: the 128-bit path
       {F::s(32, 0), F::s(32, 0), F::s(63, -2), rhu, wrap, 0},  // negative fraction bits
@@ -369,12 +366,11 @@ TEST_CASE("the Verilog wired shift equals hwsim's: lossless, and truncating and 
     Format y;
   };
   const Spec specs[] = {
-      {Format::s(8, 0), 3, Format::s(8, -3)},   // the lossless form
-      {Format::s(8, 4), -2, Format::s(8, 4)},   // x / 4: two bits dropped
-      {Format::u(12, 6), 2, Format::s(6, 2)},   // wraps
-      {Format::s(64, 0), 5, Format::s(64, 0)},  // the 128-bit path
-      {Format::s(40, 10), -30, Format::s(20, 20)},
-      {Format::u(64, 32), 1, Format::u(64, 40)}, // zeros appended
+      {Format::s(8, 0), 3, Format::s(8, -3)},                                                 // the lossless form
+      {Format::s(8, 4), -2, Format::s(8, 4)},                                                 // x / 4: two bits dropped
+      {Format::u(12, 6), 2, Format::s(6, 2)},                                                 // wraps
+      {Format::s(64, 0), 5, Format::s(64, 0)},                                                // the 128-bit path
+      {Format::s(40, 10), -30, Format::s(20, 20)}, {Format::u(64, 32), 1, Format::u(64, 40)}, // zeros appended
   };
   LockStep ls("wired_shift");
   for (const Spec& s : specs) {
@@ -426,9 +422,9 @@ TEST_CASE("the Verilog interval comparator equals hwsim's at and beside every bo
       {Format::s(12, 8), {100}},
       {Format::s(12, 8), {0, 400, 1000, 2047, 2048, 5000}}, // 0 always counts, 2048 only at −2048, 5000 never
       {Format::u(8, 0), {1, 2, 3, 100, 200, 254, 255}},
-      {Format::u(8, 0), {3, 200, 300, 700}},          // 700 past 2^(W+1): written clamped
+      {Format::u(8, 0), {3, 200, 300, 700}}, // 700 past 2^(W+1): written clamped
       {Format::u(64, 0), {5, top - 1, top, top + 7, ((i128)1 << 64) - 1}},
-      {Format::s(64, 0), {1, top - 1, top}},          // |−2^63| = 2^63
+      {Format::s(64, 0), {1, top - 1, top}}, // |−2^63| = 2^63
   };
   LockStep ls("interval_comparator");
   for (const Spec& s : specs) {
@@ -461,17 +457,15 @@ TEST_CASE("the Verilog PROM equals hwsim's from a $readmemh image, past the end 
     PastEnd past;
   };
   const Spec specs[] = {
-      {4, Format::u(8, 0), 16, PastEnd::zero},
-      {4, Format::s(8, 7), 11, PastEnd::zero},
-      {4, Format::u(8, 0), 11, PastEnd::last_word},
-      {1, Format::bit(), 1, PastEnd::zero},
+      {4, Format::u(8, 0), 16, PastEnd::zero},         {4, Format::s(8, 7), 11, PastEnd::zero},
+      {4, Format::u(8, 0), 11, PastEnd::last_word},    {1, Format::bit(), 1, PastEnd::zero},
       {10, Format::u(64, 0), 700, PastEnd::last_word},
   };
   LockStep ls("prom");
   Rng fill(7);
   for (const Spec& s : specs) {
-    const std::string label = fmt::format("{}x{} {} {}", s.words, s.data.str(), s.addr_bits,
-                                          s.past == PastEnd::zero ? "zero" : "last");
+    const std::string label =
+        fmt::format("{}x{} {} {}", s.words, s.data.str(), s.addr_bits, s.past == PastEnd::zero ? "zero" : "last");
     auto& c = ls.add(label, "prom");
     std::vector<std::uint64_t> words;
     std::string image;
@@ -619,33 +613,43 @@ struct LintSpec {
 };
 const std::vector<LintSpec>& lint_specs() {
   static const std::vector<LintSpec> specs = {
-      {"requantize", {"requantize.v"}, "IW=17 SHIFT=4 W=8 S=1 QUANT=2 OVF=1",
-       "IW=121 SHIFT=-3 W=64 S=0 QUANT=0 OVF=0"},
+      {"requantize", {"requantize.v"}, "IW=17 SHIFT=4 W=8 S=1 QUANT=2 OVF=1", "IW=121 SHIFT=-3 W=64 S=0 QUANT=0 OVF=0"},
       {"register", {"register.v"}, "W=1", "W=64"},
       {"key_block", {"key_block.v"}, "W=1", "W=64"},
       {"constant", {"constant.v"}, "W=1 VALUE=1'b1", "W=64 VALUE=64'hfedcba9876543210"},
       {"counter", {"counter.v"}, "W=1", "W=64"},
       {"comparator", {"comparator.v"}, "W=8 S=1", "W=64 S=0"},
       {"multiplexer", {"multiplexer.v"}, "W=8 N=2", "W=64 N=5"},
-      {"adder", {"adder.v", "requantize.v"}, "WA=6 SA=0 WB=5 SB=1 W=8 S=1 OVF=1",
+      {"adder",
+       {"adder.v", "requantize.v"},
+       "WA=6 SA=0 WB=5 SB=1 W=8 S=1 OVF=1",
        "WA=64 SA=1 WB=64 SB=1 W=64 S=0 OVF=0"},
-      {"accumulating_adder", {"accumulating_adder.v", "requantize.v"},
-       "W=8 S=1 WD=5 SD=1 WL=7 SL=0 OVF=1", "W=64 S=0 WD=64 SD=0 WL=64 SL=0 OVF=0"},
-      {"multi_operand_adder", {"multi_operand_adder.v", "requantize.v"}, "WI=8 SI=1 N=3 W=9 S=1 OVF=1",
+      {"accumulating_adder",
+       {"accumulating_adder.v", "requantize.v"},
+       "W=8 S=1 WD=5 SD=1 WL=7 SL=0 OVF=1",
+       "W=64 S=0 WD=64 SD=0 WL=64 SL=0 OVF=0"},
+      {"multi_operand_adder",
+       {"multi_operand_adder.v", "requantize.v"},
+       "WI=8 SI=1 N=3 W=9 S=1 OVF=1",
        "WI=64 SI=0 N=8 W=64 S=0 OVF=0"},
-      {"multiplier", {"multiplier.v", "requantize.v"},
+      {"multiplier",
+       {"multiplier.v", "requantize.v"},
        "WA=8 FA=4 SA=1 WB=8 FB=4 SB=1 WP=8 FP=4 SP=1 QUANT=2 OVF=1 LATENCY=0",
        "WA=60 FA=50 SA=0 WB=60 FB=0 SB=1 WP=64 FP=64 SP=0 QUANT=1 OVF=0 LATENCY=3"},
-      {"wired_shift", {"wired_shift.v", "requantize.v"}, "WX=8 FX=4 SX=1 K=3 WY=8 FY=1 SY=1",
+      {"wired_shift",
+       {"wired_shift.v", "requantize.v"},
+       "WX=8 FX=4 SX=1 K=3 WY=8 FY=1 SY=1",
        "WX=64 FX=32 SX=0 K=1 WY=64 FY=40 SY=0"},
-      {"half_lsb_wire", {"half_lsb_wire.v"}, "WX=10 FX=8 SX=1 R=8 WY=14 FY=11",
-       "WX=1 FX=0 SX=0 R=0 WY=2 FY=1"},
-      {"interval_comparator", {"interval_comparator.v"}, "W=12 S=1 N=1 BOUNDS=13'd100",
+      {"half_lsb_wire", {"half_lsb_wire.v"}, "WX=10 FX=8 SX=1 R=8 WY=14 FY=11", "WX=1 FX=0 SX=0 R=0 WY=2 FY=1"},
+      {"interval_comparator",
+       {"interval_comparator.v"},
+       "W=12 S=1 N=1 BOUNDS=13'd100",
        "W=64 S=0 N=3 BOUNDS=195'h1_0000_0000_0000_0000_0000_0000_0000_0000_0000_0000_0000_0005"},
-      {"prom", {"prom.v"}, "WA=4 WD=8 N=11 PAST_END=0 FILE=\"p.hex\"",
-       "WA=10 WD=64 N=1024 PAST_END=1 FILE=\"p.hex\""},
+      {"prom", {"prom.v"}, "WA=4 WD=8 N=11 PAST_END=0 FILE=\"p.hex\"", "WA=10 WD=64 N=1024 PAST_END=1 FILE=\"p.hex\""},
       {"line_buffer", {"line_buffer.v"}, "W=8 AB=4", "W=64 AB=1"},
-      {"sequencer", {"sequencer.v", "prom.v"}, "N=6 FW=5 NS=2 CROM_FILE=\"c.hex\"",
+      {"sequencer",
+       {"sequencer.v", "prom.v"},
+       "N=6 FW=5 NS=2 CROM_FILE=\"c.hex\"",
        "N=1 FW=1 NS=0 CROM_FILE=\"c.hex\""},
   };
   return specs;
@@ -683,11 +687,10 @@ TEST_CASE("every Verilog module lints clean under verilator -Wall at two paramet
       CAPTURE(s.module);
       CAPTURE(params);
       std::string out;
-      const int rc =
-          run_in(dir,
-                 fmt::format("verilator --lint-only -Wall --top-module {}{}{}", s.module, overrides(params, false),
-                             sources(s.files)),
-                 out);
+      const int rc = run_in(dir,
+                            fmt::format("verilator --lint-only -Wall --top-module {}{}{}", s.module,
+                                        overrides(params, false), sources(s.files)),
+                            out);
       CHECK_MESSAGE(rc == 0, out);
       CHECK_MESSAGE(out.empty(), out);
     }
@@ -714,10 +717,10 @@ TEST_CASE("every Verilog module synthesises under Yosys without latches, the PRO
     // At the first parameterisation.
     const std::string chparam = overrides(s.first, true);
     const bool memory = s.module == "prom" || s.module == "line_buffer" || s.module == "sequencer";
-    const std::string script = fmt::format(
-        "read_verilog -defer{0}; chparam{1} {2}; hierarchy -top {2}; proc; opt; memory -nomap; {3}"
-        "synth -top {2}; check -assert; select -assert-none t:$*latch* t:$_DLATCH*; tee -o {2}.stat stat",
-        sources(s.files, false), chparam, s.module, memory ? "select -assert-count 1 t:$mem_v2; " : "");
+    const std::string script =
+        fmt::format("read_verilog -defer{0}; chparam{1} {2}; hierarchy -top {2}; proc; opt; memory -nomap; {3}"
+                    "synth -top {2}; check -assert; select -assert-none t:$*latch* t:$_DLATCH*; tee -o {2}.stat stat",
+                    sources(s.files, false), chparam, s.module, memory ? "select -assert-count 1 t:$mem_v2; " : "");
     std::string out;
     const int rc = run_in(dir, "yosys -q -p " + shell_quote(script), out);
     CHECK_MESSAGE(rc == 0, out);

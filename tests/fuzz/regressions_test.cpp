@@ -54,9 +54,7 @@ TEST_CASE("every kept fuzz input of the scene reader, and every shipped scene, p
   CHECK(replay("scene", hwsim::fuzz::scene, scenes) >= 15);
 }
 
-TEST_CASE("every kept fuzz input of the OBJ reader passes its target") {
-  CHECK(replay("obj", hwsim::fuzz::obj) >= 15);
-}
+TEST_CASE("every kept fuzz input of the OBJ reader passes its target") { CHECK(replay("obj", hwsim::fuzz::obj) >= 15); }
 
 TEST_CASE("every kept fuzz input of the assembler, and every shipped microprogram, passes its target") {
   for (const auto& p : files_in(fs::path(HWSIM_SOURCE_DIR) / "microcode"))

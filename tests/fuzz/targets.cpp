@@ -39,7 +39,8 @@ bool unit(const glm::dvec3& n) {
 
 void check_mesh(const render::Mesh& m) {
   require(m.normals.size() == m.positions.size(), "a normal per position");
-  for (const auto& p : m.positions) require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z), "finite positions");
+  for (const auto& p : m.positions)
+    require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z), "finite positions");
   for (const auto& n : m.normals) require(unit(n), "unit normals");
   for (const auto& t : m.triangles)
     for (int k = 0; k < 3; ++k) require(t[k] < m.positions.size(), "triangle indices in range");
@@ -96,8 +97,7 @@ void microprogram(std::string_view text) {
         auto inst = schematics::instantiate(id);
         if (const microcode::Sequencer* q = inst.top->sequencer())
           known[id] = {q->program().fields, q->program().status};
-      } catch (const std::exception&) {
-      }
+      } catch (const std::exception&) {}
     }
   });
   const auto nl = text.find('\n');
@@ -112,7 +112,8 @@ void microprogram(std::string_view text) {
     for (std::size_t pc = 0; pc < p.code.size(); ++pc) {
       (void)p.encode(pc);
       const auto& mi = p.code[pc];
-      require(mi.branch == microcode::Branch::next || (mi.target >= 0 && static_cast<std::size_t>(mi.target) < p.code.size()),
+      require(mi.branch == microcode::Branch::next ||
+                  (mi.target >= 0 && static_cast<std::size_t>(mi.target) < p.code.size()),
               "branch targets in the program");
     }
     (void)p.listing();
@@ -191,7 +192,8 @@ void step_session(std::string_view text) {
   session.finish();
   // Its errors: one line each, quoting only so much of the command.
   std::istringstream said(err.str());
-  for (std::string l; std::getline(said, l);) require(l.size() <= 1200, "an error line of " + std::to_string(l.size()) + " bytes");
+  for (std::string l; std::getline(said, l);)
+    require(l.size() <= 1200, "an error line of " + std::to_string(l.size()) + " bytes");
 }
 
 } // namespace hwsim::fuzz

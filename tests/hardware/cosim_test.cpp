@@ -31,9 +31,9 @@
 namespace fs = std::filesystem;
 using namespace hwsim;
 using hwsim::testing::run_hwsim;
-using hwsim::testing::tool;
 using hwsim::testing::ScopedEnv;
 using hwsim::testing::slurp;
+using hwsim::testing::tool;
 
 namespace {
 
@@ -94,8 +94,8 @@ TEST_CASE("hwsim bench runs fig4_10's export under Verilator to hwsim's hash, an
   const fs::path dir = out_dir("bench_export");
   // Kept between runs of the suite: Verilator's -O3 build takes a while.
   ScopedEnv cache("HWSIM_CACHE_DIR", (fs::path(HWSIM_TEST_OUT) / "cosim_test_cache").string());
-  const std::vector<std::string> args{"bench",   "--schematic", "fig4_10", "--engines", "verilator", "--clocks",
-                                      "3000",    "--repeats",   "1",       "--untraced", "--json"};
+  const std::vector<std::string> args{"bench", "--schematic", "fig4_10", "--engines",  "verilator", "--clocks",
+                                      "3000",  "--repeats",   "1",       "--untraced", "--json"};
   {
     const auto r = run_hwsim(dir, args);
     REQUIRE_MESSAGE(r.status == 0, r.err);
@@ -133,13 +133,17 @@ TEST_CASE("the hand-written peers' testbenches, driving the export instead, hash
     std::vector<std::pair<std::string, const Signal*>> outs; // the testbench's port, hwsim's signal
     if (id == "fig3_2") {
       auto& b = static_cast<schematics::Fig3_2Bench&>(*e.bench.top);
+      // clang-format off
       outs = {{"fb_we", &b.dev.fbx.valid.signal()}, {"fb_addr", &b.dev.fbx.d.signal()},
               {"fb_data", &b.dev.fbd.d.signal()},   {"busy", &b.dev.seq.busy},
               {"done", &b.dev.seq.done}};
+      // clang-format on
     } else {
       auto& b = static_cast<schematics::Fig3_6Bench&>(*e.bench.top);
+      // clang-format off
       outs = {{"w", &b.dev.w_word()},      {"spec_r", &b.dev.mul3.p}, {"spec_g", &b.dev.mul4.p},
               {"spec_b", &b.dev.mul5.p},   {"busy", &b.dev.seq.busy}, {"done", &b.dev.seq.done}};
+      // clang-format on
     }
     std::string ports, conns, assigns;
     for (const auto& in : d.inputs) {
@@ -158,7 +162,8 @@ TEST_CASE("the hand-written peers' testbenches, driving the export instead, hash
     const fs::path dir = out_dir("peers_" + id);
     for (const auto& f : d.files) {
       std::string text = f.text;
-      if (f.name == d.top + ".v") text = std::regex_replace(text, std::regex("module " + id + " \\("), "module " + id + "_export (");
+      if (f.name == d.top + ".v")
+        text = std::regex_replace(text, std::regex("module " + id + " \\("), "module " + id + "_export (");
       std::ofstream(dir / f.name) << text;
     }
     std::ofstream(dir / "adapter.v") << fmt::format("module {0} (\n{1}\n);\n  {0}_export e ({2});\n{3}endmodule\n", id,

@@ -24,8 +24,8 @@
 namespace fs = std::filesystem;
 using namespace hwsim;
 using hwsim::testing::run_hwsim;
-using hwsim::testing::tool;
 using hwsim::testing::slurp;
+using hwsim::testing::tool;
 
 namespace {
 
@@ -81,10 +81,16 @@ TEST_CASE("Fig. 3.3's export reads like the figure: its instance names, one libr
   REQUIRE(!top.empty());
   // The blocks Fig. 3.3 draws (blocks/figures/ch3/fig3_3.hpp), each an
   // instance of its kind's module under the figure's label.
-  const std::pair<const char*, const char*> blocks[] = {
-      {"interval_comparator", "Cmp"}, {"prom", "KA"},      {"prom", "KB"},       {"prom", "KC"},
-      {"counter", "CT2"},             {"multiplexer", "MS"}, {"multiplier", "MUL"}, {"register", "RG"},
-      {"accumulating_adder", "PSm"},  {"sequencer", "SEQ"}};
+  const std::pair<const char*, const char*> blocks[] = {{"interval_comparator", "Cmp"},
+                                                        {"prom", "KA"},
+                                                        {"prom", "KB"},
+                                                        {"prom", "KC"},
+                                                        {"counter", "CT2"},
+                                                        {"multiplexer", "MS"},
+                                                        {"multiplier", "MUL"},
+                                                        {"register", "RG"},
+                                                        {"accumulating_adder", "PSm"},
+                                                        {"sequencer", "SEQ"}};
   for (const auto& [kind, label] : blocks) {
     CAPTURE(label);
     CHECK(std::regex_search(top, std::regex(std::string("\\n  ") + kind + " #\\([^;]*\\) " + label + " \\(")));
@@ -162,13 +168,15 @@ TEST_CASE("what a sink records is an output pin of the top, wherever the sink si
   // Q8 (round(255·I), blocks/figures/ch4/fig4_10.cpp) and the strobe GE2.
   auto e = hardware::export_schematic("fig4_10", {});
   const std::set<std::string> ports = top_ports(e.design);
-  for (const char* p : {"output [7:0] BVIK_Q8_x_p", "output [7:0] BVIK_Q8_y_p", "output [7:0] BVIK_Q8_z_p", "output BVIK_GE2_y"}) {
+  for (const char* p :
+       {"output [7:0] BVIK_Q8_x_p", "output [7:0] BVIK_Q8_y_p", "output [7:0] BVIK_Q8_z_p", "output BVIK_GE2_y"}) {
     CAPTURE(p);
     CHECK(ports.count(p) == 1);
   }
 }
 
-TEST_CASE("hwsim verilog refuses an unknown schematic, a bad parameter and an unwritable folder in one line, writing nothing") {
+TEST_CASE(
+    "hwsim verilog refuses an unknown schematic, a bad parameter and an unwritable folder in one line, writing nothing") {
   const fs::path dir = out_dir("bad_input");
   hwsim::testing::spit(dir / "file", "not a folder\n");
   struct Case {

@@ -6,8 +6,8 @@
 #include "blocks/benches/catalogue.hpp"
 #include "blocks/benches/ch3/fig3_2.hpp"
 #include "blocks/benches/ch3/fig3_6.hpp"
-#include "tests/support/hwsim_process.hpp"
 #include "tests/peers/handwritten.hpp"
+#include "tests/support/hwsim_process.hpp"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -58,12 +58,13 @@ nlohmann::json hwsim_row(const std::string& id, std::uint64_t clocks, const std:
 
 } // namespace
 
-TEST_CASE("hwsim computes fig3_2's frame-buffer writes as the hand-written loop does, over 20 000 clocks, compiled too") {
+TEST_CASE(
+    "hwsim computes fig3_2's frame-buffer writes as the hand-written loop does, over 20 000 clocks, compiled too") {
   // About 150 spans of 2–257 pixels, feet of H before, inside and past the span.
   auto inst = instantiate("fig3_2");
   auto& s = static_cast<Fig3_2Bench&>(*inst.top).dev;
-  const auto hw = peers::handwritten_fig3_2(20000, image(s.prom.words(), 1 << 14, true),
-                                            image(s.seq.crom.words(), 16, false));
+  const auto hw =
+      peers::handwritten_fig3_2(20000, image(s.prom.words(), 1 << 14, true), image(s.seq.crom.words(), 16, false));
   for (const char* sched : {"levelised", "compiled"}) {
     CAPTURE(sched);
     const auto row = hwsim_row("fig3_2", 20000, sched);
@@ -80,8 +81,8 @@ TEST_CASE("hwsim computes fig3_6's W and R, G, B as the hand-written loop does, 
   auto inst = instantiate("fig3_6");
   auto& s = static_cast<Fig3_6Bench&>(*inst.top).dev;
   REQUIRE(s.prom != nullptr);
-  const auto hw = peers::handwritten_fig3_6(20000, image(s.prom->words(), 256, false),
-                                            image(s.seq.crom.words(), 2, false));
+  const auto hw =
+      peers::handwritten_fig3_6(20000, image(s.prom->words(), 256, false), image(s.seq.crom.words(), 2, false));
   for (const char* sched : {"levelised", "compiled"}) {
     CAPTURE(sched);
     const auto row = hwsim_row("fig3_6", 20000, sched);
@@ -91,8 +92,8 @@ TEST_CASE("hwsim computes fig3_6's W and R, G, B as the hand-written loop does, 
 }
 
 TEST_CASE("hwsim bench --json: hwsim on two threads and traced gives the same bits as on one") {
-  const Result r =
-      hwsim_cli("json", "bench --json --clocks 3000 --repeats 2 --engines hwsim,hwsim-delta,hwsim-compiled --threads 2");
+  const Result r = hwsim_cli(
+      "json", "bench --json --clocks 3000 --repeats 2 --engines hwsim,hwsim-delta,hwsim-compiled --threads 2");
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   // fig3_2, fig3_6, fig4_10: 1 thread, 2 threads, the delta schedule, the

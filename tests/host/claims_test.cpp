@@ -6,7 +6,6 @@
 // a page whose every reference is a file it wrote.
 #include "blocks/benches/catalogue.hpp"
 #include "blocks/figures/cost.hpp"
-#include "blocks/benches/catalogue.hpp"
 #include "host/report/claims.hpp"
 #include "host/report/cpu_kernels.hpp"
 #include "host/report/plot.hpp"
@@ -37,8 +36,8 @@ using nlohmann::json;
 
 namespace {
 
-using hwsim::testing::slurp;
 using hwsim::testing::hwsim_shell;
+using hwsim::testing::slurp;
 
 fs::path out_dir(const std::string& test) { return hwsim::testing::test_dir("claims_test", test); }
 
@@ -116,7 +115,8 @@ std::string xml_problem(const std::string& s, bool html) {
       continue;
     }
     if (s[i] != '<') {
-      if (stack.empty() && !std::isspace(static_cast<unsigned char>(s[i]))) return "text outside the root at " + std::to_string(i);
+      if (stack.empty() && !std::isspace(static_cast<unsigned char>(s[i])))
+        return "text outside the root at " + std::to_string(i);
       ++i;
       continue;
     }
@@ -136,7 +136,9 @@ std::string xml_problem(const std::string& s, bool html) {
     const bool end = s.compare(i, 2, "</") == 0;
     std::size_t j = i + (end ? 2 : 1);
     const std::size_t name_start = j;
-    while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '-' || s[j] == ':' || s[j] == '_')) ++j;
+    while (j < s.size() &&
+           (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '-' || s[j] == ':' || s[j] == '_'))
+      ++j;
     const std::string name = s.substr(name_start, j - name_start);
     if (name.empty()) return "empty tag name at " + std::to_string(i);
     // Attributes: name="value" with no '<' and valid entities.
@@ -153,7 +155,8 @@ std::string xml_problem(const std::string& s, bool html) {
       }
       const std::size_t a = j;
       while (j < s.size() && s[j] != '=' && s[j] != '>' && !std::isspace(static_cast<unsigned char>(s[j]))) ++j;
-      if (j == a || j >= s.size() || s[j] != '=' || end) return "bad attribute in <" + name + "> at " + std::to_string(a);
+      if (j == a || j >= s.size() || s[j] != '=' || end)
+        return "bad attribute in <" + name + "> at " + std::to_string(a);
       ++j;
       if (j >= s.size() || s[j] != '"') return "unquoted attribute in <" + name + "> at " + std::to_string(j);
       const auto close = s.find('"', j + 1);
@@ -167,7 +170,8 @@ std::string xml_problem(const std::string& s, bool html) {
     if (j >= s.size()) return "unclosed tag <" + name + ">";
     i = j + 1;
     if (end) {
-      if (stack.empty() || stack.back() != name) return "</" + name + "> does not close <" + (stack.empty() ? "" : stack.back()) + ">";
+      if (stack.empty() || stack.back() != name)
+        return "</" + name + "> does not close <" + (stack.empty() ? "" : stack.back()) + ">";
       stack.pop_back();
     } else if (!self_close && !(html && voids.count(name))) {
       if (stack.empty()) ++roots;
@@ -184,7 +188,8 @@ std::string xml_problem(const std::string& s, bool html) {
 std::vector<std::string> attribute_values(const std::string& s, const std::string& attr) {
   std::vector<std::string> v;
   const std::regex re(" " + attr + "=\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(s.begin(), s.end(), re); it != std::sregex_iterator(); ++it) v.push_back((*it)[1]);
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), re); it != std::sregex_iterator(); ++it)
+    v.push_back((*it)[1]);
   return v;
 }
 
@@ -197,7 +202,9 @@ TEST_CASE("the XML check itself rejects what it should") {
   CHECK_FALSE(xml_problem("<a>&nbsp;</a>", false).empty());
   CHECK_FALSE(xml_problem("<a>x & y</a>", false).empty());
   CHECK_FALSE(xml_problem("<a></a><b></b>", false).empty());
-  CHECK(xml_problem("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"></head><body><img src=\"a.svg\"></body></html>", true).empty());
+  CHECK(xml_problem(
+            "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"></head><body><img src=\"a.svg\"></body></html>", true)
+            .empty());
 }
 
 TEST_CASE("the SVG writer escapes text, draws every series and gives well-formed XML") {
@@ -242,7 +249,8 @@ TEST_CASE("the SVG writer escapes text, draws every series and gives well-formed
 }
 
 TEST_CASE("nice ticks are round steps of 1, 2, 2.5 or 5 times a power of ten inside the range") {
-  for (const auto& [lo, hi] : std::vector<std::pair<double, double>>{{0, 1}, {1.414, 2}, {-3, 17}, {1e-5, 3e-5}, {8, 20}}) {
+  for (const auto& [lo, hi] :
+       std::vector<std::pair<double, double>>{{0, 1}, {1.414, 2}, {-3, 17}, {1e-5, 3e-5}, {8, 20}}) {
     const auto t = hwsim::plot::nice_ticks(lo, hi);
     CAPTURE(lo);
     CAPTURE(hi);
@@ -427,7 +435,8 @@ TEST_CASE("the CPU kernels give the normals their method defines") {
   };
   const auto angle_deg = [](const V3& v, const std::array<double, 3>& w) {
     const double cx = v.y * w[2] - v.z * w[1], cy = v.z * w[0] - v.x * w[2], cz = v.x * w[1] - v.y * w[0];
-    return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), v.x * w[0] + v.y * w[1] + v.z * w[2]) * 180 / std::numbers::pi;
+    return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), v.x * w[0] + v.y * w[1] + v.z * w[2]) * 180 /
+           std::numbers::pi;
   };
   std::vector<V3> a(17), b(17);
   lerp_sqrt(s, a.data());
@@ -466,8 +475,10 @@ TEST_CASE("speed ratios are baseline time over method time, and a summary file r
   hwsim::claims::SpeedResults r;
   r.compiler = "test";
   r.flags = "-O2";
+  // clang-format off
   r.timings = {{"pow2", "lerp_sqrt", 6.0, 10, {}}, {"pow2", "bisect", 2.5, 10, {}},
                {"triangle", "lerp_sqrt", 4.0, 10, {}}, {"triangle", "angular", 5.0, 10, {}}};
+  // clang-format on
   const auto rs = hwsim::claims::speed_ratios(r);
   REQUIRE(rs.size() == 2);
   CHECK(rs[0].claim == "C3");
@@ -487,8 +498,8 @@ TEST_CASE("speed ratios are baseline time over method time, and a summary file r
     std::ofstream f(dir / "bad.json");
     f << "{\"format\": \"something else\"}";
   }
-  CHECK_THROWS_WITH_AS(hwsim::claims::read_speed((dir / "bad.json").string()),
-                       doctest::Contains("bad.json"), std::runtime_error);
+  CHECK_THROWS_WITH_AS(hwsim::claims::read_speed((dir / "bad.json").string()), doctest::Contains("bad.json"),
+                       std::runtime_error);
   const hwsim::testing::Exit bad = hwsim_shell(dir, "claims --bench '" + (dir / "bad.json").string() + "'");
   CHECK(bad.status == 2);
   CHECK(bad.out.empty());
@@ -505,8 +516,7 @@ TEST_CASE("gate equivalents follow the documented model from the netlist's own c
     if (part.kind == "multiplier" && std::sscanf(part.detail.c_str(), "%d×%d", &a, &b) == 2) expected += 8.0 * a * b;
     if (part.kind == "adder" && std::sscanf(part.detail.c_str(), "%d operands, %d-bit", &k, &n) == 2)
       expected += 7.0 * (k - 1) * n;
-    else if (part.kind == "adder" && std::sscanf(part.detail.c_str(), "%d-bit", &n) == 1)
-      expected += 7.0 * n;
+    else if (part.kind == "adder" && std::sscanf(part.detail.c_str(), "%d-bit", &n) == 1) expected += 7.0 * n;
   }
   CHECK(g.cost.multipliers == 3);
   CHECK(expected > 0);
@@ -587,8 +597,9 @@ TEST_CASE("hwsim report writes well-formed HTML and SVG that reference only file
     }
   }
   CHECK(svgs == 9);
-  for (const char* f : {"approx_inv_sqrt.svg", "approx_h.svg", "approx_arccos.svg", "specular_n10.svg",
-                        "specular_n50.svg", "specular_n100.svg", "frac_bits.svg", "cost_spheres.svg", "cost_teapot.svg"})
+  for (const char* f :
+       {"approx_inv_sqrt.svg", "approx_h.svg", "approx_arccos.svg", "specular_n10.svg", "specular_n50.svg",
+        "specular_n100.svg", "frac_bits.svg", "cost_spheres.svg", "cost_teapot.svg"})
     CHECK(referenced.count(f) == 1);
   // Every claim row is in both documents.
   for (int i = 1; i <= 11; ++i) {

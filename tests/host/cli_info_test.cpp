@@ -4,8 +4,8 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -41,7 +41,8 @@ TEST_CASE("hwsim --version names the version, the commit it was built from and t
   CAPTURE(r.out);
   // A 12-digit commit (with "+changes" for a tree with uncommitted edits),
   // or "unknown" outside a git checkout; then the compiler and build type.
-  CHECK(std::regex_match(r.out, std::regex(R"(hwsim \d+\.\d+ \(commit ([0-9a-f]{12}(\+changes)?|unknown), \S+ [0-9.]+, \w+\)\n)")));
+  CHECK(std::regex_match(
+      r.out, std::regex(R"(hwsim \d+\.\d+ \(commit ([0-9a-f]{12}(\+changes)?|unknown), \S+ [0-9.]+, \w+\)\n)")));
 }
 
 TEST_CASE("hwsim scenes lists every shipped scene with the description its file gives") {

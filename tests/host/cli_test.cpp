@@ -2,10 +2,10 @@
 // shell, its JSON, its interactive `step` session, its errors (exit status 2,
 // one `hwsim:` line on stderr, no file left behind), a user microprogram, the
 // Graphviz netlist and the examples in every --help.
-#include <doctest/doctest.h>
 #include "tests/support/exact.hpp"
 #include "tests/support/hwsim_json.hpp"
 #include "tests/support/hwsim_process.hpp"
+#include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -201,7 +201,8 @@ TEST_CASE("hwsim run labels a vector's rows by pixel and component") {
     REQUIRE(r.status == 0);
     std::vector<std::string> labels;
     const auto l = lines_of(r.out);
-    for (std::size_t i = 3; i < l.size() && l[i].rfind('(', 0) != 0; ++i) labels.push_back(l[i].substr(0, l[i].find(' ')));
+    for (std::size_t i = 3; i < l.size() && l[i].rfind('(', 0) != 0; ++i)
+      labels.push_back(l[i].substr(0, l[i].find(' ')));
     return labels;
   };
   CHECK(first_column("run fig2_6") == std::vector<std::string>{"n.x", "n.y", "n.z"});
@@ -227,7 +228,9 @@ TEST_CASE("hwsim summary names each variant with its parameter, and takes only c
   const auto l = lines_of(r.out);
   const auto col = [](const std::string& line, const std::string& cell) {
     const auto at = line.find(cell);
-    return at == std::string::npos ? at : static_cast<std::size_t>(std::count_if(line.begin(), line.begin() + at, [](char c) { return (c & 0xc0) != 0x80; }));
+    return at == std::string::npos ? at
+                                   : static_cast<std::size_t>(std::count_if(line.begin(), line.begin() + at,
+                                                                            [](char c) { return (c & 0xc0) != 0x80; }));
   };
   const std::size_t variant = col(l.at(0), "variant");
   for (const auto& line : l)
@@ -295,7 +298,8 @@ TEST_CASE("a step session's print and watch take a block's name or a glob") {
   CHECK(r.err == "<stdin>:3: error: no signal matches 'RG9*'\n");
   const auto l = lines_of(r.out);
   std::vector<std::string> names;
-  for (std::size_t i = 1; i < l.size() && l[i].rfind("1: ", 0) != 0; ++i) names.push_back(l[i].substr(0, l[i].find(" = ")));
+  for (std::size_t i = 1; i < l.size() && l[i].rfind("1: ", 0) != 0; ++i)
+    names.push_back(l[i].substr(0, l[i].find(" = ")));
   CHECK(names == std::vector<std::string>{"RG1.q", "RG2.q", "PSm.q", "PSm.sign", "PSm.co"});
   // Displayed when asked for and after the clock: both registers, as
   // loaded from dphi and cos_beta.
@@ -358,8 +362,8 @@ std::size_t line_index(const std::vector<std::string>& lines, const std::string&
 
 // A step session's output lines and its errors; the session must end with
 // status 0 if it has none, 1 if it has.
-std::pair<std::vector<std::string>, std::vector<std::string>> session_lines(const fs::path& dir, const std::string& args,
-                                                                            const std::string& input) {
+std::pair<std::vector<std::string>, std::vector<std::string>>
+session_lines(const fs::path& dir, const std::string& args, const std::string& input) {
   const Result r = hwsim_cli(dir, "step " + args, input);
   CAPTURE(r.out);
   CAPTURE(r.err);
@@ -431,7 +435,8 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
         // s2.16 is the format of x.
         {"a value outside its format", "run fig3_3 --in x=5", {"x", "5", "s2.16"}},
         {"a --scheduling hwsim does not have", "run fig3_3 --scheduling fast", {"--scheduling", "fast"}},
-        {"a missing --microcode file", "run fig3_3 --microcode " + quoted((dir / "no_such.uc").string()),
+        {"a missing --microcode file",
+         "run fig3_3 --microcode " + quoted((dir / "no_such.uc").string()),
          {"no_such.uc"}},
         {"a malformed --vcd-time", "run fig3_3 --vcd-time 100", {"--vcd-time '100': expected FROM:TO"}},
     };
@@ -462,10 +467,10 @@ TEST_CASE("usage and input errors exit with status 2, one hwsim: line on stderr,
   }
   SUBCASE("a malformed microprogram: one file:line: line per mistake") {
     const fs::path uc = dir / "bad.uc";
-    spit(uc, "PSm.load CT2.inc\n"   // 1 fine
-             "FOO.en\n"             // 2 unknown control
-             "# a comment\n"        // 3
-             "PSm.en=3 done\n");    // 4 too wide for a 1-bit control
+    spit(uc, "PSm.load CT2.inc\n" // 1 fine
+             "FOO.en\n"           // 2 unknown control
+             "# a comment\n"      // 3
+             "PSm.en=3 done\n");  // 4 too wide for a 1-bit control
     const Result r = hwsim_cli(dir, "run fig3_3 --microcode " + quoted(uc.string()) + with_vcd);
     const auto l = check_error_lines(r, 2);
     CAPTURE(r.err);
@@ -570,7 +575,8 @@ TEST_CASE("hwsim sweep --json gives the worst sample's inputs, and hwsim run on 
 TEST_CASE("hwsim sweep --blocks names the sample of each block's worst error, and run --blocks repeats it") {
   const fs::path dir = out_dir("sweep_blocks");
   const fs::path csv = dir / "s.csv";
-  Result r = hwsim_cli(dir, "sweep fig3_3 --samples 40 --param coeffs=fitted --blocks --json --csv " + quoted(csv.string()));
+  Result r =
+      hwsim_cli(dir, "sweep fig3_3 --samples 40 --param coeffs=fitted --blocks --json --csv " + quoted(csv.string()));
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   const auto& mul = j["blocks"].at(0)["blocks"].at(0);
@@ -669,12 +675,12 @@ TEST_CASE("a VCD or CSV into folders not there yet makes them, and removes them 
   // A glob that matches nothing: status 2, and the folders it made are gone;
   // a folder that was there before (a) stays.
   r = hwsim_cli(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "e" / "f" / "x.vcd").string()) +
-                     " --vcd-signals 'nomatch*'");
+                         " --vcd-signals 'nomatch*'");
   check_usage_error(r);
   CHECK(contains(r.err, "no signal matches 'nomatch*'"));
   CHECK_FALSE(fs::exists(dir / "e"));
   r = hwsim_cli(dir, "run fig3_3 --in x=0.3 --vcd " + quoted((dir / "a" / "g" / "x.vcd").string()) +
-                     " --vcd-signals 'nomatch*'");
+                         " --vcd-signals 'nomatch*'");
   check_usage_error(r);
   CHECK_FALSE(fs::exists(dir / "a" / "g"));
   CHECK(fs::is_directory(dir / "a" / "b"));
@@ -779,7 +785,8 @@ TEST_CASE("hwsim describe --compiled says what the compiled schedule runs, and -
   CHECK(j["schedule"]["compiled"]["built"] == false);
   const Result cpp = hwsim_cli(dir, "describe fig3_6 --cpp");
   REQUIRE(cpp.status == 0);
-  CHECK(contains(cpp.out, "HWSIM_INLINE void edge(u64* __restrict w, void* const* ctx) {\n  { // fig3_6.RG3 (process tick)"));
+  CHECK(contains(cpp.out,
+                 "HWSIM_INLINE void edge(u64* __restrict w, void* const* ctx) {\n  { // fig3_6.RG3 (process tick)"));
   CHECK(contains(cpp.out, "extern \"C\" void hwsim_inputs("));
   CHECK(contains(cpp.out, "extern \"C\" void hwsim_cycle("));
   // The six inputs (start, cos γ, n, ks R, G, B) commit together, each from

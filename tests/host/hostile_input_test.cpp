@@ -16,11 +16,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <vector>
 #include <filesystem>
 #include <numbers>
 #include <string>
 #include <sys/stat.h>
+#include <vector>
 
 namespace fs = std::filesystem;
 using hwsim::testing::Exit;
@@ -81,8 +81,8 @@ TEST_CASE("a TOML key, table header or array nested 31,000 deep is an error nami
   for (int i = 1; i < 32; ++i) ok += ".b";
   CHECK(contains(scene_error(ok + " = 1\n").problem, "unknown key 'a'"));
   // Dots in strings and comments are not levels.
-  CHECK(contains(scene_error("# " + key + "description = \"" + key.substr(0, 4000) + "\"\n").problem,
-                 "has no objects"));
+  CHECK(
+      contains(scene_error("# " + key + "description = \"" + key.substr(0, 4000) + "\"\n").problem, "has no objects"));
   // Through the command: one line, status 2.
   const fs::path dir = out_dir("deep");
   spit(dir / "deep.toml", key);
@@ -147,12 +147,15 @@ TEST_CASE("an OBJ face of 64,000 corners is cut into a fan of 63,998 triangles f
   CHECK(m.lines.front() == n + 2);
   // A face of more than 255 corners keeps them all: tinyobjloader counts
   // a face's corners in a byte, this reader counts them itself.
-  CHECK(hwsim::render::read_obj(std::string("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf") + [] {
-          std::string f;
-          for (int k = 0; k < 300; ++k) f += " " + std::to_string(1 + k % 4);
-          return f;
-        }() + "\n",
-                                      hwsim::render::kMaxTriangles)
+  CHECK(hwsim::render::read_obj(
+            std::string("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf") +
+                [] {
+                  std::string f;
+                  for (int k = 0; k < 300; ++k) f += " " + std::to_string(1 + k % 4);
+                  return f;
+                }() +
+                "\n",
+            hwsim::render::kMaxTriangles)
             .lines.size() > 0);
 }
 
@@ -257,9 +260,10 @@ TEST_CASE("the scene check holds a material to what the hardware words hold, rou
                        std::invalid_argument);
   // Through the command: status 2, before anything is rendered.
   const fs::path dir = out_dir("kd");
-  spit(dir / "t.toml", screen_scene("[[material]]\nname = \"m\"\nkd = 3.9999999\ndiffuse = [1, 1, 1]\n"
-                                    "[[object]]\nmesh = \"triangle\"\nvertices = [[10, 10, 0], [50, 10, 0], [30, 50, 0]]\n"
-                                    "normals = [[0, 0, 1], [0, 0, 1], [0, 0, 1]]\n"));
+  spit(dir / "t.toml",
+       screen_scene("[[material]]\nname = \"m\"\nkd = 3.9999999\ndiffuse = [1, 1, 1]\n"
+                    "[[object]]\nmesh = \"triangle\"\nvertices = [[10, 10, 0], [50, 10, 0], [30, 50, 0]]\n"
+                    "normals = [[0, 0, 1], [0, 0, 1], [0, 0, 1]]\n"));
   check_input_error(run_hwsim(dir, {"render", "t.toml", "--out", "a.png"}), "t.toml:7: material 'm' under light 1");
   CHECK_FALSE(fs::exists(dir / "a.png"));
 }
@@ -345,10 +349,11 @@ TEST_CASE("a perspective camera's image is at most 4095 wide, a screen camera's 
   CHECK_FALSE(fs::exists(dir / "a.png"));
   CHECK(scene_error("[camera]\nwidth = 4096\n[[object]]\nmesh = \"sphere\"\n").line == 2);
   // A screen camera takes 4096 (one row, so that it is quick).
-  spit(dir / "s.toml", screen_scene("[[object]]\nmesh = \"triangle\"\nvertices = [[0, 0, 0], [4095, 0, 0], [0, 0.4, 0]]\n"
-                                    "normals = [[0, 0, 1], [0, 0, 1], [0, 0, 1]]\n"));
-  const Exit ok = run_hwsim(dir, {"render", "s.toml", "--width", "4096", "--height", "1", "--method", "gouraud",
-                                  "--out", "s.png"});
+  spit(dir / "s.toml",
+       screen_scene("[[object]]\nmesh = \"triangle\"\nvertices = [[0, 0, 0], [4095, 0, 0], [0, 0.4, 0]]\n"
+                    "normals = [[0, 0, 1], [0, 0, 1], [0, 0, 1]]\n"));
+  const Exit ok =
+      run_hwsim(dir, {"render", "s.toml", "--width", "4096", "--height", "1", "--method", "gouraud", "--out", "s.png"});
   CAPTURE(ok.err);
   CHECK(ok.status == 0);
   CHECK(fs::is_regular_file(dir / "s.png"));
@@ -368,7 +373,8 @@ TEST_CASE("a device, a FIFO or a file past its limit is refused as input, before
   check_input_error(run_hwsim(dir, {"run", "fig3_3", "--microcode", "f.toml"}), "f.toml: is a FIFO");
   // One byte past each limit.
   spit(dir / "big.toml", std::string(hwsim::host::io::kSceneLimit + 1, '#'));
-  check_input_error(run_hwsim(dir, {"render", "big.toml"}), "big.toml: is larger than 1 MiB, the limit for a scene file");
+  check_input_error(run_hwsim(dir, {"render", "big.toml"}),
+                    "big.toml: is larger than 1 MiB, the limit for a scene file");
   spit(dir / "big.uc", std::string(hwsim::host::io::kMicroprogramLimit + 1, '#'));
   check_input_error(run_hwsim(dir, {"run", "fig3_3", "--microcode", "big.uc"}),
                     "big.uc: is larger than 1 MiB, the limit for a microprogram");

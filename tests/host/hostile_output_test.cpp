@@ -194,9 +194,9 @@ TEST_CASE("a render interrupted at random points leaves the old outputs or the w
   const fs::path dir = out_dir("interrupted");
   const std::vector<std::string> outs{"o.png", "r.png", "d.png", "r.json", "w.vcd", "w.gtkw"};
   const auto args = [&](const char* brdf) {
-    return std::vector<std::string>{"render", "spheres", "--width", "384", "--height", "128", "--brdf", brdf,
-                                    "--threads", "2", "--out", "o.png", "--ref", "r.png", "--diff", "d.png",
-                                    "--report", "r.json", "--vcd", "w.vcd"};
+    return std::vector<std::string>{"render", "spheres",   "--width",  "384",    "--height", "128",   "--brdf",
+                                    brdf,     "--threads", "2",        "--out",  "o.png",    "--ref", "r.png",
+                                    "--diff", "d.png",     "--report", "r.json", "--vcd",    "w.vcd"};
   };
   // The old set and the new, each rendered once whole.
   std::map<std::string, std::string> old_set, new_set;
@@ -216,7 +216,7 @@ TEST_CASE("a render interrupted at random points leaves the old outputs or the w
   const auto kind = [&](const fs::path& d, const std::string& f) -> int {
     const std::string bytes = slurp(d / f);
     const bool is_old = bytes == old_set[f];
-    bool is_new = f == "r.json" ? nlohmann::json::parse(bytes).value("brdf", "") == "cq2"
+    bool is_new = f == "r.json"   ? nlohmann::json::parse(bytes).value("brdf", "") == "cq2"
                   : f == "w.gtkw" ? contains(bytes, (d / "w.vcd").string())
                                   : bytes == new_set[f];
     return (is_old ? 1 : 0) | (is_new ? 2 : 0); // 3: the same in both (the reference)
@@ -293,8 +293,8 @@ TEST_CASE("a render whose --ref cannot be written keeps none of the outputs it w
   spit(dir / "s.toml", kScene);
   spit(dir / "o.png", "old image");
   fs::create_symlink("/dev/full", dir / "r.png");
-  const Exit x = run_hwsim(dir, {"render", "s.toml", "--out", "o.png", "--diff", "d.png", "--report", "r.json",
-                                 "--vcd", "w.vcd", "--ref", "r.png"});
+  const Exit x = run_hwsim(dir, {"render", "s.toml", "--out", "o.png", "--diff", "d.png", "--report", "r.json", "--vcd",
+                                 "w.vcd", "--ref", "r.png"});
   CHECK(x.status == 2);
   CHECK(contains(x.err, "hwsim: --ref r.png: cannot write r.png: No space left on device"));
   std::string left;

@@ -22,7 +22,7 @@ struct Graph {
   std::map<std::string, std::string> label;            // node id → whole label
   std::set<std::pair<std::string, std::string>> edges; // by instance (or port) name
   std::set<std::pair<std::string, std::string>> dashed;
-  std::vector<std::string> top_clusters;               // the clusters directly under the graph
+  std::vector<std::string> top_clusters; // the clusters directly under the graph
 };
 
 Graph parse(const std::string& dot) {
@@ -66,24 +66,27 @@ Graph graph_of(const std::string& id, const std::map<std::string, std::string>& 
 
 } // namespace
 
-TEST_CASE("Fig. 3.6 is drawn as the figure: its registers, multipliers, adders, PROM, CMP and BK by name, wired as drawn") {
+TEST_CASE(
+    "Fig. 3.6 is drawn as the figure: its registers, multipliers, adders, PROM, CMP and BK by name, wired as drawn") {
   const Graph g = graph_of("fig3_6");
   std::set<std::string> blocks;
   for (const auto& [id, name] : g.name)
     if (id.rfind("n", 0) == 0) blocks.insert(name);
   // The figure's blocks, and the two the implementation adds: the
   // sequencer that loads the registers and the wired n/2 (N2).
-  const std::set<std::string> figure{"RG1", "RG2", "RG3", "RG4", "RG5", "MUL1", "MUL2", "MUL3", "MUL4", "MUL5",
-                                     "Sm1", "Sm2", "PROM", "CMP", "BK", "SEQ", "N2"};
+  const std::set<std::string> figure{"RG1",  "RG2", "RG3", "RG4",  "RG5", "MUL1", "MUL2", "MUL3", "MUL4",
+                                     "MUL5", "Sm1", "Sm2", "PROM", "CMP", "BK",   "SEQ",  "N2"};
   CHECK(blocks == figure);
   CHECK(g.top_clusters.empty()); // one device, no sub-figures
-  // cos γ into RG1, n into RG2; RG2 addresses the PROM of thresholds, which
-  // CMP compares with cos γ; the key passes the square or zero to the
-  // three colour multipliers, each with its ks register.
+                                 // cos γ into RG1, n into RG2; RG2 addresses the PROM of thresholds, which
+                                 // CMP compares with cos γ; the key passes the square or zero to the
+                                 // three colour multipliers, each with its ks register.
+  // clang-format off
   for (const auto& e : std::vector<std::pair<std::string, std::string>>{
            {"cos_gamma", "RG1"}, {"n", "RG2"}, {"RG2", "PROM"}, {"PROM", "CMP"}, {"RG1", "CMP"}, {"RG1", "Sm1"},
            {"Sm1", "MUL1"}, {"MUL1", "Sm2"}, {"Sm2", "MUL2"}, {"MUL2", "BK"}, {"CMP", "BK"}, {"BK", "MUL3"},
            {"BK", "MUL4"}, {"BK", "MUL5"}, {"RG3", "MUL3"}, {"RG4", "MUL4"}, {"RG5", "MUL5"}, {"ks_r", "RG3"}}) {
+    // clang-format on
     CAPTURE(e.first);
     CAPTURE(e.second);
     CHECK(g.edges.count(e) == 1);

@@ -37,7 +37,9 @@ Result run_hwsim(const std::string& test, const std::string& args) {
   return hwsim::testing::hwsim_shell(out_dir(test), args);
 }
 
-json json_of(const std::string& test, const std::string& args) { return hwsim::testing::hwsim_json(out_dir(test), args); }
+json json_of(const std::string& test, const std::string& args) {
+  return hwsim::testing::hwsim_json(out_dir(test), args);
+}
 
 constexpr double kLsb16 = 0x1p-16;
 
@@ -239,7 +241,8 @@ namespace {
 // The whole numbers a sweep drew for input `name`, from its CSV.
 std::set<int> drawn(const std::string& test, const std::string& id, const std::string& name, int samples) {
   const fs::path csv = fs::path(HWSIM_TEST_OUT) / "numbers_test" / (test + ".csv");
-  const Result r = run_hwsim(test, "sweep " + id + " --samples " + std::to_string(samples) + " --csv '" + csv.string() + "'");
+  const Result r =
+      run_hwsim(test, "sweep " + id + " --samples " + std::to_string(samples) + " --csv '" + csv.string() + "'");
   REQUIRE(r.status == 0);
   std::ifstream in(csv);
   std::string line;
@@ -469,8 +472,10 @@ TEST_CASE("hwsim bench --json lists the step for each peer it could not run") {
   const fs::path empty = fs::path(HWSIM_TEST_OUT) / "numbers_test" / "no_peers";
   fs::remove_all(empty);
   fs::create_directories(empty);
-  const json j = json_of("bench_missing", "bench --quick --json --schematic fig3_6 --untraced --clocks 2000 --repeats 1 "
-                                          "--engines hwsim verilator --peers '" + empty.string() + "'");
+  const json j =
+      json_of("bench_missing", "bench --quick --json --schematic fig3_6 --untraced --clocks 2000 --repeats 1 "
+                               "--engines hwsim verilator --peers '" +
+                                   empty.string() + "'");
   REQUIRE(j.contains("missing_steps"));
   CHECK(j["missing_steps"]["verilator"].get<std::string>().find(empty.string()) != std::string::npos);
 }
@@ -525,7 +530,8 @@ TEST_CASE("point labels stay inside the plot area, clear of the tick labels belo
   p.series = {s};
   const std::string svg = hwsim::plot::to_svg(p);
   // The plot area's frame: the first <rect … fill="none" stroke="black"/>.
-  const std::regex frame_re("<rect x=\"([0-9.]+)\" y=\"([0-9.]+)\" width=\"([0-9.]+)\" height=\"([0-9.]+)\" fill=\"none\" stroke=\"black\"");
+  const std::regex frame_re(
+      "<rect x=\"([0-9.]+)\" y=\"([0-9.]+)\" width=\"([0-9.]+)\" height=\"([0-9.]+)\" fill=\"none\" stroke=\"black\"");
   std::smatch m;
   REQUIRE(std::regex_search(svg, m, frame_re));
   const double top = std::stod(m[2]), bottom = top + std::stod(m[4]);
@@ -533,8 +539,8 @@ TEST_CASE("point labels stay inside the plot area, clear of the tick labels belo
   std::size_t labels = 0;
   for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label_re); it != std::sregex_iterator(); ++it) {
     const double y = std::stod((*it)[2]);
-    CHECK(y <= bottom - 2);     // above the x axis, so clear of its tick labels
-    CHECK(y - 11 >= top);       // and below the frame's top
+    CHECK(y <= bottom - 2); // above the x axis, so clear of its tick labels
+    CHECK(y - 11 >= top);   // and below the frame's top
     ++labels;
   }
   CHECK(labels == 6);

@@ -9,18 +9,18 @@
 #include "blocks/benches/catalogue.hpp"
 #include "blocks/benches/ch3/angular_setup.hpp"
 #include "blocks/benches/ch4/fig4_10.hpp"
-#include "hwsim/core/clock.hpp"
-#include "host/render/hardware_shader.hpp"
 #include "host/image/image.hpp"
+#include "host/render/hardware_shader.hpp"
 #include "host/render/raster.hpp"
 #include "host/render/reference.hpp"
 #include "host/render/scene.hpp"
+#include "hwsim/core/clock.hpp"
 #include "tests/support/gtkwave.hpp"
 #include "tests/support/hwsim_process.hpp"
 #include "tests/support/vcd_reader.hpp"
 
-#include <fmt/format.h>
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -412,9 +412,9 @@ TEST_CASE("a small scene through every method and model stays within the derived
     const char* brdf;
   };
   const std::vector<Case> cases{
-      {"baseline", "phong"},  {"baseline", "blinn"},  {"baseline", "cq2"},    {"baseline", "cq7"},
+      {"baseline", "phong"},  {"baseline", "blinn"},  {"baseline", "cq2"},     {"baseline", "cq7"},
       {"baseline", "lyon4"},  {"baseline", "lyon8"},  {"baseline", "schlick"}, {"bisect", "blinn"},
-      {"quadratic", "blinn"}, {"quadratic", "phong"}, {"fwd-diff", "lyon8"},  {"angular", "blinn"},
+      {"quadratic", "blinn"}, {"quadratic", "phong"}, {"fwd-diff", "lyon8"},   {"angular", "blinn"},
       {"angular", "phong"},   {"angular", "cq2"},     {"angular", "schlick"},
   };
   for (const Case& c : cases) {
@@ -493,7 +493,8 @@ namespace {
 r::Scene flat_plane(const std::string& name, const std::string& camera, int size) {
   const std::string text = "name = \"" + name + "\"\n[camera]\n" + camera +
                            "[[light]]\ndirection = [0.3, 1, 0.5]\n[[material]]\nname = \"m\"\nn = 10\n"
-                           "[[object]]\nmesh = \"plane\"\nsize = " + std::to_string(size) + "\nsubdivisions = 2\n";
+                           "[[object]]\nmesh = \"plane\"\nsize = " +
+                           std::to_string(size) + "\nsubdivisions = 2\n";
   return r::parse_scene(text, name + ".toml");
 }
 
@@ -504,8 +505,10 @@ TEST_CASE("spans longer than 256 pixels run as segments and shade as the referen
   // squares a side: spans of ~300 pixels, cut into two segments each. Flat
   // normals under a directional light make every pixel's exact value the
   // same, so a cut must not show.
-  const r::Scene scene = flat_plane("wide", "position = [0, 20, 0]\ntarget = [0, 0, 0]\nup = [0, 0, -1]\nfov = 4\n"
-                                             "width = 600\nheight = 24\n", 40);
+  const r::Scene scene = flat_plane("wide",
+                                    "position = [0, 20, 0]\ntarget = [0, 0, 0]\nup = [0, 0, -1]\nfov = 4\n"
+                                    "width = 600\nheight = 24\n",
+                                    40);
   const auto tris = r::transform(scene);
   const auto spans = r::walk_triangles(tris);
   const r::Frame ref = r::render_spans(scene, tris, spans, r::reference_factory(), 1, distant());
@@ -538,8 +541,8 @@ TEST_CASE("Gouraud is exact on a flat plane, and the adaptive rules differ on it
   for (auto rule : {r::AdaptiveRule::literal, r::AdaptiveRule::corrected}) {
     auto counts = std::make_shared<r::AdaptiveCounts>();
     (void)r::render_spans(
-        scene, tris, spans, [&] { return std::make_unique<r::AdaptiveShader>(r::ReferenceOptions{}, rule, counts); },
-        1, distant());
+        scene, tris, spans, [&] { return std::make_unique<r::AdaptiveShader>(r::ReferenceOptions{}, rule, counts); }, 1,
+        distant());
     if (rule == r::AdaptiveRule::literal) {
       CHECK(counts->gouraud_spans == 0);
       CHECK(counts->phong_spans > 0);
@@ -555,8 +558,9 @@ TEST_CASE("Gouraud is exact on a flat plane, and the adaptive rules differ on it
 TEST_CASE("hwsim render writes the images and a report with every documented field") {
   const fs::path dir = out_dir("report");
   write_scene(dir);
-  const Result res = run_hwsim(dir, "render hwtest.toml --method angular --brdf cq2 --out a.png --ref b.png --diff c.png "
-                                "--report r.json --threads 2");
+  const Result res =
+      run_hwsim(dir, "render hwtest.toml --method angular --brdf cq2 --out a.png --ref b.png --diff c.png "
+                     "--report r.json --threads 2");
   REQUIRE(res.status == 0);
   CHECK(res.err.empty());
   CHECK(res.out.find("PSNR") != std::string::npos);
@@ -567,7 +571,8 @@ TEST_CASE("hwsim render writes the images and a report with every documented fie
     CHECK_MESSAGE(j.contains(k), std::string(k));
   for (const char* k : {"psnr", "nmse", "mnse_thesis", "mnse_zero_denominator", "rmse", "max_abs", "over_1", "over_4"})
     CHECK_MESSAGE(j["metrics"].contains(k), std::string(k));
-  for (const char* k : {"wall_s", "clocks_per_s", "pixels_per_s", "threads"}) CHECK_MESSAGE(j["sim"].contains(k), std::string(k));
+  for (const char* k : {"wall_s", "clocks_per_s", "pixels_per_s", "threads"})
+    CHECK_MESSAGE(j["sim"].contains(k), std::string(k));
   for (const char* k : {"image", "reference", "diff"}) CHECK_MESSAGE(j["outputs"].contains(k), std::string(k));
   CHECK(j["scene"] == "hwtest");
   CHECK(j["width"] == 80);
@@ -586,8 +591,8 @@ TEST_CASE("hwsim render writes the images and a report with every documented fie
   CHECK(j["reference"]["wall_s"].get<double>() <= j["time"]["reference_s"].get<double>());
   CHECK(res.out.find(" in all (set-up ") != std::string::npos);
   CHECK(res.out.find(", simulation ") != std::string::npos);
-  CHECK(j["clocks"].get<double>() == doctest::Approx(j["clocks_per_pixel"].get<double>() *
-                                                     j["shaded_pixels"].get<double>()));
+  CHECK(j["clocks"].get<double>() ==
+        doctest::Approx(j["clocks_per_pixel"].get<double>() * j["shaded_pixels"].get<double>()));
   // The image on disk is the one the metrics describe.
   const r::Image a = r::read_image(dir / "a.png"), b = r::read_image(dir / "b.png");
   CHECK(r::compare(b, a, nullptr).overall.max_abs == j["metrics"]["max_abs"].get<int>());
@@ -598,7 +603,8 @@ TEST_CASE("hwsim render says which schedule ran; without a C++ compiler it runs 
   write_scene(dir);
   const Result lanes = run_hwsim(dir, "render hwtest.toml --out a.png --report a.json --threads 1");
   REQUIRE(lanes.status == 0);
-  CHECK(lanes.out.find("  schedule: compiled, 8 spans at a time in lock-step lanes (its library ") != std::string::npos);
+  CHECK(lanes.out.find("  schedule: compiled, 8 spans at a time in lock-step lanes (its library ") !=
+        std::string::npos);
   const auto ja = nlohmann::json::parse(slurp(dir / "a.json"));
   CHECK(ja["sim"]["schedule"] == "compiled");
   CHECK(ja["sim"]["lanes"] == 8);
@@ -659,7 +665,7 @@ TEST_CASE("a VCD window traces only the spans touching it, passes the strict rea
   write_scene(dir);
   const int x0 = 16, y0 = 20, x1 = 19, y1 = 21;
   const Result res = run_hwsim(dir, "render hwtest.toml --method baseline --brdf cq2 --report r.json --vcd w.vcd "
-                                "--vcd-window 16,20,19,21 --threads 1");
+                                    "--vcd-window 16,20,19,21 --threads 1");
   REQUIRE(res.status == 0);
   const auto j = nlohmann::json::parse(slurp(dir / "r.json"));
   // The spans touching the window, counted here from the edge walk.
@@ -810,7 +816,8 @@ TEST_CASE("hwsim render --blocks checks fig4_10's blocks over the frame on one i
   }
 }
 
-TEST_CASE("hwsim render says NMSE and MNSE are undefined over a reference with no deviation, and when nothing is covered") {
+TEST_CASE(
+    "hwsim render says NMSE and MNSE are undefined over a reference with no deviation, and when nothing is covered") {
   // A flat square under a directional light, seen by a distant viewer: the
   // same shade at every covered pixel, so the reference equals its mean
   // everywhere and both ratios divide by zero (0/0: no error either).
@@ -842,6 +849,7 @@ TEST_CASE("hwsim render --help explains the command with examples") {
   const fs::path dir = out_dir("help");
   const Result res = run_hwsim(dir, "render --help");
   CHECK(res.status == 0);
-  for (const char* k : {"--method", "--brdf", "--vcd-window", "--threads", "--ref-interp", "Examples:", "hwsim render spheres"})
+  for (const char* k :
+       {"--method", "--brdf", "--vcd-window", "--threads", "--ref-interp", "Examples:", "hwsim render spheres"})
     CHECK_MESSAGE(res.out.find(k) != std::string::npos, std::string(k));
 }

@@ -157,10 +157,8 @@ r::Mesh sphere_mesh(int stacks, int slices) {
     const dvec3 &A = m.positions[a], &B = m.positions[b], &C = m.positions[c];
     const dvec3 n = glm::cross(B - A, C - A);
     if (glm::length(n) < 1e-12) return; // the pole's degenerate halves
-    if (glm::dot(n, A + B + C) > 0)
-      m.triangles.push_back({a, b, c});
-    else
-      m.triangles.push_back({a, c, b});
+    if (glm::dot(n, A + B + C) > 0) m.triangles.push_back({a, b, c});
+    else m.triangles.push_back({a, c, b});
   };
   for (int i = 0; i < stacks; ++i)
     for (int j = 0; j < slices; ++j) {
@@ -275,8 +273,8 @@ TEST_CASE("the end normal at a vertex that begins a span is that vertex's normal
   CHECK(near(row->nl, t.v[2].normal, 1e-12));
   CHECK(row->zl == doctest::Approx(40));
   // A flat top: its top-left vertex is covered and begins the first span.
-  const r::ScreenTriangle f = screen_triangle({10, 5, 1}, {40, 5, 2}, {20, 30, 3}, glm::normalize(dvec3(1, 0, 1)),
-                                              {0, 0, 1}, {0, 1, 0});
+  const r::ScreenTriangle f =
+      screen_triangle({10, 5, 1}, {40, 5, 2}, {20, 30, 3}, glm::normalize(dvec3(1, 0, 1)), {0, 0, 1}, {0, 1, 0});
   spans.clear();
   r::walk_triangle(f, 0, spans);
   REQUIRE(!spans.empty());
@@ -289,10 +287,11 @@ TEST_CASE("the end normal at a vertex that begins a span is that vertex's normal
 TEST_CASE("two triangles sharing an edge cover each pixel of their quadrilateral exactly once") {
   // The thesis triangle and its neighbour across the long side AB, and quads
   // split along either diagonal (x-major and y-major edges, both directions).
-  const std::vector<std::vector<P>> quads = {
-      {{200, 30}, {300, 140}, {100, 160}, {80, 40}}, {{5, 5}, {90, 12}, {70, 60}, {8, 40}},
-      {{50, 2}, {97, 50}, {50, 97}, {3, 50}},        {{10, 10}, {90, 10}, {90, 11}, {10, 90}},
-      {{3, 20}, {96, 3}, {80, 30}, {20, 96}}};
+  const std::vector<std::vector<P>> quads = {{{200, 30}, {300, 140}, {100, 160}, {80, 40}},
+                                             {{5, 5}, {90, 12}, {70, 60}, {8, 40}},
+                                             {{50, 2}, {97, 50}, {50, 97}, {3, 50}},
+                                             {{10, 10}, {90, 10}, {90, 11}, {10, 90}},
+                                             {{3, 20}, {96, 3}, {80, 30}, {20, 96}}};
   for (const auto& q : quads)
     for (int diag = 0; diag < 2; ++diag) {
       const auto v = [&](int k) { return dvec3(q[(k + diag) % 4].x, q[(k + diag) % 4].y, 0); };
@@ -374,10 +373,8 @@ TEST_CASE("the pixel at the shared vertex of a closed fan belongs to exactly one
 
 TEST_CASE("a vertex outside the 12-bit screen address range is rejected with an error") {
   std::vector<r::Span> spans;
-  CHECK_THROWS_AS(r::walk_triangle(screen_triangle({0, 0, 0}, {4096, 10, 0}, {5, 20, 0}), 0, spans),
-                  std::out_of_range);
-  CHECK_THROWS_AS(r::walk_triangle(screen_triangle({-1, 0, 0}, {40, 10, 0}, {5, 20, 0}), 0, spans),
-                  std::out_of_range);
+  CHECK_THROWS_AS(r::walk_triangle(screen_triangle({0, 0, 0}, {4096, 10, 0}, {5, 20, 0}), 0, spans), std::out_of_range);
+  CHECK_THROWS_AS(r::walk_triangle(screen_triangle({-1, 0, 0}, {40, 10, 0}, {5, 20, 0}), 0, spans), std::out_of_range);
   CHECK_NOTHROW(r::walk_triangle(screen_triangle({0, 0, 0}, {4095, 4095, 0}, {0, 4095, 0}), 0, spans));
   r::Scene s;
   s.camera.kind = "screen";
@@ -734,8 +731,8 @@ TEST_CASE("a PNG written through libpng is 8-bit RGB sRGB, reads back identical 
     std::ifstream in(path, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
-  const unsigned char header[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-                                  0,    0,   0,   7,   0,    0,    0,    5,    8, 2, 0, 0, 0};
+  const unsigned char header[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D',
+                                  'R',  0,   0,   0,   7,    0,    0,    0,    5, 8, 2, 0,  0,   0};
   REQUIRE(bytes.size() > sizeof header);
   CHECK(bytes.compare(0, sizeof header, reinterpret_cast<const char*>(header), sizeof header) == 0);
   // An sRGB chunk before the image data says how to display the levels.

@@ -11,6 +11,7 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,7 +20,6 @@
 #include <set>
 #include <string>
 #include <sys/wait.h>
-#include <array>
 #include <utility>
 
 namespace fs = std::filesystem;
@@ -60,8 +60,8 @@ TEST_CASE("the render's VCD host scope names the image pixel the frame buffer ta
     REQUIRE(y < height);
     CHECK(word("host.pixel", t - 1) == static_cast<std::uint64_t>(y * width + x));
     CHECK(word("host.x", t - 1) == word("host.x0", t - 1) + word("host.i", t - 1) - word("host.i0", t - 1));
-    taken[{y, x}].insert({word("fig4_10.BVIK.Q8.x.p", t - 1), word("fig4_10.BVIK.Q8.y.p", t - 1),
-                          word("fig4_10.BVIK.Q8.z.p", t - 1)});
+    taken[{y, x}].insert(
+        {word("fig4_10.BVIK.Q8.x.p", t - 1), word("fig4_10.BVIK.Q8.y.p", t - 1), word("fig4_10.BVIK.Q8.z.p", t - 1)});
   }
   CHECK(strobes > 10);
   std::ifstream rj(dir / "r.json");

@@ -87,13 +87,13 @@ TEST_CASE("the synthesis data file reads into methods with their clocks per pixe
 TEST_CASE("a synthesis data file without a field, or not JSON, is refused with the file and the field named") {
   std::string broken = kData;
   broken.replace(broken.find("\"luts\": 720"), 11, "\"lut\": 720");
-  CHECK_THROWS_WITH_AS(report::read_synth_data(broken, "data.json"), "data.json: methods[1]: no field synth.design.luts",
-                       report::SynthDataError);
+  CHECK_THROWS_WITH_AS(report::read_synth_data(broken, "data.json"),
+                       "data.json: methods[1]: no field synth.design.luts", report::SynthDataError);
   CHECK_THROWS_AS(report::read_synth_data("{", "data.json"), report::SynthDataError);
   std::string negative = kData;
   negative.replace(negative.find("\"carries\": 300"), 14, "\"carries\": -3");
-  CHECK_THROWS_WITH_AS(report::read_synth_data(negative, "x.json"), "x.json: methods[0]: synth.design.carries is not a count",
-                       report::SynthDataError);
+  CHECK_THROWS_WITH_AS(report::read_synth_data(negative, "x.json"),
+                       "x.json: methods[0]: synth.design.carries is not a count", report::SynthDataError);
 }
 
 TEST_CASE("the hardware section shows cells, Fmax and rate beside the estimate, its error, and the claims per area") {
@@ -103,8 +103,9 @@ TEST_CASE("the hardware section shows cells, Fmax and rate beside the estimate, 
   CAPTURE(md);
   // Cells, the fit without the pins, Fmax, rate (60 MHz / 1 clock), the
   // estimate (76 kGE) and LUT4 per kGE (720 / 76 = 9.47).
-  CHECK(has(md, "| bisect + cq2 | 720 | 250 | 400 | 12 | 4096 | no: logic cells: 9000 needed, 7680 available | not placed | "
-                "≤ 60.0 | BVcos (ice40-hx8k) | 1.00 | ≤ 60 | 76.0 | 9.5 |"));
+  CHECK(has(
+      md, "| bisect + cq2 | 720 | 250 | 400 | 12 | 4096 | no: logic cells: 9000 needed, 7680 available | not placed | "
+          "≤ 60.0 | BVcos (ice40-hx8k) | 1.00 | ≤ 60 | 76.0 | 9.5 |"));
   CHECK(has(md, "| conventional + cq2 | 1000 | 300 | 200 | 20 | 0 | fits | 50.0 | — | — | 1.00 | 50 | 100.0 | 10.0 |"));
   // The parts: each with its device (the fallback marked), the unplaced one named "neither".
   CHECK(has(md, "| BVcos | cos_gamma | ice40-hx8k | 300 | 0 | 60.0 | bisect + cq2 |"));

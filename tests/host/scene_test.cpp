@@ -6,8 +6,8 @@
 #include "host/render/scene.hpp"
 #include "tests/support/hwsim_process.hpp"
 
-#include <fmt/format.h>
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -253,8 +253,8 @@ TEST_CASE("a torus is closed with Euler characteristic 0 and normals off its cor
 TEST_CASE("a plane is a subdivided square facing +y") {
   const Mesh m = make_plane(4, 3);
   check_unit_normals(m);
-  CHECK(m.positions.size() == 16u);  // (3 + 1)²
-  CHECK(m.triangles.size() == 18u);  // 2·3²
+  CHECK(m.positions.size() == 16u);    // (3 + 1)²
+  CHECK(m.triangles.size() == 18u);    // 2·3²
   CHECK(euler_characteristic(m) == 1); // a disc
   CHECK(misoriented(m) == 0);
   for (std::size_t i = 0; i < m.positions.size(); ++i) {
@@ -325,8 +325,7 @@ TEST_CASE("a triangle keeps its vertices and normalises its normals") {
   CHECK(near(m.normals[0], {0, 0, 1}));
   CHECK(near(m.normals[1], {0.6, 0, 0.8}));
   CHECK(near(m.normals[2], {0, 1, 0}));
-  CHECK_THROWS_AS(make_triangle({dvec3(0), dvec3(1), dvec3(2)}, {dvec3(0), dvec3(1), dvec3(1)}),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(make_triangle({dvec3(0), dvec3(1), dvec3(2)}, {dvec3(0), dvec3(1), dvec3(1)}), std::invalid_argument);
 }
 
 TEST_CASE("mesh builders reject parameters that make no mesh") {
@@ -428,7 +427,8 @@ TEST_CASE("an unknown key is an error naming its line and the likely key") {
 }
 
 TEST_CASE("an undefined material is an error on the line that names it") {
-  const SceneError e = error_of("[[material]]\nname = \"silver\"\n\n[[object]]\nmesh = \"torus\"\nmaterial = \"gold\"\n");
+  const SceneError e =
+      error_of("[[material]]\nname = \"silver\"\n\n[[object]]\nmesh = \"torus\"\nmaterial = \"gold\"\n");
   CHECK(std::string(e.what()) == "t.toml:6: material 'gold' is not defined");
 }
 
@@ -470,8 +470,9 @@ TEST_CASE("each reader error names the file and the right line") {
       {"\n\n[[object]]\nname = \"x\"\n", 3, "exactly one of 'mesh'"},
       {"[[object]]\nmesh = \"spere\"\n", 2, "unknown mesh 'spere' (did you mean 'sphere'?): the built-ins are"},
       {"[[object]]\nmesh = \"sphere\"\nmajor = 2\n", 3, "key 'major' does not apply to a sphere"},
-      {"[[object]]\nmesh = \"sphere\"\nradius = 1\nsegmnets = 8\n", 4, "unknown key 'segmnets' in [[object]] (did you "
-                                                                          "mean 'segments'?)"},
+      {"[[object]]\nmesh = \"sphere\"\nradius = 1\nsegmnets = 8\n", 4,
+       "unknown key 'segmnets' in [[object]] (did you "
+       "mean 'segments'?)"},
       {"[[object]]\nmesh = \"sphere\"\nsegments = 2\n", 3, "'segments' must be in 3 … 1024, not 2"},
       {"[[object]]\nmesh = \"torus\"\nmajor = 1\nminor = 1\n", 4, "torus 'minor' (1) must be less than 'major' (1)"},
       {"[[object]]\nmesh = \"teapot\"\ntessellation = 0\n", 3, "'tessellation' must be in 1 … 64, not 0"},
@@ -592,8 +593,7 @@ TEST_CASE("OBJ faces of no area are left out, so a repeated pole without a norma
   std::string obj;
   for (int j = 0; j < 4; ++j) obj += "v 0 1 0\n";
   obj += "v 1 0 0\nv 0 0 -1\nv -1 0 0\nv 0 0 1\n";
-  for (int j = 0; j < 4; ++j)
-    obj += fmt::format("f {} {} {} {}\n", 1 + j, 1 + (j + 1) % 4, 5 + (j + 1) % 4, 5 + j);
+  for (int j = 0; j < 4; ++j) obj += fmt::format("f {} {} {} {}\n", 1 + j, 1 + (j + 1) % 4, 5 + (j + 1) % 4, 5 + j);
   const Mesh m = load_scene(obj_scene(dir, "cone.obj", obj).string()).objects.at(0).mesh;
   CHECK(m.triangles.size() == 4u);
   check_unit_normals(m);

@@ -81,7 +81,8 @@ TEST_CASE("a decimal is rounded to the signal's format half to even, and kept ex
   // 1000 in s9.16 (range ±256) stays 1000·2^16, not wrapped or clamped.
   CHECK(decimal_raw("1000", Format::s(25, 16), raw));
   CHECK(raw == static_cast<i128>(1000) * 65536);
-  for (const char* bad : {"", "-", "1e", "0x10", "loop", "1.2.3", "1,5"}) CHECK_FALSE(decimal_raw(bad, Format::u(8, 0), raw));
+  for (const char* bad : {"", "-", "1e", "0x10", "loop", "1.2.3", "1,5"})
+    CHECK_FALSE(decimal_raw(bad, Format::u(8, 0), raw));
 }
 
 TEST_CASE("conditions compare decimals, raw bits and microcode labels as a reader of Fig. 3.3's words expects") {

@@ -13,8 +13,8 @@
 
 #include <cstdint>
 #include <exception>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace hwsim;
@@ -97,8 +97,7 @@ std::pair<schematics::Values, std::uint64_t> other_inputs(const std::string& id,
     try {
       auto run = build(id, {});
       return {v, run.top->run(v)};
-    } catch (const std::exception&) {
-    }
+    } catch (const std::exception&) {}
   }
   return {in, n};
 }

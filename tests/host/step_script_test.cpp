@@ -1,8 +1,8 @@
 // `hwsim step` driven by a script on standard input, through the shell:
 // output on stdout, errors and failed expectations on stderr naming their
 // line, and exit status 1 when anything failed.
-#include <doctest/doctest.h>
 #include "tests/support/hwsim_process.hpp"
+#include <doctest/doctest.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -18,7 +18,8 @@ namespace {
 using Result = hwsim::testing::Exit;
 
 Result step(const std::string& test, const std::string& args, const std::string& script) {
-  const Result x = hwsim::testing::hwsim_shell(hwsim::testing::test_dir("step_script_test", test), "step " + args, script);
+  const Result x =
+      hwsim::testing::hwsim_shell(hwsim::testing::test_dir("step_script_test", test), "step " + args, script);
   REQUIRE(x.signal == 0);
   return x;
 }

@@ -10,8 +10,8 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <fstream>
 #include <csignal>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -56,7 +56,8 @@ std::size_t starting(const std::vector<std::string>& lines, const std::string& p
 }
 
 // Checks each (i, text): line i of `lines` is `text`.
-void check_lines(const std::vector<std::string>& lines, std::initializer_list<std::pair<std::size_t, std::string>> expect) {
+void check_lines(const std::vector<std::string>& lines,
+                 std::initializer_list<std::pair<std::size_t, std::string>> expect) {
   for (const auto& [i, text] : expect) {
     CAPTURE(i);
     CHECK(lines.at(i) == text);
@@ -100,8 +101,9 @@ TEST_CASE("a watchpoint stops at every change of its signal and shows the old an
   Script s("fig3_3", {{"x", {0.3}}});
   auto l = s.run("watch CT2.q\nrun\nrun\nrun\nrun\n");
   CHECK(l[0] == "watchpoint 1: CT2.q");
-  const std::vector<std::string> hits = {"watchpoint 1: CT2.q = 0 (0x0) → 1 (0x1)", "watchpoint 1: CT2.q = 1 (0x1) → 2 (0x2)",
-                                         "watchpoint 1: CT2.q = 2 (0x2) → 3 (0x3)", "watchpoint 1: CT2.q = 3 (0x3) → 0 (0x0)"};
+  const std::vector<std::string> hits = {
+      "watchpoint 1: CT2.q = 0 (0x0) → 1 (0x1)", "watchpoint 1: CT2.q = 1 (0x1) → 2 (0x2)",
+      "watchpoint 1: CT2.q = 2 (0x2) → 3 (0x3)", "watchpoint 1: CT2.q = 3 (0x3) → 0 (0x0)"};
   std::vector<std::string> seen;
   for (const auto& line : l)
     if (line.rfind("watchpoint 1: CT2.q =", 0) == 0) seen.push_back(line);
@@ -160,10 +162,13 @@ TEST_CASE("print shows a word as a decimal, in hex, in binary, as its raw intege
   // MS.y after clock 1 = A = −9437 / 2^16: 0x1ffdb23 in its 25 bits (s9.16).
   Script s("fig3_3", {{"x", {0.3}}});
   const auto l = s.run("step\nprint MS.y\nprint/x MS.y\nprint/b MS.y\nprint/d MS.y\nprint/all MS.y\np/f CT2.q\n");
-  const std::vector<std::string> want = {"MS.y = -0.143997192 (0x1ffdb23 s9.16)", "MS.y = 0x1ffdb23",
-                                         "MS.y = 0b1111111111101101100100011", "MS.y = -9437",
-                                         "MS.y = -0.143997192  raw -9437  0x1ffdb23  0b1111111111101101100100011  s9.16",
-                                         "CT2.q = 1 (0x1)"};
+  const std::vector<std::string> want = {
+      "MS.y = -0.143997192 (0x1ffdb23 s9.16)",
+      "MS.y = 0x1ffdb23",
+      "MS.y = 0b1111111111101101100100011",
+      "MS.y = -9437",
+      "MS.y = -0.143997192  raw -9437  0x1ffdb23  0b1111111111101101100100011  s9.16",
+      "CT2.q = 1 (0x1)"};
   CHECK(std::vector<std::string>(l.end() - 6, l.end()) == want);
   s.run("print/z MS.y\nstep/x\n");
   CHECK(s.err.str() == "<stdin>:8: error: no format '/z' (/f decimal, /x hex, /b binary, /d raw integer, /all)\n"

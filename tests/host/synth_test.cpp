@@ -42,7 +42,8 @@ void spit(const fs::path& p, const std::string& text) {
 void require_tools(bool place) {
   REQUIRE_MESSAGE(on_path("yosys"), "yosys is not installed: install it (scripts/setup.sh test does)");
   if (place)
-    REQUIRE_MESSAGE(on_path("nextpnr-ice40"), "nextpnr-ice40 is not installed: install it (scripts/setup.sh test does)");
+    REQUIRE_MESSAGE(on_path("nextpnr-ice40"),
+                    "nextpnr-ice40 is not installed: install it (scripts/setup.sh test does)");
 }
 
 // q = a·b + c, registered: the product's 16 bits (unsigned 8×8, exact) plus a
@@ -204,8 +205,9 @@ TEST_CASE("nine 8×8 products need nine SB_MAC16s, one more than the UP5K has: r
   std::string v = "module nine (input clk, input [143:0] a, input [71:0] b, output [143:0] p);\n";
   for (int i = 0; i < 9; ++i)
     v += "  multiplier #(.WA(16), .FA(0), .SA(0), .WB(8), .FB(0), .SB(0), .WP(16), .FP(0), .SP(0), .QUANT(0), .OVF(0), "
-         ".LATENCY(1)) MUL" + std::to_string(i) + " (.clk(clk), .a(a[" + std::to_string(16 * i + 15) + ":" +
-         std::to_string(16 * i) + "]), .b(b[" + std::to_string(8 * i + 7) + ":" + std::to_string(8 * i) + "]), .p(p[" +
+         ".LATENCY(1)) MUL" +
+         std::to_string(i) + " (.clk(clk), .a(a[" + std::to_string(16 * i + 15) + ":" + std::to_string(16 * i) +
+         "]), .b(b[" + std::to_string(8 * i + 7) + ":" + std::to_string(8 * i) + "]), .p(p[" +
          std::to_string(16 * i + 15) + ":" + std::to_string(16 * i) + "]));\n";
   v += "endmodule\n";
   spit(dir / "nine.v", v);

@@ -42,7 +42,9 @@ int run(const std::string& args) {
   return WEXITSTATUS(rc);
 }
 
-bool has(const std::vector<std::string>& l, const std::string& s) { return std::find(l.begin(), l.end(), s) != l.end(); }
+bool has(const std::vector<std::string>& l, const std::string& s) {
+  return std::find(l.begin(), l.end(), s) != l.end();
+}
 
 } // namespace
 

@@ -35,7 +35,11 @@ std::filesystem::path scratch(const char* name) {
 } // namespace
 
 TEST_CASE("a child's standard output and error reach this process through pipes, with its exit status") {
-  Child started({{"/bin/sh", "-c", "printf out; printf err >&2; exit 3"}, false, {}, Stream::inherit(), Stream::pipe(),
+  Child started({{"/bin/sh", "-c", "printf out; printf err >&2; exit 3"},
+                 false,
+                 {},
+                 Stream::inherit(),
+                 Stream::pipe(),
                  Stream::pipe()});
   const pid_t pid = started.pid();
   Child c(std::move(started)); // the child and its pipes move with it
@@ -51,8 +55,10 @@ TEST_CASE("a child's standard output and error reach this process through pipes,
 
 TEST_CASE("a child's input is a pipe this process writes and closes; its output a file, errors after it") {
   const auto d = scratch("pipe-in");
+  // clang-format off
   Child c({{"sh", "-c", "cat; echo done >&2"}, true, d.string(), Stream::pipe(), Stream::file((d / "log").string()),
            Stream::same_as_out()});
+  // clang-format on
   REQUIRE(c.started());
   CHECK(c.from_out() == -1);
   const std::string text = "words\n";

@@ -20,7 +20,6 @@
 #include "blocks/primitives/register.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
-#include "blocks/benches/catalogue.hpp"
 #include "host/cli/cli_support.hpp"
 #include "host/cli/trace.hpp"
 #include "hwsim/core/clock.hpp"
@@ -79,13 +78,25 @@ struct Zoo : Module {
   Input bit0{*this, "bit0", Format::bit()}, bit1{*this, "bit1", Format::bit()}, bit2{*this, "bit2", Format::bit()};
   Input wa{*this, "wa", Format::s(40, 30)}, wb{*this, "wb", Format::s(30, 20)}, wu{*this, "wu", Format::u(30, 20)};
   Input sel{*this, "sel", Format::u(2, 0)}, addr{*this, "addr", Format::u(3, 0)}, ld{*this, "ld", Format::u(5, 0)};
-  Multiplier even{*this, "MULe", Format::s(12, 8), Format::s(10, 6), Format::s(9, 5), Quant::round_half_even, Overflow::saturate};
-  Multiplier up{*this, "MULu", Format::s(12, 8), Format::s(10, 6), Format::s(9, 5), Quant::round_half_up, Overflow::wrap};
-  Multiplier trunc{*this, "MULt", Format::s(12, 8), Format::u(9, 4), Format::u(8, 2), Quant::truncate, Overflow::saturate};
-  Multiplier piped{*this, "MULp", Format::s(12, 8), Format::s(10, 6), Format::s(9, 5), Quant::round_half_even, Overflow::saturate, 2};
+  Multiplier even{
+      *this, "MULe", Format::s(12, 8), Format::s(10, 6), Format::s(9, 5), Quant::round_half_even, Overflow::saturate};
+  Multiplier up{*this,         "MULu", Format::s(12, 8), Format::s(10, 6), Format::s(9, 5), Quant::round_half_up,
+                Overflow::wrap};
+  Multiplier trunc{*this,           "MULt",          Format::s(12, 8),  Format::u(9, 4),
+                   Format::u(8, 2), Quant::truncate, Overflow::saturate};
+  Multiplier piped{
+      *this, "MULp", Format::s(12, 8), Format::s(10, 6), Format::s(9, 5), Quant::round_half_even, Overflow::saturate,
+      2};
   // Products of 70 bits: the 128-bit path.
-  Multiplier wide{*this, "MULw", Format::s(40, 30), Format::s(30, 20), Format::s(32, 12), Quant::round_half_even, Overflow::saturate};
-  Multiplier widest{*this, "MULv", Format::s(40, 30), Format::u(30, 20), Format::u(64, 30), Quant::round_half_up, Overflow::wrap};
+  Multiplier wide{*this,
+                  "MULw",
+                  Format::s(40, 30),
+                  Format::s(30, 20),
+                  Format::s(32, 12),
+                  Quant::round_half_even,
+                  Overflow::saturate};
+  Multiplier widest{
+      *this, "MULv", Format::s(40, 30), Format::u(30, 20), Format::u(64, 30), Quant::round_half_up, Overflow::wrap};
   WiredShift ws_down{*this, "WSd", Format::s(12, 8), -3, Format::s(7, 2)};
   WiredShift ws_up{*this, "WSu", Format::s(12, 8), 2};
   Adder sat{*this, "SmS", Format::s(12, 8), Format::s(12, 8), Format::s(12, 8), Overflow::saturate};
@@ -365,9 +376,7 @@ struct Ring : Module {
   Clock gen{*this, clk};
   Input open{*this, "open", Format::bit()};
   KeyBlock k1{*this, "K1", Format::u(4, 0)}, k2{*this, "K2", Format::u(4, 0)};
-  explicit Ring(Simulator& s) : Module(s, "top") {
-    k1.d(k2.y), k1.open(open), k2.d(k1.y), k2.open(open);
-  }
+  explicit Ring(Simulator& s) : Module(s, "top") { k1.d(k2.y), k1.open(open), k2.d(k1.y), k2.open(open); }
 };
 struct NoClock : Module {
   Input x{*this, "x", Format::u(4, 0)};

@@ -17,8 +17,8 @@
 
 #include <bit>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -37,15 +37,14 @@ using hwsim::Requantizer;
 constexpr Quant kQuants[] = {Quant::truncate, Quant::round_half_up, Quant::round_half_even};
 
 // The modes' names, for the failure messages.
-template <class Mode>
-using Names = std::pair<Mode, const char*>[3];
-constexpr Names<Quant> kQuantNames = {
-    {Quant::truncate, "truncate"}, {Quant::round_half_up, "round_half_up"}, {Quant::round_half_even, "round_half_even"}};
+template <class Mode> using Names = std::pair<Mode, const char*>[3];
+constexpr Names<Quant> kQuantNames = {{Quant::truncate, "truncate"},
+                                      {Quant::round_half_up, "round_half_up"},
+                                      {Quant::round_half_even, "round_half_even"}};
 constexpr Names<Overflow> kOverflowNames = {
     {Overflow::wrap, "wrap"}, {Overflow::saturate, "saturate"}, {Overflow::error, "error"}};
 
-template <class Mode>
-const char* name_in(const Names<Mode>& names, Mode m) {
+template <class Mode> const char* name_in(const Names<Mode>& names, Mode m) {
   for (const auto& [mode, text] : names)
     if (mode == m) return text;
   return "?";
@@ -256,18 +255,13 @@ struct Tally {
   }
 };
 
-std::string shown(const Quantised& r) {
-  return hex(r.bits) + (r.overflow ? " (overflow)" : "");
-}
-std::string shown(const model::Result& r) {
-  return hex(r.bits) + (r.overflow ? " (overflow)" : "");
-}
+std::string shown(const Quantised& r) { return hex(r.bits) + (r.overflow ? " (overflow)" : ""); }
+std::string shown(const model::Result& r) { return hex(r.bits) + (r.overflow ? " (overflow)" : ""); }
 
 /// Checks `call(o)` against `want(o)` for wrap and saturate, and that
 /// Overflow::error throws std::out_of_range exactly when the model overflows
 /// (and otherwise returns the in-range value). Three cases.
-template <class Call, class Want, class Label>
-void check_overflow_modes(Tally& t, Call call, Want want, Label label) {
+template <class Call, class Want, class Label> void check_overflow_modes(Tally& t, Call call, Want want, Label label) {
   for (Overflow o : {Overflow::wrap, Overflow::saturate}) {
     ++t.cases;
     const model::Result w = want(o);
@@ -279,10 +273,8 @@ void check_overflow_modes(Tally& t, Call call, Want want, Label label) {
   const model::Result w = want(Overflow::wrap);
   try {
     const Quantised g = call(Overflow::error);
-    if (w.overflow)
-      t.fail(label() + ", error: returned " + shown(g) + " instead of throwing std::out_of_range");
-    else if (g.bits != w.bits || g.overflow)
-      t.fail(label() + ", error: got " + shown(g) + ", model " + shown(w));
+    if (w.overflow) t.fail(label() + ", error: returned " + shown(g) + " instead of throwing std::out_of_range");
+    else if (g.bits != w.bits || g.overflow) t.fail(label() + ", error: got " + shown(g) + ", model " + shown(w));
   } catch (const std::out_of_range& e) {
     if (!w.overflow) t.fail(label() + ", error: threw '" + e.what() + "' but the value fits");
   }
@@ -356,8 +348,7 @@ TEST_CASE("requantize matches exact rounding and overflow for every raw value of
         for (i128 raw = model::lowest(src); raw <= model::highest(src); ++raw) {
           ++sources;
           for (const Format& to : targets)
-            for (Quant q : kQuants)
-              check_requantize(t, raw, sf, to, q, "from_frac", sf);
+            for (Quant q : kQuants) check_requantize(t, raw, sf, to, q, "from_frac", sf);
         }
       }
   CHECK(sources == 4LL * 2 * 510); // 4 fracs × 2 signednesses × Σ_{w=1..8} 2^w
@@ -374,25 +365,22 @@ TEST_CASE("requantize matches the model for random raw values up to 2^120, extre
     // |raw| < 2^120 (the documented limit), magnitude spread over all sizes.
     const int bits = rng.between(0, 120);
     i128 raw = (i128)(rng.next() >> 8) * model::pow2(64) + (i128)rng.next(); // 120 random bits
-    raw %= model::pow2(bits);                                               // 0 <= raw < 2^bits
+    raw %= model::pow2(bits);                                                // 0 <= raw < 2^bits
     if (rng.next() & 1) raw = -raw;
     const Format to{widths[rng.next() % 9], rng.between(-64, 127), (rng.next() & 1) != 0};
     // Shifts s = from_frac − to.frac from −140 to +140, and some far beyond.
     int from_frac = to.frac + rng.between(-140, 140);
     if (n % 50 == 0) from_frac = to.frac + (rng.next() & 1 ? 300 : -300);
-    for (Quant q : kQuants)
-      check_requantize(t, raw, from_frac, to, q, "from_frac", from_frac);
+    for (Quant q : kQuants) check_requantize(t, raw, from_frac, to, q, "from_frac", from_frac);
   }
   // Shifts right at the edges of the 128-bit intermediate.
-  for (int s : {-130, -127, -126, -125, -124, -64, -63, -62, 62, 63, 64, 65, 119, 120, 121, 124, 125,
-                126, 127, 128, 129, 1000})
-    for (i128 raw : {(i128)1, (i128)-1, (i128)3, (i128)-3, model::pow2(119), -model::pow2(119),
-                     model::pow2(120) - 1, -(model::pow2(120) - 1), model::pow2(116) + 1,
-                     -(model::pow2(116) + 1)})
-      for (const Format& to : {Format{64, 0, true}, Format{64, 0, false}, Format{64, 10, true},
-                               Format{8, 27, true}, Format{5, -3, false}, Format{1, 0, false}})
-        for (Quant q : kQuants)
-          check_requantize(t, raw, to.frac + s, to, q, "shift", s);
+  for (int s :
+       {-130, -127, -126, -125, -124, -64, -63, -62, 62, 63, 64, 65, 119, 120, 121, 124, 125, 126, 127, 128, 129, 1000})
+    for (i128 raw : {(i128)1, (i128)-1, (i128)3, (i128)-3, model::pow2(119), -model::pow2(119), model::pow2(120) - 1,
+                     -(model::pow2(120) - 1), model::pow2(116) + 1, -(model::pow2(116) + 1)})
+      for (const Format& to : {Format{64, 0, true}, Format{64, 0, false}, Format{64, 10, true}, Format{8, 27, true},
+                               Format{5, -3, false}, Format{1, 0, false}})
+        for (Quant q : kQuants) check_requantize(t, raw, to.frac + s, to, q, "shift", s);
   CHECK(t.cases == (20000LL + 22 * 10 * 6) * 3 * 3);
   CHECK(t.failures == 0);
 }
@@ -454,12 +442,10 @@ TEST_CASE("from_double matches exact rounding on a fine grid, at every tie and j
           "it, in every small format") {
   std::vector<double> common;
   for (int k = -300; k <= 300; ++k) common.push_back(k / 64.0);
-  for (double v : {-0.0, std::numeric_limits<double>::denorm_min(),
-                   -std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::min(),
-                   -std::numeric_limits<double>::min(), 1e-300, -1e-300, 0x1p62, 0x1p63, 0x1p64,
-                   -0x1p63, -0x1p64, 1e30, -1e30, 0x1p100 + 0x1p48, -(0x1p100 + 0x1p48),
-                   0x1p101 + 0x1p49, std::numeric_limits<double>::max(),
-                   -std::numeric_limits<double>::max()})
+  for (double v : {-0.0, std::numeric_limits<double>::denorm_min(), -std::numeric_limits<double>::denorm_min(),
+                   std::numeric_limits<double>::min(), -std::numeric_limits<double>::min(), 1e-300, -1e-300, 0x1p62,
+                   0x1p63, 0x1p64, -0x1p63, -0x1p64, 1e30, -1e30, 0x1p100 + 0x1p48, -(0x1p100 + 0x1p48),
+                   0x1p101 + 0x1p49, std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()})
     common.push_back(v);
 
   Tally t;
@@ -469,8 +455,7 @@ TEST_CASE("from_double matches exact rounding on a fine grid, at every tie and j
     all.insert(all.end(), common.begin(), common.end());
     for (double v : all) {
       ++values;
-      for (Quant q : kQuants)
-        check_from_double(t, v, to, q);
+      for (Quant q : kQuants) check_from_double(t, v, to, q);
     }
   }
   CHECK(values > 96 * 601);
@@ -496,8 +481,7 @@ TEST_CASE("from_double matches the model for random doubles of every magnitude i
     }
     ++n;
     const Format to{widths[rng.next() % 10], fracs[rng.next() % 11], (rng.next() & 1) != 0};
-    for (Quant q : kQuants)
-      check_from_double(t, v, to, q);
+    for (Quant q : kQuants) check_from_double(t, v, to, q);
   }
   CHECK(t.cases == 20000LL * 3 * 3);
   CHECK(t.failures == 0);
@@ -518,8 +502,7 @@ TEST_CASE("to_double gives the exact value of every word of widths 1–10 and fr
       if (f.bits_of(raw) != bits) t.fail(label + ": bits_of(raw) " + hex(f.bits_of(raw)));
       const double d = f.to_double(bits);
       if (!std::isfinite(d) || !model::same_value(model::of_double(d), {raw, -f.frac})) {
-        t.fail(label + ": to_double " + describe(d) + ", model " + dec(raw) + "·2^" +
-               std::to_string(-f.frac));
+        t.fail(label + ": to_double " + describe(d) + ", model " + dec(raw) + "·2^" + std::to_string(-f.frac));
         continue;
       }
       const long double ld = f.to_long_double(bits);
@@ -529,8 +512,7 @@ TEST_CASE("to_double gives the exact value of every word of widths 1–10 and fr
           ++t.cases;
           const Quantised back = hwsim::from_double(d, f, q, o);
           if (back.bits != bits || back.overflow)
-            t.fail(label + ": from_double(to_double) with " + name(q) + "/" + name(o) + " gave " +
-                   shown(back));
+            t.fail(label + ": from_double(to_double) with " + name(q) + "/" + name(o) + " gave " + shown(back));
         }
     }
   }
@@ -563,10 +545,8 @@ TEST_CASE("64-bit formats have the full two's-complement range and wrap and satu
   CHECK(Format(64, 63, true).to_double(std::uint64_t{1} << 63) == -1.0);
   CHECK(Format(64, 64, false).to_double(std::uint64_t{1} << 63) == 0.5);
   if constexpr (std::numeric_limits<long double>::digits >= 64) {
-    CHECK(s64.to_long_double((std::uint64_t{1} << 63) - 1) ==
-          (long double)std::numeric_limits<std::int64_t>::max());
-    CHECK(u64.to_long_double(~std::uint64_t{0}) ==
-          (long double)std::numeric_limits<std::uint64_t>::max());
+    CHECK(s64.to_long_double((std::uint64_t{1} << 63) - 1) == (long double)std::numeric_limits<std::int64_t>::max());
+    CHECK(u64.to_long_double(~std::uint64_t{0}) == (long double)std::numeric_limits<std::uint64_t>::max());
   }
 
   const i128 two64 = model::pow2(64), two63 = model::pow2(63);
@@ -596,22 +576,18 @@ TEST_CASE("64-bit formats have the full two's-complement range and wrap and satu
     CHECK(w.overflow == c.overflow);
     CHECK(s.overflow == c.overflow);
     if (c.overflow)
-      CHECK_THROWS_AS(hwsim::requantize(c.raw, 0, c.to, Quant::truncate, Overflow::error),
-                      std::out_of_range);
-    else
-      CHECK(hwsim::requantize(c.raw, 0, c.to, Quant::truncate, Overflow::error).bits == c.wrapped);
+      CHECK_THROWS_AS(hwsim::requantize(c.raw, 0, c.to, Quant::truncate, Overflow::error), std::out_of_range);
+    else CHECK(hwsim::requantize(c.raw, 0, c.to, Quant::truncate, Overflow::error).bits == c.wrapped);
   }
 
   // Widening far past 128 bits still wraps to the low bits of the exact value.
   CHECK(hwsim::requantize(1, -100, Format{64, 27, true}, Quant::truncate, Overflow::wrap).bits == 0);
-  const Quantised far = hwsim::requantize(model::pow2(116) + 1, 0, Format{64, 10, true},
-                                          Quant::truncate, Overflow::wrap);
+  const Quantised far =
+      hwsim::requantize(model::pow2(116) + 1, 0, Format{64, 10, true}, Quant::truncate, Overflow::wrap);
   CHECK(far.bits == 0x400); // (2^116 + 1)·2^10 mod 2^64
   CHECK(far.overflow);
-  CHECK(hwsim::from_double(0x1p100 + 0x1p48, s64, Quant::truncate, Overflow::wrap).bits ==
-        std::uint64_t{1} << 48);
-  CHECK(hwsim::from_double(-(0x1p100 + 0x1p48), u64, Quant::truncate, Overflow::wrap).bits ==
-        0xffff'0000'0000'0000ull);
+  CHECK(hwsim::from_double(0x1p100 + 0x1p48, s64, Quant::truncate, Overflow::wrap).bits == std::uint64_t{1} << 48);
+  CHECK(hwsim::from_double(-(0x1p100 + 0x1p48), u64, Quant::truncate, Overflow::wrap).bits == 0xffff'0000'0000'0000ull);
   CHECK(hwsim::from_double(-(0x1p100 + 0x1p48), u64, Quant::truncate, Overflow::saturate).bits == 0);
 }
 
@@ -647,19 +623,16 @@ TEST_CASE("negative binary points and binary points beyond the width scale and p
 }
 
 TEST_CASE("non-finite doubles are rejected and overflow errors name the format") {
-  const double bad[] = {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::quiet_NaN(),
-                        INFINITY, -INFINITY};
+  const double bad[] = {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::quiet_NaN(), INFINITY,
+                        -INFINITY};
   for (double v : bad)
     for (Quant q : kQuants)
       for (Overflow o : {Overflow::wrap, Overflow::saturate, Overflow::error})
         CHECK_THROWS_AS(hwsim::from_double(v, Format{16, 15, true}, q, o), std::invalid_argument);
 
-  CHECK_THROWS_WITH_AS(hwsim::from_double(1.0, Format{16, 15, true}), doctest::Contains("s1.15"),
-                       std::out_of_range);
-  CHECK_THROWS_WITH_AS(hwsim::from_double(-0.25, Format{8, 8, false}), doctest::Contains("u0.8"),
-                       std::out_of_range);
-  CHECK_THROWS_WITH_AS(hwsim::from_double(0.5, Format{4, 8, false}), doctest::Contains("u-4.8"),
-                       std::out_of_range);
+  CHECK_THROWS_WITH_AS(hwsim::from_double(1.0, Format{16, 15, true}), doctest::Contains("s1.15"), std::out_of_range);
+  CHECK_THROWS_WITH_AS(hwsim::from_double(-0.25, Format{8, 8, false}), doctest::Contains("u0.8"), std::out_of_range);
+  CHECK_THROWS_WITH_AS(hwsim::from_double(0.5, Format{4, 8, false}), doctest::Contains("u-4.8"), std::out_of_range);
   CHECK_THROWS_WITH_AS(hwsim::requantize(300, 0, Format{8, 0, false}, Quant::truncate, Overflow::error),
                        doctest::Contains("u8.0"), std::out_of_range);
   CHECK_THROWS_WITH_AS(hwsim::requantize(-129, 2, Format{6, 0, true}, Quant::truncate, Overflow::error),
@@ -703,10 +676,12 @@ TEST_CASE("parse_format reads the form Format::str writes and rejects anything e
   CHECK(round_trips == 64 * 192 * 2);
   CHECK(failures == 0);
 
+  // clang-format off
   for (const char* text :
        {"", "s", "s1", "s1.", "s.1", "x1.2", "S1.15", "s1.2x", "s1.2.3", "s1,15", "s70.0", "u0.0",
         "s-1.1", "u65.0", "s1.128", "u64.-65", "sx.1", "s1.x", "s99999999999.1", "s1.99999999999",
         "s2147483647.1", "s-2147483648.-1"}) {
+    // clang-format on
     CAPTURE(text);
     CHECK_THROWS_AS(hwsim::parse_format(text), std::invalid_argument);
   }

@@ -39,7 +39,6 @@ using testing::drive;
 using testing::Input;
 using testing::raw;
 
-
 // What elaborate() refuses the netlist with; a failure (`accepted` says of
 // what) if it accepts it.
 std::string elaboration_error(Simulator& sim, const char* accepted) {
@@ -71,8 +70,7 @@ private:
 };
 
 // The deltas `action` takes.
-template <class F>
-std::uint64_t deltas(Simulator& sim, F&& action) {
+template <class F> std::uint64_t deltas(Simulator& sim, F&& action) {
   const std::uint64_t d0 = sim.delta_count();
   action();
   return sim.delta_count() - d0;
@@ -138,7 +136,8 @@ struct ClockBench : Module {
   Signal clk{*this, "clk", Format::bit()};
   Clock gen;
   EdgeLog log{*this, "LOG"};
-  ClockBench(Simulator& s, std::uint64_t period, std::int64_t phase) : Module(s, "top"), gen(*this, clk, period, phase) {
+  ClockBench(Simulator& s, std::uint64_t period, std::int64_t phase)
+      : Module(s, "top"), gen(*this, clk, period, phase) {
     log.clk(clk);
   }
 };
@@ -230,8 +229,7 @@ private:
 // over to its peer `delay` later.
 class Pinger final : public Module {
 public:
-  Pinger(Module& parent, std::string name, std::vector<std::string>& log)
-      : Module(parent, std::move(name)), log_(log) {
+  Pinger(Module& parent, std::string name, std::vector<std::string>& log) : Module(parent, std::move(name)), log_(log) {
     self = &process<&Pinger::fire>(this, "fire", ProcessKind::timed);
   }
   Process* self;
@@ -528,7 +526,7 @@ TEST_CASE("a chain of three combinational blocks settles within the edge's time 
   CHECK(deltas(sim, [&] { t.gen.step(); }) == 5);
   CHECK(sim.now() == 5000);
   CHECK(raw(t.rg.q) == 19);
-  CHECK(raw(t.ws.y) == 19);       // same bits, value ×2: 19/8
+  CHECK(raw(t.ws.y) == 19); // same bits, value ×2: 19/8
   CHECK(raw(t.bk.y) == 19);
   CHECK(raw(t.sm.sum) == 19 + 5); // 19/8 + 5/8 = 3
   CHECK(t.sm.sum.to_double() == 3.0);
@@ -591,7 +589,6 @@ TEST_CASE("levelised, the chain settles in one static pass after the register's 
 }
 
 namespace {
-
 
 // x and x delayed through two inverters into one XOR: reconvergent paths of
 // unequal depth, so under delta cycles the XOR sees x change before its
@@ -726,7 +723,7 @@ TEST_CASE("the static order keeps declaration order wherever the dependencies al
   t.log.clear();
   drive(sim, t.x, 1); // every inverter's input changes: one pass runs all six
   CHECK(t.log == expected);
-  CHECK(t.r.y.read() == 1); // x = 1: D.y = 0, R.y = 1
+  CHECK(t.r.y.read() == 1);  // x = 1: D.y = 0, R.y = 1
   CHECK(t.a2.y.read() == 1); // A1.y = 0, A2.y = 1
 }
 
@@ -860,7 +857,7 @@ TEST_CASE("two processes driving one signal is an elaboration error naming both 
     explicit Top(Simulator& s) : Module(s, "top") {}
   } t(sim);
   CHECK(elaboration_error(sim, "elaborate() accepted two drivers") ==
-          "elaboration failed (1 problem):\n  top.net: driven by both top.D1 (process drive) and top.D2 (process drive)");
+        "elaboration failed (1 problem):\n  top.net: driven by both top.D1 (process drive) and top.D2 (process drive)");
 }
 
 TEST_CASE("a signal that is read but driven by nothing is an elaboration error naming the reader") {
@@ -884,14 +881,14 @@ TEST_CASE("elaboration lists every problem of the netlist in one error") {
     Signal clk{*this, "clk", Format::bit()};
     Clock gen{*this, clk};
     Constant zero{*this, "ZERO", Format::bit(), 0};
-    Register rg{*this, "RG", Format::u(4, 0)};      // en unbound
+    Register rg{*this, "RG", Format::u(4, 0)}; // en unbound
     Input x{*this, "x", Format::s(8, 4)};
-    Adder sm{*this, "Sm", Format::s(18, 16)};       // a gets an s4.4
+    Adder sm{*this, "Sm", Format::s(18, 16)}; // a gets an s4.4
     Signal net{*this, "net", Format::u(4, 0)};
     Driver d1{*this, "D1", net, 1};
-    Driver d2{*this, "D2", net, 2};                 // second driver of net
+    Driver d2{*this, "D2", net, 2}; // second driver of net
     Input ext{*this, "ext", Format::u(4, 0)};
-    Driver d3{*this, "D3", ext, 3};                 // drives an external net
+    Driver d3{*this, "D3", ext, 3};                    // drives an external net
     Signal orphan{*this, "orphan", Format::s(18, 16)}; // read by Sm.b, undriven
     explicit Top(Simulator& s) : Module(s, "top") {
       rg.clk(clk);

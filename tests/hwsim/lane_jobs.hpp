@@ -57,8 +57,8 @@ inline std::vector<std::vector<schematics::Fig4_10Bench::SpanInput>> two_light_j
 // Loads run `step` of job j, its step-th span, into `hw`; false past the
 // job's last span, and false when asked again at a run's end (a span's
 // load has nothing to redo).
-inline schematics::BenchLanes::Load load_jobs(schematics::Fig4_10Bench& hw,
-                                              const std::vector<std::vector<schematics::Fig4_10Bench::SpanInput>>& jobs) {
+inline schematics::BenchLanes::Load
+load_jobs(schematics::Fig4_10Bench& hw, const std::vector<std::vector<schematics::Fig4_10Bench::SpanInput>>& jobs) {
   return [&hw, &jobs](std::size_t j, int step, schematics::Bench&, bool again) {
     if (again || static_cast<std::size_t>(step) == jobs[j].size()) return false;
     hw.load_span(jobs[j][static_cast<std::size_t>(step)]);

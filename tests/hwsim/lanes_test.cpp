@@ -50,13 +50,12 @@ TEST_CASE("every catalogue schematic's lanes each give a single instance's outpu
       std::vector<std::string> got(inputs.size());
       std::vector<std::uint64_t> clocks(inputs.size(), 0);
       std::vector<int> runs(inputs.size(), 0);
-      batch.run(
-          inputs.size(), testing::load_once(inputs),
-          [&](std::size_t j, int, schematics::Bench& b, std::uint64_t c) {
-            ++runs[j];
-            clocks[j] = c;
-            got[j] = show_words(b.outputs());
-          });
+      batch.run(inputs.size(), testing::load_once(inputs),
+                [&](std::size_t j, int, schematics::Bench& b, std::uint64_t c) {
+                  ++runs[j];
+                  clocks[j] = c;
+                  got[j] = show_words(b.outputs());
+                });
       for (std::size_t j = 0; j < inputs.size(); ++j) {
         CAPTURE(j);
         CHECK(runs[j] == 1);
@@ -64,11 +63,12 @@ TEST_CASE("every catalogue schematic's lanes each give a single instance's outpu
         CHECK(got[j] == expected[j]);
       }
       // A sequenced device with more runs than lanes keeps every lane busy.
-      if (tmpl.top->sequencer() != nullptr && lanes > 1) CHECK(batch.cycles() < [&] {
-        std::uint64_t sum = 0;
-        for (std::uint64_t c : expected_clocks) sum += c;
-        return sum;
-      }());
+      if (tmpl.top->sequencer() != nullptr && lanes > 1)
+        CHECK(batch.cycles() < [&] {
+          std::uint64_t sum = 0;
+          for (std::uint64_t c : expected_clocks) sum += c;
+          return sum;
+        }());
     }
   }
 }
@@ -94,12 +94,9 @@ TEST_CASE("a lane's later run starts from the state its earlier run left, as on 
   auto& hw = static_cast<schematics::Fig4_10Bench&>(*tmpl.top);
   schematics::BenchLanes batch(hw, 4);
   std::vector<std::vector<std::uint8_t>> got(jobs.size(), std::vector<std::uint8_t>(px, 0));
-  batch.run(
-      jobs.size(),
-      testing::load_jobs(hw, jobs),
-      [&](std::size_t j, int step, schematics::Bench&, std::uint64_t) {
-        if (step == 1) CHECK(hw.read_pixels(got[j].data(), jobs[j][1].m));
-      });
+  batch.run(jobs.size(), testing::load_jobs(hw, jobs), [&](std::size_t j, int step, schematics::Bench&, std::uint64_t) {
+    if (step == 1) CHECK(hw.read_pixels(got[j].data(), jobs[j][1].m));
+  });
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     CAPTURE(j);
     CHECK(got[j] == expected[j]);

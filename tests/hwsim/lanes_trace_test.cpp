@@ -113,8 +113,9 @@ bool check_same(const std::string& id, const schematics::Params& p, std::size_t 
   const Expected e = single_instances(id, p, inputs);
   // A sink's record is fig4_10's output (the render reads only the state);
   // the others' are words, which only a whole lane's state gives back.
-  const Got g = traced_lanes(id, p, inputs, lanes,
-                             id == "fig4_10" ? schematics::BenchLanes::Reads::state : schematics::BenchLanes::Reads::all);
+  const Got g =
+      traced_lanes(id, p, inputs, lanes,
+                   id == "fig4_10" ? schematics::BenchLanes::Reads::state : schematics::BenchLanes::Reads::all);
   std::set<std::string> distinct;
   for (std::size_t j = 0; j < inputs.size(); ++j) {
     CAPTURE(j);
@@ -131,7 +132,8 @@ bool check_same(const std::string& id, const schematics::Params& p, std::size_t 
   CHECK(distinct.size() >= 3);
   const bool varied = std::set<std::uint64_t>(e.clocks.begin(), e.clocks.end()).size() >= 2;
   if (probe.top->sequencer() != nullptr) {
-    for (const std::string& v : e.vcd) CHECK(v.find(fmt::format("\n#{}\n", probe.top->clock().period() / 2)) != std::string::npos);
+    for (const std::string& v : e.vcd)
+      CHECK(v.find(fmt::format("\n#{}\n", probe.top->clock().period() / 2)) != std::string::npos);
     if (lanes > 1) {
       std::uint64_t sum = 0;
       for (std::uint64_t c : e.clocks) sum += c;
@@ -158,8 +160,8 @@ TEST_CASE("every catalogue schematic's traced lanes each write a single instance
 }
 
 TEST_CASE("traced lanes write fig4_10's single-instance VCDs under other methods and BRDFs") {
-  for (const auto& [method, brdf] : {std::pair{"quadratic", "phong"}, std::pair{"angular", "schlick"},
-                                     std::pair{"fwd-diff", "cq7"}}) {
+  for (const auto& [method, brdf] :
+       {std::pair{"quadratic", "phong"}, std::pair{"angular", "schlick"}, std::pair{"fwd-diff", "cq7"}}) {
     CAPTURE(method);
     CAPTURE(brdf);
     schematics::Params p;
@@ -187,10 +189,8 @@ TEST_CASE("one traced lane carries one VCD over jobs run one after another, as o
   auto& hw = static_cast<schematics::Fig4_10Bench&>(*d.inst.top);
   schematics::BenchLanes batch(hw, 1);
   batch.run(
-      jobs.size(),
-      testing::load_jobs(hw, jobs),
-      [&](std::size_t, int, schematics::Bench&, std::uint64_t) {}, schematics::Bench::kMaxClocks,
-      schematics::BenchLanes::Reads::state, [&](std::size_t, int) { return &hw; });
+      jobs.size(), testing::load_jobs(hw, jobs), [&](std::size_t, int, schematics::Bench&, std::uint64_t) {},
+      schematics::Bench::kMaxClocks, schematics::BenchLanes::Reads::state, [&](std::size_t, int) { return &hw; });
   const std::string got = d.text();
   CHECK(got.size() > 10000);
   CHECK(got == expected);

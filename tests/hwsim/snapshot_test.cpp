@@ -46,8 +46,8 @@ struct Design : testing::TiedTop {
   Prom rom;
   Register rg{*this, "RG", Format::u(8, 0)};
   AccumulatingAdder acc{*this, "ACC", Format::u(8, 0)};
-  Multiplier mul{*this, "MUL", Format::u(8, 0), Format::u(8, 0), Format::u(16, 0),
-                 Quant::round_half_even, Overflow::saturate, 2};
+  Multiplier mul{
+      *this, "MUL", Format::u(8, 0), Format::u(8, 0), Format::u(16, 0), Quant::round_half_even, Overflow::saturate, 2};
   LineBuffer lb{*this, "LB", Format::u(8, 0), 4};
   Sink out{*this, "OUT", Format::u(16, 0)};
 
@@ -103,7 +103,8 @@ struct Elaborated {
 
 } // namespace
 
-TEST_CASE("a restored simulator runs on bit for bit as it ran from the snapshot, and returns to it after other inputs") {
+TEST_CASE(
+    "a restored simulator runs on bit for bit as it ran from the snapshot, and returns to it after other inputs") {
   for (const Scheduling sch : {Scheduling::levelised, Scheduling::delta, Scheduling::compiled}) {
     CAPTURE(static_cast<int>(sch));
     Elaborated e(sch);

@@ -20,8 +20,8 @@
 
 #include <doctest/doctest.h>
 
-#include <filesystem>
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -150,8 +150,7 @@ TEST_CASE("a glob that matches no signal is an error and creates no file") {
   Simulator sim;
   CounterTop t(sim);
   sim.elaborate();
-  CHECK_THROWS_AS(VcdWriter(sim, (dir / "none.vcd").string(), VcdOptions{.globs = {"top.NOPE.*"}}),
-                  std::runtime_error);
+  CHECK_THROWS_AS(VcdWriter(sim, (dir / "none.vcd").string(), VcdOptions{.globs = {"top.NOPE.*"}}), std::runtime_error);
   CHECK(fs::is_empty(dir));
 }
 
@@ -427,8 +426,13 @@ TEST_CASE("records of every width from 1 to 64 bits and timestamps of every leng
       seed = seed * 6364136223846793005ull + 1442695040888963407ull;
       // All ones, the top bit alone, alternating bits, the bottom bit, a
       // random word; and every seventh step nothing new.
-      const std::uint64_t patterns[] = {~std::uint64_t{0}, std::uint64_t{1} << (w - 1), 0xaaaaaaaaaaaaaaaaull,
-                                        0x5555555555555555ull, 1, seed ^ (seed >> 29), 0};
+      const std::uint64_t patterns[] = {~std::uint64_t{0},
+                                        std::uint64_t{1} << (w - 1),
+                                        0xaaaaaaaaaaaaaaaaull,
+                                        0x5555555555555555ull,
+                                        1,
+                                        seed ^ (seed >> 29),
+                                        0};
       const std::uint64_t v = step % 7 == 6 ? old[static_cast<std::size_t>(k)] : patterns[step % 7] & mask;
       t.w[static_cast<std::size_t>(k)]->write(v);
       if (v != old[static_cast<std::size_t>(k)]) body += record(k, v);
@@ -447,7 +451,6 @@ TEST_CASE("records of every width from 1 to 64 bits and timestamps of every leng
   CHECK(text.find("$var wire 64 " + vcd_identifier(63) + " w64 [63:0] $end") != std::string::npos);
   check_strict(text);
 }
-
 
 // ---- records against a comparison of every signal ----------------------
 //
@@ -472,8 +475,8 @@ struct ScanNet : Module {
   Constant one{*this, "ONE", Format::bit(), 1};
   Constant ld{*this, "LD", Format::s(12, 4), 0};
   Adder sm{*this, "Sm", Format::s(8, 4), Format::s(8, 4), Format::s(9, 4)};
-  Multiplier mul{*this, "MUL", Format::s(8, 4), Format::s(8, 4), Format::s(10, 4), Quant::round_half_even,
-                 Overflow::saturate};
+  Multiplier mul{
+      *this, "MUL", Format::s(8, 4), Format::s(8, 4), Format::s(10, 4), Quant::round_half_even, Overflow::saturate};
   Register rg{*this, "RG", Format::s(10, 4)};
   AccumulatingAdder psm{*this, "PSm", Format::s(12, 4), Format::s(9, 4), Format::s(12, 4)};
   explicit ScanNet(Simulator& s) : Module(s, "top") {
@@ -620,8 +623,11 @@ TEST_CASE("every writer's records are exactly the changes a comparison of every 
     }
   };
   const auto traced = [&](const std::string& name, VcdOptions opt = {}) {
-    Traced x{name, std::make_unique<VcdWriter>(sim, (dir / (name + ".vcd")).string(), opt),
-             std::make_unique<FullScan>(sim, opt.globs, opt.begin_ps, opt.end_ps), {}, {}};
+    Traced x{name,
+             std::make_unique<VcdWriter>(sim, (dir / (name + ".vcd")).string(), opt),
+             std::make_unique<FullScan>(sim, opt.globs, opt.begin_ps, opt.end_ps),
+             {},
+             {}};
     return x;
   };
 

@@ -28,7 +28,8 @@ std::vector<std::string> errors_of(const std::string& text, const std::vector<Co
   return {};
 }
 
-const std::vector<ControlField> device_fields{{"A.en", 1, "enable A"}, {"M.sel", 3, "select of M"}, {"B.en", 1, "enable B"}};
+const std::vector<ControlField> device_fields{
+    {"A.en", 1, "enable A"}, {"M.sel", 3, "select of M"}, {"B.en", 1, "enable B"}};
 const std::vector<StatusInput> device_status{{"S0", "first status"}};
 
 const std::string declarations = ".field A.en 1 \"the text's A\"\n"
@@ -85,7 +86,8 @@ TEST_CASE("a malformed or repeated declaration is an error at its line") {
                                  "t.uc:2: unknown control 'A.en' (controls: none)"});
   CHECK(errors_of(".field A.en 1 \"a\"\n.status S0 \"s\" extra\n A.en done\n")[0] ==
         "t.uc:2: expected '.status NAME \"MEANING\"'");
-  CHECK(errors_of(".field A.en 0 \"a\"\n done\n")[0] == "t.uc:1: field 'A.en': width '0' is not a whole number from 1 to 64");
+  CHECK(errors_of(".field A.en 0 \"a\"\n done\n")[0] ==
+        "t.uc:1: field 'A.en': width '0' is not a whole number from 1 to 64");
   CHECK(errors_of(".field A.en 65 \"a\"\n done\n")[0] ==
         "t.uc:1: field 'A.en': width '65' is not a whole number from 1 to 64");
   CHECK(errors_of(".field A.en 1 \"a\"\n\n.field A.en 1 \"again\"\n A.en done\n") ==

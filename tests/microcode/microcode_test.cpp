@@ -22,12 +22,14 @@ namespace {
 std::vector<ControlField> test_fields() {
   return {{"A.en", 1, "enable A"}, {"M.sel", 3, "select of M"}, {"B.en", 1, "enable B"}};
 }
+// clang-format off
 std::vector<StatusInput> test_status() { return {{"S0", "first status"}, {"T", "second status"}}; }
 
 Program assemble_test(const std::string& text) { return assemble(text, "t.uc", test_fields(), test_status()); }
 
 // The messages of the AssemblyError `text` raises (fails the test if none).
 std::vector<std::string> errors_of(const std::string& text, const std::vector<ControlField>& fields = test_fields(),
+                                   // clang-format on
                                    const std::vector<StatusInput>& status = test_status()) {
   try {
     assemble(text, "t.uc", fields, status);
@@ -60,8 +62,8 @@ TEST_CASE("the assembler turns labels, controls, branches and done into the cont
   const std::string text = "# a test program; comments with # and ;\n" // line 1
                            "start:  A.en M.sel=5          ; line 2, pc 0\n"
                            "        if S0 goto tail       # line 3, pc 1\n"
-                           "\n"                                          // line 4
-                           "        M.sel=0x7 B.en if !T goto start\n"  // line 5, pc 2
+                           "\n"                                        // line 4
+                           "        M.sel=0x7 B.en if !T goto start\n" // line 5, pc 2
                            "        goto start            ; line 6, pc 3\n"
                            "tail:   B.en done             ; line 7, pc 4\n";
   const Program p = assemble_test(text);
@@ -202,6 +204,7 @@ struct Input : Signal {
 };
 
 std::vector<ControlField> seq_fields() { return {{"CT.en", 1, "count CT up"}, {"K", 2, "a 2-bit control"}}; }
+// clang-format off
 std::vector<StatusInput> seq_status() { return {{"S", "a status from the testbench"}}; }
 
 // A sequencer whose `CT.en` control enables a 4-bit up-counter CT; `K` is
@@ -242,6 +245,7 @@ struct SeqBench : Module {
     sim.settle();
   }
 };
+// clang-format on
 
 struct Expect {
   int clock;
@@ -337,7 +341,8 @@ TEST_CASE("a conditional branch is taken or not by the status input, for if S an
   for (const Case& c : cases) {
     CAPTURE(c.cond);
     CAPTURE(c.s);
-    const std::string text = std::string("        CT.en if ") + c.cond + " goto skip\n"
+    const std::string text = std::string("        CT.en if ") + c.cond +
+                             " goto skip\n"
                              "        K=1\n"
                              "        K=2 done\n"
                              "skip:   K=3 done\n";

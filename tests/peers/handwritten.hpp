@@ -52,8 +52,8 @@ inline Outcome handwritten_fig3_2(std::uint64_t n, const std::vector<std::uint64
     const bool tc = up ? ct == 0x3ff : ct == 0;
     const bool eq = ct == m1;
     const std::int64_t prod = sext(rg2, 18) * sext(prom[(psm >> 14) & 0x3fff], 18);
-    const std::uint64_t mul = static_cast<std::uint64_t>(clamp(round_half_even(prod, 16), -(1 << 17), (1 << 17) - 1)) &
-                              0x3ffff;
+    const std::uint64_t mul =
+        static_cast<std::uint64_t>(clamp(round_half_even(prod, 16), -(1 << 17), (1 << 17) - 1)) & 0x3ffff;
     if (wg) { // the frame buffer's write port
       h.mix(ct);
       h.mix(mul);
@@ -144,9 +144,8 @@ inline Outcome handwritten_fig3_6(std::uint64_t n, const std::vector<std::uint64
 /// A hand-written peer's main: its arguments, the ROM images of schematic
 /// `id` (ID_prom.hex and ID_crom.hex in --roms, of the sizes given), then
 /// `loop(clocks, prom, crom)` timed and reported.
-template <class Loop>
-int handwritten_main(int argc, char** argv, const std::string& id, std::size_t prom_words, std::size_t crom_words,
-                     Loop loop) {
+template <class Loop> int handwritten_main(int argc, char** argv, const std::string& id, std::size_t prom_words,
+                                           std::size_t crom_words, Loop loop) {
   const Args a = parse_args(argc, argv);
   if (!a.vcd.empty()) fail("the hand-written loop does not trace");
   const auto prom = load_image(a.roms + "/" + id + "_prom.hex", prom_words);

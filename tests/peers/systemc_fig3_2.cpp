@@ -79,6 +79,7 @@ struct Fig3_2 : sc_module {
       : sc_module(n), prom("PROM", load_image(roms + "/fig3_2_prom.hex", 1 << 14)),
         seq("SEQ", load_image(roms + "/fig3_2_crom.hex", 16)) {
     for (int i = 0; i < 9; ++i) seq.ctl[i](ctl[i]);
+    // clang-format off
     seq.clk(clk); seq.start(start);
     seq.status[0](psm_sign); seq.status[1](sm_sign); seq.status[2](ct_tc); seq.status[3](cmp_eq);
     rg1.clk(clk); rg1.en(ctl[0]); rg1.clr(zero); rg1.d(dphi); rg1.q(rg1_q);
@@ -93,6 +94,7 @@ struct Fig3_2 : sc_module {
     wg.we(ctl[8]); wg.sign(psm_sign); wg.y(wg_y);
     ct.clk(clk); ct.ld(m1); ct.load(ctl[6]); ct.clr(ctl[5]); ct.en(wg_y); ct.up(ctl[7]); ct.q(ct_q); ct.tc(ct_tc);
     cmp.a(ct_q); cmp.b(m1); cmp.y(cmp_eq);
+    // clang-format on
   }
 };
 
@@ -111,6 +113,7 @@ struct Testbench : sc_module {
   SC_HAS_PROCESS(Testbench);
   Testbench(sc_module_name n, const std::string& roms, std::uint64_t n_clocks)
       : sc_module(n), dut("fig3_2", roms), limit(n_clocks) {
+    // clang-format off
     dut.clk(clk); dut.start(start); dut.dphi(dphi); dut.psi(psi); dut.phi(phi); dut.cos_beta(cos_beta); dut.m1(m1);
     SC_METHOD(frame_buffer);
     sensitive << clk.pos();
@@ -121,6 +124,7 @@ struct Testbench : sc_module {
   void load() {
     const Span32 s = next_span(rng);
     dphi.write(s.dphi); phi.write(s.phi); psi.write(s.psi); cos_beta.write(s.cos_beta); m1.write(s.m1);
+    // clang-format on
     start.write(true);
     k = 0;
   }

@@ -34,11 +34,10 @@ struct Fig3_6 : sc_module {
 
   sc_signal<bool> zero{"zero", false}, one{"one", true}, rg_en{"RG_en"};
   sc_signal<word<18>> k1{"K1", 0x10000};
-  sc_signal<word<18>> rg1_q{"RG1_q"}, sm1_sum{"Sm1_sum"}, mul1_p{"MUL1_p"}, sm2_sum{"Sm2_sum"},
-      prom_data{"PROM_data"};
+  sc_signal<word<18>> rg1_q{"RG1_q"}, sm1_sum{"Sm1_sum"}, mul1_p{"MUL1_p"}, sm2_sum{"Sm2_sum"}, prom_data{"PROM_data"};
   sc_signal<word<8>> rg2_q{"RG2_q"};
-  sc_signal<word<17>> rg3_q{"RG3_q"}, rg4_q{"RG4_q"}, rg5_q{"RG5_q"}, mul2_p{"MUL2_p"}, w{"BK_y"},
-      spec_r{"MUL3_p"}, spec_g{"MUL4_p"}, spec_b{"MUL5_p"};
+  sc_signal<word<17>> rg3_q{"RG3_q"}, rg4_q{"RG4_q"}, rg5_q{"RG5_q"}, mul2_p{"MUL2_p"}, w{"BK_y"}, spec_r{"MUL3_p"},
+      spec_g{"MUL4_p"}, spec_b{"MUL5_p"};
   sc_signal<bool> sm1_sign{"Sm1_sign"}, sm2_sign{"Sm2_sign"}, cmp_gt{"CMP_gt"};
 
   Register<18> rg1{"RG1"};
@@ -56,6 +55,7 @@ struct Fig3_6 : sc_module {
   Fig3_6(sc_module_name nm, const std::string& roms)
       : sc_module(nm), prom("PROM", load_image(roms + "/fig3_6_prom.hex", 256)),
         seq("SEQ", load_image(roms + "/fig3_6_crom.hex", 2)) {
+    // clang-format off
     seq.clk(clk); seq.start(start); seq.status[0](zero); seq.ctl[0](rg_en);
     Register<17>* rg[] = {&rg3, &rg4, &rg5};
     sc_in<word<17>>* ks[] = {&ks_r, &ks_g, &ks_b};
@@ -75,6 +75,7 @@ struct Fig3_6 : sc_module {
     mul3.a(w); mul3.b(rg3_q); mul3.p(spec_r);
     mul4.a(w); mul4.b(rg4_q); mul4.p(spec_g);
     mul5.a(w); mul5.b(rg5_q); mul5.p(spec_b);
+    // clang-format on
   }
 };
 
@@ -93,6 +94,7 @@ struct Testbench : sc_module {
   SC_HAS_PROCESS(Testbench);
   Testbench(sc_module_name nm, const std::string& roms, std::uint64_t n_clocks)
       : sc_module(nm), dut("fig3_6", roms), limit(n_clocks) {
+    // clang-format off
     dut.clk(clk); dut.start(start); dut.cos_gamma(cos_gamma); dut.n(n);
     dut.ks_r(ks_r); dut.ks_g(ks_g); dut.ks_b(ks_b);
     SC_METHOD(host); // also once at initialisation: pixel 0 (one writer per signal)
@@ -101,6 +103,7 @@ struct Testbench : sc_module {
   void load() {
     const Pixel36 p = next_pixel(rng);
     cos_gamma.write(p.cos_gamma); n.write(p.n); ks_r.write(p.ks_r); ks_g.write(p.ks_g); ks_b.write(p.ks_b);
+    // clang-format on
   }
   void host() {
     if (!started) {

@@ -28,32 +28,32 @@
 namespace hwsim::testing {
 
 struct GtkwaveTrace {
-    std::size_t index = 0;     // row in the wave window (0-based)
-    std::uint64_t flags = 0;   // TR_* flags as decimal; the .gtkw "@" line is the same value in hex
-    std::string name;          // as shown: usually without the hierarchy ("data[7:0]"),
-                               // the group/comment text for group and comment rows
+  std::size_t index = 0;   // row in the wave window (0-based)
+  std::uint64_t flags = 0; // TR_* flags as decimal; the .gtkw "@" line is the same value in hex
+  std::string name;        // as shown: usually without the hierarchy ("data[7:0]"),
+                           // the group/comment text for group and comment rows
 };
 
 struct GtkwaveView {
-    bool ran = false;  // false if gtkwave, xvfb-run, Xvfb or xauth is not installed
-    std::vector<std::string> facs;  // gtkwave::getFacName 0..n-1, e.g. "top.sub.data[7:0]"
-    std::uint64_t min_time = 0, max_time = 0;
-    std::string raw_output;  // the probe's stdout
+  bool ran = false;              // false if gtkwave, xvfb-run, Xvfb or xauth is not installed
+  std::vector<std::string> facs; // gtkwave::getFacName 0..n-1, e.g. "top.sub.data[7:0]"
+  std::uint64_t min_time = 0, max_time = 0;
+  std::string raw_output; // the probe's stdout
 
-    // Further facts the probe prints.
-    std::vector<std::string> fac_types;  // gtkwave::getFacVtype, parallel to facs: "wire", "real", ...
-    std::string dump_file;               // gtkwave::getDumpFileName
-    std::string save_file;               // gtkwave::getSaveFileName ("" without a save file)
-    std::string time_dimension;          // gtkwave::getTimeDimension: "n", "p", "u", ...
-    std::int64_t marker = -1;            // gtkwave::getMarker after loading (-1: none)
-    std::int64_t window_start = 0;       // gtkwave::getWindowStartTime (a save file's [timestart])
-    std::int64_t window_end = 0;         // gtkwave::getWindowEndTime (depends on zoom and window size)
-    std::vector<GtkwaveTrace> traces;    // every wave-window row (groups and comments included)
-    std::vector<std::string> shown;      // gtkwave::getDisplayedSignals: full names of signal rows
-    // time -> value of each trace (indexed like `traces`) with the marker at that time,
-    // formatted as the trace's flags say ("0C" hex, "12" decimal, "-0.5" fixed point, "2.5" real;
-    // "" for group/comment rows and for rows inside a closed group).
-    std::map<std::uint64_t, std::vector<std::string>> values;
+  // Further facts the probe prints.
+  std::vector<std::string> fac_types; // gtkwave::getFacVtype, parallel to facs: "wire", "real", ...
+  std::string dump_file;              // gtkwave::getDumpFileName
+  std::string save_file;              // gtkwave::getSaveFileName ("" without a save file)
+  std::string time_dimension;         // gtkwave::getTimeDimension: "n", "p", "u", ...
+  std::int64_t marker = -1;           // gtkwave::getMarker after loading (-1: none)
+  std::int64_t window_start = 0;      // gtkwave::getWindowStartTime (a save file's [timestart])
+  std::int64_t window_end = 0;        // gtkwave::getWindowEndTime (depends on zoom and window size)
+  std::vector<GtkwaveTrace> traces;   // every wave-window row (groups and comments included)
+  std::vector<std::string> shown;     // gtkwave::getDisplayedSignals: full names of signal rows
+  // time -> value of each trace (indexed like `traces`) with the marker at that time,
+  // formatted as the trace's flags say ("0C" hex, "12" decimal, "-0.5" fixed point, "2.5" real;
+  // "" for group/comment rows and for rows inside a closed group).
+  std::map<std::uint64_t, std::vector<std::string>> values;
 };
 
 // True if gtkwave, xvfb-run, Xvfb and xauth are all on PATH.
@@ -80,4 +80,4 @@ std::string gtkwave_base_name(const std::string& fac);
 // gtkwave_base_name of each, sorted (GTKWave's own order is by full name).
 std::vector<std::string> gtkwave_base_names(const std::vector<std::string>& facs);
 
-}  // namespace hwsim::testing
+} // namespace hwsim::testing

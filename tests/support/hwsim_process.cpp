@@ -1,9 +1,9 @@
 #include "tests/support/hwsim_process.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <fcntl.h>
 #include <fstream>
 #include <sstream>
@@ -99,8 +99,8 @@ std::string quoted(const std::string& s) { return "'" + s + "'"; }
 namespace {
 Exit shell(const fs::path& dir, const std::string& args, const std::string& input, const std::string& prefix) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt", in = dir / "stdin.txt";
-  std::string cmd = prefix + quoted(HWSIM_BINARY) + " " + args + " >" + quoted(out.string()) + " 2>" +
-                    quoted(err.string());
+  std::string cmd =
+      prefix + quoted(HWSIM_BINARY) + " " + args + " >" + quoted(out.string()) + " 2>" + quoted(err.string());
   if (!input.empty()) {
     spit(in, input);
     cmd += " <" + quoted(in.string());

@@ -12,8 +12,8 @@
 namespace hwsim::testing {
 
 struct Exit {
-  int status = -1;  ///< exit status, or −1 if it died of a signal
-  int signal = 0;   ///< the signal it died of, or 0
+  int status = -1; ///< exit status, or −1 if it died of a signal
+  int signal = 0;  ///< the signal it died of, or 0
   std::string out, err;
 };
 

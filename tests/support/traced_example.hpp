@@ -27,8 +27,7 @@ inline Example example_under(const std::string& id, Scheduling scheduling) {
 }
 
 /// Runs `run()` with `bench` traced into `path` as a VCD; returns the file's text.
-template <class F>
-std::string traced_vcd(schematics::Bench& bench, const std::filesystem::path& path, F&& run) {
+template <class F> std::string traced_vcd(schematics::Bench& bench, const std::filesystem::path& path, F&& run) {
   {
     host::Trace trace(bench, host::VcdRequest{path.string(), {}, {}, false});
     run();

@@ -46,29 +46,29 @@
 namespace hwsim::testing {
 
 struct VcdVar {
-    std::string type;       // "wire", "reg", "real", "integer", ...
-    int width = 0;          // declared size
-    std::string id;         // identifier code
-    std::string path;       // scopes + name, dotted, without any range: "fig3_3.PSm.q"
-    std::string reference;  // reference as written, tokens joined by one space:
-                            // "q", "data [7:0]", "data[7:0]"
+  std::string type;      // "wire", "reg", "real", "integer", ...
+  int width = 0;         // declared size
+  std::string id;        // identifier code
+  std::string path;      // scopes + name, dotted, without any range: "fig3_3.PSm.q"
+  std::string reference; // reference as written, tokens joined by one space:
+                         // "q", "data [7:0]", "data[7:0]"
 };
 
 struct VcdChange {
-    std::uint64_t time = 0;
-    std::string id;
-    // Width-1 vars: "0", "1", "x" or "z". Vectors: the bits as written
-    // (exactly `width` characters of 0 1 x z, msb first), e.g. "00001100".
-    // Reals: "r" followed by the number as written, e.g. "r1.25".
-    std::string value;
+  std::uint64_t time = 0;
+  std::string id;
+  // Width-1 vars: "0", "1", "x" or "z". Vectors: the bits as written
+  // (exactly `width` characters of 0 1 x z, msb first), e.g. "00001100".
+  // Reals: "r" followed by the number as written, e.g. "r1.25".
+  std::string value;
 };
 
 struct VcdFile {
-    std::string timescale;  // normalised, no space: "1ns", "10ps", "100us"
-    std::vector<VcdVar> vars;              // in declaration order
-    std::vector<VcdChange> changes;        // value changes AFTER $dumpvars, in file order
-    std::map<std::string, std::string> initial;  // id -> value from $dumpvars (time 0)
-    std::uint64_t end_time = 0;            // last #T
+  std::string timescale;                      // normalised, no space: "1ns", "10ps", "100us"
+  std::vector<VcdVar> vars;                   // in declaration order
+  std::vector<VcdChange> changes;             // value changes AFTER $dumpvars, in file order
+  std::map<std::string, std::string> initial; // id -> value from $dumpvars (time 0)
+  std::uint64_t end_time = 0;                 // last #T
 };
 
 // Parses and validates; throws std::runtime_error("line N: message").
@@ -93,4 +93,4 @@ std::string value_at(const VcdFile& file, const std::string& path, std::uint64_t
 // ("10ps" -> 10000). Throws std::runtime_error if it is not valid.
 std::uint64_t timescale_fs(const std::string& timescale);
 
-}  // namespace hwsim::testing
+} // namespace hwsim::testing

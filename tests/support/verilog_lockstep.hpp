@@ -107,10 +107,10 @@ private:
 /// What Icarus said of one case.
 struct CaseResult {
   bool pass = false;
-  long vectors = 0;        ///< clocks applied
-  long words = 0;          ///< output words compared (every port, before and after each edge)
-  long mismatches = 0;     ///< words that differed
-  std::string first;       ///< the first mismatch, as the testbench printed it
+  long vectors = 0;    ///< clocks applied
+  long words = 0;      ///< output words compared (every port, before and after each edge)
+  long mismatches = 0; ///< words that differed
+  std::string first;   ///< the first mismatch, as the testbench printed it
 };
 
 /// The outcome of a run: `error` says why nothing could be compared

@@ -18,9 +18,8 @@ Values BaselineNormBench::reference(const Values& in) const {
   // distance from the slerp normal is the method's, not the hardware's: at
   // 90° it is |atan(t/(1 − t)) − t·90°|, at most 4.07° where 1/((1 − t)² + t²)
   // = π/2, t = (1 ± √(4/π − 1))/2 ≈ 0.24, 0.76; see docs/THESIS.md §3.1 and fig2_7's reference.)
-  return span_reference(in, [](const normc::Vec& a, const normc::Vec& b, double t) {
-    return normc::normalize(normc::lerp(a, b, t));
-  });
+  return span_reference(
+      in, [](const normc::Vec& a, const normc::Vec& b, double t) { return normc::normalize(normc::lerp(a, b, t)); });
 }
 
 std::vector<std::string> BaselineNormBench::domain_warnings(const Values& in) const {

@@ -42,7 +42,9 @@ std::vector<Table> Fig2_10Bench::scheme_analysis(std::size_t samples) {
             const auto jj = static_cast<std::size_t>(j);
             const long double q = static_cast<long double>(na[j]->to_double()) + std::ldexp(1.0L, -(formats().F + 1));
             const long double exact = q + c.p[jj] * ti + c.g[jj] * ti * ti;
-            const double e = static_cast<double>(std::fabs(dev.lane(j).rg2.q.format().to_long_double(dev.lane(j).rg2.q.read()) - exact)) / lsb;
+            const double e = static_cast<double>(std::fabs(
+                                 dev.lane(j).rg2.q.format().to_long_double(dev.lane(j).rg2.q.read()) - exact)) /
+                             lsb;
             if (e > worst) worst = e, at = i;
           }
           ++i;
@@ -56,6 +58,5 @@ std::vector<Table> Fig2_10Bench::scheme_analysis(std::size_t samples) {
   }
   return {t};
 }
-
 
 } // namespace hwsim::schematics

@@ -31,7 +31,8 @@ template <class DeviceConfig> struct InvSqrtConfig : DeviceConfig {
 class Fig2_5Bench final : public DevicePinBench<Fig2_5Bench, figures::Fig2_5, InvSqrtConfig<figures::Fig2_5::Config>> {
 public:
   using PinBench::PinBench;
-  static constexpr About about{"fig2_5", "Fig. 2.5", "1/sqrt(2+z) by a polynomial in Horner form (Rg1, ⊗1, Sm1, ⊗2, Sm3)"};
+  static constexpr About about{"fig2_5", "Fig. 2.5",
+                               "1/sqrt(2+z) by a polynomial in Horner form (Rg1, ⊗1, Sm1, ⊗2, Sm3)"};
   static auto config(ParamReader& r) { return InvSqrtConfig<figures::Fig2_5::Config>::read(r, about.id); }
   std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;

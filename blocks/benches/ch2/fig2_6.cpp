@@ -25,8 +25,8 @@ std::pair<std::string, std::vector<std::string>> Fig2_6Bench::sweep_variants() c
 Values Fig2_6Bench::reference(const Values& in) const {
   // The exact bisector (N_a + N_b)/|N_a + N_b| — the unit normal at the
   // pair's middle, which the device approximates.
-  const normc::Vec s = normc::normalize({in.at("na")[0] + in.at("nb")[0], in.at("na")[1] + in.at("nb")[1],
-                                         in.at("na")[2] + in.at("nb")[2]});
+  const normc::Vec s = normc::normalize(
+      {in.at("na")[0] + in.at("nb")[0], in.at("na")[1] + in.at("nb")[1], in.at("na")[2] + in.at("nb")[2]});
   return {{"n", {s[0], s[1], s[2]}}};
 }
 

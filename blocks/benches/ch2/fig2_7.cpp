@@ -26,7 +26,8 @@ Fig2_7Bench::Fig2_7Bench(Simulator& sim, ParamReader r)
 }
 
 std::string Fig2_7Bench::ends_domain() const {
-  return cfg_.wide ? "unit vectors at most 90° apart" : "unit vectors at most 90° apart (45° for the thesis's polynomial)";
+  return cfg_.wide ? "unit vectors at most 90° apart"
+                   : "unit vectors at most 90° apart (45° for the thesis's polynomial)";
 }
 
 Values Fig2_7Bench::reference(const Values& in) const {
@@ -37,10 +38,11 @@ Values Fig2_7Bench::reference(const Values& in) const {
 
 std::vector<std::string> Fig2_7Bench::domain_warnings(const Values& in) const {
   auto w = span_warnings(in, "the error estimate no longer bounds the error and z₀ < 0 is below the polynomial's "
-                            "pieces");
+                             "pieces");
   if (!cfg_.wide)
-    for (auto& s : normc::angle_warnings(in, 45, "domain=thesis: the first halving's z₀ < √2 is outside the "
-                                                 "thesis's polynomial (its length error skews every later halving)"))
+    for (auto& s : normc::angle_warnings(in, 45,
+                                         "domain=thesis: the first halving's z₀ < √2 is outside the "
+                                         "thesis's polynomial (its length error skews every later halving)"))
       w.push_back(s);
   return w;
 }

@@ -3,8 +3,8 @@
 // and length.
 #pragma once
 
-#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/ch2/span_norm_bench.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/figures/ch2/fig2_7.hpp"
 
@@ -13,7 +13,8 @@ namespace hwsim::schematics {
 class Fig2_7Bench final : public FigureBench<Fig2_7Bench, SpanNormalsBench> {
 public:
   Fig2_7Bench(Simulator& sim, ParamReader r);
-  static constexpr About about{"fig2_7", "Fig. 2.7", "adaptive normalisation of a span: bisection to error d, then linear interpolation"};
+  static constexpr About about{"fig2_7", "Fig. 2.7",
+                               "adaptive normalisation of a span: bisection to error d, then linear interpolation"};
   /// The device's configuration from parameters coeffs, frac_bits, d, domain.
   static figures::Fig2_7::Config config(ParamReader& r);
   Values reference(const Values& in) const override;

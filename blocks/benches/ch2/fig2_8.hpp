@@ -12,7 +12,8 @@ public:
   using PinBench::PinBench;
   /// The device's fraction bits F: parameter frac_bits.
   static int config(ParamReader& r) { return r.whole("frac_bits", 16, 4, 30); }
-  static constexpr About about{"fig2_8", "Fig. 2.8", "G, P, Q of quadratic interpolation from N_l, N_p, N_c (adders only)"};
+  static constexpr About about{"fig2_8", "Fig. 2.8",
+                               "G, P, Q of quadratic interpolation from N_l, N_p, N_c (adders only)"};
   std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
 };

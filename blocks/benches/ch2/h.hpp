@@ -22,7 +22,8 @@ const approx::CoeffSet& h_set(ParamReader& r);
 class HBench final : public PinBench<HBench> {
 public:
   HBench(Simulator& sim, ParamReader r);
-  static constexpr About about{"h", "§2.2 (no figure)", "h(r) = 1/sqrt(2(1 + r)), the centre-normal scale, by a Horner chain"};
+  static constexpr About about{"h", "§2.2 (no figure)",
+                               "h(r) = 1/sqrt(2(1 + r)), the centre-normal scale, by a Horner chain"};
   std::vector<Pin> pins() const;
   Values reference(const Values& in) const override;
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override;

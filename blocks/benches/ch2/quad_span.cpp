@@ -43,7 +43,6 @@ Vec centre_poly(const Vec& nl, const Vec& np, const std::vector<double>& a) {
   return {h * (nl[0] + np[0]), h * (nl[1] + np[1]), h * (nl[2] + np[2])};
 }
 
-
 } // namespace quad
 
 // ---- QuadraticSpanBench ----
@@ -57,10 +56,12 @@ std::pair<double, double> angles_param(ParamReader& r) {
     if (colon == std::string::npos) throw std::invalid_argument("");
     std::size_t u1 = 0, u2 = 0;
     const double lo = std::stod(v.substr(0, colon), &u1), hi = std::stod(v.substr(colon + 1), &u2);
-    if (u1 != colon || u2 != v.size() - colon - 1 || !(0 <= lo && lo <= hi && hi <= 180)) throw std::invalid_argument("");
+    if (u1 != colon || u2 != v.size() - colon - 1 || !(0 <= lo && lo <= hi && hi <= 180))
+      throw std::invalid_argument("");
     return {lo, hi};
   } catch (...) {
-    throw InputError(fmt::format("angles is the sweep's span-angle range LO:HI in degrees, 0 ≤ LO ≤ HI ≤ 180, not '{}'", v));
+    throw InputError(
+        fmt::format("angles is the sweep's span-angle range LO:HI in degrees, 0 ≤ LO ≤ HI ≤ 180, not '{}'", v));
   }
 }
 
@@ -79,9 +80,11 @@ figures::QuadraticSpan::Config QuadraticSpanBench::config(ParamReader& r, const 
 QuadraticSpanBench::QuadraticSpanBench(ParamReader& r) : set_(&h_set(r)) {
   const int frac = r.whole("frac_bits", 16, 4, 30);
   std::tie(angle_lo_, angle_hi_) = angles_param(r);
+  // clang-format off
   params_ = {{"coeffs", set_->name},
              {"frac_bits", std::to_string(frac)},
              {"angles", fmt::format("{}:{}", angle_lo_, angle_hi_)}};
+  // clang-format on
 }
 
 void QuadraticSpanBench::bind(figures::QuadraticSpan& dev, microcode::Sequencer& seq) {
@@ -95,6 +98,7 @@ std::string QuadraticSpanBench::overrun() const { return span_overrun("NX–NZ",
 std::vector<PortSpec> QuadraticSpanBench::ports() const {
   const Format u = formats().unit();
   return {
+      // clang-format off
       {"na", true, Shape::vector3, u, "left end normal N_l (x,y,z)", -1, 1,
        "unit vector, at most 90° from nb", {0.8, 0, 0.6}},
       {"nb", true, Shape::vector3, u, "right end normal N_p (x,y,z)", -1, 1,
@@ -102,6 +106,7 @@ std::vector<PortSpec> QuadraticSpanBench::ports() const {
       {"m", true, Shape::scalar, figures::quad::Formats::m(), "span length in pixels, both ends included", 2, 256,
        "whole number 2–256", {16}},
       {"n", false, Shape::vector_span, u, "N(t) at t = i/(m − 1), i = 0…m − 1 (sinks NX, NY, NZ)", 0, 0, "", {}},
+      // clang-format on
   };
 }
 
@@ -230,7 +235,12 @@ std::vector<Table> QuadraticSpanBench::sweep_analysis(std::size_t samples) {
     t.title = fmt::format("The method's own error: the quadratic through N_l, N_c, N_p against the unit slerp normal "
                           "at the same t (double). With the exact centre it stays within 0.1° only for ψ ≤ {:.1f}°",
                           lo);
-    t.columns = {"ψ", "domain", "exact h: angle", "exact h: ||N|−1|", sname + ": angle", sname + ": ||N|−1|",
+    t.columns = {"ψ",
+                 "domain",
+                 "exact h: angle",
+                 "exact h: ||N|−1|",
+                 sname + ": angle",
+                 sname + ": ||N|−1|",
                  sname + " vs exact-h quadratic: |ΔN|"};
     for (double psi : {5.0, 10.0, 15.0, 20.0, 30.0, 32.0, 45.0, 60.0, 75.0, 90.0, 105.0, 120.0, 150.0, 170.0}) {
       const auto e = worst(psi, true), a = worst(psi, false);
@@ -251,8 +261,14 @@ std::vector<Table> QuadraticSpanBench::sweep_analysis(std::size_t samples) {
     const std::size_t per = std::clamp<std::size_t>(samples / 250, 3, 20);
     Table t;
     t.title = "The hardware against the scheme in double (same coefficients, inputs on the grid): rounding only";
-    t.columns = {"m", "spans", "clocks", "clk/pixel", "max comp err (LSB)", "max ||n_hw|−|n_dbl|| (LSB)",
-                 "max angle hw vs dbl", "max angle hw vs slerp"};
+    t.columns = {"m",
+                 "spans",
+                 "clocks",
+                 "clk/pixel",
+                 "max comp err (LSB)",
+                 "max ||n_hw|−|n_dbl|| (LSB)",
+                 "max angle hw vs dbl",
+                 "max angle hw vs slerp"};
     for (int mv : {2, 3, 16, 64, 256}) {
       double ce = 0, le = 0, ae = 0, as = 0;
       std::uint64_t clocks = 0;
@@ -268,7 +284,8 @@ std::vector<Table> QuadraticSpanBench::sweep_analysis(std::size_t samples) {
         const quad::Vec nb{in.at("nb")[0], in.at("nb")[1], in.at("nb")[2]};
         for (std::size_t i = 0; i + 2 < hw.size() && i + 2 < db.size(); i += 3) {
           const quad::Vec h{hw[i], hw[i + 1], hw[i + 2]}, d{db[i], db[i + 1], db[i + 2]};
-          for (int j = 0; j < 3; ++j) ce = std::max(ce, std::fabs(h[static_cast<std::size_t>(j)] - d[static_cast<std::size_t>(j)]) / lsb);
+          for (int j = 0; j < 3; ++j)
+            ce = std::max(ce, std::fabs(h[static_cast<std::size_t>(j)] - d[static_cast<std::size_t>(j)]) / lsb);
           le = std::max(le, std::fabs(quad::norm(h) - quad::norm(d)) / lsb);
           ae = std::max(ae, quad::angle_deg(h, d));
           as = std::max(as, quad::angle_deg(h, quad::slerp(na, nb, static_cast<double>(i / 3) / (mv - 1))));

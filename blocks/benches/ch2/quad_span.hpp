@@ -13,10 +13,10 @@
 //    (same h polynomial), which isolates the rounding.
 #pragma once
 
-#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/ch2/h.hpp"
-#include "blocks/benches/params.hpp"
 #include "blocks/benches/ch2/norm_common.hpp"
+#include "blocks/benches/figure_bench.hpp"
+#include "blocks/benches/params.hpp"
 #include "blocks/figures/ch2/quad_span.hpp"
 
 #include <array>
@@ -60,7 +60,9 @@ public:
   std::map<std::string, std::string> parameters() const override { return params_; }
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // the end normals are drawn at random
+  std::vector<SweepDimension> sweep_dimensions() const override {
+    return scalar_dimensions({"m"});
+  } // the end normals are drawn at random
   std::pair<std::string, std::vector<std::string>> sweep_variants() const override {
     return {"coeffs", h_sweep_sets()};
   }
@@ -115,15 +117,17 @@ public:
     r.finish();
     this->bind(dev, dev.seq);
   }
-  static figures::QuadraticSpan::Config config(ParamReader& r) { return QuadraticSpanBench::config(r, Self::static_info().id); }
+  static figures::QuadraticSpan::Config config(ParamReader& r) {
+    return QuadraticSpanBench::config(r, Self::static_info().id);
+  }
 
   Fig dev;
 };
 
 /// The bench of a quadratic span figure that is its device and its Info `A`
 /// alone (Figs. 2.9a, 2.9b).
-template <class Fig, const About& A>
-class PlainQuadraticBench final : public QuadraticFigureBench<PlainQuadraticBench<Fig, A>, Fig> {
+template <class Fig, const About& A> class PlainQuadraticBench final
+    : public QuadraticFigureBench<PlainQuadraticBench<Fig, A>, Fig> {
 public:
   static constexpr const About& about = A;
   using QuadraticFigureBench<PlainQuadraticBench, Fig>::QuadraticFigureBench;

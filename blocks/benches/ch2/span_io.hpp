@@ -18,7 +18,7 @@ void load_ends(figures::SpanNormals& dev, std::span<const double> na, std::span<
 
 /// Empty while no sink holds more than `m` words, else what does ("OUT
 /// holds 17 normals for a span of 16 pixels").
-std::string span_overrun(const std::string& label, const blocks::Sink& x, const blocks::Sink& y,
-                         const blocks::Sink& z, std::size_t m, const char* what = "normals");
+std::string span_overrun(const std::string& label, const blocks::Sink& x, const blocks::Sink& y, const blocks::Sink& z,
+                         std::size_t m, const char* what = "normals");
 
 } // namespace hwsim::schematics

@@ -14,10 +14,12 @@ std::vector<PortSpec> SpanNormalsBench::ports() const {
   const Format f = span_->nax.format();
   const std::string dom = ends_domain();
   return {
+      // clang-format off
       {"na", true, Shape::vector3, f, "left end normal N_a (x,y,z)", -1, 1, dom, {0.6, 0.8, 0.0}},
       {"nb", true, Shape::vector3, f, "right end normal N_b (x,y,z)", -1, 1, dom, {0.0, 0.6, 0.8}},
       {"m", true, Shape::scalar, span_->m.format(), "span length in pixels, both ends included", 2, 256, "2–256", {16}},
       {"n", false, Shape::vector_span, f, "the m pixel normals, x y z per pixel (OUT)", 0, 0, "", {}},
+      // clang-format on
   };
 }
 

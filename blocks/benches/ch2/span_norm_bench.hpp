@@ -19,7 +19,9 @@ public:
   Values outputs() const override;
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // the end normals are drawn at random
+  std::vector<SweepDimension> sweep_dimensions() const override {
+    return scalar_dimensions({"m"});
+  } // the end normals are drawn at random
 
 protected:
   SpanNormalsBench() = default;

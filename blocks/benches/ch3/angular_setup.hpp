@@ -22,10 +22,10 @@ using vec::Vec3;
 /// What the software computes per span for Fig. 3.2 (thesis Fig. 3.1: arccos,
 /// division and the geometry of H stay in software).
 struct SpanSetup {
-  double phi = 0;      ///< angle between N_a and N_b (radians)
-  double dphi = 0;     ///< Δφ = φ/(m−1): the span includes both ends (the thesis's φ/m is half-open)
-  double cos_beta = 0; ///< cos of H's angle to the great circle N_a N_b (negative if the antipodal foot is used)
-  double psi = 0;      ///< arc from N_a to the foot of H on the circle, toward N_b; in [φ − π, π]
+  double phi = 0;          ///< angle between N_a and N_b (radians)
+  double dphi = 0;         ///< Δφ = φ/(m−1): the span includes both ends (the thesis's φ/m is half-open)
+  double cos_beta = 0;     ///< cos of H's angle to the great circle N_a N_b (negative if the antipodal foot is used)
+  double psi = 0;          ///< arc from N_a to the foot of H on the circle, toward N_b; in [φ − π, π]
   bool degenerate = false; ///< N_a ∥ N_b: no circle, every pixel is N_a·H (φ = Δφ = ψ = 0)
 };
 

@@ -1,8 +1,8 @@
 // The bench of the conventional specular path.
 #include "blocks/benches/ch3/baseline_specular.hpp"
 
-#include "blocks/benches/ch3/specular.hpp"
 #include "blocks/benches/ch2/norm_common.hpp"
+#include "blocks/benches/ch3/specular.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,8 +22,7 @@ constexpr int max_m = figures::BaselineSpecular::max_m;
 Values span_of(const Values& in) {
   auto it = in.find("cos_gamma");
   if (it == in.end()) return in;
-  if (it->second.size() != 1)
-    throw InputError(fmt::format("input cos_gamma takes 1 value, got {}", it->second.size()));
+  if (it->second.size() != 1) throw InputError(fmt::format("input cos_gamma takes 1 value, got {}", it->second.size()));
   const double c = it->second[0];
   if (!(c >= -1 && c <= 1)) throw InputError(fmt::format("input cos_gamma = {} is not a cosine", c));
   Values out = in;
@@ -56,6 +55,7 @@ std::string BaselineSpecularBench::overrun() const {
 std::vector<PortSpec> BaselineSpecularBench::ports() const {
   const Format f = dev.nax.format();
   return {
+      // clang-format off
       {"na", true, Shape::vector3, f, "left end normal N_a (x,y,z)", -1, 1, "unit vectors at most 90° apart",
        {0.6, 0.8, 0.0}},
       {"nb", true, Shape::vector3, f, "right end normal N_b (x,y,z)", -1, 1, "unit vectors at most 90° apart",
@@ -74,6 +74,7 @@ std::vector<PortSpec> BaselineSpecularBench::ports() const {
        "", {}},
       {"spec", false, Shape::vector_span, dev.outs.x.d.format(), "ks·W for R, G, B per pixel (MUL3–MUL5 → OUTS)", 0, 0,
        "", {}, true},
+      // clang-format on
   };
 }
 
@@ -85,10 +86,12 @@ void BaselineSpecularBench::load(const Values& given) {
   const auto& ks = get(in, "ks", 3);
   const int mv = get_whole(in, "m", 2, max_m);
   const int nv = get_whole(in, "n", 0, 255);
+  // clang-format off
   put(dev.nax, "na", a[0]); put(dev.nay, "na", a[1]); put(dev.naz, "na", a[2]);
   put(dev.nbx, "nb", b[0]); put(dev.nby, "nb", b[1]); put(dev.nbz, "nb", b[2]);
   put(dev.hx, "h", hv[0]); put(dev.hy, "h", hv[1]); put(dev.hz, "h", hv[2]);
   put(dev.ksr, "ks", ks[0]); put(dev.ksg, "ks", ks[1]); put(dev.ksb, "ks", ks[2]);
+  // clang-format on
   put(dev.n, "n", nv);
   put(dev.m, "m", mv);
   m_ = static_cast<std::size_t>(mv);
@@ -130,7 +133,7 @@ std::vector<std::string> BaselineSpecularBench::domain_warnings(const Values& gi
 }
 
 std::vector<Values> BaselineSpecularBench::sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                                   const std::map<std::string, Range>& ranges) const {
+                                                        const std::map<std::string, Range>& ranges) const {
   // baseline_norm's spans (corners, a grid over m × angle, random), each with
   // an H near the span half the time (so the highlight is on it), an exponent
   // from a ladder, and ks = 1 on the first half, random on the rest.
@@ -179,8 +182,10 @@ std::vector<Table> BaselineSpecularBench::sweep_analysis(std::size_t samples) {
       const normc::Vec s = normc::slerp(a, b, rng.uniform(0, 1)), r = normc::random_unit(rng);
       const double e = rng.uniform(0, 0.2);
       const normc::Vec h = normc::normalize({s[0] + e * r[0], s[1] + e * r[1], s[2] + e * r[2]});
+      // clang-format off
       const Values in{{"na", {a[0], a[1], a[2]}}, {"nb", {b[0], b[1], b[2]}}, {"h", {h[0], h[1], h[2]}},
                       {"n", {double(nn)}},          {"ks", {1, 1, 1}},          {"m", {64}}};
+      // clang-format on
       clocks = run(in);
       const auto hw = outputs().at("w"), ref = reference(in).at("w");
       for (std::size_t i = 0; i < hw.size(); ++i) {

@@ -12,7 +12,9 @@ namespace hwsim::schematics {
 class BaselineSpecularBench final : public DeviceBench<BaselineSpecularBench, figures::BaselineSpecular> {
 public:
   using DeviceBench::DeviceBench;
-  static constexpr About about{"baseline_specular", "baseline", "conventional specular: interpolated normal normalised per pixel, N·H, exact cos^n, microcoded"};
+  static constexpr About about{
+      "baseline_specular", "baseline",
+      "conventional specular: interpolated normal normalised per pixel, N·H, exact cos^n, microcoded"};
   /// The device's configuration from frac_bits, seed_bits, nr, guard_bits.
   static figures::BaselineSpecular::Config config(ParamReader& r);
   std::vector<PortSpec> ports() const override;
@@ -24,7 +26,9 @@ public:
   }
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // normals, H, n from a ladder, ks: drawn
+  std::vector<SweepDimension> sweep_dimensions() const override {
+    return scalar_dimensions({"m"});
+  } // normals, H, n from a ladder, ks: drawn
   std::vector<Table> sweep_analysis(std::size_t samples) override;
   std::vector<std::string> domain_warnings(const Values& in) const override;
 

@@ -2,15 +2,16 @@
 // reduced-degree models are measured against.
 #pragma once
 
-#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/ch3/specular.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/figures/ch3/cosn.hpp"
 
 namespace hwsim::schematics {
 
 class CosnBench final : public DeviceBench<CosnBench, figures::Cosn, SpecularBench> {
 public:
-  static constexpr About about{"cosn", "cos^n", "exact cos^n γ by repeated squaring, one pass a clock per bit of n, microcoded"};
+  static constexpr About about{"cosn", "cos^n",
+                               "exact cos^n γ by repeated squaring, one pass a clock per bit of n, microcoded"};
   using DeviceBench::DeviceBench;
   /// The device's configuration from frac_bits, n_bits, guard_bits.
   static figures::Cosn::Config config(ParamReader& r);

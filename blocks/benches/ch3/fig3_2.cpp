@@ -36,6 +36,7 @@ std::string Fig3_2Bench::overrun() const {
 std::vector<PortSpec> Fig3_2Bench::ports() const {
   const Format fa = dev.dphi.format();
   return {
+      // clang-format off
       {"dphi", true, Shape::scalar, fa, "Δφ = φ/(m−1), the angle between neighbouring pixels' normals (rad) → RG1", 0,
        pi, "[0, π]", {1.0 / 15}},
       {"cos_beta", true, Shape::scalar, dev.cos_beta.format(), "cos β, H's angle to the circle N_a N_b → RG2", -1, 1,
@@ -47,6 +48,7 @@ std::vector<PortSpec> Fig3_2Bench::ports() const {
        fmt::format("whole numbers 2–{}", max_m), {16}},
       {"cos_gamma", false, Shape::span, dev.mul.p.format(), "cos γ per pixel, pixel i at t = i/(m−1) (frame buffer FB)", 0,
        0, "", {}},
+      // clang-format on
   };
 }
 
@@ -115,12 +117,14 @@ Values Fig3_2Bench::reference(const Values& in) const {
 
 Values Fig3_2Bench::inputs_for(const angular::Vec3& na, const angular::Vec3& nb, const angular::Vec3& h, int m) {
   const auto s = angular::span_setup(na, nb, h, m);
+  // clang-format off
   return {{"dphi", {s.dphi}}, {"cos_beta", {s.cos_beta}}, {"psi", {s.psi}}, {"phi", {s.phi}},
           {"m", {static_cast<double>(m)}}};
+  // clang-format on
 }
 
 std::vector<Values> Fig3_2Bench::sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                         const std::map<std::string, Range>& ranges) const {
+                                              const std::map<std::string, Range>& ranges) const {
   // Spans as the renderer makes them: end normals at an angle in [0, 90°], H
   // random, m over its whole domain 2–1024 (--param m=LO:HI narrows it). The
   // first half is a grid over angle × length, the rest random.
@@ -145,9 +149,11 @@ std::vector<Table> Fig3_2Bench::sweep_analysis(std::size_t samples) {
   for (int d : {8, 10, 12, 14, 16, 20}) rows.push_back({cfg_.addr_bits, d});
   for (auto [a, d] : rows) {
     Params p;
+    // clang-format off
     p.values = {{"frac_bits", std::to_string(cfg_.frac)},
                 {"prom_addr_bits", std::to_string(a)},
                 {"prom_data_bits", std::to_string(d)}};
+    // clang-format on
     auto inst = instantiate("fig3_2", p);
     auto& s = *inst.top;
     double max_err = 0, sum_err = 0;

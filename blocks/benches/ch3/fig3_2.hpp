@@ -3,9 +3,9 @@
 // against the PROM's size.
 #pragma once
 
+#include "blocks/benches/ch3/angular_setup.hpp"
 #include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
-#include "blocks/benches/ch3/angular_setup.hpp"
 #include "blocks/figures/ch3/fig3_2.hpp"
 
 namespace hwsim::schematics {
@@ -13,7 +13,8 @@ namespace hwsim::schematics {
 class Fig3_2Bench final : public DeviceBench<Fig3_2Bench, figures::Fig3_2> {
 public:
   using DeviceBench::DeviceBench;
-  static constexpr About about{"fig3_2", "Fig. 3.2", "cos γ = cos β·cos(ψ − tΔφ) along a span (PSm, PROM of cosines), microcoded"};
+  static constexpr About about{"fig3_2", "Fig. 3.2",
+                               "cos γ = cos β·cos(ψ − tΔφ) along a span (PSm, PROM of cosines), microcoded"};
   /// The device's configuration from frac_bits, prom_addr_bits, prom_data_bits.
   static figures::Fig3_2::Config config(ParamReader& r);
   std::vector<PortSpec> ports() const override;
@@ -23,7 +24,9 @@ public:
   std::map<std::string, std::string> parameters() const override;
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"phi", "m"}); } // dphi, cos_beta, psi set up from the span
+  std::vector<SweepDimension> sweep_dimensions() const override {
+    return scalar_dimensions({"phi", "m"});
+  } // dphi, cos_beta, psi set up from the span
   std::vector<Table> sweep_analysis(std::size_t samples) override;
 
   /// Writes one span's words into `dev`'s pins (φ's word is (m − 1)·Δφ's,

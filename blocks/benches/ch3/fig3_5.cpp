@@ -53,21 +53,27 @@ double Fig3_5Bench::closed_form(double i0, double i1, double c, int t) {
 std::vector<PortSpec> Fig3_5Bench::ports() const {
   const Format fv = dev.i0.format();
   std::vector<PortSpec> p{
+      // clang-format off
       {"i0", true, Shape::scalar, fv, "I(0) = N_a·L (or N_a·H), from software → RG1", -1, 1, "[−1, 1]", {0.6}},
       {"i1", true, Shape::scalar, fv, "I(1) = N(1/(m−1))·L, the second pixel, from software → RG3", -1, 1, "[−1, 1]",
        {0.6 * std::cos(0.1) + 0.8 * std::sin(0.1)}},
+      // clang-format on
   };
   if (thesis_)
+    // clang-format off
     p.push_back({"phi", true, Shape::scalar, Format::u(2 + cfg_.frac, cfg_.frac),
                  "φ between N_a and N_b (rad); the set-up puts (cos φ − 1)/(m−1)² + 1 into RG2", 0, pi / 2,
                  "[0, π/2]", {1.5}});
+  // clang-format on
   else
+    // clang-format off
     p.push_back({"cos_step", true, Shape::scalar, dev.cos_bus.format(), "cos θ, θ = φ/(m−1) the per-pixel angle → RG2", 0,
                  1, "[0, 1] (θ ≤ 90°)", {std::cos(0.1)}});
   p.push_back({"m", true, Shape::scalar, Format::u(11, 0), "span length in pixels (m − 2 → CT)", 2,
                figures::Fig3_5::max_m, fmt::format("whole numbers 2–{}", figures::Fig3_5::max_m), {16}});
   p.push_back({"i", false, Shape::span, dev.fb.d.format(), "I per pixel, pixel i at t = i/(m−1) (frame buffer FB)", 0, 0,
                "", {}});
+  // clang-format on
   return p;
 }
 
@@ -125,12 +131,14 @@ Values Fig3_5Bench::reference(const Values& in) const {
 }
 
 Values Fig3_5Bench::inputs_for(const std::array<double, 3>& na, const std::array<double, 3>& nb,
-                          const std::array<double, 3>& v, int m, bool thesis) {
-  const double phi = std::atan2(std::sqrt(std::max(0.0, 1 - angular::dot(na, nb) * angular::dot(na, nb))),
-                                angular::dot(na, nb));
+                               const std::array<double, 3>& v, int m, bool thesis) {
+  const double phi =
+      std::atan2(std::sqrt(std::max(0.0, 1 - angular::dot(na, nb) * angular::dot(na, nb))), angular::dot(na, nb));
+  // clang-format off
   Values in{{"i0", {angular::dot(na, v)}},
             {"i1", {angular::dot(angular::slerp(na, nb, 1.0 / (m - 1)), v)}},
             {"m", {static_cast<double>(m)}}};
+  // clang-format on
   if (thesis) in["phi"] = {phi};
   else in["cos_step"] = {std::cos(phi / (m - 1))};
   return in;
@@ -145,7 +153,7 @@ std::vector<SweepDimension> Fig3_5Bench::sweep_dimensions() const {
 }
 
 std::vector<Values> Fig3_5Bench::sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                         const std::map<std::string, Range>& ranges) const {
+                                              const std::map<std::string, Range>& ranges) const {
   // End normals at an angle in [0, 90°] (phi's range under cos=thesis), a
   // random light direction, m over its whole domain 2–1024, spread
   // geometrically. The same seed gives the same spans under both cos variants.
@@ -173,7 +181,14 @@ std::vector<Table> Fig3_5Bench::sweep_analysis(std::size_t samples) {
     Table t;
     t.title = fmt::format("fig3_5: endpoint drift of the thesis's cos(φ/(m−1)) ≈ (cos φ − 1)/(m−1)² + 1 (frac_bits {})",
                           cfg_.frac);
-    t.columns = {"φ°", "m", "cos θ exact", "thesis", "end angle drift°", "φ³/24 (°)", "end err thesis", "end err exact",
+    t.columns = {"φ°",
+                 "m",
+                 "cos θ exact",
+                 "thesis",
+                 "end angle drift°",
+                 "φ³/24 (°)",
+                 "end err thesis",
+                 "end err exact",
                  "max err thesis"};
     auto thesis_hw = make(cfg_.frac, true), exact_hw = make(cfg_.frac, false);
     for (double deg : {15.0, 30.0, 45.0, 60.0, 75.0, 90.0})

@@ -3,9 +3,9 @@
 // step-cosine approximation against the exact one.
 #pragma once
 
+#include "blocks/benches/ch3/angular_setup.hpp"
 #include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
-#include "blocks/benches/ch3/angular_setup.hpp"
 #include "blocks/figures/ch3/fig3_5.hpp"
 
 #include <array>
@@ -15,7 +15,9 @@ namespace hwsim::schematics {
 class Fig3_5Bench final : public FigureBench<Fig3_5Bench> {
 public:
   Fig3_5Bench(Simulator& sim, ParamReader r);
-  static constexpr About about{"fig3_5", "Fig. 3.5", "diffuse N·L by the spherical-angular recurrence (serves N·H too: it is linear), microcoded"};
+  static constexpr About about{
+      "fig3_5", "Fig. 3.5",
+      "diffuse N·L by the spherical-angular recurrence (serves N·H too: it is linear), microcoded"};
   /// The device's configuration from frac_bits.
   static figures::Fig3_5::Config config(ParamReader& r);
   std::vector<PortSpec> ports() const override;

@@ -7,7 +7,8 @@
 namespace hwsim::schematics {
 
 const Info& Fig3_6Bench::static_info(Variant v) {
-  static const Info i36{"fig3_6", "Fig. 3.6", "cosine-quadratic specular W = ((n/2)(cos γ − 1) + 1)², clamped; R, G, B"};
+  static const Info i36{"fig3_6", "Fig. 3.6",
+                        "cosine-quadratic specular W = ((n/2)(cos γ − 1) + 1)², clamped; R, G, B"};
   static const Info i37{"fig3_7", "Fig. 3.7", "specular W = ((7n/16)(cos γ − 1) + 1)², 7n/16 = n/2 − n/16 wired"};
   static const Info il4{"lyon4", "Lyon k=4", "Lyon's specular W = max(0, 1 − (n/4)(1 − cos γ))⁴"};
   static const Info il8{"lyon8", "Lyon k=8", "Lyon's specular W = max(0, 1 − (n/8)(1 − cos γ))⁸"};
@@ -53,8 +54,9 @@ double Fig3_6Bench::clamp_cos(double nv) const {
 }
 
 std::string Fig3_6Bench::w_meaning() const {
-  return clamp_ == "prom" ? "W, the distribution function (BK: the last square, or 0 where CMP says cos γ is below the PROM's boundary)"
-                          : "W, the distribution function (BK: the last square, or 0 where Sm2's sign says t < 0)";
+  return clamp_ == "prom"
+             ? "W, the distribution function (BK: the last square, or 0 where CMP says cos γ is below the PROM's boundary)"
+             : "W, the distribution function (BK: the last square, or 0 where Sm2's sign says t < 0)";
 }
 
 } // namespace hwsim::schematics

@@ -101,21 +101,19 @@ namespace {
 std::string deg(double rad) { return std::isnan(rad) ? "-" : fmt::format("{:.2f}°", rad * 180 / std::numbers::pi); }
 } // namespace
 
-SpecularBench::SpecularBench(ParamReader& r)
-    : params_(r.given()), ref_(r.choice("reference", {"phong", "model"})) {}
+SpecularBench::SpecularBench(ParamReader& r) : params_(r.given()), ref_(r.choice("reference", {"phong", "model"})) {}
 
 void SpecularBench::attach(figures::SpecularModel& dev, const ParamReader& r) {
   dev_ = &dev;
   Bench::attach(dev, r);
 }
 
-microcode::Program SpecularBench::load_program(ParamReader& r) {
-  return r.program("specular_load");
-}
+microcode::Program SpecularBench::load_program(ParamReader& r) { return r.program("specular_load"); }
 
 std::vector<PortSpec> SpecularBench::ports() const {
   const double nmax = n_max();
   return {
+      // clang-format off
       {"cos_gamma", true, Shape::scalar, dev_->cos_gamma.format(), "cos γ = N·H (RG1)", 0, 1,
        "[0, 1] (the hemisphere toward H; below 0 there is no highlight)", {0.99}},
       {"n", true, Shape::scalar, dev_->n.format(), "specular exponent (RG2)", 1, nmax,
@@ -125,6 +123,7 @@ std::vector<PortSpec> SpecularBench::ports() const {
       {"w", false, Shape::scalar, w_word().format(), w_meaning(), 0, 0, "", {}},
       {"spec", false, Shape::vector3, dev_->mul3.p.format(), "specular intensity R, G, B = W·RG3…RG5 (MUL3–MUL5)", 0, 0,
        "", {}, true},
+      // clang-format on
   };
 }
 
@@ -144,8 +143,10 @@ void SpecularBench::load_words(figures::SpecularModel& dev, double c, double nv,
 }
 
 Values SpecularBench::outputs() const {
+  // clang-format off
   return {{"w", {w_word().to_double()}},
           {"spec", {dev_->mul3.p.to_double(), dev_->mul4.p.to_double(), dev_->mul5.p.to_double()}}};
+  // clang-format on
 }
 
 Values SpecularBench::reference(const Values& in) const {
@@ -254,10 +255,9 @@ std::vector<Table> SpecularBench::sweep_analysis(std::size_t samples) {
     for (const auto& p : l.points) rounding = std::max(rounding, std::fabs(p.w - model(p.c_word, nv)));
     const double cc = clamp_cos(nv);
     lobe.rows.push_back({std::to_string(nv), fmt::format("{:.3e}", l.peak_err), deg(l.peak_at),
-                         cc > -1 ? deg(std::acos(cc)) : "none", deg(l.support_end),
-                         deg(specular::exact_half_max(nv)), deg(fl.half_max), deg(l.half_max),
-                         fmt::format("{:.4f}", fl.energy_ratio), fmt::format("{:.4f}", l.energy_ratio),
-                         fmt::format("{:.2f} LSB", rounding / lsb)});
+                         cc > -1 ? deg(std::acos(cc)) : "none", deg(l.support_end), deg(specular::exact_half_max(nv)),
+                         deg(fl.half_max), deg(l.half_max), fmt::format("{:.4f}", fl.energy_ratio),
+                         fmt::format("{:.4f}", l.energy_ratio), fmt::format("{:.2f} LSB", rounding / lsb)});
   }
   out.push_back(std::move(lobe));
 
@@ -277,9 +277,7 @@ std::vector<Table> SpecularBench::sweep_analysis(std::size_t samples) {
 
   // The error's shape: W_hw − cos^n γ at multiples of the exact half-maximum
   // angle, the same multiples for every n, so lobes of any width compare.
-  Table shape{fmt::format("{}: W_hw − cos^n γ at γ = r·γ½ (γ½ the exact half-maximum angle of each n)", id),
-              {"r"},
-              {}};
+  Table shape{fmt::format("{}: W_hw − cos^n γ at γ = r·γ½ (γ½ the exact half-maximum angle of each n)", id), {"r"}, {}};
   for (unsigned nv : specular::analysis_n)
     if (nv <= n_max()) shape.columns.push_back(fmt::format("n={}", nv));
   for (double r : {0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0, 4.0}) {

@@ -28,9 +28,9 @@ double exact_half_max(double n);
 /// One run of a specular schematic (any with inputs cos_gamma, n, ks and an
 /// output w): cos γ = c, exponent n, ks = 1, 1, 1.
 struct Point {
-  double gamma = 0;       ///< radians
-  double c_word = 0;      ///< cos γ as the input word holds it
-  double w = 0;           ///< the hardware's W
+  double gamma = 0;  ///< radians
+  double c_word = 0; ///< cos γ as the input word holds it
+  double w = 0;      ///< the hardware's W
   std::uint64_t clocks = 0;
 };
 Point run_at(Bench& s, unsigned n, double gamma);
@@ -39,11 +39,11 @@ Point run_at(Bench& s, unsigned n, double gamma);
 /// simulated hardware, and what it shows about the lobe.
 struct Lobe {
   std::vector<Point> points;
-  double peak_err = 0;       ///< max |W_hw − cos^n γ|
-  double peak_at = 0;        ///< γ of the peak (radians)
-  double support_end = 0;    ///< largest grid γ with W_hw > 0 (radians)
-  double half_max = 0;       ///< γ where W_hw falls through 1/2, linearly interpolated (NaN if never)
-  double energy_ratio = 0;   ///< ∫ W_hw sin γ dγ over [0, π/2] (trapezoid) ÷ 1/(n+1)
+  double peak_err = 0;     ///< max |W_hw − cos^n γ|
+  double peak_at = 0;      ///< γ of the peak (radians)
+  double support_end = 0;  ///< largest grid γ with W_hw > 0 (radians)
+  double half_max = 0;     ///< γ where W_hw falls through 1/2, linearly interpolated (NaN if never)
+  double energy_ratio = 0; ///< ∫ W_hw sin γ dγ over [0, π/2] (trapezoid) ÷ 1/(n+1)
   std::uint64_t max_clocks = 0;
 };
 Lobe sweep_lobe(Bench& s, unsigned n, std::size_t points);

@@ -23,15 +23,14 @@
 
 namespace hwsim::schematics {
 
-using subsystem::Vec3;
 using figures::Brdf;
 using figures::Method;
+using subsystem::Vec3;
 
 namespace {
 
 constexpr double pi = std::numbers::pi;
 constexpr int max_m = figures::Fig4_10::max_m;
-
 
 std::string choices_of(bool methods) {
   std::string list;
@@ -74,8 +73,14 @@ figures::Fig4_10::Config Fig4_10Bench::config(ParamReader& r, int* n_bits) {
   switch (c.method) {
   case Method::baseline: c.normals = BaselineNormBench::config(nt); break;
   case Method::bisect: c.normals = Fig2_7Bench::config(nt); break;
-  case Method::quadratic: c.normals = Fig2_9aBench::config(nt); (void)nt.text("angles", ""); break;
-  case Method::fwd_diff: c.normals = Fig2_10Bench::config(nt); (void)nt.text("angles", ""); break;
+  case Method::quadratic:
+    c.normals = Fig2_9aBench::config(nt);
+    (void)nt.text("angles", "");
+    break;
+  case Method::fwd_diff:
+    c.normals = Fig2_10Bench::config(nt);
+    (void)nt.text("angles", "");
+    break;
   case Method::angular:
     c.recurrence = Fig3_5Bench::config(ds);
     if (f32) c.angle = Fig3_2Bench::config(cs);
@@ -139,6 +144,7 @@ std::vector<PortSpec> Fig4_10Bench::ports() const {
   const Format fu = unit_f(frac_), fc = colour_f(frac_), fk = kd_f(frac_);
   const Format fks = model.ks_r.format();
   std::vector<PortSpec> p{
+      // clang-format off
       {"na", true, Shape::vector3, fu, "left end normal N_a (normalised by the set-up) → BVNT / BVcos, BVDS", -1, 1,
        "unit vectors", {0.3, 0.2, 0.933}},
       {"nb", true, Shape::vector3, fu, "right end normal N_b", -1, 1, "unit vectors", {-0.25, 0.15, 0.956}},
@@ -164,6 +170,7 @@ std::vector<PortSpec> Fig4_10Bench::ports() const {
        {1}},
       {"rgb", false, Shape::vector_span, Format::u(8, 0),
        "8-bit R, G, B per pixel, pixel i at t = i/(m − 1) (frame buffer FB; on the last light)", 0, 0, "", {}, true},
+      // clang-format on
   };
   return p;
 }
@@ -244,6 +251,7 @@ Values Fig4_10Bench::reference(const Values& in) const {
 
 std::map<std::string, std::string> Fig4_10Bench::parameters() const {
   const bool phong = dev.brdf() == figures::Brdf::phong;
+  // clang-format off
   std::map<std::string, std::string> p{{"method", figures::method_of(dev.method()).name},
                                        {"brdf", figures::brdf_of(dev.brdf()).name},
                                        {"frac_bits", std::to_string(dev.frac())},
@@ -251,14 +259,19 @@ std::map<std::string, std::string> Fig4_10Bench::parameters() const {
                                        {"suspend", suspend_ ? "on" : "off"},
                                        {"margin", fmt::format("{}", margin_)},
                                        {"bvbrdf", figures::brdf_of(dev.brdf()).device}};
+  // clang-format on
   // The blocks (Ukrainian abbreviations of Fig. 4.10, transliterated) and
   // what each is in this build.
   const std::string ds = dev.bvds->f35 ? "fig3_5 (the recurrence)" : "DOTNL (N·L)";
-  std::string cs = dev.bvcos->f32 ? "fig3_2" : dev.bvcos->f35 ? "fig3_5 (N·V) with N·L: R·V" : phong ? "DOTV, DOTLV: R·V" : "DOTNH (N·H)";
+  std::string cs = dev.bvcos->f32   ? "fig3_2"
+                   : dev.bvcos->f35 ? "fig3_5 (N·V) with N·L: R·V"
+                   : phong          ? "DOTV, DOTLV: R·V"
+                                    : "DOTNH (N·H)";
   if (dev.bvcos->cgb) cs += ", line buffer CGB";
   if (dev.bvn) p["block BVN"] = "vector H (vektor H): L per pixel (LA, NORML), H = (L + V)/|L + V| (NORMH)";
   p["block BVNV"] = "highlight presence (nayavnist vidblysku): CMP raises HL; without it the specular blocks stay idle";
-  if (dev.bvnt) p["block BVNT"] = std::string("point normals (normali tochok): ") + figures::method_of(dev.method()).device;
+  if (dev.bvnt)
+    p["block BVNT"] = std::string("point normals (normali tochok): ") + figures::method_of(dev.method()).device;
   p["block BVcos"] = "cos γ: " + cs;
   p["block BVDS"] = "diffuse component (dyfuzna skladova): " + ds + ", max(0, ·), × kd·I_d";
   p["block BVBRDF"] = std::string("distribution function (BRDF): ") + figures::brdf_of(dev.brdf()).device;
@@ -268,7 +281,7 @@ std::map<std::string, std::string> Fig4_10Bench::parameters() const {
 }
 
 std::vector<Values> Fig4_10Bench::sweep_inputs(std::size_t samples, std::uint64_t seed,
-                                          const std::map<std::string, Range>& ranges) const {
+                                               const std::map<std::string, Range>& ranges) const {
   // Spans as a frame makes them: end normals up to 20° apart near the viewer,
   // a directional light from the upper half, m spread geometrically over its
   // domain. The first half has a frame's colours and n = 50; the second half
@@ -289,12 +302,16 @@ std::vector<Values> Fig4_10Bench::sweep_inputs(std::size_t samples, std::uint64_
     const Vec3 a = vec::unit(vec::add(vec::scaled(c, 2), na)), b = vec::unit(vec::add(vec::scaled(c, 2), nb));
     const Vec3 l = vec::unit({rng.uniform(-1, 1), rng.uniform(0, 1), rng.uniform(0.5, 1.5)});
     const int m = static_cast<int>(std::lround(rm.lo * std::pow(rm.hi / rm.lo, rng.uniform(0, 1))));
+    // clang-format off
     Values v{{"na", {a[0], a[1], a[2]}}, {"nb", {b[0], b[1], b[2]}}, {"m", {double(m)}},
              {"la", {l[0], l[1], l[2]}}, {"lb", {l[0], l[1], l[2]}}, {"v", {0, 0, 1}},
              {"ambient", {0.05, 0.04, 0.03}}, {"kd", {0.6, 0.25, 0.15}}, {"ks", {0.5, 0.5, 0.5}},
              {"n", {50}}, {"first", {1}}, {"last", {1}}};
+    // clang-format on
     if (k >= samples / 2) {
-      const auto colour = [&](double hi) { return std::vector<double>{rng.uniform(0, hi), rng.uniform(0, hi), rng.uniform(0, hi)}; };
+      const auto colour = [&](double hi) {
+        return std::vector<double>{rng.uniform(0, hi), rng.uniform(0, hi), rng.uniform(0, hi)};
+      };
       v["ambient"] = colour(7.99);
       v["kd"] = colour(3.99);
       v["ks"] = colour(1);

@@ -4,8 +4,8 @@
 // and what the renderer drives span after span (run_span, read_pixels).
 #pragma once
 
-#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/ch4/span_setup.hpp"
+#include "blocks/benches/figure_bench.hpp"
 #include "blocks/benches/params.hpp"
 #include "blocks/figures/ch4/fig4_10.hpp"
 
@@ -23,7 +23,9 @@ public:
   static constexpr int max_m = figures::Fig4_10::max_m;
 
   Fig4_10Bench(Simulator& sim, ParamReader r);
-  static constexpr About about{"fig4_10", "Fig. 4.10", "the shading subsystem: one span of one light a run, method and specular model by parameter"};
+  static constexpr About about{
+      "fig4_10", "Fig. 4.10",
+      "the shading subsystem: one span of one light a run, method and specular model by parameter"};
   /// The device's configuration from method, brdf, frac_bits, n_bits and the
   /// blocks' bvnt.NAME, bvcos.NAME, bvds.NAME, bvbrdf.NAME (their figures'
   /// own parameters); `n_bits` receives n_bits.
@@ -35,7 +37,9 @@ public:
   std::map<std::string, std::string> parameters() const override;
   std::vector<Values> sweep_inputs(std::size_t samples, std::uint64_t seed,
                                    const std::map<std::string, Range>& ranges) const override;
-  std::vector<SweepDimension> sweep_dimensions() const override { return scalar_dimensions({"m"}); } // the rest set up from random spans and a light
+  std::vector<SweepDimension> sweep_dimensions() const override {
+    return scalar_dimensions({"m"});
+  } // the rest set up from random spans and a light
 
   /// The span's set-up and the load of every block's input words. Throws
   /// InputError for a span the blocks cannot take.

@@ -47,7 +47,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-
 /// The extremes of f(x) = cos β·cos x over the arc x ∈ [ψ − φ, ψ] of a span
 /// (its ends, and x = kπ inside it).
 std::pair<double, double> arc_extremes(const Vec3& na, const Vec3& nb, const Vec3& h, int m) {
@@ -165,7 +164,8 @@ bool SpanSetup::load(figures::Fig4_10& dev, const SpanInput& s) const {
     throw InputError(fmt::format("input m = {}: a span of the subsystem has 2 to {} pixels", s.m, max_m));
   const Vec3 na = vec::unit(s.na), nb = vec::unit(s.nb);
   if (vec::norm(s.na) == 0 || vec::norm(s.nb) == 0) throw InputError("input na or nb is a zero vector: no normal");
-  if (vec::norm(s.la) == 0 || vec::norm(s.lb) == 0) throw InputError("input la or lb is a zero vector: no light direction");
+  if (vec::norm(s.la) == 0 || vec::norm(s.lb) == 0)
+    throw InputError("input la or lb is a zero vector: no light direction");
   const int m = s.m;
   dev.m1.write(static_cast<std::uint64_t>(m - 1));
   dev.first.write(s.first ? 1 : 0);

@@ -20,18 +20,18 @@ using vec::Vec3;
 /// One span of one light, in double: what the software half hands the
 /// subsystem.
 struct SpanInput {
-  int m = 16;                ///< pixels, 2 … max_m, pixel i at t = i/(m − 1)
+  int m = 16;                    ///< pixels, 2 … max_m, pixel i at t = i/(m − 1)
   Vec3 na{0, 0, 1}, nb{0, 0, 1}; ///< end normals (normalised by the set-up)
   /// Point → light at the two ends. Equal for a directional light; for a
   /// point light the unnormalised vectors light − P (any common scale).
   Vec3 la{0, 0, 1}, lb{0, 0, 1};
-  Vec3 v{0, 0, 1};           ///< toward the viewer, unit, the same over the span
-  Vec3 ambient{0, 0, 0};     ///< ka·I_a·ambient colour (added on the first light)
-  Vec3 kd{0, 0, 0};          ///< kd·I_d·diffuse colour
-  Vec3 ks{0, 0, 0};          ///< ks·I_s·specular colour
-  double n = 50;             ///< specular exponent (a whole number)
-  bool first = true;         ///< the first light of this span: ACC starts from the ambient term
-  bool last = true;          ///< the last light: write the 8-bit pixels
+  Vec3 v{0, 0, 1};       ///< toward the viewer, unit, the same over the span
+  Vec3 ambient{0, 0, 0}; ///< ka·I_a·ambient colour (added on the first light)
+  Vec3 kd{0, 0, 0};      ///< kd·I_d·diffuse colour
+  Vec3 ks{0, 0, 0};      ///< ks·I_s·specular colour
+  double n = 50;         ///< specular exponent (a whole number)
+  bool first = true;     ///< the first light of this span: ACC starts from the ambient term
+  bool last = true;      ///< the last light: write the 8-bit pixels
 };
 
 /// The highlight-presence test's two words (docs/THESIS.md §5.2: "best in

@@ -20,15 +20,16 @@ NewtonStep::NewtonStep(Module& parent, std::string name, const Signal& clk, cons
     : Module(parent, std::move(name)), zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1),
       c15(*this, "C15", Format::u(g + 3, g + 1), blocks::Constant::bits_for(Format::u(g + 3, g + 1), 1.5)),
       mul1(*this, "MUL1", y.format(), y.format(), Format::u(g + 3, g), Quant::round_half_even, Overflow::saturate),
-      mul2(*this, "MUL2", x.format(), mul1.p.format(), Format::u(g + 3, g), Quant::round_half_even,
-           Overflow::saturate),
+      mul2(*this, "MUL2", x.format(), mul1.p.format(), Format::u(g + 3, g), Quant::round_half_even, Overflow::saturate),
       h(*this, "H", mul2.p.format(), -1), sm(*this, "Sm", h.y.format(), h.y.format(), Format::s(g + 5, g + 1)),
       mul3(*this, "MUL3", y.format(), sm.sum.format(), y.format(), Quant::round_half_even, Overflow::saturate) {
+  // clang-format off
   mul1.clk(clk); mul1.a(y); mul1.b(y);
   mul2.clk(clk); mul2.a(x); mul2.b(mul1.p);
   h.x(mul2.p);
   sm.a(c15.y); sm.b(h.y); sm.subtracts(one.y);
   mul3.clk(clk); mul3.a(y); mul3.b(sm.sum);
+  // clang-format on
 }
 
 // ---- Normaliser ----
@@ -64,8 +65,7 @@ Normaliser::Normaliser(Module& parent, std::string name, const Signal& clk, std:
          Overflow::saturate),
       sm(*this, "Sm", Format::u(frac + 7, frac + 4), 3, Format::u(frac + 7, frac + 4), Overflow::saturate),
       lz(*this, "LZ", sm.sum.format(), lz_bounds(sm.sum.format())),
-      lzs(*this, "LZS", lz.code.format(), 0, Format::u(3, 0)),
-      mxx(*this, "MXX", Format::u(frac + 8, frac + 8), 6),
+      lzs(*this, "LZS", lz.code.format(), 0, Format::u(3, 0)), mxx(*this, "MXX", Format::u(frac + 8, frac + 8), 6),
       adr(*this, "ADR", mxx.y.format(), seed_bits, Format::u(seed_bits, 0)),
       prom(*this, "PROM", Format::u(seed_bits, 0), Format::u(frac + 6, frac + 4),
            seed_words(seed_bits, Format::u(frac + 6, frac + 4))),
@@ -98,8 +98,8 @@ Normaliser::Normaliser(Module& parent, std::string name, const Signal& clk, std:
     y = &nr.back()->y_next();
   }
   for (int c = 0; c < 6; ++c) {
-    ys.push_back(std::make_unique<blocks::WiredShift>(*this, fmt::format("Y{}", c), y->format(), kShift[c],
-                                                      mxy.y.format()));
+    ys.push_back(
+        std::make_unique<blocks::WiredShift>(*this, fmt::format("Y{}", c), y->format(), kShift[c], mxy.y.format()));
     ys.back()->x(*y);
     mxy.in(static_cast<unsigned>(c))(ys.back()->y);
   }
@@ -116,25 +116,26 @@ Normaliser::Normaliser(Module& parent, std::string name, const Signal& clk, std:
 BaselineNorm::BaselineNorm(const Placement& at, std::string name, const Config& c)
     : SpanNormals(at, std::move(name), c.frac), zero(*this, "ZERO", Format::bit(), 0),
       one(*this, "ONE", Format::bit(), 1), seq(*this, "SEQ", c.program), one9(*this, "ONE9", Format::u(9, 0), 1),
-      decm(*this, "DECM", Format::u(9, 0)),
-      prom(*this, "PROM", Format::u(9, 0), t_format(c.frac), reciprocal_words(t_format(c.frac)),
-           blocks::PastEnd::last_word),
+      decm(*this, "DECM", Format::u(9, 0)), prom(*this, "PROM", Format::u(9, 0), t_format(c.frac),
+                                                 reciprocal_words(t_format(c.frac)), blocks::PastEnd::last_word),
       ct(*this, "CT", 9), smd(*this, "SmD", unit(c.frac), unit(c.frac), Format::s(c.frac + 3, c.frac)),
       muld(*this, "MULD", Format::s(c.frac + 3, c.frac), t_format(c.frac), v_format(c.frac), Quant::round_half_even,
            Overflow::saturate),
       naw(*this, "NAW", unit(c.frac), 0, v_format(c.frac)), va(*this, "VA", v_format(c.frac), Overflow::saturate),
       vt(*this, "VT", v_format(c.frac), 0, Format::s(c.frac + 7, c.frac + 4)),
-      norm(*this, "NORM", clk, {&vt.x.y, &vt.y.y, &vt.z.y}, c.frac, c.seed_bits, c.nr), out(*this, "OUT", unit(c.frac)) {
+      norm(*this, "NORM", clk, {&vt.x.y, &vt.y.y, &vt.z.y}, c.frac, c.seed_bits, c.nr),
+      out(*this, "OUT", unit(c.frac)) {
   seq.clk(clk);
   seq.start(this->start());
   wire_delta_t_and_count(*this, seq.control("CT.en"));
   wire_interpolator(*this, seq.control("VA.en"));
   for (std::size_t i = 0; i < 3; ++i) {
-    out[i].clk(clk); out[i].d(norm.n(i)); out[i].valid(seq.control("OUT.valid"));
+    out[i].clk(clk);
+    out[i].d(norm.n(i));
+    out[i].valid(seq.control("OUT.valid"));
   }
   streams_into({&out.x, &out.y, &out.z}, seq.done);
   seq.status("CT.tc")(ct.tc);
 }
-
 
 } // namespace hwsim::figures

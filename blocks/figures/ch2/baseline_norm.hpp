@@ -22,6 +22,8 @@
 // floor 2^−(F+4) is reached). tests/blocks/ch2_norm_test.cpp derives ε per step.
 #pragma once
 
+#include "blocks/figures/ch2/span_normals.hpp"
+#include "blocks/figures/trio.hpp"
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/constant.hpp"
@@ -31,8 +33,6 @@
 #include "blocks/primitives/multiplexer.hpp"
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/prom.hpp"
-#include "blocks/figures/ch2/span_normals.hpp"
-#include "blocks/figures/trio.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 #include "microcode/sequencer.hpp"
@@ -51,13 +51,13 @@ public:
   NewtonStep(Module& parent, std::string name, const Signal& clk, const Signal& y, const Signal& x, int g);
   const Signal& y_next() const { return mul3.p; }
 
-  blocks::Constant zero, one;   // tie-offs
-  blocks::Constant c15;         // 3/2
-  blocks::Multiplier mul1;      // MUL1: y²
-  blocks::Multiplier mul2;      // MUL2: x·y²
-  blocks::WiredShift h;         // H: x·y²/2 by wiring
-  blocks::Adder sm;             // Sm: 3/2 − x·y²/2
-  blocks::Multiplier mul3;      // MUL3: y·(3/2 − x·y²/2)
+  blocks::Constant zero, one; // tie-offs
+  blocks::Constant c15;       // 3/2
+  blocks::Multiplier mul1;    // MUL1: y²
+  blocks::Multiplier mul2;    // MUL2: x·y²
+  blocks::WiredShift h;       // H: x·y²/2 by wiring
+  blocks::Adder sm;           // Sm: 3/2 − x·y²/2
+  blocks::Multiplier mul3;    // MUL3: y·(3/2 − x·y²/2)
 };
 
 /// n = v/|v| for one vector a clock (combinational). Formats (F = frac, G = F + 4):
@@ -87,18 +87,18 @@ private:
   int seed_bits_;
 
 public:
-  Trio<blocks::Multiplier> sq;                    // SQ: v_i²
-  blocks::MultiOperandAdder sm;                   // Sm: x = |v|²
-  blocks::IntervalComparator lz;                  // LZ: which even shift (leading-zero count / 2)
-  blocks::WiredShift lzs;                         // LZS: the code without its sign bit
+  Trio<blocks::Multiplier> sq;                         // SQ: v_i²
+  blocks::MultiOperandAdder sm;                        // Sm: x = |v|²
+  blocks::IntervalComparator lz;                       // LZ: which even shift (leading-zero count / 2)
+  blocks::WiredShift lzs;                              // LZS: the code without its sign bit
   std::vector<std::unique_ptr<blocks::WiredShift>> xs; // X0–X5: x·4^j by wiring
-  blocks::Multiplexer mxx;                        // MXX: x'
-  blocks::WiredShift adr;                         // ADR: the top k bits of x'
-  blocks::Prom prom;                              // PROM: y₀
-  std::vector<std::unique_ptr<NewtonStep>> nr;    // NR1…: refinements
+  blocks::Multiplexer mxx;                             // MXX: x'
+  blocks::WiredShift adr;                              // ADR: the top k bits of x'
+  blocks::Prom prom;                                   // PROM: y₀
+  std::vector<std::unique_ptr<NewtonStep>> nr;         // NR1…: refinements
   std::vector<std::unique_ptr<blocks::WiredShift>> ys; // Y0–Y5: y'·2^j by wiring
-  blocks::Multiplexer mxy;                        // MXY: y
-  Trio<blocks::Multiplier> mul;                   // MUL: n = v·y
+  blocks::Multiplexer mxy;                             // MXY: y
+  Trio<blocks::Multiplier> mul;                        // MUL: n = v·y
 };
 
 class BaselineNorm final : public SpanNormals {
@@ -119,19 +119,19 @@ public:
   /// start (`{parent, clk, start}`: Fig. 4.10's BVNT).
   BaselineNorm(const Placement& at, std::string name, const Config& c);
 
-  blocks::Constant zero, one;    // tie-offs
-  microcode::Sequencer seq;      // SEQ
-  blocks::Constant one9;         // 1, for m − 1
-  blocks::Adder decm;            // DECM: m − 1
-  blocks::Prom prom;             // PROM: Δt = 1/(m − 1)
-  blocks::Counter ct;            // CT: pixels left after this one
-  Trio<blocks::Adder> smd;       // SmD: N_b − N_a
-  Trio<blocks::Multiplier> muld; // MULD: Δv = (N_b − N_a)·Δt
-  Trio<blocks::WiredShift> naw;  // NAW: N_a on v's wider bus
+  blocks::Constant zero, one;         // tie-offs
+  microcode::Sequencer seq;           // SEQ
+  blocks::Constant one9;              // 1, for m − 1
+  blocks::Adder decm;                 // DECM: m − 1
+  blocks::Prom prom;                  // PROM: Δt = 1/(m − 1)
+  blocks::Counter ct;                 // CT: pixels left after this one
+  Trio<blocks::Adder> smd;            // SmD: N_b − N_a
+  Trio<blocks::Multiplier> muld;      // MULD: Δv = (N_b − N_a)·Δt
+  Trio<blocks::WiredShift> naw;       // NAW: N_a on v's wider bus
   Trio<blocks::AccumulatingAdder> va; // VA: v, += Δv a clock
-  Trio<blocks::WiredShift> vt;   // VT: v cut to F + 4 fraction bits for the normaliser
-  Normaliser norm;               // NORM
-  Trio<blocks::Sink> out;        // OUT
+  Trio<blocks::WiredShift> vt;        // VT: v cut to F + 4 fraction bits for the normaliser
+  Normaliser norm;                    // NORM
+  Trio<blocks::Sink> out;             // OUT
 };
 
 /// BaselineNorm's interpolator, which BaselineSpecular shares, in a
@@ -142,12 +142,14 @@ template <class D> void wire_interpolator(D& d, const Signal& en) {
   const Signal* na[] = {&d.nax, &d.nay, &d.naz};
   const Signal* nb[] = {&d.nbx, &d.nby, &d.nbz};
   for (std::size_t i = 0; i < 3; ++i) {
+    // clang-format off
     d.smd[i].a(*nb[i]); d.smd[i].b(*na[i]); d.smd[i].subtracts(d.one.y);
     d.muld[i].clk(d.clk); d.muld[i].a(d.smd[i].sum); d.muld[i].b(d.prom.data);
     d.naw[i].x(*na[i]);
     d.va[i].clk(d.clk); d.va[i].d(d.muld[i].p); d.va[i].ld(d.naw[i].y);
     d.va[i].load(d.seq.control("VA.load")); d.va[i].en(en);
     d.va[i].clr(d.zero.y); d.va[i].sub(d.zero.y);
+    // clang-format on
     d.vt[i].x(d.va[i].q);
   }
 }

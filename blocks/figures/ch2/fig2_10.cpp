@@ -1,17 +1,17 @@
 // Fig. 2.10 netlist: per component SU (Fig. 2.11), Rg1 += D, Rg2 += Rg1.
 #include "blocks/figures/ch2/fig2_10.hpp"
 
-
 namespace hwsim::figures {
 
 Fig2_10Lane::Fig2_10Lane(Module& parent, std::string name, const Signal& clk, const GpqLane& gpq,
                          const Signal& q_rounded, const Signal& dt, Format fd, Format out)
     : Module(parent, std::move(name)), zero(*this, "ZERO", Format::bit(), 0),
-      su(*this, "SU", clk, gpq.g(), gpq.p(), dt, fd),
-      rg1(*this, "Rg1", fd, fd, fd, Overflow::saturate),
+      su(*this, "SU", clk, gpq.g(), gpq.p(), dt, fd), rg1(*this, "Rg1", fd, fd, fd, Overflow::saturate),
       rg2(*this, "Rg2", fd, fd, q_rounded.format(), Overflow::saturate), trn(*this, "TRN", fd, 0, out) {
+  // clang-format off
   rg1.clk(clk); rg1.d(su.d()); rg1.ld(su.w0()); rg1.clr(zero.y); rg1.sub(zero.y);
   rg2.clk(clk); rg2.d(rg1.q); rg2.ld(q_rounded); rg2.clr(zero.y); rg2.sub(zero.y);
+  // clang-format on
   trn.x(rg2.q);
   // SU's Mx.sel, BK.open, RG.en and Rg1/Rg2's load and en come from the sequencer.
 }
@@ -35,6 +35,5 @@ Fig2_10::Fig2_10(const Placement& at, std::string name, const Config& c)
   }
   wire_common(seq, {&x.trn.y, &y.trn.y, &z.trn.y});
 }
-
 
 } // namespace hwsim::figures

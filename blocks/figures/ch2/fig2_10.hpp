@@ -42,9 +42,9 @@
 //   Q'                   s5.Y   Q + ½·2^−F (HalfLsbWire)
 #pragma once
 
-#include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/figures/ch2/fig2_11.hpp"
 #include "blocks/figures/ch2/quad_span.hpp"
+#include "blocks/primitives/accumulating_adder.hpp"
 
 namespace hwsim::figures {
 

@@ -15,8 +15,7 @@ Fig2_11Block::Fig2_11Block(Module& parent, std::string name, const Signal& clk, 
       // |G|, |P| < 16 for any Fig. 2.8 inputs, Δt ≤ 1: |G·Δt + P| < 32 fits
       // s6.Y; saturation guards only words a corrupted control could make.
       sm(*this, "Sm", fd, Overflow::saturate),
-      mul(*this, "MUL", fd, dt.format(), fd, Quant::round_half_even, Overflow::saturate),
-      rg(*this, "RG", fd),
+      mul(*this, "MUL", fd, dt.format(), fd, Quant::round_half_even, Overflow::saturate), rg(*this, "RG", fd),
       // 2·G·Δt² < 32: the shifted word fits s6.Y, no wire is lost.
       shl(*this, "SHL", fd, 1, fd) {
   wg.x(g);

@@ -33,21 +33,21 @@ class Fig2_11Block final : public Module {
 public:
   /// `g`, `p`: the component's G and P (Fig. 2.8's words); `dt`: Δt; `fd`:
   /// the word of every value here (s6.Y, see fig2_10.hpp).
-  Fig2_11Block(Module& parent, std::string name, const Signal& clk, const Signal& g, const Signal& p,
-               const Signal& dt, Format fd);
+  Fig2_11Block(Module& parent, std::string name, const Signal& clk, const Signal& g, const Signal& p, const Signal& dt,
+               Format fd);
 
-  const Signal& w0() const { return mul.p; }  // W_0 while BK is open
-  const Signal& d() const { return shl.y; }   // 2G·Δt² once RG holds G·Δt²
+  const Signal& w0() const { return mul.p; } // W_0 while BK is open
+  const Signal& d() const { return shl.y; }  // 2G·Δt² once RG holds G·Δt²
 
-  blocks::Constant zero;   // tie-off
-  blocks::WiredShift wg;   // WG: G on the s6.Y bus (wires)
-  blocks::WiredShift wp;   // WP: P on the s6.Y bus (wires)
-  blocks::Multiplexer mx;  // Mx: G (0) or RG (1) → Sm
-  blocks::KeyBlock bk;     // BK: P when open, else 0 → Sm
-  blocks::Adder sm;        // Sm: Mx + BK
-  blocks::Multiplier mul;  // MUL: Sm·Δt, rounded half-even to s6.Y
-  blocks::Register rg;     // RG: G·Δt, then G·Δt²
-  blocks::WiredShift shl;  // SHL: 2·RG, the wired left shift
+  blocks::Constant zero;  // tie-off
+  blocks::WiredShift wg;  // WG: G on the s6.Y bus (wires)
+  blocks::WiredShift wp;  // WP: P on the s6.Y bus (wires)
+  blocks::Multiplexer mx; // Mx: G (0) or RG (1) → Sm
+  blocks::KeyBlock bk;    // BK: P when open, else 0 → Sm
+  blocks::Adder sm;       // Sm: Mx + BK
+  blocks::Multiplier mul; // MUL: Sm·Δt, rounded half-even to s6.Y
+  blocks::Register rg;    // RG: G·Δt, then G·Δt²
+  blocks::WiredShift shl; // SHL: 2·RG, the wired left shift
 };
 
 } // namespace hwsim::figures

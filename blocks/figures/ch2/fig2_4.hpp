@@ -34,8 +34,8 @@ public:
 
 private:
   void build(Signals3 a, Signals3 b, Format fprod, Labels labels);
-  std::unique_ptr<Trio<blocks::Multiplier>> trio_;           // MUL.x–z
-  std::array<std::unique_ptr<blocks::Multiplier>, 3> muls_;  // MUL1–MUL3
+  std::unique_ptr<Trio<blocks::Multiplier>> trio_;          // MUL.x–z
+  std::array<std::unique_ptr<blocks::Multiplier>, 3> muls_; // MUL1–MUL3
 
 public:
   std::unique_ptr<blocks::MultiOperandAdder> sm; // Sm: Σ of the three products

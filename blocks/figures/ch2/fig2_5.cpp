@@ -38,8 +38,9 @@ const std::vector<InvSqrtPoly::Piece>& fitted_pieces(int degree) {
   if (it != cache.end()) return it->second;
   std::vector<InvSqrtPoly::Piece> v;
   for (int i = 0; i < 3; ++i)
-    v.push_back({kCuts[i], kCuts[i + 1],
-                 approx::minimax_fit(approx::inv_sqrt_2pz, kCuts[i], kCuts[i + 1], degree, approx::ErrorKind::relative)});
+    v.push_back(
+        {kCuts[i], kCuts[i + 1],
+         approx::minimax_fit(approx::inv_sqrt_2pz, kCuts[i], kCuts[i + 1], degree, approx::ErrorKind::relative)});
   return cache.emplace(degree, std::move(v)).first->second;
 }
 
@@ -86,8 +87,8 @@ InvSqrtPoly::InvSqrtPoly(Module& parent, std::string name, const Signal& clk, co
     }
   } else {
     for (int j = 0; j <= degree_; ++j)
-      c.push_back(std::make_unique<blocks::Constant>(*this, fmt::format("C{}", j), fc,
-                                                     blocks::Constant::bits_for(fc, main[static_cast<std::size_t>(j)])));
+      c.push_back(std::make_unique<blocks::Constant>(
+          *this, fmt::format("C{}", j), fc, blocks::Constant::bits_for(fc, main[static_cast<std::size_t>(j)])));
   }
   // Horner: degree 2 is ⊗1 → Sm1 → ⊗2 → Sm3 as in the figure; degree 1
   // needs only the outer step, ⊗2 → Sm3.

@@ -26,14 +26,14 @@
 // 1.4 LSB at F = 16; `hwsim sweep fig2_5` prints every distinct set.
 #pragma once
 
+#include "blocks/figures/device.hpp"
+#include "blocks/numerics/approx.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/constant.hpp"
 #include "blocks/primitives/interval_comparator.hpp"
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
-#include "blocks/numerics/approx.hpp"
-#include "blocks/figures/device.hpp"
 #include "microcode/sequencer.hpp"
 
 #include <memory>
@@ -75,15 +75,15 @@ private:
   std::vector<Piece> pieces_;
 
 public:
-  blocks::Constant zero;                               // tie-off 0
-  blocks::Register rg1;                                // Rg1: z
-  std::unique_ptr<blocks::IntervalComparator> cmpz;    // CmpZ: piece of z (wide only)
-  std::vector<std::unique_ptr<blocks::Constant>> c;    // C0..Cd: wired coefficients (one piece)
-  std::vector<std::unique_ptr<blocks::Prom>> kc;       // KC0..KCd: coefficients by piece (wide)
-  std::unique_ptr<blocks::Multiplier> mul1;            // ⊗1 (MUL1): c2·z (degree 2 only)
-  std::unique_ptr<blocks::Adder> sm1;                  // Sm1: c2·z + c1 (degree 2 only)
-  std::unique_ptr<blocks::Multiplier> mul2;            // ⊗2 (MUL2): (…)·z
-  std::unique_ptr<blocks::Adder> sm3;                  // Sm3: … + c0 = y
+  blocks::Constant zero;                            // tie-off 0
+  blocks::Register rg1;                             // Rg1: z
+  std::unique_ptr<blocks::IntervalComparator> cmpz; // CmpZ: piece of z (wide only)
+  std::vector<std::unique_ptr<blocks::Constant>> c; // C0..Cd: wired coefficients (one piece)
+  std::vector<std::unique_ptr<blocks::Prom>> kc;    // KC0..KCd: coefficients by piece (wide)
+  std::unique_ptr<blocks::Multiplier> mul1;         // ⊗1 (MUL1): c2·z (degree 2 only)
+  std::unique_ptr<blocks::Adder> sm1;               // Sm1: c2·z + c1 (degree 2 only)
+  std::unique_ptr<blocks::Multiplier> mul2;         // ⊗2 (MUL2): (…)·z
+  std::unique_ptr<blocks::Adder> sm3;               // Sm3: … + c0 = y
 };
 
 class Fig2_5 final : public Device {
@@ -97,9 +97,9 @@ public:
 
   Fig2_5(Simulator& sim, std::string name, const Config& c);
 
-  Signal z;                  // the argument (held by the host)
-  microcode::Sequencer seq;  // SEQ: one instruction, Rg1.en
-  InvSqrtPoly poly;          // POLY: the polynomial
+  Signal z;                 // the argument (held by the host)
+  microcode::Sequencer seq; // SEQ: one instruction, Rg1.en
+  InvSqrtPoly poly;         // POLY: the polynomial
 };
 
 } // namespace hwsim::figures

@@ -1,7 +1,6 @@
 // Fig. 2.6 netlist: the bisection step, and the figure around it.
 #include "blocks/figures/ch2/fig2_6.hpp"
 
-
 namespace hwsim::figures {
 
 // ---- Bisector ----

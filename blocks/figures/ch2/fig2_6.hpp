@@ -24,14 +24,14 @@
 // tests/blocks/ch2_norm_test.cpp derives the bounds.
 #pragma once
 
+#include "blocks/figures/ch2/fig2_4.hpp"
+#include "blocks/figures/ch2/fig2_5.hpp"
+#include "blocks/figures/trio.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/constant.hpp"
 #include "blocks/primitives/multi_operand_adder.hpp"
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/register.hpp"
-#include "blocks/figures/ch2/fig2_4.hpp"
-#include "blocks/figures/ch2/fig2_5.hpp"
-#include "blocks/figures/trio.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 
 #include <array>
@@ -56,14 +56,14 @@ public:
   const Signal& n(std::size_t i) const { return mul3[i].p; }
   const Signal& z_in() const { return x2.y; } ///< 2·(a·b) of the inputs, before Rg1
 
-  blocks::Constant zero;          // tie-off 0
-  Fig2_4 dot;                     // DOTAB: N_a·N_b (Fig. 2.4)
-  blocks::WiredShift x2;          // X2: z = 2·dot, by wiring
-  InvSqrtPoly poly;               // POLY: Rg1 and 1/sqrt(2 + z) (Fig. 2.5)
-  Trio<blocks::Register> rg3;     // Rg3: N_a
-  Trio<blocks::Register> rg2;     // Rg2: N_b
-  Trio<blocks::Adder> sm2;        // Sm2: N_a + N_b
-  Trio<blocks::Multiplier> mul3;  // MUL3: (N_a + N_b)·y
+  blocks::Constant zero;         // tie-off 0
+  Fig2_4 dot;                    // DOTAB: N_a·N_b (Fig. 2.4)
+  blocks::WiredShift x2;         // X2: z = 2·dot, by wiring
+  InvSqrtPoly poly;              // POLY: Rg1 and 1/sqrt(2 + z) (Fig. 2.5)
+  Trio<blocks::Register> rg3;    // Rg3: N_a
+  Trio<blocks::Register> rg2;    // Rg2: N_b
+  Trio<blocks::Adder> sm2;       // Sm2: N_a + N_b
+  Trio<blocks::Multiplier> mul3; // MUL3: (N_a + N_b)·y
 };
 
 class Fig2_6 final : public Device {

@@ -116,16 +116,15 @@ LinearInterpolator::LinearInterpolator(Module& parent, std::string name, const S
 // ---- the device ----
 
 Fig2_7::Fig2_7(const Placement& at, std::string name, const Config& c)
-    : SpanNormals(at, std::move(name), c.frac), frac_(c.frac),
-      zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1), seq(*this, "SEQ", c.program),
-      one9(*this, "ONE9", Format::u(9, 0), 1),
-      decm(*this, "DECM", Format::u(9, 0)),
-      prom(*this, "PROM", Format::u(9, 0), t_format(frac_), reciprocal_words(t_format(frac_)),
-           blocks::PastEnd::last_word),
+    : SpanNormals(at, std::move(name), c.frac), frac_(c.frac), zero(*this, "ZERO", Format::bit(), 0),
+      one(*this, "ONE", Format::bit(), 1), seq(*this, "SEQ", c.program), one9(*this, "ONE9", Format::u(9, 0), 1),
+      decm(*this, "DECM", Format::u(9, 0)), prom(*this, "PROM", Format::u(9, 0), t_format(frac_),
+                                                 reciprocal_words(t_format(frac_)), blocks::PastEnd::last_word),
       ct(*this, "CT", 9), mxa(*this, "MxA", unit(frac_), 3u), mxb(*this, "MxB", unit(frac_), 3u),
       norm(*this, "NORM", clk, seq.control("NORM.en"), {&mxa.x.y, &mxa.y.y, &mxa.z.y}, {&mxb.x.y, &mxb.y.y, &mxb.z.y},
            c.coeffs, c.wide, frac_),
-      two(*this, "TWO", Format::s(frac_ + 7, frac_ + 3), blocks::Constant::bits_for(Format::s(frac_ + 7, frac_ + 3), 2.0)),
+      two(*this, "TWO", Format::s(frac_ + 7, frac_ + 3),
+          blocks::Constant::bits_for(Format::s(frac_ + 7, frac_ + 3), 2.0)),
       sme1(*this, "SmE1", Format::s(frac_ + 7, frac_ + 3), norm.z_in().format(), Format::s(frac_ + 7, frac_ + 3)),
       e3(*this, "E3", sme1.sum.format(), -3, e_format(frac_)), e5(*this, "E5", sme1.sum.format(), -5, e_format(frac_)),
       sme2(*this, "SmE2", e_format(frac_)), e2(*this, "E2", e_format(frac_), -2, e_format(frac_)),
@@ -133,8 +132,8 @@ Fig2_7::Fig2_7(const Placement& at, std::string name, const Config& c)
       dtw(*this, "DTW", t_format(frac_), 0, du_format(frac_)), du2(*this, "Du2", du_format(frac_), 1, du_format(frac_)),
       mxdu(*this, "MxDu", du_format(frac_), 2), rgdu(*this, "RgDu", du_format(frac_)),
       duone(*this, "DUONE", du_format(frac_), blocks::Constant::bits_for(du_format(frac_), 1.0)),
-      cmpd(*this, "CMPD", du_format(frac_)),
-      ez(*this, "EZ", e_format(frac_), 0), cd(*this, "CD", e_format(frac_), blocks::Constant::bits_for(e_format(frac_), c.d)),
+      cmpd(*this, "CMPD", du_format(frac_)), ez(*this, "EZ", e_format(frac_), 0),
+      cd(*this, "CD", e_format(frac_), blocks::Constant::bits_for(e_format(frac_), c.d)),
       mxc(*this, "MxC", e_format(frac_), 2), cmp(*this, "CMP", e_format(frac_)), ctl(*this, "CTL", 4),
       one4(*this, "ONE4", Format::u(4, 0), 1), zero4(*this, "ZERO4", Format::u(4, 0), 0),
       decl(*this, "DECL", Format::u(4, 0)), cmpl(*this, "CMPL", Format::u(4, 0)),
@@ -160,6 +159,7 @@ Fig2_7::Fig2_7(const Placement& at, std::string name, const Config& c)
   const Signal* na[] = {&nax, &nay, &naz};
   const Signal* nb[] = {&nbx, &nby, &nbz};
   for (std::size_t i = 0; i < 3; ++i) {
+    // clang-format off
     mxa[i].in(0)(*na[i]); mxa[i].in(1)(norm.rg2[i].q); mxa[i].in(2)(norm.rg3[i].q);
     mxa[i].sel(seq.control("MxA.sel"));
     mxb[i].in(0)(*nb[i]); mxb[i].in(1)(norm.n(i)); mxb[i].in(2)(stk.top(i));
@@ -201,6 +201,7 @@ Fig2_7::Fig2_7(const Placement& at, std::string name, const Config& c)
   rgs.clk(clk); rgs.d(mxs.y); rgs.en(seq.control("RgS.en")); rgs.clr(seq.control("RgS.clr"));
   cmps.a(slim.y); cmps.b(rgs.q);
   cmpn.a(sms.sum); cmpn.b(sone.y);
+  // clang-format on
 
   for (std::size_t i = 0; i < 3; ++i) {
     out[i].clk(clk);
@@ -218,6 +219,5 @@ Fig2_7::Fig2_7(const Placement& at, std::string name, const Config& c)
   seq.status("TopLeaf")(cmpt.eq);
   seq.status("CT.tc")(ct.tc);
 }
-
 
 } // namespace hwsim::figures

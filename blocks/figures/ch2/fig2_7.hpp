@@ -67,6 +67,8 @@
 // d = 10⁻⁴, still 10 LSB).
 #pragma once
 
+#include "blocks/figures/ch2/fig2_6.hpp"
+#include "blocks/figures/ch2/span_normals.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/comparator.hpp"
 #include "blocks/primitives/constant.hpp"
@@ -75,8 +77,6 @@
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
-#include "blocks/figures/ch2/fig2_6.hpp"
-#include "blocks/figures/ch2/span_normals.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 #include "microcode/sequencer.hpp"
@@ -94,18 +94,18 @@ public:
   class Entry final : public Module {
   public:
     Entry(Module& parent, std::string name, Format fv, Format fl);
-    blocks::Register x, y, z, lvl;       // the stored right end and its level
-    blocks::Multiplexer mx, my, mz, ml;  // 0: from above (push), 1: from below (pop)
+    blocks::Register x, y, z, lvl;      // the stored right end and its level
+    blocks::Multiplexer mx, my, mz, ml; // 0: from above (push), 1: from below (pop)
   };
 
-  SegmentStack(Module& parent, std::string name, int depth, const Signal& clk, Signals3 push_v,
-               const Signal& push_lvl, const Signal& en, const Signal& pop);
+  SegmentStack(Module& parent, std::string name, int depth, const Signal& clk, Signals3 push_v, const Signal& push_lvl,
+               const Signal& en, const Signal& pop);
   const Signal& top(std::size_t i) const;
   const Signal& top_level() const { return e.front()->lvl.q; }
 
-  blocks::Constant zero;                      // tie-off 0 (clears)
-  blocks::Constant zv, zl;                   // zeros entering at the bottom
-  std::vector<std::unique_ptr<Entry>> e;     // E0 (top) … E{depth−1}
+  blocks::Constant zero;                 // tie-off 0 (clears)
+  blocks::Constant zv, zl;               // zeros entering at the bottom
+  std::vector<std::unique_ptr<Entry>> e; // E0 (top) … E{depth−1}
 };
 
 /// LI, the linear interpolators: N = L + s·(R − L) per component. SN keeps
@@ -118,11 +118,11 @@ public:
                      int frac);
   const Signal& n(std::size_t i) const { return sm[i].sum; }
 
-  blocks::Constant zero, one;     // tie-offs
-  blocks::WiredShift sn;          // SN: s on F + 4 fraction bits, by wiring
-  Trio<blocks::Adder> smd;        // SmD: R − L
-  Trio<blocks::Multiplier> mul;   // MUL: s·(R − L)
-  Trio<blocks::Adder> sm;         // Sm: L + s·(R − L)
+  blocks::Constant zero, one;   // tie-offs
+  blocks::WiredShift sn;        // SN: s on F + 4 fraction bits, by wiring
+  Trio<blocks::Adder> smd;      // SmD: R − L
+  Trio<blocks::Multiplier> mul; // MUL: s·(R − L)
+  Trio<blocks::Adder> sm;       // Sm: L + s·(R − L)
 };
 
 class Fig2_7 final : public SpanNormals {
@@ -154,54 +154,54 @@ private:
   int frac_;
 
 public:
-  blocks::Constant zero, one;     // tie-offs
-  microcode::Sequencer seq;       // SEQ: uPC + CROM
+  blocks::Constant zero, one; // tie-offs
+  microcode::Sequencer seq;   // SEQ: uPC + CROM
   // Δt and the pixel count
-  blocks::Constant one9;          // 1, for m − 1
-  blocks::Adder decm;             // DECM: m − 1
-  blocks::Prom prom;              // PROM: Δt = 1/(m − 1)
-  blocks::Counter ct;             // CT: pixels left after this one
+  blocks::Constant one9; // 1, for m − 1
+  blocks::Adder decm;    // DECM: m − 1
+  blocks::Prom prom;     // PROM: Δt = 1/(m − 1)
+  blocks::Counter ct;    // CT: pixels left after this one
   // the bisection device and its input multiplexers
-  Trio<blocks::Multiplexer> mxa;  // MxA: N_a | R (Rg2) | L (Rg3)
-  Trio<blocks::Multiplexer> mxb;  // MxB: N_b | mid (NORM) | STK top
-  Bisector norm;                  // NORM: Fig. 2.6 (Rg3 = L, Rg2 = R)
+  Trio<blocks::Multiplexer> mxa; // MxA: N_a | R (Rg2) | L (Rg3)
+  Trio<blocks::Multiplexer> mxb; // MxB: N_b | mid (NORM) | STK top
+  Bisector norm;                 // NORM: Fig. 2.6 (Rg3 = L, Rg2 = R)
   // error estimate
-  blocks::Constant two;           // 2, for 2 − z₀
-  blocks::Adder sme1;             // SmE1: 2 − z₀
-  blocks::WiredShift e3, e5;      // E3, E5: (2 − z₀)/8, (2 − z₀)/32 by wiring
-  blocks::Adder sme2;             // SmE2: E₀ = (2 − z₀)·5/32
-  blocks::WiredShift e2;          // E2: E/4 by wiring
-  blocks::Multiplexer mxe;        // MxE: E₀ | E/4
-  blocks::Register rge;           // RgE: error estimate of the current level
+  blocks::Constant two;      // 2, for 2 − z₀
+  blocks::Adder sme1;        // SmE1: 2 − z₀
+  blocks::WiredShift e3, e5; // E3, E5: (2 − z₀)/8, (2 − z₀)/32 by wiring
+  blocks::Adder sme2;        // SmE2: E₀ = (2 − z₀)·5/32
+  blocks::WiredShift e2;     // E2: E/4 by wiring
+  blocks::Multiplexer mxe;   // MxE: E₀ | E/4
+  blocks::Register rge;      // RgE: error estimate of the current level
   // segment lengths
-  blocks::WiredShift dtw;         // DTW: Δt on Du's wider bus
-  blocks::WiredShift du2;         // Du2: 2·Du by wiring
-  blocks::Multiplexer mxdu;       // MxDu: Δt | 2·Du
-  blocks::Register rgdu;          // RgDu: pixel step per segment, Δt·2^k
-  blocks::Constant duone;         // 1, in Du's format
-  blocks::Comparator cmpd;        // CMPD: Du = 1 (every pixel is a segment end)
+  blocks::WiredShift dtw;   // DTW: Δt on Du's wider bus
+  blocks::WiredShift du2;   // Du2: 2·Du by wiring
+  blocks::Multiplexer mxdu; // MxDu: Δt | 2·Du
+  blocks::Register rgdu;    // RgDu: pixel step per segment, Δt·2^k
+  blocks::Constant duone;   // 1, in Du's format
+  blocks::Comparator cmpd;  // CMPD: Du = 1 (every pixel is a segment end)
   // comparison
-  blocks::Constant ez, cd;        // 0 and the threshold d, in E's format
-  blocks::Multiplexer mxc;        // MxC: E | 0 (forced stop)
-  blocks::Comparator cmp;         // CMP: E < d
+  blocks::Constant ez, cd; // 0 and the threshold d, in E's format
+  blocks::Multiplexer mxc; // MxC: E | 0 (forced stop)
+  blocks::Comparator cmp;  // CMP: E < d
   // the walk over the segments
-  blocks::Counter ctl;            // CTL: depth K while choosing it, then halvings left
-  blocks::Constant one4, zero4;   // 1 and 0, 4 bits
-  blocks::Adder decl;             // DECL: CTL − 1, the level pushed with R
-  blocks::Comparator cmpl;        // CMPL: CTL = 1 (the next halving reaches a leaf)
-  SegmentStack stk;               // STK
-  blocks::Comparator cmpt;        // CMPT: top entry's level = 0 (a leaf)
-  blocks::Counter cts;            // CTS: entries on STK
+  blocks::Counter ctl;          // CTL: depth K while choosing it, then halvings left
+  blocks::Constant one4, zero4; // 1 and 0, 4 bits
+  blocks::Adder decl;           // DECL: CTL − 1, the level pushed with R
+  blocks::Comparator cmpl;      // CMPL: CTL = 1 (the next halving reaches a leaf)
+  SegmentStack stk;             // STK
+  blocks::Comparator cmpt;      // CMPT: top entry's level = 0 (a leaf)
+  blocks::Counter cts;          // CTS: entries on STK
   // position within the segment
-  blocks::Adder sms;              // SmS: s + Du
-  blocks::Constant sone, slim;    // 1 and 1 − 2^−T
-  blocks::Adder sms1;             // SmS1: s − 1
-  blocks::Multiplexer mxs;        // MxS: s + Du | s − 1
-  blocks::Register rgs;           // RgS: s
-  blocks::Comparator cmps;        // CMPS: s ≥ 1 (no pixel left in this segment)
-  blocks::Comparator cmpn;        // CMPN: s + Du < 1 (the next pixel is in this segment)
-  LinearInterpolator li;          // LI
-  Trio<blocks::Sink> out;         // OUT: the pixel normals, one a clock
+  blocks::Adder sms;           // SmS: s + Du
+  blocks::Constant sone, slim; // 1 and 1 − 2^−T
+  blocks::Adder sms1;          // SmS1: s − 1
+  blocks::Multiplexer mxs;     // MxS: s + Du | s − 1
+  blocks::Register rgs;        // RgS: s
+  blocks::Comparator cmps;     // CMPS: s ≥ 1 (no pixel left in this segment)
+  blocks::Comparator cmpn;     // CMPN: s + Du < 1 (the next pixel is in this segment)
+  LinearInterpolator li;       // LI
+  Trio<blocks::Sink> out;      // OUT: the pixel normals, one a clock
 };
 
 } // namespace hwsim::figures

@@ -20,10 +20,9 @@ GpqLane::GpqLane(Module& parent, std::string name, const Signal& nl, const Signa
       wl(*this, "Wl", nl.format(), 0, sum_format(common_frac(nl, np, nc))),
       w2l(*this, "W2l", nl.format(), 1, sum_format(common_frac(nl, np, nc))),
       wp(*this, "Wp", np.format(), 0, sum_format(common_frac(nl, np, nc))),
-      w4c(*this, "W4c", nc.format(), 2, sum_format(common_frac(nl, np, nc))),
-      sm1(*this, "Sm1", wl.y.format()), w2s(*this, "W2s", wl.y.format(), 1, wl.y.format()),
-      sm2(*this, "Sm2", wl.y.format()), sm3(*this, "Sm3", wl.y.format()), sm4(*this, "Sm4", wl.y.format()),
-      sm5(*this, "Sm5", wl.y.format()) {
+      w4c(*this, "W4c", nc.format(), 2, sum_format(common_frac(nl, np, nc))), sm1(*this, "Sm1", wl.y.format()),
+      w2s(*this, "W2s", wl.y.format(), 1, wl.y.format()), sm2(*this, "Sm2", wl.y.format()),
+      sm3(*this, "Sm3", wl.y.format()), sm4(*this, "Sm4", wl.y.format()), sm5(*this, "Sm5", wl.y.format()) {
   wl.x(nl);
   w2l.x(nl);
   wp.x(np);

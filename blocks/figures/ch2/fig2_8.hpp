@@ -38,17 +38,17 @@ public:
   const Signal& q() const { return wl.y; }
   static Format sum_format(int frac) { return Format::s(5 + frac, frac); }
 
-  blocks::Constant zero, one;  // tie-offs
-  blocks::WiredShift wl;       // N_l on the sums' bus (Q)
-  blocks::WiredShift w2l;      // 2N_l (the figure's "2N")
-  blocks::WiredShift wp;       // N_p on the sums' bus (the figure's "N_ip")
-  blocks::WiredShift w4c;      // 4N_c
-  blocks::Adder sm1;           // N_l + N_p
-  blocks::WiredShift w2s;      // 2(N_l + N_p)
-  blocks::Adder sm2;           // G = 2(N_l + N_p) − 4N_c
-  blocks::Adder sm3;           // 3N_l = N_l + 2N_l
-  blocks::Adder sm4;           // N_p + 3N_l
-  blocks::Adder sm5;           // P = 4N_c − (N_p + 3N_l)
+  blocks::Constant zero, one; // tie-offs
+  blocks::WiredShift wl;      // N_l on the sums' bus (Q)
+  blocks::WiredShift w2l;     // 2N_l (the figure's "2N")
+  blocks::WiredShift wp;      // N_p on the sums' bus (the figure's "N_ip")
+  blocks::WiredShift w4c;     // 4N_c
+  blocks::Adder sm1;          // N_l + N_p
+  blocks::WiredShift w2s;     // 2(N_l + N_p)
+  blocks::Adder sm2;          // G = 2(N_l + N_p) − 4N_c
+  blocks::Adder sm3;          // 3N_l = N_l + 2N_l
+  blocks::Adder sm4;          // N_p + 3N_l
+  blocks::Adder sm5;          // P = 4N_c − (N_p + 3N_l)
 };
 
 /// The vector device: lanes X, Y, Z.

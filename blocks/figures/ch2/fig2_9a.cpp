@@ -15,6 +15,7 @@ Fig2_9aLane::Fig2_9aLane(Module& parent, std::string name, const Signal& clk, co
       mul2(*this, "MUL2", gpq.g().format(), t2.format(), gpq.g().format(), Quant::round_half_even, Overflow::saturate),
       sm2(*this, "Sm2", gpq.g().format(), Overflow::saturate), sm3(*this, "Sm3", gpq.g().format(), Overflow::saturate),
       trn(*this, "TRN", gpq.g().format(), 0, out) {
+  // clang-format off
   mul1.clk(clk); mul1.a(gpq.p()); mul1.b(t);
   mul2.clk(clk); mul2.a(gpq.g()); mul2.b(t2);
   sm2.a(mul1.p); sm2.b(mul2.p); sm2.adds(zero.y);
@@ -36,8 +37,8 @@ Fig2_9a::Fig2_9a(const Placement& at, std::string name, const Config& c)
   rg.clk(clk); rg.d(dt.data); rg.ld(zt.y); rg.load(zero.y); rg.sub(zero.y);
   rg.clr(seq.control("Rg.clr")); rg.en(seq.control("Rg.en"));
   mul.clk(clk); mul.a(rg.q); mul.b(rg.q);
+  // clang-format on
   wire_common(seq, {&x.trn.y, &y.trn.y, &z.trn.y});
 }
-
 
 } // namespace hwsim::figures

@@ -6,9 +6,9 @@
 // clocks a span. Microcoded (microcode/fig2_9a.uc).
 #pragma once
 
+#include "blocks/figures/ch2/quad_span.hpp"
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/multiplier.hpp"
-#include "blocks/figures/ch2/quad_span.hpp"
 
 namespace hwsim::figures {
 
@@ -18,12 +18,12 @@ public:
   Fig2_9aLane(Module& parent, std::string name, const Signal& clk, const GpqLane& gpq, const Signal& q_rounded,
               const Signal& t, const Signal& t2, Format out);
 
-  blocks::Constant zero;    // tie-off
-  blocks::Multiplier mul1;  // ⊗1: P·t, rounded half-even to s5.X
-  blocks::Multiplier mul2;  // ⊗2: G·t², rounded half-even to s5.X
-  blocks::Adder sm2;        // P·t + G·t²
-  blocks::Adder sm3;        // + Q' (Q with the rounding half LSB)
-  blocks::WiredShift trn;   // TRN: drops the guard bits (truncation; with Q' it rounds) → s2.F
+  blocks::Constant zero;   // tie-off
+  blocks::Multiplier mul1; // ⊗1: P·t, rounded half-even to s5.X
+  blocks::Multiplier mul2; // ⊗2: G·t², rounded half-even to s5.X
+  blocks::Adder sm2;       // P·t + G·t²
+  blocks::Adder sm3;       // + Q' (Q with the rounding half LSB)
+  blocks::WiredShift trn;  // TRN: drops the guard bits (truncation; with Q' it rounds) → s2.F
 };
 
 class Fig2_9a final : public QuadraticSpan {

@@ -7,6 +7,7 @@ namespace hwsim::figures {
 TGenerator::TGenerator(Module& parent, std::string name, const Signal& clk, const Signal& dt)
     : Module(parent, std::move(name)), zero(*this, "ZERO", Format::bit(), 0), zt(*this, "ZT", dt.format(), 0),
       rg(*this, "Rg", dt.format()) {
+  // clang-format off
   rg.clk(clk); rg.d(dt); rg.ld(zt.y); rg.load(zero.y);
   // clr, en and sub come from the sequencer (bound by the device).
 }
@@ -23,6 +24,7 @@ Fig2_9bLane::Fig2_9bLane(Module& parent, std::string name, const Signal& clk, co
   mx2.in(0)(gpq.p()); mx2.in(1)(q_rounded);
   sm.a(mul.p); sm.b(mx2.y);
   rg.clk(clk); rg.d(sm.sum);
+  // clang-format on
   trn.x(rg.q);
   // Mx1.sel, Mx2.sel, Rg.en, Rg.clr and Sm's carry/sub are bound by the device.
 }
@@ -30,11 +32,11 @@ Fig2_9bLane::Fig2_9bLane(Module& parent, std::string name, const Signal& clk, co
 // CT is loaded with ⌊(m − 1)/2⌋: SmM forms m − 1, CTH drops its lowest wire.
 Fig2_9b::Fig2_9b(const Placement& at, std::string name, const Config& c)
     : QuadraticSpan(at, std::move(name), c, 1, quad::Formats(c.frac).X),
-      cth(*this, "CTH", quad::Formats::m(), -1, quad::Formats::m()), m0(*this, "M0", quad::Formats::m(), 0, Format::bit()),
-      tg(*this, "TG", clk, dt.data), x(*this, "X", clk, gpq.x, qx.y, tg.t(), formats().unit()),
+      cth(*this, "CTH", quad::Formats::m(), -1, quad::Formats::m()),
+      m0(*this, "M0", quad::Formats::m(), 0, Format::bit()), tg(*this, "TG", clk, dt.data),
+      x(*this, "X", clk, gpq.x, qx.y, tg.t(), formats().unit()),
       y(*this, "Y", clk, gpq.y, qy.y, tg.t(), formats().unit()),
-      z(*this, "Z", clk, gpq.z, qz.y, tg.t(), formats().unit()),
-      seq(*this, "SEQ", c.program) {
+      z(*this, "Z", clk, gpq.z, qz.y, tg.t(), formats().unit()), seq(*this, "SEQ", c.program) {
   cth.x(smm.sum);
   m0.x(m);
   tg.rg.clr(seq.control("TG.Rg.clr"));
@@ -50,6 +52,5 @@ Fig2_9b::Fig2_9b(const Placement& at, std::string name, const Config& c)
   seq.status("M0")(m0.y);
   wire_common(seq, {&x.trn.y, &y.trn.y, &z.trn.y}, &cth.y);
 }
-
 
 } // namespace hwsim::figures

@@ -47,11 +47,11 @@
 // half LSB, so it rounds to nearest: ≤ ½ LSB of F + 2^−X (1/64 LSB).
 #pragma once
 
+#include "blocks/figures/ch2/quad_span.hpp"
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/multiplexer.hpp"
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/register.hpp"
-#include "blocks/figures/ch2/quad_span.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 
 namespace hwsim::figures {

@@ -18,8 +18,8 @@ HPoly::HPoly(Module& parent, std::string name, const Signal& clk, const Signal& 
   const std::size_t d = a.size() - 1;
   for (std::size_t k = 0; k <= d; ++k) {
     // A coefficient outside the word would be a design error, not an input error.
-    c.push_back(std::make_unique<blocks::Constant>(*this, fmt::format("C{}", k), fw,
-                                                   blocks::Constant::bits_for(fw, a[k])));
+    c.push_back(
+        std::make_unique<blocks::Constant>(*this, fmt::format("C{}", k), fw, blocks::Constant::bits_for(fw, a[k])));
   }
   // Horner: v_d = a_d; v_k = v_{k+1}·r + a_k. Stage j (1…d) forms v_{d−j}.
   const Signal* v = &c[d]->y;

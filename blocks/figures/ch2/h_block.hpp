@@ -12,12 +12,12 @@
 // multipliers at the price of d − 1 set-up clocks per span (see the report).
 #pragma once
 
+#include "blocks/figures/device.hpp"
+#include "blocks/numerics/approx.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/constant.hpp"
 #include "blocks/primitives/multi_operand_adder.hpp"
 #include "blocks/primitives/multiplier.hpp"
-#include "blocks/numerics/approx.hpp"
-#include "blocks/figures/device.hpp"
 
 #include <array>
 #include <memory>
@@ -49,8 +49,8 @@ public:
   int degree() const { return static_cast<int>(c.size()) - 1; }
   const Signal& h() const { return sm.back()->sum; }
 
-  blocks::Constant zero, one;                         // tie-offs
-  std::vector<std::unique_ptr<blocks::Constant>> c;    // C0…Cd, the wired coefficients
+  blocks::Constant zero, one;                           // tie-offs
+  std::vector<std::unique_ptr<blocks::Constant>> c;     // C0…Cd, the wired coefficients
   std::vector<std::unique_ptr<blocks::Multiplier>> mul; // MUL1…MULd: running value · r
   std::vector<std::unique_ptr<blocks::Adder>> sm;       // Sm1…Smd: + next coefficient
 };
@@ -66,11 +66,11 @@ public:
   const Signal& r() const { return sm.sum; }
   const Signal& nc(int i) const { return mulc[static_cast<std::size_t>(i)]->p; }
 
-  blocks::Constant zero, one;           // tie-offs
-  blocks::Multiplier mul1, mul2, mul3;  // N_l,i · N_p,i, rounded to s2.X
-  blocks::MultiOperandAdder sm;         // r = Σ (saturating s2.X)
-  HPoly h;                              // H: h(r) in s3.X
-  blocks::Adder smx, smy, smz;          // S = N_l + N_p, exact (s3.F)
+  blocks::Constant zero, one;                              // tie-offs
+  blocks::Multiplier mul1, mul2, mul3;                     // N_l,i · N_p,i, rounded to s2.X
+  blocks::MultiOperandAdder sm;                            // r = Σ (saturating s2.X)
+  HPoly h;                                                 // H: h(r) in s3.X
+  blocks::Adder smx, smy, smz;                             // S = N_l + N_p, exact (s3.F)
   std::array<std::unique_ptr<blocks::Multiplier>, 3> mulc; // MULX–MULZ: h·S → N_c (s2.X)
 };
 

@@ -81,15 +81,15 @@ private:
   quad::Formats fm_;
 
 public:
-  blocks::Constant zero, one; // tie-offs
-  CentreNormal hn;        // HN: r, h(r), N_c
-  GpqBlock gpq;           // GPQ: Fig. 2.8, lanes X, Y, Z
+  blocks::Constant zero, one;     // tie-offs
+  CentreNormal hn;                // HN: r, h(r), N_c
+  GpqBlock gpq;                   // GPQ: Fig. 2.8, lanes X, Y, Z
   blocks::HalfLsbWire qx, qy, qz; // QX–QZ: Q + ½ LSB, the rounding constant
-  blocks::Prom dt;        // DT: Δt = 1/(m − 1), addressed by m
-  blocks::Constant kct;   // the CT offset (a tie)
-  blocks::Adder smm;      // SmM: m − offset, CT's load value
-  blocks::Counter ct;     // CT: pixels left (tc = the thesis's Kin)
-  blocks::Sink nx, ny, nz; // NX–NZ: the pixel normals, one a clock
+  blocks::Prom dt;                // DT: Δt = 1/(m − 1), addressed by m
+  blocks::Constant kct;           // the CT offset (a tie)
+  blocks::Adder smm;              // SmM: m − offset, CT's load value
+  blocks::Counter ct;             // CT: pixels left (tc = the thesis's Kin)
+  blocks::Sink nx, ny, nz;        // NX–NZ: the pixel normals, one a clock
 };
 
 } // namespace hwsim::figures

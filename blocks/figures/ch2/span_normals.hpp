@@ -41,9 +41,9 @@ protected:
   /// At the top of a simulator, on pins of its own, or inside a parent
   /// module on its clock and start, keeping its pins (Placement).
   SpanNormals(const Placement& at, std::string name, int frac)
-      : Device(at, std::move(name)), nax(*this, "nax", unit(frac)),
-        nay(*this, "nay", unit(frac)), naz(*this, "naz", unit(frac)), nbx(*this, "nbx", unit(frac)),
-        nby(*this, "nby", unit(frac)), nbz(*this, "nbz", unit(frac)), m(*this, "m", m_format()) {
+      : Device(at, std::move(name)), nax(*this, "nax", unit(frac)), nay(*this, "nay", unit(frac)),
+        naz(*this, "naz", unit(frac)), nbx(*this, "nbx", unit(frac)), nby(*this, "nby", unit(frac)),
+        nbz(*this, "nbz", unit(frac)), m(*this, "m", m_format()) {
     for (Signal* s : {&nax, &nay, &naz, &nbx, &nby, &nbz, &m}) s->set_external();
   }
   /// Names the sinks the device streams into (x, y, z, their d and valid
@@ -69,10 +69,12 @@ std::vector<std::uint64_t> reciprocal_words(Format f);
 /// names below: DECM = m − 1 addresses the Δt PROM (reciprocal_words) and
 /// is CT's load value; CT loads on SEQ's CT.load and counts down on `en`.
 template <class D> void wire_delta_t_and_count(D& d, const Signal& en) {
+  // clang-format off
   d.decm.a(d.m); d.decm.b(d.one9.y); d.decm.subtracts(d.one.y);
   d.prom.addr(d.decm.sum);
   d.ct.clk(d.clk); d.ct.ld(d.decm.sum); d.ct.load(d.seq.control("CT.load")); d.ct.en(en);
   d.ct.up(d.zero.y); d.ct.clr(d.zero.y);
+  // clang-format on
 }
 
 } // namespace hwsim::figures

@@ -27,7 +27,6 @@
 
 #include "blocks/figures/ch3/specular_model.hpp"
 
-
 namespace hwsim::figures {
 
 namespace {
@@ -44,9 +43,8 @@ BaselineSpecular::BaselineSpecular(Simulator& sim, std::string name, const Confi
       hy(*this, "hy", unit_f(frac_)), hz(*this, "hz", unit_f(frac_)), ksr(*this, "ksr", ks_f(frac_)),
       ksg(*this, "ksg", ks_f(frac_)), ksb(*this, "ksb", ks_f(frac_)), n(*this, "n", Format::u(8, 0)),
       m(*this, "m", Format::u(9, 0)), zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1),
-      zc(*this, "ZC", unit_f(frac_), 0),
-      seq(*this, "SEQ", c.program),
-      one9(*this, "ONE9", Format::u(9, 0), 1), decm(*this, "DECM", Format::u(9, 0)),
+      zc(*this, "ZC", unit_f(frac_), 0), seq(*this, "SEQ", c.program), one9(*this, "ONE9", Format::u(9, 0), 1),
+      decm(*this, "DECM", Format::u(9, 0)),
       prom(*this, "PROM", Format::u(9, 0), BaselineNorm::t_format(frac_),
            reciprocal_words(BaselineNorm::t_format(frac_)), blocks::PastEnd::last_word),
       ct(*this, "CT", 9), smd(*this, "SmD", unit_f(frac_), unit_f(frac_), Format::s(frac_ + 3, frac_)),
@@ -61,18 +59,16 @@ BaselineSpecular::BaselineSpecular(Simulator& sim, std::string name, const Confi
       bk(*this, "BK", unit_f(frac_)),
       cosn(*this, "COSN", unit_f(frac_), unit_f(frac_ + guard_), n.format(), c.cosn_program),
       wg(*this, "WG", Format::bit(), 2), wo(*this, "WO", Format::bit(), 2), msl(*this, "MSL", Format::bit(), 2),
-      mul3(*this, "MUL3", unit_f(frac_ + guard_), ks_f(frac_), ks_f(frac_), Quant::round_half_even,
-           Overflow::saturate),
-      mul4(*this, "MUL4", unit_f(frac_ + guard_), ks_f(frac_), ks_f(frac_), Quant::round_half_even,
-           Overflow::saturate),
-      mul5(*this, "MUL5", unit_f(frac_ + guard_), ks_f(frac_), ks_f(frac_), Quant::round_half_even,
-           Overflow::saturate),
+      mul3(*this, "MUL3", unit_f(frac_ + guard_), ks_f(frac_), ks_f(frac_), Quant::round_half_even, Overflow::saturate),
+      mul4(*this, "MUL4", unit_f(frac_ + guard_), ks_f(frac_), ks_f(frac_), Quant::round_half_even, Overflow::saturate),
+      mul5(*this, "MUL5", unit_f(frac_ + guard_), ks_f(frac_), ks_f(frac_), Quant::round_half_even, Overflow::saturate),
       out(*this, "OUT", unit_f(frac_ + guard_)), outs(*this, "OUTS", ks_f(frac_)) {
   for (Signal* s : {&nax, &nay, &naz, &nbx, &nby, &nbz, &hx, &hy, &hz, &ksr, &ksg, &ksb, &n, &m}) s->set_external();
   seq.clk(clk);
   seq.start(start());
   // The gates: a control passes only while COSN is idle (sel = busy picks ZERO).
   const Signal& busy = cosn.seq.busy;
+  // clang-format off
   wg.in(0)(seq.control("GO")); wg.in(1)(zero.y); wg.sel(busy);
   wo.in(0)(seq.control("OUT.we")); wo.in(1)(zero.y); wo.sel(busy);
   // The span's interpolator, as baseline_norm's.
@@ -95,6 +91,7 @@ BaselineSpecular::BaselineSpecular(Simulator& sim, std::string name, const Confi
     outs[i].clk(clk); outs[i].d(mul[i]->p); outs[i].valid(wo.y);
   }
   out.clk(clk); out.d(cosn.result()); out.valid(wo.y);
+  // clang-format on
   seq.status("more")(msl.y);
   seq.status("COSN.busy")(busy);
 }

@@ -40,36 +40,36 @@ private:
   int frac_, guard_;
 
 public:
-  Signal nax, nay, naz;            // N_a (held by the host for the span)
-  Signal nbx, nby, nbz;            // N_b
-  Signal hx, hy, hz;               // H, the unit halfway vector
-  Signal ksr, ksg, ksb;            // ks·I_light for R, G, B
-  Signal n;                        // the specular exponent
-  Signal m;                        // span length
-  blocks::Constant zero, one;      // tie-offs
-  blocks::Constant zc;             // the word 0 of cos γ's format (CMP's other operand)
-  microcode::Sequencer seq;        // SEQ: the span's sequencer
-  blocks::Constant one9;           // 1, for m − 1
-  blocks::Adder decm;              // DECM: m − 1
-  blocks::Prom prom;               // PROM: Δt = 1/(m − 1)
-  blocks::Counter ct;              // CT: pixels left to start
-  Trio<blocks::Adder> smd;         // SmD: N_b − N_a
-  Trio<blocks::Multiplier> muld;   // MULD: Δv = (N_b − N_a)·Δt
-  Trio<blocks::WiredShift> naw;    // NAW: N_a on v's wider bus
-  Trio<blocks::AccumulatingAdder> va; // VA: v = N_a + iΔv, += Δv per pixel
-  Trio<blocks::WiredShift> vt;     // VT: v cut to F + 4 fraction bits for the normaliser
-  Normaliser norm;                 // NORM: N = v/|v|
-  Trio<blocks::Multiplier> mulh;   // MULH: N_i·H_i
-  blocks::MultiOperandAdder smh;   // SmH: N·H
-  blocks::Comparator cmp;          // CMP: N·H > 0
-  blocks::KeyBlock bk;             // BK: cos γ = max(0, N·H)
-  CosnUnit cosn;                   // COSN: cos^n γ
-  blocks::Multiplexer wg;          // WG: GO gated off while COSN is busy (COSN.start, VA.en, CT.en)
-  blocks::Multiplexer wo;          // WO: OUT.we gated off while COSN is busy
-  blocks::Multiplexer msl;         // MSL: status `more` = CT ≠ 0 or COSN busy
+  Signal nax, nay, naz;                // N_a (held by the host for the span)
+  Signal nbx, nby, nbz;                // N_b
+  Signal hx, hy, hz;                   // H, the unit halfway vector
+  Signal ksr, ksg, ksb;                // ks·I_light for R, G, B
+  Signal n;                            // the specular exponent
+  Signal m;                            // span length
+  blocks::Constant zero, one;          // tie-offs
+  blocks::Constant zc;                 // the word 0 of cos γ's format (CMP's other operand)
+  microcode::Sequencer seq;            // SEQ: the span's sequencer
+  blocks::Constant one9;               // 1, for m − 1
+  blocks::Adder decm;                  // DECM: m − 1
+  blocks::Prom prom;                   // PROM: Δt = 1/(m − 1)
+  blocks::Counter ct;                  // CT: pixels left to start
+  Trio<blocks::Adder> smd;             // SmD: N_b − N_a
+  Trio<blocks::Multiplier> muld;       // MULD: Δv = (N_b − N_a)·Δt
+  Trio<blocks::WiredShift> naw;        // NAW: N_a on v's wider bus
+  Trio<blocks::AccumulatingAdder> va;  // VA: v = N_a + iΔv, += Δv per pixel
+  Trio<blocks::WiredShift> vt;         // VT: v cut to F + 4 fraction bits for the normaliser
+  Normaliser norm;                     // NORM: N = v/|v|
+  Trio<blocks::Multiplier> mulh;       // MULH: N_i·H_i
+  blocks::MultiOperandAdder smh;       // SmH: N·H
+  blocks::Comparator cmp;              // CMP: N·H > 0
+  blocks::KeyBlock bk;                 // BK: cos γ = max(0, N·H)
+  CosnUnit cosn;                       // COSN: cos^n γ
+  blocks::Multiplexer wg;              // WG: GO gated off while COSN is busy (COSN.start, VA.en, CT.en)
+  blocks::Multiplexer wo;              // WO: OUT.we gated off while COSN is busy
+  blocks::Multiplexer msl;             // MSL: status `more` = CT ≠ 0 or COSN busy
   blocks::Multiplier mul3, mul4, mul5; // MUL3–MUL5: W·ks for R, G, B
-  blocks::Sink out;                // OUT: W per pixel
-  Trio<blocks::Sink> outs;         // OUTS: R, G, B per pixel
+  blocks::Sink out;                    // OUT: W per pixel
+  Trio<blocks::Sink> outs;             // OUTS: R, G, B per pixel
 };
 
 } // namespace hwsim::figures

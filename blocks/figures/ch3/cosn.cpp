@@ -21,14 +21,14 @@ CosnUnit::CosnUnit(Module& parent, std::string name, Format fc, Format fx, Forma
     : Module(parent, std::move(name)), zero(*this, "ZERO", Format::bit(), 0),
       k1(*this, "K1", fx, blocks::Constant::bits_for(fx, 1.0)), k3(*this, "K3", fn, 3),
       mul1(*this, "MUL1", fx, fx, fx, Quant::round_half_even, Overflow::saturate),
-      mul2(*this, "MUL2", fx, fx, fx, Quant::round_half_even, Overflow::saturate),
-      cw(*this, "CW", fc, 0, fx), shn(*this, "SHN", fn, -1, fn), n0(*this, "N0", fn, 0, Format::bit()),
-      msx(*this, "MSX", fx, 2), msn(*this, "MSN", fn, 2), msp(*this, "MSP", fx, 2), msb(*this, "MSB", fx, 2),
-      rgx(*this, "RGX", fx), rgn(*this, "RGN", fn), rgp(*this, "RGP", fx), cmpn(*this, "CMPN", fn),
-      seq(*this, "SEQ", std::move(prog)) {
+      mul2(*this, "MUL2", fx, fx, fx, Quant::round_half_even, Overflow::saturate), cw(*this, "CW", fc, 0, fx),
+      shn(*this, "SHN", fn, -1, fn), n0(*this, "N0", fn, 0, Format::bit()), msx(*this, "MSX", fx, 2),
+      msn(*this, "MSN", fn, 2), msp(*this, "MSP", fx, 2), msb(*this, "MSB", fx, 2), rgx(*this, "RGX", fx),
+      rgn(*this, "RGN", fn), rgp(*this, "RGP", fx), cmpn(*this, "CMPN", fn), seq(*this, "SEQ", std::move(prog)) {
   if (fx.frac < fc.frac || fx.int_bits() < fc.int_bits() || !fx.is_signed)
     throw std::invalid_argument("CosnUnit: the working format must hold every cos γ word exactly");
   const Signal& ld = seq.control("LD");
+  // clang-format off
   msx.in(0)(mul1.p); msx.in(1)(cw.y); msx.sel(ld);
   msn.in(0)(shn.y); msn.sel(ld);
   msp.in(0)(mul2.p); msp.in(1)(k1.y); msp.sel(ld);
@@ -41,6 +41,7 @@ CosnUnit::CosnUnit(Module& parent, std::string name, Format fc, Format fx, Forma
   mul1.a(rgx.q); mul1.b(rgx.q);
   mul2.a(rgp.q); mul2.b(msb.y);
   cmpn.a(rgn.q); cmpn.b(k3.y);
+  // clang-format on
   seq.status("N_gt3")(cmpn.gt);
 }
 
@@ -56,8 +57,7 @@ void CosnUnit::connect(const Signal& clk, const Signal& start, const Signal& c, 
 
 unsigned CosnUnit::clocks(unsigned n) { return 1 + std::max(2u, static_cast<unsigned>(std::bit_width(n))); }
 
-template <class Place>
-Cosn::Cosn(Place& place, std::string name, const Signal* clk_in, const Config& c)
+template <class Place> Cosn::Cosn(Place& place, std::string name, const Signal* clk_in, const Config& c)
     : SpecularModel(place, std::move(name), clk_in, c.frac, c.n_bits, formats::unit(c.frac + c.guard_bits)),
       unit(*this, "COSN", cos_gamma.format(), formats::unit(c.frac + c.guard_bits), n.format(), c.program) {
   if (!parent()) unit.connect(clk, start(), cos_gamma, n); // alone; inside a parent, cos_stream()

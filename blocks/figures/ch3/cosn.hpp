@@ -6,9 +6,9 @@
 // `Cosn` is the `cosn` specular-model device around it.
 #pragma once
 
+#include "blocks/figures/ch3/specular_model.hpp"
 #include "blocks/primitives/comparator.hpp"
 #include "blocks/primitives/multiplexer.hpp"
-#include "blocks/figures/ch3/specular_model.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 #include "microcode/sequencer.hpp"
 
@@ -34,22 +34,22 @@ public:
   /// cos^n γ; valid once the sequencer's done is up.
   const Signal& result() const { return rgp.q; }
 
-  blocks::Constant zero;   // tie-off 0
-  blocks::Constant k1;     // the wired 1.0 (P's initial value; the factor for a 0 bit)
-  blocks::Constant k3;     // the wired 3 (CMPN: N > 3 means two passes or more remain)
-  blocks::Multiplier mul1; // MUL1: X² (RGX squared)
-  blocks::Multiplier mul2; // MUL2: P·(N₀ ? X : 1)
-  blocks::WiredShift cw;   // CW: cos γ widened to the working format, wired (exact)
-  blocks::WiredShift shn;  // N >> 1, wired (truncating)
-  blocks::WiredShift n0;   // N₀, the low bit of RGN, wired
-  blocks::Multiplexer msx; // MSX: X² or cos γ (LD)
-  blocks::Multiplexer msn; // MSN: N >> 1 or n (LD)
-  blocks::Multiplexer msp; // MSP: the product or 1 (LD)
-  blocks::Multiplexer msb; // MSB: 1 or X, selected by N₀
-  blocks::Register rgx;    // RGX: cos γ^(2^i)
-  blocks::Register rgn;    // RGN: n >> i
-  blocks::Register rgp;    // RGP: the product of the powers for the bits seen so far
-  blocks::Comparator cmpn; // CMPN: RGN > 3
+  blocks::Constant zero;    // tie-off 0
+  blocks::Constant k1;      // the wired 1.0 (P's initial value; the factor for a 0 bit)
+  blocks::Constant k3;      // the wired 3 (CMPN: N > 3 means two passes or more remain)
+  blocks::Multiplier mul1;  // MUL1: X² (RGX squared)
+  blocks::Multiplier mul2;  // MUL2: P·(N₀ ? X : 1)
+  blocks::WiredShift cw;    // CW: cos γ widened to the working format, wired (exact)
+  blocks::WiredShift shn;   // N >> 1, wired (truncating)
+  blocks::WiredShift n0;    // N₀, the low bit of RGN, wired
+  blocks::Multiplexer msx;  // MSX: X² or cos γ (LD)
+  blocks::Multiplexer msn;  // MSN: N >> 1 or n (LD)
+  blocks::Multiplexer msp;  // MSP: the product or 1 (LD)
+  blocks::Multiplexer msb;  // MSB: 1 or X, selected by N₀
+  blocks::Register rgx;     // RGX: cos γ^(2^i)
+  blocks::Register rgn;     // RGN: n >> i
+  blocks::Register rgp;     // RGP: the product of the powers for the bits seen so far
+  blocks::Comparator cmpn;  // CMPN: RGN > 3
   microcode::Sequencer seq; // SEQ: uPC + CROM (microcode/cosn.uc)
 };
 

@@ -87,13 +87,12 @@ std::size_t Fig3_2::prom_words(int addr_bits) {
   return static_cast<std::size_t>(std::floor(std::ldexp(pi, addr_bits - 2))) + 1;
 }
 
-template <class Place>
-Fig3_2::Fig3_2(Place& place, std::string name, const Signal* clk_in, const Config& c)
+template <class Place> Fig3_2::Fig3_2(Place& place, std::string name, const Signal* clk_in, const Config& c)
     : Device(place, std::move(name), clk_in, nullptr, Pins::keep), frac_(c.frac), addr_bits_(c.addr_bits),
-      data_bits_(c.data_bits), dphi(*this, "dphi", angle_format(frac_)), cos_beta(*this, "cos_beta", formats::unit(frac_)),
-      psi(*this, "psi", angle_format(frac_)), phi(*this, "phi", angle_format(frac_)),
-      m1(*this, "m1", Format::u(10, 0)), zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1),
-      rg1(*this, "RG1", dphi.format()), rg2(*this, "RG2", cos_beta.format()),
+      data_bits_(c.data_bits), dphi(*this, "dphi", angle_format(frac_)),
+      cos_beta(*this, "cos_beta", formats::unit(frac_)), psi(*this, "psi", angle_format(frac_)),
+      phi(*this, "phi", angle_format(frac_)), m1(*this, "m1", Format::u(10, 0)), zero(*this, "ZERO", Format::bit(), 0),
+      one(*this, "ONE", Format::bit(), 1), rg1(*this, "RG1", dphi.format()), rg2(*this, "RG2", cos_beta.format()),
       sm(*this, "Sm", dphi.format()), ms(*this, "MS", dphi.format(), 2), psm(*this, "PSm", dphi.format()),
       aw(*this, "AW", dphi.format(), addr_bits_ - 2, Format::u(addr_bits_, 0)),
       prom(*this, "PROM", Format::u(addr_bits_, 0), prom_data_format(data_bits_), cos_table(addr_bits_, data_bits_),
@@ -103,6 +102,7 @@ Fig3_2::Fig3_2(Place& place, std::string name, const Signal* clk_in, const Confi
       ct(*this, "CT", 10), cmp(*this, "Cmp", Format::u(10, 0)), wg(*this, "WG", Format::bit(), 2),
       fbx(*this, "FBx", Format::u(10, 0)), fbd(*this, "FBd", formats::unit(frac_)), seq(*this, "SEQ", c.program) {
   for (Signal* s : {&dphi, &cos_beta, &psi, &phi, &m1}) s->set_external();
+  // clang-format off
   rg1.clk(clk); rg1.d(dphi); rg1.en(seq.control("RG1.en")); rg1.clr(zero.y);
   rg2.clk(clk); rg2.d(cos_beta); rg2.en(seq.control("RG2.en")); rg2.clr(zero.y);
   // Sm = φ + ~ψ (carry-in 0): φ − ψ − 1 LSB, see the top of the file.
@@ -126,6 +126,7 @@ Fig3_2::Fig3_2(Place& place, std::string name, const Signal* clk_in, const Confi
   seq.clk(clk);
   if (!parent()) seq.start(start()); // alone; inside a parent, start_on()
   seq.status("PSm.sign")(psm.sign); seq.status("Sm.sign")(sm.sign); seq.status("CT.tc")(ct.tc);
+  // clang-format on
   seq.status("Cmp.eq")(cmp.eq);
 }
 

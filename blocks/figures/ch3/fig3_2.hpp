@@ -48,7 +48,8 @@ public:
   Fig3_2(Simulator& sim, std::string name, const Config& c) : Fig3_2(sim, std::move(name), nullptr, c) {}
   /// Inside `parent` (Fig. 4.10's BVcos) on its clock, its pins kept; the
   /// parent starts it through start_on().
-  Fig3_2(Module& parent, std::string name, const Signal& clk, const Config& c) : Fig3_2(parent, std::move(name), &clk, c) {}
+  Fig3_2(Module& parent, std::string name, const Signal& clk, const Config& c)
+      : Fig3_2(parent, std::move(name), &clk, c) {}
   /// The start of the program (inside a parent).
   void start_on(const Signal& go) { seq.start(go); }
 

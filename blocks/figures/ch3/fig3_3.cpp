@@ -61,20 +61,17 @@ std::vector<Fig3_3::Row> Fig3_3::coefficient_rows(const std::string& set) {
 }
 
 Fig3_3::Fig3_3(Simulator& sim, std::string name, const Config& c)
-    : Device(sim, std::move(name)), rows_(c.rows), cf_(coeff_format(rows_, c.frac)), x(*this, "x", formats::unit(c.frac)),
-      zero(*this, "ZERO", Format::bit(), 0),
-      one(*this, "ONE", Format::bit(), 1),
+    : Device(sim, std::move(name)), rows_(c.rows), cf_(coeff_format(rows_, c.frac)),
+      x(*this, "x", formats::unit(c.frac)), zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1),
       cmp(*this, "Cmp", x.format(), boundaries(rows_, x.format())),
       ka(*this, "KA", cmp.code.format(), cf_, table(rows_, cf_, 0)),
       kb(*this, "KB", cmp.code.format(), cf_, table(rows_, cf_, 1)),
-      kc(*this, "KC", cmp.code.format(), cf_, table(rows_, cf_, 2)),
-      ct2(*this, "CT2", 2), ms(*this, "MS", cf_, 4),
-      mul(*this, "MUL", cf_, x.format(), cf_, Quant::round_half_even,
-          Overflow::saturate),
-      rg(*this, "RG", cf_), psm(*this, "PSm", cf_),
-      seq(*this, "SEQ", c.program) {
+      kc(*this, "KC", cmp.code.format(), cf_, table(rows_, cf_, 2)), ct2(*this, "CT2", 2), ms(*this, "MS", cf_, 4),
+      mul(*this, "MUL", cf_, x.format(), cf_, Quant::round_half_even, Overflow::saturate), rg(*this, "RG", cf_),
+      psm(*this, "PSm", cf_), seq(*this, "SEQ", c.program) {
   x.set_external();
   cmp.x(x);
+  // clang-format off
   ka.addr(cmp.code); kb.addr(cmp.code); kc.addr(cmp.code);
   // MS channels in CT2 order: C, A, RG, B.
   ms.in(0)(kc.data); ms.in(1)(ka.data); ms.in(2)(rg.q); ms.in(3)(kb.data);
@@ -87,6 +84,7 @@ Fig3_3::Fig3_3(Simulator& sim, std::string name, const Config& c)
   ct2.clk(clk); ct2.ld(ct2.q); ct2.load(zero.y); ct2.up(one.y);
   ct2.en(seq.control("CT2.inc")); ct2.clr(seq.control("CT2.clr"));
   seq.clk(clk); seq.start(start()); seq.status("Xneg")(cmp.neg);
+  // clang-format on
 }
 
 } // namespace hwsim::figures

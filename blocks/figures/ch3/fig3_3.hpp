@@ -5,6 +5,8 @@
 // the sum. Microcoded (microcode/fig3_3.uc); 4 clocks per result.
 #pragma once
 
+#include "blocks/figures/device.hpp"
+#include "blocks/numerics/approx.hpp"
 #include "blocks/primitives/accumulating_adder.hpp"
 #include "blocks/primitives/constant.hpp"
 #include "blocks/primitives/counter.hpp"
@@ -13,8 +15,6 @@
 #include "blocks/primitives/multiplier.hpp"
 #include "blocks/primitives/prom.hpp"
 #include "blocks/primitives/register.hpp"
-#include "blocks/numerics/approx.hpp"
-#include "blocks/figures/device.hpp"
 #include "microcode/sequencer.hpp"
 
 namespace hwsim::figures {

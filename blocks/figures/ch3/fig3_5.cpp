@@ -69,6 +69,7 @@ Fig3_5::Fig3_5(Place& place, std::string name, const Signal* clk_in, const Signa
       sm(*this, "Sm", value_format(frac_), Overflow::saturate), ct(*this, "CT", 10),
       fb(*this, "FB", value_format(frac_)), seq(*this, "SEQ", c.program) {
   for (Signal* s : {&i0, &i1, &cos_bus, &m2}) s->set_external();
+  // clang-format off
   ms1.in(0)(rg3.q); ms1.in(1)(i0); ms1.sel(seq.control("MS.sel"));
   ms3.in(0)(sm.sum); ms3.in(1)(i1); ms3.sel(seq.control("MS.sel"));
   rg1.clk(clk); rg1.d(ms1.y); rg1.en(seq.control("RG1.en")); rg1.clr(zero.y);
@@ -82,6 +83,7 @@ Fig3_5::Fig3_5(Place& place, std::string name, const Signal* clk_in, const Signa
   ct.up(zero.y);
   fb.clk(clk); fb.d(rg1.q); fb.valid(seq.control("FB.we"));
   seq.clk(clk); seq.start(start()); seq.status("CT.tc")(ct.tc);
+  // clang-format on
 }
 
 template Fig3_5::Fig3_5(Simulator&, std::string, const Signal*, const Signal*, const Config&);

@@ -6,6 +6,7 @@
 // constant vector) from its first two values. Microcoded (microcode/fig3_5.uc).
 #pragma once
 
+#include "blocks/figures/device.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/constant.hpp"
 #include "blocks/primitives/counter.hpp"
@@ -14,7 +15,6 @@
 #include "blocks/primitives/register.hpp"
 #include "blocks/primitives/sink.hpp"
 #include "blocks/primitives/wired_shift.hpp"
-#include "blocks/figures/device.hpp"
 #include "microcode/sequencer.hpp"
 
 #include <array>
@@ -39,26 +39,27 @@ public:
       : Fig3_5(parent, std::move(name), &clk, &start, c) {}
 
 private:
-  template <class Place> Fig3_5(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
+  template <class Place>
+  Fig3_5(Place& place, std::string name, const Signal* clk, const Signal* start, const Config& c);
   int frac_;
 
 public:
-  Signal i0, i1;               // host input buses: I(0), I(1)
-  Signal cos_bus;              // host input bus: cos θ (exact, or the thesis's approximation)
-  Signal m2;                   // m − 2, from the host set-up (CT's load value)
-  blocks::Constant zero;       // tie-off 0
-  blocks::Constant one;        // tie-off 1
-  blocks::Multiplexer ms1;     // MS1: RG1's input, RG3 (0) or I(0) (1)
-  blocks::Multiplexer ms3;     // MS3: RG3's input, Sm (0) or I(1) (1)
-  blocks::Register rg1;        // RG1: I(t−1)
-  blocks::Register rg2;        // RG2: cos θ
-  blocks::Register rg3;        // RG3: I(t)
-  blocks::WiredShift x2;       // 2·I(t), by wiring
-  blocks::Multiplier mul;      // MUL: 2I(t)·cos θ
-  blocks::Adder sm;            // Sm: 2I(t)·cos θ − I(t−1) = I(t+1)
-  blocks::Counter ct;          // CT: pixels left to compute; tc is Kin
-  blocks::Sink fb;             // FB: frame-buffer write port (I(t−1) from RG1, one pixel a clock)
-  microcode::Sequencer seq;    // SEQ: uPC + CROM
+  Signal i0, i1;            // host input buses: I(0), I(1)
+  Signal cos_bus;           // host input bus: cos θ (exact, or the thesis's approximation)
+  Signal m2;                // m − 2, from the host set-up (CT's load value)
+  blocks::Constant zero;    // tie-off 0
+  blocks::Constant one;     // tie-off 1
+  blocks::Multiplexer ms1;  // MS1: RG1's input, RG3 (0) or I(0) (1)
+  blocks::Multiplexer ms3;  // MS3: RG3's input, Sm (0) or I(1) (1)
+  blocks::Register rg1;     // RG1: I(t−1)
+  blocks::Register rg2;     // RG2: cos θ
+  blocks::Register rg3;     // RG3: I(t)
+  blocks::WiredShift x2;    // 2·I(t), by wiring
+  blocks::Multiplier mul;   // MUL: 2I(t)·cos θ
+  blocks::Adder sm;         // Sm: 2I(t)·cos θ − I(t−1) = I(t+1)
+  blocks::Counter ct;       // CT: pixels left to compute; tc is Kin
+  blocks::Sink fb;          // FB: frame-buffer write port (I(t−1) from RG1, one pixel a clock)
+  microcode::Sequencer seq; // SEQ: uPC + CROM
 };
 
 } // namespace hwsim::figures

@@ -66,13 +66,12 @@ const char* shift_name(Fig3_6::Variant v) {
   }
 }
 
-int shift_of(Fig3_6::Variant v) {
-  return v == Fig3_6::Variant::lyon4 ? -2 : v == Fig3_6::Variant::lyon8 ? -3 : -1;
-}
+int shift_of(Fig3_6::Variant v) { return v == Fig3_6::Variant::lyon4 ? -2 : v == Fig3_6::Variant::lyon8 ? -3 : -1; }
 
 std::vector<std::uint64_t> boundary_words(Fig3_6::Lobe l, int nb, Format fc) {
   std::vector<std::uint64_t> w(std::size_t{1} << nb);
-  for (std::size_t n = 0; n < w.size(); ++n) w[n] = fc.bits_of(Fig3_6::boundary_below(l, static_cast<unsigned>(n), fc.frac));
+  for (std::size_t n = 0; n < w.size(); ++n)
+    w[n] = fc.bits_of(Fig3_6::boundary_below(l, static_cast<unsigned>(n), fc.frac));
   return w;
 }
 
@@ -98,10 +97,10 @@ i128 Fig3_6::boundary_below(Lobe l, unsigned n, int frac) {
   return below < fc.raw_min() ? fc.raw_min() : below;
 }
 
-template <class Place>
-Fig3_6::Fig3_6(Place& place, std::string name, const Signal* clk_in, const Config& c)
+template <class Place> Fig3_6::Fig3_6(Place& place, std::string name, const Signal* clk_in, const Config& c)
     : SpecularModel(place, std::move(name), clk_in, c.frac, c.n_bits, Format::u(1 + c.frac, c.frac)),
-      variant_(c.variant), lobe_(lobe_of(c.variant)), rg1(*this, "RG1", cos_gamma.format()), rg2(*this, "RG2", n.format()),
+      variant_(c.variant), lobe_(lobe_of(c.variant)), rg1(*this, "RG1", cos_gamma.format()),
+      rg2(*this, "RG2", n.format()),
       k1(*this, "K1", cos_gamma.format(), blocks::Constant::bits_for(cos_gamma.format(), 1.0)),
       sm1(*this, "Sm1", cos_gamma.format(), Overflow::saturate),
       nsh(*this, shift_name(c.variant), n.format(), shift_of(c.variant),
@@ -118,6 +117,7 @@ Fig3_6::Fig3_6(Place& place, std::string name, const Signal* clk_in, const Confi
   const Signal& load = load_stage(seq, rg1, rg2);
 
   // Sm1 = RG1 − 1: the hardware's subtraction, inverted addend and carry-in 1.
+  // clang-format off
   sm1.a(rg1.q); sm1.b(k1.y); sm1.subtracts(one.y);
 
   // a(n) by wiring; Fig. 3.7's 7n/16 = n/2 − n/16 needs the one extra adder
@@ -161,6 +161,7 @@ Fig3_6::Fig3_6(Place& place, std::string name, const Signal* clk_in, const Confi
     w0 = std::make_unique<blocks::Constant>(*this, "W0", fw, 0);
     bk_sign = std::make_unique<blocks::Multiplexer>(*this, "BK", fw, 2);
     bk_sign->in(0)(*w); bk_sign->in(1)(w0->y); bk_sign->sel(sm2.sign);
+    // clang-format on
     w = &bk_sign->y;
   }
   colour_stage(*w, load);

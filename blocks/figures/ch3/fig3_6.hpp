@@ -7,12 +7,12 @@
 // them is combinational: one clock per pixel.
 #pragma once
 
+#include "blocks/figures/ch3/specular_model.hpp"
 #include "blocks/primitives/adder.hpp"
 #include "blocks/primitives/comparator.hpp"
 #include "blocks/primitives/key_block.hpp"
 #include "blocks/primitives/multiplexer.hpp"
 #include "blocks/primitives/prom.hpp"
-#include "blocks/figures/ch3/specular_model.hpp"
 #include "blocks/primitives/wired_shift.hpp"
 #include "microcode/sequencer.hpp"
 
@@ -46,7 +46,8 @@ public:
   Fig3_6(Simulator& sim, std::string name, const Config& c) : Fig3_6(sim, std::move(name), nullptr, c) {}
   /// Inside `parent` on its clock, the pins kept: the parent streams cos γ
   /// into RG1 (cos_stream) and starts the load of RG2–RG5 (start_on).
-  Fig3_6(Module& parent, std::string name, const Signal& clk, const Config& c) : Fig3_6(parent, std::move(name), &clk, c) {}
+  Fig3_6(Module& parent, std::string name, const Signal& clk, const Config& c)
+      : Fig3_6(parent, std::move(name), &clk, c) {}
 
   /// The clamp PROM's word for exponent n (raw, in cos γ's format with F
   /// fraction bits): the largest cos γ word strictly below 1 − 1/a(n), so that
@@ -59,16 +60,16 @@ private:
   Lobe lobe_;
 
 public:
-  blocks::Register rg1;       // RG1: cos γ
-  blocks::Register rg2;       // RG2: n
-  blocks::Constant k1;        // the wired 1.0
-  blocks::Adder sm1;          // Sm1: cos γ − 1
-  blocks::WiredShift nsh;     // n/2 (N2), n/4 (N4), n/8 (N8): a wired shift of RG2
-  std::unique_ptr<blocks::WiredShift> n16; // Fig. 3.7: n/16, a wired shift of RG2
-  std::unique_ptr<blocks::Adder> sm3;      // Fig. 3.7: n/2 − n/16 = 7n/16
-  blocks::Multiplier mul1;    // MUL1: a(n)·(cos γ − 1)
-  blocks::Adder sm2;          // Sm2: t = a(n)(cos γ − 1) + 1; its sign is the clamp test
-  blocks::Multiplier mul2;    // MUL2: t²
+  blocks::Register rg1;                           // RG1: cos γ
+  blocks::Register rg2;                           // RG2: n
+  blocks::Constant k1;                            // the wired 1.0
+  blocks::Adder sm1;                              // Sm1: cos γ − 1
+  blocks::WiredShift nsh;                         // n/2 (N2), n/4 (N4), n/8 (N8): a wired shift of RG2
+  std::unique_ptr<blocks::WiredShift> n16;        // Fig. 3.7: n/16, a wired shift of RG2
+  std::unique_ptr<blocks::Adder> sm3;             // Fig. 3.7: n/2 − n/16 = 7n/16
+  blocks::Multiplier mul1;                        // MUL1: a(n)·(cos γ − 1)
+  blocks::Adder sm2;                              // Sm2: t = a(n)(cos γ − 1) + 1; its sign is the clamp test
+  blocks::Multiplier mul2;                        // MUL2: t²
   std::unique_ptr<blocks::Multiplier> mul6, mul7; // Lyon: t⁴, t⁸
   std::unique_ptr<blocks::Prom> prom;             // clamp=prom: boundary words by n
   std::unique_ptr<blocks::Comparator> cmp;        // clamp=prom: cos γ (RG1) > boundary word

@@ -30,7 +30,6 @@
 // relative times W ≤ 2^−e ≤ ½: in all ≤ 1.5 LSB (tests/blocks/ch3_specular_test.cpp).
 #include "blocks/figures/ch3/schlick.hpp"
 
-
 #include <cmath>
 #include <fmt/format.h>
 
@@ -67,14 +66,13 @@ double Schlick::seed(unsigned j, int k) { return 2.0 / (2.0 + std::ldexp(2.0 * j
 
 int Schlick::default_recip_bits(bool newton, int f) { return newton ? (f + 1) / 2 : std::min(f + 1, 16); }
 
-template <class Place>
-Schlick::Schlick(Place& place, std::string name, const Signal* clk_in, const Config& c)
-    : SpecularModel(place, std::move(name), clk_in, c.frac, c.n_bits, Format::u(1 + c.frac, c.frac)),
-      newton_(c.newton), k_(c.recip_bits), rg1(*this, "RG1", cos_gamma.format()),
-      rg2(*this, "RG2", n.format()),
+template <class Place> Schlick::Schlick(Place& place, std::string name, const Signal* clk_in, const Config& c)
+    : SpecularModel(place, std::move(name), clk_in, c.frac, c.n_bits, Format::u(1 + c.frac, c.frac)), newton_(c.newton),
+      k_(c.recip_bits), rg1(*this, "RG1", cos_gamma.format()), rg2(*this, "RG2", n.format()),
       k1(*this, "K1", cos_gamma.format(), blocks::Constant::bits_for(cos_gamma.format(), 1.0)),
       sm1(*this, "Sm1", cos_gamma.format(), cos_gamma.format(), Format::u(2 + c.frac, c.frac), Overflow::saturate),
-      mul1(*this, "MUL1", n.format(), sm1.sum.format(), d_format(c.n_bits, c.frac), Quant::truncate, Overflow::saturate),
+      mul1(*this, "MUL1", n.format(), sm1.sum.format(), d_format(c.n_bits, c.frac), Quant::truncate,
+           Overflow::saturate),
       sm2(*this, "Sm2", mul1.p.format(), cos_gamma.format(), d_format(c.n_bits, c.frac), Overflow::saturate),
       cmp(*this, "CMP", d_format(c.n_bits, c.frac), powers_of_two(c.n_bits, c.frac)),
       esel(*this, "E", cmp.code.format(), 0, Format::u(cmp.code.format().width - 1, 0)),
@@ -82,23 +80,25 @@ Schlick::Schlick(Place& place, std::string name, const Signal* clk_in, const Con
       adr(*this, "ADR", m_format(c.frac), k_, Format::u(k_, 0)),
       prom(*this, "PROM", Format::u(k_, 0), seed_format(newton_, k_, c.frac), seeds(newton_, k_, c.frac)),
       msr(*this, "MSR", shifted_r_format(newton_, c.n_bits, c.frac), static_cast<unsigned>(c.n_bits + 2)),
-      mul2(*this, "MUL2", cos_gamma.format(), shifted_r_format(newton_, c.n_bits, c.frac), Format::u(1 + c.frac, c.frac),
-           Quant::round_half_even, Overflow::saturate),
+      mul2(*this, "MUL2", cos_gamma.format(), shifted_r_format(newton_, c.n_bits, c.frac),
+           Format::u(1 + c.frac, c.frac), Quant::round_half_even, Overflow::saturate),
       seq(*this, "SEQ", c.program) {
   const int f = c.frac, nb = c.n_bits;
   const Signal& load = load_stage(seq, rg1, rg2);
 
+  // clang-format off
   sm1.a(k1.y); sm1.b(rg1.q); sm1.subtracts(one.y); // 1 − c
   mul1.a(rg2.q); mul1.b(sm1.sum); mul1.clk(clk);             // n(1 − c): integer × word, exact
   sm2.a(mul1.p); sm2.b(rg1.q); sm2.adds(zero.y);
+  // clang-format on
 
   // Normalise: e from CMP's code, m = d·2^−e through MSD's wired shifts.
   cmp.x(sm2.sum);
   esel.x(cmp.code);
   msd.sel(esel.y);
   for (int e = 0; e <= nb + 1; ++e) {
-    shd.push_back(std::make_unique<blocks::WiredShift>(*this, fmt::format("SHD{}", e), sm2.sum.format(), -e,
-                                                       m_format(f)));
+    shd.push_back(
+        std::make_unique<blocks::WiredShift>(*this, fmt::format("SHD{}", e), sm2.sum.format(), -e, m_format(f)));
     shd.back()->x(sm2.sum);
     msd.in(static_cast<unsigned>(e))(shd.back()->y);
   }
@@ -110,6 +110,7 @@ Schlick::Schlick(Place& place, std::string name, const Signal* clk_in, const Con
     const int g = f + 2;
     mul6 = std::make_unique<blocks::Multiplier>(*this, "MUL6", m_format(f), prom.data.format(), Format::u(1 + g, g),
                                                 Quant::round_half_even, Overflow::saturate);
+    // clang-format off
     mul6->a(msd.y); mul6->b(prom.data); mul6->clk(clk);
     k2 = std::make_unique<blocks::Constant>(*this, "K2", Format::u(2 + g, g), blocks::Constant::bits_for(Format::u(2 + g, g), 2.0));
     sm3 = std::make_unique<blocks::Adder>(*this, "Sm3", k2->y.format(), mul6->p.format(), k2->y.format(), Overflow::saturate);
@@ -128,6 +129,7 @@ Schlick::Schlick(Place& place, std::string name, const Signal* clk_in, const Con
     msr.in(static_cast<unsigned>(e))(shr.back()->y);
   }
   mul2.a(rg1.q); mul2.b(msr.y); mul2.clk(clk);
+  // clang-format on
   colour_stage(mul2.p, load);
 }
 

@@ -21,9 +21,8 @@ SpecularModel::SpecularModel(Place& place, std::string name, const Signal* clk_i
     : Device(place, std::move(name), clk_in, nullptr, Pins::keep), frac_(frac), nbits_(n_bits),
       cos_gamma(*this, "cos_gamma", cos_format(frac_)), n(*this, "n", Format::u(nbits_, 0)),
       ks_r(*this, "ks_r", ks_format(frac_)), ks_g(*this, "ks_g", ks_format(frac_)),
-      ks_b(*this, "ks_b", ks_format(frac_)), zero(*this, "ZERO", Format::bit(), 0),
-      one(*this, "ONE", Format::bit(), 1), rg3(*this, "RG3", ks_format(frac_)), rg4(*this, "RG4", ks_format(frac_)),
-      rg5(*this, "RG5", ks_format(frac_)),
+      ks_b(*this, "ks_b", ks_format(frac_)), zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1),
+      rg3(*this, "RG3", ks_format(frac_)), rg4(*this, "RG4", ks_format(frac_)), rg5(*this, "RG5", ks_format(frac_)),
       mul3(*this, "MUL3", fw, ks_format(frac_), ks_format(frac_), Quant::round_half_even, Overflow::saturate),
       mul4(*this, "MUL4", fw, ks_format(frac_), ks_format(frac_), Quant::round_half_even, Overflow::saturate),
       mul5(*this, "MUL5", fw, ks_format(frac_), ks_format(frac_), Quant::round_half_even, Overflow::saturate) {
@@ -38,6 +37,7 @@ const Signal& SpecularModel::load_stage(microcode::Sequencer& seq, blocks::Regis
   rg1_ = &rg1;
   seq_ = &seq;
   seq.clk(clk);
+  // clang-format off
   rg1.clk(clk); rg1.clr(zero.y);
   if (!parent()) {
     seq.start(start());
@@ -45,6 +45,7 @@ const Signal& SpecularModel::load_stage(microcode::Sequencer& seq, blocks::Regis
     rg1.en(load);
   }
   rg2.clk(clk); rg2.d(n); rg2.en(load); rg2.clr(zero.y);
+  // clang-format on
   return load;
 }
 
@@ -65,8 +66,10 @@ void SpecularModel::colour_stage(const Signal& w, const Signal& load) {
   blocks::Multiplier* mul[] = {&mul3, &mul4, &mul5};
   const Signal* ks[] = {&ks_r, &ks_g, &ks_b};
   for (int i = 0; i < 3; ++i) {
+    // clang-format off
     rg[i]->clk(clk); rg[i]->d(*ks[i]); rg[i]->en(load); rg[i]->clr(zero.y);
     mul[i]->a(w); mul[i]->b(rg[i]->q); mul[i]->clk(clk);
+    // clang-format on
   }
 }
 

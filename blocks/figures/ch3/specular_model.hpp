@@ -39,7 +39,8 @@ protected:
   /// `fw` is the format of the W word the colour stage multiplies. At the
   /// top of a simulator, or inside a parent module on its `clk`, keeping
   /// the pins.
-  template <class Place> SpecularModel(Place& place, std::string name, const Signal* clk, int frac, int n_bits, Format fw);
+  template <class Place>
+  SpecularModel(Place& place, std::string name, const Signal* clk, int frac, int n_bits, Format fw);
   /// Wires the load program's sequencer `seq` and the operand registers
   /// RG1 (cos γ) and RG2 (n), both loaded on its RG.en, which it returns.
   /// Alone, the sequencer starts on the start pin and RG1 takes the cos γ
@@ -53,17 +54,17 @@ private:
   int nbits_;
 
 public:
-  Signal cos_gamma;                 // cos γ = N·H, from the cos γ block (Fig. 3.2)
-  Signal n;                         // the specular exponent
-  Signal ks_r, ks_g, ks_b;          // ks·I_light for R, G, B
-  blocks::Constant zero;            // tie-off 0
-  blocks::Constant one;             // tie-off 1
-  blocks::Register rg3, rg4, rg5;   // RG3–RG5: ks·I_light for R, G, B
+  Signal cos_gamma;                    // cos γ = N·H, from the cos γ block (Fig. 3.2)
+  Signal n;                            // the specular exponent
+  Signal ks_r, ks_g, ks_b;             // ks·I_light for R, G, B
+  blocks::Constant zero;               // tie-off 0
+  blocks::Constant one;                // tie-off 1
+  blocks::Register rg3, rg4, rg5;      // RG3–RG5: ks·I_light for R, G, B
   blocks::Multiplier mul3, mul4, mul5; // W · RG3, W · RG4, W · RG5
 
 private:
   const Signal* w_ = nullptr;
-  blocks::Register* rg1_ = nullptr;      // load_stage's
+  blocks::Register* rg1_ = nullptr;     // load_stage's
   microcode::Sequencer* seq_ = nullptr; // load_stage's
 };
 

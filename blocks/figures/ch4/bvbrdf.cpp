@@ -3,8 +3,7 @@
 
 namespace hwsim::figures::subsystem {
 
-Distribution::Distribution(Module& parent, std::string name, const Nets& in, Brdf brdf, bool two_pass,
-                           const Config& c)
+Distribution::Distribution(Module& parent, std::string name, const Nets& in, Brdf brdf, bool two_pass, const Config& c)
     : Module(parent, std::move(name)) {
   const Signal& clk = *in.clk;
   const char* id = brdf_of(brdf).device;
@@ -16,16 +15,19 @@ Distribution::Distribution(Module& parent, std::string name, const Nets& in, Brd
   }
   // A one-clock model: RG1 takes cos γ (from BVcos, or from CGB in pass 2)
   // on the pipeline's strobe, so the model streams one pixel a clock.
-  if (brdf == Brdf::schlick) model_ = (schlick = std::make_unique<Schlick>(*this, id, clk, std::get<Schlick::Config>(c))).get();
+  if (brdf == Brdf::schlick)
+    model_ = (schlick = std::make_unique<Schlick>(*this, id, clk, std::get<Schlick::Config>(c))).get();
   else model_ = (quadratic = std::make_unique<Fig3_6>(*this, id, clk, std::get<Fig3_6::Config>(c))).get();
   const Signal* load = in.rd;
   if (!two_pass) {
     gr = std::make_unique<blocks::KeyBlock>(*this, "GR", Format::bit());
+    // clang-format off
     gr->d(*in.vs); gr->open(*in.hl);
     load = &gr->y;
   }
   gb = std::make_unique<blocks::KeyBlock>(*this, "GB", Format::bit());
   gb->d(*in.brdf_load); gb->open(*in.hl);
+  // clang-format on
   model_->cos_stream(*in.cos, *load);
   model_->start_on(gb->y);
 }

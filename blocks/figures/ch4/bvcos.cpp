@@ -28,6 +28,7 @@ CosGamma::CosGamma(Module& parent, std::string name, const Nets& in, Method meth
     x2 = std::make_unique<blocks::WiredShift>(*this, "X2", ndotl, 1);
     mul = std::make_unique<blocks::Multiplier>(*this, "MUL", x2->y.format(), ndotv.format(), unit_f(frac),
                                                Quant::round_half_even, Overflow::saturate);
+    // clang-format off
     mul->a(x2->y); mul->b(ndotv); mul->clk(clk);
     sm = std::make_unique<blocks::Adder>(*this, "Sm", unit_f(frac), Overflow::saturate);
     sm->a(mul->p); sm->b(ldotv); sm->sub(*in.one); sm->cin(*in.one);
@@ -66,6 +67,7 @@ CosGamma::CosGamma(Module& parent, std::string name, const Nets& in, Method meth
   clc = std::make_unique<blocks::Multiplexer>(*this, "CLC", c.format(), 2);
   cmpc->a(c); cmpc->b(cz->y);
   clc->in(0)(c); clc->in(1)(cz->y); clc->sel(cmpc->lt);
+  // clang-format on
 }
 
 void CosGamma::diffuse(const Signal& ndotl) { x2->x(ndotl); }

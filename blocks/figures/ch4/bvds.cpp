@@ -17,10 +17,14 @@ Diffuse::Diffuse(Module& parent, std::string name, const Signal& clk, bool angul
   cl = std::make_unique<blocks::Multiplexer>(*this, "CL", f, 2);
   mul = std::make_unique<Trio<blocks::Multiplier>>(*this, "MUL", f, kd_f(frac), colour_f(frac), Quant::round_half_even,
                                                    Overflow::saturate);
+  // clang-format off
   cmp->a(nl); cmp->b(z->y);
   cl->in(0)(nl); cl->in(1)(z->y); cl->sel(cmp->lt);
+  // clang-format on
   for (std::size_t i = 0; i < 3; ++i) {
-    (*mul)[i].a(cl->y); (*mul)[i].b(*kd[i]); (*mul)[i].clk(clk);
+    (*mul)[i].a(cl->y);
+    (*mul)[i].b(*kd[i]);
+    (*mul)[i].clk(clk);
   }
 }
 

@@ -9,11 +9,13 @@ ColourIntensity::ColourIntensity(Module& parent, std::string name, const Nets& i
     : Module(parent, std::move(name)), zero(*this, "ZERO", Format::bit(), 0), one(*this, "ONE", Format::bit(), 1),
       mfs(*this, "MFS", Format::bit(), 2), rgd1(*this, "RGD1", colour_f(frac)), rgd2(*this, "RGD2", colour_f(frac)),
       acc(*this, "ACC", colour_f(frac), 8), mb(*this, "MB", colour_f(frac), 2),
-      sm(*this, "Sm", colour_f(frac), 3u, colour_f(frac), Overflow::saturate), k255(*this, "K255", Format::u(8, 0), 255),
+      sm(*this, "Sm", colour_f(frac), 3u, colour_f(frac), Overflow::saturate),
+      k255(*this, "K255", Format::u(8, 0), 255),
       q8(*this, "Q8", colour_f(frac), Format::u(8, 0), Format::u(8, 0), Quant::round_half_up, Overflow::saturate),
       ge1(*this, "GE1", Format::bit()), ge2(*this, "GE2", Format::bit()), fba(*this, "FBA", addr_f()),
       fb(*this, "FB", Format::u(8, 0)) {
   const Signal& clk = *in.clk;
+  // clang-format off
   mfs.in(0)(*in.first); mfs.in(1)(zero.y); mfs.sel(*in.p2);
   ge2.d(ge1.y);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -29,6 +31,7 @@ ColourIntensity::ColourIntensity(Module& parent, std::string name, const Nets& i
   ge1.d(*in.v2); ge1.open(*in.emit);
   ge2.open(*in.last);
   fba.clk(clk); fba.d(*in.address); fba.valid(ge2.y);
+  // clang-format on
 }
 
 } // namespace hwsim::figures::subsystem

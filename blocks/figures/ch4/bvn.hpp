@@ -17,8 +17,8 @@ class VectorH final : public Module {
 public:
   /// `la`, `dl`: L at pixel 0 and its step (the host's buses, s3.(F+10));
   /// `load`: LA ← L at pixel 0; `v`: toward the viewer (s2.F).
-  VectorH(Module& parent, std::string name, const Signal& clk, Signals3 la, Signals3 dl, const Signal& load,
-          Signals3 v, int frac);
+  VectorH(Module& parent, std::string name, const Signal& clk, Signals3 la, Signals3 dl, const Signal& load, Signals3 v,
+          int frac);
   /// LA steps by ΔL on each pixel of the stream (its strobe, bound by Fig. 4.10).
   void step_on(const Signal& vs);
   const Signal& l(std::size_t i) const { return norml.n(i); }

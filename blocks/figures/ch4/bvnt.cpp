@@ -16,7 +16,9 @@ PointNormals::PointNormals(Module& parent, std::string name, const Signal& clk, 
   case Method::baseline:
     gen = std::make_unique<BaselineNorm>(Placement{*this, clk, start}, id, std::get<BaselineNorm::Config>(c));
     break;
-  case Method::bisect: gen = std::make_unique<Fig2_7>(Placement{*this, clk, start}, id, std::get<Fig2_7::Config>(c)); break;
+  case Method::bisect:
+    gen = std::make_unique<Fig2_7>(Placement{*this, clk, start}, id, std::get<Fig2_7::Config>(c));
+    break;
   case Method::quadratic:
     gen = std::make_unique<Fig2_9a>(Placement{*this, clk, start}, id, std::get<QuadraticSpan::Config>(c));
     break;

@@ -20,15 +20,15 @@ public:
   Specular(Module& parent, std::string name, const Signal& clk, const Signal& s0, const Signal& ctx, Signals3 w_ks,
            const Signal& gate, int frac);
 
-  blocks::Constant one;          // tie-off 1
-  blocks::Constant zero;         // tie-off 0
-  blocks::Register v1;           // V1: stage 1 holds a pixel (the stage-0 strobe a clock later)
-  blocks::Register adr1;         // ADR1: its address
-  Trio<blocks::KeyBlock> gs;     // GS: W·ks·I_s, or 0 where this pass has no specular term
-  Trio<blocks::WiredShift> sw;   // SW: widened to ACC's format
-  Trio<blocks::Register> rgs;    // RGS: the R, G, B specular terms
-  blocks::Register ads;          // ADS: stage 2's pixel address
-  blocks::Register v2;           // V2: stage 2 holds a pixel
+  blocks::Constant one;        // tie-off 1
+  blocks::Constant zero;       // tie-off 0
+  blocks::Register v1;         // V1: stage 1 holds a pixel (the stage-0 strobe a clock later)
+  blocks::Register adr1;       // ADR1: its address
+  Trio<blocks::KeyBlock> gs;   // GS: W·ks·I_s, or 0 where this pass has no specular term
+  Trio<blocks::WiredShift> sw; // SW: widened to ACC's format
+  Trio<blocks::Register> rgs;  // RGS: the R, G, B specular terms
+  blocks::Register ads;        // ADS: stage 2's pixel address
+  blocks::Register v2;         // V2: stage 2 holds a pixel
 };
 
 } // namespace hwsim::figures::subsystem

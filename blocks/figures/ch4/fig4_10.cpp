@@ -67,9 +67,15 @@ Fig4_10::Fig4_10(Simulator& sim, std::string name, const Config& c)
     return s;
   };
   if (!angular()) {
-    la_x = bus("la_x", step_f(frac_)); la_y = bus("la_y", step_f(frac_)); la_z = bus("la_z", step_f(frac_));
-    dl_x = bus("dl_x", step_f(frac_)); dl_y = bus("dl_y", step_f(frac_)); dl_z = bus("dl_z", step_f(frac_));
-    v_x = bus("v_x", unit_f(frac_)); v_y = bus("v_y", unit_f(frac_)); v_z = bus("v_z", unit_f(frac_));
+    la_x = bus("la_x", step_f(frac_));
+    la_y = bus("la_y", step_f(frac_));
+    la_z = bus("la_z", step_f(frac_));
+    dl_x = bus("dl_x", step_f(frac_));
+    dl_y = bus("dl_y", step_f(frac_));
+    dl_z = bus("dl_z", step_f(frac_));
+    v_x = bus("v_x", unit_f(frac_));
+    v_y = bus("v_y", unit_f(frac_));
+    v_z = bus("v_z", unit_f(frac_));
   } else if (phong) {
     lv = bus("lv", unit_f(frac_));
   }
@@ -118,8 +124,8 @@ Fig4_10::Fig4_10(Simulator& sim, std::string name, const Config& c)
   const SpecularModel& model = bvbrdf->model();
   // One pass: the specular terms count where BVNV sees a highlight; two
   // passes: only in pass 2.
-  bvss = std::make_unique<Specular>(*this, "BVSS", clk, mxs.y, ctx.q, Signals3{&model.mul3.p, &model.mul4.p, &model.mul5.p},
-                                    two_pass() ? p2 : hl, frac_);
+  bvss = std::make_unique<Specular>(*this, "BVSS", clk, mxs.y, ctx.q,
+                                    Signals3{&model.mul3.p, &model.mul4.p, &model.mul5.p}, two_pass() ? p2 : hl, frac_);
   ColourIntensity::Nets in;
   in.clk = &clk;
   in.first = &first;
@@ -135,9 +141,11 @@ Fig4_10::Fig4_10(Simulator& sim, std::string name, const Config& c)
   bvik = std::make_unique<ColourIntensity>(*this, "BVIK", in, frac_);
 
   // Stage 0's strobe and address.
+  // clang-format off
   mxs.in(0)(vs); mxs.in(1)(rd); mxs.sel(p2);
   ctx.clk(clk); ctx.ld(m1); ctx.load(zero.y); ctx.clr(seq.control("CTX.clr")); ctx.en(mxs.y); ctx.up(one.y);
   cmpl.a(ctx.q); cmpl.b(m1);
+  // clang-format on
   if (bvn) bvn->step_on(vs); // L(t) steps with the stream
   gd.d(np_done);
   gd.open(bvcos->mcd ? bvcos->mcd->y : one.y);

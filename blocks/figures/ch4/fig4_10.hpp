@@ -47,13 +47,13 @@ public:
   struct Config {
     Method method = Method::baseline;
     Brdf brdf = Brdf::blinn;
-    int frac = 16;                          ///< F of every word (words.hpp)
-    microcode::Program program;             ///< assembled against the control word it declares
+    int frac = 16;                           ///< F of every word (words.hpp)
+    microcode::Program program;              ///< assembled against the control word it declares
     subsystem::PointNormals::Config normals; ///< BVNT's generator (normal path)
-    Fig3_2::Config angle;                   ///< BVcos's Fig. 3.2 (angular, not Phong)
-    Fig3_5::Config recurrence;              ///< BVDS's Fig. 3.5 (angular)
-    Fig3_5::Config cos_recurrence;          ///< BVcos's Fig. 3.5 (angular, Phong: N·V)
-    subsystem::Distribution::Config model;  ///< BVBRDF's model
+    Fig3_2::Config angle;                    ///< BVcos's Fig. 3.2 (angular, not Phong)
+    Fig3_5::Config recurrence;               ///< BVDS's Fig. 3.5 (angular)
+    Fig3_5::Config cos_recurrence;           ///< BVcos's Fig. 3.5 (angular, Phong: N·V)
+    subsystem::Distribution::Config model;   ///< BVBRDF's model
   };
 
   /// Longest span the blocks take (the normal generators' Δt PROM and the
@@ -84,12 +84,12 @@ public:
   Signal amb_r, amb_g, amb_b; // ka·I_a·ambient → BVIK
   Signal kd_r, kd_g, kd_b;    // kd·I_d·diffuse → BVDS
   Signal cos_max, cos_thr;    // → BVNV
-  blocks::Constant zero, one;  // tie-offs
-  microcode::Sequencer seq;    // SEQ: uPC + CROM (microcode/fig4_10.uc)
-  blocks::Multiplexer mxs;     // MXS: the stage-0 strobe, VS (pass 1) or RD (pass 2)
-  blocks::Counter ctx;         // CTX: stage 0's pixel address
-  blocks::Comparator cmpl;     // CMPL: CTX = m − 1
-  blocks::KeyBlock gd;         // GD: P1.done = NP.done ∧ COS.done
+  blocks::Constant zero, one; // tie-offs
+  microcode::Sequencer seq;   // SEQ: uPC + CROM (microcode/fig4_10.uc)
+  blocks::Multiplexer mxs;    // MXS: the stage-0 strobe, VS (pass 1) or RD (pass 2)
+  blocks::Counter ctx;        // CTX: stage 0's pixel address
+  blocks::Comparator cmpl;    // CMPL: CTX = m − 1
+  blocks::KeyBlock gd;        // GD: P1.done = NP.done ∧ COS.done
   // normal path: L at pixel 0 and its step (scaled), V; angular Phong: L·V
   std::unique_ptr<Signal> la_x, la_y, la_z, dl_x, dl_y, dl_z, v_x, v_y, v_z, lv;
 

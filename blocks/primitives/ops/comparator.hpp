@@ -20,11 +20,11 @@ struct Comparator {
   constexpr void eval(const std::uint64_t* in, std::uint64_t* out) const {
     if (fast) {
       const std::int64_t x = f.raw64(in[0]), y = f.raw64(in[1]);
-      out[0] = x < y, out[1] = x == y, out[2] = x > y;
+      out[0] = x<y, out[1] = x == y, out[2] = x> y;
       return;
     }
     const i128 x = f.raw(in[0]), y = f.raw(in[1]);
-    out[0] = x < y, out[1] = x == y, out[2] = x > y;
+    out[0] = x<y, out[1] = x == y, out[2] = x> y;
   }
 };
 

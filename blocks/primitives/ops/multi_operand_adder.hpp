@@ -37,7 +37,8 @@ struct MultiOperandAdder {
     if (fast) {
       std::int64_t s = 0;
       for (unsigned i = 0; i < operands; ++i) s += fin.raw64(in[i]);
-      out[0] = ovf == Overflow::saturate ? (clamp.fast() ? clamp(s) : clamp.general(s)) : static_cast<std::uint64_t>(s) & mask;
+      out[0] = ovf == Overflow::saturate ? (clamp.fast() ? clamp(s) : clamp.general(s))
+                                         : static_cast<std::uint64_t>(s) & mask;
       return;
     }
     i128 s = 0;

@@ -18,7 +18,9 @@ namespace {
 bool name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; }
 bool name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 // What ends a value: space, an operator or a parenthesis.
-bool value_end(char c) { return std::isspace(static_cast<unsigned char>(c)) || std::string_view("&|()!<>=").find(c) != std::string_view::npos; }
+bool value_end(char c) {
+  return std::isspace(static_cast<unsigned char>(c)) || std::string_view("&|()!<>=").find(c) != std::string_view::npos;
+}
 
 } // namespace
 
@@ -100,7 +102,8 @@ private:
   int comparison() {
     skip();
     const std::size_t at = i_;
-    if (i_ >= t_.size() || !name_start(t_[i_])) fail(i_ >= t_.size() ? "expected a signal name" : "expected a signal name here");
+    if (i_ >= t_.size() || !name_start(t_[i_]))
+      fail(i_ >= t_.size() ? "expected a signal name" : "expected a signal name here");
     while (i_ < t_.size() && name_char(t_[i_])) ++i_;
     const std::string name(t_.substr(at, i_ - at));
     NamedSignal sig;
@@ -109,12 +112,13 @@ private:
     } catch (const std::exception& e) {
       throw std::invalid_argument(fmt::format("column {}: {}", at + 1, e.what()));
     }
-    if (std::none_of(c_.signals_.begin(), c_.signals_.end(), [&](const NamedSignal& s) { return s.index == sig.index; }))
+    if (std::none_of(c_.signals_.begin(), c_.signals_.end(),
+                     [&](const NamedSignal& s) { return s.index == sig.index; }))
       c_.signals_.push_back(sig);
     Node n{Op::nonzero, sig.index, sig.format, 0, -1, -1};
     skip();
     static constexpr std::pair<std::string_view, Op> ops[] = {{"==", Op::eq}, {"!=", Op::ne}, {"<=", Op::le},
-                                                             {">=", Op::ge}, {"<", Op::lt},  {">", Op::gt}};
+                                                              {">=", Op::ge}, {"<", Op::lt},  {">", Op::gt}};
     for (const auto& [text, op] : ops)
       if (take(text)) {
         n.op = op;
@@ -129,8 +133,7 @@ private:
         c_.has_change_ = true;
         return node(n);
       }
-    if (i_ < t_.size() && t_[i_] == '=')
-      fail("'=' assigns nothing here: write '==' to compare");
+    if (i_ < t_.size() && t_[i_] == '=') fail("'=' assigns nothing here: write '==' to compare");
     if (i_ < t_.size() && !value_end(t_[i_]))
       fail(fmt::format("expected a comparison (== != < <= > >=) or 'changed' after '{}'", name));
     return node(n); // a signal alone: ≠ 0
@@ -150,8 +153,7 @@ private:
       const auto [p, ec] = std::from_chars(v.data() + 2, v.data() + v.size(), bits, base);
       if (ec != std::errc() || p != v.data() + v.size())
         fail(fmt::format("'{}' is not {} bits", v, base == 16 ? "hexadecimal" : "binary"), at);
-      if ((bits & ~f.mask()) != 0)
-        fail(fmt::format("{} does not fit {}'s {} bits", v, sig.name, f.width), at);
+      if ((bits & ~f.mask()) != 0) fail(fmt::format("{} does not fit {}'s {} bits", v, sig.name, f.width), at);
       return f.raw(bits);
     }
     i128 raw = 0;

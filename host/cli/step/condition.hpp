@@ -63,8 +63,8 @@ private:
     Op op;
     std::size_t sig = 0; ///< index into the simulator's signals (comparisons)
     Format format;
-    i128 rhs = 0;        ///< the value compared with, as a raw integer of `format`
-    int a = -1, b = -1;  ///< operands (and, or, not)
+    i128 rhs = 0;       ///< the value compared with, as a raw integer of `format`
+    int a = -1, b = -1; ///< operands (and, or, not)
   };
   class Parser;
   bool eval(int node, std::span<Signal* const> now, std::span<const std::uint64_t> before) const;

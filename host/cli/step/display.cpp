@@ -11,7 +11,8 @@ Radix radix_of(const std::string& suffix) {
   if (suffix == "b") return Radix::b;
   if (suffix == "d") return Radix::d;
   if (suffix == "all" || suffix == "a") return Radix::all;
-  throw std::invalid_argument(fmt::format("no format '/{}' (/f decimal, /x hex, /b binary, /d raw integer, /all)", suffix));
+  throw std::invalid_argument(
+      fmt::format("no format '/{}' (/f decimal, /x hex, /b binary, /d raw integer, /all)", suffix));
 }
 
 std::string radix_name(Radix r) {
@@ -116,8 +117,8 @@ std::string stop_line(schematics::Bench& s) {
   const std::uint64_t pc = seq->addr.read();
   const auto& p = seq->program();
   const auto& mi = p.code.at(pc);
-  return fmt::format("{}  uPC={}  {}  {}  {}{}", clock, pc, time, source_of(p, pc), mi.label.empty() ? "" : mi.label + ": ",
-                     disassemble(p, seq->crom.data.read()));
+  return fmt::format("{}  uPC={}  {}  {}  {}{}", clock, pc, time, source_of(p, pc),
+                     mi.label.empty() ? "" : mi.label + ": ", disassemble(p, seq->crom.data.read()));
 }
 
 } // namespace hwsim::host::step

@@ -11,8 +11,8 @@ struct CommandHelp {
   std::string name;
   std::vector<std::string> aliases; ///< short names (s, n, c, p, b, i, q …)
   std::string usage;
-  std::string summary;   ///< one line, for `help`
-  std::string details;   ///< more, for `help COMMAND`; may be empty
+  std::string summary; ///< one line, for `help`
+  std::string details; ///< more, for `help COMMAND`; may be empty
 };
 
 const std::vector<CommandHelp>& command_table();

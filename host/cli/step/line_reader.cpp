@@ -36,7 +36,9 @@ private:
 };
 
 // The characters of a word to complete: a signal's path, a command.
-bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '*' || c == '/'; }
+bool word_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '*' || c == '/';
+}
 
 class TerminalReader final : public LineReader {
 public:
@@ -119,7 +121,8 @@ private:
     const std::size_t cols = std::max<std::size_t>(1, 78 / (w + 2));
     std::fputc('\n', stdout);
     for (std::size_t i = 0; i < hits.size(); ++i)
-      std::fprintf(stdout, "%-*s%s", static_cast<int>(w + 2), hits[i].c_str(), (i + 1) % cols == 0 || i + 1 == hits.size() ? "\n" : "");
+      std::fprintf(stdout, "%-*s%s", static_cast<int>(w + 2), hits[i].c_str(),
+                   (i + 1) % cols == 0 || i + 1 == hits.size() ? "\n" : "");
     return CC_REDISPLAY;
   }
 

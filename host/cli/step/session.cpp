@@ -32,7 +32,8 @@ bool repeatable(const std::string& cmd) { return cmd == "step" || cmd == "next";
 
 } // namespace
 
-Session::Session(TimeMachine::Build build, schematics::Values first, std::ostream& out, std::ostream& err, bool terminal)
+Session::Session(TimeMachine::Build build, schematics::Values first, std::ostream& out, std::ostream& err,
+                 bool terminal)
     : tm_(std::move(build), std::move(first)), out_(out), err_(err), terminal_(terminal) {
   bind();
 }
@@ -175,9 +176,7 @@ std::string Session::prompt() {
 // ---- stepping ----
 
 // A computation is under way: started (start raised) and not yet done.
-bool Session::computing() {
-  return top().sequencer() != nullptr && (!top().finished() || top().start().bit());
-}
+bool Session::computing() { return top().sequencer() != nullptr && (!top().finished() || top().start().bit()); }
 
 std::vector<const Breakpoint*> Session::clock_once() {
   for (std::size_t i = 0; i < sigs_.size(); ++i) before_[i] = sigs_[i]->read();
@@ -218,8 +217,8 @@ void Session::report_hits(const std::vector<const Breakpoint*>& fired) {
 
 void Session::left_out() {
   if (hidden_ > 0)
-    out_ << fmt::format("({} more line{} not shown: set limit 0 shows all, set quiet on only the stop lines)\n", hidden_,
-                        hidden_ == 1 ? "" : "s");
+    out_ << fmt::format("({} more line{} not shown: set limit 0 shows all, set quiet on only the stop lines)\n",
+                        hidden_, hidden_ == 1 ? "" : "s");
 }
 
 // What every stop ends with: lines left out, the hits, the stop line, the displays.
@@ -286,8 +285,8 @@ void Session::run() {
     return;
   }
   if (!computing())
-    throw std::invalid_argument(
-        fmt::format("the computation is done at clock {}: load new inputs, or go back (back, goto, restart)", tm_.clock()));
+    throw std::invalid_argument(fmt::format(
+        "the computation is done at clock {}: load new inputs, or go back (back, goto, restart)", tm_.clock()));
   const std::uint64_t from = tm_.clock();
   for (std::uint64_t i = 0; i < run_cap; ++i) {
     const auto fired = clock_once();
@@ -326,8 +325,8 @@ void Session::load(const std::vector<std::string>& args) {
   if (args.empty()) throw std::invalid_argument("load needs NAME=VALUE inputs (a vector as x,y,z)");
   schematics::Bench& s = top();
   if (computing())
-    throw std::invalid_argument(fmt::format("the computation started at clock {} is still running: run it to its end first",
-                                            tm_.inputs().clock));
+    throw std::invalid_argument(fmt::format(
+        "the computation started at clock {} is still running: run it to its end first", tm_.inputs().clock));
   schematics::Values next = tm_.inputs().in;
   for (auto& [name, v] : parse_inputs(args)) next[name] = v;
   default_inputs(s, next); // rejects a name the schematic has no input for
@@ -352,8 +351,7 @@ void Session::blocks() {
   schematics::Instance inst;
   std::unique_ptr<BlockCheck> check; // detaches before `inst` goes
   inst = tm_.replay_fresh(
-      tm_.clock(), [&](schematics::Bench& s) { check = std::make_unique<BlockCheck>(s); },
-      [&] { check->finish(); });
+      tm_.clock(), [&](schematics::Bench& s) { check = std::make_unique<BlockCheck>(s); }, [&] { check->finish(); });
   if (inst.top->sequencer() == nullptr) check->settled(); // its result is the settled state
   out_ << check->table();
 }

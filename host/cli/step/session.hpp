@@ -89,10 +89,10 @@ private:
   std::size_t line_no_ = 0;
   std::string last_step_; // what an empty line repeats at a terminal
 
-  std::vector<Signal*> sigs_;                    // the simulator's signals, by index
+  std::vector<Signal*> sigs_; // the simulator's signals, by index
   std::unordered_map<const Signal*, std::size_t> index_;
-  std::vector<std::uint64_t> before_;            // every word before the last clock
-  std::size_t clk_ = 0;                          // the clock signal's index (never listed as a change)
+  std::vector<std::uint64_t> before_; // every word before the last clock
+  std::size_t clk_ = 0;               // the clock signal's index (never listed as a change)
   Breakpoints breaks_;
   std::vector<Display> displays_;
   int next_display_ = 1;

@@ -130,7 +130,8 @@ std::vector<int> Session::numbers(const std::vector<std::string>& args) const {
     } catch (...) {
       used = 0;
     }
-    if (used == 0 || used != a.size() || n < 1) throw std::invalid_argument(fmt::format("'{}' is not a number from 1", a));
+    if (used == 0 || used != a.size() || n < 1)
+      throw std::invalid_argument(fmt::format("'{}' is not a number from 1", a));
     out.push_back(n);
   }
   return out;
@@ -154,7 +155,8 @@ std::string Session::listing() {
 void Session::info(const std::vector<std::string>& args) {
   if (args.empty()) throw std::invalid_argument("info takes breaks, display, signals, inputs or program");
   const std::string& what = args[0];
-  if (what == "breaks" || what == "break" || what == "breakpoints" || what == "b" || what == "watch" || what == "watchpoints") {
+  if (what == "breaks" || what == "break" || what == "breakpoints" || what == "b" || what == "watch" ||
+      what == "watchpoints") {
     out_ << breaks_.table();
   } else if (what == "display") {
     if (displays_.empty()) out_ << "no displays\n";

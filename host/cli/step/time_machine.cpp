@@ -56,8 +56,8 @@ void TimeMachine::go_to(std::uint64_t c, bool (*stop)(), bool jump) {
   // forward over a history gone back over when it is ahead of where the
   // session is. The loads recorded at its clock after it was taken are
   // made again.
-  auto m = std::upper_bound(marks_.begin(), marks_.end(), c,
-                            [](std::uint64_t at, const Mark& k) { return at < k.clock; });
+  auto m =
+      std::upper_bound(marks_.begin(), marks_.end(), c, [](std::uint64_t at, const Mark& k) { return at < k.clock; });
   --m;
   if (c < clock() || (jump && m->clock > clock())) {
     inst_.top->restore(m->saved, loads_[m->applied - 1].in);

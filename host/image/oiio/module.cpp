@@ -18,8 +18,8 @@ int fail(const std::string& what, char* error, std::size_t n) {
 }
 } // namespace
 
-extern "C" int hwsim_oiio_write(const char* format_path, const char* open_path, int width, int height,
-                                int is_float, const void* pixels, char* error, std::size_t error_size) {
+extern "C" int hwsim_oiio_write(const char* format_path, const char* open_path, int width, int height, int is_float,
+                                const void* pixels, char* error, std::size_t error_size) {
   try {
     const OIIO::TypeDesc type = is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
     auto out = OIIO::ImageOutput::create(format_path);

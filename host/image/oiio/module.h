@@ -20,8 +20,8 @@ int hwsim_oiio_write(const char* format_path, const char* open_path, int width, 
 
 /* Reads an image as 8-bit samples: *pixels (free with hwsim_oiio_free) holds
    width × height × channels bytes. Returns 0, or −1 with a message in `error`. */
-int hwsim_oiio_read(const char* path, int* width, int* height, int* channels, unsigned char** pixels,
-                    char* error, size_t error_size);
+int hwsim_oiio_read(const char* path, int* width, int* height, int* channels, unsigned char** pixels, char* error,
+                    size_t error_size);
 void hwsim_oiio_free(unsigned char* pixels);
 
 #ifdef __cplusplus
