@@ -3,7 +3,8 @@
 #   scripts/setup.sh run    install what is missing, build (Release), render the default scene
 #   scripts/setup.sh test   install what is missing (and iverilog, verilator, yosys for the
 #                           Verilog library's tests, nextpnr-ice40 for synthesis's, clang
-#                           and libFuzzer for the fuzzing), build, run the test suite,
+#                           and libFuzzer for the fuzzing, clang-format for the layout
+#                           check), build, run the test suite,
 #                           then the suite again under AddressSanitizer + UBSan, then a
 #                           minute of fuzzing per target (scripts/fuzz.sh)
 #   scripts/setup.sh bench  install what is missing and the bench's peers (verilator,
@@ -24,8 +25,9 @@ if [ "$mode" = bench ]; then packages="$packages verilator iverilog libsystemc-d
 # The tests prove the Verilog library (blocks/primitives/verilog) against the
 # primitives under Icarus, lint it with Verilator and synthesise it with Yosys;
 # synthesis's own tests place and route a small block with nextpnr-ice40; the
-# test command's fuzzing (scripts/fuzz.sh) needs clang's libFuzzer.
-if [ "$mode" = test ]; then packages="$packages iverilog verilator yosys nextpnr-ice40 clang libclang-rt-14-dev libfuzzer-14-dev"; fi
+# test command's fuzzing (scripts/fuzz.sh) needs clang's libFuzzer, and its
+# layout check (scripts/format.sh --check) clang-format 14.
+if [ "$mode" = test ]; then packages="$packages iverilog verilator yosys nextpnr-ice40 clang clang-format libclang-rt-14-dev libfuzzer-14-dev"; fi
 # `hwsim synth-verilog` runs Yosys and, for the iCE40 targets, nextpnr-ice40.
 if [ "$mode" = synth ]; then packages="$packages yosys nextpnr-ice40"; fi
 missing=""

@@ -58,3 +58,11 @@ hwsim_layer_probe(hwsim_figures host/render/render_types.hpp cannot-include)
 hwsim_layer_probe(hwsim_figures blocks/benches/bench.hpp cannot-include)
 hwsim_layer_probe(hwsim_benches blocks/benches/bench.hpp includes)
 hwsim_layer_probe(hwsim_benches host/render/render_types.hpp cannot-include)
+
+# Every source laid out as .clang-format says (scripts/format.sh --check),
+# where clang-format 14 is installed and the sources are a git work tree.
+find_program(HWSIM_CLANG_FORMAT NAMES clang-format-14)
+if(HWSIM_CLANG_FORMAT AND EXISTS ${CMAKE_SOURCE_DIR}/.git)
+  add_test(NAME "sources: laid out as .clang-format says" COMMAND ${CMAKE_SOURCE_DIR}/scripts/format.sh --check)
+  set_tests_properties("sources: laid out as .clang-format says" PROPERTIES ENVIRONMENT CLANG_FORMAT=${HWSIM_CLANG_FORMAT})
+endif()
