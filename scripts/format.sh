@@ -34,9 +34,17 @@ if ((check == 0)); then
   "$cf" -i -- "${files[@]}"
   exit 0
 fi
-# (--dry-run -Werror: each difference an error "FILE:LINE:COL: error: …".)
-mapfile -t bad < <("$cf" --dry-run -Werror -- "${files[@]}" 2>&1 |
-  sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error: .*/\1/p' | sort -u)
+# (--dry-run -Werror: each difference an error "FILE:LINE:COL: error: …
+# [-Wclang-format-violations]". A failure without one is the tool's own — a
+# .clang-format it cannot read, say — and is shown, not taken for a pass.)
+status=0
+out=$("$cf" --dry-run -Werror -- "${files[@]}" 2>&1) || status=$?
+mapfile -t bad < <(sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error: .*\[-Wclang-format-violations\]$/\1/p' <<<"$out" | sort -u)
+if ((status != 0 && ${#bad[@]} == 0)); then
+  echo "$0: $cf failed (status $status):" >&2
+  echo "$out" | head -5 >&2
+  exit 2
+fi
 for f in "${bad[@]}"; do
   echo "$f: not laid out as .clang-format says (scripts/format.sh rewrites it)"
 done
