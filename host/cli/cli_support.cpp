@@ -107,11 +107,28 @@ void default_inputs(const schematics::Bench& s, schematics::Values& in) {
 
 void write_file_atomic(const std::string& path, const std::string& text) { io::write_output("", path, text); }
 
+std::size_t utf8_length(std::string_view s) {
+  if (s.empty()) return 0;
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+  const unsigned char b = byte(0);
+  const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3 : (b >> 3) == 0x1E ? 4 : 0;
+  if (n == 0 || n > s.size()) return 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if ((byte(i) & 0xC0) != 0x80) return 0;
+  return n;
+}
+
 std::string clip(std::string_view text, std::size_t max) {
-  std::size_t chars = 0, end = 0;
-  for (; end < text.size(); ++end)
-    if ((static_cast<unsigned char>(text[end]) & 0xC0) != 0x80 && chars++ == max) break;
-  return printable(end == text.size() ? std::string(text) : std::string(text.substr(0, end)) + "…");
+  std::string out;
+  std::size_t chars = 0;
+  for (std::size_t at = 0; at < text.size(); ++chars) {
+    if (chars == max) return printable(out) + "…";
+    const std::size_t n = utf8_length(text.substr(at));
+    if (n == 0) out += '?';
+    else out.append(text.substr(at, n));
+    at += n == 0 ? 1 : n;
+  }
+  return printable(out);
 }
 
 std::string printable(std::string text) {

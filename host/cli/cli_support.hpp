@@ -57,9 +57,13 @@ struct VcdRequest {
 /// io::OutputError.
 void write_file_atomic(const std::string& path, const std::string& text);
 
+/// The length in bytes of the well-formed UTF-8 sequence that `s` starts
+/// with, or 0 when it starts with none (or is empty).
+std::size_t utf8_length(std::string_view s);
 /// What a message quotes of text the user gave: at most `max` characters
-/// (whole UTF-8 sequences), the rest elided as "…", so that a megabyte of
-/// input makes a line of a message, not a megabyte of one.
+/// (whole UTF-8 sequences; a byte that begins none shows as '?' and counts
+/// as one), the rest elided as "…", so that a megabyte of input makes a
+/// line of a message, not a megabyte of one.
 std::string clip(std::string_view text, std::size_t max = 64);
 /// `text` with its control characters (a newline, a tab, DEL) shown as '?':
 /// a message stays one line whatever the user's text holds.

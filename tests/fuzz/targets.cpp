@@ -190,10 +190,18 @@ void step_session(std::string_view text) {
     if (!session.command(line)) break;
   }
   session.finish();
-  // Its errors: one line each, quoting only so much of the command.
+  // Its errors: one line each, quoting only so much of the command (at most
+  // 1000 characters of it, in well-formed UTF-8).
   std::istringstream said(err.str());
-  for (std::string l; std::getline(said, l);)
-    require(l.size() <= 1200, "an error line of " + std::to_string(l.size()) + " bytes");
+  for (std::string l; std::getline(said, l);) {
+    std::size_t chars = 0;
+    for (std::size_t at = 0; at < l.size(); ++chars) {
+      const std::size_t n = host::utf8_length(std::string_view(l).substr(at));
+      require(n > 0, "an error line that is not UTF-8: " + l.substr(0, 200));
+      at += n;
+    }
+    require(chars <= 1100, "an error line of " + std::to_string(chars) + " characters");
+  }
 }
 
 } // namespace hwsim::fuzz

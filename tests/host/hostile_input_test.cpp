@@ -305,6 +305,32 @@ TEST_CASE("a message quotes at most 64 characters of a key, a value or a token, 
   }
 }
 
+TEST_CASE("a quote counts characters, not bytes, and shows a byte of no UTF-8 character as '?'") {
+  using hwsim::host::clip;
+  // "Ж" is two bytes, "€" three, "😀" four: each one character.
+  CHECK(clip("ЖЖЖ€😀x", 5) == "ЖЖЖ€😀…");
+  CHECK(clip("ЖЖЖ€😀", 5) == "ЖЖЖ€😀");
+  // Found by the step target: a quote counted only the bytes that start a
+  // character, so a line of 0x80-0xBF bytes (none of which do) was quoted
+  // whole. Each such byte, and a sequence cut short, is one '?' now.
+  CHECK(clip(std::string(5000, '\xBF'), 64) == std::string(64, '?') + "…");
+  CHECK(clip("a\xE2\x82"
+             "b\xF0\x9F\x98",
+             64) == "a??b???");
+  CHECK(clip("tab\there", 64) == "tab?here");
+}
+
+TEST_CASE("a failed expect quotes at most 1000 characters of its condition") {
+  // Found by the step target: an expect's condition, padded with blanks, was
+  // quoted whole in its failure.
+  const fs::path dir = out_dir("step_expect_long");
+  const Exit x = run_hwsim(dir, {"step", "fig3_5"}, "expect CT.q" + std::string(5000, ' ') + "== 99\n");
+  CAPTURE(x.err.substr(0, 300));
+  CHECK(x.status == 1);
+  const std::string first = x.err.substr(0, x.err.find('\n'));
+  CHECK(first == "<stdin>:1: expect failed at clock 0: CT.q" + std::string(996, ' ') + "…");
+}
+
 TEST_CASE("every hardware-range scene error names its line") {
   // They named the file alone; each now names the line of the material (or
   // the light) to change.

@@ -182,7 +182,7 @@ void Session::expect(const std::string& text) {
   if (c.eval(sigs_, before_)) return;
   ++failures_;
   std::string where = terminal_ ? "" : fmt::format("<stdin>:{}: ", line_no_);
-  err_ << fmt::format("{}expect failed at clock {}: {}\n", where, tm_.clock(), c.text());
+  err_ << fmt::format("{}expect failed at clock {}: {}\n", where, tm_.clock(), clip(c.text(), 1000));
   for (const NamedSignal& s : c.signals()) err_ << "  " << show_sig(s.index) << "\n";
 }
 
