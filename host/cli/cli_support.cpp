@@ -111,9 +111,25 @@ std::size_t utf8_length(std::string_view s) {
   if (s.empty()) return 0;
   const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
   const unsigned char b = byte(0);
-  const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3 : (b >> 3) == 0x1E ? 4 : 0;
-  if (n == 0 || n > s.size()) return 0;
-  for (std::size_t i = 1; i < n; ++i)
+  if (b < 0x80) return 1;
+  // The well-formed sequences (Unicode, Table 3-7): the lead byte sets the
+  // length and the range of the second byte — no overlong forms, no
+  // surrogates, nothing past U+10FFFF — and the rest are 0x80–0xBF.
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;
+  if (b >= 0xC2 && b <= 0xDF) {
+    n = 2;
+  } else if (b >= 0xE0 && b <= 0xEF) {
+    n = 3;
+    if (b == 0xE0) lo = 0xA0; // below: overlong
+    if (b == 0xED) hi = 0x9F; // above: surrogates
+  } else if (b >= 0xF0 && b <= 0xF4) {
+    n = 4;
+    if (b == 0xF0) lo = 0x90; // below: overlong
+    if (b == 0xF4) hi = 0x8F; // above: past U+10FFFF
+  }
+  if (n == 0 || n > s.size() || byte(1) < lo || byte(1) > hi) return 0;
+  for (std::size_t i = 2; i < n; ++i)
     if ((byte(i) & 0xC0) != 0x80) return 0;
   return n;
 }

@@ -58,7 +58,8 @@ struct VcdRequest {
 void write_file_atomic(const std::string& path, const std::string& text);
 
 /// The length in bytes of the well-formed UTF-8 sequence that `s` starts
-/// with, or 0 when it starts with none (or is empty).
+/// with (no overlong form, surrogate or code point past U+10FFFF), or 0
+/// when it starts with none (or is empty).
 std::size_t utf8_length(std::string_view s);
 /// What a message quotes of text the user gave: at most `max` characters
 /// (whole UTF-8 sequences; a byte that begins none shows as '?' and counts

@@ -318,6 +318,16 @@ TEST_CASE("a quote counts characters, not bytes, and shows a byte of no UTF-8 ch
              "b\xF0\x9F\x98",
              64) == "a??b???");
   CHECK(clip("tab\there", 64) == "tab?here");
+  // Ill-formed though each byte fits the pattern (Unicode, Table 3-7): an
+  // overlong NUL, a surrogate (U+D800), a code point past U+10FFFF (F4 90),
+  // and a lead byte that never starts a sequence (F5). Each byte is a '?'.
+  CHECK(clip("\xC0\x80", 64) == "??");
+  CHECK(clip("\xED\xA0\x80", 64) == "???");
+  CHECK(clip("\xF4\x90\x80\x80", 64) == "????");
+  CHECK(clip("\xF5\x80\x80\x80", 64) == "????");
+  // The edges that are well formed: U+0080, U+D7FF, U+E000, U+10FFFF.
+  CHECK(clip("\xC2\x80\xED\x9F\xBF\xEE\x80\x80\xF4\x8F\xBF\xBF", 4) ==
+        "\xC2\x80\xED\x9F\xBF\xEE\x80\x80\xF4\x8F\xBF\xBF");
 }
 
 TEST_CASE("a failed expect quotes at most 1000 characters of its condition") {
