@@ -111,8 +111,9 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
   put(peers::next_pixel(rng));
   set.inst.sim->settle();
   const Signal& w = s.w_word();
-  for (; r.clocks < clocks; ++r.clocks) {
-    b.clock().step();
+  Clock& clock = b.clock();
+  for (std::uint64_t k = 0; k < clocks; ++k) {
+    clock.step();
     h.mix(w.read());
     h.mix(s.mul3.p.read());
     h.mix(s.mul4.p.read());
@@ -120,7 +121,7 @@ Run hwsim_fig3_6(std::uint64_t clocks, const std::string& vcd_path, StartLine* g
     // Pixel k+1's words, committed with the falling edge before edge k+1.
     put(peers::next_pixel(rng));
   }
-  r.pixels = r.clocks;
+  r.clocks = r.pixels = clocks;
   return set.finish(r, t, h);
 }
 

@@ -42,6 +42,7 @@ public:
   /// Runs `n` clocks: until the n-th next rising edge has settled.
   void step(std::uint64_t n = 1) {
     if (n == 0) return;
+    if (n == 1 && sim().compiled_clock(*this)) return;
     sim().run_until(next_rise_ + (n - 1) * period_);
   }
 
@@ -95,5 +96,24 @@ private:
   bool stopped_ = false;
   Process* self_ = nullptr;
 };
+
+inline void Simulator::compiled_cycle(Event& ev, Clock& c) {
+  c.advance();
+  now_ = c.next_rise_;
+  ev.time = c.advance();
+  ev.seq = seq_ + 1; // each edge its number, as in clock_edge()
+  seq_ += 2;
+  direct_edges_ += 2;
+  deltas_ += 2;
+  const int written = compiled_.hosted_dirty;
+  compiled_.hosted_dirty = 0;
+  compiled_.lib.cycle(words_.data(), compiled_.ctx.data(), written);
+}
+
+inline bool Simulator::compiled_clock(Clock& c) {
+  if (!compiled_cycles_ready() || !c.level_ || events_.front().p != c.self_) return false;
+  compiled_cycle(events_.front(), c);
+  return true;
+}
 
 } // namespace hwsim

@@ -152,7 +152,8 @@ Signal::Signal(Module& owner, std::string name, Format format, std::uint64_t ini
     : cur_(&own_), next_(init & format.mask()), mask_(format.mask()), updates_(&owner.sim().updates_),
       signed_(format.is_signed),
       sext_(static_cast<std::uint8_t>(format.is_signed && format.width < 64 ? 64 - format.width : 0)), format_(format),
-      any_wake_(&owner.sim().static_.scratch), own_(init & format.mask()), owner_(&owner), name_(std::move(name)) {
+      any_wake_(&owner.sim().static_.scratch), hosted_dirty_(&owner.sim().static_.scratch), own_(init & format.mask()),
+      owner_(&owner), name_(std::move(name)) {
   format.validate();
   owner.signals_.push_back(this);
   owner.sim().register_signal(*this);

@@ -112,14 +112,16 @@ public:
       if (bits != *cur_) commit_now(bits);
       return;
     }
-    if (hosted_) {
-      // An input of a compiled netlist: the word waits in next_ for the
-      // next commit, which takes every such input at once.
-      next_ = bits;
-      *hosted_dirty_ = 1;
-      return;
+    // An input of a compiled netlist (hosted) waits in next_ for the next
+    // commit, which takes every such input at once, and raises the
+    // simulator's flag; any other signal sets a scratch byte instead, and
+    // queues. (So a hosted input's write is straight-line code.)
+    next_ = bits;
+    *hosted_dirty_ = 1;
+    if (!hosted_ && !queued_ && bits != *cur_) {
+      queued_ = true;
+      updates_->push(this);
     }
-    queue(bits);
   }
   /// write() for a signal that commits in the update phase (its driver is
   /// neither statically scheduled nor committed at its edge, and it is no
@@ -211,7 +213,7 @@ private:
   // scratch byte for a signal with no static reader): set with each change,
   // a plain store again, so a pass with nothing pending is one test.
   std::uint8_t* any_wake_ = nullptr;
-  std::uint8_t* hosted_dirty_ = nullptr; // the simulator's "a hosted input was written" flag
+  std::uint8_t* hosted_dirty_; // a hosted input: the simulator's "a hosted input was written" flag; else a scratch byte
   std::uint32_t index_ = 0;
   std::uint64_t own_; // the word before elaboration
   Module* owner_;

@@ -77,6 +77,11 @@ public:
   /// Processes every timed event up to and including `t_ps`, settling and
   /// sampling tracers after each time step; then time stands at `t_ps`.
   void run_until(std::uint64_t t_ps);
+  /// Clock::step()'s usual case under the compiled schedule, inline: one
+  /// whole clock of `c`, as run_until would run it, when the compiled
+  /// schedule's untraced step can take it; false, having done nothing,
+  /// otherwise.
+  inline bool compiled_clock(Clock& c);
 
   /// Calls the tracers for the current time (the host, after writing inputs).
   void sample_tracers();
@@ -187,6 +192,15 @@ private:
   void compile_schedule();
   bool compiled_run(std::uint64_t t_ps); // clock edges under the compiled schedule, as far as it can take them
   struct Event;
+  // Whole clock cycles — the falling edge, which commits the host's writes,
+  // and the rising edge — can run as one call of the compiled code: no
+  // tracer, the clock the only event, nothing runnable, pending or queued
+  // (none of which the compiled code changes).
+  bool compiled_cycles_ready() const {
+    return compiled_.lib.cycle != nullptr && tracers_.empty() && events_.size() == 1 && n_runnable_ == 0 &&
+           updates_.n == 0 && !static_.any;
+  }
+  inline void compiled_cycle(Event& ev, Clock& c); // one such cycle of `ev`'s clock, high (core/clock.hpp)
   bool compiled_run_traced(Event& ev, Clock& clock, std::uint64_t t_ps);
   // Before the generic step: the hosted inputs written since the last commit
   // go on the update list, as two-phase writes would have.

@@ -268,30 +268,13 @@ template <bool Tracing> void Simulator::clock_edge(Process& gen) {
 }
 
 void Simulator::run_until(std::uint64_t t_ps) {
-  // The compiled schedule's usual step, untraced: whole clock cycles — the
-  // falling edge, which commits the host's writes, and the rising edge —
-  // while the clock is the only event and nothing is runnable, pending or
-  // queued (none of which the compiled code changes). compiled_run() below
-  // takes the rest.
-  if (compiled_.lib.cycle != nullptr && tracers_.empty() && events_.size() == 1 && n_runnable_ == 0 &&
-      updates_.n == 0 && !static_.any) {
+  // The compiled schedule's usual step, untraced: whole clock cycles while
+  // compiled_cycles_ready() (Clock::step() runs one inline, without this
+  // call). compiled_run() below takes the rest.
+  if (compiled_cycles_ready()) {
     Event& ev = events_.front();
     Clock& c = *ev.p->clock; // (a compiled netlist's one timed process is its running clock)
-    std::uint64_t* const w = words_.data();
-    void* const* const ctx = compiled_.ctx.data();
-    const compiled::InputsFn cycle = compiled_.lib.cycle;
-    while (c.level_ && c.next_rise_ <= t_ps) {
-      c.advance();
-      now_ = c.next_rise_;
-      ev.time = c.advance();
-      ev.seq = seq_ + 1; // each edge its number, as in clock_edge()
-      seq_ += 2;
-      direct_edges_ += 2;
-      deltas_ += 2;
-      const int written = compiled_.hosted_dirty;
-      compiled_.hosted_dirty = 0;
-      cycle(w, ctx, written);
-    }
+    while (c.level_ && c.next_rise_ <= t_ps) compiled_cycle(ev, c);
     if (ev.time > t_ps) {
       if (t_ps > now_) now_ = t_ps;
       return;

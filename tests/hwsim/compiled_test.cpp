@@ -354,6 +354,41 @@ TEST_CASE("the host's writes to a compiled netlist's inputs behave as two-phase 
   CHECK(com.delta_count() < lev.delta_count());
 }
 
+TEST_CASE("one clock stepped inline under the compiled schedule is one clock of run_until, counts included") {
+  // Clock::step() runs a compiled netlist's usual clock inline, without
+  // run_until. Against a twin driven through run_until to each rising edge,
+  // and the levelised schedule, with new inputs every clock: the same words;
+  // and, as the compiled cycle's contract has it, time at each rising edge
+  // (first at half a period, then one period apart) and two deltas and two
+  // direct edges a clock.
+  Simulator inl(1000, Scheduling::compiled), via(1000, Scheduling::compiled), lev(1000, Scheduling::levelised);
+  Zoo zi(inl), zv(via), zl(lev);
+  for (Simulator* s : {&inl, &via, &lev}) s->elaborate();
+  REQUIRE(inl.schedule_stats().compiled_off.empty());
+  std::mt19937_64 ri(3), rv(3), rl(3);
+  zi.put(ri), zv.put(rv), zl.put(rl);
+  zi.gen.step(), via.run_until(zv.gen.next_rise()), zl.gen.step(); // from low: not the inline case
+  const std::uint64_t d0 = inl.delta_count(), e0 = inl.direct_edge_count();
+  CHECK(inl.now() == 5000);
+  for (std::uint64_t k = 1; k <= 500; ++k) {
+    zi.put(ri), zv.put(rv), zl.put(rl);
+    zi.gen.step();
+    via.run_until(zv.gen.next_rise());
+    zl.gen.step();
+    INFO("clock ", k);
+    REQUIRE_MESSAGE(words(inl) == words(via), first_difference(inl, via));
+    REQUIRE_MESSAGE(words(inl) == words(lev), first_difference(inl, lev));
+    REQUIRE(inl.now() == 5000 + k * 10000);
+    REQUIRE(via.now() == inl.now());
+    REQUIRE(zi.gen.cycles() == 1 + k);
+    REQUIRE(zi.gen.next_rise() == zv.gen.next_rise());
+    REQUIRE(inl.delta_count() - d0 == 2 * k);
+    REQUIRE(inl.direct_edge_count() - e0 == 2 * k);
+    REQUIRE(via.delta_count() == inl.delta_count());
+    REQUIRE(via.direct_edge_count() == inl.direct_edge_count());
+  }
+}
+
 namespace {
 // A clocked process of the test's own, with no compiled form.
 struct Plain : Module {
