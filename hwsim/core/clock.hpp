@@ -86,6 +86,14 @@ private:
     level_ = false;
     return next_rise_;
   }
+  // A falling edge, then the rising one (from high, so high again): returns
+  // when the next edge falls, as advance() twice would.
+  std::uint64_t whole_cycle() {
+    const std::uint64_t rise = next_rise_;
+    ++cycles_;
+    next_rise_ = rise + period_;
+    return rise + period_ / 2;
+  }
   Signal& clk_;
   std::uint64_t period_;
   std::uint64_t first_rise_;
@@ -98,9 +106,8 @@ private:
 };
 
 inline void Simulator::compiled_cycle(Event& ev, Clock& c) {
-  c.advance();
   now_ = c.next_rise_;
-  ev.time = c.advance();
+  ev.time = c.whole_cycle();
   ev.seq = seq_ + 1; // each edge its number, as in clock_edge()
   seq_ += 2;
   direct_edges_ += 2;
