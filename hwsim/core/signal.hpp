@@ -118,10 +118,7 @@ public:
     // queues. (So a hosted input's write is straight-line code.)
     next_ = bits;
     *hosted_dirty_ = 1;
-    if (!hosted_ && !queued_ && bits != *cur_) {
-      queued_ = true;
-      updates_->push(this);
-    }
+    if (!hosted_) enlist(bits);
   }
   /// write() for a signal that commits in the update phase (its driver is
   /// neither statically scheduled nor committed at its edge, and it is no
@@ -166,6 +163,10 @@ private:
   // change (or was already queued with another value this delta).
   [[gnu::always_inline]] void queue(std::uint64_t bits) {
     next_ = bits;
+    enlist(bits);
+  }
+  // Its second half, with next_ already `bits`: on the update list once.
+  [[gnu::always_inline]] void enlist(std::uint64_t bits) {
     if (!queued_ && bits != *cur_) {
       queued_ = true;
       updates_->push(this);
